@@ -1,0 +1,496 @@
+//! Thrust allocation, the seed paper's eq. (19)-(22), as a second-order cone program.
+//!
+//! Per azimuth thruster i the variables are (X_i, Y_i, T_i) with ||(X_i, Y_i)|| <= T_i <= T_max,i
+//! (the paper's equality T_i^2 = X_i^2 + Y_i^2, eq. 21 h4-h5, relaxed to a cone: the objective
+//! pushes T_i down onto it, so the optimum is the same and the problem convex); per tunnel
+//! thruster j one signed thrust |T_j| <= T_max,j. The demand is met by B f = tau_R (eq. 21 h1-h3)
+//! and the objective is eq. (20), sum w_i T_i^2 (w = 1 in the paper).
+//!
+//! Solution order:
+//! 1. the exact closed form: with no bound active the optimum is the weighted least-norm
+//!    solution f = W^-1 B^T (B W^-1 B^T)^-1 tau, a 3-column matrix product;
+//! 2. otherwise clarabel on the cone program with B f = tau as a hard equality;
+//! 3. if that is infeasible (the demand is beyond capability), clarabel on the relaxed program
+//!    B f + s = tau, objective sum w_i T_i^2 + w_s ||s||^2 with a heavy slack weight w_s, which
+//!    delivers the nearest attainable force.
+//!
+//! Internally forces are divided by the reference thrust (the paper's `*` quantities) and moments
+//! by reference thrust times the largest thruster arm, so every number clarabel sees is O(1).
+
+use clarabel::algebra::CscMatrix;
+use clarabel::solver::{
+    DefaultSettings, DefaultSolver, IPSolver, NonnegativeConeT, SecondOrderConeT, SolverStatus,
+    SupportedConeT, ZeroConeT,
+};
+use nalgebra::{DMatrix, Matrix3};
+
+use crate::vessel::{ThrusterKind, Vessel};
+
+/// Slack weight w_s of the relaxed program, on normalised units.
+pub const SLACK_WEIGHT: f64 = 1.0e4;
+
+/// Relative tolerance on thrust bounds when accepting the closed form.
+const BOUND_TOLERANCE: f64 = 1e-12;
+
+/// One thruster as the allocator sees it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Actuator {
+    pub name: String,
+    pub kind: ThrusterKind,
+    pub x: f64,
+    pub y: f64,
+    pub max_thrust: f64,
+    pub weight: f64,
+}
+
+/// How an allocation was found.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Method {
+    ClosedForm,
+    Cone,
+    ConeWithSlack,
+}
+
+/// One thruster's share: thrust (N; signed for tunnels), azimuth angle (rad; +/- pi/2 along the
+/// tunnel axis for tunnels) and body-frame force components (N).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct ThrusterSetpoint {
+    pub thrust: f64,
+    pub angle: f64,
+    pub fx: f64,
+    pub fy: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Allocation {
+    pub thrusters: Vec<ThrusterSetpoint>,
+    /// B f: what the allocated thrusts deliver, (N, N, N m).
+    pub delivered: [f64; 3],
+    /// Eq. (20) on normalised thrusts, plus the slack penalty when the demand was cut.
+    pub objective: f64,
+    /// The demand was beyond capability: `delivered` is the nearest attainable force.
+    pub saturated: bool,
+    pub method: Method,
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum AllocationError {
+    #[error("thrust configuration has rank < 3: cannot produce every combination of surge, sway and yaw")]
+    Underactuated,
+    #[error("demand component {index} is not a finite number ({value})")]
+    NonFiniteDemand { index: usize, value: f64 },
+    #[error("the cone solver failed: {0}")]
+    Solver(String),
+}
+
+/// The actuators of a vessel in its thruster order.
+pub fn actuators(vessel: &Vessel) -> Vec<Actuator> {
+    vessel
+        .thrusters
+        .iter()
+        .map(|t| Actuator {
+            name: t.name.clone(),
+            kind: t.kind,
+            x: t.x,
+            y: t.y,
+            max_thrust: t.max_thrust,
+            weight: t.allocation_weight,
+        })
+        .collect()
+}
+
+/// Whether the thrusters can produce any (X, Y, N).
+pub fn is_fully_actuated(vessel: &Vessel) -> bool {
+    Layout::new(&actuators(vessel)).is_some()
+}
+
+/// The normalised thrust configuration: columns are the force-variables (X_i, Y_i per azimuth,
+/// T_j per tunnel), rows (X, Y, N).
+#[derive(Debug, Clone)]
+struct Layout {
+    actuators: Vec<Actuator>,
+    force_scale: f64,
+    moment_scale: f64,
+    /// 3 x n_force
+    b: DMatrix<f64>,
+    /// weighted pseudo-inverse, n_force x 3
+    pseudo_inverse: DMatrix<f64>,
+}
+
+impl Layout {
+    fn new(actuators: &[Actuator]) -> Option<Layout> {
+        let force_scale = actuators
+            .iter()
+            .filter(|a| a.kind == ThrusterKind::Azimuth)
+            .map(|a| a.max_thrust)
+            .fold(0.0, f64::max)
+            .max(actuators.iter().map(|a| a.max_thrust).fold(0.0, f64::max) * 1e-3);
+        let arm = actuators.iter().map(|a| a.x.abs().max(a.y.abs())).fold(0.0, f64::max);
+        if !(force_scale > 0.0 && arm > 0.0) {
+            return None;
+        }
+        let moment_scale = force_scale * arm;
+        let mut columns: Vec<[f64; 3]> = vec![];
+        let mut weights = vec![];
+        for a in actuators {
+            let (x, y) = (a.x / arm, a.y / arm);
+            match a.kind {
+                ThrusterKind::Azimuth => {
+                    columns.push([1.0, 0.0, -y]);
+                    columns.push([0.0, 1.0, x]);
+                    weights.extend([a.weight, a.weight]);
+                }
+                ThrusterKind::Tunnel => {
+                    columns.push([0.0, 1.0, x]);
+                    weights.push(a.weight);
+                }
+            }
+        }
+        let n = columns.len();
+        let b = DMatrix::from_fn(3, n, |r, c| columns[c][r]);
+        let w_inv = DMatrix::from_fn(n, n, |r, c| if r == c { 1.0 / weights[r] } else { 0.0 });
+        let bwb = &b * &w_inv * b.transpose();
+        let bwb = Matrix3::from_fn(|r, c| bwb[(r, c)]);
+        // rank test on the normalised, well-scaled configuration
+        if bwb.determinant().abs() < 1e-9 {
+            return None;
+        }
+        let inv = bwb.try_inverse()?;
+        let inv = DMatrix::from_fn(3, 3, |r, c| inv[(r, c)]);
+        let pseudo_inverse = &w_inv * b.transpose() * inv;
+        Some(Layout { actuators: actuators.to_vec(), force_scale, moment_scale, b, pseudo_inverse })
+    }
+
+    fn normalise(&self, tau: [f64; 3]) -> [f64; 3] {
+        [tau[0] / self.force_scale, tau[1] / self.force_scale, tau[2] / self.moment_scale]
+    }
+
+    fn denormalise(&self, tau: [f64; 3]) -> [f64; 3] {
+        [tau[0] * self.force_scale, tau[1] * self.force_scale, tau[2] * self.moment_scale]
+    }
+
+    fn n_force(&self) -> usize {
+        self.b.ncols()
+    }
+
+    /// Cone-program variables: (X_i, Y_i, T_i) per azimuth, T_j per tunnel.
+    fn n_cone_vars(&self) -> usize {
+        self.actuators
+            .iter()
+            .map(|a| if a.kind == ThrusterKind::Azimuth { 3 } else { 1 })
+            .sum()
+    }
+}
+
+/// The thrust allocator of one vessel. Holds its two clarabel solvers, built once and updated
+/// with each demand, and the last azimuth angles (kept while a thruster idles).
+pub struct Allocator {
+    layout: Layout,
+    exact: DefaultSolver<f64>,
+    relaxed: DefaultSolver<f64>,
+    /// constraint right-hand side; its first three entries take each normalised demand
+    rhs: Vec<f64>,
+    last_angles: Vec<f64>,
+}
+
+impl std::fmt::Debug for Allocator {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Allocator").field("actuators", &self.layout.actuators).finish()
+    }
+}
+
+pub(crate) fn solver_settings() -> DefaultSettings<f64> {
+    let mut s = DefaultSettings::default();
+    s.verbose = false;
+    s.presolve_enable = false;
+    s.input_sparse_dropzeros = false;
+    s.tol_gap_abs = 1e-11;
+    s.tol_gap_rel = 1e-11;
+    s.tol_feas = 1e-11;
+    s.max_iter = 100;
+    s
+}
+
+/// Dense rows to a CSC matrix that keeps every listed entry (zeros too, so `update_b` stays legal).
+pub(crate) fn csc(rows: &[Vec<f64>], n: usize) -> CscMatrix<f64> {
+    let m = rows.len();
+    let mut colptr = vec![0];
+    let mut rowval = vec![];
+    let mut nzval = vec![];
+    for c in 0..n {
+        for (r, row) in rows.iter().enumerate() {
+            if row[c] != 0.0 {
+                rowval.push(r);
+                nzval.push(row[c]);
+            }
+        }
+        colptr.push(rowval.len());
+    }
+    CscMatrix::new(m, n, colptr, rowval, nzval)
+}
+
+/// Constraint rows shared by the allocation and capability programs, for `extra` trailing
+/// variables: the equality block first (B f in the first three rows, to be completed by the
+/// caller), then the thrust bounds, then one second-order cone per azimuth.
+pub(crate) struct ConeProgram {
+    pub rows: Vec<Vec<f64>>,
+    pub b: Vec<f64>,
+    pub cones: Vec<SupportedConeT<f64>>,
+    pub n: usize,
+    /// index of each actuator's first variable
+    pub offsets: Vec<usize>,
+}
+
+fn cone_program(layout: &Layout, extra: usize) -> ConeProgram {
+    let n = layout.n_cone_vars() + extra;
+    let mut offsets = vec![];
+    let mut offset = 0;
+    for a in &layout.actuators {
+        offsets.push(offset);
+        offset += if a.kind == ThrusterKind::Azimuth { 3 } else { 1 };
+    }
+    let mut rows = vec![vec![0.0; n]; 3];
+    let scale = layout.force_scale;
+    let mut col = 0;
+    for (a, &o) in layout.actuators.iter().zip(&offsets) {
+        match a.kind {
+            ThrusterKind::Azimuth => {
+                for k in 0..2 {
+                    for r in 0..3 {
+                        rows[r][o + k] = layout.b[(r, col + k)];
+                    }
+                }
+                col += 2;
+            }
+            ThrusterKind::Tunnel => {
+                for r in 0..3 {
+                    rows[r][o] = layout.b[(r, col)];
+                }
+                col += 1;
+            }
+        }
+    }
+    let mut b = vec![0.0; 3];
+    let mut bounds = 0;
+    for (a, &o) in layout.actuators.iter().zip(&offsets) {
+        let limit = a.max_thrust / scale;
+        let thrust = if a.kind == ThrusterKind::Azimuth { o + 2 } else { o };
+        let mut row = vec![0.0; n];
+        row[thrust] = 1.0;
+        rows.push(row);
+        b.push(limit);
+        bounds += 1;
+        if a.kind == ThrusterKind::Tunnel {
+            let mut row = vec![0.0; n];
+            row[thrust] = -1.0;
+            rows.push(row);
+            b.push(limit);
+            bounds += 1;
+        }
+    }
+    let mut cones = vec![ZeroConeT(3), NonnegativeConeT(bounds)];
+    for (a, &o) in layout.actuators.iter().zip(&offsets) {
+        if a.kind == ThrusterKind::Azimuth {
+            // s = (T, X, Y) in the second-order cone
+            for k in [2, 0, 1] {
+                let mut row = vec![0.0; n];
+                row[o + k] = -1.0;
+                rows.push(row);
+                b.push(0.0);
+            }
+            cones.push(SecondOrderConeT(3));
+        }
+    }
+    ConeProgram { rows, b, cones, n, offsets }
+}
+
+fn objective_matrix(layout: &Layout, prog: &ConeProgram, slack_weight: f64) -> CscMatrix<f64> {
+    let n = prog.n;
+    let mut diagonal = vec![0.0; n];
+    for (a, &o) in layout.actuators.iter().zip(&prog.offsets) {
+        let thrust = if a.kind == ThrusterKind::Azimuth { o + 2 } else { o };
+        diagonal[thrust] = 2.0 * a.weight;
+    }
+    for d in diagonal.iter_mut().skip(layout.n_cone_vars()) {
+        *d = 2.0 * slack_weight;
+    }
+    let rows: Vec<Vec<f64>> =
+        (0..n).map(|r| (0..n).map(|c| if r == c { diagonal[r] } else { 0.0 }).collect()).collect();
+    csc(&rows, n)
+}
+
+fn build_solver(layout: &Layout, with_slack: bool) -> Result<DefaultSolver<f64>, AllocationError> {
+    let extra = if with_slack { 3 } else { 0 };
+    let mut prog = cone_program(layout, extra);
+    if with_slack {
+        for k in 0..3 {
+            prog.rows[k][layout.n_cone_vars() + k] = 1.0;
+        }
+    }
+    let p = objective_matrix(layout, &prog, SLACK_WEIGHT);
+    let a = csc(&prog.rows, prog.n);
+    let q = vec![0.0; prog.n];
+    DefaultSolver::new(&p, &q, &a, &prog.b, &prog.cones, solver_settings())
+        .map_err(|e| AllocationError::Solver(format!("{e:?}")))
+}
+
+impl Allocator {
+    pub fn new(vessel: &Vessel) -> Result<Allocator, AllocationError> {
+        Allocator::from_actuators(&actuators(vessel))
+    }
+
+    pub fn from_actuators(actuators: &[Actuator]) -> Result<Allocator, AllocationError> {
+        let layout = Layout::new(actuators).ok_or(AllocationError::Underactuated)?;
+        let exact = build_solver(&layout, false)?;
+        let relaxed = build_solver(&layout, true)?;
+        let last_angles = actuators
+            .iter()
+            .map(|a| if a.kind == ThrusterKind::Tunnel { std::f64::consts::FRAC_PI_2 } else { 0.0 })
+            .collect();
+        let rhs = cone_program(&layout, 0).b;
+        Ok(Allocator { layout, exact, relaxed, rhs, last_angles })
+    }
+
+    pub fn actuators(&self) -> &[Actuator] {
+        &self.layout.actuators
+    }
+
+    /// Allocates the demand tau_R = (X, Y, N) (N, N, N m).
+    pub fn allocate(&mut self, tau: [f64; 3]) -> Result<Allocation, AllocationError> {
+        check_demand(tau)?;
+        let target = self.layout.normalise(tau);
+        if let Some(forces) = self.closed_form(target) {
+            return Ok(self.finish(&forces, [0.0; 3], Method::ClosedForm));
+        }
+        self.allocate_cone(tau)
+    }
+
+    /// The cone program alone, skipping the closed form (for tests and benchmarks).
+    pub fn allocate_cone(&mut self, tau: [f64; 3]) -> Result<Allocation, AllocationError> {
+        check_demand(tau)?;
+        let target = self.layout.normalise(tau);
+        self.rhs[..3].copy_from_slice(&target);
+        let exact_status = solve(&mut self.exact, &self.rhs)?;
+        if matches!(exact_status, SolverStatus::Solved | SolverStatus::AlmostSolved) {
+            let forces = self.forces_from(&self.exact.solution.x);
+            return Ok(self.finish(&forces, [0.0; 3], Method::Cone));
+        }
+        let status = solve(&mut self.relaxed, &self.rhs)?;
+        if !matches!(status, SolverStatus::Solved | SolverStatus::AlmostSolved) {
+            return Err(AllocationError::Solver(format!("{status:?}")));
+        }
+        let x = &self.relaxed.solution.x;
+        let k = self.layout.n_cone_vars();
+        let slack = [x[k], x[k + 1], x[k + 2]];
+        let forces = self.forces_from(x);
+        Ok(self.finish(&forces, slack, Method::ConeWithSlack))
+    }
+
+    /// Weighted least-norm solution, if it respects every bound.
+    fn closed_form(&self, target: [f64; 3]) -> Option<Vec<f64>> {
+        let p = &self.layout.pseudo_inverse;
+        let forces: Vec<f64> = (0..self.layout.n_force())
+            .map(|i| p[(i, 0)] * target[0] + p[(i, 1)] * target[1] + p[(i, 2)] * target[2])
+            .collect();
+        let mut col = 0;
+        for a in &self.layout.actuators {
+            let limit = a.max_thrust / self.layout.force_scale * (1.0 + BOUND_TOLERANCE);
+            let thrust = match a.kind {
+                ThrusterKind::Azimuth => forces[col].hypot(forces[col + 1]),
+                ThrusterKind::Tunnel => forces[col].abs(),
+            };
+            if thrust > limit {
+                return None;
+            }
+            col += if a.kind == ThrusterKind::Azimuth { 2 } else { 1 };
+        }
+        Some(forces)
+    }
+
+    /// Force-variables (X_i, Y_i per azimuth, T_j per tunnel) from cone-program variables.
+    fn forces_from(&self, x: &[f64]) -> Vec<f64> {
+        let mut forces = vec![];
+        let mut o = 0;
+        for a in &self.layout.actuators {
+            match a.kind {
+                ThrusterKind::Azimuth => {
+                    forces.extend([x[o], x[o + 1]]);
+                    o += 3;
+                }
+                ThrusterKind::Tunnel => {
+                    forces.push(x[o]);
+                    o += 1;
+                }
+            }
+        }
+        forces
+    }
+
+    fn finish(&mut self, forces: &[f64], slack: [f64; 3], method: Method) -> Allocation {
+        let scale = self.layout.force_scale;
+        let mut thrusters = vec![];
+        let mut objective = 0.0;
+        let mut col = 0;
+        for (i, a) in self.layout.actuators.iter().enumerate() {
+            let setpoint = match a.kind {
+                ThrusterKind::Azimuth => {
+                    let (fx, fy) = (forces[col] * scale, forces[col + 1] * scale);
+                    col += 2;
+                    let thrust = fx.hypot(fy);
+                    // an idle azimuth keeps its last angle instead of spinning to atan2(0, 0)
+                    let angle = if thrust > 1e-9 * a.max_thrust { fy.atan2(fx) } else { self.last_angles[i] };
+                    ThrusterSetpoint { thrust, angle, fx, fy }
+                }
+                ThrusterKind::Tunnel => {
+                    let t = forces[col] * scale;
+                    col += 1;
+                    ThrusterSetpoint { thrust: t, angle: std::f64::consts::FRAC_PI_2, fx: 0.0, fy: t }
+                }
+            };
+            self.last_angles[i] = setpoint.angle;
+            objective += a.weight * (setpoint.thrust / scale).powi(2);
+            thrusters.push(setpoint);
+        }
+        let delivered_normalised: [f64; 3] = std::array::from_fn(|r| {
+            (0..self.layout.n_force()).map(|c| self.layout.b[(r, c)] * forces[c]).sum()
+        });
+        objective += SLACK_WEIGHT * slack.iter().map(|s| s * s).sum::<f64>();
+        Allocation {
+            thrusters,
+            delivered: self.layout.denormalise(delivered_normalised),
+            objective,
+            saturated: method == Method::ConeWithSlack,
+            method,
+        }
+    }
+}
+
+fn check_demand(tau: [f64; 3]) -> Result<(), AllocationError> {
+    match tau.iter().position(|v| !v.is_finite()) {
+        Some(index) => Err(AllocationError::NonFiniteDemand { index, value: tau[index] }),
+        None => Ok(()),
+    }
+}
+
+fn solve(solver: &mut DefaultSolver<f64>, b: &Vec<f64>) -> Result<SolverStatus, AllocationError> {
+    solver.update_b(b).map_err(|e| AllocationError::Solver(e.to_string()))?;
+    solver.solve();
+    Ok(solver.solution.status)
+}
+
+/// Normalised configuration and cone constraints for the capability program (`capability.rs`).
+pub(crate) struct CapabilityProgram {
+    pub program: ConeProgram,
+    pub force_scale: f64,
+    pub moment_scale: f64,
+}
+
+pub(crate) fn capability_program(actuators: &[Actuator]) -> Option<CapabilityProgram> {
+    let layout = Layout::new(actuators)?;
+    Some(CapabilityProgram {
+        program: cone_program(&layout, 1),
+        force_scale: layout.force_scale,
+        moment_scale: layout.moment_scale,
+    })
+}

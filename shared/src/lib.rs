@@ -1,0 +1,34 @@
+//! dpcap model library: the dynamic model of a DP vessel after Martelli, Faggioni & Donnarumma
+//! ("A novel model based-design approach for a dynamic positioning system"), its thrust
+//! allocation and its capability analysis. Plain structs and pure functions; no I/O.
+//!
+//! One file per physical sub-model, each citing the paper's equation numbers. SI units inside
+//! (m, s, kg, N, N m, rad, V, A); conversions to knots and degrees happen at the edges.
+
+pub mod allocation;
+pub mod azimuth;
+pub mod bow_thruster;
+pub mod capability;
+pub mod current;
+pub mod data;
+pub mod dc_motor;
+pub mod environment;
+pub mod gust;
+pub mod hull;
+pub mod integrator;
+pub mod plant;
+pub mod propeller;
+pub mod rigid_body;
+pub mod shaft_line;
+pub mod units;
+pub mod validation;
+pub mod vessel;
+pub mod waves;
+pub mod wind;
+
+pub use allocation::{Allocation, Allocator};
+pub use capability::{StaticOptions, StaticPolar, static_polar};
+pub use environment::EnvironmentAt;
+pub use integrator::Integrator;
+pub use plant::{ActuatorInputs, Plant, PlantState};
+pub use vessel::Vessel;

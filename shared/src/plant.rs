@@ -1,0 +1,269 @@
+//! The plant: the vessel's complete dynamic model, its state vector and the derivative function
+//! of (state, actuator inputs, environment).
+//!
+//! State: earth-frame pose (x, y, psi), body velocities (u, v, r), and per thruster the motor
+//! current i, the motor speed n_e (rad/s) and the azimuth angle delta. The azimuth angle is part
+//! of the state but its motion is the exact rate-limited slew (`azimuth::slew`), applied by the
+//! integrator, so its derivative here is zero.
+
+use crate::azimuth;
+use crate::bow_thruster;
+use crate::current::{CurrentModel, current_load};
+use crate::dc_motor::DcMotor;
+use crate::environment::EnvironmentAt;
+use crate::hull::HullModel;
+use crate::propeller::{Characteristic, open_water};
+use crate::rigid_body::{RigidBody, kinematics};
+use crate::shaft_line::ShaftLine;
+use crate::vessel::{MAX_THRUSTERS, ThrusterKind, TunnelLoss, Vessel};
+use crate::waves::{WaveModel, wave_drift_load};
+use crate::wind::{WindModel, relative_wind, wind_load};
+
+/// Length of the flat state vector: pose 3, velocity 3, then current, speed and azimuth per thruster.
+pub const STATE_LEN: usize = 6 + 3 * MAX_THRUSTERS;
+
+/// Plant state as a flat vector (see the accessors for the layout).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlantState(pub [f64; STATE_LEN]);
+
+impl Default for PlantState {
+    fn default() -> Self {
+        PlantState([0.0; STATE_LEN])
+    }
+}
+
+const CURRENT: usize = 6;
+const SPEED: usize = 6 + MAX_THRUSTERS;
+const AZIMUTH: usize = 6 + 2 * MAX_THRUSTERS;
+
+impl PlantState {
+    /// (x, y, psi): m, m, rad, earth frame
+    pub fn pose(&self) -> [f64; 3] {
+        [self.0[0], self.0[1], self.0[2]]
+    }
+    /// (u, v, r): m/s, m/s, rad/s, body frame
+    pub fn velocity(&self) -> [f64; 3] {
+        [self.0[3], self.0[4], self.0[5]]
+    }
+    pub fn set_pose(&mut self, pose: [f64; 3]) {
+        self.0[..3].copy_from_slice(&pose);
+    }
+    pub fn set_velocity(&mut self, nu: [f64; 3]) {
+        self.0[3..6].copy_from_slice(&nu);
+    }
+    /// Motor current of thruster k, A.
+    pub fn current(&self, k: usize) -> f64 {
+        self.0[CURRENT + k]
+    }
+    /// Motor speed of thruster k, rad/s.
+    pub fn motor_speed(&self, k: usize) -> f64 {
+        self.0[SPEED + k]
+    }
+    /// Azimuth angle of thruster k, rad.
+    pub fn azimuth(&self, k: usize) -> f64 {
+        self.0[AZIMUTH + k]
+    }
+    pub fn set_motor(&mut self, k: usize, current: f64, speed: f64) {
+        self.0[CURRENT + k] = current;
+        self.0[SPEED + k] = speed;
+    }
+    pub fn set_azimuth(&mut self, k: usize, angle: f64) {
+        self.0[AZIMUTH + k] = angle;
+    }
+    /// Index of thruster k's motor current in the flat vector.
+    pub fn current_index(k: usize) -> usize {
+        CURRENT + k
+    }
+    pub fn azimuth_index(k: usize) -> usize {
+        AZIMUTH + k
+    }
+}
+
+/// What the drives and the azimuth servos are told: motor voltage (V) and azimuth command (rad)
+/// per thruster.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ActuatorInputs {
+    pub voltage: [f64; MAX_THRUSTERS],
+    pub azimuth_command: [f64; MAX_THRUSTERS],
+}
+
+impl Default for ActuatorInputs {
+    fn default() -> Self {
+        ActuatorInputs { voltage: [0.0; MAX_THRUSTERS], azimuth_command: [0.0; MAX_THRUSTERS] }
+    }
+}
+
+/// One thruster's model.
+#[derive(Debug, Clone)]
+pub struct ThrusterModel {
+    pub name: String,
+    pub kind: ThrusterKind,
+    pub x: f64,
+    pub y: f64,
+    pub diameter: f64,
+    pub wake_fraction: f64,
+    pub characteristic: Characteristic,
+    pub motor: DcMotor,
+    pub shaft: ShaftLine,
+    /// rad/s (0 for tunnels)
+    pub slew_rate: f64,
+    pub max_thrust: f64,
+    pub tunnel_loss: Option<TunnelLoss>,
+}
+
+/// Thrust, torque and body-frame force of one thruster at one state.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct ThrusterOutput {
+    /// N (signed for tunnels)
+    pub thrust: f64,
+    /// open-water propeller torque, N m
+    pub torque: f64,
+    /// (X, Y, N) on the vessel
+    pub force: [f64; 3],
+}
+
+/// The vessel's model, precomputed from its definition once per run.
+#[derive(Debug, Clone)]
+pub struct Plant {
+    pub name: String,
+    pub loa: f64,
+    pub lpp: f64,
+    pub rho_water: f64,
+    pub body: RigidBody,
+    pub hull: HullModel,
+    pub wind: WindModel,
+    pub current: CurrentModel,
+    pub waves: WaveModel,
+    pub thrusters: Vec<ThrusterModel>,
+}
+
+#[derive(Debug, thiserror::Error)]
+#[error("the vessel's mass matrix is singular")]
+pub struct SingularMass;
+
+impl Plant {
+    pub fn new(vessel: &Vessel) -> Result<Plant, SingularMass> {
+        let hull = &vessel.hull;
+        let rho = vessel.densities.water;
+        let thrusters = vessel
+            .thrusters
+            .iter()
+            .map(|t| ThrusterModel {
+                name: t.name.clone(),
+                kind: t.kind,
+                x: t.x,
+                y: t.y,
+                diameter: t.diameter,
+                wake_fraction: t.wake_fraction,
+                characteristic: Characteristic::new(&t.propeller),
+                motor: DcMotor::new(&t.motor),
+                shaft: ShaftLine::new(t),
+                slew_rate: t.slew_rate_deg_s.unwrap_or(0.0).to_radians(),
+                max_thrust: t.max_thrust,
+                tunnel_loss: t.tunnel_loss.clone(),
+            })
+            .collect();
+        Ok(Plant {
+            name: vessel.name.clone(),
+            loa: hull.loa,
+            lpp: hull.lpp,
+            rho_water: rho,
+            body: RigidBody::new(hull).ok_or(SingularMass)?,
+            hull: HullModel::new(hull, rho),
+            wind: WindModel {
+                rho_air: vessel.densities.air,
+                frontal_area: vessel.wind.frontal_area,
+                lateral_area: vessel.wind.lateral_area,
+                x_lateral: vessel.wind.x_lateral,
+                lpp: hull.lpp,
+            },
+            current: CurrentModel {
+                rho_water: rho,
+                frontal_area: vessel.current.frontal_area.unwrap_or(hull.beam * hull.draft),
+                lateral_area: vessel.current.lateral_area.unwrap_or(hull.lpp * hull.draft),
+                lpp: hull.lpp,
+            },
+            waves: WaveModel { rho_water: rho, lpp: hull.lpp, beam: hull.beam, draft: hull.draft },
+            thrusters,
+        })
+    }
+
+    /// Thrust and force of thruster k at body velocity nu, motor speed omega (rad/s) and azimuth
+    /// delta (rad): eq. (7)-(10) for azimuths, (11)-(13) for tunnels.
+    pub fn thruster_output(&self, k: usize, nu: [f64; 3], omega: f64, delta: f64) -> ThrusterOutput {
+        let t = &self.thrusters[k];
+        let n = t.shaft.propeller_speed(omega);
+        match t.kind {
+            ThrusterKind::Azimuth => {
+                let sc = delta.sin_cos();
+                let va = (1.0 - t.wake_fraction) * azimuth::axial_inflow(nu, sc, t.x, t.y);
+                let (thrust, torque) = open_water(&t.characteristic, self.rho_water, t.diameter, n, va);
+                ThrusterOutput { thrust, torque, force: azimuth::forces(thrust, sc, t.x, t.y) }
+            }
+            ThrusterKind::Tunnel => {
+                let va = (1.0 - t.wake_fraction) * bow_thruster::advance_speed(nu[1], nu[2], t.x);
+                let (mut thrust, torque) = open_water(&t.characteristic, self.rho_water, t.diameter, n, va);
+                if let Some(loss) = &t.tunnel_loss {
+                    let jet = bow_thruster::jet_speed(thrust, self.rho_water, t.diameter);
+                    thrust *= bow_thruster::speed_loss(loss, nu[0], jet);
+                }
+                ThrusterOutput { thrust, torque, force: bow_thruster::forces(thrust, t.x) }
+            }
+        }
+    }
+
+    /// Environmental load (X, Y, N) of eq. (15) on the vessel at heading psi moving with nu.
+    pub fn environment_load(&self, env: &EnvironmentAt, psi: f64, nu: [f64; 3]) -> [f64; 3] {
+        let mut total = [0.0; 3];
+        if env.wind_speed > 0.0 {
+            let (speed, direction) = relative_wind(env.wind_speed, env.wind_from, psi, nu[0], nu[1]);
+            add(&mut total, wind_load(&self.wind, speed, direction));
+        }
+        if env.current_speed > 0.0 {
+            let direction = (env.current_from - psi).sin_cos();
+            add(&mut total, current_load(&self.current, env.current_speed, direction));
+        }
+        if env.hs > 0.0 {
+            let direction = (env.waves_from - psi).sin_cos();
+            add(&mut total, wave_drift_load(&self.waves, env.hs, env.tp, direction));
+        }
+        total
+    }
+
+    /// The derivative of the state (eq. 1-14 with the loads of eq. 15-17).
+    pub fn derivative(&self, state: &PlantState, inputs: &ActuatorInputs, env: &EnvironmentAt) -> PlantState {
+        let mut d = PlantState::default();
+        let [_, _, psi] = state.pose();
+        let nu = state.velocity();
+        let mut force = self.hull.forces(nu);
+        add(&mut force, self.body.coriolis(nu));
+        add(&mut force, self.environment_load(env, psi, nu));
+        for (k, t) in self.thrusters.iter().enumerate() {
+            let (i, omega) = (state.current(k), state.motor_speed(k));
+            let out = self.thruster_output(k, nu, omega, state.azimuth(k));
+            add(&mut force, out.force);
+            d.0[CURRENT + k] = t.motor.current_rate(i, omega, inputs.voltage[k]);
+            d.0[SPEED + k] = t.shaft.acceleration(t.motor.torque(i), omega, out.torque);
+        }
+        d.set_pose(kinematics(psi, nu));
+        d.set_velocity(self.body.acceleration(force));
+        d
+    }
+
+    /// Total thruster force and each thruster's output at a state.
+    pub fn thruster_forces(&self, state: &PlantState) -> ([f64; 3], Vec<ThrusterOutput>) {
+        let nu = state.velocity();
+        let outputs: Vec<ThrusterOutput> = (0..self.thrusters.len())
+            .map(|k| self.thruster_output(k, nu, state.motor_speed(k), state.azimuth(k)))
+            .collect();
+        let mut total = [0.0; 3];
+        outputs.iter().for_each(|o| add(&mut total, o.force));
+        (total, outputs)
+    }
+}
+
+fn add(total: &mut [f64; 3], f: [f64; 3]) {
+    total[0] += f[0];
+    total[1] += f[1];
+    total[2] += f[2];
+}

@@ -1,0 +1,126 @@
+//! Field-path validation errors: every message names the field and the reason, e.g.
+//! `thrusters[1].diameter: must be > 0, got -0.05`.
+
+use std::fmt;
+
+/// One invalid value.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct FieldError {
+    pub field: String,
+    pub reason: String,
+}
+
+impl fmt::Display for FieldError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: {}", self.field, self.reason)
+    }
+}
+
+/// All invalid values of one document, in the order they were found.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub struct ValidationErrors(pub Vec<FieldError>);
+
+impl fmt::Display for ValidationErrors {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let lines: Vec<String> = self.0.iter().map(ToString::to_string).collect();
+        f.write_str(&lines.join("\n"))
+    }
+}
+
+/// Collects errors while walking a document; `at` extends the field path.
+#[derive(Debug, Default)]
+pub struct Checker {
+    prefix: String,
+    errors: Vec<FieldError>,
+}
+
+impl Checker {
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    fn path(&self, field: &str) -> String {
+        if self.prefix.is_empty() {
+            field.to_string()
+        } else if field.is_empty() {
+            self.prefix.clone()
+        } else if field.starts_with('[') {
+            format!("{}{}", self.prefix, field)
+        } else {
+            format!("{}.{}", self.prefix, field)
+        }
+    }
+
+    /// Runs `f` with the path extended by `field` (e.g. `hull` or `thrusters[1]`).
+    pub fn at(&mut self, field: &str, f: impl FnOnce(&mut Checker)) {
+        let saved = std::mem::replace(&mut self.prefix, String::new());
+        self.prefix = if saved.is_empty() {
+            field.to_string()
+        } else if field.starts_with('[') {
+            format!("{saved}{field}")
+        } else {
+            format!("{saved}.{field}")
+        };
+        f(self);
+        self.prefix = saved;
+    }
+
+    pub fn fail(&mut self, field: &str, reason: impl Into<String>) {
+        let field = self.path(field);
+        self.errors.push(FieldError { field, reason: reason.into() });
+    }
+
+    /// Finite; returns whether it was, so range checks can be skipped for NaN.
+    pub fn finite(&mut self, field: &str, value: f64) -> bool {
+        if value.is_finite() {
+            true
+        } else {
+            self.fail(field, format!("must be a finite number, got {value}"));
+            false
+        }
+    }
+
+    pub fn positive(&mut self, field: &str, value: f64) {
+        if self.finite(field, value) && value <= 0.0 {
+            self.fail(field, format!("must be > 0, got {value}"));
+        }
+    }
+
+    pub fn non_negative(&mut self, field: &str, value: f64) {
+        if self.finite(field, value) && value < 0.0 {
+            self.fail(field, format!("must be >= 0, got {value}"));
+        }
+    }
+
+    /// Within [lo, hi].
+    pub fn within(&mut self, field: &str, value: f64, lo: f64, hi: f64) {
+        if self.finite(field, value) && !(lo..=hi).contains(&value) {
+            self.fail(field, format!("must be between {lo} and {hi}, got {value}"));
+        }
+    }
+
+    pub fn finish(self) -> Result<(), ValidationErrors> {
+        if self.errors.is_empty() {
+            Ok(())
+        } else {
+            Err(ValidationErrors(self.errors))
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn paths_name_nested_fields() {
+        let mut c = Checker::new();
+        c.at("thrusters", |c| c.at("[1]", |c| c.positive("diameter", -0.05)));
+        c.at("hull", |c| {
+            c.finite("mass", f64::NAN);
+        });
+        let e = c.finish().unwrap_err();
+        assert_eq!(e.0[0].to_string(), "thrusters[1].diameter: must be > 0, got -0.05");
+        assert_eq!(e.0[1].to_string(), "hull.mass: must be a finite number, got NaN");
+    }
+}
