@@ -174,6 +174,144 @@ impl Layout {
         self.b.ncols()
     }
 
+    /// B f on normalised force-variables.
+    fn apply(&self, forces: &[f64]) -> [f64; 3] {
+        std::array::from_fn(|r| (0..self.n_force()).map(|c| self.b[(r, c)] * forces[c]).sum())
+    }
+
+    /// Force-variable index ranges per actuator: (first, count).
+    fn slots(&self) -> Vec<(usize, usize)> {
+        let mut first = 0;
+        self.actuators
+            .iter()
+            .map(|a| {
+                let count = if a.kind == ThrusterKind::Azimuth { 2 } else { 1 };
+                first += count;
+                (first - count, count)
+            })
+            .collect()
+    }
+
+    /// Pulls forces a solver left a hair outside their bounds back onto them.
+    fn clip(&self, mut forces: Vec<f64>) -> Vec<f64> {
+        for (a, (first, count)) in self.actuators.iter().zip(self.slots()) {
+            let limit = a.max_thrust / self.force_scale;
+            let norm = forces[first..first + count].iter().map(|f| f * f).sum::<f64>().sqrt();
+            if norm > limit {
+                forces[first..first + count].iter_mut().for_each(|f| *f *= limit / norm);
+            }
+        }
+        forces
+    }
+
+    /// Refines an interior-point solution to machine precision: with the active bounds read off
+    /// the solver's answer, Newton's method on the KKT conditions of the equality-constrained
+    /// problem (bounds active as equalities ||f_i||^2 = T_max,i^2 or f_j = +/-T_max,j; with
+    /// `slack_weight`, the relaxed objective instead of the hard B f = tau). Returns `None` when
+    /// the refined point fails the optimality checks (a multiplier of the wrong sign, a bound
+    /// broken), so the caller keeps the solver's own answer.
+    fn polish(&self, start: &[f64], target: [f64; 3], slack_weight: Option<f64>) -> Option<Vec<f64>> {
+        const ACTIVE: f64 = 1e-5;
+        let slots = self.slots();
+        let n = self.n_force();
+        let mut active = vec![];
+        for (k, (a, &(first, count))) in self.actuators.iter().zip(&slots).enumerate() {
+            let limit = a.max_thrust / self.force_scale;
+            let norm = start[first..first + count].iter().map(|f| f * f).sum::<f64>().sqrt();
+            if norm >= limit * (1.0 - ACTIVE) {
+                active.push((k, limit * start[first].signum()));
+            }
+        }
+        let equalities = if slack_weight.is_some() { 0 } else { 3 };
+        let size = n + equalities + active.len();
+        let weight = |i: usize| {
+            let k = slots.iter().position(|&(f, c)| i >= f && i < f + c).unwrap_or(0);
+            self.actuators[k].weight
+        };
+        let mut z = nalgebra::DVector::zeros(size);
+        z.rows_mut(0, n).copy_from_slice(start);
+        for _ in 0..20 {
+            let f = z.rows(0, n).clone_owned();
+            let mut jac = DMatrix::<f64>::zeros(size, size);
+            let mut res = nalgebra::DVector::<f64>::zeros(size);
+            for i in 0..n {
+                jac[(i, i)] = 2.0 * weight(i);
+                res[i] = 2.0 * weight(i) * f[i];
+            }
+            let bf = &self.b * &f;
+            match slack_weight {
+                Some(ws) => {
+                    let btb = self.b.transpose() * &self.b;
+                    let err: nalgebra::DVector<f64> = bf - nalgebra::DVector::from_row_slice(&target);
+                    let grad = self.b.transpose() * err;
+                    for i in 0..n {
+                        res[i] += 2.0 * ws * grad[i];
+                        for j in 0..n {
+                            jac[(i, j)] += 2.0 * ws * btb[(i, j)];
+                        }
+                    }
+                }
+                None => {
+                    let lambda = z.rows(n, 3).clone_owned();
+                    let bt_l = self.b.transpose() * &lambda;
+                    for i in 0..n {
+                        res[i] += bt_l[i];
+                        for r in 0..3 {
+                            jac[(i, n + r)] = self.b[(r, i)];
+                            jac[(n + r, i)] = self.b[(r, i)];
+                        }
+                    }
+                    for r in 0..3 {
+                        res[n + r] = bf[r] - target[r];
+                    }
+                }
+            }
+            for (m, &(k, limit)) in active.iter().enumerate() {
+                let row = n + equalities + m;
+                let mu = z[row];
+                let (first, count) = slots[k];
+                if count == 2 {
+                    // (||f_a||^2 - T^2) / 2 = 0 with multiplier mu: 2 mu f_a in the gradient
+                    for i in first..first + 2 {
+                        res[i] += 2.0 * mu * f[i];
+                        jac[(i, i)] += 2.0 * mu;
+                        jac[(i, row)] = 2.0 * f[i];
+                        jac[(row, i)] = f[i];
+                    }
+                    res[row] = 0.5 * (f[first] * f[first] + f[first + 1] * f[first + 1] - limit * limit);
+                } else {
+                    res[first] += mu;
+                    jac[(first, row)] = 1.0;
+                    jac[(row, first)] = 1.0;
+                    res[row] = f[first] - limit;
+                }
+            }
+            let step = jac.lu().solve(&res)?;
+            z -= &step;
+            if step.amax() < 1e-15 * z.amax().max(1.0) {
+                break;
+            }
+        }
+        let forces: Vec<f64> = z.rows(0, n).iter().copied().collect();
+        let residual_ok = match slack_weight {
+            Some(_) => true,
+            None => self.apply(&forces).iter().zip(&target).all(|(d, t)| (d - t).abs() < 1e-12),
+        };
+        let multipliers_ok = active.iter().enumerate().all(|(m, &(_, limit))| {
+            let mu = z[n + equalities + m];
+            // azimuth: mu >= 0; tunnel at +T: mu >= 0, at -T: mu <= 0
+            let signed = if slots[active[m].0].1 == 2 { mu } else { mu * limit.signum() };
+            signed >= -1e-12
+        });
+        let bounds_ok = self.actuators.iter().zip(&slots).all(|(a, &(first, count))| {
+            let norm = forces[first..first + count].iter().map(|f| f * f).sum::<f64>().sqrt();
+            norm <= a.max_thrust / self.force_scale * (1.0 + BOUND_TOLERANCE)
+        });
+        let moved = forces.iter().zip(start).all(|(f, s)| (f - s).abs() < 1e-3);
+        (residual_ok && multipliers_ok && bounds_ok && moved && forces.iter().all(|f| f.is_finite()))
+            .then(|| self.clip(forces))
+    }
+
     /// Cone-program variables: (X_i, Y_i, T_i) per azimuth, T_j per tunnel.
     fn n_cone_vars(&self) -> usize {
         self.actuators
@@ -308,9 +446,16 @@ fn cone_program(layout: &Layout, extra: usize) -> ConeProgram {
 fn objective_matrix(layout: &Layout, prog: &ConeProgram, slack_weight: f64) -> CscMatrix<f64> {
     let n = prog.n;
     let mut diagonal = vec![0.0; n];
+    // w_i (X_i^2 + Y_i^2) equals w_i T_i^2 at the optimum (T_i sits on its cone) and, unlike
+    // T_i^2, is strongly convex in the forces, which pins them down to the solver's tolerance.
     for (a, &o) in layout.actuators.iter().zip(&prog.offsets) {
-        let thrust = if a.kind == ThrusterKind::Azimuth { o + 2 } else { o };
-        diagonal[thrust] = 2.0 * a.weight;
+        match a.kind {
+            ThrusterKind::Azimuth => {
+                diagonal[o] = 2.0 * a.weight;
+                diagonal[o + 1] = 2.0 * a.weight;
+            }
+            ThrusterKind::Tunnel => diagonal[o] = 2.0 * a.weight,
+        }
     }
     for d in diagonal.iter_mut().skip(layout.n_cone_vars()) {
         *d = 2.0 * slack_weight;
@@ -373,17 +518,21 @@ impl Allocator {
         self.rhs[..3].copy_from_slice(&target);
         let exact_status = solve(&mut self.exact, &self.rhs)?;
         if matches!(exact_status, SolverStatus::Solved | SolverStatus::AlmostSolved) {
-            let forces = self.forces_from(&self.exact.solution.x);
+            let raw = self.forces_from(&self.exact.solution.x);
+            let forces = self.layout.polish(&raw, target, None).unwrap_or_else(|| self.layout.clip(raw));
             return Ok(self.finish(&forces, [0.0; 3], Method::Cone));
         }
         let status = solve(&mut self.relaxed, &self.rhs)?;
         if !matches!(status, SolverStatus::Solved | SolverStatus::AlmostSolved) {
             return Err(AllocationError::Solver(format!("{status:?}")));
         }
-        let x = &self.relaxed.solution.x;
-        let k = self.layout.n_cone_vars();
-        let slack = [x[k], x[k + 1], x[k + 2]];
-        let forces = self.forces_from(x);
+        let raw = self.forces_from(&self.relaxed.solution.x);
+        let forces = self
+            .layout
+            .polish(&raw, target, Some(SLACK_WEIGHT))
+            .unwrap_or_else(|| self.layout.clip(raw));
+        let delivered = self.layout.apply(&forces);
+        let slack = std::array::from_fn(|k| target[k] - delivered[k]);
         Ok(self.finish(&forces, slack, Method::ConeWithSlack))
     }
 
@@ -452,9 +601,7 @@ impl Allocator {
             objective += a.weight * (setpoint.thrust / scale).powi(2);
             thrusters.push(setpoint);
         }
-        let delivered_normalised: [f64; 3] = std::array::from_fn(|r| {
-            (0..self.layout.n_force()).map(|c| self.layout.b[(r, c)] * forces[c]).sum()
-        });
+        let delivered_normalised = self.layout.apply(forces);
         objective += SLACK_WEIGHT * slack.iter().map(|s| s * s).sum::<f64>();
         Allocation {
             thrusters,

@@ -1,0 +1,127 @@
+//! The plant model: equilibrium, dissipation, motor steady state and integrator convergence.
+
+use dpcap_shared::dc_motor::DcMotor;
+use dpcap_shared::vessel::DcMotorSpec;
+use dpcap_shared::{ActuatorInputs, EnvironmentAt, Plant, PlantState};
+use dpcap_tests::{run_open_loop, tug};
+use nalgebra::Vector3;
+use std::f64::consts::FRAC_PI_2;
+
+fn kinetic_energy(plant: &Plant, s: &PlantState) -> f64 {
+    let nu = Vector3::from(s.velocity());
+    0.5 * nu.dot(&(plant.body.mass_matrix * nu))
+}
+
+#[test]
+fn with_nothing_acting_the_vessel_stays_exactly_at_rest() {
+    let plant = Plant::new(&tug()).unwrap();
+    let start = PlantState::default();
+    let end = run_open_loop(&plant, start, &ActuatorInputs::default(), EnvironmentAt::calm(), 0.01, 60.0, |_, s| {
+        assert_eq!(*s, start);
+    });
+    assert_eq!(end, start);
+}
+
+#[test]
+fn coasting_without_thrust_loses_kinetic_energy_monotonically() {
+    let plant = Plant::new(&tug()).unwrap();
+    let mut start = PlantState::default();
+    start.set_velocity([0.3, 0.1, 0.2]);
+    let mut last = kinetic_energy(&plant, &start);
+    let first = last;
+    run_open_loop(&plant, start, &ActuatorInputs::default(), EnvironmentAt::calm(), 0.01, 60.0, |t, s| {
+        let e = kinetic_energy(&plant, s);
+        assert!(e < last, "energy rose at t = {t}: {e} >= {last}");
+        last = e;
+    });
+    assert!(last < 0.01 * first, "after 60 s {last} of {first} J remain");
+}
+
+#[test]
+fn dc_motor_reaches_its_closed_form_steady_state() {
+    let motor = DcMotor::new(&DcMotorSpec { resistance: 1.5, inductance: 6e-4, ke: 0.02, inertia: 2e-5, voltage_limit: 4.8 });
+    let damping = 1e-5; // viscous load, N m s/rad
+    let (i_ss, w_ss) = motor.steady_state_viscous(4.0, damping);
+    // explicit integration with a step far below L/R
+    let (mut i, mut w) = (0.0, 0.0);
+    let dt = 1e-6;
+    for _ in 0..(3.0 / dt) as usize {
+        let di = motor.current_rate(i, w, 4.0);
+        let dw = (motor.torque(i) - damping * w) / 2e-5;
+        i += dt * di;
+        w += dt * dw;
+    }
+    assert!((w / w_ss - 1.0).abs() < 1e-6, "{w} vs {w_ss}");
+    assert!((i / i_ss - 1.0).abs() < 1e-5, "{i} vs {i_ss}");
+}
+
+#[test]
+fn bollard_steady_state_satisfies_eq_2_to_6() {
+    // a bollard-pull rig: the hull made immovably heavy
+    let mut rig = tug();
+    rig.hull.mass *= 1e12;
+    rig.hull.izz *= 1e12;
+    let plant = Plant::new(&rig).unwrap();
+    let mut inputs = ActuatorInputs::default();
+    inputs.voltage[..3].copy_from_slice(&[3.0, 4.0, -2.5]);
+    let mut start = PlantState::default();
+    start.set_azimuth(2, FRAC_PI_2);
+    let mut state = start;
+    let integrator = dpcap_shared::Integrator::new(&plant, 0.01);
+    for n in 0..500 {
+        state = integrator.step(&plant, &state, &inputs, |_| EnvironmentAt::calm(), n as f64 * 0.01);
+    }
+    assert!(state.velocity().iter().all(|v| v.abs() < 1e-9));
+    let (_, outputs) = plant.thruster_forces(&state);
+    for (k, t) in plant.thrusters.iter().enumerate() {
+        let (i, w) = (state.current(k), state.motor_speed(k));
+        let v = inputs.voltage[k];
+        // eq. (2) at rest: V = R i + Ke n_e
+        let electrical = v - t.motor.resistance * i - t.motor.ke * w;
+        assert!(electrical.abs() < 1e-9 * v.abs(), "{}: {electrical}", t.name);
+        // eq. (4)-(6) at rest: Ke i eta(n) = Q_O / (eta_R gear)
+        let delivered = t.motor.torque(i) * t.shaft.efficiency(w);
+        let load = outputs[k].torque / t.shaft.eta_r / t.shaft.gear_ratio;
+        assert!((delivered - load).abs() < 1e-9 * load.abs(), "{}: {delivered} vs {load}", t.name);
+        assert_eq!(outputs[k].thrust.signum(), v.signum());
+    }
+}
+
+/// A 60 s open-loop manoeuvre: both azimuths slewing to 30 deg and pushing, bow thruster on.
+fn open_loop_response(dt: f64) -> PlantState {
+    let plant = Plant::new(&tug()).unwrap();
+    let mut inputs = ActuatorInputs::default();
+    inputs.voltage[..3].copy_from_slice(&[3.5, 3.0, 2.0]);
+    inputs.azimuth_command[0] = 30f64.to_radians();
+    inputs.azimuth_command[1] = 30f64.to_radians();
+    let mut start = PlantState::default();
+    start.set_azimuth(2, FRAC_PI_2);
+    let env = EnvironmentAt::wind(3.0, 120f64.to_radians());
+    run_open_loop(&plant, start, &inputs, env, dt, 60.0, |_, _| {})
+}
+
+#[test]
+fn halving_the_step_changes_a_60_s_open_loop_response_by_less_than_0_1_percent() {
+    let coarse = open_loop_response(0.02);
+    let fine = open_loop_response(0.01);
+    let finer = open_loop_response(0.005);
+    let [x, y, psi] = fine.pose();
+    let travel = x.hypot(y);
+    assert!(travel > 1.0 && psi.abs() > 0.5, "the manoeuvre moves the boat: {travel} m, {psi} rad");
+    for (a, b) in [(coarse, fine), (fine, finer)] {
+        let position = (a.pose()[0] - b.pose()[0]).hypot(a.pose()[1] - b.pose()[1]);
+        assert!(position / travel < 1e-3, "position differs by {position} m of {travel} m");
+        assert!((a.pose()[2] - b.pose()[2]).abs() / psi.abs() < 1e-3);
+        for k in 0..3 {
+            let (wa, wb) = (a.motor_speed(k), b.motor_speed(k));
+            assert!((wa - wb).abs() / wb.abs() < 1e-3, "motor {k}: {wa} vs {wb}");
+            let (ia, ib) = (a.current(k), b.current(k));
+            assert!((ia - ib).abs() / ib.abs() < 1e-3, "current {k}: {ia} vs {ib}");
+        }
+    }
+}
+
+#[test]
+fn same_inputs_give_bit_identical_results() {
+    assert_eq!(open_loop_response(0.01), open_loop_response(0.01));
+}
