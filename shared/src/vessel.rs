@@ -288,8 +288,11 @@ impl Vessel {
     }
 
     pub fn from_json_str(text: &str) -> Result<Vessel, VesselError> {
-        let vessel: Vessel =
-            serde_json::from_str(text).map_err(|e| VesselError::Parse(e.to_string()))?;
+        let de = &mut serde_json::Deserializer::from_str(text);
+        let vessel: Vessel = serde_path_to_error::deserialize(de).map_err(|e| {
+            let path = e.path().to_string();
+            VesselError::Parse(if path == "." { e.inner().to_string() } else { format!("{path}: {}", e.inner()) })
+        })?;
         vessel.validate()?;
         Ok(vessel)
     }

@@ -1,14 +1,12 @@
 //! Vessel files: bad values give errors that name the field and the reason.
 
 use dpcap_shared::Vessel;
-use dpcap_shared::vessel::VesselError;
 use dpcap_tests::tug;
 
 fn errors_of(v: &Vessel) -> Vec<String> {
-    let json = serde_json::to_string(v).unwrap();
-    match Vessel::from_json_str(&json) {
-        Err(VesselError::Invalid(e)) => e.0.iter().map(ToString::to_string).collect(),
-        other => panic!("expected validation errors, got {other:?}"),
+    match v.validate() {
+        Err(e) => e.0.iter().map(ToString::to_string).collect(),
+        Ok(()) => panic!("expected validation errors"),
     }
 }
 
@@ -27,6 +25,10 @@ fn nan_and_infinite_values_are_rejected() {
     let e = errors_of(&v);
     assert!(e.contains(&"hull.mass: must be a finite number, got NaN".to_string()), "{e:?}");
     assert!(e.contains(&"thrusters[0].motor.inductance: must be a finite number, got inf".to_string()), "{e:?}");
+    // JSON has no NaN: a null where a number belongs is a parse error naming the field
+    let json = serde_json::to_string(&v).unwrap();
+    let err = Vessel::from_json_str(&json).unwrap_err().to_string();
+    assert!(err.starts_with("hull.mass: invalid type: null"), "{err}");
     // the TOML reader accepts nan literals; validation still catches them
     let text = Vessel::builtin_source("tug-model").unwrap().replace("mass = 11.9", "mass = nan");
     let err = Vessel::from_toml_str(&text).unwrap_err().to_string();

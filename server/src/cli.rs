@@ -1,0 +1,281 @@
+//! The `dpcap` command line.
+
+use std::fmt::Write as _;
+use std::io::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use anyhow::{Context, Result, anyhow, bail};
+use clap::{Parser, Subcommand, ValueEnum};
+use dpcap_shared::allocation::Allocation;
+use dpcap_shared::vessel::{VesselError, builtin_names};
+use dpcap_shared::{Allocator, StaticOptions, StaticPolar, Vessel, static_polar};
+use plotters::style::RGBColor;
+use serde_json::json;
+
+use crate::plot::{PolarTrace, polar_svg};
+use crate::ranges::{parse_list, parse_triple};
+
+#[derive(Parser, Debug)]
+#[command(name = "dpcap", version, about = "DP capability of a vessel: static polars, allocation, simulation")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Show, check or list vessel definitions.
+    Vessel {
+        #[command(subcommand)]
+        command: VesselCommand,
+    },
+    /// Allocate one force demand tau_R = X,Y,N (N, N, N m) to the thrusters.
+    Allocate {
+        /// Built-in vessel name or vessel file (TOML, or JSON by extension).
+        #[arg(long, default_value = "tug-model")]
+        vessel: String,
+        /// Demand X,Y,N in N, N, N m (body frame: x forward, y starboard).
+        #[arg(long, allow_hyphen_values = true)]
+        tau: String,
+        #[arg(long, value_enum, default_value_t = Format::Table)]
+        format: Format,
+    },
+    /// Static DP capability polar: the limit wind speed per direction.
+    Static {
+        #[arg(long, default_value = "tug-model")]
+        vessel: String,
+        /// Directions the environment comes from, deg: FROM:TO:STEP or a comma list.
+        #[arg(long, default_value = "0:350:10")]
+        directions: String,
+        #[arg(long, value_enum, default_value_t = Format::Table)]
+        format: Format,
+        /// Also write the polar as an SVG plot.
+        #[arg(long)]
+        plot: Option<PathBuf>,
+        /// Add the DNV-ST-0111 Level 1 current and waves that go with each wind speed.
+        #[arg(long)]
+        current_and_waves: bool,
+        /// Factor on the environmental load (DNV Level 1: 1.25).
+        #[arg(long, default_value_t = 1.0)]
+        dynamic_allowance: f64,
+    },
+}
+
+#[derive(Subcommand, Debug)]
+enum VesselCommand {
+    /// Print a whole vessel definition.
+    Show {
+        /// Built-in vessel name or vessel file.
+        vessel: String,
+        #[arg(long, value_enum, default_value_t = VesselFormat::Toml)]
+        format: VesselFormat,
+    },
+    /// Validate a vessel file; exit 1 on any error.
+    Check { file: PathBuf },
+    /// List the built-in vessels.
+    List,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum Format {
+    Json,
+    Csv,
+    Table,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum VesselFormat {
+    Json,
+    Toml,
+}
+
+/// Entry point: parses arguments, runs, prints errors as `error: ...` with exit code 1.
+pub fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match run(cli) {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// Writes the command's output; a reader that went away (`dpcap ... | head`) is not an error.
+fn emit(text: &str) -> Result<()> {
+    match std::io::stdout().lock().write_all(text.as_bytes()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(e.into()),
+        _ => Ok(()),
+    }
+}
+
+fn run(cli: Cli) -> Result<ExitCode> {
+    let mut out = String::new();
+    let code = execute(cli, &mut out)?;
+    emit(&out)?;
+    Ok(code)
+}
+
+fn execute(cli: Cli, out: &mut String) -> Result<ExitCode> {
+    match cli.command {
+        Command::Vessel { command } => vessel_command(command, out),
+        Command::Allocate { vessel, tau, format } => {
+            let vessel = load_vessel(&vessel)?;
+            let tau = parse_triple(&tau).map_err(|e| anyhow!("--tau: {e}"))?;
+            let mut allocator = Allocator::new(&vessel)?;
+            let allocation = allocator.allocate(tau)?;
+            print_allocation(out, &vessel, &allocation, format)?;
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Static { vessel, directions, format, plot, current_and_waves, dynamic_allowance } => {
+            let vessel = load_vessel(&vessel)?;
+            let directions_deg = parse_list(&directions).map_err(|e| anyhow!("--directions: {e}"))?;
+            let options = StaticOptions { directions_deg, current_and_waves, dynamic_allowance };
+            let polar = static_polar(&vessel, &options)?;
+            print_polar(out, &polar, format)?;
+            if let Some(path) = plot {
+                plot_static(&polar, &path)?;
+            }
+            Ok(ExitCode::SUCCESS)
+        }
+    }
+}
+
+fn vessel_command(command: VesselCommand, out: &mut String) -> Result<ExitCode> {
+    match command {
+        VesselCommand::Show { vessel, format } => {
+            let v = load_vessel(&vessel)?;
+            match format {
+                VesselFormat::Json => writeln!(out, "{}", serde_json::to_string_pretty(&v)?)?,
+                VesselFormat::Toml => out.push_str(&v.to_toml_string()),
+            }
+            Ok(ExitCode::SUCCESS)
+        }
+        VesselCommand::Check { file } => match read_vessel_file(&file) {
+            Ok(v) => {
+                writeln!(out, "{}: ok ('{}', {} thrusters)", file.display(), v.name, v.thrusters.len())?;
+                Ok(ExitCode::SUCCESS)
+            }
+            Err(e) => {
+                writeln!(out, "{}: invalid", file.display())?;
+                for line in e.to_string().lines() {
+                    writeln!(out, "  {line}")?;
+                }
+                Ok(ExitCode::FAILURE)
+            }
+        },
+        VesselCommand::List => {
+            for name in builtin_names() {
+                let v = Vessel::builtin(name)?;
+                writeln!(out, "{name}\t{}", v.description)?;
+            }
+            Ok(ExitCode::SUCCESS)
+        }
+    }
+}
+
+/// A built-in vessel by name, else a vessel file.
+pub fn load_vessel(name_or_path: &str) -> Result<Vessel> {
+    if builtin_names().contains(&name_or_path) {
+        return Ok(Vessel::builtin(name_or_path)?);
+    }
+    let path = Path::new(name_or_path);
+    if !path.exists() {
+        bail!(
+            "unknown vessel '{name_or_path}': not a built-in vessel ({}) and no such file",
+            builtin_names().join(", ")
+        );
+    }
+    read_vessel_file(path).with_context(|| format!("vessel file {}", path.display()))
+}
+
+fn read_vessel_file(path: &Path) -> Result<Vessel, anyhow::Error> {
+    let text = std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    let is_json = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("json"));
+    let parsed: Result<Vessel, VesselError> =
+        if is_json { Vessel::from_json_str(&text) } else { Vessel::from_toml_str(&text) };
+    Ok(parsed?)
+}
+
+fn print_allocation(out: &mut String, vessel: &Vessel, a: &Allocation, format: Format) -> Result<()> {
+    let rows: Vec<_> = vessel.thrusters.iter().zip(&a.thrusters).collect();
+    match format {
+        Format::Json => {
+            let thrusters: Vec<_> = rows
+                .iter()
+                .map(|(t, s)| {
+                    json!({"name": t.name, "thrust_n": s.thrust, "angle_deg": s.angle.to_degrees(), "fx_n": s.fx, "fy_n": s.fy})
+                })
+                .collect();
+            let doc = json!({
+                "vessel": vessel.name,
+                "thrusters": thrusters,
+                "delivered": a.delivered,
+                "objective": a.objective,
+                "saturated": a.saturated,
+                "method": a.method,
+            });
+            writeln!(out, "{doc:#}")?;
+        }
+        Format::Csv => {
+            writeln!(out, "name,thrust_n,angle_deg,fx_n,fy_n")?;
+            for (t, s) in rows {
+                writeln!(out, "{},{},{},{},{}", t.name, s.thrust, s.angle.to_degrees(), s.fx, s.fy)?;
+            }
+        }
+        Format::Table => {
+            writeln!(out, "{:<20} {:>10} {:>10} {:>10} {:>10}", "thruster", "thrust N", "angle deg", "fx N", "fy N")?;
+            for (t, s) in rows {
+                writeln!(out, "{:<20} {:>10.4} {:>10.2} {:>10.4} {:>10.4}", t.name, s.thrust, s.angle.to_degrees(), s.fx, s.fy)?;
+            }
+            let [x, y, n] = a.delivered;
+            writeln!(out, "delivered X {x:.4} N, Y {y:.4} N, N {n:.4} N m; objective {:.6}; saturated: {}", a.objective, a.saturated)?;
+        }
+    }
+    Ok(())
+}
+
+fn print_polar(out: &mut String, polar: &StaticPolar, format: Format) -> Result<()> {
+    match format {
+        Format::Json => writeln!(out, "{}", serde_json::to_string_pretty(polar)?)?,
+        Format::Csv => {
+            let mut w = csv::Writer::from_writer(vec![]);
+            w.write_record(["direction_deg", "limit_wind_kn", "limit_wind_mps"])?;
+            for i in 0..polar.directions_deg.len() {
+                let cell = |v: Option<f64>| v.map_or(String::new(), |v| v.to_string());
+                w.write_record([
+                    polar.directions_deg[i].to_string(),
+                    cell(polar.limit_wind_kn[i]),
+                    cell(polar.limit_wind_mps[i]),
+                ])?;
+            }
+            out.push_str(&String::from_utf8(w.into_inner()?)?);
+        }
+        Format::Table => {
+            writeln!(out, "static DP capability of {}", polar.vessel)?;
+            writeln!(out, "{:>12} {:>12} {:>12}", "from deg", "limit kn", "limit m/s")?;
+            for i in 0..polar.directions_deg.len() {
+                let cell = |v: Option<f64>| v.map_or("none".to_string(), |v| format!("{v:.2}"));
+                writeln!(out, 
+                    "{:>12} {:>12} {:>12}",
+                    polar.directions_deg[i],
+                    cell(polar.limit_wind_kn[i]),
+                    cell(polar.limit_wind_mps[i])
+                )?;
+            }
+        }
+    }
+    Ok(())
+}
+
+fn plot_static(polar: &StaticPolar, path: &Path) -> Result<()> {
+    let points = polar
+        .directions_deg
+        .iter()
+        .zip(&polar.limit_wind_kn)
+        .map(|(&d, l)| (d, l.unwrap_or(f64::NAN)))
+        .collect();
+    let traces = [PolarTrace { label: "static limit wind speed", color: RGBColor(31, 119, 180), points }];
+    polar_svg(path, &format!("Static DP capability, {} (wind from, kn)", polar.vessel), "kn", &traces)
+}
