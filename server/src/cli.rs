@@ -17,7 +17,11 @@ use crate::plot::{PolarTrace, polar_svg};
 use crate::ranges::{parse_list, parse_triple};
 
 #[derive(Parser, Debug)]
-#[command(name = "dpcap", version, about = "DP capability of a vessel: static polars, allocation, simulation")]
+#[command(
+    name = "dpcap",
+    version,
+    about = "DP capability of a vessel: static polars, allocation, simulation"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -120,7 +124,11 @@ fn run(cli: Cli) -> Result<ExitCode> {
 fn execute(cli: Cli, out: &mut String) -> Result<ExitCode> {
     match cli.command {
         Command::Vessel { command } => vessel_command(command, out),
-        Command::Allocate { vessel, tau, format } => {
+        Command::Allocate {
+            vessel,
+            tau,
+            format,
+        } => {
             let vessel = load_vessel(&vessel)?;
             let tau = parse_triple(&tau).map_err(|e| anyhow!("--tau: {e}"))?;
             let mut allocator = Allocator::new(&vessel)?;
@@ -128,10 +136,22 @@ fn execute(cli: Cli, out: &mut String) -> Result<ExitCode> {
             print_allocation(out, &vessel, &allocation, format)?;
             Ok(ExitCode::SUCCESS)
         }
-        Command::Static { vessel, directions, format, plot, current_and_waves, dynamic_allowance } => {
+        Command::Static {
+            vessel,
+            directions,
+            format,
+            plot,
+            current_and_waves,
+            dynamic_allowance,
+        } => {
             let vessel = load_vessel(&vessel)?;
-            let directions_deg = parse_list(&directions).map_err(|e| anyhow!("--directions: {e}"))?;
-            let options = StaticOptions { directions_deg, current_and_waves, dynamic_allowance };
+            let directions_deg =
+                parse_list(&directions).map_err(|e| anyhow!("--directions: {e}"))?;
+            let options = StaticOptions {
+                directions_deg,
+                current_and_waves,
+                dynamic_allowance,
+            };
             let polar = static_polar(&vessel, &options)?;
             print_polar(out, &polar, format)?;
             if let Some(path) = plot {
@@ -154,7 +174,13 @@ fn vessel_command(command: VesselCommand, out: &mut String) -> Result<ExitCode> 
         }
         VesselCommand::Check { file } => match read_vessel_file(&file) {
             Ok(v) => {
-                writeln!(out, "{}: ok ('{}', {} thrusters)", file.display(), v.name, v.thrusters.len())?;
+                writeln!(
+                    out,
+                    "{}: ok ('{}', {} thrusters)",
+                    file.display(),
+                    v.name,
+                    v.thrusters.len()
+                )?;
                 Ok(ExitCode::SUCCESS)
             }
             Err(e) => {
@@ -191,14 +217,25 @@ pub fn load_vessel(name_or_path: &str) -> Result<Vessel> {
 }
 
 fn read_vessel_file(path: &Path) -> Result<Vessel, anyhow::Error> {
-    let text = std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
-    let is_json = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("json"));
-    let parsed: Result<Vessel, VesselError> =
-        if is_json { Vessel::from_json_str(&text) } else { Vessel::from_toml_str(&text) };
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    let is_json = path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("json"));
+    let parsed: Result<Vessel, VesselError> = if is_json {
+        Vessel::from_json_str(&text)
+    } else {
+        Vessel::from_toml_str(&text)
+    };
     Ok(parsed?)
 }
 
-fn print_allocation(out: &mut String, vessel: &Vessel, a: &Allocation, format: Format) -> Result<()> {
+fn print_allocation(
+    out: &mut String,
+    vessel: &Vessel,
+    a: &Allocation,
+    format: Format,
+) -> Result<()> {
     let rows: Vec<_> = vessel.thrusters.iter().zip(&a.thrusters).collect();
     match format {
         Format::Json => {
@@ -221,16 +258,40 @@ fn print_allocation(out: &mut String, vessel: &Vessel, a: &Allocation, format: F
         Format::Csv => {
             writeln!(out, "name,thrust_n,angle_deg,fx_n,fy_n")?;
             for (t, s) in rows {
-                writeln!(out, "{},{},{},{},{}", t.name, s.thrust, s.angle.to_degrees(), s.fx, s.fy)?;
+                writeln!(
+                    out,
+                    "{},{},{},{},{}",
+                    t.name,
+                    s.thrust,
+                    s.angle.to_degrees(),
+                    s.fx,
+                    s.fy
+                )?;
             }
         }
         Format::Table => {
-            writeln!(out, "{:<20} {:>10} {:>10} {:>10} {:>10}", "thruster", "thrust N", "angle deg", "fx N", "fy N")?;
+            writeln!(
+                out,
+                "{:<20} {:>10} {:>10} {:>10} {:>10}",
+                "thruster", "thrust N", "angle deg", "fx N", "fy N"
+            )?;
             for (t, s) in rows {
-                writeln!(out, "{:<20} {:>10.4} {:>10.2} {:>10.4} {:>10.4}", t.name, s.thrust, s.angle.to_degrees(), s.fx, s.fy)?;
+                writeln!(
+                    out,
+                    "{:<20} {:>10.4} {:>10.2} {:>10.4} {:>10.4}",
+                    t.name,
+                    s.thrust,
+                    s.angle.to_degrees(),
+                    s.fx,
+                    s.fy
+                )?;
             }
             let [x, y, n] = a.delivered;
-            writeln!(out, "delivered X {x:.4} N, Y {y:.4} N, N {n:.4} N m; objective {:.6}; saturated: {}", a.objective, a.saturated)?;
+            writeln!(
+                out,
+                "delivered X {x:.4} N, Y {y:.4} N, N {n:.4} N m; objective {:.6}; saturated: {}",
+                a.objective, a.saturated
+            )?;
         }
     }
     Ok(())
@@ -254,10 +315,15 @@ fn print_polar(out: &mut String, polar: &StaticPolar, format: Format) -> Result<
         }
         Format::Table => {
             writeln!(out, "static DP capability of {}", polar.vessel)?;
-            writeln!(out, "{:>12} {:>12} {:>12}", "from deg", "limit kn", "limit m/s")?;
+            writeln!(
+                out,
+                "{:>12} {:>12} {:>12}",
+                "from deg", "limit kn", "limit m/s"
+            )?;
             for i in 0..polar.directions_deg.len() {
                 let cell = |v: Option<f64>| v.map_or("none".to_string(), |v| format!("{v:.2}"));
-                writeln!(out, 
+                writeln!(
+                    out,
                     "{:>12} {:>12} {:>12}",
                     polar.directions_deg[i],
                     cell(polar.limit_wind_kn[i]),
@@ -276,6 +342,15 @@ fn plot_static(polar: &StaticPolar, path: &Path) -> Result<()> {
         .zip(&polar.limit_wind_kn)
         .map(|(&d, l)| (d, l.unwrap_or(f64::NAN)))
         .collect();
-    let traces = [PolarTrace { label: "static limit wind speed", color: RGBColor(31, 119, 180), points }];
-    polar_svg(path, &format!("Static DP capability, {} (wind from, kn)", polar.vessel), "kn", &traces)
+    let traces = [PolarTrace {
+        label: "static limit wind speed",
+        color: RGBColor(31, 119, 180),
+        points,
+    }];
+    polar_svg(
+        path,
+        &format!("Static DP capability, {} (wind from, kn)", polar.vessel),
+        "kn",
+        &traces,
+    )
 }

@@ -42,17 +42,32 @@ pub fn polar_svg(path: &Path, title: &str, unit: &str, traces: &[PolarTrace]) ->
         let circle: Vec<(f64, f64)> = (0..=360).map(|d| to_plane(f64::from(d), r)).collect();
         chart.draw_series(LineSeries::new(circle, grid))?;
         let (x, y) = to_plane(45.0, r);
-        chart.draw_series(std::iter::once(Text::new(format!("{r} {unit}"), (x, y), ("sans-serif", 13).into_font().color(&RGBColor(110, 110, 110)))))?;
+        chart.draw_series(std::iter::once(Text::new(
+            format!("{r} {unit}"),
+            (x, y),
+            ("sans-serif", 13)
+                .into_font()
+                .color(&RGBColor(110, 110, 110)),
+        )))?;
     }
     for d in (0..360).step_by(30) {
         let d = f64::from(d);
         chart.draw_series(LineSeries::new(vec![(0.0, 0.0), to_plane(d, outer)], grid))?;
         let (x, y) = to_plane(d, outer * 1.09);
-        let label = Text::new(format!("{d}°"), (x - outer * 0.03, y + outer * 0.02), ("sans-serif", 15).into_font());
+        let label = Text::new(
+            format!("{d}°"),
+            (x - outer * 0.03, y + outer * 0.02),
+            ("sans-serif", 15).into_font(),
+        );
         chart.draw_series(std::iter::once(label))?;
     }
     for t in traces {
-        let mut pts: Vec<(f64, f64)> = t.points.iter().filter(|p| p.1.is_finite()).map(|&(d, r)| to_plane(d, r)).collect();
+        let mut pts: Vec<(f64, f64)> = t
+            .points
+            .iter()
+            .filter(|p| p.1.is_finite())
+            .map(|&(d, r)| to_plane(d, r))
+            .collect();
         let span = t.points.last().map_or(0.0, |l| l.0) - t.points.first().map_or(0.0, |f| f.0);
         if span >= 300.0 && !pts.is_empty() {
             pts.push(pts[0]);
@@ -60,7 +75,9 @@ pub fn polar_svg(path: &Path, title: &str, unit: &str, traces: &[PolarTrace]) ->
         chart
             .draw_series(LineSeries::new(pts.clone(), t.color.stroke_width(3)))?
             .label(t.label)
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], t.color.stroke_width(3)));
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], t.color.stroke_width(3))
+            });
         chart.draw_series(pts.iter().map(|&p| Circle::new(p, 3, t.color.filled())))?;
     }
     chart
@@ -69,16 +86,21 @@ pub fn polar_svg(path: &Path, title: &str, unit: &str, traces: &[PolarTrace]) ->
         .background_style(WHITE.mix(0.9))
         .border_style(BLACK)
         .draw()?;
-    root.present().with_context(|| format!("writing {}", path.display()))?;
+    root.present()
+        .with_context(|| format!("writing {}", path.display()))?;
     Ok(())
 }
 
 /// 1, 2 or 5 times a power of ten, giving 3 to 8 rings.
 fn nice_step(largest: f64) -> f64 {
-    if !(largest > 0.0) {
+    if largest.is_nan() || largest <= 0.0 {
         return 1.0;
     }
     let raw = largest / 4.0;
     let power = 10f64.powf(raw.log10().floor());
-    [1.0, 2.0, 5.0, 10.0].iter().map(|m| m * power).find(|s| *s >= raw).unwrap_or(10.0 * power)
+    [1.0, 2.0, 5.0, 10.0]
+        .iter()
+        .map(|m| m * power)
+        .find(|s| *s >= raw)
+        .unwrap_or(10.0 * power)
 }

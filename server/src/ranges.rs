@@ -17,7 +17,11 @@ pub fn parse_list(text: &str) -> Result<Vec<f64>, String> {
 
 fn number(p: &str) -> Result<f64, String> {
     let v: f64 = p.parse().map_err(|_| format!("'{p}' is not a number"))?;
-    if v.is_finite() { Ok(v) } else { Err(format!("'{p}' is not a finite number")) }
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(format!("'{p}' is not a finite number"))
+    }
 }
 
 fn parse_range(text: &str) -> Result<Vec<f64>, String> {
@@ -35,15 +39,21 @@ fn parse_range(text: &str) -> Result<Vec<f64>, String> {
     // tolerate rounding so that 0:350:10 ends on 350
     let count = ((to - from) / step + 1e-9).floor() as usize + 1;
     if count > MAX_VALUES {
-        return Err(format!("{count} values, more than the {MAX_VALUES} allowed"));
+        return Err(format!(
+            "{count} values, more than the {MAX_VALUES} allowed"
+        ));
     }
     Ok((0..count).map(|i| from + i as f64 * step).collect())
 }
 
 /// Three comma-separated numbers, e.g. a force demand `X,Y,N`.
 pub fn parse_triple(text: &str) -> Result<[f64; 3], String> {
-    let v: Vec<f64> = text.split(',').map(|p| number(p.trim())).collect::<Result<_, _>>()?;
-    v.try_into().map_err(|v: Vec<f64>| format!("needs three comma-separated numbers, got {}", v.len()))
+    let v: Vec<f64> = text
+        .split(',')
+        .map(|p| number(p.trim()))
+        .collect::<Result<_, _>>()?;
+    v.try_into()
+        .map_err(|v: Vec<f64>| format!("needs three comma-separated numbers, got {}", v.len()))
 }
 
 #[cfg(test)]

@@ -76,7 +76,9 @@ pub struct Allocation {
 
 #[derive(Debug, thiserror::Error)]
 pub enum AllocationError {
-    #[error("thrust configuration has rank < 3: cannot produce every combination of surge, sway and yaw")]
+    #[error(
+        "thrust configuration has rank < 3: cannot produce every combination of surge, sway and yaw"
+    )]
     Underactuated,
     #[error("demand component {index} is not a finite number ({value})")]
     NonFiniteDemand { index: usize, value: f64 },
@@ -126,7 +128,10 @@ impl Layout {
             .map(|a| a.max_thrust)
             .fold(0.0, f64::max)
             .max(actuators.iter().map(|a| a.max_thrust).fold(0.0, f64::max) * 1e-3);
-        let arm = actuators.iter().map(|a| a.x.abs().max(a.y.abs())).fold(0.0, f64::max);
+        let arm = actuators
+            .iter()
+            .map(|a| a.x.abs().max(a.y.abs()))
+            .fold(0.0, f64::max);
         if !(force_scale > 0.0 && arm > 0.0) {
             return None;
         }
@@ -159,15 +164,29 @@ impl Layout {
         let inv = bwb.try_inverse()?;
         let inv = DMatrix::from_fn(3, 3, |r, c| inv[(r, c)]);
         let pseudo_inverse = &w_inv * b.transpose() * inv;
-        Some(Layout { actuators: actuators.to_vec(), force_scale, moment_scale, b, pseudo_inverse })
+        Some(Layout {
+            actuators: actuators.to_vec(),
+            force_scale,
+            moment_scale,
+            b,
+            pseudo_inverse,
+        })
     }
 
     fn normalise(&self, tau: [f64; 3]) -> [f64; 3] {
-        [tau[0] / self.force_scale, tau[1] / self.force_scale, tau[2] / self.moment_scale]
+        [
+            tau[0] / self.force_scale,
+            tau[1] / self.force_scale,
+            tau[2] / self.moment_scale,
+        ]
     }
 
     fn denormalise(&self, tau: [f64; 3]) -> [f64; 3] {
-        [tau[0] * self.force_scale, tau[1] * self.force_scale, tau[2] * self.moment_scale]
+        [
+            tau[0] * self.force_scale,
+            tau[1] * self.force_scale,
+            tau[2] * self.moment_scale,
+        ]
     }
 
     fn n_force(&self) -> usize {
@@ -176,7 +195,11 @@ impl Layout {
 
     /// B f on normalised force-variables.
     fn apply(&self, forces: &[f64]) -> [f64; 3] {
-        std::array::from_fn(|r| (0..self.n_force()).map(|c| self.b[(r, c)] * forces[c]).sum())
+        std::array::from_fn(|r| {
+            (0..self.n_force())
+                .map(|c| self.b[(r, c)] * forces[c])
+                .sum()
+        })
     }
 
     /// Force-variable index ranges per actuator: (first, count).
@@ -185,7 +208,11 @@ impl Layout {
         self.actuators
             .iter()
             .map(|a| {
-                let count = if a.kind == ThrusterKind::Azimuth { 2 } else { 1 };
+                let count = if a.kind == ThrusterKind::Azimuth {
+                    2
+                } else {
+                    1
+                };
                 first += count;
                 (first - count, count)
             })
@@ -196,9 +223,15 @@ impl Layout {
     fn clip(&self, mut forces: Vec<f64>) -> Vec<f64> {
         for (a, (first, count)) in self.actuators.iter().zip(self.slots()) {
             let limit = a.max_thrust / self.force_scale;
-            let norm = forces[first..first + count].iter().map(|f| f * f).sum::<f64>().sqrt();
+            let norm = forces[first..first + count]
+                .iter()
+                .map(|f| f * f)
+                .sum::<f64>()
+                .sqrt();
             if norm > limit {
-                forces[first..first + count].iter_mut().for_each(|f| *f *= limit / norm);
+                forces[first..first + count]
+                    .iter_mut()
+                    .for_each(|f| *f *= limit / norm);
             }
         }
         forces
@@ -210,14 +243,23 @@ impl Layout {
     /// `slack_weight`, the relaxed objective instead of the hard B f = tau). Returns `None` when
     /// the refined point fails the optimality checks (a multiplier of the wrong sign, a bound
     /// broken), so the caller keeps the solver's own answer.
-    fn polish(&self, start: &[f64], target: [f64; 3], slack_weight: Option<f64>) -> Option<Vec<f64>> {
+    fn polish(
+        &self,
+        start: &[f64],
+        target: [f64; 3],
+        slack_weight: Option<f64>,
+    ) -> Option<Vec<f64>> {
         const ACTIVE: f64 = 1e-5;
         let slots = self.slots();
         let n = self.n_force();
         let mut active = vec![];
         for (k, (a, &(first, count))) in self.actuators.iter().zip(&slots).enumerate() {
             let limit = a.max_thrust / self.force_scale;
-            let norm = start[first..first + count].iter().map(|f| f * f).sum::<f64>().sqrt();
+            let norm = start[first..first + count]
+                .iter()
+                .map(|f| f * f)
+                .sum::<f64>()
+                .sqrt();
             if norm >= limit * (1.0 - ACTIVE) {
                 active.push((k, limit * start[first].signum()));
             }
@@ -225,7 +267,10 @@ impl Layout {
         let equalities = if slack_weight.is_some() { 0 } else { 3 };
         let size = n + equalities + active.len();
         let weight = |i: usize| {
-            let k = slots.iter().position(|&(f, c)| i >= f && i < f + c).unwrap_or(0);
+            let k = slots
+                .iter()
+                .position(|&(f, c)| i >= f && i < f + c)
+                .unwrap_or(0);
             self.actuators[k].weight
         };
         let mut z = nalgebra::DVector::zeros(size);
@@ -242,7 +287,8 @@ impl Layout {
             match slack_weight {
                 Some(ws) => {
                     let btb = self.b.transpose() * &self.b;
-                    let err: nalgebra::DVector<f64> = bf - nalgebra::DVector::from_row_slice(&target);
+                    let err: nalgebra::DVector<f64> =
+                        bf - nalgebra::DVector::from_row_slice(&target);
                     let grad = self.b.transpose() * err;
                     for i in 0..n {
                         res[i] += 2.0 * ws * grad[i];
@@ -278,7 +324,8 @@ impl Layout {
                         jac[(i, row)] = 2.0 * f[i];
                         jac[(row, i)] = f[i];
                     }
-                    res[row] = 0.5 * (f[first] * f[first] + f[first + 1] * f[first + 1] - limit * limit);
+                    res[row] =
+                        0.5 * (f[first] * f[first] + f[first + 1] * f[first + 1] - limit * limit);
                 } else {
                     res[first] += mu;
                     jac[(first, row)] = 1.0;
@@ -295,28 +342,54 @@ impl Layout {
         let forces: Vec<f64> = z.rows(0, n).iter().copied().collect();
         let residual_ok = match slack_weight {
             Some(_) => true,
-            None => self.apply(&forces).iter().zip(&target).all(|(d, t)| (d - t).abs() < 1e-12),
+            None => self
+                .apply(&forces)
+                .iter()
+                .zip(&target)
+                .all(|(d, t)| (d - t).abs() < 1e-12),
         };
         let multipliers_ok = active.iter().enumerate().all(|(m, &(_, limit))| {
             let mu = z[n + equalities + m];
             // azimuth: mu >= 0; tunnel at +T: mu >= 0, at -T: mu <= 0
-            let signed = if slots[active[m].0].1 == 2 { mu } else { mu * limit.signum() };
+            let signed = if slots[active[m].0].1 == 2 {
+                mu
+            } else {
+                mu * limit.signum()
+            };
             signed >= -1e-12
         });
-        let bounds_ok = self.actuators.iter().zip(&slots).all(|(a, &(first, count))| {
-            let norm = forces[first..first + count].iter().map(|f| f * f).sum::<f64>().sqrt();
-            norm <= a.max_thrust / self.force_scale * (1.0 + BOUND_TOLERANCE)
-        });
+        let bounds_ok = self
+            .actuators
+            .iter()
+            .zip(&slots)
+            .all(|(a, &(first, count))| {
+                let norm = forces[first..first + count]
+                    .iter()
+                    .map(|f| f * f)
+                    .sum::<f64>()
+                    .sqrt();
+                norm <= a.max_thrust / self.force_scale * (1.0 + BOUND_TOLERANCE)
+            });
         let moved = forces.iter().zip(start).all(|(f, s)| (f - s).abs() < 1e-3);
-        (residual_ok && multipliers_ok && bounds_ok && moved && forces.iter().all(|f| f.is_finite()))
-            .then(|| self.clip(forces))
+        (residual_ok
+            && multipliers_ok
+            && bounds_ok
+            && moved
+            && forces.iter().all(|f| f.is_finite()))
+        .then(|| self.clip(forces))
     }
 
     /// Cone-program variables: (X_i, Y_i, T_i) per azimuth, T_j per tunnel.
     fn n_cone_vars(&self) -> usize {
         self.actuators
             .iter()
-            .map(|a| if a.kind == ThrusterKind::Azimuth { 3 } else { 1 })
+            .map(|a| {
+                if a.kind == ThrusterKind::Azimuth {
+                    3
+                } else {
+                    1
+                }
+            })
             .sum()
     }
 }
@@ -334,20 +407,24 @@ pub struct Allocator {
 
 impl std::fmt::Debug for Allocator {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("Allocator").field("actuators", &self.layout.actuators).finish()
+        f.debug_struct("Allocator")
+            .field("actuators", &self.layout.actuators)
+            .finish()
     }
 }
 
 pub(crate) fn solver_settings() -> DefaultSettings<f64> {
-    let mut s = DefaultSettings::default();
-    s.verbose = false;
-    s.presolve_enable = false;
-    s.input_sparse_dropzeros = false;
-    s.tol_gap_abs = 1e-11;
-    s.tol_gap_rel = 1e-11;
-    s.tol_feas = 1e-11;
-    s.max_iter = 100;
-    s
+    // presolve off and every entry kept, so `update_b` is allowed on a built solver
+    DefaultSettings {
+        verbose: false,
+        presolve_enable: false,
+        input_sparse_dropzeros: false,
+        tol_gap_abs: 1e-11,
+        tol_gap_rel: 1e-11,
+        tol_feas: 1e-11,
+        max_iter: 100,
+        ..DefaultSettings::default()
+    }
 }
 
 /// Dense rows to a CSC matrix that keeps every listed entry (zeros too, so `update_b` stays legal).
@@ -386,7 +463,11 @@ fn cone_program(layout: &Layout, extra: usize) -> ConeProgram {
     let mut offset = 0;
     for a in &layout.actuators {
         offsets.push(offset);
-        offset += if a.kind == ThrusterKind::Azimuth { 3 } else { 1 };
+        offset += if a.kind == ThrusterKind::Azimuth {
+            3
+        } else {
+            1
+        };
     }
     let mut rows = vec![vec![0.0; n]; 3];
     let scale = layout.force_scale;
@@ -394,16 +475,15 @@ fn cone_program(layout: &Layout, extra: usize) -> ConeProgram {
     for (a, &o) in layout.actuators.iter().zip(&offsets) {
         match a.kind {
             ThrusterKind::Azimuth => {
-                for k in 0..2 {
-                    for r in 0..3 {
-                        rows[r][o + k] = layout.b[(r, col + k)];
-                    }
+                for (r, row) in rows.iter_mut().enumerate() {
+                    row[o] = layout.b[(r, col)];
+                    row[o + 1] = layout.b[(r, col + 1)];
                 }
                 col += 2;
             }
             ThrusterKind::Tunnel => {
-                for r in 0..3 {
-                    rows[r][o] = layout.b[(r, col)];
+                for (r, row) in rows.iter_mut().enumerate() {
+                    row[o] = layout.b[(r, col)];
                 }
                 col += 1;
             }
@@ -413,7 +493,11 @@ fn cone_program(layout: &Layout, extra: usize) -> ConeProgram {
     let mut bounds = 0;
     for (a, &o) in layout.actuators.iter().zip(&offsets) {
         let limit = a.max_thrust / scale;
-        let thrust = if a.kind == ThrusterKind::Azimuth { o + 2 } else { o };
+        let thrust = if a.kind == ThrusterKind::Azimuth {
+            o + 2
+        } else {
+            o
+        };
         let mut row = vec![0.0; n];
         row[thrust] = 1.0;
         rows.push(row);
@@ -440,7 +524,13 @@ fn cone_program(layout: &Layout, extra: usize) -> ConeProgram {
             cones.push(SecondOrderConeT(3));
         }
     }
-    ConeProgram { rows, b, cones, n, offsets }
+    ConeProgram {
+        rows,
+        b,
+        cones,
+        n,
+        offsets,
+    }
 }
 
 fn objective_matrix(layout: &Layout, prog: &ConeProgram, slack_weight: f64) -> CscMatrix<f64> {
@@ -460,8 +550,13 @@ fn objective_matrix(layout: &Layout, prog: &ConeProgram, slack_weight: f64) -> C
     for d in diagonal.iter_mut().skip(layout.n_cone_vars()) {
         *d = 2.0 * slack_weight;
     }
-    let rows: Vec<Vec<f64>> =
-        (0..n).map(|r| (0..n).map(|c| if r == c { diagonal[r] } else { 0.0 }).collect()).collect();
+    let rows: Vec<Vec<f64>> = (0..n)
+        .map(|r| {
+            (0..n)
+                .map(|c| if r == c { diagonal[r] } else { 0.0 })
+                .collect()
+        })
+        .collect();
     csc(&rows, n)
 }
 
@@ -491,10 +586,22 @@ impl Allocator {
         let relaxed = build_solver(&layout, true)?;
         let last_angles = actuators
             .iter()
-            .map(|a| if a.kind == ThrusterKind::Tunnel { std::f64::consts::FRAC_PI_2 } else { 0.0 })
+            .map(|a| {
+                if a.kind == ThrusterKind::Tunnel {
+                    std::f64::consts::FRAC_PI_2
+                } else {
+                    0.0
+                }
+            })
             .collect();
         let rhs = cone_program(&layout, 0).b;
-        Ok(Allocator { layout, exact, relaxed, rhs, last_angles })
+        Ok(Allocator {
+            layout,
+            exact,
+            relaxed,
+            rhs,
+            last_angles,
+        })
     }
 
     pub fn actuators(&self) -> &[Actuator] {
@@ -517,9 +624,15 @@ impl Allocator {
         let target = self.layout.normalise(tau);
         self.rhs[..3].copy_from_slice(&target);
         let exact_status = solve(&mut self.exact, &self.rhs)?;
-        if matches!(exact_status, SolverStatus::Solved | SolverStatus::AlmostSolved) {
+        if matches!(
+            exact_status,
+            SolverStatus::Solved | SolverStatus::AlmostSolved
+        ) {
             let raw = self.forces_from(&self.exact.solution.x);
-            let forces = self.layout.polish(&raw, target, None).unwrap_or_else(|| self.layout.clip(raw));
+            let forces = self
+                .layout
+                .polish(&raw, target, None)
+                .unwrap_or_else(|| self.layout.clip(raw));
             return Ok(self.finish(&forces, [0.0; 3], Method::Cone));
         }
         let status = solve(&mut self.relaxed, &self.rhs)?;
@@ -552,7 +665,11 @@ impl Allocator {
             if thrust > limit {
                 return None;
             }
-            col += if a.kind == ThrusterKind::Azimuth { 2 } else { 1 };
+            col += if a.kind == ThrusterKind::Azimuth {
+                2
+            } else {
+                1
+            };
         }
         Some(forces)
     }
@@ -588,13 +705,27 @@ impl Allocator {
                     col += 2;
                     let thrust = fx.hypot(fy);
                     // an idle azimuth keeps its last angle instead of spinning to atan2(0, 0)
-                    let angle = if thrust > 1e-9 * a.max_thrust { fy.atan2(fx) } else { self.last_angles[i] };
-                    ThrusterSetpoint { thrust, angle, fx, fy }
+                    let angle = if thrust > 1e-9 * a.max_thrust {
+                        fy.atan2(fx)
+                    } else {
+                        self.last_angles[i]
+                    };
+                    ThrusterSetpoint {
+                        thrust,
+                        angle,
+                        fx,
+                        fy,
+                    }
                 }
                 ThrusterKind::Tunnel => {
                     let t = forces[col] * scale;
                     col += 1;
-                    ThrusterSetpoint { thrust: t, angle: std::f64::consts::FRAC_PI_2, fx: 0.0, fy: t }
+                    ThrusterSetpoint {
+                        thrust: t,
+                        angle: std::f64::consts::FRAC_PI_2,
+                        fx: 0.0,
+                        fy: t,
+                    }
                 }
             };
             self.last_angles[i] = setpoint.angle;
@@ -615,13 +746,18 @@ impl Allocator {
 
 fn check_demand(tau: [f64; 3]) -> Result<(), AllocationError> {
     match tau.iter().position(|v| !v.is_finite()) {
-        Some(index) => Err(AllocationError::NonFiniteDemand { index, value: tau[index] }),
+        Some(index) => Err(AllocationError::NonFiniteDemand {
+            index,
+            value: tau[index],
+        }),
         None => Ok(()),
     }
 }
 
 fn solve(solver: &mut DefaultSolver<f64>, b: &Vec<f64>) -> Result<SolverStatus, AllocationError> {
-    solver.update_b(b).map_err(|e| AllocationError::Solver(e.to_string()))?;
+    solver
+        .update_b(b)
+        .map_err(|e| AllocationError::Solver(e.to_string()))?;
     solver.solve();
     Ok(solver.solution.status)
 }

@@ -42,7 +42,10 @@ mod tests {
 
     #[test]
     fn speed_loss_has_its_minimum_where_specified_and_vanishes_at_rest() {
-        let loss = TunnelLoss { min_ratio: 0.5, at_speed_ratio: 0.35 };
+        let loss = TunnelLoss {
+            min_ratio: 0.5,
+            at_speed_ratio: 0.35,
+        };
         assert_eq!(speed_loss(&loss, 0.0, 1.0), 1.0);
         assert!((speed_loss(&loss, 0.35, 1.0) - 0.5).abs() < 1e-12);
         assert!(speed_loss(&loss, 0.30, 1.0) > 0.5);

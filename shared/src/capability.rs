@@ -65,7 +65,10 @@ pub enum CapabilityError {
 }
 
 /// Computes the static polar of a vessel.
-pub fn static_polar(vessel: &Vessel, options: &StaticOptions) -> Result<StaticPolar, CapabilityError> {
+pub fn static_polar(
+    vessel: &Vessel,
+    options: &StaticOptions,
+) -> Result<StaticPolar, CapabilityError> {
     check_options(options)?;
     let plant = Plant::new(vessel).map_err(|_| CapabilityError::Plant)?;
     let actuators = actuators(vessel);
@@ -73,8 +76,12 @@ pub fn static_polar(vessel: &Vessel, options: &StaticOptions) -> Result<StaticPo
     for &direction_deg in &options.directions_deg {
         let from = direction_deg.to_radians();
         let fits = |load: [f64; 3]| {
-            max_load_scale(&actuators, scaled(load, options.dynamic_allowance))
-                .map_err(|status| CapabilityError::Solver { direction_deg, status })
+            max_load_scale(&actuators, scaled(load, options.dynamic_allowance)).map_err(|status| {
+                CapabilityError::Solver {
+                    direction_deg,
+                    status,
+                }
+            })
         };
         let limit = if options.current_and_waves {
             level1_limit(&plant, vessel.froude_scale, from, fits)?
@@ -94,10 +101,14 @@ pub fn static_polar(vessel: &Vessel, options: &StaticOptions) -> Result<StaticPo
 
 fn check_options(options: &StaticOptions) -> Result<(), CapabilityError> {
     if options.directions_deg.is_empty() {
-        return Err(CapabilityError::Directions("must list at least one direction".into()));
+        return Err(CapabilityError::Directions(
+            "must list at least one direction".into(),
+        ));
     }
     if let Some(bad) = options.directions_deg.iter().find(|d| !d.is_finite()) {
-        return Err(CapabilityError::Directions(format!("must be finite numbers, got {bad}")));
+        return Err(CapabilityError::Directions(format!(
+            "must be finite numbers, got {bad}"
+        )));
     }
     let k = options.dynamic_allowance;
     if !(k.is_finite() && k >= 1.0) {
@@ -158,7 +169,11 @@ pub fn max_load_scale(actuators: &[Actuator], load: [f64; 3]) -> Result<Option<f
     let cap = capability_program(actuators).ok_or("underactuated")?;
     let mut prog = cap.program;
     let n = prog.n;
-    let normalised = [load[0] / cap.force_scale, load[1] / cap.force_scale, load[2] / cap.moment_scale];
+    let normalised = [
+        load[0] / cap.force_scale,
+        load[1] / cap.force_scale,
+        load[2] / cap.moment_scale,
+    ];
     for (row, value) in prog.rows.iter_mut().zip(normalised) {
         row[n - 1] = value;
     }

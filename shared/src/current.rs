@@ -30,7 +30,12 @@ mod tests {
 
     #[test]
     fn beam_current_pushes_to_port_with_no_moment() {
-        let c = CurrentModel { rho_water: 1000.0, frontal_area: 0.03, lateral_area: 0.08, lpp: 0.9 };
+        let c = CurrentModel {
+            rho_water: 1000.0,
+            frontal_area: 0.03,
+            lateral_area: 0.08,
+            lpp: 0.9,
+        };
         let f = current_load(&c, 0.2, 90f64.to_radians().sin_cos());
         assert!((f[1] - (-0.5 * 1000.0 * 0.04 * 0.08 * 0.6)).abs() < 1e-12);
         assert!(f[2].abs() < 1e-12 && f[0].abs() < 1e-12);

@@ -61,7 +61,12 @@ fn num(field: &str) -> f64 {
 }
 
 pub static B4_70: LazyLock<FourierTable> = LazyLock::new(|| {
-    let mut t = FourierTable { at: vec![], bt: vec![], aq: vec![], bq: vec![] };
+    let mut t = FourierTable {
+        at: vec![],
+        bt: vec![],
+        aq: vec![],
+        bq: vec![],
+    };
     for row in data_rows(B4_70_FOURIER) {
         t.at.push(num(row[1]));
         t.bt.push(num(row[2]));
@@ -72,7 +77,11 @@ pub static B4_70: LazyLock<FourierTable> = LazyLock::new(|| {
 });
 
 pub static KA4_70_19A: LazyLock<KaPolynomial> = LazyLock::new(|| {
-    let mut p = KaPolynomial { kt_total: vec![], kt_nozzle: vec![], kq: vec![] };
+    let mut p = KaPolynomial {
+        kt_total: vec![],
+        kt_nozzle: vec![],
+        kq: vec![],
+    };
     for row in data_rows(KA4_70_POLYNOMIAL) {
         let term = PolynomialTerm {
             coef: num(row[1]),

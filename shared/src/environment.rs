@@ -32,7 +32,11 @@ impl EnvironmentAt {
 
     /// Wind only, of `speed` (m/s) from `from` (rad).
     pub fn wind(speed: f64, from: f64) -> EnvironmentAt {
-        EnvironmentAt { wind_speed: speed, wind_from: from, ..EnvironmentAt::default() }
+        EnvironmentAt {
+            wind_speed: speed,
+            wind_from: from,
+            ..EnvironmentAt::default()
+        }
     }
 }
 
@@ -81,7 +85,14 @@ mod tests {
     #[test]
     fn table_rows_are_reproduced_at_full_scale_and_scaled_for_a_model() {
         let c = level1_conditions(13.8, 1.0);
-        assert_eq!(c, Level1Conditions { current_mps: 0.75, hs_m: 3.1, tp_s: 8.5 });
+        assert_eq!(
+            c,
+            Level1Conditions {
+                current_mps: 0.75,
+                hs_m: 3.1,
+                tp_s: 8.5
+            }
+        );
         let mid = level1_conditions((1.5 + 3.4) / 2.0, 1.0);
         assert!((mid.current_mps - 0.375).abs() < 1e-12);
         let model = level1_conditions(13.8 / 5.0, 25.0);

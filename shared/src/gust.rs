@@ -119,7 +119,11 @@ impl Gust {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         let n = spec.components.max(1);
         let ratio = (spec.f_max_hz / spec.f_min_hz).ln();
-        let mut gust = Gust { amplitudes: vec![], omegas: vec![], phases: vec![] };
+        let mut gust = Gust {
+            amplitudes: vec![],
+            omegas: vec![],
+            phases: vec![],
+        };
         for k in 0..n {
             let lo = spec.f_min_hz * (ratio * k as f64 / n as f64).exp();
             let hi = spec.f_min_hz * (ratio * (k + 1) as f64 / n as f64).exp();
@@ -131,7 +135,11 @@ impl Gust {
         }
         if let Some(fraction) = spec.peak_fraction {
             let peak = gust.peak(duration);
-            let scale = if peak > 0.0 { fraction * mean / peak } else { 0.0 };
+            let scale = if peak > 0.0 {
+                fraction * mean / peak
+            } else {
+                0.0
+            };
             gust.amplitudes.iter_mut().for_each(|a| *a *= scale);
         }
         gust
@@ -166,7 +174,10 @@ mod tests {
     use super::*;
 
     fn davenport() -> Spectrum {
-        Spectrum::Davenport { kappa: 0.003, length_m: 1200.0 }
+        Spectrum::Davenport {
+            kappa: 0.003,
+            length_m: 1200.0,
+        }
     }
 
     #[test]
@@ -177,7 +188,9 @@ mod tests {
             let f = x * u / 1200.0;
             f * davenport().density(f, u)
         };
-        let best = (1..4000).map(|i| i as f64 * 0.001).fold(0.0, |b: f64, x| if fs(x) > fs(b) { x } else { b });
+        let best = (1..4000)
+            .map(|i| i as f64 * 0.001)
+            .fold(0.0, |b: f64, x| if fs(x) > fs(b) { x } else { b });
         assert!((best - 3f64.sqrt()).abs() < 2e-3, "{best}");
     }
 
@@ -211,6 +224,9 @@ mod tests {
         let variance = g.standard_deviation().powi(2);
         // integral of the Davenport spectrum over all f is 6 kappa U^2 (x from 0 to infinity)
         let expected = 6.0 * 0.003 * 100.0;
-        assert!((variance / expected - 1.0).abs() < 0.03, "{variance} vs {expected}");
+        assert!(
+            (variance / expected - 1.0).abs() < 0.03,
+            "{variance} vs {expected}"
+        );
     }
 }

@@ -26,6 +26,8 @@ pub struct HullModel {
     resistance_linear: f64,
     resistance_quadratic: f64,
     strips: Vec<Strip>,
+    /// Two Gauss-Legendre points per strip: (x, half-width times T C_D).
+    gauss: Vec<(f64, f64)>,
     rho: f64,
 }
 
@@ -48,6 +50,7 @@ impl HullModel {
             lift: hull.lift.clone(),
             resistance_linear: hull.resistance.linear,
             resistance_quadratic: hull.resistance.quadratic,
+            gauss: gauss_points(&strips(hull)),
             strips: strips(hull),
             rho: rho_water,
         }
@@ -60,7 +63,11 @@ impl HullModel {
     /// Velocity-dependent ideal-fluid forces X_I, Y_I, N_I (N, N, N m).
     pub fn ideal_fluid(&self, [u, v, r]: [f64; 3]) -> [f64; 3] {
         let sway_momentum = self.a22 * v + self.a23 * r;
-        [sway_momentum * r, -self.a11 * u * r, (self.a11 - self.a22) * u * v - self.a23 * u * r]
+        [
+            sway_momentum * r,
+            -self.a11 * u * r,
+            (self.a11 - self.a22) * u * v - self.a23 * u * r,
+        ]
     }
 
     /// Lift and induced drag X_HL, Y_HL, N_HL.
@@ -80,9 +87,34 @@ impl HullModel {
         u * (self.resistance_linear + self.resistance_quadratic * u.abs())
     }
 
-    /// Cross-flow drag (Y_HC, N_HC).
+    /// Cross-flow drag (Y_HC, N_HC): the Gauss sum over all strips, with the one strip that
+    /// holds the zero of w = v + x r (if any) integrated in two pieces instead.
     pub fn crossflow(&self, v: f64, r: f64) -> (f64, f64) {
-        let (y, n) = crossflow_integrals(&self.strips, v, r);
+        let (mut y, mut n) = (0.0, 0.0);
+        for &(x, weight) in &self.gauss {
+            let w = v + x * r;
+            let f = weight * w.abs() * w;
+            y += f;
+            n += x * f;
+        }
+        if r != 0.0 {
+            let zero = -v / r;
+            if let Some((k, s)) = self
+                .strips
+                .iter()
+                .enumerate()
+                .find(|(_, s)| zero > s.x0 && zero < s.x1)
+            {
+                for &(x, weight) in &self.gauss[2 * k..2 * k + 2] {
+                    let w = v + x * r;
+                    y -= weight * w.abs() * w;
+                    n -= weight * x * w.abs() * w;
+                }
+                let (dy, dn) = crossflow_integrals(std::slice::from_ref(s), v, r);
+                y += dy;
+                n += dn;
+            }
+        }
         (-0.5 * self.rho * y, -0.5 * self.rho * n)
     }
 
@@ -107,14 +139,38 @@ pub fn strips(hull: &Hull) -> Vec<Strip> {
     let aft = -hull.lpp / 2.0;
     (0..n)
         .map(|i| {
-            let edge = |j: usize| if j == n { hull.lpp / 2.0 } else { aft + j as f64 * dx };
+            let edge = |j: usize| {
+                if j == n {
+                    hull.lpp / 2.0
+                } else {
+                    aft + j as f64 * dx
+                }
+            };
             let (x0, x1) = (edge(i), edge(i + 1));
             let (beam, draft) = section_at(hull, 0.5 * (x0 + x1));
             let cd = hull
                 .crossflow
                 .cd
                 .unwrap_or_else(|| hoerner_cd(beam / (2.0 * draft)));
-            Strip { x0, x1, draft_cd: draft * cd }
+            Strip {
+                x0,
+                x1,
+                draft_cd: draft * cd,
+            }
+        })
+        .collect()
+}
+
+fn gauss_points(strips: &[Strip]) -> Vec<(f64, f64)> {
+    const OFFSET: f64 = 0.577_350_269_189_625_8; // 1/sqrt(3)
+    strips
+        .iter()
+        .flat_map(|s| {
+            let (mid, half) = (0.5 * (s.x0 + s.x1), 0.5 * (s.x1 - s.x0));
+            [
+                (mid - half * OFFSET, half * s.draft_cd),
+                (mid + half * OFFSET, half * s.draft_cd),
+            ]
         })
         .collect()
 }
@@ -134,7 +190,10 @@ fn section_at(hull: &Hull, x: f64) -> (f64, f64) {
     }
     let (a, b) = (s[i - 1], s[i]);
     let t = (x - a.x) / (b.x - a.x);
-    (a.beam + t * (b.beam - a.beam), a.draft + t * (b.draft - a.draft))
+    (
+        a.beam + t * (b.beam - a.beam),
+        a.draft + t * (b.draft - a.draft),
+    )
 }
 
 /// (int T C_D |w| w dx, int x T C_D |w| w dx) over the strips, w = v + x r.
@@ -143,10 +202,11 @@ fn section_at(hull: &Hull, x: f64) -> (f64, f64) {
 /// zero of w: splitting there and applying 2-point Gauss-Legendre (exact for cubics) integrates
 /// both integrands exactly, whatever the number of strips.
 pub fn crossflow_integrals(strips: &[Strip], v: f64, r: f64) -> (f64, f64) {
+    let zero = if r != 0.0 { -v / r } else { f64::NAN };
     let mut y = 0.0;
     let mut n = 0.0;
-    let zero = if r != 0.0 { -v / r } else { f64::NAN };
     for s in strips {
+        // at most one strip holds the zero of w; it is split there
         let (dy, dn) = if zero > s.x0 && zero < s.x1 {
             let (y0, n0) = gauss2(v, r, s.x0, zero);
             let (y1, n1) = gauss2(v, r, zero, s.x1);
@@ -160,19 +220,15 @@ pub fn crossflow_integrals(strips: &[Strip], v: f64, r: f64) -> (f64, f64) {
     (y, n)
 }
 
+#[inline]
 fn gauss2(v: f64, r: f64, a: f64, b: f64) -> (f64, f64) {
     const OFFSET: f64 = 0.577_350_269_189_625_8; // 1/sqrt(3)
     let mid = 0.5 * (a + b);
     let half = 0.5 * (b - a);
-    let mut y = 0.0;
-    let mut n = 0.0;
-    for x in [mid - half * OFFSET, mid + half * OFFSET] {
-        let w = v + x * r;
-        let f = w.abs() * w;
-        y += f;
-        n += x * f;
-    }
-    (y * half, n * half)
+    let (x1, x2) = (mid - half * OFFSET, mid + half * OFFSET);
+    let (w1, w2) = (v + x1 * r, v + x2 * r);
+    let (f1, f2) = (w1.abs() * w1, w2.abs() * w2);
+    ((f1 + f2) * half, (x1 * f1 + x2 * f2) * half)
 }
 
 #[cfg(test)]
@@ -183,7 +239,9 @@ mod tests {
     fn analytic(v: f64, r: f64, a: f64, b: f64) -> (f64, f64) {
         let w = |x: f64| v + x * r;
         let f1 = |x: f64| w(x).abs() * w(x) * w(x) / (3.0 * r);
-        let f2 = |x: f64| (w(x).abs() * w(x).powi(3) / 4.0 - v * w(x).abs() * w(x) * w(x) / 3.0) / (r * r);
+        let f2 = |x: f64| {
+            (w(x).abs() * w(x).powi(3) / 4.0 - v * w(x).abs() * w(x) * w(x) / 3.0) / (r * r)
+        };
         (f1(b) - f1(a), f2(b) - f2(a))
     }
 
@@ -194,14 +252,26 @@ mod tests {
             let strips: Vec<Strip> = (0..n)
                 .map(|i| {
                     let dx = 0.9 / n as f64;
-                    Strip { x0: -0.45 + i as f64 * dx, x1: -0.45 + (i + 1) as f64 * dx, draft_cd: t_cd }
+                    Strip {
+                        x0: -0.45 + i as f64 * dx,
+                        x1: -0.45 + (i + 1) as f64 * dx,
+                        draft_cd: t_cd,
+                    }
                 })
                 .collect();
             for (v, r) in [(0.1, 0.3), (0.05, -0.4), (-0.2, 0.05), (0.0, 0.5)] {
                 let (y, m) = crossflow_integrals(&strips, v, r);
                 let (ya, ma) = analytic(v, r, -0.45, 0.45);
-                assert!((y - t_cd * ya).abs() <= 1e-14, "n={n} v={v} r={r}: {y} vs {}", t_cd * ya);
-                assert!((m - t_cd * ma).abs() <= 1e-14, "n={n} v={v} r={r}: {m} vs {}", t_cd * ma);
+                assert!(
+                    (y - t_cd * ya).abs() <= 1e-14,
+                    "n={n} v={v} r={r}: {y} vs {}",
+                    t_cd * ya
+                );
+                assert!(
+                    (m - t_cd * ma).abs() <= 1e-14,
+                    "n={n} v={v} r={r}: {m} vs {}",
+                    t_cd * ma
+                );
             }
             // pure sway: |v| v T C_D L, no moment
             let (y, m) = crossflow_integrals(&strips, 0.2, 0.0);

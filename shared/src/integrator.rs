@@ -68,8 +68,8 @@ impl Integrator {
             f3: [0.0; STATE_LEN],
             slew_rates: plant.thrusters.iter().map(|t| t.slew_rate).collect(),
         };
-        for j in 0..STATE_LEN {
-            let z = linear[j] * dt;
+        for (j, &c) in linear.iter().enumerate() {
+            let z = c * dt;
             let (p1, p2, p3) = phi(z);
             let (half1, _, _) = phi(z / 2.0);
             it.e_half[j] = (z / 2.0).exp();
@@ -83,12 +83,24 @@ impl Integrator {
     }
 
     /// N(y) = f(y) - c y: the derivative without the exactly integrated linear part.
-    fn nonlinear(&self, plant: &Plant, y: &PlantState, inputs: &ActuatorInputs, env: &EnvironmentAt) -> [f64; STATE_LEN] {
+    fn nonlinear(
+        &self,
+        plant: &Plant,
+        y: &PlantState,
+        inputs: &ActuatorInputs,
+        env: &EnvironmentAt,
+    ) -> [f64; STATE_LEN] {
         let f = plant.derivative(y, inputs, env);
         std::array::from_fn(|j| f.0[j] - self.linear[j] * y.0[j])
     }
 
-    fn slew_to(&self, state: &mut PlantState, start: &PlantState, inputs: &ActuatorInputs, elapsed: f64) {
+    fn slew_to(
+        &self,
+        state: &mut PlantState,
+        start: &PlantState,
+        inputs: &ActuatorInputs,
+        elapsed: f64,
+    ) {
         for (k, &rate) in self.slew_rates.iter().enumerate() {
             if rate > 0.0 {
                 let i = PlantState::azimuth_index(k);
@@ -112,10 +124,14 @@ impl Integrator {
         let env_mid = environment(t + h / 2.0);
         let env_end = environment(t + h);
         let nu = self.nonlinear(plant, y, inputs, &env_start);
-        let mut a = PlantState(std::array::from_fn(|j| self.e_half[j] * y.0[j] + self.a_half[j] * nu[j]));
+        let mut a = PlantState(std::array::from_fn(|j| {
+            self.e_half[j] * y.0[j] + self.a_half[j] * nu[j]
+        }));
         self.slew_to(&mut a, y, inputs, h / 2.0);
         let na = self.nonlinear(plant, &a, inputs, &env_mid);
-        let mut b = PlantState(std::array::from_fn(|j| self.e_half[j] * y.0[j] + self.a_half[j] * na[j]));
+        let mut b = PlantState(std::array::from_fn(|j| {
+            self.e_half[j] * y.0[j] + self.a_half[j] * na[j]
+        }));
         self.slew_to(&mut b, y, inputs, h / 2.0);
         let nb = self.nonlinear(plant, &b, inputs, &env_mid);
         let mut c = PlantState(std::array::from_fn(|j| {
@@ -124,7 +140,10 @@ impl Integrator {
         self.slew_to(&mut c, y, inputs, h);
         let nc = self.nonlinear(plant, &c, inputs, &env_end);
         let mut next = PlantState(std::array::from_fn(|j| {
-            self.e_full[j] * y.0[j] + self.f1[j] * nu[j] + self.f2[j] * (na[j] + nb[j]) + self.f3[j] * nc[j]
+            self.e_full[j] * y.0[j]
+                + self.f1[j] * nu[j]
+                + self.f2[j] * (na[j] + nb[j])
+                + self.f3[j] * nc[j]
         }));
         self.slew_to(&mut next, y, inputs, h);
         next

@@ -89,7 +89,10 @@ pub struct ActuatorInputs {
 
 impl Default for ActuatorInputs {
     fn default() -> Self {
-        ActuatorInputs { voltage: [0.0; MAX_THRUSTERS], azimuth_command: [0.0; MAX_THRUSTERS] }
+        ActuatorInputs {
+            voltage: [0.0; MAX_THRUSTERS],
+            azimuth_command: [0.0; MAX_THRUSTERS],
+        }
     }
 }
 
@@ -179,35 +182,59 @@ impl Plant {
             },
             current: CurrentModel {
                 rho_water: rho,
-                frontal_area: vessel.current.frontal_area.unwrap_or(hull.beam * hull.draft),
+                frontal_area: vessel
+                    .current
+                    .frontal_area
+                    .unwrap_or(hull.beam * hull.draft),
                 lateral_area: vessel.current.lateral_area.unwrap_or(hull.lpp * hull.draft),
                 lpp: hull.lpp,
             },
-            waves: WaveModel { rho_water: rho, lpp: hull.lpp, beam: hull.beam, draft: hull.draft },
+            waves: WaveModel {
+                rho_water: rho,
+                lpp: hull.lpp,
+                beam: hull.beam,
+                draft: hull.draft,
+            },
             thrusters,
         })
     }
 
     /// Thrust and force of thruster k at body velocity nu, motor speed omega (rad/s) and azimuth
     /// delta (rad): eq. (7)-(10) for azimuths, (11)-(13) for tunnels.
-    pub fn thruster_output(&self, k: usize, nu: [f64; 3], omega: f64, delta: f64) -> ThrusterOutput {
+    pub fn thruster_output(
+        &self,
+        k: usize,
+        nu: [f64; 3],
+        omega: f64,
+        delta: f64,
+    ) -> ThrusterOutput {
         let t = &self.thrusters[k];
         let n = t.shaft.propeller_speed(omega);
         match t.kind {
             ThrusterKind::Azimuth => {
                 let sc = delta.sin_cos();
                 let va = (1.0 - t.wake_fraction) * azimuth::axial_inflow(nu, sc, t.x, t.y);
-                let (thrust, torque) = open_water(&t.characteristic, self.rho_water, t.diameter, n, va);
-                ThrusterOutput { thrust, torque, force: azimuth::forces(thrust, sc, t.x, t.y) }
+                let (thrust, torque) =
+                    open_water(&t.characteristic, self.rho_water, t.diameter, n, va);
+                ThrusterOutput {
+                    thrust,
+                    torque,
+                    force: azimuth::forces(thrust, sc, t.x, t.y),
+                }
             }
             ThrusterKind::Tunnel => {
                 let va = (1.0 - t.wake_fraction) * bow_thruster::advance_speed(nu[1], nu[2], t.x);
-                let (mut thrust, torque) = open_water(&t.characteristic, self.rho_water, t.diameter, n, va);
+                let (mut thrust, torque) =
+                    open_water(&t.characteristic, self.rho_water, t.diameter, n, va);
                 if let Some(loss) = &t.tunnel_loss {
                     let jet = bow_thruster::jet_speed(thrust, self.rho_water, t.diameter);
                     thrust *= bow_thruster::speed_loss(loss, nu[0], jet);
                 }
-                ThrusterOutput { thrust, torque, force: bow_thruster::forces(thrust, t.x) }
+                ThrusterOutput {
+                    thrust,
+                    torque,
+                    force: bow_thruster::forces(thrust, t.x),
+                }
             }
         }
     }
@@ -216,22 +243,34 @@ impl Plant {
     pub fn environment_load(&self, env: &EnvironmentAt, psi: f64, nu: [f64; 3]) -> [f64; 3] {
         let mut total = [0.0; 3];
         if env.wind_speed > 0.0 {
-            let (speed, direction) = relative_wind(env.wind_speed, env.wind_from, psi, nu[0], nu[1]);
+            let (speed, direction) =
+                relative_wind(env.wind_speed, env.wind_from, psi, nu[0], nu[1]);
             add(&mut total, wind_load(&self.wind, speed, direction));
         }
         if env.current_speed > 0.0 {
             let direction = (env.current_from - psi).sin_cos();
-            add(&mut total, current_load(&self.current, env.current_speed, direction));
+            add(
+                &mut total,
+                current_load(&self.current, env.current_speed, direction),
+            );
         }
         if env.hs > 0.0 {
             let direction = (env.waves_from - psi).sin_cos();
-            add(&mut total, wave_drift_load(&self.waves, env.hs, env.tp, direction));
+            add(
+                &mut total,
+                wave_drift_load(&self.waves, env.hs, env.tp, direction),
+            );
         }
         total
     }
 
     /// The derivative of the state (eq. 1-14 with the loads of eq. 15-17).
-    pub fn derivative(&self, state: &PlantState, inputs: &ActuatorInputs, env: &EnvironmentAt) -> PlantState {
+    pub fn derivative(
+        &self,
+        state: &PlantState,
+        inputs: &ActuatorInputs,
+        env: &EnvironmentAt,
+    ) -> PlantState {
         let mut d = PlantState::default();
         let [_, _, psi] = state.pose();
         let nu = state.velocity();

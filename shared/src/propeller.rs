@@ -22,7 +22,12 @@ pub const KA_MAX_J: f64 = 1.0;
 
 #[derive(Debug, Clone)]
 pub enum Characteristic {
-    FourQuadrant { at: Vec<f64>, bt: Vec<f64>, aq: Vec<f64>, bq: Vec<f64> },
+    FourQuadrant {
+        at: Vec<f64>,
+        bt: Vec<f64>,
+        aq: Vec<f64>,
+        bq: Vec<f64>,
+    },
     /// Polynomial coefficients in powers of J (index = power), P/D already applied.
     FirstQuadrant { kt: Vec<f64>, kq: Vec<f64> },
 }
@@ -58,7 +63,7 @@ fn collapse(terms: &[PolynomialTerm], pd: f64) -> Vec<f64> {
 }
 
 fn horner(coefficients: &[f64], x: f64) -> f64 {
-    coefficients.iter().rev().fold(0.0, |acc, &c| acc.mul_add(x, c))
+    coefficients.iter().rev().fold(0.0, |acc, &c| acc * x + c)
 }
 
 /// Ka 4-70 / 19A regression at (P/D, J): (K_T total, K_T nozzle share, K_Q).
@@ -69,7 +74,11 @@ pub fn ka_coefficients(pd: f64, j: f64) -> (f64, f64, f64) {
             .map(|t| t.coef * pd.powi(t.pd_exponent) * j.powi(t.j_exponent))
             .sum::<f64>()
     };
-    (eval(&KA4_70_19A.kt_total), eval(&KA4_70_19A.kt_nozzle), eval(&KA4_70_19A.kq))
+    (
+        eval(&KA4_70_19A.kt_total),
+        eval(&KA4_70_19A.kt_nozzle),
+        eval(&KA4_70_19A.kq),
+    )
 }
 
 /// Four-quadrant C_T*(beta), C_Q*(beta) from (sin beta, cos beta); cos(k beta) and sin(k beta)
@@ -114,7 +123,10 @@ pub fn open_water(c: &Characteristic, rho: f64, diameter: f64, n: f64, va: f64) 
             let sign = n.signum();
             let j = (sign * va / (n.abs() * diameter)).clamp(0.0, KA_MAX_J);
             let n2d4 = n * n * diameter.powi(4);
-            (sign * rho * horner(kt, j) * n2d4, sign * rho * horner(kq, j) * n2d4 * diameter)
+            (
+                sign * rho * horner(kt, j) * n2d4,
+                sign * rho * horner(kq, j) * n2d4 * diameter,
+            )
         }
     }
 }

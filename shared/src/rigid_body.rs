@@ -37,7 +37,12 @@ impl RigidBody {
             hull.izz + a.yaw,
         );
         let inverse_mass_matrix = mass_matrix.try_inverse()?;
-        Some(RigidBody { mass: m, x_g: hull.x_g, mass_matrix, inverse_mass_matrix })
+        Some(RigidBody {
+            mass: m,
+            x_g: hull.x_g,
+            mass_matrix,
+            inverse_mass_matrix,
+        })
     }
 
     /// Rigid-body Coriolis and centripetal terms of eq. (1) as forces on the right-hand side:
@@ -45,7 +50,11 @@ impl RigidBody {
     pub fn coriolis(&self, nu: [f64; 3]) -> [f64; 3] {
         let [u, v, r] = nu;
         let m = self.mass;
-        [m * (v * r + self.x_g * r * r), -m * u * r, -m * self.x_g * u * r]
+        [
+            m * (v * r + self.x_g * r * r),
+            -m * u * r,
+            -m * self.x_g * u * r,
+        ]
     }
 
     /// Body accelerations (u_dot, v_dot, r_dot) for the total right-hand-side force.

@@ -22,7 +22,11 @@ pub struct ShaftLine {
 
 impl ShaftLine {
     pub fn new(thruster: &Thruster) -> ShaftLine {
-        let Transmission { eta_idle, eta_max, max_speed } = thruster.transmission;
+        let Transmission {
+            eta_idle,
+            eta_max,
+            max_speed,
+        } = thruster.transmission;
         ShaftLine {
             inertia: thruster.motor.inertia,
             gear_ratio: thruster.gear_ratio,
@@ -37,7 +41,7 @@ impl ShaftLine {
     /// eta = eta_idle + (eta_max - eta_idle) log10(1 + 9 |n_e| / n_max).
     pub fn efficiency(&self, omega: f64) -> f64 {
         let x = (omega.abs() / self.max_speed).min(1.0);
-        self.eta_idle + (self.eta_max - self.eta_idle) * (9.0f64.mul_add(x, 1.0)).ln() / LN_10
+        self.eta_idle + (self.eta_max - self.eta_idle) * (1.0 + 9.0 * x).ln() / LN_10
     }
 
     /// Motor shaft acceleration of eq. (4), rad/s^2, for the motor torque Q_DC (N m), the motor

@@ -53,7 +53,7 @@ impl Checker {
 
     /// Runs `f` with the path extended by `field` (e.g. `hull` or `thrusters[1]`).
     pub fn at(&mut self, field: &str, f: impl FnOnce(&mut Checker)) {
-        let saved = std::mem::replace(&mut self.prefix, String::new());
+        let saved = std::mem::take(&mut self.prefix);
         self.prefix = if saved.is_empty() {
             field.to_string()
         } else if field.starts_with('[') {
@@ -67,7 +67,10 @@ impl Checker {
 
     pub fn fail(&mut self, field: &str, reason: impl Into<String>) {
         let field = self.path(field);
-        self.errors.push(FieldError { field, reason: reason.into() });
+        self.errors.push(FieldError {
+            field,
+            reason: reason.into(),
+        });
     }
 
     /// Finite; returns whether it was, so range checks can be skipped for NaN.
@@ -115,12 +118,20 @@ mod tests {
     #[test]
     fn paths_name_nested_fields() {
         let mut c = Checker::new();
-        c.at("thrusters", |c| c.at("[1]", |c| c.positive("diameter", -0.05)));
+        c.at("thrusters", |c| {
+            c.at("[1]", |c| c.positive("diameter", -0.05))
+        });
         c.at("hull", |c| {
             c.finite("mass", f64::NAN);
         });
         let e = c.finish().unwrap_err();
-        assert_eq!(e.0[0].to_string(), "thrusters[1].diameter: must be > 0, got -0.05");
-        assert_eq!(e.0[1].to_string(), "hull.mass: must be a finite number, got NaN");
+        assert_eq!(
+            e.0[0].to_string(),
+            "thrusters[1].diameter: must be > 0, got -0.05"
+        );
+        assert_eq!(
+            e.0[1].to_string(),
+            "hull.mass: must be a finite number, got NaN"
+        );
     }
 }

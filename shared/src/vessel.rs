@@ -291,7 +291,11 @@ impl Vessel {
         let de = &mut serde_json::Deserializer::from_str(text);
         let vessel: Vessel = serde_path_to_error::deserialize(de).map_err(|e| {
             let path = e.path().to_string();
-            VesselError::Parse(if path == "." { e.inner().to_string() } else { format!("{path}: {}", e.inner()) })
+            VesselError::Parse(if path == "." {
+                e.inner().to_string()
+            } else {
+                format!("{path}: {}", e.inner())
+            })
         })?;
         vessel.validate()?;
         Ok(vessel)
@@ -312,7 +316,11 @@ impl Vessel {
                 .fold(0.0, f64::max)
         };
         let azimuth = largest(true);
-        if azimuth > 0.0 { azimuth } else { largest(false) }
+        if azimuth > 0.0 {
+            azimuth
+        } else {
+            largest(false)
+        }
     }
 
     /// Every value finite and in its physical range; errors name the field.
@@ -330,7 +338,12 @@ impl Vessel {
         c.at("wind", |c| {
             c.non_negative("frontal_area", self.wind.frontal_area);
             c.non_negative("lateral_area", self.wind.lateral_area);
-            c.within("x_lateral", self.wind.x_lateral, -self.hull.loa, self.hull.loa);
+            c.within(
+                "x_lateral",
+                self.wind.x_lateral,
+                -self.hull.loa,
+                self.hull.loa,
+            );
         });
         c.at("current", |c| {
             if let Some(a) = self.current.frontal_area {
@@ -352,7 +365,10 @@ impl Vessel {
         if self.thrusters.len() > MAX_THRUSTERS {
             c.fail(
                 "thrusters",
-                format!("at most {MAX_THRUSTERS} thrusters, got {}", self.thrusters.len()),
+                format!(
+                    "at most {MAX_THRUSTERS} thrusters, got {}",
+                    self.thrusters.len()
+                ),
             );
         }
         for (i, t) in self.thrusters.iter().enumerate() {
@@ -360,7 +376,10 @@ impl Vessel {
                 c.at(&format!("[{i}]"), |c| t.check(c, self.hull.loa));
             });
             if self.thrusters[..i].iter().any(|o| o.name == t.name) {
-                c.fail(&format!("thrusters[{i}].name"), format!("'{}' is used twice", t.name));
+                c.fail(
+                    &format!("thrusters[{i}].name"),
+                    format!("'{}' is used twice", t.name),
+                );
             }
         }
         if !crate::allocation::is_fully_actuated(self) {
@@ -385,7 +404,10 @@ impl Hull {
             c.positive(name, v);
         }
         if self.lpp > self.loa {
-            c.fail("lpp", format!("must not exceed loa ({}), got {}", self.loa, self.lpp));
+            c.fail(
+                "lpp",
+                format!("must not exceed loa ({}), got {}", self.loa, self.lpp),
+            );
         }
         c.within("x_g", self.x_g, -self.lpp / 2.0, self.lpp / 2.0);
         c.at("added_mass", |c| {
@@ -418,7 +440,10 @@ impl Hull {
 impl CrossFlow {
     fn check(&self, c: &mut Checker) {
         if !(1..=1000).contains(&self.strips) {
-            c.fail("strips", format!("must be between 1 and 1000, got {}", self.strips));
+            c.fail(
+                "strips",
+                format!("must be between 1 and 1000, got {}", self.strips),
+            );
         }
         if let Some(cd) = self.cd {
             c.positive("cd", cd);
@@ -435,7 +460,10 @@ impl CrossFlow {
                 });
             });
             if i > 0 && s.x <= self.sections[i - 1].x {
-                c.fail(&format!("sections[{i}].x"), "sections must be in increasing x");
+                c.fail(
+                    &format!("sections[{i}].x"),
+                    "sections must be in increasing x",
+                );
             }
         }
     }
@@ -456,22 +484,38 @@ impl Thruster {
             },
             PropellerTable::B4_70 => {
                 if self.propeller.pitch_ratio.is_some() {
-                    c.fail("pitch_ratio", "the b4-70 table is for P/D about 1.0 only; remove it");
+                    c.fail(
+                        "pitch_ratio",
+                        "the b4-70 table is for P/D about 1.0 only; remove it",
+                    );
                 }
             }
         });
-        if c.finite("wake_fraction", self.wake_fraction) && !(0.0..1.0).contains(&self.wake_fraction)
+        if c.finite("wake_fraction", self.wake_fraction)
+            && !(0.0..1.0).contains(&self.wake_fraction)
         {
-            c.fail("wake_fraction", format!("must be in [0, 1), got {}", self.wake_fraction));
+            c.fail(
+                "wake_fraction",
+                format!("must be in [0, 1), got {}", self.wake_fraction),
+            );
         }
-        c.within("relative_rotative_efficiency", self.relative_rotative_efficiency, 0.5, 1.5);
+        c.within(
+            "relative_rotative_efficiency",
+            self.relative_rotative_efficiency,
+            0.5,
+            1.5,
+        );
         c.positive("gear_ratio", self.gear_ratio);
         c.positive("max_thrust", self.max_thrust);
         c.positive("allocation_weight", self.allocation_weight);
         match (self.kind, self.slew_rate_deg_s) {
             (ThrusterKind::Azimuth, Some(rate)) => c.positive("slew_rate_deg_s", rate),
-            (ThrusterKind::Azimuth, None) => c.fail("slew_rate_deg_s", "is required for an azimuth thruster"),
-            (ThrusterKind::Tunnel, Some(_)) => c.fail("slew_rate_deg_s", "applies to azimuth thrusters only"),
+            (ThrusterKind::Azimuth, None) => {
+                c.fail("slew_rate_deg_s", "is required for an azimuth thruster")
+            }
+            (ThrusterKind::Tunnel, Some(_)) => {
+                c.fail("slew_rate_deg_s", "applies to azimuth thrusters only")
+            }
             (ThrusterKind::Tunnel, None) => {}
         }
         if let Some(loss) = &self.tunnel_loss {
@@ -500,7 +544,13 @@ impl Thruster {
             c.within("eta_idle", t.eta_idle, 0.01, 1.0);
             c.within("eta_max", t.eta_max, 0.01, 1.0);
             if t.eta_idle > t.eta_max {
-                c.fail("eta_idle", format!("must not exceed eta_max ({}), got {}", t.eta_max, t.eta_idle));
+                c.fail(
+                    "eta_idle",
+                    format!(
+                        "must not exceed eta_max ({}), got {}",
+                        t.eta_max, t.eta_idle
+                    ),
+                );
             }
             c.positive("max_speed", t.max_speed);
         });
@@ -516,7 +566,11 @@ mod tests {
         let v = Vessel::builtin("tug-model").unwrap();
         assert_eq!(v.hull.loa, 0.97);
         assert_eq!(v.hull.beam, 0.30);
-        let azimuths = v.thrusters.iter().filter(|t| t.kind == ThrusterKind::Azimuth).count();
+        let azimuths = v
+            .thrusters
+            .iter()
+            .filter(|t| t.kind == ThrusterKind::Azimuth)
+            .count();
         assert_eq!(azimuths, 2);
         assert_eq!(v.thrusters.len(), 3);
     }

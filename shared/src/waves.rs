@@ -46,7 +46,12 @@ mod tests {
 
     #[test]
     fn short_waves_reflect_long_waves_pass() {
-        let m = WaveModel { rho_water: 1000.0, lpp: 0.9, beam: 0.3, draft: 0.085 };
+        let m = WaveModel {
+            rho_water: 1000.0,
+            lpp: 0.9,
+            beam: 0.3,
+            draft: 0.085,
+        };
         assert!(reflected_fraction(&m, 0.3) > 0.99);
         assert!(reflected_fraction(&m, 10.0) < 0.01);
         let beam_sea = wave_drift_load(&m, 0.05, 0.5, 90f64.to_radians().sin_cos());

@@ -36,7 +36,7 @@ pub fn relative_wind(speed: f64, from: f64, psi: f64, u: f64, v: f64) -> (f64, (
     // velocity of the air relative to the hull, body frame; it blows toward -(c, s)
     let ax = -speed * c - u;
     let ay = -speed * s - v;
-    let apparent = ax.hypot(ay);
+    let apparent = (ax * ax + ay * ay).sqrt();
     if apparent == 0.0 {
         return (0.0, (0.0, 1.0));
     }
@@ -55,7 +55,13 @@ mod tests {
     use super::*;
 
     fn tug() -> WindModel {
-        WindModel { rho_air: 1.225, frontal_area: 0.05, lateral_area: 0.1, x_lateral: 0.02, lpp: 0.9 }
+        WindModel {
+            rho_air: 1.225,
+            frontal_area: 0.05,
+            lateral_area: 0.1,
+            x_lateral: 0.02,
+            lpp: 0.9,
+        }
     }
 
     #[test]

@@ -17,7 +17,11 @@ fn demands(vessel: &Vessel, fraction: f64, count: usize, seed: u64) -> Vec<[f64;
     let arm = 0.4;
     (0..count)
         .map(|_| {
-            let d = [rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0), arm * rng.random_range(-1.0..1.0)];
+            let d = [
+                rng.random_range(-1.0..1.0),
+                rng.random_range(-1.0..1.0),
+                arm * rng.random_range(-1.0..1.0),
+            ];
             let scale = max_load_scale(&actuators(vessel), d).unwrap().unwrap();
             d.map(|c| c * scale * fraction)
         })
@@ -26,13 +30,24 @@ fn demands(vessel: &Vessel, fraction: f64, count: usize, seed: u64) -> Vec<[f64;
 
 fn assert_meets(a: &Allocation, tau: [f64; 3], tolerance: f64) {
     for k in 0..3 {
-        assert!((a.delivered[k] - tau[k]).abs() <= tolerance, "{:?} vs {tau:?} ({:?})", a.delivered, a.method);
+        assert!(
+            (a.delivered[k] - tau[k]).abs() <= tolerance,
+            "{:?} vs {tau:?} ({:?})",
+            a.delivered,
+            a.method
+        );
     }
 }
 
 fn assert_within_bounds(vessel: &Vessel, a: &Allocation) {
     for (t, s) in vessel.thrusters.iter().zip(&a.thrusters) {
-        assert!(s.thrust.abs() <= t.max_thrust * (1.0 + 1e-9), "{}: {} > {}", t.name, s.thrust, t.max_thrust);
+        assert!(
+            s.thrust.abs() <= t.max_thrust * (1.0 + 1e-9),
+            "{}: {} > {}",
+            t.name,
+            s.thrust,
+            t.max_thrust
+        );
     }
 }
 
@@ -66,19 +81,36 @@ fn closed_form_and_cone_program_agree_to_1e_8() {
         let cone = allocator.allocate_cone(tau).unwrap();
         assert_eq!(cone.method, Method::Cone);
         for (f, c) in fast.thrusters.iter().zip(&cone.thrusters) {
-            assert!((f.fx - c.fx).abs() < 1e-8 && (f.fy - c.fy).abs() < 1e-8, "{f:?} vs {c:?}");
+            assert!(
+                (f.fx - c.fx).abs() < 1e-8 && (f.fy - c.fy).abs() < 1e-8,
+                "{f:?} vs {c:?}"
+            );
         }
         assert!((fast.objective - cone.objective).abs() < 1e-8);
         compared += 1;
     }
-    assert!(compared > 50, "only {compared} demands took the closed form");
+    assert!(
+        compared > 50,
+        "only {compared} demands took the closed form"
+    );
 }
 
 /// Random feasible allocations of a demand: port azimuth force drawn in its disc, the other
 /// three force variables solved from B f = tau, kept when within their bounds.
 fn random_feasible_objectives(vessel: &Vessel, tau: [f64; 3], count: usize) -> Vec<f64> {
-    let [port, stbd, bow] = [&vessel.thrusters[0], &vessel.thrusters[1], &vessel.thrusters[2]];
-    assert_eq!((port.kind, stbd.kind, bow.kind), (ThrusterKind::Azimuth, ThrusterKind::Azimuth, ThrusterKind::Tunnel));
+    let [port, stbd, bow] = [
+        &vessel.thrusters[0],
+        &vessel.thrusters[1],
+        &vessel.thrusters[2],
+    ];
+    assert_eq!(
+        (port.kind, stbd.kind, bow.kind),
+        (
+            ThrusterKind::Azimuth,
+            ThrusterKind::Azimuth,
+            ThrusterKind::Tunnel
+        )
+    );
     let reference = vessel.reference_thrust();
     // unknowns (X_s, Y_s, T_b)
     let m = Matrix3::new(1.0, 0.0, 0.0, 0.0, 1.0, 1.0, -stbd.y, stbd.x, bow.x);
@@ -88,13 +120,22 @@ fn random_feasible_objectives(vessel: &Vessel, tau: [f64; 3], count: usize) -> V
     let mut tries = 0;
     while found.len() < count && tries < 1_000_000 {
         tries += 1;
-        let (r, a) = (port.max_thrust * rng.random::<f64>().sqrt(), rng.random_range(0.0..std::f64::consts::TAU));
+        let (r, a) = (
+            port.max_thrust * rng.random::<f64>().sqrt(),
+            rng.random_range(0.0..std::f64::consts::TAU),
+        );
         let (xp, yp) = (r * a.cos(), r * a.sin());
-        let rest = Vector3::new(tau[0] - xp, tau[1] - yp, tau[2] - (port.x * yp - port.y * xp));
+        let rest = Vector3::new(
+            tau[0] - xp,
+            tau[1] - yp,
+            tau[2] - (port.x * yp - port.y * xp),
+        );
         let f = inv * rest;
         let ts = f[0].hypot(f[1]);
         if ts <= stbd.max_thrust && f[2].abs() <= bow.max_thrust {
-            found.push(((r / reference).powi(2) + (ts / reference).powi(2) + (f[2] / reference).powi(2)) as f64);
+            found.push(
+                (r / reference).powi(2) + (ts / reference).powi(2) + (f[2] / reference).powi(2),
+            );
         }
     }
     found
@@ -107,9 +148,19 @@ fn cone_optimum_is_no_worse_than_10000_random_feasible_allocations() {
     for tau in demands(&vessel, 0.8, 6, 3) {
         let best = allocator.allocate(tau).unwrap();
         let samples = random_feasible_objectives(&vessel, tau, 10_000);
-        assert_eq!(samples.len(), 10_000, "found only {} feasible samples", samples.len());
+        assert_eq!(
+            samples.len(),
+            10_000,
+            "found only {} feasible samples",
+            samples.len()
+        );
         let min = samples.iter().copied().fold(f64::INFINITY, f64::min);
-        assert!(best.objective <= min + 1e-9, "{:?}: optimum {} > sampled {min}", best.method, best.objective);
+        assert!(
+            best.objective <= min + 1e-9,
+            "{:?}: optimum {} > sampled {min}",
+            best.method,
+            best.objective
+        );
     }
 }
 
@@ -126,7 +177,10 @@ fn mirrored_demand_gives_the_mirrored_allocation() {
             let (mp, ms, mb) = (&m.thrusters[0], &m.thrusters[1], &m.thrusters[2]);
             let tol = 1e-9;
             for (x, y) in [(p, ms), (s, mp)] {
-                assert!((x.fx - y.fx).abs() < tol && (x.fy + y.fy).abs() < tol, "{x:?} vs {y:?}");
+                assert!(
+                    (x.fx - y.fx).abs() < tol && (x.fy + y.fy).abs() < tol,
+                    "{x:?} vs {y:?}"
+                );
             }
             assert!((b.thrust + mb.thrust).abs() < tol);
         }

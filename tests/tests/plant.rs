@@ -16,9 +16,17 @@ fn kinetic_energy(plant: &Plant, s: &PlantState) -> f64 {
 fn with_nothing_acting_the_vessel_stays_exactly_at_rest() {
     let plant = Plant::new(&tug()).unwrap();
     let start = PlantState::default();
-    let end = run_open_loop(&plant, start, &ActuatorInputs::default(), EnvironmentAt::calm(), 0.01, 60.0, |_, s| {
-        assert_eq!(*s, start);
-    });
+    let end = run_open_loop(
+        &plant,
+        start,
+        &ActuatorInputs::default(),
+        EnvironmentAt::calm(),
+        0.01,
+        60.0,
+        |_, s| {
+            assert_eq!(*s, start);
+        },
+    );
     assert_eq!(end, start);
 }
 
@@ -29,17 +37,31 @@ fn coasting_without_thrust_loses_kinetic_energy_monotonically() {
     start.set_velocity([0.3, 0.1, 0.2]);
     let mut last = kinetic_energy(&plant, &start);
     let first = last;
-    run_open_loop(&plant, start, &ActuatorInputs::default(), EnvironmentAt::calm(), 0.01, 60.0, |t, s| {
-        let e = kinetic_energy(&plant, s);
-        assert!(e < last, "energy rose at t = {t}: {e} >= {last}");
-        last = e;
-    });
+    run_open_loop(
+        &plant,
+        start,
+        &ActuatorInputs::default(),
+        EnvironmentAt::calm(),
+        0.01,
+        60.0,
+        |t, s| {
+            let e = kinetic_energy(&plant, s);
+            assert!(e < last, "energy rose at t = {t}: {e} >= {last}");
+            last = e;
+        },
+    );
     assert!(last < 0.01 * first, "after 60 s {last} of {first} J remain");
 }
 
 #[test]
 fn dc_motor_reaches_its_closed_form_steady_state() {
-    let motor = DcMotor::new(&DcMotorSpec { resistance: 1.5, inductance: 6e-4, ke: 0.02, inertia: 2e-5, voltage_limit: 4.8 });
+    let motor = DcMotor::new(&DcMotorSpec {
+        resistance: 1.5,
+        inductance: 6e-4,
+        ke: 0.02,
+        inertia: 2e-5,
+        voltage_limit: 4.8,
+    });
     let damping = 1e-5; // viscous load, N m s/rad
     let (i_ss, w_ss) = motor.steady_state_viscous(4.0, damping);
     // explicit integration with a step far below L/R
@@ -69,7 +91,13 @@ fn bollard_steady_state_satisfies_eq_2_to_6() {
     let mut state = start;
     let integrator = dpcap_shared::Integrator::new(&plant, 0.01);
     for n in 0..500 {
-        state = integrator.step(&plant, &state, &inputs, |_| EnvironmentAt::calm(), n as f64 * 0.01);
+        state = integrator.step(
+            &plant,
+            &state,
+            &inputs,
+            |_| EnvironmentAt::calm(),
+            n as f64 * 0.01,
+        );
     }
     assert!(state.velocity().iter().all(|v| v.abs() < 1e-9));
     let (_, outputs) = plant.thruster_forces(&state);
@@ -78,11 +106,19 @@ fn bollard_steady_state_satisfies_eq_2_to_6() {
         let v = inputs.voltage[k];
         // eq. (2) at rest: V = R i + Ke n_e
         let electrical = v - t.motor.resistance * i - t.motor.ke * w;
-        assert!(electrical.abs() < 1e-9 * v.abs(), "{}: {electrical}", t.name);
+        assert!(
+            electrical.abs() < 1e-9 * v.abs(),
+            "{}: {electrical}",
+            t.name
+        );
         // eq. (4)-(6) at rest: Ke i eta(n) = Q_O / (eta_R gear)
         let delivered = t.motor.torque(i) * t.shaft.efficiency(w);
         let load = outputs[k].torque / t.shaft.eta_r / t.shaft.gear_ratio;
-        assert!((delivered - load).abs() < 1e-9 * load.abs(), "{}: {delivered} vs {load}", t.name);
+        assert!(
+            (delivered - load).abs() < 1e-9 * load.abs(),
+            "{}: {delivered} vs {load}",
+            t.name
+        );
         assert_eq!(outputs[k].thrust.signum(), v.signum());
     }
 }
@@ -107,16 +143,25 @@ fn halving_the_step_changes_a_60_s_open_loop_response_by_less_than_0_1_percent()
     let finer = open_loop_response(0.005);
     let [x, y, psi] = fine.pose();
     let travel = x.hypot(y);
-    assert!(travel > 1.0 && psi.abs() > 0.5, "the manoeuvre moves the boat: {travel} m, {psi} rad");
+    assert!(
+        travel > 1.0 && psi.abs() > 0.5,
+        "the manoeuvre moves the boat: {travel} m, {psi} rad"
+    );
     for (a, b) in [(coarse, fine), (fine, finer)] {
         let position = (a.pose()[0] - b.pose()[0]).hypot(a.pose()[1] - b.pose()[1]);
-        assert!(position / travel < 1e-3, "position differs by {position} m of {travel} m");
+        assert!(
+            position / travel < 1e-3,
+            "position differs by {position} m of {travel} m"
+        );
         assert!((a.pose()[2] - b.pose()[2]).abs() / psi.abs() < 1e-3);
         for k in 0..3 {
             let (wa, wb) = (a.motor_speed(k), b.motor_speed(k));
             assert!((wa - wb).abs() / wb.abs() < 1e-3, "motor {k}: {wa} vs {wb}");
             let (ia, ib) = (a.current(k), b.current(k));
-            assert!((ia - ib).abs() / ib.abs() < 1e-3, "current {k}: {ia} vs {ib}");
+            assert!(
+                (ia - ib).abs() / ib.abs() < 1e-3,
+                "current {k}: {ia} vs {ib}"
+            );
         }
     }
 }

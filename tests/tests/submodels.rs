@@ -14,16 +14,34 @@ const CHECK_VALUES: &str = include_str!("../../shared/data/ka4-70-19a-check-valu
 fn ka4_70_polynomial_matches_the_published_check_values() {
     let mut rows = 0;
     for line in CHECK_VALUES.lines().filter(|l| !l.starts_with('#')).skip(1) {
-        let f: Vec<f64> = line.split(',').map(|x| x.trim().parse().unwrap_or(f64::NAN)).collect();
+        let f: Vec<f64> = line
+            .split(',')
+            .map(|x| x.trim().parse().unwrap_or(f64::NAN))
+            .collect();
         let (pd, j) = (f[0], f[1]);
         let (kt, kt_nozzle, kq) = ka_coefficients(pd, j);
         // the table is printed to 4 decimals (5 for KQ)
-        assert!((kt - f[2]).abs() <= 0.5e-4 + 1e-12, "KT at P/D {pd} J {j}: {kt} vs {}", f[2]);
-        assert!((kt_nozzle - f[3]).abs() <= 0.5e-4 + 1e-12, "KT nozzle at {pd} {j}: {kt_nozzle}");
-        assert!((kq - f[4]).abs() <= 0.5e-5 + 1e-12, "KQ at {pd} {j}: {kq} vs {}", f[4]);
+        assert!(
+            (kt - f[2]).abs() <= 0.5e-4 + 1e-12,
+            "KT at P/D {pd} J {j}: {kt} vs {}",
+            f[2]
+        );
+        assert!(
+            (kt_nozzle - f[3]).abs() <= 0.5e-4 + 1e-12,
+            "KT nozzle at {pd} {j}: {kt_nozzle}"
+        );
+        assert!(
+            (kq - f[4]).abs() <= 0.5e-5 + 1e-12,
+            "KQ at {pd} {j}: {kq} vs {}",
+            f[4]
+        );
         if f[5].is_finite() && j > 0.0 {
             let eta0 = j / (2.0 * PI) * kt / kq;
-            assert!((eta0 - f[5]).abs() <= 0.5e-3 + 1e-9, "eta0 at {pd} {j}: {eta0} vs {}", f[5]);
+            assert!(
+                (eta0 - f[5]).abs() <= 0.5e-3 + 1e-9,
+                "eta0 at {pd} {j}: {eta0} vs {}",
+                f[5]
+            );
         }
         rows += 1;
     }
@@ -32,7 +50,10 @@ fn ka4_70_polynomial_matches_the_published_check_values() {
 
 #[test]
 fn ka_polynomial_thrust_follows_kt_n2_d4_and_mirrors_in_reverse() {
-    let c = Characteristic::new(&PropellerSpec { table: PropellerTable::Ka4_70Nozzle19A, pitch_ratio: Some(1.0) });
+    let c = Characteristic::new(&PropellerSpec {
+        table: PropellerTable::Ka4_70Nozzle19A,
+        pitch_ratio: Some(1.0),
+    });
     let (rho, d, n) = (1000.0, 0.045, 20.0);
     let (kt, _, kq) = ka_coefficients(1.0, 0.3);
     let (t, q) = open_water(&c, rho, d, n, 0.3 * n * d);
@@ -50,14 +71,23 @@ fn b4_70_four_quadrant_series_gives_the_bollard_and_reverse_values() {
     assert!((ct * scale - 0.445).abs() < 0.5e-3, "KT0 {}", ct * scale);
     assert!((cq * scale - 0.0666).abs() < 0.5e-4, "KQ0 {}", cq * scale);
     let (ct, _) = fourier_coefficients(&b.at, &b.bt, &b.aq, &b.bq, (PI.sin(), PI.cos()));
-    assert!((ct * scale - -0.347).abs() < 0.5e-3, "KT at 180 deg {}", ct * scale);
+    assert!(
+        (ct * scale - -0.347).abs() < 0.5e-3,
+        "KT at 180 deg {}",
+        ct * scale
+    );
     // the angle-addition recurrence equals the direct series
     let beta: f64 = 0.7;
-    let direct: f64 = (0..21).map(|k| b.at[k] * (k as f64 * beta).cos() + b.bt[k] * (k as f64 * beta).sin()).sum();
+    let direct: f64 = (0..21)
+        .map(|k| b.at[k] * (k as f64 * beta).cos() + b.bt[k] * (k as f64 * beta).sin())
+        .sum();
     let (ct, _) = fourier_coefficients(&b.at, &b.bt, &b.aq, &b.bq, beta.sin_cos());
     assert!((ct - direct).abs() < 1e-14);
     // eq. (9) at bollard equals rho KT0 n^2 D^4
-    let c = Characteristic::new(&PropellerSpec { table: PropellerTable::B4_70, pitch_ratio: None });
+    let c = Characteristic::new(&PropellerSpec {
+        table: PropellerTable::B4_70,
+        pitch_ratio: None,
+    });
     let (t, _) = open_water(&c, 1000.0, 0.1, 10.0, 0.0);
     let (ct0, _) = fourier_coefficients(&b.at, &b.bt, &b.aq, &b.bq, (0.0, 1.0));
     assert!((t - 1000.0 * ct0 * scale * 100.0 * 1e-4).abs() < 1e-10);
@@ -69,15 +99,30 @@ fn tug_wind_loads_at_0_90_180_deg_match_hand_calculation() {
     let plant = Plant::new(&v).unwrap();
     let speed = dpcap_shared::units::knots_to_mps(10.0);
     let q = 0.5 * v.densities.air * speed * speed;
-    let (af, al, xl, lpp) = (v.wind.frontal_area, v.wind.lateral_area, v.wind.x_lateral, v.hull.lpp);
-    let load = |deg: f64| plant.environment_load(&EnvironmentAt::wind(speed, f64::to_radians(deg)), 0.0, [0.0; 3]);
+    let (af, al, xl, lpp) = (
+        v.wind.frontal_area,
+        v.wind.lateral_area,
+        v.wind.x_lateral,
+        v.hull.lpp,
+    );
+    let load = |deg: f64| {
+        plant.environment_load(
+            &EnvironmentAt::wind(speed, f64::to_radians(deg)),
+            0.0,
+            [0.0; 3],
+        )
+    };
     let head = load(0.0);
     let expected_head = [-0.7 * q * af, 0.0, 0.0];
     let beam = load(90.0);
     let expected_beam = [0.0, -0.9 * q * al, -0.9 * q * al * xl];
     let stern = load(180.0);
     let expected_stern = [0.7 * q * af, 0.0, 0.0];
-    for (got, want) in [(head, expected_head), (beam, expected_beam), (stern, expected_stern)] {
+    for (got, want) in [
+        (head, expected_head),
+        (beam, expected_beam),
+        (stern, expected_stern),
+    ] {
         for k in 0..3 {
             assert!((got[k] - want[k]).abs() < 1e-12, "{got:?} vs {want:?}");
         }
@@ -99,7 +144,8 @@ fn crossflow_drag_of_a_constant_section_equals_the_analytic_integral() {
     let w = |x: f64| vv + x * r;
     // int |w| w dx = |w| w^2 / (3 r); int x |w| w dx = (|w| w^3 / 4 - v |w| w^2 / 3) / r^2
     let iy = (w(half).abs() * w(half).powi(2) - w(-half).abs() * w(-half).powi(2)) / (3.0 * r);
-    let f2 = |x: f64| (w(x).abs() * w(x).powi(3) / 4.0 - vv * w(x).abs() * w(x).powi(2) / 3.0) / (r * r);
+    let f2 =
+        |x: f64| (w(x).abs() * w(x).powi(3) / 4.0 - vv * w(x).abs() * w(x).powi(2) / 3.0) / (r * r);
     let inn = f2(half) - f2(-half);
     let k = -0.5 * v.densities.water * v.hull.draft * 0.7;
     assert!((y - k * iy).abs() < 1e-14 * (k * iy).abs().max(1e-3));

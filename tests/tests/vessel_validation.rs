@@ -14,7 +14,10 @@ fn errors_of(v: &Vessel) -> Vec<String> {
 fn negative_diameter_is_named_with_its_index() {
     let mut v = tug();
     v.thrusters[1].diameter = -0.05;
-    assert_eq!(errors_of(&v), vec!["thrusters[1].diameter: must be > 0, got -0.05"]);
+    assert_eq!(
+        errors_of(&v),
+        vec!["thrusters[1].diameter: must be > 0, got -0.05"]
+    );
 }
 
 #[test]
@@ -23,14 +26,22 @@ fn nan_and_infinite_values_are_rejected() {
     v.hull.mass = f64::NAN;
     v.thrusters[0].motor.inductance = f64::INFINITY;
     let e = errors_of(&v);
-    assert!(e.contains(&"hull.mass: must be a finite number, got NaN".to_string()), "{e:?}");
-    assert!(e.contains(&"thrusters[0].motor.inductance: must be a finite number, got inf".to_string()), "{e:?}");
+    assert!(
+        e.contains(&"hull.mass: must be a finite number, got NaN".to_string()),
+        "{e:?}"
+    );
+    assert!(
+        e.contains(&"thrusters[0].motor.inductance: must be a finite number, got inf".to_string()),
+        "{e:?}"
+    );
     // JSON has no NaN: a null where a number belongs is a parse error naming the field
     let json = serde_json::to_string(&v).unwrap();
     let err = Vessel::from_json_str(&json).unwrap_err().to_string();
     assert!(err.starts_with("hull.mass: invalid type: null"), "{err}");
     // the TOML reader accepts nan literals; validation still catches them
-    let text = Vessel::builtin_source("tug-model").unwrap().replace("mass = 11.9", "mass = nan");
+    let text = Vessel::builtin_source("tug-model")
+        .unwrap()
+        .replace("mass = 11.9", "mass = nan");
     let err = Vessel::from_toml_str(&text).unwrap_err().to_string();
     assert!(err.contains("hull.mass: must be a finite number"), "{err}");
 }
@@ -39,7 +50,10 @@ fn nan_and_infinite_values_are_rejected() {
 fn a_vessel_without_thrusters_is_rejected() {
     let mut v = tug();
     v.thrusters.clear();
-    assert_eq!(errors_of(&v), vec!["thrusters: must list at least one thruster"]);
+    assert_eq!(
+        errors_of(&v),
+        vec!["thrusters: must list at least one thruster"]
+    );
 }
 
 #[test]
@@ -47,7 +61,10 @@ fn an_underactuated_layout_is_rejected() {
     let mut v = tug();
     v.thrusters.truncate(1);
     let e = errors_of(&v);
-    assert!(e.iter().any(|m| m.starts_with("thrusters: cannot produce")), "{e:?}");
+    assert!(
+        e.iter().any(|m| m.starts_with("thrusters: cannot produce")),
+        "{e:?}"
+    );
 }
 
 #[test]
@@ -58,17 +75,31 @@ fn physical_ranges_are_checked() {
     v.hull.lpp = 1.2;
     v.thrusters[0].transmission.eta_idle = 0.99;
     let e = errors_of(&v).join("\n");
-    assert!(e.contains("thrusters[0].wake_fraction: must be in [0, 1), got 1.2"), "{e}");
-    assert!(e.contains("thrusters[2].slew_rate_deg_s: applies to azimuth thrusters only"), "{e}");
+    assert!(
+        e.contains("thrusters[0].wake_fraction: must be in [0, 1), got 1.2"),
+        "{e}"
+    );
+    assert!(
+        e.contains("thrusters[2].slew_rate_deg_s: applies to azimuth thrusters only"),
+        "{e}"
+    );
     assert!(e.contains("hull.lpp: must not exceed loa"), "{e}");
-    assert!(e.contains("thrusters[0].transmission.eta_idle: must not exceed eta_max"), "{e}");
+    assert!(
+        e.contains("thrusters[0].transmission.eta_idle: must not exceed eta_max"),
+        "{e}"
+    );
 }
 
 #[test]
 fn unknown_vessels_and_unknown_fields_are_named() {
     let e = Vessel::builtin("no-such-boat").unwrap_err().to_string();
-    assert!(e.contains("unknown vessel 'no-such-boat'") && e.contains("tug-model"), "{e}");
-    let text = Vessel::builtin_source("tug-model").unwrap().replace("froude_scale = 30.0", "froude_scale = 30.0\nspeed = 3");
+    assert!(
+        e.contains("unknown vessel 'no-such-boat'") && e.contains("tug-model"),
+        "{e}"
+    );
+    let text = Vessel::builtin_source("tug-model")
+        .unwrap()
+        .replace("froude_scale = 30.0", "froude_scale = 30.0\nspeed = 3");
     let e = Vessel::from_toml_str(&text).unwrap_err().to_string();
     assert!(e.contains("unknown field `speed`"), "{e}");
 }

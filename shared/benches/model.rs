@@ -1,0 +1,91 @@
+//! Criterion benches of the model's hot paths. `cargo bench -p dpcap-shared`.
+
+use std::f64::consts::FRAC_PI_2;
+use std::hint::black_box;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use dpcap_shared::allocation::{Method, actuators};
+use dpcap_shared::capability::max_load_scale;
+use dpcap_shared::{
+    ActuatorInputs, Allocator, EnvironmentAt, Integrator, Plant, PlantState, StaticOptions, Vessel,
+    static_polar,
+};
+
+fn moving_state() -> (PlantState, ActuatorInputs) {
+    let mut s = PlantState::default();
+    s.set_velocity([0.05, -0.02, 0.01]);
+    s.set_pose([0.1, -0.2, 0.3]);
+    for k in 0..3 {
+        s.set_motor(k, 0.05, 200.0);
+    }
+    s.set_azimuth(0, 0.4);
+    s.set_azimuth(1, -0.3);
+    s.set_azimuth(2, FRAC_PI_2);
+    let mut inputs = ActuatorInputs::default();
+    inputs.voltage[..3].copy_from_slice(&[4.0, 3.5, -2.0]);
+    inputs.azimuth_command[..2].copy_from_slice(&[0.6, -0.5]);
+    (s, inputs)
+}
+
+fn plant(c: &mut Criterion) {
+    let vessel = Vessel::builtin("tug-model").unwrap();
+    let plant = Plant::new(&vessel).unwrap();
+    let (state, inputs) = moving_state();
+    let env = EnvironmentAt::wind(4.0, 160f64.to_radians());
+    c.bench_function("derivative", |b| {
+        b.iter(|| plant.derivative(black_box(&state), &inputs, &env))
+    });
+    let integrator = Integrator::new(&plant, 0.02);
+    c.bench_function("integrator step", |b| {
+        b.iter(|| integrator.step(&plant, black_box(&state), &inputs, |_| env, 0.0))
+    });
+    c.bench_function("plant 600 s at dt 0.02 s", |b| {
+        b.iter(|| {
+            let mut s = state;
+            for n in 0..30_000 {
+                s = integrator.step(&plant, &s, &inputs, |_| env, n as f64 * 0.02);
+            }
+            s
+        })
+    });
+}
+
+fn allocation(c: &mut Criterion) {
+    let vessel = Vessel::builtin("tug-model").unwrap();
+    let mut allocator = Allocator::new(&vessel).unwrap();
+    let easy = [0.3, -0.2, 0.05];
+    assert_eq!(allocator.allocate(easy).unwrap().method, Method::ClosedForm);
+    c.bench_function("allocation closed form", |b| {
+        b.iter(|| allocator.allocate(black_box(easy)).unwrap())
+    });
+    // 97 % of the capability toward starboard bow: the bow thruster at its bound
+    let direction = [0.3, 1.0, 0.05];
+    let scale = max_load_scale(&actuators(&vessel), direction)
+        .unwrap()
+        .unwrap()
+        * 0.97;
+    let hard = direction.map(|c| c * scale);
+    assert_eq!(allocator.allocate(hard).unwrap().method, Method::Cone);
+    c.bench_function("allocation clarabel", |b| {
+        b.iter(|| allocator.allocate(black_box(hard)).unwrap())
+    });
+    let beyond = [1.5, 0.3, 0.1];
+    assert_eq!(
+        allocator.allocate(beyond).unwrap().method,
+        Method::ConeWithSlack
+    );
+    c.bench_function("allocation clarabel saturated", |b| {
+        b.iter(|| allocator.allocate(black_box(beyond)).unwrap())
+    });
+}
+
+fn capability(c: &mut Criterion) {
+    let vessel = Vessel::builtin("tug-model").unwrap();
+    let options = StaticOptions::default();
+    c.bench_function("static polar 36 directions", |b| {
+        b.iter(|| static_polar(&vessel, black_box(&options)).unwrap())
+    });
+}
+
+criterion_group!(benches, plant, allocation, capability);
+criterion_main!(benches);
