@@ -105,6 +105,10 @@ fn default_f_max() -> f64 {
     0.5
 }
 
+/// Sample spacing of the gust series the simulation interpolates, s; also where the peak for
+/// `peak_fraction` is measured.
+pub const PEAK_SPACING: f64 = 0.1;
+
 /// One realisation: v_g(t) = sum a_k cos(omega_k t + phi_k).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Gust {
@@ -134,7 +138,7 @@ impl Gust {
             gust.phases.push(TAU * rng.random::<f64>());
         }
         if let Some(fraction) = spec.peak_fraction {
-            let peak = gust.peak(duration);
+            let peak = gust.sampled(duration, PEAK_SPACING).peak();
             let scale = if peak > 0.0 {
                 fraction * mean / peak
             } else {
@@ -155,17 +159,60 @@ impl Gust {
             .sum()
     }
 
-    /// Largest |v_g| on a 0.1 s grid over [0, duration].
-    pub fn peak(&self, duration: f64) -> f64 {
-        let samples = (duration / 0.1).ceil().max(1.0) as usize;
-        (0..=samples)
-            .map(|i| self.speed(i as f64 * 0.1).abs())
-            .fold(0.0, f64::max)
+    /// The realisation sampled every `spacing` s over [0, duration], for evaluation by linear
+    /// interpolation in the simulation loop (a sum of cosines per stage would cost more than the
+    /// rest of the model). Samples come from rotating each component's phasor by a fixed step,
+    /// re-anchored exactly every 256 samples so rounding cannot drift.
+    pub fn sampled(&self, duration: f64, spacing: f64) -> GustSeries {
+        let count = (duration / spacing).ceil().max(1.0) as usize + 2;
+        let mut values = vec![0.0; count];
+        for ((&a, &w), &p) in self.amplitudes.iter().zip(&self.omegas).zip(&self.phases) {
+            let (step_sin, step_cos) = (w * spacing).sin_cos();
+            let (mut s, mut c) = (0.0, 0.0);
+            for (i, value) in values.iter_mut().enumerate() {
+                if i % 256 == 0 {
+                    (s, c) = (w * i as f64 * spacing + p).sin_cos();
+                }
+                *value += a * c;
+                (c, s) = (c * step_cos - s * step_sin, s * step_cos + c * step_sin);
+            }
+        }
+        GustSeries { spacing, values }
     }
 
     /// Standard deviation of the realisation, sqrt(sum a_k^2 / 2), m/s.
     pub fn standard_deviation(&self) -> f64 {
         (self.amplitudes.iter().map(|a| a * a).sum::<f64>() / 2.0).sqrt()
+    }
+}
+
+/// A gust realisation on a regular time grid.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GustSeries {
+    pub spacing: f64,
+    pub values: Vec<f64>,
+}
+
+impl GustSeries {
+    /// A series of no gusts.
+    pub fn calm() -> GustSeries {
+        GustSeries {
+            spacing: 1.0,
+            values: vec![0.0, 0.0],
+        }
+    }
+
+    /// v_g(t) by linear interpolation (held at the ends), m/s.
+    pub fn at(&self, t: f64) -> f64 {
+        let x = (t / self.spacing).max(0.0);
+        let i = (x as usize).min(self.values.len() - 2);
+        let f = (x - i as f64).min(1.0);
+        self.values[i] + f * (self.values[i + 1] - self.values[i])
+    }
+
+    /// Largest |v_g| over the samples.
+    pub fn peak(&self) -> f64 {
+        self.values.iter().fold(0.0, |m, v| m.max(v.abs()))
     }
 }
 
@@ -208,7 +255,27 @@ mod tests {
         let c = Gust::new(&spec, 4.0, 600.0, 8);
         assert_eq!(a, b);
         assert_ne!(a.speed(100.0), c.speed(100.0));
-        assert!((a.peak(600.0) - 0.2).abs() < 1e-12);
+        assert!((a.sampled(600.0, PEAK_SPACING).peak() - 0.2).abs() < 1e-12);
+    }
+
+    #[test]
+    fn sampled_series_matches_the_sum_of_cosines() {
+        let spec = GustSpec {
+            spectrum: davenport(),
+            components: 64,
+            f_min_hz: 0.002,
+            f_max_hz: 0.5,
+            peak_fraction: Some(0.05),
+        };
+        let g = Gust::new(&spec, 4.0, 600.0, 3);
+        let series = g.sampled(600.0, PEAK_SPACING);
+        for i in [0usize, 1, 255, 256, 257, 3000, 6000] {
+            let t = i as f64 * PEAK_SPACING;
+            assert!((series.at(t) - g.speed(t)).abs() < 1e-12, "{i}");
+        }
+        // between samples: linear interpolation of a gust band-limited to 0.5 Hz
+        let t = 123.45;
+        assert!((series.at(t) - g.speed(t)).abs() < 0.01 * 0.2);
     }
 
     #[test]

@@ -1,0 +1,176 @@
+//! Station-keeping controller, the seed paper's eq. (18): per-axis PID on the body-frame position
+//! and heading errors with back-calculation anti-windup, in the paper's non-dimensional form.
+//!
+//! tau*_R = K_P e* + K_D e*_dot + xi,  xi_dot = K_I e* - K_AW (tau*_R - tau*_D)
+//!
+//! e* = (e_x / Loa, e_y / Loa, e_psi) with the earth-frame position error rotated into the body
+//! frame and the heading error wrapped to +/-180 deg; e*_dot from the measured velocity
+//! (-u/Loa, -v/Loa, -r); forces over the reference thrust T_ref (the largest azimuth's T_max),
+//! the moment over T_ref Lpp/2. tau*_D is what the allocator can deliver, so the integral stops
+//! winding up while the thrusters saturate.
+
+use serde::{Deserialize, Serialize};
+
+use crate::units::wrap_pi;
+
+/// Gains of eq. (18) per axis (surge, sway, yaw) and the controller's sample rate.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ControllerGains {
+    pub kp: [f64; 3],
+    /// s
+    pub kd: [f64; 3],
+    /// 1/s
+    pub ki: [f64; 3],
+    /// 1/s
+    pub kaw: [f64; 3],
+    /// Controller and allocator rate, Hz.
+    #[serde(default = "default_rate")]
+    pub rate_hz: f64,
+}
+
+fn default_rate() -> f64 {
+    10.0
+}
+
+impl ControllerGains {
+    /// Tuned for `tug-model`: closed-loop natural periods of about 20 s in surge and sway and 12 s
+    /// in yaw with damping ratio 0.8 (the model-scale counterpart of a full-scale DP loop of about
+    /// 110 s at 1:30), integral time about ten periods, K_AW = 1/s.
+    pub fn tug_default() -> ControllerGains {
+        ControllerGains {
+            kp: [2.2, 3.4, 0.65],
+            kd: [11.0, 17.0, 2.1],
+            ki: [0.07, 0.11, 0.03],
+            kaw: [1.0, 1.0, 1.0],
+            rate_hz: default_rate(),
+        }
+    }
+}
+
+/// Scales between SI and the paper's non-dimensional quantities.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Scales {
+    /// Loa, m
+    pub length: f64,
+    /// T_ref, N
+    pub force: f64,
+    /// T_ref Lpp / 2, N m
+    pub moment: f64,
+}
+
+impl Scales {
+    pub fn to_si(&self, tau: [f64; 3]) -> [f64; 3] {
+        [
+            tau[0] * self.force,
+            tau[1] * self.force,
+            tau[2] * self.moment,
+        ]
+    }
+    pub fn to_unit(&self, tau: [f64; 3]) -> [f64; 3] {
+        [
+            tau[0] / self.force,
+            tau[1] / self.force,
+            tau[2] / self.moment,
+        ]
+    }
+}
+
+/// Body-frame errors (e_x, e_y in m, e_psi in rad) of the pose against the setpoint.
+pub fn body_errors(setpoint: [f64; 3], pose: [f64; 3]) -> [f64; 3] {
+    let (dx, dy) = (setpoint[0] - pose[0], setpoint[1] - pose[1]);
+    let (s, c) = pose[2].sin_cos();
+    [
+        c * dx + s * dy,
+        -s * dx + c * dy,
+        wrap_pi(setpoint[2] - pose[2]),
+    ]
+}
+
+#[derive(Debug, Clone)]
+pub struct DpController {
+    pub gains: ControllerGains,
+    pub scales: Scales,
+    /// xi of eq. (18), non-dimensional
+    integral: [f64; 3],
+}
+
+impl DpController {
+    pub fn new(gains: ControllerGains, scales: Scales) -> DpController {
+        DpController {
+            gains,
+            scales,
+            integral: [0.0; 3],
+        }
+    }
+
+    fn unit_errors(&self, errors: [f64; 3], nu: [f64; 3]) -> ([f64; 3], [f64; 3]) {
+        let l = self.scales.length;
+        (
+            [errors[0] / l, errors[1] / l, errors[2]],
+            [-nu[0] / l, -nu[1] / l, -nu[2]],
+        )
+    }
+
+    /// tau_R (N, N, N m) for body-frame errors and body velocities nu.
+    pub fn demand(&self, errors: [f64; 3], nu: [f64; 3]) -> [f64; 3] {
+        let (e, de) = self.unit_errors(errors, nu);
+        let g = &self.gains;
+        let unit = std::array::from_fn(|k| g.kp[k] * e[k] + g.kd[k] * de[k] + self.integral[k]);
+        self.scales.to_si(unit)
+    }
+
+    /// Advances the integral over one controller period dt with the demand and what the
+    /// allocator delivered (both SI).
+    pub fn update(&mut self, errors: [f64; 3], requested: [f64; 3], delivered: [f64; 3], dt: f64) {
+        let (e, _) = self.unit_errors(errors, [0.0; 3]);
+        let r = self.scales.to_unit(requested);
+        let d = self.scales.to_unit(delivered);
+        let g = &self.gains;
+        for k in 0..3 {
+            self.integral[k] += dt * (g.ki[k] * e[k] - g.kaw[k] * (r[k] - d[k]));
+        }
+    }
+
+    pub fn integral(&self) -> [f64; 3] {
+        self.integral
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::FRAC_PI_2;
+
+    #[test]
+    fn errors_rotate_into_the_body_frame_and_wrap() {
+        // vessel heading east (90 deg), setpoint 1 m north of it: the error is 1 m to port
+        let e = body_errors([1.0, 0.0, FRAC_PI_2], [0.0, 0.0, FRAC_PI_2]);
+        assert!(e[0].abs() < 1e-15 && (e[1] + 1.0).abs() < 1e-15 && e[2] == 0.0);
+        let e = body_errors(
+            [0.0, 0.0, 170f64.to_radians()],
+            [0.0, 0.0, -170f64.to_radians()],
+        );
+        assert!((e[2] - (-20f64).to_radians()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn anti_windup_stops_the_integral_under_saturation() {
+        let scales = Scales {
+            length: 1.0,
+            force: 1.0,
+            moment: 1.0,
+        };
+        let mut c = DpController::new(ControllerGains::tug_default(), scales);
+        let errors = [0.5, 0.0, 0.0];
+        for _ in 0..10_000 {
+            let tau = c.demand(errors, [0.0; 3]);
+            let delivered = [tau[0].min(0.5), tau[1], tau[2]];
+            c.update(errors, tau, delivered, 0.1);
+        }
+        // equilibrium of xi_dot = ki e - kaw (kp e + xi - 0.5)
+        let g = ControllerGains::tug_default();
+        let expected = g.ki[0] * 0.5 / g.kaw[0] - g.kp[0] * 0.5 + 0.5;
+        assert!((c.integral()[0] - expected).abs() < 1e-9);
+    }
+}

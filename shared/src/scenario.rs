@@ -1,0 +1,302 @@
+//! A scenario: one time-domain run of one vessel (joystick manoeuvre, station keeping, free
+//! floating) in a given environment, as a serde document. Units at this edge are the ones named in
+//! the field (`_kn`, `_deg`, `_s`, `_m`); the runner converts to SI.
+
+use serde::{Deserialize, Serialize};
+
+use crate::controller::ControllerGains;
+use crate::gust::GustSpec;
+use crate::joystick::LeverPoint;
+use crate::validation::{Checker, ValidationErrors};
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    pub name: String,
+    #[serde(default)]
+    pub description: String,
+    /// Vessel name (built in, or a stored vessel at the service).
+    #[serde(default = "default_vessel")]
+    pub vessel: String,
+    pub duration_s: f64,
+    /// Integration step, s.
+    #[serde(default = "default_dt")]
+    pub dt_s: f64,
+    /// Recorder rate, Hz.
+    #[serde(default = "default_record_hz")]
+    pub record_hz: f64,
+    /// Controller gains and rate; absent = the tug's tuned defaults.
+    #[serde(default)]
+    pub controller: Option<ControllerGains>,
+    pub mode: Mode,
+    #[serde(default)]
+    pub environment: EnvironmentSpec,
+    /// Station-keeping pass/fail criteria (station keeping only).
+    #[serde(default)]
+    pub criteria: Option<Criteria>,
+    /// Seed of the gust generator.
+    #[serde(default)]
+    pub seed: u64,
+    #[serde(default)]
+    pub initial: InitialState,
+}
+
+fn default_vessel() -> String {
+    "tug-model".into()
+}
+fn default_dt() -> f64 {
+    0.02
+}
+fn default_record_hz() -> f64 {
+    10.0
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum Mode {
+    /// Open loop: lever positions through the allocator.
+    Joystick { levers: Vec<LeverPoint> },
+    /// Closed loop (eq. 18) on a setpoint table; empty = hold the initial pose.
+    StationKeeping {
+        #[serde(default)]
+        setpoints: Vec<Setpoint>,
+    },
+    /// No thrust at all: the vessel drifts.
+    FreeFloating,
+}
+
+/// From `t_s` on, hold (x_m, y_m, psi_deg) (earth frame).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Setpoint {
+    pub t_s: f64,
+    pub x_m: f64,
+    pub y_m: f64,
+    pub psi_deg: f64,
+}
+
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EnvironmentSpec {
+    #[serde(default)]
+    pub wind: Option<WindSpec>,
+    #[serde(default)]
+    pub current: Option<CurrentSpec>,
+    #[serde(default)]
+    pub waves: Option<WaveSpec>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WindSpec {
+    /// Mean wind speed, kn.
+    pub speed_kn: f64,
+    /// Direction it comes from, deg (earth frame, 0 = from north = from ahead at heading 0).
+    pub from_deg: f64,
+    #[serde(default)]
+    pub gust: Option<GustSpec>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CurrentSpec {
+    pub speed_mps: f64,
+    pub from_deg: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WaveSpec {
+    pub hs_m: f64,
+    pub tp_s: f64,
+    pub from_deg: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Criteria {
+    /// Largest distance of midship from the setpoint, in Loa (paper: 0.7).
+    #[serde(default = "default_position_limit")]
+    pub max_position_error_loa: f64,
+    /// Largest |heading error|, deg (paper: 15).
+    #[serde(default = "default_heading_limit")]
+    pub max_heading_error_deg: f64,
+    /// Stop the run at the first failure.
+    #[serde(default = "yes")]
+    pub stop_on_failure: bool,
+}
+
+fn default_position_limit() -> f64 {
+    0.7
+}
+fn default_heading_limit() -> f64 {
+    15.0
+}
+fn yes() -> bool {
+    true
+}
+
+impl Default for Criteria {
+    fn default() -> Self {
+        Criteria {
+            max_position_error_loa: default_position_limit(),
+            max_heading_error_deg: default_heading_limit(),
+            stop_on_failure: true,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InitialState {
+    /// x (m), y (m), psi (deg), earth frame.
+    #[serde(default)]
+    pub pose: [f64; 3],
+    /// u (m/s), v (m/s), r (deg/s), body frame.
+    #[serde(default)]
+    pub velocity: [f64; 3],
+}
+
+/// Longest run accepted, s.
+pub const MAX_DURATION_S: f64 = 86_400.0;
+
+impl Scenario {
+    pub fn validate(&self) -> Result<(), ValidationErrors> {
+        let mut c = Checker::new();
+        if self.name.trim().is_empty() {
+            c.fail("name", "must not be empty");
+        }
+        c.positive("duration_s", self.duration_s);
+        if self.duration_s > MAX_DURATION_S {
+            c.fail(
+                "duration_s",
+                format!("must be at most {MAX_DURATION_S}, got {}", self.duration_s),
+            );
+        }
+        c.within("dt_s", self.dt_s, 1e-4, 0.1);
+        c.positive("record_hz", self.record_hz);
+        if self.dt_s > 0.0 && self.record_hz * self.dt_s > 1.0 {
+            c.fail(
+                "record_hz",
+                format!(
+                    "must not exceed the integration rate 1/dt_s = {}",
+                    1.0 / self.dt_s
+                ),
+            );
+        }
+        if let Some(g) = &self.controller {
+            c.at("controller", |c| check_gains(c, g, self.dt_s));
+        }
+        c.at("mode", |c| self.check_mode(c));
+        c.at("environment", |c| self.check_environment(c));
+        if let Some(k) = &self.criteria {
+            c.at("criteria", |c| {
+                c.positive("max_position_error_loa", k.max_position_error_loa);
+                c.within("max_heading_error_deg", k.max_heading_error_deg, 0.0, 180.0);
+            });
+        }
+        c.at("initial", |c| {
+            for (i, v) in self
+                .initial
+                .pose
+                .iter()
+                .chain(&self.initial.velocity)
+                .enumerate()
+            {
+                c.finite(if i < 3 { "pose" } else { "velocity" }, *v);
+            }
+        });
+        c.finish()
+    }
+
+    fn check_mode(&self, c: &mut Checker) {
+        match &self.mode {
+            Mode::Joystick { levers } => {
+                if levers.is_empty() {
+                    c.fail("levers", "must list at least one lever position");
+                }
+                for (i, p) in levers.iter().enumerate() {
+                    c.at(&format!("levers[{i}]"), |c| {
+                        c.non_negative("t_s", p.t_s);
+                        for (name, v) in [("x", p.x), ("y", p.y), ("n", p.n)] {
+                            c.within(name, v, -10.0, 10.0);
+                        }
+                    });
+                    if i > 0 && p.t_s <= levers[i - 1].t_s {
+                        c.fail(&format!("levers[{i}].t_s"), "times must increase");
+                    }
+                }
+            }
+            Mode::StationKeeping { setpoints } => {
+                for (i, s) in setpoints.iter().enumerate() {
+                    c.at(&format!("setpoints[{i}]"), |c| {
+                        c.non_negative("t_s", s.t_s);
+                        c.finite("x_m", s.x_m);
+                        c.finite("y_m", s.y_m);
+                        c.finite("psi_deg", s.psi_deg);
+                    });
+                    if i > 0 && s.t_s <= setpoints[i - 1].t_s {
+                        c.fail(&format!("setpoints[{i}].t_s"), "times must increase");
+                    }
+                }
+            }
+            Mode::FreeFloating => {}
+        }
+    }
+
+    fn check_environment(&self, c: &mut Checker) {
+        let e = &self.environment;
+        if let Some(w) = &e.wind {
+            c.at("wind", |c| {
+                c.within("speed_kn", w.speed_kn, 0.0, 200.0);
+                c.finite("from_deg", w.from_deg);
+                if let Some(g) = &w.gust {
+                    c.at("gust", |c| {
+                        if !(1..=10_000).contains(&g.components) {
+                            c.fail(
+                                "components",
+                                format!("must be between 1 and 10000, got {}", g.components),
+                            );
+                        }
+                        c.positive("f_min_hz", g.f_min_hz);
+                        c.positive("f_max_hz", g.f_max_hz);
+                        if g.f_max_hz <= g.f_min_hz {
+                            c.fail("f_max_hz", "must exceed f_min_hz");
+                        }
+                        if let Some(p) = g.peak_fraction {
+                            c.within("peak_fraction", p, 0.0, 1.0);
+                        }
+                    });
+                }
+            });
+        }
+        if let Some(cur) = &e.current {
+            c.at("current", |c| {
+                c.within("speed_mps", cur.speed_mps, 0.0, 20.0);
+                c.finite("from_deg", cur.from_deg);
+            });
+        }
+        if let Some(w) = &e.waves {
+            c.at("waves", |c| {
+                c.within("hs_m", w.hs_m, 0.0, 30.0);
+                c.positive("tp_s", w.tp_s);
+                c.finite("from_deg", w.from_deg);
+            });
+        }
+    }
+}
+
+fn check_gains(c: &mut Checker, g: &ControllerGains, dt: f64) {
+    for (name, values) in [("kp", g.kp), ("kd", g.kd), ("ki", g.ki), ("kaw", g.kaw)] {
+        for (i, v) in values.iter().enumerate() {
+            c.non_negative(&format!("{name}[{i}]"), *v);
+        }
+    }
+    c.positive("rate_hz", g.rate_hz);
+    if dt > 0.0 && g.rate_hz * dt > 1.0 {
+        c.fail(
+            "rate_hz",
+            format!("must not exceed the integration rate 1/dt_s = {}", 1.0 / dt),
+        );
+    }
+}

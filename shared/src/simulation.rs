@@ -1,0 +1,499 @@
+//! The scenario runner and recorder: fixed integration step, controller and allocator at their own
+//! rate, shaft-speed loops at every step, recording at the recorder's rate.
+//!
+//! A run depends only on the vessel, the scenario and its seed: no clock, no thread, no global
+//! state, so the same inputs give bit-identical results on any machine or worker.
+
+use serde::Serialize;
+
+use crate::allocation::{AllocationError, Allocator};
+use crate::controller::{ControllerGains, DpController, Scales, body_errors};
+use crate::environment::EnvironmentAt;
+use crate::gust::{Gust, GustSeries, PEAK_SPACING};
+use crate::integrator::Integrator;
+use crate::joystick::levers_at;
+use crate::plant::{ActuatorInputs, Plant, PlantState};
+use crate::scenario::{Criteria, Mode, Scenario, Setpoint};
+use crate::thrust_control::ShaftSpeedLoops;
+use crate::units::{knots_to_mps, wrap_pi};
+use crate::validation::ValidationErrors;
+use crate::vessel::{ThrusterKind, Vessel};
+use crate::wind::gusty_speed;
+
+/// What a run sums up to.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Summary {
+    /// Station keeping: within the criteria for the whole run; other modes: true.
+    pub passed: bool,
+    /// Time of the first failure, s.
+    pub failure_time_s: Option<f64>,
+    /// Largest distance of midship from the setpoint (other modes: from the start), m.
+    pub max_position_error_m: f64,
+    pub max_heading_error_deg: f64,
+    /// max over thrusters of |T| / T_max, averaged over the recorded samples and at its largest.
+    pub mean_thrust_utilisation: f64,
+    pub max_thrust_utilisation: f64,
+    /// Simulated time, s (shorter than the duration when stopped at a failure).
+    pub simulated_s: f64,
+}
+
+/// Recorded channels, column by column.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TimeSeries {
+    pub channels: Vec<String>,
+    pub columns: Vec<Vec<f64>>,
+}
+
+impl TimeSeries {
+    pub fn column(&self, name: &str) -> Option<&[f64]> {
+        self.channels
+            .iter()
+            .position(|c| c == name)
+            .map(|i| self.columns[i].as_slice())
+    }
+
+    pub fn len(&self) -> usize {
+        self.columns.first().map_or(0, Vec::len)
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The channels as one JSON object of arrays.
+    pub fn to_json(&self) -> serde_json::Value {
+        let map = self
+            .channels
+            .iter()
+            .zip(&self.columns)
+            .map(|(c, v)| (c.clone(), serde_json::json!(v)))
+            .collect::<serde_json::Map<_, _>>();
+        serde_json::Value::Object(map)
+    }
+
+    /// CSV with a header row.
+    pub fn to_csv(&self) -> String {
+        let mut out = self.channels.join(",");
+        out.push('\n');
+        for row in 0..self.len() {
+            let cells: Vec<String> = self.columns.iter().map(|c| c[row].to_string()).collect();
+            out.push_str(&cells.join(","));
+            out.push('\n');
+        }
+        out
+    }
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Run {
+    pub summary: Summary,
+    pub series: TimeSeries,
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum SimulationError {
+    #[error("{0}")]
+    Invalid(#[from] ValidationErrors),
+    #[error("the vessel's mass matrix is singular")]
+    Plant,
+    #[error("allocation: {0}")]
+    Allocation(#[from] AllocationError),
+}
+
+/// The non-dimensional scales of eq. (18) and the joystick for a vessel.
+pub fn scales(vessel: &Vessel) -> Scales {
+    let force = vessel.reference_thrust();
+    Scales {
+        length: vessel.hull.loa,
+        force,
+        moment: force * vessel.hull.lpp / 2.0,
+    }
+}
+
+/// Runs a scenario on a vessel.
+pub fn simulate(vessel: &Vessel, scenario: &Scenario) -> Result<Run, SimulationError> {
+    scenario.validate()?;
+    let mut sim = Simulation::new(vessel, scenario)?;
+    sim.run()?;
+    Ok(sim.finish())
+}
+
+struct Simulation<'a> {
+    scenario: &'a Scenario,
+    plant: Plant,
+    integrator: Integrator,
+    allocator: Allocator,
+    loops: ShaftSpeedLoops,
+    controller: DpController,
+    scales: Scales,
+    gust: GustSeries,
+    state: PlantState,
+    inputs: ActuatorInputs,
+    thrust_demand: Vec<f64>,
+    tau_requested: [f64; 3],
+    start_pose: [f64; 3],
+    criteria: Option<Criteria>,
+    recorder: Recorder,
+    max_position_error: f64,
+    max_heading_error: f64,
+    failure_time: Option<f64>,
+    utilisation_sum: f64,
+    utilisation_max: f64,
+    time: f64,
+}
+
+impl<'a> Simulation<'a> {
+    fn new(vessel: &Vessel, scenario: &'a Scenario) -> Result<Simulation<'a>, SimulationError> {
+        let plant = Plant::new(vessel).map_err(|_| SimulationError::Plant)?;
+        let gains = scenario
+            .controller
+            .clone()
+            .unwrap_or_else(ControllerGains::tug_default);
+        let scales = scales(vessel);
+        let gust = match &scenario.environment.wind {
+            Some(w) => match &w.gust {
+                Some(spec) => Gust::new(
+                    spec,
+                    knots_to_mps(w.speed_kn),
+                    scenario.duration_s,
+                    scenario.seed,
+                )
+                .sampled(scenario.duration_s + 1.0, PEAK_SPACING),
+                None => GustSeries::calm(),
+            },
+            None => GustSeries::calm(),
+        };
+        let mut state = PlantState::default();
+        let [x, y, psi] = scenario.initial.pose;
+        state.set_pose([x, y, psi.to_radians()]);
+        let [u, v, r] = scenario.initial.velocity;
+        state.set_velocity([u, v, r.to_radians()]);
+        for (k, t) in plant.thrusters.iter().enumerate() {
+            if t.kind == ThrusterKind::Tunnel {
+                state.set_azimuth(k, std::f64::consts::FRAC_PI_2);
+            }
+        }
+        let mut inputs = ActuatorInputs::default();
+        for k in 0..plant.thrusters.len() {
+            inputs.azimuth_command[k] = state.azimuth(k);
+        }
+        let criteria = match scenario.mode {
+            Mode::StationKeeping { .. } => Some(scenario.criteria.clone().unwrap_or_default()),
+            _ => None,
+        };
+        let recorder = Recorder::new(&plant, scenario);
+        Ok(Simulation {
+            integrator: Integrator::new(&plant, scenario.dt_s),
+            allocator: Allocator::new(vessel)?,
+            loops: ShaftSpeedLoops::new(&plant),
+            controller: DpController::new(gains, scales),
+            thrust_demand: vec![0.0; plant.thrusters.len()],
+            start_pose: state.pose(),
+            plant,
+            scales,
+            gust,
+            state,
+            inputs,
+            tau_requested: [0.0; 3],
+            criteria,
+            recorder,
+            scenario,
+            max_position_error: 0.0,
+            max_heading_error: 0.0,
+            failure_time: None,
+            utilisation_sum: 0.0,
+            utilisation_max: 0.0,
+            time: 0.0,
+        })
+    }
+
+    fn environment(&self, t: f64) -> EnvironmentAt {
+        let e = &self.scenario.environment;
+        let mut env = EnvironmentAt::calm();
+        if let Some(w) = &e.wind {
+            env.wind_speed = gusty_speed(knots_to_mps(w.speed_kn), self.gust.at(t));
+            env.wind_from = w.from_deg.to_radians();
+        }
+        if let Some(c) = &e.current {
+            env.current_speed = c.speed_mps;
+            env.current_from = c.from_deg.to_radians();
+        }
+        if let Some(w) = &e.waves {
+            env.hs = w.hs_m;
+            env.tp = w.tp_s;
+            env.waves_from = w.from_deg.to_radians();
+        }
+        env
+    }
+
+    /// The setpoint in force at time t (earth frame, rad).
+    fn setpoint(&self, t: f64) -> [f64; 3] {
+        let table: &[Setpoint] = match &self.scenario.mode {
+            Mode::StationKeeping { setpoints } => setpoints,
+            _ => &[],
+        };
+        table
+            .iter()
+            .rev()
+            .find(|s| s.t_s <= t)
+            .map_or(self.start_pose, |s| [s.x_m, s.y_m, s.psi_deg.to_radians()])
+    }
+
+    fn control(&mut self, dt: f64) -> Result<(), SimulationError> {
+        let pose = self.state.pose();
+        let errors = body_errors(self.setpoint(self.time), pose);
+        let tau = match &self.scenario.mode {
+            Mode::Joystick { levers } => self.scales.to_si(levers_at(levers, self.time)),
+            Mode::StationKeeping { .. } => self.controller.demand(errors, self.state.velocity()),
+            Mode::FreeFloating => [0.0; 3],
+        };
+        self.tau_requested = tau;
+        if matches!(self.scenario.mode, Mode::FreeFloating) {
+            return Ok(());
+        }
+        let allocation = self.allocator.allocate(tau)?;
+        if matches!(self.scenario.mode, Mode::StationKeeping { .. }) {
+            self.controller
+                .update(errors, tau, allocation.delivered, dt);
+        }
+        for (k, s) in allocation.thrusters.iter().enumerate() {
+            self.thrust_demand[k] = s.thrust;
+            if self.plant.thrusters[k].kind == ThrusterKind::Azimuth {
+                self.inputs.azimuth_command[k] = s.angle;
+            }
+        }
+        Ok(())
+    }
+
+    fn drive(&mut self, dt: f64) {
+        let free = matches!(self.scenario.mode, Mode::FreeFloating);
+        for k in 0..self.plant.thrusters.len() {
+            self.inputs.voltage[k] = if free {
+                0.0
+            } else {
+                let omega = self.state.motor_speed(k);
+                self.loops
+                    .voltage(&self.plant, k, self.thrust_demand[k], omega, dt)
+            };
+        }
+    }
+
+    /// Errors against the setpoint (station keeping) or the start (other modes); false on failure.
+    fn check(&mut self) -> bool {
+        let pose = self.state.pose();
+        let target = self.setpoint(self.time);
+        let position = (pose[0] - target[0]).hypot(pose[1] - target[1]);
+        let heading = wrap_pi(target[2] - pose[2]).abs().to_degrees();
+        self.max_position_error = self.max_position_error.max(position);
+        self.max_heading_error = self.max_heading_error.max(heading);
+        let Some(c) = &self.criteria else { return true };
+        let ok = position <= c.max_position_error_loa * self.plant.loa
+            && heading <= c.max_heading_error_deg;
+        if !ok && self.failure_time.is_none() {
+            self.failure_time = Some(self.time);
+        }
+        ok || !c.stop_on_failure
+    }
+
+    fn record(&mut self) {
+        let (delivered, outputs) = self.plant.thruster_forces(&self.state);
+        let utilisation = outputs
+            .iter()
+            .zip(&self.plant.thrusters)
+            .map(|(o, t)| o.thrust.abs() / t.max_thrust)
+            .fold(0.0, f64::max);
+        self.utilisation_sum += utilisation;
+        self.utilisation_max = self.utilisation_max.max(utilisation);
+        let env = self.environment(self.time);
+        let pose = self.state.pose();
+        let target = self.setpoint(self.time);
+        let sample = Sample {
+            time: self.time,
+            state: &self.state,
+            inputs: &self.inputs,
+            requested: self.tau_requested,
+            delivered,
+            thrust_demand: &self.thrust_demand,
+            thrust: outputs.iter().map(|o| o.thrust).collect(),
+            env,
+            position_error: (pose[0] - target[0]).hypot(pose[1] - target[1]),
+            heading_error: wrap_pi(target[2] - pose[2]).to_degrees(),
+        };
+        self.recorder.push(&sample);
+    }
+
+    fn run(&mut self) -> Result<(), SimulationError> {
+        let dt = self.scenario.dt_s;
+        let rate = self
+            .scenario
+            .controller
+            .as_ref()
+            .map_or(10.0, |g| g.rate_hz);
+        let control_every = ((1.0 / (rate * dt)).round() as usize).max(1);
+        let record_every = ((1.0 / (self.scenario.record_hz * dt)).round() as usize).max(1);
+        let steps = (self.scenario.duration_s / dt).round() as usize;
+        let mut failed = false;
+        for step in 0..steps {
+            self.time = step as f64 * dt;
+            if step % control_every == 0 {
+                self.control(control_every as f64 * dt)?;
+            }
+            self.drive(dt);
+            if step % record_every == 0 {
+                self.record();
+            }
+            if !self.check() {
+                failed = true;
+                break;
+            }
+            let t = self.time;
+            let next = {
+                let env = |time: f64| self.environment(time);
+                self.integrator
+                    .step(&self.plant, &self.state, &self.inputs, env, t)
+            };
+            self.state = next;
+        }
+        if !failed {
+            self.time = steps as f64 * dt;
+            self.check();
+        }
+        self.record();
+        Ok(())
+    }
+
+    fn finish(self) -> Run {
+        let samples = self.recorder.series.len().max(1) as f64;
+        Run {
+            summary: Summary {
+                passed: self.failure_time.is_none(),
+                failure_time_s: self.failure_time,
+                max_position_error_m: self.max_position_error,
+                max_heading_error_deg: self.max_heading_error,
+                mean_thrust_utilisation: self.utilisation_sum / samples,
+                max_thrust_utilisation: self.utilisation_max,
+                simulated_s: self.time,
+            },
+            series: self.recorder.series,
+        }
+    }
+}
+
+struct Sample<'s> {
+    time: f64,
+    state: &'s PlantState,
+    inputs: &'s ActuatorInputs,
+    requested: [f64; 3],
+    delivered: [f64; 3],
+    thrust_demand: &'s [f64],
+    thrust: Vec<f64>,
+    env: EnvironmentAt,
+    position_error: f64,
+    heading_error: f64,
+}
+
+struct Recorder {
+    thrusters: usize,
+    /// Loa, m: the paper's displacement plots are in ship lengths
+    loa: f64,
+    series: TimeSeries,
+}
+
+/// Channels of every run, in order; per thruster k the `thrusters[k].*` block follows.
+const VESSEL_CHANNELS: [&str; 19] = [
+    "t_s",
+    "x_m",
+    "y_m",
+    "psi_deg",
+    "u_mps",
+    "v_mps",
+    "r_deg_s",
+    "tau_r_x_n",
+    "tau_r_y_n",
+    "tau_r_n_nm",
+    "tau_d_x_n",
+    "tau_d_y_n",
+    "tau_d_n_nm",
+    "wind_speed_mps",
+    "wind_from_deg",
+    "position_error_m",
+    "heading_error_deg",
+    "setpoint_distance_loa",
+    "x_over_l",
+];
+
+const THRUSTER_CHANNELS: [&str; 7] = [
+    "azimuth_cmd_deg",
+    "azimuth_deg",
+    "thrust_cmd_n",
+    "thrust_n",
+    "shaft_speed_rad_s",
+    "voltage_v",
+    "current_a",
+];
+
+impl Recorder {
+    fn new(plant: &Plant, scenario: &Scenario) -> Recorder {
+        let mut channels: Vec<String> = VESSEL_CHANNELS.iter().map(|c| c.to_string()).collect();
+        channels.push("y_over_l".into());
+        for k in 0..plant.thrusters.len() {
+            channels.extend(
+                THRUSTER_CHANNELS
+                    .iter()
+                    .map(|c| format!("thrusters[{k}].{c}")),
+            );
+        }
+        let capacity = (scenario.duration_s * scenario.record_hz) as usize + 2;
+        let columns = channels
+            .iter()
+            .map(|_| Vec::with_capacity(capacity))
+            .collect();
+        Recorder {
+            thrusters: plant.thrusters.len(),
+            loa: plant.loa,
+            series: TimeSeries { channels, columns },
+        }
+    }
+
+    fn push(&mut self, s: &Sample) {
+        let [x, y, psi] = s.state.pose();
+        let [u, v, r] = s.state.velocity();
+        let loa_len = self.loa;
+        let mut row = vec![
+            s.time,
+            x,
+            y,
+            psi.to_degrees(),
+            u,
+            v,
+            r.to_degrees(),
+            s.requested[0],
+            s.requested[1],
+            s.requested[2],
+            s.delivered[0],
+            s.delivered[1],
+            s.delivered[2],
+            s.env.wind_speed,
+            s.env.wind_from.to_degrees(),
+            s.position_error,
+            s.heading_error,
+            s.position_error / loa_len,
+            x / loa_len,
+            y / loa_len,
+        ];
+        for k in 0..self.thrusters {
+            row.extend([
+                s.inputs.azimuth_command[k].to_degrees(),
+                s.state.azimuth(k).to_degrees(),
+                s.thrust_demand[k],
+                s.thrust[k],
+                s.state.motor_speed(k),
+                s.inputs.voltage[k],
+                s.state.current(k),
+            ]);
+        }
+        for (column, value) in self.series.columns.iter_mut().zip(row) {
+            column.push(value);
+        }
+    }
+}
