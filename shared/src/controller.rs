@@ -39,9 +39,9 @@ impl ControllerGains {
     /// 110 s at 1:30), integral time about ten periods, K_AW = 1/s.
     pub fn tug_default() -> ControllerGains {
         ControllerGains {
-            kp: [2.2, 3.4, 0.65],
-            kd: [11.0, 17.0, 2.1],
-            ki: [0.07, 0.11, 0.03],
+            kp: [2.2, 3.4, 2.6],
+            kd: [11.0, 17.0, 4.1],
+            ki: [0.07, 0.11, 0.3],
             kaw: [1.0, 1.0, 1.0],
             rate_hz: default_rate(),
         }
@@ -134,6 +134,11 @@ impl DpController {
 
     pub fn integral(&self) -> [f64; 3] {
         self.integral
+    }
+
+    /// Presets the integral so that zero error demands `tau` (SI): DP already holding a load.
+    pub fn preset(&mut self, tau: [f64; 3]) {
+        self.integral = self.scales.to_unit(tau);
     }
 }
 

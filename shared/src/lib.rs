@@ -8,11 +8,13 @@
 pub mod allocation;
 pub mod azimuth;
 pub mod bow_thruster;
+pub mod builtin_scenarios;
 pub mod capability;
 pub mod controller;
 pub mod current;
 pub mod data;
 pub mod dc_motor;
+pub mod dynamic_capability;
 pub mod environment;
 pub mod gust;
 pub mod hull;

@@ -155,6 +155,20 @@ pub struct InitialState {
     /// u (m/s), v (m/s), r (deg/s), body frame.
     #[serde(default)]
     pub velocity: [f64; 3],
+    /// How the thrusters start.
+    #[serde(default)]
+    pub thrusters: ThrusterStart,
+}
+
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ThrusterStart {
+    /// At rest, azimuths at 0 deg: the environment sets in at t = 0 (the paper's runs).
+    #[default]
+    Idle,
+    /// Already balancing the mean environment: azimuths, shaft speeds, currents and the
+    /// controller's integral at the static allocation of the mean load (DP in operation).
+    Balanced,
 }
 
 /// Longest run accepted, s.

@@ -13,8 +13,8 @@ use crate::gust::{Gust, GustSeries, PEAK_SPACING};
 use crate::integrator::Integrator;
 use crate::joystick::levers_at;
 use crate::plant::{ActuatorInputs, Plant, PlantState};
-use crate::scenario::{Criteria, Mode, Scenario, Setpoint};
-use crate::thrust_control::ShaftSpeedLoops;
+use crate::scenario::{Criteria, Mode, Scenario, Setpoint, ThrusterStart};
+use crate::thrust_control::{Measured, ShaftSpeedLoops};
 use crate::units::{knots_to_mps, wrap_pi};
 use crate::validation::ValidationErrors;
 use crate::vessel::{ThrusterKind, Vessel};
@@ -182,7 +182,7 @@ impl<'a> Simulation<'a> {
             _ => None,
         };
         let recorder = Recorder::new(&plant, scenario);
-        Ok(Simulation {
+        let mut sim = Simulation {
             integrator: Integrator::new(&plant, scenario.dt_s),
             allocator: Allocator::new(vessel)?,
             loops: ShaftSpeedLoops::new(&plant),
@@ -204,7 +204,37 @@ impl<'a> Simulation<'a> {
             utilisation_sum: 0.0,
             utilisation_max: 0.0,
             time: 0.0,
-        })
+        };
+        if scenario.initial.thrusters == ThrusterStart::Balanced
+            && !matches!(scenario.mode, Mode::FreeFloating)
+        {
+            sim.balance()?;
+        }
+        Ok(sim)
+    }
+
+    /// Starts the thrusters at the static allocation of the mean environmental load.
+    fn balance(&mut self) -> Result<(), SimulationError> {
+        let mut mean = self.environment(0.0);
+        if let Some(w) = &self.scenario.environment.wind {
+            mean.wind_speed = knots_to_mps(w.speed_kn);
+        }
+        let load = self
+            .plant
+            .environment_load(&mean, self.state.pose()[2], self.state.velocity());
+        let tau = load.map(|f| -f);
+        let allocation = self.allocator.allocate(tau)?;
+        for (k, s) in allocation.thrusters.iter().enumerate() {
+            let (omega, current) = self.loops.steady_state(&self.plant, k, s.thrust);
+            self.state.set_motor(k, current, omega);
+            self.thrust_demand[k] = s.thrust;
+            if self.plant.thrusters[k].kind == ThrusterKind::Azimuth {
+                self.state.set_azimuth(k, s.angle);
+                self.inputs.azimuth_command[k] = s.angle;
+            }
+        }
+        self.controller.preset(allocation.delivered);
+        Ok(())
     }
 
     fn environment(&self, t: f64) -> EnvironmentAt {
@@ -271,11 +301,27 @@ impl<'a> Simulation<'a> {
             self.inputs.voltage[k] = if free {
                 0.0
             } else {
-                let omega = self.state.motor_speed(k);
-                self.loops
-                    .voltage(&self.plant, k, self.thrust_demand[k], omega, dt)
+                let measured = Measured {
+                    omega: self.state.motor_speed(k),
+                    nu: self.state.velocity(),
+                    delta: self.state.azimuth(k),
+                };
+                let thrust = self.thrust_demand[k] * self.alignment(k);
+                self.loops.voltage(&self.plant, k, thrust, measured, dt)
             };
         }
+    }
+
+    /// Thrust reduction while an azimuth still slews toward its command: cos of the angle error,
+    /// none beyond 90 deg, so a thruster turning round does not push the vessel sideways on the
+    /// way (the usual azimuth-drive interlock).
+    fn alignment(&self, k: usize) -> f64 {
+        if self.plant.thrusters[k].kind != ThrusterKind::Azimuth {
+            return 1.0;
+        }
+        wrap_pi(self.inputs.azimuth_command[k] - self.state.azimuth(k))
+            .cos()
+            .max(0.0)
     }
 
     /// Errors against the setpoint (station keeping) or the start (other modes); false on failure.

@@ -1,12 +1,13 @@
 //! From each thruster's thrust demand to its motor voltage: a shaft-speed loop per motor.
 //!
-//! The demand becomes a motor-speed reference through the bollard characteristic
-//! (n = sqrt(|T| / (rho K_T0 D^4)), signed), and the drive applies the steady-state voltage for that
-//! speed (feedforward V = Ke w + R Q / (Ke eta)) plus a PI correction on the measured speed. A speed
-//! loop rather than an inverse map alone, because the DC drive of the paper's model is a speed
-//! drive, and because the feedback rejects what the bollard map leaves out (inflow from the
-//! vessel's motion and the tunnel's speed loss): the DP loop then sees the thrust it asked for.
-//! The loop runs at every integration step; its integral stops while the voltage is limited.
+//! The demand becomes a motor-speed reference by inverting the thruster's own model at the
+//! measured motion (the propeller characteristic at the present inflow, the tunnel's speed loss):
+//! the speed at which the thruster delivers the demanded thrust now. The drive applies the
+//! steady-state voltage for that speed (feedforward V = Ke w + R Q / (Ke eta)) plus a PI correction
+//! on the measured speed. A speed loop, because the DC drive of the paper's model is a speed drive
+//! and its feedback rejects the motor's load changes; the inflow-aware reference, because a bollard
+//! map alone falls short by a quarter of the thrust once the vessel crabs at 0.1 m/s. The loop runs
+//! at every integration step; its integral stops while the voltage is limited.
 
 use crate::plant::{Plant, ThrusterModel};
 use crate::propeller::{bollard_kq, bollard_kt};
@@ -16,6 +17,17 @@ use crate::vessel::MAX_THRUSTERS;
 pub const SPEED_KP: f64 = 0.02;
 /// Integral gain, V per rad of accumulated speed error.
 pub const SPEED_KI: f64 = 0.2;
+
+/// What the drive measures of thruster k and the vessel.
+#[derive(Debug, Clone, Copy)]
+pub struct Measured {
+    /// motor speed, rad/s
+    pub omega: f64,
+    /// body velocities
+    pub nu: [f64; 3],
+    /// azimuth angle, rad
+    pub delta: f64,
+}
 
 #[derive(Debug, Clone)]
 pub struct ShaftSpeedLoops {
@@ -48,14 +60,68 @@ impl ShaftSpeedLoops {
         plant.thrusters[k].shaft.motor_speed(n)
     }
 
-    /// Voltage for thruster k given its thrust demand and measured motor speed, advancing the
-    /// loop's integral by dt.
-    pub fn voltage(&mut self, plant: &Plant, k: usize, thrust: f64, omega: f64, dt: f64) -> f64 {
+    /// Motor speed (rad/s) at which thruster k delivers `thrust` (N) at body velocity nu and
+    /// azimuth delta: secant iterations on the thruster model from the bollard speed.
+    pub fn speed_for_thrust(
+        &self,
+        plant: &Plant,
+        k: usize,
+        thrust: f64,
+        nu: [f64; 3],
+        delta: f64,
+    ) -> f64 {
+        let bollard = self.speed_reference(plant, k, thrust);
+        if thrust == 0.0 {
+            return 0.0;
+        }
+        let f = |omega: f64| plant.thruster_output(k, nu, omega, delta).thrust - thrust;
+        let (mut a, mut b) = (bollard, bollard * 1.05);
+        let (mut fa, mut fb) = (f(a), f(b));
+        for _ in 0..6 {
+            if fb == fa || fb.abs() < 1e-9 * thrust.abs() {
+                break;
+            }
+            let c = b - fb * (b - a) / (fb - fa);
+            (a, fa) = (b, fb);
+            b = c.clamp(-4.0 * bollard.abs(), 4.0 * bollard.abs());
+            fb = f(b);
+        }
+        // no solution of the right sign (inflow beyond the thruster's reach): push at bollard speed
+        if b.signum() == bollard.signum() {
+            b
+        } else {
+            bollard
+        }
+    }
+
+    /// Steady bollard motor speed (rad/s) and current (A) for a thrust (N) of thruster k.
+    pub fn steady_state(&self, plant: &Plant, k: usize, thrust: f64) -> (f64, f64) {
+        let omega = self.speed_reference(plant, k, thrust);
+        (omega, self.steady_current(plant, k, omega))
+    }
+
+    /// Steady current (A) at motor speed omega against the bollard propeller torque.
+    fn steady_current(&self, plant: &Plant, k: usize, omega: f64) -> f64 {
         let t = &plant.thrusters[k];
-        let reference = self.speed_reference(plant, k, thrust);
-        let n = t.shaft.propeller_speed(reference);
+        let n = t.shaft.propeller_speed(omega);
         let load = self.torque_per_n2[k] * n * n.abs() / t.shaft.eta_r / t.shaft.gear_ratio;
-        let current = load / (t.motor.ke * t.shaft.efficiency(reference));
+        load / (t.motor.ke * t.shaft.efficiency(omega))
+    }
+
+    /// Voltage for thruster k given its thrust demand, the measured motor speed, body velocity
+    /// and azimuth, advancing the loop's integral by dt.
+    pub fn voltage(
+        &mut self,
+        plant: &Plant,
+        k: usize,
+        thrust: f64,
+        measured: Measured,
+        dt: f64,
+    ) -> f64 {
+        let t = &plant.thrusters[k];
+        let omega = measured.omega;
+        let reference = self.speed_for_thrust(plant, k, thrust, measured.nu, measured.delta);
+        let current = self.steady_current(plant, k, reference);
         let feedforward = t.motor.ke * reference + t.motor.resistance * current;
         let error = reference - omega;
         let unlimited = feedforward + SPEED_KP * error + SPEED_KI * self.integral[k];

@@ -1,0 +1,242 @@
+//! Built-in scenarios: the seed paper's experiments and the DNV-ST-0111 Level 3 simulator tests.
+//!
+//! The DNV tests are specified at full scale (10 m steps, Beaufort-table environments); they are
+//! Froude-scaled to the tug model at its scale lambda = 30: lengths / lambda, speeds and times
+//! / sqrt(lambda).
+
+use crate::environment::level1_conditions;
+use crate::gust::{GustSpec, Spectrum};
+use crate::joystick::LeverPoint;
+use crate::scenario::{
+    Criteria, CurrentSpec, EnvironmentSpec, InitialState, Mode, Scenario, Setpoint, WaveSpec,
+    WindSpec,
+};
+use crate::units::mps_to_knots;
+
+/// Froude scale of the tug model the built-ins are written for.
+pub const TUG_SCALE: f64 = 30.0;
+
+/// The paper's gusts: Davenport, peak deviation 5 % of the mean.
+pub fn paper_gust() -> GustSpec {
+    GustSpec {
+        spectrum: Spectrum::Davenport {
+            kappa: 0.003,
+            length_m: 1200.0,
+        },
+        components: 64,
+        f_min_hz: 0.002,
+        f_max_hz: 0.5,
+        peak_fraction: Some(0.05),
+    }
+}
+
+fn base(name: &str, description: &str, duration_s: f64, mode: Mode) -> Scenario {
+    Scenario {
+        name: name.into(),
+        description: description.into(),
+        vessel: "tug-model".into(),
+        duration_s,
+        dt_s: 0.02,
+        record_hz: 10.0,
+        controller: None,
+        mode,
+        environment: EnvironmentSpec::default(),
+        criteria: None,
+        seed: 1,
+        initial: InitialState::default(),
+    }
+}
+
+fn lever(t_s: f64, x: f64, y: f64, n: f64) -> LeverPoint {
+    LeverPoint { t_s, x, y, n }
+}
+
+/// Station keeping in the paper's wind: `speed_kn` from `from_deg`, Davenport gusts, criteria
+/// 0.7 Loa and 15 deg.
+pub fn station_keeping(
+    name: &str,
+    speed_kn: f64,
+    from_deg: f64,
+    duration_s: f64,
+    seed: u64,
+) -> Scenario {
+    let mut s = base(
+        name,
+        &format!("station keeping, {speed_kn} kn from {from_deg} deg, Davenport gusts 5 %"),
+        duration_s,
+        Mode::StationKeeping { setpoints: vec![] },
+    );
+    s.environment.wind = Some(WindSpec {
+        speed_kn,
+        from_deg,
+        gust: Some(paper_gust()),
+    });
+    s.criteria = Some(Criteria::default());
+    s.seed = seed;
+    s
+}
+
+fn paper_joystick() -> Scenario {
+    // crab to port, slow down, surge, stop, yaw anticlockwise on the spot (paper, Figures 4-7)
+    let levers = vec![
+        lever(0.0, 0.0, 0.0, 0.0),
+        lever(1.0, 0.0, -0.6, 0.0),
+        lever(15.0, 0.0, -0.6, 0.0),
+        lever(16.0, 0.0, 0.5, 0.0),
+        lever(21.0, 0.0, 0.5, 0.0),
+        lever(22.0, 0.6, 0.0, 0.0),
+        lever(37.0, 0.6, 0.0, 0.0),
+        lever(38.0, -0.5, 0.0, 0.0),
+        lever(43.0, -0.5, 0.0, 0.0),
+        lever(44.0, 0.0, 0.0, -0.2),
+        lever(54.0, 0.0, 0.0, -0.2),
+        lever(55.0, 0.0, 0.0, 0.2),
+        lever(57.0, 0.0, 0.0, 0.2),
+        lever(58.0, 0.0, 0.0, 0.0),
+    ];
+    base(
+        "paper-joystick",
+        "joystick: crab to port 15 s, slow down, surge, stop, yaw on the spot about 180 deg (paper Figs. 4-7)",
+        70.0,
+        Mode::Joystick { levers },
+    )
+}
+
+/// DNV full-thrust test: the lever far beyond capability along one axis, so the allocator delivers
+/// its maximum in that direction.
+fn full_thrust(axis: usize, sign: f64) -> Scenario {
+    let names = ["surge", "sway", "yaw"];
+    let side = if sign > 0.0 { "pos" } else { "neg" };
+    let mut l = [0.0; 3];
+    l[axis] = 5.0 * sign;
+    let levers = vec![lever(0.0, 0.0, 0.0, 0.0), lever(1.0, l[0], l[1], l[2])];
+    base(
+        &format!("dnv-full-thrust-{}-{side}", names[axis]),
+        &format!(
+            "DNV-ST-0111 L3: full thrust in {} {}",
+            if sign > 0.0 { "+" } else { "-" },
+            names[axis]
+        ),
+        30.0,
+        Mode::Joystick { levers },
+    )
+}
+
+/// DNV setpoint step: 10 m surge or sway, or 20 deg yaw, at full scale.
+fn setpoint_step(axis: usize) -> Scenario {
+    let step_m = 10.0 / TUG_SCALE;
+    let (x, y, psi, what) = match axis {
+        0 => (step_m, 0.0, 0.0, "surge-10m"),
+        1 => (0.0, step_m, 0.0, "sway-10m"),
+        _ => (0.0, 0.0, 20.0, "yaw-20deg"),
+    };
+    let setpoints = vec![
+        Setpoint {
+            t_s: 0.0,
+            x_m: 0.0,
+            y_m: 0.0,
+            psi_deg: 0.0,
+        },
+        Setpoint {
+            t_s: 5.0,
+            x_m: x,
+            y_m: y,
+            psi_deg: psi,
+        },
+    ];
+    let mut s = base(
+        &format!("dnv-step-{what}"),
+        &format!(
+            "DNV-ST-0111 L3: setpoint step {what} (full scale; model {x:.3} m, {y:.3} m, {psi} deg)"
+        ),
+        150.0,
+        Mode::StationKeeping { setpoints },
+    );
+    // a step is a manoeuvre, not a station-keeping test: the run records, nothing fails it
+    s.criteria = Some(Criteria {
+        max_position_error_loa: 100.0,
+        max_heading_error_deg: 180.0,
+        stop_on_failure: false,
+    });
+    s
+}
+
+/// DNV free-floating test: no thrust, Beaufort 4 wind, current and waves from one direction.
+fn free_floating(from_deg: f64) -> Scenario {
+    let wind_full = 7.9; // Beaufort 4 upper limit, m/s
+    let wind = wind_full / TUG_SCALE.sqrt();
+    let c = level1_conditions(wind, TUG_SCALE);
+    let mut s = base(
+        &format!("dnv-free-floating-{from_deg}"),
+        &format!(
+            "DNV-ST-0111 L3: free floating, Beaufort 4 wind, current and waves from {from_deg} deg"
+        ),
+        60.0,
+        Mode::FreeFloating,
+    );
+    s.environment = EnvironmentSpec {
+        wind: Some(WindSpec {
+            speed_kn: mps_to_knots(wind),
+            from_deg,
+            gust: None,
+        }),
+        current: Some(CurrentSpec {
+            speed_mps: c.current_mps,
+            from_deg,
+        }),
+        waves: Some(WaveSpec {
+            hs_m: c.hs_m,
+            tp_s: c.tp_s,
+            from_deg,
+        }),
+    };
+    s
+}
+
+/// Names of every built-in scenario.
+pub fn builtin_scenario_names() -> Vec<String> {
+    let mut names = vec!["paper-joystick".to_string(), "paper-sk-160-8kn".to_string()];
+    names.extend(all_dnv().into_iter().map(|s| s.name));
+    names
+}
+
+fn all_dnv() -> Vec<Scenario> {
+    let mut list = vec![];
+    for axis in 0..3 {
+        list.push(full_thrust(axis, 1.0));
+        list.push(full_thrust(axis, -1.0));
+    }
+    for axis in 0..3 {
+        list.push(setpoint_step(axis));
+    }
+    for from in [0.0, 90.0, 180.0, 270.0] {
+        list.push(free_floating(from));
+    }
+    list
+}
+
+/// A built-in scenario by name.
+pub fn builtin_scenario(name: &str) -> Option<Scenario> {
+    match name {
+        "paper-joystick" => Some(paper_joystick()),
+        "paper-sk-160-8kn" => Some(station_keeping("paper-sk-160-8kn", 8.0, 160.0, 600.0, 1)),
+        other => all_dnv().into_iter().find(|s| s.name == other),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_builtin_is_valid_and_found_by_name() {
+        let names = builtin_scenario_names();
+        assert_eq!(names.len(), 2 + 6 + 3 + 4);
+        for n in names {
+            let s = builtin_scenario(&n).unwrap();
+            assert_eq!(s.name, n);
+            s.validate().unwrap();
+        }
+        assert!(builtin_scenario("nope").is_none());
+    }
+}

@@ -1,0 +1,313 @@
+//! Dynamic DP capability polar (the seed paper's section 4.2): station-keeping runs over a wind
+//! speed x direction grid, a case failing when midship leaves 0.7 Loa or |heading error| exceeds
+//! 15 deg; per direction the highest speed up to which every case passes. Beyond the grid: an
+//! adaptive bisection per direction seeded by the static limit, and several gust seeds per case
+//! with the worst taken.
+//!
+//! Running the cases is left to the caller (`run` closures), so the same search runs on one core,
+//! on rayon, or over zenoh workers; a case's result depends only on the vessel and the case.
+
+use serde::{Deserialize, Serialize};
+
+use crate::builtin_scenarios::station_keeping;
+use crate::scenario::{Criteria, Scenario, ThrusterStart};
+use crate::simulation::{SimulationError, simulate};
+use crate::vessel::Vessel;
+
+/// How every case of a sweep is run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CaseSettings {
+    pub duration_s: f64,
+    #[serde(default = "default_dt")]
+    pub dt_s: f64,
+    #[serde(default)]
+    pub criteria: Criteria,
+    #[serde(default)]
+    pub start: ThrusterStart,
+}
+
+fn default_dt() -> f64 {
+    0.02
+}
+
+impl Default for CaseSettings {
+    fn default() -> Self {
+        CaseSettings {
+            duration_s: 600.0,
+            dt_s: default_dt(),
+            criteria: Criteria::default(),
+            start: ThrusterStart::Idle,
+        }
+    }
+}
+
+/// One case: mean wind speed (kn), direction it comes from (deg), gust seed.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Case {
+    pub speed_kn: f64,
+    pub direction_deg: f64,
+    pub seed: u64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CaseResult {
+    pub speed_kn: f64,
+    pub direction_deg: f64,
+    pub seed: u64,
+    pub passed: bool,
+    pub max_position_error_m: f64,
+    pub max_heading_error_deg: f64,
+    pub failure_time_s: Option<f64>,
+    pub simulated_s: f64,
+}
+
+/// The station-keeping scenario of a case.
+pub fn case_scenario(vessel: &Vessel, settings: &CaseSettings, case: &Case) -> Scenario {
+    let name = format!(
+        "sweep {} kn from {} deg seed {}",
+        case.speed_kn, case.direction_deg, case.seed
+    );
+    let mut s = station_keeping(
+        &name,
+        case.speed_kn,
+        case.direction_deg,
+        settings.duration_s,
+        case.seed,
+    );
+    s.vessel = vessel.name.clone();
+    s.dt_s = settings.dt_s;
+    s.record_hz = 1.0;
+    s.criteria = Some(settings.criteria.clone());
+    s.initial.thrusters = settings.start;
+    s
+}
+
+/// Runs one case.
+pub fn run_case(
+    vessel: &Vessel,
+    settings: &CaseSettings,
+    case: &Case,
+) -> Result<CaseResult, SimulationError> {
+    let run = simulate(vessel, &case_scenario(vessel, settings, case))?;
+    let s = run.summary;
+    Ok(CaseResult {
+        speed_kn: case.speed_kn,
+        direction_deg: case.direction_deg,
+        seed: case.seed,
+        passed: s.passed,
+        max_position_error_m: s.max_position_error_m,
+        max_heading_error_deg: s.max_heading_error_deg,
+        failure_time_s: s.failure_time_s,
+        simulated_s: s.simulated_s,
+    })
+}
+
+/// Every (speed, direction, seed) of a grid, direction-major.
+pub fn grid_cases(speeds_kn: &[f64], directions_deg: &[f64], seeds: u64) -> Vec<Case> {
+    let mut cases = vec![];
+    for &direction_deg in directions_deg {
+        for &speed_kn in speeds_kn {
+            for seed in 1..=seeds.max(1) {
+                cases.push(Case {
+                    speed_kn,
+                    direction_deg,
+                    seed,
+                });
+            }
+        }
+    }
+    cases
+}
+
+/// Per direction, the highest grid speed up to which every case (every seed) passes; `None` when
+/// even the lowest speed fails.
+pub fn grid_limits(
+    speeds_kn: &[f64],
+    directions_deg: &[f64],
+    results: &[CaseResult],
+) -> Vec<Option<f64>> {
+    let mut sorted = speeds_kn.to_vec();
+    sorted.sort_by(f64::total_cmp);
+    directions_deg
+        .iter()
+        .map(|&d| {
+            let mut limit = None;
+            for &s in &sorted {
+                let all_pass = results
+                    .iter()
+                    .filter(|r| r.direction_deg == d && r.speed_kn == s)
+                    .all(|r| r.passed);
+                if !all_pass {
+                    break;
+                }
+                limit = Some(s);
+            }
+            limit
+        })
+        .collect()
+}
+
+/// The outcome of the adaptive search in one direction.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct AdaptiveLimit {
+    pub direction_deg: f64,
+    /// Highest speed found to pass with every seed, kn (0 when nothing passes down to the floor).
+    pub limit_kn: f64,
+    /// Lowest speed found to fail, kn.
+    pub failing_kn: f64,
+    /// Spread over the seeds of the largest position error at `limit_kn`, m.
+    pub position_error_spread_m: f64,
+    pub cases: Vec<CaseResult>,
+}
+
+/// Lowest speed the adaptive search tries, kn.
+pub const ADAPTIVE_FLOOR_KN: f64 = 0.5;
+
+/// Bisection on the wind speed for one direction, seeded by the static limit: bracket a passing
+/// and a failing speed (stepping by 20 % from the static limit), then halve the bracket until it
+/// is no wider than `resolution_kn`. A speed passes when every one of `seeds` passes. `run` runs a
+/// batch of cases (one speed, all seeds) and returns their results in order.
+pub fn adaptive_limit<E>(
+    direction_deg: f64,
+    static_limit_kn: f64,
+    resolution_kn: f64,
+    seeds: u64,
+    mut run: impl FnMut(&[Case]) -> Result<Vec<CaseResult>, E>,
+) -> Result<AdaptiveLimit, E> {
+    let mut cases = vec![];
+    let mut probe = |speed_kn: f64, cases: &mut Vec<CaseResult>| -> Result<(bool, f64), E> {
+        let batch: Vec<Case> = (1..=seeds.max(1))
+            .map(|seed| Case {
+                speed_kn,
+                direction_deg,
+                seed,
+            })
+            .collect();
+        let results = run(&batch)?;
+        let passed = results.iter().all(|r| r.passed);
+        let errors = results.iter().map(|r| r.max_position_error_m);
+        let spread = errors.clone().fold(f64::MIN, f64::max) - errors.fold(f64::MAX, f64::min);
+        cases.extend(results);
+        Ok((passed, spread))
+    };
+    let start = static_limit_kn.max(ADAPTIVE_FLOOR_KN);
+    let (mut lo, mut hi, mut spread);
+    let (passed, s) = probe(start, &mut cases)?;
+    if passed {
+        (lo, spread) = (start, s);
+        hi = start * 1.2;
+        loop {
+            let (p, s) = probe(hi, &mut cases)?;
+            if !p {
+                break;
+            }
+            (lo, spread) = (hi, s);
+            hi *= 1.2;
+        }
+    } else {
+        hi = start;
+        lo = start / 1.2;
+        spread = 0.0;
+        loop {
+            if lo < ADAPTIVE_FLOOR_KN {
+                return Ok(AdaptiveLimit {
+                    direction_deg,
+                    limit_kn: 0.0,
+                    failing_kn: hi,
+                    position_error_spread_m: 0.0,
+                    cases,
+                });
+            }
+            let (p, s) = probe(lo, &mut cases)?;
+            if p {
+                spread = s;
+                break;
+            }
+            hi = lo;
+            lo /= 1.2;
+        }
+    }
+    while hi - lo > resolution_kn {
+        let mid = 0.5 * (lo + hi);
+        let (p, s) = probe(mid, &mut cases)?;
+        if p {
+            (lo, spread) = (mid, s);
+        } else {
+            hi = mid;
+        }
+    }
+    Ok(AdaptiveLimit {
+        direction_deg,
+        limit_kn: lo,
+        failing_kn: hi,
+        position_error_spread_m: spread,
+        cases,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn result(speed_kn: f64, direction_deg: f64, passed: bool) -> CaseResult {
+        CaseResult {
+            speed_kn,
+            direction_deg,
+            seed: 1,
+            passed,
+            max_position_error_m: speed_kn / 10.0,
+            max_heading_error_deg: 0.0,
+            failure_time_s: None,
+            simulated_s: 600.0,
+        }
+    }
+
+    #[test]
+    fn grid_limit_is_the_last_speed_before_the_first_failure() {
+        let speeds = [6.0, 7.0, 8.0, 9.0];
+        let results = vec![
+            result(6.0, 0.0, true),
+            result(7.0, 0.0, true),
+            result(8.0, 0.0, false),
+            result(9.0, 0.0, true), // passing above a failure does not count
+            result(6.0, 90.0, false),
+            result(7.0, 90.0, true),
+            result(8.0, 90.0, true),
+            result(9.0, 90.0, true),
+        ];
+        assert_eq!(
+            grid_limits(&speeds, &[0.0, 90.0], &results),
+            vec![Some(7.0), None]
+        );
+    }
+
+    #[test]
+    fn adaptive_search_brackets_a_threshold_to_the_resolution() {
+        let threshold = 9.37;
+        let run = |batch: &[Case]| -> Result<Vec<CaseResult>, ()> {
+            Ok(batch
+                .iter()
+                .map(|c| result(c.speed_kn, c.direction_deg, c.speed_kn <= threshold))
+                .collect())
+        };
+        for start in [5.0, 9.0, 9.37, 12.0, 30.0] {
+            let a = adaptive_limit(40.0, start, 0.1, 2, run).unwrap();
+            assert!(
+                a.limit_kn <= threshold && threshold < a.failing_kn,
+                "{start}: {a:?}"
+            );
+            assert!(a.failing_kn - a.limit_kn <= 0.1);
+        }
+        let none = adaptive_limit(
+            40.0,
+            3.0,
+            0.1,
+            1,
+            |b: &[Case]| -> Result<Vec<CaseResult>, ()> {
+                Ok(b.iter().map(|c| result(c.speed_kn, 40.0, false)).collect())
+            },
+        )
+        .unwrap();
+        assert_eq!(none.limit_kn, 0.0);
+    }
+}
