@@ -64,6 +64,70 @@ enum Command {
         #[arg(long, default_value_t = 1.0)]
         dynamic_allowance: f64,
     },
+    /// Run one scenario (built-in name or file): summary.json, timeseries.csv and figures.
+    Simulate {
+        #[arg(long)]
+        scenario: String,
+        /// Vessel (built-in name or file) instead of the scenario's own.
+        #[arg(long)]
+        vessel: Option<String>,
+        /// Directory for summary.json and timeseries.csv (and timeseries.json with --format json).
+        #[arg(long, default_value = ".")]
+        out: PathBuf,
+        #[arg(long, value_enum, default_value_t = SeriesFormat::Json)]
+        format: SeriesFormat,
+        /// Directory for the SVG figures (the paper's Figures 4-14).
+        #[arg(long)]
+        plot: Option<PathBuf>,
+    },
+    /// List the built-in scenarios.
+    Scenarios,
+    /// Static and dynamic DP capability: a wind speed x direction grid of station-keeping runs.
+    Sweep {
+        #[arg(long, default_value = "tug-model")]
+        vessel: String,
+        /// Mean wind speeds, kn: FROM:TO:STEP or a comma list.
+        #[arg(long, default_value = "6:15:1")]
+        speeds: String,
+        /// Directions the wind comes from, deg.
+        #[arg(long, default_value = "0:180:10")]
+        directions: String,
+        /// Length of each run, s.
+        #[arg(long, default_value_t = 600.0)]
+        duration: f64,
+        /// Instead of the grid: bisection per direction to this resolution, kn.
+        #[arg(long)]
+        adaptive: Option<f64>,
+        /// Gust seeds per case (the worst is taken).
+        #[arg(long, default_value_t = 1)]
+        seeds: u64,
+        /// Integration step, s.
+        #[arg(long, default_value_t = 0.02)]
+        dt: f64,
+        /// Thrusters at rest when the wind sets in (the paper), or already balancing it.
+        #[arg(long, value_enum, default_value_t = Start::Idle)]
+        start: Start,
+        #[arg(long, value_enum, default_value_t = Format::Table)]
+        format: Format,
+        /// Also write the static and dynamic polars as an SVG plot.
+        #[arg(long)]
+        plot: Option<PathBuf>,
+        /// Worker threads (default: all cores).
+        #[arg(long)]
+        threads: Option<usize>,
+    },
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum SeriesFormat {
+    Json,
+    Csv,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum Start {
+    Idle,
+    Balanced,
 }
 
 #[derive(Subcommand, Debug)]
@@ -134,6 +198,86 @@ fn execute(cli: Cli, out: &mut String) -> Result<ExitCode> {
             let mut allocator = Allocator::new(&vessel)?;
             let allocation = allocator.allocate(tau)?;
             print_allocation(out, &vessel, &allocation, format)?;
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Simulate {
+            scenario,
+            vessel,
+            out: dir,
+            format,
+            plot,
+        } => {
+            let json = matches!(format, SeriesFormat::Json);
+            let o =
+                crate::simulate::run(&scenario, vessel.as_deref(), &dir, json, plot.as_deref())?;
+            writeln!(out, "{}", serde_json::to_string_pretty(&o.run.summary)?)?;
+            for f in o.files {
+                eprintln!("wrote {f}");
+            }
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Scenarios => {
+            for name in dpcap_shared::builtin_scenarios::builtin_scenario_names() {
+                if let Some(s) = dpcap_shared::builtin_scenarios::builtin_scenario(&name) {
+                    writeln!(out, "{name}\t{}", s.description)?;
+                }
+            }
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Sweep {
+            vessel,
+            speeds,
+            directions,
+            duration,
+            adaptive,
+            seeds,
+            dt,
+            start,
+            format,
+            plot,
+            threads,
+        } => {
+            let vessel = load_vessel(&vessel)?;
+            let speeds_kn = parse_list(&speeds).map_err(|e| anyhow!("--speeds: {e}"))?;
+            let directions_deg =
+                parse_list(&directions).map_err(|e| anyhow!("--directions: {e}"))?;
+            if let Some(bad) = speeds_kn.iter().find(|s| **s <= 0.0) {
+                bail!("--speeds: wind speeds must be > 0 kn, got {bad}");
+            }
+            if !(duration.is_finite() && duration > 0.0 && duration <= 86_400.0) {
+                bail!("--duration: must be a number of seconds in (0, 86400], got {duration}");
+            }
+            if !(dt.is_finite() && (1e-4..=0.1).contains(&dt)) {
+                bail!("--dt: must be between 0.0001 and 0.1 s, got {dt}");
+            }
+            if let Some(n) = threads {
+                rayon::ThreadPoolBuilder::new()
+                    .num_threads(n.max(1))
+                    .build_global()
+                    .map_err(|e| anyhow!("--threads: {e}"))?;
+            }
+            let settings = dpcap_shared::dynamic_capability::CaseSettings {
+                duration_s: duration,
+                dt_s: dt,
+                criteria: dpcap_shared::scenario::Criteria::default(),
+                start: match start {
+                    Start::Idle => dpcap_shared::scenario::ThrusterStart::Idle,
+                    Start::Balanced => dpcap_shared::scenario::ThrusterStart::Balanced,
+                },
+            };
+            let request = crate::sweep::SweepRequest {
+                vessel: &vessel,
+                speeds_kn,
+                directions_deg,
+                settings,
+                adaptive,
+                seeds,
+            };
+            let output = crate::sweep::run(&request)?;
+            print_sweep(out, &output, format)?;
+            if let Some(path) = plot {
+                crate::sweep::plot(&output, &path)?;
+            }
             Ok(ExitCode::SUCCESS)
         }
         Command::Static {
@@ -328,6 +472,50 @@ fn print_polar(out: &mut String, polar: &StaticPolar, format: Format) -> Result<
                     polar.directions_deg[i],
                     cell(polar.limit_wind_kn[i]),
                     cell(polar.limit_wind_mps[i])
+                )?;
+            }
+        }
+    }
+    Ok(())
+}
+
+fn print_sweep(out: &mut String, s: &crate::sweep::SweepOutput, format: Format) -> Result<()> {
+    let cell = |v: Option<f64>| v.map_or(String::new(), |v| format!("{v:.2}"));
+    match format {
+        Format::Json => writeln!(out, "{}", serde_json::to_string_pretty(s)?)?,
+        Format::Csv => {
+            writeln!(out, "direction_deg,static_limit_kn,dynamic_limit_kn")?;
+            for i in 0..s.directions_deg.len() {
+                writeln!(
+                    out,
+                    "{},{},{}",
+                    s.directions_deg[i],
+                    cell(s.static_limit_kn[i]),
+                    cell(s.dynamic_limit_kn[i])
+                )?;
+            }
+        }
+        Format::Table => {
+            writeln!(
+                out,
+                "DP capability of {}: {} cases, {:.0} s simulated in {:.1} s",
+                s.vessel,
+                s.cases.len(),
+                s.simulated_s,
+                s.wall_s
+            )?;
+            writeln!(
+                out,
+                "{:>10} {:>12} {:>13}",
+                "from deg", "static kn", "dynamic kn"
+            )?;
+            for i in 0..s.directions_deg.len() {
+                writeln!(
+                    out,
+                    "{:>10} {:>12} {:>13}",
+                    s.directions_deg[i],
+                    cell(s.static_limit_kn[i]),
+                    cell(s.dynamic_limit_kn[i])
                 )?;
             }
         }

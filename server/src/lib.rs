@@ -1,5 +1,8 @@
 //! dpcap's command line (and, next, its HTTP service).
 
 pub mod cli;
+pub mod figures;
 pub mod plot;
 pub mod ranges;
+pub mod simulate;
+pub mod sweep;
