@@ -94,11 +94,11 @@ pub fn run(request: &SweepRequest) -> Result<SweepOutput> {
             let cases = grid_cases(&request.speeds_kn, &request.directions_deg, request.seeds);
             let bar = progress(Some(cases.len() as u64));
             let done = |r: &CaseResult| {
-                if !r.passed {
-                    if let Ok(mut f) = failures.lock() {
-                        *f += 1;
-                        bar.set_message(format!("{f} failed"));
-                    }
+                if !r.passed
+                    && let Ok(mut f) = failures.lock()
+                {
+                    *f += 1;
+                    bar.set_message(format!("{f} failed"));
                 }
                 bar.inc(1);
             };

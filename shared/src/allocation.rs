@@ -26,8 +26,10 @@ use nalgebra::{DMatrix, Matrix3};
 
 use crate::vessel::{ThrusterKind, Vessel};
 
-/// Slack weight w_s of the relaxed program, on normalised units.
-pub const SLACK_WEIGHT: f64 = 1.0e4;
+/// Slack weights w_s of the relaxed program on normalised (X, Y, N): heavy on all, heaviest on
+/// the yaw moment, so that beyond capability the allocator keeps the heading first (the usual DP
+/// priority) and gives up surge and sway.
+pub const SLACK_WEIGHT: [f64; 3] = [1.0e4, 1.0e4, 1.0e6];
 
 /// Relative tolerance on thrust bounds when accepting the closed form.
 const BOUND_TOLERANCE: f64 = 1e-12;
@@ -247,7 +249,7 @@ impl Layout {
         &self,
         start: &[f64],
         target: [f64; 3],
-        slack_weight: Option<f64>,
+        slack_weight: Option<[f64; 3]>,
     ) -> Option<Vec<f64>> {
         const ACTIVE: f64 = 1e-5;
         let slots = self.slots();
@@ -286,14 +288,16 @@ impl Layout {
             let bf = &self.b * &f;
             match slack_weight {
                 Some(ws) => {
-                    let btb = self.b.transpose() * &self.b;
+                    // gradient and Hessian of sum_k w_k (B f - tau)_k^2
+                    let w = DMatrix::from_diagonal(&nalgebra::DVector::from_row_slice(&ws));
+                    let btwb = self.b.transpose() * &w * &self.b;
                     let err: nalgebra::DVector<f64> =
                         bf - nalgebra::DVector::from_row_slice(&target);
-                    let grad = self.b.transpose() * err;
+                    let grad = self.b.transpose() * (&w * err);
                     for i in 0..n {
-                        res[i] += 2.0 * ws * grad[i];
+                        res[i] += 2.0 * grad[i];
                         for j in 0..n {
-                            jac[(i, j)] += 2.0 * ws * btb[(i, j)];
+                            jac[(i, j)] += 2.0 * btwb[(i, j)];
                         }
                     }
                 }
@@ -533,7 +537,7 @@ fn cone_program(layout: &Layout, extra: usize) -> ConeProgram {
     }
 }
 
-fn objective_matrix(layout: &Layout, prog: &ConeProgram, slack_weight: f64) -> CscMatrix<f64> {
+fn objective_matrix(layout: &Layout, prog: &ConeProgram, slack_weight: [f64; 3]) -> CscMatrix<f64> {
     let n = prog.n;
     let mut diagonal = vec![0.0; n];
     // w_i (X_i^2 + Y_i^2) equals w_i T_i^2 at the optimum (T_i sits on its cone) and, unlike
@@ -547,8 +551,12 @@ fn objective_matrix(layout: &Layout, prog: &ConeProgram, slack_weight: f64) -> C
             ThrusterKind::Tunnel => diagonal[o] = 2.0 * a.weight,
         }
     }
-    for d in diagonal.iter_mut().skip(layout.n_cone_vars()) {
-        *d = 2.0 * slack_weight;
+    for (d, w) in diagonal
+        .iter_mut()
+        .skip(layout.n_cone_vars())
+        .zip(slack_weight)
+    {
+        *d = 2.0 * w;
     }
     let rows: Vec<Vec<f64>> = (0..n)
         .map(|r| {
@@ -733,7 +741,9 @@ impl Allocator {
             thrusters.push(setpoint);
         }
         let delivered_normalised = self.layout.apply(forces);
-        objective += SLACK_WEIGHT * slack.iter().map(|s| s * s).sum::<f64>();
+        objective += (0..3)
+            .map(|k| SLACK_WEIGHT[k] * slack[k] * slack[k])
+            .sum::<f64>();
         Allocation {
             thrusters,
             delivered: self.layout.denormalise(delivered_normalised),

@@ -4,8 +4,10 @@
 //! tau*_R = K_P e* + K_D e*_dot + xi,  xi_dot = K_I e* - K_AW (tau*_R - tau*_D)
 //!
 //! e* = (e_x / Loa, e_y / Loa, e_psi) with the earth-frame position error rotated into the body
-//! frame and the heading error wrapped to +/-180 deg; e*_dot from the measured velocity
-//! (-u/Loa, -v/Loa, -r); forces over the reference thrust T_ref (the largest azimuth's T_max),
+//! frame and the heading error wrapped to +/-180 deg, against the reference model's setpoint (it
+//! moves to a new setpoint at a limited speed); e*_dot from the reference's velocity less the
+//! measured one, (v_ref,x - u)/Loa and so on, so the derivative term damps the motion relative to
+//! the reference instead of braking a commanded move; forces over the reference thrust T_ref (the largest azimuth's T_max),
 //! the moment over T_ref Lpp/2. tau*_D is what the allocator can deliver, so the integral stops
 //! winding up while the thrusters saturate.
 
@@ -27,10 +29,25 @@ pub struct ControllerGains {
     /// Controller and allocator rate, Hz.
     #[serde(default = "default_rate")]
     pub rate_hz: f64,
+    /// Reference model: the setpoint the PID sees moves toward a new one at most this fast, m/s.
+    #[serde(default = "default_reference_speed")]
+    pub reference_speed_mps: f64,
+    /// ... and turns toward a new heading at most this fast, deg/s.
+    #[serde(default = "default_reference_yaw_rate")]
+    pub reference_yaw_rate_deg_s: f64,
 }
 
 fn default_rate() -> f64 {
     10.0
+}
+
+/// 0.02 m/s at 1:30 is 0.2 kn full scale, a usual DP move speed.
+fn default_reference_speed() -> f64 {
+    0.02
+}
+
+fn default_reference_yaw_rate() -> f64 {
+    3.0
 }
 
 impl ControllerGains {
@@ -44,6 +61,8 @@ impl ControllerGains {
             ki: [0.07, 0.11, 0.3],
             kaw: [1.0, 1.0, 1.0],
             rate_hz: default_rate(),
+            reference_speed_mps: default_reference_speed(),
+            reference_yaw_rate_deg_s: default_reference_yaw_rate(),
         }
     }
 }
@@ -76,6 +95,30 @@ impl Scales {
     }
 }
 
+/// The reference model's step: `reference` (x, y, psi; m, m, rad) moved toward `target` by at most
+/// `speed` dt along the straight line and `yaw_rate` dt in heading (the shorter way round).
+pub fn move_reference(
+    reference: [f64; 3],
+    target: [f64; 3],
+    speed: f64,
+    yaw_rate: f64,
+    dt: f64,
+) -> [f64; 3] {
+    let (dx, dy) = (target[0] - reference[0], target[1] - reference[1]);
+    let distance = dx.hypot(dy);
+    let step = (speed * dt).min(distance);
+    let (x, y) = if distance > 0.0 {
+        (
+            reference[0] + dx * step / distance,
+            reference[1] + dy * step / distance,
+        )
+    } else {
+        (target[0], target[1])
+    };
+    let turn = wrap_pi(target[2] - reference[2]).clamp(-yaw_rate * dt, yaw_rate * dt);
+    [x, y, reference[2] + turn]
+}
+
 /// Body-frame errors (e_x, e_y in m, e_psi in rad) of the pose against the setpoint.
 pub fn body_errors(setpoint: [f64; 3], pose: [f64; 3]) -> [f64; 3] {
     let (dx, dy) = (setpoint[0] - pose[0], setpoint[1] - pose[1]);
@@ -104,26 +147,37 @@ impl DpController {
         }
     }
 
-    fn unit_errors(&self, errors: [f64; 3], nu: [f64; 3]) -> ([f64; 3], [f64; 3]) {
+    fn unit_errors(&self, errors: [f64; 3], error_rate: [f64; 3]) -> ([f64; 3], [f64; 3]) {
         let l = self.scales.length;
-        (
-            [errors[0] / l, errors[1] / l, errors[2]],
-            [-nu[0] / l, -nu[1] / l, -nu[2]],
-        )
+        let (e, r) = (errors, error_rate);
+        ([e[0] / l, e[1] / l, e[2]], [r[0] / l, r[1] / l, r[2]])
     }
 
-    /// tau_R (N, N, N m) for body-frame errors and body velocities nu.
-    pub fn demand(&self, errors: [f64; 3], nu: [f64; 3]) -> [f64; 3] {
-        let (e, de) = self.unit_errors(errors, nu);
+    /// tau_R (N, N, N m) for body-frame errors and their rates: the reference's velocity minus
+    /// the measured one, in the body frame (m/s, m/s, rad/s).
+    pub fn demand(&self, errors: [f64; 3], error_rate: [f64; 3]) -> [f64; 3] {
+        let (e, de) = self.unit_errors(errors, error_rate);
         let g = &self.gains;
         let unit = std::array::from_fn(|k| g.kp[k] * e[k] + g.kd[k] * de[k] + self.integral[k]);
         self.scales.to_si(unit)
     }
 
     /// Advances the integral over one controller period dt with the demand and what the
-    /// allocator delivered (both SI).
-    pub fn update(&mut self, errors: [f64; 3], requested: [f64; 3], delivered: [f64; 3], dt: f64) {
-        let (e, _) = self.unit_errors(errors, [0.0; 3]);
+    /// allocator delivered (both SI). While the reference model moves (`holding` false) the
+    /// integral of the error is frozen, as DP systems do during a move, so a setpoint change does
+    /// not wind it up; the anti-windup term always acts.
+    pub fn update(
+        &mut self,
+        errors: [f64; 3],
+        requested: [f64; 3],
+        delivered: [f64; 3],
+        dt: f64,
+        holding: bool,
+    ) {
+        let (mut e, _) = self.unit_errors(errors, [0.0; 3]);
+        if !holding {
+            e = [0.0; 3];
+        }
         let r = self.scales.to_unit(requested);
         let d = self.scales.to_unit(delivered);
         let g = &self.gains;
@@ -171,7 +225,7 @@ mod tests {
         for _ in 0..10_000 {
             let tau = c.demand(errors, [0.0; 3]);
             let delivered = [tau[0].min(0.5), tau[1], tau[2]];
-            c.update(errors, tau, delivered, 0.1);
+            c.update(errors, tau, delivered, 0.1, true);
         }
         // equilibrium of xi_dot = ki e - kaw (kp e + xi - 0.5)
         let g = ControllerGains::tug_default();

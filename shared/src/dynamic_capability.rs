@@ -207,7 +207,6 @@ pub fn adaptive_limit<E>(
     } else {
         hi = start;
         lo = start / 1.2;
-        spread = 0.0;
         loop {
             if lo < ADAPTIVE_FLOOR_KN {
                 return Ok(AdaptiveLimit {

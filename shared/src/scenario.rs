@@ -307,6 +307,8 @@ fn check_gains(c: &mut Checker, g: &ControllerGains, dt: f64) {
         }
     }
     c.positive("rate_hz", g.rate_hz);
+    c.positive("reference_speed_mps", g.reference_speed_mps);
+    c.positive("reference_yaw_rate_deg_s", g.reference_yaw_rate_deg_s);
     if dt > 0.0 && g.rate_hz * dt > 1.0 {
         c.fail(
             "rate_hz",

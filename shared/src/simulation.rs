@@ -7,7 +7,7 @@
 use serde::Serialize;
 
 use crate::allocation::{AllocationError, Allocator};
-use crate::controller::{ControllerGains, DpController, Scales, body_errors};
+use crate::controller::{ControllerGains, DpController, Scales, body_errors, move_reference};
 use crate::environment::EnvironmentAt;
 use crate::gust::{Gust, GustSeries, PEAK_SPACING};
 use crate::integrator::Integrator;
@@ -132,6 +132,8 @@ struct Simulation<'a> {
     thrust_demand: Vec<f64>,
     tau_requested: [f64; 3],
     start_pose: [f64; 3],
+    /// the reference model's setpoint, which the PID follows
+    reference: [f64; 3],
     criteria: Option<Criteria>,
     recorder: Recorder,
     max_position_error: f64,
@@ -189,6 +191,7 @@ impl<'a> Simulation<'a> {
             controller: DpController::new(gains, scales),
             thrust_demand: vec![0.0; plant.thrusters.len()],
             start_pose: state.pose(),
+            reference: state.pose(),
             plant,
             scales,
             gust,
@@ -271,10 +274,28 @@ impl<'a> Simulation<'a> {
 
     fn control(&mut self, dt: f64) -> Result<(), SimulationError> {
         let pose = self.state.pose();
-        let errors = body_errors(self.setpoint(self.time), pose);
+        let g = &self.controller.gains;
+        let (speed, yaw_rate) = (
+            g.reference_speed_mps,
+            g.reference_yaw_rate_deg_s.to_radians(),
+        );
+        let previous = self.reference;
+        self.reference = move_reference(previous, self.setpoint(self.time), speed, yaw_rate, dt);
+        let errors = body_errors(self.reference, pose);
+        let (s, c) = pose[2].sin_cos();
+        let (dx, dy) = (
+            (self.reference[0] - previous[0]) / dt,
+            (self.reference[1] - previous[1]) / dt,
+        );
+        let nu = self.state.velocity();
+        let error_rate = [
+            c * dx + s * dy - nu[0],
+            -s * dx + c * dy - nu[1],
+            wrap_pi(self.reference[2] - previous[2]) / dt - nu[2],
+        ];
         let tau = match &self.scenario.mode {
             Mode::Joystick { levers } => self.scales.to_si(levers_at(levers, self.time)),
-            Mode::StationKeeping { .. } => self.controller.demand(errors, self.state.velocity()),
+            Mode::StationKeeping { .. } => self.controller.demand(errors, error_rate),
             Mode::FreeFloating => [0.0; 3],
         };
         self.tau_requested = tau;
@@ -283,8 +304,9 @@ impl<'a> Simulation<'a> {
         }
         let allocation = self.allocator.allocate(tau)?;
         if matches!(self.scenario.mode, Mode::StationKeeping { .. }) {
+            let holding = self.reference == previous;
             self.controller
-                .update(errors, tau, allocation.delivered, dt);
+                .update(errors, tau, allocation.delivered, dt, holding);
         }
         for (k, s) in allocation.thrusters.iter().enumerate() {
             self.thrust_demand[k] = s.thrust;

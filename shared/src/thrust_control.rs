@@ -16,7 +16,10 @@ use crate::vessel::MAX_THRUSTERS;
 /// Proportional gain, V per rad/s of speed error.
 pub const SPEED_KP: f64 = 0.02;
 /// Integral gain, V per rad of accumulated speed error.
-pub const SPEED_KI: f64 = 0.2;
+pub const SPEED_KI: f64 = 0.1;
+/// The integral trims only small speed errors (rad/s): during a spin-up the feedforward and the
+/// proportional term do the work, and integrating the large transient error would overshoot.
+pub const INTEGRATION_BAND: f64 = 10.0;
 
 /// What the drive measures of thruster k and the vessel.
 #[derive(Debug, Clone, Copy)]
@@ -126,7 +129,8 @@ impl ShaftSpeedLoops {
         let error = reference - omega;
         let unlimited = feedforward + SPEED_KP * error + SPEED_KI * self.integral[k];
         let limited = t.motor.clamp_voltage(unlimited);
-        if limited == unlimited || (unlimited - limited).signum() != error.signum() {
+        let unsaturated = limited == unlimited || (unlimited - limited).signum() != error.signum();
+        if unsaturated && error.abs() < INTEGRATION_BAND {
             self.integral[k] += error * dt;
         }
         limited

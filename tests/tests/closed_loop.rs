@@ -1,0 +1,228 @@
+//! The closed loop (issue: joystick and station keeping, dynamic polar): control, thrust
+//! delivery, the paper's scenarios, determinism.
+
+use dpcap_shared::Allocator;
+use dpcap_shared::builtin_scenarios::{builtin_scenario, station_keeping};
+use dpcap_shared::scenario::{Mode, Scenario};
+use dpcap_shared::simulation::{Run, scales, simulate};
+use dpcap_tests::tug;
+
+fn run(name: &str) -> (Scenario, Run) {
+    let s = builtin_scenario(name).unwrap_or_else(|| panic!("built-in {name}"));
+    let r = simulate(&tug(), &s).unwrap();
+    (s, r)
+}
+
+fn col<'a>(r: &'a Run, name: &str) -> &'a [f64] {
+    r.series
+        .column(name)
+        .unwrap_or_else(|| panic!("channel {name}"))
+}
+
+#[test]
+fn station_keeping_in_calm_water_holds_to_a_millimetre_for_600_s() {
+    let mut s = station_keeping("calm", 0.0, 0.0, 600.0, 1);
+    s.environment.wind = None;
+    let r = simulate(&tug(), &s).unwrap();
+    assert!(r.summary.passed);
+    assert!(
+        r.summary.max_position_error_m < 1e-3,
+        "{}",
+        r.summary.max_position_error_m
+    );
+    assert!(r.summary.max_heading_error_deg < 0.01);
+    assert_eq!(r.summary.simulated_s, 600.0);
+}
+
+#[test]
+fn setpoint_steps_settle_within_1_percent_and_stay() {
+    for (name, channel, step) in [
+        ("dnv-step-surge-10m", "x_m", 10.0 / 30.0),
+        ("dnv-step-sway-10m", "y_m", 10.0 / 30.0),
+        ("dnv-step-yaw-20deg", "psi_deg", 20.0),
+    ] {
+        let (_, r) = run(name);
+        let t = col(&r, "t_s");
+        let y = col(&r, channel);
+        let settled = t.iter().position(|&t| t >= 100.0).unwrap();
+        for i in settled..t.len() {
+            assert!(
+                (y[i] - step).abs() <= 0.01 * step,
+                "{name}: {channel} = {} at {} s",
+                y[i],
+                t[i]
+            );
+        }
+        // it did move: the step happened at 5 s
+        let before = t.iter().position(|&t| t >= 4.9).unwrap();
+        assert!(y[before].abs() < 1e-9);
+    }
+}
+
+/// Peak of `channel` (signed by `sign`) between 3 s (azimuths slewed, motors spun up) and 10 s,
+/// against what the allocator delivers for the run's saturated lever demand.
+fn full_thrust_check(vessel: &dpcap_shared::Vessel, name: &str, axis: usize, sign: f64) {
+    let mut allocator = Allocator::new(vessel).unwrap();
+    let s = builtin_scenario(name).unwrap();
+    let r = simulate(vessel, &s).unwrap();
+    let Mode::Joystick { levers } = &s.mode else {
+        panic!("joystick")
+    };
+    let last = levers[levers.len() - 1];
+    let allocation = allocator
+        .allocate(scales(vessel).to_si([last.x, last.y, last.n]))
+        .unwrap();
+    assert!(allocation.saturated);
+    let max = allocation.delivered[axis] * sign;
+    let channel = ["tau_d_x_n", "tau_d_y_n", "tau_d_n_nm"][axis];
+    let (t, d) = (col(&r, "t_s"), col(&r, channel));
+    let (a, b) = (
+        t.iter().position(|&t| t >= 3.0).unwrap(),
+        t.iter().position(|&t| t >= 10.0).unwrap(),
+    );
+    let peak = d[a..b].iter().map(|v| v * sign).fold(f64::MIN, f64::max);
+    assert!(
+        (peak / max - 1.0).abs() < 0.03,
+        "{name}: delivered {peak} vs allocator maximum {max}"
+    );
+    assert!(
+        d[a..].iter().all(|v| v * sign <= max * 1.03),
+        "{name}: delivered above the allocation"
+    );
+}
+
+#[test]
+fn full_thrust_runs_reach_the_allocators_maximum() {
+    // the thrust chain (allocator, speed loops, motors, propellers) on a hull held still
+    let mut rig = tug();
+    rig.hull.mass *= 1e6;
+    rig.hull.izz *= 1e6;
+    for axis in 0..3 {
+        for sign in [1.0, -1.0] {
+            let name = format!(
+                "dnv-full-thrust-{}-{}",
+                ["surge", "sway", "yaw"][axis],
+                if sign > 0.0 { "pos" } else { "neg" }
+            );
+            full_thrust_check(&rig, &name, axis, sign);
+        }
+    }
+    // free to move, surge and sway still reach it; in yaw the tug spins up to 45 deg/s within
+    // 2 s and the inflow of that rotation costs the voltage-limited motors about 15 % of thrust
+    full_thrust_check(&tug(), "dnv-full-thrust-surge-pos", 0, 1.0);
+    full_thrust_check(&tug(), "dnv-full-thrust-sway-neg", 1, -1.0);
+}
+
+#[test]
+fn paper_joystick_delivers_what_is_requested_and_turns_about_180_deg() {
+    let (s, r) = run("paper-joystick");
+    let Mode::Joystick { levers } = &s.mode else {
+        panic!("joystick")
+    };
+    let t = col(&r, "t_s");
+    let sc = scales(&tug());
+    // within each lever plateau, after 4 s of transients, delivered meets requested within 5 %
+    let mut checked = 0;
+    for w in levers.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        if (a.x, a.y, a.n) != (b.x, b.y, b.n) || (a.x, a.y, a.n) == (0.0, 0.0, 0.0) {
+            continue;
+        }
+        for (req, del, scale) in [
+            ("tau_r_x_n", "tau_d_x_n", sc.force),
+            ("tau_r_y_n", "tau_d_y_n", sc.force),
+            ("tau_r_n_nm", "tau_d_n_nm", sc.moment),
+        ] {
+            let (rq, dl) = (col(&r, req), col(&r, del));
+            let largest = rq.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            for i in 0..t.len() {
+                if t[i] >= a.t_s + 4.0 && t[i] <= b.t_s {
+                    // 5 % of the demand; 1 % of the channel's largest demand where it asks ~0
+                    let tolerance = (0.05 * rq[i].abs()).max(0.01 * largest).max(1e-4 * scale);
+                    assert!(
+                        (dl[i] - rq[i]).abs() <= tolerance,
+                        "{req} at {} s: {} vs {}",
+                        t[i],
+                        dl[i],
+                        rq[i]
+                    );
+                    checked += 1;
+                }
+            }
+        }
+    }
+    assert!(checked > 300);
+    // the yaw phase (44-58 s, levers N* only) turns the boat anticlockwise about 180 deg on the spot
+    let psi = col(&r, "psi_deg");
+    let (x, y) = (col(&r, "x_m"), col(&r, "y_m"));
+    let i0 = t.iter().position(|&v| v >= 43.0).unwrap();
+    let i1 = t.iter().position(|&v| v >= 65.0).unwrap();
+    let turn = psi[i1] - psi[i0];
+    assert!((-210.0..=-150.0).contains(&turn), "turned {turn} deg");
+    let drift = (x[i1] - x[i0]).hypot(y[i1] - y[i0]);
+    assert!(
+        drift < 0.1 * tug().hull.loa,
+        "drifted {drift} m while turning"
+    );
+    // the crab goes to port
+    assert!(y[t.iter().position(|&v| v >= 15.0).unwrap()] < -0.5);
+}
+
+#[test]
+fn paper_station_keeping_160_deg_8_kn_stays_inside_0_7_loa() {
+    let (_, r) = run("paper-sk-160-8kn");
+    assert!(r.summary.passed, "{:?}", r.summary);
+    assert!(r.summary.max_position_error_m < 0.7 * tug().hull.loa);
+    assert_eq!(r.summary.simulated_s, 600.0);
+    let wind = col(&r, "wind_speed_mps");
+    let mean = dpcap_shared::units::knots_to_mps(8.0);
+    let peak = wind.iter().fold(0.0f64, |m, v| m.max((v - mean).abs()));
+    assert!(
+        peak <= 0.05 * mean * 1.0001 && peak > 0.03 * mean,
+        "gust peak {peak}"
+    );
+}
+
+#[test]
+fn same_seed_is_bit_identical_and_another_seed_gives_other_gusts() {
+    let a = simulate(&tug(), &station_keeping("a", 9.0, 120.0, 120.0, 7)).unwrap();
+    let b = simulate(&tug(), &station_keeping("a", 9.0, 120.0, 120.0, 7)).unwrap();
+    assert_eq!(a, b);
+    let c = simulate(&tug(), &station_keeping("a", 9.0, 120.0, 120.0, 8)).unwrap();
+    assert_ne!(
+        a.series.column("wind_speed_mps"),
+        c.series.column("wind_speed_mps")
+    );
+}
+
+#[test]
+fn free_floating_drifts_downwind() {
+    for (name, axis, sign) in [
+        ("dnv-free-floating-0", "x_m", -1.0),
+        ("dnv-free-floating-90", "y_m", -1.0),
+        ("dnv-free-floating-180", "x_m", 1.0),
+        ("dnv-free-floating-270", "y_m", 1.0),
+    ] {
+        let (_, r) = run(name);
+        let last = *col(&r, axis).last().unwrap();
+        assert!(last * sign > 0.1, "{name}: {axis} ended at {last}");
+        assert!(col(&r, "thrusters[0].thrust_n").iter().all(|&t| t == 0.0));
+    }
+}
+
+#[test]
+fn halving_the_step_barely_changes_a_station_keeping_run() {
+    let mut coarse = station_keeping("dt", 8.0, 160.0, 600.0, 3);
+    let mut fine = coarse.clone();
+    fine.dt_s = 0.01;
+    coarse.dt_s = 0.02;
+    let (a, b) = (
+        simulate(&tug(), &coarse).unwrap().summary,
+        simulate(&tug(), &fine).unwrap().summary,
+    );
+    assert!(
+        (a.max_position_error_m / b.max_position_error_m - 1.0).abs() < 0.005,
+        "{a:?} vs {b:?}"
+    );
+    assert!((a.max_heading_error_deg / b.max_heading_error_deg - 1.0).abs() < 0.005);
+}
