@@ -163,10 +163,26 @@ pub struct AdaptiveLimit {
 /// Lowest speed the adaptive search tries, kn.
 pub const ADAPTIVE_FLOOR_KN: f64 = 0.5;
 
-/// Bisection on the wind speed for one direction, seeded by the static limit: bracket a passing
-/// and a failing speed (stepping by 20 % from the static limit), then halve the bracket until it
-/// is no wider than `resolution_kn`. A speed passes when every one of `seeds` passes. `run` runs a
-/// batch of cases (one speed, all seeds) and returns their results in order.
+/// Bracketing upward (the static limit passed): each step twice the last, since every probe
+/// that passes costs a whole run.
+const UPWARD_GROWTH: f64 = 2.0;
+
+/// Bracketing downward (the usual case: dynamic limits sit a few per cent below static ones):
+/// steps of one resolution, since failing runs stop at their failure, a few seconds to minutes
+/// into the run; after this many such probes the step doubles each time, for a limit far below.
+const DOWNWARD_PATIENCE: usize = 8;
+
+/// Where a bisection step probes inside [lo, hi]: above the middle, because a failing run stops at
+/// its failure (seconds, typically) while a passing one runs its whole duration.
+const PROBE_AT: f64 = 0.7;
+
+/// Adaptive search on the wind speed for one direction, seeded by the static limit: bracket the
+/// limit from the static limit (downward in steps of one resolution, upward in doubling steps;
+/// see the constants for why), then bisect the bracket until it is no wider than
+/// `resolution_kn`, probing above its middle, again because failing probes are the cheap ones. A speed
+/// passes when every one of `seeds` passes; `limit_kn` is the highest speed seen to pass and
+/// `failing_kn` the lowest seen to fail. `run` runs a batch of cases (one speed, all seeds) and
+/// returns their results in order.
 pub fn adaptive_limit<E>(
     direction_deg: f64,
     static_limit_kn: f64,
@@ -192,22 +208,24 @@ pub fn adaptive_limit<E>(
     };
     let start = static_limit_kn.max(ADAPTIVE_FLOOR_KN);
     let (mut lo, mut hi, mut spread);
+    let mut step = resolution_kn;
     let (passed, s) = probe(start, &mut cases)?;
     if passed {
         (lo, spread) = (start, s);
-        hi = start * 1.2;
         loop {
+            hi = lo + step;
             let (p, s) = probe(hi, &mut cases)?;
             if !p {
                 break;
             }
             (lo, spread) = (hi, s);
-            hi *= 1.2;
+            step *= UPWARD_GROWTH;
         }
     } else {
         hi = start;
-        lo = start / 1.2;
+        let mut failures = 0;
         loop {
+            lo = hi - step;
             if lo < ADAPTIVE_FLOOR_KN {
                 return Ok(AdaptiveLimit {
                     direction_deg,
@@ -223,16 +241,19 @@ pub fn adaptive_limit<E>(
                 break;
             }
             hi = lo;
-            lo /= 1.2;
+            failures += 1;
+            if failures >= DOWNWARD_PATIENCE {
+                step *= 2.0;
+            }
         }
     }
     while hi - lo > resolution_kn {
-        let mid = 0.5 * (lo + hi);
-        let (p, s) = probe(mid, &mut cases)?;
+        let next = lo + PROBE_AT * (hi - lo);
+        let (p, s) = probe(next, &mut cases)?;
         if p {
-            (lo, spread) = (mid, s);
+            (lo, spread) = (next, s);
         } else {
-            hi = mid;
+            hi = next;
         }
     }
     Ok(AdaptiveLimit {

@@ -226,3 +226,40 @@ fn halving_the_step_barely_changes_a_station_keeping_run() {
     );
     assert!((a.max_heading_error_deg / b.max_heading_error_deg - 1.0).abs() < 0.005);
 }
+
+#[test]
+fn halving_the_step_changes_adaptive_dynamic_limits_by_less_than_half_a_percent() {
+    use dpcap_shared::dynamic_capability::{CaseSettings, adaptive_limit, run_case};
+    use dpcap_shared::{StaticOptions, static_polar};
+    let vessel = tug();
+    let directions = vec![30.0, 90.0, 160.0];
+    let statics = static_polar(
+        &vessel,
+        &StaticOptions {
+            directions_deg: directions.clone(),
+            ..StaticOptions::default()
+        },
+    )
+    .unwrap();
+    let limit = |dt: f64, direction: f64, static_kn: f64| {
+        let settings = CaseSettings {
+            dt_s: dt,
+            ..CaseSettings::default()
+        };
+        adaptive_limit(direction, static_kn, 0.01, 1, |batch| {
+            batch
+                .iter()
+                .map(|c| run_case(&vessel, &settings, c))
+                .collect()
+        })
+        .unwrap()
+        .limit_kn
+    };
+    for (d, s) in directions.iter().zip(&statics.limit_wind_kn) {
+        let (coarse, fine) = (limit(0.02, *d, s.unwrap()), limit(0.01, *d, s.unwrap()));
+        assert!(
+            (coarse / fine - 1.0).abs() < 0.005,
+            "{d} deg: {coarse} kn at dt 0.02 vs {fine} kn at dt 0.01"
+        );
+    }
+}
