@@ -188,3 +188,162 @@ fn bad_arguments_fail_cleanly() {
     assert_clean_failure(&dpcap(&["static", "--format", "xml"]), "xml");
     assert_clean_failure(&dpcap(&["vessel", "show", "nope"]), "unknown vessel 'nope'");
 }
+
+#[test]
+fn simulate_writes_summary_time_series_and_the_papers_figures() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("run");
+    let plots = dir.path().join("plots");
+    let o = dpcap(&[
+        "simulate",
+        "--scenario",
+        "paper-sk-160-8kn",
+        "--out",
+        out.to_str().unwrap(),
+        "--format",
+        "json",
+        "--plot",
+        plots.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let summary: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["scenario"], "paper-sk-160-8kn");
+    assert_eq!(summary["summary"]["passed"], Value::Bool(true));
+    let csv = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
+    let header = csv.lines().next().unwrap();
+    for channel in [
+        "t_s",
+        "x_m",
+        "y_m",
+        "psi_deg",
+        "tau_r_x_n",
+        "tau_d_n_nm",
+        "wind_speed_mps",
+        "thrusters[0].voltage_v",
+        "thrusters[2].current_a",
+    ] {
+        assert!(header.split(',').any(|c| c == channel), "missing {channel}");
+    }
+    assert_eq!(
+        csv.lines().count(),
+        1 + 6001,
+        "header, then 10 Hz from 0 to 600 s inclusive"
+    );
+    let series: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("timeseries.json")).unwrap())
+            .unwrap();
+    assert_eq!(series["t_s"].as_array().unwrap().len(), 6001);
+    for f in [
+        "forces.svg",
+        "azimuth.svg",
+        "voltage.svg",
+        "wind.svg",
+        "path.svg",
+        "displacements.svg",
+    ] {
+        let svg = std::fs::read_to_string(plots.join(f)).unwrap_or_else(|_| panic!("{f}"));
+        assert!(svg.starts_with("<svg") && svg.contains("<polyline"), "{f}");
+    }
+    let forces = std::fs::read_to_string(plots.join("forces.svg")).unwrap();
+    assert!(
+        forces.contains("requested") && forces.contains("delivered") && forces.contains("time (s)")
+    );
+}
+
+#[test]
+fn scenarios_lists_the_built_ins_and_unknown_ones_fail_cleanly() {
+    let o = dpcap(&["scenarios"]);
+    let text = String::from_utf8_lossy(&o.stdout);
+    for name in [
+        "paper-joystick",
+        "paper-sk-160-8kn",
+        "dnv-full-thrust-yaw-neg",
+        "dnv-step-sway-10m",
+        "dnv-free-floating-270",
+    ] {
+        assert!(text.contains(name), "{name}");
+    }
+    assert_clean_failure(
+        &dpcap(&["simulate", "--scenario", "no-such-run"]),
+        "unknown scenario 'no-such-run'",
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("bad.json");
+    std::fs::write(
+        &bad,
+        r#"{"name":"x","duration_s":-5,"mode":{"kind":"free_floating"}}"#,
+    )
+    .unwrap();
+    assert_clean_failure(
+        &dpcap(&["simulate", "--scenario", bad.to_str().unwrap()]),
+        "duration_s: must be > 0",
+    );
+}
+
+#[test]
+fn sweep_prints_the_contracted_json_and_plots_both_polars() {
+    let dir = tempfile::tempdir().unwrap();
+    let svg = dir.path().join("polar.svg");
+    let doc = stdout_json(&dpcap(&[
+        "sweep",
+        "--vessel",
+        "tug-model",
+        "--speeds",
+        "6,9",
+        "--directions",
+        "0:180:90",
+        "--duration",
+        "60",
+        "--format",
+        "json",
+        "--plot",
+        svg.to_str().unwrap(),
+    ]));
+    assert_eq!(doc["directions_deg"].as_array().unwrap().len(), 3);
+    assert_eq!(doc["static_limit_kn"].as_array().unwrap().len(), 3);
+    assert_eq!(doc["dynamic_limit_kn"].as_array().unwrap().len(), 3);
+    let cases = doc["cases"].as_array().unwrap();
+    assert_eq!(cases.len(), 6);
+    for c in cases {
+        for field in [
+            "speed_kn",
+            "direction_deg",
+            "seed",
+            "passed",
+            "max_position_error_m",
+            "max_heading_error_deg",
+        ] {
+            assert!(!c[field].is_null(), "{field}");
+        }
+    }
+    let plot = std::fs::read_to_string(&svg).unwrap();
+    assert!(plot.contains("static") && plot.contains("dynamic"));
+    let adaptive = stdout_json(&dpcap(&[
+        "sweep",
+        "--directions",
+        "90",
+        "--duration",
+        "60",
+        "--adaptive",
+        "0.5",
+        "--seeds",
+        "2",
+        "--format",
+        "json",
+    ]));
+    assert_eq!(adaptive["adaptive"][0]["direction_deg"], 90.0);
+    assert!(
+        adaptive["cases"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|c| c["seed"] == 2)
+    );
+    assert_clean_failure(&dpcap(&["sweep", "--duration=-1"]), "--duration");
+    assert_clean_failure(&dpcap(&["sweep", "--speeds", "0,5"]), "--speeds");
+    assert_clean_failure(
+        &dpcap(&["sweep", "--adaptive", "0", "--directions", "0"]),
+        "--adaptive",
+    );
+}
