@@ -191,6 +191,8 @@ fn mirrored(directions: &[f64], values: &[Option<f64>]) -> Vec<(f64, f64)> {
 /// The paper's Figure 8: static and dynamic polars overlaid.
 pub fn plot(output: &SweepOutput, path: &Path) -> Result<()> {
     let d = &output.directions_deg;
+    let half = d.iter().all(|x| (0.0..=180.0).contains(x));
+    let note = if half { ", 0-180 deg mirrored" } else { "" };
     let traces = [
         PolarTrace {
             label: "static",

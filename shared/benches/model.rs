@@ -87,5 +87,22 @@ fn capability(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, plant, allocation, capability);
+fn closed_loop(c: &mut Criterion) {
+    let vessel = Vessel::builtin("tug-model").unwrap();
+    let scenario = dpcap_shared::builtin_scenarios::builtin_scenario("paper-sk-160-8kn").unwrap();
+    let mut group = c.benchmark_group("closed loop");
+    group.sample_size(20);
+    group.bench_function("station keeping 600 s (paper-sk-160-8kn)", |b| {
+        b.iter(|| dpcap_shared::simulation::simulate(&vessel, black_box(&scenario)).unwrap())
+    });
+    let mut sweep_case = scenario.clone();
+    sweep_case.record_hz = 1.0;
+    group.bench_function(
+        "station keeping 600 s, recorded at 1 Hz (a sweep case)",
+        |b| b.iter(|| dpcap_shared::simulation::simulate(&vessel, black_box(&sweep_case)).unwrap()),
+    );
+    group.finish();
+}
+
+criterion_group!(benches, plant, allocation, capability, closed_loop);
 criterion_main!(benches);

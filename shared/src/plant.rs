@@ -209,34 +209,42 @@ impl Plant {
         delta: f64,
     ) -> ThrusterOutput {
         let t = &self.thrusters[k];
-        let n = t.shaft.propeller_speed(omega);
-        match t.kind {
-            ThrusterKind::Azimuth => {
-                let sc = delta.sin_cos();
-                let va = (1.0 - t.wake_fraction) * azimuth::axial_inflow(nu, sc, t.x, t.y);
-                let (thrust, torque) =
-                    open_water(&t.characteristic, self.rho_water, t.diameter, n, va);
-                ThrusterOutput {
-                    thrust,
-                    torque,
-                    force: azimuth::forces(thrust, sc, t.x, t.y),
-                }
-            }
-            ThrusterKind::Tunnel => {
-                let va = (1.0 - t.wake_fraction) * bow_thruster::advance_speed(nu[1], nu[2], t.x);
-                let (mut thrust, torque) =
-                    open_water(&t.characteristic, self.rho_water, t.diameter, n, va);
-                if let Some(loss) = &t.tunnel_loss {
-                    let jet = bow_thruster::jet_speed(thrust, self.rho_water, t.diameter);
-                    thrust *= bow_thruster::speed_loss(loss, nu[0], jet);
-                }
-                ThrusterOutput {
-                    thrust,
-                    torque,
-                    force: bow_thruster::forces(thrust, t.x),
-                }
-            }
+        let direction = delta.sin_cos();
+        let va = self.advance_speed(k, nu, direction);
+        let (thrust, torque) = self.open_water_thrust(k, omega, va, nu[0]);
+        let force = match t.kind {
+            ThrusterKind::Azimuth => azimuth::forces(thrust, direction, t.x, t.y),
+            ThrusterKind::Tunnel => bow_thruster::forces(thrust, t.x),
+        };
+        ThrusterOutput {
+            thrust,
+            torque,
+            force,
         }
+    }
+
+    /// Advance speed V_A (m/s) of thruster k: eq. (7) along an azimuth's axis given as
+    /// (sin delta, cos delta), eq. (12) through a tunnel; both with the wake fraction.
+    pub fn advance_speed(&self, k: usize, nu: [f64; 3], direction: (f64, f64)) -> f64 {
+        let t = &self.thrusters[k];
+        let inflow = match t.kind {
+            ThrusterKind::Azimuth => azimuth::axial_inflow(nu, direction, t.x, t.y),
+            ThrusterKind::Tunnel => bow_thruster::advance_speed(nu[1], nu[2], t.x),
+        };
+        (1.0 - t.wake_fraction) * inflow
+    }
+
+    /// Thrust (N) and open-water torque (N m) of thruster k at motor speed omega and advance
+    /// speed va, with a tunnel's loss at surge speed u.
+    pub fn open_water_thrust(&self, k: usize, omega: f64, va: f64, u: f64) -> (f64, f64) {
+        let t = &self.thrusters[k];
+        let n = t.shaft.propeller_speed(omega);
+        let (mut thrust, torque) = open_water(&t.characteristic, self.rho_water, t.diameter, n, va);
+        if let Some(loss) = &t.tunnel_loss {
+            let jet = bow_thruster::jet_speed(thrust, self.rho_water, t.diameter);
+            thrust *= bow_thruster::speed_loss(loss, u, jet);
+        }
+        (thrust, torque)
     }
 
     /// Environmental load (X, Y, N) of eq. (15) on the vessel at heading psi moving with nu.

@@ -14,7 +14,7 @@ use crate::integrator::Integrator;
 use crate::joystick::levers_at;
 use crate::plant::{ActuatorInputs, Plant, PlantState};
 use crate::scenario::{Criteria, Mode, Scenario, Setpoint, ThrusterStart};
-use crate::thrust_control::{Measured, ShaftSpeedLoops};
+use crate::thrust_control::ShaftSpeedLoops;
 use crate::units::{knots_to_mps, wrap_pi};
 use crate::validation::ValidationErrors;
 use crate::vessel::{ThrusterKind, Vessel};
@@ -130,6 +130,8 @@ struct Simulation<'a> {
     state: PlantState,
     inputs: ActuatorInputs,
     thrust_demand: Vec<f64>,
+    /// motor speed references of the shaft-speed loops, rad/s
+    speed_reference: Vec<f64>,
     tau_requested: [f64; 3],
     start_pose: [f64; 3],
     /// the reference model's setpoint, which the PID follows
@@ -190,6 +192,7 @@ impl<'a> Simulation<'a> {
             loops: ShaftSpeedLoops::new(&plant),
             controller: DpController::new(gains, scales),
             thrust_demand: vec![0.0; plant.thrusters.len()],
+            speed_reference: vec![0.0; plant.thrusters.len()],
             start_pose: state.pose(),
             reference: state.pose(),
             plant,
@@ -230,6 +233,7 @@ impl<'a> Simulation<'a> {
         for (k, s) in allocation.thrusters.iter().enumerate() {
             let (omega, current) = self.loops.steady_state(&self.plant, k, s.thrust);
             self.state.set_motor(k, current, omega);
+            self.speed_reference[k] = omega;
             self.thrust_demand[k] = s.thrust;
             if self.plant.thrusters[k].kind == ThrusterKind::Azimuth {
                 self.state.set_azimuth(k, s.angle);
@@ -313,6 +317,12 @@ impl<'a> Simulation<'a> {
             if self.plant.thrusters[k].kind == ThrusterKind::Azimuth {
                 self.inputs.azimuth_command[k] = s.angle;
             }
+            // the speed at which the thruster delivers its demand at the present inflow, along
+            // the commanded azimuth
+            let delta = self.inputs.azimuth_command[k];
+            self.speed_reference[k] =
+                self.loops
+                    .speed_for_thrust(&self.plant, k, s.thrust, nu, delta);
         }
         Ok(())
     }
@@ -323,13 +333,10 @@ impl<'a> Simulation<'a> {
             self.inputs.voltage[k] = if free {
                 0.0
             } else {
-                let measured = Measured {
-                    omega: self.state.motor_speed(k),
-                    nu: self.state.velocity(),
-                    delta: self.state.azimuth(k),
-                };
-                let thrust = self.thrust_demand[k] * self.alignment(k);
-                self.loops.voltage(&self.plant, k, thrust, measured, dt)
+                // thrust goes with the square of speed, so sqrt(alignment) on the speed
+                let reference = self.speed_reference[k] * self.alignment(k).sqrt();
+                let omega = self.state.motor_speed(k);
+                self.loops.voltage(&self.plant, k, reference, omega, dt)
             };
         }
     }

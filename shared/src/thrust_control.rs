@@ -7,7 +7,8 @@
 //! on the measured speed. A speed loop, because the DC drive of the paper's model is a speed drive
 //! and its feedback rejects the motor's load changes; the inflow-aware reference, because a bollard
 //! map alone falls short by a quarter of the thrust once the vessel crabs at 0.1 m/s. The loop runs
-//! at every integration step; its integral stops while the voltage is limited.
+//! at every integration step on a reference that the controller refreshes at its own rate (the
+//! inflow changes slowly); its integral stops while the voltage is limited.
 
 use crate::plant::{Plant, ThrusterModel};
 use crate::propeller::{bollard_kq, bollard_kt};
@@ -20,17 +21,6 @@ pub const SPEED_KI: f64 = 0.1;
 /// The integral trims only small speed errors (rad/s): during a spin-up the feedforward and the
 /// proportional term do the work, and integrating the large transient error would overshoot.
 pub const INTEGRATION_BAND: f64 = 10.0;
-
-/// What the drive measures of thruster k and the vessel.
-#[derive(Debug, Clone, Copy)]
-pub struct Measured {
-    /// motor speed, rad/s
-    pub omega: f64,
-    /// body velocities
-    pub nu: [f64; 3],
-    /// azimuth angle, rad
-    pub delta: f64,
-}
 
 #[derive(Debug, Clone)]
 pub struct ShaftSpeedLoops {
@@ -77,7 +67,8 @@ impl ShaftSpeedLoops {
         if thrust == 0.0 {
             return 0.0;
         }
-        let f = |omega: f64| plant.thruster_output(k, nu, omega, delta).thrust - thrust;
+        let va = plant.advance_speed(k, nu, delta.sin_cos());
+        let f = |omega: f64| plant.open_water_thrust(k, omega, va, nu[0]).0 - thrust;
         let (mut a, mut b) = (bollard, bollard * 1.05);
         let (mut fa, mut fb) = (f(a), f(b));
         for _ in 0..6 {
@@ -111,19 +102,10 @@ impl ShaftSpeedLoops {
         load / (t.motor.ke * t.shaft.efficiency(omega))
     }
 
-    /// Voltage for thruster k given its thrust demand, the measured motor speed, body velocity
-    /// and azimuth, advancing the loop's integral by dt.
-    pub fn voltage(
-        &mut self,
-        plant: &Plant,
-        k: usize,
-        thrust: f64,
-        measured: Measured,
-        dt: f64,
-    ) -> f64 {
+    /// Voltage for thruster k to run at the speed reference (rad/s) from the measured motor speed
+    /// omega, advancing the loop's integral by dt.
+    pub fn voltage(&mut self, plant: &Plant, k: usize, reference: f64, omega: f64, dt: f64) -> f64 {
         let t = &plant.thrusters[k];
-        let omega = measured.omega;
-        let reference = self.speed_for_thrust(plant, k, thrust, measured.nu, measured.delta);
         let current = self.steady_current(plant, k, reference);
         let feedforward = t.motor.ke * reference + t.motor.resistance * current;
         let error = reference - omega;
