@@ -205,13 +205,9 @@ pub fn plot(output: &SweepOutput, path: &Path) -> Result<()> {
             points: mirrored(d, &output.dynamic_limit_kn),
         },
     ];
-    polar_svg(
-        path,
-        &format!(
-            "Static and dynamic DP capability, {} (wind from, kn)",
-            output.vessel
-        ),
-        "kn",
-        &traces,
-    )
+    let title = format!(
+        "Static and dynamic DP capability, {} (wind from, kn{note})",
+        output.vessel
+    );
+    polar_svg(path, &title, "kn", &traces)
 }
