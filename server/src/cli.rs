@@ -115,6 +115,12 @@ enum Command {
         /// Worker threads (default: all cores).
         #[arg(long)]
         threads: Option<usize>,
+        /// Failure criterion: largest midship distance from the setpoint, in Loa.
+        #[arg(long, default_value_t = 0.7)]
+        max_position_error_loa: f64,
+        /// Failure criterion: largest |heading error|, deg.
+        #[arg(long, default_value_t = 15.0)]
+        max_heading_error_deg: f64,
     },
 }
 
@@ -236,7 +242,18 @@ fn execute(cli: Cli, out: &mut String) -> Result<ExitCode> {
             format,
             plot,
             threads,
+            max_position_error_loa,
+            max_heading_error_deg,
         } => {
+            if !(max_position_error_loa.is_finite() && max_position_error_loa > 0.0) {
+                bail!("--max-position-error-loa: must be > 0, got {max_position_error_loa}");
+            }
+            if !(max_heading_error_deg.is_finite()
+                && max_heading_error_deg > 0.0
+                && max_heading_error_deg <= 180.0)
+            {
+                bail!("--max-heading-error-deg: must be in (0, 180], got {max_heading_error_deg}");
+            }
             let vessel = load_vessel(&vessel)?;
             let speeds_kn = parse_list(&speeds).map_err(|e| anyhow!("--speeds: {e}"))?;
             let directions_deg =
@@ -259,7 +276,11 @@ fn execute(cli: Cli, out: &mut String) -> Result<ExitCode> {
             let settings = dpcap_shared::dynamic_capability::CaseSettings {
                 duration_s: duration,
                 dt_s: dt,
-                criteria: dpcap_shared::scenario::Criteria::default(),
+                criteria: dpcap_shared::scenario::Criteria {
+                    max_position_error_loa,
+                    max_heading_error_deg,
+                    stop_on_failure: true,
+                },
                 start: match start {
                     Start::Idle => dpcap_shared::scenario::ThrusterStart::Idle,
                     Start::Balanced => dpcap_shared::scenario::ThrusterStart::Balanced,

@@ -228,11 +228,11 @@ fn halving_the_step_barely_changes_a_station_keeping_run() {
 }
 
 #[test]
-fn halving_the_step_changes_adaptive_dynamic_limits_by_less_than_half_a_percent() {
-    use dpcap_shared::dynamic_capability::{CaseSettings, adaptive_limit, run_case};
+fn halving_the_step_changes_every_adaptive_dynamic_limit_by_less_than_half_a_percent() {
+    use dpcap_shared::dynamic_capability::CaseSettings;
     use dpcap_shared::{StaticOptions, static_polar};
     let vessel = tug();
-    let directions = vec![30.0, 90.0, 160.0];
+    let directions: Vec<f64> = (0..19).map(|i| f64::from(i) * 10.0).collect();
     let statics = static_polar(
         &vessel,
         &StaticOptions {
@@ -241,25 +241,26 @@ fn halving_the_step_changes_adaptive_dynamic_limits_by_less_than_half_a_percent(
         },
     )
     .unwrap();
-    let limit = |dt: f64, direction: f64, static_kn: f64| {
+    let starts: Vec<f64> = statics.limit_wind_kn.iter().map(|l| l.unwrap()).collect();
+    let limits = |dt: f64| {
         let settings = CaseSettings {
             dt_s: dt,
             ..CaseSettings::default()
         };
-        adaptive_limit(direction, static_kn, 0.01, 1, |batch| {
-            batch
-                .iter()
-                .map(|c| run_case(&vessel, &settings, c))
-                .collect()
-        })
-        .unwrap()
-        .limit_kn
+        // resolution 0.01 kn, well below the 0.5 % asked of the comparison
+        dpcap_worker::adaptive_limits(&vessel, &settings, &directions, &starts, 0.01, 1, &|_| {})
+            .unwrap()
     };
-    for (d, s) in directions.iter().zip(&statics.limit_wind_kn) {
-        let (coarse, fine) = (limit(0.02, *d, s.unwrap()), limit(0.01, *d, s.unwrap()));
+    let (coarse, fine) = (limits(0.02), limits(0.01));
+    for (c, f) in coarse.iter().zip(&fine) {
+        assert!(f.limit_kn > 0.0);
+        let change = (c.limit_kn / f.limit_kn - 1.0).abs();
         assert!(
-            (coarse / fine - 1.0).abs() < 0.005,
-            "{d} deg: {coarse} kn at dt 0.02 vs {fine} kn at dt 0.01"
+            change < 0.005,
+            "{} deg: {} kn at dt 0.02 vs {} kn at dt 0.01",
+            c.direction_deg,
+            c.limit_kn,
+            f.limit_kn
         );
     }
 }
