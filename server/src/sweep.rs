@@ -23,22 +23,11 @@ pub struct SweepOutput {
     pub directions_deg: Vec<f64>,
     pub static_limit_kn: Vec<Option<f64>>,
     pub dynamic_limit_kn: Vec<Option<f64>>,
-    pub cases: Vec<CaseJson>,
+    pub cases: Vec<CaseResult>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub adaptive: Option<Vec<AdaptiveJson>>,
     pub simulated_s: f64,
     pub wall_s: f64,
-}
-
-#[derive(Debug, Serialize)]
-pub struct CaseJson {
-    pub speed_kn: f64,
-    pub direction_deg: f64,
-    pub seed: u64,
-    pub passed: bool,
-    pub max_position_error_m: f64,
-    pub max_heading_error_deg: f64,
-    pub failure_time_s: Option<f64>,
 }
 
 #[derive(Debug, Serialize)]
@@ -139,18 +128,7 @@ pub fn run(request: &SweepRequest) -> Result<SweepOutput> {
         static_limit_kn: statics.limit_wind_kn,
         dynamic_limit_kn: dynamic,
         simulated_s: results.iter().map(|r| r.simulated_s).sum(),
-        cases: results
-            .iter()
-            .map(|r| CaseJson {
-                speed_kn: r.speed_kn,
-                direction_deg: r.direction_deg,
-                seed: r.seed,
-                passed: r.passed,
-                max_position_error_m: r.max_position_error_m,
-                max_heading_error_deg: r.max_heading_error_deg,
-                failure_time_s: r.failure_time_s,
-            })
-            .collect(),
+        cases: results,
         adaptive: adaptive.map(|found: Vec<AdaptiveLimit>| {
             found
                 .iter()

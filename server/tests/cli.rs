@@ -341,11 +341,36 @@ fn sweep_prints_the_contracted_json_and_plots_both_polars() {
             .any(|c| c["seed"] == 2)
     );
     assert_clean_failure(&dpcap(&["sweep", "--duration=-1"]), "--duration");
-    assert_clean_failure(&dpcap(&["sweep", "--max-heading-error-deg", "0"]), "--max-heading-error-deg");
+    assert_clean_failure(
+        &dpcap(&["sweep", "--max-heading-error-deg", "0"]),
+        "--max-heading-error-deg",
+    );
     // a looser criterion cannot lower the limit
-    let strict = stdout_json(&dpcap(&["sweep", "--speeds", "6:9:1", "--directions", "90", "--duration", "60", "--format", "json"]));
+    let strict = stdout_json(&dpcap(&[
+        "sweep",
+        "--speeds",
+        "6:9:1",
+        "--directions",
+        "90",
+        "--duration",
+        "60",
+        "--format",
+        "json",
+    ]));
     let loose = stdout_json(&dpcap(&[
-        "sweep", "--speeds", "6:9:1", "--directions", "90", "--duration", "60", "--format", "json", "--max-position-error-loa", "3", "--max-heading-error-deg", "45",
+        "sweep",
+        "--speeds",
+        "6:9:1",
+        "--directions",
+        "90",
+        "--duration",
+        "60",
+        "--format",
+        "json",
+        "--max-position-error-loa",
+        "3",
+        "--max-heading-error-deg",
+        "45",
     ]));
     let limit = |d: &Value| d["dynamic_limit_kn"][0].as_f64().unwrap_or(0.0);
     assert!(limit(&loose) >= limit(&strict));

@@ -19,9 +19,14 @@ pub fn current_load(c: &CurrentModel, speed: f64, (sin_g, cos_g): (f64, f64)) ->
     let q = 0.5 * c.rho_water * speed * speed;
     let x = q * c.frontal_area * (-0.07 * cos_g);
     let y = -q * c.lateral_area * (0.6 * sin_g);
+    [x, y, y * level1_yaw_arm((sin_g, cos_g), c.lpp)]
+}
+
+/// The Level 1 current's yaw arm clip(0.4 (1 - 2 g'/pi), -0.2, 0.25) Lpp (m), g' the angle off
+/// the bow in [0, pi].
+pub fn level1_yaw_arm((sin_g, cos_g): (f64, f64), lpp: f64) -> f64 {
     let off_bow = sin_g.abs().atan2(cos_g);
-    let arm = (0.4 * (1.0 - 2.0 * off_bow / PI)).clamp(-0.2, 0.25) * c.lpp;
-    [x, y, y * arm]
+    (0.4 * (1.0 - 2.0 * off_bow / PI)).clamp(-0.2, 0.25) * lpp
 }
 
 #[cfg(test)]

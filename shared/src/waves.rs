@@ -9,8 +9,9 @@
 //! DNV-ST-0111 Level 1 has its own wave-drift coefficients; they are not among this project's
 //! data tables, so this physically derived estimate stands in for them (see docs/model.md).
 
-use std::f64::consts::{PI, TAU};
+use std::f64::consts::TAU;
 
+use crate::current::level1_yaw_arm;
 use crate::units::GRAVITY;
 
 #[derive(Debug, Clone, Copy)]
@@ -35,9 +36,7 @@ pub fn wave_drift_load(m: &WaveModel, hs: f64, tp: f64, (sin_g, cos_g): (f64, f6
     let per_metre = m.rho_water * GRAVITY * hs * hs / 16.0 * reflected_fraction(m, tp);
     let x = -per_metre * m.beam * cos_g * cos_g.abs();
     let y = -per_metre * m.lpp * sin_g * sin_g.abs();
-    let off_bow = sin_g.abs().atan2(cos_g);
-    let arm = (0.4 * (1.0 - 2.0 * off_bow / PI)).clamp(-0.2, 0.25) * m.lpp;
-    [x, y, y * arm]
+    [x, y, y * level1_yaw_arm((sin_g, cos_g), m.lpp)]
 }
 
 #[cfg(test)]
