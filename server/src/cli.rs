@@ -95,8 +95,9 @@ enum Command {
         /// Length of each run, s.
         #[arg(long, default_value_t = 600.0)]
         duration: f64,
-        /// Instead of the grid: bisection per direction to this resolution, kn.
-        #[arg(long)]
+        /// Instead of the grid: adaptive search per direction to this resolution, kn (0.1 when
+        /// given without a value).
+        #[arg(long, num_args = 0..=1, default_missing_value = "0.1")]
         adaptive: Option<f64>,
         /// Gust seeds per case (the worst is taken).
         #[arg(long, default_value_t = 1)]

@@ -341,6 +341,18 @@ fn sweep_prints_the_contracted_json_and_plots_both_polars() {
             .any(|c| c["seed"] == 2)
     );
     assert_clean_failure(&dpcap(&["sweep", "--duration=-1"]), "--duration");
+    let default_resolution = stdout_json(&dpcap(&[
+        "sweep",
+        "--directions",
+        "90",
+        "--duration",
+        "30",
+        "--format",
+        "json",
+        "--adaptive",
+    ]));
+    let a = &default_resolution["adaptive"][0];
+    assert!(a["failing_kn"].as_f64().unwrap() - a["limit_kn"].as_f64().unwrap() <= 0.1 + 1e-12);
     assert_clean_failure(
         &dpcap(&["sweep", "--max-heading-error-deg", "0"]),
         "--max-heading-error-deg",
