@@ -170,3 +170,66 @@ fn halving_the_step_changes_a_60_s_open_loop_response_by_less_than_0_1_percent()
 fn same_inputs_give_bit_identical_results() {
     assert_eq!(open_loop_response(0.01), open_loop_response(0.01));
 }
+
+/// The port-starboard mirror of a state of the symmetric tug: y, psi, v, r change sign, the two
+/// azimuths swap (angles negated), the tunnel runs the other way.
+fn mirror(s: &PlantState) -> PlantState {
+    let mut m = *s;
+    let [x, y, psi] = s.pose();
+    let [u, v, r] = s.velocity();
+    m.set_pose([x, -y, -psi]);
+    m.set_velocity([u, -v, -r]);
+    m.set_motor(0, s.current(1), s.motor_speed(1));
+    m.set_motor(1, s.current(0), s.motor_speed(0));
+    m.set_azimuth(0, -s.azimuth(1));
+    m.set_azimuth(1, -s.azimuth(0));
+    m.set_motor(2, -s.current(2), -s.motor_speed(2));
+    m
+}
+
+#[test]
+fn the_derivative_of_a_mirrored_state_is_the_mirrored_derivative() {
+    let plant = Plant::new(&tug()).unwrap();
+    let mut s = PlantState::default();
+    s.set_pose([0.3, 0.2, 0.4]);
+    s.set_velocity([0.12, -0.05, 0.07]);
+    s.set_motor(0, 0.06, 180.0);
+    s.set_motor(1, 0.04, 150.0);
+    s.set_motor(2, -0.03, -120.0);
+    s.set_azimuth(0, 0.5);
+    s.set_azimuth(1, -1.1);
+    s.set_azimuth(2, FRAC_PI_2);
+    let mut inputs = ActuatorInputs::default();
+    inputs.voltage[..3].copy_from_slice(&[3.5, 2.5, -2.0]);
+    let mut mirrored_inputs = inputs;
+    mirrored_inputs.voltage[..3].copy_from_slice(&[2.5, 3.5, 2.0]);
+    let env = EnvironmentAt {
+        wind_speed: 4.0,
+        wind_from: 0.7,
+        current_speed: 0.1,
+        current_from: 1.9,
+        hs: 0.03,
+        tp: 1.2,
+        waves_from: 2.5,
+    };
+    let mirrored_env = EnvironmentAt {
+        wind_from: -0.7,
+        current_from: -1.9,
+        waves_from: -2.5,
+        ..env
+    };
+    let d = plant.derivative(&s, &inputs, &env);
+    let dm = plant.derivative(&mirror(&s), &mirrored_inputs, &mirrored_env);
+    let expected = mirror(&d);
+    for j in 0..d.0.len() {
+        let scale = d.0[j].abs().max(1e-12);
+        assert!(
+            (dm.0[j] - expected.0[j]).abs() <= 1e-12 * scale.max(1.0),
+            "component {j}: {} vs {}",
+            dm.0[j],
+            expected.0[j]
+        );
+    }
+    // and the motion is not trivial
+    assert!(d.velocity().iter().all(|a| a.abs() > 1e-6));
+}
