@@ -4,5 +4,7 @@ pub mod cli;
 pub mod figures;
 pub mod plot;
 pub mod ranges;
+pub mod server_main;
+pub mod service;
 pub mod simulate;
 pub mod sweep;

@@ -1,0 +1,3 @@
+fn main() -> std::process::ExitCode {
+    dpcap_server::server_main::main()
+}

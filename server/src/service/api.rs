@@ -1,0 +1,274 @@
+//! The REST API (axum): health, vessels with revisions, the static polar of a stored vessel.
+//! Errors are RFC 9457 problem+json (`problem.rs`).
+
+use std::sync::Arc;
+
+use axum::body::Bytes;
+use axum::extract::rejection::{BytesRejection, QueryRejection};
+use axum::extract::{DefaultBodyLimit, FromRequest, FromRequestParts, Path, State};
+use axum::http::{StatusCode, header};
+use axum::response::{IntoResponse, Response};
+use axum::routing::get;
+use axum::{Json, Router};
+use dpcap_shared::vessel::VesselError;
+use dpcap_shared::{StaticOptions, Vessel, static_polar};
+use serde::Deserialize;
+use serde_json::json;
+
+use super::problem::Problem;
+use super::store::{Store, VesselRevision};
+use crate::ranges::parse_list;
+
+/// Largest request body accepted, bytes.
+pub const BODY_LIMIT: usize = 1 << 20;
+
+#[derive(Clone)]
+pub struct AppState {
+    pub store: Store,
+}
+
+pub fn router(state: AppState) -> Router {
+    Router::new()
+        .route("/healthz", get(health))
+        .route("/api/v1/vessels", get(list_vessels).post(create_vessel))
+        .route("/api/v1/vessels/{name}", get(get_vessel).put(put_vessel))
+        .route("/api/v1/vessels/{name}/revisions", get(vessel_revisions))
+        .route(
+            "/api/v1/vessels/{name}/static-polar",
+            get(vessel_static_polar),
+        )
+        .fallback(|| async { Problem::not_found("no such endpoint") })
+        .layer(DefaultBodyLimit::max(BODY_LIMIT))
+        .with_state(Arc::new(state))
+}
+
+type ApiResult<T> = Result<T, Problem>;
+
+/// Query parameters whose parse errors are problem+json too.
+#[derive(FromRequestParts)]
+#[from_request(via(axum::extract::Query), rejection(Problem))]
+struct Query<T>(T);
+
+impl From<QueryRejection> for Problem {
+    fn from(r: QueryRejection) -> Problem {
+        // "Failed to deserialize query string: NAME: REASON"
+        let text = r.body_text();
+        let detail = text
+            .split_once("query string: ")
+            .map_or(text.as_str(), |(_, rest)| rest);
+        match detail.split_once(": ") {
+            Some((field, reason)) => Problem::field(field, reason),
+            None => Problem::field("query", detail),
+        }
+    }
+}
+
+/// A request body whose rejections (too large, unreadable) are problem+json too.
+struct RawBody(Bytes);
+
+impl<S: Send + Sync> FromRequest<S> for RawBody {
+    type Rejection = Problem;
+
+    async fn from_request(req: axum::extract::Request, state: &S) -> Result<Self, Problem> {
+        Bytes::from_request(req, state)
+            .await
+            .map(RawBody)
+            .map_err(Problem::from)
+    }
+}
+
+impl From<BytesRejection> for Problem {
+    fn from(r: BytesRejection) -> Problem {
+        let title = if r.status() == StatusCode::PAYLOAD_TOO_LARGE {
+            "payload too large"
+        } else {
+            "bad request"
+        };
+        Problem::new(r.status(), title, r.body_text())
+    }
+}
+
+async fn health() -> Json<serde_json::Value> {
+    Json(json!({"status": "ok"}))
+}
+
+fn summary(r: &VesselRevision) -> serde_json::Value {
+    json!({
+        "name": r.name,
+        "revision": r.revision,
+        "created_at": r.created_at,
+        "description": r.vessel.description,
+        "thrusters": r.vessel.thrusters.len(),
+    })
+}
+
+async fn list_vessels(State(s): State<Arc<AppState>>) -> ApiResult<Json<serde_json::Value>> {
+    let all = s.store.list().await?;
+    Ok(Json(json!(all.iter().map(summary).collect::<Vec<_>>())))
+}
+
+/// A vessel from a request body: malformed JSON is a 400, a document that is not a valid vessel a
+/// 422 naming the field.
+fn parse_vessel(body: &[u8]) -> ApiResult<Vessel> {
+    let text =
+        std::str::from_utf8(body).map_err(|_| Problem::bad_request("the body is not UTF-8"))?;
+    if let Err(e) = serde_json::from_str::<serde_json::Value>(text) {
+        return Err(Problem::bad_request(format!("malformed JSON: {e}")));
+    }
+    match Vessel::from_json_str(text) {
+        Ok(v) => Ok(v),
+        Err(VesselError::Invalid(errors)) => Err(Problem::invalid(&errors)),
+        Err(VesselError::Parse(message)) => Err(match message.split_once(": ") {
+            Some((field, reason)) if !field.contains(' ') => Problem::field(field, reason),
+            _ => Problem::field("body", message),
+        }),
+        Err(other) => Err(Problem::field("body", other.to_string())),
+    }
+}
+
+async fn create_vessel(
+    State(s): State<Arc<AppState>>,
+    RawBody(body): RawBody,
+) -> ApiResult<Response> {
+    let vessel = parse_vessel(&body)?;
+    if !s.store.create(&vessel).await? {
+        return Err(Problem::new(
+            StatusCode::CONFLICT,
+            "conflict",
+            format!(
+                "vessel '{}' exists; PUT /api/v1/vessels/{} makes a new revision",
+                vessel.name, vessel.name
+            ),
+        ));
+    }
+    Ok((
+        StatusCode::CREATED,
+        Json(json!({"name": vessel.name, "revision": 1})),
+    )
+        .into_response())
+}
+
+async fn put_vessel(
+    State(s): State<Arc<AppState>>,
+    Path(name): Path<String>,
+    RawBody(body): RawBody,
+) -> ApiResult<Response> {
+    let vessel = parse_vessel(&body)?;
+    if vessel.name != name {
+        return Err(Problem::field(
+            "name",
+            format!(
+                "must equal the path's vessel name '{name}', got '{}'",
+                vessel.name
+            ),
+        ));
+    }
+    let revision = s.store.new_revision(&vessel).await?;
+    Ok((
+        StatusCode::CREATED,
+        Json(json!({"name": name, "revision": revision})),
+    )
+        .into_response())
+}
+
+#[derive(Deserialize)]
+struct RevisionQuery {
+    revision: Option<i64>,
+}
+
+async fn find(store: &Store, name: &str, revision: Option<i64>) -> ApiResult<VesselRevision> {
+    let found = match revision {
+        Some(r) => store.revision(name, r).await?,
+        None => store.latest(name).await?,
+    };
+    found.ok_or_else(|| match revision {
+        Some(r) => Problem::not_found(format!("vessel '{name}' has no revision {r}")),
+        None => Problem::not_found(format!("no vessel '{name}'")),
+    })
+}
+
+async fn get_vessel(
+    State(s): State<Arc<AppState>>,
+    Path(name): Path<String>,
+    Query(q): Query<RevisionQuery>,
+) -> ApiResult<Json<VesselRevision>> {
+    Ok(Json(find(&s.store, &name, q.revision).await?))
+}
+
+async fn vessel_revisions(
+    State(s): State<Arc<AppState>>,
+    Path(name): Path<String>,
+) -> ApiResult<Json<serde_json::Value>> {
+    let all = s.store.revisions(&name).await?;
+    if all.is_empty() {
+        return Err(Problem::not_found(format!("no vessel '{name}'")));
+    }
+    let list: Vec<_> = all
+        .iter()
+        .map(|r| json!({"revision": r.revision, "created_at": r.created_at}))
+        .collect();
+    Ok(Json(json!({"name": name, "revisions": list})))
+}
+
+#[derive(Deserialize)]
+struct PolarQuery {
+    revision: Option<i64>,
+    directions: Option<String>,
+    format: Option<String>,
+    current_and_waves: Option<bool>,
+    dynamic_allowance: Option<f64>,
+}
+
+async fn vessel_static_polar(
+    State(s): State<Arc<AppState>>,
+    Path(name): Path<String>,
+    Query(q): Query<PolarQuery>,
+) -> ApiResult<Response> {
+    let found = find(&s.store, &name, q.revision).await?;
+    let directions_deg = parse_list(q.directions.as_deref().unwrap_or("0:350:10"))
+        .map_err(|e| Problem::field("directions", e))?;
+    let options = StaticOptions {
+        directions_deg,
+        current_and_waves: q.current_and_waves.unwrap_or(false),
+        dynamic_allowance: q.dynamic_allowance.unwrap_or(1.0),
+    };
+    // the cone programs take milliseconds: off the async workers all the same
+    let vessel = found.vessel;
+    let polar = tokio::task::spawn_blocking(move || static_polar(&vessel, &options))
+        .await
+        .map_err(Problem::internal)?
+        .map_err(|e| {
+            let text = e.to_string();
+            match text.split_once(": ") {
+                Some((field, reason)) if !field.contains(' ') => Problem::field(field, reason),
+                _ => Problem::new(StatusCode::UNPROCESSABLE_ENTITY, "cannot compute", text),
+            }
+        })?;
+    match q.format.as_deref() {
+        None | Some("json") => Ok(Json(json!({
+            "vessel": polar.vessel,
+            "revision": found.revision,
+            "directions_deg": polar.directions_deg,
+            "limit_wind_kn": polar.limit_wind_kn,
+            "limit_wind_mps": polar.limit_wind_mps,
+        }))
+        .into_response()),
+        Some("csv") => {
+            let mut csv = String::from("direction_deg,limit_wind_kn,limit_wind_mps\n");
+            for i in 0..polar.directions_deg.len() {
+                let cell = |v: Option<f64>| v.map_or(String::new(), |v| v.to_string());
+                csv.push_str(&format!(
+                    "{},{},{}\n",
+                    polar.directions_deg[i],
+                    cell(polar.limit_wind_kn[i]),
+                    cell(polar.limit_wind_mps[i])
+                ));
+            }
+            Ok(([(header::CONTENT_TYPE, "text/csv")], csv).into_response())
+        }
+        Some(other) => Err(Problem::field(
+            "format",
+            format!("must be json or csv, got '{other}'"),
+        )),
+    }
+}

@@ -1,0 +1,248 @@
+//! The HTTP service as a client sees it: a real `dpcap-server` process, a real SQLite file, real HTTP.
+
+use std::io::{BufRead, BufReader};
+use std::path::Path;
+use std::process::{Child, Command, Stdio};
+
+use dpcap_shared::{StaticOptions, Vessel, static_polar};
+use serde_json::{Value, json};
+
+struct Server {
+    child: Child,
+    url: String,
+}
+
+impl Server {
+    fn start(database: &Path) -> Server {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_dpcap-server"))
+            .args(["--listen", "127.0.0.1:0", "--database"])
+            .arg(database)
+            .stdout(Stdio::piped())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("dpcap-server starts");
+        let mut line = String::new();
+        BufReader::new(child.stdout.take().expect("stdout"))
+            .read_line(&mut line)
+            .expect("first line");
+        let url = line
+            .trim()
+            .strip_prefix("listening on ")
+            .expect("listening line")
+            .to_string();
+        Server { child, url }
+    }
+}
+
+impl Drop for Server {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+fn agent() -> ureq::Agent {
+    ureq::Agent::config_builder()
+        .http_status_as_error(false)
+        .build()
+        .into()
+}
+
+/// (status, content type, JSON body) of a request.
+fn call(method: &str, url: &str, body: Option<&str>) -> (u16, String, Value) {
+    let a = agent();
+    let response = match (method, body) {
+        ("GET", _) => a.get(url).call(),
+        ("POST", Some(b)) => a
+            .post(url)
+            .header("content-type", "application/json")
+            .send(b),
+        ("PUT", Some(b)) => a
+            .put(url)
+            .header("content-type", "application/json")
+            .send(b),
+        _ => panic!("unsupported {method}"),
+    }
+    .expect("the server answers");
+    let status = response.status().as_u16();
+    let kind = response
+        .headers()
+        .get("content-type")
+        .and_then(|v| v.to_str().ok())
+        .unwrap_or("")
+        .to_string();
+    let text = response.into_body().read_to_string().expect("body");
+    (
+        status,
+        kind,
+        serde_json::from_str(&text).unwrap_or(Value::String(text)),
+    )
+}
+
+fn assert_problem(status: u16, kind: &str, body: &Value, expected: u16, needle: &str) {
+    assert_eq!(status, expected, "{body}");
+    assert_eq!(kind, "application/problem+json");
+    assert_eq!(body["status"], expected);
+    assert!(
+        body["detail"].as_str().unwrap_or("").contains(needle),
+        "{body}"
+    );
+}
+
+#[test]
+fn vessels_revisions_and_static_polar_over_http_persist_in_sqlite() {
+    let dir = tempfile::tempdir().unwrap();
+    let db = dir.path().join("dpcap.sqlite");
+    let server = Server::start(&db);
+    let u = &server.url;
+
+    let (status, _, body) = call("GET", &format!("{u}/healthz"), None);
+    assert_eq!((status, body["status"].as_str()), (200, Some("ok")));
+
+    // tug-model is there from the first start
+    let (_, _, list) = call("GET", &format!("{u}/api/v1/vessels"), None);
+    assert_eq!(list[0]["name"], "tug-model");
+    let (_, _, tug) = call("GET", &format!("{u}/api/v1/vessels/tug-model"), None);
+    let stored: Vessel = serde_json::from_value(tug["vessel"].clone()).unwrap();
+    assert_eq!(stored, Vessel::builtin("tug-model").unwrap());
+
+    // a new vessel, then a revision with a stronger bow thruster
+    let mut other = Vessel::builtin("tug-model").unwrap();
+    other.name = "tug-b".into();
+    let (status, _, created) = call(
+        "POST",
+        &format!("{u}/api/v1/vessels"),
+        Some(&serde_json::to_string(&other).unwrap()),
+    );
+    assert_eq!((status, created["revision"].as_i64()), (201, Some(1)));
+    let (status, kind, conflict) = call(
+        "POST",
+        &format!("{u}/api/v1/vessels"),
+        Some(&serde_json::to_string(&other).unwrap()),
+    );
+    assert_problem(status, &kind, &conflict, 409, "exists");
+    other.thrusters[2].max_thrust = 0.4;
+    let (status, _, put) = call(
+        "PUT",
+        &format!("{u}/api/v1/vessels/tug-b"),
+        Some(&serde_json::to_string(&other).unwrap()),
+    );
+    assert_eq!((status, put["revision"].as_i64()), (201, Some(2)));
+    let (_, _, revisions) = call("GET", &format!("{u}/api/v1/vessels/tug-b/revisions"), None);
+    assert_eq!(revisions["revisions"].as_array().unwrap().len(), 2);
+    let (_, _, first) = call("GET", &format!("{u}/api/v1/vessels/tug-b?revision=1"), None);
+    assert_eq!(first["vessel"]["thrusters"][2]["max_thrust"], 0.3);
+
+    // the static polar equals the library's for the same vessel
+    let (status, _, polar) = call(
+        "GET",
+        &format!("{u}/api/v1/vessels/tug-b/static-polar?directions=0:180:30"),
+        None,
+    );
+    assert_eq!(status, 200);
+    let expected = static_polar(
+        &other,
+        &StaticOptions {
+            directions_deg: (0..7).map(|i| f64::from(i) * 30.0).collect(),
+            ..StaticOptions::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(polar["revision"], 2);
+    assert_eq!(polar["limit_wind_kn"], json!(expected.limit_wind_kn));
+    assert_eq!(polar["directions_deg"], json!(expected.directions_deg));
+
+    // restart on the same file: nothing lost
+    drop(server);
+    let server = Server::start(&db);
+    let (_, _, revisions) = call(
+        "GET",
+        &format!("{}/api/v1/vessels/tug-b/revisions", server.url),
+        None,
+    );
+    assert_eq!(revisions["revisions"].as_array().unwrap().len(), 2);
+}
+
+#[test]
+fn bad_requests_get_problem_json_naming_the_field_and_the_server_stays_up() {
+    let dir = tempfile::tempdir().unwrap();
+    let server = Server::start(&dir.path().join("dpcap.sqlite"));
+    let u = &server.url;
+    let vessels = format!("{u}/api/v1/vessels");
+
+    let (s, k, b) = call("POST", &vessels, Some("{not json"));
+    assert_problem(s, &k, &b, 400, "malformed JSON");
+
+    let mut v = Vessel::builtin("tug-model").unwrap();
+    v.name = "broken".into();
+    v.thrusters[1].diameter = -0.05;
+    let (s, k, b) = call("POST", &vessels, Some(&serde_json::to_string(&v).unwrap()));
+    assert_problem(
+        s,
+        &k,
+        &b,
+        422,
+        "thrusters[1].diameter: must be > 0, got -0.05",
+    );
+    assert_eq!(b["errors"][0]["field"], "thrusters[1].diameter");
+
+    let mut doc = serde_json::to_value(Vessel::builtin("tug-model").unwrap()).unwrap();
+    doc["name"] = json!("nan-boat");
+    doc["hull"]["mass"] = Value::Null; // what a NaN becomes in JSON
+    let (s, k, b) = call("POST", &vessels, Some(&doc.to_string()));
+    assert_problem(s, &k, &b, 422, "hull.mass");
+
+    let (s, k, b) = call("GET", &format!("{u}/api/v1/vessels/no-such-boat"), None);
+    assert_problem(s, &k, &b, 404, "no-such-boat");
+    let (s, k, b) = call(
+        "GET",
+        &format!("{u}/api/v1/vessels/tug-model/static-polar?directions=0:350:0"),
+        None,
+    );
+    assert_problem(s, &k, &b, 422, "directions: step must be > 0");
+    let (s, k, b) = call(
+        "GET",
+        &format!("{u}/api/v1/vessels/tug-model/static-polar?dynamic_allowance=abc"),
+        None,
+    );
+    assert_problem(s, &k, &b, 422, "dynamic_allowance");
+    let (s, k, b) = call(
+        "GET",
+        &format!("{u}/api/v1/vessels/tug-model/static-polar?dynamic_allowance=0.5"),
+        None,
+    );
+    assert_problem(s, &k, &b, 422, "dynamic_allowance");
+    let (s, k, b) = call(
+        "PUT",
+        &format!("{u}/api/v1/vessels/other-name"),
+        Some(&serde_json::to_string(&Vessel::builtin("tug-model").unwrap()).unwrap()),
+    );
+    assert_problem(s, &k, &b, 422, "name: must equal");
+    // over the body limit: a 413 problem, or the connection closed before the client finished
+    // sending (the server stops reading at the limit)
+    let huge = format!("{{\"name\": \"{}\"}}", "x".repeat(2 << 20));
+    match agent()
+        .post(&vessels)
+        .header("content-type", "application/json")
+        .send(&huge)
+    {
+        Ok(r) => assert_eq!(r.status().as_u16(), 413),
+        Err(ureq::Error::Io(e)) => assert!(matches!(
+            e.kind(),
+            std::io::ErrorKind::BrokenPipe | std::io::ErrorKind::ConnectionReset
+        )),
+        Err(other) => panic!("unexpected {other}"),
+    }
+    let (s, k, b) = call("GET", &format!("{u}/api/v2/nothing"), None);
+    assert_problem(s, &k, &b, 404, "no such endpoint");
+
+    // still answering
+    let (status, _, body) = call("GET", &format!("{u}/healthz"), None);
+    assert_eq!((status, body["status"].as_str()), (200, Some("ok")));
+    let (_, _, list) = call("GET", &vessels, None);
+    assert_eq!(
+        list.as_array().unwrap().len(),
+        1,
+        "nothing invalid was stored"
+    );
+}
