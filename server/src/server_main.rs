@@ -19,6 +19,9 @@ struct Args {
     /// SQLite database file (created with the migrations applied when missing).
     #[arg(long, default_value = "./dpcap.sqlite")]
     database: PathBuf,
+    /// Embedded workers running cases inside this process (default: one per core; 0 = none).
+    #[arg(long)]
+    workers: Option<usize>,
 }
 
 pub fn main() -> ExitCode {
@@ -62,6 +65,11 @@ async fn serve(args: Args) -> Result<()> {
         "dpcap-server on http://{address}, database {}",
         args.database.display()
     );
+    let workers = args
+        .workers
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    crate::service::workers::spawn(&store, workers);
+    tracing::info!("{workers} embedded workers");
     let app = router(AppState {
         store: store.clone(),
     });

@@ -246,3 +246,123 @@ fn bad_requests_get_problem_json_naming_the_field_and_the_server_stays_up() {
         "nothing invalid was stored"
     );
 }
+
+#[test]
+fn a_sweep_job_runs_on_the_embedded_workers_and_its_polar_equals_the_librarys() {
+    use dpcap_shared::dynamic_capability::{CaseSettings, grid_cases, grid_limits, run_case};
+    let dir = tempfile::tempdir().unwrap();
+    let server = Server::start(&dir.path().join("dpcap.sqlite"));
+    let u = &server.url;
+    let request = json!({
+        "kind": "sweep", "vessel": "tug-model",
+        "speeds_kn": [6.0, 9.0], "directions_deg": {"from": 0.0, "to": 90.0, "step": 90.0},
+        "duration_s": 60.0
+    });
+    let (status, _, accepted) = call(
+        "POST",
+        &format!("{u}/api/v1/jobs"),
+        Some(&request.to_string()),
+    );
+    assert_eq!(status, 202, "{accepted}");
+    assert_eq!(accepted["total"], 4);
+    let id = accepted["id"].as_i64().unwrap();
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(120);
+    let job = loop {
+        let (_, _, job) = call("GET", &format!("{u}/api/v1/jobs/{id}"), None);
+        if job["status"] == "done" || std::time::Instant::now() > deadline {
+            break job;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(100));
+    };
+    assert_eq!(job["status"], "done", "{job}");
+    assert_eq!(job["progress"], json!({"done": 4, "total": 4}));
+
+    // the same cases in-process
+    let vessel = Vessel::builtin("tug-model").unwrap();
+    let settings = CaseSettings {
+        duration_s: 60.0,
+        ..CaseSettings::default()
+    };
+    let (speeds, directions) = ([6.0, 9.0], [0.0, 90.0]);
+    let local: Vec<_> = grid_cases(&speeds, &directions, 1)
+        .iter()
+        .map(|c| run_case(&vessel, &settings, c).unwrap())
+        .collect();
+    let (_, _, polar) = call("GET", &format!("{u}/api/v1/jobs/{id}/polar"), None);
+    assert_eq!(
+        polar["dynamic_limit_kn"],
+        json!(grid_limits(&speeds, &directions, &local))
+    );
+    assert_eq!(polar["directions_deg"], json!(directions));
+    let (_, _, cases) = call("GET", &format!("{u}/api/v1/jobs/{id}/cases"), None);
+    let cases = cases.as_array().unwrap();
+    assert_eq!(cases.len(), 4);
+    for (c, l) in cases.iter().zip(&local) {
+        assert_eq!(c["speed_kn"], l.speed_kn);
+        assert_eq!(c["passed"], l.passed);
+        assert_eq!(
+            c["max_position_error_m"].as_f64().unwrap(),
+            l.max_position_error_m,
+            "bit-identical"
+        );
+    }
+    let csv = agent()
+        .get(&format!(
+            "{u}/api/v1/jobs/{id}/cases/0/timeseries?format=csv"
+        ))
+        .call()
+        .unwrap()
+        .into_body()
+        .read_to_string()
+        .unwrap();
+    assert!(csv.starts_with("t_s,x_m,y_m,psi_deg"));
+    let (_, _, listed) = call(
+        "GET",
+        &format!("{u}/api/v1/jobs?vessel=tug-model&status=done"),
+        None,
+    );
+    assert_eq!(listed[0]["id"], id);
+}
+
+#[test]
+fn bad_jobs_are_refused_with_the_field_named() {
+    let dir = tempfile::tempdir().unwrap();
+    let server = Server::start(&dir.path().join("dpcap.sqlite"));
+    let jobs = format!("{}/api/v1/jobs", server.url);
+    let base = json!({"kind": "sweep", "vessel": "tug-model", "speeds_kn": [6.0], "directions_deg": [0.0], "duration_s": 60.0});
+    let with = |key: &str, value: Value| {
+        let mut b = base.clone();
+        b[key] = value;
+        b.to_string()
+    };
+    let (s, k, b) = call("POST", &jobs, Some("{\"kind\": \"sweep\","));
+    assert_problem(s, &k, &b, 400, "malformed JSON");
+    let (s, k, b) = call("POST", &jobs, Some(&with("vessel", json!("no-such-boat"))));
+    assert_problem(s, &k, &b, 422, "no-such-boat");
+    assert_eq!(b["errors"][0]["field"], "vessel");
+    let (s, k, b) = call("POST", &jobs, Some(&with("duration_s", json!(-5.0))));
+    assert_problem(s, &k, &b, 422, "duration_s");
+    let (s, k, b) = call("POST", &jobs, Some(&with("duration_s", Value::Null)));
+    assert_problem(s, &k, &b, 422, "duration_s");
+    let huge = with(
+        "speeds_kn",
+        json!({"from": 1.0, "to": 10000.0, "step": 0.001}),
+    );
+    let (s, k, b) = call("POST", &jobs, Some(&huge));
+    assert_problem(s, &k, &b, 422, "speeds_kn");
+    let mut ten_million = base.clone();
+    ten_million["speeds_kn"] = json!({"from": 0.01, "to": 100.0, "step": 0.01});
+    ten_million["directions_deg"] = json!({"from": 0.0, "to": 359.0, "step": 0.36});
+    let (s, k, b) = call("POST", &jobs, Some(&ten_million.to_string()));
+    assert_problem(s, &k, &b, 422, "more than the 100000 allowed");
+    let (s, k, b) = call("GET", &format!("{jobs}/999"), None);
+    assert_problem(s, &k, &b, 404, "no job 999");
+    let (status, _, body) = call("GET", &format!("{}/healthz", server.url), None);
+    assert_eq!((status, body["status"].as_str()), (200, Some("ok")));
+    let (_, _, listed) = call("GET", &jobs, None);
+    assert_eq!(
+        listed.as_array().unwrap().len(),
+        0,
+        "nothing refused was stored"
+    );
+}

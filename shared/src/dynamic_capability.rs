@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::builtin_scenarios::station_keeping;
 use crate::scenario::{Criteria, Scenario, ThrusterStart};
-use crate::simulation::{SimulationError, simulate};
+use crate::simulation::SimulationError;
 use crate::vessel::Vessel;
 
 /// How every case of a sweep is run.
@@ -88,18 +88,12 @@ pub fn run_case(
     settings: &CaseSettings,
     case: &Case,
 ) -> Result<CaseResult, SimulationError> {
-    let run = simulate(vessel, &case_scenario(vessel, settings, case))?;
-    let s = run.summary;
-    Ok(CaseResult {
-        speed_kn: case.speed_kn,
-        direction_deg: case.direction_deg,
-        seed: case.seed,
-        passed: s.passed,
-        max_position_error_m: s.max_position_error_m,
-        max_heading_error_deg: s.max_heading_error_deg,
-        failure_time_s: s.failure_time_s,
-        simulated_s: s.simulated_s,
-    })
+    let input = crate::wire::CaseInput {
+        vessel: vessel.clone(),
+        settings: settings.clone(),
+        case: *case,
+    };
+    Ok(crate::wire::run_case_input(&input)?.result)
 }
 
 /// Every (speed, direction, seed) of a grid, direction-major.

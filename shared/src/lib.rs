@@ -32,6 +32,7 @@ pub mod validation;
 pub mod vessel;
 pub mod waves;
 pub mod wind;
+pub mod wire;
 
 pub use allocation::{Allocation, Allocator};
 pub use capability::{StaticOptions, StaticPolar, static_polar};

@@ -38,7 +38,7 @@ pub struct Summary {
 }
 
 /// Recorded channels, column by column.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
 pub struct TimeSeries {
     pub channels: Vec<String>,
     pub columns: Vec<Vec<f64>>,

@@ -15,7 +15,9 @@ use dpcap_shared::{StaticOptions, Vessel, static_polar};
 use serde::Deserialize;
 use serde_json::json;
 
+use super::jobs::{SweepRequest, case_inputs, plan};
 use super::problem::Problem;
+use super::store::JobRow;
 use super::store::{Store, VesselRevision};
 use crate::ranges::parse_list;
 
@@ -36,6 +38,14 @@ pub fn router(state: AppState) -> Router {
         .route(
             "/api/v1/vessels/{name}/static-polar",
             get(vessel_static_polar),
+        )
+        .route("/api/v1/jobs", get(list_jobs).post(submit_job))
+        .route("/api/v1/jobs/{id}", get(get_job))
+        .route("/api/v1/jobs/{id}/polar", get(job_polar))
+        .route("/api/v1/jobs/{id}/cases", get(job_cases))
+        .route(
+            "/api/v1/jobs/{id}/cases/{case}/timeseries",
+            get(case_timeseries),
         )
         .fallback(|| async { Problem::not_found("no such endpoint") })
         .layer(DefaultBodyLimit::max(BODY_LIMIT))
@@ -266,6 +276,214 @@ async fn vessel_static_polar(
             }
             Ok(([(header::CONTENT_TYPE, "text/csv")], csv).into_response())
         }
+        Some(other) => Err(Problem::field(
+            "format",
+            format!("must be json or csv, got '{other}'"),
+        )),
+    }
+}
+
+fn parse_sweep(body: &[u8]) -> ApiResult<SweepRequest> {
+    let text =
+        std::str::from_utf8(body).map_err(|_| Problem::bad_request("the body is not UTF-8"))?;
+    if let Err(e) = serde_json::from_str::<serde_json::Value>(text) {
+        return Err(Problem::bad_request(format!("malformed JSON: {e}")));
+    }
+    let de = &mut serde_json::Deserializer::from_str(text);
+    serde_path_to_error::deserialize(de).map_err(|e| {
+        let path = e.path().to_string();
+        Problem::field(
+            if path == "." { "body" } else { &path },
+            e.inner().to_string(),
+        )
+    })
+}
+
+async fn submit_job(State(s): State<Arc<AppState>>, RawBody(body): RawBody) -> ApiResult<Response> {
+    let request = parse_sweep(&body)?;
+    let planned = plan(&request)?;
+    let found = find(&s.store, &request.vessel, request.revision)
+        .await
+        .map_err(|p| {
+            if p.status == StatusCode::NOT_FOUND {
+                Problem::field("vessel", p.detail)
+            } else {
+                p
+            }
+        })?;
+    let inputs = case_inputs(&found.vessel, &planned)?;
+    let stored = serde_json::to_string(&request).map_err(Problem::internal)?;
+    let id = s
+        .store
+        .create_job("sweep", &found.name, found.revision, &stored, &inputs)
+        .await?;
+    let doc = json!({"id": id, "status": "queued", "vessel": found.name, "revision": found.revision, "total": inputs.len()});
+    Ok((StatusCode::ACCEPTED, Json(doc)).into_response())
+}
+
+async fn job_json(store: &Store, job: &JobRow) -> ApiResult<serde_json::Value> {
+    let done = store.done_count(job.id).await?;
+    Ok(json!({
+        "id": job.id,
+        "kind": job.kind,
+        "vessel": job.vessel,
+        "revision": job.revision,
+        "status": job.status,
+        "progress": {"done": done, "total": job.total},
+        "created_at": job.created_at,
+        "started_at": job.started_at,
+        "finished_at": job.finished_at,
+    }))
+}
+
+async fn load_job(store: &Store, id: i64) -> ApiResult<JobRow> {
+    store
+        .job(id)
+        .await?
+        .ok_or_else(|| Problem::not_found(format!("no job {id}")))
+}
+
+#[derive(Deserialize)]
+struct JobsQuery {
+    vessel: Option<String>,
+    status: Option<String>,
+}
+
+async fn list_jobs(
+    State(s): State<Arc<AppState>>,
+    Query(q): Query<JobsQuery>,
+) -> ApiResult<Json<serde_json::Value>> {
+    let jobs = s
+        .store
+        .jobs(q.vessel.as_deref(), q.status.as_deref())
+        .await?;
+    let mut list = vec![];
+    for j in &jobs {
+        list.push(job_json(&s.store, j).await?);
+    }
+    Ok(Json(json!(list)))
+}
+
+async fn get_job(
+    State(s): State<Arc<AppState>>,
+    Path(id): Path<i64>,
+) -> ApiResult<Json<serde_json::Value>> {
+    let job = load_job(&s.store, id).await?;
+    Ok(Json(job_json(&s.store, &job).await?))
+}
+
+async fn case_results(
+    store: &Store,
+    id: i64,
+) -> ApiResult<Vec<(i64, dpcap_shared::dynamic_capability::CaseResult)>> {
+    store
+        .results(id)
+        .await?
+        .into_iter()
+        .map(|row| {
+            let text = row.result.unwrap_or_default();
+            serde_json::from_str(&text)
+                .map(|r| (row.idx, r))
+                .map_err(Problem::internal)
+        })
+        .collect()
+}
+
+async fn job_cases(
+    State(s): State<Arc<AppState>>,
+    Path(id): Path<i64>,
+) -> ApiResult<Json<serde_json::Value>> {
+    load_job(&s.store, id).await?;
+    let rows: Vec<_> = case_results(&s.store, id)
+        .await?
+        .into_iter()
+        .map(|(idx, r)| {
+            let mut v = json!(r);
+            v["case"] = json!(idx);
+            v
+        })
+        .collect();
+    Ok(Json(json!(rows)))
+}
+
+#[derive(Deserialize)]
+struct FormatQuery {
+    format: Option<String>,
+}
+
+async fn job_polar(
+    State(s): State<Arc<AppState>>,
+    Path(id): Path<i64>,
+    Query(q): Query<FormatQuery>,
+) -> ApiResult<Response> {
+    let job = load_job(&s.store, id).await?;
+    let request: SweepRequest = serde_json::from_str(&job.request).map_err(Problem::internal)?;
+    let planned = plan(&request)?;
+    let vessel = find(&s.store, &job.vessel, Some(job.revision))
+        .await?
+        .vessel;
+    let results: Vec<_> = case_results(&s.store, id)
+        .await?
+        .into_iter()
+        .map(|(_, r)| r)
+        .collect();
+    let complete = results.len() as i64 == job.total;
+    let dynamic = dpcap_shared::dynamic_capability::grid_limits(
+        &planned.speeds_kn,
+        &planned.directions_deg,
+        &results,
+    );
+    let directions = planned.directions_deg.clone();
+    let statics = tokio::task::spawn_blocking(move || {
+        static_polar(
+            &vessel,
+            &StaticOptions {
+                directions_deg: directions,
+                ..StaticOptions::default()
+            },
+        )
+    })
+    .await
+    .map_err(Problem::internal)?
+    .map_err(|e| Problem::internal(e.to_string()))?;
+    match q.format.as_deref() {
+        None | Some("json") => Ok(Json(json!({
+            "job": id,
+            "complete": complete,
+            "directions_deg": planned.directions_deg,
+            "static_limit_kn": statics.limit_wind_kn,
+            "dynamic_limit_kn": if complete { json!(dynamic) } else { json!(vec![serde_json::Value::Null; dynamic.len()]) },
+        }))
+        .into_response()),
+        Some("csv") => {
+            let cell = |v: Option<f64>| v.map_or(String::new(), |v| v.to_string());
+            let mut csv = String::from("direction_deg,static_limit_kn,dynamic_limit_kn\n");
+            for ((direction, s), d) in planned.directions_deg.iter().zip(&statics.limit_wind_kn).zip(&dynamic) {
+                let d = if complete { *d } else { None };
+                csv.push_str(&format!("{direction},{},{}\n", cell(*s), cell(d)));
+            }
+            Ok(([(header::CONTENT_TYPE, "text/csv")], csv).into_response())
+        }
+        Some(other) => Err(Problem::field("format", format!("must be json or csv, got '{other}'"))),
+    }
+}
+
+async fn case_timeseries(
+    State(s): State<Arc<AppState>>,
+    Path((id, case)): Path<(i64, i64)>,
+    Query(q): Query<FormatQuery>,
+) -> ApiResult<Response> {
+    load_job(&s.store, id).await?;
+    let blob = s
+        .store
+        .series(id, case)
+        .await?
+        .ok_or_else(|| Problem::not_found(format!("job {id} has no finished case {case}")))?;
+    let series: dpcap_shared::simulation::TimeSeries =
+        serde_json::from_slice(&blob).map_err(Problem::internal)?;
+    match q.format.as_deref() {
+        None | Some("json") => Ok(Json(series.to_json()).into_response()),
+        Some("csv") => Ok(([(header::CONTENT_TYPE, "text/csv")], series.to_csv()).into_response()),
         Some(other) => Err(Problem::field(
             "format",
             format!("must be json or csv, got '{other}'"),

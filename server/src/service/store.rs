@@ -181,3 +181,210 @@ impl Store {
         self.pool.close().await;
     }
 }
+
+/// A job as stored.
+#[derive(Debug, Clone, Serialize, sqlx::FromRow)]
+pub struct JobRow {
+    pub id: i64,
+    pub kind: String,
+    pub vessel: String,
+    pub revision: i64,
+    pub request: String,
+    pub status: String,
+    pub total: i64,
+    pub created_at: String,
+    pub started_at: Option<String>,
+    pub finished_at: Option<String>,
+}
+
+/// A leased case for a worker.
+#[derive(Debug, Clone, sqlx::FromRow)]
+pub struct LeasedCase {
+    pub id: i64,
+    pub job_id: i64,
+    pub input: String,
+}
+
+/// A finished case's stored summary.
+#[derive(Debug, Clone, sqlx::FromRow)]
+pub struct CaseRow {
+    pub idx: i64,
+    pub result: Option<String>,
+}
+
+fn now_s() -> f64 {
+    std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0.0, |d| d.as_secs_f64())
+}
+
+const JOB_COLUMNS: &str =
+    "id, kind, vessel, revision, request, status, total, created_at, started_at, finished_at";
+
+impl Store {
+    /// Writes a job and all its case inputs in one transaction; returns the job id.
+    pub async fn create_job(
+        &self,
+        kind: &str,
+        vessel: &str,
+        revision: i64,
+        request: &str,
+        inputs: &[String],
+    ) -> Result<i64, sqlx::Error> {
+        let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
+        let (id,): (i64,) = sqlx::query_as(
+            "INSERT INTO jobs (kind, vessel, revision, request, total) VALUES (?, ?, ?, ?, ?) RETURNING id",
+        )
+        .bind(kind)
+        .bind(vessel)
+        .bind(revision)
+        .bind(request)
+        .bind(inputs.len() as i64)
+        .fetch_one(&mut *tx)
+        .await?;
+        for (idx, input) in inputs.iter().enumerate() {
+            sqlx::query("INSERT INTO cases (job_id, idx, input) VALUES (?, ?, ?)")
+                .bind(id)
+                .bind(idx as i64)
+                .bind(input)
+                .execute(&mut *tx)
+                .await?;
+        }
+        tx.commit().await?;
+        Ok(id)
+    }
+
+    pub async fn job(&self, id: i64) -> Result<Option<JobRow>, sqlx::Error> {
+        sqlx::query_as(sqlx::AssertSqlSafe(format!(
+            "SELECT {JOB_COLUMNS} FROM jobs WHERE id = ?"
+        )))
+        .bind(id)
+        .fetch_optional(&self.pool)
+        .await
+    }
+
+    /// Jobs, newest first, optionally only of one vessel and/or status.
+    pub async fn jobs(
+        &self,
+        vessel: Option<&str>,
+        status: Option<&str>,
+    ) -> Result<Vec<JobRow>, sqlx::Error> {
+        sqlx::query_as(sqlx::AssertSqlSafe(format!(
+            "SELECT {JOB_COLUMNS} FROM jobs WHERE (?1 IS NULL OR vessel = ?1) AND (?2 IS NULL OR status = ?2) ORDER BY id DESC"
+        )))
+        .bind(vessel)
+        .bind(status)
+        .fetch_all(&self.pool)
+        .await
+    }
+
+    /// Cases done of a job.
+    pub async fn done_count(&self, job: i64) -> Result<i64, sqlx::Error> {
+        let (n,): (i64,) =
+            sqlx::query_as("SELECT COUNT(*) FROM cases WHERE job_id = ? AND status = 'done'")
+                .bind(job)
+                .fetch_one(&self.pool)
+                .await?;
+        Ok(n)
+    }
+
+    /// Leases the oldest runnable case (queued, or leased with an expired lease) to `owner` for
+    /// `lease_s` seconds, and marks its job running.
+    pub async fn claim(
+        &self,
+        owner: &str,
+        lease_s: f64,
+    ) -> Result<Option<LeasedCase>, sqlx::Error> {
+        let now = now_s();
+        let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
+        let found: Option<LeasedCase> = sqlx::query_as(
+            "SELECT c.id, c.job_id, c.input FROM cases c JOIN jobs j ON j.id = c.job_id \
+             WHERE j.status IN ('queued', 'running') \
+             AND (c.status = 'queued' OR (c.status = 'leased' AND c.lease_expires < ?)) \
+             ORDER BY c.job_id, c.idx LIMIT 1",
+        )
+        .bind(now)
+        .fetch_optional(&mut *tx)
+        .await?;
+        if let Some(case) = &found {
+            sqlx::query("UPDATE cases SET status = 'leased', lease_owner = ?, lease_expires = ? WHERE id = ?")
+                .bind(owner)
+                .bind(now + lease_s)
+                .bind(case.id)
+                .execute(&mut *tx)
+                .await?;
+            sqlx::query(
+                "UPDATE jobs SET status = 'running', started_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') \
+                 WHERE id = ? AND status = 'queued'",
+            )
+            .bind(case.job_id)
+            .execute(&mut *tx)
+            .await?;
+        }
+        tx.commit().await?;
+        Ok(found)
+    }
+
+    /// Stores a case's result once (a second completion of the same case changes nothing) and
+    /// closes the job when its last case is in. Returns whether this call stored it.
+    pub async fn complete(
+        &self,
+        case: i64,
+        result: &str,
+        series: &[u8],
+    ) -> Result<bool, sqlx::Error> {
+        let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
+        let stored = sqlx::query(
+            "UPDATE cases SET status = 'done', result = ?, series = ?, lease_owner = NULL, lease_expires = NULL, \
+             finished_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') WHERE id = ? AND status != 'done'",
+        )
+        .bind(result)
+        .bind(series)
+        .bind(case)
+        .execute(&mut *tx)
+        .await?
+        .rows_affected()
+            == 1;
+        sqlx::query(
+            "UPDATE jobs SET status = 'done', finished_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') \
+             WHERE id = (SELECT job_id FROM cases WHERE id = ?) AND status = 'running' \
+             AND NOT EXISTS (SELECT 1 FROM cases WHERE job_id = jobs.id AND status != 'done')",
+        )
+        .bind(case)
+        .execute(&mut *tx)
+        .await?;
+        tx.commit().await?;
+        Ok(stored)
+    }
+
+    /// Marks a job failed (a case could not run).
+    pub async fn fail_job(&self, job: i64) -> Result<(), sqlx::Error> {
+        sqlx::query("UPDATE jobs SET status = 'failed', finished_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') WHERE id = ? AND status IN ('queued', 'running')")
+            .bind(job)
+            .execute(&self.pool)
+            .await?;
+        Ok(())
+    }
+
+    /// Every finished case of a job, in case order.
+    pub async fn results(&self, job: i64) -> Result<Vec<CaseRow>, sqlx::Error> {
+        sqlx::query_as(
+            "SELECT idx, result FROM cases WHERE job_id = ? AND status = 'done' ORDER BY idx",
+        )
+        .bind(job)
+        .fetch_all(&self.pool)
+        .await
+    }
+
+    /// A finished case's time series blob.
+    pub async fn series(&self, job: i64, idx: i64) -> Result<Option<Vec<u8>>, sqlx::Error> {
+        let row: Option<(Option<Vec<u8>>,)> = sqlx::query_as(
+            "SELECT series FROM cases WHERE job_id = ? AND idx = ? AND status = 'done'",
+        )
+        .bind(job)
+        .bind(idx)
+        .fetch_optional(&self.pool)
+        .await?;
+        Ok(row.and_then(|r| r.0))
+    }
+}
