@@ -68,6 +68,12 @@ async fn serve(args: Args) -> Result<()> {
     let workers = args
         .workers
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    let released = store
+        .release_leases_of_other_processes(&crate::service::workers::owner_prefix())
+        .await?;
+    if released > 0 {
+        tracing::info!("resuming {released} cases leased before a restart");
+    }
     crate::service::workers::spawn(&store, workers);
     tracing::info!("{workers} embedded workers");
     let app = router(AppState {

@@ -14,9 +14,14 @@ struct Server {
 
 impl Server {
     fn start(database: &Path) -> Server {
+        Server::start_with(database, &[])
+    }
+
+    fn start_with(database: &Path, extra: &[&str]) -> Server {
         let mut child = Command::new(env!("CARGO_BIN_EXE_dpcap-server"))
             .args(["--listen", "127.0.0.1:0", "--database"])
             .arg(database)
+            .args(extra)
             .stdout(Stdio::piped())
             .stderr(Stdio::null())
             .spawn()
@@ -365,4 +370,96 @@ fn bad_jobs_are_refused_with_the_field_named() {
         0,
         "nothing refused was stored"
     );
+}
+
+fn wait_for(url: &str, done: impl Fn(&Value) -> bool, seconds: u64) -> Value {
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(seconds);
+    loop {
+        let (_, _, v) = call("GET", url, None);
+        if done(&v) || std::time::Instant::now() > deadline {
+            return v;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+}
+
+#[test]
+fn a_server_killed_mid_sweep_resumes_on_restart_without_recomputing_finished_cases() {
+    let dir = tempfile::tempdir().unwrap();
+    let db = dir.path().join("dpcap.sqlite");
+    let mut server = Server::start_with(&db, &["--workers", "1"]);
+    let request = json!({
+        "kind": "sweep", "vessel": "tug-model", "speeds_kn": [6.0, 7.0],
+        "directions_deg": {"from": 0.0, "to": 150.0, "step": 50.0}, "duration_s": 1800.0
+    });
+    let (_, _, accepted) = call(
+        "POST",
+        &format!("{}/api/v1/jobs", server.url),
+        Some(&request.to_string()),
+    );
+    let id = accepted["id"].as_i64().unwrap();
+    let total = accepted["total"].as_i64().unwrap();
+    let job_url = format!("{}/api/v1/jobs/{id}", server.url);
+    let part = wait_for(
+        &job_url,
+        |j| j["progress"]["done"].as_i64().unwrap_or(0) >= 2,
+        120,
+    );
+    assert!(
+        part["progress"]["done"].as_i64().unwrap() < total,
+        "the sweep ended before the kill: {part}"
+    );
+    let (_, _, before) = call(
+        "GET",
+        &format!("{}/api/v1/jobs/{id}/cases", server.url),
+        None,
+    );
+    // kill -9: no shutdown, a case in the middle of its run
+    server.child.kill().unwrap();
+    server.child.wait().unwrap();
+
+    let server = Server::start_with(&db, &["--workers", "2"]);
+    let job = wait_for(
+        &format!("{}/api/v1/jobs/{id}", server.url),
+        |j| j["status"] == "done",
+        180,
+    );
+    assert_eq!(job["status"], "done", "{job}");
+    assert_eq!(job["progress"], json!({"done": total, "total": total}));
+    let (_, _, after) = call(
+        "GET",
+        &format!("{}/api/v1/jobs/{id}/cases", server.url),
+        None,
+    );
+    let after = after.as_array().unwrap();
+    assert_eq!(after.len() as i64, total, "each case stored once");
+    for b in before.as_array().unwrap() {
+        let a = after.iter().find(|a| a["case"] == b["case"]).unwrap();
+        assert_eq!(
+            a["finished_at"], b["finished_at"],
+            "case {} was recomputed",
+            b["case"]
+        );
+    }
+}
+
+#[test]
+fn a_cancelled_job_stops_handing_out_cases() {
+    let dir = tempfile::tempdir().unwrap();
+    let server = Server::start_with(&dir.path().join("dpcap.sqlite"), &["--workers", "0"]);
+    let request = json!({"kind": "sweep", "vessel": "tug-model", "speeds_kn": [6.0], "directions_deg": [0.0, 90.0], "duration_s": 60.0});
+    let (_, _, accepted) = call(
+        "POST",
+        &format!("{}/api/v1/jobs", server.url),
+        Some(&request.to_string()),
+    );
+    let id = accepted["id"].as_i64().unwrap();
+    let response = agent()
+        .delete(&format!("{}/api/v1/jobs/{id}", server.url))
+        .call()
+        .unwrap();
+    assert_eq!(response.status().as_u16(), 200);
+    let (_, _, job) = call("GET", &format!("{}/api/v1/jobs/{id}", server.url), None);
+    assert_eq!(job["status"], "cancelled");
+    assert_eq!(job["progress"]["done"], 0, "no worker ran (--workers 0)");
 }

@@ -40,7 +40,7 @@ pub fn router(state: AppState) -> Router {
             get(vessel_static_polar),
         )
         .route("/api/v1/jobs", get(list_jobs).post(submit_job))
-        .route("/api/v1/jobs/{id}", get(get_job))
+        .route("/api/v1/jobs/{id}", get(get_job).delete(cancel_job))
         .route("/api/v1/jobs/{id}/polar", get(job_polar))
         .route("/api/v1/jobs/{id}/cases", get(job_cases))
         .route(
@@ -372,10 +372,23 @@ async fn get_job(
     Ok(Json(job_json(&s.store, &job).await?))
 }
 
-async fn case_results(
-    store: &Store,
-    id: i64,
-) -> ApiResult<Vec<(i64, dpcap_shared::dynamic_capability::CaseResult)>> {
+async fn cancel_job(
+    State(s): State<Arc<AppState>>,
+    Path(id): Path<i64>,
+) -> ApiResult<Json<serde_json::Value>> {
+    load_job(&s.store, id).await?;
+    s.store.cancel_job(id).await?;
+    let job = load_job(&s.store, id).await?;
+    Ok(Json(job_json(&s.store, &job).await?))
+}
+
+type StoredCase = (
+    i64,
+    Option<String>,
+    dpcap_shared::dynamic_capability::CaseResult,
+);
+
+async fn case_results(store: &Store, id: i64) -> ApiResult<Vec<StoredCase>> {
     store
         .results(id)
         .await?
@@ -383,7 +396,7 @@ async fn case_results(
         .map(|row| {
             let text = row.result.unwrap_or_default();
             serde_json::from_str(&text)
-                .map(|r| (row.idx, r))
+                .map(|r| (row.idx, row.finished_at, r))
                 .map_err(Problem::internal)
         })
         .collect()
@@ -397,9 +410,10 @@ async fn job_cases(
     let rows: Vec<_> = case_results(&s.store, id)
         .await?
         .into_iter()
-        .map(|(idx, r)| {
+        .map(|(idx, finished_at, r)| {
             let mut v = json!(r);
             v["case"] = json!(idx);
+            v["finished_at"] = json!(finished_at);
             v
         })
         .collect();
@@ -425,7 +439,7 @@ async fn job_polar(
     let results: Vec<_> = case_results(&s.store, id)
         .await?
         .into_iter()
-        .map(|(_, r)| r)
+        .map(|(_, _, r)| r)
         .collect();
     let complete = results.len() as i64 == job.total;
     let dynamic = dpcap_shared::dynamic_capability::grid_limits(

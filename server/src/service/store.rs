@@ -210,6 +210,7 @@ pub struct LeasedCase {
 pub struct CaseRow {
     pub idx: i64,
     pub result: Option<String>,
+    pub finished_at: Option<String>,
 }
 
 fn now_s() -> f64 {
@@ -357,6 +358,36 @@ impl Store {
         Ok(stored)
     }
 
+    /// Hands back the cases leased by embedded workers of an earlier server process (it is gone:
+    /// one server owns the file), so a restarted server resumes them at once instead of waiting
+    /// for their leases to expire. Returns how many.
+    pub async fn release_leases_of_other_processes(
+        &self,
+        own_prefix: &str,
+    ) -> Result<u64, sqlx::Error> {
+        let done = sqlx::query(
+            "UPDATE cases SET status = 'queued', lease_owner = NULL, lease_expires = NULL \
+             WHERE status = 'leased' AND lease_owner LIKE 'embedded-%' AND lease_owner NOT LIKE ? || '%'",
+        )
+        .bind(own_prefix)
+        .execute(&self.pool)
+        .await?;
+        Ok(done.rows_affected())
+    }
+
+    /// Cancels a job: its unfinished cases are no longer handed out. False when it had ended.
+    pub async fn cancel_job(&self, job: i64) -> Result<bool, sqlx::Error> {
+        let changed = sqlx::query(
+            "UPDATE jobs SET status = 'cancelled', finished_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') \
+             WHERE id = ? AND status IN ('queued', 'running')",
+        )
+        .bind(job)
+        .execute(&self.pool)
+        .await?
+        .rows_affected();
+        Ok(changed == 1)
+    }
+
     /// Marks a job failed (a case could not run).
     pub async fn fail_job(&self, job: i64) -> Result<(), sqlx::Error> {
         sqlx::query("UPDATE jobs SET status = 'failed', finished_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') WHERE id = ? AND status IN ('queued', 'running')")
@@ -369,7 +400,7 @@ impl Store {
     /// Every finished case of a job, in case order.
     pub async fn results(&self, job: i64) -> Result<Vec<CaseRow>, sqlx::Error> {
         sqlx::query_as(
-            "SELECT idx, result FROM cases WHERE job_id = ? AND status = 'done' ORDER BY idx",
+            "SELECT idx, result, finished_at FROM cases WHERE job_id = ? AND status = 'done' ORDER BY idx",
         )
         .bind(job)
         .fetch_all(&self.pool)

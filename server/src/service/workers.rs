@@ -10,11 +10,16 @@ use super::store::Store;
 /// How long a lease lasts before another worker may take the case, s.
 pub const LEASE_S: f64 = 120.0;
 
+/// This process's lease-owner prefix.
+pub fn owner_prefix() -> String {
+    format!("embedded-{}-", std::process::id())
+}
+
 /// Starts `count` workers; they run until the process ends.
 pub fn spawn(store: &Store, count: usize) {
     for n in 0..count {
         let store = store.clone();
-        let owner = format!("embedded-{}-{n}", std::process::id());
+        let owner = format!("{}{n}", owner_prefix());
         tokio::spawn(async move { work(store, owner).await });
     }
 }
