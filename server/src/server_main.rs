@@ -76,11 +76,17 @@ async fn serve(args: Args) -> Result<()> {
     }
     crate::service::workers::spawn(&store, workers);
     tracing::info!("{workers} embedded workers");
+    let (stop, shutdown) = tokio::sync::watch::channel(false);
     let app = router(AppState {
         store: store.clone(),
+        shutdown,
     });
     axum::serve(listener, app)
-        .with_graceful_shutdown(shutdown_signal())
+        .with_graceful_shutdown(async move {
+            shutdown_signal().await;
+            // end the open event streams, or the graceful shutdown would wait for them
+            let _ = stop.send(true);
+        })
         .await?;
     store.close().await;
     tracing::info!("stopped");

@@ -463,3 +463,99 @@ fn a_cancelled_job_stops_handing_out_cases() {
     assert_eq!(job["status"], "cancelled");
     assert_eq!(job["progress"]["done"], 0, "no worker ran (--workers 0)");
 }
+
+#[test]
+fn job_events_stream_progress_until_the_job_ends() {
+    let dir = tempfile::tempdir().unwrap();
+    let server = Server::start(&dir.path().join("dpcap.sqlite"));
+    let request = json!({"kind": "sweep", "vessel": "tug-model", "speeds_kn": [6.0, 8.0], "directions_deg": [0.0, 90.0], "duration_s": 120.0});
+    let (_, _, accepted) = call(
+        "POST",
+        &format!("{}/api/v1/jobs", server.url),
+        Some(&request.to_string()),
+    );
+    let id = accepted["id"].as_i64().unwrap();
+    let response = agent()
+        .get(&format!("{}/api/v1/jobs/{id}/events", server.url))
+        .call()
+        .unwrap();
+    assert_eq!(response.status().as_u16(), 200);
+    assert!(
+        response
+            .headers()
+            .get("content-type")
+            .and_then(|v| v.to_str().ok())
+            .unwrap_or("")
+            .starts_with("text/event-stream")
+    );
+    // the stream ends by itself after the `end` event
+    let text = response.into_body().read_to_string().unwrap();
+    let events: Vec<(String, Value)> = text
+        .split("\n\n")
+        .filter_map(|block| {
+            let kind = block.lines().find_map(|l| l.strip_prefix("event: "))?;
+            let data = block.lines().find_map(|l| l.strip_prefix("data: "))?;
+            Some((kind.to_string(), serde_json::from_str(data).ok()?))
+        })
+        .collect();
+    let (last_kind, last) = events.last().unwrap();
+    assert_eq!(last_kind, "end");
+    assert_eq!(last["status"], "done");
+    assert_eq!(last["progress"], json!({"done": 4, "total": 4}));
+    let done: Vec<i64> = events
+        .iter()
+        .map(|(_, e)| e["progress"]["done"].as_i64().unwrap())
+        .collect();
+    assert!(
+        done.windows(2).all(|w| w[0] <= w[1]),
+        "progress only grows: {done:?}"
+    );
+    let (s, k, b) = call(
+        "GET",
+        &format!("{}/api/v1/jobs/12345/events", server.url),
+        None,
+    );
+    assert_problem(s, &k, &b, 404, "no job 12345");
+}
+
+#[test]
+fn sigterm_stops_the_server_promptly_even_with_an_event_stream_open() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut server = Server::start_with(&dir.path().join("dpcap.sqlite"), &["--workers", "0"]);
+    let request = json!({"kind": "sweep", "vessel": "tug-model", "speeds_kn": [6.0], "directions_deg": [0.0], "duration_s": 60.0});
+    let (_, _, accepted) = call(
+        "POST",
+        &format!("{}/api/v1/jobs", server.url),
+        Some(&request.to_string()),
+    );
+    let url = format!("{}/api/v1/jobs/{}/events", server.url, accepted["id"]);
+    // a client following a job that never ends (no workers)
+    let follower = std::thread::spawn(move || {
+        agent()
+            .get(&url)
+            .call()
+            .map(|r| r.into_body().read_to_string().is_ok())
+    });
+    std::thread::sleep(std::time::Duration::from_millis(500));
+    let pid = server.child.id().to_string();
+    assert!(
+        Command::new("kill")
+            .args(["-TERM", &pid])
+            .status()
+            .unwrap()
+            .success()
+    );
+    let started = std::time::Instant::now();
+    let status = loop {
+        if let Some(status) = server.child.try_wait().unwrap() {
+            break status;
+        }
+        assert!(
+            started.elapsed() < std::time::Duration::from_secs(10),
+            "still running 10 s after SIGTERM"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    };
+    assert!(status.success(), "{status}");
+    let _ = follower.join();
+}

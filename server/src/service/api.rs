@@ -27,6 +27,8 @@ pub const BODY_LIMIT: usize = 1 << 20;
 #[derive(Clone)]
 pub struct AppState {
     pub store: Store,
+    /// Turns true when the server shuts down, so open event streams end.
+    pub shutdown: tokio::sync::watch::Receiver<bool>,
 }
 
 pub fn router(state: AppState) -> Router {
@@ -42,6 +44,7 @@ pub fn router(state: AppState) -> Router {
         .route("/api/v1/jobs", get(list_jobs).post(submit_job))
         .route("/api/v1/jobs/{id}", get(get_job).delete(cancel_job))
         .route("/api/v1/jobs/{id}/polar", get(job_polar))
+        .route("/api/v1/jobs/{id}/events", get(job_events))
         .route("/api/v1/jobs/{id}/cases", get(job_cases))
         .route(
             "/api/v1/jobs/{id}/cases/{case}/timeseries",
@@ -503,4 +506,58 @@ async fn case_timeseries(
             format!("must be json or csv, got '{other}'"),
         )),
     }
+}
+
+/// How often an event stream looks at its job, ms.
+const EVENT_POLL_MS: u64 = 200;
+
+/// Server-sent events of a job: `progress` (the job document) whenever the count of finished cases
+/// or the status changes, then one `end` event when the job has ended. Streams end on shutdown.
+async fn job_events(
+    State(s): State<Arc<AppState>>,
+    Path(id): Path<i64>,
+) -> ApiResult<
+    axum::response::sse::Sse<
+        impl futures_util::Stream<Item = Result<axum::response::sse::Event, std::convert::Infallible>>,
+    >,
+> {
+    use axum::response::sse::{Event, KeepAlive, Sse};
+    load_job(&s.store, id).await?;
+    let store = s.store.clone();
+    let shutdown = s.shutdown.clone();
+    // state: (last document sent, ended)
+    let stream = futures_util::stream::unfold(
+        (None::<serde_json::Value>, false),
+        move |(last, ended)| {
+            let store = store.clone();
+            let mut shutdown = shutdown.clone();
+            async move {
+                if ended || *shutdown.borrow() {
+                    return None;
+                }
+                loop {
+                    let Ok(Some(job)) = store.job(id).await else {
+                        return None;
+                    };
+                    let Ok(doc) = job_json(&store, &job).await else {
+                        return None;
+                    };
+                    let terminal = matches!(job.status.as_str(), "done" | "failed" | "cancelled");
+                    if last.as_ref() != Some(&doc) {
+                        let event = Event::default().event("progress").data(doc.to_string());
+                        return Some((Ok(event), (Some(doc), false)));
+                    }
+                    if terminal {
+                        let event = Event::default().event("end").data(doc.to_string());
+                        return Some((Ok(event), (Some(doc), true)));
+                    }
+                    tokio::select! {
+                        () = tokio::time::sleep(std::time::Duration::from_millis(EVENT_POLL_MS)) => {}
+                        _ = shutdown.changed() => return None,
+                    }
+                }
+            }
+        },
+    );
+    Ok(Sse::new(stream).keep_alive(KeepAlive::default()))
 }
