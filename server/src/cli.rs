@@ -82,6 +82,42 @@ enum Command {
     },
     /// List the built-in scenarios.
     Scenarios,
+    /// Submit a sweep job to a dpcap-server and follow its progress.
+    Submit {
+        #[arg(long, default_value = "http://127.0.0.1:8080")]
+        server: String,
+        #[arg(long, default_value = "tug-model")]
+        vessel: String,
+        /// Mean wind speeds, kn: FROM:TO:STEP or a comma list.
+        #[arg(long, default_value = "6:15:1")]
+        speeds: String,
+        #[arg(long, default_value = "0:180:10")]
+        directions: String,
+        #[arg(long, default_value_t = 600.0)]
+        duration: f64,
+        #[arg(long, default_value_t = 1)]
+        seeds: u64,
+        /// Return once accepted instead of following the job.
+        #[arg(long)]
+        no_follow: bool,
+    },
+    /// Fetch a job's results from a dpcap-server.
+    Results {
+        job: i64,
+        #[arg(long, default_value = "http://127.0.0.1:8080")]
+        server: String,
+        /// The static and dynamic polar.
+        #[arg(long, conflicts_with_all = ["cases", "timeseries"])]
+        polar: bool,
+        /// Every case's summary.
+        #[arg(long, conflicts_with = "timeseries")]
+        cases: bool,
+        /// One case's time series, by case number.
+        #[arg(long)]
+        timeseries: Option<i64>,
+        #[arg(long, value_enum, default_value_t = SeriesFormat::Json)]
+        format: SeriesFormat,
+    },
     /// Static and dynamic DP capability: a wind speed x direction grid of station-keeping runs.
     Sweep {
         #[arg(long, default_value = "tug-model")]
@@ -221,6 +257,44 @@ fn execute(cli: Cli, out: &mut String) -> Result<ExitCode> {
             for f in o.files {
                 eprintln!("wrote {f}");
             }
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Submit {
+            server,
+            vessel,
+            speeds,
+            directions,
+            duration,
+            seeds,
+            no_follow,
+        } => {
+            let speeds_kn = parse_list(&speeds).map_err(|e| anyhow!("--speeds: {e}"))?;
+            let directions_deg =
+                parse_list(&directions).map_err(|e| anyhow!("--directions: {e}"))?;
+            let job = serde_json::json!({
+                "kind": "sweep", "vessel": vessel, "speeds_kn": speeds_kn,
+                "directions_deg": directions_deg, "duration_s": duration, "seeds": seeds,
+            });
+            let last = crate::client::submit(&server, &job, !no_follow)?;
+            writeln!(out, "{last:#}")?;
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Results {
+            job,
+            server,
+            polar,
+            cases,
+            timeseries,
+            format,
+        } => {
+            let wanted = match (polar, cases, timeseries) {
+                (_, _, Some(case)) => crate::client::Wanted::TimeSeries(case),
+                (_, true, _) => crate::client::Wanted::Cases,
+                _ => crate::client::Wanted::Polar,
+            };
+            let text =
+                crate::client::results(&server, job, wanted, matches!(format, SeriesFormat::Csv))?;
+            writeln!(out, "{}", text.trim_end())?;
             Ok(ExitCode::SUCCESS)
         }
         Command::Scenarios => {

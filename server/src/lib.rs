@@ -1,6 +1,7 @@
 //! dpcap's command line (and, next, its HTTP service).
 
 pub mod cli;
+pub mod client;
 pub mod figures;
 pub mod plot;
 pub mod ranges;

@@ -559,3 +559,63 @@ fn sigterm_stops_the_server_promptly_even_with_an_event_stream_open() {
     assert!(status.success(), "{status}");
     let _ = follower.join();
 }
+
+#[test]
+fn dpcap_submit_follows_the_job_and_dpcap_results_fetches_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let server = Server::start(&dir.path().join("dpcap.sqlite"));
+    let dpcap = |args: &[&str]| {
+        Command::new(env!("CARGO_BIN_EXE_dpcap"))
+            .args(args)
+            .output()
+            .unwrap()
+    };
+    let out = dpcap(&[
+        "submit",
+        "--server",
+        &server.url,
+        "--speeds",
+        "6,9",
+        "--directions",
+        "0,90",
+        "--duration",
+        "60",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let last: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(last["status"], "done");
+    let id = last["id"].to_string();
+    let polar = dpcap(&["results", &id, "--server", &server.url, "--polar"]);
+    let polar: Value = serde_json::from_slice(&polar.stdout).unwrap();
+    assert_eq!(polar["directions_deg"], json!([0.0, 90.0]));
+    assert!(polar["dynamic_limit_kn"].is_array());
+    let cases = dpcap(&["results", &id, "--server", &server.url, "--cases"]);
+    assert_eq!(
+        serde_json::from_slice::<Value>(&cases.stdout)
+            .unwrap()
+            .as_array()
+            .unwrap()
+            .len(),
+        4
+    );
+    let series = dpcap(&[
+        "results",
+        &id,
+        "--server",
+        &server.url,
+        "--timeseries",
+        "1",
+        "--format",
+        "csv",
+    ]);
+    assert!(String::from_utf8_lossy(&series.stdout).starts_with("t_s,"));
+    let missing = dpcap(&["results", "999", "--server", &server.url, "--polar"]);
+    assert!(!missing.status.success());
+    assert!(String::from_utf8_lossy(&missing.stderr).contains("no job 999"));
+    let down = dpcap(&["results", "1", "--server", "http://127.0.0.1:9", "--polar"]);
+    assert!(String::from_utf8_lossy(&down.stderr).contains("cannot reach the server"));
+}
