@@ -619,3 +619,30 @@ fn dpcap_submit_follows_the_job_and_dpcap_results_fetches_it() {
     let down = dpcap(&["results", "1", "--server", "http://127.0.0.1:9", "--polar"]);
     assert!(String::from_utf8_lossy(&down.stderr).contains("cannot reach the server"));
 }
+
+#[test]
+fn the_python_example_in_the_api_docs_runs() {
+    let doc =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../docs/api.md")).unwrap();
+    let start = doc.find("```python\n").expect("a python block") + "```python\n".len();
+    let code = &doc[start..start + doc[start..].find("```").unwrap()];
+    let dir = tempfile::tempdir().unwrap();
+    let server = Server::start(&dir.path().join("dpcap.sqlite"));
+    let out = Command::new("python3")
+        .arg("-c")
+        .arg(code)
+        .env("DPCAP_SERVER", &server.url)
+        .output()
+        .expect("python3 runs");
+    assert!(
+        out.status.success(),
+        "{}\n{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let printed = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        printed.contains("static limits (kn)") && printed.contains("dynamic limits (kn)"),
+        "{printed}"
+    );
+}
