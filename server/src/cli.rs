@@ -540,19 +540,7 @@ fn print_allocation(
 fn print_polar(out: &mut String, polar: &StaticPolar, format: Format) -> Result<()> {
     match format {
         Format::Json => writeln!(out, "{}", serde_json::to_string_pretty(polar)?)?,
-        Format::Csv => {
-            let mut w = csv::Writer::from_writer(vec![]);
-            w.write_record(["direction_deg", "limit_wind_kn", "limit_wind_mps"])?;
-            for i in 0..polar.directions_deg.len() {
-                let cell = |v: Option<f64>| v.map_or(String::new(), |v| v.to_string());
-                w.write_record([
-                    polar.directions_deg[i].to_string(),
-                    cell(polar.limit_wind_kn[i]),
-                    cell(polar.limit_wind_mps[i]),
-                ])?;
-            }
-            out.push_str(&String::from_utf8(w.into_inner()?)?);
-        }
+        Format::Csv => out.push_str(&polar.to_csv()),
         Format::Table => {
             writeln!(out, "static DP capability of {}", polar.vessel)?;
             writeln!(

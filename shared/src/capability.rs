@@ -99,6 +99,33 @@ pub fn static_polar(
     })
 }
 
+/// A polar as CSV: a header row, then one row per direction; a missing limit is an empty cell.
+pub fn polar_csv(header: &[&str], directions_deg: &[f64], columns: &[&[Option<f64>]]) -> String {
+    let mut csv = header.join(",");
+    csv.push('\n');
+    for (i, d) in directions_deg.iter().enumerate() {
+        csv.push_str(&d.to_string());
+        for column in columns {
+            csv.push(',');
+            if let Some(Some(v)) = column.get(i) {
+                csv.push_str(&v.to_string());
+            }
+        }
+        csv.push('\n');
+    }
+    csv
+}
+
+impl StaticPolar {
+    pub fn to_csv(&self) -> String {
+        polar_csv(
+            &["direction_deg", "limit_wind_kn", "limit_wind_mps"],
+            &self.directions_deg,
+            &[&self.limit_wind_kn, &self.limit_wind_mps],
+        )
+    }
+}
+
 fn check_options(options: &StaticOptions) -> Result<(), CapabilityError> {
     if options.directions_deg.is_empty() {
         return Err(CapabilityError::Directions(

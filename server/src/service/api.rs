@@ -10,6 +10,7 @@ use axum::http::{StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use axum::routing::get;
 use axum::{Json, Router};
+use dpcap_shared::capability::polar_csv;
 use dpcap_shared::vessel::VesselError;
 use dpcap_shared::{StaticOptions, Vessel, static_polar};
 use serde::Deserialize;
@@ -69,10 +70,7 @@ impl From<QueryRejection> for Problem {
         let detail = text
             .split_once("query string: ")
             .map_or(text.as_str(), |(_, rest)| rest);
-        match detail.split_once(": ") {
-            Some((field, reason)) => Problem::field(field, reason),
-            None => Problem::field("query", detail),
-        }
+        Problem::from_field_message(detail, "query")
     }
 }
 
@@ -123,20 +121,22 @@ async fn list_vessels(State(s): State<Arc<AppState>>) -> ApiResult<Json<serde_js
 /// A vessel from a request body: malformed JSON is a 400, a document that is not a valid vessel a
 /// 422 naming the field.
 fn parse_vessel(body: &[u8]) -> ApiResult<Vessel> {
-    let text =
-        std::str::from_utf8(body).map_err(|_| Problem::bad_request("the body is not UTF-8"))?;
-    if let Err(e) = serde_json::from_str::<serde_json::Value>(text) {
-        return Err(Problem::bad_request(format!("malformed JSON: {e}")));
-    }
-    match Vessel::from_json_str(text) {
+    match Vessel::from_json_str(json_text(body)?) {
         Ok(v) => Ok(v),
         Err(VesselError::Invalid(errors)) => Err(Problem::invalid(&errors)),
-        Err(VesselError::Parse(message)) => Err(match message.split_once(": ") {
-            Some((field, reason)) if !field.contains(' ') => Problem::field(field, reason),
-            _ => Problem::field("body", message),
-        }),
+        Err(VesselError::Parse(message)) => Err(Problem::from_field_message(&message, "body")),
         Err(other) => Err(Problem::field("body", other.to_string())),
     }
+}
+
+/// The body as text that is well-formed JSON (400 otherwise), for a typed parse that names fields.
+fn json_text(body: &[u8]) -> ApiResult<&str> {
+    let text =
+        std::str::from_utf8(body).map_err(|_| Problem::bad_request("the body is not UTF-8"))?;
+    if let Err(e) = serde_json::from_str::<serde::de::IgnoredAny>(text) {
+        return Err(Problem::bad_request(format!("malformed JSON: {e}")));
+    }
+    Ok(text)
 }
 
 async fn create_vessel(
@@ -250,13 +250,7 @@ async fn vessel_static_polar(
     let polar = tokio::task::spawn_blocking(move || static_polar(&vessel, &options))
         .await
         .map_err(Problem::internal)?
-        .map_err(|e| {
-            let text = e.to_string();
-            match text.split_once(": ") {
-                Some((field, reason)) if !field.contains(' ') => Problem::field(field, reason),
-                _ => Problem::new(StatusCode::UNPROCESSABLE_ENTITY, "cannot compute", text),
-            }
-        })?;
+        .map_err(|e| Problem::from_field_message(&e.to_string(), "vessel"))?;
     match q.format.as_deref() {
         None | Some("json") => Ok(Json(json!({
             "vessel": polar.vessel,
@@ -266,19 +260,7 @@ async fn vessel_static_polar(
             "limit_wind_mps": polar.limit_wind_mps,
         }))
         .into_response()),
-        Some("csv") => {
-            let mut csv = String::from("direction_deg,limit_wind_kn,limit_wind_mps\n");
-            for i in 0..polar.directions_deg.len() {
-                let cell = |v: Option<f64>| v.map_or(String::new(), |v| v.to_string());
-                csv.push_str(&format!(
-                    "{},{},{}\n",
-                    polar.directions_deg[i],
-                    cell(polar.limit_wind_kn[i]),
-                    cell(polar.limit_wind_mps[i])
-                ));
-            }
-            Ok(([(header::CONTENT_TYPE, "text/csv")], csv).into_response())
-        }
+        Some("csv") => Ok(([(header::CONTENT_TYPE, "text/csv")], polar.to_csv()).into_response()),
         Some(other) => Err(Problem::field(
             "format",
             format!("must be json or csv, got '{other}'"),
@@ -287,12 +269,7 @@ async fn vessel_static_polar(
 }
 
 fn parse_sweep(body: &[u8]) -> ApiResult<SweepRequest> {
-    let text =
-        std::str::from_utf8(body).map_err(|_| Problem::bad_request("the body is not UTF-8"))?;
-    if let Err(e) = serde_json::from_str::<serde_json::Value>(text) {
-        return Err(Problem::bad_request(format!("malformed JSON: {e}")));
-    }
-    let de = &mut serde_json::Deserializer::from_str(text);
+    let de = &mut serde_json::Deserializer::from_str(json_text(body)?);
     serde_path_to_error::deserialize(de).map_err(|e| {
         let path = e.path().to_string();
         Problem::field(
@@ -473,12 +450,12 @@ async fn job_polar(
         }))
         .into_response()),
         Some("csv") => {
-            let cell = |v: Option<f64>| v.map_or(String::new(), |v| v.to_string());
-            let mut csv = String::from("direction_deg,static_limit_kn,dynamic_limit_kn\n");
-            for ((direction, s), d) in planned.directions_deg.iter().zip(&statics.limit_wind_kn).zip(&dynamic) {
-                let d = if complete { *d } else { None };
-                csv.push_str(&format!("{direction},{},{}\n", cell(*s), cell(d)));
-            }
+            let shown = if complete { dynamic.clone() } else { vec![None; dynamic.len()] };
+            let csv = polar_csv(
+                &["direction_deg", "static_limit_kn", "dynamic_limit_kn"],
+                &planned.directions_deg,
+                &[&statics.limit_wind_kn, &shown],
+            );
             Ok(([(header::CONTENT_TYPE, "text/csv")], csv).into_response())
         }
         Some(other) => Err(Problem::field("format", format!("must be json or csv, got '{other}'"))),

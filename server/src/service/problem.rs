@@ -70,6 +70,15 @@ impl Problem {
         }
     }
 
+    /// 422 from a `field: reason` message (the form of every validation message here); a
+    /// message without a field path is reported against `fallback`.
+    pub fn from_field_message(message: &str, fallback: &str) -> Problem {
+        match message.split_once(": ") {
+            Some((field, reason)) if !field.contains(' ') => Problem::field(field, reason),
+            _ => Problem::field(fallback, message),
+        }
+    }
+
     /// 500 that says what failed without leaking internals to the log only.
     pub fn internal(detail: impl std::fmt::Display) -> Problem {
         tracing::error!("internal error: {detail}");

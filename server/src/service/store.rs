@@ -46,6 +46,22 @@ impl VesselRow {
     }
 }
 
+/// Inserts one revision of a vessel inside the caller's transaction.
+async fn insert_revision(
+    conn: &mut sqlx::SqliteConnection,
+    vessel: &Vessel,
+    revision: i64,
+) -> Result<(), sqlx::Error> {
+    let json = serde_json::to_string(vessel).map_err(|e| sqlx::Error::Protocol(e.to_string()))?;
+    sqlx::query("INSERT INTO vessels (name, revision, definition) VALUES (?, ?, ?)")
+        .bind(&vessel.name)
+        .bind(revision)
+        .bind(json)
+        .execute(conn)
+        .await?;
+    Ok(())
+}
+
 impl Store {
     /// Opens (creating if missing) the database file, applies the migrations and makes sure the
     /// built-in vessels exist.
@@ -69,24 +85,10 @@ impl Store {
 
     async fn seed_builtins(&self) -> Result<(), sqlx::Error> {
         for name in builtin_names() {
-            if self.latest(name).await?.is_none() {
-                let vessel =
-                    Vessel::builtin(name).map_err(|e| sqlx::Error::Protocol(e.to_string()))?;
-                self.insert(&vessel, 1).await?;
-            }
+            // revision 1 when absent; an existing vessel of that name is left as it is
+            let vessel = Vessel::builtin(name).map_err(|e| sqlx::Error::Protocol(e.to_string()))?;
+            self.create(&vessel).await?;
         }
-        Ok(())
-    }
-
-    async fn insert(&self, vessel: &Vessel, revision: i64) -> Result<(), sqlx::Error> {
-        let json =
-            serde_json::to_string(vessel).map_err(|e| sqlx::Error::Protocol(e.to_string()))?;
-        sqlx::query("INSERT INTO vessels (name, revision, definition) VALUES (?, ?, ?)")
-            .bind(&vessel.name)
-            .bind(revision)
-            .bind(json)
-            .execute(&self.pool)
-            .await?;
         Ok(())
     }
 
@@ -145,13 +147,7 @@ impl Store {
         if exists.is_some() {
             return Ok(false);
         }
-        let json =
-            serde_json::to_string(vessel).map_err(|e| sqlx::Error::Protocol(e.to_string()))?;
-        sqlx::query("INSERT INTO vessels (name, revision, definition) VALUES (?, 1, ?)")
-            .bind(&vessel.name)
-            .bind(json)
-            .execute(&mut *tx)
-            .await?;
+        insert_revision(&mut tx, vessel, 1).await?;
         tx.commit().await?;
         Ok(true)
     }
@@ -165,14 +161,7 @@ impl Store {
                 .fetch_one(&mut *tx)
                 .await?;
         let revision = latest.unwrap_or(0) + 1;
-        let json =
-            serde_json::to_string(vessel).map_err(|e| sqlx::Error::Protocol(e.to_string()))?;
-        sqlx::query("INSERT INTO vessels (name, revision, definition) VALUES (?, ?, ?)")
-            .bind(&vessel.name)
-            .bind(revision)
-            .bind(json)
-            .execute(&mut *tx)
-            .await?;
+        insert_revision(&mut tx, vessel, revision).await?;
         tx.commit().await?;
         Ok(revision)
     }
