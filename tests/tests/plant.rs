@@ -233,3 +233,27 @@ fn the_derivative_of_a_mirrored_state_is_the_mirrored_derivative() {
     // and the motion is not trivial
     assert!(d.velocity().iter().all(|a| a.abs() > 1e-6));
 }
+
+#[test]
+fn the_drive_speed_reference_inverts_the_thruster_model_at_the_present_inflow() {
+    use dpcap_shared::thrust_control::ShaftSpeedLoops;
+    let plant = Plant::new(&tug()).unwrap();
+    let loops = ShaftSpeedLoops::new(&plant);
+    let nu = [0.12, -0.06, 0.05];
+    for (k, thrust, delta) in [
+        (0, 0.3, 0.4),
+        (1, 0.5, -2.0),
+        (2, -0.2, FRAC_PI_2),
+        (2, 0.25, FRAC_PI_2),
+    ] {
+        let omega = loops.speed_for_thrust(&plant, k, thrust, nu, delta);
+        let delivered = plant.thruster_output(k, nu, omega, delta).thrust;
+        assert!(
+            (delivered - thrust).abs() < 1e-6 * thrust.abs(),
+            "thruster {k}: {delivered} N for {thrust} N"
+        );
+        // and at rest it is the bollard speed of the characteristic
+        let bollard = loops.speed_for_thrust(&plant, k, thrust, [0.0; 3], delta);
+        assert!((bollard - loops.speed_reference(&plant, k, thrust)).abs() < 1e-9 * bollard.abs());
+    }
+}
