@@ -1,17 +1,26 @@
-//! `dpcap-server`: the HTTP API over a SQLite file.
+//! `dpcap-server`: the HTTP API over a SQLite file, the zenoh coordinator of the workers, and
+//! (by default) embedded workers joining over the same zenoh API as remote ones.
 
 use std::net::SocketAddr;
 use std::path::PathBuf;
 use std::process::ExitCode;
+use std::time::Duration;
 
 use anyhow::{Context, Result};
 use clap::Parser;
+use dpcap_worker::serve::{WorkerOptions, run_worker};
+use dpcap_worker::zenoh_config::{ZenohArgs, open, router_config};
 
 use crate::service::api::{AppState, router};
+use crate::service::coordinator::Coordinator;
 use crate::service::store::Store;
 
 #[derive(Parser, Debug)]
-#[command(name = "dpcap-server", version, about = "dpcap HTTP service")]
+#[command(
+    name = "dpcap-server",
+    version,
+    about = "dpcap HTTP service and zenoh coordinator"
+)]
 struct Args {
     /// Address to listen on (loopback by default; port 0 picks a free one).
     #[arg(long, default_value = "127.0.0.1:8080")]
@@ -19,9 +28,16 @@ struct Args {
     /// SQLite database file (created with the migrations applied when missing).
     #[arg(long, default_value = "./dpcap.sqlite")]
     database: PathBuf,
-    /// Embedded workers running cases inside this process (default: one per core; 0 = none).
+    /// Embedded worker threads running cases inside this process, over zenoh like remote
+    /// workers (default: one per core; 0 = a pure coordinator).
     #[arg(long)]
     workers: Option<usize>,
+    /// zenoh: this server is a router, listening on tcp/127.0.0.1:7447 unless told otherwise.
+    #[command(flatten)]
+    zenoh: ZenohArgs,
+    /// Bearer token required on every mutating call (POST, PUT, DELETE); also DPCAP_TOKEN.
+    #[arg(long, env = "DPCAP_TOKEN", hide_env_values = true)]
+    token: Option<String>,
 }
 
 pub fn main() -> ExitCode {
@@ -52,9 +68,14 @@ pub fn main() -> ExitCode {
 }
 
 async fn serve(args: Args) -> Result<()> {
+    if args.token.as_deref().is_some_and(str::is_empty) {
+        anyhow::bail!("--token must not be empty");
+    }
     let store = Store::open(&args.database)
         .await
         .with_context(|| format!("opening the database {}", args.database.display()))?;
+    let session = open(router_config(&args.zenoh)?).await?;
+    let coordinator = Coordinator::start(store.clone(), session.clone()).await?;
     let listener = tokio::net::TcpListener::bind(args.listen)
         .await
         .with_context(|| format!("listening on {}", args.listen))?;
@@ -62,54 +83,53 @@ async fn serve(args: Args) -> Result<()> {
     // the first line on stdout tells scripts and tests where the service is
     println!("listening on http://{address}");
     tracing::info!(
-        "dpcap-server on http://{address}, database {}",
-        args.database.display()
+        "dpcap-server on http://{address}, database {}, zenoh id {}",
+        args.database.display(),
+        session.zid()
     );
-    let workers = args
+    let threads = args
         .workers
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
-    let released = store
-        .release_leases_of_other_processes(&crate::service::workers::owner_prefix())
-        .await?;
-    if released > 0 {
-        tracing::info!("resuming {released} cases leased before a restart");
-    }
-    crate::service::workers::spawn(&store, workers);
-    tracing::info!("{workers} embedded workers");
-    let (stop, shutdown) = tokio::sync::watch::channel(false);
+    let (stop, stopped) = tokio::sync::watch::channel(false);
+    let embedded = (threads > 0).then(|| {
+        let options = WorkerOptions {
+            id: format!("embedded-{}-{}", std::process::id(), session.zid()),
+            threads,
+            drain: Duration::from_secs(30),
+        };
+        tracing::info!("{threads} embedded worker threads ({})", options.id);
+        tokio::spawn(run_worker(session.clone(), options, stopped.clone()))
+    });
+    coordinator.announce().await;
     let app = router(AppState {
         store: store.clone(),
-        shutdown,
+        shutdown: stopped,
+        session: session.clone(),
+        token: args.token.clone(),
+        workers: coordinator.workers.clone(),
     });
     axum::serve(listener, app)
         .with_graceful_shutdown(async move {
-            shutdown_signal().await;
-            // end the open event streams, or the graceful shutdown would wait for them
+            dpcap_worker::signals::terminated().await;
+            // ends the open event streams (or the graceful shutdown would wait for them) and
+            // tells the embedded workers to finish what they run
             let _ = stop.send(true);
         })
         .await?;
+    if let Some(workers) = embedded {
+        match workers.await {
+            Ok(Ok(stats)) => tracing::info!(
+                "embedded workers stopped: {} cases completed, {} handed back",
+                stats.completed,
+                stats.handed_back
+            ),
+            Ok(Err(e)) => tracing::error!("embedded workers: {e:#}"),
+            Err(e) => tracing::error!("embedded workers: {e}"),
+        }
+    }
+    coordinator.stop();
+    let _ = session.close().await;
     store.close().await;
     tracing::info!("stopped");
     Ok(())
-}
-
-async fn shutdown_signal() {
-    let interrupt = async {
-        let _ = tokio::signal::ctrl_c().await;
-    };
-    #[cfg(unix)]
-    let terminate = async {
-        match tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate()) {
-            Ok(mut s) => {
-                s.recv().await;
-            }
-            Err(_) => std::future::pending::<()>().await,
-        }
-    };
-    #[cfg(not(unix))]
-    let terminate = std::future::pending::<()>();
-    tokio::select! {
-        () = interrupt => {},
-        () = terminate => {},
-    }
 }

@@ -4,7 +4,7 @@
 //! A run depends only on the vessel, the scenario and its seed: no clock, no thread, no global
 //! state, so the same inputs give bit-identical results on any machine or worker.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::allocation::{AllocationError, Allocator};
 use crate::controller::{ControllerGains, DpController, Scales, body_errors, move_reference};
@@ -21,7 +21,7 @@ use crate::vessel::{ThrusterKind, Vessel};
 use crate::wind::gusty_speed;
 
 /// What a run sums up to.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Summary {
     /// Station keeping: within the criteria for the whole run; other modes: true.
     pub passed: bool,
@@ -38,7 +38,7 @@ pub struct Summary {
 }
 
 /// Recorded channels, column by column.
-#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct TimeSeries {
     pub channels: Vec<String>,
     pub columns: Vec<Vec<f64>>,
@@ -84,7 +84,7 @@ impl TimeSeries {
     }
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Run {
     pub summary: Summary,
     pub series: TimeSeries,

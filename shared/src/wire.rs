@@ -1,10 +1,28 @@
-//! What travels between the service and its workers: a case to run and its result.
+//! What travels between the service and its workers: a piece of work (a sweep case, one
+//! direction's adaptive search, or a whole scenario) and its outcome. A work item carries
+//! everything it depends on (vessel, settings, seed), so its outcome depends on nothing else:
+//! whichever worker runs it, in whatever order.
 
 use serde::{Deserialize, Serialize};
 
-use crate::dynamic_capability::{Case, CaseResult, CaseSettings, case_scenario};
-use crate::simulation::{SimulationError, TimeSeries, simulate};
+use crate::dynamic_capability::{
+    AdaptiveLimit, Case, CaseResult, CaseSettings, adaptive_limit, case_scenario,
+};
+use crate::scenario::Scenario;
+use crate::simulation::{Run, SimulationError, TimeSeries, simulate};
 use crate::vessel::Vessel;
+
+/// Revision of the model's numerics: bump it whenever a change alters any result, so stored
+/// results computed by older code are not reused (it is part of every work item's content hash).
+pub const MODEL_REVISION: u32 = 1;
+
+/// The model identity stored with every result: crate version and model revision.
+pub fn model_version() -> String {
+    format!(
+        "dpcap-shared {} model {MODEL_REVISION}",
+        env!("CARGO_PKG_VERSION")
+    )
+}
 
 /// Everything a worker needs to run one sweep case, whatever machine it is on.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -14,11 +32,95 @@ pub struct CaseInput {
     pub case: Case,
 }
 
-/// A case's outcome: the summary row and the recorded time series.
+/// One direction of an adaptive sweep: the search of `dynamic_capability::adaptive_limit`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct AdaptiveInput {
+    pub vessel: Vessel,
+    pub settings: CaseSettings,
+    pub direction_deg: f64,
+    /// Where the search starts, kn.
+    pub static_limit_kn: f64,
+    pub resolution_kn: f64,
+    pub seeds: u64,
+}
+
+/// One time-domain scenario run on a vessel.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ScenarioInput {
+    pub vessel: Vessel,
+    pub scenario: Scenario,
+}
+
+/// A unit of work for a worker.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Work {
+    Case(Box<CaseInput>),
+    Adaptive(Box<AdaptiveInput>),
+    Scenario(Box<ScenarioInput>),
+}
+
+/// A sweep case's outcome: the summary row and the recorded time series.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct CaseOutput {
     pub result: CaseResult,
     pub series: TimeSeries,
+}
+
+/// What a work item produced.
+#[derive(Debug, Clone, PartialEq)]
+pub enum WorkOutput {
+    Case(CaseOutput),
+    Adaptive(AdaptiveLimit),
+    Scenario(Run),
+}
+
+impl WorkOutput {
+    /// The summary as JSON: a `CaseResult`, an `AdaptiveLimit` or a scenario's `Summary`.
+    pub fn result_json(&self) -> Result<String, serde_json::Error> {
+        match self {
+            WorkOutput::Case(o) => serde_json::to_string(&o.result),
+            WorkOutput::Adaptive(a) => serde_json::to_string(a),
+            WorkOutput::Scenario(r) => serde_json::to_string(&r.summary),
+        }
+    }
+
+    /// The recorded time series, when the work records one (an adaptive search keeps only its
+    /// case summaries).
+    pub fn series(&self) -> Option<&TimeSeries> {
+        match self {
+            WorkOutput::Case(o) => Some(&o.series),
+            WorkOutput::Adaptive(_) => None,
+            WorkOutput::Scenario(r) => Some(&r.series),
+        }
+    }
+}
+
+/// Runs one work item on the calling thread.
+pub fn run_work(work: &Work) -> Result<WorkOutput, SimulationError> {
+    Ok(match work {
+        Work::Case(input) => WorkOutput::Case(run_case_input(input)?),
+        Work::Adaptive(a) => WorkOutput::Adaptive(adaptive_limit(
+            a.direction_deg,
+            a.static_limit_kn,
+            a.resolution_kn,
+            a.seeds,
+            |batch| {
+                batch
+                    .iter()
+                    .map(|case| {
+                        let input = CaseInput {
+                            vessel: a.vessel.clone(),
+                            settings: a.settings.clone(),
+                            case: *case,
+                        };
+                        run_case_input(&input).map(|o| o.result)
+                    })
+                    .collect()
+            },
+        )?),
+        Work::Scenario(s) => WorkOutput::Scenario(simulate(&s.vessel, &s.scenario)?),
+    })
 }
 
 /// Runs one case (the same computation as `dynamic_capability::run_case`, keeping the series).

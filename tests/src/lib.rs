@@ -27,3 +27,5 @@ pub fn run_open_loop(
     }
     state
 }
+
+pub mod service;

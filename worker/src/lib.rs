@@ -1,6 +1,12 @@
-//! dpcap worker: runs simulation cases on its cores with rayon. The zenoh transport that takes
-//! cases from the service arrives with the service; this is the part that runs them, used by the
-//! `dpcap sweep` command on one machine.
+//! dpcap worker: runs simulation cases on its cores with rayon, in process (`dpcap sweep`) or
+//! taking them from the dpcap server over zenoh (`dpcap-worker`, and the server's embedded
+//! workers).
+
+pub mod protocol;
+pub mod serve;
+pub mod signals;
+pub mod worker_main;
+pub mod zenoh_config;
 
 use dpcap_shared::dynamic_capability::{
     AdaptiveLimit, Case, CaseResult, CaseSettings, adaptive_limit, run_case,

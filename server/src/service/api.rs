@@ -1,5 +1,7 @@
-//! The REST API (axum): health, vessels with revisions, the static polar of a stored vessel.
-//! Errors are RFC 9457 problem+json (`problem.rs`).
+//! The REST API (axum): health, vessels with revisions and their static polar, jobs (sweeps and
+//! scenarios) with their events, polars, cases and time series, reruns and comparisons.
+//! Errors are RFC 9457 problem+json (`problem.rs`); mutating calls need the bearer token when
+//! the server has one.
 
 use std::sync::Arc;
 
@@ -8,18 +10,20 @@ use axum::extract::rejection::{BytesRejection, QueryRejection};
 use axum::extract::{DefaultBodyLimit, FromRequest, FromRequestParts, Path, State};
 use axum::http::{StatusCode, header};
 use axum::response::{IntoResponse, Response};
-use axum::routing::get;
+use axum::routing::{get, post};
 use axum::{Json, Router};
 use dpcap_shared::capability::polar_csv;
+use dpcap_shared::dynamic_capability::{AdaptiveLimit, CaseResult, grid_limits};
+use dpcap_shared::simulation::TimeSeries;
 use dpcap_shared::vessel::VesselError;
 use dpcap_shared::{StaticOptions, Vessel, static_polar};
 use serde::Deserialize;
 use serde_json::json;
 
-use super::jobs::{SweepRequest, case_inputs, plan};
+use super::coordinator::{Workers, announce_work};
+use super::jobs::{JobRequest, PlannedSweep, job_items, plan};
 use super::problem::Problem;
-use super::store::JobRow;
-use super::store::{Store, VesselRevision};
+use super::store::{JobRow, NewJob, Store, VesselRevision};
 use crate::ranges::parse_list;
 
 /// Largest request body accepted, bytes.
@@ -30,9 +34,15 @@ pub struct AppState {
     pub store: Store,
     /// Turns true when the server shuts down, so open event streams end.
     pub shutdown: tokio::sync::watch::Receiver<bool>,
+    /// The coordinator's zenoh session (to wake idle workers on new work).
+    pub session: zenoh::Session,
+    /// The bearer token mutating calls must carry, if any.
+    pub token: Option<String>,
+    pub workers: Workers,
 }
 
 pub fn router(state: AppState) -> Router {
+    let state = Arc::new(state);
     Router::new()
         .route("/healthz", get(health))
         .route("/api/v1/vessels", get(list_vessels).post(create_vessel))
@@ -51,9 +61,19 @@ pub fn router(state: AppState) -> Router {
             "/api/v1/jobs/{id}/cases/{case}/timeseries",
             get(case_timeseries),
         )
+        .route("/api/v1/jobs/{id}/timeseries", get(job_timeseries))
+        .route("/api/v1/jobs/{id}/rerun", post(rerun_job))
+        .route("/api/v1/jobs/{a}/compare/{b}", get(compare_jobs))
+        .route("/api/v1/vessels/{name}/rerun", post(rerun_vessel))
+        .route("/api/v1/workers", get(list_workers))
+        .route("/api/openapi.json", get(super::openapi::serve))
         .fallback(|| async { Problem::not_found("no such endpoint") })
+        .layer(axum::middleware::from_fn_with_state(
+            state.clone(),
+            require_token,
+        ))
         .layer(DefaultBodyLimit::max(BODY_LIMIT))
-        .with_state(Arc::new(state))
+        .with_state(state)
 }
 
 type ApiResult<T> = Result<T, Problem>;
@@ -97,6 +117,40 @@ impl From<BytesRejection> for Problem {
         };
         Problem::new(r.status(), title, r.body_text())
     }
+}
+
+/// Mutating calls carry `Authorization: Bearer <token>` when the server was given one; reads
+/// stay open (the server listens on loopback unless its operator says otherwise).
+async fn require_token(
+    State(s): State<Arc<AppState>>,
+    request: axum::extract::Request,
+    next: axum::middleware::Next,
+) -> Response {
+    let reading = matches!(
+        *request.method(),
+        axum::http::Method::GET | axum::http::Method::HEAD | axum::http::Method::OPTIONS
+    );
+    if let (Some(token), false) = (&s.token, reading) {
+        let given = request
+            .headers()
+            .get(header::AUTHORIZATION)
+            .and_then(|v| v.to_str().ok())
+            .and_then(|v| v.strip_prefix("Bearer "));
+        if given != Some(token.as_str()) {
+            let mut response = Problem::new(
+                StatusCode::UNAUTHORIZED,
+                "unauthorized",
+                "this call changes data: send the server's token as `Authorization: Bearer <token>`",
+            )
+            .into_response();
+            response.headers_mut().insert(
+                header::WWW_AUTHENTICATE,
+                axum::http::HeaderValue::from_static("Bearer"),
+            );
+            return response;
+        }
+    }
+    next.run(request).await
 }
 
 async fn health() -> Json<serde_json::Value> {
@@ -268,7 +322,83 @@ async fn vessel_static_polar(
     }
 }
 
-fn parse_sweep(body: &[u8]) -> ApiResult<SweepRequest> {
+/// A stored vessel named in a job request: unknown names and revisions are the request's fault.
+async fn job_vessel(store: &Store, name: &str, revision: Option<i64>) -> ApiResult<VesselRevision> {
+    find(store, name, revision).await.map_err(|p| {
+        if p.status == StatusCode::NOT_FOUND {
+            let field = if revision.is_some() && p.detail.contains("revision") {
+                "revision"
+            } else {
+                "vessel"
+            };
+            Problem::field(field, p.detail)
+        } else {
+            p
+        }
+    })
+}
+
+/// Plans and stores a job (reusing every finished case with the same inputs); returns the 202
+/// document.
+async fn create_job(
+    s: &AppState,
+    request: JobRequest,
+    rerun_of: Option<i64>,
+) -> ApiResult<serde_json::Value> {
+    let (name, revision) = request.vessel()?;
+    let found = job_vessel(&s.store, &name, revision).await?;
+    let vessel = found.vessel.clone();
+    let planned = request.clone();
+    // an adaptive plan computes the static polar: off the async threads
+    let items = tokio::task::spawn_blocking(move || job_items(&vessel, &planned))
+        .await
+        .map_err(Problem::internal)??;
+    let stored = request.to_stored(found.revision)?;
+    let (id, reused) = s
+        .store
+        .create_job(&NewJob {
+            kind: request.kind(),
+            vessel: &found.name,
+            revision: found.revision,
+            request: &stored,
+            work_base: &items.base,
+            cases: &items.cases,
+            rerun_of,
+        })
+        .await?;
+    let total = items.cases.len() as i64;
+    if reused < total {
+        announce_work(&s.session).await;
+    }
+    Ok(json!({
+        "id": id,
+        "kind": request.kind(),
+        "status": if reused == total { "done" } else { "queued" },
+        "vessel": found.name,
+        "revision": found.revision,
+        "total": total,
+        "reused": reused,
+        "recomputed": total - reused,
+        "rerun_of": rerun_of,
+    }))
+}
+
+async fn submit_job(State(s): State<Arc<AppState>>, RawBody(body): RawBody) -> ApiResult<Response> {
+    let request = JobRequest::parse(json_text(&body)?)?;
+    let doc = create_job(&s, request, None).await?;
+    Ok((StatusCode::ACCEPTED, Json(doc)).into_response())
+}
+
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct RerunBody {
+    revision: Option<i64>,
+}
+
+fn parse_rerun(body: &[u8]) -> ApiResult<RerunBody> {
+    if body.iter().all(u8::is_ascii_whitespace) {
+        return Ok(RerunBody::default());
+    }
     let de = &mut serde_json::Deserializer::from_str(json_text(body)?);
     serde_path_to_error::deserialize(de).map_err(|e| {
         let path = e.path().to_string();
@@ -279,41 +409,77 @@ fn parse_sweep(body: &[u8]) -> ApiResult<SweepRequest> {
     })
 }
 
-async fn submit_job(State(s): State<Arc<AppState>>, RawBody(body): RawBody) -> ApiResult<Response> {
-    let request = parse_sweep(&body)?;
-    let planned = plan(&request)?;
-    let found = find(&s.store, &request.vessel, request.revision)
-        .await
-        .map_err(|p| {
-            if p.status == StatusCode::NOT_FOUND {
-                Problem::field("vessel", p.detail)
-            } else {
-                p
-            }
-        })?;
-    let inputs = case_inputs(&found.vessel, &planned)?;
-    let stored = serde_json::to_string(&request).map_err(Problem::internal)?;
-    let id = s
-        .store
-        .create_job("sweep", &found.name, found.revision, &stored, &inputs)
-        .await?;
-    let doc = json!({"id": id, "status": "queued", "vessel": found.name, "revision": found.revision, "total": inputs.len()});
+/// The same job on another revision of its vessel (default: the newest). Cases whose inputs are
+/// unchanged reuse their results; the answer counts them (`reused`, `recomputed`).
+async fn rerun_job(
+    State(s): State<Arc<AppState>>,
+    Path(id): Path<i64>,
+    RawBody(body): RawBody,
+) -> ApiResult<Response> {
+    let wanted = parse_rerun(&body)?;
+    let job = load_job(&s.store, id).await?;
+    let revision = match wanted.revision {
+        Some(r) => r,
+        None => job_vessel(&s.store, &job.vessel, None).await?.revision,
+    };
+    let request = JobRequest::from_stored(&job.kind, &job.request)?.with_revision(revision);
+    let doc = create_job(&s, request, Some(id)).await?;
+    Ok((StatusCode::ACCEPTED, Json(doc)).into_response())
+}
+
+/// Reruns every sweep of a vessel that is not on its newest revision and not rerun already.
+async fn rerun_vessel(
+    State(s): State<Arc<AppState>>,
+    Path(name): Path<String>,
+) -> ApiResult<Response> {
+    let newest = find(&s.store, &name, None).await?;
+    let mut started = vec![];
+    let mut skipped = vec![];
+    for job in s.store.jobs(Some(&name), None).await? {
+        let why_not = if job.kind != "sweep" {
+            Some("not a sweep")
+        } else if matches!(job.status.as_str(), "cancelled" | "failed") {
+            Some("cancelled or failed")
+        } else if job.revision == newest.revision {
+            Some("on the newest revision already")
+        } else if s.store.has_rerun(job.id).await? {
+            Some("rerun already")
+        } else {
+            None
+        };
+        if let Some(reason) = why_not {
+            skipped.push(json!({"job": job.id, "reason": reason}));
+            continue;
+        }
+        let request =
+            JobRequest::from_stored(&job.kind, &job.request)?.with_revision(newest.revision);
+        started.push(create_job(&s, request, Some(job.id)).await?);
+    }
+    let doc =
+        json!({"vessel": name, "revision": newest.revision, "jobs": started, "skipped": skipped});
     Ok((StatusCode::ACCEPTED, Json(doc)).into_response())
 }
 
 async fn job_json(store: &Store, job: &JobRow) -> ApiResult<serde_json::Value> {
     let done = store.done_count(job.id).await?;
-    Ok(json!({
+    let mut doc = json!({
         "id": job.id,
         "kind": job.kind,
         "vessel": job.vessel,
         "revision": job.revision,
         "status": job.status,
         "progress": {"done": done, "total": job.total},
+        "reused": job.reused,
+        "rerun_of": job.rerun_of,
         "created_at": job.created_at,
         "started_at": job.started_at,
         "finished_at": job.finished_at,
-    }))
+        "request": serde_json::from_str::<serde_json::Value>(&job.request).unwrap_or_default(),
+    });
+    if let Some(error) = &job.error {
+        doc["error"] = json!(error);
+    }
+    Ok(doc)
 }
 
 async fn load_job(store: &Store, id: i64) -> ApiResult<JobRow> {
@@ -333,6 +499,14 @@ async fn list_jobs(
     State(s): State<Arc<AppState>>,
     Query(q): Query<JobsQuery>,
 ) -> ApiResult<Json<serde_json::Value>> {
+    if let Some(status) = &q.status
+        && !["queued", "running", "done", "failed", "cancelled"].contains(&status.as_str())
+    {
+        return Err(Problem::field(
+            "status",
+            format!("must be one of queued, running, done, failed, cancelled; got '{status}'"),
+        ));
+    }
     let jobs = s
         .store
         .jobs(q.vessel.as_deref(), q.status.as_deref())
@@ -349,7 +523,14 @@ async fn get_job(
     Path(id): Path<i64>,
 ) -> ApiResult<Json<serde_json::Value>> {
     let job = load_job(&s.store, id).await?;
-    Ok(Json(job_json(&s.store, &job).await?))
+    let mut doc = job_json(&s.store, &job).await?;
+    if job.kind == "scenario"
+        && let Some(row) = s.store.results(id).await?.into_iter().next()
+    {
+        doc["summary"] = serde_json::from_str(row.result.as_deref().unwrap_or("null"))
+            .map_err(Problem::internal)?;
+    }
+    Ok(Json(doc))
 }
 
 async fn cancel_job(
@@ -362,71 +543,98 @@ async fn cancel_job(
     Ok(Json(job_json(&s.store, &job).await?))
 }
 
-type StoredCase = (
-    i64,
-    Option<String>,
-    dpcap_shared::dynamic_capability::CaseResult,
-);
-
-async fn case_results(store: &Store, id: i64) -> ApiResult<Vec<StoredCase>> {
-    store
-        .results(id)
-        .await?
-        .into_iter()
-        .map(|row| {
-            let text = row.result.unwrap_or_default();
-            serde_json::from_str(&text)
-                .map(|r| (row.idx, row.finished_at, r))
-                .map_err(Problem::internal)
-        })
-        .collect()
+async fn list_workers(State(s): State<Arc<AppState>>) -> Json<serde_json::Value> {
+    Json(json!({"workers": s.workers.alive()}))
 }
 
-async fn job_cases(
-    State(s): State<Arc<AppState>>,
-    Path(id): Path<i64>,
-) -> ApiResult<Json<serde_json::Value>> {
-    load_job(&s.store, id).await?;
-    let rows: Vec<_> = case_results(&s.store, id)
-        .await?
-        .into_iter()
-        .map(|(idx, finished_at, r)| {
-            let mut v = json!(r);
-            v["case"] = json!(idx);
-            v["finished_at"] = json!(finished_at);
-            v
-        })
-        .collect();
-    Ok(Json(json!(rows)))
+/// A sweep job's plan, or 422 when the job is a scenario.
+fn sweep_plan(job: &JobRow) -> ApiResult<PlannedSweep> {
+    match JobRequest::from_stored(&job.kind, &job.request)? {
+        JobRequest::Sweep(r) => plan(&r),
+        JobRequest::Scenario(_) => Err(Problem::new(
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "not a sweep",
+            format!(
+                "job {} is a scenario: it has a time series (/api/v1/jobs/{}/timeseries), no polar",
+                job.id, job.id
+            ),
+        )),
+    }
 }
 
-#[derive(Deserialize)]
-struct FormatQuery {
-    format: Option<String>,
+/// The rows of a sweep's finished cases: grid cases, or every case each adaptive search ran.
+struct SweepResults {
+    /// (work item index, finished at, case)
+    cases: Vec<(i64, Option<String>, CaseResult)>,
+    adaptive: Vec<AdaptiveLimit>,
+    complete: bool,
 }
 
-async fn job_polar(
-    State(s): State<Arc<AppState>>,
-    Path(id): Path<i64>,
-    Query(q): Query<FormatQuery>,
-) -> ApiResult<Response> {
-    let job = load_job(&s.store, id).await?;
-    let request: SweepRequest = serde_json::from_str(&job.request).map_err(Problem::internal)?;
-    let planned = plan(&request)?;
+async fn sweep_results(
+    store: &Store,
+    job: &JobRow,
+    planned: &PlannedSweep,
+) -> ApiResult<SweepResults> {
+    let rows = store.results(job.id).await?;
+    let complete = rows.len() as i64 == job.total;
+    let mut out = SweepResults {
+        cases: vec![],
+        adaptive: vec![],
+        complete,
+    };
+    for row in rows {
+        let text = row.result.as_deref().unwrap_or("null");
+        if planned.adaptive.is_some() {
+            let found: AdaptiveLimit = serde_json::from_str(text).map_err(Problem::internal)?;
+            out.cases.extend(
+                found
+                    .cases
+                    .iter()
+                    .map(|c| (row.idx, row.finished_at.clone(), c.clone())),
+            );
+            out.adaptive.push(found);
+        } else {
+            let case: CaseResult = serde_json::from_str(text).map_err(Problem::internal)?;
+            out.cases.push((row.idx, row.finished_at, case));
+        }
+    }
+    Ok(out)
+}
+
+/// A sweep's polar: the static limit and (when every case is in) the dynamic one per direction,
+/// as `dpcap sweep` computes them.
+struct Polar {
+    directions_deg: Vec<f64>,
+    static_limit_kn: Vec<Option<f64>>,
+    dynamic_limit_kn: Vec<Option<f64>>,
+    complete: bool,
+    adaptive: Vec<AdaptiveLimit>,
+}
+
+async fn sweep_polar(s: &AppState, job: &JobRow) -> ApiResult<Polar> {
+    let planned = sweep_plan(job)?;
     let vessel = find(&s.store, &job.vessel, Some(job.revision))
         .await?
         .vessel;
-    let results: Vec<_> = case_results(&s.store, id)
-        .await?
-        .into_iter()
-        .map(|(_, _, r)| r)
-        .collect();
-    let complete = results.len() as i64 == job.total;
-    let dynamic = dpcap_shared::dynamic_capability::grid_limits(
-        &planned.speeds_kn,
-        &planned.directions_deg,
-        &results,
-    );
+    let results = sweep_results(&s.store, job, &planned).await?;
+    let dynamic: Vec<Option<f64>> = if !results.complete {
+        vec![None; planned.directions_deg.len()]
+    } else if planned.adaptive.is_some() {
+        planned
+            .directions_deg
+            .iter()
+            .map(|d| {
+                results
+                    .adaptive
+                    .iter()
+                    .find(|a| a.direction_deg == *d)
+                    .map(|a| a.limit_kn)
+            })
+            .collect()
+    } else {
+        let cases: Vec<CaseResult> = results.cases.iter().map(|c| c.2.clone()).collect();
+        grid_limits(&planned.speeds_kn, &planned.directions_deg, &cases)
+    };
     let directions = planned.directions_deg.clone();
     let statics = tokio::task::spawn_blocking(move || {
         static_polar(
@@ -440,49 +648,260 @@ async fn job_polar(
     .await
     .map_err(Problem::internal)?
     .map_err(|e| Problem::internal(e.to_string()))?;
-    match q.format.as_deref() {
-        None | Some("json") => Ok(Json(json!({
-            "job": id,
-            "complete": complete,
-            "directions_deg": planned.directions_deg,
-            "static_limit_kn": statics.limit_wind_kn,
-            "dynamic_limit_kn": if complete { json!(dynamic) } else { json!(vec![serde_json::Value::Null; dynamic.len()]) },
-        }))
-        .into_response()),
-        Some("csv") => {
-            let shown = if complete { dynamic.clone() } else { vec![None; dynamic.len()] };
-            let csv = polar_csv(
-                &["direction_deg", "static_limit_kn", "dynamic_limit_kn"],
-                &planned.directions_deg,
-                &[&statics.limit_wind_kn, &shown],
-            );
-            Ok(([(header::CONTENT_TYPE, "text/csv")], csv).into_response())
+    Ok(Polar {
+        directions_deg: planned.directions_deg,
+        static_limit_kn: statics.limit_wind_kn,
+        dynamic_limit_kn: dynamic,
+        complete: results.complete,
+        adaptive: results.adaptive,
+    })
+}
+
+#[derive(Deserialize)]
+struct FormatQuery {
+    format: Option<String>,
+}
+
+fn wants_csv(format: Option<&str>) -> ApiResult<bool> {
+    match format {
+        None | Some("json") => Ok(false),
+        Some("csv") => Ok(true),
+        Some(other) => Err(Problem::field(
+            "format",
+            format!("must be json or csv, got '{other}'"),
+        )),
+    }
+}
+
+fn csv_response(text: String) -> Response {
+    ([(header::CONTENT_TYPE, "text/csv")], text).into_response()
+}
+
+async fn job_polar(
+    State(s): State<Arc<AppState>>,
+    Path(id): Path<i64>,
+    Query(q): Query<FormatQuery>,
+) -> ApiResult<Response> {
+    let csv = wants_csv(q.format.as_deref())?;
+    let job = load_job(&s.store, id).await?;
+    let polar = sweep_polar(&s, &job).await?;
+    if csv {
+        return Ok(csv_response(polar_csv(
+            &["direction_deg", "static_limit_kn", "dynamic_limit_kn"],
+            &polar.directions_deg,
+            &[&polar.static_limit_kn, &polar.dynamic_limit_kn],
+        )));
+    }
+    let mut doc = json!({
+        "job": id,
+        "vessel": job.vessel,
+        "revision": job.revision,
+        "complete": polar.complete,
+        "directions_deg": polar.directions_deg,
+        "static_limit_kn": polar.static_limit_kn,
+        "dynamic_limit_kn": polar.dynamic_limit_kn,
+    });
+    if !polar.adaptive.is_empty() {
+        doc["adaptive"] = json!(
+            polar
+                .adaptive
+                .iter()
+                .map(|a| json!({
+                    "direction_deg": a.direction_deg,
+                    "limit_kn": a.limit_kn,
+                    "failing_kn": a.failing_kn,
+                    "cases": a.cases.len(),
+                    "position_error_spread_m": a.position_error_spread_m,
+                }))
+                .collect::<Vec<_>>()
+        );
+    }
+    Ok(Json(doc).into_response())
+}
+
+fn difference(a: &[Option<f64>], b: &[Option<f64>]) -> Vec<Option<f64>> {
+    a.iter().zip(b).map(|(a, b)| Some((*b)? - (*a)?)).collect()
+}
+
+/// The polar difference of two sweeps over the same directions: b minus a, per direction.
+async fn compare_jobs(
+    State(s): State<Arc<AppState>>,
+    Path((a, b)): Path<(i64, i64)>,
+    Query(q): Query<FormatQuery>,
+) -> ApiResult<Response> {
+    let csv = wants_csv(q.format.as_deref())?;
+    let (job_a, job_b) = (load_job(&s.store, a).await?, load_job(&s.store, b).await?);
+    let (pa, pb) = (
+        sweep_polar(&s, &job_a).await?,
+        sweep_polar(&s, &job_b).await?,
+    );
+    if pa.directions_deg != pb.directions_deg {
+        return Err(Problem::new(
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "not comparable",
+            format!(
+                "jobs {a} and {b} have different directions: {:?} and {:?}",
+                pa.directions_deg, pb.directions_deg
+            ),
+        ));
+    }
+    let static_diff = difference(&pa.static_limit_kn, &pb.static_limit_kn);
+    let dynamic_diff = difference(&pa.dynamic_limit_kn, &pb.dynamic_limit_kn);
+    if csv {
+        return Ok(csv_response(polar_csv(
+            &[
+                "direction_deg",
+                "a_static_limit_kn",
+                "a_dynamic_limit_kn",
+                "b_static_limit_kn",
+                "b_dynamic_limit_kn",
+                "static_difference_kn",
+                "dynamic_difference_kn",
+            ],
+            &pa.directions_deg,
+            &[
+                &pa.static_limit_kn,
+                &pa.dynamic_limit_kn,
+                &pb.static_limit_kn,
+                &pb.dynamic_limit_kn,
+                &static_diff,
+                &dynamic_diff,
+            ],
+        )));
+    }
+    let side = |job: &JobRow, p: &Polar| {
+        json!({
+            "job": job.id, "vessel": job.vessel, "revision": job.revision, "complete": p.complete,
+            "static_limit_kn": p.static_limit_kn, "dynamic_limit_kn": p.dynamic_limit_kn,
+        })
+    };
+    Ok(Json(json!({
+        "directions_deg": pa.directions_deg,
+        "a": side(&job_a, &pa),
+        "b": side(&job_b, &pb),
+        "static_difference_kn": static_diff,
+        "dynamic_difference_kn": dynamic_diff,
+    }))
+    .into_response())
+}
+
+async fn job_cases(
+    State(s): State<Arc<AppState>>,
+    Path(id): Path<i64>,
+) -> ApiResult<Json<serde_json::Value>> {
+    let job = load_job(&s.store, id).await?;
+    if job.kind == "scenario" {
+        let rows = s.store.results(id).await?;
+        let list: Vec<_> = rows.iter().map(|r| json!({
+            "case": r.idx,
+            "summary": serde_json::from_str::<serde_json::Value>(r.result.as_deref().unwrap_or("null")).unwrap_or_default(),
+            "finished_at": r.finished_at,
+            "reused": r.reused_from.is_some(),
+        })).collect();
+        return Ok(Json(json!(list)));
+    }
+    let planned = sweep_plan(&job)?;
+    let rows = s.store.results(id).await?;
+    let results = sweep_results(&s.store, &job, &planned).await?;
+    let list: Vec<_> = results
+        .cases
+        .into_iter()
+        .map(|(idx, finished_at, r)| {
+            let row = rows.iter().find(|row| row.idx == idx);
+            let mut v = json!(r);
+            v["case"] = json!(idx);
+            v["finished_at"] = json!(finished_at);
+            v["reused"] = json!(row.is_some_and(|r| r.reused_from.is_some()));
+            v["worker"] = json!(row.and_then(|r| r.worker.clone()));
+            v["attempts"] = json!(row.map_or(0, |r| r.attempts));
+            v["has_timeseries"] = json!(planned.adaptive.is_none());
+            v
+        })
+        .collect();
+    Ok(Json(json!(list)))
+}
+
+#[derive(Deserialize)]
+struct SeriesQuery {
+    format: Option<String>,
+    /// Comma-separated channel names (`t` is always kept).
+    channels: Option<String>,
+}
+
+/// A stored series, optionally cut down to some channels, as JSON or CSV.
+fn series_response(blob: &[u8], q: &SeriesQuery) -> ApiResult<Response> {
+    let csv = wants_csv(q.format.as_deref())?;
+    let mut series: TimeSeries = serde_json::from_slice(blob).map_err(Problem::internal)?;
+    if let Some(list) = &q.channels {
+        let wanted: Vec<&str> = list
+            .split(',')
+            .map(str::trim)
+            .filter(|c| !c.is_empty())
+            .collect();
+        if let Some(bad) = wanted
+            .iter()
+            .find(|w| !series.channels.iter().any(|c| c == *w))
+        {
+            return Err(Problem::field(
+                "channels",
+                format!(
+                    "no channel '{bad}'; the channels are {}",
+                    series.channels.join(", ")
+                ),
+            ));
         }
-        Some(other) => Err(Problem::field("format", format!("must be json or csv, got '{other}'"))),
+        let keep: Vec<bool> = series
+            .channels
+            .iter()
+            .enumerate()
+            .map(|(i, c)| i == 0 || wanted.contains(&c.as_str()))
+            .collect();
+        let mut k = keep.iter();
+        series.channels.retain(|_| *k.next().unwrap_or(&false));
+        let mut k = keep.iter();
+        series.columns.retain(|_| *k.next().unwrap_or(&false));
+    }
+    if csv {
+        Ok(csv_response(series.to_csv()))
+    } else {
+        Ok(Json(series.to_json()).into_response())
     }
 }
 
 async fn case_timeseries(
     State(s): State<Arc<AppState>>,
     Path((id, case)): Path<(i64, i64)>,
-    Query(q): Query<FormatQuery>,
+    Query(q): Query<SeriesQuery>,
 ) -> ApiResult<Response> {
     load_job(&s.store, id).await?;
-    let blob = s
-        .store
-        .series(id, case)
-        .await?
-        .ok_or_else(|| Problem::not_found(format!("job {id} has no finished case {case}")))?;
-    let series: dpcap_shared::simulation::TimeSeries =
-        serde_json::from_slice(&blob).map_err(Problem::internal)?;
-    match q.format.as_deref() {
-        None | Some("json") => Ok(Json(series.to_json()).into_response()),
-        Some("csv") => Ok(([(header::CONTENT_TYPE, "text/csv")], series.to_csv()).into_response()),
-        Some(other) => Err(Problem::field(
-            "format",
-            format!("must be json or csv, got '{other}'"),
-        )),
+    let blob = s.store.series(id, case).await?.ok_or_else(|| {
+        Problem::not_found(format!(
+            "job {id} has no finished case {case} with a time series"
+        ))
+    })?;
+    series_response(&blob, &q)
+}
+
+/// A scenario job's time series (its one case).
+async fn job_timeseries(
+    State(s): State<Arc<AppState>>,
+    Path(id): Path<i64>,
+    Query(q): Query<SeriesQuery>,
+) -> ApiResult<Response> {
+    let job = load_job(&s.store, id).await?;
+    if job.kind != "scenario" {
+        return Err(Problem::new(
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "not a scenario",
+            format!(
+                "job {id} is a sweep: its cases have time series at /api/v1/jobs/{id}/cases/{{case}}/timeseries"
+            ),
+        ));
     }
+    let blob = s.store.series(id, 0).await?.ok_or_else(|| {
+        Problem::not_found(format!("job {id} has not finished (status {})", job.status))
+    })?;
+    series_response(&blob, &q)
 }
 
 /// How often an event stream looks at its job, ms.

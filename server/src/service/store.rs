@@ -184,14 +184,59 @@ pub struct JobRow {
     pub created_at: String,
     pub started_at: Option<String>,
     pub finished_at: Option<String>,
+    pub rerun_of: Option<i64>,
+    pub error: Option<String>,
+    pub reused: i64,
+}
+
+/// A job to store: its request, the part its work items share, and one entry per case.
+pub struct NewJob<'a> {
+    pub kind: &'a str,
+    pub vessel: &'a str,
+    pub revision: i64,
+    pub request: &'a str,
+    /// JSON object shared by every work item (see migration 0003).
+    pub work_base: &'a str,
+    /// Per case: its own JSON object fields and its content hash.
+    pub cases: &'a [(String, String)],
+    pub rerun_of: Option<i64>,
 }
 
 /// A leased case for a worker.
-#[derive(Debug, Clone, sqlx::FromRow)]
+#[derive(Debug, Clone)]
 pub struct LeasedCase {
     pub id: i64,
     pub job_id: i64,
-    pub input: String,
+    /// The whole work item as JSON.
+    pub work: String,
+}
+
+#[derive(sqlx::FromRow)]
+struct RunnableRow {
+    id: i64,
+    job_id: i64,
+    input: String,
+    work_base: Option<String>,
+}
+
+/// Joins the job's shared fields and the case's own fields (both JSON objects) into one object.
+fn merge_objects(base: Option<&str>, own: &str) -> String {
+    let Some(base) = base else {
+        return own.to_string();
+    };
+    let inner = |text: &str| {
+        let t = text.trim();
+        t.strip_prefix('{')
+            .and_then(|t| t.strip_suffix('}'))
+            .unwrap_or(t)
+            .trim()
+            .to_string()
+    };
+    let own_fields = inner(own);
+    if own_fields.is_empty() {
+        return base.to_string();
+    }
+    format!("{{{},{own_fields}}}", inner(base))
 }
 
 /// A finished case's stored summary.
@@ -200,6 +245,10 @@ pub struct CaseRow {
     pub idx: i64,
     pub result: Option<String>,
     pub finished_at: Option<String>,
+    pub reused_from: Option<i64>,
+    pub worker: Option<String>,
+    pub attempts: i64,
+    pub deliveries: i64,
 }
 
 fn now_s() -> f64 {
@@ -208,40 +257,70 @@ fn now_s() -> f64 {
         .map_or(0.0, |d| d.as_secs_f64())
 }
 
-const JOB_COLUMNS: &str =
-    "id, kind, vessel, revision, request, status, total, created_at, started_at, finished_at";
+const JOB_COLUMNS: &str = "id, kind, vessel, revision, request, status, total, created_at, started_at, finished_at, rerun_of, error, reused";
+
+const NOW: &str = "strftime('%Y-%m-%dT%H:%M:%fZ', 'now')";
 
 impl Store {
-    /// Writes a job and all its case inputs in one transaction; returns the job id.
-    pub async fn create_job(
-        &self,
-        kind: &str,
-        vessel: &str,
-        revision: i64,
-        request: &str,
-        inputs: &[String],
-    ) -> Result<i64, sqlx::Error> {
+    /// Writes a job and all its cases in one transaction; a case whose input hash matches a
+    /// finished case is stored finished, with that case's result and series copied. Returns the
+    /// job id and how many cases were reused.
+    pub async fn create_job(&self, job: &NewJob<'_>) -> Result<(i64, i64), sqlx::Error> {
         let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
         let (id,): (i64,) = sqlx::query_as(
-            "INSERT INTO jobs (kind, vessel, revision, request, total) VALUES (?, ?, ?, ?, ?) RETURNING id",
+            "INSERT INTO jobs (kind, vessel, revision, request, total, work_base, rerun_of) \
+             VALUES (?, ?, ?, ?, ?, ?, ?) RETURNING id",
         )
-        .bind(kind)
-        .bind(vessel)
-        .bind(revision)
-        .bind(request)
-        .bind(inputs.len() as i64)
+        .bind(job.kind)
+        .bind(job.vessel)
+        .bind(job.revision)
+        .bind(job.request)
+        .bind(job.cases.len() as i64)
+        .bind(job.work_base)
+        .bind(job.rerun_of)
         .fetch_one(&mut *tx)
         .await?;
-        for (idx, input) in inputs.iter().enumerate() {
-            sqlx::query("INSERT INTO cases (job_id, idx, input) VALUES (?, ?, ?)")
+        let mut reused = 0;
+        for (idx, (input, hash)) in job.cases.iter().enumerate() {
+            let copied = sqlx::query(sqlx::AssertSqlSafe(format!(
+                "INSERT INTO cases (job_id, idx, input, input_hash, status, result, series, model_version, \
+                 reused_from, finished_at) \
+                 SELECT ?1, ?2, ?3, ?4, 'done', result, series, model_version, id, {NOW} FROM cases \
+                 WHERE input_hash = ?4 AND status = 'done' ORDER BY id LIMIT 1"
+            )))
+            .bind(id)
+            .bind(idx as i64)
+            .bind(input)
+            .bind(hash)
+            .execute(&mut *tx)
+            .await?
+            .rows_affected();
+            if copied == 1 {
+                reused += 1;
+                continue;
+            }
+            sqlx::query("INSERT INTO cases (job_id, idx, input, input_hash) VALUES (?, ?, ?, ?)")
                 .bind(id)
                 .bind(idx as i64)
                 .bind(input)
+                .bind(hash)
                 .execute(&mut *tx)
                 .await?;
         }
+        let status_sql = if reused == job.cases.len() as i64 {
+            format!(
+                "UPDATE jobs SET reused = ?, status = 'done', started_at = {NOW}, finished_at = {NOW} WHERE id = ?"
+            )
+        } else {
+            "UPDATE jobs SET reused = ? WHERE id = ?".to_string()
+        };
+        sqlx::query(sqlx::AssertSqlSafe(status_sql))
+            .bind(reused)
+            .bind(id)
+            .execute(&mut *tx)
+            .await?;
         tx.commit().await?;
-        Ok(id)
+        Ok((id, reused))
     }
 
     pub async fn job(&self, id: i64) -> Result<Option<JobRow>, sqlx::Error> {
@@ -268,6 +347,16 @@ impl Store {
         .await
     }
 
+    /// Whether a later job reruns this one.
+    pub async fn has_rerun(&self, job: i64) -> Result<bool, sqlx::Error> {
+        let found: Option<(i64,)> =
+            sqlx::query_as("SELECT id FROM jobs WHERE rerun_of = ? LIMIT 1")
+                .bind(job)
+                .fetch_optional(&self.pool)
+                .await?;
+        Ok(found.is_some())
+    }
+
     /// Cases done of a job.
     pub async fn done_count(&self, job: i64) -> Result<i64, sqlx::Error> {
         let (n,): (i64,) =
@@ -278,68 +367,107 @@ impl Store {
         Ok(n)
     }
 
-    /// Leases the oldest runnable case (queued, or leased with an expired lease) to `owner` for
-    /// `lease_s` seconds, and marks its job running.
+    /// Leases up to `max` runnable cases (queued, or leased with an expired lease), oldest job
+    /// first, to `owner` for `lease_s` seconds, and marks their jobs running.
     pub async fn claim(
         &self,
         owner: &str,
+        max: usize,
         lease_s: f64,
-    ) -> Result<Option<LeasedCase>, sqlx::Error> {
+    ) -> Result<Vec<LeasedCase>, sqlx::Error> {
         let now = now_s();
         let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
-        let found: Option<LeasedCase> = sqlx::query_as(
-            "SELECT c.id, c.job_id, c.input FROM cases c JOIN jobs j ON j.id = c.job_id \
-             WHERE j.status IN ('queued', 'running') \
-             AND (c.status = 'queued' OR (c.status = 'leased' AND c.lease_expires < ?)) \
-             ORDER BY c.job_id, c.idx LIMIT 1",
-        )
-        .bind(now)
-        .fetch_optional(&mut *tx)
-        .await?;
-        if let Some(case) = &found {
-            sqlx::query("UPDATE cases SET status = 'leased', lease_owner = ?, lease_expires = ? WHERE id = ?")
-                .bind(owner)
-                .bind(now + lease_s)
-                .bind(case.id)
-                .execute(&mut *tx)
+        let active: Vec<(i64,)> =
+            sqlx::query_as("SELECT id FROM jobs WHERE status IN ('queued', 'running') ORDER BY id")
+                .fetch_all(&mut *tx)
                 .await?;
+        let mut found: Vec<RunnableRow> = vec![];
+        for (job,) in active {
+            let room = (max - found.len()) as i64;
+            // expired leases first: their cases have waited longest
+            for sql in [
+                "SELECT c.id, c.job_id, c.input, j.work_base FROM cases c JOIN jobs j ON j.id = c.job_id \
+                 WHERE c.status = 'leased' AND c.lease_expires < ?2 AND c.job_id = ?1 ORDER BY c.idx LIMIT ?3",
+                "SELECT c.id, c.job_id, c.input, j.work_base FROM cases c JOIN jobs j ON j.id = c.job_id \
+                 WHERE c.status = 'queued' AND c.job_id = ?1 ORDER BY c.idx LIMIT ?3",
+            ] {
+                let rows: Vec<RunnableRow> = sqlx::query_as(sql)
+                    .bind(job)
+                    .bind(now)
+                    .bind(room)
+                    .fetch_all(&mut *tx)
+                    .await?;
+                found.extend(rows);
+                if found.len() >= max {
+                    break;
+                }
+            }
+            if found.len() >= max {
+                break;
+            }
+        }
+        found.truncate(max);
+        for case in &found {
             sqlx::query(
-                "UPDATE jobs SET status = 'running', started_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') \
-                 WHERE id = ? AND status = 'queued'",
+                "UPDATE cases SET status = 'leased', lease_owner = ?, lease_expires = ?, attempts = attempts + 1 WHERE id = ?",
             )
+            .bind(owner)
+            .bind(now + lease_s)
+            .bind(case.id)
+            .execute(&mut *tx)
+            .await?;
+            sqlx::query(sqlx::AssertSqlSafe(format!(
+                "UPDATE jobs SET status = 'running', started_at = {NOW} WHERE id = ? AND status = 'queued'"
+            )))
             .bind(case.job_id)
             .execute(&mut *tx)
             .await?;
         }
         tx.commit().await?;
-        Ok(found)
+        Ok(found
+            .into_iter()
+            .map(|r| LeasedCase {
+                id: r.id,
+                job_id: r.job_id,
+                work: merge_objects(r.work_base.as_deref(), &r.input),
+            })
+            .collect())
     }
 
-    /// Stores a case's result once (a second completion of the same case changes nothing) and
-    /// closes the job when its last case is in. Returns whether this call stored it.
+    /// Stores a case's result once (a second completion of the same case changes nothing but
+    /// its delivery count) and closes the job when its last case is in. Returns whether this
+    /// call stored it.
     pub async fn complete(
         &self,
         case: i64,
         result: &str,
         series: &[u8],
+        model_version: &str,
+        worker: &str,
     ) -> Result<bool, sqlx::Error> {
         let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
-        let stored = sqlx::query(
-            "UPDATE cases SET status = 'done', result = ?, series = ?, lease_owner = NULL, lease_expires = NULL, \
-             finished_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') WHERE id = ? AND status != 'done'",
-        )
+        sqlx::query("UPDATE cases SET deliveries = deliveries + 1 WHERE id = ?")
+            .bind(case)
+            .execute(&mut *tx)
+            .await?;
+        let stored = sqlx::query(sqlx::AssertSqlSafe(format!(
+            "UPDATE cases SET status = 'done', result = ?, series = ?, model_version = ?, worker = ?, \
+             lease_owner = NULL, lease_expires = NULL, finished_at = {NOW} WHERE id = ? AND status != 'done'"
+        )))
         .bind(result)
-        .bind(series)
+        .bind(if series.is_empty() { None } else { Some(series) })
+        .bind(model_version)
+        .bind(worker)
         .bind(case)
         .execute(&mut *tx)
         .await?
         .rows_affected()
             == 1;
-        sqlx::query(
-            "UPDATE jobs SET status = 'done', finished_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') \
+        sqlx::query(sqlx::AssertSqlSafe(format!(
+            "UPDATE jobs SET status = 'done', finished_at = {NOW} \
              WHERE id = (SELECT job_id FROM cases WHERE id = ?) AND status = 'running' \
-             AND NOT EXISTS (SELECT 1 FROM cases WHERE job_id = jobs.id AND status != 'done')",
-        )
+             AND NOT EXISTS (SELECT 1 FROM cases WHERE job_id = jobs.id AND status != 'done')"
+        )))
         .bind(case)
         .execute(&mut *tx)
         .await?;
@@ -347,18 +475,38 @@ impl Store {
         Ok(stored)
     }
 
-    /// Hands back the cases leased by embedded workers of an earlier server process (it is gone:
-    /// one server owns the file), so a restarted server resumes them at once instead of waiting
-    /// for their leases to expire. Returns how many.
-    pub async fn release_leases_of_other_processes(
-        &self,
-        own_prefix: &str,
-    ) -> Result<u64, sqlx::Error> {
+    /// Hands back leased cases (to the queue, at once). With `case_ids` only those of `owner`,
+    /// else all of `owner`'s. Returns how many.
+    pub async fn release(&self, owner: &str, case_ids: Option<&[i64]>) -> Result<u64, sqlx::Error> {
+        let ids = case_ids.map(|ids| serde_json::json!(ids).to_string());
         let done = sqlx::query(
             "UPDATE cases SET status = 'queued', lease_owner = NULL, lease_expires = NULL \
-             WHERE status = 'leased' AND lease_owner LIKE 'embedded-%' AND lease_owner NOT LIKE ? || '%'",
+             WHERE status = 'leased' AND lease_owner = ?1 \
+             AND (?2 IS NULL OR id IN (SELECT value FROM json_each(?2)))",
         )
-        .bind(own_prefix)
+        .bind(owner)
+        .bind(ids)
+        .execute(&self.pool)
+        .await?;
+        Ok(done.rows_affected())
+    }
+
+    /// Hands back the leases of workers that are gone: owners not in `alive` whose lease was
+    /// granted more than `grace_s` ago (a worker may lease before its liveliness token is seen).
+    pub async fn release_orphans(
+        &self,
+        alive: &[String],
+        lease_s: f64,
+        grace_s: f64,
+    ) -> Result<u64, sqlx::Error> {
+        let alive = serde_json::json!(alive).to_string();
+        let done = sqlx::query(
+            "UPDATE cases SET status = 'queued', lease_owner = NULL, lease_expires = NULL \
+             WHERE status = 'leased' AND lease_expires < ?2 \
+             AND lease_owner NOT IN (SELECT value FROM json_each(?1))",
+        )
+        .bind(alive)
+        .bind(now_s() + lease_s - grace_s)
         .execute(&self.pool)
         .await?;
         Ok(done.rows_affected())
@@ -366,10 +514,10 @@ impl Store {
 
     /// Cancels a job: its unfinished cases are no longer handed out. False when it had ended.
     pub async fn cancel_job(&self, job: i64) -> Result<bool, sqlx::Error> {
-        let changed = sqlx::query(
-            "UPDATE jobs SET status = 'cancelled', finished_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') \
-             WHERE id = ? AND status IN ('queued', 'running')",
-        )
+        let changed = sqlx::query(sqlx::AssertSqlSafe(format!(
+            "UPDATE jobs SET status = 'cancelled', finished_at = {NOW} \
+             WHERE id = ? AND status IN ('queued', 'running')"
+        )))
         .bind(job)
         .execute(&self.pool)
         .await?
@@ -377,19 +525,24 @@ impl Store {
         Ok(changed == 1)
     }
 
-    /// Marks a job failed (a case could not run).
-    pub async fn fail_job(&self, job: i64) -> Result<(), sqlx::Error> {
-        sqlx::query("UPDATE jobs SET status = 'failed', finished_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') WHERE id = ? AND status IN ('queued', 'running')")
-            .bind(job)
-            .execute(&self.pool)
-            .await?;
+    /// Marks the job of a case failed (the case could not run), with the reason.
+    pub async fn fail_case(&self, case: i64, message: &str) -> Result<(), sqlx::Error> {
+        sqlx::query(sqlx::AssertSqlSafe(format!(
+            "UPDATE jobs SET status = 'failed', error = ?, finished_at = {NOW} \
+             WHERE id = (SELECT job_id FROM cases WHERE id = ?) AND status IN ('queued', 'running')"
+        )))
+        .bind(message)
+        .bind(case)
+        .execute(&self.pool)
+        .await?;
         Ok(())
     }
 
     /// Every finished case of a job, in case order.
     pub async fn results(&self, job: i64) -> Result<Vec<CaseRow>, sqlx::Error> {
         sqlx::query_as(
-            "SELECT idx, result, finished_at FROM cases WHERE job_id = ? AND status = 'done' ORDER BY idx",
+            "SELECT idx, result, finished_at, reused_from, worker, attempts, deliveries FROM cases \
+             WHERE job_id = ? AND status = 'done' ORDER BY idx",
         )
         .bind(job)
         .fetch_all(&self.pool)
@@ -406,5 +559,23 @@ impl Store {
         .fetch_optional(&self.pool)
         .await?;
         Ok(row.and_then(|r| r.0))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::merge_objects;
+
+    #[test]
+    fn work_items_are_the_job_base_joined_with_the_case_fields() {
+        assert_eq!(
+            merge_objects(Some(r#"{"v":{"a":1}}"#), r#"{"b":{"c":2}}"#),
+            r#"{"v":{"a":1},"b":{"c":2}}"#
+        );
+        assert_eq!(merge_objects(Some(r#"{"a":1}"#), "{}"), r#"{"a":1}"#);
+        assert_eq!(merge_objects(None, r#"{"x":1}"#), r#"{"x":1}"#);
+        let merged: serde_json::Value =
+            serde_json::from_str(&merge_objects(Some(r#"{"a":"}"}"#), r#"{"b":"{"}"#)).unwrap();
+        assert_eq!(merged, serde_json::json!({"a": "}", "b": "{"}));
     }
 }

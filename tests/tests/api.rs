@@ -1,104 +1,18 @@
 //! The HTTP service as a client sees it: a real `dpcap-server` process, a real SQLite file, real HTTP.
 
-use std::io::{BufRead, BufReader};
-use std::path::Path;
-use std::process::{Child, Command, Stdio};
+use dpcap_tests::service::{Server, agent, assert_problem, call, wait_for};
+use std::process::Command;
 
 use dpcap_shared::{StaticOptions, Vessel, static_polar};
 use serde_json::{Value, json};
 
-struct Server {
-    child: Child,
-    url: String,
-}
-
-impl Server {
-    fn start(database: &Path) -> Server {
-        Server::start_with(database, &[])
-    }
-
-    fn start_with(database: &Path, extra: &[&str]) -> Server {
-        let mut child = Command::new(env!("CARGO_BIN_EXE_dpcap-server"))
-            .args(["--listen", "127.0.0.1:0", "--database"])
-            .arg(database)
-            .args(extra)
-            .stdout(Stdio::piped())
-            .stderr(Stdio::null())
-            .spawn()
-            .expect("dpcap-server starts");
-        let mut line = String::new();
-        BufReader::new(child.stdout.take().expect("stdout"))
-            .read_line(&mut line)
-            .expect("first line");
-        let url = line
-            .trim()
-            .strip_prefix("listening on ")
-            .expect("listening line")
-            .to_string();
-        Server { child, url }
-    }
-}
-
-impl Drop for Server {
-    fn drop(&mut self) {
-        let _ = self.child.kill();
-        let _ = self.child.wait();
-    }
-}
-
-fn agent() -> ureq::Agent {
-    ureq::Agent::config_builder()
-        .http_status_as_error(false)
-        .build()
-        .into()
-}
-
-/// (status, content type, JSON body) of a request.
-fn call(method: &str, url: &str, body: Option<&str>) -> (u16, String, Value) {
-    let a = agent();
-    let response = match (method, body) {
-        ("GET", _) => a.get(url).call(),
-        ("POST", Some(b)) => a
-            .post(url)
-            .header("content-type", "application/json")
-            .send(b),
-        ("PUT", Some(b)) => a
-            .put(url)
-            .header("content-type", "application/json")
-            .send(b),
-        _ => panic!("unsupported {method}"),
-    }
-    .expect("the server answers");
-    let status = response.status().as_u16();
-    let kind = response
-        .headers()
-        .get("content-type")
-        .and_then(|v| v.to_str().ok())
-        .unwrap_or("")
-        .to_string();
-    let text = response.into_body().read_to_string().expect("body");
-    (
-        status,
-        kind,
-        serde_json::from_str(&text).unwrap_or(Value::String(text)),
-    )
-}
-
-fn assert_problem(status: u16, kind: &str, body: &Value, expected: u16, needle: &str) {
-    assert_eq!(status, expected, "{body}");
-    assert_eq!(kind, "application/problem+json");
-    assert_eq!(body["status"], expected);
-    assert!(
-        body["detail"].as_str().unwrap_or("").contains(needle),
-        "{body}"
-    );
-}
+const SERVER: &str = env!("CARGO_BIN_EXE_it-server");
 
 #[test]
 fn vessels_revisions_and_static_polar_over_http_persist_in_sqlite() {
     let dir = tempfile::tempdir().unwrap();
     let db = dir.path().join("dpcap.sqlite");
-    let server = Server::start(&db);
+    let server = Server::start(SERVER, &db, &[]);
     let u = &server.url;
 
     let (status, _, body) = call("GET", &format!("{u}/healthz"), None);
@@ -159,7 +73,7 @@ fn vessels_revisions_and_static_polar_over_http_persist_in_sqlite() {
 
     // restart on the same file: nothing lost
     drop(server);
-    let server = Server::start(&db);
+    let server = Server::start(SERVER, &db, &[]);
     let (_, _, revisions) = call(
         "GET",
         &format!("{}/api/v1/vessels/tug-b/revisions", server.url),
@@ -171,7 +85,7 @@ fn vessels_revisions_and_static_polar_over_http_persist_in_sqlite() {
 #[test]
 fn bad_requests_get_problem_json_naming_the_field_and_the_server_stays_up() {
     let dir = tempfile::tempdir().unwrap();
-    let server = Server::start(&dir.path().join("dpcap.sqlite"));
+    let server = Server::start(SERVER, &dir.path().join("dpcap.sqlite"), &[]);
     let u = &server.url;
     let vessels = format!("{u}/api/v1/vessels");
 
@@ -256,7 +170,7 @@ fn bad_requests_get_problem_json_naming_the_field_and_the_server_stays_up() {
 fn a_sweep_job_runs_on_the_embedded_workers_and_its_polar_equals_the_librarys() {
     use dpcap_shared::dynamic_capability::{CaseSettings, grid_cases, grid_limits, run_case};
     let dir = tempfile::tempdir().unwrap();
-    let server = Server::start(&dir.path().join("dpcap.sqlite"));
+    let server = Server::start(SERVER, &dir.path().join("dpcap.sqlite"), &[]);
     let u = &server.url;
     let request = json!({
         "kind": "sweep", "vessel": "tug-model",
@@ -332,7 +246,7 @@ fn a_sweep_job_runs_on_the_embedded_workers_and_its_polar_equals_the_librarys() 
 #[test]
 fn bad_jobs_are_refused_with_the_field_named() {
     let dir = tempfile::tempdir().unwrap();
-    let server = Server::start(&dir.path().join("dpcap.sqlite"));
+    let server = Server::start(SERVER, &dir.path().join("dpcap.sqlite"), &[]);
     let jobs = format!("{}/api/v1/jobs", server.url);
     let base = json!({"kind": "sweep", "vessel": "tug-model", "speeds_kn": [6.0], "directions_deg": [0.0], "duration_s": 60.0});
     let with = |key: &str, value: Value| {
@@ -372,22 +286,11 @@ fn bad_jobs_are_refused_with_the_field_named() {
     );
 }
 
-fn wait_for(url: &str, done: impl Fn(&Value) -> bool, seconds: u64) -> Value {
-    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(seconds);
-    loop {
-        let (_, _, v) = call("GET", url, None);
-        if done(&v) || std::time::Instant::now() > deadline {
-            return v;
-        }
-        std::thread::sleep(std::time::Duration::from_millis(50));
-    }
-}
-
 #[test]
 fn a_server_killed_mid_sweep_resumes_on_restart_without_recomputing_finished_cases() {
     let dir = tempfile::tempdir().unwrap();
     let db = dir.path().join("dpcap.sqlite");
-    let mut server = Server::start_with(&db, &["--workers", "1"]);
+    let mut server = Server::start(SERVER, &db, &["--workers", "1"]);
     let request = json!({
         "kind": "sweep", "vessel": "tug-model", "speeds_kn": [6.0, 7.0],
         "directions_deg": {"from": 0.0, "to": 150.0, "step": 50.0}, "duration_s": 1800.0
@@ -415,10 +318,10 @@ fn a_server_killed_mid_sweep_resumes_on_restart_without_recomputing_finished_cas
         None,
     );
     // kill -9: no shutdown, a case in the middle of its run
-    server.child.kill().unwrap();
-    server.child.wait().unwrap();
+    server.process.child.kill().unwrap();
+    server.process.child.wait().unwrap();
 
-    let server = Server::start_with(&db, &["--workers", "2"]);
+    let server = Server::start(SERVER, &db, &["--workers", "2"]);
     let job = wait_for(
         &format!("{}/api/v1/jobs/{id}", server.url),
         |j| j["status"] == "done",
@@ -446,7 +349,11 @@ fn a_server_killed_mid_sweep_resumes_on_restart_without_recomputing_finished_cas
 #[test]
 fn a_cancelled_job_stops_handing_out_cases() {
     let dir = tempfile::tempdir().unwrap();
-    let server = Server::start_with(&dir.path().join("dpcap.sqlite"), &["--workers", "0"]);
+    let server = Server::start(
+        SERVER,
+        &dir.path().join("dpcap.sqlite"),
+        &["--workers", "0"],
+    );
     let request = json!({"kind": "sweep", "vessel": "tug-model", "speeds_kn": [6.0], "directions_deg": [0.0, 90.0], "duration_s": 60.0});
     let (_, _, accepted) = call(
         "POST",
@@ -467,7 +374,7 @@ fn a_cancelled_job_stops_handing_out_cases() {
 #[test]
 fn job_events_stream_progress_until_the_job_ends() {
     let dir = tempfile::tempdir().unwrap();
-    let server = Server::start(&dir.path().join("dpcap.sqlite"));
+    let server = Server::start(SERVER, &dir.path().join("dpcap.sqlite"), &[]);
     let request = json!({"kind": "sweep", "vessel": "tug-model", "speeds_kn": [6.0, 8.0], "directions_deg": [0.0, 90.0], "duration_s": 120.0});
     let (_, _, accepted) = call(
         "POST",
@@ -521,7 +428,11 @@ fn job_events_stream_progress_until_the_job_ends() {
 #[test]
 fn sigterm_stops_the_server_promptly_even_with_an_event_stream_open() {
     let dir = tempfile::tempdir().unwrap();
-    let mut server = Server::start_with(&dir.path().join("dpcap.sqlite"), &["--workers", "0"]);
+    let mut server = Server::start(
+        SERVER,
+        &dir.path().join("dpcap.sqlite"),
+        &["--workers", "0"],
+    );
     let request = json!({"kind": "sweep", "vessel": "tug-model", "speeds_kn": [6.0], "directions_deg": [0.0], "duration_s": 60.0});
     let (_, _, accepted) = call(
         "POST",
@@ -537,7 +448,7 @@ fn sigterm_stops_the_server_promptly_even_with_an_event_stream_open() {
             .map(|r| r.into_body().read_to_string().is_ok())
     });
     std::thread::sleep(std::time::Duration::from_millis(500));
-    let pid = server.child.id().to_string();
+    let pid = server.process.child.id().to_string();
     assert!(
         Command::new("kill")
             .args(["-TERM", &pid])
@@ -547,7 +458,7 @@ fn sigterm_stops_the_server_promptly_even_with_an_event_stream_open() {
     );
     let started = std::time::Instant::now();
     let status = loop {
-        if let Some(status) = server.child.try_wait().unwrap() {
+        if let Some(status) = server.process.child.try_wait().unwrap() {
             break status;
         }
         assert!(
@@ -563,9 +474,9 @@ fn sigterm_stops_the_server_promptly_even_with_an_event_stream_open() {
 #[test]
 fn dpcap_submit_follows_the_job_and_dpcap_results_fetches_it() {
     let dir = tempfile::tempdir().unwrap();
-    let server = Server::start(&dir.path().join("dpcap.sqlite"));
+    let server = Server::start(SERVER, &dir.path().join("dpcap.sqlite"), &[]);
     let dpcap = |args: &[&str]| {
-        Command::new(env!("CARGO_BIN_EXE_dpcap"))
+        Command::new(env!("CARGO_BIN_EXE_it-dpcap"))
             .args(args)
             .output()
             .unwrap()
@@ -627,7 +538,7 @@ fn the_python_example_in_the_api_docs_runs() {
     let start = doc.find("```python\n").expect("a python block") + "```python\n".len();
     let code = &doc[start..start + doc[start..].find("```").unwrap()];
     let dir = tempfile::tempdir().unwrap();
-    let server = Server::start(&dir.path().join("dpcap.sqlite"));
+    let server = Server::start(SERVER, &dir.path().join("dpcap.sqlite"), &[]);
     let out = Command::new("python3")
         .arg("-c")
         .arg(code)

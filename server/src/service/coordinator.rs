@@ -1,0 +1,259 @@
+//! The coordinator: the server's side of the zenoh protocol (`dpcap_worker::protocol`). It
+//! answers lease, result and release queries from the SQLite queue, follows the workers'
+//! liveliness tokens, and hands the cases of a vanished worker back to the queue.
+
+use std::collections::HashSet;
+use std::sync::{Arc, Mutex};
+use std::time::Duration;
+
+use anyhow::{Result, anyhow};
+use dpcap_shared::wire::model_version;
+use dpcap_worker::protocol::{
+    LEASE_KEY, LeaseReply, LeaseRequest, Leased, Outcome, RELEASE_KEY, RESULT_KEY, ReleaseRequest,
+    ResultAck, WORK_AVAILABLE_KEY, WORKER_TOKEN_KEY, decode_result, worker_of_token,
+};
+use tokio::task::JoinHandle;
+use zenoh::Session;
+use zenoh::qos::CongestionControl;
+use zenoh::query::Query;
+use zenoh::sample::SampleKind;
+
+use super::store::Store;
+
+/// How long a lease lasts before the case may go to another worker, s. A case of the paper's
+/// grid takes 0.05 s; a day-long scenario about 10 s: a lease is only the backstop for a worker
+/// that hangs with its session alive (a dead one loses its token within milliseconds).
+pub const LEASE_S: f64 = 120.0;
+/// A lease younger than this is kept even when its owner's token has not been seen yet (the
+/// token and the first lease query race), s.
+const TOKEN_GRACE_S: f64 = 3.0;
+/// How often leases of vanished workers are looked for.
+const REAPER_PERIOD: Duration = Duration::from_secs(1);
+/// Largest batch one lease query may take.
+const MAX_LEASE_BATCH: usize = 64;
+
+/// The workers whose liveliness tokens are up.
+#[derive(Clone, Default)]
+pub struct Workers(Arc<Mutex<HashSet<String>>>);
+
+impl Workers {
+    fn lock(&self) -> std::sync::MutexGuard<'_, HashSet<String>> {
+        self.0
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+    }
+
+    pub fn alive(&self) -> Vec<String> {
+        let mut v: Vec<String> = self.lock().iter().cloned().collect();
+        v.sort();
+        v
+    }
+}
+
+/// The running coordinator; its tasks end with the session or on `stop`.
+pub struct Coordinator {
+    pub workers: Workers,
+    session: Session,
+    tasks: Vec<JoinHandle<()>>,
+}
+
+impl Coordinator {
+    pub async fn start(store: Store, session: Session) -> Result<Coordinator> {
+        let workers = Workers::default();
+        let mut tasks = vec![];
+        let lease = session
+            .declare_queryable(LEASE_KEY)
+            .await
+            .map_err(|e| anyhow!("declaring {LEASE_KEY}: {e}"))?;
+        let results = session
+            .declare_queryable(format!("{RESULT_KEY}/*"))
+            .await
+            .map_err(|e| anyhow!("declaring {RESULT_KEY}/*: {e}"))?;
+        let release = session
+            .declare_queryable(RELEASE_KEY)
+            .await
+            .map_err(|e| anyhow!("declaring {RELEASE_KEY}: {e}"))?;
+        let tokens = session
+            .liveliness()
+            .declare_subscriber(format!("{WORKER_TOKEN_KEY}/*"))
+            .history(true)
+            .await
+            .map_err(|e| anyhow!("following worker tokens: {e}"))?;
+        let s = store.clone();
+        tasks.push(tokio::spawn(async move {
+            while let Ok(q) = lease.recv_async().await {
+                let s = s.clone();
+                tokio::spawn(async move { answer(q, |p| on_lease(s, p)).await });
+            }
+        }));
+        let s = store.clone();
+        tasks.push(tokio::spawn(async move {
+            while let Ok(q) = results.recv_async().await {
+                let s = s.clone();
+                tokio::spawn(async move { answer(q, |p| on_result(s, p)).await });
+            }
+        }));
+        let s = store.clone();
+        tasks.push(tokio::spawn(async move {
+            while let Ok(q) = release.recv_async().await {
+                let s = s.clone();
+                tokio::spawn(async move { answer(q, |p| on_release(s, p)).await });
+            }
+        }));
+        let (s, w) = (store.clone(), workers.clone());
+        tasks.push(tokio::spawn(async move {
+            while let Ok(sample) = tokens.recv_async().await {
+                let Some(worker) = worker_of_token(sample.key_expr().as_str()) else {
+                    continue;
+                };
+                if sample.kind() == SampleKind::Delete {
+                    w.lock().remove(worker);
+                    match s.release(worker, None).await {
+                        Ok(n) => tracing::info!("worker {worker} left; {n} of its cases re-issued"),
+                        Err(e) => tracing::error!("re-issuing the cases of {worker}: {e}"),
+                    }
+                } else if w.lock().insert(worker.to_string()) {
+                    tracing::info!("worker {worker} joined");
+                }
+            }
+        }));
+        let (s, w, z) = (store, workers.clone(), session.clone());
+        tasks.push(tokio::spawn(async move {
+            // a restarted server waits a little for its workers' tokens to come back
+            tokio::time::sleep(Duration::from_secs_f64(TOKEN_GRACE_S)).await;
+            loop {
+                match s.release_orphans(&w.alive(), LEASE_S, TOKEN_GRACE_S).await {
+                    Ok(0) => {}
+                    Ok(n) => {
+                        tracing::info!("{n} cases of workers that are gone re-issued");
+                        announce_work(&z).await;
+                    }
+                    Err(e) => tracing::error!("looking for orphaned leases: {e}"),
+                }
+                tokio::time::sleep(REAPER_PERIOD).await;
+            }
+        }));
+        Ok(Coordinator {
+            workers,
+            session,
+            tasks,
+        })
+    }
+
+    /// Tells idle workers there is work.
+    pub async fn announce(&self) {
+        announce_work(&self.session).await;
+    }
+
+    pub fn stop(self) {
+        for t in self.tasks {
+            t.abort();
+        }
+    }
+}
+
+pub async fn announce_work(session: &Session) {
+    if let Err(e) = session
+        .put(WORK_AVAILABLE_KEY, "")
+        .congestion_control(CongestionControl::Block)
+        .await
+    {
+        tracing::warn!("announcing work: {e}");
+    }
+}
+
+/// Replies to a query with its handler's answer, or a reply error saying why.
+async fn answer<F, Fut>(query: Query, handler: F)
+where
+    F: FnOnce(Vec<u8>) -> Fut,
+    Fut: std::future::Future<Output = Result<Vec<u8>>>,
+{
+    let payload = query
+        .payload()
+        .map(|p| p.to_bytes().into_owned())
+        .unwrap_or_default();
+    let outcome = handler(payload).await;
+    let sent = match outcome {
+        Ok(reply) => query.reply(query.key_expr().clone(), reply).await,
+        Err(e) => {
+            tracing::warn!("query {}: {e:#}", query.key_expr());
+            query.reply_err(format!("{e:#}")).await
+        }
+    };
+    if let Err(e) = sent {
+        tracing::warn!("replying to {}: {e}", query.key_expr());
+    }
+}
+
+async fn on_lease(store: Store, payload: Vec<u8>) -> Result<Vec<u8>> {
+    let request: LeaseRequest = serde_json::from_slice(&payload)?;
+    let max = request.max.clamp(1, MAX_LEASE_BATCH);
+    if request.model_version != model_version() {
+        return Err(anyhow!(
+            "worker {} runs {}, this server {}: no cases for it",
+            request.worker,
+            request.model_version,
+            model_version()
+        ));
+    }
+    let cases = store
+        .claim(&request.worker, max, LEASE_S)
+        .await?
+        .into_iter()
+        .map(|c| Leased {
+            case_id: c.id,
+            job_id: c.job_id,
+            work: c.work,
+        })
+        .collect();
+    Ok(serde_json::to_vec(&LeaseReply {
+        cases,
+        lease_s: LEASE_S,
+    })?)
+}
+
+async fn on_result(store: Store, payload: Vec<u8>) -> Result<Vec<u8>> {
+    let (header, series) = decode_result(&payload).map_err(|e| anyhow!(e))?;
+    let ours = model_version();
+    let stored = match &header.outcome {
+        Outcome::Done { .. } if header.model_version != ours => {
+            // its numbers come from other code: not this server's result for these inputs
+            tracing::warn!(
+                "case {} from worker {} ({}) rejected: the server runs {ours}",
+                header.case_id,
+                header.worker,
+                header.model_version
+            );
+            store
+                .release(&header.worker, Some(&[header.case_id]))
+                .await?;
+            false
+        }
+        Outcome::Done { result } => {
+            store
+                .complete(
+                    header.case_id,
+                    result,
+                    series,
+                    &header.model_version,
+                    &header.worker,
+                )
+                .await?
+        }
+        Outcome::Failed { message } => {
+            tracing::error!("case {} cannot run: {message}", header.case_id);
+            store.fail_case(header.case_id, message).await?;
+            false
+        }
+    };
+    Ok(serde_json::to_vec(&ResultAck { stored })?)
+}
+
+async fn on_release(store: Store, payload: Vec<u8>) -> Result<Vec<u8>> {
+    let request: ReleaseRequest = serde_json::from_slice(&payload)?;
+    let n = store
+        .release(&request.worker, Some(&request.case_ids))
+        .await?;
+    tracing::info!("worker {} handed back {n} cases", request.worker);
+    Ok(serde_json::to_vec(&ResultAck { stored: n > 0 })?)
+}

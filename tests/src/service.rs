@@ -1,0 +1,233 @@
+//! The service as real processes: a `dpcap-server` on a SQLite file, `dpcap-worker`s over zenoh
+//! on loopback, and HTTP calls to them.
+
+use std::io::{BufRead, BufReader};
+use std::net::TcpListener;
+use std::path::Path;
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+use serde_json::Value;
+
+/// A running process, killed (kill -9) when dropped.
+pub struct Process {
+    pub child: Child,
+}
+
+impl Process {
+    /// kill -9: no shutdown, no goodbye.
+    pub fn kill(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+
+    /// SIGTERM, then waits for the exit; returns whether it exited within `within`.
+    pub fn terminate(&mut self, within: Duration) -> bool {
+        let _ = Command::new("kill")
+            .args(["-TERM", &self.child.id().to_string()])
+            .status();
+        let deadline = Instant::now() + within;
+        while Instant::now() < deadline {
+            if let Ok(Some(_)) = self.child.try_wait() {
+                return true;
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        false
+    }
+}
+
+impl Drop for Process {
+    fn drop(&mut self) {
+        self.kill();
+    }
+}
+
+/// A free TCP port on loopback (for zenoh endpoints a test must know in advance).
+pub fn free_port() -> u16 {
+    TcpListener::bind("127.0.0.1:0")
+        .and_then(|l| l.local_addr())
+        .map(|a| a.port())
+        .expect("a free port")
+}
+
+/// Starts a process and returns it with its first stdout line.
+fn start(exe: &str, args: &[String]) -> (Process, String) {
+    let mut child = Command::new(exe)
+        .args(args)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap_or_else(|e| panic!("{exe} starts: {e}"));
+    let mut line = String::new();
+    BufReader::new(child.stdout.take().expect("stdout"))
+        .read_line(&mut line)
+        .expect("first line");
+    (Process { child }, line.trim().to_string())
+}
+
+pub struct Server {
+    pub process: Process,
+    pub url: String,
+}
+
+impl Server {
+    /// A server on `database` with a free HTTP port; `extra` flags after the defaults. zenoh
+    /// listens on a free port of its own unless `extra` says where.
+    pub fn start(exe: &str, database: &Path, extra: &[&str]) -> Server {
+        let mut args: Vec<String> = ["--listen", "127.0.0.1:0", "--database"]
+            .map(String::from)
+            .to_vec();
+        args.push(database.display().to_string());
+        if !extra.contains(&"--zenoh-listen") {
+            args.extend(["--zenoh-listen".into(), "tcp/127.0.0.1:0".into()]);
+        }
+        args.extend(extra.iter().map(|s| s.to_string()));
+        let (process, line) = start(exe, &args);
+        let url = line
+            .strip_prefix("listening on ")
+            .unwrap_or_else(|| panic!("listening line, got '{line}'"))
+            .to_string();
+        Server { process, url }
+    }
+
+    pub fn api(&self, path: &str) -> String {
+        format!("{}/api/v1/{path}", self.url)
+    }
+}
+
+/// A `dpcap-worker` connected to `endpoint`, ready when this returns.
+pub fn worker(exe: &str, endpoint: &str, threads: usize) -> Process {
+    let args = [
+        "--connect".to_string(),
+        endpoint.to_string(),
+        "--threads".into(),
+        threads.to_string(),
+    ];
+    let (process, line) = start(exe, &args);
+    assert!(line.contains("ready"), "worker ready line, got '{line}'");
+    process
+}
+
+/// An HTTP client that returns 4xx/5xx responses instead of errors.
+pub fn agent() -> ureq::Agent {
+    ureq::Agent::config_builder()
+        .http_status_as_error(false)
+        .build()
+        .into()
+}
+
+/// (status, content type, body as JSON, or as a JSON string when it is not JSON).
+pub fn call(method: &str, url: &str, body: Option<&str>) -> (u16, String, Value) {
+    call_with(method, url, body, None)
+}
+
+/// As `call`, with a bearer token.
+pub fn call_with(
+    method: &str,
+    url: &str,
+    body: Option<&str>,
+    token: Option<&str>,
+) -> (u16, String, Value) {
+    let a = agent();
+    let auth = token.map(|t| format!("Bearer {t}"));
+    let response = match method {
+        "GET" => {
+            let mut r = a.get(url);
+            if let Some(h) = &auth {
+                r = r.header("authorization", h);
+            }
+            r.call()
+        }
+        "DELETE" => {
+            let mut r = a.delete(url);
+            if let Some(h) = &auth {
+                r = r.header("authorization", h);
+            }
+            r.call()
+        }
+        "POST" | "PUT" => {
+            let mut r = if method == "POST" {
+                a.post(url)
+            } else {
+                a.put(url)
+            };
+            r = r.header("content-type", "application/json");
+            if let Some(h) = &auth {
+                r = r.header("authorization", h);
+            }
+            r.send(body.unwrap_or(""))
+        }
+        _ => panic!("unsupported {method}"),
+    }
+    .expect("the server answers");
+    let status = response.status().as_u16();
+    let kind = response
+        .headers()
+        .get("content-type")
+        .and_then(|v| v.to_str().ok())
+        .unwrap_or("")
+        .to_string();
+    let text = response.into_body().read_to_string().expect("body");
+    let body = serde_json::from_str(&text).unwrap_or(Value::String(text));
+    (status, kind, body)
+}
+
+/// An RFC 9457 problem with this status whose detail mentions `needle`.
+pub fn assert_problem(status: u16, kind: &str, body: &Value, expected: u16, needle: &str) {
+    assert_eq!(status, expected, "{body}");
+    assert_eq!(kind, "application/problem+json");
+    assert_eq!(body["status"], expected);
+    assert!(
+        body["detail"].as_str().unwrap_or("").contains(needle),
+        "expected '{needle}' in {body}"
+    );
+}
+
+/// Polls `url` until `done` holds or `seconds` pass; returns the last document.
+pub fn wait_for(url: &str, done: impl Fn(&Value) -> bool, seconds: u64) -> Value {
+    let deadline = Instant::now() + Duration::from_secs(seconds);
+    loop {
+        let (_, _, v) = call("GET", url, None);
+        if done(&v) || Instant::now() > deadline {
+            return v;
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+}
+
+/// Posts a job and returns the 202 document.
+pub fn submit(server: &Server, job: &Value) -> Value {
+    let (status, _, accepted) = call("POST", &server.api("jobs"), Some(&job.to_string()));
+    assert_eq!(status, 202, "{accepted}");
+    accepted
+}
+
+/// Waits for a job to end; returns its document.
+pub fn wait_done(server: &Server, id: i64, seconds: u64) -> Value {
+    let job = wait_for(
+        &server.api(&format!("jobs/{id}")),
+        |j| matches!(j["status"].as_str(), Some("done" | "failed" | "cancelled")),
+        seconds,
+    );
+    assert_eq!(job["status"], "done", "{job}");
+    job
+}
+
+/// Follows a job's server-sent events to their end: (event name, data) in order.
+pub fn events(server: &Server, id: i64) -> Vec<(String, Value)> {
+    let response = agent()
+        .get(&server.api(&format!("jobs/{id}/events")))
+        .call()
+        .expect("the event stream opens");
+    assert_eq!(response.status().as_u16(), 200);
+    // the stream ends by itself after the `end` event
+    let text = response.into_body().read_to_string().expect("the stream");
+    text.split("\n\n")
+        .filter_map(|block| {
+            let kind = block.lines().find_map(|l| l.strip_prefix("event: "))?;
+            let data = block.lines().find_map(|l| l.strip_prefix("data: "))?;
+            Some((kind.to_string(), serde_json::from_str(data).ok()?))
+        })
+        .collect()
+}

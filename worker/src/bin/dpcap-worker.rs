@@ -1,0 +1,3 @@
+fn main() -> std::process::ExitCode {
+    dpcap_worker::worker_main::main()
+}

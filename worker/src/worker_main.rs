@@ -1,0 +1,96 @@
+//! `dpcap-worker`: joins zenoh, takes cases from the dpcap server, runs them on its cores.
+
+use std::process::ExitCode;
+use std::time::Duration;
+
+use anyhow::Result;
+use clap::Parser;
+
+use crate::serve::{WorkerOptions, run_worker};
+use crate::zenoh_config::{ZenohArgs, client_config, open};
+
+#[derive(Parser, Debug)]
+#[command(
+    name = "dpcap-worker",
+    version,
+    about = "dpcap worker: runs the server's simulation cases over zenoh",
+    after_help = "Without --connect the worker connects to the server on this host (tcp/127.0.0.1:7447)."
+)]
+struct Args {
+    #[command(flatten)]
+    zenoh: ZenohArgs,
+    /// Cases run at once, one per thread (default: one per core).
+    #[arg(long)]
+    threads: Option<usize>,
+    /// On SIGTERM, seconds running cases may take to finish before they are handed back.
+    #[arg(long, default_value_t = 30.0)]
+    drain_s: f64,
+    /// The worker's id (default: its zenoh id).
+    #[arg(long)]
+    id: Option<String>,
+}
+
+pub fn main() -> ExitCode {
+    tracing_subscriber::fmt()
+        .with_env_filter(
+            tracing_subscriber::EnvFilter::try_from_default_env().unwrap_or_else(|_| "info".into()),
+        )
+        .with_writer(std::io::stderr)
+        .init();
+    let args = Args::parse();
+    let runtime = match tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()
+    {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("error: starting the runtime: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
+    match runtime.block_on(work(args)) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+async fn work(args: Args) -> Result<()> {
+    if !(args.drain_s.is_finite() && args.drain_s >= 0.0) {
+        anyhow::bail!(
+            "--drain-s must be a number of seconds >= 0, got {}",
+            args.drain_s
+        );
+    }
+    let threads = args
+        .threads
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    if threads == 0 {
+        anyhow::bail!("--threads must be at least 1");
+    }
+    let session = open(client_config(&args.zenoh)?).await?;
+    let id = args.id.unwrap_or_else(|| session.zid().to_string());
+    // scripts and tests wait for this line
+    println!("worker {id} ready with {threads} threads");
+    tracing::info!("worker {id}: {threads} threads");
+    let (stop_tx, stop) = tokio::sync::watch::channel(false);
+    tokio::spawn(async move {
+        crate::signals::terminated().await;
+        let _ = stop_tx.send(true);
+    });
+    let options = WorkerOptions {
+        id: id.clone(),
+        threads,
+        drain: Duration::from_secs_f64(args.drain_s),
+    };
+    let stats = run_worker(session.clone(), options, stop).await?;
+    tracing::info!(
+        "worker {id} stopped: {} cases completed, {} handed back",
+        stats.completed,
+        stats.handed_back
+    );
+    let _ = session.close().await;
+    Ok(())
+}
