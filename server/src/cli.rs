@@ -97,9 +97,18 @@ enum Command {
         duration: f64,
         #[arg(long, default_value_t = 1)]
         seeds: u64,
+        /// Adaptive search per direction to this resolution, kn, instead of the speed grid.
+        #[arg(long, num_args = 0..=1, default_missing_value = "0.1")]
+        adaptive: Option<f64>,
+        /// Run this scenario (a built-in name, or a scenario JSON file) instead of a sweep.
+        #[arg(long)]
+        scenario: Option<String>,
         /// Return once accepted instead of following the job.
         #[arg(long)]
         no_follow: bool,
+        /// The server's bearer token, if it has one.
+        #[arg(long, env = "DPCAP_TOKEN", hide_env_values = true)]
+        token: Option<String>,
     },
     /// Fetch a job's results from a dpcap-server.
     Results {
@@ -202,6 +211,16 @@ enum VesselFormat {
 }
 
 /// Entry point: parses arguments, runs, prints errors as `error: ...` with exit code 1.
+/// A scenario job: a built-in scenario by name, or the document of a scenario file.
+fn scenario_job(name_or_path: &str, vessel: &str) -> Result<serde_json::Value> {
+    let scenario = if dpcap_shared::builtin_scenarios::builtin_scenario(name_or_path).is_some() {
+        serde_json::json!(name_or_path)
+    } else {
+        serde_json::to_value(crate::simulate::load_scenario(name_or_path)?)?
+    };
+    Ok(serde_json::json!({"kind": "scenario", "scenario": scenario, "vessel": vessel}))
+}
+
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
     match run(cli) {
@@ -266,16 +285,32 @@ fn execute(cli: Cli, out: &mut String) -> Result<ExitCode> {
             directions,
             duration,
             seeds,
+            adaptive,
+            scenario,
             no_follow,
+            token,
         } => {
-            let speeds_kn = parse_list(&speeds).map_err(|e| anyhow!("--speeds: {e}"))?;
-            let directions_deg =
-                parse_list(&directions).map_err(|e| anyhow!("--directions: {e}"))?;
-            let job = serde_json::json!({
-                "kind": "sweep", "vessel": vessel, "speeds_kn": speeds_kn,
-                "directions_deg": directions_deg, "duration_s": duration, "seeds": seeds,
-            });
-            let last = crate::client::submit(&server, &job, !no_follow)?;
+            let job = match scenario {
+                Some(name) => scenario_job(&name, &vessel)?,
+                None => {
+                    let directions_deg =
+                        parse_list(&directions).map_err(|e| anyhow!("--directions: {e}"))?;
+                    let mut job = serde_json::json!({
+                        "kind": "sweep", "vessel": vessel, "directions_deg": directions_deg,
+                        "duration_s": duration, "seeds": seeds,
+                    });
+                    match adaptive {
+                        Some(resolution) => job["adaptive"] = serde_json::json!(resolution),
+                        None => {
+                            let speeds_kn =
+                                parse_list(&speeds).map_err(|e| anyhow!("--speeds: {e}"))?;
+                            job["speeds_kn"] = serde_json::json!(speeds_kn);
+                        }
+                    }
+                    job
+                }
+            };
+            let last = crate::client::submit(&server, &job, !no_follow, token.as_deref())?;
             writeln!(out, "{last:#}")?;
             Ok(ExitCode::SUCCESS)
         }

@@ -52,19 +52,22 @@ fn text_or_problem(
 }
 
 /// Submits a job document and follows its events with a progress bar; returns the final job.
-pub fn submit(server: &str, job: &Value, follow: bool) -> Result<Value> {
+pub fn submit(server: &str, job: &Value, follow: bool, token: Option<&str>) -> Result<Value> {
     let url = format!("{}/api/v1/jobs", server.trim_end_matches('/'));
-    let accepted = json_or_problem(
-        agent()
-            .post(&url)
-            .header("content-type", "application/json")
-            .send(job.to_string()),
-        "submitting",
-    )?;
+    let mut request = agent()
+        .post(&url)
+        .header("content-type", "application/json");
+    if let Some(token) = token {
+        request = request.header("authorization", format!("Bearer {token}"));
+    }
+    let accepted = json_or_problem(request.send(job.to_string()), "submitting")?;
     let Some(id) = accepted["id"].as_i64() else {
         bail!("the server answered without a job id: {accepted}")
     };
-    eprintln!("job {id} accepted: {} cases", accepted["total"]);
+    eprintln!(
+        "job {id} accepted: {} cases, {} of them with results already",
+        accepted["total"], accepted["reused"]
+    );
     if !follow {
         return Ok(accepted);
     }

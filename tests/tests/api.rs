@@ -263,6 +263,24 @@ fn bad_jobs_are_refused_with_the_field_named() {
     assert_problem(s, &k, &b, 422, "duration_s");
     let (s, k, b) = call("POST", &jobs, Some(&with("duration_s", Value::Null)));
     assert_problem(s, &k, &b, 422, "duration_s");
+    // JSON has no NaN: as a bare word it is malformed, as a string the wrong type
+    let (s, k, b) = call(
+        "POST",
+        &jobs,
+        Some(&with("duration_s", json!(0)).replace(":0", ":NaN")),
+    );
+    assert_problem(s, &k, &b, 400, "malformed JSON");
+    let (s, k, b) = call("POST", &jobs, Some(&with("duration_s", json!("NaN"))));
+    assert_problem(s, &k, &b, 422, "duration_s");
+    assert_eq!(b["errors"][0]["field"], "duration_s");
+    let (s, k, b) = call("POST", &jobs, Some(&with("kind", json!("mission"))));
+    assert_problem(s, &k, &b, 422, "\"sweep\" or \"scenario\"");
+    let (s, k, b) = call(
+        "POST",
+        &jobs,
+        Some(&json!({"kind": "scenario", "scenario": "no-such-run"}).to_string()),
+    );
+    assert_problem(s, &k, &b, 422, "no built-in scenario 'no-such-run'");
     let huge = with(
         "speeds_kn",
         json!({"from": 1.0, "to": 10000.0, "step": 0.001}),
@@ -556,4 +574,44 @@ fn the_python_example_in_the_api_docs_runs() {
         printed.contains("static limits (kn)") && printed.contains("dynamic limits (kn)"),
         "{printed}"
     );
+}
+
+#[test]
+fn the_openapi_document_is_3_1_and_lists_every_endpoint() {
+    let dir = tempfile::tempdir().unwrap();
+    let server = Server::start(
+        SERVER,
+        &dir.path().join("dpcap.sqlite"),
+        &["--workers", "0"],
+    );
+    let (status, _, doc) = call("GET", &format!("{}/api/openapi.json", server.url), None);
+    assert_eq!(status, 200);
+    assert!(
+        doc["openapi"].as_str().unwrap().starts_with("3.1"),
+        "{}",
+        doc["openapi"]
+    );
+    for (path, method) in [
+        ("/healthz", "get"),
+        ("/api/v1/vessels", "post"),
+        ("/api/v1/vessels/{name}", "put"),
+        ("/api/v1/vessels/{name}/revisions", "get"),
+        ("/api/v1/vessels/{name}/static-polar", "get"),
+        ("/api/v1/vessels/{name}/rerun", "post"),
+        ("/api/v1/jobs", "post"),
+        ("/api/v1/jobs", "get"),
+        ("/api/v1/jobs/{id}", "delete"),
+        ("/api/v1/jobs/{id}/events", "get"),
+        ("/api/v1/jobs/{id}/polar", "get"),
+        ("/api/v1/jobs/{id}/cases", "get"),
+        ("/api/v1/jobs/{id}/cases/{case}/timeseries", "get"),
+        ("/api/v1/jobs/{id}/timeseries", "get"),
+        ("/api/v1/jobs/{id}/rerun", "post"),
+        ("/api/v1/jobs/{a}/compare/{b}", "get"),
+    ] {
+        assert!(
+            doc["paths"][path][method].is_object(),
+            "{method} {path} missing"
+        );
+    }
 }

@@ -22,6 +22,7 @@ use serde_json::json;
 
 use super::coordinator::{Workers, announce_work};
 use super::jobs::{JobRequest, PlannedSweep, job_items, plan};
+use super::openapi::{JobRequestDoc, ProblemDoc};
 use super::problem::Problem;
 use super::store::{JobRow, NewJob, Store, VesselRevision};
 use crate::ranges::parse_list;
@@ -153,6 +154,7 @@ async fn require_token(
     next.run(request).await
 }
 
+#[utoipa::path(get, path = "/healthz", tag = "service", responses((status = 200, description = "the service is up", body = Object)))]
 async fn health() -> Json<serde_json::Value> {
     Json(json!({"status": "ok"}))
 }
@@ -167,6 +169,7 @@ fn summary(r: &VesselRevision) -> serde_json::Value {
     })
 }
 
+#[utoipa::path(get, path = "/api/v1/vessels", tag = "vessels", responses((status = 200, description = "the newest revision of every vessel", body = [Object])))]
 async fn list_vessels(State(s): State<Arc<AppState>>) -> ApiResult<Json<serde_json::Value>> {
     let all = s.store.list().await?;
     Ok(Json(json!(all.iter().map(summary).collect::<Vec<_>>())))
@@ -193,6 +196,7 @@ fn json_text(body: &[u8]) -> ApiResult<&str> {
     Ok(text)
 }
 
+#[utoipa::path(post, path = "/api/v1/vessels", tag = "vessels", request_body(content = Object, description = "a vessel definition (`dpcap vessel show tug-model --format json`)"), responses((status = 201, description = "stored as revision 1", body = Object), (status = 400, description = "malformed JSON", body = ProblemDoc, content_type = "application/problem+json"), (status = 401, description = "the bearer token is missing or wrong", body = ProblemDoc, content_type = "application/problem+json"), (status = 409, description = "the name exists", body = ProblemDoc, content_type = "application/problem+json"), (status = 422, description = "invalid input, the field named", body = ProblemDoc, content_type = "application/problem+json")))]
 async fn create_vessel(
     State(s): State<Arc<AppState>>,
     RawBody(body): RawBody,
@@ -215,6 +219,7 @@ async fn create_vessel(
         .into_response())
 }
 
+#[utoipa::path(put, path = "/api/v1/vessels/{name}", tag = "vessels", params(("name" = String, Path, description = "vessel name")), request_body(content = Object, description = "the vessel definition"), responses((status = 201, description = "stored as the next revision; older ones are kept", body = Object), (status = 400, description = "malformed JSON", body = ProblemDoc, content_type = "application/problem+json"), (status = 401, description = "the bearer token is missing or wrong", body = ProblemDoc, content_type = "application/problem+json"), (status = 422, description = "invalid input, the field named", body = ProblemDoc, content_type = "application/problem+json")))]
 async fn put_vessel(
     State(s): State<Arc<AppState>>,
     Path(name): Path<String>,
@@ -254,6 +259,7 @@ async fn find(store: &Store, name: &str, revision: Option<i64>) -> ApiResult<Ves
     })
 }
 
+#[utoipa::path(get, path = "/api/v1/vessels/{name}", tag = "vessels", params(("name" = String, Path, description = "vessel name"), ("revision" = Option<i64>, Query, description = "default: the newest")), responses((status = 200, description = "one revision with its definition", body = Object), (status = 404, description = "not found", body = ProblemDoc, content_type = "application/problem+json")))]
 async fn get_vessel(
     State(s): State<Arc<AppState>>,
     Path(name): Path<String>,
@@ -262,6 +268,7 @@ async fn get_vessel(
     Ok(Json(find(&s.store, &name, q.revision).await?))
 }
 
+#[utoipa::path(get, path = "/api/v1/vessels/{name}/revisions", tag = "vessels", params(("name" = String, Path, description = "vessel name")), responses((status = 200, description = "every revision", body = Object), (status = 404, description = "not found", body = ProblemDoc, content_type = "application/problem+json")))]
 async fn vessel_revisions(
     State(s): State<Arc<AppState>>,
     Path(name): Path<String>,
@@ -286,6 +293,7 @@ struct PolarQuery {
     dynamic_allowance: Option<f64>,
 }
 
+#[utoipa::path(get, path = "/api/v1/vessels/{name}/static-polar", tag = "vessels", params(("name" = String, Path, description = "vessel name"), ("revision" = Option<i64>, Query,), ("directions" = Option<String>, Query, description = "deg, a list `0,90` or a range `0:350:10` (default)"), ("format" = Option<String>, Query, description = "json (default) or csv"), ("current_and_waves" = Option<bool>, Query,), ("dynamic_allowance" = Option<f64>, Query, description = "factor on the environmental load, default 1")), responses((status = 200, description = "limit wind speed per direction, computed at once", body = Object), (status = 404, description = "not found", body = ProblemDoc, content_type = "application/problem+json"), (status = 422, description = "invalid input, the field named", body = ProblemDoc, content_type = "application/problem+json")))]
 async fn vessel_static_polar(
     State(s): State<Arc<AppState>>,
     Path(name): Path<String>,
@@ -383,6 +391,7 @@ async fn create_job(
     }))
 }
 
+#[utoipa::path(post, path = "/api/v1/jobs", tag = "jobs", request_body(content = JobRequestDoc, description = "a sweep or a scenario job"), responses((status = 202, description = "stored with all its cases; `reused` of them had results already", body = Object), (status = 400, description = "malformed JSON", body = ProblemDoc, content_type = "application/problem+json"), (status = 401, description = "the bearer token is missing or wrong", body = ProblemDoc, content_type = "application/problem+json"), (status = 422, description = "invalid input, the field named", body = ProblemDoc, content_type = "application/problem+json")))]
 async fn submit_job(State(s): State<Arc<AppState>>, RawBody(body): RawBody) -> ApiResult<Response> {
     let request = JobRequest::parse(json_text(&body)?)?;
     let doc = create_job(&s, request, None).await?;
@@ -411,6 +420,7 @@ fn parse_rerun(body: &[u8]) -> ApiResult<RerunBody> {
 
 /// The same job on another revision of its vessel (default: the newest). Cases whose inputs are
 /// unchanged reuse their results; the answer counts them (`reused`, `recomputed`).
+#[utoipa::path(post, path = "/api/v1/jobs/{id}/rerun", tag = "reruns", params(("id" = i64, Path, description = "job id")), request_body(content = Object, description = "`{\"revision\": n}` (optional; default the vessel's newest)"), responses((status = 202, description = "the new job; `reused` and `recomputed` count its cases", body = Object), (status = 401, description = "the bearer token is missing or wrong", body = ProblemDoc, content_type = "application/problem+json"), (status = 404, description = "not found", body = ProblemDoc, content_type = "application/problem+json"), (status = 422, description = "invalid input, the field named", body = ProblemDoc, content_type = "application/problem+json")))]
 async fn rerun_job(
     State(s): State<Arc<AppState>>,
     Path(id): Path<i64>,
@@ -428,6 +438,7 @@ async fn rerun_job(
 }
 
 /// Reruns every sweep of a vessel that is not on its newest revision and not rerun already.
+#[utoipa::path(post, path = "/api/v1/vessels/{name}/rerun", tag = "reruns", params(("name" = String, Path, description = "vessel name")), responses((status = 202, description = "every sweep of the vessel not on its newest revision and not rerun yet, rerun on the newest; `skipped` says why the others were not", body = Object), (status = 401, description = "the bearer token is missing or wrong", body = ProblemDoc, content_type = "application/problem+json"), (status = 404, description = "not found", body = ProblemDoc, content_type = "application/problem+json")))]
 async fn rerun_vessel(
     State(s): State<Arc<AppState>>,
     Path(name): Path<String>,
@@ -495,6 +506,7 @@ struct JobsQuery {
     status: Option<String>,
 }
 
+#[utoipa::path(get, path = "/api/v1/jobs", tag = "jobs", params(("vessel" = Option<String>, Query,), ("status" = Option<String>, Query, description = "queued, running, done, failed or cancelled")), responses((status = 200, description = "jobs, newest first", body = [Object]), (status = 422, description = "invalid input, the field named", body = ProblemDoc, content_type = "application/problem+json")))]
 async fn list_jobs(
     State(s): State<Arc<AppState>>,
     Query(q): Query<JobsQuery>,
@@ -518,6 +530,7 @@ async fn list_jobs(
     Ok(Json(json!(list)))
 }
 
+#[utoipa::path(get, path = "/api/v1/jobs/{id}", tag = "jobs", params(("id" = i64, Path, description = "job id")), responses((status = 200, description = "status, progress {done, total}, timings; a scenario's summary when done", body = Object), (status = 404, description = "not found", body = ProblemDoc, content_type = "application/problem+json")))]
 async fn get_job(
     State(s): State<Arc<AppState>>,
     Path(id): Path<i64>,
@@ -533,6 +546,7 @@ async fn get_job(
     Ok(Json(doc))
 }
 
+#[utoipa::path(delete, path = "/api/v1/jobs/{id}", tag = "jobs", params(("id" = i64, Path, description = "job id")), responses((status = 200, description = "the job, cancelled unless it had ended", body = Object), (status = 401, description = "the bearer token is missing or wrong", body = ProblemDoc, content_type = "application/problem+json"), (status = 404, description = "not found", body = ProblemDoc, content_type = "application/problem+json")))]
 async fn cancel_job(
     State(s): State<Arc<AppState>>,
     Path(id): Path<i64>,
@@ -543,6 +557,7 @@ async fn cancel_job(
     Ok(Json(job_json(&s.store, &job).await?))
 }
 
+#[utoipa::path(get, path = "/api/v1/workers", tag = "service", responses((status = 200, description = "the workers whose zenoh liveliness tokens are up", body = Object)))]
 async fn list_workers(State(s): State<Arc<AppState>>) -> Json<serde_json::Value> {
     Json(json!({"workers": s.workers.alive()}))
 }
@@ -677,6 +692,7 @@ fn csv_response(text: String) -> Response {
     ([(header::CONTENT_TYPE, "text/csv")], text).into_response()
 }
 
+#[utoipa::path(get, path = "/api/v1/jobs/{id}/polar", tag = "results", params(("id" = i64, Path, description = "job id"), ("format" = Option<String>, Query, description = "json (default) or csv")), responses((status = 200, description = "directions_deg, static_limit_kn, dynamic_limit_kn (null until complete), as `dpcap sweep`", body = Object), (status = 404, description = "not found", body = ProblemDoc, content_type = "application/problem+json"), (status = 422, description = "invalid input, the field named", body = ProblemDoc, content_type = "application/problem+json")))]
 async fn job_polar(
     State(s): State<Arc<AppState>>,
     Path(id): Path<i64>,
@@ -724,6 +740,7 @@ fn difference(a: &[Option<f64>], b: &[Option<f64>]) -> Vec<Option<f64>> {
 }
 
 /// The polar difference of two sweeps over the same directions: b minus a, per direction.
+#[utoipa::path(get, path = "/api/v1/jobs/{a}/compare/{b}", tag = "reruns", params(("a" = i64, Path,), ("b" = i64, Path,), ("format" = Option<String>, Query,)), responses((status = 200, description = "both polars and b minus a per direction", body = Object), (status = 404, description = "not found", body = ProblemDoc, content_type = "application/problem+json"), (status = 422, description = "invalid input, the field named", body = ProblemDoc, content_type = "application/problem+json")))]
 async fn compare_jobs(
     State(s): State<Arc<AppState>>,
     Path((a, b)): Path<(i64, i64)>,
@@ -785,6 +802,7 @@ async fn compare_jobs(
     .into_response())
 }
 
+#[utoipa::path(get, path = "/api/v1/jobs/{id}/cases", tag = "results", params(("id" = i64, Path, description = "job id")), responses((status = 200, description = "finished cases: speed_kn, direction_deg, seed, passed, max_position_error_m, ...", body = [Object]), (status = 404, description = "not found", body = ProblemDoc, content_type = "application/problem+json")))]
 async fn job_cases(
     State(s): State<Arc<AppState>>,
     Path(id): Path<i64>,
@@ -868,6 +886,7 @@ fn series_response(blob: &[u8], q: &SeriesQuery) -> ApiResult<Response> {
     }
 }
 
+#[utoipa::path(get, path = "/api/v1/jobs/{id}/cases/{case}/timeseries", tag = "results", params(("id" = i64, Path, description = "job id"), ("case" = i64, Path,), ("format" = Option<String>, Query,), ("channels" = Option<String>, Query, description = "comma-separated channel names; `t` is always kept")), responses((status = 200, description = "channel name -> samples at the recorder rate (CSV: one column each)", body = Object), (status = 404, description = "not found", body = ProblemDoc, content_type = "application/problem+json"), (status = 422, description = "invalid input, the field named", body = ProblemDoc, content_type = "application/problem+json")))]
 async fn case_timeseries(
     State(s): State<Arc<AppState>>,
     Path((id, case)): Path<(i64, i64)>,
@@ -883,6 +902,7 @@ async fn case_timeseries(
 }
 
 /// A scenario job's time series (its one case).
+#[utoipa::path(get, path = "/api/v1/jobs/{id}/timeseries", tag = "results", params(("id" = i64, Path, description = "job id"), ("format" = Option<String>, Query,), ("channels" = Option<String>, Query,)), responses((status = 200, description = "a scenario job's time series", body = Object), (status = 404, description = "not found", body = ProblemDoc, content_type = "application/problem+json"), (status = 422, description = "invalid input, the field named", body = ProblemDoc, content_type = "application/problem+json")))]
 async fn job_timeseries(
     State(s): State<Arc<AppState>>,
     Path(id): Path<i64>,
@@ -909,6 +929,7 @@ const EVENT_POLL_MS: u64 = 200;
 
 /// Server-sent events of a job: `progress` (the job document) whenever the count of finished cases
 /// or the status changes, then one `end` event when the job has ended. Streams end on shutdown.
+#[utoipa::path(get, path = "/api/v1/jobs/{id}/events", tag = "jobs", params(("id" = i64, Path, description = "job id")), responses((status = 200, description = "server-sent events: `progress` (the job document) on every change, then `end`", content_type = "text/event-stream", body = String), (status = 404, description = "not found", body = ProblemDoc, content_type = "application/problem+json")))]
 async fn job_events(
     State(s): State<Arc<AppState>>,
     Path(id): Path<i64>,
