@@ -35,6 +35,14 @@ struct Args {
     /// zenoh: this server is a router, listening on tcp/127.0.0.1:7447 unless told otherwise.
     #[command(flatten)]
     zenoh: ZenohArgs,
+    /// On SIGTERM, seconds the embedded workers' running cases may take to finish before they
+    /// are handed back to the queue.
+    #[arg(long, default_value_t = 30.0)]
+    drain_s: f64,
+    /// Lease of a case, s: a worker that neither renews it nor returns the result within it is
+    /// taken to hang, and the case goes to another.
+    #[arg(long, default_value_t = crate::service::coordinator::DEFAULT_LEASE_S)]
+    lease_s: f64,
     /// Bearer token required on every mutating call (POST, PUT, DELETE); also DPCAP_TOKEN.
     #[arg(long, env = "DPCAP_TOKEN", hide_env_values = true)]
     token: Option<String>,
@@ -46,6 +54,7 @@ pub fn main() -> ExitCode {
             tracing_subscriber::EnvFilter::try_from_default_env().unwrap_or_else(|_| "info".into()),
         )
         .with_writer(std::io::stderr)
+        .with_ansi(std::io::IsTerminal::is_terminal(&std::io::stderr()))
         .init();
     let args = Args::parse();
     let runtime = match tokio::runtime::Builder::new_multi_thread()
@@ -71,11 +80,23 @@ async fn serve(args: Args) -> Result<()> {
     if args.token.as_deref().is_some_and(str::is_empty) {
         anyhow::bail!("--token must not be empty");
     }
+    if !(args.lease_s.is_finite() && args.lease_s >= 1.0) {
+        anyhow::bail!(
+            "--lease-s must be a number of seconds >= 1, got {}",
+            args.lease_s
+        );
+    }
+    if !(args.drain_s.is_finite() && args.drain_s >= 0.0) {
+        anyhow::bail!(
+            "--drain-s must be a number of seconds >= 0, got {}",
+            args.drain_s
+        );
+    }
     let store = Store::open(&args.database)
         .await
         .with_context(|| format!("opening the database {}", args.database.display()))?;
     let session = open(router_config(&args.zenoh)?).await?;
-    let coordinator = Coordinator::start(store.clone(), session.clone()).await?;
+    let coordinator = Coordinator::start(store.clone(), session.clone(), args.lease_s).await?;
     let listener = tokio::net::TcpListener::bind(args.listen)
         .await
         .with_context(|| format!("listening on {}", args.listen))?;
@@ -95,7 +116,7 @@ async fn serve(args: Args) -> Result<()> {
         let options = WorkerOptions {
             id: format!("embedded-{}-{}", std::process::id(), session.zid()),
             threads,
-            drain: Duration::from_secs(30),
+            drain: Duration::from_secs_f64(args.drain_s),
         };
         tracing::info!("{threads} embedded worker threads ({})", options.id);
         tokio::spawn(run_worker(session.clone(), options, stopped.clone()))

@@ -234,6 +234,43 @@ fn a_worker_told_to_stop_hands_back_its_case() {
 }
 
 #[test]
+fn a_case_longer_than_its_lease_is_renewed_not_handed_to_a_second_worker() {
+    let dir = tempfile::tempdir().unwrap();
+    let port = free_port();
+    let endpoint = format!("tcp/127.0.0.1:{port}");
+    let server = Server::start(
+        SERVER,
+        &dir.path().join("dpcap.sqlite"),
+        &[
+            "--workers",
+            "0",
+            "--zenoh-listen",
+            &endpoint,
+            "--lease-s",
+            "1",
+        ],
+    );
+    let _a = worker(WORKER, &endpoint, 1);
+    let _b = worker(WORKER, &endpoint, 1);
+    // a day of simulated time: seconds of work, several leases long
+    let accepted = submit(
+        &server,
+        &json!({"kind": "scenario", "scenario": {"name": "long", "duration_s": 86400.0, "record_hz": 0.1,
+                "mode": {"kind": "free_floating"}}}),
+    );
+    let id = accepted["id"].as_i64().unwrap();
+    let clock = std::time::Instant::now();
+    wait_done(&server, id, 300);
+    let wall = clock.elapsed().as_secs_f64();
+    assert!(wall > 2.0, "the case outlived its 1 s lease: {wall} s");
+    let cases = cases_of(&server, id);
+    assert_eq!(
+        cases[0]["attempts"], 1,
+        "leased once, renewed while it ran: {cases:?}"
+    );
+}
+
+#[test]
 fn reruns_recompute_exactly_the_cases_whose_inputs_changed() {
     let dir = tempfile::tempdir().unwrap();
     let server = Server::start(

@@ -5,6 +5,8 @@
 //! - `dpcap/result/<case_id>` (query, payload [`encode_result`]) -> one reply [`ResultAck`],
 //!   sent after the database commit, so a worker knows its result is durable.
 //! - `dpcap/release` (query, payload [`ReleaseRequest`]) -> [`ResultAck`]: cases handed back.
+//! - `dpcap/renew` (query, payload [`ReleaseRequest`]) -> [`ResultAck`]: leases of running
+//!   cases extended (a long scenario outlives one lease).
 //! - `dpcap/work/available` (put by the server): new work, wake up.
 //! - `dpcap/worker/<id>` (liveliness token per worker): when it vanishes, the server re-issues
 //!   that worker's leased cases.
@@ -14,6 +16,7 @@ use serde::{Deserialize, Serialize};
 pub const LEASE_KEY: &str = "dpcap/lease";
 pub const RESULT_KEY: &str = "dpcap/result";
 pub const RELEASE_KEY: &str = "dpcap/release";
+pub const RENEW_KEY: &str = "dpcap/renew";
 pub const WORK_AVAILABLE_KEY: &str = "dpcap/work/available";
 pub const WORKER_TOKEN_KEY: &str = "dpcap/worker";
 
@@ -80,6 +83,7 @@ pub struct ResultAck {
     pub stored: bool,
 }
 
+/// Cases of one worker: handed back (`dpcap/release`) or still running (`dpcap/renew`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ReleaseRequest {
     pub worker: String,

@@ -14,8 +14,8 @@ use zenoh::Session;
 use zenoh::query::ConsolidationMode;
 
 use crate::protocol::{
-    LEASE_KEY, LeaseReply, LeaseRequest, Leased, Outcome, RELEASE_KEY, RESULT_KEY, ReleaseRequest,
-    ResultAck, ResultHeader, WORK_AVAILABLE_KEY, encode_result, worker_token,
+    LEASE_KEY, LeaseReply, LeaseRequest, Leased, Outcome, RELEASE_KEY, RENEW_KEY, RESULT_KEY,
+    ReleaseRequest, ResultAck, ResultHeader, WORK_AVAILABLE_KEY, encode_result, worker_token,
 };
 
 #[derive(Debug, Clone)]
@@ -41,6 +41,10 @@ const IDLE_POLL: Duration = Duration::from_millis(250);
 const QUERY_TIMEOUT: Duration = Duration::from_secs(10);
 /// Wait between attempts to deliver a result while the coordinator is unreachable.
 const RETRY_DELAY: Duration = Duration::from_millis(500);
+/// How often the leases of running cases are extended at most: a third of the coordinator's
+/// lease, or this when that is longer.
+const RENEW_PERIOD: Duration = Duration::from_secs(20);
+const RENEW_TICK: Duration = Duration::from_millis(100);
 
 struct Shared {
     session: Session,
@@ -50,6 +54,10 @@ struct Shared {
     /// Case ids leased and not yet acknowledged.
     in_flight: Mutex<HashSet<i64>>,
     stats: Mutex<WorkerStats>,
+    /// The last reason a lease was refused, so each new reason is logged once.
+    last_refusal: Mutex<String>,
+    /// A third of the lease the coordinator grants (learnt from its replies).
+    renew_every: Mutex<Duration>,
 }
 
 /// Runs until `stop` turns true, then drains and returns.
@@ -79,7 +87,10 @@ pub async fn run_worker(
         wake: Notify::new(),
         in_flight: Mutex::new(HashSet::new()),
         stats: Mutex::new(WorkerStats::default()),
+        last_refusal: Mutex::new(String::new()),
+        renew_every: Mutex::new(RENEW_PERIOD),
     });
+    let renewer = tokio::spawn(renew_leases(shared.clone()));
     let waker = {
         let shared = shared.clone();
         tokio::spawn(async move {
@@ -103,6 +114,7 @@ pub async fn run_worker(
         hand_back(&shared).await;
     }
     waker.abort();
+    renewer.abort();
     drop(token);
     let stats = *lock(&shared.stats);
     Ok(stats)
@@ -117,16 +129,29 @@ async fn slot(shared: Arc<Shared>, mut stop: watch::Receiver<bool>) {
     while !*stop.borrow() {
         match lease(&shared).await {
             Ok(Some(leased)) => {
+                lock(&shared.last_refusal).clear();
                 lock(&shared.in_flight).insert(leased.case_id);
                 let message = run_on_pool(&shared, leased.clone()).await;
                 deliver(&shared, leased.case_id, message).await;
             }
-            Ok(None) => idle(&shared, &mut stop).await,
+            Ok(None) => {
+                lock(&shared.last_refusal).clear();
+                idle(&shared, &mut stop).await;
+            }
             Err(e) => {
-                tracing::debug!("{}: no lease: {e}", shared.options.id);
+                note_refusal(&shared, format!("{e:#}"));
                 idle(&shared, &mut stop).await;
             }
         }
+    }
+}
+
+/// Logs why no lease came, once per new reason (a refused worker asks four times a second).
+fn note_refusal(shared: &Shared, reason: String) {
+    let mut last = lock(&shared.last_refusal);
+    if *last != reason {
+        tracing::warn!("{}: no lease: {reason}", shared.options.id);
+        *last = reason;
     }
 }
 
@@ -168,6 +193,9 @@ async fn lease(shared: &Shared) -> Result<Option<Leased>> {
     };
     let bytes = ask(&shared.session, LEASE_KEY, serde_json::to_vec(&request)?).await?;
     let reply: LeaseReply = serde_json::from_slice(&bytes)?;
+    if reply.lease_s.is_finite() && reply.lease_s > 0.0 {
+        *lock(&shared.renew_every) = RENEW_PERIOD.min(Duration::from_secs_f64(reply.lease_s / 3.0));
+    }
     Ok(reply.cases.into_iter().next())
 }
 
@@ -225,6 +253,34 @@ async fn deliver(shared: &Shared, case_id: i64, message: Vec<u8>) {
                 tracing::warn!("{}: delivering case {case_id}: {e}", shared.options.id);
                 tokio::time::sleep(RETRY_DELAY).await;
             }
+        }
+    }
+}
+
+/// Extends the leases of the cases running here, so a case longer than one lease is not handed
+/// to another worker meanwhile.
+async fn renew_leases(shared: Arc<Shared>) {
+    let mut last = Instant::now();
+    loop {
+        // short ticks: the period is learnt from the first lease, after this task started
+        tokio::time::sleep(RENEW_TICK).await;
+        if last.elapsed() < *lock(&shared.renew_every) {
+            continue;
+        }
+        last = Instant::now();
+        let case_ids: Vec<i64> = lock(&shared.in_flight).iter().copied().collect();
+        if case_ids.is_empty() {
+            continue;
+        }
+        let request = ReleaseRequest {
+            worker: shared.options.id.clone(),
+            case_ids,
+        };
+        let Ok(payload) = serde_json::to_vec(&request) else {
+            continue;
+        };
+        if let Err(e) = ask(&shared.session, RENEW_KEY, payload).await {
+            tracing::warn!("{}: renewing leases: {e:#}", shared.options.id);
         }
     }
 }

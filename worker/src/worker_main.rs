@@ -36,6 +36,7 @@ pub fn main() -> ExitCode {
             tracing_subscriber::EnvFilter::try_from_default_env().unwrap_or_else(|_| "info".into()),
         )
         .with_writer(std::io::stderr)
+        .with_ansi(std::io::IsTerminal::is_terminal(&std::io::stderr()))
         .init();
     let args = Args::parse();
     let runtime = match tokio::runtime::Builder::new_multi_thread()
@@ -70,7 +71,16 @@ async fn work(args: Args) -> Result<()> {
     if threads == 0 {
         anyhow::bail!("--threads must be at least 1");
     }
-    let session = open(client_config(&args.zenoh)?).await?;
+    let config = client_config(&args.zenoh)?;
+    tracing::info!(
+        "connecting to {} (waits until it is reachable)",
+        if args.zenoh.connect.is_empty() {
+            "the configured zenoh router".to_string()
+        } else {
+            args.zenoh.connect.join(", ")
+        }
+    );
+    let session = open(config).await?;
     let id = args.id.unwrap_or_else(|| session.zid().to_string());
     // scripts and tests wait for this line
     println!("worker {id} ready with {threads} threads");

@@ -19,6 +19,7 @@ use dpcap_shared::vessel::VesselError;
 use dpcap_shared::{StaticOptions, Vessel, static_polar};
 use serde::Deserialize;
 use serde_json::json;
+use subtle::ConstantTimeEq;
 
 use super::coordinator::{Workers, announce_work};
 use super::jobs::{JobRequest, PlannedSweep, job_items, plan};
@@ -137,7 +138,8 @@ async fn require_token(
             .get(header::AUTHORIZATION)
             .and_then(|v| v.to_str().ok())
             .and_then(|v| v.strip_prefix("Bearer "));
-        if given != Some(token.as_str()) {
+        let matches = given.is_some_and(|g| bool::from(g.as_bytes().ct_eq(token.as_bytes())));
+        if !matches {
             let mut response = Problem::new(
                 StatusCode::UNAUTHORIZED,
                 "unauthorized",
@@ -154,9 +156,21 @@ async fn require_token(
     next.run(request).await
 }
 
-#[utoipa::path(get, path = "/healthz", tag = "service", responses((status = 200, description = "the service is up", body = Object)))]
-async fn health() -> Json<serde_json::Value> {
-    Json(json!({"status": "ok"}))
+#[utoipa::path(get, path = "/healthz", tag = "service", responses((status = 200, description = "the service and its database are up; the zenoh id and the number of live workers", body = Object), (status = 503, description = "the database does not answer", body = ProblemDoc, content_type = "application/problem+json")))]
+async fn health(State(s): State<Arc<AppState>>) -> ApiResult<Json<serde_json::Value>> {
+    s.store.ping().await.map_err(|e| {
+        Problem::new(
+            StatusCode::SERVICE_UNAVAILABLE,
+            "database unavailable",
+            format!("the SQLite database does not answer: {e}"),
+        )
+    })?;
+    Ok(Json(json!({
+        "status": "ok",
+        "database": "ok",
+        "zenoh_id": s.session.zid().to_string(),
+        "workers": s.workers.alive().len(),
+    })))
 }
 
 fn summary(r: &VesselRevision) -> serde_json::Value {
@@ -815,6 +829,8 @@ async fn job_cases(
             "summary": serde_json::from_str::<serde_json::Value>(r.result.as_deref().unwrap_or("null")).unwrap_or_default(),
             "finished_at": r.finished_at,
             "reused": r.reused_from.is_some(),
+            "worker": r.worker,
+            "attempts": r.attempts,
         })).collect();
         return Ok(Json(json!(list)));
     }

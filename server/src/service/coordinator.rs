@@ -9,8 +9,9 @@ use std::time::Duration;
 use anyhow::{Result, anyhow};
 use dpcap_shared::wire::model_version;
 use dpcap_worker::protocol::{
-    LEASE_KEY, LeaseReply, LeaseRequest, Leased, Outcome, RELEASE_KEY, RESULT_KEY, ReleaseRequest,
-    ResultAck, WORK_AVAILABLE_KEY, WORKER_TOKEN_KEY, decode_result, worker_of_token,
+    LEASE_KEY, LeaseReply, LeaseRequest, Leased, Outcome, RELEASE_KEY, RENEW_KEY, RESULT_KEY,
+    ReleaseRequest, ResultAck, WORK_AVAILABLE_KEY, WORKER_TOKEN_KEY, decode_result,
+    worker_of_token,
 };
 use tokio::task::JoinHandle;
 use zenoh::Session;
@@ -20,10 +21,10 @@ use zenoh::sample::SampleKind;
 
 use super::store::Store;
 
-/// How long a lease lasts before the case may go to another worker, s. A case of the paper's
-/// grid takes 0.05 s; a day-long scenario about 10 s: a lease is only the backstop for a worker
-/// that hangs with its session alive (a dead one loses its token within milliseconds).
-pub const LEASE_S: f64 = 120.0;
+/// How long a lease lasts (unless its worker renews it) before the case may go to another
+/// worker, s: the backstop for a worker that hangs with its session alive (a dead one loses its
+/// token within milliseconds). Workers renew the leases of running cases every third of it.
+pub const DEFAULT_LEASE_S: f64 = 120.0;
 /// A lease younger than this is kept even when its owner's token has not been seen yet (the
 /// token and the first lease query race), s.
 const TOKEN_GRACE_S: f64 = 3.0;
@@ -58,7 +59,7 @@ pub struct Coordinator {
 }
 
 impl Coordinator {
-    pub async fn start(store: Store, session: Session) -> Result<Coordinator> {
+    pub async fn start(store: Store, session: Session, lease_s: f64) -> Result<Coordinator> {
         let workers = Workers::default();
         let mut tasks = vec![];
         let lease = session
@@ -73,6 +74,10 @@ impl Coordinator {
             .declare_queryable(RELEASE_KEY)
             .await
             .map_err(|e| anyhow!("declaring {RELEASE_KEY}: {e}"))?;
+        let renew = session
+            .declare_queryable(RENEW_KEY)
+            .await
+            .map_err(|e| anyhow!("declaring {RENEW_KEY}: {e}"))?;
         let tokens = session
             .liveliness()
             .declare_subscriber(format!("{WORKER_TOKEN_KEY}/*"))
@@ -80,10 +85,11 @@ impl Coordinator {
             .await
             .map_err(|e| anyhow!("following worker tokens: {e}"))?;
         let s = store.clone();
+        let refused = Arc::new(Mutex::new(HashSet::new()));
         tasks.push(tokio::spawn(async move {
             while let Ok(q) = lease.recv_async().await {
-                let s = s.clone();
-                tokio::spawn(async move { answer(q, |p| on_lease(s, p)).await });
+                let (s, r) = (s.clone(), refused.clone());
+                tokio::spawn(async move { answer(q, |p| on_lease(s, r, lease_s, p)).await });
             }
         }));
         let s = store.clone();
@@ -98,6 +104,13 @@ impl Coordinator {
             while let Ok(q) = release.recv_async().await {
                 let s = s.clone();
                 tokio::spawn(async move { answer(q, |p| on_release(s, p)).await });
+            }
+        }));
+        let s = store.clone();
+        tasks.push(tokio::spawn(async move {
+            while let Ok(q) = renew.recv_async().await {
+                let s = s.clone();
+                tokio::spawn(async move { answer(q, |p| on_renew(s, lease_s, p)).await });
             }
         }));
         let (s, w) = (store.clone(), workers.clone());
@@ -122,7 +135,7 @@ impl Coordinator {
             // a restarted server waits a little for its workers' tokens to come back
             tokio::time::sleep(Duration::from_secs_f64(TOKEN_GRACE_S)).await;
             loop {
-                match s.release_orphans(&w.alive(), LEASE_S, TOKEN_GRACE_S).await {
+                match s.release_orphans(&w.alive(), lease_s, TOKEN_GRACE_S).await {
                     Ok(0) => {}
                     Ok(n) => {
                         tracing::info!("{n} cases of workers that are gone re-issued");
@@ -162,7 +175,8 @@ pub async fn announce_work(session: &Session) {
     }
 }
 
-/// Replies to a query with its handler's answer, or a reply error saying why.
+/// Replies to a query with its handler's answer, or a reply error saying why (logged at debug:
+/// the asking worker logs it).
 async fn answer<F, Fut>(query: Query, handler: F)
 where
     F: FnOnce(Vec<u8>) -> Fut,
@@ -176,7 +190,7 @@ where
     let sent = match outcome {
         Ok(reply) => query.reply(query.key_expr().clone(), reply).await,
         Err(e) => {
-            tracing::warn!("query {}: {e:#}", query.key_expr());
+            tracing::debug!("query {}: {e:#}", query.key_expr());
             query.reply_err(format!("{e:#}")).await
         }
     };
@@ -185,10 +199,27 @@ where
     }
 }
 
-async fn on_lease(store: Store, payload: Vec<u8>) -> Result<Vec<u8>> {
+async fn on_lease(
+    store: Store,
+    refused: Arc<Mutex<HashSet<String>>>,
+    lease_s: f64,
+    payload: Vec<u8>,
+) -> Result<Vec<u8>> {
     let request: LeaseRequest = serde_json::from_slice(&payload)?;
     let max = request.max.clamp(1, MAX_LEASE_BATCH);
     if request.model_version != model_version() {
+        let first = refused
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+            .insert(request.worker.clone());
+        if first {
+            tracing::warn!(
+                "worker {} runs {}, this server {}: it gets no cases",
+                request.worker,
+                request.model_version,
+                model_version()
+            );
+        }
         return Err(anyhow!(
             "worker {} runs {}, this server {}: no cases for it",
             request.worker,
@@ -197,7 +228,7 @@ async fn on_lease(store: Store, payload: Vec<u8>) -> Result<Vec<u8>> {
         ));
     }
     let cases = store
-        .claim(&request.worker, max, LEASE_S)
+        .claim(&request.worker, max, lease_s)
         .await?
         .into_iter()
         .map(|c| Leased {
@@ -206,10 +237,7 @@ async fn on_lease(store: Store, payload: Vec<u8>) -> Result<Vec<u8>> {
             work: c.work,
         })
         .collect();
-    Ok(serde_json::to_vec(&LeaseReply {
-        cases,
-        lease_s: LEASE_S,
-    })?)
+    Ok(serde_json::to_vec(&LeaseReply { cases, lease_s })?)
 }
 
 async fn on_result(store: Store, payload: Vec<u8>) -> Result<Vec<u8>> {
@@ -247,6 +275,14 @@ async fn on_result(store: Store, payload: Vec<u8>) -> Result<Vec<u8>> {
         }
     };
     Ok(serde_json::to_vec(&ResultAck { stored })?)
+}
+
+async fn on_renew(store: Store, lease_s: f64, payload: Vec<u8>) -> Result<Vec<u8>> {
+    let request: ReleaseRequest = serde_json::from_slice(&payload)?;
+    let n = store
+        .renew(&request.worker, &request.case_ids, lease_s)
+        .await?;
+    Ok(serde_json::to_vec(&ResultAck { stored: n > 0 })?)
 }
 
 async fn on_release(store: Store, payload: Vec<u8>) -> Result<Vec<u8>> {

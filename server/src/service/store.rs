@@ -491,6 +491,33 @@ impl Store {
         Ok(done.rows_affected())
     }
 
+    /// Extends `owner`'s leases of these cases by `lease_s` from now. Returns how many.
+    pub async fn renew(
+        &self,
+        owner: &str,
+        case_ids: &[i64],
+        lease_s: f64,
+    ) -> Result<u64, sqlx::Error> {
+        let done = sqlx::query(
+            "UPDATE cases SET lease_expires = ?3 WHERE status = 'leased' AND lease_owner = ?1 \
+             AND id IN (SELECT value FROM json_each(?2))",
+        )
+        .bind(owner)
+        .bind(serde_json::json!(case_ids).to_string())
+        .bind(now_s() + lease_s)
+        .execute(&self.pool)
+        .await?;
+        Ok(done.rows_affected())
+    }
+
+    /// Whether the database answers.
+    pub async fn ping(&self) -> Result<(), sqlx::Error> {
+        sqlx::query("SELECT 1")
+            .execute(&self.pool)
+            .await
+            .map(|_| ())
+    }
+
     /// Hands back the leases of workers that are gone: owners not in `alive` whose lease was
     /// granted more than `grace_s` ago (a worker may lease before its liveliness token is seen).
     pub async fn release_orphans(
@@ -525,16 +552,26 @@ impl Store {
         Ok(changed == 1)
     }
 
-    /// Marks the job of a case failed (the case could not run), with the reason.
+    /// Marks the job of a case failed (the case could not run), with the reason; the case
+    /// goes back to the queue of its (now ended) job, leased by nobody.
     pub async fn fail_case(&self, case: i64, message: &str) -> Result<(), sqlx::Error> {
+        let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
         sqlx::query(sqlx::AssertSqlSafe(format!(
             "UPDATE jobs SET status = 'failed', error = ?, finished_at = {NOW} \
              WHERE id = (SELECT job_id FROM cases WHERE id = ?) AND status IN ('queued', 'running')"
         )))
         .bind(message)
         .bind(case)
-        .execute(&self.pool)
+        .execute(&mut *tx)
         .await?;
+        sqlx::query(
+            "UPDATE cases SET status = 'queued', lease_owner = NULL, lease_expires = NULL \
+             WHERE id = ? AND status = 'leased'",
+        )
+        .bind(case)
+        .execute(&mut *tx)
+        .await?;
+        tx.commit().await?;
         Ok(())
     }
 

@@ -1,0 +1,192 @@
+//! Service benchmarks with real processes: the paper's grid through `dpcap-server` and
+//! `dpcap-worker`s over zenoh against the same grid in process; one worker thread against two
+//! worker processes of one thread; job submission latency; the event stream's rate.
+//!
+//! `cargo bench -p dpcap-tests --bench service` prints every figure (medians of the repeats).
+
+use std::time::{Duration, Instant};
+
+use dpcap_shared::dynamic_capability::{CaseSettings, grid_cases};
+use dpcap_tests::service::{Process, Server, call, events, free_port, submit, worker};
+use dpcap_tests::tug;
+use serde_json::{Value, json};
+
+const SERVER: &str = env!("CARGO_BIN_EXE_it-server");
+const WORKER: &str = env!("CARGO_BIN_EXE_it-worker");
+const REPEATS: usize = 3;
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+fn paper_grid() -> (Vec<f64>, Vec<f64>) {
+    let speeds = (6..=15).map(f64::from).collect();
+    let directions = (0..=18).map(|i| f64::from(i) * 10.0).collect();
+    (speeds, directions)
+}
+
+fn grid_job(speeds: &[f64], directions: &[f64], duration_s: f64) -> Value {
+    json!({"kind": "sweep", "vessel": "tug-model", "speeds_kn": speeds,
+           "directions_deg": directions, "duration_s": duration_s})
+}
+
+/// A fresh coordinator (fresh database: nothing to reuse) with `workers` processes of
+/// `threads` threads each, or embedded worker threads when `workers` is 0.
+fn cluster(dir: &std::path::Path, workers: usize, threads: usize) -> (Server, Vec<Process>) {
+    let port = free_port();
+    let endpoint = format!("tcp/127.0.0.1:{port}");
+    let embedded = if workers == 0 { threads } else { 0 };
+    let db = dir.join(format!("bench-{port}.sqlite"));
+    let server = Server::start(
+        SERVER,
+        &db,
+        &[
+            "--workers",
+            &embedded.to_string(),
+            "--zenoh-listen",
+            &endpoint,
+        ],
+    );
+    let procs: Vec<Process> = (0..workers)
+        .map(|_| worker(WORKER, &endpoint, threads))
+        .collect();
+    let expected = if workers == 0 { 1 } else { workers };
+    let deadline = Instant::now() + Duration::from_secs(10);
+    while Instant::now() < deadline {
+        let (_, _, w) = call("GET", &server.api("workers"), None);
+        if w["workers"].as_array().map_or(0, Vec::len) >= expected {
+            break;
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    (server, procs)
+}
+
+/// Wall time from the POST to the `end` event, s.
+fn through_service(dir: &std::path::Path, workers: usize, threads: usize, job: &Value) -> f64 {
+    let (server, _procs) = cluster(dir, workers, threads);
+    let started = Instant::now();
+    let id = submit(&server, job)["id"].as_i64().expect("job id");
+    let followed = events(&server, id);
+    let wall = started.elapsed().as_secs_f64();
+    assert_eq!(
+        followed.last().map(|e| e.1["status"].clone()),
+        Some(json!("done"))
+    );
+    wall
+}
+
+fn in_process(speeds: &[f64], directions: &[f64], duration_s: f64) -> f64 {
+    let vessel = tug();
+    let settings = CaseSettings {
+        duration_s,
+        ..CaseSettings::default()
+    };
+    let cases = grid_cases(speeds, directions, 1);
+    let started = Instant::now();
+    dpcap_worker::run_cases(&vessel, &settings, &cases, &|_| {}).expect("the grid runs");
+    started.elapsed().as_secs_f64()
+}
+
+fn main() {
+    // `cargo bench` passes --bench; `cargo test --benches` runs this too: keep that quick
+    if !std::env::args().any(|a| a == "--bench") {
+        println!("service bench: run with `cargo bench -p dpcap-tests --bench service`");
+        return;
+    }
+    let dir = tempfile::tempdir().expect("temp dir");
+    let (speeds, directions) = paper_grid();
+    let job = grid_job(&speeds, &directions, 600.0);
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    println!(
+        "machine: {cores} cores; paper grid {} x {} x 600 s",
+        speeds.len(),
+        directions.len()
+    );
+
+    let mut local = vec![];
+    let mut remote = vec![];
+    let mut embedded = vec![];
+    for _ in 0..REPEATS {
+        local.push(in_process(&speeds, &directions, 600.0));
+        remote.push(through_service(dir.path(), 1, cores, &job));
+        embedded.push(through_service(dir.path(), 0, cores, &job));
+    }
+    let (l, r, e) = (median(local), median(remote), median(embedded));
+    println!("paper grid in process ({cores} rayon threads): {l:.3} s");
+    println!(
+        "paper grid via server + 1 dpcap-worker --threads {cores}: {r:.3} s, overhead {:+.1} %",
+        (r / l - 1.0) * 100.0
+    );
+    println!(
+        "paper grid via server --workers {cores} (embedded): {e:.3} s, overhead {:+.1} %",
+        (e / l - 1.0) * 100.0
+    );
+
+    let mut one = vec![];
+    let mut two = vec![];
+    for _ in 0..REPEATS {
+        one.push(through_service(dir.path(), 1, 1, &job));
+        two.push(through_service(dir.path(), 2, 1, &job));
+    }
+    let (o, t) = (median(one), median(two));
+    println!(
+        "paper grid, 1 worker x 1 thread: {o:.3} s; 2 workers x 1 thread: {t:.3} s; speed-up {:.2}x",
+        o / t
+    );
+
+    let (server, _) = cluster(dir.path(), 1, 1);
+    // the worker would take the jobs; submission latency is measured on a coordinator alone
+    drop(server);
+    let db = dir.path().join("latency.sqlite");
+    let server = Server::start(SERVER, &db, &["--workers", "0"]);
+    for (label, job) in [
+        ("1 case", grid_job(&[6.0], &[0.0], 600.0)),
+        ("190 cases (paper grid)", job.clone()),
+        (
+            "10,000 cases",
+            grid_job(
+                &(1..=100).map(f64::from).collect::<Vec<_>>(),
+                &(0..100).map(|d| f64::from(d) * 3.6).collect::<Vec<_>>(),
+                600.0,
+            ),
+        ),
+    ] {
+        let n = if label.starts_with("10,000") { 5 } else { 30 };
+        let times: Vec<f64> = (0..n)
+            .map(|_| {
+                let started = Instant::now();
+                submit(&server, &job);
+                started.elapsed().as_secs_f64() * 1e3
+            })
+            .collect();
+        println!(
+            "submission latency, {label}: median {:.2} ms over {n}",
+            median(times)
+        );
+    }
+    drop(server);
+
+    // event stream: many short cases, so progress outpaces the stream's polling
+    let (server, _procs) = cluster(dir.path(), 0, cores);
+    let many = grid_job(
+        &(1..=25).map(f64::from).collect::<Vec<_>>(),
+        &(0..=36).map(|d| f64::from(d) * 10.0).collect::<Vec<_>>(),
+        60.0,
+    );
+    let id = submit(&server, &many)["id"].as_i64().expect("job id");
+    let started = Instant::now();
+    let followed = events(&server, id);
+    let wall = started.elapsed().as_secs_f64();
+    let total = followed
+        .last()
+        .and_then(|e| e.1["progress"]["total"].as_i64())
+        .unwrap_or(0);
+    println!(
+        "event stream: {} events in {wall:.2} s ({:.1} events/s) for {total} cases ({:.0} cases/s)",
+        followed.len(),
+        followed.len() as f64 / wall,
+        total as f64 / wall
+    );
+}
