@@ -11,6 +11,7 @@
 //! - `dpcap/worker/<id>` (liveliness token per worker): when it vanishes, the server re-issues
 //!   that worker's leased cases.
 
+use dpcap_shared::simulation::TimeSeries;
 use serde::{Deserialize, Serialize};
 
 pub const LEASE_KEY: &str = "dpcap/lease";
@@ -90,6 +91,29 @@ pub struct ReleaseRequest {
     pub case_ids: Vec<i64>,
 }
 
+/// Stored and sent time series: a magic tag, then the series' JSON compressed with LZ4 (a 600 s
+/// sweep case at 1 Hz is 160 kB of JSON, a few times less compressed; exact, unlike a float
+/// cast). Series stored before this format are plain JSON and still read.
+const SERIES_MAGIC: &[u8; 4] = b"DPS1";
+
+pub fn encode_series(series: &TimeSeries) -> Result<Vec<u8>, serde_json::Error> {
+    let json = serde_json::to_vec(series)?;
+    let mut bytes = SERIES_MAGIC.to_vec();
+    bytes.extend(lz4_flex::compress_prepend_size(&json));
+    Ok(bytes)
+}
+
+pub fn decode_series(bytes: &[u8]) -> Result<TimeSeries, String> {
+    let json = match bytes.strip_prefix(SERIES_MAGIC) {
+        Some(packed) => std::borrow::Cow::Owned(
+            lz4_flex::decompress_size_prepended(packed)
+                .map_err(|e| format!("stored series: {e}"))?,
+        ),
+        None => std::borrow::Cow::Borrowed(bytes),
+    };
+    serde_json::from_slice(&json).map_err(|e| format!("stored series: {e}"))
+}
+
 /// A result message: the JSON header, a newline, then the time-series blob (may be empty).
 /// Compact JSON has no raw newline, so the first one ends the header.
 pub fn encode_result(header: &ResultHeader, series: &[u8]) -> Result<Vec<u8>, serde_json::Error> {
@@ -129,6 +153,19 @@ mod tests {
         let (back, blob) = decode_result(&bytes).unwrap();
         assert_eq!(back, header);
         assert_eq!(blob, series);
+    }
+
+    #[test]
+    fn series_survive_compression_bit_for_bit_and_plain_json_still_reads() {
+        let series = TimeSeries {
+            channels: vec!["t".into(), "x_m".into()],
+            columns: vec![vec![0.0, 0.1, 0.2], vec![1.0 / 3.0, -2.5e-300, f64::MAX]],
+        };
+        let packed = encode_series(&series).unwrap();
+        assert_eq!(decode_series(&packed).unwrap(), series);
+        let plain = serde_json::to_vec(&series).unwrap();
+        assert_eq!(decode_series(&plain).unwrap(), series);
+        assert!(decode_series(b"DPS1garbage").is_err());
     }
 
     #[test]

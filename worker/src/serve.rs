@@ -15,7 +15,8 @@ use zenoh::query::ConsolidationMode;
 
 use crate::protocol::{
     LEASE_KEY, LeaseReply, LeaseRequest, Leased, Outcome, RELEASE_KEY, RENEW_KEY, RESULT_KEY,
-    ReleaseRequest, ResultAck, ResultHeader, WORK_AVAILABLE_KEY, encode_result, worker_token,
+    ReleaseRequest, ResultAck, ResultHeader, WORK_AVAILABLE_KEY, encode_result, encode_series,
+    worker_token,
 };
 
 #[derive(Debug, Clone)]
@@ -227,7 +228,7 @@ fn compute(work: &str) -> Result<(String, Vec<u8>), String> {
     let output = run_work(&work).map_err(|e| e.to_string())?;
     let result = output.result_json().map_err(|e| e.to_string())?;
     let series = match output.series() {
-        Some(s) => serde_json::to_vec(s).map_err(|e| e.to_string())?,
+        Some(s) => encode_series(s).map_err(|e| e.to_string())?,
         None => vec![],
     };
     Ok((result, series))

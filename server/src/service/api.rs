@@ -27,6 +27,7 @@ use super::openapi::{JobRequestDoc, ProblemDoc};
 use super::problem::Problem;
 use super::store::{JobRow, NewJob, Store, VesselRevision};
 use crate::ranges::parse_list;
+use dpcap_worker::protocol::decode_series;
 
 /// Largest request body accepted, bytes.
 pub const BODY_LIMIT: usize = 1 << 20;
@@ -485,8 +486,8 @@ async fn rerun_vessel(
     Ok((StatusCode::ACCEPTED, Json(doc)).into_response())
 }
 
-async fn job_json(store: &Store, job: &JobRow) -> ApiResult<serde_json::Value> {
-    let done = store.done_count(job.id).await?;
+fn job_json(job: &JobRow) -> serde_json::Value {
+    let done = job.done;
     let mut doc = json!({
         "id": job.id,
         "kind": job.kind,
@@ -504,7 +505,7 @@ async fn job_json(store: &Store, job: &JobRow) -> ApiResult<serde_json::Value> {
     if let Some(error) = &job.error {
         doc["error"] = json!(error);
     }
-    Ok(doc)
+    doc
 }
 
 async fn load_job(store: &Store, id: i64) -> ApiResult<JobRow> {
@@ -539,7 +540,7 @@ async fn list_jobs(
         .await?;
     let mut list = vec![];
     for j in &jobs {
-        list.push(job_json(&s.store, j).await?);
+        list.push(job_json(j));
     }
     Ok(Json(json!(list)))
 }
@@ -550,7 +551,7 @@ async fn get_job(
     Path(id): Path<i64>,
 ) -> ApiResult<Json<serde_json::Value>> {
     let job = load_job(&s.store, id).await?;
-    let mut doc = job_json(&s.store, &job).await?;
+    let mut doc = job_json(&job);
     if job.kind == "scenario"
         && let Some(row) = s.store.results(id).await?.into_iter().next()
     {
@@ -568,7 +569,7 @@ async fn cancel_job(
     load_job(&s.store, id).await?;
     s.store.cancel_job(id).await?;
     let job = load_job(&s.store, id).await?;
-    Ok(Json(job_json(&s.store, &job).await?))
+    Ok(Json(job_json(&job)))
 }
 
 #[utoipa::path(get, path = "/api/v1/workers", tag = "service", responses((status = 200, description = "the workers whose zenoh liveliness tokens are up", body = Object)))]
@@ -865,7 +866,7 @@ struct SeriesQuery {
 /// A stored series, optionally cut down to some channels, as JSON or CSV.
 fn series_response(blob: &[u8], q: &SeriesQuery) -> ApiResult<Response> {
     let csv = wants_csv(q.format.as_deref())?;
-    let mut series: TimeSeries = serde_json::from_slice(blob).map_err(Problem::internal)?;
+    let mut series: TimeSeries = decode_series(blob).map_err(Problem::internal)?;
     if let Some(list) = &q.channels {
         let wanted: Vec<&str> = list
             .split(',')
@@ -972,9 +973,7 @@ async fn job_events(
                     let Ok(Some(job)) = store.job(id).await else {
                         return None;
                     };
-                    let Ok(doc) = job_json(&store, &job).await else {
-                        return None;
-                    };
+                    let doc = job_json(&job);
                     let terminal = matches!(job.status.as_str(), "done" | "failed" | "cancelled");
                     if last.as_ref() != Some(&doc) {
                         let event = Event::default().event("progress").data(doc.to_string());

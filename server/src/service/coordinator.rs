@@ -135,6 +135,14 @@ impl Coordinator {
             // a restarted server waits a little for its workers' tokens to come back
             tokio::time::sleep(Duration::from_secs_f64(TOKEN_GRACE_S)).await;
             loop {
+                let expired = s.requeue_expired().await.unwrap_or_else(|e| {
+                    tracing::error!("looking for expired leases: {e}");
+                    0
+                });
+                if expired > 0 {
+                    tracing::warn!("{expired} leases expired (a worker hangs?): re-issued");
+                    announce_work(&z).await;
+                }
                 match s.release_orphans(&w.alive(), lease_s, TOKEN_GRACE_S).await {
                     Ok(0) => {}
                     Ok(n) => {

@@ -187,6 +187,8 @@ pub struct JobRow {
     pub rerun_of: Option<i64>,
     pub error: Option<String>,
     pub reused: i64,
+    /// Finished cases (reused ones included).
+    pub done: i64,
 }
 
 /// A job to store: its request, the part its work items share, and one entry per case.
@@ -217,6 +219,7 @@ struct RunnableRow {
     job_id: i64,
     input: String,
     work_base: Option<String>,
+    job_status: String,
 }
 
 /// Joins the job's shared fields and the case's own fields (both JSON objects) into one object.
@@ -257,7 +260,7 @@ fn now_s() -> f64 {
         .map_or(0.0, |d| d.as_secs_f64())
 }
 
-const JOB_COLUMNS: &str = "id, kind, vessel, revision, request, status, total, created_at, started_at, finished_at, rerun_of, error, reused";
+const JOB_COLUMNS: &str = "id, kind, vessel, revision, request, status, total, created_at, started_at, finished_at, rerun_of, error, reused, done";
 
 const NOW: &str = "strftime('%Y-%m-%dT%H:%M:%fZ', 'now')";
 
@@ -309,10 +312,10 @@ impl Store {
         }
         let status_sql = if reused == job.cases.len() as i64 {
             format!(
-                "UPDATE jobs SET reused = ?, status = 'done', started_at = {NOW}, finished_at = {NOW} WHERE id = ?"
+                "UPDATE jobs SET reused = ?1, done = ?1, status = 'done', started_at = {NOW}, finished_at = {NOW} WHERE id = ?2"
             )
         } else {
-            "UPDATE jobs SET reused = ? WHERE id = ?".to_string()
+            "UPDATE jobs SET reused = ?1, done = ?1 WHERE id = ?2".to_string()
         };
         sqlx::query(sqlx::AssertSqlSafe(status_sql))
             .bind(reused)
@@ -357,69 +360,45 @@ impl Store {
         Ok(found.is_some())
     }
 
-    /// Cases done of a job.
-    pub async fn done_count(&self, job: i64) -> Result<i64, sqlx::Error> {
-        let (n,): (i64,) =
-            sqlx::query_as("SELECT COUNT(*) FROM cases WHERE job_id = ? AND status = 'done'")
-                .bind(job)
-                .fetch_one(&self.pool)
-                .await?;
-        Ok(n)
-    }
-
-    /// Leases up to `max` runnable cases (queued, or leased with an expired lease), oldest job
-    /// first, to `owner` for `lease_s` seconds, and marks their jobs running.
+    /// Leases up to `max` queued cases, oldest job first, to `owner` for `lease_s` seconds, and
+    /// marks their jobs running. (Expired leases go back to the queue by `requeue_expired`.)
     pub async fn claim(
         &self,
         owner: &str,
         max: usize,
         lease_s: f64,
     ) -> Result<Vec<LeasedCase>, sqlx::Error> {
-        let now = now_s();
         let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
-        let active: Vec<(i64,)> =
-            sqlx::query_as("SELECT id FROM jobs WHERE status IN ('queued', 'running') ORDER BY id")
-                .fetch_all(&mut *tx)
-                .await?;
-        let mut found: Vec<RunnableRow> = vec![];
-        for (job,) in active {
-            let room = (max - found.len()) as i64;
-            // expired leases first: their cases have waited longest
-            for sql in [
-                "SELECT c.id, c.job_id, c.input, j.work_base FROM cases c JOIN jobs j ON j.id = c.job_id \
-                 WHERE c.status = 'leased' AND c.lease_expires < ?2 AND c.job_id = ?1 ORDER BY c.idx LIMIT ?3",
-                "SELECT c.id, c.job_id, c.input, j.work_base FROM cases c JOIN jobs j ON j.id = c.job_id \
-                 WHERE c.status = 'queued' AND c.job_id = ?1 ORDER BY c.idx LIMIT ?3",
-            ] {
-                let rows: Vec<RunnableRow> = sqlx::query_as(sql)
-                    .bind(job)
-                    .bind(now)
-                    .bind(room)
-                    .fetch_all(&mut *tx)
-                    .await?;
-                found.extend(rows);
-                if found.len() >= max {
-                    break;
-                }
-            }
-            if found.len() >= max {
-                break;
-            }
+        // few jobs are active; per job the (status, job_id, idx) index yields its queued cases
+        // in order
+        let found: Vec<RunnableRow> = sqlx::query_as(
+            "SELECT c.id, c.job_id, c.input, j.work_base, j.status AS job_status FROM jobs j \
+             JOIN cases c ON c.job_id = j.id AND c.status = 'queued' \
+             WHERE j.status IN ('queued', 'running') ORDER BY j.id, c.idx LIMIT ?",
+        )
+        .bind(max as i64)
+        .fetch_all(&mut *tx)
+        .await?;
+        if found.is_empty() {
+            tx.commit().await?;
+            return Ok(vec![]);
         }
-        found.truncate(max);
-        for case in &found {
-            sqlx::query(
-                "UPDATE cases SET status = 'leased', lease_owner = ?, lease_expires = ?, attempts = attempts + 1 WHERE id = ?",
-            )
-            .bind(owner)
-            .bind(now + lease_s)
-            .bind(case.id)
-            .execute(&mut *tx)
-            .await?;
+        let ids = serde_json::json!(found.iter().map(|c| c.id).collect::<Vec<_>>()).to_string();
+        sqlx::query(
+            "UPDATE cases SET status = 'leased', lease_owner = ?1, lease_expires = ?2, attempts = attempts + 1 \
+             WHERE id IN (SELECT value FROM json_each(?3))",
+        )
+        .bind(owner)
+        .bind(now_s() + lease_s)
+        .bind(&ids)
+        .execute(&mut *tx)
+        .await?;
+        if found.iter().any(|c| c.job_status == "queued") {
             sqlx::query(sqlx::AssertSqlSafe(format!(
-                "UPDATE jobs SET status = 'running', started_at = {NOW} WHERE id = ? AND status = 'queued'"
+                "UPDATE jobs SET status = 'running', started_at = {NOW} WHERE status = 'queued' \
+                 AND id IN (SELECT c.job_id FROM cases c WHERE c.id IN (SELECT value FROM json_each(?)))"
             )))
-            .bind(case.job_id)
+            .bind(&ids)
             .execute(&mut *tx)
             .await?;
         }
@@ -434,6 +413,19 @@ impl Store {
             .collect())
     }
 
+    /// Puts cases whose lease expired (a worker that hangs with its session alive) back in the
+    /// queue. Returns how many.
+    pub async fn requeue_expired(&self) -> Result<u64, sqlx::Error> {
+        let done = sqlx::query(
+            "UPDATE cases SET status = 'queued', lease_owner = NULL, lease_expires = NULL \
+             WHERE status = 'leased' AND lease_expires < ?",
+        )
+        .bind(now_s())
+        .execute(&self.pool)
+        .await?;
+        Ok(done.rows_affected())
+    }
+
     /// Stores a case's result once (a second completion of the same case changes nothing but
     /// its delivery count) and closes the job when its last case is in. Returns whether this
     /// call stored it.
@@ -446,33 +438,39 @@ impl Store {
         worker: &str,
     ) -> Result<bool, sqlx::Error> {
         let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
-        sqlx::query("UPDATE cases SET deliveries = deliveries + 1 WHERE id = ?")
-            .bind(case)
-            .execute(&mut *tx)
-            .await?;
-        let stored = sqlx::query(sqlx::AssertSqlSafe(format!(
+        let stored: Option<(i64,)> = sqlx::query_as(sqlx::AssertSqlSafe(format!(
             "UPDATE cases SET status = 'done', result = ?, series = ?, model_version = ?, worker = ?, \
-             lease_owner = NULL, lease_expires = NULL, finished_at = {NOW} WHERE id = ? AND status != 'done'"
+             deliveries = deliveries + 1, lease_owner = NULL, lease_expires = NULL, finished_at = {NOW} \
+             WHERE id = ? AND status != 'done' RETURNING job_id"
         )))
         .bind(result)
         .bind(if series.is_empty() { None } else { Some(series) })
         .bind(model_version)
         .bind(worker)
         .bind(case)
-        .execute(&mut *tx)
-        .await?
-        .rows_affected()
-            == 1;
-        sqlx::query(sqlx::AssertSqlSafe(format!(
-            "UPDATE jobs SET status = 'done', finished_at = {NOW} \
-             WHERE id = (SELECT job_id FROM cases WHERE id = ?) AND status = 'running' \
-             AND NOT EXISTS (SELECT 1 FROM cases WHERE job_id = jobs.id AND status != 'done')"
-        )))
-        .bind(case)
-        .execute(&mut *tx)
+        .fetch_optional(&mut *tx)
         .await?;
+        match stored {
+            Some((job,)) => {
+                sqlx::query(sqlx::AssertSqlSafe(format!(
+                    "UPDATE jobs SET done = done + 1, \
+                     status = CASE WHEN done + 1 >= total AND status = 'running' THEN 'done' ELSE status END, \
+                     finished_at = CASE WHEN done + 1 >= total AND status = 'running' THEN {NOW} ELSE finished_at END \
+                     WHERE id = ?"
+                )))
+                .bind(job)
+                .execute(&mut *tx)
+                .await?;
+            }
+            None => {
+                sqlx::query("UPDATE cases SET deliveries = deliveries + 1 WHERE id = ?")
+                    .bind(case)
+                    .execute(&mut *tx)
+                    .await?;
+            }
+        }
         tx.commit().await?;
-        Ok(stored)
+        Ok(stored.is_some())
     }
 
     /// Hands back leased cases (to the queue, at once). With `case_ids` only those of `owner`,
