@@ -3,7 +3,8 @@
 //!
 //! - `dpcap/lease` (query, payload [`LeaseRequest`]) -> one reply [`LeaseReply`]: the leased work.
 //! - `dpcap/result/<case_id>` (query, payload [`encode_result`]) -> one reply [`ResultAck`],
-//!   sent after the database commit, so a worker knows its result is durable.
+//!   sent after the database commit, so a worker knows its result is durable; it carries the
+//!   worker's next case when the worker asked for one (`ResultHeader::next`).
 //! - `dpcap/release` (query, payload [`ReleaseRequest`]) -> [`ResultAck`]: cases handed back.
 //! - `dpcap/renew` (query, payload [`ReleaseRequest`]) -> [`ResultAck`]: leases of running
 //!   cases extended (a long scenario outlives one lease).
@@ -69,6 +70,10 @@ pub struct ResultHeader {
     pub model_version: String,
     /// Wall time the worker spent on the case, s.
     pub elapsed_s: f64,
+    /// How many cases the worker takes with the acknowledgement (its next work, saving a lease
+    /// round trip).
+    #[serde(default)]
+    pub next: usize,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -82,6 +87,9 @@ pub enum Outcome {
 pub struct ResultAck {
     /// False when the case had been stored already (another worker's copy came first).
     pub stored: bool,
+    /// The next cases leased to the worker, when it asked for them (`ResultHeader::next`).
+    #[serde(default)]
+    pub next: Vec<Leased>,
 }
 
 /// Cases of one worker: handed back (`dpcap/release`) or still running (`dpcap/renew`).
@@ -147,6 +155,7 @@ mod tests {
             },
             model_version: "m".into(),
             elapsed_s: 0.5,
+            next: 1,
         };
         let series = b"{\"x\":[1]}\n\nrest";
         let bytes = encode_result(&header, series).unwrap();

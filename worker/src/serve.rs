@@ -105,15 +105,14 @@ pub async fn run_worker(
         .collect();
     let _ = stop.wait_for(|s| *s).await;
     shared.wake.notify_waiters();
-    let drained = tokio::time::timeout(shared.options.drain, async {
+    let _ = tokio::time::timeout(shared.options.drain, async {
         for s in slots {
             let _ = s.await;
         }
     })
     .await;
-    if drained.is_err() {
-        hand_back(&shared).await;
-    }
+    // what is still held: cases running past the drain time, or leased with the last result
+    hand_back(&shared).await;
     waker.abort();
     renewer.abort();
     drop(token);
@@ -125,15 +124,26 @@ fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
     m.lock().unwrap_or_else(std::sync::PoisonError::into_inner)
 }
 
-/// One case at a time: lease, run, deliver, again.
+/// One case at a time: lease, run, deliver (the acknowledgement brings the next case while
+/// there is work), again.
 async fn slot(shared: Arc<Shared>, mut stop: watch::Receiver<bool>) {
+    let mut next: Option<Leased> = None;
     while !*stop.borrow() {
-        match lease(&shared).await {
+        let leased = match next.take() {
+            Some(l) => Ok(Some(l)),
+            None => lease(&shared).await,
+        };
+        match leased {
             Ok(Some(leased)) => {
                 lock(&shared.last_refusal).clear();
                 lock(&shared.in_flight).insert(leased.case_id);
-                let message = run_on_pool(&shared, leased.clone()).await;
-                deliver(&shared, leased.case_id, message).await;
+                let more = !*stop.borrow();
+                let message = run_on_pool(&shared, leased.clone(), more).await;
+                next = deliver(&shared, leased.case_id, message).await;
+                if let Some(n) = &next {
+                    // held from here: handed back if the worker stops before running it
+                    lock(&shared.in_flight).insert(n.case_id);
+                }
             }
             Ok(None) => {
                 lock(&shared.last_refusal).clear();
@@ -200,8 +210,9 @@ async fn lease(shared: &Shared) -> Result<Option<Leased>> {
     Ok(reply.cases.into_iter().next())
 }
 
-/// Runs a leased case on the worker's rayon pool and builds its result message.
-async fn run_on_pool(shared: &Shared, leased: Leased) -> Vec<u8> {
+/// Runs a leased case on the worker's rayon pool and builds its result message (asking for the
+/// next case with it when `more`).
+async fn run_on_pool(shared: &Shared, leased: Leased, more: bool) -> Vec<u8> {
     let (tx, rx) = tokio::sync::oneshot::channel();
     let worker = shared.options.id.clone();
     shared.pool.spawn(move || {
@@ -216,6 +227,7 @@ async fn run_on_pool(shared: &Shared, leased: Leased) -> Vec<u8> {
             outcome,
             model_version: model_version(),
             elapsed_s: started.elapsed().as_secs_f64(),
+            next: usize::from(more),
         };
         let _ = tx.send(encode_result(&header, &series).unwrap_or_default());
     });
@@ -237,18 +249,18 @@ fn compute(work: &str) -> Result<(String, Vec<u8>), String> {
 /// Sends a result until the coordinator acknowledges its commit. A worker told to stop keeps
 /// trying for as long as its drain time allows; after that the case is handed back (or, if the
 /// coordinator is gone, its lease expires there).
-async fn deliver(shared: &Shared, case_id: i64, message: Vec<u8>) {
+async fn deliver(shared: &Shared, case_id: i64, message: Vec<u8>) -> Option<Leased> {
     let key = format!("{RESULT_KEY}/{case_id}");
     loop {
         match ask(&shared.session, &key, message.clone()).await {
             Ok(bytes) => {
                 let ack: Option<ResultAck> = serde_json::from_slice(&bytes).ok();
-                if ack.is_some_and(|a| !a.stored) {
+                if ack.as_ref().is_some_and(|a| !a.stored) {
                     tracing::debug!("case {case_id} had been stored already");
                 }
                 lock(&shared.in_flight).remove(&case_id);
                 lock(&shared.stats).completed += 1;
-                return;
+                return ack.and_then(|a| a.next.into_iter().next());
             }
             Err(e) => {
                 tracing::warn!("{}: delivering case {case_id}: {e}", shared.options.id);

@@ -19,7 +19,7 @@ use zenoh::qos::CongestionControl;
 use zenoh::query::Query;
 use zenoh::sample::SampleKind;
 
-use super::store::Store;
+use super::store::{Completion, LeasedCase, Store};
 
 /// How long a lease lasts (unless its worker renews it) before the case may go to another
 /// worker, s: the backstop for a worker that hangs with its session alive (a dead one loses its
@@ -96,7 +96,7 @@ impl Coordinator {
         tasks.push(tokio::spawn(async move {
             while let Ok(q) = results.recv_async().await {
                 let s = s.clone();
-                tokio::spawn(async move { answer(q, |p| on_result(s, p)).await });
+                tokio::spawn(async move { answer(q, |p| on_result(s, lease_s, p)).await });
             }
         }));
         let s = store.clone();
@@ -239,16 +239,12 @@ async fn on_lease(
         .claim(&request.worker, max, lease_s)
         .await?
         .into_iter()
-        .map(|c| Leased {
-            case_id: c.id,
-            job_id: c.job_id,
-            work: c.work,
-        })
+        .map(leased)
         .collect();
     Ok(serde_json::to_vec(&LeaseReply { cases, lease_s })?)
 }
 
-async fn on_result(store: Store, payload: Vec<u8>) -> Result<Vec<u8>> {
+async fn on_result(store: Store, lease_s: f64, payload: Vec<u8>) -> Result<Vec<u8>> {
     let (header, series) = decode_result(&payload).map_err(|e| anyhow!(e))?;
     let ours = model_version();
     let stored = match &header.outcome {
@@ -266,15 +262,17 @@ async fn on_result(store: Store, payload: Vec<u8>) -> Result<Vec<u8>> {
             false
         }
         Outcome::Done { result } => {
-            store
-                .complete(
-                    header.case_id,
-                    result,
-                    series,
-                    &header.model_version,
-                    &header.worker,
-                )
-                .await?
+            let done = Completion {
+                case: header.case_id,
+                result,
+                series,
+                model_version: &header.model_version,
+                worker: &header.worker,
+            };
+            let max = header.next.min(MAX_LEASE_BATCH);
+            let (stored, next) = store.complete_and_claim(&done, max, lease_s).await?;
+            let next = next.into_iter().map(leased).collect();
+            return Ok(serde_json::to_vec(&ResultAck { stored, next })?);
         }
         Outcome::Failed { message } => {
             tracing::error!("case {} cannot run: {message}", header.case_id);
@@ -282,7 +280,18 @@ async fn on_result(store: Store, payload: Vec<u8>) -> Result<Vec<u8>> {
             false
         }
     };
-    Ok(serde_json::to_vec(&ResultAck { stored })?)
+    Ok(serde_json::to_vec(&ResultAck {
+        stored,
+        next: vec![],
+    })?)
+}
+
+fn leased(c: LeasedCase) -> Leased {
+    Leased {
+        case_id: c.id,
+        job_id: c.job_id,
+        work: c.work,
+    }
 }
 
 async fn on_renew(store: Store, lease_s: f64, payload: Vec<u8>) -> Result<Vec<u8>> {
@@ -290,7 +299,10 @@ async fn on_renew(store: Store, lease_s: f64, payload: Vec<u8>) -> Result<Vec<u8
     let n = store
         .renew(&request.worker, &request.case_ids, lease_s)
         .await?;
-    Ok(serde_json::to_vec(&ResultAck { stored: n > 0 })?)
+    Ok(serde_json::to_vec(&ResultAck {
+        stored: n > 0,
+        next: vec![],
+    })?)
 }
 
 async fn on_release(store: Store, payload: Vec<u8>) -> Result<Vec<u8>> {
@@ -299,5 +311,8 @@ async fn on_release(store: Store, payload: Vec<u8>) -> Result<Vec<u8>> {
         .release(&request.worker, Some(&request.case_ids))
         .await?;
     tracing::info!("worker {} handed back {n} cases", request.worker);
-    Ok(serde_json::to_vec(&ResultAck { stored: n > 0 })?)
+    Ok(serde_json::to_vec(&ResultAck {
+        stored: n > 0,
+        next: vec![],
+    })?)
 }

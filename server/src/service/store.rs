@@ -369,48 +369,34 @@ impl Store {
         lease_s: f64,
     ) -> Result<Vec<LeasedCase>, sqlx::Error> {
         let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
-        // few jobs are active; per job the (status, job_id, idx) index yields its queued cases
-        // in order
-        let found: Vec<RunnableRow> = sqlx::query_as(
-            "SELECT c.id, c.job_id, c.input, j.work_base, j.status AS job_status FROM jobs j \
-             JOIN cases c ON c.job_id = j.id AND c.status = 'queued' \
-             WHERE j.status IN ('queued', 'running') ORDER BY j.id, c.idx LIMIT ?",
-        )
-        .bind(max as i64)
-        .fetch_all(&mut *tx)
-        .await?;
-        if found.is_empty() {
-            tx.commit().await?;
-            return Ok(vec![]);
-        }
-        let ids = serde_json::json!(found.iter().map(|c| c.id).collect::<Vec<_>>()).to_string();
-        sqlx::query(
-            "UPDATE cases SET status = 'leased', lease_owner = ?1, lease_expires = ?2, attempts = attempts + 1 \
-             WHERE id IN (SELECT value FROM json_each(?3))",
-        )
-        .bind(owner)
-        .bind(now_s() + lease_s)
-        .bind(&ids)
-        .execute(&mut *tx)
-        .await?;
-        if found.iter().any(|c| c.job_status == "queued") {
-            sqlx::query(sqlx::AssertSqlSafe(format!(
-                "UPDATE jobs SET status = 'running', started_at = {NOW} WHERE status = 'queued' \
-                 AND id IN (SELECT c.job_id FROM cases c WHERE c.id IN (SELECT value FROM json_each(?)))"
-            )))
-            .bind(&ids)
-            .execute(&mut *tx)
-            .await?;
-        }
+        let leased = claim_in(&mut tx, owner, max, lease_s).await?;
         tx.commit().await?;
-        Ok(found
-            .into_iter()
-            .map(|r| LeasedCase {
-                id: r.id,
-                job_id: r.job_id,
-                work: merge_objects(r.work_base.as_deref(), &r.input),
-            })
-            .collect())
+        Ok(leased)
+    }
+
+    /// Stores a case's result once (a second completion of the same case changes nothing but
+    /// its delivery count) and closes the job when its last case is in. Returns whether this
+    /// call stored it.
+    pub async fn complete(&self, done: &Completion<'_>) -> Result<bool, sqlx::Error> {
+        let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
+        let stored = complete_in(&mut tx, done).await?;
+        tx.commit().await?;
+        Ok(stored)
+    }
+
+    /// `complete` and then `claim` for the same worker in one transaction: a busy worker's
+    /// result and its next case cost one round trip and one commit.
+    pub async fn complete_and_claim(
+        &self,
+        done: &Completion<'_>,
+        max: usize,
+        lease_s: f64,
+    ) -> Result<(bool, Vec<LeasedCase>), sqlx::Error> {
+        let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
+        let stored = complete_in(&mut tx, done).await?;
+        let leased = claim_in(&mut tx, done.worker, max, lease_s).await?;
+        tx.commit().await?;
+        Ok((stored, leased))
     }
 
     /// Puts cases whose lease expired (a worker that hangs with its session alive) back in the
@@ -424,53 +410,6 @@ impl Store {
         .execute(&self.pool)
         .await?;
         Ok(done.rows_affected())
-    }
-
-    /// Stores a case's result once (a second completion of the same case changes nothing but
-    /// its delivery count) and closes the job when its last case is in. Returns whether this
-    /// call stored it.
-    pub async fn complete(
-        &self,
-        case: i64,
-        result: &str,
-        series: &[u8],
-        model_version: &str,
-        worker: &str,
-    ) -> Result<bool, sqlx::Error> {
-        let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
-        let stored: Option<(i64,)> = sqlx::query_as(sqlx::AssertSqlSafe(format!(
-            "UPDATE cases SET status = 'done', result = ?, series = ?, model_version = ?, worker = ?, \
-             deliveries = deliveries + 1, lease_owner = NULL, lease_expires = NULL, finished_at = {NOW} \
-             WHERE id = ? AND status != 'done' RETURNING job_id"
-        )))
-        .bind(result)
-        .bind(if series.is_empty() { None } else { Some(series) })
-        .bind(model_version)
-        .bind(worker)
-        .bind(case)
-        .fetch_optional(&mut *tx)
-        .await?;
-        match stored {
-            Some((job,)) => {
-                sqlx::query(sqlx::AssertSqlSafe(format!(
-                    "UPDATE jobs SET done = done + 1, \
-                     status = CASE WHEN done + 1 >= total AND status = 'running' THEN 'done' ELSE status END, \
-                     finished_at = CASE WHEN done + 1 >= total AND status = 'running' THEN {NOW} ELSE finished_at END \
-                     WHERE id = ?"
-                )))
-                .bind(job)
-                .execute(&mut *tx)
-                .await?;
-            }
-            None => {
-                sqlx::query("UPDATE cases SET deliveries = deliveries + 1 WHERE id = ?")
-                    .bind(case)
-                    .execute(&mut *tx)
-                    .await?;
-            }
-        }
-        tx.commit().await?;
-        Ok(stored.is_some())
     }
 
     /// Hands back leased cases (to the queue, at once). With `case_ids` only those of `owner`,
@@ -595,6 +534,106 @@ impl Store {
         .await?;
         Ok(row.and_then(|r| r.0))
     }
+}
+
+/// A worker's result for a case.
+pub struct Completion<'a> {
+    pub case: i64,
+    pub result: &'a str,
+    pub series: &'a [u8],
+    pub model_version: &'a str,
+    pub worker: &'a str,
+}
+
+/// The lease of `Store::claim`, inside the caller's transaction.
+async fn claim_in(
+    tx: &mut sqlx::SqliteConnection,
+    owner: &str,
+    max: usize,
+    lease_s: f64,
+) -> Result<Vec<LeasedCase>, sqlx::Error> {
+    if max == 0 {
+        return Ok(vec![]);
+    }
+    // few jobs are active; per job the (status, job_id, idx) index yields its queued cases in
+    // order
+    let found: Vec<RunnableRow> = sqlx::query_as(
+        "SELECT c.id, c.job_id, c.input, j.work_base, j.status AS job_status FROM jobs j \
+         JOIN cases c ON c.job_id = j.id AND c.status = 'queued' \
+         WHERE j.status IN ('queued', 'running') ORDER BY j.id, c.idx LIMIT ?",
+    )
+    .bind(max as i64)
+    .fetch_all(&mut *tx)
+    .await?;
+    if found.is_empty() {
+        return Ok(vec![]);
+    }
+    let ids = serde_json::json!(found.iter().map(|c| c.id).collect::<Vec<_>>()).to_string();
+    sqlx::query(
+        "UPDATE cases SET status = 'leased', lease_owner = ?1, lease_expires = ?2, attempts = attempts + 1 \
+         WHERE id IN (SELECT value FROM json_each(?3))",
+    )
+    .bind(owner)
+    .bind(now_s() + lease_s)
+    .bind(&ids)
+    .execute(&mut *tx)
+    .await?;
+    if found.iter().any(|c| c.job_status == "queued") {
+        sqlx::query(sqlx::AssertSqlSafe(format!(
+            "UPDATE jobs SET status = 'running', started_at = {NOW} WHERE status = 'queued' \
+             AND id IN (SELECT c.job_id FROM cases c WHERE c.id IN (SELECT value FROM json_each(?)))"
+        )))
+        .bind(&ids)
+        .execute(&mut *tx)
+        .await?;
+    }
+    Ok(found
+        .into_iter()
+        .map(|r| LeasedCase {
+            id: r.id,
+            job_id: r.job_id,
+            work: merge_objects(r.work_base.as_deref(), &r.input),
+        })
+        .collect())
+}
+
+/// The result write of `Store::complete`, inside the caller's transaction.
+async fn complete_in(
+    tx: &mut sqlx::SqliteConnection,
+    done: &Completion<'_>,
+) -> Result<bool, sqlx::Error> {
+    let stored: Option<(i64,)> = sqlx::query_as(sqlx::AssertSqlSafe(format!(
+        "UPDATE cases SET status = 'done', result = ?, series = ?, model_version = ?, worker = ?, \
+         deliveries = deliveries + 1, lease_owner = NULL, lease_expires = NULL, finished_at = {NOW} \
+         WHERE id = ? AND status != 'done' RETURNING job_id"
+    )))
+    .bind(done.result)
+    .bind((!done.series.is_empty()).then_some(done.series))
+    .bind(done.model_version)
+    .bind(done.worker)
+    .bind(done.case)
+    .fetch_optional(&mut *tx)
+    .await?;
+    match stored {
+        Some((job,)) => {
+            sqlx::query(sqlx::AssertSqlSafe(format!(
+                "UPDATE jobs SET done = done + 1, \
+                 status = CASE WHEN done + 1 >= total AND status = 'running' THEN 'done' ELSE status END, \
+                 finished_at = CASE WHEN done + 1 >= total AND status = 'running' THEN {NOW} ELSE finished_at END \
+                 WHERE id = ?"
+            )))
+            .bind(job)
+            .execute(&mut *tx)
+            .await?;
+        }
+        None => {
+            sqlx::query("UPDATE cases SET deliveries = deliveries + 1 WHERE id = ?")
+                .bind(done.case)
+                .execute(&mut *tx)
+                .await?;
+        }
+    }
+    Ok(stored.is_some())
 }
 
 #[cfg(test)]
