@@ -99,23 +99,24 @@ pub struct ReleaseRequest {
     pub case_ids: Vec<i64>,
 }
 
-/// Stored and sent time series: a magic tag, then the series' JSON compressed with LZ4 (a 600 s
-/// sweep case at 1 Hz is 160 kB of JSON, a few times less compressed; exact, unlike a float
-/// cast). Series stored before this format are plain JSON and still read.
-const SERIES_MAGIC: &[u8; 4] = b"DPS1";
+/// Stored and sent time series: a magic tag, then the series' JSON compressed with zstd (a 600 s
+/// sweep case at 1 Hz is 160 kB of JSON and about a quarter of it compressed; exact, unlike a
+/// float cast). Series stored before this format are plain JSON and still read.
+const SERIES_MAGIC: &[u8; 4] = b"DPZ1";
+/// zstd's fast levels: the worker compresses each case once, the database keeps it for good.
+const SERIES_LEVEL: i32 = 3;
 
-pub fn encode_series(series: &TimeSeries) -> Result<Vec<u8>, serde_json::Error> {
+pub fn encode_series(series: &TimeSeries) -> Result<Vec<u8>, std::io::Error> {
     let json = serde_json::to_vec(series)?;
     let mut bytes = SERIES_MAGIC.to_vec();
-    bytes.extend(lz4_flex::compress_prepend_size(&json));
+    bytes.extend(zstd::bulk::compress(&json, SERIES_LEVEL)?);
     Ok(bytes)
 }
 
 pub fn decode_series(bytes: &[u8]) -> Result<TimeSeries, String> {
     let json = match bytes.strip_prefix(SERIES_MAGIC) {
         Some(packed) => std::borrow::Cow::Owned(
-            lz4_flex::decompress_size_prepended(packed)
-                .map_err(|e| format!("stored series: {e}"))?,
+            zstd::stream::decode_all(packed).map_err(|e| format!("stored series: {e}"))?,
         ),
         None => std::borrow::Cow::Borrowed(bytes),
     };
@@ -174,7 +175,7 @@ mod tests {
         assert_eq!(decode_series(&packed).unwrap(), series);
         let plain = serde_json::to_vec(&series).unwrap();
         assert_eq!(decode_series(&plain).unwrap(), series);
-        assert!(decode_series(b"DPS1garbage").is_err());
+        assert!(decode_series(b"DPZ1garbage").is_err());
     }
 
     #[test]
