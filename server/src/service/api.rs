@@ -70,6 +70,7 @@ pub fn router(state: AppState) -> Router {
         .route("/api/v1/vessels/{name}/rerun", post(rerun_vessel))
         .route("/api/v1/workers", get(list_workers))
         .route("/api/openapi.json", get(super::openapi::serve))
+        .merge(super::dashboard::router())
         .fallback(|| async { Problem::not_found("no such endpoint") })
         .layer(axum::middleware::from_fn_with_state(
             state.clone(),

@@ -2,6 +2,7 @@
 
 pub mod api;
 pub mod coordinator;
+pub mod dashboard;
 pub mod jobs;
 pub mod openapi;
 pub mod problem;

@@ -1,0 +1,778 @@
+// dpcap dashboard: a small vanilla-JS app over the REST API (/api/v1), hash-routed:
+//   #/jobs                     jobs with live progress, the submission form
+//   #/jobs/{id}                a sweep (polar, grid, compare, downloads) or a scenario (figures)
+//   #/jobs/{id}/cases/{case}   one case of a sweep (figures)
+//   #/vessels, #/vessels/{name}[?revision=N]
+"use strict";
+
+(() => {
+  const API = "/api/v1";
+  const TERMINAL = ["done", "failed", "cancelled"];
+  // A browser opens at most 6 HTTP/1.1 connections per host and every event stream keeps one:
+  // follow at most this many jobs at once so that the page's other requests still get through.
+  const MAX_STREAMS = 4;
+
+  // ---------------------------------------------------------------- HTTP
+
+  class ApiError extends Error {
+    constructor(status, problem) {
+      const detail = problem && typeof problem === "object" ? problem.detail || problem.title : String(problem || "");
+      super(`HTTP ${status}: ${detail}`);
+      this.status = status;
+      this.problem = problem;
+    }
+  }
+
+  function token() {
+    return sessionStorage.getItem("dpcap-token") || "";
+  }
+
+  // JSON from the API; a problem+json answer is thrown as an ApiError.
+  async function api(path, method = "GET", body) {
+    const headers = { Accept: "application/json" };
+    if (body !== undefined) headers["Content-Type"] = "application/json";
+    if (method !== "GET" && token()) headers.Authorization = `Bearer ${token()}`;
+    const url = path.startsWith("/") ? path : `${API}/${path}`;
+    const response = await fetch(url, { method, headers, body: body === undefined ? undefined : JSON.stringify(body) });
+    const text = await response.text();
+    let doc = null;
+    try {
+      doc = text ? JSON.parse(text) : null;
+    } catch (_) {
+      doc = text;
+    }
+    if (!response.ok) throw new ApiError(response.status, doc);
+    return doc;
+  }
+
+  // ---------------------------------------------------------------- DOM helpers
+
+  function h(tag, attrs, ...children) {
+    const el = document.createElement(tag);
+    for (const [k, v] of Object.entries(attrs || {})) {
+      if (v === undefined || v === null || v === false) continue;
+      if (k === "class") el.className = v;
+      else if (k.startsWith("on")) el.addEventListener(k.slice(2), v);
+      else el.setAttribute(k, v === true ? "" : v);
+    }
+    for (const c of children.flat(Infinity)) {
+      if (c === null || c === undefined || c === false) continue;
+      el.append(c instanceof Node ? c : String(c));
+    }
+    return el;
+  }
+
+  // Element.append without the nulls of optional parts (append would print them).
+  const add = (el, ...children) => el.append(...children.flat(Infinity).filter((c) => c !== null && c !== undefined && c !== false));
+
+  // fixed decimals, without the "-0.00" of tiny negative differences
+  const fmt = (x, digits = 2) =>
+    x === null || x === undefined || Number.isNaN(x) ? "–" : (+x).toFixed(digits).replace(/^-(0\.?0*)$/, "$1");
+  const when = (s) => (s ? s.replace("T", " ").replace(/\.\d+/, "").replace("Z", " UTC") : "–");
+  const jobLink = (id) => h("a", { href: `#/jobs/${id}` }, `job ${id}`);
+
+  function facts(pairs) {
+    return h("dl", { class: "facts" }, pairs.filter(Boolean).map(([k, v]) => [h("dt", {}, k), h("dd", {}, v)]));
+  }
+
+  function table(caption, head, rows, attrs) {
+    return h("table", attrs || {}, caption ? h("caption", {}, caption) : null,
+      h("thead", {}, h("tr", {}, head.map((c) => h("th", { scope: "col" }, c)))),
+      h("tbody", {}, rows));
+  }
+
+  // A problem+json as a list of the fields it names.
+  function problemBox(e) {
+    const p = e instanceof ApiError ? e.problem : null;
+    const errors = p && Array.isArray(p.errors) ? p.errors : [];
+    return h("div", { class: "problem", role: "alert" },
+      h("p", {}, e instanceof ApiError ? `${p && p.title ? p.title : "error"} (HTTP ${e.status}): ${p && p.detail ? p.detail : ""}` : String(e.message || e)),
+      errors.length ? h("ul", {}, errors.map((x) => h("li", {}, h("code", {}, x.field), ": ", x.reason))) : null);
+  }
+
+  function flash(message, isError) {
+    const s = document.getElementById("status");
+    s.className = isError ? "error" : "";
+    s.replaceChildren(message);
+  }
+
+  // Goes to another page and shows `message` there (a route change clears the status line).
+  let nextFlash = null;
+  function navigate(hash, message) {
+    nextFlash = message;
+    location.hash = hash;
+  }
+
+  // ---------------------------------------------------------------- pages' life cycle
+
+  let leaving = []; // what the current page must stop when the route changes (streams, timers)
+  const onLeave = (fn) => leaving.push(fn);
+
+  // Plotly only into a div that is still on the page (the route may have changed meanwhile).
+  function plot(div, figure) {
+    if (!div.isConnected) return;
+    Plotly.react(div, figure.data, figure.layout, { responsive: true, displaylogo: false });
+  }
+
+  // Follows job event streams (`progress`, then `end`), at most MAX_STREAMS at a time; the
+  // others wait for a free stream.
+  class Follower {
+    constructor(onDoc) {
+      this.onDoc = onDoc;
+      this.open = new Map();
+      this.waiting = [];
+      onLeave(() => this.close());
+    }
+    follow(id) {
+      if (this.open.has(id) || this.waiting.includes(id)) return;
+      if (this.open.size < MAX_STREAMS) this.start(id);
+      else this.waiting.push(id);
+    }
+    start(id) {
+      const source = new EventSource(`${API}/jobs/${id}/events`);
+      const handle = (e) => this.onDoc(JSON.parse(e.data));
+      source.addEventListener("progress", handle);
+      source.addEventListener("end", (e) => {
+        handle(e);
+        this.stop(id);
+      });
+      this.open.set(id, source);
+    }
+    stop(id) {
+      const source = this.open.get(id);
+      if (source) source.close();
+      this.open.delete(id);
+      const next = this.waiting.shift();
+      if (next !== undefined) this.start(next);
+    }
+    close() {
+      for (const s of this.open.values()) s.close();
+      this.open.clear();
+      this.waiting = [];
+    }
+  }
+
+  function progressCell(job) {
+    const { done, total } = job.progress;
+    const pct = total ? Math.floor((100 * done) / total) : 100;
+    return h("span", { class: "progress" },
+      h("progress", { max: String(total || 1), value: String(done), "aria-label": `job ${job.id} progress` }),
+      " ", h("span", { class: "progress-text" }, `${done} / ${total} (${pct} %)`));
+  }
+
+  const statusCell = (job) => h("span", { class: `status status-${job.status}` }, job.status);
+
+  function describeRequest(job) {
+    const r = job.request || {};
+    if (job.kind === "scenario") return typeof r.scenario === "string" ? r.scenario : `${(r.scenario || {}).name || "inline"} (document)`;
+    const list = (v) => (Array.isArray(v) ? v.join(", ") : v ? `${v.from}:${v.to}:${v.step}` : "–");
+    const speeds = r.adaptive ? `adaptive ±${r.adaptive} kn` : `${list(r.speeds_kn)} kn`;
+    return `${speeds}; from ${list(r.directions_deg)}°; ${r.duration_s} s${r.seeds > 1 ? `; ${r.seeds} seeds` : ""}`;
+  }
+
+  // ---------------------------------------------------------------- jobs
+
+  function jobRow(job, onCancel) {
+    const cancel = TERMINAL.includes(job.status) ? null : h("button", {
+      class: "danger", type: "button", "aria-label": `Cancel job ${job.id}`, onclick: () => onCancel(job.id),
+    }, "Cancel");
+    return h("tr", { id: `job-${job.id}`, "data-status": job.status },
+      h("td", { class: "num" }, h("a", { href: `#/jobs/${job.id}` }, String(job.id))),
+      h("td", {}, job.kind),
+      h("td", {}, h("a", { href: `#/vessels/${encodeURIComponent(job.vessel)}?revision=${job.revision}` }, job.vessel), ` rev ${job.revision}`),
+      h("td", {}, describeRequest(job), job.rerun_of ? [" (rerun of ", jobLink(job.rerun_of), ")"] : null),
+      h("td", {}, statusCell(job)),
+      h("td", {}, progressCell(job)),
+      h("td", {}, when(job.created_at)),
+      h("td", {}, cancel));
+  }
+
+  // "4:12:4" is a range, "4, 8, 12" a list; null when it is neither.
+  function parseValues(text) {
+    const s = text.trim();
+    const range = s.match(/^(-?[\d.]+)\s*:\s*(-?[\d.]+)\s*:\s*([\d.]+)$/);
+    if (range) return { from: +range[1], to: +range[2], step: +range[3] };
+    const list = s.split(/[\s,]+/).filter(Boolean).map(Number);
+    return list.length && list.every(Number.isFinite) ? list : null;
+  }
+
+  function field(id, label, input, hint) {
+    input.id = id;
+    if (hint) input.setAttribute("aria-describedby", `${id}-hint`);
+    return h("div", { class: "field" }, h("label", { for: id }, label), input,
+      hint ? h("span", { class: "hint", id: `${id}-hint` }, hint) : null);
+  }
+
+  function submitForm(vessels, scenarios, onSubmitted) {
+    const vesselOptions = (blank) => [blank ? h("option", { value: "" }, blank) : null,
+      vessels.map((v) => h("option", { value: v.name }, `${v.name} (rev ${v.revision})`))];
+    const kind = (value, text, checked) => h("label", {},
+      h("input", { type: "radio", name: "kind", value, checked }), ` ${text}`);
+    const sweep = h("fieldset", { id: "sweep-fields" }, h("legend", {}, "Sweep"), h("div", { class: "fields" },
+      field("f-vessel", "Vessel", h("select", {}, vesselOptions())),
+      field("f-speeds", "Wind speeds (kn)", h("input", { value: "4:12:4", required: true }), "from:to:step, or a list 4, 8, 12"),
+      field("f-directions", "Wind directions (deg, from)", h("input", { value: "0:180:45", required: true }), "0 = ahead, 90 = starboard; 0:180 is mirrored for a symmetric vessel"),
+      field("f-duration", "Duration of each run (s)", h("input", { type: "number", value: "60", min: "1", step: "any", required: true })),
+      field("f-adaptive", "Adaptive resolution (kn)", h("input", { type: "number", min: "0", step: "any", placeholder: "grid" }), "empty: the grid above; a value: a search per direction (speeds not used)"),
+      field("f-seeds", "Gust seeds per case", h("input", { type: "number", value: "1", min: "1", step: "1" }), "the worst seed counts")));
+    const scenario = h("fieldset", { id: "scenario-fields", hidden: true, disabled: true }, h("legend", {}, "Scenario"),
+      h("div", { class: "fields" },
+        field("f-scenario", "Built-in scenario", h("select", {}, scenarios.map((s) => h("option", { value: s.name }, s.name))),
+          "as `dpcap scenarios` lists them"),
+        field("f-scenario-vessel", "Vessel", h("select", {}, vesselOptions("the scenario's own")))));
+    const result = h("div", { id: "submit-result", "aria-live": "polite" });
+    const form = h("form", { class: "panel", id: "submit-form", "aria-labelledby": "submit-heading" },
+      h("h2", { id: "submit-heading" }, "Submit a job"),
+      h("fieldset", {}, h("legend", {}, "What to run"), kind("sweep", "a sweep (DP capability polar)", true), " ",
+        kind("scenario", "a built-in scenario (one run)")),
+      sweep, scenario,
+      h("div", { class: "actions" }, h("button", { type: "submit", id: "submit-job" }, "Submit job"), result));
+    form.addEventListener("change", (e) => {
+      if (e.target.name !== "kind") return;
+      const isSweep = e.target.value === "sweep";
+      sweep.hidden = sweep.disabled = !isSweep;
+      scenario.hidden = scenario.disabled = isSweep;
+    });
+    form.addEventListener("submit", async (e) => {
+      e.preventDefault();
+      const request = jobRequest(form);
+      if (request.error) {
+        result.replaceChildren(h("div", { class: "problem", role: "alert" }, request.error));
+        return;
+      }
+      try {
+        const accepted = await api("jobs", "POST", request);
+        result.replaceChildren(h("span", { class: "ok" }, "Submitted: ", jobLink(accepted.id), ` (${accepted.total} case${accepted.total === 1 ? "" : "s"}, ${accepted.reused} reused)`));
+        onSubmitted(accepted.id);
+      } catch (err) {
+        result.replaceChildren(problemBox(err));
+      }
+    });
+    return form;
+  }
+
+  // The job document the form describes, or {error}.
+  function jobRequest(form) {
+    const v = (id) => form.querySelector(`#${id}`).value.trim();
+    if (form.querySelector("input[name=kind]:checked").value === "scenario") {
+      const r = { kind: "scenario", scenario: v("f-scenario") };
+      if (v("f-scenario-vessel")) r.vessel = v("f-scenario-vessel");
+      return r;
+    }
+    const r = { kind: "sweep", vessel: v("f-vessel"), duration_s: +v("f-duration") };
+    r.directions_deg = parseValues(v("f-directions"));
+    if (!r.directions_deg) return { error: "Wind directions: write from:to:step (0:180:45) or a list (0, 90, 180)." };
+    if (v("f-adaptive")) r.adaptive = +v("f-adaptive");
+    else {
+      r.speeds_kn = parseValues(v("f-speeds"));
+      if (!r.speeds_kn) return { error: "Wind speeds: write from:to:step (4:12:4) or a list (4, 8, 12)." };
+    }
+    if (v("f-seeds") && +v("f-seeds") !== 1) r.seeds = +v("f-seeds");
+    return r;
+  }
+
+  async function jobsPage(view) {
+    document.title = "Jobs – dpcap";
+    const [jobs, vessels, scenarios] = await Promise.all([api("jobs"), api("vessels"), api("/dashboard/scenarios")]);
+    const body = h("tbody", { id: "jobs-body" });
+    const cancel = async (id) => {
+      try {
+        update(await api(`jobs/${id}`, "DELETE"));
+      } catch (e) {
+        flash(problemBox(e), true);
+      }
+    };
+    const update = (job) => {
+      const row = jobRow(job, cancel);
+      const old = document.getElementById(`job-${job.id}`);
+      if (old) old.replaceWith(row);
+      else body.prepend(row);
+      const none = document.getElementById("no-jobs");
+      if (none) none.remove();
+    };
+    const follower = new Follower(update);
+    const submitted = async (id) => {
+      update(await api(`jobs/${id}`));
+      follower.follow(id);
+    };
+    add(view, h("h1", {}, "Jobs"), submitForm(vessels, scenarios, submitted),
+      h("h2", {}, "All jobs"),
+      jobs.length ? null : h("p", { class: "muted", id: "no-jobs" }, "No jobs yet: submit one above."),
+      h("table", { id: "jobs-table" }, h("caption", {}, "Newest first; progress is live (server-sent events)."),
+        h("thead", {}, h("tr", {}, ["id", "kind", "vessel", "what", "status", "progress", "created", ""].map((c) => h("th", { scope: "col" }, c)))),
+        body));
+    for (const job of jobs) body.append(jobRow(job, cancel));
+    for (const job of jobs) if (!TERMINAL.includes(job.status)) follower.follow(job.id);
+  }
+
+  // ---------------------------------------------------------------- one job
+
+  async function jobPage(view, id) {
+    const job = await api(`jobs/${id}`);
+    if (job.kind === "scenario") return scenarioPage(view, job);
+    return sweepPage(view, job);
+  }
+
+  // The job's header: facts that the event stream keeps current, and its actions.
+  function jobHeader(job, title) {
+    const live = h("div", { id: "job-facts" });
+    const render = (j) => live.replaceChildren(facts([
+      ["status", statusCell(j)],
+      ["progress", progressCell(j)],
+      ["vessel", h("a", { href: `#/vessels/${encodeURIComponent(j.vessel)}?revision=${j.revision}` }, j.vessel), ` revision ${j.revision}`],
+      ["request", describeRequest(j)],
+      j.rerun_of ? ["rerun of", jobLink(j.rerun_of)] : null,
+      ["created", when(j.created_at)], ["started", when(j.started_at)], ["finished", when(j.finished_at)],
+      j.error ? ["error", j.error] : null,
+    ]));
+    render(job);
+    const actions = h("div", { class: "actions" });
+    const renderActions = (j) => actions.replaceChildren(...[
+      TERMINAL.includes(j.status) ? null : h("button", { class: "danger", type: "button", id: "cancel-job", onclick: async () => {
+        try { render(await api(`jobs/${j.id}`, "DELETE")); } catch (e) { flash(problemBox(e), true); }
+      } }, "Cancel job"),
+      j.kind === "sweep" ? h("button", { class: "secondary", type: "button", id: "rerun-job", onclick: async () => {
+        try {
+          const a = await api(`jobs/${j.id}/rerun`, "POST", {});
+          navigate(`#/jobs/${a.id}`, h("span", {}, `Rerun of job ${j.id} started: ${a.reused} of ${a.total} cases reused.`));
+        } catch (e) { flash(problemBox(e), true); }
+      } }, "Rerun on the newest vessel revision") : null].filter(Boolean));
+    renderActions(job);
+    return { element: h("div", {}, h("h1", {}, title), live, actions), update: (j) => { render(j); renderActions(j); } };
+  }
+
+  // Calls `refresh` on every change of a running job, at most once a second, and once at its end.
+  function followJob(job, header, refresh) {
+    if (TERMINAL.includes(job.status)) return;
+    let last = 0, timer = null;
+    const follower = new Follower((doc) => {
+      header.update(doc);
+      clearTimeout(timer);
+      const ended = TERMINAL.includes(doc.status);
+      const wait = ended ? 0 : Math.max(0, 1000 - (Date.now() - last));
+      timer = setTimeout(() => { last = Date.now(); refresh(doc); }, wait);
+    });
+    onLeave(() => clearTimeout(timer));
+    follower.follow(job.id);
+  }
+
+  const vesselOf = (job) => api(`vessels/${encodeURIComponent(job.vessel)}?revision=${job.revision}`);
+
+  async function sweepPage(view, job) {
+    document.title = `Sweep ${job.id} – dpcap`;
+    const stored = await vesselOf(job);
+    const vessel = stored.vessel;
+    const header = jobHeader(job, `Sweep ${job.id}: ${job.vessel}, revision ${job.revision}`);
+    const polarDiv = h("div", { id: "polar", class: "plot square", role: "img", "aria-label": "polar of the static and dynamic limits" });
+    const note = h("p", { id: "polar-note", class: "note" });
+    const compare = h("div", { id: "compare" });
+    const grid = h("div", { id: "grid" });
+    const downloads = h("ul", { id: "downloads" });
+    add(view, header.element,
+      h("h2", {}, "DP capability polar"), note, polarDiv, compare,
+      h("h2", {}, "Cases: wind speed × direction"), grid,
+      h("h2", {}, "Downloads"), downloads);
+    const state = { other: null, otherLabel: null };
+    const draw = async () => {
+      const [polar, cases] = await Promise.all([api(`jobs/${job.id}/polar`), api(`jobs/${job.id}/cases`)]);
+      const mirror = DpPlots.coversHalf(polar.directions_deg) && DpPlots.isSymmetric(vessel);
+      note.textContent = polarNote(polar, vessel, mirror);
+      const other = state.other ? await comparison(job.id, state.other, state.otherLabel, compare) : null;
+      plot(polarDiv, DpPlots.polarFigure(polar, mirror, other));
+      grid.replaceChildren(caseGrid(job, polar, cases, vessel));
+      if (polar.adaptive) grid.append(adaptiveTable(polar));
+    };
+    await draw();
+    compare.before(await compareControl(job, (otherId, label) => {
+      state.other = otherId;
+      state.otherLabel = label;
+      if (!otherId) compare.replaceChildren();
+      draw().catch((e) => compare.replaceChildren(problemBox(e)));
+    }));
+    downloads.append(...downloadLinks(job.id));
+    followJob(job, header, () => draw().catch((e) => flash(problemBox(e), true)));
+  }
+
+  function polarNote(polar, vessel, mirror) {
+    const parts = [];
+    if (mirror) parts.push("Computed from 0 to 180 deg; the vessel is port-starboard symmetric, so 180 to 360 deg is that half mirrored.");
+    else if (DpPlots.coversHalf(polar.directions_deg)) parts.push("Computed from 0 to 180 deg only; the vessel is not port-starboard symmetric, so the other half is not shown.");
+    parts.push("Wind from the direction shown (0 = ahead, 90 = starboard); static limit: thrust balances the mean wind; dynamic: every case up to that speed kept position within the criteria.");
+    if (!polar.complete) parts.push("The sweep has not finished: the dynamic limits follow when every case is in.");
+    return parts.join(" ");
+  }
+
+  const expand = (v) => {
+    if (Array.isArray(v)) return v;
+    if (!v) return [];
+    const out = [];
+    for (let i = 0; v.from + i * v.step <= v.to + 1e-9; i++) out.push(v.from + i * v.step);
+    return out;
+  };
+
+  // Other sweeps over the same directions (the compare endpoint needs that), reruns first.
+  async function compareControl(job, onChange) {
+    const jobs = await api("jobs");
+    const directions = JSON.stringify(expand(job.request.directions_deg));
+    const comparable = jobs.filter((j) => j.id !== job.id && j.kind === "sweep" && j.status !== "cancelled" &&
+      JSON.stringify(expand(j.request.directions_deg)) === directions);
+    const related = (j) => j.rerun_of === job.id || j.id === job.rerun_of;
+    comparable.sort((a, b) => related(b) - related(a) || b.id - a.id);
+    const select = h("select", { id: "compare-with" }, h("option", { value: "" }, "none"),
+      comparable.map((j) => h("option", { value: String(j.id) },
+        `job ${j.id}: ${j.vessel} rev ${j.revision}${j.rerun_of === job.id ? " (a rerun of this one)" : j.id === job.rerun_of ? " (this one reruns it)" : ""}`)));
+    select.addEventListener("change", () => onChange(select.value ? +select.value : null, select.value ? `job ${select.value}` : null));
+    return h("div", { class: "panel" }, field("compare-with", "Overlay another sweep (dotted)", select,
+      comparable.length ? "the difference table below is that job minus this one" : "no other sweep over the same directions yet"));
+  }
+
+  // Fetches the comparison, shows its difference table, returns the other job's limits.
+  async function comparison(id, otherId, label, box) {
+    const c = await api(`jobs/${id}/compare/${otherId}`);
+    const rows = c.directions_deg.map((d, i) => h("tr", {},
+      h("td", { class: "num" }, fmt(d, 0)),
+      h("td", { class: "num" }, fmt(c.a.static_limit_kn[i])), h("td", { class: "num" }, fmt(c.b.static_limit_kn[i])),
+      h("td", { class: "num" }, fmt(c.static_difference_kn[i])),
+      h("td", { class: "num" }, fmt(c.a.dynamic_limit_kn[i])), h("td", { class: "num" }, fmt(c.b.dynamic_limit_kn[i])),
+      h("td", { class: "num" }, fmt(c.dynamic_difference_kn[i]))));
+    box.replaceChildren(table(`Job ${c.b.job} (revision ${c.b.revision}) against job ${c.a.job} (revision ${c.a.revision}), kn`,
+      ["from (deg)", `static ${c.a.job}`, `static ${c.b.job}`, "static diff", `dynamic ${c.a.job}`, `dynamic ${c.b.job}`, "dynamic diff"],
+      rows, { id: "compare-table" }),
+    h("p", {}, h("a", { href: `${API}/jobs/${id}/compare/${otherId}?format=csv`, download: `compare-${id}-${otherId}.csv` }, "comparison as CSV")));
+    return { label, static_limit_kn: c.b.static_limit_kn, dynamic_limit_kn: c.b.dynamic_limit_kn };
+  }
+
+  function downloadLinks(id) {
+    const link = (path, name, text) => h("li", {}, h("a", { href: `${API}/jobs/${id}/${path}`, download: name }, text));
+    return [
+      link("polar", `polar-${id}.json`, "polar (JSON)"),
+      link("polar?format=csv", `polar-${id}.csv`, "polar (CSV)"),
+      link("cases", `cases-${id}.json`, "every case's result (JSON)"),
+    ];
+  }
+
+  // The grid of cases: a row per wind speed, a column per direction; several seeds share a cell
+  // (passed only if every seed passed; the largest error shown, linked to that seed's run).
+  function caseGrid(job, polar, cases, vessel) {
+    if (!cases.length) return h("p", { class: "muted" }, "No case has finished yet.");
+    const limit = ((job.request.criteria || {}).max_position_error_loa ?? 0.7) * vessel.hull.loa;
+    const speeds = [...new Set(cases.map((c) => c.speed_kn))].sort((a, b) => a - b);
+    const cell = (speed, direction) => {
+      const here = cases.filter((c) => c.speed_kn === speed && c.direction_deg === direction);
+      if (!here.length) return h("td", { class: "empty" }, h("span", { class: "muted", title: "not run" }, "·"));
+      const worst = here.reduce((a, b) => (b.max_position_error_m > a.max_position_error_m ? b : a));
+      const passed = here.every((c) => c.passed);
+      const ratio = Math.min(1, worst.max_position_error_m / limit);
+      const style = passed ? `background: hsl(135, 50%, ${88 - 38 * ratio}%)` : "background: hsl(4, 72%, 44%)";
+      const label = `${fmt(speed, 1)} kn from ${fmt(direction, 0)}°: ${passed ? "passed" : "failed"}, ` +
+        `largest position error ${fmt(worst.max_position_error_m, 3)} m (${fmt(worst.max_position_error_m / vessel.hull.loa)} Loa), ` +
+        `heading error ${fmt(Math.max(...here.map((c) => c.max_heading_error_deg)), 1)} deg` +
+        (here.length > 1 ? ` over ${here.length} seeds` : "");
+      const text = `${passed ? "✓" : "✗"} ${fmt(worst.max_position_error_m / vessel.hull.loa)}`;
+      const content = worst.has_timeseries
+        ? h("a", { href: `#/jobs/${job.id}/cases/${worst.case}`, "aria-label": label, title: label }, text)
+        : h("span", { title: label, "aria-label": label }, text);
+      return h("td", { class: passed ? "pass" : "fail", style, "data-case": String(worst.case) }, content);
+    };
+    const head = ["speed (kn) \\ from (deg)", ...polar.directions_deg.map((d) => `${fmt(d, 0)}°`)];
+    const rows = speeds.map((s) => h("tr", {}, h("th", { scope: "row", class: "num" }, fmt(s, 1)),
+      polar.directions_deg.map((d) => cell(s, d))));
+    return h("div", {},
+      h("p", {}, "Each cell: ✓ passed / ✗ failed and the largest position error in Loa; the green darkens towards the ",
+        `limit of ${fmt(limit, 3)} m (${fmt(limit / vessel.hull.loa)} Loa); red: failed (on position or on heading, `,
+        `limit ${(job.request.criteria || {}).max_heading_error_deg ?? 15} deg). Hover a cell for both errors; links open the case's time series.`),
+      table(null, head, rows, { class: "grid", id: "case-grid" }));
+  }
+
+  // An adaptive sweep's searches: per direction the limit found and the speed that failed.
+  function adaptiveTable(polar) {
+    const rows = polar.adaptive.slice().sort((a, b) => a.direction_deg - b.direction_deg).map((a) => h("tr", {},
+      h("td", { class: "num" }, fmt(a.direction_deg, 0)), h("td", { class: "num" }, fmt(a.limit_kn)),
+      h("td", { class: "num" }, fmt(a.failing_kn)), h("td", { class: "num" }, String(a.cases)),
+      h("td", { class: "num" }, fmt(a.position_error_spread_m, 3))));
+    return table("Adaptive search per direction (its runs keep no time series)",
+      ["from (deg)", "limit (kn)", "lowest failing (kn)", "runs", "position error spread over seeds (m)"], rows, { id: "adaptive-table" });
+  }
+
+  // ---------------------------------------------------------------- runs: a case, a scenario
+
+  function seriesLinks(base) {
+    return h("p", {}, "Time series: ", h("a", { href: base, download: "timeseries.json" }, "JSON"), " · ",
+      h("a", { href: `${base}?format=csv`, download: "timeseries.csv" }, "CSV"));
+  }
+
+  function figures(view, series, ctx) {
+    const list = DpPlots.runFigures(series, ctx);
+    const divs = list.map(({ id }) => h("div", { id, class: "plot", role: "img", "aria-label": id.replace("plot-", "") + " plot" }));
+    add(view, h("h2", {}, "Figures"), h("p", { class: "muted" },
+      "As the paper's Figures 4-14, interactive: drag to zoom, double-click to reset, click a legend entry to hide its line."),
+      divs);
+    list.forEach(({ figure }, i) => plot(divs[i], figure));
+  }
+
+  async function casePage(view, id, caseId) {
+    document.title = `Case ${caseId} of sweep ${id} – dpcap`;
+    const job = await api(`jobs/${id}`);
+    const [stored, cases] = await Promise.all([vesselOf(job), api(`jobs/${id}/cases`)]);
+    const c = cases.find((x) => x.case === +caseId);
+    if (!c) throw new Error(`job ${id} has no finished case ${caseId}`);
+    const vessel = stored.vessel;
+    const base = `${API}/jobs/${id}/cases/${caseId}/timeseries`;
+    const series = await api(base);
+    const limitLoa = (job.request.criteria || {}).max_position_error_loa ?? 0.7;
+    add(view, h("h1", {}, `Case ${caseId} of sweep ${id}: ${fmt(c.speed_kn, 1)} kn from ${fmt(c.direction_deg, 0)}°, seed ${c.seed}`),
+      h("p", {}, h("a", { href: `#/jobs/${id}` }, `← sweep ${id}`)),
+      facts([
+        ["result", h("span", { class: c.passed ? "status-done" : "status-failed" }, c.passed ? "passed" : "failed")],
+        ["largest position error", `${fmt(c.max_position_error_m, 3)} m (${fmt(c.max_position_error_m / vessel.hull.loa)} Loa; limit ${limitLoa} Loa)`],
+        ["largest heading error", `${fmt(c.max_heading_error_deg, 1)} deg`],
+        ["failed at", c.failure_time_s == null ? "–" : `${fmt(c.failure_time_s, 1)} s`],
+        ["simulated", `${fmt(c.simulated_s, 1)} s`],
+        ["vessel", `${job.vessel} revision ${job.revision}`],
+        ["worker", c.reused ? "reused from an earlier job" : c.worker || "–"],
+      ]),
+      seriesLinks(base));
+    // a sweep case holds its start pose: the setpoint is the origin
+    figures(view, series, {
+      vessel,
+      windMeanMps: c.speed_kn * DpPlots.KN,
+      circle: { x: 0, y: 0, r: limitLoa * vessel.hull.loa, label: `${limitLoa} Loa` },
+    });
+  }
+
+  async function scenarioOf(job) {
+    const s = job.request.scenario;
+    if (typeof s !== "string") return s;
+    const builtins = await api("/dashboard/scenarios");
+    const found = builtins.find((b) => b.name === s);
+    return found ? found.scenario : null;
+  }
+
+  // Station keeping is judged around its (last) setpoint, else its start pose.
+  function setpointCircle(scenario, loa) {
+    if (!scenario || !scenario.mode || scenario.mode.kind !== "station_keeping") return null;
+    const points = scenario.mode.setpoints || [];
+    const last = points[points.length - 1];
+    const pose = (scenario.initial && scenario.initial.pose) || [0, 0, 0];
+    const [x, y] = last ? [last.x_m, last.y_m] : pose;
+    const limitLoa = (scenario.criteria || {}).max_position_error_loa ?? 0.7;
+    return { x, y, r: limitLoa * loa, label: `${limitLoa} Loa` };
+  }
+
+  async function scenarioPage(view, job) {
+    document.title = `Scenario ${job.id} – dpcap`;
+    const [stored, scenario] = await Promise.all([vesselOf(job), scenarioOf(job)]);
+    const vessel = stored.vessel;
+    const name = scenario ? scenario.name : describeRequest(job);
+    const header = jobHeader(job, `Scenario ${job.id}: ${name} on ${job.vessel}, revision ${job.revision}`);
+    const results = h("div", { id: "run" });
+    add(view, header.element, scenario && scenario.description ? h("p", {}, scenario.description) : null, results);
+    const show = async (doc) => {
+      if (doc.status !== "done") {
+        const ended = TERMINAL.includes(doc.status);
+        results.replaceChildren(h("p", { class: "muted" }, ended
+          ? `The run ended ${doc.status}: it has no time series.`
+          : `The figures follow when the run is done (now ${doc.status}).`));
+        return;
+      }
+      const full = await api(`jobs/${job.id}`);
+      const base = `${API}/jobs/${job.id}/timeseries`;
+      const series = await api(base);
+      const sum = full.summary || {};
+      const wind = scenario && scenario.environment && scenario.environment.wind;
+      // only station keeping has criteria; the other modes measure from the start
+      const keeping = !scenario || (scenario.mode && scenario.mode.kind === "station_keeping");
+      results.replaceChildren(h("h2", {}, "Result"), facts([
+        ["result", keeping ? h("span", { class: sum.passed ? "status-done" : "status-failed" }, sum.passed ? "passed" : "failed")
+          : `no criteria (${scenario.mode.kind.replace("_", " ")})`],
+        [keeping ? "largest position error" : "largest distance from the start",
+          `${fmt(sum.max_position_error_m, 3)} m (${fmt(sum.max_position_error_m / vessel.hull.loa)} Loa)`],
+        [keeping ? "largest heading error" : "largest heading change", `${fmt(sum.max_heading_error_deg, 1)} deg`],
+        ["thrust utilisation", `mean ${fmt(100 * sum.mean_thrust_utilisation, 0)} %, largest ${fmt(100 * sum.max_thrust_utilisation, 0)} %`],
+        ["simulated", `${fmt(sum.simulated_s, 1)} s`],
+      ]), seriesLinks(base));
+      figures(results, series, {
+        vessel,
+        windMeanMps: wind ? wind.speed_kn * DpPlots.KN : 0,
+        circle: setpointCircle(scenario, vessel.hull.loa),
+      });
+    };
+    await show(job);
+    followJob(job, header, (doc) => show(doc).catch((e) => results.replaceChildren(problemBox(e))));
+  }
+
+  // ---------------------------------------------------------------- vessels
+
+  async function vesselsPage(view) {
+    document.title = "Vessels – dpcap";
+    const vessels = await api("vessels");
+    add(view, h("h1", {}, "Vessels"),
+      table("The newest revision of each vessel; older revisions stay stored.",
+        ["name", "revision", "thrusters", "description", "saved"],
+        vessels.map((v) => h("tr", {},
+          h("td", {}, h("a", { href: `#/vessels/${encodeURIComponent(v.name)}` }, v.name)),
+          h("td", { class: "num" }, String(v.revision)), h("td", { class: "num" }, String(v.thrusters)),
+          h("td", {}, v.description), h("td", {}, when(v.created_at)))),
+        { id: "vessels-table" }));
+  }
+
+  function vesselParameters(v) {
+    const hull = v.hull;
+    return h("div", { class: "row" },
+      h("div", {}, h("h3", {}, "Hull and areas"), facts([
+        ["description", v.description || "–"],
+        ["Loa / Lpp", `${hull.loa} m / ${hull.lpp} m`], ["beam / draft", `${hull.beam} m / ${hull.draft} m`],
+        ["mass", `${hull.mass} kg`], ["yaw inertia Izz", `${hull.izz} kg·m²`],
+        ["Froude scale", String(v.froude_scale)],
+        ["wind areas (frontal / lateral)", `${v.wind.frontal_area} m² / ${v.wind.lateral_area} m²`],
+        ["water / air density", `${v.densities.water} / ${v.densities.air} kg/m³`],
+      ])),
+      h("div", {}, h("h3", {}, "Thrusters"), table(null,
+        ["name", "kind", "x, y (m)", "D (m)", "max thrust (N)", "slew (deg/s)", "voltage limit (V)"],
+        v.thrusters.map((t) => h("tr", {}, h("td", {}, t.name), h("td", {}, t.kind), h("td", {}, `${t.x}, ${t.y}`),
+          h("td", { class: "num" }, String(t.diameter)), h("td", { class: "num" }, String(t.max_thrust)),
+          h("td", { class: "num" }, t.slew_rate_deg_s ?? "–"), h("td", { class: "num" }, String(t.motor.voltage_limit)))),
+        { id: "thrusters-table" })));
+  }
+
+  function vesselEditor(name, stored) {
+    const text = h("textarea", { id: "vessel-json", rows: "22", spellcheck: "false" });
+    text.value = JSON.stringify(stored.vessel, null, 2);
+    const result = h("div", { id: "save-result", "aria-live": "polite" });
+    const form = h("form", { class: "panel", id: "vessel-form" },
+      h("h2", {}, "Edit"),
+      field("vessel-json", `Definition of revision ${stored.revision} (JSON, SI units)`, text,
+        "saving stores it as a new revision; the older ones stay, and so do their jobs"),
+      h("div", { class: "actions" }, h("button", { type: "submit", id: "save-vessel" }, "Save as a new revision"), result));
+    form.addEventListener("submit", async (e) => {
+      e.preventDefault();
+      let doc;
+      try {
+        doc = JSON.parse(text.value);
+      } catch (err) {
+        result.replaceChildren(h("div", { class: "problem", role: "alert" }, `Not JSON: ${err.message}`));
+        return;
+      }
+      try {
+        const saved = await api(`vessels/${encodeURIComponent(name)}`, "PUT", doc);
+        navigate(`#/vessels/${encodeURIComponent(name)}?revision=${saved.revision}`, `Saved ${saved.name} as revision ${saved.revision}.`);
+      } catch (err) {
+        result.replaceChildren(problemBox(err));
+      }
+    });
+    return form;
+  }
+
+  async function vesselJobs(name) {
+    const jobs = await api(`jobs?vessel=${encodeURIComponent(name)}`);
+    if (!jobs.length) return h("p", { class: "muted" }, "None yet.");
+    return table(null, ["job", "kind", "revision", "status", "what"], jobs.map((j) => h("tr", {},
+      h("td", {}, jobLink(j.id)), h("td", {}, j.kind), h("td", { class: "num" }, String(j.revision)),
+      h("td", {}, statusCell(j)), h("td", {}, describeRequest(j), j.rerun_of ? [" (rerun of ", jobLink(j.rerun_of), ")"] : null))),
+    { id: "vessel-jobs" });
+  }
+
+  function rerunPanel(name, onRerun) {
+    const result = h("div", { id: "rerun-result", "aria-live": "polite" });
+    const button = h("button", { type: "button", class: "secondary", id: "rerun-vessel" }, "Rerun this vessel's sweeps on its newest revision");
+    button.addEventListener("click", async () => {
+      try {
+        const r = await api(`vessels/${encodeURIComponent(name)}/rerun`, "POST");
+        result.replaceChildren(h("div", { class: "ok" },
+          h("p", {}, `${r.jobs.length} sweep(s) rerun on revision ${r.revision}`, r.jobs.length ? ": " : ".",
+            r.jobs.map((j, i) => [i ? ", " : "", jobLink(j.id), ` (${j.reused} of ${j.total} cases reused)`])),
+          r.skipped.length ? h("ul", {}, r.skipped.map((s) => h("li", {}, jobLink(s.job), `: ${s.reason}`))) : null));
+        await onRerun();
+      } catch (err) {
+        result.replaceChildren(problemBox(err));
+      }
+    });
+    return h("section", { class: "panel" }, h("h2", {}, "Rerun"),
+      h("p", {}, "Reruns every sweep of this vessel that is on an older revision and not rerun yet; unchanged cases reuse their results."),
+      h("div", { class: "actions" }, button), result);
+  }
+
+  async function vesselPage(view, name, revision) {
+    document.title = `${name} – dpcap`;
+    const [stored, revs, jobs] = await Promise.all([
+      api(`vessels/${encodeURIComponent(name)}${revision ? `?revision=${revision}` : ""}`),
+      api(`vessels/${encodeURIComponent(name)}/revisions`),
+      vesselJobs(name),
+    ]);
+    const newest = Math.max(...revs.revisions.map((r) => r.revision));
+    const revLinks = h("ul", { id: "revisions" }, revs.revisions.map((r) => h("li", {},
+      h("a", { href: `#/vessels/${encodeURIComponent(name)}?revision=${r.revision}`, "aria-current": r.revision === stored.revision ? "page" : null },
+        `revision ${r.revision}`), ` saved ${when(r.created_at)}${r.revision === newest ? " (newest)" : ""}`)));
+    const jobsBox = h("div", { id: "vessel-jobs-box" }, jobs);
+    const refreshJobs = async () => jobsBox.replaceChildren(await vesselJobs(name));
+    add(view, h("h1", {}, `Vessel ${name}, revision ${stored.revision} of ${newest}`),
+      h("p", {}, h("a", { href: "#/vessels" }, "← all vessels")),
+      h("h2", {}, "Revisions"), revLinks,
+      h("h2", {}, "Parameters"), vesselParameters(stored.vessel),
+      vesselEditor(name, stored), rerunPanel(name, refreshJobs),
+      h("h2", {}, "Jobs on this vessel"), jobsBox);
+  }
+
+  // ---------------------------------------------------------------- router
+
+  const routes = [
+    [/^#\/jobs$/, jobsPage],
+    [/^#\/jobs\/(\d+)$/, jobPage],
+    [/^#\/jobs\/(\d+)\/cases\/(\d+)$/, casePage],
+    [/^#\/vessels$/, vesselsPage],
+    [/^#\/vessels\/([^/?]+)(?:\?revision=(\d+))?$/, vesselPage],
+  ];
+
+  function markNav(hash) {
+    for (const a of document.querySelectorAll("[data-nav]")) {
+      if (hash.startsWith(`#/${a.dataset.nav}`)) a.setAttribute("aria-current", "page");
+      else a.removeAttribute("aria-current");
+    }
+  }
+
+  async function route(focus) {
+    for (const fn of leaving) fn();
+    leaving = [];
+    const main = document.getElementById("main");
+    for (const p of main.querySelectorAll(".js-plotly-plot")) Plotly.purge(p);
+    const hash = location.hash || "#/jobs";
+    markNav(hash);
+    const view = h("div", { class: "view", "data-route": hash }, h("p", { class: "muted" }, "Loading…"));
+    main.replaceChildren(view);
+    const found = routes.map(([re, page]) => [hash.match(re), page]).find(([m]) => m);
+    const loading = view.firstChild;
+    try {
+      if (!found) throw new Error(`no page ${hash}`);
+      const [match, page] = found;
+      await page(view, ...match.slice(1).map((x) => (x === undefined ? undefined : decodeURIComponent(x))));
+    } catch (e) {
+      add(view, h("h1", {}, "Could not show this page"), problemBox(e), h("p", {}, h("a", { href: "#/jobs" }, "Jobs")));
+    }
+    loading.remove();
+    view.dataset.ready = "true"; // the page is complete (tests wait for this)
+    if (focus) main.focus();
+  }
+
+  function start() {
+    const input = document.getElementById("token");
+    input.value = token();
+    input.addEventListener("change", () => sessionStorage.setItem("dpcap-token", input.value.trim()));
+    document.getElementById("token-form").addEventListener("submit", (e) => e.preventDefault());
+    // the skip link must not become a route
+    document.querySelector(".skip").addEventListener("click", (e) => {
+      e.preventDefault();
+      document.getElementById("main").focus();
+    });
+    window.addEventListener("hashchange", () => {
+      const status = document.getElementById("status");
+      status.className = "";
+      status.replaceChildren(nextFlash || "");
+      nextFlash = null;
+      route(true);
+    });
+    if (!location.hash) history.replaceState(null, "", "#/jobs");
+    route(false);
+  }
+
+  start();
+})();

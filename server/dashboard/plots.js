@@ -1,0 +1,270 @@
+// dpcap dashboard: Plotly figures (data and layout) from the API's documents. Pure functions,
+// no DOM: app.js places them. Units are in every axis title.
+"use strict";
+
+const DpPlots = (() => {
+  const KN = 1852 / 3600; // m/s per knot
+  const COLORS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#17becf"];
+  const FONT = { family: "system-ui, 'DejaVu Sans', sans-serif", size: 14 };
+  const ROW_PX = 210;
+
+  function baseLayout(title, extra) {
+    return Object.assign(
+      {
+        title: { text: title, x: 0, xanchor: "left", font: { size: 17 } },
+        font: FONT,
+        margin: { l: 80, r: 30, t: 50, b: 55 },
+        legend: { orientation: "h", y: -0.12 },
+        hovermode: "x unified",
+        paper_bgcolor: "#fff",
+        plot_bgcolor: "#fff",
+      },
+      extra
+    );
+  }
+
+  const axis = (title, extra) =>
+    Object.assign({ title: { text: title }, gridcolor: "#e5e5e5", zerolinecolor: "#999", automargin: true }, extra);
+
+  // ---- the polar (the paper's Figure 8)
+
+  // Every thruster either on the centre line or with a twin mirrored in y: then the polar from
+  // 180 to 360 deg is the mirror image of 0 to 180 deg. (Areas are given per side and the hull's
+  // loads are symmetric in the model, so the thrusters decide.)
+  function isSymmetric(vessel) {
+    const same = (a, b) => Math.abs(a - b) <= 1e-9 * Math.max(1, Math.abs(a), Math.abs(b));
+    const twin = (t, u) =>
+      u.kind === t.kind && same(u.x, t.x) && same(u.y, -t.y) && same(u.diameter, t.diameter) &&
+      same(u.max_thrust, t.max_thrust) && JSON.stringify(u.motor) === JSON.stringify(t.motor);
+    return vessel.thrusters.every((t) => same(t.y, 0) || vessel.thrusters.some((u) => twin(t, u)));
+  }
+
+  // Directions that span 0 to 180 deg (and nothing beyond).
+  function coversHalf(directions) {
+    return directions.length > 1 && directions.every((d) => d >= 0 && d <= 180) &&
+      Math.min(...directions) <= 10 && Math.max(...directions) >= 170;
+  }
+
+  // The computed points first (so they read back as the API's), then, when mirrored, the
+  // reflections 360 - d, then the first point again at 360 deg to close the curve.
+  function polarPoints(directions, values, mirror) {
+    const theta = directions.slice();
+    const r = values.slice();
+    if (mirror) {
+      for (let i = directions.length - 1; i >= 0; i--) {
+        const d = directions[i];
+        if (d > 0 && d < 180) {
+          theta.push(360 - d);
+          r.push(values[i]);
+        }
+      }
+    }
+    const full = mirror || (directions.length > 2 && Math.max(...directions) - Math.min(...directions) >= 300);
+    if (full && directions[0] === 0) {
+      theta.push(360);
+      r.push(values[0]);
+    }
+    return { theta, r };
+  }
+
+  function polarTrace(name, directions, values, mirror, color, dash) {
+    const { theta, r } = polarPoints(directions, values, mirror);
+    return {
+      type: "scatterpolar",
+      name,
+      theta,
+      r,
+      mode: "lines+markers",
+      connectgaps: false,
+      line: { color, width: 2.5, dash: dash || "solid" },
+      marker: { size: 6 },
+      hovertemplate: "%{theta:.0f}°: %{r:.2f} kn<extra>" + name + "</extra>",
+    };
+  }
+
+  // `other`: {label, static_limit_kn, dynamic_limit_kn} of a second job over the same directions.
+  function polarFigure(polar, mirror, other) {
+    const d = polar.directions_deg;
+    const data = [
+      polarTrace("static limit", d, polar.static_limit_kn, mirror, COLORS[0]),
+      polarTrace("dynamic limit", d, polar.dynamic_limit_kn, mirror, COLORS[1]),
+    ];
+    if (other) {
+      data.push(polarTrace(`static, ${other.label}`, d, other.static_limit_kn, mirror, COLORS[0], "dot"));
+      data.push(polarTrace(`dynamic, ${other.label}`, d, other.dynamic_limit_kn, mirror, COLORS[1], "dot"));
+    }
+    const layout = baseLayout("Limit mean wind speed per wind direction (kn)", {
+      hovermode: "closest",
+      legend: { orientation: "h", y: -0.08 },
+      margin: { l: 50, r: 50, t: 60, b: 40 },
+      polar: {
+        angularaxis: { rotation: 90, direction: "clockwise", dtick: 30, ticksuffix: "°" },
+        // the unit on every tick: an axis title would sit on the ticks of a polar
+        radialaxis: { angle: 90, tickangle: 90, ticksuffix: " kn", rangemode: "tozero" },
+      },
+    });
+    return { data, layout };
+  }
+
+  // ---- time series (the paper's Figures 4-14)
+
+  function line(t, y, name, color, extra) {
+    return Object.assign({ type: "scatter", mode: "lines", x: t, y, name, line: { color, width: 2 } }, extra);
+  }
+
+  // Rows of panels over one shared time axis: panels = [{title, traces}].
+  function stacked(title, panels) {
+    const layout = baseLayout(title, {
+      height: 110 + ROW_PX * panels.length,
+      grid: { rows: panels.length, columns: 1, subplots: panels.map((_, i) => [i ? `xy${i + 1}` : "xy"]) },
+      xaxis: axis("time (s)"),
+    });
+    const data = [];
+    panels.forEach((p, i) => {
+      layout[i ? `yaxis${i + 1}` : "yaxis"] = axis(p.title);
+      for (const tr of p.traces) data.push(Object.assign(tr, { xaxis: "x", yaxis: i ? `y${i + 1}` : "y" }));
+    });
+    return { data, layout };
+  }
+
+  function channel(series, name) {
+    const c = series[name];
+    if (!c) throw new Error(`the time series has no channel ${name}`);
+    return c;
+  }
+
+  // requested (solid) against delivered (orange), one legend entry each
+  function pairPanel(series, t, title, requested, delivered, first, names) {
+    return {
+      title,
+      traces: [
+        line(t, channel(series, requested), names[0], COLORS[0], { legendgroup: "a", showlegend: first }),
+        line(t, channel(series, delivered), names[1], COLORS[1], { legendgroup: "b", showlegend: first }),
+      ],
+    };
+  }
+
+  function forces(series, t) {
+    const rows = [
+      ["surge force X (N)", "tau_r_x_n", "tau_d_x_n"],
+      ["sway force Y (N)", "tau_r_y_n", "tau_d_y_n"],
+      ["yaw moment N (N·m)", "tau_r_n_nm", "tau_d_n_nm"],
+    ];
+    const names = ["requested", "delivered"];
+    return stacked(
+      "Forces and moment: requested by the controller vs delivered by the thrusters",
+      rows.map(([title, r, d], i) => pairPanel(series, t, title, r, d, i === 0, names))
+    );
+  }
+
+  function azimuths(series, t, vessel) {
+    const panels = [];
+    vessel.thrusters.forEach((th, k) => {
+      if (th.kind !== "azimuth") return;
+      panels.push(pairPanel(series, t, `${th.name} (deg)`, `thrusters[${k}].azimuth_cmd_deg`,
+        `thrusters[${k}].azimuth_deg`, panels.length === 0, ["commanded", "actual"]));
+    });
+    return panels.length ? stacked("Azimuth angles: commanded vs actual", panels) : null;
+  }
+
+  function thrusts(series, t, vessel) {
+    const panels = vessel.thrusters.map((th, k) =>
+      pairPanel(series, t, `${th.name} (N)`, `thrusters[${k}].thrust_cmd_n`, `thrusters[${k}].thrust_n`, k === 0,
+        ["commanded", "delivered"]));
+    return stacked("Thrust: commanded vs delivered", panels);
+  }
+
+  function voltages(series, t, vessel) {
+    const data = vessel.thrusters.map((th, k) => line(t, channel(series, `thrusters[${k}].voltage_v`), th.name, COLORS[k % 8]));
+    const limits = [...new Set(vessel.thrusters.map((th) => th.motor.voltage_limit))];
+    const shapes = limits.flatMap((v) => [v, -v]).map((v) => ({
+      type: "line", xref: "paper", x0: 0, x1: 1, y0: v, y1: v, line: { color: "#777", dash: "dash", width: 1 },
+    }));
+    const layout = baseLayout(`Motor voltages (dashed: the voltage limit, ±${limits.join(", ±")} V)`, {
+      height: 380, shapes, xaxis: axis("time (s)"), yaxis: axis("armature voltage (V)"),
+    });
+    return { data, layout };
+  }
+
+  function wind(series, t, meanMps) {
+    if (!(meanMps > 0)) return null;
+    const pct = channel(series, "wind_speed_mps").map((v) => (100 * v) / meanMps);
+    const meanKn = meanMps / KN;
+    const data = [
+      line(t, pct, "wind speed", COLORS[0]),
+      line([t[0], t[t.length - 1]], [100, 100], `mean, ${+meanKn.toFixed(2)} kn`, "#777", { line: { color: "#777", dash: "dash", width: 1.5 } }),
+    ];
+    const layout = baseLayout("Wind speed (gusts) in % of the mean", {
+      height: 360, xaxis: axis("time (s)"), yaxis: axis("wind speed (% of mean)"),
+    });
+    return { data, layout };
+  }
+
+  // The waterline: a pointed bow, as the CLI's path figure draws it. Returns east and north, m.
+  function hullOutline(loa, beam, x, y, psiDeg) {
+    const [h, b] = [loa / 2, beam / 2];
+    const shape = [[-h, -b * 0.85], [0.15 * loa, -b], [0.38 * loa, -b * 0.6], [h, 0], [0.38 * loa, b * 0.6],
+      [0.15 * loa, b], [-h, b * 0.85], [-h, -b * 0.85]];
+    const [s, c] = [Math.sin((psiDeg * Math.PI) / 180), Math.cos((psiDeg * Math.PI) / 180)];
+    const east = [], north = [];
+    for (const [bx, by] of shape) {
+      north.push(x + c * bx - s * by);
+      east.push(y + s * bx + c * by);
+    }
+    return { east, north };
+  }
+
+  // x north, y east (earth frame, m): drawn with east to the right and north up, equal scales.
+  // circle: {x, y, r} (m) around the setpoint, or null.
+  function pathFigure(series, vessel, circle) {
+    const [x, y, psi] = ["x_m", "y_m", "psi_deg"].map((c) => channel(series, c));
+    const { loa, beam } = vessel.hull;
+    const n = x.length - 1;
+    const start = hullOutline(loa, beam, x[0], y[0], psi[0]);
+    const end = hullOutline(loa, beam, x[n], y[n], psi[n]);
+    const data = [];
+    if (circle) {
+      const a = Array.from({ length: 121 }, (_, i) => (i * 2 * Math.PI) / 120);
+      data.push(line(a.map((v) => circle.y + circle.r * Math.sin(v)), a.map((v) => circle.x + circle.r * Math.cos(v)),
+        `allowed position error (${circle.label})`, "#777", { line: { color: "#777", dash: "dash", width: 1.5 } }));
+      data.push({ type: "scatter", mode: "markers", x: [circle.y], y: [circle.x], name: "setpoint",
+        marker: { symbol: "cross", size: 10, color: "#333" } });
+    }
+    data.push(line(y, x, "midship path", "#17becf"));
+    data.push(line(start.east, start.north, "waterline at start", "#2ca02c"));
+    data.push(line(end.east, end.north, "waterline at end", "#d62728"));
+    const layout = baseLayout("Path of midship, with the hull at the start and the end", {
+      height: 640,
+      hovermode: "closest",
+      xaxis: axis("y, east (m)"),
+      yaxis: axis("x, north (m)", { scaleanchor: "x", scaleratio: 1 }),
+    });
+    return { data, layout };
+  }
+
+  function displacements(series, t) {
+    return stacked("Displacements x/L and y/L (L = Loa) and heading ψ", [
+      { title: "x / L (-)", traces: [line(t, channel(series, "x_over_l"), "x / L", COLORS[0])] },
+      { title: "y / L (-)", traces: [line(t, channel(series, "y_over_l"), "y / L", COLORS[1])] },
+      { title: "heading ψ (deg)", traces: [line(t, channel(series, "psi_deg"), "ψ", COLORS[2])] },
+    ]);
+  }
+
+  // Every figure of a run, in the paper's order: [{id, figure}] (figures a run lacks are left out).
+  // ctx: {vessel, windMeanMps, circle}
+  function runFigures(series, ctx) {
+    const t = channel(series, "t_s");
+    const all = [
+      ["plot-forces", forces(series, t)],
+      ["plot-azimuth", azimuths(series, t, ctx.vessel)],
+      ["plot-thrust", thrusts(series, t, ctx.vessel)],
+      ["plot-voltage", voltages(series, t, ctx.vessel)],
+      ["plot-wind", wind(series, t, ctx.windMeanMps)],
+      ["plot-path", pathFigure(series, ctx.vessel, ctx.circle)],
+      ["plot-displacements", displacements(series, t)],
+    ];
+    return all.filter(([, f]) => f).map(([id, figure]) => ({ id, figure }));
+  }
+
+  return { KN, COLORS, isSymmetric, coversHalf, polarPoints, polarFigure, runFigures, hullOutline };
+})();

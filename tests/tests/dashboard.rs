@@ -1,0 +1,735 @@
+//! The web dashboard in a real headless Chromium, driven over WebDriver (chromedriver), against a
+//! real `dpcap-server --workers 0` with a real `dpcap-worker` process over zenoh: the sweep page's
+//! polar reads back as the API's polar, the job form (from the keyboard, to a server with a token)
+//! submits jobs whose live progress reaches 100 %, case and scenario pages draw their time-series
+//! figures, the vessel pages save a revision and rerun. No page logs a console error. Each page's screenshot is kept in
+//! `target/dashboard-screenshots/` (or `$DPCAP_SCREENSHOT_DIR`), and the first one ever taken of
+//! each page in `docs/figures/dashboard-*.png` (`DPCAP_UPDATE_FIGURES=1` renews those).
+//!
+//! Needs Debian's `chromium` and `chromium-driver` (`.ci/run` installs them); without them these
+//! tests fail, saying so. `DPCAP_CHROMIUM` and `DPCAP_CHROMEDRIVER` point elsewhere.
+
+use std::future::Future;
+use std::net::TcpStream;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::sync::{Mutex, PoisonError};
+use std::time::{Duration, Instant};
+
+use dpcap_tests::service::{
+    Process, Server, agent, call, free_port, submit, wait_done, wait_for, worker,
+};
+use fantoccini::{Client, ClientBuilder, Locator};
+use serde_json::{Value, json};
+
+const SERVER: &str = env!("CARGO_BIN_EXE_it-server");
+const WORKER: &str = env!("CARGO_BIN_EXE_it-worker");
+
+/// One browser at a time: two cores run the server, the worker and Chromium already.
+static SERIAL: Mutex<()> = Mutex::new(());
+
+fn run(test: impl Future<Output = ()>) {
+    // fail at once, before any service starts, when the browser is missing
+    program("chromium", "DPCAP_CHROMIUM");
+    program("chromedriver", "DPCAP_CHROMEDRIVER");
+    let _one_at_a_time = SERIAL.lock().unwrap_or_else(PoisonError::into_inner);
+    tokio::runtime::Builder::new_multi_thread()
+        .worker_threads(2)
+        .enable_all()
+        .build()
+        .expect("a tokio runtime")
+        .block_on(test);
+}
+
+// ------------------------------------------------------------------ the service
+
+/// A coordinator and one worker process with two threads, over zenoh on loopback.
+struct Service {
+    server: Server,
+    _worker: Process,
+    _dir: tempfile::TempDir,
+}
+
+fn service() -> Service {
+    service_with(&[])
+}
+
+/// As `service`, with more server flags.
+fn service_with(extra: &[&str]) -> Service {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let endpoint = format!("tcp/127.0.0.1:{}", free_port());
+    let mut flags = vec!["--workers", "0", "--zenoh-listen", &endpoint];
+    flags.extend_from_slice(extra);
+    let server = Server::start(SERVER, &dir.path().join("dpcap.sqlite"), &flags);
+    let worker = worker(WORKER, &endpoint, 2);
+    let up = wait_for(
+        &server.api("workers"),
+        |w| w["workers"].as_array().is_some_and(|l| l.len() == 1),
+        20,
+    );
+    assert_eq!(up["workers"].as_array().map(Vec::len), Some(1), "{up}");
+    Service {
+        server,
+        _worker: worker,
+        _dir: dir,
+    }
+}
+
+fn sweep(speeds: &[f64], directions: Value) -> Value {
+    json!({"kind": "sweep", "vessel": "tug-model", "speeds_kn": speeds,
+           "directions_deg": directions, "duration_s": 60.0})
+}
+
+/// Submits a job and waits for it to be done; returns its id.
+fn run_job(s: &Service, job: &Value) -> i64 {
+    let id = submit(&s.server, job)["id"].as_i64().expect("a job id");
+    wait_done(&s.server, id, 300);
+    id
+}
+
+fn get(s: &Service, path: &str) -> Value {
+    let (status, _, body) = call("GET", &s.server.api(path), None);
+    assert_eq!(status, 200, "GET {path}: {body}");
+    body
+}
+
+// ------------------------------------------------------------------ the browser
+
+/// `name` from `$var`, else from PATH; a missing browser fails the test (CI installs it).
+fn program(name: &str, var: &str) -> PathBuf {
+    let given = std::env::var_os(var).map(PathBuf::from);
+    let mut candidates: Vec<PathBuf> = match given {
+        Some(p) => vec![p],
+        None => std::env::var_os("PATH")
+            .iter()
+            .flat_map(std::env::split_paths)
+            .map(|dir| dir.join(name))
+            .collect(),
+    };
+    candidates.retain(|p| p.is_file());
+    candidates.into_iter().next().unwrap_or_else(|| {
+        panic!(
+            "`{name}` not found: the dashboard tests need Debian's chromium and \
+                 chromium-driver (`apt-get install -y chromium chromium-driver`; .ci/run does), \
+                 or ${var} pointing at it"
+        )
+    })
+}
+
+struct Browser {
+    client: Client,
+    /// chromedriver's URL and the session's id, for the calls fantoccini has no method for
+    webdriver: String,
+    session: String,
+    _driver: Process,
+    _profile: tempfile::TempDir,
+}
+
+/// The flags this machine needs: without the background-networking ones Chromium keeps trying
+/// Google's hosts, which the closed network refuses.
+const CHROMIUM_FLAGS: [&str; 8] = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+];
+
+const WIDTH: u32 = 1366; // a laptop screen
+
+impl Browser {
+    async fn start() -> Browser {
+        let chromium = program("chromium", "DPCAP_CHROMIUM");
+        let driver = program("chromedriver", "DPCAP_CHROMEDRIVER");
+        let port = free_port();
+        let child = Command::new(&driver)
+            .arg(format!("--port={port}"))
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .unwrap_or_else(|e| panic!("{} starts: {e}", driver.display()));
+        let driver = Process { child };
+        let deadline = Instant::now() + Duration::from_secs(20);
+        while TcpStream::connect(("127.0.0.1", port)).is_err() {
+            assert!(Instant::now() < deadline, "chromedriver listens on {port}");
+            std::thread::sleep(Duration::from_millis(50));
+        }
+        let profile = tempfile::tempdir().expect("a profile directory");
+        let mut args: Vec<String> = CHROMIUM_FLAGS.iter().map(|s| s.to_string()).collect();
+        args.push(format!("--user-data-dir={}", profile.path().display()));
+        args.push(format!("--window-size={WIDTH},900"));
+        let capabilities = json!({
+            "browserName": "chrome",
+            "goog:chromeOptions": {"binary": chromium, "args": args},
+            "goog:loggingPrefs": {"browser": "ALL"},
+        });
+        let webdriver = format!("http://127.0.0.1:{port}");
+        let client = ClientBuilder::new(hyper_util::client::legacy::connect::HttpConnector::new())
+            .capabilities(capabilities.as_object().cloned().unwrap_or_default())
+            .connect(&webdriver)
+            .await
+            .expect("a WebDriver session with Chromium");
+        let session = client
+            .session_id()
+            .await
+            .expect("the session id")
+            .expect("a session");
+        Browser {
+            client,
+            webdriver,
+            session,
+            _driver: driver,
+            _profile: profile,
+        }
+    }
+
+    /// Loads `route` of the dashboard afresh and waits until the page says it is complete.
+    async fn open(&self, base: &str, route: &str) {
+        self.client.goto("about:blank").await.expect("about:blank");
+        self.client
+            .goto(&format!("{base}/#/{route}"))
+            .await
+            .expect("the dashboard loads");
+        self.ready(route).await;
+    }
+
+    /// Waits for the view of `#/route` to be complete (app.js marks it `data-ready`).
+    async fn ready(&self, route: &str) {
+        let selector = format!(".view[data-ready][data-route=\"#/{route}\"]");
+        self.until(
+            &format!("#/{route} shown"),
+            30,
+            &format!("return !!document.querySelector('{selector}')"),
+        )
+        .await;
+    }
+
+    async fn js(&self, script: &str) -> Value {
+        self.client
+            .execute(script, vec![])
+            .await
+            .unwrap_or_else(|e| panic!("script fails: {e}\n{script}"))
+    }
+
+    /// Polls `script` (returning a boolean) until it is true.
+    async fn until(&self, what: &str, seconds: u64, script: &str) {
+        let deadline = Instant::now() + Duration::from_secs(seconds);
+        loop {
+            if self.js(script).await == json!(true) {
+                return;
+            }
+            assert!(Instant::now() < deadline, "timed out waiting: {what}");
+            tokio::time::sleep(Duration::from_millis(100)).await;
+        }
+    }
+
+    async fn find(&self, css: &str) -> fantoccini::elements::Element {
+        self.client
+            .wait()
+            .at_most(Duration::from_secs(20))
+            .for_element(Locator::Css(css))
+            .await
+            .unwrap_or_else(|e| panic!("no element {css}: {e}"))
+    }
+
+    /// The console's errors since the last call (console.error, uncaught exceptions, failed
+    /// loads), from chromedriver's browser log.
+    fn console_errors(&self) -> Vec<String> {
+        let url = format!("{}/session/{}/se/log", self.webdriver, self.session);
+        let response = agent()
+            .post(&url)
+            .header("content-type", "application/json")
+            .send(json!({"type": "browser"}).to_string())
+            .expect("chromedriver answers");
+        let text = response.into_body().read_to_string().expect("the log");
+        let log: Value = serde_json::from_str(&text).expect("the log is JSON");
+        let entries = log["value"]
+            .as_array()
+            .unwrap_or_else(|| panic!("a browser log, got {log}"));
+        entries
+            .iter()
+            .filter(|e| e["level"] == "SEVERE")
+            .map(|e| e["message"].as_str().unwrap_or_default().to_string())
+            .collect()
+    }
+
+    fn assert_no_console_errors(&self, page: &str) {
+        let errors = self.console_errors();
+        assert!(
+            errors.is_empty(),
+            "console errors on the {page} page: {errors:#?}"
+        );
+    }
+
+    /// The whole page as a PNG, kept as a test artifact, and in docs/figures the first time.
+    async fn screenshot(&self, name: &str) {
+        self.js("document.activeElement && document.activeElement.blur(); window.scrollTo(0, 0)")
+            .await;
+        // a window as tall as the page (the viewport is a little smaller than the window)
+        let mut height = 900;
+        for _ in 0..3 {
+            let sizes = self
+                .js("return [document.documentElement.scrollHeight, window.innerHeight]")
+                .await;
+            let (page, inner) = (
+                sizes[0].as_i64().unwrap_or(900),
+                sizes[1].as_i64().unwrap_or(900),
+            );
+            if page == inner {
+                break;
+            }
+            height = (i64::from(height) + page - inner).clamp(600, 8000) as u32;
+            self.client
+                .set_window_size(WIDTH, height)
+                .await
+                .expect("the window resizes");
+            // Plotly re-lays its plots out on resize: let it settle
+            tokio::time::sleep(Duration::from_millis(500)).await;
+        }
+        let png = self.client.screenshot().await.expect("a screenshot");
+        self.client
+            .set_window_size(WIDTH, 900)
+            .await
+            .expect("the window resizes");
+        let dir = artifact_dir();
+        std::fs::create_dir_all(&dir).expect("the screenshot directory");
+        std::fs::write(dir.join(format!("dashboard-{name}.png")), &png).expect("a screenshot file");
+        let figure = workspace().join(format!("docs/figures/dashboard-{name}.png"));
+        if !figure.exists() || std::env::var_os("DPCAP_UPDATE_FIGURES").is_some() {
+            std::fs::write(&figure, &png).expect("a docs figure");
+        }
+    }
+
+    /// Every form control has a label (or an aria-label): the keyboard and screen-reader check.
+    async fn assert_labelled(&self, page: &str) {
+        let unlabelled = self
+            .js(
+                "return [...document.querySelectorAll('main input, main select, main textarea')]
+                   .filter(e => !e.labels.length && !e.getAttribute('aria-label'))
+                   .map(e => e.outerHTML)",
+            )
+            .await;
+        assert_eq!(
+            unlabelled,
+            json!([]),
+            "form fields without a label on the {page} page"
+        );
+    }
+}
+
+impl Drop for Browser {
+    /// Ends the session (and so Chromium) before chromedriver is killed.
+    fn drop(&mut self) {
+        let url = format!("{}/session/{}", self.webdriver, self.session);
+        let _ = agent().delete(&url).call();
+    }
+}
+
+fn workspace() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("the workspace")
+        .to_path_buf()
+}
+
+fn artifact_dir() -> PathBuf {
+    if let Some(dir) = std::env::var_os("DPCAP_SCREENSHOT_DIR") {
+        return dir.into();
+    }
+    let target = std::env::var_os("CARGO_TARGET_DIR")
+        .map_or_else(|| workspace().join("target"), PathBuf::from);
+    target.join("dashboard-screenshots")
+}
+
+// ------------------------------------------------------------------ the tests
+
+/// The traces of a Plotly graph div: [{name, theta, r, x, y}].
+async fn traces(b: &Browser, id: &str) -> Vec<Value> {
+    let v = b
+        .js(&format!(
+            "const d = document.getElementById('{id}');
+             return d && d.data ? d.data.map(t => ({{name: t.name, theta: t.theta, r: t.r, x: t.x, y: t.y}})) : null"
+        ))
+        .await;
+    v.as_array()
+        .cloned()
+        .unwrap_or_else(|| panic!("no Plotly graph #{id}"))
+}
+
+/// A JSON array as numbers: JavaScript hands 0.0 back as the integer 0, which `Value` tells apart.
+fn numbers(v: &Value) -> Vec<Option<f64>> {
+    v.as_array()
+        .unwrap_or_else(|| panic!("an array, got {v}"))
+        .iter()
+        .map(Value::as_f64)
+        .collect()
+}
+
+/// A polar trace holds the API's points first, then (0-180 deg of a symmetric vessel) their
+/// mirror images 360 - d, then 0 deg again at 360 deg to close the curve.
+fn assert_polar_trace(trace: &Value, directions: &[f64], limits: &Value) {
+    let limits = numbers(limits);
+    let mut theta: Vec<Option<f64>> = directions.iter().copied().map(Some).collect();
+    let mut r = limits.clone();
+    for (d, l) in directions.iter().zip(&limits).rev() {
+        if *d > 0.0 && *d < 180.0 {
+            theta.push(Some(360.0 - d));
+            r.push(*l);
+        }
+    }
+    theta.push(Some(360.0));
+    r.push(limits[0]);
+    assert_eq!(numbers(&trace["theta"]), theta, "{}", trace["name"]);
+    assert_eq!(numbers(&trace["r"]), r, "{}", trace["name"]);
+}
+
+#[test]
+fn a_sweeps_page_shows_the_apis_polar_its_cases_and_a_rerun_overlaid() {
+    run(async {
+        let s = service();
+        let base = s.server.url.clone();
+        let id = run_job(
+            &s,
+            &sweep(&[4.0, 8.0, 12.0], json!({"from": 0, "to": 180, "step": 45})),
+        );
+        // a stronger bow thruster, then the sweep rerun on it: something to compare
+        let mut tug = get(&s, "vessels/tug-model")["vessel"].clone();
+        tug["thrusters"][2]["max_thrust"] = json!(0.4);
+        let (status, _, _) = call(
+            "PUT",
+            &s.server.api("vessels/tug-model"),
+            Some(&tug.to_string()),
+        );
+        assert_eq!(status, 201);
+        let (status, _, rerun) = call(
+            "POST",
+            &s.server.api(&format!("jobs/{id}/rerun")),
+            Some("{}"),
+        );
+        assert_eq!(status, 202, "{rerun}");
+        let rerun = rerun["id"].as_i64().expect("the rerun's id");
+        wait_done(&s.server, rerun, 300);
+
+        let b = Browser::start().await;
+        b.open(&base, &format!("jobs/{id}")).await;
+        let polar = get(&s, &format!("jobs/{id}/polar"));
+        let directions: Vec<f64> =
+            serde_json::from_value(polar["directions_deg"].clone()).expect("directions");
+        assert_eq!(directions, [0.0, 45.0, 90.0, 135.0, 180.0]);
+        let shown = traces(&b, "polar").await;
+        assert_eq!(shown.len(), 2, "static and dynamic: {shown:?}");
+        assert_eq!(
+            (shown[0]["name"].as_str(), shown[1]["name"].as_str()),
+            (Some("static limit"), Some("dynamic limit"))
+        );
+        assert_polar_trace(&shown[0], &directions, &polar["static_limit_kn"]);
+        assert_polar_trace(&shown[1], &directions, &polar["dynamic_limit_kn"]);
+        assert!(
+            polar["dynamic_limit_kn"]
+                .as_array()
+                .is_some_and(|d| d.iter().all(Value::is_number)),
+            "{polar}"
+        );
+        let note = b.find("#polar-note").await.text().await.expect("the note");
+        assert!(
+            note.contains("mirrored"),
+            "the page says the half is mirrored: {note}"
+        );
+
+        // the grid: one cell per case, coloured by its result
+        let cases = get(&s, &format!("jobs/{id}/cases"));
+        let cases = cases.as_array().expect("cases");
+        let passed = cases.iter().filter(|c| c["passed"] == true).count();
+        let cells = b.js("return [document.querySelectorAll('#case-grid td.pass').length, document.querySelectorAll('#case-grid td.fail').length]").await;
+        assert_eq!(cells, json!([passed, cases.len() - passed]));
+        assert_eq!(cases.len(), 15);
+
+        // overlay the rerun: two more traces, its polar; and the difference table
+        b.find("#compare-with")
+            .await
+            .select_by_value(&rerun.to_string())
+            .await
+            .expect("the rerun is offered");
+        b.until("the overlay", 20, "const d = document.getElementById('polar'); return d.data.length === 4 && !!document.getElementById('compare-table')").await;
+        let other = get(&s, &format!("jobs/{rerun}/polar"));
+        let shown = traces(&b, "polar").await;
+        assert_polar_trace(&shown[2], &directions, &other["static_limit_kn"]);
+        assert_polar_trace(&shown[3], &directions, &other["dynamic_limit_kn"]);
+        let links = b.js("return [...document.querySelectorAll('#downloads a, #compare a')].map(a => a.getAttribute('href'))").await;
+        for want in [
+            format!("/api/v1/jobs/{id}/polar"),
+            format!("/api/v1/jobs/{id}/polar?format=csv"),
+            format!("/api/v1/jobs/{id}/compare/{rerun}?format=csv"),
+        ] {
+            assert!(
+                links.as_array().is_some_and(|l| l.contains(&json!(want))),
+                "{want} in {links}"
+            );
+        }
+        b.screenshot("sweep").await;
+        b.assert_no_console_errors("sweep");
+    });
+}
+
+#[test]
+fn the_form_submits_jobs_that_appear_in_the_list_with_live_progress_to_100_percent() {
+    run(async {
+        // a server with a token: the page sends what is typed into its token field
+        let s = service_with(&["--token", "dashboard-secret"]);
+        let base = s.server.url.clone();
+        let b = Browser::start().await;
+        b.open(&base, "jobs").await;
+        b.assert_labelled("jobs").await;
+        let tab = char::from(fantoccini::key::Key::Tab).to_string();
+        b.find("#token")
+            .await
+            .send_keys(&format!("dashboard-secret{tab}"))
+            .await
+            .expect("the token");
+        for (field, value) in [
+            ("#f-speeds", "4, 8"),
+            ("#f-directions", "0:180:90"),
+            ("#f-duration", "60"),
+        ] {
+            let input = b.find(field).await;
+            input.clear().await.expect("clear");
+            input.send_keys(value).await.expect("typing");
+        }
+        // submitted from the keyboard: Enter in a field
+        b.find("#f-duration")
+            .await
+            .send_keys(&char::from(fantoccini::key::Key::Enter).to_string())
+            .await
+            .expect("Enter");
+        let link = b.find("#submit-result a").await;
+        let id: i64 = link
+            .text()
+            .await
+            .expect("the link")
+            .trim_start_matches("job ")
+            .parse()
+            .expect("a job id");
+        let job = get(&s, &format!("jobs/{id}"));
+        assert_eq!(job["request"]["speeds_kn"], json!([4.0, 8.0]), "{job}");
+        assert_eq!(
+            job["request"]["directions_deg"],
+            json!({"from": 0.0, "to": 180.0, "step": 90.0})
+        );
+        assert_eq!(job["progress"]["total"], 6);
+
+        // the row is there without a reload, and the event stream carries it to 100 %
+        let row = format!("#job-{id}");
+        b.find(&row).await;
+        b.until("the sweep at 100 %", 300, &format!(
+            "const r = document.querySelector('{row}'); return !!r && r.dataset.status === 'done' && r.querySelector('.progress-text').textContent.endsWith('(100 %)')"
+        )).await;
+        assert_eq!(get(&s, &format!("jobs/{id}"))["status"], "done");
+
+        // a built-in scenario through the same form
+        b.find("input[name=kind][value=scenario]")
+            .await
+            .click()
+            .await
+            .expect("the scenario kind");
+        b.find("#f-scenario")
+            .await
+            .select_by_value("paper-joystick")
+            .await
+            .expect("a built-in");
+        b.find("#submit-job").await.click().await.expect("submit");
+        b.until("the scenario submitted", 20, &format!(
+            "const a = document.querySelector('#submit-result a'); return !!a && a.textContent !== 'job {id}'"
+        )).await;
+        let scenario = id + 1;
+        assert_eq!(
+            get(&s, &format!("jobs/{scenario}"))["request"]["scenario"],
+            "paper-joystick"
+        );
+        b.until("the scenario at 100 %", 300, &format!(
+            "const r = document.querySelector('#job-{scenario}'); return !!r && r.dataset.status === 'done' && r.querySelector('.progress-text').textContent.endsWith('(100 %)')"
+        )).await;
+        b.screenshot("jobs").await;
+        b.assert_no_console_errors("jobs");
+    });
+}
+
+/// Every figure of a run page is drawn, each line over the whole series.
+async fn assert_run_figures(b: &Browser, series: &Value, with_wind: bool, with_circle: bool) {
+    let samples = series["t_s"].as_array().map_or(0, Vec::len);
+    assert!(samples > 10, "a series: {samples} samples");
+    let expected: [(&str, usize); 5] = [
+        ("plot-forces", 6),  // X, Y, N requested and delivered
+        ("plot-azimuth", 4), // two azimuths, commanded and actual
+        ("plot-thrust", 6),  // three thrusters, commanded and delivered
+        ("plot-voltage", 3), // three motors
+        ("plot-displacements", 3),
+    ];
+    for (id, count) in expected {
+        let shown = traces(b, id).await;
+        assert_eq!(shown.len(), count, "{id}: {shown:?}");
+        for t in &shown {
+            assert_eq!(
+                t["x"].as_array().map(Vec::len),
+                Some(samples),
+                "{id} {}",
+                t["name"]
+            );
+        }
+    }
+    let forces = traces(b, "plot-forces").await;
+    assert_eq!(numbers(&forces[0]["y"]), numbers(&series["tau_r_x_n"]));
+    assert_eq!(numbers(&forces[1]["y"]), numbers(&series["tau_d_x_n"]));
+    let path = traces(b, "plot-path").await;
+    let midship = path
+        .iter()
+        .find(|t| t["name"] == "midship path")
+        .expect("the path");
+    assert_eq!(numbers(&midship["x"]), numbers(&series["y_m"]));
+    assert_eq!(numbers(&midship["y"]), numbers(&series["x_m"]));
+    for name in ["waterline at start", "waterline at end"] {
+        assert!(path.iter().any(|t| t["name"] == name), "{name}");
+    }
+    let circle = path
+        .iter()
+        .any(|t| t["name"].as_str().is_some_and(|n| n.contains("0.7 Loa")));
+    assert_eq!(circle, with_circle, "the 0.7 Loa circle");
+    let wind = b.js("return !!document.getElementById('plot-wind')").await;
+    assert_eq!(wind, json!(with_wind));
+    if with_wind {
+        let w = traces(b, "plot-wind").await;
+        assert_eq!(w[0]["x"].as_array().map(Vec::len), Some(samples));
+    }
+    let titles = b.js("return ['plot-forces', 'plot-voltage', 'plot-path'].map(id => { const l = document.getElementById(id).layout; return [l.yaxis.title.text, l.xaxis.title.text]; })").await;
+    assert_eq!(
+        titles,
+        json!([
+            ["surge force X (N)", "time (s)"],
+            ["armature voltage (V)", "time (s)"],
+            ["x, north (m)", "y, east (m)"]
+        ])
+    );
+}
+
+#[test]
+fn case_and_scenario_pages_draw_the_papers_time_series_figures() {
+    run(async {
+        let s = service();
+        let base = s.server.url.clone();
+        let sweep_id = run_job(&s, &sweep(&[8.0], json!([0.0, 90.0])));
+        let scenario = run_job(
+            &s,
+            &json!({"kind": "scenario", "scenario": "paper-sk-160-8kn"}),
+        );
+        let b = Browser::start().await;
+
+        // from the sweep's grid to a case, by its link
+        b.open(&base, &format!("jobs/{sweep_id}")).await;
+        let cases = get(&s, &format!("jobs/{sweep_id}/cases"));
+        let case = cases[0]["case"].as_i64().expect("a case");
+        b.find(&format!("#case-grid td[data-case=\"{case}\"] a"))
+            .await
+            .click()
+            .await
+            .expect("the case link");
+        b.ready(&format!("jobs/{sweep_id}/cases/{case}")).await;
+        let series = get(&s, &format!("jobs/{sweep_id}/cases/{case}/timeseries"));
+        assert_run_figures(&b, &series, true, true).await;
+        // wind in % of the case's mean
+        let w = traces(&b, "plot-wind").await;
+        let mean = cases[0]["speed_kn"].as_f64().expect("a speed") * 1852.0 / 3600.0;
+        let first = series["wind_speed_mps"][0].as_f64().expect("wind") * 100.0 / mean;
+        assert!((w[0]["y"][0].as_f64().expect("a sample") - first).abs() < 1e-9);
+        b.screenshot("case").await;
+        b.assert_no_console_errors("case");
+
+        b.open(&base, &format!("jobs/{scenario}")).await;
+        let series = get(&s, &format!("jobs/{scenario}/timeseries"));
+        assert_run_figures(&b, &series, true, true).await;
+        b.screenshot("scenario").await;
+        b.assert_no_console_errors("scenario");
+    });
+}
+
+#[test]
+fn the_vessel_pages_list_edit_into_a_new_revision_and_rerun() {
+    run(async {
+        let s = service();
+        let base = s.server.url.clone();
+        let first = run_job(&s, &sweep(&[8.0], json!([0.0, 90.0])));
+        let b = Browser::start().await;
+
+        b.open(&base, "vessels").await;
+        let names = b.js("return [...document.querySelectorAll('#vessels-table tbody a')].map(a => a.textContent)").await;
+        assert_eq!(names, json!(["tug-model"]));
+        b.screenshot("vessels").await;
+        b.assert_no_console_errors("vessels");
+
+        b.find("#vessels-table tbody a")
+            .await
+            .click()
+            .await
+            .expect("the vessel link");
+        b.ready("vessels/tug-model").await;
+        b.assert_labelled("vessel").await;
+        let thrusters = b
+            .js("return document.querySelectorAll('#thrusters-table tbody tr').length")
+            .await;
+        assert_eq!(thrusters, json!(3));
+        // edit the definition as a user would in the text area: a stronger bow thruster
+        b.js(
+            "const t = document.getElementById('vessel-json'); const v = JSON.parse(t.value);
+              v.thrusters[2].max_thrust = 0.4; t.value = JSON.stringify(v, null, 2);",
+        )
+        .await;
+        b.find("#save-vessel").await.click().await.expect("save");
+        b.ready("vessels/tug-model?revision=2").await;
+        let stored = get(&s, "vessels/tug-model");
+        assert_eq!(
+            (
+                stored["revision"].as_i64(),
+                &stored["vessel"]["thrusters"][2]["max_thrust"]
+            ),
+            (Some(2), &json!(0.4))
+        );
+        let status = b
+            .find("#status")
+            .await
+            .text()
+            .await
+            .expect("the status line");
+        assert!(status.contains("revision 2"), "{status}");
+
+        b.find("#rerun-vessel").await.click().await.expect("rerun");
+        b.until(
+            "the rerun's answer",
+            20,
+            "return !!document.querySelector('#rerun-result .ok')",
+        )
+        .await;
+        let jobs = get(&s, "jobs");
+        let rerun = jobs
+            .as_array()
+            .and_then(|l| l.iter().find(|j| j["rerun_of"] == first))
+            .cloned();
+        let rerun = rerun.unwrap_or_else(|| panic!("a rerun of job {first} in {jobs}"));
+        assert_eq!(rerun["revision"], 2);
+        let shown = b
+            .find("#rerun-result")
+            .await
+            .text()
+            .await
+            .expect("the answer");
+        assert!(shown.contains(&format!("job {}", rerun["id"])), "{shown}");
+        b.until("the rerun among the vessel's jobs", 20, &format!(
+            "return [...document.querySelectorAll('#vessel-jobs a')].some(a => a.textContent === 'job {}')",
+            rerun["id"]
+        ))
+        .await;
+        wait_done(&s.server, rerun["id"].as_i64().expect("an id"), 300);
+        b.screenshot("vessel").await;
+        b.assert_no_console_errors("vessel");
+    });
+}
