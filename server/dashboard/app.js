@@ -111,6 +111,9 @@
   // Plotly only into a div that is still on the page (the route may have changed meanwhile).
   function plot(div, figure) {
     if (!div.isConnected) return;
+    // a figure of stacked panels is taller than the CSS minimum: give its div that height, or
+    // the responsive layout squeezes it into the div and the next figure overlaps it
+    if (figure.layout.height) div.style.height = `${figure.layout.height}px`;
     Plotly.react(div, figure.data, figure.layout, { responsive: true, displaylogo: false });
   }
 
