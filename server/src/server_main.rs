@@ -12,7 +12,7 @@ use dpcap_worker::serve::{WorkerOptions, run_worker};
 use dpcap_worker::zenoh_config::{ZenohArgs, open, router_config};
 
 use crate::service::api::{AppState, router};
-use crate::service::coordinator::Coordinator;
+use crate::service::coordinator::{Coordinator, JobsChanged};
 use crate::service::store::Store;
 
 #[derive(Parser, Debug)]
@@ -96,7 +96,14 @@ async fn serve(args: Args) -> Result<()> {
         .await
         .with_context(|| format!("opening the database {}", args.database.display()))?;
     let session = open(router_config(&args.zenoh)?).await?;
-    let coordinator = Coordinator::start(store.clone(), session.clone(), args.lease_s).await?;
+    let changed = JobsChanged::new();
+    let coordinator = Coordinator::start(
+        store.clone(),
+        session.clone(),
+        args.lease_s,
+        changed.clone(),
+    )
+    .await?;
     let listener = tokio::net::TcpListener::bind(args.listen)
         .await
         .with_context(|| format!("listening on {}", args.listen))?;
@@ -128,6 +135,7 @@ async fn serve(args: Args) -> Result<()> {
         session: session.clone(),
         token: args.token.clone(),
         workers: coordinator.workers.clone(),
+        changed,
     });
     axum::serve(listener, app)
         .with_graceful_shutdown(async move {

@@ -21,7 +21,7 @@ use serde::Deserialize;
 use serde_json::json;
 use subtle::ConstantTimeEq;
 
-use super::coordinator::{Workers, announce_work};
+use super::coordinator::{JobsChanged, Workers, announce_work};
 use super::jobs::{JobRequest, PlannedSweep, job_items, plan};
 use super::openapi::{JobRequestDoc, ProblemDoc};
 use super::problem::Problem;
@@ -42,6 +42,8 @@ pub struct AppState {
     /// The bearer token mutating calls must carry, if any.
     pub token: Option<String>,
     pub workers: Workers,
+    /// Bumped whenever a job may have moved.
+    pub changed: JobsChanged,
 }
 
 pub fn router(state: AppState) -> Router {
@@ -569,6 +571,7 @@ async fn cancel_job(
 ) -> ApiResult<Json<serde_json::Value>> {
     load_job(&s.store, id).await?;
     s.store.cancel_job(id).await?;
+    s.changed.bump();
     let job = load_job(&s.store, id).await?;
     Ok(Json(job_json(&job)))
 }
@@ -942,11 +945,14 @@ async fn job_timeseries(
     series_response(&blob, &q)
 }
 
-/// How often an event stream looks at its job, ms.
-const EVENT_POLL_MS: u64 = 200;
+/// Progress events of a stream are at least this far apart, ms (the end event is not held back).
+const EVENT_SPACING_MS: u64 = 100;
+/// A stream looks at its job at least this often even when nothing says it changed, ms.
+const EVENT_POLL_MS: u64 = 1000;
 
 /// Server-sent events of a job: `progress` (the job document) whenever the count of finished cases
-/// or the status changes, then one `end` event when the job has ended. Streams end on shutdown.
+/// or the status changes (at most every 100 ms), then one `end` event as soon as the job has
+/// ended. Streams wake on the coordinator's commits, and end on shutdown.
 #[utoipa::path(get, path = "/api/v1/jobs/{id}/events", tag = "jobs", params(("id" = i64, Path, description = "job id")), responses((status = 200, description = "server-sent events: `progress` (the job document) on every change, then `end`", content_type = "text/event-stream", body = String), (status = 404, description = "not found", body = ProblemDoc, content_type = "application/problem+json")))]
 async fn job_events(
     State(s): State<Arc<AppState>>,
@@ -960,37 +966,50 @@ async fn job_events(
     load_job(&s.store, id).await?;
     let store = s.store.clone();
     let shutdown = s.shutdown.clone();
-    // state: (last document sent, ended)
-    let stream = futures_util::stream::unfold(
-        (None::<serde_json::Value>, false),
-        move |(last, ended)| {
-            let store = store.clone();
-            let mut shutdown = shutdown.clone();
-            async move {
-                if ended || *shutdown.borrow() {
+    let changed = s.changed.subscribe();
+    let spacing = std::time::Duration::from_millis(EVENT_SPACING_MS);
+    let poll = std::time::Duration::from_millis(EVENT_POLL_MS);
+    // state: (last document sent, when, ended, the change counter)
+    let start = (
+        None::<serde_json::Value>,
+        tokio::time::Instant::now() - spacing,
+        false,
+        changed,
+    );
+    let stream = futures_util::stream::unfold(start, move |(last, sent_at, ended, mut changed)| {
+        let store = store.clone();
+        let mut shutdown = shutdown.clone();
+        async move {
+            if ended || *shutdown.borrow() {
+                return None;
+            }
+            loop {
+                let Ok(Some(job)) = store.job(id).await else {
                     return None;
+                };
+                let doc = job_json(&job);
+                let terminal = matches!(job.status.as_str(), "done" | "failed" | "cancelled");
+                if last.as_ref() != Some(&doc) && (terminal || sent_at.elapsed() >= spacing) {
+                    let event = Event::default().event("progress").data(doc.to_string());
+                    let now = tokio::time::Instant::now();
+                    return Some((Ok(event), (Some(doc), now, false, changed)));
                 }
-                loop {
-                    let Ok(Some(job)) = store.job(id).await else {
-                        return None;
-                    };
-                    let doc = job_json(&job);
-                    let terminal = matches!(job.status.as_str(), "done" | "failed" | "cancelled");
-                    if last.as_ref() != Some(&doc) {
-                        let event = Event::default().event("progress").data(doc.to_string());
-                        return Some((Ok(event), (Some(doc), false)));
-                    }
-                    if terminal {
-                        let event = Event::default().event("end").data(doc.to_string());
-                        return Some((Ok(event), (Some(doc), true)));
-                    }
-                    tokio::select! {
-                        () = tokio::time::sleep(std::time::Duration::from_millis(EVENT_POLL_MS)) => {}
-                        _ = shutdown.changed() => return None,
-                    }
+                if terminal {
+                    let event = Event::default().event("end").data(doc.to_string());
+                    return Some((Ok(event), (Some(doc), sent_at, true, changed)));
+                }
+                let wait = if last.as_ref() != Some(&doc) {
+                    // a change to send once the spacing allows
+                    spacing.saturating_sub(sent_at.elapsed())
+                } else {
+                    poll
+                };
+                tokio::select! {
+                    _ = tokio::time::timeout(wait, changed.changed()) => {}
+                    _ = shutdown.changed() => return None,
                 }
             }
-        },
-    );
+        }
+    });
     Ok(Sse::new(stream).keep_alive(KeepAlive::default()))
 }

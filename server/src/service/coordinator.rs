@@ -33,6 +33,31 @@ const REAPER_PERIOD: Duration = Duration::from_secs(1);
 /// Largest batch one lease query may take.
 const MAX_LEASE_BATCH: usize = 64;
 
+/// A counter bumped whenever a job may have moved (a result stored, a job failed or cancelled):
+/// event streams wait on it instead of polling.
+#[derive(Clone)]
+pub struct JobsChanged(Arc<tokio::sync::watch::Sender<u64>>);
+
+impl JobsChanged {
+    pub fn new() -> JobsChanged {
+        JobsChanged(Arc::new(tokio::sync::watch::Sender::new(0)))
+    }
+
+    pub fn bump(&self) {
+        self.0.send_modify(|n| *n = n.wrapping_add(1));
+    }
+
+    pub fn subscribe(&self) -> tokio::sync::watch::Receiver<u64> {
+        self.0.subscribe()
+    }
+}
+
+impl Default for JobsChanged {
+    fn default() -> Self {
+        JobsChanged::new()
+    }
+}
+
 /// The workers whose liveliness tokens are up.
 #[derive(Clone, Default)]
 pub struct Workers(Arc<Mutex<HashSet<String>>>);
@@ -59,7 +84,13 @@ pub struct Coordinator {
 }
 
 impl Coordinator {
-    pub async fn start(store: Store, session: Session, lease_s: f64) -> Result<Coordinator> {
+    /// `changed` is bumped after every commit that moves a job (event streams wait on it).
+    pub async fn start(
+        store: Store,
+        session: Session,
+        lease_s: f64,
+        changed: JobsChanged,
+    ) -> Result<Coordinator> {
         let workers = Workers::default();
         let mut tasks = vec![];
         let lease = session
@@ -92,11 +123,14 @@ impl Coordinator {
                 tokio::spawn(async move { answer(q, |p| on_lease(s, r, lease_s, p)).await });
             }
         }));
-        let s = store.clone();
+        let (s, c) = (store.clone(), changed.clone());
         tasks.push(tokio::spawn(async move {
             while let Ok(q) = results.recv_async().await {
-                let s = s.clone();
-                tokio::spawn(async move { answer(q, |p| on_result(s, lease_s, p)).await });
+                let (s, c) = (s.clone(), c.clone());
+                tokio::spawn(async move {
+                    answer(q, |p| on_result(s, lease_s, p)).await;
+                    c.bump();
+                });
             }
         }));
         let s = store.clone();

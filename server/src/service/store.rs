@@ -283,33 +283,28 @@ impl Store {
         .bind(job.rerun_of)
         .fetch_one(&mut *tx)
         .await?;
-        let mut reused = 0;
-        for (idx, (input, hash)) in job.cases.iter().enumerate() {
-            let copied = sqlx::query(sqlx::AssertSqlSafe(format!(
-                "INSERT INTO cases (job_id, idx, input, input_hash, status, result, series, model_version, \
-                 reused_from, finished_at) \
-                 SELECT ?1, ?2, ?3, ?4, 'done', result, series, model_version, id, {NOW} FROM cases \
-                 WHERE input_hash = ?4 AND status = 'done' ORDER BY id LIMIT 1"
-            )))
-            .bind(id)
-            .bind(idx as i64)
-            .bind(input)
-            .bind(hash)
-            .execute(&mut *tx)
-            .await?
-            .rows_affected();
-            if copied == 1 {
-                reused += 1;
-                continue;
-            }
-            sqlx::query("INSERT INTO cases (job_id, idx, input, input_hash) VALUES (?, ?, ?, ?)")
+        // every case in one statement (a job may have 100,000): each copies the result and series
+        // of the oldest finished case with its hash, when there is one
+        let cases =
+            serde_json::to_string(job.cases).map_err(|e| sqlx::Error::Protocol(e.to_string()))?;
+        sqlx::query(sqlx::AssertSqlSafe(format!(
+            "INSERT INTO cases (job_id, idx, input, input_hash, status, result, series, model_version, \
+             reused_from, finished_at) \
+             SELECT ?1, e.key, e.value ->> 0, e.value ->> 1, IIF(d.id IS NULL, 'queued', 'done'), \
+             d.result, d.series, d.model_version, d.id, IIF(d.id IS NULL, NULL, {NOW}) \
+             FROM json_each(?2) e LEFT JOIN cases d ON d.id = (SELECT f.id FROM cases f \
+             WHERE f.input_hash = e.value ->> 1 AND f.status = 'done' ORDER BY f.id LIMIT 1) \
+             ORDER BY e.key"
+        )))
+        .bind(id)
+        .bind(cases)
+        .execute(&mut *tx)
+        .await?;
+        let (reused,): (i64,) =
+            sqlx::query_as("SELECT COUNT(*) FROM cases WHERE job_id = ? AND status = 'done'")
                 .bind(id)
-                .bind(idx as i64)
-                .bind(input)
-                .bind(hash)
-                .execute(&mut *tx)
+                .fetch_one(&mut *tx)
                 .await?;
-        }
         let status_sql = if reused == job.cases.len() as i64 {
             format!(
                 "UPDATE jobs SET reused = ?1, done = ?1, status = 'done', started_at = {NOW}, finished_at = {NOW} WHERE id = ?2"
