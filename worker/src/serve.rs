@@ -229,6 +229,7 @@ async fn run_on_pool(shared: &Shared, leased: Leased, more: bool) -> Vec<u8> {
             elapsed_s: started.elapsed().as_secs_f64(),
             next: usize::from(more),
         };
+        tracing::debug!("case {}: {:.1} ms", leased.case_id, header.elapsed_s * 1e3);
         let _ = tx.send(encode_result(&header, &series).unwrap_or_default());
     });
     rx.await.unwrap_or_default()
