@@ -49,31 +49,8 @@ struct Args {
 }
 
 pub fn main() -> ExitCode {
-    tracing_subscriber::fmt()
-        .with_env_filter(
-            tracing_subscriber::EnvFilter::try_from_default_env().unwrap_or_else(|_| "info".into()),
-        )
-        .with_writer(std::io::stderr)
-        .with_ansi(std::io::IsTerminal::is_terminal(&std::io::stderr()))
-        .init();
     let args = Args::parse();
-    let runtime = match tokio::runtime::Builder::new_multi_thread()
-        .enable_all()
-        .build()
-    {
-        Ok(r) => r,
-        Err(e) => {
-            eprintln!("error: starting the runtime: {e}");
-            return ExitCode::FAILURE;
-        }
-    };
-    match runtime.block_on(serve(args)) {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("error: {e:#}");
-            ExitCode::FAILURE
-        }
-    }
+    dpcap_worker::process::run_service(serve(args))
 }
 
 async fn serve(args: Args) -> Result<()> {
@@ -139,7 +116,7 @@ async fn serve(args: Args) -> Result<()> {
     });
     axum::serve(listener, app)
         .with_graceful_shutdown(async move {
-            dpcap_worker::signals::terminated().await;
+            dpcap_worker::process::terminated().await;
             // ends the open event streams (or the graceful shutdown would wait for them) and
             // tells the embedded workers to finish what they run
             let _ = stop.send(true);

@@ -2,9 +2,9 @@
 //! taking them from the dpcap server over zenoh (`dpcap-worker`, and the server's embedded
 //! workers).
 
+pub mod process;
 pub mod protocol;
 pub mod serve;
-pub mod signals;
 pub mod worker_main;
 pub mod zenoh_config;
 
