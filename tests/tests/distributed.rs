@@ -23,6 +23,12 @@ fn coordinator(db: &std::path::Path, port: u16) -> (Server, String) {
     (server, endpoint)
 }
 
+/// A day of simulated free floating: seconds of work for one worker thread.
+fn day_long_scenario() -> Value {
+    json!({"kind": "scenario", "scenario": {"name": "long", "duration_s": 86400.0, "record_hz": 0.1,
+           "mode": {"kind": "free_floating"}}})
+}
+
 fn cases_of(server: &Server, id: i64) -> Vec<Value> {
     let (_, _, cases) = call("GET", &server.api(&format!("jobs/{id}/cases")), None);
     cases.as_array().cloned().unwrap_or_default()
@@ -210,11 +216,7 @@ fn a_worker_told_to_stop_hands_back_its_case() {
         10,
     );
     // a day of simulated time: seconds of work, surely running when the signal comes
-    let accepted = submit(
-        &server,
-        &json!({"kind": "scenario", "scenario": {"name": "long", "duration_s": 86400.0, "record_hz": 0.1,
-                "mode": {"kind": "free_floating"}}}),
-    );
+    let accepted = submit(&server, &day_long_scenario());
     let id = accepted["id"].as_i64().unwrap();
     wait_for(
         &server.api(&format!("jobs/{id}")),
@@ -253,11 +255,7 @@ fn a_case_longer_than_its_lease_is_renewed_not_handed_to_a_second_worker() {
     let _a = worker(WORKER, &endpoint, 1);
     let _b = worker(WORKER, &endpoint, 1);
     // a day of simulated time: seconds of work, several leases long
-    let accepted = submit(
-        &server,
-        &json!({"kind": "scenario", "scenario": {"name": "long", "duration_s": 86400.0, "record_hz": 0.1,
-                "mode": {"kind": "free_floating"}}}),
-    );
+    let accepted = submit(&server, &day_long_scenario());
     let id = accepted["id"].as_i64().unwrap();
     let clock = std::time::Instant::now();
     wait_done(&server, id, 300);

@@ -22,10 +22,10 @@ use serde_json::json;
 use subtle::ConstantTimeEq;
 
 use super::coordinator::{JobsChanged, Workers, announce_work};
-use super::jobs::{JobRequest, PlannedSweep, job_items, plan};
+use super::jobs::{JobRequest, PlannedSweep, job_items, parse_typed, plan};
 use super::openapi::{JobRequestDoc, ProblemDoc};
 use super::problem::Problem;
-use super::store::{JobRow, NewJob, Store, VesselRevision};
+use super::store::{CaseRow, JobRow, NewJob, Store, VesselRevision};
 use crate::ranges::parse_list;
 use dpcap_worker::protocol::decode_series;
 
@@ -426,14 +426,7 @@ fn parse_rerun(body: &[u8]) -> ApiResult<RerunBody> {
     if body.iter().all(u8::is_ascii_whitespace) {
         return Ok(RerunBody::default());
     }
-    let de = &mut serde_json::Deserializer::from_str(json_text(body)?);
-    serde_path_to_error::deserialize(de).map_err(|e| {
-        let path = e.path().to_string();
-        Problem::field(
-            if path == "." { "body" } else { &path },
-            e.inner().to_string(),
-        )
-    })
+    parse_typed(json_text(body)?)
 }
 
 /// The same job on another revision of its vessel (default: the newest). Cases whose inputs are
@@ -598,8 +591,10 @@ fn sweep_plan(job: &JobRow) -> ApiResult<PlannedSweep> {
 
 /// The rows of a sweep's finished cases: grid cases, or every case each adaptive search ran.
 struct SweepResults {
-    /// (work item index, finished at, case)
-    cases: Vec<(i64, Option<String>, CaseResult)>,
+    /// The stored rows, one per finished work item.
+    rows: Vec<CaseRow>,
+    /// (index into `rows`, case): one per grid case, or every case of each adaptive search
+    cases: Vec<(usize, CaseResult)>,
     adaptive: Vec<AdaptiveLimit>,
     complete: bool,
 }
@@ -612,26 +607,24 @@ async fn sweep_results(
     let rows = store.results(job.id).await?;
     let complete = rows.len() as i64 == job.total;
     let mut out = SweepResults {
+        rows: vec![],
         cases: vec![],
         adaptive: vec![],
         complete,
     };
-    for row in rows {
+    for (at, row) in rows.iter().enumerate() {
         let text = row.result.as_deref().unwrap_or("null");
         if planned.adaptive.is_some() {
             let found: AdaptiveLimit = serde_json::from_str(text).map_err(Problem::internal)?;
-            out.cases.extend(
-                found
-                    .cases
-                    .iter()
-                    .map(|c| (row.idx, row.finished_at.clone(), c.clone())),
-            );
+            out.cases
+                .extend(found.cases.iter().map(|c| (at, c.clone())));
             out.adaptive.push(found);
         } else {
             let case: CaseResult = serde_json::from_str(text).map_err(Problem::internal)?;
-            out.cases.push((row.idx, row.finished_at, case));
+            out.cases.push((at, case));
         }
     }
+    out.rows = rows;
     Ok(out)
 }
 
@@ -666,7 +659,7 @@ async fn sweep_polar(s: &AppState, job: &JobRow) -> ApiResult<Polar> {
             })
             .collect()
     } else {
-        let cases: Vec<CaseResult> = results.cases.iter().map(|c| c.2.clone()).collect();
+        let cases: Vec<CaseResult> = results.cases.iter().map(|c| c.1.clone()).collect();
         grid_limits(&planned.speeds_kn, &planned.directions_deg, &cases)
     };
     let directions = planned.directions_deg.clone();
@@ -840,19 +833,18 @@ async fn job_cases(
         return Ok(Json(json!(list)));
     }
     let planned = sweep_plan(&job)?;
-    let rows = s.store.results(id).await?;
     let results = sweep_results(&s.store, &job, &planned).await?;
     let list: Vec<_> = results
         .cases
         .into_iter()
-        .map(|(idx, finished_at, r)| {
-            let row = rows.iter().find(|row| row.idx == idx);
+        .map(|(at, r)| {
+            let row = &results.rows[at];
             let mut v = json!(r);
-            v["case"] = json!(idx);
-            v["finished_at"] = json!(finished_at);
-            v["reused"] = json!(row.is_some_and(|r| r.reused_from.is_some()));
-            v["worker"] = json!(row.and_then(|r| r.worker.clone()));
-            v["attempts"] = json!(row.map_or(0, |r| r.attempts));
+            v["case"] = json!(row.idx);
+            v["finished_at"] = json!(row.finished_at);
+            v["reused"] = json!(row.reused_from.is_some());
+            v["worker"] = json!(row.worker);
+            v["attempts"] = json!(row.attempts);
             v["has_timeseries"] = json!(planned.adaptive.is_none());
             v
         })

@@ -127,8 +127,8 @@ impl JobRequest {
         let value: serde_json::Value = serde_json::from_str(text)
             .map_err(|e| Problem::bad_request(format!("malformed JSON: {e}")))?;
         match value.get("kind").and_then(|k| k.as_str()) {
-            Some("sweep") => typed(text).map(JobRequest::Sweep),
-            Some("scenario") => typed(text).map(JobRequest::Scenario),
+            Some("sweep") => parse_typed(text).map(JobRequest::Sweep),
+            Some("scenario") => parse_typed(text).map(JobRequest::Scenario),
             Some(other) => Err(Problem::field(
                 "kind",
                 format!("must be \"sweep\" or \"scenario\", got \"{other}\""),
@@ -161,19 +161,11 @@ impl JobRequest {
 
     /// The request as stored: pinned to the revision it runs on.
     pub fn to_stored(&self, revision: i64) -> Result<String, Problem> {
-        let value = match self {
-            JobRequest::Sweep(r) => {
-                let mut r = r.clone();
-                r.revision = Some(revision);
-                serde_json::to_string(&r)
-            }
-            JobRequest::Scenario(r) => {
-                let mut r = r.clone();
-                r.revision = Some(revision);
-                serde_json::to_string(&r)
-            }
-        };
-        value.map_err(Problem::internal)
+        match self.with_revision(revision) {
+            JobRequest::Sweep(r) => serde_json::to_string(&r),
+            JobRequest::Scenario(r) => serde_json::to_string(&r),
+        }
+        .map_err(Problem::internal)
     }
 
     /// Parses a stored request (its kind known from the job row).
@@ -196,7 +188,8 @@ impl JobRequest {
     }
 }
 
-fn typed<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, Problem> {
+/// A typed document from JSON text; errors name the field by its path.
+pub fn parse_typed<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, Problem> {
     let de = &mut serde_json::Deserializer::from_str(text);
     serde_path_to_error::deserialize(de).map_err(|e| {
         let path = e.path().to_string();
