@@ -11,7 +11,7 @@ use clap::Parser;
 use dpcap_worker::serve::{WorkerOptions, run_worker};
 use dpcap_worker::zenoh_config::{ZenohArgs, open, router_config};
 
-use crate::service::api::{AppState, router};
+use crate::service::app::{AppState, router};
 use crate::service::coordinator::{Coordinator, JobsChanged};
 use crate::service::store::Store;
 

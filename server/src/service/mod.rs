@@ -1,9 +1,14 @@
-//! The HTTP service: SQLite store, problem+json errors, the REST API, the zenoh coordinator.
+//! The HTTP service: the REST API by resource (`routes/`), its state and router (`app.rs`),
+//! problem+json errors and extractors, the planner of jobs, the SQLite store, and the zenoh
+//! coordinator of the workers.
 
-pub mod api;
+pub mod app;
+pub mod auth;
 pub mod coordinator;
-pub mod dashboard;
-pub mod jobs;
-pub mod openapi;
+pub mod extract;
+pub mod planner;
 pub mod problem;
+pub mod routes;
+pub mod schema;
+pub mod status;
 pub mod store;

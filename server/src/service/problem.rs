@@ -1,16 +1,45 @@
-//! RFC 9457 problem details: every error the API returns, as `application/problem+json`.
+//! RFC 9457 problem details: every error the API returns is `application/problem+json`, the ones
+//! the handlers raise (`Problem`) and the ones axum or a layer answers on its own (an unknown
+//! method, a rejected extractor: `problem_responses` rewrites them). A 500 answers a generic
+//! detail with the request's id; its cause goes to the log under that id.
 
 use axum::Json;
-use axum::http::{StatusCode, header};
+use axum::http::{HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use dpcap_shared::validation::ValidationErrors;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
+use utoipa::{ToResponse, ToSchema};
 
-#[derive(Debug, Serialize)]
+pub const PROBLEM_JSON: &str = "application/problem+json";
+
+/// One invalid field, by its path in the request (`thrusters[1].diameter`, `speeds_kn.step`).
+#[derive(Debug, Clone, Serialize, Deserialize, ToSchema)]
 pub struct FieldProblem {
     pub field: String,
     pub reason: String,
 }
+
+/// An RFC 9457 problem document.
+#[derive(Debug, Serialize, Deserialize, ToSchema)]
+pub struct ProblemBody {
+    /// Always `about:blank`: the status and title say what happened.
+    #[serde(rename = "type")]
+    pub kind: String,
+    pub title: String,
+    pub status: u16,
+    pub detail: String,
+    /// The invalid fields with their reasons (only on input errors).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub errors: Vec<FieldProblem>,
+}
+
+/// The reusable error response of the OpenAPI document.
+#[derive(ToResponse)]
+#[response(
+    description = "an RFC 9457 problem: status, title, detail and, on input errors, the invalid fields by path",
+    content_type = "application/problem+json"
+)]
+pub struct ProblemResponse(#[allow(dead_code)] ProblemBody);
 
 /// An API error: status, title, detail, and the invalid fields when there are any.
 #[derive(Debug)]
@@ -20,6 +49,11 @@ pub struct Problem {
     pub detail: String,
     pub errors: Vec<FieldProblem>,
 }
+
+/// The cause of a 500, carried in the response's extensions to `problem_responses`, which logs
+/// it with the request id (the client sees only that id).
+#[derive(Clone, Debug)]
+struct InternalCause(String);
 
 impl Problem {
     pub fn new(status: StatusCode, title: &'static str, detail: impl Into<String>) -> Problem {
@@ -58,10 +92,23 @@ impl Problem {
 
     /// 422 for one invalid field.
     pub fn field(field: &str, reason: impl Into<String>) -> Problem {
+        Problem::field_with_status(StatusCode::UNPROCESSABLE_ENTITY, field, reason)
+    }
+
+    /// One invalid field with another status (400 for an unparsable path or query parameter).
+    pub fn field_with_status(
+        status: StatusCode,
+        field: &str,
+        reason: impl Into<String>,
+    ) -> Problem {
         let reason = reason.into();
         Problem {
-            status: StatusCode::UNPROCESSABLE_ENTITY,
-            title: "invalid input",
+            status,
+            title: if status == StatusCode::BAD_REQUEST {
+                "bad request"
+            } else {
+                "invalid input"
+            },
             detail: format!("{field}: {reason}"),
             errors: vec![FieldProblem {
                 field: field.to_string(),
@@ -79,14 +126,14 @@ impl Problem {
         }
     }
 
-    /// 500 that says what failed without leaking internals to the log only.
-    pub fn internal(detail: impl std::fmt::Display) -> Problem {
-        tracing::error!("internal error: {detail}");
-        Problem::new(
-            StatusCode::INTERNAL_SERVER_ERROR,
-            "internal error",
-            detail.to_string(),
-        )
+    /// 500: the cause is logged with the request id by `problem_responses`, never sent.
+    pub fn internal(cause: impl std::fmt::Display) -> Problem {
+        Problem {
+            status: StatusCode::INTERNAL_SERVER_ERROR,
+            title: "internal error",
+            detail: cause.to_string(),
+            errors: vec![],
+        }
     }
 }
 
@@ -96,31 +143,94 @@ impl From<sqlx::Error> for Problem {
     }
 }
 
-#[derive(Serialize)]
-struct Body<'a> {
-    #[serde(rename = "type")]
-    kind: &'a str,
-    title: &'a str,
-    status: u16,
-    detail: &'a str,
-    #[serde(skip_serializing_if = "<[FieldProblem]>::is_empty")]
-    errors: &'a [FieldProblem],
+fn problem_response(
+    status: StatusCode,
+    title: &str,
+    detail: String,
+    errors: Vec<FieldProblem>,
+) -> Response {
+    let body = ProblemBody {
+        kind: "about:blank".to_string(),
+        title: title.to_string(),
+        status: status.as_u16(),
+        detail,
+        errors,
+    };
+    let mut response = (status, Json(body)).into_response();
+    response
+        .headers_mut()
+        .insert(header::CONTENT_TYPE, HeaderValue::from_static(PROBLEM_JSON));
+    response
 }
 
 impl IntoResponse for Problem {
     fn into_response(self) -> Response {
-        let body = Body {
-            kind: "about:blank",
-            title: self.title,
-            status: self.status.as_u16(),
-            detail: &self.detail,
-            errors: &self.errors,
-        };
-        let mut response = (self.status, Json(body)).into_response();
-        response.headers_mut().insert(
-            header::CONTENT_TYPE,
-            header::HeaderValue::from_static("application/problem+json"),
-        );
-        response
+        if self.status.is_server_error() {
+            let mut response = problem_response(
+                self.status,
+                self.title,
+                "the server failed on this request".to_string(),
+                vec![],
+            );
+            response.extensions_mut().insert(InternalCause(self.detail));
+            return response;
+        }
+        problem_response(self.status, self.title, self.detail, self.errors)
     }
+}
+
+/// The header carrying each request's id (set by the router's request-id layer).
+pub const REQUEST_ID: &str = "x-request-id";
+
+/// Middleware: an error response that is not problem+json already (axum's own 405, a layer's
+/// rejection) becomes one, keeping its status, headers and text as the detail; a 500 logs its
+/// cause with the request id and tells the client that id.
+pub async fn problem_responses(
+    request: axum::extract::Request,
+    next: axum::middleware::Next,
+) -> Response {
+    let id = request
+        .headers()
+        .get(REQUEST_ID)
+        .and_then(|v| v.to_str().ok())
+        .unwrap_or("-")
+        .to_string();
+    let response = next.run(request).await;
+    let status = response.status();
+    if let Some(InternalCause(cause)) = response.extensions().get::<InternalCause>() {
+        tracing::error!(request_id = %id, "internal error: {cause}");
+        return problem_response(
+            status,
+            "internal error",
+            format!(
+                "the server failed on this request; its log has the cause under request id {id}"
+            ),
+            vec![],
+        );
+    }
+    let is_problem = response
+        .headers()
+        .get(header::CONTENT_TYPE)
+        .is_some_and(|v| v.as_bytes().starts_with(PROBLEM_JSON.as_bytes()));
+    if !(status.is_client_error() || status.is_server_error()) || is_problem {
+        return response;
+    }
+    let (parts, body) = response.into_parts();
+    let text = axum::body::to_bytes(body, 64 * 1024)
+        .await
+        .map(|b| String::from_utf8_lossy(&b).trim().to_string())
+        .unwrap_or_default();
+    let detail = if text.is_empty() {
+        status.canonical_reason().unwrap_or("error").to_lowercase()
+    } else {
+        text
+    };
+    let title = status.canonical_reason().unwrap_or("error").to_lowercase();
+    let mut rewritten = problem_response(status, &title, detail, vec![]);
+    for (name, value) in &parts.headers {
+        if name != header::CONTENT_TYPE && name != header::CONTENT_LENGTH {
+            rewritten.headers_mut().append(name.clone(), value.clone());
+        }
+    }
+    rewritten
 }

@@ -1,5 +1,7 @@
-//! Job requests (sweeps: grid or adaptive; scenarios): parsing with field-named errors, and
-//! planning into work items, each with the content hash that lets reruns reuse results.
+//! The planner: job requests (sweeps: grid or adaptive; scenarios) parsed with field-named
+//! errors, and planned into work items, each with the content hash that lets reruns reuse
+//! results. The request types are the API's documented request bodies (`ToSchema`, with the
+//! limits `plan` enforces stated in the schema: `super::schema`).
 
 use dpcap_shared::dynamic_capability::{Case, CaseSettings, grid_cases};
 use dpcap_shared::scenario::{Criteria, Scenario};
@@ -8,8 +10,12 @@ use dpcap_shared::{StaticOptions, Vessel, static_polar};
 use serde::{Deserialize, Serialize};
 use serde_json::json;
 use sha2::{Digest, Sha256};
+use utoipa::ToSchema;
 
+use super::extract::parse_typed;
 use super::problem::Problem;
+use super::schema;
+use super::status::JobKind;
 
 /// Largest number of cases one job may plan.
 pub const MAX_CASES: usize = 100_000;
@@ -70,27 +76,58 @@ impl Values {
     }
 }
 
-#[derive(Debug, Clone, Serialize, Deserialize)]
+/// The `kind` of a sweep request: `"sweep"`.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum SweepTag {
+    Sweep,
+}
+
+/// The `kind` of a scenario request: `"scenario"`.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum ScenarioTag {
+    Scenario,
+}
+
+/// A sweep: the grid (or, with `adaptive`, a search per direction) of station-keeping runs. A
+/// job holds at most 100,000 cases (speeds x directions x seeds; adaptive: directions).
+#[derive(Debug, Clone, Serialize, Deserialize, ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct SweepRequest {
-    pub kind: String,
+    pub kind: SweepTag,
+    /// A stored vessel's name.
     pub vessel: String,
+    /// The vessel's revision (default: the newest).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(minimum = 1)]
     pub revision: Option<i64>,
-    /// Wind speeds of the grid, kn (not needed with `adaptive`).
+    /// Mean wind speeds of the grid, kn, in (0, 200] (not needed with `adaptive`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(schema_with = schema::speeds)]
     pub speeds_kn: Option<Values>,
+    /// Directions the wind comes from, deg.
+    #[schema(schema_with = schema::directions)]
     pub directions_deg: Values,
+    /// Length of each run, s, in (0, 86400].
+    #[schema(exclusive_minimum = 0.0, maximum = 86400.0)]
     pub duration_s: f64,
+    /// Failure criteria (default: 0.7 Loa, 15 deg, stop at the first failure).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(schema_with = schema::criteria)]
     pub criteria: Option<Criteria>,
-    /// Adaptive search resolution, kn: per direction a bisection seeded by the static limit
-    /// instead of the grid.
+    /// Adaptive search resolution, kn, in (0, 10]: per direction a bisection seeded by the
+    /// static limit instead of the grid.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(exclusive_minimum = 0.0, maximum = 10.0)]
     pub adaptive: Option<f64>,
+    /// Gust seeds per case, 1 to 100 (the worst counts).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(minimum = 1, maximum = 100)]
     pub seeds: Option<u64>,
+    /// Integration step, s, in [0.0001, 0.1] (default 0.02).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(minimum = 0.0001, maximum = 0.1)]
     pub dt_s: Option<f64>,
 }
 
@@ -102,20 +139,26 @@ pub enum ScenarioRef {
     Inline(Box<Scenario>),
 }
 
-#[derive(Debug, Clone, Serialize, Deserialize)]
+/// A scenario: one time-domain run.
+#[derive(Debug, Clone, Serialize, Deserialize, ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ScenarioRequest {
-    pub kind: String,
+    pub kind: ScenarioTag,
+    /// A built-in scenario's name (`dpcap scenarios`) or a whole scenario document.
+    #[schema(schema_with = schema::scenario_ref)]
     pub scenario: ScenarioRef,
     /// The stored vessel to run it on (default: the scenario's own `vessel`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub vessel: Option<String>,
+    /// The vessel's revision (default: the newest).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(minimum = 1)]
     pub revision: Option<i64>,
 }
 
 /// A job request, by its `kind`.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Serialize, ToSchema)]
+#[serde(untagged)]
 pub enum JobRequest {
     Sweep(SweepRequest),
     Scenario(ScenarioRequest),
@@ -137,10 +180,10 @@ impl JobRequest {
         }
     }
 
-    pub fn kind(&self) -> &'static str {
+    pub fn kind(&self) -> JobKind {
         match self {
-            JobRequest::Sweep(_) => "sweep",
-            JobRequest::Scenario(_) => "scenario",
+            JobRequest::Sweep(_) => JobKind::Sweep,
+            JobRequest::Scenario(_) => JobKind::Scenario,
         }
     }
 
@@ -169,10 +212,10 @@ impl JobRequest {
     }
 
     /// Parses a stored request (its kind known from the job row).
-    pub fn from_stored(kind: &str, text: &str) -> Result<JobRequest, Problem> {
+    pub fn from_stored(kind: JobKind, text: &str) -> Result<JobRequest, Problem> {
         match kind {
-            "scenario" => serde_json::from_str(text).map(JobRequest::Scenario),
-            _ => serde_json::from_str(text).map(JobRequest::Sweep),
+            JobKind::Scenario => serde_json::from_str(text).map(JobRequest::Scenario),
+            JobKind::Sweep => serde_json::from_str(text).map(JobRequest::Sweep),
         }
         .map_err(Problem::internal)
     }
@@ -186,18 +229,6 @@ impl JobRequest {
         }
         copy
     }
-}
-
-/// A typed document from JSON text; errors name the field by its path.
-pub fn parse_typed<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, Problem> {
-    let de = &mut serde_json::Deserializer::from_str(text);
-    serde_path_to_error::deserialize(de).map_err(|e| {
-        let path = e.path().to_string();
-        Problem::field(
-            if path == "." { "body" } else { &path },
-            e.inner().to_string(),
-        )
-    })
 }
 
 fn scenario_of(r: &ScenarioRequest) -> Result<Scenario, Problem> {

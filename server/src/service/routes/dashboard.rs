@@ -12,11 +12,11 @@ use axum::routing::get;
 use dpcap_shared::builtin_scenarios::{builtin_scenario, builtin_scenario_names};
 use serde_json::json;
 
-const INDEX_HTML: &str = include_str!("../../dashboard/index.html");
-const APP_JS: &str = include_str!("../../dashboard/app.js");
-const PLOTS_JS: &str = include_str!("../../dashboard/plots.js");
-const STYLE_CSS: &str = include_str!("../../dashboard/style.css");
-const FAVICON_SVG: &str = include_str!("../../dashboard/favicon.svg");
+const INDEX_HTML: &str = include_str!("../../../dashboard/index.html");
+const APP_JS: &str = include_str!("../../../dashboard/app.js");
+const PLOTS_JS: &str = include_str!("../../../dashboard/plots.js");
+const STYLE_CSS: &str = include_str!("../../../dashboard/style.css");
+const FAVICON_SVG: &str = include_str!("../../../dashboard/favicon.svg");
 
 /// The dashboard's routes, to merge into the API router (whose token check and body limit then
 /// apply to them too; they only read).

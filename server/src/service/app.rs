@@ -1,0 +1,95 @@
+//! The service's shared state and its router: one router per resource (`routes/`), merged here
+//! under the layers every request passes (request id and trace, problem+json for every error,
+//! the bearer token on mutating calls, the body limit).
+
+use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
+
+use axum::Router;
+use axum::extract::DefaultBodyLimit;
+use axum::http::{HeaderName, HeaderValue, Request};
+use tower_http::request_id::{
+    MakeRequestId, PropagateRequestIdLayer, RequestId, SetRequestIdLayer,
+};
+use tower_http::trace::TraceLayer;
+
+use super::auth::require_token;
+use super::coordinator::{JobsChanged, Workers};
+use super::problem::{Problem, REQUEST_ID, problem_responses};
+use super::routes;
+use super::store::Store;
+
+/// Largest request body accepted, bytes.
+pub const BODY_LIMIT: usize = 1 << 20;
+
+/// What every handler may use.
+#[derive(Clone)]
+pub struct AppState {
+    pub store: Store,
+    /// Turns true when the server shuts down, so open event streams end.
+    pub shutdown: tokio::sync::watch::Receiver<bool>,
+    /// The coordinator's zenoh session (to wake idle workers on new work).
+    pub session: zenoh::Session,
+    /// The bearer token mutating calls must carry, if any.
+    pub token: Option<String>,
+    pub workers: Workers,
+    /// Bumped whenever a job may have moved.
+    pub changed: JobsChanged,
+}
+
+/// The state as handlers extract it (`State<Shared>`).
+pub type Shared = Arc<AppState>;
+
+/// Request ids: this process's start and a counter, unique across restarts in one log.
+#[derive(Clone)]
+struct Sequential {
+    prefix: String,
+    next: Arc<AtomicU64>,
+}
+
+impl MakeRequestId for Sequential {
+    fn make_request_id<B>(&mut self, _: &Request<B>) -> Option<RequestId> {
+        let n = self.next.fetch_add(1, Ordering::Relaxed);
+        HeaderValue::from_str(&format!("{}-{n}", self.prefix))
+            .ok()
+            .map(RequestId::new)
+    }
+}
+
+pub fn router(state: AppState) -> Router {
+    let state = Arc::new(state);
+    let ids = Sequential {
+        prefix: format!("{:x}", std::process::id()),
+        next: Arc::new(AtomicU64::new(1)),
+    };
+    let header = HeaderName::from_static(REQUEST_ID);
+    Router::new()
+        .merge(routes::workers::router())
+        .merge(routes::vessels::router())
+        .merge(routes::jobs::router())
+        .merge(routes::results::router())
+        .merge(routes::reruns::router())
+        .merge(routes::events::router())
+        .merge(routes::openapi::router())
+        .merge(routes::dashboard::router())
+        .fallback(|| async { Problem::not_found("no such endpoint") })
+        .layer(axum::middleware::from_fn_with_state(
+            state.clone(),
+            require_token,
+        ))
+        .layer(DefaultBodyLimit::max(BODY_LIMIT))
+        .layer(axum::middleware::from_fn(problem_responses))
+        .layer(PropagateRequestIdLayer::new(header.clone()))
+        .layer(
+            TraceLayer::new_for_http().make_span_with(|request: &Request<axum::body::Body>| {
+                let id = request
+                    .headers()
+                    .get(REQUEST_ID)
+                    .and_then(|v| v.to_str().ok())
+                    .unwrap_or("-");
+                tracing::info_span!("request", id, method = %request.method(), uri = %request.uri())
+            }),
+        )
+        .layer(SetRequestIdLayer::new(header, ids))
+        .with_state(state)
+}

@@ -1,0 +1,100 @@
+//! A job's progress as server-sent events.
+
+use std::convert::Infallible;
+use std::time::Duration;
+
+use axum::Router;
+use axum::extract::State;
+use axum::response::sse::{Event, KeepAlive, Sse};
+use axum::routing::get;
+use futures_util::Stream;
+use tokio::time::Instant;
+
+use super::jobs::{JobDoc, load_job};
+use crate::service::app::Shared;
+use crate::service::extract::Path;
+use crate::service::problem::{Problem, ProblemResponse};
+use crate::service::store::Store;
+
+pub fn router() -> Router<Shared> {
+    Router::new().route("/api/v1/jobs/{id}/events", get(job_events))
+}
+
+/// Progress events of a stream are at least this far apart (the end event is not held back).
+const EVENT_SPACING: Duration = Duration::from_millis(100);
+/// A stream looks at its job at least this often even when nothing says it changed.
+const EVENT_POLL: Duration = Duration::from_millis(1000);
+
+/// Where a stream is: the last document sent and when, whether it ended, the change counter.
+struct Cursor {
+    last: Option<serde_json::Value>,
+    sent_at: Instant,
+    ended: bool,
+    changed: tokio::sync::watch::Receiver<u64>,
+}
+
+/// Server-sent events of a job: `progress` (the job document) whenever the count of finished cases
+/// or the status changes (at most every 100 ms), then one `end` event as soon as the job has
+/// ended. Streams wake on the coordinator's commits, and end on shutdown.
+#[utoipa::path(get, path = "/api/v1/jobs/{id}/events", tag = "jobs",
+    params(("id" = i64, Path, description = "job id")),
+    responses((status = 200, description = "server-sent events: `progress` (the job document, as GET /api/v1/jobs/{id}) on every change, then `end`", content_type = "text/event-stream", body = String),
+        (status = 404, response = ProblemResponse)))]
+async fn job_events(
+    State(s): State<Shared>,
+    Path(id): Path<i64>,
+) -> Result<Sse<impl Stream<Item = Result<Event, Infallible>>>, Problem> {
+    load_job(&s.store, id).await?;
+    let store = s.store.clone();
+    let shutdown = s.shutdown.clone();
+    let start = Cursor {
+        last: None,
+        sent_at: Instant::now() - EVENT_SPACING,
+        ended: false,
+        changed: s.changed.subscribe(),
+    };
+    let stream = futures_util::stream::unfold(start, move |cursor| {
+        next_event(store.clone(), shutdown.clone(), id, cursor)
+    });
+    Ok(Sse::new(stream).keep_alive(KeepAlive::default()))
+}
+
+async fn next_event(
+    store: Store,
+    mut shutdown: tokio::sync::watch::Receiver<bool>,
+    id: i64,
+    mut cursor: Cursor,
+) -> Option<(Result<Event, Infallible>, Cursor)> {
+    if cursor.ended || *shutdown.borrow() {
+        return None;
+    }
+    loop {
+        let Ok(Some(job)) = store.job(id).await else {
+            return None;
+        };
+        let doc = serde_json::to_value(JobDoc::of(&job)).ok()?;
+        let terminal = job.status.is_terminal();
+        let news = cursor.last.as_ref() != Some(&doc);
+        if news && (terminal || cursor.sent_at.elapsed() >= EVENT_SPACING) {
+            let event = Event::default().event("progress").data(doc.to_string());
+            cursor.last = Some(doc);
+            cursor.sent_at = Instant::now();
+            return Some((Ok(event), cursor));
+        }
+        if terminal {
+            let event = Event::default().event("end").data(doc.to_string());
+            cursor.ended = true;
+            return Some((Ok(event), cursor));
+        }
+        let wait = if news {
+            // a change to send once the spacing allows
+            EVENT_SPACING.saturating_sub(cursor.sent_at.elapsed())
+        } else {
+            EVENT_POLL
+        };
+        tokio::select! {
+            _ = tokio::time::timeout(wait, cursor.changed.changed()) => {}
+            _ = shutdown.changed() => return None,
+        }
+    }
+}

@@ -1,0 +1,10 @@
+//! The REST API, one router per resource; `app.rs` merges them.
+
+pub mod dashboard;
+pub mod events;
+pub mod jobs;
+pub mod openapi;
+pub mod reruns;
+pub mod results;
+pub mod vessels;
+pub mod workers;

@@ -1,0 +1,87 @@
+//! The OpenAPI document is exact: schemathesis (PyPI) drives a live `dpcap-server` from its own
+//! `/api/openapi.json` with all its checks and its stateful phase, and finds no failure. The
+//! server has a token (so the bearer scheme is exercised) and one embedded worker, and finished
+//! sweep and scenario jobs exist before the run, so result endpoints answer with data.
+
+use std::process::Command;
+
+use dpcap_tests::service::{Server, call_with, wait_done};
+use serde_json::json;
+
+const SERVER: &str = env!("CARGO_BIN_EXE_it-server");
+const CONFIG: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/schemathesis/schemathesis.toml"
+);
+const TOKEN: &str = "conformance-token";
+/// The schemathesis version the suite pins (tests/run.sh installs it).
+const PINNED: &str = "4.32.5";
+
+/// The `st` executable: `$DPCAP_SCHEMATHESIS` (set by tests/run.sh), else `st` on the PATH.
+fn schemathesis() -> String {
+    let st = std::env::var("DPCAP_SCHEMATHESIS").unwrap_or_else(|_| "st".to_string());
+    let version = Command::new(&st).arg("--version").output();
+    match version {
+        Ok(out) if out.status.success() => st,
+        _ => panic!(
+            "schemathesis ({st}) is not installed: run the suite with `bash tests/run.sh`, which \
+             installs it, or `python3 -m pip install schemathesis=={PINNED}`"
+        ),
+    }
+}
+
+fn submit(server: &Server, job: serde_json::Value) -> i64 {
+    let (status, _, accepted) = call_with(
+        "POST",
+        &server.api("jobs"),
+        Some(&job.to_string()),
+        Some(TOKEN),
+    );
+    assert_eq!(status, 202, "{accepted}");
+    accepted["id"].as_i64().expect("a job id")
+}
+
+#[test]
+fn schemathesis_finds_the_api_exactly_as_documented() {
+    let st = schemathesis();
+    let dir = tempfile::tempdir().unwrap();
+    let server = Server::start(
+        SERVER,
+        &dir.path().join("dpcap.sqlite"),
+        &["--workers", "1", "--token", TOKEN],
+    );
+    let sweep = submit(
+        &server,
+        json!({"kind": "sweep", "vessel": "tug-model", "speeds_kn": [6, 9],
+               "directions_deg": [0, 90], "duration_s": 20}),
+    );
+    let scenario = submit(
+        &server,
+        json!({"kind": "scenario", "scenario": "paper-joystick"}),
+    );
+    wait_done(&server, sweep, 300);
+    wait_done(&server, scenario, 300);
+
+    let out = Command::new(&st)
+        .current_dir(dir.path())
+        .args(["--config-file", CONFIG, "--no-color", "run"])
+        .arg(format!("{}/api/openapi.json", server.url))
+        .args(["--checks", "all"])
+        .args(["-H", &format!("Authorization: Bearer {TOKEN}")])
+        .output()
+        .expect("schemathesis runs");
+    let report = format!(
+        "{}\n{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    println!("{report}");
+    assert!(
+        out.status.success(),
+        "schemathesis found the API unlike its document:\n{report}"
+    );
+    assert!(
+        report.contains("No issues found") || report.contains("passed"),
+        "{report}"
+    );
+}
