@@ -17,11 +17,12 @@ pub async fn require_token(
     request: axum::extract::Request,
     next: axum::middleware::Next,
 ) -> Response {
-    let reading = matches!(
+    // the methods the API changes data with; any other is answered by the router (405)
+    let mutating = matches!(
         *request.method(),
-        Method::GET | Method::HEAD | Method::OPTIONS
+        Method::POST | Method::PUT | Method::DELETE
     );
-    if let (Some(token), false) = (&s.token, reading) {
+    if let (Some(token), true) = (&s.token, mutating) {
         let given = request
             .headers()
             .get(header::AUTHORIZATION)

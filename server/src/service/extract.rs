@@ -4,33 +4,57 @@
 
 use axum::body::Bytes;
 use axum::extract::rejection::{BytesRejection, PathRejection, QueryRejection};
-use axum::extract::{FromRequest, FromRequestParts};
+use axum::extract::{FromRequest, FromRequestParts, RawPathParams};
 use axum::http::StatusCode;
+use axum::http::request::Parts;
 use serde::de::DeserializeOwned;
 
 use super::problem::Problem;
 
 /// Path parameters; one that does not parse (`/jobs/abc`) is a 400 naming it.
-#[derive(FromRequestParts)]
-#[from_request(via(axum::extract::Path), rejection(Problem))]
 pub struct Path<T>(pub T);
 
-impl From<PathRejection> for Problem {
-    fn from(r: PathRejection) -> Problem {
-        use axum::extract::path::ErrorKind;
-        match r {
-            PathRejection::FailedToDeserializePathParams(e) => {
-                let kind = e.into_kind();
-                let name = match &kind {
-                    ErrorKind::ParseErrorAtKey { key, .. }
-                    | ErrorKind::InvalidUtf8InPathParam { key } => key.clone(),
-                    _ => "path".to_string(),
-                };
-                Problem::field_with_status(StatusCode::BAD_REQUEST, &name, kind.to_string())
+impl<S: Send + Sync, T: DeserializeOwned + Send> FromRequestParts<S> for Path<T> {
+    type Rejection = Problem;
+
+    async fn from_request_parts(parts: &mut Parts, state: &S) -> Result<Self, Problem> {
+        match axum::extract::Path::<T>::from_request_parts(parts, state).await {
+            Ok(axum::extract::Path(value)) => Ok(Path(value)),
+            Err(rejection) => {
+                let names: Vec<String> = RawPathParams::from_request_parts(parts, state)
+                    .await
+                    .map(|raw| raw.iter().map(|(name, _)| name.to_string()).collect())
+                    .unwrap_or_default();
+                Err(path_problem(rejection, &names))
             }
-            other => Problem::new(other.status(), "bad request", other.body_text()),
         }
     }
+}
+
+/// The problem of a path that does not parse, naming the parameter (`names`: the route's, in
+/// order).
+fn path_problem(rejection: PathRejection, names: &[String]) -> Problem {
+    use axum::extract::path::ErrorKind;
+    let PathRejection::FailedToDeserializePathParams(e) = rejection else {
+        return Problem::new(rejection.status(), "bad request", rejection.body_text());
+    };
+    let kind = e.into_kind();
+    let name = match &kind {
+        ErrorKind::ParseErrorAtKey { key, .. } | ErrorKind::InvalidUtf8InPathParam { key } => {
+            key.clone()
+        }
+        ErrorKind::ParseErrorAtIndex { index, .. } => {
+            names.get(*index).cloned().unwrap_or_default()
+        }
+        _ if names.len() == 1 => names[0].clone(),
+        _ => String::new(),
+    };
+    let name = if name.is_empty() {
+        "path".to_string()
+    } else {
+        name
+    };
+    Problem::field_with_status(StatusCode::BAD_REQUEST, &name, kind.to_string())
 }
 
 /// Query parameters; a value that does not parse is a 422 naming it (as one out of its range).
@@ -97,7 +121,7 @@ pub fn parse_typed<T: DeserializeOwned>(text: &str) -> Result<T, Problem> {
 }
 
 /// A typed JSON body: malformed JSON is a 400, a document of the wrong shape a 422 naming the
-/// field; an empty body is the type's default when it has one.
+/// field; an empty body (or `null`) is the type's default.
 pub struct JsonBody<T>(pub T);
 
 impl<S: Send + Sync, T: DeserializeOwned + Default> FromRequest<S> for JsonBody<T> {
@@ -108,6 +132,7 @@ impl<S: Send + Sync, T: DeserializeOwned + Default> FromRequest<S> for JsonBody<
         if body.iter().all(u8::is_ascii_whitespace) {
             return Ok(JsonBody(T::default()));
         }
-        parse_typed(json_text(&body)?).map(JsonBody)
+        let parsed: Option<T> = parse_typed(json_text(&body)?)?;
+        Ok(JsonBody(parsed.unwrap_or_default()))
     }
 }

@@ -25,6 +25,16 @@ const EVENT_SPACING: Duration = Duration::from_millis(100);
 /// A stream looks at its job at least this often even when nothing says it changed.
 const EVENT_POLL: Duration = Duration::from_millis(1000);
 
+/// One server-sent event of a job's stream.
+#[derive(serde::Serialize, utoipa::ToSchema)]
+pub struct JobEvent {
+    /// `progress` (the job moved) or `end` (it ended; the stream closes).
+    #[schema(pattern = "^(progress|end)$")]
+    pub event: String,
+    /// The job document (as `GET /api/v1/jobs/{id}`) as JSON text.
+    pub data: String,
+}
+
 /// Where a stream is: the last document sent and when, whether it ended, the change counter.
 struct Cursor {
     last: Option<serde_json::Value>,
@@ -38,7 +48,7 @@ struct Cursor {
 /// ended. Streams wake on the coordinator's commits, and end on shutdown.
 #[utoipa::path(get, path = "/api/v1/jobs/{id}/events", tag = "jobs",
     params(("id" = i64, Path, description = "job id")),
-    responses((status = 200, description = "server-sent events: `progress` (the job document, as GET /api/v1/jobs/{id}) on every change, then `end`", content_type = "text/event-stream", body = String),
+    responses((status = 200, description = "server-sent events: `progress` (the job document, as GET /api/v1/jobs/{id}) on every change, then `end`", content_type = "text/event-stream", body = JobEvent),
         (status = 404, response = ProblemResponse)))]
 async fn job_events(
     State(s): State<Shared>,

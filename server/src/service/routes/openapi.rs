@@ -45,7 +45,10 @@ pub fn router() -> Router<Shared> {
         reruns::rerun_job,
         results::compare_jobs
     ),
-    components(schemas(ProblemBody, FieldProblem), responses(ProblemResponse)),
+    components(
+        schemas(ProblemBody, FieldProblem, vessels::Format, crate::service::status::JobStatus),
+        responses(ProblemResponse)
+    ),
     modifiers(&CommonErrors)
 )]
 pub struct ApiDoc;
