@@ -14,7 +14,7 @@ use plotters::style::RGBColor;
 use serde_json::json;
 
 use crate::plot::{PolarTrace, polar_svg};
-use crate::ranges::{parse_list, parse_triple};
+use dpcap_shared::ranges::{parse_list, parse_triple};
 
 #[derive(Parser, Debug)]
 #[command(

@@ -4,7 +4,6 @@ pub mod cli;
 pub mod client;
 pub mod figures;
 pub mod plot;
-pub mod ranges;
 pub mod server_main;
 pub mod service;
 pub mod simulate;

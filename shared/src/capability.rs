@@ -22,6 +22,7 @@ use crate::vessel::Vessel;
 const BISECTION_TOLERANCE: f64 = 1e-9;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct StaticOptions {
     pub directions_deg: Vec<f64>,
     /// Add the DNV-ST-0111 Level 1 current and waves that go with each wind speed.
@@ -43,6 +44,7 @@ impl Default for StaticOptions {
 /// The polar: per direction the limit wind speed; `None` where no limit exists (no load from
 /// that direction, or, with the Level 1 table, the vessel holds beyond the table's last row).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct StaticPolar {
     pub vessel: String,
     pub directions_deg: Vec<f64>,

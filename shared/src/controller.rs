@@ -17,6 +17,7 @@ use crate::units::wrap_pi;
 
 /// Gains of eq. (18) per axis (surge, sway, yaw) and the controller's sample rate.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct ControllerGains {
     pub kp: [f64; 3],

@@ -10,12 +10,14 @@
 use serde::{Deserialize, Serialize};
 
 use crate::builtin_scenarios::station_keeping;
+use crate::capability::StaticPolar;
 use crate::scenario::{Criteria, Scenario, ThrusterStart};
-use crate::simulation::SimulationError;
+use crate::simulation::{SimulationError, Summary, TimeSeries, simulate};
 use crate::vessel::Vessel;
 
 /// How every case of a sweep is run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct CaseSettings {
     pub duration_s: f64,
     #[serde(default = "default_dt")]
@@ -43,13 +45,16 @@ impl Default for CaseSettings {
 
 /// One case: mean wind speed (kn), direction it comes from (deg), gust seed.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Case {
     pub speed_kn: f64,
     pub direction_deg: f64,
     pub seed: u64,
 }
 
+/// One case's outcome: the case and its run's station-keeping summary.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct CaseResult {
     pub speed_kn: f64,
     pub direction_deg: f64,
@@ -59,6 +64,21 @@ pub struct CaseResult {
     pub max_heading_error_deg: f64,
     pub failure_time_s: Option<f64>,
     pub simulated_s: f64,
+}
+
+impl CaseResult {
+    pub fn new(case: &Case, summary: &Summary) -> CaseResult {
+        CaseResult {
+            speed_kn: case.speed_kn,
+            direction_deg: case.direction_deg,
+            seed: case.seed,
+            passed: summary.passed,
+            max_position_error_m: summary.max_position_error_m,
+            max_heading_error_deg: summary.max_heading_error_deg,
+            failure_time_s: summary.failure_time_s,
+            simulated_s: summary.simulated_s,
+        }
+    }
 }
 
 /// The station-keeping scenario of a case.
@@ -82,18 +102,23 @@ pub fn case_scenario(vessel: &Vessel, settings: &CaseSettings, case: &Case) -> S
     s
 }
 
+/// Runs one case: its summary row and its recorded time series.
+pub fn run_case_recorded(
+    vessel: &Vessel,
+    settings: &CaseSettings,
+    case: &Case,
+) -> Result<(CaseResult, TimeSeries), SimulationError> {
+    let run = simulate(vessel, &case_scenario(vessel, settings, case))?;
+    Ok((CaseResult::new(case, &run.summary), run.series))
+}
+
 /// Runs one case.
 pub fn run_case(
     vessel: &Vessel,
     settings: &CaseSettings,
     case: &Case,
 ) -> Result<CaseResult, SimulationError> {
-    let input = crate::wire::CaseInput {
-        vessel: vessel.clone(),
-        settings: settings.clone(),
-        case: *case,
-    };
-    Ok(crate::wire::run_case_input(&input)?.result)
+    run_case_recorded(vessel, settings, case).map(|(result, _)| result)
 }
 
 /// Every (speed, direction, seed) of a grid, direction-major.
@@ -143,6 +168,7 @@ pub fn grid_limits(
 
 /// The outcome of the adaptive search in one direction.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct AdaptiveLimit {
     pub direction_deg: f64,
     /// Highest speed found to pass with every seed, kn (0 when nothing passes down to the floor).
@@ -152,6 +178,78 @@ pub struct AdaptiveLimit {
     /// Spread over the seeds of the largest position error at `limit_kn`, m.
     pub position_error_spread_m: f64,
     pub cases: Vec<CaseResult>,
+}
+
+/// An adaptive search's outcome without its cases: what a polar reports per direction.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+pub struct AdaptiveSummary {
+    pub direction_deg: f64,
+    /// Highest speed found to pass with every seed, kn.
+    pub limit_kn: f64,
+    /// Lowest speed found to fail, kn.
+    pub failing_kn: f64,
+    /// Cases the search ran.
+    pub cases: usize,
+    /// Spread over the seeds of the largest position error at `limit_kn`, m.
+    pub position_error_spread_m: f64,
+}
+
+impl From<&AdaptiveLimit> for AdaptiveSummary {
+    fn from(a: &AdaptiveLimit) -> Self {
+        AdaptiveSummary {
+            direction_deg: a.direction_deg,
+            limit_kn: a.limit_kn,
+            failing_kn: a.failing_kn,
+            cases: a.cases.len(),
+            position_error_spread_m: a.position_error_spread_m,
+        }
+    }
+}
+
+/// The static and the dynamic capability polar side by side: the one polar document of
+/// `dpcap sweep --format json` and of a sweep job's polar.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+pub struct CapabilityPolar {
+    pub directions_deg: Vec<f64>,
+    /// Per direction the static limit wind speed, kn (`None`: no limit).
+    pub static_limit_kn: Vec<Option<f64>>,
+    /// Per direction the dynamic limit wind speed, kn (`None`: even the lowest speed fails, or
+    /// not known yet).
+    pub dynamic_limit_kn: Vec<Option<f64>>,
+    /// Adaptive sweeps: each direction's search.
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub adaptive: Option<Vec<AdaptiveSummary>>,
+}
+
+impl CapabilityPolar {
+    /// A grid sweep's polar: per direction the grid limit of `results`.
+    pub fn grid(statics: &StaticPolar, speeds_kn: &[f64], results: &[CaseResult]) -> Self {
+        CapabilityPolar {
+            directions_deg: statics.directions_deg.clone(),
+            static_limit_kn: statics.limit_wind_kn.clone(),
+            dynamic_limit_kn: grid_limits(speeds_kn, &statics.directions_deg, results),
+            adaptive: None,
+        }
+    }
+
+    /// An adaptive sweep's polar: per direction the limit its search found (`None` for a
+    /// direction not searched yet).
+    pub fn adaptive(statics: &StaticPolar, found: &[AdaptiveLimit]) -> Self {
+        let limit_in = |d: &f64| {
+            found
+                .iter()
+                .find(|a| a.direction_deg == *d)
+                .map(|a| a.limit_kn)
+        };
+        CapabilityPolar {
+            directions_deg: statics.directions_deg.clone(),
+            static_limit_kn: statics.limit_wind_kn.clone(),
+            dynamic_limit_kn: statics.directions_deg.iter().map(limit_in).collect(),
+            adaptive: Some(found.iter().map(AdaptiveSummary::from).collect()),
+        }
+    }
 }
 
 /// Lowest speed the adaptive search tries, kn.

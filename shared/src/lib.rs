@@ -4,6 +4,9 @@
 //!
 //! One file per physical sub-model, each citing the paper's equation numbers. SI units inside
 //! (m, s, kg, N, N m, rad, V, A); conversions to knots and degrees happen at the edges.
+//!
+//! Features: `parallel` runs cases on all cores (rayon); `openapi` derives the OpenAPI schemas
+//! (utoipa) of the types the service's API carries.
 
 pub mod allocation;
 pub mod azimuth;
@@ -20,19 +23,23 @@ pub mod gust;
 pub mod hull;
 pub mod integrator;
 pub mod joystick;
+#[cfg(feature = "parallel")]
+pub mod parallel;
 pub mod plant;
 pub mod propeller;
+pub mod ranges;
 pub mod rigid_body;
 pub mod scenario;
 pub mod shaft_line;
 pub mod simulation;
+pub mod sweep;
 pub mod thrust_control;
 pub mod units;
 pub mod validation;
 pub mod vessel;
 pub mod waves;
 pub mod wind;
-pub mod wire;
+pub mod work;
 
 pub use allocation::{Allocation, Allocator};
 pub use capability::{StaticOptions, StaticPolar, static_polar};

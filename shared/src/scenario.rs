@@ -10,6 +10,7 @@ use crate::joystick::LeverPoint;
 use crate::validation::{Checker, ValidationErrors};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct Scenario {
     pub name: String,
@@ -52,6 +53,7 @@ fn default_record_hz() -> f64 {
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum Mode {
     /// Open loop: lever positions through the allocator.
@@ -67,6 +69,7 @@ pub enum Mode {
 
 /// From `t_s` on, hold (x_m, y_m, psi_deg) (earth frame).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct Setpoint {
     pub t_s: f64,
@@ -76,6 +79,7 @@ pub struct Setpoint {
 }
 
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct EnvironmentSpec {
     #[serde(default)]
@@ -87,6 +91,7 @@ pub struct EnvironmentSpec {
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct WindSpec {
     /// Mean wind speed, kn.
@@ -98,6 +103,7 @@ pub struct WindSpec {
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct CurrentSpec {
     pub speed_mps: f64,
@@ -105,6 +111,7 @@ pub struct CurrentSpec {
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct WaveSpec {
     pub hs_m: f64,
@@ -113,6 +120,7 @@ pub struct WaveSpec {
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct Criteria {
     /// Largest distance of midship from the setpoint, in Loa (paper: 0.7).
@@ -147,6 +155,7 @@ impl Default for Criteria {
 }
 
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct InitialState {
     /// x (m), y (m), psi (deg), earth frame.
@@ -161,6 +170,7 @@ pub struct InitialState {
 }
 
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(rename_all = "snake_case")]
 pub enum ThrusterStart {
     /// At rest, azimuths at 0 deg: the environment sets in at t = 0 (the paper's runs).
@@ -174,20 +184,45 @@ pub enum ThrusterStart {
 /// Longest run accepted, s.
 pub const MAX_DURATION_S: f64 = 86_400.0;
 
+/// Integration steps accepted, s: below the smallest the runs take too long to be useful, above
+/// the largest the explicit parts of the model lose accuracy.
+pub const MIN_DT_S: f64 = 1e-4;
+pub const MAX_DT_S: f64 = 0.1;
+
+/// Largest heading-error criterion, deg: beyond it the vessel may point anywhere.
+pub const MAX_HEADING_CRITERION_DEG: f64 = 180.0;
+
+/// The limits on a run's length and step, shared by a scenario and the cases of a sweep.
+pub(crate) fn check_duration_and_step(c: &mut Checker, duration_s: f64, dt_s: f64) {
+    c.positive("duration_s", duration_s);
+    if duration_s > MAX_DURATION_S {
+        c.fail(
+            "duration_s",
+            format!("must be at most {MAX_DURATION_S}, got {duration_s}"),
+        );
+    }
+    c.within("dt_s", dt_s, MIN_DT_S, MAX_DT_S);
+}
+
+impl Criteria {
+    /// The criteria's limits, fields named below the checker's current path.
+    pub(crate) fn check(&self, c: &mut Checker) {
+        c.positive("max_position_error_loa", self.max_position_error_loa);
+        c.positive_at_most(
+            "max_heading_error_deg",
+            self.max_heading_error_deg,
+            MAX_HEADING_CRITERION_DEG,
+        );
+    }
+}
+
 impl Scenario {
     pub fn validate(&self) -> Result<(), ValidationErrors> {
         let mut c = Checker::new();
         if self.name.trim().is_empty() {
             c.fail("name", "must not be empty");
         }
-        c.positive("duration_s", self.duration_s);
-        if self.duration_s > MAX_DURATION_S {
-            c.fail(
-                "duration_s",
-                format!("must be at most {MAX_DURATION_S}, got {}", self.duration_s),
-            );
-        }
-        c.within("dt_s", self.dt_s, 1e-4, 0.1);
+        check_duration_and_step(&mut c, self.duration_s, self.dt_s);
         c.positive("record_hz", self.record_hz);
         if self.dt_s > 0.0 && self.record_hz * self.dt_s > 1.0 {
             c.fail(
@@ -204,10 +239,7 @@ impl Scenario {
         c.at("mode", |c| self.check_mode(c));
         c.at("environment", |c| self.check_environment(c));
         if let Some(k) = &self.criteria {
-            c.at("criteria", |c| {
-                c.positive("max_position_error_loa", k.max_position_error_loa);
-                c.within("max_heading_error_deg", k.max_heading_error_deg, 0.0, 180.0);
-            });
+            c.at("criteria", |c| k.check(c));
         }
         c.at("initial", |c| {
             for (i, v) in self

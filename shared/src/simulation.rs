@@ -22,6 +22,7 @@ use crate::wind::gusty_speed;
 
 /// What a run sums up to.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Summary {
     /// Station keeping: within the criteria for the whole run; other modes: true.
     pub passed: bool,
@@ -39,6 +40,7 @@ pub struct Summary {
 
 /// Recorded channels, column by column.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct TimeSeries {
     pub channels: Vec<String>,
     pub columns: Vec<Vec<f64>>,
@@ -85,6 +87,7 @@ impl TimeSeries {
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Run {
     pub summary: Summary,
     pub series: TimeSeries,

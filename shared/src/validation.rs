@@ -4,10 +4,20 @@
 use std::fmt;
 
 /// One invalid value.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct FieldError {
     pub field: String,
     pub reason: String,
+}
+
+impl FieldError {
+    pub fn new(field: impl Into<String>, reason: impl Into<String>) -> FieldError {
+        FieldError {
+            field: field.into(),
+            reason: reason.into(),
+        }
+    }
 }
 
 impl fmt::Display for FieldError {
@@ -99,6 +109,14 @@ impl Checker {
     pub fn within(&mut self, field: &str, value: f64, lo: f64, hi: f64) {
         if self.finite(field, value) && !(lo..=hi).contains(&value) {
             self.fail(field, format!("must be between {lo} and {hi}, got {value}"));
+        }
+    }
+
+    /// Within (0, max]: for quantities where zero means nothing to do (a speed, a resolution,
+    /// an error limit).
+    pub fn positive_at_most(&mut self, field: &str, value: f64, max: f64) {
+        if !(value > 0.0 && value <= max) {
+            self.fail(field, format!("must be in (0, {max}], got {value}"));
         }
     }
 

@@ -15,6 +15,7 @@ pub const MAX_THRUSTERS: usize = 8;
 const TUG_MODEL_TOML: &str = include_str!("../vessels/tug-model.toml");
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct Vessel {
     pub name: String,
@@ -37,6 +38,7 @@ fn one() -> f64 {
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct Densities {
     /// kg/m^3
@@ -46,6 +48,7 @@ pub struct Densities {
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct Hull {
     /// Length over all, m.
@@ -71,6 +74,7 @@ pub struct Hull {
 /// Added masses as positive numbers: surge = -X_udot (kg), sway = -Y_vdot (kg),
 /// yaw = -N_rdot (kg m^2), sway_yaw = -Y_rdot = -N_vdot (kg m).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct AddedMass {
     pub surge: f64,
@@ -85,6 +89,7 @@ pub struct AddedMass {
 /// X_HL = q' (x_vv v^2 + x_vr v r L), Y_HL = q' (y_uv |u| v + y_ur u r L),
 /// N_HL = q' L (n_uv u v + n_ur |u| r L), q' = 1/2 rho L T.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct LiftCoefficients {
     pub x_vv: f64,
@@ -97,6 +102,7 @@ pub struct LiftCoefficients {
 
 /// Cross-flow drag by strip integration over the Lpp.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct CrossFlow {
     /// Number of strips over the length.
@@ -112,6 +118,7 @@ pub struct CrossFlow {
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct Section {
     /// m, body frame
@@ -124,6 +131,7 @@ pub struct Section {
 
 /// Calm-water resistance R_T(u) = linear |u| + quadratic u^2, acting against u, N.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct Resistance {
     /// N s/m
@@ -134,6 +142,7 @@ pub struct Resistance {
 
 /// Wind areas above the waterline (DNV-ST-0111 Level 1 wind model).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct WindAreas {
     /// Frontal projected area A_F, m^2.
@@ -146,6 +155,7 @@ pub struct WindAreas {
 
 /// Underwater areas for the current load; absent values are B T and Lpp T.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct CurrentAreas {
     #[serde(default)]
@@ -155,6 +165,7 @@ pub struct CurrentAreas {
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(rename_all = "snake_case")]
 pub enum ThrusterKind {
     /// Azimuthing thruster: thrust along its azimuth angle, slewed at a finite rate.
@@ -164,6 +175,7 @@ pub enum ThrusterKind {
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct Thruster {
     pub name: String,
@@ -197,6 +209,7 @@ pub struct Thruster {
 
 /// Which open-water characteristic the propeller follows.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct PropellerSpec {
     pub table: PropellerTable,
@@ -206,6 +219,7 @@ pub struct PropellerSpec {
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub enum PropellerTable {
     /// Wageningen Ka 4-70 in nozzle 19A regression polynomial (first quadrant), `data/ka4-70-19a-polynomial.csv`.
     #[serde(rename = "ka4-70-19a")]
@@ -217,6 +231,7 @@ pub enum PropellerTable {
 
 /// Tunnel-thrust ratio versus u / V_jet: 1 - (1 - min_ratio) s e^(1 - s), s = (u/V_jet) / at_speed_ratio.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct TunnelLoss {
     /// Smallest thrust ratio T/T0.
@@ -227,6 +242,7 @@ pub struct TunnelLoss {
 
 /// DC motor (eq. 2-3) and the inertia of the whole shaft line referred to the motor (eq. 4).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct DcMotorSpec {
     /// Armature resistance R, ohm.
@@ -243,6 +259,7 @@ pub struct DcMotorSpec {
 
 /// Transmission efficiency eta_TR(n), logarithmic from eta_idle at rest to eta_max at max_speed (eq. 5).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct Transmission {
     pub eta_idle: f64,

@@ -85,7 +85,7 @@ fn in_process(speeds: &[f64], directions: &[f64], duration_s: f64) -> f64 {
     };
     let cases = grid_cases(speeds, directions, 1);
     let started = Instant::now();
-    dpcap_worker::run_cases(&vessel, &settings, &cases, &|_| {}).expect("the grid runs");
+    dpcap_shared::parallel::run_cases(&vessel, &settings, &cases, &|_| {}).expect("the grid runs");
     started.elapsed().as_secs_f64()
 }
 

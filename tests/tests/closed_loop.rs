@@ -248,8 +248,16 @@ fn halving_the_step_changes_every_adaptive_dynamic_limit_by_less_than_half_a_per
             ..CaseSettings::default()
         };
         // resolution 0.01 kn, well below the 0.5 % asked of the comparison
-        dpcap_worker::adaptive_limits(&vessel, &settings, &directions, &starts, 0.01, 1, &|_| {})
-            .unwrap()
+        dpcap_shared::parallel::adaptive_limits(
+            &vessel,
+            &settings,
+            &directions,
+            &starts,
+            0.01,
+            1,
+            &|_| {},
+        )
+        .unwrap()
     };
     let (coarse, fine) = (limits(0.02), limits(0.01));
     for (c, f) in coarse.iter().zip(&fine) {

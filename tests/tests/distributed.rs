@@ -5,7 +5,7 @@
 use std::time::Duration;
 
 use dpcap_shared::dynamic_capability::{CaseSettings, grid_cases, grid_limits};
-use dpcap_shared::wire::{CaseInput, run_case_input};
+use dpcap_shared::work::{CaseInput, run_case_input};
 use dpcap_shared::{StaticOptions, static_polar};
 use dpcap_tests::service::{
     Server, assert_problem, call, call_with, events, free_port, submit, wait_done, wait_for, worker,
@@ -69,7 +69,7 @@ fn two_workers_over_zenoh_run_a_sweep_whose_polar_and_series_equal_the_librarys(
         ..CaseSettings::default()
     };
     let cases = grid_cases(&speeds, &directions, 1);
-    let local = dpcap_worker::run_cases(&vessel, &settings, &cases, &|_| {}).unwrap();
+    let local = dpcap_shared::parallel::run_cases(&vessel, &settings, &cases, &|_| {}).unwrap();
     let statics = static_polar(
         &vessel,
         &StaticOptions {
@@ -420,9 +420,16 @@ fn scenario_and_adaptive_jobs_run_on_workers_and_equal_the_library() {
         .iter()
         .map(|l| l.unwrap_or(30.0))
         .collect();
-    let found =
-        dpcap_worker::adaptive_limits(&vessel, &settings, &directions, &start, 1.0, 1, &|_| {})
-            .unwrap();
+    let found = dpcap_shared::parallel::adaptive_limits(
+        &vessel,
+        &settings,
+        &directions,
+        &start,
+        1.0,
+        1,
+        &|_| {},
+    )
+    .unwrap();
     let (_, _, polar) = call("GET", &server.api(&format!("jobs/{aid}/polar")), None);
     let expected: Vec<f64> = found.iter().map(|a| a.limit_kn).collect();
     assert_eq!(polar["dynamic_limit_kn"], json!(expected));

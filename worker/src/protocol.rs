@@ -38,7 +38,7 @@ pub struct LeaseRequest {
     pub worker: String,
     /// How many cases it takes at most.
     pub max: usize,
-    /// `dpcap_shared::wire::model_version()` of the worker: the coordinator leases only to
+    /// `dpcap_shared::work::model_version()` of the worker: the coordinator leases only to
     /// workers running its own model.
     pub model_version: String,
 }
@@ -48,7 +48,7 @@ pub struct LeaseRequest {
 pub struct Leased {
     pub case_id: i64,
     pub job_id: i64,
-    /// A `dpcap_shared::wire::Work` as JSON.
+    /// A `dpcap_shared::work::Work` as JSON.
     pub work: String,
 }
 
@@ -66,7 +66,7 @@ pub struct ResultHeader {
     pub case_id: i64,
     /// The summary JSON, or the reason the work could not run.
     pub outcome: Outcome,
-    /// `dpcap_shared::wire::model_version()` of the worker.
+    /// `dpcap_shared::work::model_version()` of the worker.
     pub model_version: String,
     /// Wall time the worker spent on the case, s.
     pub elapsed_s: f64,

@@ -26,7 +26,7 @@ use super::jobs::{JobRequest, PlannedSweep, job_items, parse_typed, plan};
 use super::openapi::{JobRequestDoc, ProblemDoc};
 use super::problem::Problem;
 use super::store::{CaseRow, JobRow, NewJob, Store, VesselRevision};
-use crate::ranges::parse_list;
+use dpcap_shared::ranges::parse_list;
 use dpcap_worker::protocol::decode_series;
 
 /// Largest request body accepted, bytes.

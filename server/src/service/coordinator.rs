@@ -7,7 +7,7 @@ use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
 use anyhow::{Result, anyhow};
-use dpcap_shared::wire::model_version;
+use dpcap_shared::work::model_version;
 use dpcap_worker::protocol::{
     LEASE_KEY, LeaseReply, LeaseRequest, Leased, Outcome, RELEASE_KEY, RENEW_KEY, RESULT_KEY,
     ReleaseRequest, ResultAck, WORK_AVAILABLE_KEY, WORKER_TOKEN_KEY, decode_result,

@@ -2,73 +2,16 @@
 //! planning into work items, each with the content hash that lets reruns reuse results.
 
 use dpcap_shared::dynamic_capability::{Case, CaseSettings, grid_cases};
+use dpcap_shared::ranges::Values;
 use dpcap_shared::scenario::{Criteria, Scenario};
-use dpcap_shared::wire::model_version;
+use dpcap_shared::sweep::MAX_CASES;
+use dpcap_shared::work::model_version;
 use dpcap_shared::{StaticOptions, Vessel, static_polar};
 use serde::{Deserialize, Serialize};
 use serde_json::json;
 use sha2::{Digest, Sha256};
 
 use super::problem::Problem;
-
-/// Largest number of cases one job may plan.
-pub const MAX_CASES: usize = 100_000;
-
-/// A list of values: `[a, b, c]` or `{"from", "to", "step"}`.
-#[derive(Debug, Clone, Serialize, Deserialize)]
-#[serde(untagged)]
-pub enum Values {
-    List(Vec<f64>),
-    Range { from: f64, to: f64, step: f64 },
-}
-
-impl Values {
-    fn expand(&self, field: &str) -> Result<Vec<f64>, Problem> {
-        let values = match self {
-            Values::List(v) => v.clone(),
-            Values::Range { from, to, step } => {
-                if !(from.is_finite() && to.is_finite() && step.is_finite()) {
-                    return Err(Problem::field(
-                        field,
-                        "from, to and step must be finite numbers",
-                    ));
-                }
-                if *step <= 0.0 {
-                    return Err(Problem::field(
-                        &format!("{field}.step"),
-                        format!("must be > 0, got {step}"),
-                    ));
-                }
-                if to < from {
-                    return Err(Problem::field(
-                        &format!("{field}.to"),
-                        format!("must not be below from ({from}), got {to}"),
-                    ));
-                }
-                let count = ((to - from) / step + 1e-9).floor() + 1.0;
-                if count > MAX_CASES as f64 {
-                    return Err(Problem::field(
-                        field,
-                        format!("expands to {count} values, more than {MAX_CASES}"),
-                    ));
-                }
-                (0..count as usize)
-                    .map(|i| from + i as f64 * step)
-                    .collect()
-            }
-        };
-        if values.is_empty() {
-            return Err(Problem::field(field, "must hold at least one value"));
-        }
-        if let Some(bad) = values.iter().find(|v| !v.is_finite()) {
-            return Err(Problem::field(
-                field,
-                format!("must be finite numbers, got {bad}"),
-            ));
-        }
-        Ok(values)
-    }
-}
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -249,7 +192,9 @@ pub fn plan(request: &SweepRequest) -> Result<PlannedSweep, Problem> {
         ));
     }
     let speeds_kn = match (&request.speeds_kn, request.adaptive) {
-        (Some(values), _) => values.expand("speeds_kn")?,
+        (Some(values), _) => values
+            .expand("speeds_kn")
+            .map_err(|e| Problem::field(&e.field, e.reason))?,
         (None, Some(_)) => vec![],
         (None, None) => {
             return Err(Problem::field(
@@ -272,7 +217,10 @@ pub fn plan(request: &SweepRequest) -> Result<PlannedSweep, Problem> {
             format!("the resolution must be in (0, 10] kn, got {r}"),
         ));
     }
-    let directions_deg = request.directions_deg.expand("directions_deg")?;
+    let directions_deg = request
+        .directions_deg
+        .expand("directions_deg")
+        .map_err(|e| Problem::field(&e.field, e.reason))?;
     let d = request.duration_s;
     if !(d.is_finite() && d > 0.0 && d <= 86_400.0) {
         return Err(Problem::field(
@@ -432,7 +380,7 @@ pub fn job_items(vessel: &Vessel, request: &JobRequest) -> Result<WorkItems, Pro
 #[cfg(test)]
 mod tests {
     use super::*;
-    use dpcap_shared::wire::Work;
+    use dpcap_shared::work::Work;
 
     fn merged(base: &str, own: &str) -> Work {
         let mut value: serde_json::Value = serde_json::from_str(base).unwrap();

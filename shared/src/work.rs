@@ -6,23 +6,28 @@
 use serde::{Deserialize, Serialize};
 
 use crate::dynamic_capability::{
-    AdaptiveLimit, Case, CaseResult, CaseSettings, adaptive_limit, case_scenario,
+    AdaptiveLimit, Case, CaseResult, CaseSettings, adaptive_limit, run_case, run_case_recorded,
 };
 use crate::scenario::Scenario;
 use crate::simulation::{Run, SimulationError, TimeSeries, simulate};
 use crate::vessel::Vessel;
 
-/// Revision of the model's numerics: bump it whenever a change alters any result, so stored
-/// results computed by older code are not reused (it is part of every work item's content hash).
-pub const MODEL_REVISION: u32 = 1;
-
-/// The model identity stored with every result: crate version and model revision.
+/// The model identity stored with every result and part of every work item's content hash:
+/// the crate version and a fingerprint of the model crate's sources, data tables and built-in
+/// vessels (`build.rs`). Derived rather than bumped by hand so that any change to the model
+/// yields a new identity: results stored by other code are never reused by a rerun, and a
+/// worker built from other sources is never leased work. A change that alters no result (a
+/// comment) also changes it, costing only a recomputation.
 pub fn model_version() -> String {
     format!(
-        "dpcap-shared {} model {MODEL_REVISION}",
-        env!("CARGO_PKG_VERSION")
+        "dpcap-shared {} model {}",
+        env!("CARGO_PKG_VERSION"),
+        MODEL_FINGERPRINT
     )
 }
+
+/// The first 16 hex digits of the SHA-256 over the model crate's files (`build.rs`).
+pub const MODEL_FINGERPRINT: &str = env!("DPCAP_MODEL_FINGERPRINT");
 
 /// Everything a worker needs to run one sweep case, whatever machine it is on.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -108,14 +113,7 @@ pub fn run_work(work: &Work) -> Result<WorkOutput, SimulationError> {
             |batch| {
                 batch
                     .iter()
-                    .map(|case| {
-                        let input = CaseInput {
-                            vessel: a.vessel.clone(),
-                            settings: a.settings.clone(),
-                            case: *case,
-                        };
-                        run_case_input(&input).map(|o| o.result)
-                    })
+                    .map(|case| run_case(&a.vessel, &a.settings, case))
                     .collect()
             },
         )?),
@@ -123,25 +121,8 @@ pub fn run_work(work: &Work) -> Result<WorkOutput, SimulationError> {
     })
 }
 
-/// Runs one case (the same computation as `dynamic_capability::run_case`, keeping the series).
+/// Runs one case, keeping its time series.
 pub fn run_case_input(input: &CaseInput) -> Result<CaseOutput, SimulationError> {
-    let run = simulate(
-        &input.vessel,
-        &case_scenario(&input.vessel, &input.settings, &input.case),
-    )?;
-    let s = &run.summary;
-    let result = CaseResult {
-        speed_kn: input.case.speed_kn,
-        direction_deg: input.case.direction_deg,
-        seed: input.case.seed,
-        passed: s.passed,
-        max_position_error_m: s.max_position_error_m,
-        max_heading_error_deg: s.max_heading_error_deg,
-        failure_time_s: s.failure_time_s,
-        simulated_s: s.simulated_s,
-    };
-    Ok(CaseOutput {
-        result,
-        series: run.series,
-    })
+    let (result, series) = run_case_recorded(&input.vessel, &input.settings, &input.case)?;
+    Ok(CaseOutput { result, series })
 }
