@@ -58,8 +58,13 @@ impl SweepSpec {
             );
         }
         self.check_speeds(&mut c);
-        if let Some(resolution) = self.adaptive_kn {
-            c.positive_at_most("adaptive", resolution, MAX_ADAPTIVE_RESOLUTION_KN);
+        if let Some(r) = self.adaptive_kn
+            && !(r > 0.0 && r <= MAX_ADAPTIVE_RESOLUTION_KN)
+        {
+            c.fail(
+                "adaptive",
+                format!("the resolution must be in (0, {MAX_ADAPTIVE_RESOLUTION_KN}] kn, got {r}"),
+            );
         }
         check_directions(&mut c, &self.directions_deg);
         check_duration_and_step(&mut c, self.settings.duration_s, self.settings.dt_s);

@@ -112,8 +112,7 @@ impl Checker {
         }
     }
 
-    /// Within (0, max]: for quantities where zero means nothing to do (a speed, a resolution,
-    /// an error limit).
+    /// Within (0, max]: for limits where zero leaves no room at all (an error criterion).
     pub fn positive_at_most(&mut self, field: &str, value: f64, max: f64) {
         if !(value > 0.0 && value <= max) {
             self.fail(field, format!("must be in (0, {max}], got {value}"));
