@@ -62,11 +62,12 @@ fn schemathesis_finds_the_api_exactly_as_documented() {
     wait_done(&server, sweep, 300);
     wait_done(&server, scenario, 300);
 
+    // every check is on by default; `--checks all` would override the per-operation exceptions
+    // of the config file
     let out = Command::new(&st)
         .current_dir(dir.path())
         .args(["--config-file", CONFIG, "--no-color", "run"])
         .arg(format!("{}/api/openapi.json", server.url))
-        .args(["--checks", "all"])
         .args(["-H", &format!("Authorization: Bearer {TOKEN}")])
         .output()
         .expect("schemathesis runs");

@@ -3,9 +3,11 @@
 //! results. The request types are the API's documented request bodies (`ToSchema`, with the
 //! limits `plan` enforces stated in the schema: `super::schema`).
 
-use dpcap_shared::dynamic_capability::{Case, CaseSettings, grid_cases};
+use dpcap_shared::dynamic_capability::CaseSettings;
+use dpcap_shared::ranges::Values;
 use dpcap_shared::scenario::{Criteria, Scenario};
-use dpcap_shared::wire::model_version;
+use dpcap_shared::sweep::{SweepSpec, adaptive_starts};
+use dpcap_shared::work::model_version;
 use dpcap_shared::{StaticOptions, Vessel, static_polar};
 use serde::{Deserialize, Serialize};
 use serde_json::json;
@@ -16,65 +18,6 @@ use super::extract::parse_typed;
 use super::problem::Problem;
 use super::schema;
 use super::status::JobKind;
-
-/// Largest number of cases one job may plan.
-pub const MAX_CASES: usize = 100_000;
-
-/// A list of values: `[a, b, c]` or `{"from", "to", "step"}`.
-#[derive(Debug, Clone, Serialize, Deserialize)]
-#[serde(untagged)]
-pub enum Values {
-    List(Vec<f64>),
-    Range { from: f64, to: f64, step: f64 },
-}
-
-impl Values {
-    fn expand(&self, field: &str) -> Result<Vec<f64>, Problem> {
-        let values = match self {
-            Values::List(v) => v.clone(),
-            Values::Range { from, to, step } => {
-                if !(from.is_finite() && to.is_finite() && step.is_finite()) {
-                    return Err(Problem::field(
-                        field,
-                        "from, to and step must be finite numbers",
-                    ));
-                }
-                if *step <= 0.0 {
-                    return Err(Problem::field(
-                        &format!("{field}.step"),
-                        format!("must be > 0, got {step}"),
-                    ));
-                }
-                if to < from {
-                    return Err(Problem::field(
-                        &format!("{field}.to"),
-                        format!("must not be below from ({from}), got {to}"),
-                    ));
-                }
-                let count = ((to - from) / step + 1e-9).floor() + 1.0;
-                if count > MAX_CASES as f64 {
-                    return Err(Problem::field(
-                        field,
-                        format!("expands to {count} values, more than {MAX_CASES}"),
-                    ));
-                }
-                (0..count as usize)
-                    .map(|i| from + i as f64 * step)
-                    .collect()
-            }
-        };
-        if values.is_empty() {
-            return Err(Problem::field(field, "must hold at least one value"));
-        }
-        if let Some(bad) = values.iter().find(|v| !v.is_finite()) {
-            return Err(Problem::field(
-                field,
-                format!("must be finite numbers, got {bad}"),
-            ));
-        }
-        Ok(values)
-    }
-}
 
 /// The `kind` of a sweep request: `"sweep"`.
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, ToSchema)]
@@ -261,113 +204,33 @@ fn scenario_of(r: &ScenarioRequest) -> Result<Scenario, Problem> {
     Ok(scenario)
 }
 
-/// A checked sweep: its grid and the settings every case runs with.
-pub struct PlannedSweep {
-    pub speeds_kn: Vec<f64>,
-    pub directions_deg: Vec<f64>,
-    pub settings: CaseSettings,
-    pub adaptive: Option<f64>,
-    pub seeds: u64,
-    pub cases: Vec<Case>,
-}
-
-pub fn plan(request: &SweepRequest) -> Result<PlannedSweep, Problem> {
-    let seeds = request.seeds.unwrap_or(1);
-    if !(1..=100).contains(&seeds) {
-        return Err(Problem::field(
-            "seeds",
-            format!("must be between 1 and 100, got {seeds}"),
-        ));
-    }
-    let speeds_kn = match (&request.speeds_kn, request.adaptive) {
-        (Some(values), _) => values.expand("speeds_kn")?,
-        (None, Some(_)) => vec![],
-        (None, None) => {
-            return Err(Problem::field(
-                "speeds_kn",
-                "missing: the wind speeds of the grid (or give adaptive, a resolution in kn)",
-            ));
-        }
+/// A sweep request checked against the limits of `SweepSpec::validate` (shared with `dpcap
+/// sweep`): its grid and the settings every case runs with.
+pub fn plan(request: &SweepRequest) -> Result<SweepSpec, Problem> {
+    let expand = |values: &Values, field: &str| {
+        values
+            .expand(field)
+            .map_err(|e| Problem::field(&e.field, e.reason))
     };
-    if let Some(bad) = speeds_kn.iter().find(|s| **s <= 0.0 || **s > 200.0) {
-        return Err(Problem::field(
-            "speeds_kn",
-            format!("wind speeds must be in (0, 200] kn, got {bad}"),
-        ));
-    }
-    if let Some(r) = request.adaptive
-        && !(r.is_finite() && r > 0.0 && r <= 10.0)
-    {
-        return Err(Problem::field(
-            "adaptive",
-            format!("the resolution must be in (0, 10] kn, got {r}"),
-        ));
-    }
-    let directions_deg = request.directions_deg.expand("directions_deg")?;
-    let d = request.duration_s;
-    if !(d.is_finite() && d > 0.0 && d <= 86_400.0) {
-        return Err(Problem::field(
-            "duration_s",
-            format!("must be a number of seconds in (0, 86400], got {d}"),
-        ));
-    }
-    let dt = request.dt_s.unwrap_or(0.02);
-    if !(dt.is_finite() && (1e-4..=0.1).contains(&dt)) {
-        return Err(Problem::field(
-            "dt_s",
-            format!("must be between 0.0001 and 0.1, got {dt}"),
-        ));
-    }
-    let criteria = request.criteria.clone().unwrap_or_default();
-    if !(criteria.max_position_error_loa.is_finite() && criteria.max_position_error_loa > 0.0) {
-        return Err(Problem::field(
-            "criteria.max_position_error_loa",
-            format!("must be > 0, got {}", criteria.max_position_error_loa),
-        ));
-    }
-    if !(criteria.max_heading_error_deg > 0.0 && criteria.max_heading_error_deg <= 180.0) {
-        return Err(Problem::field(
-            "criteria.max_heading_error_deg",
-            format!(
-                "must be in (0, 180], got {}",
-                criteria.max_heading_error_deg
-            ),
-        ));
-    }
-    let total = if request.adaptive.is_some() {
-        directions_deg.len() as f64
-    } else {
-        speeds_kn.len() as f64 * directions_deg.len() as f64 * seeds as f64
+    let speeds_kn = match &request.speeds_kn {
+        Some(values) => expand(values, "speeds_kn")?,
+        None => vec![],
     };
-    if total > MAX_CASES as f64 {
-        return Err(Problem::field(
-            if request.adaptive.is_some() {
-                "directions_deg"
-            } else {
-                "speeds_kn"
-            },
-            format!("the grid has {total} cases, more than the {MAX_CASES} allowed per job"),
-        ));
-    }
-    let settings = CaseSettings {
-        duration_s: d,
-        dt_s: dt,
-        criteria,
-        ..CaseSettings::default()
-    };
-    let cases = if request.adaptive.is_some() {
-        vec![]
-    } else {
-        grid_cases(&speeds_kn, &directions_deg, seeds)
-    };
-    Ok(PlannedSweep {
+    let spec = SweepSpec {
         speeds_kn,
-        directions_deg,
-        settings,
-        adaptive: request.adaptive,
-        seeds,
-        cases,
-    })
+        directions_deg: expand(&request.directions_deg, "directions_deg")?,
+        settings: CaseSettings {
+            duration_s: request.duration_s,
+            dt_s: request.dt_s.unwrap_or(CaseSettings::default().dt_s),
+            criteria: request.criteria.clone().unwrap_or_default(),
+            ..CaseSettings::default()
+        },
+        adaptive_kn: request.adaptive,
+        seeds: request.seeds.unwrap_or(1),
+    };
+    spec.validate()
+        .map_err(|errors| Problem::invalid(&errors))?;
+    Ok(spec)
 }
 
 /// A job's work items as stored: the JSON fields they share and each one's own, with its hash.
@@ -412,11 +275,11 @@ fn items(base: serde_json::Value, own: Vec<serde_json::Value>) -> WorkItems {
 
 /// The work items of a planned sweep on a vessel. Adaptive sweeps are one item per direction,
 /// starting from the static limit (30 kn where there is none, as `dpcap sweep --adaptive`).
-pub fn sweep_items(vessel: &Vessel, planned: &PlannedSweep) -> Result<WorkItems, Problem> {
-    match planned.adaptive {
+pub fn sweep_items(vessel: &Vessel, planned: &SweepSpec) -> Result<WorkItems, Problem> {
+    match planned.adaptive_kn {
         None => Ok(items(
             json!({"kind": "case", "vessel": vessel, "settings": planned.settings}),
-            planned.cases.iter().map(|c| json!({"case": c})).collect(),
+            planned.cases().iter().map(|c| json!({"case": c})).collect(),
         )),
         Some(resolution_kn) => {
             let statics = static_polar(
@@ -430,8 +293,8 @@ pub fn sweep_items(vessel: &Vessel, planned: &PlannedSweep) -> Result<WorkItems,
             let own = planned
                 .directions_deg
                 .iter()
-                .zip(&statics.limit_wind_kn)
-                .map(|(d, l)| json!({"direction_deg": d, "static_limit_kn": l.unwrap_or(30.0)}))
+                .zip(adaptive_starts(&statics.limit_wind_kn))
+                .map(|(d, start)| json!({"direction_deg": d, "static_limit_kn": start}))
                 .collect();
             Ok(items(
                 json!({"kind": "adaptive", "vessel": vessel, "settings": planned.settings,
@@ -463,7 +326,7 @@ pub fn job_items(vessel: &Vessel, request: &JobRequest) -> Result<WorkItems, Pro
 #[cfg(test)]
 mod tests {
     use super::*;
-    use dpcap_shared::wire::Work;
+    use dpcap_shared::work::Work;
 
     fn merged(base: &str, own: &str) -> Work {
         let mut value: serde_json::Value = serde_json::from_str(base).unwrap();

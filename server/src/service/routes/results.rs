@@ -11,6 +11,7 @@ use axum::{Json, Router};
 use dpcap_shared::capability::polar_csv;
 use dpcap_shared::dynamic_capability::{AdaptiveLimit, CaseResult, grid_limits};
 use dpcap_shared::simulation::TimeSeries;
+use dpcap_shared::sweep::SweepSpec;
 use dpcap_shared::{StaticOptions, static_polar};
 use dpcap_worker::protocol::decode_series;
 use serde::{Deserialize, Serialize};
@@ -20,7 +21,7 @@ use super::jobs::load_job;
 use super::vessels::{Format, csv_response, find};
 use crate::service::app::{AppState, Shared};
 use crate::service::extract::{Path, Query};
-use crate::service::planner::{JobRequest, PlannedSweep, plan};
+use crate::service::planner::{JobRequest, plan};
 use crate::service::problem::{Problem, ProblemResponse};
 use crate::service::status::JobKind;
 use crate::service::store::{CaseRow, JobRow, Store};
@@ -126,7 +127,6 @@ impl From<&CaseRow> for CaseRecord {
 #[derive(Serialize, ToSchema)]
 pub struct SweepCase {
     #[serde(flatten)]
-    #[schema(value_type = Object)] // TEMP until shared derives ToSchema
     pub result: CaseResult,
     #[serde(flatten)]
     pub record: CaseRecord,
@@ -158,7 +158,7 @@ pub enum CaseDoc {
 pub struct SeriesDoc(BTreeMap<String, Vec<f64>>);
 
 /// A sweep job's plan, or 422 when the job is a scenario.
-fn sweep_plan(job: &JobRow) -> Result<PlannedSweep, Problem> {
+fn sweep_plan(job: &JobRow) -> Result<SweepSpec, Problem> {
     match JobRequest::from_stored(job.kind, &job.request)? {
         JobRequest::Sweep(r) => plan(&r),
         JobRequest::Scenario(_) => Err(Problem::new(
@@ -185,7 +185,7 @@ struct SweepResults {
 async fn sweep_results(
     store: &Store,
     job: &JobRow,
-    planned: &PlannedSweep,
+    planned: &SweepSpec,
 ) -> Result<SweepResults, Problem> {
     let rows = store.results(job.id).await?;
     let complete = rows.len() as i64 == job.total;
@@ -197,7 +197,7 @@ async fn sweep_results(
     };
     for (at, row) in rows.iter().enumerate() {
         let text = row.result.as_deref().unwrap_or("null");
-        if planned.adaptive.is_some() {
+        if planned.adaptive_kn.is_some() {
             let found: AdaptiveLimit = serde_json::from_str(text).map_err(Problem::internal)?;
             out.cases
                 .extend(found.cases.iter().map(|c| (at, c.clone())));
@@ -229,7 +229,7 @@ async fn sweep_polar(s: &AppState, job: &JobRow) -> Result<Polar, Problem> {
     let results = sweep_results(&s.store, job, &planned).await?;
     let dynamic: Vec<Option<f64>> = if !results.complete {
         vec![None; planned.directions_deg.len()]
-    } else if planned.adaptive.is_some() {
+    } else if planned.adaptive_kn.is_some() {
         planned
             .directions_deg
             .iter()
@@ -421,7 +421,7 @@ async fn job_cases(
             CaseDoc::Sweep(SweepCase {
                 result,
                 record: CaseRecord::from(&results.rows[at]),
-                has_timeseries: planned.adaptive.is_none(),
+                has_timeseries: planned.adaptive_kn.is_none(),
             })
         })
         .collect();

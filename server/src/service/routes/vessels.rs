@@ -1,12 +1,12 @@
 //! Vessels: definitions with revisions (every PUT makes a new one; old ones are kept) and the
 //! static DP capability polar of any revision, computed at once.
 
-use crate::ranges::parse_list;
 use axum::extract::State;
 use axum::http::{StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use axum::routing::get;
 use axum::{Json, Router};
+use dpcap_shared::ranges::parse_list;
 use dpcap_shared::vessel::VesselError;
 use dpcap_shared::{StaticOptions, Vessel, static_polar};
 use serde::{Deserialize, Serialize};
