@@ -1,4 +1,4 @@
-//! The coordinator–worker protocol over zenoh (DESIGN.md section 6). zenoh has no queue: the
+//! The coordinator–worker protocol over zenoh (docs/architecture.md). zenoh has no queue: the
 //! server keeps the queue in SQLite and answers queries on these keys; workers ask.
 //!
 //! - `dpcap/lease` (query, payload [`LeaseRequest`]) -> one reply [`LeaseReply`]: the leased work.
