@@ -1,0 +1,109 @@
+#!/usr/bin/env bash
+# The whole check, as CI runs it (`.ci/run` calls this): format, lint, every test of the workspace.
+# Needs only the Rust toolchain, python3 and apt; finds or installs the rest itself:
+#   - Debian's chromium and chromium-driver, for the dashboard tests (tests/tests/dashboard.rs);
+#     installed with apt-get (sudo when not root); when that cannot be done, this stops at once
+#     and prints the one command to run;
+#   - a Python venv under the target dir with `requests` (the API docs' Python example, run by
+#     tests/tests/api.rs) and schemathesis (the OpenAPI conformance run against a live server):
+#     its `st` is passed to the tests as DPCAP_SCHEMATHESIS, its python3 comes first on PATH.
+# Extra arguments go to `cargo test` (e.g. `tests/run.sh -p dpcap-shared`: then format and lint
+# still cover the workspace).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+SCHEMATHESIS_VERSION=4.32.5
+target=${CARGO_TARGET_DIR:-target}
+
+# Runs a privileged command: directly as root, else with sudo when it needs no password. Returns 1
+# (running nothing) when neither is possible.
+as_root() {
+    if [ "$(id -u)" -eq 0 ]; then
+        "$@"
+    elif command -v sudo >/dev/null && sudo -n true 2>/dev/null; then
+        sudo "$@"
+    else
+        return 1
+    fi
+}
+
+apt_updated=""
+# Installs Debian packages, or fails at once with the command a person with root must run.
+apt_install() {
+    if ! command -v apt-get >/dev/null; then
+        echo "error: $* missing and no apt-get here; install the equivalents of: $*" >&2
+        exit 1
+    fi
+    if [ -z "$apt_updated" ]; then
+        as_root apt-get -o DPkg::Lock::Timeout=120 update -qq || {
+            echo "error: the tests need $*; run:" >&2
+            echo "    sudo apt-get update && sudo apt-get install -y $*" >&2
+            exit 1
+        }
+        apt_updated=1
+    fi
+    as_root env DEBIAN_FRONTEND=noninteractive apt-get -o DPkg::Lock::Timeout=120 install -y -qq "$@" >/dev/null || {
+        echo "error: the tests need $*; run:" >&2
+        echo "    sudo apt-get install -y $*" >&2
+        exit 1
+    }
+}
+
+echo "== test tools"
+# The dashboard tests drive Chromium over WebDriver; DPCAP_CHROMIUM / DPCAP_CHROMEDRIVER point
+# elsewhere than PATH.
+chromium=${DPCAP_CHROMIUM:-$(command -v chromium || true)}
+chromedriver=${DPCAP_CHROMEDRIVER:-$(command -v chromedriver || true)}
+if [ ! -x "$chromium" ] || [ ! -x "$chromedriver" ]; then
+    echo "chromium or chromedriver missing: installing chromium and chromium-driver (apt-get)"
+    apt_install chromium chromium-driver
+    chromium=$(command -v chromium)
+    chromedriver=$(command -v chromedriver)
+fi
+"$chromium" --version 2>/dev/null || echo "chromium: $chromium"
+"$chromedriver" --version
+
+if ! command -v python3 >/dev/null; then
+    apt_install python3 python3-venv
+fi
+venv="$target/test-venv"
+venv_ready() {
+    "$venv/bin/python" - "$SCHEMATHESIS_VERSION" 2>/dev/null <<'EOF'
+import sys
+from importlib.metadata import version
+import requests  # noqa: F401
+sys.exit(version("schemathesis") != sys.argv[1])
+EOF
+}
+if ! venv_ready; then
+    echo "installing requests and schemathesis==$SCHEMATHESIS_VERSION into $venv (pip)"
+    if [ ! -x "$venv/bin/pip" ]; then
+        rm -rf "$venv"
+        if ! python3 -m venv "$venv" 2>/dev/null; then
+            # Debian's python3 has no venv module without this package
+            rm -rf "$venv"
+            apt_install python3-venv
+            python3 -m venv "$venv"
+        fi
+    fi
+    "$venv/bin/python" -m pip install --quiet --disable-pip-version-check \
+        requests "schemathesis==$SCHEMATHESIS_VERSION"
+    venv_ready || { echo "error: $venv lacks requests or schemathesis $SCHEMATHESIS_VERSION" >&2; exit 1; }
+fi
+venv=$(cd "$venv" && pwd)
+export PATH="$venv/bin:$PATH"
+export DPCAP_SCHEMATHESIS="$venv/bin/st"
+export DPCAP_CHROMIUM="$chromium" DPCAP_CHROMEDRIVER="$chromedriver"
+"$DPCAP_SCHEMATHESIS" --version
+
+echo "== format"
+cargo fmt --all -- --check
+
+echo "== lint"
+cargo clippy --workspace --all-targets --locked -- -D warnings
+
+echo "== tests"
+if [ "$#" -eq 0 ]; then
+    set -- --workspace
+fi
+cargo test --all-targets --locked "$@"
