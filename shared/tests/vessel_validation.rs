@@ -1,7 +1,8 @@
 //! Vessel files: bad values give errors that name the field and the reason.
 
 use dpcap_shared::Vessel;
-use dpcap_tests::tug;
+mod common;
+use common::tug;
 
 fn errors_of(v: &Vessel) -> Vec<String> {
     match v.validate() {

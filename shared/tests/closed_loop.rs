@@ -5,7 +5,8 @@ use dpcap_shared::Allocator;
 use dpcap_shared::builtin_scenarios::{builtin_scenario, station_keeping};
 use dpcap_shared::scenario::{Mode, Scenario};
 use dpcap_shared::simulation::{Run, scales, simulate};
-use dpcap_tests::tug;
+mod common;
+use common::tug;
 
 fn run(name: &str) -> (Scenario, Run) {
     let s = builtin_scenario(name).unwrap_or_else(|| panic!("built-in {name}"));
@@ -248,8 +249,7 @@ fn halving_the_step_changes_every_adaptive_dynamic_limit_by_less_than_half_a_per
             ..CaseSettings::default()
         };
         // resolution 0.01 kn, well below the 0.5 % asked of the comparison
-        dpcap_worker::adaptive_limits(&vessel, &settings, &directions, &starts, 0.01, 1, &|_| {})
-            .unwrap()
+        common::adaptive_limits(&vessel, &settings, &directions, &starts, 0.01, 1)
     };
     let (coarse, fine) = (limits(0.02), limits(0.01));
     for (c, f) in coarse.iter().zip(&fine) {

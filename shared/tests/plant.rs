@@ -2,10 +2,32 @@
 
 use dpcap_shared::dc_motor::DcMotor;
 use dpcap_shared::vessel::DcMotorSpec;
-use dpcap_shared::{ActuatorInputs, EnvironmentAt, Plant, PlantState};
-use dpcap_tests::{run_open_loop, tug};
+use dpcap_shared::{ActuatorInputs, EnvironmentAt, Integrator, Plant, PlantState};
+mod common;
+use common::tug;
 use nalgebra::Vector3;
 use std::f64::consts::FRAC_PI_2;
+
+/// Runs the plant open loop for `duration` s with held inputs and a constant environment.
+fn run_open_loop(
+    plant: &Plant,
+    start: PlantState,
+    inputs: &ActuatorInputs,
+    env: EnvironmentAt,
+    dt: f64,
+    duration: f64,
+    mut each_step: impl FnMut(f64, &PlantState),
+) -> PlantState {
+    let integrator = Integrator::new(plant, dt);
+    let steps = (duration / dt).round() as usize;
+    let mut state = start;
+    for n in 0..steps {
+        let t = n as f64 * dt;
+        state = integrator.step(plant, &state, inputs, |_| env, t);
+        each_step(t + dt, &state);
+    }
+    state
+}
 
 fn kinetic_energy(plant: &Plant, s: &PlantState) -> f64 {
     let nu = Vector3::from(s.velocity());
@@ -89,7 +111,7 @@ fn bollard_steady_state_satisfies_eq_2_to_6() {
     let mut start = PlantState::default();
     start.set_azimuth(2, FRAC_PI_2);
     let mut state = start;
-    let integrator = dpcap_shared::Integrator::new(&plant, 0.01);
+    let integrator = Integrator::new(&plant, 0.01);
     for n in 0..500 {
         state = integrator.step(
             &plant,

@@ -5,10 +5,11 @@ use dpcap_shared::hull::{HullModel, crossflow_integrals};
 use dpcap_shared::propeller::{Characteristic, fourier_coefficients, ka_coefficients, open_water};
 use dpcap_shared::vessel::{PropellerSpec, PropellerTable};
 use dpcap_shared::{EnvironmentAt, Plant};
-use dpcap_tests::tug;
+mod common;
+use common::tug;
 use std::f64::consts::PI;
 
-const CHECK_VALUES: &str = include_str!("../../shared/data/ka4-70-19a-check-values.csv");
+const CHECK_VALUES: &str = include_str!("../data/ka4-70-19a-check-values.csv");
 
 #[test]
 fn ka4_70_polynomial_matches_the_published_check_values() {

@@ -3,7 +3,8 @@
 use dpcap_shared::allocation::Method;
 use dpcap_shared::units::knots_to_mps;
 use dpcap_shared::{Allocator, EnvironmentAt, Plant, StaticOptions, static_polar};
-use dpcap_tests::tug;
+mod common;
+use common::tug;
 
 fn symmetric(limits: &[Option<f64>], directions: &[f64]) {
     for (i, d) in directions.iter().enumerate() {
