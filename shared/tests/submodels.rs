@@ -9,10 +9,15 @@ mod common;
 use common::tug;
 use std::f64::consts::PI;
 
+/// KT, KT nozzle, KQ and eta0 on a P/D x J grid, evaluated from `ka4-70-19a-polynomial.csv` (the
+/// file's header says so): not published measurements. They check our evaluation of the
+/// polynomial (exponents, signs, coefficients as read), not the polynomial against the
+/// Wageningen charts; the polynomial itself is Oosterveld (1970), NSMB Publication 345, as
+/// reproduced in public open-source code (a secondary source, its header says).
 const CHECK_VALUES: &str = include_str!("../data/ka4-70-19a-check-values.csv");
 
 #[test]
-fn ka4_70_polynomial_matches_the_published_check_values() {
+fn ka4_70_polynomial_evaluates_to_the_check_values_computed_from_it() {
     let mut rows = 0;
     for line in CHECK_VALUES.lines().filter(|l| !l.starts_with('#')).skip(1) {
         let f: Vec<f64> = line
@@ -64,6 +69,13 @@ fn ka_polynomial_thrust_follows_kt_n2_d4_and_mirrors_in_reverse() {
     assert_eq!((tr, qr), (-t, -q));
 }
 
+/// KT0 = 0.445, KQ0 = 0.0666 (J = 0) and KT = -0.347 (beta = 180 deg) are the check values in
+/// the header of `shared/data/b4-70-four-quadrant-fourier.csv`, whose series is from NTNU-MCS/
+/// MarPowSim, `thrusterInit.m` at ed0aa833 ("Thruster values from Smogeli 2006"), after van
+/// Lammeren, van Manen and Oosterveld (1969), The Wageningen B-screw series, SNAME Transactions
+/// 77. The header gives no source of its own for these values; they are what the series gives
+/// at beta = 0 and 180 deg (sum AT(k) and sum (-1)^k AT(k), times pi/8 (0.7 pi)^2). So this
+/// checks our evaluation of the series, not the series against an independent measurement.
 #[test]
 fn b4_70_four_quadrant_series_gives_the_bollard_and_reverse_values() {
     let scale = PI / 8.0 * (0.7 * PI) * (0.7 * PI);

@@ -1,0 +1,138 @@
+//! `Integrator::step` (ETDRK4 with the motors' electrical decay -(R/L) i integrated exactly),
+//! called as the simulation calls it, on the tug's plant: exact on the stiff linear part, fourth
+//! order where nothing is stiff, convergent at the real motors' stiffness.
+
+mod common;
+
+use common::tug;
+use dpcap_shared::{ActuatorInputs, EnvironmentAt, Integrator, Plant, PlantState, Vessel};
+use std::f64::consts::{FRAC_PI_2, TAU};
+
+/// `steps` steps of `dt` from `start` with held inputs and the environment as a function of time.
+fn integrate(
+    plant: &Plant,
+    start: PlantState,
+    inputs: &ActuatorInputs,
+    environment: impl Fn(f64) -> EnvironmentAt + Copy,
+    dt: f64,
+    steps: usize,
+) -> PlantState {
+    let integrator = Integrator::new(plant, dt);
+    let mut state = start;
+    for n in 0..steps {
+        state = integrator.step(plant, &state, inputs, environment, n as f64 * dt);
+    }
+    state
+}
+
+#[test]
+fn a_motor_current_step_is_exact_for_any_step_even_far_beyond_explicit_stability() {
+    // shafts that cannot turn: eq. (2) is then L di/dt = V - R i, i(t) = V/R (1 - e^(-R t / L))
+    let mut rig = tug();
+    for t in &mut rig.thrusters {
+        t.motor.inertia *= 1e30;
+    }
+    let plant = Plant::new(&rig).unwrap();
+    let mut inputs = ActuatorInputs::default();
+    inputs.voltage[..3].copy_from_slice(&[4.0, -2.5, 1.0]);
+    let mut start = PlantState::default();
+    start.set_azimuth(2, FRAC_PI_2);
+    let motor = &rig.thrusters[0].motor;
+    let tau = motor.inductance / motor.resistance;
+    // R h / L from 0.5 to 50: explicit RK4 is unstable beyond 2.8
+    for h_over_tau in [0.5, 5.0, 50.0] {
+        let dt = h_over_tau * tau;
+        let mut state = start;
+        let integrator = Integrator::new(&plant, dt);
+        for n in 1..=6 {
+            state = integrator.step(&plant, &state, &inputs, |_| EnvironmentAt::calm(), 0.0);
+            let t = n as f64 * dt;
+            for (k, thruster) in rig.thrusters.iter().enumerate() {
+                let (v, m) = (inputs.voltage[k], &thruster.motor);
+                let exact = v / m.resistance * (1.0 - (-t * m.resistance / m.inductance).exp());
+                assert!(
+                    (state.current(k) - exact).abs() <= 1e-12 * (v / m.resistance).abs(),
+                    "thruster {k}, R h/L = {h_over_tau}, step {n}: {} vs {exact}",
+                    state.current(k)
+                );
+                assert!(state.motor_speed(k).abs() < 1e-20, "the shaft is held");
+            }
+        }
+    }
+}
+
+/// The tug manoeuvring from a moving start: motors spun up, hull under way, a gusting wind on
+/// the beam (3 m/s +/- 1 m/s, period 3 s), azimuths held where they are (a slewing azimuth's
+/// stop is a kink, which no step resolves).
+fn manoeuvre(vessel: &Vessel) -> (Plant, PlantState, ActuatorInputs) {
+    let plant = Plant::new(vessel).unwrap();
+    let mut inputs = ActuatorInputs::default();
+    inputs.voltage[..3].copy_from_slice(&[3.5, 3.0, 2.0]);
+    let mut start = PlantState::default();
+    start.set_velocity([0.2, 0.05, 0.1]);
+    for (k, angle) in [0.3, 0.3, FRAC_PI_2].into_iter().enumerate() {
+        start.set_motor(k, 0.05, 150.0);
+        start.set_azimuth(k, angle);
+        inputs.azimuth_command[k] = angle;
+    }
+    (plant, start, inputs)
+}
+
+fn gusting(t: f64) -> EnvironmentAt {
+    EnvironmentAt::wind(3.0 + (TAU * t / 3.0).sin(), 2.0)
+}
+
+/// Largest error of the state after 2 s at each step in `steps`, against a step 64 times finer
+/// than 0.02 s, relative to each component's size (at least 1e-3).
+fn errors(vessel: &Vessel, steps: &[f64]) -> Vec<f64> {
+    let (plant, start, inputs) = manoeuvre(vessel);
+    let duration = 2.0;
+    let reference_dt = 0.02 / 64.0;
+    let steps_of = |dt: f64| (duration / dt).round() as usize;
+    let reference = integrate(
+        &plant,
+        start,
+        &inputs,
+        gusting,
+        reference_dt,
+        steps_of(reference_dt),
+    );
+    steps
+        .iter()
+        .map(|&dt| {
+            let s = integrate(&plant, start, &inputs, gusting, dt, steps_of(dt));
+            (0..s.0.len())
+                .map(|j| (s.0[j] - reference.0[j]).abs() / reference.0[j].abs().max(1e-3))
+                .fold(0.0, f64::max)
+        })
+        .collect()
+}
+
+#[test]
+fn halving_the_step_divides_the_error_by_about_16_where_nothing_is_stiff() {
+    // inductances 1000 times larger: R h / L = 0.1 at 0.02 s, no stiff component; ETDRK4 is then
+    // a fourth-order method, so each halving divides the error by 2^4 (2^3 would be third order)
+    let mut slow = tug();
+    for t in &mut slow.thrusters {
+        t.motor.inductance *= 1000.0;
+    }
+    let e = errors(&slow, &[0.04, 0.02, 0.01]);
+    for w in e.windows(2) {
+        let order = (w[0] / w[1]).log2();
+        assert!(
+            (3.7..4.6).contains(&order),
+            "observed order {order} (errors {e:?})"
+        );
+    }
+}
+
+#[test]
+fn at_the_real_motors_stiffness_the_error_still_falls_with_the_step_and_stays_small() {
+    // R h / L = 25 to 100: the stiff regime, where exponential integrators lose order (the
+    // slow variables' error falls about linearly with the step here) while its constant is tiny
+    let e = errors(&tug(), &[0.04, 0.02, 0.01]);
+    for w in e.windows(2) {
+        assert!(w[1] < 0.6 * w[0], "errors {e:?}");
+    }
+    assert!(e[1] < 1e-3, "relative error at the 0.02 s step: {e:?}");
+}
