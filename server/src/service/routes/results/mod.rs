@@ -1,0 +1,42 @@
+//! A job's results: a sweep's polar (static beside dynamic, as `dpcap sweep`; `polar.rs`), the
+//! comparison of two sweeps (`compare.rs`), the finished cases (`cases.rs`) and the recorded time
+//! series (`timeseries.rs`), as JSON or CSV.
+
+mod cases;
+mod compare;
+mod polar;
+mod timeseries;
+
+use axum::Router;
+use axum::routing::get;
+use serde::Deserialize;
+use utoipa::IntoParams;
+
+use super::vessels::Format;
+use crate::service::app::Shared;
+
+pub use cases::{__path_job_cases, CaseDoc};
+pub use compare::__path_compare_jobs;
+pub use polar::__path_job_polar;
+pub use timeseries::{__path_case_timeseries, __path_job_timeseries};
+
+pub fn router() -> Router<Shared> {
+    Router::new()
+        .route("/api/v1/jobs/{id}/polar", get(polar::job_polar))
+        .route("/api/v1/jobs/{id}/cases", get(cases::job_cases))
+        .route(
+            "/api/v1/jobs/{id}/cases/{case}/timeseries",
+            get(timeseries::case_timeseries),
+        )
+        .route(
+            "/api/v1/jobs/{id}/timeseries",
+            get(timeseries::job_timeseries),
+        )
+        .route("/api/v1/jobs/{a}/compare/{b}", get(compare::compare_jobs))
+}
+
+#[derive(Deserialize, IntoParams)]
+#[into_params(parameter_in = Query)]
+pub struct FormatQuery {
+    pub format: Option<Format>,
+}

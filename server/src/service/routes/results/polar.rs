@@ -1,0 +1,206 @@
+//! A sweep's polar: per direction the static limit and (once every case is in) the dynamic one.
+
+use axum::Json;
+use axum::extract::State;
+use axum::http::StatusCode;
+use axum::response::{IntoResponse, Response};
+use dpcap_shared::capability::polar_csv;
+use dpcap_shared::dynamic_capability::{AdaptiveLimit, CaseResult, grid_limits};
+use dpcap_shared::sweep::SweepSpec;
+use dpcap_shared::{StaticOptions, static_polar};
+use serde::Serialize;
+use utoipa::ToSchema;
+
+use super::FormatQuery;
+use crate::service::app::{AppState, Shared};
+use crate::service::extract::{Path, Query};
+use crate::service::planner::{JobRequest, plan};
+use crate::service::problem::{Problem, ProblemResponse};
+use crate::service::routes::jobs::load_job;
+use crate::service::routes::vessels::{Format, csv_response, find};
+use crate::service::store::{CaseRow, JobRow, Store};
+
+/// One direction's adaptive search.
+#[derive(Serialize, ToSchema)]
+pub struct AdaptiveDoc {
+    pub direction_deg: f64,
+    /// Highest wind speed found to hold, kn.
+    pub limit_kn: f64,
+    /// Lowest wind speed found to fail, kn.
+    pub failing_kn: f64,
+    /// Cases the search ran.
+    pub cases: usize,
+    pub position_error_spread_m: f64,
+}
+
+/// A sweep's polar: per direction the static limit and (once every case is in) the dynamic one.
+#[derive(Serialize, ToSchema)]
+pub struct JobPolar {
+    pub job: i64,
+    pub vessel: String,
+    pub revision: i64,
+    /// Every case is in (the dynamic limits are null until then).
+    pub complete: bool,
+    pub directions_deg: Vec<f64>,
+    pub static_limit_kn: Vec<Option<f64>>,
+    pub dynamic_limit_kn: Vec<Option<f64>>,
+    /// Adaptive sweeps: each direction's search.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub adaptive: Option<Vec<AdaptiveDoc>>,
+}
+
+/// A sweep job's plan, or 422 when the job is a scenario.
+pub(super) fn sweep_plan(job: &JobRow) -> Result<SweepSpec, Problem> {
+    match JobRequest::from_stored(job.kind, &job.request)? {
+        JobRequest::Sweep(r) => plan(&r),
+        JobRequest::Scenario(_) => Err(Problem::new(
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "not a sweep",
+            format!(
+                "job {} is a scenario: it has a time series (/api/v1/jobs/{}/timeseries), no polar",
+                job.id, job.id
+            ),
+        )),
+    }
+}
+
+/// The rows of a sweep's finished cases: grid cases, or every case each adaptive search ran.
+pub(super) struct SweepResults {
+    /// The stored rows, one per finished work item.
+    pub rows: Vec<CaseRow>,
+    /// (index into `rows`, case): one per grid case, or every case of each adaptive search
+    pub cases: Vec<(usize, CaseResult)>,
+    adaptive: Vec<AdaptiveLimit>,
+    complete: bool,
+}
+
+pub(super) async fn sweep_results(
+    store: &Store,
+    job: &JobRow,
+    planned: &SweepSpec,
+) -> Result<SweepResults, Problem> {
+    let rows = store.results(job.id).await?;
+    let complete = rows.len() as i64 == job.total;
+    let mut out = SweepResults {
+        rows: vec![],
+        cases: vec![],
+        adaptive: vec![],
+        complete,
+    };
+    for (at, row) in rows.iter().enumerate() {
+        let text = row.result.as_deref().unwrap_or("null");
+        if planned.adaptive_kn.is_some() {
+            let found: AdaptiveLimit = serde_json::from_str(text).map_err(Problem::internal)?;
+            out.cases
+                .extend(found.cases.iter().map(|c| (at, c.clone())));
+            out.adaptive.push(found);
+        } else {
+            let case: CaseResult = serde_json::from_str(text).map_err(Problem::internal)?;
+            out.cases.push((at, case));
+        }
+    }
+    out.rows = rows;
+    Ok(out)
+}
+
+/// A sweep's polar: the static limit and (when every case is in) the dynamic one per direction,
+/// as `dpcap sweep` computes them.
+pub(super) struct Polar {
+    pub directions_deg: Vec<f64>,
+    pub static_limit_kn: Vec<Option<f64>>,
+    pub dynamic_limit_kn: Vec<Option<f64>>,
+    pub complete: bool,
+    pub adaptive: Vec<AdaptiveLimit>,
+}
+
+pub(super) async fn sweep_polar(s: &AppState, job: &JobRow) -> Result<Polar, Problem> {
+    let planned = sweep_plan(job)?;
+    let vessel = find(&s.store, &job.vessel, Some(job.revision))
+        .await?
+        .vessel;
+    let results = sweep_results(&s.store, job, &planned).await?;
+    let dynamic: Vec<Option<f64>> = if !results.complete {
+        vec![None; planned.directions_deg.len()]
+    } else if planned.adaptive_kn.is_some() {
+        planned
+            .directions_deg
+            .iter()
+            .map(|d| {
+                results
+                    .adaptive
+                    .iter()
+                    .find(|a| a.direction_deg == *d)
+                    .map(|a| a.limit_kn)
+            })
+            .collect()
+    } else {
+        let cases: Vec<CaseResult> = results.cases.iter().map(|c| c.1.clone()).collect();
+        grid_limits(&planned.speeds_kn, &planned.directions_deg, &cases)
+    };
+    let directions = planned.directions_deg.clone();
+    let statics = tokio::task::spawn_blocking(move || {
+        static_polar(
+            &vessel,
+            &StaticOptions {
+                directions_deg: directions,
+                ..StaticOptions::default()
+            },
+        )
+    })
+    .await
+    .map_err(Problem::internal)?
+    .map_err(|e| Problem::internal(e.to_string()))?;
+    Ok(Polar {
+        directions_deg: planned.directions_deg,
+        static_limit_kn: statics.limit_wind_kn,
+        dynamic_limit_kn: dynamic,
+        complete: results.complete,
+        adaptive: results.adaptive,
+    })
+}
+
+#[utoipa::path(get, path = "/api/v1/jobs/{id}/polar", tag = "results",
+    params(("id" = i64, Path, description = "job id"), FormatQuery),
+    responses((status = 200, description = "directions_deg, static_limit_kn, dynamic_limit_kn (null until complete), as `dpcap sweep`",
+            content((JobPolar = "application/json"), (String = "text/csv"))),
+        (status = 404, response = ProblemResponse),
+        (status = 422, response = ProblemResponse)))]
+pub async fn job_polar(
+    State(s): State<Shared>,
+    Path(id): Path<i64>,
+    Query(q): Query<FormatQuery>,
+) -> Result<Response, Problem> {
+    let job = load_job(&s.store, id).await?;
+    let polar = sweep_polar(&s, &job).await?;
+    if q.format == Some(Format::Csv) {
+        return Ok(csv_response(polar_csv(
+            &["direction_deg", "static_limit_kn", "dynamic_limit_kn"],
+            &polar.directions_deg,
+            &[&polar.static_limit_kn, &polar.dynamic_limit_kn],
+        )));
+    }
+    let adaptive = (!polar.adaptive.is_empty()).then(|| {
+        polar
+            .adaptive
+            .iter()
+            .map(|a| AdaptiveDoc {
+                direction_deg: a.direction_deg,
+                limit_kn: a.limit_kn,
+                failing_kn: a.failing_kn,
+                cases: a.cases.len(),
+                position_error_spread_m: a.position_error_spread_m,
+            })
+            .collect()
+    });
+    Ok(Json(JobPolar {
+        job: id,
+        vessel: job.vessel,
+        revision: job.revision,
+        complete: polar.complete,
+        directions_deg: polar.directions_deg,
+        static_limit_kn: polar.static_limit_kn,
+        dynamic_limit_kn: polar.dynamic_limit_kn,
+        adaptive,
+    })
+    .into_response())
+}
