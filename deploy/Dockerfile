@@ -1,5 +1,5 @@
 # syntax=docker/dockerfile:1
-# dpcap-server and dpcap-worker in one image (the default, last stage), and an optional zenohd
+# dpcap-server, dpcap-worker and the dpcap command line in one image (the default, last stage), and an optional zenohd
 # image (target "zenohd"). Build from the repository root:
 #   docker build -f deploy/Dockerfile -t dpcap .
 #   docker build -f deploy/Dockerfile --target zenohd -t dpcap-zenohd .
@@ -13,7 +13,7 @@ WORKDIR /src
 COPY . .
 RUN --mount=type=cache,target=/usr/local/cargo/registry \
     --mount=type=cache,target=/src/target \
-    cargo build --release --locked -p dpcap-server -p dpcap-worker \
+    cargo build --release --locked -p dpcap-server -p dpcap-worker -p dpcap-cli \
     && install -D -m 0755 target/release/dpcap-server target/release/dpcap-worker target/release/dpcap -t /out/
 
 # Optional zenohd router (compose profile "zenohd"), built from crates.io, version pinned.

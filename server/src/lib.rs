@@ -1,10 +1,5 @@
-//! dpcap's command line (and, next, its HTTP service).
+//! dpcap-server: the HTTP API, the SQLite store and the zenoh coordinator (`service`), and the
+//! process that runs them (`server_main`). The `dpcap` command line is the `dpcap-cli` crate.
 
-pub mod cli;
-pub mod client;
-pub mod figures;
-pub mod plot;
 pub mod server_main;
 pub mod service;
-pub mod simulate;
-pub mod sweep;

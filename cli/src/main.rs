@@ -1,3 +1,3 @@
 fn main() -> std::process::ExitCode {
-    dpcap_server::cli::main()
+    dpcap_cli::main()
 }

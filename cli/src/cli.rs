@@ -6,15 +6,19 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::{Context, Result, anyhow, bail};
-use clap::{Parser, Subcommand, ValueEnum};
+use clap::{Args, Parser, Subcommand, ValueEnum};
 use dpcap_shared::allocation::Allocation;
+use dpcap_shared::dynamic_capability::CaseSettings;
+use dpcap_shared::ranges::{parse_list, parse_triple};
+use dpcap_shared::scenario::{Criteria, ThrusterStart};
+use dpcap_shared::sweep::SweepSpec;
+use dpcap_shared::validation::ValidationErrors;
 use dpcap_shared::vessel::{VesselError, builtin_names};
 use dpcap_shared::{Allocator, StaticOptions, StaticPolar, Vessel, static_polar};
 use plotters::style::RGBColor;
 use serde_json::json;
 
 use crate::plot::{PolarTrace, polar_svg};
-use dpcap_shared::ranges::{parse_list, parse_triple};
 
 #[derive(Parser, Debug)]
 #[command(
@@ -128,46 +132,49 @@ enum Command {
         format: SeriesFormat,
     },
     /// Static and dynamic DP capability: a wind speed x direction grid of station-keeping runs.
-    Sweep {
-        #[arg(long, default_value = "tug-model")]
-        vessel: String,
-        /// Mean wind speeds, kn: FROM:TO:STEP or a comma list.
-        #[arg(long, default_value = "6:15:1")]
-        speeds: String,
-        /// Directions the wind comes from, deg.
-        #[arg(long, default_value = "0:180:10")]
-        directions: String,
-        /// Length of each run, s.
-        #[arg(long, default_value_t = 600.0)]
-        duration: f64,
-        /// Instead of the grid: adaptive search per direction to this resolution, kn (0.1 when
-        /// given without a value).
-        #[arg(long, num_args = 0..=1, default_missing_value = "0.1")]
-        adaptive: Option<f64>,
-        /// Gust seeds per case (the worst is taken).
-        #[arg(long, default_value_t = 1)]
-        seeds: u64,
-        /// Integration step, s.
-        #[arg(long, default_value_t = 0.02)]
-        dt: f64,
-        /// Thrusters at rest when the wind sets in (the paper), or already balancing it.
-        #[arg(long, value_enum, default_value_t = Start::Idle)]
-        start: Start,
-        #[arg(long, value_enum, default_value_t = Format::Table)]
-        format: Format,
-        /// Also write the static and dynamic polars as an SVG plot.
-        #[arg(long)]
-        plot: Option<PathBuf>,
-        /// Worker threads (default: all cores).
-        #[arg(long)]
-        threads: Option<usize>,
-        /// Failure criterion: largest midship distance from the setpoint, in Loa.
-        #[arg(long, default_value_t = 0.7)]
-        max_position_error_loa: f64,
-        /// Failure criterion: largest |heading error|, deg.
-        #[arg(long, default_value_t = 15.0)]
-        max_heading_error_deg: f64,
-    },
+    Sweep(SweepArgs),
+}
+
+#[derive(Args, Debug)]
+struct SweepArgs {
+    #[arg(long, default_value = "tug-model")]
+    vessel: String,
+    /// Mean wind speeds, kn: FROM:TO:STEP or a comma list.
+    #[arg(long, default_value = "6:15:1")]
+    speeds: String,
+    /// Directions the wind comes from, deg.
+    #[arg(long, default_value = "0:180:10")]
+    directions: String,
+    /// Length of each run, s.
+    #[arg(long, default_value_t = 600.0)]
+    duration: f64,
+    /// Instead of the grid: adaptive search per direction to this resolution, kn (0.1 when
+    /// given without a value).
+    #[arg(long, num_args = 0..=1, default_missing_value = "0.1")]
+    adaptive: Option<f64>,
+    /// Gust seeds per case (the worst is taken).
+    #[arg(long, default_value_t = 1)]
+    seeds: u64,
+    /// Integration step, s.
+    #[arg(long, default_value_t = 0.02)]
+    dt: f64,
+    /// Thrusters at rest when the wind sets in (the paper), or already balancing it.
+    #[arg(long, value_enum, default_value_t = Start::Idle)]
+    start: Start,
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    format: Format,
+    /// Also write the static and dynamic polars as an SVG plot.
+    #[arg(long)]
+    plot: Option<PathBuf>,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    threads: Option<usize>,
+    /// Failure criterion: largest midship distance from the setpoint, in Loa.
+    #[arg(long, default_value_t = 0.7)]
+    max_position_error_loa: f64,
+    /// Failure criterion: largest |heading error|, deg.
+    #[arg(long, default_value_t = 15.0)]
+    max_heading_error_deg: f64,
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -210,7 +217,6 @@ enum VesselFormat {
     Toml,
 }
 
-/// Entry point: parses arguments, runs, prints errors as `error: ...` with exit code 1.
 /// A scenario job: a built-in scenario by name, or the document of a scenario file.
 fn scenario_job(name_or_path: &str, vessel: &str) -> Result<serde_json::Value> {
     let scenario = if dpcap_shared::builtin_scenarios::builtin_scenario(name_or_path).is_some() {
@@ -221,6 +227,7 @@ fn scenario_job(name_or_path: &str, vessel: &str) -> Result<serde_json::Value> {
     Ok(serde_json::json!({"kind": "scenario", "scenario": scenario, "vessel": vessel}))
 }
 
+/// Entry point: parses arguments, runs, prints errors as `error: ...` with exit code 1.
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
     match run(cli) {
@@ -340,77 +347,7 @@ fn execute(cli: Cli, out: &mut String) -> Result<ExitCode> {
             }
             Ok(ExitCode::SUCCESS)
         }
-        Command::Sweep {
-            vessel,
-            speeds,
-            directions,
-            duration,
-            adaptive,
-            seeds,
-            dt,
-            start,
-            format,
-            plot,
-            threads,
-            max_position_error_loa,
-            max_heading_error_deg,
-        } => {
-            if !(max_position_error_loa.is_finite() && max_position_error_loa > 0.0) {
-                bail!("--max-position-error-loa: must be > 0, got {max_position_error_loa}");
-            }
-            if !(max_heading_error_deg.is_finite()
-                && max_heading_error_deg > 0.0
-                && max_heading_error_deg <= 180.0)
-            {
-                bail!("--max-heading-error-deg: must be in (0, 180], got {max_heading_error_deg}");
-            }
-            let vessel = load_vessel(&vessel)?;
-            let speeds_kn = parse_list(&speeds).map_err(|e| anyhow!("--speeds: {e}"))?;
-            let directions_deg =
-                parse_list(&directions).map_err(|e| anyhow!("--directions: {e}"))?;
-            if let Some(bad) = speeds_kn.iter().find(|s| **s <= 0.0) {
-                bail!("--speeds: wind speeds must be > 0 kn, got {bad}");
-            }
-            if !(duration.is_finite() && duration > 0.0 && duration <= 86_400.0) {
-                bail!("--duration: must be a number of seconds in (0, 86400], got {duration}");
-            }
-            if !(dt.is_finite() && (1e-4..=0.1).contains(&dt)) {
-                bail!("--dt: must be between 0.0001 and 0.1 s, got {dt}");
-            }
-            if let Some(n) = threads {
-                rayon::ThreadPoolBuilder::new()
-                    .num_threads(n.max(1))
-                    .build_global()
-                    .map_err(|e| anyhow!("--threads: {e}"))?;
-            }
-            let settings = dpcap_shared::dynamic_capability::CaseSettings {
-                duration_s: duration,
-                dt_s: dt,
-                criteria: dpcap_shared::scenario::Criteria {
-                    max_position_error_loa,
-                    max_heading_error_deg,
-                    stop_on_failure: true,
-                },
-                start: match start {
-                    Start::Idle => dpcap_shared::scenario::ThrusterStart::Idle,
-                    Start::Balanced => dpcap_shared::scenario::ThrusterStart::Balanced,
-                },
-            };
-            let request = crate::sweep::SweepRequest {
-                vessel: &vessel,
-                speeds_kn,
-                directions_deg,
-                settings,
-                adaptive,
-                seeds,
-            };
-            let output = crate::sweep::run(&request)?;
-            print_sweep(out, &output, format)?;
-            if let Some(path) = plot {
-                crate::sweep::plot(&output, &path)?;
-            }
-            Ok(ExitCode::SUCCESS)
-        }
+        Command::Sweep(args) => sweep_command(args, out),
         Command::Static {
             vessel,
             directions,
@@ -435,6 +372,84 @@ fn execute(cli: Cli, out: &mut String) -> Result<ExitCode> {
             Ok(ExitCode::SUCCESS)
         }
     }
+}
+
+fn sweep_command(args: SweepArgs, out: &mut String) -> Result<ExitCode> {
+    let spec = sweep_spec(&args)?;
+    spec.validate().map_err(with_sweep_flags)?;
+    let vessel = load_vessel(&args.vessel)?;
+    if let Some(n) = args.threads {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n.max(1))
+            .build_global()
+            .map_err(|e| anyhow!("--threads: {e}"))?;
+    }
+    let output = crate::sweep::run(&vessel, &spec)?;
+    print_sweep(out, &output, args.format)?;
+    if let Some(path) = &args.plot {
+        crate::sweep::plot(&output, path)?;
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The sweep the flags ask for, not yet validated (the speeds are ignored when adaptive).
+fn sweep_spec(args: &SweepArgs) -> Result<SweepSpec> {
+    let speeds_kn = match args.adaptive {
+        Some(_) => vec![],
+        None => parse_list(&args.speeds).map_err(|e| anyhow!("--speeds: {e}"))?,
+    };
+    let directions_deg = parse_list(&args.directions).map_err(|e| anyhow!("--directions: {e}"))?;
+    let settings = CaseSettings {
+        duration_s: args.duration,
+        dt_s: args.dt,
+        criteria: Criteria {
+            max_position_error_loa: args.max_position_error_loa,
+            max_heading_error_deg: args.max_heading_error_deg,
+            stop_on_failure: true,
+        },
+        start: match args.start {
+            Start::Idle => ThrusterStart::Idle,
+            Start::Balanced => ThrusterStart::Balanced,
+        },
+    };
+    Ok(SweepSpec {
+        speeds_kn,
+        directions_deg,
+        settings,
+        adaptive_kn: args.adaptive,
+        seeds: args.seeds,
+    })
+}
+
+/// The `dpcap sweep` flag of each field `SweepSpec::validate` names.
+const SWEEP_FLAGS: [(&str, &str); 8] = [
+    ("speeds_kn", "--speeds"),
+    ("directions_deg", "--directions"),
+    ("duration_s", "--duration"),
+    ("dt_s", "--dt"),
+    ("seeds", "--seeds"),
+    ("adaptive", "--adaptive"),
+    (
+        "criteria.max_position_error_loa",
+        "--max-position-error-loa",
+    ),
+    ("criteria.max_heading_error_deg", "--max-heading-error-deg"),
+];
+
+/// The validation errors of a sweep, each naming the flag to change.
+fn with_sweep_flags(errors: ValidationErrors) -> anyhow::Error {
+    let lines: Vec<String> = errors
+        .0
+        .iter()
+        .map(|e| {
+            let flag = SWEEP_FLAGS
+                .iter()
+                .find(|(field, _)| *field == e.field)
+                .map_or(e.field.as_str(), |(_, flag)| flag);
+            format!("{flag}: {}", e.reason)
+        })
+        .collect();
+    anyhow!(lines.join("\n"))
 }
 
 fn vessel_command(command: VesselCommand, out: &mut String) -> Result<ExitCode> {
@@ -600,17 +615,18 @@ fn print_polar(out: &mut String, polar: &StaticPolar, format: Format) -> Result<
 
 fn print_sweep(out: &mut String, s: &crate::sweep::SweepOutput, format: Format) -> Result<()> {
     let cell = |v: Option<f64>| v.map_or(String::new(), |v| format!("{v:.2}"));
+    let polar = &s.polar;
     match format {
         Format::Json => writeln!(out, "{}", serde_json::to_string_pretty(s)?)?,
         Format::Csv => {
             writeln!(out, "direction_deg,static_limit_kn,dynamic_limit_kn")?;
-            for i in 0..s.directions_deg.len() {
+            for i in 0..polar.directions_deg.len() {
                 writeln!(
                     out,
                     "{},{},{}",
-                    s.directions_deg[i],
-                    cell(s.static_limit_kn[i]),
-                    cell(s.dynamic_limit_kn[i])
+                    polar.directions_deg[i],
+                    cell(polar.static_limit_kn[i]),
+                    cell(polar.dynamic_limit_kn[i])
                 )?;
             }
         }
@@ -628,13 +644,13 @@ fn print_sweep(out: &mut String, s: &crate::sweep::SweepOutput, format: Format) 
                 "{:>10} {:>12} {:>13}",
                 "from deg", "static kn", "dynamic kn"
             )?;
-            for i in 0..s.directions_deg.len() {
+            for i in 0..polar.directions_deg.len() {
                 writeln!(
                     out,
                     "{:>10} {:>12} {:>13}",
-                    s.directions_deg[i],
-                    cell(s.static_limit_kn[i]),
-                    cell(s.dynamic_limit_kn[i])
+                    polar.directions_deg[i],
+                    cell(polar.static_limit_kn[i]),
+                    cell(polar.dynamic_limit_kn[i])
                 )?;
             }
         }

@@ -1,0 +1,12 @@
+//! The `dpcap` command line: the model in process on all cores (vessels, allocation, static and
+//! dynamic polars, scenarios with the paper's figures), and the client of a dpcap-server
+//! (`submit`, `results`). It links the model crate only, no service code: no zenoh, axum or sqlx.
+
+pub mod cli;
+pub mod client;
+pub mod figures;
+pub mod plot;
+pub mod simulate;
+pub mod sweep;
+
+pub use cli::main;

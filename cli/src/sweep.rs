@@ -1,0 +1,160 @@
+//! `dpcap sweep`: the static polar beside the dynamic one from a grid (or an adaptive search) of
+//! station-keeping runs on all cores.
+
+use std::path::Path;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::Instant;
+
+use anyhow::Result;
+use dpcap_shared::dynamic_capability::{CapabilityPolar, CaseResult};
+use dpcap_shared::parallel::{adaptive_limits, run_cases};
+use dpcap_shared::sweep::{SweepSpec, adaptive_starts};
+use dpcap_shared::vessel::Vessel;
+use dpcap_shared::{StaticOptions, StaticPolar, static_polar};
+use indicatif::{ProgressBar, ProgressStyle};
+use plotters::style::RGBColor;
+use serde::Serialize;
+
+use crate::plot::{PolarTrace, polar_svg};
+
+/// What `dpcap sweep --format json` prints: the polar, every case, and what it cost.
+#[derive(Debug, Serialize)]
+pub struct SweepOutput {
+    pub vessel: String,
+    #[serde(flatten)]
+    pub polar: CapabilityPolar,
+    pub cases: Vec<CaseResult>,
+    /// Ship time simulated over all cases, s.
+    pub simulated_s: f64,
+    /// Wall-clock time of the sweep, s.
+    pub wall_s: f64,
+}
+
+fn progress(total: Option<u64>) -> ProgressBar {
+    let bar = match total {
+        Some(n) => ProgressBar::new(n),
+        None => ProgressBar::new_spinner(),
+    };
+    let template = if total.is_some() {
+        "{elapsed_precise} [{bar:40}] {pos}/{len} cases {msg}"
+    } else {
+        "{elapsed_precise} {spinner} {pos} cases {msg}"
+    };
+    if let Ok(style) = ProgressStyle::with_template(template) {
+        bar.set_style(style.progress_chars("=> "));
+    }
+    bar
+}
+
+/// Runs a validated sweep on all cores, beside the static polar of its directions.
+pub fn run(vessel: &Vessel, spec: &SweepSpec) -> Result<SweepOutput> {
+    let started = Instant::now();
+    let statics = static_polar(
+        vessel,
+        &StaticOptions {
+            directions_deg: spec.directions_deg.clone(),
+            ..StaticOptions::default()
+        },
+    )?;
+    let (polar, cases) = match spec.adaptive_kn {
+        None => run_grid(vessel, spec, &statics)?,
+        Some(resolution_kn) => run_adaptive(vessel, spec, &statics, resolution_kn)?,
+    };
+    Ok(SweepOutput {
+        vessel: vessel.name.clone(),
+        polar,
+        simulated_s: cases.iter().map(|r| r.simulated_s).sum(),
+        cases,
+        wall_s: started.elapsed().as_secs_f64(),
+    })
+}
+
+fn run_grid(
+    vessel: &Vessel,
+    spec: &SweepSpec,
+    statics: &StaticPolar,
+) -> Result<(CapabilityPolar, Vec<CaseResult>)> {
+    let cases = spec.cases();
+    let bar = progress(Some(cases.len() as u64));
+    let failures = AtomicUsize::new(0);
+    let done = |r: &CaseResult| {
+        if !r.passed {
+            let failed = failures.fetch_add(1, Ordering::Relaxed) + 1;
+            bar.set_message(format!("{failed} failed"));
+        }
+        bar.inc(1);
+    };
+    let results = run_cases(vessel, &spec.settings, &cases, &done)?;
+    bar.finish();
+    let polar = CapabilityPolar::grid(statics, &spec.speeds_kn, &results);
+    Ok((polar, results))
+}
+
+fn run_adaptive(
+    vessel: &Vessel,
+    spec: &SweepSpec,
+    statics: &StaticPolar,
+    resolution_kn: f64,
+) -> Result<(CapabilityPolar, Vec<CaseResult>)> {
+    // the probes are not known in advance: a spinner counting cases
+    let bar = progress(None);
+    let done = |_: &CaseResult| bar.inc(1);
+    let found = adaptive_limits(
+        vessel,
+        &spec.settings,
+        &spec.directions_deg,
+        &adaptive_starts(&statics.limit_wind_kn),
+        resolution_kn,
+        spec.seeds,
+        &done,
+    )?;
+    bar.finish();
+    let results = found.iter().flat_map(|a| a.cases.clone()).collect();
+    Ok((CapabilityPolar::adaptive(statics, &found), results))
+}
+
+/// Mirrors a 0-180 deg polar of a port-starboard symmetric vessel to the full circle.
+fn mirrored(directions: &[f64], values: &[Option<f64>]) -> Vec<(f64, f64)> {
+    let mut points: Vec<(f64, f64)> = directions
+        .iter()
+        .zip(values)
+        .map(|(&d, v)| (d, v.unwrap_or(0.0)))
+        .collect();
+    let covers_half = directions.iter().all(|d| (0.0..=180.0).contains(d))
+        && directions.last().is_some_and(|&d| d >= 170.0);
+    if covers_half {
+        let back: Vec<(f64, f64)> = points
+            .iter()
+            .rev()
+            .filter(|p| p.0 > 0.0 && p.0 < 180.0)
+            .map(|&(d, v)| (360.0 - d, v))
+            .collect();
+        points.extend(back);
+    }
+    points
+}
+
+/// The paper's Figure 8: static and dynamic polars overlaid.
+pub fn plot(output: &SweepOutput, path: &Path) -> Result<()> {
+    let polar = &output.polar;
+    let d = &polar.directions_deg;
+    let half = d.iter().all(|x| (0.0..=180.0).contains(x));
+    let note = if half { ", 0-180 deg mirrored" } else { "" };
+    let traces = [
+        PolarTrace {
+            label: "static",
+            color: RGBColor(31, 119, 180),
+            points: mirrored(d, &polar.static_limit_kn),
+        },
+        PolarTrace {
+            label: "dynamic",
+            color: RGBColor(255, 127, 14),
+            points: mirrored(d, &polar.dynamic_limit_kn),
+        },
+    ];
+    let title = format!(
+        "Static and dynamic DP capability, {} (wind from, kn{note})",
+        output.vessel
+    );
+    polar_svg(path, &title, "kn", &traces)
+}
