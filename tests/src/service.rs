@@ -3,7 +3,7 @@
 
 use std::io::{BufRead, BufReader};
 use std::net::TcpListener;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
@@ -51,12 +51,17 @@ pub fn free_port() -> u16 {
         .expect("a free port")
 }
 
-/// Starts a process and returns it with its first stdout line.
-fn start(exe: &str, args: &[String]) -> (Process, String) {
+/// Starts a process and returns it with its first stdout line; its log (stderr) goes to `log`,
+/// or nowhere.
+fn start(exe: &str, args: &[String], log: Option<&Path>) -> (Process, String) {
+    let stderr = match log {
+        Some(path) => Stdio::from(std::fs::File::create(path).expect("the log file")),
+        None => Stdio::null(),
+    };
     let mut child = Command::new(exe)
         .args(args)
         .stdout(Stdio::piped())
-        .stderr(Stdio::null())
+        .stderr(stderr)
         .spawn()
         .unwrap_or_else(|e| panic!("{exe} starts: {e}"));
     let mut line = String::new();
@@ -69,12 +74,23 @@ fn start(exe: &str, args: &[String]) -> (Process, String) {
 pub struct Server {
     pub process: Process,
     pub url: String,
+    /// Where its log goes (`start_logged`).
+    pub log: Option<PathBuf>,
 }
 
 impl Server {
     /// A server on `database` with a free HTTP port; `extra` flags after the defaults. zenoh
     /// listens on a free port of its own unless `extra` says where.
     pub fn start(exe: &str, database: &Path, extra: &[&str]) -> Server {
+        Server::launch(exe, database, extra, None)
+    }
+
+    /// As `start`, with its log written beside the database (`<database>.log`, see `log_text`).
+    pub fn start_logged(exe: &str, database: &Path, extra: &[&str]) -> Server {
+        Server::launch(exe, database, extra, Some(database.with_extension("log")))
+    }
+
+    fn launch(exe: &str, database: &Path, extra: &[&str], log: Option<PathBuf>) -> Server {
         let mut args: Vec<String> = ["--listen", "127.0.0.1:0", "--database"]
             .map(String::from)
             .to_vec();
@@ -83,12 +99,21 @@ impl Server {
             args.extend(["--zenoh-listen".into(), "tcp/127.0.0.1:0".into()]);
         }
         args.extend(extra.iter().map(|s| s.to_string()));
-        let (process, line) = start(exe, &args);
+        let (process, line) = start(exe, &args, log.as_deref());
         let url = line
             .strip_prefix("listening on ")
             .unwrap_or_else(|| panic!("listening line, got '{line}'"))
             .to_string();
-        Server { process, url }
+        Server { process, url, log }
+    }
+
+    /// What it has logged so far (started with `start_logged`).
+    pub fn log_text(&self) -> String {
+        let path = self
+            .log
+            .as_ref()
+            .expect("a server started with start_logged");
+        std::fs::read_to_string(path).expect("the server's log")
     }
 
     pub fn api(&self, path: &str) -> String {
@@ -98,13 +123,25 @@ impl Server {
 
 /// A `dpcap-worker` connected to `endpoint`, ready when this returns.
 pub fn worker(exe: &str, endpoint: &str, threads: usize) -> Process {
-    let args = [
+    worker_with(exe, endpoint, threads, &[], None)
+}
+
+/// As `worker`, with `extra` flags (e.g. `--id`) and its log (stderr) written to `log`.
+pub fn worker_with(
+    exe: &str,
+    endpoint: &str,
+    threads: usize,
+    extra: &[&str],
+    log: Option<&Path>,
+) -> Process {
+    let mut args = vec![
         "--connect".to_string(),
         endpoint.to_string(),
         "--threads".into(),
         threads.to_string(),
     ];
-    let (process, line) = start(exe, &args);
+    args.extend(extra.iter().map(|s| s.to_string()));
+    let (process, line) = start(exe, &args, log);
     assert!(line.contains("ready"), "worker ready line, got '{line}'");
     process
 }
@@ -230,4 +267,26 @@ pub fn events(server: &Server, id: i64) -> Vec<(String, Value)> {
             Some((kind.to_string(), serde_json::from_str(data).ok()?))
         })
         .collect()
+}
+
+/// Each case of `0..total` stored exactly once, and its result received once unless it was
+/// leased again: `deliveries` counts every result received for a case, duplicates included, so a
+/// case run twice by two workers (or delivered twice by one) shows here although the schema
+/// stores one row. (A case reused from an earlier job was not delivered at all.)
+pub fn assert_stored_once(cases: &[Value], total: i64) {
+    let mut seen: Vec<i64> = cases.iter().map(|c| c["case"].as_i64().unwrap()).collect();
+    seen.sort_unstable();
+    assert_eq!(
+        seen,
+        (0..total).collect::<Vec<_>>(),
+        "each case stored once"
+    );
+    for c in cases.iter().filter(|c| c["reused"] != true) {
+        let (attempts, deliveries) = (c["attempts"].as_i64(), c["deliveries"].as_i64());
+        if attempts == Some(1) {
+            assert_eq!(deliveries, Some(1), "leased once, delivered once: {c}");
+        } else {
+            assert!(deliveries >= Some(1), "delivered: {c}");
+        }
+    }
 }

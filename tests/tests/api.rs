@@ -1,12 +1,16 @@
 //! The HTTP service as a client sees it: a real `dpcap-server` process, a real SQLite file, real HTTP.
 
-use dpcap_tests::service::{Server, agent, assert_problem, call, wait_for};
+use dpcap_tests::service::{
+    Server, agent, assert_problem, assert_stored_once, call, free_port, submit, wait_done,
+    wait_for, worker,
+};
 use std::process::Command;
 
 use dpcap_shared::{StaticOptions, Vessel, static_polar};
 use serde_json::{Value, json};
 
 const SERVER: &str = env!("CARGO_BIN_EXE_it-server");
+const WORKER: &str = env!("CARGO_BIN_EXE_it-worker");
 
 #[test]
 fn vessels_revisions_and_static_polar_over_http_persist_in_sqlite() {
@@ -216,6 +220,7 @@ fn a_sweep_job_runs_on_the_embedded_workers_and_its_polar_equals_the_librarys() 
     let (_, _, cases) = call("GET", &format!("{u}/api/v1/jobs/{id}/cases"), None);
     let cases = cases.as_array().unwrap();
     assert_eq!(cases.len(), 4);
+    assert_stored_once(cases, 4);
     for (c, l) in cases.iter().zip(&local) {
         assert_eq!(c["speed_kn"], l.speed_kn);
         assert_eq!(c["passed"], l.passed);
@@ -354,6 +359,7 @@ fn a_server_killed_mid_sweep_resumes_on_restart_without_recomputing_finished_cas
     );
     let after = after.as_array().unwrap();
     assert_eq!(after.len() as i64, total, "each case stored once");
+    assert_stored_once(after, total);
     for b in before.as_array().unwrap() {
         let a = after.iter().find(|a| a["case"] == b["case"]).unwrap();
         assert_eq!(
@@ -367,26 +373,66 @@ fn a_server_killed_mid_sweep_resumes_on_restart_without_recomputing_finished_cas
 #[test]
 fn a_cancelled_job_stops_handing_out_cases() {
     let dir = tempfile::tempdir().unwrap();
+    let endpoint = format!("tcp/127.0.0.1:{}", free_port());
     let server = Server::start(
         SERVER,
         &dir.path().join("dpcap.sqlite"),
-        &["--workers", "0"],
+        &["--workers", "0", "--zenoh-listen", &endpoint],
     );
-    let request = json!({"kind": "sweep", "vessel": "tug-model", "speeds_kn": [6.0], "directions_deg": [0.0, 90.0], "duration_s": 60.0});
-    let (_, _, accepted) = call(
-        "POST",
-        &format!("{}/api/v1/jobs", server.url),
-        Some(&request.to_string()),
-    );
-    let id = accepted["id"].as_i64().unwrap();
-    let response = agent()
-        .delete(&format!("{}/api/v1/jobs/{id}", server.url))
-        .call()
-        .unwrap();
-    assert_eq!(response.status().as_u16(), 200);
-    let (_, _, job) = call("GET", &format!("{}/api/v1/jobs/{id}", server.url), None);
+    let job_url = |id: i64| format!("{}/api/v1/jobs/{id}", server.url);
+    let cancel = |id: i64| {
+        let response = agent().delete(&job_url(id)).call().unwrap();
+        assert_eq!(response.status().as_u16(), 200);
+        let job: Value = serde_json::from_str(&response.into_body().read_to_string().unwrap())
+            .expect("the job document");
+        assert_eq!(job["status"], "cancelled", "{job}");
+        job
+    };
+    let sweep = |speeds: Value, duration: f64| {
+        let job = json!({"kind": "sweep", "vessel": "tug-model", "speeds_kn": speeds,
+                         "directions_deg": [0.0, 90.0], "duration_s": duration});
+        submit(&server, &job)["id"].as_i64().unwrap()
+    };
+
+    // cancelled while queued, before any worker is there
+    let queued = sweep(json!([6.0]), 60.0);
+    cancel(queued);
+    let (_, _, job) = call("GET", &job_url(queued), None);
     assert_eq!(job["status"], "cancelled");
     assert_eq!(job["progress"]["done"], 0, "no worker ran (--workers 0)");
+
+    // cancelled while a worker runs it: 20 cases of half an hour, one at a time
+    let _worker = worker(WORKER, &endpoint, 1);
+    let running = sweep(json!({"from": 1.0, "to": 5.5, "step": 0.5}), 1800.0);
+    let part = wait_for(
+        &job_url(running),
+        |j| j["progress"]["done"].as_i64() >= Some(1),
+        120,
+    );
+    assert!(
+        part["progress"]["done"].as_i64() >= Some(1),
+        "a worker runs it: {part}"
+    );
+    let at_cancel = cancel(running)["progress"]["done"].as_i64().unwrap();
+
+    // a job submitted after it runs to the end; the queue hands out the oldest job's cases first,
+    // so had the cancelled jobs still handed out cases, the worker would have run them first
+    let later = sweep(json!([7.0]), 30.0);
+    let ran = wait_done(&server, later, 120);
+    assert_eq!(ran["reused"], 0, "computed, not reused: {ran}");
+    let (_, _, job) = call("GET", &job_url(running), None);
+    let done = job["progress"]["done"].as_i64().unwrap();
+    assert_eq!(job["status"], "cancelled", "{job}");
+    assert!(
+        done <= at_cancel + 1,
+        "at most the case running at the cancel finished after it: {done} done, {at_cancel} at the cancel"
+    );
+    assert!(done < job["progress"]["total"].as_i64().unwrap(), "{job}");
+    let (_, _, job) = call("GET", &job_url(queued), None);
+    assert_eq!(
+        job["progress"]["done"], 0,
+        "the worker never ran the queued job's cases"
+    );
 }
 
 #[test]

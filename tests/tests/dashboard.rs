@@ -3,11 +3,11 @@
 //! polar reads back as the API's polar, the job form (from the keyboard, to a server with a token)
 //! submits jobs whose live progress reaches 100 %, case and scenario pages draw their time-series
 //! figures, the vessel pages save a revision and rerun. No page logs a console error. Each page's screenshot is kept in
-//! `target/dashboard-screenshots/` (or `$DPCAP_SCREENSHOT_DIR`), and the first one ever taken of
-//! each page in `docs/figures/dashboard-*.png` (`DPCAP_UPDATE_FIGURES=1` renews those).
+//! `target/tmp/dashboard-screenshots/` (or `$DPCAP_SCREENSHOT_DIR`); the docs' screenshots,
+//! `docs/figures/dashboard-*.png`, are written only when `DPCAP_UPDATE_FIGURES=1` asks for them.
 //!
-//! Needs Debian's `chromium` and `chromium-driver` (`.ci/run` installs them); without them these
-//! tests fail, saying so. `DPCAP_CHROMIUM` and `DPCAP_CHROMEDRIVER` point elsewhere.
+//! Needs Debian's `chromium` and `chromium-driver` (`tests/run.sh` installs them); without them
+//! these tests fail, saying so. `DPCAP_CHROMIUM` and `DPCAP_CHROMEDRIVER` point elsewhere.
 
 use std::future::Future;
 use std::net::TcpStream;
@@ -110,7 +110,7 @@ fn program(name: &str, var: &str) -> PathBuf {
     candidates.into_iter().next().unwrap_or_else(|| {
         panic!(
             "`{name}` not found: the dashboard tests need Debian's chromium and \
-                 chromium-driver (`apt-get install -y chromium chromium-driver`; .ci/run does), \
+                 chromium-driver (`apt-get install -y chromium chromium-driver`; tests/run.sh does), \
                  or ${var} pointing at it"
         )
     })
@@ -264,7 +264,8 @@ impl Browser {
         );
     }
 
-    /// The whole page as a PNG, kept as a test artifact, and in docs/figures the first time.
+    /// The whole page as a PNG, kept as a test artifact, and in docs/figures when
+    /// `DPCAP_UPDATE_FIGURES` asks for it.
     async fn screenshot(&self, name: &str) {
         self.js("document.activeElement && document.activeElement.blur(); window.scrollTo(0, 0)")
             .await;
@@ -297,8 +298,8 @@ impl Browser {
         let dir = artifact_dir();
         std::fs::create_dir_all(&dir).expect("the screenshot directory");
         std::fs::write(dir.join(format!("dashboard-{name}.png")), &png).expect("a screenshot file");
-        let figure = workspace().join(format!("docs/figures/dashboard-{name}.png"));
-        if !figure.exists() || std::env::var_os("DPCAP_UPDATE_FIGURES").is_some() {
+        if std::env::var_os("DPCAP_UPDATE_FIGURES").is_some() {
+            let figure = workspace().join(format!("docs/figures/dashboard-{name}.png"));
             std::fs::write(&figure, &png).expect("a docs figure");
         }
     }
@@ -339,9 +340,7 @@ fn artifact_dir() -> PathBuf {
     if let Some(dir) = std::env::var_os("DPCAP_SCREENSHOT_DIR") {
         return dir.into();
     }
-    let target = std::env::var_os("CARGO_TARGET_DIR")
-        .map_or_else(|| workspace().join("target"), PathBuf::from);
-    target.join("dashboard-screenshots")
+    Path::new(env!("CARGO_TARGET_TMPDIR")).join("dashboard-screenshots")
 }
 
 // ------------------------------------------------------------------ the tests

@@ -8,7 +8,8 @@ use dpcap_shared::dynamic_capability::{CaseSettings, grid_cases, grid_limits};
 use dpcap_shared::wire::{CaseInput, run_case_input};
 use dpcap_shared::{StaticOptions, static_polar};
 use dpcap_tests::service::{
-    Server, assert_problem, call, call_with, events, free_port, submit, wait_done, wait_for, worker,
+    Server, assert_problem, assert_stored_once, call, call_with, events, free_port, submit,
+    wait_done, wait_for, worker, worker_with,
 };
 use dpcap_tests::tug;
 use serde_json::{Value, json};
@@ -38,20 +39,24 @@ fn cases_of(server: &Server, id: i64) -> Vec<Value> {
 fn two_workers_over_zenoh_run_a_sweep_whose_polar_and_series_equal_the_librarys() {
     let dir = tempfile::tempdir().unwrap();
     let (server, endpoint) = coordinator(&dir.path().join("dpcap.sqlite"), free_port());
-    let _a = worker(WORKER, &endpoint, 1);
-    let _b = worker(WORKER, &endpoint, 1);
+    let _a = worker_with(WORKER, &endpoint, 1, &["--id", "a"], None);
+    let _b = worker_with(WORKER, &endpoint, 1, &["--id", "b"], None);
     let workers = wait_for(
         &server.api("workers"),
         |w| w["workers"].as_array().is_some_and(|l| l.len() == 2),
         10,
     );
-    assert_eq!(workers["workers"].as_array().unwrap().len(), 2, "{workers}");
+    assert_eq!(workers["workers"], json!(["a", "b"]), "{workers}");
 
+    // runs of 1200 s: the passing ones take a good part of a second each, longer than an idle
+    // worker waits before it asks again (250 ms) even when it misses the wake-up, so one worker
+    // cannot take all 12 cases before the other asks
     let (speeds, directions) = (vec![4.0, 8.0, 12.0], vec![0.0, 60.0, 120.0, 180.0]);
+    let duration = 1200.0;
     let accepted = submit(
         &server,
         &json!({"kind": "sweep", "vessel": "tug-model", "speeds_kn": speeds,
-                "directions_deg": directions, "duration_s": 60.0}),
+                "directions_deg": directions, "duration_s": duration}),
     );
     let id = accepted["id"].as_i64().unwrap();
     let followed = events(&server, id);
@@ -65,7 +70,7 @@ fn two_workers_over_zenoh_run_a_sweep_whose_polar_and_series_equal_the_librarys(
     // the same sweep in process
     let vessel = tug();
     let settings = CaseSettings {
-        duration_s: 60.0,
+        duration_s: duration,
         ..CaseSettings::default()
     };
     let cases = grid_cases(&speeds, &directions, 1);
@@ -86,9 +91,15 @@ fn two_workers_over_zenoh_run_a_sweep_whose_polar_and_series_equal_the_librarys(
         json!(grid_limits(&speeds, &directions, &local))
     );
     let served = cases_of(&server, id);
-    let by_worker: std::collections::HashSet<_> =
-        served.iter().map(|c| c["worker"].clone()).collect();
+    assert_stored_once(&served, 12);
+    let by_worker: std::collections::BTreeSet<_> =
+        served.iter().map(|c| c["worker"].to_string()).collect();
     assert_eq!(by_worker.len(), 2, "both workers ran cases: {by_worker:?}");
+    assert_eq!(
+        by_worker,
+        ["\"a\"".to_string(), "\"b\"".to_string()].into(),
+        "the workers by name"
+    );
     for (s, l) in served.iter().zip(&local) {
         assert_eq!(s["max_position_error_m"], json!(l.max_position_error_m));
         assert_eq!(s["passed"], json!(l.passed));
@@ -133,13 +144,8 @@ fn a_worker_killed_mid_sweep_loses_nothing_and_each_case_is_stored_once() {
     let job = wait_done(&server, id, 300);
     assert_eq!(job["progress"], json!({"done": total, "total": total}));
     let cases = cases_of(&server, id);
-    let mut seen: Vec<i64> = cases.iter().map(|c| c["case"].as_i64().unwrap()).collect();
-    seen.sort_unstable();
-    assert_eq!(
-        seen,
-        (0..total).collect::<Vec<_>>(),
-        "each case stored once"
-    );
+    // each case stored once, and delivered once unless it was re-issued
+    assert_stored_once(&cases, total);
     let reissued = cases
         .iter()
         .filter(|c| c["attempts"].as_i64() > Some(1))
@@ -185,6 +191,7 @@ fn a_coordinator_killed_mid_sweep_resumes_with_its_workers_and_keeps_finished_ca
     assert_eq!(job["progress"], json!({"done": total, "total": total}));
     let after = cases_of(&server, id);
     assert_eq!(after.len() as i64, total);
+    assert_stored_once(&after, total);
     for b in &before {
         let a = after.iter().find(|a| a["case"] == b["case"]).unwrap();
         assert_eq!(
@@ -199,40 +206,72 @@ fn a_coordinator_killed_mid_sweep_resumes_with_its_workers_and_keeps_finished_ca
 #[test]
 fn a_worker_told_to_stop_hands_back_its_case() {
     let dir = tempfile::tempdir().unwrap();
-    let (server, endpoint) = coordinator(&dir.path().join("dpcap.sqlite"), free_port());
-    let mut stopping = {
-        let args = ["--connect", &endpoint, "--threads", "1", "--drain-s", "0"];
-        let child = std::process::Command::new(WORKER)
-            .args(args)
-            .stdout(std::process::Stdio::null())
-            .stderr(std::process::Stdio::null())
-            .spawn()
-            .unwrap();
-        dpcap_tests::service::Process { child }
-    };
-    wait_for(
+    let endpoint = format!("tcp/127.0.0.1:{}", free_port());
+    let server = Server::start_logged(
+        SERVER,
+        &dir.path().join("dpcap.sqlite"),
+        &["--workers", "0", "--zenoh-listen", &endpoint],
+    );
+    let worker_log = dir.path().join("stopping.log");
+    let mut stopping = worker_with(
+        WORKER,
+        &endpoint,
+        1,
+        &["--drain-s", "0", "--id", "stopping"],
+        Some(&worker_log),
+    );
+    let workers = wait_for(
         &server.api("workers"),
         |w| w["workers"].as_array().is_some_and(|l| l.len() == 1),
         10,
     );
+    assert_eq!(workers["workers"], json!(["stopping"]), "{workers}");
     // a day of simulated time: seconds of work, surely running when the signal comes
     let accepted = submit(&server, &day_long_scenario());
     let id = accepted["id"].as_i64().unwrap();
-    wait_for(
+    let running = wait_for(
         &server.api(&format!("jobs/{id}")),
         |j| j["status"] == "running",
         30,
     );
+    assert_eq!(running["status"], "running", "{running}");
     std::thread::sleep(Duration::from_millis(300));
     assert!(
         stopping.terminate(Duration::from_secs(10)),
         "the worker exits on SIGTERM"
     );
-    let _other = worker(WORKER, &endpoint, 1);
+    // The worker handed the case back itself, before it left: the coordinator re-queued it on
+    // the release, and found nothing left to re-issue when the worker's liveliness token went
+    // (which re-queues a vanished worker's cases too, so only the logs tell the two apart).
+    let worker_said = std::fs::read_to_string(&worker_log).unwrap();
+    assert!(
+        worker_said.contains("worker stopping stopped: 0 cases completed, 1 handed back"),
+        "{worker_said}"
+    );
+    let deadline = std::time::Instant::now() + Duration::from_secs(10);
+    while !server.log_text().contains("worker stopping left")
+        && std::time::Instant::now() < deadline
+    {
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    let log = server.log_text();
+    let released = log.find("worker stopping handed back 1 cases");
+    let left = log.find("worker stopping left; 0 of its cases re-issued");
+    assert!(
+        released.is_some() && left.is_some() && released < left,
+        "released, then the token went with nothing left to re-issue:\n{log}"
+    );
+    let _other = worker_with(WORKER, &endpoint, 1, &["--id", "other"], None);
     let job = wait_done(&server, id, 300);
     assert_eq!(job["progress"], json!({"done": 1, "total": 1}));
     let (_, _, cases) = call("GET", &server.api(&format!("jobs/{id}/cases")), None);
     assert_eq!(cases.as_array().unwrap().len(), 1);
+    let case = &cases[0];
+    assert_eq!(
+        (&case["worker"], &case["attempts"], &case["deliveries"]),
+        (&json!("other"), &json!(2), &json!(1)),
+        "leased twice, run to the end once, by the other worker: {case}"
+    );
 }
 
 #[test]
@@ -265,6 +304,10 @@ fn a_case_longer_than_its_lease_is_renewed_not_handed_to_a_second_worker() {
     assert_eq!(
         cases[0]["attempts"], 1,
         "leased once, renewed while it ran: {cases:?}"
+    );
+    assert_eq!(
+        cases[0]["deliveries"], 1,
+        "run by one worker only: {cases:?}"
     );
 }
 
