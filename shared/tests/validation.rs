@@ -18,6 +18,7 @@ use dpcap_shared::builtin_scenarios::builtin_scenario;
 use dpcap_shared::dynamic_capability::{
     CaseResult, CaseSettings, grid_cases, grid_limits, run_case,
 };
+use dpcap_shared::parallel::{adaptive_limits, run_cases};
 use dpcap_shared::scenario::Criteria;
 use dpcap_shared::simulation::{Run, simulate};
 use dpcap_shared::{StaticOptions, static_polar};
@@ -168,10 +169,7 @@ fn the_dynamic_grid_is_the_tables_and_below_static_in_every_direction() {
     };
     let cases = grid_cases(&speeds, &directions, 1);
     assert_eq!(cases.len(), 190, "the paper's grid");
-    let results: Vec<CaseResult> = cases
-        .iter()
-        .map(|c| run_case(&vessel, &settings, c).unwrap())
-        .collect();
+    let results = run_cases(&vessel, &settings, &cases, &|_| {}).unwrap();
     let limits = grid_limits(&speeds, &directions, &results);
     for (r, limit) in TABLE.iter().zip(&limits) {
         let limit = limit.unwrap();
@@ -228,7 +226,16 @@ fn the_adaptive_3_seed_limits_are_the_tables_in_a_subset_of_directions() {
     )
     .unwrap();
     let starts: Vec<f64> = statics.limit_wind_kn.iter().map(|l| l.unwrap()).collect();
-    let found = common::adaptive_limits(&vessel, &settings, &ADAPTIVE_DIRECTIONS, &starts, 0.1, 3);
+    let found = adaptive_limits(
+        &vessel,
+        &settings,
+        &ADAPTIVE_DIRECTIONS,
+        &starts,
+        0.1,
+        3,
+        &|_| {},
+    )
+    .unwrap();
     for (a, static_kn) in found.iter().zip(&starts) {
         let r = table_row(a.direction_deg);
         let what = |w: &str| format!("{w}, {} deg", r.from_deg);
