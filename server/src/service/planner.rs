@@ -1,39 +1,76 @@
-//! Job requests (sweeps: grid or adaptive; scenarios): parsing with field-named errors, and
-//! planning into work items, each with the content hash that lets reruns reuse results.
+//! The planner: job requests (sweeps: grid or adaptive; scenarios) parsed with field-named
+//! errors, and planned into work items, each with the content hash that lets reruns reuse
+//! results. The request types are the API's documented request bodies (`ToSchema`, with the
+//! limits `plan` enforces stated in the schema: `super::schema`).
 
-use dpcap_shared::dynamic_capability::{Case, CaseSettings, grid_cases};
+use dpcap_shared::dynamic_capability::CaseSettings;
 use dpcap_shared::ranges::Values;
 use dpcap_shared::scenario::{Criteria, Scenario};
-use dpcap_shared::sweep::MAX_CASES;
+use dpcap_shared::sweep::{SweepSpec, adaptive_starts};
 use dpcap_shared::work::model_version;
 use dpcap_shared::{StaticOptions, Vessel, static_polar};
 use serde::{Deserialize, Serialize};
 use serde_json::json;
 use sha2::{Digest, Sha256};
+use utoipa::ToSchema;
 
+use super::extract::parse_typed;
 use super::problem::Problem;
+use super::schema;
+use super::status::JobKind;
 
-#[derive(Debug, Clone, Serialize, Deserialize)]
+/// The `kind` of a sweep request: `"sweep"`.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum SweepTag {
+    Sweep,
+}
+
+/// The `kind` of a scenario request: `"scenario"`.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum ScenarioTag {
+    Scenario,
+}
+
+/// A sweep: the grid (or, with `adaptive`, a search per direction) of station-keeping runs. A
+/// job holds at most 100,000 cases (speeds x directions x seeds; adaptive: directions).
+#[derive(Debug, Clone, Serialize, Deserialize, ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct SweepRequest {
-    pub kind: String,
+    pub kind: SweepTag,
+    /// A stored vessel's name.
     pub vessel: String,
+    /// The vessel's revision (default: the newest).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(minimum = 1)]
     pub revision: Option<i64>,
-    /// Wind speeds of the grid, kn (not needed with `adaptive`).
+    /// Mean wind speeds of the grid, kn, in (0, 200] (not needed with `adaptive`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(schema_with = schema::speeds)]
     pub speeds_kn: Option<Values>,
+    /// Directions the wind comes from, deg.
+    #[schema(schema_with = schema::directions)]
     pub directions_deg: Values,
+    /// Length of each run, s, in (0, 86400].
+    #[schema(exclusive_minimum = 0.0, maximum = 86400.0)]
     pub duration_s: f64,
+    /// Failure criteria (default: 0.7 Loa, 15 deg, stop at the first failure).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(schema_with = schema::criteria)]
     pub criteria: Option<Criteria>,
-    /// Adaptive search resolution, kn: per direction a bisection seeded by the static limit
-    /// instead of the grid.
+    /// Adaptive search resolution, kn, in (0, 10]: per direction a bisection seeded by the
+    /// static limit instead of the grid.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(exclusive_minimum = 0.0, maximum = 10.0)]
     pub adaptive: Option<f64>,
+    /// Gust seeds per case, 1 to 100 (the worst counts).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(minimum = 1, maximum = 100)]
     pub seeds: Option<u64>,
+    /// Integration step, s, in [0.0001, 0.1] (default 0.02).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(minimum = 0.0001, maximum = 0.1)]
     pub dt_s: Option<f64>,
 }
 
@@ -45,20 +82,26 @@ pub enum ScenarioRef {
     Inline(Box<Scenario>),
 }
 
-#[derive(Debug, Clone, Serialize, Deserialize)]
+/// A scenario: one time-domain run.
+#[derive(Debug, Clone, Serialize, Deserialize, ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ScenarioRequest {
-    pub kind: String,
+    pub kind: ScenarioTag,
+    /// A built-in scenario's name (`dpcap scenarios`) or a whole scenario document.
+    #[schema(schema_with = schema::scenario_ref)]
     pub scenario: ScenarioRef,
     /// The stored vessel to run it on (default: the scenario's own `vessel`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub vessel: Option<String>,
+    /// The vessel's revision (default: the newest).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(minimum = 1)]
     pub revision: Option<i64>,
 }
 
 /// A job request, by its `kind`.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Serialize, ToSchema)]
+#[serde(untagged)]
 pub enum JobRequest {
     Sweep(SweepRequest),
     Scenario(ScenarioRequest),
@@ -80,10 +123,10 @@ impl JobRequest {
         }
     }
 
-    pub fn kind(&self) -> &'static str {
+    pub fn kind(&self) -> JobKind {
         match self {
-            JobRequest::Sweep(_) => "sweep",
-            JobRequest::Scenario(_) => "scenario",
+            JobRequest::Sweep(_) => JobKind::Sweep,
+            JobRequest::Scenario(_) => JobKind::Scenario,
         }
     }
 
@@ -112,10 +155,10 @@ impl JobRequest {
     }
 
     /// Parses a stored request (its kind known from the job row).
-    pub fn from_stored(kind: &str, text: &str) -> Result<JobRequest, Problem> {
+    pub fn from_stored(kind: JobKind, text: &str) -> Result<JobRequest, Problem> {
         match kind {
-            "scenario" => serde_json::from_str(text).map(JobRequest::Scenario),
-            _ => serde_json::from_str(text).map(JobRequest::Sweep),
+            JobKind::Scenario => serde_json::from_str(text).map(JobRequest::Scenario),
+            JobKind::Sweep => serde_json::from_str(text).map(JobRequest::Sweep),
         }
         .map_err(Problem::internal)
     }
@@ -129,18 +172,6 @@ impl JobRequest {
         }
         copy
     }
-}
-
-/// A typed document from JSON text; errors name the field by its path.
-pub fn parse_typed<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, Problem> {
-    let de = &mut serde_json::Deserializer::from_str(text);
-    serde_path_to_error::deserialize(de).map_err(|e| {
-        let path = e.path().to_string();
-        Problem::field(
-            if path == "." { "body" } else { &path },
-            e.inner().to_string(),
-        )
-    })
 }
 
 fn scenario_of(r: &ScenarioRequest) -> Result<Scenario, Problem> {
@@ -173,118 +204,33 @@ fn scenario_of(r: &ScenarioRequest) -> Result<Scenario, Problem> {
     Ok(scenario)
 }
 
-/// A checked sweep: its grid and the settings every case runs with.
-pub struct PlannedSweep {
-    pub speeds_kn: Vec<f64>,
-    pub directions_deg: Vec<f64>,
-    pub settings: CaseSettings,
-    pub adaptive: Option<f64>,
-    pub seeds: u64,
-    pub cases: Vec<Case>,
-}
-
-pub fn plan(request: &SweepRequest) -> Result<PlannedSweep, Problem> {
-    let seeds = request.seeds.unwrap_or(1);
-    if !(1..=100).contains(&seeds) {
-        return Err(Problem::field(
-            "seeds",
-            format!("must be between 1 and 100, got {seeds}"),
-        ));
-    }
-    let speeds_kn = match (&request.speeds_kn, request.adaptive) {
-        (Some(values), _) => values
-            .expand("speeds_kn")
-            .map_err(|e| Problem::field(&e.field, e.reason))?,
-        (None, Some(_)) => vec![],
-        (None, None) => {
-            return Err(Problem::field(
-                "speeds_kn",
-                "missing: the wind speeds of the grid (or give adaptive, a resolution in kn)",
-            ));
-        }
+/// A sweep request checked against the limits of `SweepSpec::validate` (shared with `dpcap
+/// sweep`): its grid and the settings every case runs with.
+pub fn plan(request: &SweepRequest) -> Result<SweepSpec, Problem> {
+    let expand = |values: &Values, field: &str| {
+        values
+            .expand(field)
+            .map_err(|e| Problem::field(&e.field, e.reason))
     };
-    if let Some(bad) = speeds_kn.iter().find(|s| **s <= 0.0 || **s > 200.0) {
-        return Err(Problem::field(
-            "speeds_kn",
-            format!("wind speeds must be in (0, 200] kn, got {bad}"),
-        ));
-    }
-    if let Some(r) = request.adaptive
-        && !(r.is_finite() && r > 0.0 && r <= 10.0)
-    {
-        return Err(Problem::field(
-            "adaptive",
-            format!("the resolution must be in (0, 10] kn, got {r}"),
-        ));
-    }
-    let directions_deg = request
-        .directions_deg
-        .expand("directions_deg")
-        .map_err(|e| Problem::field(&e.field, e.reason))?;
-    let d = request.duration_s;
-    if !(d.is_finite() && d > 0.0 && d <= 86_400.0) {
-        return Err(Problem::field(
-            "duration_s",
-            format!("must be a number of seconds in (0, 86400], got {d}"),
-        ));
-    }
-    let dt = request.dt_s.unwrap_or(0.02);
-    if !(dt.is_finite() && (1e-4..=0.1).contains(&dt)) {
-        return Err(Problem::field(
-            "dt_s",
-            format!("must be between 0.0001 and 0.1, got {dt}"),
-        ));
-    }
-    let criteria = request.criteria.clone().unwrap_or_default();
-    if !(criteria.max_position_error_loa.is_finite() && criteria.max_position_error_loa > 0.0) {
-        return Err(Problem::field(
-            "criteria.max_position_error_loa",
-            format!("must be > 0, got {}", criteria.max_position_error_loa),
-        ));
-    }
-    if !(criteria.max_heading_error_deg > 0.0 && criteria.max_heading_error_deg <= 180.0) {
-        return Err(Problem::field(
-            "criteria.max_heading_error_deg",
-            format!(
-                "must be in (0, 180], got {}",
-                criteria.max_heading_error_deg
-            ),
-        ));
-    }
-    let total = if request.adaptive.is_some() {
-        directions_deg.len() as f64
-    } else {
-        speeds_kn.len() as f64 * directions_deg.len() as f64 * seeds as f64
+    let speeds_kn = match &request.speeds_kn {
+        Some(values) => expand(values, "speeds_kn")?,
+        None => vec![],
     };
-    if total > MAX_CASES as f64 {
-        return Err(Problem::field(
-            if request.adaptive.is_some() {
-                "directions_deg"
-            } else {
-                "speeds_kn"
-            },
-            format!("the grid has {total} cases, more than the {MAX_CASES} allowed per job"),
-        ));
-    }
-    let settings = CaseSettings {
-        duration_s: d,
-        dt_s: dt,
-        criteria,
-        ..CaseSettings::default()
-    };
-    let cases = if request.adaptive.is_some() {
-        vec![]
-    } else {
-        grid_cases(&speeds_kn, &directions_deg, seeds)
-    };
-    Ok(PlannedSweep {
+    let spec = SweepSpec {
         speeds_kn,
-        directions_deg,
-        settings,
-        adaptive: request.adaptive,
-        seeds,
-        cases,
-    })
+        directions_deg: expand(&request.directions_deg, "directions_deg")?,
+        settings: CaseSettings {
+            duration_s: request.duration_s,
+            dt_s: request.dt_s.unwrap_or(CaseSettings::default().dt_s),
+            criteria: request.criteria.clone().unwrap_or_default(),
+            ..CaseSettings::default()
+        },
+        adaptive_kn: request.adaptive,
+        seeds: request.seeds.unwrap_or(1),
+    };
+    spec.validate()
+        .map_err(|errors| Problem::invalid(&errors))?;
+    Ok(spec)
 }
 
 /// A job's work items as stored: the JSON fields they share and each one's own, with its hash.
@@ -329,11 +275,11 @@ fn items(base: serde_json::Value, own: Vec<serde_json::Value>) -> WorkItems {
 
 /// The work items of a planned sweep on a vessel. Adaptive sweeps are one item per direction,
 /// starting from the static limit (30 kn where there is none, as `dpcap sweep --adaptive`).
-pub fn sweep_items(vessel: &Vessel, planned: &PlannedSweep) -> Result<WorkItems, Problem> {
-    match planned.adaptive {
+pub fn sweep_items(vessel: &Vessel, planned: &SweepSpec) -> Result<WorkItems, Problem> {
+    match planned.adaptive_kn {
         None => Ok(items(
             json!({"kind": "case", "vessel": vessel, "settings": planned.settings}),
-            planned.cases.iter().map(|c| json!({"case": c})).collect(),
+            planned.cases().iter().map(|c| json!({"case": c})).collect(),
         )),
         Some(resolution_kn) => {
             let statics = static_polar(
@@ -347,8 +293,8 @@ pub fn sweep_items(vessel: &Vessel, planned: &PlannedSweep) -> Result<WorkItems,
             let own = planned
                 .directions_deg
                 .iter()
-                .zip(&statics.limit_wind_kn)
-                .map(|(d, l)| json!({"direction_deg": d, "static_limit_kn": l.unwrap_or(30.0)}))
+                .zip(adaptive_starts(&statics.limit_wind_kn))
+                .map(|(d, start)| json!({"direction_deg": d, "static_limit_kn": start}))
                 .collect();
             Ok(items(
                 json!({"kind": "adaptive", "vessel": vessel, "settings": planned.settings,
