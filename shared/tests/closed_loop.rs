@@ -231,18 +231,9 @@ fn halving_the_step_barely_changes_a_station_keeping_run() {
 #[test]
 fn halving_the_step_changes_every_adaptive_dynamic_limit_by_less_than_half_a_percent() {
     use dpcap_shared::dynamic_capability::CaseSettings;
-    use dpcap_shared::{StaticOptions, static_polar};
     let vessel = tug();
     let directions: Vec<f64> = (0..19).map(|i| f64::from(i) * 10.0).collect();
-    let statics = static_polar(
-        &vessel,
-        &StaticOptions {
-            directions_deg: directions.clone(),
-            ..StaticOptions::default()
-        },
-    )
-    .unwrap();
-    let starts: Vec<f64> = statics.limit_wind_kn.iter().map(|l| l.unwrap()).collect();
+    let starts = common::static_limits_kn(&vessel, &directions);
     let limits = |dt: f64| {
         let settings = CaseSettings {
             dt_s: dt,

@@ -217,15 +217,7 @@ fn the_adaptive_3_seed_limits_are_the_tables_in_a_subset_of_directions() {
         duration_s: 600.0,
         ..CaseSettings::default()
     };
-    let statics = static_polar(
-        &vessel,
-        &StaticOptions {
-            directions_deg: ADAPTIVE_DIRECTIONS.to_vec(),
-            ..StaticOptions::default()
-        },
-    )
-    .unwrap();
-    let starts: Vec<f64> = statics.limit_wind_kn.iter().map(|l| l.unwrap()).collect();
+    let starts = common::static_limits_kn(&vessel, &ADAPTIVE_DIRECTIONS);
     let found = adaptive_limits(
         &vessel,
         &settings,
