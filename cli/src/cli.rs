@@ -6,19 +6,12 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::{Context, Result, anyhow, bail};
-use clap::{Args, Parser, Subcommand, ValueEnum};
-use dpcap_shared::allocation::Allocation;
-use dpcap_shared::dynamic_capability::CaseSettings;
+use clap::{Parser, Subcommand, ValueEnum};
 use dpcap_shared::ranges::{parse_list, parse_triple};
-use dpcap_shared::scenario::{Criteria, ThrusterStart};
-use dpcap_shared::sweep::SweepSpec;
-use dpcap_shared::validation::ValidationErrors;
 use dpcap_shared::vessel::{VesselError, builtin_names};
-use dpcap_shared::{Allocator, StaticOptions, StaticPolar, Vessel, static_polar};
-use plotters::style::RGBColor;
-use serde_json::json;
+use dpcap_shared::{Allocator, StaticOptions, Vessel, static_polar};
 
-use crate::plot::{PolarTrace, polar_svg};
+use crate::output::{Format, plot_static, print_allocation, print_polar};
 
 #[derive(Parser, Debug)]
 #[command(
@@ -132,61 +125,13 @@ enum Command {
         format: SeriesFormat,
     },
     /// Static and dynamic DP capability: a wind speed x direction grid of station-keeping runs.
-    Sweep(SweepArgs),
-}
-
-#[derive(Args, Debug)]
-struct SweepArgs {
-    #[arg(long, default_value = "tug-model")]
-    vessel: String,
-    /// Mean wind speeds, kn: FROM:TO:STEP or a comma list.
-    #[arg(long, default_value = "6:15:1")]
-    speeds: String,
-    /// Directions the wind comes from, deg.
-    #[arg(long, default_value = "0:180:10")]
-    directions: String,
-    /// Length of each run, s.
-    #[arg(long, default_value_t = 600.0)]
-    duration: f64,
-    /// Instead of the grid: adaptive search per direction to this resolution, kn (0.1 when
-    /// given without a value).
-    #[arg(long, num_args = 0..=1, default_missing_value = "0.1")]
-    adaptive: Option<f64>,
-    /// Gust seeds per case (the worst is taken).
-    #[arg(long, default_value_t = 1)]
-    seeds: u64,
-    /// Integration step, s.
-    #[arg(long, default_value_t = 0.02)]
-    dt: f64,
-    /// Thrusters at rest when the wind sets in (the paper), or already balancing it.
-    #[arg(long, value_enum, default_value_t = Start::Idle)]
-    start: Start,
-    #[arg(long, value_enum, default_value_t = Format::Table)]
-    format: Format,
-    /// Also write the static and dynamic polars as an SVG plot.
-    #[arg(long)]
-    plot: Option<PathBuf>,
-    /// Worker threads (default: all cores).
-    #[arg(long)]
-    threads: Option<usize>,
-    /// Failure criterion: largest midship distance from the setpoint, in Loa.
-    #[arg(long, default_value_t = 0.7)]
-    max_position_error_loa: f64,
-    /// Failure criterion: largest |heading error|, deg.
-    #[arg(long, default_value_t = 15.0)]
-    max_heading_error_deg: f64,
+    Sweep(crate::sweep::SweepArgs),
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
 enum SeriesFormat {
     Json,
     Csv,
-}
-
-#[derive(Clone, Copy, Debug, ValueEnum)]
-enum Start {
-    Idle,
-    Balanced,
 }
 
 #[derive(Subcommand, Debug)]
@@ -202,13 +147,6 @@ enum VesselCommand {
     Check { file: PathBuf },
     /// List the built-in vessels.
     List,
-}
-
-#[derive(Clone, Copy, Debug, ValueEnum)]
-enum Format {
-    Json,
-    Csv,
-    Table,
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -347,7 +285,7 @@ fn execute(cli: Cli, out: &mut String) -> Result<ExitCode> {
             }
             Ok(ExitCode::SUCCESS)
         }
-        Command::Sweep(args) => sweep_command(args, out),
+        Command::Sweep(args) => crate::sweep::command(args, out),
         Command::Static {
             vessel,
             directions,
@@ -372,84 +310,6 @@ fn execute(cli: Cli, out: &mut String) -> Result<ExitCode> {
             Ok(ExitCode::SUCCESS)
         }
     }
-}
-
-fn sweep_command(args: SweepArgs, out: &mut String) -> Result<ExitCode> {
-    let spec = sweep_spec(&args)?;
-    spec.validate().map_err(with_sweep_flags)?;
-    let vessel = load_vessel(&args.vessel)?;
-    if let Some(n) = args.threads {
-        rayon::ThreadPoolBuilder::new()
-            .num_threads(n.max(1))
-            .build_global()
-            .map_err(|e| anyhow!("--threads: {e}"))?;
-    }
-    let output = crate::sweep::run(&vessel, &spec)?;
-    print_sweep(out, &output, args.format)?;
-    if let Some(path) = &args.plot {
-        crate::sweep::plot(&output, path)?;
-    }
-    Ok(ExitCode::SUCCESS)
-}
-
-/// The sweep the flags ask for, not yet validated (the speeds are ignored when adaptive).
-fn sweep_spec(args: &SweepArgs) -> Result<SweepSpec> {
-    let speeds_kn = match args.adaptive {
-        Some(_) => vec![],
-        None => parse_list(&args.speeds).map_err(|e| anyhow!("--speeds: {e}"))?,
-    };
-    let directions_deg = parse_list(&args.directions).map_err(|e| anyhow!("--directions: {e}"))?;
-    let settings = CaseSettings {
-        duration_s: args.duration,
-        dt_s: args.dt,
-        criteria: Criteria {
-            max_position_error_loa: args.max_position_error_loa,
-            max_heading_error_deg: args.max_heading_error_deg,
-            stop_on_failure: true,
-        },
-        start: match args.start {
-            Start::Idle => ThrusterStart::Idle,
-            Start::Balanced => ThrusterStart::Balanced,
-        },
-    };
-    Ok(SweepSpec {
-        speeds_kn,
-        directions_deg,
-        settings,
-        adaptive_kn: args.adaptive,
-        seeds: args.seeds,
-    })
-}
-
-/// The `dpcap sweep` flag of each field `SweepSpec::validate` names.
-const SWEEP_FLAGS: [(&str, &str); 8] = [
-    ("speeds_kn", "--speeds"),
-    ("directions_deg", "--directions"),
-    ("duration_s", "--duration"),
-    ("dt_s", "--dt"),
-    ("seeds", "--seeds"),
-    ("adaptive", "--adaptive"),
-    (
-        "criteria.max_position_error_loa",
-        "--max-position-error-loa",
-    ),
-    ("criteria.max_heading_error_deg", "--max-heading-error-deg"),
-];
-
-/// The validation errors of a sweep, each naming the flag to change.
-fn with_sweep_flags(errors: ValidationErrors) -> anyhow::Error {
-    let lines: Vec<String> = errors
-        .0
-        .iter()
-        .map(|e| {
-            let flag = SWEEP_FLAGS
-                .iter()
-                .find(|(field, _)| *field == e.field)
-                .map_or(e.field.as_str(), |(_, flag)| flag);
-            format!("{flag}: {}", e.reason)
-        })
-        .collect();
-    anyhow!(lines.join("\n"))
 }
 
 fn vessel_command(command: VesselCommand, out: &mut String) -> Result<ExitCode> {
@@ -518,162 +378,4 @@ fn read_vessel_file(path: &Path) -> Result<Vessel, anyhow::Error> {
         Vessel::from_toml_str(&text)
     };
     Ok(parsed?)
-}
-
-fn print_allocation(
-    out: &mut String,
-    vessel: &Vessel,
-    a: &Allocation,
-    format: Format,
-) -> Result<()> {
-    let rows: Vec<_> = vessel.thrusters.iter().zip(&a.thrusters).collect();
-    match format {
-        Format::Json => {
-            let thrusters: Vec<_> = rows
-                .iter()
-                .map(|(t, s)| {
-                    json!({"name": t.name, "thrust_n": s.thrust, "angle_deg": s.angle.to_degrees(), "fx_n": s.fx, "fy_n": s.fy})
-                })
-                .collect();
-            let doc = json!({
-                "vessel": vessel.name,
-                "thrusters": thrusters,
-                "delivered": a.delivered,
-                "objective": a.objective,
-                "saturated": a.saturated,
-                "method": a.method,
-            });
-            writeln!(out, "{doc:#}")?;
-        }
-        Format::Csv => {
-            writeln!(out, "name,thrust_n,angle_deg,fx_n,fy_n")?;
-            for (t, s) in rows {
-                writeln!(
-                    out,
-                    "{},{},{},{},{}",
-                    t.name,
-                    s.thrust,
-                    s.angle.to_degrees(),
-                    s.fx,
-                    s.fy
-                )?;
-            }
-        }
-        Format::Table => {
-            writeln!(
-                out,
-                "{:<20} {:>10} {:>10} {:>10} {:>10}",
-                "thruster", "thrust N", "angle deg", "fx N", "fy N"
-            )?;
-            for (t, s) in rows {
-                writeln!(
-                    out,
-                    "{:<20} {:>10.4} {:>10.2} {:>10.4} {:>10.4}",
-                    t.name,
-                    s.thrust,
-                    s.angle.to_degrees(),
-                    s.fx,
-                    s.fy
-                )?;
-            }
-            let [x, y, n] = a.delivered;
-            writeln!(
-                out,
-                "delivered X {x:.4} N, Y {y:.4} N, N {n:.4} N m; objective {:.6}; saturated: {}",
-                a.objective, a.saturated
-            )?;
-        }
-    }
-    Ok(())
-}
-
-fn print_polar(out: &mut String, polar: &StaticPolar, format: Format) -> Result<()> {
-    match format {
-        Format::Json => writeln!(out, "{}", serde_json::to_string_pretty(polar)?)?,
-        Format::Csv => out.push_str(&polar.to_csv()),
-        Format::Table => {
-            writeln!(out, "static DP capability of {}", polar.vessel)?;
-            writeln!(
-                out,
-                "{:>12} {:>12} {:>12}",
-                "from deg", "limit kn", "limit m/s"
-            )?;
-            for i in 0..polar.directions_deg.len() {
-                let cell = |v: Option<f64>| v.map_or("none".to_string(), |v| format!("{v:.2}"));
-                writeln!(
-                    out,
-                    "{:>12} {:>12} {:>12}",
-                    polar.directions_deg[i],
-                    cell(polar.limit_wind_kn[i]),
-                    cell(polar.limit_wind_mps[i])
-                )?;
-            }
-        }
-    }
-    Ok(())
-}
-
-fn print_sweep(out: &mut String, s: &crate::sweep::SweepOutput, format: Format) -> Result<()> {
-    let cell = |v: Option<f64>| v.map_or(String::new(), |v| format!("{v:.2}"));
-    let polar = &s.polar;
-    match format {
-        Format::Json => writeln!(out, "{}", serde_json::to_string_pretty(s)?)?,
-        Format::Csv => {
-            writeln!(out, "direction_deg,static_limit_kn,dynamic_limit_kn")?;
-            for i in 0..polar.directions_deg.len() {
-                writeln!(
-                    out,
-                    "{},{},{}",
-                    polar.directions_deg[i],
-                    cell(polar.static_limit_kn[i]),
-                    cell(polar.dynamic_limit_kn[i])
-                )?;
-            }
-        }
-        Format::Table => {
-            writeln!(
-                out,
-                "DP capability of {}: {} cases, {:.0} s simulated in {:.1} s",
-                s.vessel,
-                s.cases.len(),
-                s.simulated_s,
-                s.wall_s
-            )?;
-            writeln!(
-                out,
-                "{:>10} {:>12} {:>13}",
-                "from deg", "static kn", "dynamic kn"
-            )?;
-            for i in 0..polar.directions_deg.len() {
-                writeln!(
-                    out,
-                    "{:>10} {:>12} {:>13}",
-                    polar.directions_deg[i],
-                    cell(polar.static_limit_kn[i]),
-                    cell(polar.dynamic_limit_kn[i])
-                )?;
-            }
-        }
-    }
-    Ok(())
-}
-
-fn plot_static(polar: &StaticPolar, path: &Path) -> Result<()> {
-    let points = polar
-        .directions_deg
-        .iter()
-        .zip(&polar.limit_wind_kn)
-        .map(|(&d, l)| (d, l.unwrap_or(f64::NAN)))
-        .collect();
-    let traces = [PolarTrace {
-        label: "static limit wind speed",
-        color: RGBColor(31, 119, 180),
-        points,
-    }];
-    polar_svg(
-        path,
-        &format!("Static DP capability, {} (wind from, kn)", polar.vessel),
-        "kn",
-        &traces,
-    )
 }

@@ -5,6 +5,7 @@
 pub mod cli;
 pub mod client;
 pub mod figures;
+pub mod output;
 pub mod plot;
 pub mod simulate;
 pub mod sweep;

@@ -1,21 +1,156 @@
 //! `dpcap sweep`: the static polar beside the dynamic one from a grid (or an adaptive search) of
 //! station-keeping runs on all cores.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
-use anyhow::Result;
-use dpcap_shared::dynamic_capability::{CapabilityPolar, CaseResult};
+use anyhow::{Result, anyhow};
+use clap::{Args, ValueEnum};
+use dpcap_shared::dynamic_capability::{CapabilityPolar, CaseResult, CaseSettings};
 use dpcap_shared::parallel::{adaptive_limits, run_cases};
+use dpcap_shared::ranges::parse_list;
+use dpcap_shared::scenario::{Criteria, ThrusterStart};
 use dpcap_shared::sweep::{SweepSpec, adaptive_starts};
+use dpcap_shared::validation::ValidationErrors;
 use dpcap_shared::vessel::Vessel;
 use dpcap_shared::{StaticOptions, StaticPolar, static_polar};
 use indicatif::{ProgressBar, ProgressStyle};
 use plotters::style::RGBColor;
 use serde::Serialize;
 
+use crate::cli::load_vessel;
+use crate::output::{Format, print_sweep};
 use crate::plot::{PolarTrace, polar_svg};
+
+/// The flags of `dpcap sweep`.
+#[derive(Args, Debug)]
+pub struct SweepArgs {
+    #[arg(long, default_value = "tug-model")]
+    vessel: String,
+    /// Mean wind speeds, kn: FROM:TO:STEP or a comma list.
+    #[arg(long, default_value = "6:15:1")]
+    speeds: String,
+    /// Directions the wind comes from, deg.
+    #[arg(long, default_value = "0:180:10")]
+    directions: String,
+    /// Length of each run, s.
+    #[arg(long, default_value_t = 600.0)]
+    duration: f64,
+    /// Instead of the grid: adaptive search per direction to this resolution, kn (0.1 when
+    /// given without a value).
+    #[arg(long, num_args = 0..=1, default_missing_value = "0.1")]
+    adaptive: Option<f64>,
+    /// Gust seeds per case (the worst is taken).
+    #[arg(long, default_value_t = 1)]
+    seeds: u64,
+    /// Integration step, s.
+    #[arg(long, default_value_t = 0.02)]
+    dt: f64,
+    /// Thrusters at rest when the wind sets in (the paper), or already balancing it.
+    #[arg(long, value_enum, default_value_t = Start::Idle)]
+    start: Start,
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    format: Format,
+    /// Also write the static and dynamic polars as an SVG plot.
+    #[arg(long)]
+    plot: Option<PathBuf>,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    threads: Option<usize>,
+    /// Failure criterion: largest midship distance from the setpoint, in Loa.
+    #[arg(long, default_value_t = 0.7)]
+    max_position_error_loa: f64,
+    /// Failure criterion: largest |heading error|, deg.
+    #[arg(long, default_value_t = 15.0)]
+    max_heading_error_deg: f64,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum Start {
+    Idle,
+    Balanced,
+}
+
+/// `dpcap sweep`: validates the flags, runs the sweep, prints (and plots) it.
+pub fn command(args: SweepArgs, out: &mut String) -> Result<ExitCode> {
+    let spec = sweep_spec(&args)?;
+    spec.validate().map_err(with_sweep_flags)?;
+    let vessel = load_vessel(&args.vessel)?;
+    if let Some(n) = args.threads {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n.max(1))
+            .build_global()
+            .map_err(|e| anyhow!("--threads: {e}"))?;
+    }
+    let output = run(&vessel, &spec)?;
+    print_sweep(out, &output, args.format)?;
+    if let Some(path) = &args.plot {
+        plot(&output, path)?;
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The sweep the flags ask for, not yet validated (the speeds are ignored when adaptive).
+fn sweep_spec(args: &SweepArgs) -> Result<SweepSpec> {
+    let speeds_kn = match args.adaptive {
+        Some(_) => vec![],
+        None => parse_list(&args.speeds).map_err(|e| anyhow!("--speeds: {e}"))?,
+    };
+    let directions_deg = parse_list(&args.directions).map_err(|e| anyhow!("--directions: {e}"))?;
+    let settings = CaseSettings {
+        duration_s: args.duration,
+        dt_s: args.dt,
+        criteria: Criteria {
+            max_position_error_loa: args.max_position_error_loa,
+            max_heading_error_deg: args.max_heading_error_deg,
+            stop_on_failure: true,
+        },
+        start: match args.start {
+            Start::Idle => ThrusterStart::Idle,
+            Start::Balanced => ThrusterStart::Balanced,
+        },
+    };
+    Ok(SweepSpec {
+        speeds_kn,
+        directions_deg,
+        settings,
+        adaptive_kn: args.adaptive,
+        seeds: args.seeds,
+    })
+}
+
+/// The `dpcap sweep` flag of each field `SweepSpec::validate` names.
+const SWEEP_FLAGS: [(&str, &str); 8] = [
+    ("speeds_kn", "--speeds"),
+    ("directions_deg", "--directions"),
+    ("duration_s", "--duration"),
+    ("dt_s", "--dt"),
+    ("seeds", "--seeds"),
+    ("adaptive", "--adaptive"),
+    (
+        "criteria.max_position_error_loa",
+        "--max-position-error-loa",
+    ),
+    ("criteria.max_heading_error_deg", "--max-heading-error-deg"),
+];
+
+/// The validation errors of a sweep, each naming the flag to change.
+fn with_sweep_flags(errors: ValidationErrors) -> anyhow::Error {
+    let lines: Vec<String> = errors
+        .0
+        .iter()
+        .map(|e| {
+            let flag = SWEEP_FLAGS
+                .iter()
+                .find(|(field, _)| *field == e.field)
+                .map_or(e.field.as_str(), |(_, flag)| flag);
+            format!("{flag}: {}", e.reason)
+        })
+        .collect();
+    anyhow!(lines.join("\n"))
+}
 
 /// What `dpcap sweep --format json` prints: the polar, every case, and what it cost.
 #[derive(Debug, Serialize)]
