@@ -12,6 +12,7 @@ use dpcap_shared::vessel::{VesselError, builtin_names};
 use dpcap_shared::{Allocator, StaticOptions, Vessel, static_polar};
 
 use crate::output::{Format, plot_static, print_allocation, print_polar};
+use crate::sweep::SweepFlags;
 
 #[derive(Parser, Debug)]
 #[command(
@@ -85,18 +86,8 @@ enum Command {
         server: String,
         #[arg(long, default_value = "tug-model")]
         vessel: String,
-        /// Mean wind speeds, kn: FROM:TO:STEP or a comma list.
-        #[arg(long, default_value = "6:15:1")]
-        speeds: String,
-        #[arg(long, default_value = "0:180:10")]
-        directions: String,
-        #[arg(long, default_value_t = 600.0)]
-        duration: f64,
-        #[arg(long, default_value_t = 1)]
-        seeds: u64,
-        /// Adaptive search per direction to this resolution, kn, instead of the speed grid.
-        #[arg(long, num_args = 0..=1, default_missing_value = "0.1")]
-        adaptive: Option<f64>,
+        #[command(flatten)]
+        sweep: SweepFlags,
         /// Run this scenario (a built-in name, or a scenario JSON file) instead of a sweep.
         #[arg(long)]
         scenario: Option<String>,
@@ -165,6 +156,20 @@ fn scenario_job(name_or_path: &str, vessel: &str) -> Result<serde_json::Value> {
     Ok(serde_json::json!({"kind": "scenario", "scenario": scenario, "vessel": vessel}))
 }
 
+/// A sweep job, its lists expanded here as `dpcap sweep` expands them.
+fn sweep_job(vessel: &str, flags: &SweepFlags) -> Result<serde_json::Value> {
+    let (speeds_kn, directions_deg) = flags.lists()?;
+    let mut job = serde_json::json!({
+        "kind": "sweep", "vessel": vessel, "directions_deg": directions_deg,
+        "duration_s": flags.duration, "seeds": flags.seeds,
+    });
+    match flags.adaptive {
+        Some(resolution) => job["adaptive"] = serde_json::json!(resolution),
+        None => job["speeds_kn"] = serde_json::json!(speeds_kn),
+    }
+    Ok(job)
+}
+
 /// Entry point: parses arguments, runs, prints errors as `error: ...` with exit code 1.
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
@@ -226,34 +231,14 @@ fn execute(cli: Cli, out: &mut String) -> Result<ExitCode> {
         Command::Submit {
             server,
             vessel,
-            speeds,
-            directions,
-            duration,
-            seeds,
-            adaptive,
+            sweep,
             scenario,
             no_follow,
             token,
         } => {
             let job = match scenario {
                 Some(name) => scenario_job(&name, &vessel)?,
-                None => {
-                    let directions_deg =
-                        parse_list(&directions).map_err(|e| anyhow!("--directions: {e}"))?;
-                    let mut job = serde_json::json!({
-                        "kind": "sweep", "vessel": vessel, "directions_deg": directions_deg,
-                        "duration_s": duration, "seeds": seeds,
-                    });
-                    match adaptive {
-                        Some(resolution) => job["adaptive"] = serde_json::json!(resolution),
-                        None => {
-                            let speeds_kn =
-                                parse_list(&speeds).map_err(|e| anyhow!("--speeds: {e}"))?;
-                            job["speeds_kn"] = serde_json::json!(speeds_kn);
-                        }
-                    }
-                    job
-                }
+                None => sweep_job(&vessel, &sweep)?,
             };
             let last = crate::client::submit(&server, &job, !no_follow, token.as_deref())?;
             writeln!(out, "{last:#}")?;

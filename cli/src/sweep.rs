@@ -24,11 +24,9 @@ use crate::cli::load_vessel;
 use crate::output::{Format, print_sweep};
 use crate::plot::{PolarTrace, polar_svg};
 
-/// The flags of `dpcap sweep`.
+/// The flags of a sweep that `dpcap sweep` runs and `dpcap submit` sends.
 #[derive(Args, Debug)]
-pub struct SweepArgs {
-    #[arg(long, default_value = "tug-model")]
-    vessel: String,
+pub struct SweepFlags {
     /// Mean wind speeds, kn: FROM:TO:STEP or a comma list.
     #[arg(long, default_value = "6:15:1")]
     speeds: String,
@@ -37,14 +35,36 @@ pub struct SweepArgs {
     directions: String,
     /// Length of each run, s.
     #[arg(long, default_value_t = 600.0)]
-    duration: f64,
+    pub duration: f64,
     /// Instead of the grid: adaptive search per direction to this resolution, kn (0.1 when
     /// given without a value).
     #[arg(long, num_args = 0..=1, default_missing_value = "0.1")]
-    adaptive: Option<f64>,
+    pub adaptive: Option<f64>,
     /// Gust seeds per case (the worst is taken).
     #[arg(long, default_value_t = 1)]
-    seeds: u64,
+    pub seeds: u64,
+}
+
+impl SweepFlags {
+    /// The wind speeds (none when adaptive: the search chooses them) and the directions.
+    pub fn lists(&self) -> Result<(Vec<f64>, Vec<f64>)> {
+        let speeds_kn = match self.adaptive {
+            Some(_) => vec![],
+            None => parse_list(&self.speeds).map_err(|e| anyhow!("--speeds: {e}"))?,
+        };
+        let directions_deg =
+            parse_list(&self.directions).map_err(|e| anyhow!("--directions: {e}"))?;
+        Ok((speeds_kn, directions_deg))
+    }
+}
+
+/// The flags of `dpcap sweep`.
+#[derive(Args, Debug)]
+pub struct SweepArgs {
+    #[arg(long, default_value = "tug-model")]
+    vessel: String,
+    #[command(flatten)]
+    sweep: SweepFlags,
     /// Integration step, s.
     #[arg(long, default_value_t = 0.02)]
     dt: f64,
@@ -92,15 +112,11 @@ pub fn command(args: SweepArgs, out: &mut String) -> Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
-/// The sweep the flags ask for, not yet validated (the speeds are ignored when adaptive).
+/// The sweep the flags ask for, not yet validated.
 fn sweep_spec(args: &SweepArgs) -> Result<SweepSpec> {
-    let speeds_kn = match args.adaptive {
-        Some(_) => vec![],
-        None => parse_list(&args.speeds).map_err(|e| anyhow!("--speeds: {e}"))?,
-    };
-    let directions_deg = parse_list(&args.directions).map_err(|e| anyhow!("--directions: {e}"))?;
+    let (speeds_kn, directions_deg) = args.sweep.lists()?;
     let settings = CaseSettings {
-        duration_s: args.duration,
+        duration_s: args.sweep.duration,
         dt_s: args.dt,
         criteria: Criteria {
             max_position_error_loa: args.max_position_error_loa,
@@ -116,8 +132,8 @@ fn sweep_spec(args: &SweepArgs) -> Result<SweepSpec> {
         speeds_kn,
         directions_deg,
         settings,
-        adaptive_kn: args.adaptive,
-        seeds: args.seeds,
+        adaptive_kn: args.sweep.adaptive,
+        seeds: args.sweep.seeds,
     })
 }
 
