@@ -48,8 +48,8 @@ fn side(job: &JobRow, p: &Polar) -> CompareSide {
         vessel: job.vessel.clone(),
         revision: job.revision,
         complete: p.complete,
-        static_limit_kn: p.static_limit_kn.clone(),
-        dynamic_limit_kn: p.dynamic_limit_kn.clone(),
+        static_limit_kn: p.polar.static_limit_kn.clone(),
+        dynamic_limit_kn: p.polar.dynamic_limit_kn.clone(),
     }
 }
 
@@ -70,18 +70,18 @@ pub async fn compare_jobs(
         sweep_polar(&s, &job_a).await?,
         sweep_polar(&s, &job_b).await?,
     );
-    if pa.directions_deg != pb.directions_deg {
+    if pa.polar.directions_deg != pb.polar.directions_deg {
         return Err(Problem::new(
             StatusCode::UNPROCESSABLE_ENTITY,
             "not comparable",
             format!(
                 "jobs {a} and {b} have different directions: {:?} and {:?}",
-                pa.directions_deg, pb.directions_deg
+                pa.polar.directions_deg, pb.polar.directions_deg
             ),
         ));
     }
-    let static_diff = difference(&pa.static_limit_kn, &pb.static_limit_kn);
-    let dynamic_diff = difference(&pa.dynamic_limit_kn, &pb.dynamic_limit_kn);
+    let static_diff = difference(&pa.polar.static_limit_kn, &pb.polar.static_limit_kn);
+    let dynamic_diff = difference(&pa.polar.dynamic_limit_kn, &pb.polar.dynamic_limit_kn);
     if q.format == Some(Format::Csv) {
         return Ok(csv_response(polar_csv(
             &[
@@ -93,19 +93,19 @@ pub async fn compare_jobs(
                 "static_difference_kn",
                 "dynamic_difference_kn",
             ],
-            &pa.directions_deg,
+            &pa.polar.directions_deg,
             &[
-                &pa.static_limit_kn,
-                &pa.dynamic_limit_kn,
-                &pb.static_limit_kn,
-                &pb.dynamic_limit_kn,
+                &pa.polar.static_limit_kn,
+                &pa.polar.dynamic_limit_kn,
+                &pb.polar.static_limit_kn,
+                &pb.polar.dynamic_limit_kn,
                 &static_diff,
                 &dynamic_diff,
             ],
         )));
     }
     Ok(Json(Comparison {
-        directions_deg: pa.directions_deg.clone(),
+        directions_deg: pa.polar.directions_deg.clone(),
         a: side(&job_a, &pa),
         b: side(&job_b, &pb),
         static_difference_kn: static_diff,

@@ -5,7 +5,7 @@ use axum::extract::State;
 use axum::http::StatusCode;
 use axum::response::{IntoResponse, Response};
 use dpcap_shared::capability::polar_csv;
-use dpcap_shared::dynamic_capability::{AdaptiveLimit, CaseResult, grid_limits};
+use dpcap_shared::dynamic_capability::{AdaptiveLimit, CapabilityPolar, CaseResult};
 use dpcap_shared::sweep::SweepSpec;
 use dpcap_shared::{StaticOptions, static_polar};
 use serde::Serialize;
@@ -20,20 +20,8 @@ use crate::service::routes::jobs::load_job;
 use crate::service::routes::vessels::{Format, csv_response, find};
 use crate::service::store::{CaseRow, JobRow, Store};
 
-/// One direction's adaptive search.
-#[derive(Serialize, ToSchema)]
-pub struct AdaptiveDoc {
-    pub direction_deg: f64,
-    /// Highest wind speed found to hold, kn.
-    pub limit_kn: f64,
-    /// Lowest wind speed found to fail, kn.
-    pub failing_kn: f64,
-    /// Cases the search ran.
-    pub cases: usize,
-    pub position_error_spread_m: f64,
-}
-
-/// A sweep's polar: per direction the static limit and (once every case is in) the dynamic one.
+/// A sweep's polar: per direction the static limit and (once every case is in) the dynamic one,
+/// the fields of `dpcap sweep`.
 #[derive(Serialize, ToSchema)]
 pub struct JobPolar {
     pub job: i64,
@@ -41,12 +29,8 @@ pub struct JobPolar {
     pub revision: i64,
     /// Every case is in (the dynamic limits are null until then).
     pub complete: bool,
-    pub directions_deg: Vec<f64>,
-    pub static_limit_kn: Vec<Option<f64>>,
-    pub dynamic_limit_kn: Vec<Option<f64>>,
-    /// Adaptive sweeps: each direction's search.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub adaptive: Option<Vec<AdaptiveDoc>>,
+    #[serde(flatten)]
+    pub polar: CapabilityPolar,
 }
 
 /// A sweep job's plan, or 422 when the job is a scenario.
@@ -103,14 +87,11 @@ pub(super) async fn sweep_results(
     Ok(out)
 }
 
-/// A sweep's polar: the static limit and (when every case is in) the dynamic one per direction,
-/// as `dpcap sweep` computes them.
+/// A sweep's polar as `dpcap sweep` computes it (`CapabilityPolar`), its dynamic limits null until
+/// every case is in.
 pub(super) struct Polar {
-    pub directions_deg: Vec<f64>,
-    pub static_limit_kn: Vec<Option<f64>>,
-    pub dynamic_limit_kn: Vec<Option<f64>>,
+    pub polar: CapabilityPolar,
     pub complete: bool,
-    pub adaptive: Vec<AdaptiveLimit>,
 }
 
 pub(super) async fn sweep_polar(s: &AppState, job: &JobRow) -> Result<Polar, Problem> {
@@ -119,24 +100,6 @@ pub(super) async fn sweep_polar(s: &AppState, job: &JobRow) -> Result<Polar, Pro
         .await?
         .vessel;
     let results = sweep_results(&s.store, job, &planned).await?;
-    let dynamic: Vec<Option<f64>> = if !results.complete {
-        vec![None; planned.directions_deg.len()]
-    } else if planned.adaptive_kn.is_some() {
-        planned
-            .directions_deg
-            .iter()
-            .map(|d| {
-                results
-                    .adaptive
-                    .iter()
-                    .find(|a| a.direction_deg == *d)
-                    .map(|a| a.limit_kn)
-            })
-            .collect()
-    } else {
-        let cases: Vec<CaseResult> = results.cases.iter().map(|c| c.1.clone()).collect();
-        grid_limits(&planned.speeds_kn, &planned.directions_deg, &cases)
-    };
     let directions = planned.directions_deg.clone();
     let statics = tokio::task::spawn_blocking(move || {
         static_polar(
@@ -150,12 +113,21 @@ pub(super) async fn sweep_polar(s: &AppState, job: &JobRow) -> Result<Polar, Pro
     .await
     .map_err(Problem::internal)?
     .map_err(|e| Problem::internal(e.to_string()))?;
+    let mut polar = if planned.adaptive_kn.is_some() {
+        CapabilityPolar::adaptive(&statics, &results.adaptive)
+    } else {
+        let cases: Vec<CaseResult> = results.cases.into_iter().map(|c| c.1).collect();
+        CapabilityPolar::grid(&statics, &planned.speeds_kn, &cases)
+    };
+    if !results.complete {
+        polar.dynamic_limit_kn.fill(None);
+    }
+    if polar.adaptive.as_ref().is_some_and(Vec::is_empty) {
+        polar.adaptive = None;
+    }
     Ok(Polar {
-        directions_deg: planned.directions_deg,
-        static_limit_kn: statics.limit_wind_kn,
-        dynamic_limit_kn: dynamic,
+        polar,
         complete: results.complete,
-        adaptive: results.adaptive,
     })
 }
 
@@ -171,7 +143,7 @@ pub async fn job_polar(
     Query(q): Query<FormatQuery>,
 ) -> Result<Response, Problem> {
     let job = load_job(&s.store, id).await?;
-    let polar = sweep_polar(&s, &job).await?;
+    let Polar { polar, complete } = sweep_polar(&s, &job).await?;
     if q.format == Some(Format::Csv) {
         return Ok(csv_response(polar_csv(
             &["direction_deg", "static_limit_kn", "dynamic_limit_kn"],
@@ -179,28 +151,12 @@ pub async fn job_polar(
             &[&polar.static_limit_kn, &polar.dynamic_limit_kn],
         )));
     }
-    let adaptive = (!polar.adaptive.is_empty()).then(|| {
-        polar
-            .adaptive
-            .iter()
-            .map(|a| AdaptiveDoc {
-                direction_deg: a.direction_deg,
-                limit_kn: a.limit_kn,
-                failing_kn: a.failing_kn,
-                cases: a.cases.len(),
-                position_error_spread_m: a.position_error_spread_m,
-            })
-            .collect()
-    });
     Ok(Json(JobPolar {
         job: id,
         vessel: job.vessel,
         revision: job.revision,
-        complete: polar.complete,
-        directions_deg: polar.directions_deg,
-        static_limit_kn: polar.static_limit_kn,
-        dynamic_limit_kn: polar.dynamic_limit_kn,
-        adaptive,
+        complete,
+        polar,
     })
     .into_response())
 }
