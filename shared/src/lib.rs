@@ -23,6 +23,7 @@ pub mod gust;
 pub mod hull;
 pub mod integrator;
 pub mod joystick;
+pub mod level1;
 #[cfg(feature = "parallel")]
 pub mod parallel;
 pub mod plant;
