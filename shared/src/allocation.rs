@@ -98,15 +98,23 @@ pub fn actuators(vessel: &Vessel) -> Vec<Actuator> {
             kind: t.kind,
             x: t.x,
             y: t.y,
-            max_thrust: t.max_thrust,
+            // a vessel without the maker's thrust has no time-domain model (Vessel::time_domain)
+            max_thrust: t.max_thrust.unwrap_or(0.0),
             weight: t.allocation_weight,
         })
         .collect()
 }
 
-/// Whether the thrusters can produce any (X, Y, N).
+/// Whether the thrusters can produce any (X, Y, N): a property of their layout alone.
 pub fn is_fully_actuated(vessel: &Vessel) -> bool {
-    Layout::new(&actuators(vessel)).is_some()
+    let unit: Vec<Actuator> = actuators(vessel)
+        .into_iter()
+        .map(|a| Actuator {
+            max_thrust: 1.0,
+            ..a
+        })
+        .collect();
+    Layout::new(&unit).is_some()
 }
 
 /// The normalised thrust configuration: columns are the force-variables (X_i, Y_i per azimuth,
@@ -150,6 +158,10 @@ impl Layout {
                 }
                 ThrusterKind::Tunnel => {
                     columns.push([0.0, 1.0, x]);
+                    weights.push(a.weight);
+                }
+                ThrusterKind::ShaftLine => {
+                    columns.push([1.0, 0.0, -y]);
                     weights.push(a.weight);
                 }
             }
@@ -485,7 +497,7 @@ fn cone_program(layout: &Layout, extra: usize) -> ConeProgram {
                 }
                 col += 2;
             }
-            ThrusterKind::Tunnel => {
+            ThrusterKind::Tunnel | ThrusterKind::ShaftLine => {
                 for (r, row) in rows.iter_mut().enumerate() {
                     row[o] = layout.b[(r, col)];
                 }
@@ -507,7 +519,7 @@ fn cone_program(layout: &Layout, extra: usize) -> ConeProgram {
         rows.push(row);
         b.push(limit);
         bounds += 1;
-        if a.kind == ThrusterKind::Tunnel {
+        if a.kind != ThrusterKind::Azimuth {
             let mut row = vec![0.0; n];
             row[thrust] = -1.0;
             rows.push(row);
@@ -548,7 +560,7 @@ fn objective_matrix(layout: &Layout, prog: &ConeProgram, slack_weight: [f64; 3])
                 diagonal[o] = 2.0 * a.weight;
                 diagonal[o + 1] = 2.0 * a.weight;
             }
-            ThrusterKind::Tunnel => diagonal[o] = 2.0 * a.weight,
+            ThrusterKind::Tunnel | ThrusterKind::ShaftLine => diagonal[o] = 2.0 * a.weight,
         }
     }
     for (d, w) in diagonal
@@ -595,8 +607,8 @@ impl Allocator {
         let last_angles = actuators
             .iter()
             .map(|a| {
-                if a.kind == ThrusterKind::Tunnel {
-                    std::f64::consts::FRAC_PI_2
+                if a.kind != ThrusterKind::Azimuth {
+                    one_dimensional_angle(a.kind)
                 } else {
                     0.0
                 }
@@ -668,7 +680,7 @@ impl Allocator {
             let limit = a.max_thrust / self.layout.force_scale * (1.0 + BOUND_TOLERANCE);
             let thrust = match a.kind {
                 ThrusterKind::Azimuth => forces[col].hypot(forces[col + 1]),
-                ThrusterKind::Tunnel => forces[col].abs(),
+                ThrusterKind::Tunnel | ThrusterKind::ShaftLine => forces[col].abs(),
             };
             if thrust > limit {
                 return None;
@@ -692,7 +704,7 @@ impl Allocator {
                     forces.extend([x[o], x[o + 1]]);
                     o += 3;
                 }
-                ThrusterKind::Tunnel => {
+                ThrusterKind::Tunnel | ThrusterKind::ShaftLine => {
                     forces.push(x[o]);
                     o += 1;
                 }
@@ -725,14 +737,15 @@ impl Allocator {
                         fy,
                     }
                 }
-                ThrusterKind::Tunnel => {
+                kind @ (ThrusterKind::Tunnel | ThrusterKind::ShaftLine) => {
                     let t = forces[col] * scale;
                     col += 1;
+                    let along_y = kind == ThrusterKind::Tunnel;
                     ThrusterSetpoint {
                         thrust: t,
-                        angle: std::f64::consts::FRAC_PI_2,
-                        fx: 0.0,
-                        fy: t,
+                        angle: one_dimensional_angle(kind),
+                        fx: if along_y { 0.0 } else { t },
+                        fy: if along_y { t } else { 0.0 },
                     }
                 }
             };
@@ -751,6 +764,15 @@ impl Allocator {
             saturated: method == Method::ConeWithSlack,
             method,
         }
+    }
+}
+
+/// The fixed axis of a one-dimensional thruster: +y for a tunnel, +x for a shaft line.
+fn one_dimensional_angle(kind: ThrusterKind) -> f64 {
+    if kind == ThrusterKind::Tunnel {
+        std::f64::consts::FRAC_PI_2
+    } else {
+        0.0
     }
 }
 

@@ -60,8 +60,8 @@ pub enum CapabilityError {
     Allowance(f64),
     #[error("the vessel cannot produce every combination of surge, sway and yaw")]
     Underactuated,
-    #[error("the vessel's mass matrix is singular")]
-    Plant,
+    #[error("{0}")]
+    Plant(#[from] crate::plant::PlantError),
     #[error("the cone solver failed at {direction_deg} deg: {status}")]
     Solver { direction_deg: f64, status: String },
 }
@@ -72,7 +72,7 @@ pub fn static_polar(
     options: &StaticOptions,
 ) -> Result<StaticPolar, CapabilityError> {
     check_options(options)?;
-    let plant = Plant::new(vessel).map_err(|_| CapabilityError::Plant)?;
+    let plant = Plant::new(vessel)?;
     let actuators = actuators(vessel);
     let mut limits = vec![];
     for &direction_deg in &options.directions_deg {

@@ -11,7 +11,7 @@
 //! - Resistance R_T(u) against the surge speed.
 
 use crate::data::hoerner_cd;
-use crate::vessel::{Hull, Section};
+use crate::vessel::{CrossFlow, Hull, HullDynamics, Section};
 
 #[derive(Debug, Clone)]
 pub struct HullModel {
@@ -40,18 +40,19 @@ pub struct Strip {
 }
 
 impl HullModel {
-    pub fn new(hull: &Hull, rho_water: f64) -> HullModel {
+    pub fn new(hull: &Hull, dynamics: &HullDynamics, rho_water: f64) -> HullModel {
+        let strips = strips(hull, &dynamics.crossflow);
         HullModel {
-            a11: hull.added_mass.surge,
-            a22: hull.added_mass.sway,
-            a23: hull.added_mass.sway_yaw,
+            a11: dynamics.added_mass.surge,
+            a22: dynamics.added_mass.sway,
+            a23: dynamics.added_mass.sway_yaw,
             lpp: hull.lpp,
             q_area: 0.5 * rho_water * hull.lpp * hull.draft,
-            lift: hull.lift.clone(),
-            resistance_linear: hull.resistance.linear,
-            resistance_quadratic: hull.resistance.quadratic,
-            gauss: gauss_points(&strips(hull)),
-            strips: strips(hull),
+            lift: dynamics.lift.clone(),
+            resistance_linear: dynamics.resistance.linear,
+            resistance_quadratic: dynamics.resistance.quadratic,
+            gauss: gauss_points(&strips),
+            strips,
             rho: rho_water,
         }
     }
@@ -133,8 +134,8 @@ impl HullModel {
 
 /// The strips over [-Lpp/2, Lpp/2]: exactly `strips` of them, edge to edge, each with T C_D at
 /// its midpoint (Hoerner's C_D at that section's B/2T unless the vessel fixes C_D).
-pub fn strips(hull: &Hull) -> Vec<Strip> {
-    let n = hull.crossflow.strips.max(1);
+pub fn strips(hull: &Hull, crossflow: &CrossFlow) -> Vec<Strip> {
+    let n = crossflow.strips.max(1);
     let dx = hull.lpp / n as f64;
     let aft = -hull.lpp / 2.0;
     (0..n)
@@ -147,9 +148,8 @@ pub fn strips(hull: &Hull) -> Vec<Strip> {
                 }
             };
             let (x0, x1) = (edge(i), edge(i + 1));
-            let (beam, draft) = section_at(hull, 0.5 * (x0 + x1));
-            let cd = hull
-                .crossflow
+            let (beam, draft) = section_at(hull, crossflow, 0.5 * (x0 + x1));
+            let cd = crossflow
                 .cd
                 .unwrap_or_else(|| hoerner_cd(beam / (2.0 * draft)));
             Strip {
@@ -176,8 +176,8 @@ fn gauss_points(strips: &[Strip]) -> Vec<(f64, f64)> {
 }
 
 /// Beam and draft at x, linearly interpolated in the section table (constant beyond its ends).
-fn section_at(hull: &Hull, x: f64) -> (f64, f64) {
-    let s: &[Section] = &hull.crossflow.sections;
+fn section_at(hull: &Hull, crossflow: &CrossFlow, x: f64) -> (f64, f64) {
+    let s: &[Section] = &crossflow.sections;
     if s.is_empty() {
         return (hull.beam, hull.draft);
     }
@@ -281,9 +281,10 @@ mod tests {
 
     #[test]
     fn strips_cover_the_length_exactly_once() {
-        let hull = crate::vessel::Vessel::builtin("tug-model").unwrap().hull;
-        let s = strips(&hull);
-        assert_eq!(s.len(), hull.crossflow.strips);
+        let vessel = crate::vessel::Vessel::builtin("tug-model").unwrap();
+        let (hull, crossflow) = (&vessel.hull, vessel.time_domain().unwrap().hull.crossflow);
+        let s = strips(hull, &crossflow);
+        assert_eq!(s.len(), crossflow.strips);
         assert_eq!(s[0].x0, -hull.lpp / 2.0);
         assert_eq!(s[s.len() - 1].x1, hull.lpp / 2.0);
         for w in s.windows(2) {

@@ -27,10 +27,12 @@ pub mod level1;
 #[cfg(feature = "parallel")]
 pub mod parallel;
 pub mod plant;
+pub mod power;
 pub mod propeller;
 pub mod ranges;
 pub mod rigid_body;
 pub mod scenario;
+pub mod sector_allocation;
 pub mod shaft_line;
 pub mod simulation;
 pub mod sweep;

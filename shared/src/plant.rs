@@ -140,29 +140,44 @@ pub struct Plant {
     pub thrusters: Vec<ThrusterModel>,
 }
 
+/// Why a vessel has no time-domain model.
 #[derive(Debug, thiserror::Error)]
-#[error("the vessel's mass matrix is singular")]
-pub struct SingularMass;
+pub enum PlantError {
+    #[error("the vessel's mass matrix is singular")]
+    SingularMass,
+    #[error("vessel '{name}' cannot be simulated: {missing}")]
+    NotSimulatable {
+        name: String,
+        missing: crate::validation::ValidationErrors,
+    },
+}
 
 impl Plant {
-    pub fn new(vessel: &Vessel) -> Result<Plant, SingularMass> {
+    pub fn new(vessel: &Vessel) -> Result<Plant, PlantError> {
+        let dynamics = vessel
+            .time_domain()
+            .map_err(|missing| PlantError::NotSimulatable {
+                name: vessel.name.clone(),
+                missing,
+            })?;
         let hull = &vessel.hull;
         let rho = vessel.densities.water;
         let thrusters = vessel
             .thrusters
             .iter()
-            .map(|t| ThrusterModel {
+            .zip(&dynamics.thrusters)
+            .map(|(t, d)| ThrusterModel {
                 name: t.name.clone(),
                 kind: t.kind,
                 x: t.x,
                 y: t.y,
                 diameter: t.diameter,
-                wake_fraction: t.wake_fraction,
-                characteristic: Characteristic::new(&t.propeller),
-                motor: DcMotor::new(&t.motor),
-                shaft: ShaftLine::new(t),
+                wake_fraction: d.wake_fraction,
+                characteristic: Characteristic::new(&d.propeller),
+                motor: DcMotor::new(&d.motor),
+                shaft: ShaftLine::new(d),
                 slew_rate: t.slew_rate_deg_s.unwrap_or(0.0).to_radians(),
-                max_thrust: t.max_thrust,
+                max_thrust: d.max_thrust,
                 tunnel_loss: t.tunnel_loss.clone(),
             })
             .collect();
@@ -171,8 +186,8 @@ impl Plant {
             loa: hull.loa,
             lpp: hull.lpp,
             rho_water: rho,
-            body: RigidBody::new(hull).ok_or(SingularMass)?,
-            hull: HullModel::new(hull, rho),
+            body: RigidBody::new(&dynamics.hull).ok_or(PlantError::SingularMass)?,
+            hull: HullModel::new(hull, &dynamics.hull, rho),
             wind: WindModel {
                 rho_air: vessel.densities.air,
                 frontal_area: vessel.wind.frontal_area,
@@ -215,6 +230,8 @@ impl Plant {
         let force = match t.kind {
             ThrusterKind::Azimuth => azimuth::forces(thrust, direction, t.x, t.y),
             ThrusterKind::Tunnel => bow_thruster::forces(thrust, t.x),
+            // a shaft line is an azimuth fixed at 0 (Vessel::time_domain refuses it for now)
+            ThrusterKind::ShaftLine => azimuth::forces(thrust, (0.0, 1.0), t.x, t.y),
         };
         ThrusterOutput {
             thrust,
@@ -230,6 +247,7 @@ impl Plant {
         let inflow = match t.kind {
             ThrusterKind::Azimuth => azimuth::axial_inflow(nu, direction, t.x, t.y),
             ThrusterKind::Tunnel => bow_thruster::advance_speed(nu[1], nu[2], t.x),
+            ThrusterKind::ShaftLine => azimuth::axial_inflow(nu, (0.0, 1.0), t.x, t.y),
         };
         (1.0 - t.wake_fraction) * inflow
     }

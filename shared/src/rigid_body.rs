@@ -7,7 +7,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::vessel::Hull;
+use crate::vessel::HullDynamics;
 
 #[derive(Debug, Clone)]
 pub struct RigidBody {
@@ -21,7 +21,7 @@ pub struct RigidBody {
 
 impl RigidBody {
     /// Returns `None` when the mass matrix is singular (cannot happen for a validated hull).
-    pub fn new(hull: &Hull) -> Option<RigidBody> {
+    pub fn new(hull: &HullDynamics) -> Option<RigidBody> {
         let a = &hull.added_mass;
         let m = hull.mass;
         let mxg = m * hull.x_g;

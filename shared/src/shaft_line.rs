@@ -5,7 +5,7 @@
 
 use std::f64::consts::{LN_10, TAU};
 
-use crate::vessel::{Thruster, Transmission};
+use crate::vessel::{ThrusterDynamics, Transmission};
 
 #[derive(Debug, Clone, Copy)]
 pub struct ShaftLine {
@@ -21,7 +21,7 @@ pub struct ShaftLine {
 }
 
 impl ShaftLine {
-    pub fn new(thruster: &Thruster) -> ShaftLine {
+    pub fn new(thruster: &ThrusterDynamics) -> ShaftLine {
         let Transmission {
             eta_idle,
             eta_max,

@@ -97,8 +97,8 @@ pub struct Run {
 pub enum SimulationError {
     #[error("{0}")]
     Invalid(#[from] ValidationErrors),
-    #[error("the vessel's mass matrix is singular")]
-    Plant,
+    #[error("{0}")]
+    Plant(#[from] crate::plant::PlantError),
     #[error("allocation: {0}")]
     Allocation(#[from] AllocationError),
 }
@@ -151,7 +151,7 @@ struct Simulation<'a> {
 
 impl<'a> Simulation<'a> {
     fn new(vessel: &Vessel, scenario: &'a Scenario) -> Result<Simulation<'a>, SimulationError> {
-        let plant = Plant::new(vessel).map_err(|_| SimulationError::Plant)?;
+        let plant = Plant::new(vessel)?;
         let gains = scenario
             .controller
             .clone()

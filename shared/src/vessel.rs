@@ -7,7 +7,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::validation::{Checker, ValidationErrors};
+use crate::validation::{Checker, FieldError, ValidationErrors};
 
 /// The largest thruster count the plant's fixed-size state holds.
 pub const MAX_THRUSTERS: usize = 8;
@@ -25,12 +25,18 @@ pub struct Vessel {
     /// full-scale environment tables (DNV-ST-0111 Level 1) to the vessel's scale.
     #[serde(default = "one")]
     pub froude_scale: f64,
+    /// Absent: DNV-ST-0111's full-scale 1026 kg/m^3 water and 1.226 kg/m^3 air.
+    #[serde(default)]
     pub densities: Densities,
     pub hull: Hull,
     pub wind: WindAreas,
     #[serde(default)]
     pub current: CurrentAreas,
     pub thrusters: Vec<Thruster>,
+    /// Switchboards, bus-ties and redundancy groups (DNV-ST-0111 Level 1 power and failure
+    /// cases); absent: no power limit and no failure cases.
+    #[serde(default)]
+    pub power: Option<crate::power::PowerSystem>,
 }
 
 fn one() -> f64 {
@@ -47,6 +53,16 @@ pub struct Densities {
     pub air: f64,
 }
 
+impl Default for Densities {
+    /// DNV-ST-0111 [3.1.5]-[3.1.7]: sea water 1026 kg/m^3, air 1.226 kg/m^3.
+    fn default() -> Self {
+        Densities {
+            water: 1026.0,
+            air: 1.226,
+        }
+    }
+}
+
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
@@ -59,16 +75,47 @@ pub struct Hull {
     pub beam: f64,
     /// Mean draft, m.
     pub draft: f64,
+    // --- time domain (all or none; a Level 1 vessel may leave them out) ---
     /// Displacement mass, kg.
-    pub mass: f64,
+    #[serde(default)]
+    pub mass: Option<f64>,
     /// Yaw moment of inertia about the origin's vertical axis, kg m^2.
-    pub izz: f64,
+    #[serde(default)]
+    pub izz: Option<f64>,
     /// Longitudinal position of the centre of gravity, m (positive forward).
-    pub x_g: f64,
-    pub added_mass: AddedMass,
-    pub lift: LiftCoefficients,
-    pub crossflow: CrossFlow,
-    pub resistance: Resistance,
+    #[serde(default)]
+    pub x_g: Option<f64>,
+    #[serde(default)]
+    pub added_mass: Option<AddedMass>,
+    #[serde(default)]
+    pub lift: Option<LiftCoefficients>,
+    #[serde(default)]
+    pub crossflow: Option<CrossFlow>,
+    #[serde(default)]
+    pub resistance: Option<Resistance>,
+    // --- DNV-ST-0111 Level 1 (Table A-2) ---
+    /// Length of the submerged hull L_os (foremost to aftmost underwater point), m.
+    #[serde(default)]
+    pub los: Option<f64>,
+    /// x of the middle of L_os from Lpp/2, m (negative aft).
+    #[serde(default)]
+    pub x_los: Option<f64>,
+    /// Bow angle of the waterline, rad (DNV-ST-0111 Figure 3-2); or give `waterline`.
+    #[serde(default)]
+    pub bow_angle: Option<f64>,
+    /// Waterline ahead of Lpp/2 as (x, half-breadth) points, m; the bow angle is computed from it
+    /// when `bow_angle` is absent.
+    #[serde(default)]
+    pub waterline: Vec<[f64; 2]>,
+    /// Waterplane area aft of Lpp/2, A_WLaft, m^2; or give `c_wl_aft`.
+    #[serde(default)]
+    pub waterplane_area_aft: Option<f64>,
+    /// C_WLaft = A_WLaft / (Lpp/2 B).
+    #[serde(default)]
+    pub c_wl_aft: Option<f64>,
+    /// Aftmost skeg (or gondola) points, body frame, m.
+    #[serde(default)]
+    pub skegs: Vec<Skeg>,
 }
 
 /// Added masses as positive numbers: surge = -X_udot (kg), sway = -Y_vdot (kg),
@@ -162,6 +209,9 @@ pub struct CurrentAreas {
     pub frontal_area: Option<f64>,
     #[serde(default)]
     pub lateral_area: Option<f64>,
+    /// x of the underwater lateral area's centre x_L,current, m (absent: 0, midship).
+    #[serde(default)]
+    pub x_lateral: Option<f64>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -172,6 +222,9 @@ pub enum ThrusterKind {
     Azimuth,
     /// Transverse tunnel (bow) thruster: thrust along y, either sign.
     Tunnel,
+    /// Shaft-line propeller: thrust along x, ahead or astern (with an optional rudder behind it;
+    /// Level 1 only until the time domain models it).
+    ShaftLine,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -183,17 +236,54 @@ pub struct Thruster {
     /// Position in the body frame, m.
     pub x: f64,
     pub y: f64,
-    /// Propeller diameter, m.
+    /// Propeller diameter, m (DNV-ST-0111 [3.1.9.2]: the largest propeller of a contra-rotating
+    /// unit, sqrt(blade length x pivot circle diameter) of a cycloidal).
     pub diameter: f64,
-    pub propeller: PropellerSpec,
+    /// Largest thrust, N: the maker's data. Absent: DNV-ST-0111's T_nom from `power_kw`.
+    #[serde(default)]
+    pub max_thrust: Option<f64>,
+    // --- DNV-ST-0111 Level 1 (Tables) ---
+    /// Actuator type (Table 3-1); absent: azimuth, tunnel or shaft_line after `kind`.
+    #[serde(default, rename = "type")]
+    pub actuator_type: Option<crate::level1::ActuatorType>,
+    #[serde(default)]
+    pub ducted: bool,
+    #[serde(default)]
+    pub pitch: crate::level1::Pitch,
+    #[serde(default)]
+    pub permanent_magnet: bool,
+    /// Rim-driven permanent-magnet actuator (2021 Table 3-4).
+    #[serde(default)]
+    pub rim_driven: bool,
+    #[serde(default)]
+    pub contra_rotating: bool,
+    /// Tunnel inlet (Table 3-2), tunnel thrusters only.
+    #[serde(default)]
+    pub inlet: Option<crate::level1::TunnelInlet>,
+    /// MCR brake power available in DP, P_B, kW.
+    #[serde(default)]
+    pub power_kw: Option<f64>,
+    /// Height of the reference point (the shaft) above the keel, m.
+    #[serde(default)]
+    pub z: Option<f64>,
+    /// Rudder behind the propeller (shaft lines).
+    #[serde(default)]
+    pub rudder: Option<RudderSpec>,
+    /// Switchboards or prime movers (names in `power.switchboards`) that feed this thruster.
+    #[serde(default)]
+    pub switchboards: Vec<String>,
+    // --- time domain (all or none for a thruster) ---
+    #[serde(default)]
+    pub propeller: Option<PropellerSpec>,
     /// Wake fraction w: V_A = V (1 - w).
-    pub wake_fraction: f64,
+    #[serde(default)]
+    pub wake_fraction: Option<f64>,
     /// Relative rotative efficiency eta_R (eq. 6).
-    pub relative_rotative_efficiency: f64,
+    #[serde(default)]
+    pub relative_rotative_efficiency: Option<f64>,
     /// Motor speed / propeller speed.
-    pub gear_ratio: f64,
-    /// Largest thrust the allocator may ask of this thruster, N.
-    pub max_thrust: f64,
+    #[serde(default)]
+    pub gear_ratio: Option<f64>,
     /// Azimuth slewing rate, deg/s (azimuth thrusters only).
     #[serde(default)]
     pub slew_rate_deg_s: Option<f64>,
@@ -203,8 +293,33 @@ pub struct Thruster {
     /// Allocation weight on this thruster's squared thrust (eq. 20 uses 1 for all).
     #[serde(default = "one")]
     pub allocation_weight: f64,
-    pub motor: DcMotorSpec,
-    pub transmission: Transmission,
+    #[serde(default)]
+    pub motor: Option<DcMotorSpec>,
+    #[serde(default)]
+    pub transmission: Option<Transmission>,
+}
+
+/// The aftmost point of a skeg or gondola, body frame, m (DNV-ST-0111 Table A-2).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+#[serde(deny_unknown_fields)]
+pub struct Skeg {
+    pub x: f64,
+    pub y: f64,
+}
+
+/// A rudder behind a propeller (DNV-ST-0111 [3.1.10], Table A-4).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+#[serde(deny_unknown_fields)]
+pub struct RudderSpec {
+    pub profile: crate::level1::RudderProfile,
+    /// Movable area directly behind the propeller (chord counted at most 1.0 D), m^2.
+    pub area: f64,
+    pub max_angle_deg: f64,
+    /// k2 = 1.15 behind a fixed nozzle (Table 3-6).
+    #[serde(default)]
+    pub behind_fixed_nozzle: bool,
 }
 
 /// Which open-water characteristic the propeller follows.
@@ -329,7 +444,7 @@ impl Vessel {
             self.thrusters
                 .iter()
                 .filter(|t| !azimuth_only || t.kind == ThrusterKind::Azimuth)
-                .map(|t| t.max_thrust)
+                .filter_map(|t| t.max_thrust)
                 .fold(0.0, f64::max)
         };
         let azimuth = largest(true);
@@ -338,6 +453,49 @@ impl Vessel {
         } else {
             largest(false)
         }
+    }
+
+    /// The time-domain model's data, or the fields it lacks (each named, with why). A vessel
+    /// described for DNV-ST-0111 Level 1 only (main data, areas, thruster types and powers) cannot
+    /// be simulated until its dynamic data is given.
+    pub fn time_domain(&self) -> Result<TimeDomain, ValidationErrors> {
+        let mut missing = vec![];
+        let hull = self.hull.dynamics().map_err(|fields| {
+            missing.extend(fields.into_iter().map(|f| format!("hull.{f}")));
+        });
+        let mut thrusters = vec![];
+        for (i, t) in self.thrusters.iter().enumerate() {
+            if t.kind == ThrusterKind::ShaftLine {
+                missing.push(format!("thrusters[{i}].kind"));
+            }
+            match t.dynamics() {
+                Ok(d) => thrusters.push(d),
+                Err(fields) => {
+                    missing.extend(fields.into_iter().map(|f| format!("thrusters[{i}].{f}")))
+                }
+            }
+        }
+        match hull {
+            Ok(hull) if missing.is_empty() => Ok(TimeDomain { hull, thrusters }),
+            _ => Err(ValidationErrors(
+                missing
+                    .into_iter()
+                    .map(|field| {
+                        let reason = if field.ends_with(".kind") {
+                            "shaft_line thrusters are Level 1 only: the time-domain model has azimuth and tunnel thrusters"
+                        } else {
+                            "is required to simulate this vessel in the time domain (it has Level 1 data only)"
+                        };
+                        FieldError::new(field, reason)
+                    })
+                    .collect(),
+            )),
+        }
+    }
+
+    /// Whether the time-domain model has all its data.
+    pub fn is_simulatable(&self) -> bool {
+        self.time_domain().is_ok()
     }
 
     /// Every value finite and in its physical range; errors name the field.
@@ -371,7 +529,39 @@ impl Vessel {
             }
         });
         self.check_thrusters(&mut c);
+        self.check_power(&mut c);
         c.finish()
+    }
+
+    fn check_power(&self, c: &mut Checker) {
+        let names: Vec<&str> = self.thrusters.iter().map(|t| t.name.as_str()).collect();
+        let power = self.power.as_ref();
+        if let Some(p) = power {
+            c.at("power", |c| p.check(c, &names));
+        }
+        for (i, t) in self.thrusters.iter().enumerate() {
+            for (k, s) in t.switchboards.iter().enumerate() {
+                if power.and_then(|p| p.switchboard_index(s)).is_none() {
+                    c.fail(
+                        &format!("thrusters[{i}].switchboards[{k}]"),
+                        format!("no switchboard named '{s}' in power.switchboards"),
+                    );
+                }
+            }
+        }
+    }
+
+    /// Each thruster's feeding switchboards as indices into `power.switchboards`.
+    pub fn feeds(&self) -> Vec<Vec<usize>> {
+        self.thrusters
+            .iter()
+            .map(|t| {
+                t.switchboards
+                    .iter()
+                    .filter_map(|s| self.power.as_ref()?.switchboard_index(s))
+                    .collect()
+            })
+            .collect()
     }
 
     fn check_thrusters(&self, c: &mut Checker) {
@@ -408,15 +598,72 @@ impl Vessel {
     }
 }
 
+/// The hull's time-domain data, every part present.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HullDynamics {
+    pub mass: f64,
+    pub izz: f64,
+    pub x_g: f64,
+    pub added_mass: AddedMass,
+    pub lift: LiftCoefficients,
+    pub crossflow: CrossFlow,
+    pub resistance: Resistance,
+}
+
+/// One thruster's time-domain data, every part present.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ThrusterDynamics {
+    pub propeller: PropellerSpec,
+    pub wake_fraction: f64,
+    pub relative_rotative_efficiency: f64,
+    pub gear_ratio: f64,
+    pub max_thrust: f64,
+    pub motor: DcMotorSpec,
+    pub transmission: Transmission,
+}
+
+/// What the time-domain model needs beyond the Level 1 data, in thruster order.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TimeDomain {
+    pub hull: HullDynamics,
+    pub thrusters: Vec<ThrusterDynamics>,
+}
+
+/// `Some(value)` or the field's name pushed onto `missing`.
+fn take<T: Clone>(value: &Option<T>, name: &'static str, missing: &mut Vec<&'static str>) -> Option<T> {
+    if value.is_none() {
+        missing.push(name);
+    }
+    value.clone()
+}
+
 impl Hull {
+    /// The time-domain data, or the names of the fields that are absent.
+    pub fn dynamics(&self) -> Result<HullDynamics, Vec<&'static str>> {
+        let mut m = vec![];
+        let d = (
+            take(&self.mass, "mass", &mut m),
+            take(&self.izz, "izz", &mut m),
+            take(&self.x_g, "x_g", &mut m),
+            take(&self.added_mass, "added_mass", &mut m),
+            take(&self.lift, "lift", &mut m),
+            take(&self.crossflow, "crossflow", &mut m),
+            take(&self.resistance, "resistance", &mut m),
+        );
+        match d {
+            (Some(mass), Some(izz), Some(x_g), Some(added_mass), Some(lift), Some(crossflow), Some(resistance)) => {
+                Ok(HullDynamics { mass, izz, x_g, added_mass, lift, crossflow, resistance })
+            }
+            _ => Err(m),
+        }
+    }
+
     fn check(&self, c: &mut Checker) {
         for (name, v) in [
             ("loa", self.loa),
             ("lpp", self.lpp),
             ("beam", self.beam),
             ("draft", self.draft),
-            ("mass", self.mass),
-            ("izz", self.izz),
         ] {
             c.positive(name, v);
         }
@@ -426,31 +673,103 @@ impl Hull {
                 format!("must not exceed loa ({}), got {}", self.loa, self.lpp),
             );
         }
-        c.within("x_g", self.x_g, -self.lpp / 2.0, self.lpp / 2.0);
-        c.at("added_mass", |c| {
-            c.non_negative("surge", self.added_mass.surge);
-            c.non_negative("sway", self.added_mass.sway);
-            c.non_negative("yaw", self.added_mass.yaw);
-            c.finite("sway_yaw", self.added_mass.sway_yaw);
-        });
-        let l = &self.lift;
-        c.at("lift", |c| {
-            for (name, v) in [
-                ("x_vv", l.x_vv),
-                ("x_vr", l.x_vr),
-                ("y_uv", l.y_uv),
-                ("y_ur", l.y_ur),
-                ("n_uv", l.n_uv),
-                ("n_ur", l.n_ur),
-            ] {
-                c.finite(name, v);
+        self.check_dynamics(c);
+        self.check_level1(c);
+    }
+
+    fn check_dynamics(&self, c: &mut Checker) {
+        for (name, v) in [("mass", self.mass), ("izz", self.izz)] {
+            if let Some(v) = v {
+                c.positive(name, v);
             }
-        });
-        c.at("crossflow", |c| self.crossflow.check(c));
-        c.at("resistance", |c| {
-            c.non_negative("linear", self.resistance.linear);
-            c.non_negative("quadratic", self.resistance.quadratic);
-        });
+        }
+        if let Some(x_g) = self.x_g {
+            c.within("x_g", x_g, -self.lpp / 2.0, self.lpp / 2.0);
+        }
+        if let Some(a) = &self.added_mass {
+            c.at("added_mass", |c| {
+                c.non_negative("surge", a.surge);
+                c.non_negative("sway", a.sway);
+                c.non_negative("yaw", a.yaw);
+                c.finite("sway_yaw", a.sway_yaw);
+            });
+        }
+        if let Some(l) = &self.lift {
+            c.at("lift", |c| {
+                for (name, v) in [
+                    ("x_vv", l.x_vv),
+                    ("x_vr", l.x_vr),
+                    ("y_uv", l.y_uv),
+                    ("y_ur", l.y_ur),
+                    ("n_uv", l.n_uv),
+                    ("n_ur", l.n_ur),
+                ] {
+                    c.finite(name, v);
+                }
+            });
+        }
+        if let Some(cf) = &self.crossflow {
+            c.at("crossflow", |c| cf.check(c));
+        }
+        if let Some(r) = &self.resistance {
+            c.at("resistance", |c| {
+                c.non_negative("linear", r.linear);
+                c.non_negative("quadratic", r.quadratic);
+            });
+        }
+        let given = [
+            self.mass.is_some(),
+            self.izz.is_some(),
+            self.x_g.is_some(),
+            self.added_mass.is_some(),
+            self.lift.is_some(),
+            self.crossflow.is_some(),
+            self.resistance.is_some(),
+        ];
+        if given.iter().any(|&g| g) {
+            if let Err(missing) = self.dynamics() {
+                for field in missing {
+                    c.fail(field, "is required with the other time-domain data (mass, izz, x_g, added_mass, lift, crossflow, resistance: all or none)");
+                }
+            }
+        }
+    }
+
+    fn check_level1(&self, c: &mut Checker) {
+        if let Some(los) = self.los {
+            c.positive_at_most("los", los, 1.5 * self.loa);
+        }
+        if let Some(x) = self.x_los {
+            c.within("x_los", x, -self.loa, self.loa);
+        }
+        if let Some(a) = self.bow_angle {
+            c.within("bow_angle", a, 1e-3, std::f64::consts::FRAC_PI_2);
+        }
+        for (i, p) in self.waterline.iter().enumerate() {
+            c.at("waterline", |c| {
+                c.at(&format!("[{i}]"), |c| {
+                    c.finite("x", p[0]);
+                    c.non_negative("half_breadth", p[1]);
+                });
+            });
+        }
+        if let Some(a) = self.waterplane_area_aft {
+            c.positive_at_most("waterplane_area_aft", a, self.lpp * self.beam);
+        }
+        if let Some(cw) = self.c_wl_aft {
+            c.within("c_wl_aft", cw, 0.1, 2.0);
+        }
+        if self.waterplane_area_aft.is_some() && self.c_wl_aft.is_some() {
+            c.fail("c_wl_aft", "give waterplane_area_aft or c_wl_aft, not both");
+        }
+        for (i, s) in self.skegs.iter().enumerate() {
+            c.at("skegs", |c| {
+                c.at(&format!("[{i}]"), |c| {
+                    c.within("x", s.x, -self.loa, self.loa);
+                    c.within("y", s.y, -self.beam, self.beam);
+                });
+            });
+        }
     }
 }
 
@@ -487,6 +806,39 @@ impl CrossFlow {
 }
 
 impl Thruster {
+    /// The time-domain data, or the names of the fields that are absent.
+    pub fn dynamics(&self) -> Result<ThrusterDynamics, Vec<&'static str>> {
+        let mut m = vec![];
+        let d = (
+            take(&self.propeller, "propeller", &mut m),
+            take(&self.wake_fraction, "wake_fraction", &mut m),
+            take(&self.relative_rotative_efficiency, "relative_rotative_efficiency", &mut m),
+            take(&self.gear_ratio, "gear_ratio", &mut m),
+            take(&self.max_thrust, "max_thrust", &mut m),
+            take(&self.motor, "motor", &mut m),
+            take(&self.transmission, "transmission", &mut m),
+        );
+        if self.kind == ThrusterKind::Azimuth && self.slew_rate_deg_s.is_none() {
+            m.push("slew_rate_deg_s");
+        }
+        match d {
+            (Some(propeller), Some(wake_fraction), Some(relative_rotative_efficiency), Some(gear_ratio), Some(max_thrust), Some(motor), Some(transmission)) if m.is_empty() => {
+                Ok(ThrusterDynamics { propeller, wake_fraction, relative_rotative_efficiency, gear_ratio, max_thrust, motor, transmission })
+            }
+            _ => Err(m),
+        }
+    }
+
+    /// The Level 1 actuator type: as given, or the one `kind` implies.
+    pub fn actuator_type(&self) -> crate::level1::ActuatorType {
+        use crate::level1::ActuatorType;
+        self.actuator_type.unwrap_or(match self.kind {
+            ThrusterKind::Azimuth => ActuatorType::Azimuth,
+            ThrusterKind::Tunnel => ActuatorType::Tunnel,
+            ThrusterKind::ShaftLine => ActuatorType::ShaftLine,
+        })
+    }
+
     fn check(&self, c: &mut Checker, loa: f64) {
         if self.name.trim().is_empty() {
             c.fail("name", "must not be empty");
@@ -494,49 +846,99 @@ impl Thruster {
         c.within("x", self.x, -loa, loa);
         c.within("y", self.y, -loa, loa);
         c.positive("diameter", self.diameter);
-        c.at("propeller", |c| match self.propeller.table {
-            PropellerTable::Ka4_70Nozzle19A => match self.propeller.pitch_ratio {
-                Some(pd) => c.within("pitch_ratio", pd, 0.6, 1.4),
-                None => c.fail("pitch_ratio", "is required for table ka4-70-19a"),
-            },
-            PropellerTable::B4_70 => {
-                if self.propeller.pitch_ratio.is_some() {
-                    c.fail(
-                        "pitch_ratio",
-                        "the b4-70 table is for P/D about 1.0 only; remove it",
-                    );
-                }
-            }
-        });
-        if c.finite("wake_fraction", self.wake_fraction)
-            && !(0.0..1.0).contains(&self.wake_fraction)
-        {
+        if let Some(t) = self.max_thrust {
+            c.positive("max_thrust", t);
+        }
+        c.positive("allocation_weight", self.allocation_weight);
+        self.check_level1(c, loa);
+        self.check_dynamics(c);
+    }
+
+    fn check_level1(&self, c: &mut Checker, loa: f64) {
+        use crate::level1::ActuatorType;
+        let kind_fits = matches!(
+            (self.actuator_type(), self.kind),
+            (
+                ActuatorType::Azimuth | ActuatorType::Pod | ActuatorType::Cycloidal,
+                ThrusterKind::Azimuth
+            ) | (ActuatorType::Tunnel, ThrusterKind::Tunnel)
+                | (ActuatorType::ShaftLine, ThrusterKind::ShaftLine)
+        );
+        if !kind_fits {
             c.fail(
-                "wake_fraction",
-                format!("must be in [0, 1), got {}", self.wake_fraction),
+                "type",
+                format!(
+                    "a {:?} thruster cannot have kind {:?} (azimuth, pod and cycloidal turn: kind azimuth; tunnel: tunnel; shaft_line: shaft_line)",
+                    self.actuator_type(),
+                    self.kind
+                ),
             );
         }
-        c.within(
-            "relative_rotative_efficiency",
-            self.relative_rotative_efficiency,
-            0.5,
-            1.5,
-        );
-        c.positive("gear_ratio", self.gear_ratio);
-        c.positive("max_thrust", self.max_thrust);
-        c.positive("allocation_weight", self.allocation_weight);
+        if let Some(p) = self.power_kw {
+            c.positive("power_kw", p);
+        }
+        if self.max_thrust.is_none() && self.power_kw.is_none() {
+            c.fail("power_kw", "is required when max_thrust (the maker's thrust) is absent");
+        }
+        if let Some(z) = self.z {
+            c.within("z", z, -loa, loa);
+        }
+        if self.inlet.is_some() && self.kind != ThrusterKind::Tunnel {
+            c.fail("inlet", "applies to tunnel thrusters only");
+        }
+        if let Some(r) = &self.rudder {
+            if self.kind != ThrusterKind::ShaftLine {
+                c.fail("rudder", "applies to shaft_line thrusters only");
+            }
+            c.at("rudder", |c| {
+                c.positive("area", r.area);
+                c.positive_at_most("max_angle_deg", r.max_angle_deg, 90.0);
+            });
+        }
+        for (i, s) in self.switchboards.iter().enumerate() {
+            if s.trim().is_empty() {
+                c.fail(&format!("switchboards[{i}]"), "must not be empty");
+            }
+        }
+    }
+
+    fn check_dynamics(&self, c: &mut Checker) {
+        if let Some(p) = &self.propeller {
+            c.at("propeller", |c| match p.table {
+                PropellerTable::Ka4_70Nozzle19A => match p.pitch_ratio {
+                    Some(pd) => c.within("pitch_ratio", pd, 0.6, 1.4),
+                    None => c.fail("pitch_ratio", "is required for table ka4-70-19a"),
+                },
+                PropellerTable::B4_70 => {
+                    if p.pitch_ratio.is_some() {
+                        c.fail(
+                            "pitch_ratio",
+                            "the b4-70 table is for P/D about 1.0 only; remove it",
+                        );
+                    }
+                }
+            });
+        }
+        if let Some(w) = self.wake_fraction {
+            if c.finite("wake_fraction", w) && !(0.0..1.0).contains(&w) {
+                c.fail("wake_fraction", format!("must be in [0, 1), got {w}"));
+            }
+        }
+        if let Some(eta) = self.relative_rotative_efficiency {
+            c.within("relative_rotative_efficiency", eta, 0.5, 1.5);
+        }
+        if let Some(g) = self.gear_ratio {
+            c.positive("gear_ratio", g);
+        }
         match (self.kind, self.slew_rate_deg_s) {
             (ThrusterKind::Azimuth, Some(rate)) => c.positive("slew_rate_deg_s", rate),
-            (ThrusterKind::Azimuth, None) => {
-                c.fail("slew_rate_deg_s", "is required for an azimuth thruster")
-            }
-            (ThrusterKind::Tunnel, Some(_)) => {
+            (ThrusterKind::Tunnel | ThrusterKind::ShaftLine, Some(_)) => {
                 c.fail("slew_rate_deg_s", "applies to azimuth thrusters only")
             }
-            (ThrusterKind::Tunnel, None) => {}
+            _ => {}
         }
         if let Some(loss) = &self.tunnel_loss {
-            if self.kind == ThrusterKind::Azimuth {
+            if self.kind != ThrusterKind::Tunnel {
                 c.fail("tunnel_loss", "applies to tunnel thrusters only");
             }
             c.at("tunnel_loss", |c| {
@@ -544,33 +946,48 @@ impl Thruster {
                 c.positive("at_speed_ratio", loss.at_speed_ratio);
             });
         }
-        c.at("motor", |c| {
-            let m = &self.motor;
-            for (name, v) in [
-                ("resistance", m.resistance),
-                ("inductance", m.inductance),
-                ("ke", m.ke),
-                ("inertia", m.inertia),
-                ("voltage_limit", m.voltage_limit),
-            ] {
-                c.positive(name, v);
+        if let Some(m) = &self.motor {
+            c.at("motor", |c| {
+                for (name, v) in [
+                    ("resistance", m.resistance),
+                    ("inductance", m.inductance),
+                    ("ke", m.ke),
+                    ("inertia", m.inertia),
+                    ("voltage_limit", m.voltage_limit),
+                ] {
+                    c.positive(name, v);
+                }
+            });
+        }
+        if let Some(t) = &self.transmission {
+            c.at("transmission", |c| {
+                c.within("eta_idle", t.eta_idle, 0.01, 1.0);
+                c.within("eta_max", t.eta_max, 0.01, 1.0);
+                if t.eta_idle > t.eta_max {
+                    c.fail(
+                        "eta_idle",
+                        format!(
+                            "must not exceed eta_max ({}), got {}",
+                            t.eta_max, t.eta_idle
+                        ),
+                    );
+                }
+                c.positive("max_speed", t.max_speed);
+            });
+        }
+        let given = self.propeller.is_some()
+            || self.wake_fraction.is_some()
+            || self.relative_rotative_efficiency.is_some()
+            || self.gear_ratio.is_some()
+            || self.motor.is_some()
+            || self.transmission.is_some();
+        if given {
+            if let Err(missing) = self.dynamics() {
+                for field in missing {
+                    c.fail(field, "is required with the other time-domain data of the thruster (propeller, wake_fraction, relative_rotative_efficiency, gear_ratio, max_thrust, motor, transmission, and slew_rate_deg_s for an azimuth: all or none)");
+                }
             }
-        });
-        c.at("transmission", |c| {
-            let t = &self.transmission;
-            c.within("eta_idle", t.eta_idle, 0.01, 1.0);
-            c.within("eta_max", t.eta_max, 0.01, 1.0);
-            if t.eta_idle > t.eta_max {
-                c.fail(
-                    "eta_idle",
-                    format!(
-                        "must not exceed eta_max ({}), got {}",
-                        t.eta_max, t.eta_idle
-                    ),
-                );
-            }
-            c.positive("max_speed", t.max_speed);
-        });
+        }
     }
 }
 

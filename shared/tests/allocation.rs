@@ -43,8 +43,8 @@ fn assert_meets(a: &Allocation, tau: [f64; 3], tolerance: f64) {
 fn assert_within_bounds(vessel: &Vessel, a: &Allocation) {
     for (t, s) in vessel.thrusters.iter().zip(&a.thrusters) {
         assert!(
-            s.thrust.abs() <= t.max_thrust * (1.0 + 1e-9),
-            "{}: {} > {}",
+            s.thrust.abs() <= t.max_thrust.unwrap() * (1.0 + 1e-9),
+            "{}: {} > {:?}",
             t.name,
             s.thrust,
             t.max_thrust
@@ -122,7 +122,7 @@ fn random_feasible_objectives(vessel: &Vessel, tau: [f64; 3], count: usize) -> V
     while found.len() < count && tries < 1_000_000 {
         tries += 1;
         let (r, a) = (
-            port.max_thrust * rng.random::<f64>().sqrt(),
+            port.max_thrust.unwrap() * rng.random::<f64>().sqrt(),
             rng.random_range(0.0..std::f64::consts::TAU),
         );
         let (xp, yp) = (r * a.cos(), r * a.sin());
@@ -133,7 +133,7 @@ fn random_feasible_objectives(vessel: &Vessel, tau: [f64; 3], count: usize) -> V
         );
         let f = inv * rest;
         let ts = f[0].hypot(f[1]);
-        if ts <= stbd.max_thrust && f[2].abs() <= bow.max_thrust {
+        if ts <= stbd.max_thrust.unwrap() && f[2].abs() <= bow.max_thrust.unwrap() {
             found.push(
                 (r / reference).powi(2) + (ts / reference).powi(2) + (f[2] / reference).powi(2),
             );

@@ -96,8 +96,8 @@ fn full_thrust_check(vessel: &dpcap_shared::Vessel, name: &str, axis: usize, sig
 fn full_thrust_runs_reach_the_allocators_maximum() {
     // the thrust chain (allocator, speed loops, motors, propellers) on a hull held still
     let mut rig = tug();
-    rig.hull.mass *= 1e6;
-    rig.hull.izz *= 1e6;
+    *rig.hull.mass.as_mut().unwrap() *= 1e6;
+    *rig.hull.izz.as_mut().unwrap() *= 1e6;
     for axis in 0..3 {
         for sign in [1.0, -1.0] {
             let name = format!(

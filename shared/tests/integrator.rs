@@ -30,14 +30,14 @@ fn a_motor_current_step_is_exact_for_any_step_even_far_beyond_explicit_stability
     // shafts that cannot turn: eq. (2) is then L di/dt = V - R i, i(t) = V/R (1 - e^(-R t / L))
     let mut rig = tug();
     for t in &mut rig.thrusters {
-        t.motor.inertia *= 1e30;
+        t.motor.as_mut().unwrap().inertia *= 1e30;
     }
     let plant = Plant::new(&rig).unwrap();
     let mut inputs = ActuatorInputs::default();
     inputs.voltage[..3].copy_from_slice(&[4.0, -2.5, 1.0]);
     let mut start = PlantState::default();
     start.set_azimuth(2, FRAC_PI_2);
-    let motor = &rig.thrusters[0].motor;
+    let motor = rig.thrusters[0].motor.as_ref().unwrap();
     let tau = motor.inductance / motor.resistance;
     // R h / L from 0.5 to 50: explicit RK4 is unstable beyond 2.8
     for h_over_tau in [0.5, 5.0, 50.0] {
@@ -48,7 +48,7 @@ fn a_motor_current_step_is_exact_for_any_step_even_far_beyond_explicit_stability
             state = integrator.step(&plant, &state, &inputs, |_| EnvironmentAt::calm(), 0.0);
             let t = n as f64 * dt;
             for (k, thruster) in rig.thrusters.iter().enumerate() {
-                let (v, m) = (inputs.voltage[k], &thruster.motor);
+                let (v, m) = (inputs.voltage[k], thruster.motor.as_ref().unwrap());
                 let exact = v / m.resistance * (1.0 - (-t * m.resistance / m.inductance).exp());
                 assert!(
                     (state.current(k) - exact).abs() <= 1e-12 * (v / m.resistance).abs(),
@@ -114,7 +114,7 @@ fn halving_the_step_divides_the_error_by_about_16_where_nothing_is_stiff() {
     // a fourth-order method, so each halving divides the error by 2^4 (2^3 would be third order)
     let mut slow = tug();
     for t in &mut slow.thrusters {
-        t.motor.inductance *= 1000.0;
+        t.motor.as_mut().unwrap().inductance *= 1000.0;
     }
     let e = errors(&slow, &[0.04, 0.02, 0.01]);
     for w in e.windows(2) {

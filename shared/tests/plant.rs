@@ -103,8 +103,8 @@ fn dc_motor_reaches_its_closed_form_steady_state() {
 fn bollard_steady_state_satisfies_eq_2_to_6() {
     // a bollard-pull rig: the hull made immovably heavy
     let mut rig = tug();
-    rig.hull.mass *= 1e12;
-    rig.hull.izz *= 1e12;
+    *rig.hull.mass.as_mut().unwrap() *= 1e12;
+    *rig.hull.izz.as_mut().unwrap() *= 1e12;
     let plant = Plant::new(&rig).unwrap();
     let mut inputs = ActuatorInputs::default();
     inputs.voltage[..3].copy_from_slice(&[3.0, 4.0, -2.5]);

@@ -148,9 +148,10 @@ fn tug_wind_loads_at_0_90_180_deg_match_hand_calculation() {
 #[test]
 fn crossflow_drag_of_a_constant_section_equals_the_analytic_integral() {
     let mut v = tug();
-    v.hull.crossflow.sections.clear();
-    v.hull.crossflow.cd = Some(0.7);
-    let hull = HullModel::new(&v.hull, v.densities.water);
+    let cf = v.hull.crossflow.as_mut().unwrap();
+    cf.sections.clear();
+    cf.cd = Some(0.7);
+    let hull = HullModel::new(&v.hull, &v.time_domain().unwrap().hull, v.densities.water);
     let (vv, r) = (0.08, 0.25);
     let (y, n) = hull.crossflow(vv, r);
     let half = v.hull.lpp / 2.0;

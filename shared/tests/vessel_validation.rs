@@ -24,8 +24,8 @@ fn negative_diameter_is_named_with_its_index() {
 #[test]
 fn nan_and_infinite_values_are_rejected() {
     let mut v = tug();
-    v.hull.mass = f64::NAN;
-    v.thrusters[0].motor.inductance = f64::INFINITY;
+    v.hull.mass = Some(f64::NAN);
+    v.thrusters[0].motor.as_mut().unwrap().inductance = f64::INFINITY;
     let e = errors_of(&v);
     assert!(
         e.contains(&"hull.mass: must be a finite number, got NaN".to_string()),
@@ -35,10 +35,16 @@ fn nan_and_infinite_values_are_rejected() {
         e.contains(&"thrusters[0].motor.inductance: must be a finite number, got inf".to_string()),
         "{e:?}"
     );
-    // JSON has no NaN: a null where a number belongs is a parse error naming the field
-    let json = serde_json::to_string(&v).unwrap();
+    // JSON has no NaN: serde writes it as null, which reads as an absent mass, and a hull with
+    // the rest of its time-domain data but no mass is refused naming the field
+    let mut only_mass = tug();
+    only_mass.hull.mass = Some(f64::NAN);
+    let json = serde_json::to_string(&only_mass).unwrap();
     let err = Vessel::from_json_str(&json).unwrap_err().to_string();
-    assert!(err.starts_with("hull.mass: invalid type: null"), "{err}");
+    assert!(
+        err.contains("hull.mass: is required with the other time-domain data"),
+        "{err}"
+    );
     // the TOML reader accepts nan literals; validation still catches them
     let text = Vessel::builtin_source("tug-model")
         .unwrap()
@@ -71,10 +77,10 @@ fn an_underactuated_layout_is_rejected() {
 #[test]
 fn physical_ranges_are_checked() {
     let mut v = tug();
-    v.thrusters[0].wake_fraction = 1.2;
+    v.thrusters[0].wake_fraction = Some(1.2);
     v.thrusters[2].slew_rate_deg_s = Some(30.0);
     v.hull.lpp = 1.2;
-    v.thrusters[0].transmission.eta_idle = 0.99;
+    v.thrusters[0].transmission.as_mut().unwrap().eta_idle = 0.99;
     let e = errors_of(&v).join("\n");
     assert!(
         e.contains("thrusters[0].wake_fraction: must be in [0, 1), got 1.2"),
