@@ -13,6 +13,10 @@ use crate::validation::{Checker, FieldError, ValidationErrors};
 pub const MAX_THRUSTERS: usize = 8;
 
 const TUG_MODEL_TOML: &str = include_str!("../vessels/tug-model.toml");
+const PSV_80_TOML: &str = include_str!("../vessels/psv-80.toml");
+
+/// The vessels compiled into the crate: (name, TOML source).
+const BUILTIN: [(&str, &str); 2] = [("tug-model", TUG_MODEL_TOML), ("psv-80", PSV_80_TOML)];
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
@@ -396,21 +400,24 @@ pub enum VesselError {
 
 /// Names of the vessels compiled into the crate.
 pub fn builtin_names() -> Vec<&'static str> {
-    vec!["tug-model"]
+    BUILTIN.iter().map(|(name, _)| *name).collect()
 }
 
 impl Vessel {
     /// A built-in vessel by name.
     pub fn builtin(name: &str) -> Result<Vessel, VesselError> {
-        match name {
-            "tug-model" => Vessel::from_toml_str(TUG_MODEL_TOML),
-            other => Err(VesselError::UnknownBuiltin(other.to_string())),
+        match Vessel::builtin_source(name) {
+            Some(source) => Vessel::from_toml_str(source),
+            None => Err(VesselError::UnknownBuiltin(name.to_string())),
         }
     }
 
     /// The built-in vessel's TOML source.
     pub fn builtin_source(name: &str) -> Option<&'static str> {
-        (name == "tug-model").then_some(TUG_MODEL_TOML)
+        BUILTIN
+            .iter()
+            .find(|(n, _)| *n == name)
+            .map(|(_, source)| *source)
     }
 
     pub fn from_toml_str(text: &str) -> Result<Vessel, VesselError> {
