@@ -9,6 +9,14 @@
 //! Environmental directions are where the weather comes from, clockwise from the bow (the same in
 //! both frames: 0 = head, 90 deg = from starboard).
 
+pub mod angle;
+pub mod environment_table;
+pub mod interaction;
+pub mod loads;
+pub mod nominal_thrust;
+pub mod rudder;
+pub mod ventilation;
+
 use serde::{Deserialize, Serialize};
 
 /// Which text of DNV-ST-0111 a computation follows where the editions differ (cycloidal eta1,
