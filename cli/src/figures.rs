@@ -39,6 +39,7 @@ pub fn write_figures(
     run: &Run,
 ) -> Result<Vec<String>> {
     std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    let dynamics = vessel.time_domain()?;
     let s = &run.series;
     let t = column(s, "t_s")?;
     let scales = simulation::scales(vessel);
@@ -123,7 +124,7 @@ pub fn write_figures(
                 &format!("thrusters[{k}].voltage_v"),
                 &th.name,
                 k,
-                1.0 / th.motor.voltage_limit,
+                1.0 / dynamics.thrusters[k].motor.voltage_limit,
             )
         })
         .collect::<Result<Vec<_>>>()?;
@@ -149,7 +150,7 @@ pub fn write_figures(
                 &format!("thrusters[{k}].thrust_n"),
                 &th.name,
                 k,
-                1.0 / th.max_thrust,
+                1.0 / dynamics.thrusters[k].max_thrust,
             )
         })
         .collect::<Result<Vec<_>>>()?;

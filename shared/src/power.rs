@@ -138,11 +138,12 @@ impl PowerSystem {
                 self.switchboard_index(&tie.between[0]),
                 self.switchboard_index(&tie.between[1]),
             );
-            if let (Some(a), Some(b)) = ends {
-                if switchboard_alive[a] && switchboard_alive[b] {
-                    let (ra, rb) = (root(&mut pool_of, a), root(&mut pool_of, b));
-                    pool_of[ra] = rb;
-                }
+            if let (Some(a), Some(b)) = ends
+                && switchboard_alive[a]
+                && switchboard_alive[b]
+            {
+                let (ra, rb) = (root(&mut pool_of, a), root(&mut pool_of, b));
+                pool_of[ra] = rb;
             }
         }
         let mut pools: Vec<(usize, Pool)> = vec![];
@@ -180,13 +181,19 @@ impl PowerSystem {
                 c.positive("generated_kw", s.generated_kw);
             });
             if self.switchboards[..i].iter().any(|o| o.name == s.name) {
-                c.fail(&format!("switchboards[{i}].name"), format!("'{}' is used twice", s.name));
+                c.fail(
+                    &format!("switchboards[{i}].name"),
+                    format!("'{}' is used twice", s.name),
+                );
             }
         }
         for (i, tie) in self.bus_ties.iter().enumerate() {
             for (k, end) in tie.between.iter().enumerate() {
                 if self.switchboard_index(end).is_none() {
-                    c.fail(&format!("bus_ties[{i}].between[{k}]"), format!("no switchboard named '{end}'"));
+                    c.fail(
+                        &format!("bus_ties[{i}].between[{k}]"),
+                        format!("no switchboard named '{end}'"),
+                    );
                 }
             }
         }
@@ -200,17 +207,26 @@ impl PowerSystem {
                 }
                 for (k, s) in g.switchboards.iter().enumerate() {
                     if self.switchboard_index(s).is_none() {
-                        c.fail(&format!("switchboards[{k}]"), format!("no switchboard named '{s}'"));
+                        c.fail(
+                            &format!("switchboards[{k}]"),
+                            format!("no switchboard named '{s}'"),
+                        );
                     }
                 }
                 for (k, t) in g.thrusters.iter().enumerate() {
                     if !thruster_names.contains(&t.as_str()) {
-                        c.fail(&format!("thrusters[{k}]"), format!("no thruster named '{t}'"));
+                        c.fail(
+                            &format!("thrusters[{k}]"),
+                            format!("no thruster named '{t}'"),
+                        );
                     }
                 }
             });
             if self.redundancy_groups[..i].iter().any(|o| o.name == g.name) {
-                c.fail(&format!("redundancy_groups[{i}].name"), format!("'{}' is used twice", g.name));
+                c.fail(
+                    &format!("redundancy_groups[{i}].name"),
+                    format!("'{}' is used twice", g.name),
+                );
             }
         }
     }

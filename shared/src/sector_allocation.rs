@@ -8,12 +8,13 @@
 //! set is described here as a union of convex *pieces* in the thruster's force plane:
 //! - `Disk`: the whole disk |F| <= r (no sector, no loss);
 //! - `Arc`: a wedge of at most 180 deg of a disk of radius r;
-//! - `Chord`: the triangle (0, r_a e(a), r_b e(b)), a wedge whose boundary is the straight line
-//!   between the two edge points. A loss interpolated linearly in Cartesian coordinates (DNV's dead
-//!   flushing) is exactly such a triangle; a loss interpolated linearly in angle (the 2021 skeg
-//!   factor) is a curve, convex in polar form (r'' = 0), approximated by chords from the inside:
-//!   the approximation never promises thrust the thruster lacks, and its error falls with the
-//!   square of the chord angle (`shared/tests/sector_allocation.rs` measures it);
+//! - `Polygon`: the convex polygon (0, r_0 e(a_0), ..., r_n e(a_n)), a wedge whose boundary is
+//!   straight between consecutive points. A loss interpolated linearly in Cartesian coordinates
+//!   (DNV's dead flushing) is exactly such a triangle; a loss interpolated linearly in angle (the
+//!   2021 skeg factor) is a curve, convex seen from the origin (r^2 + 2 r'^2 - r r'' > 0 with
+//!   r'' = 0), approximated by its chords from the inside: the approximation never promises
+//!   thrust the thruster lacks, and its error falls with the square of the chord angle
+//!   (`shared/tests/level1.rs` measures it). The chords of one convex stretch are one piece;
 //! - `Segment`: a tunnel or shaft-line thruster, thrust along a fixed axis in [lo, hi];
 //! - `RudderFan`: a propeller ahead with a rudder behind it ([3.1.10]): with the rudder at alpha,
 //!   F = T (1 - Cx alpha^2, Cy alpha); the propeller thrust that gives F is
@@ -44,11 +45,11 @@ use clarabel::solver::{
     ZeroConeT,
 };
 
-use crate::allocation::{csc, solver_settings};
+use crate::allocation::csc;
 
 /// One convex piece of a thruster's attainable force set (N, angles rad in the body frame, the
 /// thrust angle atan2(F_y, F_x)).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum Piece {
     Disk {
         radius: f64,
@@ -59,12 +60,10 @@ pub enum Piece {
         to: f64,
         radius: f64,
     },
-    /// Triangle (0, radius_from e(from), radius_to e(to)), to - from < pi.
-    Chord {
-        from: f64,
-        to: f64,
-        radius_from: f64,
-        radius_to: f64,
+    /// Convex polygon (0, r_0 e(a_0), ..., r_n e(a_n)): `points` (a_k, r_k) in increasing angle,
+    /// a_n - a_0 < pi, every vertex turning toward the origin.
+    Polygon {
+        points: Vec<(f64, f64)>,
     },
     /// Thrust t e(axis), t in [lo, hi] (lo <= 0 <= hi).
     Segment {
@@ -141,6 +140,22 @@ pub enum SectorError {
     Solver(String),
 }
 
+/// Solver settings: interior-point tolerances of 1e-9 on O(1) normalised data (the verification
+/// of each node's answer uses `TOLERANCE`).
+fn settings() -> clarabel::solver::DefaultSettings<f64> {
+    clarabel::solver::DefaultSettings {
+        verbose: false,
+        tol_gap_abs: 1e-9,
+        tol_gap_rel: 1e-9,
+        tol_feas: 1e-9,
+        max_iter: 200,
+        ..clarabel::solver::DefaultSettings::default()
+    }
+}
+
+/// Cone programs solved by this process (for benchmarks).
+pub static SOLVES: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+
 /// Feasibility tolerance on utilisation and power (relative).
 const TOLERANCE: f64 = 1e-7;
 /// Most nodes one search may open before it reports failure (a guard, never reached in practice:
@@ -172,7 +187,8 @@ impl Piece {
     fn span(&self) -> (f64, f64) {
         match *self {
             Piece::Disk { .. } => (0.0, TAU),
-            Piece::Arc { from, to, .. } | Piece::Chord { from, to, .. } => (from, to),
+            Piece::Arc { from, to, .. } => (from, to),
+            Piece::Polygon { ref points } => (points[0].0, points[points.len() - 1].0),
             Piece::Segment { axis, .. } => (axis, axis),
             Piece::RudderFan { tan_max, .. } => (-tan_max.atan(), tan_max.atan()),
         }
@@ -182,11 +198,7 @@ impl Piece {
     pub fn reach(&self) -> f64 {
         match *self {
             Piece::Disk { radius } | Piece::Arc { radius, .. } => radius,
-            Piece::Chord {
-                radius_from,
-                radius_to,
-                ..
-            } => radius_from.max(radius_to),
+            Piece::Polygon { ref points } => points.iter().map(|p| p.1).fold(0.0, f64::max),
             Piece::Segment { lo, hi, .. } => hi.max(-lo),
             Piece::RudderFan { t_max, .. } => t_max,
         }
@@ -204,15 +216,18 @@ impl Piece {
         match *self {
             Piece::Disk { radius } => Some(norm / radius),
             Piece::Arc { from, to, radius } => in_wedge(theta, from, to).then_some(norm / radius),
-            Piece::Chord {
-                from,
-                to,
-                radius_from,
-                radius_to,
-            } => in_wedge(theta, from, to).then(|| {
-                let n = chord_normal(from, radius_from, to, radius_to);
-                n.0 * f.0 + n.1 * f.1
-            }),
+            Piece::Polygon { ref points } => {
+                let (from, to) = self.span();
+                in_wedge(theta, from, to).then(|| {
+                    points
+                        .windows(2)
+                        .map(|w| {
+                            let n = chord_normal(w[0].0, w[0].1, w[1].0, w[1].1);
+                            n.0 * f.0 + n.1 * f.1
+                        })
+                        .fold(f64::NEG_INFINITY, f64::max)
+                })
+            }
             Piece::Segment { axis, lo, hi } => {
                 let e = dir(axis);
                 let along = e.0 * f.0 + e.1 * f.1;
@@ -236,6 +251,62 @@ impl Piece {
     }
 }
 
+impl Piece {
+    /// Points whose convex hull (with the origin) holds the piece, N.
+    fn outer_points(&self) -> Vec<(f64, f64)> {
+        let at = |a: f64, r: f64| (r * a.cos(), r * a.sin());
+        match *self {
+            Piece::Disk { radius } => (0..8)
+                .map(|k| at(k as f64 * TAU / 8.0, radius / (PI / 8.0).cos()))
+                .collect(),
+            Piece::Arc { from, to, radius } => {
+                let half = 0.5 * (to - from);
+                vec![
+                    at(from, radius),
+                    at(from + half, radius / half.cos()),
+                    at(to, radius),
+                ]
+            }
+            Piece::Polygon { ref points } => points.iter().map(|&(a, r)| at(a, r)).collect(),
+            Piece::Segment { axis, lo, hi } => vec![at(axis, hi), at(axis, lo)],
+            Piece::RudderFan { t_max, tan_max, .. } => {
+                vec![(t_max, t_max * tan_max), (t_max, -t_max * tan_max)]
+            }
+        }
+    }
+}
+
+/// Convex hull (counter-clockwise, Andrew's monotone chain) of points in the plane.
+fn convex_hull(mut points: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
+    points.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+    points.dedup_by(|a, b| (a.0 - b.0).abs() < 1e-15 && (a.1 - b.1).abs() < 1e-15);
+    if points.len() < 3 {
+        return points;
+    }
+    let cross = |o: (f64, f64), a: (f64, f64), b: (f64, f64)| {
+        (a.0 - o.0) * (b.1 - o.1) - (a.1 - o.1) * (b.0 - o.0)
+    };
+    let mut hull: Vec<(f64, f64)> = vec![];
+    for pass in 0..2 {
+        let start = hull.len();
+        let iter: Box<dyn Iterator<Item = &(f64, f64)>> = if pass == 0 {
+            Box::new(points.iter())
+        } else {
+            Box::new(points.iter().rev())
+        };
+        for &p in iter {
+            while hull.len() >= start + 2
+                && cross(hull[hull.len() - 2], hull[hull.len() - 1], p) <= 0.0
+            {
+                hull.pop();
+            }
+            hull.push(p);
+        }
+        hull.pop();
+    }
+    hull
+}
+
 impl ThrusterSet {
     fn is_planar(&self) -> bool {
         !matches!(self.pieces.as_slice(), [Piece::Segment { .. }])
@@ -251,6 +322,32 @@ impl ThrusterSet {
 
     fn reach(&self) -> f64 {
         self.pieces.iter().map(Piece::reach).fold(0.0, f64::max)
+    }
+
+    /// Splits a run of pieces around the direction of the relaxed force f: the piece that holds
+    /// that direction alone, and the runs before and after it (or, in a gap, the runs on either
+    /// side of it).
+    fn split(&self, (first, last): Run, f: (f64, f64)) -> Vec<Run> {
+        let theta = f.1.atan2(f.0);
+        let holds = |p: &Piece| {
+            let (a, b) = p.span();
+            in_wedge(theta, a, b)
+        };
+        let at = (first..last).find(|&j| holds(&self.pieces[j]));
+        let runs = match at {
+            Some(j) => vec![(first, j), (j, j + 1), (j + 1, last)],
+            None => {
+                // the first piece whose span starts beyond theta (angles unwrapped from `first`)
+                let start = self.pieces[first].span().0;
+                let offset = |a: f64| (a - start).rem_euclid(TAU);
+                let j = (first..last)
+                    .find(|&j| offset(self.pieces[j].span().0) > offset(theta))
+                    .unwrap_or(first + (last - first) / 2);
+                let j = j.clamp(first + 1, last - 1);
+                vec![(first, j), (j, last)]
+            }
+        };
+        runs.into_iter().filter(|(a, b)| b > a).collect()
     }
 }
 
@@ -289,6 +386,9 @@ enum Goal {
     Allocate([f64; 3]),
 }
 
+/// One constraint row: sparse terms (variable, coefficient) and the right-hand side.
+type Row = (Vec<(usize, f64)>, f64);
+
 /// Variable layout of one node's program.
 struct Program {
     scale_force: f64,
@@ -299,8 +399,8 @@ struct Program {
     rows: Vec<Vec<f64>>,
     b: Vec<f64>,
     zero: usize,
-    nonneg: Vec<(Vec<(usize, f64)>, f64)>,
-    socs: Vec<[(Vec<(usize, f64)>, f64); 3]>,
+    nonneg: Vec<Row>,
+    socs: Vec<[Row; 3]>,
 }
 
 impl Configuration {
@@ -326,17 +426,26 @@ impl Configuration {
         if load.iter().all(|&v| v == 0.0) {
             return Ok(None);
         }
-        self.search(Goal::Capability(load))
+        self.search(Goal::Capability(load), false)
     }
 
     /// The least-effort allocation (eq. 20: minimise sum w_i |f_i|^2) that delivers tau exactly;
     /// `None` when no allocation of the sets delivers it.
     pub fn allocate(&self, tau: [f64; 3]) -> Result<Option<Solution>, SectorError> {
         check_finite(tau)?;
-        self.search(Goal::Allocate(tau))
+        self.search(Goal::Allocate(tau), false)
     }
 
-    fn search(&self, goal: Goal) -> Result<Option<Solution>, SectorError> {
+    /// Whether the thrusters balance `load` (N, N, N m): some attainable allocation delivers
+    /// -load. Stops at the first one found (not the least-effort one) or when no node is left:
+    /// a well-posed convex program per node even where nothing can be balanced, unlike the
+    /// degenerate lambda = 0 of `max_load_scale`.
+    pub fn balances(&self, load: [f64; 3]) -> Result<Option<Solution>, SectorError> {
+        check_finite(load)?;
+        self.search(Goal::Allocate(load.map(|v| -v)), true)
+    }
+
+    fn search(&self, goal: Goal, first_found: bool) -> Result<Option<Solution>, SectorError> {
         let (sf, sm) = self.scales();
         if !(sf > 0.0 && sm > 0.0) {
             return Err(SectorError::Underactuated);
@@ -349,7 +458,10 @@ impl Configuration {
         let mut best: Option<Solution> = None;
         let mut nodes = 0;
         while let Some(node) = open.pop() {
-            if best.as_ref().is_some_and(|b| node.bound <= b.value + 1e-9 * b.value.abs().max(1.0)) {
+            if best
+                .as_ref()
+                .is_some_and(|b| node.bound <= b.value + 1e-9 * b.value.abs().max(1.0))
+            {
                 break;
             }
             if nodes >= MAX_NODES {
@@ -362,18 +474,35 @@ impl Configuration {
             if best.as_ref().is_some_and(|b| value <= b.value) {
                 continue;
             }
+            if std::env::var("DPCAP_BB_TRACE").is_ok() {
+                eprintln!(
+                    "node {nodes} bound {} value {value} runs {:?} shares {:?}",
+                    node.bound,
+                    node.runs,
+                    shares
+                        .iter()
+                        .map(|s| (
+                            s.fy.atan2(s.fx).to_degrees().round(),
+                            (s.fx.hypot(s.fy) / 1e3).round(),
+                            (s.utilisation * 1000.0).round() / 1000.0
+                        ))
+                        .collect::<Vec<_>>()
+                );
+            }
             match self.violation(&node.runs, &shares) {
                 None => {
                     best = Some(Solution {
                         value,
                         shares: self.true_shares(&shares),
                         nodes,
-                    })
+                    });
+                    if first_found {
+                        break;
+                    }
                 }
                 Some(k) => {
-                    let (first, last) = node.runs[k];
-                    let mid = first + (last - first) / 2;
-                    for run in [(first, mid), (mid, last)] {
+                    let share = shares[k];
+                    for run in self.thrusters[k].split(node.runs[k], (share.fx, share.fy)) {
                         let mut runs = node.runs.clone();
                         runs[k] = run;
                         open.push(Node { bound: value, runs });
@@ -425,7 +554,10 @@ impl Configuration {
             .iter()
             .zip(shares)
             .map(|(t, s)| {
-                let u = t.utilisation((s.fx, s.fy)).unwrap_or(s.utilisation).min(1.0);
+                let u = t
+                    .utilisation((s.fx, s.fy))
+                    .unwrap_or(s.utilisation)
+                    .min(1.0);
                 Share {
                     utilisation: u,
                     power_kw: t.power.map_or(0.0, |p| p.rated_kw * u.powf(1.5)),
@@ -436,13 +568,35 @@ impl Configuration {
     }
 
     /// Solves one node's convex program: `None` when infeasible.
-    fn solve_node(&self, goal: Goal, runs: &[Run]) -> Result<Option<(f64, Vec<Share>)>, SectorError> {
+    fn solve_node(
+        &self,
+        goal: Goal,
+        runs: &[Run],
+    ) -> Result<Option<(f64, Vec<Share>)>, SectorError> {
+        SOLVES.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         let prog = self.build(goal, runs);
         let (p, q) = prog.objective(self, goal);
         let (a, b, cones) = prog.matrices();
-        let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, solver_settings())
+        let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings())
             .map_err(|e| SectorError::Solver(format!("{e:?}")))?;
         solver.solve();
+        if matches!(
+            solver.solution.status,
+            SolverStatus::InsufficientProgress
+                | SolverStatus::NumericalError
+                | SolverStatus::MaxIterations
+        ) {
+            // a nearly degenerate node (a thin wedge, almost parallel chords): once more with
+            // the solver's own default tolerances (1e-8) and more iterations
+            let retry = clarabel::solver::DefaultSettings {
+                verbose: false,
+                max_iter: 400,
+                ..clarabel::solver::DefaultSettings::default()
+            };
+            solver = DefaultSolver::new(&p, &q, &a, &b, &cones, retry)
+                .map_err(|e| SectorError::Solver(format!("{e:?}")))?;
+            solver.solve();
+        }
         match solver.solution.status {
             SolverStatus::Solved | SolverStatus::AlmostSolved => {}
             SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => {
@@ -450,11 +604,18 @@ impl Configuration {
             }
             SolverStatus::DualInfeasible | SolverStatus::AlmostDualInfeasible => {
                 return Ok(match goal {
-                    Goal::Capability(_) => Some((f64::INFINITY, prog.shares(self, &solver.solution.x))),
+                    Goal::Capability(_) => {
+                        Some((f64::INFINITY, prog.shares(self, &solver.solution.x)))
+                    }
                     Goal::Allocate(_) => None,
                 });
             }
-            other => return Err(SectorError::Solver(format!("{other:?}"))),
+            other => {
+                return match goal {
+                    Goal::Allocate(tau) => self.allocate_by_scale(tau, runs, other),
+                    Goal::Capability(_) => Err(SectorError::Solver(format!("{other:?}"))),
+                };
+            }
         }
         let x = &solver.solution.x;
         let value = match goal {
@@ -462,6 +623,45 @@ impl Configuration {
             Goal::Allocate(_) => -solver.solution.obj_val * prog.scale_force * prog.scale_force,
         };
         Ok(Some((value, prog.shares(self, x))))
+    }
+
+    /// When the least-effort program of a node fails numerically (a feasible set shrunk almost
+    /// to a point, at a capability limit), its feasibility is still decided by the largest scale
+    /// of the demand: at least 1 means the node delivers tau, with the largest-scale forces
+    /// scaled back to tau (pieces are star-shaped, so the scaled forces are attainable). The
+    /// value is then that allocation's effort, a feasible point rather than the node's optimum.
+    fn allocate_by_scale(
+        &self,
+        tau: [f64; 3],
+        runs: &[Run],
+        status: SolverStatus,
+    ) -> Result<Option<(f64, Vec<Share>)>, SectorError> {
+        let Some((lambda, shares)) = self.solve_node(Goal::Capability(tau.map(|v| -v)), runs)?
+        else {
+            return Ok(None);
+        };
+        if lambda.is_nan() || lambda < 1.0 - 1e-9 {
+            return Ok(None);
+        }
+        if !lambda.is_finite() {
+            return Err(SectorError::Solver(format!("{status:?}")));
+        }
+        let shares: Vec<Share> = shares
+            .into_iter()
+            .map(|s| Share {
+                fx: s.fx / lambda,
+                fy: s.fy / lambda,
+                utilisation: s.utilisation / lambda,
+                power_kw: 0.0,
+            })
+            .collect();
+        let effort = self
+            .thrusters
+            .iter()
+            .zip(&shares)
+            .map(|(t, s)| t.weight * (s.fx * s.fx + s.fy * s.fy))
+            .sum::<f64>();
+        Ok(Some((-effort, shares)))
     }
 
     fn build(&self, goal: Goal, runs: &[Run]) -> Program {
@@ -625,15 +825,13 @@ impl Program {
                 self.wedge(o, from, to);
                 self.disk(o, u, radius);
             }
-            Piece::Chord {
-                from,
-                to,
-                radius_from,
-                radius_to,
-            } => {
+            Piece::Polygon { ref points } => {
+                let (from, to) = piece.span();
                 self.wedge(o, from, to);
-                let nrm = chord_normal(from, radius_from / s, to, radius_to / s);
-                self.le(vec![(o, nrm.0), (o + 1, nrm.1), (u, -1.0)], 0.0);
+                for w in points.windows(2) {
+                    let nrm = chord_normal(w[0].0, w[0].1 / s, w[1].0, w[1].1 / s);
+                    self.le(vec![(o, nrm.0), (o + 1, nrm.1), (u, -1.0)], 0.0);
+                }
             }
             Piece::RudderFan { t_max, c, tan_max } => {
                 // |F_y| <= tan_max F_x
@@ -646,29 +844,47 @@ impl Program {
                     (vec![(o + 1, -2.0 * c.sqrt())], 0.0),
                 ]);
             }
-            Piece::Segment { .. } => {}
+            Piece::Segment { axis, lo: _, hi } => {
+                // along the axis, 0 <= t <= hi u: cross(e, F) = 0 (two inequalities), e . F >= 0
+                let e = dir(axis);
+                self.le(vec![(o, -e.1), (o + 1, e.0)], 0.0);
+                self.le(vec![(o, e.1), (o + 1, -e.0)], 0.0);
+                self.le(vec![(o, -e.0), (o + 1, -e.1)], 0.0);
+                self.le(vec![(o, e.0), (o + 1, e.1), (u, -hi / s)], 0.0);
+            }
         }
     }
 
-    /// Outer approximation of a run of several pieces: the disk of the largest reach, cut to the
-    /// run's wedge (runs up to 180 deg) or by the chord across its gap (wider runs).
+    /// Outer approximation of a run of several pieces: the disk of the largest reach, and the
+    /// convex hull of the pieces (arcs replaced by their circumscribed triangles), each hull edge
+    /// away from the origin also bounding the utilisation (the hull's gauge is at most the true
+    /// one, so the relaxed power is a lower bound too).
     fn relaxed_run(&mut self, pieces: &[Piece], o: usize, u: usize) {
         let reach = pieces.iter().map(Piece::reach).fold(0.0, f64::max);
         self.disk(o, u, reach);
-        let from = pieces.iter().map(|p| p.span().0).fold(f64::INFINITY, f64::min);
-        let to = pieces.iter().map(|p| p.span().1).fold(f64::NEG_INFINITY, f64::max);
-        let width = to - from;
-        if width >= TAU - 1e-12 {
+        let s = self.scale_force;
+        let mut points = vec![(0.0, 0.0)];
+        for p in pieces {
+            points.extend(p.outer_points().into_iter().map(|(x, y)| (x / s, y / s)));
+        }
+        let hull = convex_hull(points);
+        if hull.len() < 3 {
             return;
         }
-        if width <= PI {
-            self.wedge(o, from, to);
-        } else {
-            // the gap (to, from + 2 pi) is narrower than pi: F . m <= R cos(gap / 2)
-            let gap = TAU - width;
-            let m = dir(to + gap / 2.0);
-            let limit = reach / self.scale_force * (gap / 2.0).cos();
-            self.le(vec![(o, m.0), (o + 1, m.1)], limit);
+        for k in 0..hull.len() {
+            let (p, q) = (hull[k], hull[(k + 1) % hull.len()]);
+            // inside: cross(q - p, F - p) >= 0, i.e. n . F <= n . p with n = (dy, -dx)
+            let n = (q.1 - p.1, -(q.0 - p.0));
+            let c = n.0 * p.0 + n.1 * p.1;
+            let size = n.0.hypot(n.1);
+            if size < 1e-14 {
+                continue;
+            }
+            if c.abs() <= 1e-12 * size {
+                self.le(vec![(o, n.0), (o + 1, n.1)], 0.0);
+            } else {
+                self.le(vec![(o, n.0 / c), (o + 1, n.1 / c), (u, -1.0)], 0.0);
+            }
         }
     }
 
@@ -676,10 +892,10 @@ impl Program {
         for (pool, &kw) in config.pool_kw.iter().enumerate() {
             let mut terms = vec![];
             for (k, t) in config.thrusters.iter().enumerate() {
-                if let (Some(use_), (_, _, Some((p, _)))) = (t.power, self.vars(t, k)) {
-                    if use_.pool == pool {
-                        terms.push((p, use_.rated_kw / kw.max(f64::MIN_POSITIVE)));
-                    }
+                if let (Some(use_), (_, _, Some((p, _)))) = (t.power, self.vars(t, k))
+                    && use_.pool == pool
+                {
+                    terms.push((p, use_.rated_kw / kw.max(f64::MIN_POSITIVE)));
                 }
             }
             if !terms.is_empty() {
@@ -709,7 +925,11 @@ impl Program {
             }
         }
         let rows: Vec<Vec<f64>> = (0..n)
-            .map(|r| (0..n).map(|c| if r == c { diagonal[r] } else { 0.0 }).collect())
+            .map(|r| {
+                (0..n)
+                    .map(|c| if r == c { diagonal[r] } else { 0.0 })
+                    .collect()
+            })
             .collect();
         (csc(&rows, n), q)
     }

@@ -303,28 +303,8 @@ pub struct Thruster {
     pub transmission: Option<Transmission>,
 }
 
-/// The aftmost point of a skeg or gondola, body frame, m (DNV-ST-0111 Table A-2).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
-#[serde(deny_unknown_fields)]
-pub struct Skeg {
-    pub x: f64,
-    pub y: f64,
-}
-
-/// A rudder behind a propeller (DNV-ST-0111 [3.1.10], Table A-4).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
-#[serde(deny_unknown_fields)]
-pub struct RudderSpec {
-    pub profile: crate::level1::RudderProfile,
-    /// Movable area directly behind the propeller (chord counted at most 1.0 D), m^2.
-    pub area: f64,
-    pub max_angle_deg: f64,
-    /// k2 = 1.15 behind a fixed nozzle (Table 3-6).
-    #[serde(default)]
-    pub behind_fixed_nozzle: bool,
-}
+pub use crate::level1::interaction::Skeg;
+pub use crate::level1::rudder::RudderSpec;
 
 /// Which open-water characteristic the propeller follows.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -637,7 +617,11 @@ pub struct TimeDomain {
 }
 
 /// `Some(value)` or the field's name pushed onto `missing`.
-fn take<T: Clone>(value: &Option<T>, name: &'static str, missing: &mut Vec<&'static str>) -> Option<T> {
+fn take<T: Clone>(
+    value: &Option<T>,
+    name: &'static str,
+    missing: &mut Vec<&'static str>,
+) -> Option<T> {
     if value.is_none() {
         missing.push(name);
     }
@@ -658,9 +642,23 @@ impl Hull {
             take(&self.resistance, "resistance", &mut m),
         );
         match d {
-            (Some(mass), Some(izz), Some(x_g), Some(added_mass), Some(lift), Some(crossflow), Some(resistance)) => {
-                Ok(HullDynamics { mass, izz, x_g, added_mass, lift, crossflow, resistance })
-            }
+            (
+                Some(mass),
+                Some(izz),
+                Some(x_g),
+                Some(added_mass),
+                Some(lift),
+                Some(crossflow),
+                Some(resistance),
+            ) => Ok(HullDynamics {
+                mass,
+                izz,
+                x_g,
+                added_mass,
+                lift,
+                crossflow,
+                resistance,
+            }),
             _ => Err(m),
         }
     }
@@ -733,8 +731,10 @@ impl Hull {
             self.crossflow.is_some(),
             self.resistance.is_some(),
         ];
-        if given.iter().any(|&g| g) {
-            if let Err(missing) = self.dynamics() {
+        if given.iter().any(|&g| g)
+            && let Err(missing) = self.dynamics()
+        {
+            {
                 for field in missing {
                     c.fail(field, "is required with the other time-domain data (mass, izz, x_g, added_mass, lift, crossflow, resistance: all or none)");
                 }
@@ -819,7 +819,11 @@ impl Thruster {
         let d = (
             take(&self.propeller, "propeller", &mut m),
             take(&self.wake_fraction, "wake_fraction", &mut m),
-            take(&self.relative_rotative_efficiency, "relative_rotative_efficiency", &mut m),
+            take(
+                &self.relative_rotative_efficiency,
+                "relative_rotative_efficiency",
+                &mut m,
+            ),
             take(&self.gear_ratio, "gear_ratio", &mut m),
             take(&self.max_thrust, "max_thrust", &mut m),
             take(&self.motor, "motor", &mut m),
@@ -829,9 +833,23 @@ impl Thruster {
             m.push("slew_rate_deg_s");
         }
         match d {
-            (Some(propeller), Some(wake_fraction), Some(relative_rotative_efficiency), Some(gear_ratio), Some(max_thrust), Some(motor), Some(transmission)) if m.is_empty() => {
-                Ok(ThrusterDynamics { propeller, wake_fraction, relative_rotative_efficiency, gear_ratio, max_thrust, motor, transmission })
-            }
+            (
+                Some(propeller),
+                Some(wake_fraction),
+                Some(relative_rotative_efficiency),
+                Some(gear_ratio),
+                Some(max_thrust),
+                Some(motor),
+                Some(transmission),
+            ) if m.is_empty() => Ok(ThrusterDynamics {
+                propeller,
+                wake_fraction,
+                relative_rotative_efficiency,
+                gear_ratio,
+                max_thrust,
+                motor,
+                transmission,
+            }),
             _ => Err(m),
         }
     }
@@ -885,7 +903,10 @@ impl Thruster {
             c.positive("power_kw", p);
         }
         if self.max_thrust.is_none() && self.power_kw.is_none() {
-            c.fail("power_kw", "is required when max_thrust (the maker's thrust) is absent");
+            c.fail(
+                "power_kw",
+                "is required when max_thrust (the maker's thrust) is absent",
+            );
         }
         if let Some(z) = self.z {
             c.within("z", z, -loa, loa);
@@ -926,10 +947,11 @@ impl Thruster {
                 }
             });
         }
-        if let Some(w) = self.wake_fraction {
-            if c.finite("wake_fraction", w) && !(0.0..1.0).contains(&w) {
-                c.fail("wake_fraction", format!("must be in [0, 1), got {w}"));
-            }
+        if let Some(w) = self.wake_fraction
+            && c.finite("wake_fraction", w)
+            && !(0.0..1.0).contains(&w)
+        {
+            c.fail("wake_fraction", format!("must be in [0, 1), got {w}"));
         }
         if let Some(eta) = self.relative_rotative_efficiency {
             c.within("relative_rotative_efficiency", eta, 0.5, 1.5);
@@ -988,8 +1010,8 @@ impl Thruster {
             || self.gear_ratio.is_some()
             || self.motor.is_some()
             || self.transmission.is_some();
-        if given {
-            if let Err(missing) = self.dynamics() {
+        if given && let Err(missing) = self.dynamics() {
+            {
                 for field in missing {
                     c.fail(field, "is required with the other time-domain data of the thruster (propeller, wake_fraction, relative_rotative_efficiency, gear_ratio, max_thrust, motor, transmission, and slew_rate_deg_s for an azimuth: all or none)");
                 }

@@ -116,7 +116,9 @@ fn with_no_sector_the_allocation_equals_the_papers_allocator() {
     let config = plain(&vessel);
     let mut paper = Allocator::new(&vessel).unwrap();
     for direction in random_directions(40, 2) {
-        let scale = max_load_scale(&actuators(&vessel), direction).unwrap().unwrap();
+        let scale = max_load_scale(&actuators(&vessel), direction)
+            .unwrap()
+            .unwrap();
         let tau = direction.map(|c| 0.8 * c * scale);
         let theirs = paper.allocate(tau).unwrap();
         let ours = config.allocate(tau).unwrap().unwrap();
@@ -157,7 +159,11 @@ fn fixed_angle_matrix(config: &Configuration, a: f64, b: f64) -> Option<Matrix3<
 }
 
 fn brute_force_capability(config: &Configuration, load: [f64; 3], step: f64) -> f64 {
-    let limits: Vec<f64> = config.thrusters.iter().map(|t| t.pieces[0].reach()).collect();
+    let limits: Vec<f64> = config
+        .thrusters
+        .iter()
+        .map(|t| t.pieces[0].reach())
+        .collect();
     let l = Vector3::from(load);
     let mut best: f64 = 0.0;
     for &a in &allowed_angles(config, 0, step) {
@@ -192,7 +198,11 @@ fn with_forbidden_sectors_the_capability_equals_a_brute_force_search_over_angles
         }
         // the grid is a subset of the feasible angles: it can only be lower, and by no more
         // than what a quarter-degree turn of the thrust costs
-        assert!(brute <= exact.value * (1.0 + 1e-6), "{load:?}: {brute} > {}", exact.value);
+        assert!(
+            brute <= exact.value * (1.0 + 1e-6),
+            "{load:?}: {brute} > {}",
+            exact.value
+        );
         assert!(
             brute >= exact.value * (1.0 - 5e-3),
             "{load:?}: brute {brute} vs exact {}",
@@ -213,7 +223,11 @@ fn with_forbidden_sectors_the_capability_equals_a_brute_force_search_over_angles
 }
 
 fn brute_force_allocation(config: &Configuration, tau: [f64; 3], step: f64) -> Option<f64> {
-    let limits: Vec<f64> = config.thrusters.iter().map(|t| t.pieces[0].reach()).collect();
+    let limits: Vec<f64> = config
+        .thrusters
+        .iter()
+        .map(|t| t.pieces[0].reach())
+        .collect();
     let t = Vector3::from(tau);
     let mut best: Option<f64> = None;
     for &a in &allowed_angles(config, 0, step) {
@@ -247,15 +261,27 @@ fn with_forbidden_sectors_the_allocation_equals_a_brute_force_search_over_angles
             continue;
         };
         checked += 1;
-        assert!(exact.value <= brute * (1.0 + 1e-6), "{tau:?}: {} > {brute}", exact.value);
+        assert!(
+            exact.value <= brute * (1.0 + 1e-6),
+            "{tau:?}: {} > {brute}",
+            exact.value
+        );
         assert!(
             exact.value >= brute * (1.0 - 1e-2),
             "{tau:?}: exact {} vs brute {brute}",
             exact.value
         );
-        let delivered = exact.shares.iter().zip(&config.thrusters).fold([0.0; 3], |acc, (s, t)| {
-            [acc[0] + s.fx, acc[1] + s.fy, acc[2] + t.x * s.fy - t.y * s.fx]
-        });
+        let delivered = exact
+            .shares
+            .iter()
+            .zip(&config.thrusters)
+            .fold([0.0; 3], |acc, (s, t)| {
+                [
+                    acc[0] + s.fx,
+                    acc[1] + s.fy,
+                    acc[2] + t.x * s.fy - t.y * s.fx,
+                ]
+            });
         for k in 0..3 {
             assert!((delivered[k] - tau[k]).abs() <= 1e-6 * vessel.reference_thrust());
         }
@@ -280,7 +306,12 @@ fn a_pool_limit_caps_the_thrust_at_the_power_it_allows() {
     let limited = config.max_load_scale(surge).unwrap().unwrap();
     // symmetric pair ahead: each at u with 2 u^1.5 = 1, u = 0.63
     let u = 0.5f64.powf(2.0 / 3.0);
-    assert!((limited.value / free.value - u).abs() < 1e-6, "{} vs {}", limited.value, free.value);
+    assert!(
+        (limited.value / free.value - u).abs() < 1e-6,
+        "{} vs {}",
+        limited.value,
+        free.value
+    );
     let used: f64 = limited.shares.iter().map(|s| s.power_kw).sum();
     assert!((used - 1.0).abs() < 1e-6, "{used}");
     // a pool with power to spare changes nothing
@@ -304,7 +335,10 @@ fn a_rudder_fan_reaches_its_side_force_at_full_rudder() {
     assert!((f.0 - 0.7505).abs() < 5e-5 && (f.1 - 0.4158).abs() < 5e-5);
     assert!((fan.gauge(f).unwrap() - 1.0).abs() < 1e-12);
     assert!((fan.gauge((0.5, 0.0)).unwrap() - 0.5).abs() < 1e-12);
-    assert!(fan.gauge((0.5, 0.4)).is_none(), "beyond the largest rudder angle");
+    assert!(
+        fan.gauge((0.5, 0.4)).is_none(),
+        "beyond the largest rudder angle"
+    );
     assert!(fan.gauge((-0.1, 0.0)).is_none(), "astern is not the fan");
     let _ = PI;
 }

@@ -44,7 +44,7 @@ fn vessels_revisions_and_static_polar_over_http_persist_in_sqlite() {
         Some(&serde_json::to_string(&other).unwrap()),
     );
     assert_problem(status, &kind, &conflict, 409, "exists");
-    other.thrusters[2].max_thrust = 0.4;
+    other.thrusters[2].max_thrust = Some(0.4);
     let (status, _, put) = call(
         "PUT",
         &format!("{u}/api/v1/vessels/tug-b"),

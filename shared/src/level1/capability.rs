@@ -15,8 +15,10 @@
 use serde::{Deserialize, Serialize};
 
 use super::Edition;
-use super::environment_table::{EnvironmentRow, Notation, notation, sea_at_wind, table_2_1, worst_case};
-use super::loads::{Level1Hull, Loads, SeaState, bow_angle_from_waterline, c_wl_aft, level1_loads};
+use super::environment_table::{
+    EnvironmentRow, Notation, notation, sea_at_wind, table_2_1, worst_case,
+};
+use super::loads::{Level1Hull, SeaState, bow_angle_from_waterline, c_wl_aft, level1_loads};
 use super::nominal_thrust::BETA_MISC;
 use super::thruster_sets::{ConditionBase, ConditionSets, nominal};
 use crate::power::Condition;
@@ -26,6 +28,8 @@ use crate::vessel::Vessel;
 
 /// Resolution of the limiting wind speed, as a fraction of the table's largest wind.
 const WIND_TOLERANCE: f64 = 1e-4;
+/// A thruster or pool at least this utilised at the limit is reported as binding.
+const BINDING: f64 = 0.995;
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct Level1Options {
@@ -253,10 +257,15 @@ pub fn level1_hull(vessel: &Vessel) -> Result<Level1Hull, ValidationErrors> {
         value.unwrap_or(0.0)
     };
     let los = need(h.los, "hull.los", "is required for Level 1 (wave drift)");
-    let x_los = need(h.x_los, "hull.x_los", "is required for Level 1 (wave drift)");
+    let x_los = need(
+        h.x_los,
+        "hull.x_los",
+        "is required for Level 1 (wave drift)",
+    );
     let waterline: Vec<(f64, f64)> = h.waterline.iter().map(|p| (p[0], p[1])).collect();
     let bow_angle = need(
-        h.bow_angle.or_else(|| bow_angle_from_waterline(&waterline, h.beam)),
+        h.bow_angle
+            .or_else(|| bow_angle_from_waterline(&waterline, h.beam)),
         "hull.bow_angle",
         "is required for Level 1 (give bow_angle, or a waterline that reaches B/4)",
     );
@@ -311,25 +320,26 @@ struct Analysis<'a> {
 }
 
 impl Analysis<'_> {
-    /// Largest scale of the design load at `sea` from `from` (infinite when there is no load).
-    fn margin(
-        &self,
-        base: &ConditionBase,
-        sea: &SeaState,
-        from: f64,
-    ) -> Result<(f64, Option<Solution>, ConditionSets, Loads), SectorError> {
+    /// Whether the design load at `sea` from `from` is balanced (a zero load always is).
+    fn holds(&self, base: &ConditionBase, sea: &SeaState, from: f64) -> Result<bool, SectorError> {
         let loads = level1_loads(&self.hull, sea, from);
+        let design = loads.design();
+        if design.iter().all(|&v| v == 0.0) {
+            return Ok(true);
+        }
         let sets = base.at(self.vessel, self.edition, sea, from);
-        let solution = sets.config.max_load_scale(loads.design())?;
-        let scale = solution.as_ref().map_or(f64::INFINITY, |s| s.value);
-        Ok((scale, solution, sets, loads))
+        Ok(sets.config.balances(design)?.is_some())
     }
 
-    fn direction(&self, base: &ConditionBase, direction_deg: f64) -> Result<DirectionResult, SectorError> {
+    fn direction(
+        &self,
+        base: &ConditionBase,
+        direction_deg: f64,
+    ) -> Result<DirectionResult, SectorError> {
         let from = direction_deg.to_radians();
         let mut dp_number = 0;
         for row in &self.rows[1..] {
-            if self.margin(base, &row.sea, from)?.0 >= 1.0 {
+            if self.holds(base, &row.sea, from)? {
                 dp_number = row.dp_number;
             } else {
                 break;
@@ -339,7 +349,12 @@ impl Analysis<'_> {
         let limit = if n + 1 >= self.rows.len() {
             self.rows[n].sea.wind_mps
         } else {
-            self.limit_between(base, from, self.rows[n].sea.wind_mps, self.rows[n + 1].sea.wind_mps)?
+            self.limit_between(
+                base,
+                from,
+                self.rows[n].sea.wind_mps,
+                self.rows[n + 1].sea.wind_mps,
+            )?
         };
         let detail = self.detail(base, direction_deg, dp_number, limit)?;
         Ok(DirectionResult {
@@ -351,12 +366,17 @@ impl Analysis<'_> {
 
     /// The highest wind in [lo, hi] that holds (lo holds, hi does not), by bisection on the
     /// interpolated table.
-    fn limit_between(&self, base: &ConditionBase, from: f64, mut lo: f64, mut hi: f64) -> Result<f64, SectorError> {
+    fn limit_between(
+        &self,
+        base: &ConditionBase,
+        from: f64,
+        mut lo: f64,
+        mut hi: f64,
+    ) -> Result<f64, SectorError> {
         let tolerance = WIND_TOLERANCE * self.rows.last().map_or(1.0, |r| r.sea.wind_mps);
         while hi - lo > tolerance {
             let mid = 0.5 * (lo + hi);
-            let sea = sea_at_wind(&self.rows, mid);
-            if self.margin(base, &sea, from)?.0 >= 1.0 {
+            if self.holds(base, &sea_at_wind(&self.rows, mid), from)? {
                 lo = mid;
             } else {
                 hi = mid;
@@ -374,14 +394,19 @@ impl Analysis<'_> {
     ) -> Result<DirectionDetail, SectorError> {
         let from = direction_deg.to_radians();
         let sea = sea_at_wind(&self.rows, limit);
-        let (_, capability, sets, loads) = self.margin(base, &sea, from)?;
+        let loads = level1_loads(&self.hull, &sea, from);
+        let sets = base.at(self.vessel, self.edition, &sea, from);
         let design = loads.design();
-        // utilisation at the limit: the least-effort allocation of the design load itself
-        let allocation = sets.config.allocate(design)?.or(capability.clone());
+        // the state at the limit: the least-effort allocation that balances the design load
+        let allocation = if design.iter().all(|&v| v == 0.0) {
+            None
+        } else {
+            sets.config.allocate(design.map(|v| -v))?
+        };
         let mut binding = vec![];
-        if let Some(c) = &capability {
-            for (k, share) in c.shares.iter().enumerate() {
-                if share.utilisation >= 0.999 {
+        if let Some(a) = &allocation {
+            for (k, share) in a.shares.iter().enumerate() {
+                if share.utilisation >= BINDING {
                     binding.push(sets.config.thrusters[k].name.clone());
                 }
             }
@@ -393,7 +418,11 @@ impl Analysis<'_> {
             let (fx, fy) = share.map_or((0.0, 0.0), |s| (s.fx, s.fy));
             let angle = fy.atan2(fx);
             let vent = slot.map_or(0.0, |s| {
-                let reach = sets.config.thrusters[s].pieces.iter().map(|p| p.reach()).fold(0.0, f64::max);
+                let reach = sets.config.thrusters[s]
+                    .pieces
+                    .iter()
+                    .map(|p| p.reach())
+                    .fold(0.0, f64::max);
                 reach / (nominal(t, self.edition).ahead * BETA_MISC).max(f64::MIN_POSITIVE)
             });
             thrusters.push(ThrusterAtLimit {
@@ -410,7 +439,7 @@ impl Analysis<'_> {
                 power_kw: share.map_or(0.0, |s| s.power_kw),
             });
         }
-        let switchboards = self.pools_at_limit(&sets, capability.as_ref(), allocation.as_ref(), &mut binding);
+        let switchboards = self.pools_at_limit(&sets, allocation.as_ref(), &mut binding);
         Ok(DirectionDetail {
             direction_deg,
             dp_number,
@@ -432,7 +461,6 @@ impl Analysis<'_> {
     fn pools_at_limit(
         &self,
         sets: &ConditionSets,
-        capability: Option<&Solution>,
         allocation: Option<&Solution>,
         binding: &mut Vec<String>,
     ) -> Vec<SwitchboardAtLimit> {
@@ -459,10 +487,10 @@ impl Analysis<'_> {
                     .map(|&s| power.switchboards[s].name.as_str())
                     .collect::<Vec<_>>()
                     .join(" + ");
-                if used(capability, k) >= 0.999 * pool.available_kw {
+                let kw = used(allocation, k);
+                if kw >= BINDING * pool.available_kw {
                     binding.push(format!("power {name}"));
                 }
-                let kw = used(allocation, k);
                 SwitchboardAtLimit {
                     name,
                     power_kw: kw,
@@ -473,15 +501,20 @@ impl Analysis<'_> {
             .collect()
     }
 
-    fn case(&self, condition: &Condition, directions_deg: &[f64]) -> Result<Vec<DirectionResult>, Level1Error> {
+    fn case(
+        &self,
+        condition: &Condition,
+        directions_deg: &[f64],
+    ) -> Result<Vec<DirectionResult>, Level1Error> {
         let base = ConditionBase::new(self.vessel, self.edition, condition);
         directions_deg
             .iter()
             .map(|&d| {
-                self.direction(&base, d).map_err(|source| Level1Error::Solver {
-                    direction_deg: d,
-                    source,
-                })
+                self.direction(&base, d)
+                    .map_err(|source| Level1Error::Solver {
+                        direction_deg: d,
+                        source,
+                    })
             })
             .collect()
     }
@@ -497,10 +530,14 @@ fn case_doc(results: Vec<DirectionResult>) -> Case {
 
 fn check_directions(directions_deg: &[f64]) -> Result<(), Level1Error> {
     if directions_deg.is_empty() {
-        return Err(Level1Error::Directions("must list at least one direction".into()));
+        return Err(Level1Error::Directions(
+            "must list at least one direction".into(),
+        ));
     }
     if let Some(bad) = directions_deg.iter().find(|d| !d.is_finite()) {
-        return Err(Level1Error::Directions(format!("must be finite numbers, got {bad}")));
+        return Err(Level1Error::Directions(format!(
+            "must be finite numbers, got {bad}"
+        )));
     }
     if directions_deg.len() > 3600 {
         return Err(Level1Error::Directions(format!(
@@ -604,7 +641,8 @@ fn worst_case_doc(failures: &[Failure]) -> Option<WorstCase> {
 }
 
 fn thruster_summaries(vessel: &Vessel, edition: Edition) -> Vec<ThrusterSummary> {
-    let intact = super::thruster_sets::profiles(vessel, edition, &vec![true; vessel.thrusters.len()]);
+    let intact =
+        super::thruster_sets::profiles(vessel, edition, &vec![true; vessel.thrusters.len()]);
     vessel
         .thrusters
         .iter()

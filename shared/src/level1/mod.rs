@@ -10,11 +10,13 @@
 //! both frames: 0 = head, 90 deg = from starboard).
 
 pub mod angle;
+pub mod capability;
 pub mod environment_table;
 pub mod interaction;
 pub mod loads;
 pub mod nominal_thrust;
 pub mod rudder;
+pub mod thruster_sets;
 pub mod ventilation;
 
 use serde::{Deserialize, Serialize};

@@ -27,6 +27,8 @@ use crate::vessel::{ThrusterKind, Vessel};
 /// Widest angle (rad) a chord of a loss curve spans: 1 deg. The chords lie inside the curve; the
 /// tests bound the thrust they give away (`shared/tests/level1.rs`).
 pub const CHORD_ANGLE: f64 = PI / 180.0;
+/// Narrowest stretch of thrust directions kept as a piece: 0.1 deg.
+pub const SLIVER: f64 = PI / 1800.0;
 /// Widest arc piece: a quarter circle keeps the branch-and-bound relaxations tight.
 const ARC_ANGLE: f64 = FRAC_PI_2;
 
@@ -178,7 +180,10 @@ fn lossless(profile: &Profile, a: f64, b: f64) -> bool {
 /// alone): one chord is then exact.
 fn cartesian_linear(profile: &Profile, a: f64, b: f64) -> bool {
     let mid = 0.5 * (a + b);
-    profile.polar_losses.iter().all(|bp| piecewise_factor(bp, mid) == 1.0)
+    profile
+        .polar_losses
+        .iter()
+        .all(|bp| piecewise_factor(bp, mid) == 1.0)
         && profile
             .dead_flush
             .iter()
@@ -212,7 +217,9 @@ pub fn azimuth_pieces(profile: &Profile, radius: f64) -> Vec<Piece> {
     let mut pieces = vec![];
     for w in angles.windows(2) {
         let (a, b) = (w[0], w[1]);
-        if b - a < 1e-12 || profile.factor(0.5 * (a + b)) == 0.0 {
+        // slivers between two sectors narrower than SLIVER are left out (conservative): as a
+        // piece of their own they only make the cone programs ill-conditioned
+        if b - a < SLIVER || profile.factor(0.5 * (a + b)) == 0.0 {
             continue;
         }
         if lossless(profile, a, b) {
@@ -230,22 +237,67 @@ pub fn azimuth_pieces(profile: &Profile, radius: f64) -> Vec<Piece> {
                 ((b - a) / CHORD_ANGLE).ceil().max(1.0) as usize
             };
             let step = (b - a) / n as f64;
-            let edge_factor = |theta: f64, inward: f64| {
-                // the factor at a sector edge is the limit from inside the interval
-                profile.factor(theta + inward * 1e-12).max(0.0)
-            };
-            pieces.extend((0..n).map(|k| {
-                let (from, to) = (a + k as f64 * step, a + (k + 1) as f64 * step);
-                Piece::Chord {
-                    from,
-                    to,
-                    radius_from: radius * edge_factor(from, 1.0),
-                    radius_to: radius * edge_factor(to, -1.0),
-                }
-            }));
+            // the factor at an interval's ends is its limit from inside the interval
+            let inside = 1e-9 * step;
+            let points: Vec<(f64, f64)> = (0..=n)
+                .map(|k| {
+                    let theta = a + k as f64 * step;
+                    let probe = theta
+                        + if k == 0 {
+                            inside
+                        } else if k == n {
+                            -inside
+                        } else {
+                            0.0
+                        };
+                    (theta, radius * profile.factor(probe))
+                })
+                .collect();
+            pieces.extend(convex_polygons(&points));
         }
     }
     pieces
+}
+
+/// Splits the boundary points (angle, radius) of a stretch into convex polygons with the origin:
+/// a new piece starts where the boundary turns away from the origin or the piece would pass
+/// 180 deg.
+fn convex_polygons(points: &[(f64, f64)]) -> Vec<Piece> {
+    let cartesian = |(a, r): (f64, f64)| (r * a.cos(), r * a.sin());
+    let reach = points.iter().map(|p| p.1).fold(0.0, f64::max);
+    let mut pieces = vec![];
+    let mut current: Vec<(f64, f64)> = vec![];
+    for &p in points {
+        // a direction with (almost) no thrust ends a piece: the thin triangles beside it are
+        // left out (conservative) rather than make an ill-conditioned chord through the origin
+        if p.1 <= 1e-6 * reach {
+            if current.len() >= 2 {
+                pieces.push(Piece::Polygon {
+                    points: std::mem::take(&mut current),
+                });
+            }
+            current.clear();
+            continue;
+        }
+        let turns_in = match current.as_slice() {
+            [.., q0, q1] => {
+                let (a, b, c) = (cartesian(*q0), cartesian(*q1), cartesian(p));
+                (b.0 - a.0) * (c.1 - b.1) - (b.1 - a.1) * (c.0 - b.0)
+                    >= -1e-12 * b.0.hypot(b.1).powi(2)
+            }
+            _ => true,
+        };
+        if !current.is_empty() && (!turns_in || p.0 - current[0].0 >= PI - 1e-9) {
+            let last = current[current.len() - 1];
+            pieces.push(Piece::Polygon { points: current });
+            current = vec![last];
+        }
+        current.push(p);
+    }
+    if current.len() >= 2 {
+        pieces.push(Piece::Polygon { points: current });
+    }
+    pieces.into_iter().filter(|p| p.reach() > 0.0).collect()
 }
 
 /// The sets of the live thrusters in `condition` at sea state `sea` from `from` (rad), with
@@ -272,14 +324,24 @@ impl ConditionBase {
             .map_or(vec![], |p| p.pools(&condition.switchboard_alive));
         ConditionBase {
             profiles: profiles(vessel, edition, &condition.thruster_alive),
-            nominal: vessel.thrusters.iter().map(|t| nominal(t, edition)).collect(),
+            nominal: vessel
+                .thrusters
+                .iter()
+                .map(|t| nominal(t, edition))
+                .collect(),
             pools,
             alive: condition.thruster_alive.clone(),
         }
     }
 
     /// The allocator's configuration at one sea state and direction.
-    pub fn at(&self, vessel: &Vessel, edition: Edition, sea: &SeaState, from: f64) -> ConditionSets {
+    pub fn at(
+        &self,
+        vessel: &Vessel,
+        edition: Edition,
+        sea: &SeaState,
+        from: f64,
+    ) -> ConditionSets {
         let feeds = vessel.feeds();
         let mut thrusters = vec![];
         let mut index = vec![];
@@ -328,7 +390,9 @@ impl ConditionBase {
                 None => vec![axis_segment(profile, 0.0, ahead, astern)],
                 Some(rudder) => {
                     let (cx, cy) = rudder_coefficients(rudder, t.diameter);
-                    let alpha = rudder.max_angle_deg.min(super::rudder::MAX_RUDDER_ANGLE_DEG);
+                    let alpha = rudder
+                        .max_angle_deg
+                        .min(super::rudder::MAX_RUDDER_ANGLE_DEG);
                     let tan_max = cy * alpha / (1.0 - cx * alpha * alpha);
                     let ahead = ahead * profile.factor(0.0);
                     let astern = astern * profile.factor(PI);
