@@ -24,6 +24,11 @@ fn main() {
                 dpcap_shared::sector_allocation::SOLVES
                     .swap(0, std::sync::atomic::Ordering::Relaxed)
             );
+            println!(
+                " iterations {}",
+                dpcap_shared::sector_allocation::ITERATIONS
+                    .swap(0, std::sync::atomic::Ordering::Relaxed)
+            );
             println!(" intact {:?}", r.intact.dp_number);
             for f in &r.failures {
                 println!(" {} {:?}", f.group, f.dp_number);

@@ -153,6 +153,9 @@ fn settings() -> clarabel::solver::DefaultSettings<f64> {
     }
 }
 
+/// Iterations the interior-point solver took, over all solves (for benchmarks).
+pub static ITERATIONS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+
 /// Cone programs solved by this process (for benchmarks).
 pub static SOLVES: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
 
@@ -442,7 +445,78 @@ impl Configuration {
     /// degenerate lambda = 0 of `max_load_scale`.
     pub fn balances(&self, load: [f64; 3]) -> Result<Option<Solution>, SectorError> {
         check_finite(load)?;
-        self.search(Goal::Allocate(load.map(|v| -v)), true)
+        let tau = load.map(|v| -v);
+        if let Some(shares) = self.least_norm(tau)
+            && self.attainable(&shares)
+        {
+            // the closed form already lies in every thruster's true set and within power
+            return Ok(Some(Solution {
+                value: 0.0,
+                shares: self.true_shares(&shares),
+                nodes: 0,
+            }));
+        }
+        self.search(Goal::Allocate(tau), true)
+    }
+
+    /// Whether every share lies in its thruster's true set and every pool's power holds.
+    fn attainable(&self, shares: &[Share]) -> bool {
+        let mut pool_kw = vec![0.0; self.pool_kw.len()];
+        for (t, s) in self.thrusters.iter().zip(shares) {
+            let Some(g) = t.utilisation((s.fx, s.fy)) else {
+                return false;
+            };
+            if g > 1.0 + TOLERANCE {
+                return false;
+            }
+            if let Some(p) = t.power {
+                pool_kw[p.pool] += p.rated_kw * g.powf(1.5);
+            }
+        }
+        pool_kw
+            .iter()
+            .zip(&self.pool_kw)
+            .all(|(used, have)| *used <= have * (1.0 + TOLERANCE))
+    }
+
+    /// The weighted least-norm forces that deliver tau, ignoring every bound (the closed form of
+    /// `allocation.rs`): f = W^-1 B^T (B W^-1 B^T)^-1 tau. `None` when B has rank < 3.
+    fn least_norm(&self, tau: [f64; 3]) -> Option<Vec<Share>> {
+        let mut columns: Vec<(usize, [f64; 3], f64)> = vec![];
+        for (k, t) in self.thrusters.iter().enumerate() {
+            let arm = |(ex, ey): (f64, f64)| [ex, ey, t.x * ey - t.y * ex];
+            match t.pieces.as_slice() {
+                [Piece::Segment { axis, .. }] => columns.push((k, arm(dir(*axis)), t.weight)),
+                _ => {
+                    columns.push((k, arm((1.0, 0.0)), t.weight));
+                    columns.push((k, arm((0.0, 1.0)), t.weight));
+                }
+            }
+        }
+        let mut bwb = nalgebra::Matrix3::<f64>::zeros();
+        for (_, c, w) in &columns {
+            let v = nalgebra::Vector3::from(*c);
+            bwb += v * v.transpose() / *w;
+        }
+        let y = bwb.try_inverse()? * nalgebra::Vector3::from(tau);
+        let mut shares = vec![
+            Share {
+                fx: 0.0,
+                fy: 0.0,
+                utilisation: 0.0,
+                power_kw: 0.0,
+            };
+            self.thrusters.len()
+        ];
+        for (k, c, w) in &columns {
+            let f = nalgebra::Vector3::from(*c).dot(&y) / w;
+            shares[*k].fx += f * c[0];
+            shares[*k].fy += f * c[1];
+        }
+        for (s, t) in shares.iter_mut().zip(&self.thrusters) {
+            s.utilisation = t.utilisation((s.fx, s.fy)).unwrap_or(f64::INFINITY);
+        }
+        Some(shares)
     }
 
     fn search(&self, goal: Goal, first_found: bool) -> Result<Option<Solution>, SectorError> {
@@ -473,21 +547,6 @@ impl Configuration {
             };
             if best.as_ref().is_some_and(|b| value <= b.value) {
                 continue;
-            }
-            if std::env::var("DPCAP_BB_TRACE").is_ok() {
-                eprintln!(
-                    "node {nodes} bound {} value {value} runs {:?} shares {:?}",
-                    node.bound,
-                    node.runs,
-                    shares
-                        .iter()
-                        .map(|s| (
-                            s.fy.atan2(s.fx).to_degrees().round(),
-                            (s.fx.hypot(s.fy) / 1e3).round(),
-                            (s.utilisation * 1000.0).round() / 1000.0
-                        ))
-                        .collect::<Vec<_>>()
-                );
             }
             match self.violation(&node.runs, &shares) {
                 None => {
@@ -597,6 +656,10 @@ impl Configuration {
                 .map_err(|e| SectorError::Solver(format!("{e:?}")))?;
             solver.solve();
         }
+        ITERATIONS.fetch_add(
+            solver.solution.iterations as usize,
+            std::sync::atomic::Ordering::Relaxed,
+        );
         match solver.solution.status {
             SolverStatus::Solved | SolverStatus::AlmostSolved => {}
             SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => {

@@ -26,8 +26,9 @@ use crate::sector_allocation::{SectorError, Solution};
 use crate::validation::{FieldError, ValidationErrors};
 use crate::vessel::Vessel;
 
-/// Resolution of the limiting wind speed, as a fraction of the table's largest wind.
-const WIND_TOLERANCE: f64 = 1e-4;
+/// Resolution of the limiting wind speed, as a fraction of the table's largest wind: 0.01 m/s
+/// at full scale (32.6 m/s).
+const WIND_TOLERANCE: f64 = 3e-4;
 /// A thruster or pool at least this utilised at the limit is reported as binding.
 const BINDING: f64 = 0.995;
 

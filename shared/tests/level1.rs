@@ -1,0 +1,362 @@
+//! DNV-ST-0111 Level 1 capability (`level1/capability.rs`, `level1/thruster_sets.rs`) as a DP
+//! engineer checks it. Edition 2021 unless a test says otherwise.
+//! - symmetry: a port-starboard symmetric vessel gives mirror-symmetric numbers, and the loss of
+//!   a group mirrors the loss of its twin;
+//! - failures only remove: a failure case keeps a subset of the intact thrusters and power, and
+//!   never holds a higher number or a stronger wind than the intact vessel;
+//! - monotonicity: more DP power on any thruster, or more generated power, never lowers a number;
+//! - two methods: the DP numbers by feasibility (the analysis) equal those by the largest load
+//!   scale (the allocator's capability program) at every row;
+//! - the chords of the 2021 skeg loss (polar-linear, [3.11.5]) lie inside the curve, within the
+//!   stated bound; dead-thruster flushing ([3.1.11.4]) replaces the forbidden sector toward a
+//!   thruster once that thruster is dead;
+//! - psv-80: its numbers pinned as docs/validation.md reports them (both editions).
+
+use std::f64::consts::PI;
+
+use dpcap_shared::Vessel;
+use dpcap_shared::level1::Edition;
+use dpcap_shared::level1::capability::{Level1Options, Level1Report, level1, level1_hull};
+use dpcap_shared::level1::environment_table::table_2_1;
+use dpcap_shared::level1::loads::level1_loads;
+use dpcap_shared::level1::thruster_sets::{CHORD_ANGLE, ConditionBase, azimuth_pieces, profiles};
+use dpcap_shared::power::Condition;
+use dpcap_shared::sector_allocation::Piece;
+
+fn psv() -> Vessel {
+    Vessel::builtin("psv-80").expect("psv-80 loads")
+}
+
+fn run(vessel: &Vessel, edition: Edition, step_deg: usize) -> Level1Report {
+    let options = Level1Options {
+        edition,
+        directions_deg: (0..360).step_by(step_deg).map(|d| d as f64).collect(),
+    };
+    level1(vessel, &options).expect("Level 1 runs")
+}
+
+/// psv-80 with its second tunnel made the twin of the first: symmetric about the centre line.
+fn symmetric_psv() -> Vessel {
+    let mut v = psv();
+    let bt1 = v.thrusters[2].clone();
+    let bt2 = &mut v.thrusters[3];
+    bt2.x = bt1.x;
+    bt2.inlet = bt1.inlet;
+    v
+}
+
+/// Index of the direction mirrored about the bow (d -> 360 - d) in a 0..360 step list.
+fn mirror(k: usize, n: usize) -> usize {
+    (n - k) % n
+}
+
+#[test]
+fn a_symmetric_vessel_gives_mirror_symmetric_numbers() {
+    let r = run(&symmetric_psv(), Edition::Dnv2021, 30);
+    let n = r.directions_deg.len();
+    let tolerance = 0.02; // two bisection steps, m/s
+    for k in 0..n {
+        let m = mirror(k, n);
+        assert_eq!(
+            r.intact.dp_number[k], r.intact.dp_number[m],
+            "intact at {} vs {} deg",
+            r.directions_deg[k], r.directions_deg[m]
+        );
+        assert!((r.intact.limit_wind_mps[k] - r.intact.limit_wind_mps[m]).abs() <= tolerance);
+        // losing SWBD 1 (port azimuth + a tunnel) mirrors losing SWBD 2
+        let (one, two) = (&r.failures[0], &r.failures[1]);
+        assert_eq!(
+            one.dp_number[k], two.dp_number[m],
+            "at {} deg",
+            r.directions_deg[k]
+        );
+        assert!((one.limit_wind_mps[k] - two.limit_wind_mps[m]).abs() <= tolerance);
+    }
+}
+
+#[test]
+fn a_failure_keeps_a_subset_of_the_vessel_and_never_holds_more() {
+    let v = psv();
+    let names: Vec<&str> = v.thrusters.iter().map(|t| t.name.as_str()).collect();
+    let power = v.power.as_ref().expect("psv-80 has a power system");
+    let conditions = power.conditions(&names, &v.feeds());
+    let intact = &conditions[0];
+    for c in &conditions[1..] {
+        assert!(
+            c.thruster_alive
+                .iter()
+                .zip(&intact.thruster_alive)
+                .all(|(f, i)| !f || *i)
+        );
+        assert!(c.thruster_alive.iter().filter(|a| **a).count() < names.len());
+        let (lost, have) = (
+            power.pools(&c.switchboard_alive),
+            power.pools(&intact.switchboard_alive),
+        );
+        let kw = |p: &[dpcap_shared::power::Pool]| p.iter().map(|p| p.available_kw).sum::<f64>();
+        assert!(kw(&lost) < kw(&have));
+    }
+    for edition in [Edition::Dnv2021, Edition::Dnv2016] {
+        let r = run(&v, edition, 30);
+        for f in &r.failures {
+            for k in 0..r.directions_deg.len() {
+                assert!(
+                    f.dp_number[k] <= r.intact.dp_number[k],
+                    "{} at {}",
+                    f.group,
+                    r.directions_deg[k]
+                );
+                assert!(f.limit_wind_mps[k] <= r.intact.limit_wind_mps[k] + 0.01);
+            }
+        }
+        let worst = r.worst_case.as_ref().expect("psv-80 has redundancy groups");
+        for k in 0..r.directions_deg.len() {
+            let lowest = r.failures.iter().map(|f| f.dp_number[k]).min().unwrap();
+            assert_eq!(worst.dp_number[k], lowest);
+        }
+    }
+}
+
+/// Edition 2016: there P = P_B (T / T_nom)^1.5 makes the power a thrust costs independent of P_B
+/// (T_nom grows as P_B^(2/3)), so more P_B only adds thrust. Edition 2021 is different, see the
+/// next test.
+#[test]
+fn more_power_never_lowers_a_number_in_2016() {
+    let base = run(&psv(), Edition::Dnv2016, 30);
+    let check = |more: &Level1Report, what: &str| {
+        let cases = |r: &Level1Report| {
+            let mut all = vec![r.intact.dp_number.clone()];
+            all.extend(r.failures.iter().map(|f| f.dp_number.clone()));
+            all
+        };
+        for (a, b) in cases(more).iter().zip(cases(&base)) {
+            for k in 0..a.len() {
+                assert!(
+                    a[k] >= b[k],
+                    "{what}: {} below {} at {} deg",
+                    a[k],
+                    b[k],
+                    base.directions_deg[k]
+                );
+            }
+        }
+    };
+    for k in 0..4 {
+        let mut v = psv();
+        let p = v.thrusters[k].power_kw.as_mut().unwrap();
+        *p *= 1.25;
+        check(
+            &run(&v, Edition::Dnv2016, 30),
+            &format!("thruster {k} power x 1.25"),
+        );
+    }
+    let mut v = psv();
+    for s in &mut v.power.as_mut().unwrap().switchboards {
+        s.generated_kw *= 1.25;
+    }
+    let more = run(&v, Edition::Dnv2016, 30);
+    check(&more, "generated power x 1.25");
+    assert!(
+        more.intact.dp_number.iter().sum::<u8>() > base.intact.dp_number.iter().sum::<u8>(),
+        "psv-80 is power limited: more generated power must show somewhere"
+    );
+}
+
+/// Edition 2021's ventilation ([3.11] as WB and VV transcribe it) has a propeller-load term
+/// PLF = sqrt(T_nom / D^3) / 15.2 taken at the nominal thrust: a larger P_B raises T_nom, hence
+/// PLF, hence the ventilation loss at every thrust. Where the switchboard limits (psv-80 in
+/// most directions), the thrust a fixed power P buys is T_nom beta (P / P_B)^(2/3) =
+/// c beta P^(2/3): it falls with beta, so more P_B buys less thrust from the same 1620 kW. So in
+/// 2021 more thruster power *can* lower a number (docs/model.md, "2021 ventilation"); more
+/// generated power still never does.
+#[test]
+fn in_2021_more_thruster_power_can_cost_thrust_in_high_seas() {
+    use dpcap_shared::level1::nominal_thrust::nominal_thrust;
+    use dpcap_shared::level1::thruster_sets::actuator_spec;
+    use dpcap_shared::level1::ventilation::{VentilationInput, ventilation_factor};
+    let v = psv();
+    let az1 = &v.thrusters[0];
+    let bf10 = table_2_1(1.0)[10].sea;
+    let thrust_from_pool = |power_kw: f64| {
+        let mut spec = actuator_spec(az1);
+        spec.power_kw = power_kw;
+        let t_nom = nominal_thrust(&spec, Edition::Dnv2021, false);
+        let input = VentilationInput {
+            submergence: v.hull.draft - az1.z.unwrap(),
+            diameter: az1.diameter,
+            x: az1.x,
+            lpp: v.hull.lpp,
+            hs: bf10.hs_m,
+            tp: bf10.tp_s,
+            wave_from: 0.0,
+            nominal_thrust_n: t_nom,
+        };
+        let beta = ventilation_factor(Edition::Dnv2021, &input);
+        // the pool's 1620 kW at P = P_B (T / (T_nom beta))^1.5
+        t_nom * beta * (1620.0 / power_kw).powf(2.0 / 3.0)
+    };
+    assert!(thrust_from_pool(2500.0) < thrust_from_pool(2000.0));
+    // more generated power never lowers a number in 2021 either
+    let base = run(&v, Edition::Dnv2021, 30);
+    let mut more = v.clone();
+    for s in &mut more.power.as_mut().unwrap().switchboards {
+        s.generated_kw *= 1.25;
+    }
+    let more = run(&more, Edition::Dnv2021, 30);
+    for k in 0..base.directions_deg.len() {
+        assert!(more.intact.dp_number[k] >= base.intact.dp_number[k]);
+        for (a, b) in more.failures.iter().zip(&base.failures) {
+            assert!(a.dp_number[k] >= b.dp_number[k]);
+        }
+    }
+}
+
+#[test]
+fn feasibility_and_the_largest_load_scale_agree_on_every_row() {
+    let v = psv();
+    let hull = level1_hull(&v).unwrap();
+    let rows = table_2_1(1.0);
+    let names: Vec<&str> = v.thrusters.iter().map(|t| t.name.as_str()).collect();
+    let conditions = v.power.as_ref().unwrap().conditions(&names, &v.feeds());
+    let mut disagreements = vec![];
+    for condition in &conditions {
+        let base = ConditionBase::new(&v, Edition::Dnv2021, condition);
+        for d in (0..360).step_by(45) {
+            let from = (d as f64).to_radians();
+            for row in &rows[1..] {
+                let sets = base.at(&v, Edition::Dnv2021, &row.sea, from);
+                let load = level1_loads(&hull, &row.sea, from).design();
+                let feasible = sets.config.balances(load).unwrap().is_some();
+                let scale = sets
+                    .config
+                    .max_load_scale(load)
+                    .unwrap()
+                    .map_or(f64::INFINITY, |s| s.value);
+                // away from the boundary itself the two must agree exactly
+                if (scale - 1.0).abs() > 1e-6 && feasible != (scale >= 1.0) {
+                    disagreements.push((condition.group.clone(), d, row.dp_number, scale));
+                }
+            }
+        }
+    }
+    assert!(disagreements.is_empty(), "{disagreements:?}");
+}
+
+#[test]
+fn skeg_loss_chords_lie_inside_the_curve_within_the_stated_bound() {
+    let v = psv();
+    let profile = &profiles(&v, Edition::Dnv2021, &[true; 4])[0];
+    assert!(!profile.polar_losses.is_empty(), "AZ1 sees the skeg");
+    let pieces = azimuth_pieces(profile, 1.0);
+    assert!(pieces.iter().any(|p| matches!(p, Piece::Polygon { .. })));
+    let mut worst: f64 = 0.0;
+    let mut theta = 0.0;
+    while theta < 2.0 * PI {
+        let truth = profile.factor(theta);
+        let unit = (theta.cos(), theta.sin());
+        let gauge = pieces
+            .iter()
+            .filter_map(|p| p.gauge(unit))
+            .fold(f64::INFINITY, f64::min);
+        let reach = if gauge.is_finite() { 1.0 / gauge } else { 0.0 };
+        assert!(
+            reach <= truth * (1.0 + 1e-9) + 1e-12,
+            "promises more than the curve at {theta}"
+        );
+        if truth > 0.0
+            && !profile
+                .forbidden
+                .iter()
+                .any(|s| s.offset(theta).abs() < 0.2f64.to_radians())
+        {
+            worst = worst.max(1.0 - reach / truth);
+        }
+        theta += 0.01f64.to_radians();
+    }
+    // chords of CHORD_ANGLE: the error of a chord of a polar-linear curve is about
+    // (d^2 / 8)(1 + 2 (r'/r)^2); for the steepest psv-80 stretch that is below 1e-3
+    assert!(CHORD_ANGLE <= 1.0f64.to_radians());
+    assert!(worst < 1e-3, "largest chord error {worst}");
+    assert!(worst > 0.0, "the skeg curve is not straight");
+}
+
+#[test]
+fn a_dead_thruster_is_flushed_with_a_loss_instead_of_a_forbidden_sector() {
+    let v = psv();
+    let intact = &profiles(&v, Edition::Dnv2021, &[true; 4])[0];
+    let az2_dead = &profiles(&v, Edition::Dnv2021, &[true, false, true, false])[0];
+    let toward_az2 = 1.5 * PI; // AZ1 pushing to port sends its race onto AZ2
+    assert_eq!(
+        intact.factor(toward_az2),
+        0.0,
+        "intact: forbidden (15 D rule)"
+    );
+    // [3.1.11.4]: s/D = 11/3 ducted < 4 D: 1 - 1/(0.02 (s/D)^2 + 0.25 s/D + 1.2) at the centre
+    let r = 11.0 / 3.0;
+    let centre = 1.0 - 1.0 / (0.02 * r * r + 0.25 * r + 1.2);
+    assert!((az2_dead.factor(toward_az2) - centre).abs() < 1e-12);
+    // outside the dead sector (half width atan(0.35 D / s) = 5.45 deg) no loss at all
+    assert_eq!(az2_dead.factor(toward_az2 + 6f64.to_radians()), 1.0);
+    assert_eq!(intact.factor(toward_az2 + 6f64.to_radians()), 0.0);
+}
+
+#[test]
+fn a_model_scale_vessel_gets_the_table_froude_scaled() {
+    let tug = Vessel::builtin("tug-model").unwrap();
+    let r = run(&tug, Edition::Dnv2021, 30);
+    let lambda = tug.froude_scale;
+    let full = table_2_1(1.0);
+    for (row, full) in r.environment.iter().zip(&full) {
+        assert!((row.wind_mps - full.sea.wind_mps / lambda.sqrt()).abs() < 1e-12);
+        assert!((row.hs_m - full.sea.hs_m / lambda).abs() < 1e-12);
+        assert!((row.tp_s - full.sea.tp_s / lambda.sqrt()).abs() < 1e-12);
+    }
+    assert!(
+        r.intact
+            .limit_wind_mps
+            .iter()
+            .all(|&w| w <= 32.6 / lambda.sqrt() + 1e-9)
+    );
+    // no redundancy groups: C and D are NA
+    assert_eq!(r.numbers.c, None);
+    assert!(r.notation.ends_with(", NA, NA)"), "{}", r.notation);
+}
+
+#[test]
+fn intact_conditions_lose_nothing() {
+    let v = psv();
+    let names: Vec<&str> = v.thrusters.iter().map(|t| t.name.as_str()).collect();
+    let intact: Condition = v
+        .power
+        .as_ref()
+        .unwrap()
+        .conditions(&names, &v.feeds())
+        .remove(0);
+    assert!(intact.group.is_none() && intact.thruster_alive.iter().all(|a| *a));
+}
+
+/// docs/validation.md, "psv-80 (DNV-ST-0111 Level 1)": the numbers `dpcap level1 --vessel psv-80`
+/// prints. A change here is a change of the model: update the page with it.
+#[test]
+fn psv80_numbers_are_as_docs_validation_reports() {
+    let v = psv();
+    let r2021 = run(&v, Edition::Dnv2021, 10);
+    assert_eq!(r2021.notation, "DP capability-L1(8, 6, 5, 3)");
+    assert_eq!(
+        r2021.intact.dp_number,
+        vec![
+            11, 10, 9, 8, 7, 6, 6, 6, 6, 6, 6, 6, 7, 7, 8, 9, 10, 10, 11, 10, 10, 9, 8, 7, 7, 6, 6,
+            6, 6, 6, 6, 6, 7, 8, 9, 10
+        ]
+    );
+    let worst = r2021.worst_case.as_ref().unwrap();
+    assert_eq!(
+        worst.dp_number,
+        vec![
+            10, 8, 6, 5, 4, 4, 3, 3, 3, 4, 4, 4, 5, 5, 6, 6, 7, 8, 9, 8, 7, 6, 6, 5, 4, 4, 4, 4, 3,
+            3, 3, 4, 4, 5, 6, 8
+        ]
+    );
+    let r2016 = run(&v, Edition::Dnv2016, 10);
+    assert_eq!(r2016.notation, "DP capability-L1(7, 6, 5, 0)");
+}
