@@ -104,5 +104,30 @@ fn closed_loop(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, plant, allocation, capability, closed_loop);
+/// DNV-ST-0111 Level 1 of psv-80: 36 directions, intact + 2 redundancy groups, every loss
+/// (ventilation, skeg, forbidden sectors, dead flushing), power per switchboard, both editions;
+/// and one allocation with sectors and power (the time domain's question).
+fn level1(c: &mut Criterion) {
+    use dpcap_shared::level1::Edition;
+    use dpcap_shared::level1::capability::{Level1Options, level1};
+    let vessel = Vessel::builtin("psv-80").unwrap();
+    let mut group = c.benchmark_group("level1");
+    group.sample_size(10);
+    for edition in [Edition::Dnv2021, Edition::Dnv2016] {
+        let options = Level1Options {
+            edition,
+            ..Level1Options::default()
+        };
+        group.bench_function(format!("psv-80 {}", edition.as_str()), |b| {
+            b.iter(|| level1(&vessel, black_box(&options)).unwrap())
+        });
+    }
+    let tug = Vessel::builtin("tug-model").unwrap();
+    group.bench_function("tug-model 2021", |b| {
+        b.iter(|| level1(&tug, black_box(&Level1Options::default())).unwrap())
+    });
+    group.finish();
+}
+
+criterion_group!(benches, plant, allocation, capability, closed_loop, level1);
 criterion_main!(benches);
