@@ -47,3 +47,25 @@ pub fn adaptive_limits(
         })
         .collect()
 }
+
+/// DNV-ST-0111 Level 1 with the directions of each condition on all cores (the same report as
+/// `level1::capability::level1`).
+pub struct AllCores;
+
+impl crate::level1::capability::DirectionMap for AllCores {
+    fn map<T: Send>(
+        &self,
+        directions_deg: &[f64],
+        f: &(dyn Fn(f64) -> Result<T, crate::level1::capability::Level1Error> + Sync),
+    ) -> Result<Vec<T>, crate::level1::capability::Level1Error> {
+        directions_deg.par_iter().map(|&d| f(d)).collect()
+    }
+}
+
+/// [`crate::level1::capability::level1`] on all cores.
+pub fn level1(
+    vessel: &Vessel,
+    options: &crate::level1::capability::Level1Options,
+) -> Result<crate::level1::capability::Level1Report, crate::level1::capability::Level1Error> {
+    crate::level1::capability::level1_with(vessel, options, &AllCores)
+}

@@ -360,3 +360,15 @@ fn psv80_numbers_are_as_docs_validation_reports() {
     let r2016 = run(&v, Edition::Dnv2016, 10);
     assert_eq!(r2016.notation, "DP capability-L1(7, 6, 5, 0)");
 }
+
+#[test]
+fn all_cores_give_the_same_report_as_one() {
+    let v = psv();
+    let options = Level1Options {
+        edition: Edition::Dnv2021,
+        directions_deg: (0..360).step_by(60).map(|d| d as f64).collect(),
+    };
+    let one = level1(&v, &options).unwrap();
+    let all = dpcap_shared::parallel::level1(&v, &options).unwrap();
+    assert_eq!(one, all);
+}

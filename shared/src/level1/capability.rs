@@ -307,7 +307,7 @@ pub fn level1_hull(vessel: &Vessel) -> Result<Level1Hull, ValidationErrors> {
 }
 
 /// One direction of one condition: its DP number, limiting wind and the state at the limit.
-struct DirectionResult {
+pub struct DirectionResult {
     dp_number: u8,
     limit_wind_mps: f64,
     detail: DirectionDetail,
@@ -506,18 +506,40 @@ impl Analysis<'_> {
         &self,
         condition: &Condition,
         directions_deg: &[f64],
+        map: &impl DirectionMap,
     ) -> Result<Vec<DirectionResult>, Level1Error> {
         let base = ConditionBase::new(self.vessel, self.edition, condition);
-        directions_deg
-            .iter()
-            .map(|&d| {
-                self.direction(&base, d)
-                    .map_err(|source| Level1Error::Solver {
-                        direction_deg: d,
-                        source,
-                    })
-            })
-            .collect()
+        map.map(directions_deg, &|d| {
+            self.direction(&base, d)
+                .map_err(|source| Level1Error::Solver {
+                    direction_deg: d,
+                    source,
+                })
+        })
+    }
+}
+
+/// How the directions of one condition are computed: one after the other here
+/// ([`InOrder`]), on all cores with the `parallel` feature (`crate::parallel::AllCores`). The
+/// result is the same either way: each direction depends on its inputs only.
+pub trait DirectionMap {
+    fn map<T: Send>(
+        &self,
+        directions_deg: &[f64],
+        f: &(dyn Fn(f64) -> Result<T, Level1Error> + Sync),
+    ) -> Result<Vec<T>, Level1Error>;
+}
+
+/// The directions one after the other on the calling thread.
+pub struct InOrder;
+
+impl DirectionMap for InOrder {
+    fn map<T: Send>(
+        &self,
+        directions_deg: &[f64],
+        f: &(dyn Fn(f64) -> Result<T, Level1Error> + Sync),
+    ) -> Result<Vec<T>, Level1Error> {
+        directions_deg.iter().map(|&d| f(d)).collect()
     }
 }
 
@@ -549,8 +571,17 @@ fn check_directions(directions_deg: &[f64]) -> Result<(), Level1Error> {
     Ok(())
 }
 
-/// The vessel's DNV-ST-0111 Level 1 capability.
+/// The vessel's DNV-ST-0111 Level 1 capability, on the calling thread.
 pub fn level1(vessel: &Vessel, options: &Level1Options) -> Result<Level1Report, Level1Error> {
+    level1_with(vessel, options, &InOrder)
+}
+
+/// [`level1`] with the directions of each condition computed by `map`.
+pub fn level1_with(
+    vessel: &Vessel,
+    options: &Level1Options,
+    map: &impl DirectionMap,
+) -> Result<Level1Report, Level1Error> {
     check_directions(&options.directions_deg)?;
     let hull = level1_hull(vessel).map_err(Level1Error::Missing)?;
     let analysis = Analysis {
@@ -569,10 +600,10 @@ pub fn level1(vessel: &Vessel, options: &Level1Options) -> Result<Level1Report, 
         }],
     };
     let dirs = &options.directions_deg;
-    let intact = case_doc(analysis.case(&conditions[0], dirs)?);
+    let intact = case_doc(analysis.case(&conditions[0], dirs, map)?);
     let mut failures = vec![];
     for condition in &conditions[1..] {
-        let case = case_doc(analysis.case(condition, dirs)?);
+        let case = case_doc(analysis.case(condition, dirs, map)?);
         failures.push(Failure {
             group: condition.group.clone().unwrap_or_default(),
             dp_number: case.dp_number,
