@@ -545,7 +545,8 @@ impl Configuration {
                 return Err(SectorError::Solver(format!("more than {MAX_NODES} nodes")));
             }
             nodes += 1;
-            let Some((value, shares)) = self.solve_node(goal, &node.runs)? else {
+            let solved = self.solve_node(goal, &node.runs)?;
+            let Some((value, shares)) = solved else {
                 continue;
             };
             if best.as_ref().is_some_and(|b| value <= b.value) {
@@ -834,7 +835,8 @@ impl Program {
         self.le(vec![(u, 1.0)], 1.0);
         let pieces = &t.pieces[run.0..run.1];
         match pieces {
-            [Piece::Segment { axis: _, lo, hi }] => {
+            // a one-dimensional thruster: its one variable is the signed thrust along the axis
+            [Piece::Segment { axis: _, lo, hi }] if !t.is_planar() => {
                 // t <= hi u, -t <= -lo u
                 if *hi > 0.0 {
                     self.le(vec![(o, 1.0), (u, -hi / s)], 0.0);

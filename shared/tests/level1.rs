@@ -372,3 +372,52 @@ fn all_cores_give_the_same_report_as_one() {
     let all = dpcap_shared::parallel::level1(&v, &options).unwrap();
     assert_eq!(one, all);
 }
+
+/// A twin-screw vessel: two shaft lines aft (CPP, open) with NACA rudders behind them
+/// ([3.1.10]) and a bow tunnel; the same hull as psv-80.
+fn twin_screw(rudders: bool) -> Vessel {
+    let mut text = Vessel::builtin_source("psv-80").unwrap().to_string();
+    let start = text.find("[[thrusters]]").unwrap();
+    text.truncate(start);
+    for (name, y) in [("PS", -4.0), ("SB", 4.0)] {
+        text.push_str(&format!(
+            "[[thrusters]]\nname = \"{name}\"\nkind = \"shaft_line\"\npitch = \"cpp\"\nx = -38.0\ny = {y}\nz = 2.0\ndiameter = 3.2\npower_kw = 2500.0\n"
+        ));
+        if rudders {
+            text.push_str(
+                "rudder = { profile = \"naca_goettingen\", area = 8.0, max_angle_deg = 35.0 }\n",
+            );
+        }
+    }
+    text.push_str("[[thrusters]]\nname = \"BT\"\nkind = \"tunnel\"\npitch = \"cpp\"\ninlet = \"rounded\"\nx = 31.0\ny = 0.0\nz = 2.5\ndiameter = 2.0\npower_kw = 900.0\n");
+    Vessel::from_toml_str(&text).expect("the twin-screw vessel validates")
+}
+
+#[test]
+fn rudders_behind_shaft_lines_add_side_force_and_a_shaft_line_vessel_is_level1_only() {
+    let with = run(&twin_screw(true), Edition::Dnv2021, 30);
+    let without = run(&twin_screw(false), Edition::Dnv2021, 30);
+    for k in 0..with.directions_deg.len() {
+        assert!(
+            with.intact.dp_number[k] >= without.intact.dp_number[k],
+            "{:?} vs {:?}",
+            with.intact.dp_number,
+            without.intact.dp_number
+        );
+    }
+    // with rudders the stern makes side force: beam weather is held higher somewhere
+    let sum = |r: &Level1Report| r.intact.limit_wind_mps.iter().sum::<f64>();
+    assert!(
+        sum(&with) > sum(&without) + 1.0,
+        "{} vs {}",
+        sum(&with),
+        sum(&without)
+    );
+    // no power system: no failure cases, C and D NA
+    assert!(with.failures.is_empty() && with.numbers.c.is_none());
+    let why = twin_screw(true).time_domain().unwrap_err().to_string();
+    assert!(
+        why.contains("thrusters[0].kind: shaft_line thrusters are Level 1 only"),
+        "{why}"
+    );
+}

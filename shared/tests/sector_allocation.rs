@@ -342,3 +342,73 @@ fn a_rudder_fan_reaches_its_side_force_at_full_rudder() {
     assert!(fan.gauge((-0.1, 0.0)).is_none(), "astern is not the fan");
     let _ = PI;
 }
+
+#[test]
+fn a_rudder_gives_side_force_only_with_thrust_ahead() {
+    // a shaft line with a rudder aft (ahead: the fan; astern: the axis only) and a bow tunnel
+    let cy = 0.0126 * 1.1;
+    let cx = 0.02 * cy;
+    let alpha: f64 = 30.0;
+    let tan_max = cy * alpha / (1.0 - cx * alpha * alpha);
+    let shaft = ThrusterSet {
+        name: "shaft".into(),
+        x: -30.0,
+        y: 0.0,
+        pieces: vec![
+            Piece::RudderFan {
+                t_max: 100.0,
+                c: cx / (cy * cy),
+                tan_max,
+            },
+            Piece::Segment {
+                axis: PI,
+                lo: 0.0,
+                hi: 60.0,
+            },
+        ],
+        power: None,
+        weight: 1.0,
+    };
+    let tunnel = ThrusterSet {
+        name: "tunnel".into(),
+        x: 30.0,
+        y: 0.0,
+        pieces: vec![Piece::Segment {
+            axis: FRAC_PI_2,
+            lo: -40.0,
+            hi: 40.0,
+        }],
+        power: None,
+        weight: 1.0,
+    };
+    let config = Configuration {
+        thrusters: vec![shaft, tunnel],
+        pool_kw: vec![],
+    };
+    // pure sway without surge: the rudder has no flow, the tunnel alone cannot hold the yaw
+    assert!(config.allocate([0.0, 10.0, 0.0]).unwrap().is_none());
+    // astern there is no rudder force either
+    assert!(config.allocate([-30.0, 10.0, 0.0]).unwrap().is_none());
+    // ahead with a side force the rudder and the tunnel share it: Y_r = Y_b, N = 0
+    let a = config
+        .allocate([50.0, 10.0, 0.0])
+        .unwrap()
+        .expect("feasible");
+    assert!((a.shares[0].fy - 5.0).abs() < 1e-6 && (a.shares[1].fy - 5.0).abs() < 1e-6);
+    assert!((a.shares[0].fx - 50.0).abs() < 1e-6);
+    // the largest pure surge loads: ahead t_max, astern the astern thrust
+    let ahead = config
+        .max_load_scale([-1.0, 0.0, 0.0])
+        .unwrap()
+        .unwrap()
+        .value;
+    let astern = config
+        .max_load_scale([1.0, 0.0, 0.0])
+        .unwrap()
+        .unwrap()
+        .value;
+    assert!(
+        (ahead - 100.0).abs() < 1e-6 && (astern - 60.0).abs() < 1e-6,
+        "{ahead} {astern}"
+    );
+}
