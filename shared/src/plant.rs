@@ -145,11 +145,48 @@ pub struct Plant {
 pub enum PlantError {
     #[error("the vessel's mass matrix is singular")]
     SingularMass,
-    #[error("vessel '{name}' cannot be simulated: {missing}")]
+    #[error(
+        "vessel '{name}' cannot be simulated: it lacks time-domain data ({}); its DNV-ST-0111 Level 1 needs none of it",
+        missing_summary(missing)
+    )]
     NotSimulatable {
         name: String,
         missing: crate::validation::ValidationErrors,
     },
+}
+
+/// The missing fields grouped by their parent, parents with the same fields merged:
+/// `hull: mass, izz; thrusters[0], thrusters[1]: propeller, motor`.
+fn missing_summary(missing: &crate::validation::ValidationErrors) -> String {
+    let mut groups: Vec<(Vec<String>, Vec<String>)> = vec![];
+    let mut current: Option<(String, Vec<String>)> = None;
+    let flush =
+        |parent: String, fields: Vec<String>, groups: &mut Vec<(Vec<String>, Vec<String>)>| {
+            match groups.iter_mut().find(|(_, f)| *f == fields) {
+                Some((parents, _)) => parents.push(parent),
+                None => groups.push((vec![parent], fields)),
+            }
+        };
+    for e in &missing.0 {
+        let (parent, field) = e.field.rsplit_once('.').unwrap_or(("", &e.field));
+        match &mut current {
+            Some((p, fields)) if p == parent => fields.push(field.to_string()),
+            _ => {
+                if let Some((p, f)) = current.take() {
+                    flush(p, f, &mut groups);
+                }
+                current = Some((parent.to_string(), vec![field.to_string()]));
+            }
+        }
+    }
+    if let Some((p, f)) = current {
+        flush(p, f, &mut groups);
+    }
+    groups
+        .iter()
+        .map(|(parents, fields)| format!("{}: {}", parents.join(", "), fields.join(", ")))
+        .collect::<Vec<_>>()
+        .join("; ")
 }
 
 impl Plant {
