@@ -15,6 +15,7 @@ pub mod environment_table;
 pub mod interaction;
 pub mod loads;
 pub mod nominal_thrust;
+pub mod report;
 pub mod rudder;
 pub mod thruster_sets;
 pub mod ventilation;
