@@ -18,7 +18,7 @@ use crate::sweep::SweepFlags;
 #[command(
     name = "dpcap",
     version,
-    about = "DP capability of a vessel: static polars, allocation, simulation"
+    about = "DP capability of a vessel: static polars, allocation, simulation, DNV-ST-0111 Level 1"
 )]
 struct Cli {
     #[command(subcommand)]
@@ -117,6 +117,9 @@ enum Command {
     },
     /// Static and dynamic DP capability: a wind speed x direction grid of station-keeping runs.
     Sweep(crate::sweep::SweepArgs),
+    /// DNV-ST-0111 Level 1 capability: DP numbers and limiting wind per direction, intact and per
+    /// redundancy group lost, the notation DP capability-L1(A, B, C, D); plots and HTML report.
+    Level1(crate::level1::Level1Args),
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -271,6 +274,7 @@ fn execute(cli: Cli, out: &mut String) -> Result<ExitCode> {
             Ok(ExitCode::SUCCESS)
         }
         Command::Sweep(args) => crate::sweep::command(args, out),
+        Command::Level1(args) => crate::level1::command(args, out),
         Command::Static {
             vessel,
             directions,

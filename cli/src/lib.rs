@@ -5,6 +5,7 @@
 pub mod cli;
 pub mod client;
 pub mod figures;
+pub mod level1;
 pub mod output;
 pub mod plot;
 pub mod simulate;

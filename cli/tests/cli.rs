@@ -392,3 +392,171 @@ fn sweep_prints_the_contracted_json_and_plots_both_polars() {
         "--adaptive",
     );
 }
+
+fn level1_json(args: &[&str]) -> Value {
+    let mut all = vec!["level1", "--format", "json"];
+    all.extend_from_slice(args);
+    stdout_json(&dpcap(&all))
+}
+
+fn numbers(v: &Value) -> Vec<u64> {
+    v.as_array()
+        .unwrap_or_else(|| panic!("not a list: {v}"))
+        .iter()
+        .map(|n| n.as_u64().unwrap())
+        .collect()
+}
+
+/// DNV-ST-0111 Level 1 of psv-80, 2021 edition (the default), 36 directions: the JSON contract of
+/// the issue's section 7, the worst case the per-direction minimum of the failure cases, T_nom of
+/// AZ1 the reference's 377.52 kN check; the 2016 edition differs (ventilation, skeg).
+#[test]
+fn level1_prints_the_contracted_json() {
+    let doc = level1_json(&["--vessel", "psv-80"]);
+    assert_eq!(doc["vessel"], "psv-80");
+    assert_eq!(doc["edition"], "2021");
+    assert_eq!(doc["directions_deg"].as_array().unwrap().len(), 36);
+    let notation = doc["notation"].as_str().unwrap();
+    assert!(notation.starts_with("DP capability-L1("), "{notation}");
+    for n in ["A", "B", "C", "D"] {
+        assert!(
+            doc["numbers"][n].is_u64(),
+            "numbers.{n}: {}",
+            doc["numbers"]
+        );
+    }
+    let intact = numbers(&doc["intact"]["dp_number"]);
+    assert_eq!(intact.len(), 36);
+    assert_eq!(
+        doc["intact"]["limit_wind_mps"].as_array().unwrap().len(),
+        36
+    );
+    let failures = doc["failures"].as_array().unwrap();
+    let groups: Vec<&str> = failures
+        .iter()
+        .map(|f| f["group"].as_str().unwrap())
+        .collect();
+    assert_eq!(groups, ["SWBD 1", "SWBD 2"]);
+    let worst = numbers(&doc["worst_case"]["dp_number"]);
+    assert_eq!(worst.len(), 36);
+    for (k, w) in worst.iter().enumerate() {
+        let lowest = failures
+            .iter()
+            .map(|f| numbers(&f["dp_number"])[k])
+            .min()
+            .unwrap();
+        assert_eq!(*w, lowest, "direction {k}");
+        assert!(*w <= intact[k]);
+    }
+    assert_eq!(doc["worst_case"]["group"].as_array().unwrap().len(), 36);
+    let thrusters = doc["thrusters"].as_array().unwrap();
+    let az1 = thrusters.iter().find(|t| t["name"] == "AZ1").unwrap();
+    let t_nom = az1["nominal_thrust_n"].as_f64().unwrap();
+    assert!((t_nom - 377_520.0).abs() <= 10.0, "{t_nom}");
+    for t in thrusters {
+        assert!(t["forbidden_sectors_deg"].is_array(), "{t}");
+    }
+    assert!(!az1["forbidden_sectors_deg"].as_array().unwrap().is_empty());
+
+    let old = level1_json(&["--vessel", "psv-80", "--edition", "2016"]);
+    assert_eq!(old["edition"], "2016");
+    let strip = |d: &Value| {
+        let mut d = d.clone();
+        d["edition"] = Value::Null;
+        d
+    };
+    assert_ne!(
+        strip(&old),
+        strip(&doc),
+        "the editions give the same result"
+    );
+}
+
+/// The model tug has no redundancy groups: C and D are NA (null in JSON).
+#[test]
+fn level1_of_a_non_redundant_vessel_has_c_and_d_na() {
+    let doc = level1_json(&["--vessel", "tug-model", "--directions", "0:350:30"]);
+    assert!(doc["numbers"]["C"].is_null() && doc["numbers"]["D"].is_null());
+    assert!(doc["notation"].as_str().unwrap().ends_with(", NA, NA)"));
+    assert!(doc["worst_case"].is_null());
+    assert_eq!(doc["failures"].as_array().unwrap().len(), 0);
+    let table = dpcap(&["level1", "--vessel", "tug-model", "--directions", "0:90:30"]);
+    assert!(table.status.success());
+    let text = String::from_utf8_lossy(&table.stdout);
+    assert!(text.contains("DP capability-L1(") && text.contains("bow tunnel"));
+}
+
+/// CSV (a header and 36 rows), the SVG polars and the self-contained HTML report of one run.
+#[test]
+fn level1_csv_plots_and_report() {
+    let dir = tempfile::tempdir().unwrap();
+    let html = dir.path().join("psv-80.html");
+    let plots = dir.path().join("plots");
+    let out = dpcap(&[
+        "level1",
+        "--vessel",
+        "psv-80",
+        "--format",
+        "csv",
+        "--report",
+        html.to_str().unwrap(),
+        "--plot",
+        plots.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines.len(), 37);
+    assert_eq!(
+        lines[0],
+        "direction_deg,intact_dp_number,intact_limit_wind_mps,SWBD 1_dp_number,\
+         SWBD 1_limit_wind_mps,SWBD 2_dp_number,SWBD 2_limit_wind_mps,worst_dp_number,\
+         worst_limit_wind_mps,worst_group,binding_intact"
+    );
+    assert!(lines[1].starts_with("0,"), "{}", lines[1]);
+    let page = std::fs::read_to_string(&html).unwrap();
+    assert!(page.contains("DP capability-L1"));
+    assert!(
+        !page.contains("http"),
+        "the report must not reach the network"
+    );
+    for name in ["AZ1", "AZ2", "BT1", "BT2"] {
+        assert!(page.contains(name), "{name}");
+    }
+    for f in ["level1_dp_number.svg", "level1_limit_wind.svg"] {
+        let svg = std::fs::read_to_string(plots.join(f)).unwrap_or_else(|_| panic!("{f}"));
+        assert!(svg.starts_with("<svg") && svg.contains("<polyline"), "{f}");
+    }
+}
+
+#[test]
+fn level1_bad_input_fails_cleanly() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("no-los.toml");
+    let text: String = Vessel::builtin_source("psv-80")
+        .unwrap()
+        .lines()
+        .filter(|l| !l.starts_with("los ="))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    assert!(text.contains("x_los"), "only los is gone");
+    std::fs::write(&file, text).unwrap();
+    let out = dpcap(&["level1", "--vessel", file.to_str().unwrap()]);
+    assert_clean_failure(&out, "hull.los: is required for Level 1");
+    assert_clean_failure(
+        &dpcap(&["level1", "--vessel", "psv-80", "--edition", "2017"]),
+        "--edition",
+    );
+    assert_clean_failure(
+        &dpcap(&["level1", "--vessel", "no-such-boat"]),
+        "unknown vessel 'no-such-boat'",
+    );
+    assert_clean_failure(
+        &dpcap(&["level1", "--vessel", "psv-80", "--directions", "0:350:0"]),
+        "--directions: step must be > 0",
+    );
+}
