@@ -987,7 +987,8 @@ impl Polar<'_> {
                 CENTRE.1,
                 RADIUS * r / rings.outer
             );
-            let (x, y) = point(0.0, r / rings.outer);
+            // labels between the 0 and 30 deg spokes, clear of the head-on values
+            let (x, y) = point(15.0, r / rings.outer);
             let _ = writeln!(
                 s,
                 "<text x=\"{:.2}\" y=\"{:.2}\" fill=\"#777\" font-size=\"10\">{}{}</text>",
