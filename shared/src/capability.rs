@@ -60,7 +60,7 @@ pub enum CapabilityError {
     Allowance(f64),
     #[error("the vessel cannot produce every combination of surge, sway and yaw")]
     Underactuated,
-    #[error("{0}")]
+    #[error(transparent)]
     Plant(#[from] crate::plant::PlantError),
     #[error("the cone solver failed at {direction_deg} deg: {status}")]
     Solver { direction_deg: f64, status: String },

@@ -97,7 +97,7 @@ pub struct Run {
 pub enum SimulationError {
     #[error("{0}")]
     Invalid(#[from] ValidationErrors),
-    #[error("{0}")]
+    #[error(transparent)]
     Plant(#[from] crate::plant::PlantError),
     #[error("allocation: {0}")]
     Allocation(#[from] AllocationError),
