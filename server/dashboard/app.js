@@ -619,23 +619,93 @@
         { id: "vessels-table" }));
   }
 
+  // a value with its unit, or "–" when the vessel does not give it (a Level 1-only vessel has no
+  // mass, motors, ...)
+  const given = (x, unit) => (x === null || x === undefined ? "–" : unit ? `${x} ${unit}` : String(x));
+
   function vesselParameters(v) {
     const hull = v.hull;
     return h("div", { class: "row" },
       h("div", {}, h("h3", {}, "Hull and areas"), facts([
         ["description", v.description || "–"],
         ["Loa / Lpp", `${hull.loa} m / ${hull.lpp} m`], ["beam / draft", `${hull.beam} m / ${hull.draft} m`],
-        ["mass", `${hull.mass} kg`], ["yaw inertia Izz", `${hull.izz} kg·m²`],
+        ["mass", given(hull.mass, "kg")], ["yaw inertia Izz", given(hull.izz, "kg·m²")],
         ["Froude scale", String(v.froude_scale)],
         ["wind areas (frontal / lateral)", `${v.wind.frontal_area} m² / ${v.wind.lateral_area} m²`],
         ["water / air density", `${v.densities.water} / ${v.densities.air} kg/m³`],
       ])),
       h("div", {}, h("h3", {}, "Thrusters"), table(null,
-        ["name", "kind", "x, y (m)", "D (m)", "max thrust (N)", "slew (deg/s)", "voltage limit (V)"],
+        ["name", "kind", "x, y (m)", "D (m)", "power (kW)", "max thrust (N)", "slew (deg/s)", "voltage limit (V)"],
         v.thrusters.map((t) => h("tr", {}, h("td", {}, t.name), h("td", {}, t.kind), h("td", {}, `${t.x}, ${t.y}`),
-          h("td", { class: "num" }, String(t.diameter)), h("td", { class: "num" }, String(t.max_thrust)),
-          h("td", { class: "num" }, t.slew_rate_deg_s ?? "–"), h("td", { class: "num" }, String(t.motor.voltage_limit)))),
+          h("td", { class: "num" }, String(t.diameter)), h("td", { class: "num" }, given(t.power_kw)),
+          h("td", { class: "num" }, given(t.max_thrust)),
+          h("td", { class: "num" }, given(t.slew_rate_deg_s)), h("td", { class: "num" }, given(t.motor && t.motor.voltage_limit)))),
         { id: "thrusters-table" })));
+  }
+
+  // ---------------------------------------------------------------- DNV-ST-0111 Level 1
+
+  // The per-direction table: intact, each group lost, the worst case with its group, and what
+  // binds at the limit (intact; worst case).
+  function level1Table(r) {
+    const cell = (n, wind) => h("td", { class: "num" }, `${n} `, h("span", { class: "muted" }, `(${fmt(wind, 1)} m/s)`));
+    const worst = r.worst_case;
+    const head = ["from (deg)", "intact", ...r.failures.map((f) => `${f.group} lost`)];
+    if (worst) head.push("worst case", "worst group");
+    head.push("binding, intact", worst ? "binding, worst case" : null);
+    const rows = r.directions_deg.map((d, k) => {
+      const decisive = worst ? r.failures.find((f) => f.group === worst.group[k]) : null;
+      const binding = (details) => (details && details[k] ? details[k].binding.join(", ") || "–" : "–");
+      return h("tr", {},
+        h("td", { class: "num" }, fmt(d, 0)),
+        cell(r.intact.dp_number[k], r.intact.limit_wind_mps[k]),
+        r.failures.map((f) => cell(f.dp_number[k], f.limit_wind_mps[k])),
+        worst ? [cell(worst.dp_number[k], worst.limit_wind_mps[k]), h("td", {}, worst.group[k])] : null,
+        h("td", {}, binding(r.intact.details)),
+        worst ? h("td", {}, binding(decisive && decisive.details)) : null);
+    });
+    return table("Per environment direction: DP number (limiting wind speed)", head.filter(Boolean), rows, { id: "level1-table" });
+  }
+
+  function level1Panel(name, revision) {
+    const base = `${API}/vessels/${encodeURIComponent(name)}/level1`;
+    const edition = h("select", {}, h("option", { value: "2021" }, "2021 (DNV-ST-0111, December 2021)"),
+      h("option", { value: "2016" }, "2016 (DNVGL-ST-0111, July 2016)"));
+    const body = h("div", { id: "level1-body", "aria-live": "polite" });
+    let asked = 0;
+    const load = async () => {
+      const mine = ++asked;
+      const query = `revision=${revision}&edition=${edition.value}`;
+      body.replaceChildren(h("p", { class: "muted loading", id: "level1-loading", role: "status" },
+        "Computing the Level 1 capability… (a second or so the first time; the result is then kept)"));
+      let r;
+      try {
+        r = await api(`${base}?${query}`);
+      } catch (e) {
+        if (mine === asked) body.replaceChildren(problemBox(e));
+        return;
+      }
+      if (mine !== asked || !body.isConnected) return;
+      const figures = DpPlots.level1Figures(r);
+      const numbers = h("div", { id: "plot-level1-numbers", class: "plot compass", role: "img", "aria-label": "DP number polar" });
+      const wind = h("div", { id: "plot-level1-wind", class: "plot compass", role: "img", "aria-label": "limiting wind speed polar" });
+      body.replaceChildren(
+        h("p", { class: "notation" }, h("strong", { id: "level1-notation" }, r.notation),
+          ` (edition ${r.edition}${r.worst_case ? "" : "; C and D NA: no redundancy groups"})`),
+        h("p", {}, h("a", { id: "level1-report", href: `${base}?${query}&format=html`, download: `${name}-level1-${r.edition}.html` }, "Download report"),
+          " (HTML, prints to PDF) · ",
+          h("a", { href: `${base}?${query}&format=csv`, download: `${name}-level1-${r.edition}.csv` }, "CSV"), " · ",
+          h("a", { href: `${base}?${query}`, download: `${name}-level1-${r.edition}.json` }, "JSON")),
+        h("div", { class: "row" }, numbers, wind),
+        level1Table(r));
+      plot(numbers, figures.numbers);
+      plot(wind, figures.wind);
+    };
+    edition.addEventListener("change", load);
+    const panel = h("section", { class: "panel", id: "level1" }, h("h2", {}, "DNV-ST-0111 Level 1 capability"),
+      h("p", { class: "muted" }, "Per environment direction the DP number (the highest row of Table 2-1 the vessel holds, with every row below) and the limiting wind speed; intact, after the loss of each redundancy group, and the worst case."),
+      h("div", { class: "fields" }, field("level1-edition", "Edition", edition)), body);
+    return { panel, load };
   }
 
   function vesselEditor(name, stored) {
@@ -708,12 +778,16 @@
         `revision ${r.revision}`), ` saved ${when(r.created_at)}${r.revision === newest ? " (newest)" : ""}`)));
     const jobsBox = h("div", { id: "vessel-jobs-box" }, jobs);
     const refreshJobs = async () => jobsBox.replaceChildren(await vesselJobs(name));
+    const level1 = level1Panel(name, stored.revision);
     add(view, h("h1", {}, `Vessel ${name}, revision ${stored.revision} of ${newest}`),
       h("p", {}, h("a", { href: "#/vessels" }, "← all vessels")),
       h("h2", {}, "Revisions"), revLinks,
       h("h2", {}, "Parameters"), vesselParameters(stored.vessel),
+      level1.panel,
       vesselEditor(name, stored), rerunPanel(name, refreshJobs),
       h("h2", {}, "Jobs on this vessel"), jobsBox);
+    // the computation may take a moment: the page is complete without it, the panel says so
+    level1.load();
   }
 
   // ---------------------------------------------------------------- router

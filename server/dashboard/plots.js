@@ -106,6 +106,65 @@ const DpPlots = (() => {
     return { data, layout };
   }
 
+  // ---- DNV-ST-0111 Level 1: the DP-number polar and the limiting-wind polar
+
+  // One curve over a whole compass of directions (closed at 360 deg when it starts at 0).
+  function compassTrace(name, directions, values, unit, digits, color, dash) {
+    const { theta, r } = polarPoints(directions, values, false);
+    return {
+      type: "scatterpolar",
+      name,
+      theta,
+      r,
+      mode: "lines+markers",
+      line: { color, width: 2.5, dash: dash || "solid" },
+      marker: { size: 5 },
+      hovertemplate: `%{theta:.0f}°: %{r:.${digits}f}${unit}<extra>${name}</extra>`,
+    };
+  }
+
+  function compassLayout(title, radial) {
+    return baseLayout(title, {
+      hovermode: "closest",
+      legend: { orientation: "h", y: -0.08 },
+      margin: { l: 50, r: 50, t: 60, b: 40 },
+      polar: {
+        angularaxis: { rotation: 90, direction: "clockwise", dtick: 30, ticksuffix: "°" },
+        radialaxis: Object.assign({ angle: 90, tickangle: 90, rangemode: "tozero" }, radial),
+      },
+    });
+  }
+
+  // The cases of a Level 1 report: intact, each redundancy group lost, the combined worst case.
+  function level1Cases(report) {
+    const cases = [{ name: "intact", dp: report.intact.dp_number, wind: report.intact.limit_wind_mps, color: COLORS[0] }];
+    report.failures.forEach((f, i) => cases.push({
+      name: `${f.group} lost`, dp: f.dp_number, wind: f.limit_wind_mps, color: COLORS[(i + 2) % COLORS.length], dash: "dot",
+    }));
+    if (report.worst_case) {
+      cases.push({ name: "worst case", dp: report.worst_case.dp_number, wind: report.worst_case.limit_wind_mps, color: COLORS[3] });
+    }
+    return cases;
+  }
+
+  // {numbers, wind}: Plotly figures of the DP numbers and the limiting wind speeds per direction.
+  function level1Figures(report) {
+    const d = report.directions_deg;
+    const cases = level1Cases(report);
+    const top = Math.max(...report.environment.map((e) => e.dp_number));
+    return {
+      numbers: {
+        data: cases.map((c) => compassTrace(c.name, d, c.dp, "", 0, c.color, c.dash)),
+        layout: compassLayout(`DP number per environment direction (${report.notation})`,
+          { range: [0, top], dtick: 1 }),
+      },
+      wind: {
+        data: cases.map((c) => compassTrace(c.name, d, c.wind, " m/s", 1, c.color, c.dash)),
+        layout: compassLayout("Limiting wind speed per environment direction (m/s)", { ticksuffix: " m/s" }),
+      },
+    };
+  }
+
   // ---- time series (the paper's Figures 4-14)
 
   function line(t, y, name, color, extra) {
@@ -266,5 +325,5 @@ const DpPlots = (() => {
     return all.filter(([, f]) => f).map(([id, figure]) => ({ id, figure }));
   }
 
-  return { KN, COLORS, isSymmetric, coversHalf, polarPoints, polarFigure, runFigures, hullOutline };
+  return { KN, COLORS, isSymmetric, coversHalf, polarPoints, polarFigure, level1Cases, level1Figures, runFigures, hullOutline };
 })();

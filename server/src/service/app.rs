@@ -66,6 +66,7 @@ pub fn router(state: AppState) -> Router {
     Router::new()
         .merge(routes::workers::router())
         .merge(routes::vessels::router())
+        .merge(routes::level1::router())
         .merge(routes::jobs::router())
         .merge(routes::results::router())
         .merge(routes::reruns::router())

@@ -1,11 +1,12 @@
 //! The HTTP service: the REST API by resource (`routes/`), its state and router (`app.rs`),
-//! problem+json errors and extractors, the planner of jobs, the SQLite store, and the zenoh
-//! coordinator of the workers.
+//! problem+json errors and extractors, the planner of jobs, DNV-ST-0111 Level 1 results with their
+//! cache, the SQLite store, and the zenoh coordinator of the workers.
 
 pub mod app;
 pub mod auth;
 pub mod coordinator;
 pub mod extract;
+pub mod level1;
 pub mod planner;
 pub mod problem;
 pub mod routes;

@@ -4,9 +4,11 @@
 //! limits `plan` enforces stated in the schema: `super::schema`).
 
 use dpcap_shared::dynamic_capability::CaseSettings;
+use dpcap_shared::level1::Edition;
 use dpcap_shared::ranges::Values;
 use dpcap_shared::scenario::{Criteria, Scenario};
 use dpcap_shared::sweep::{SweepSpec, adaptive_starts};
+use dpcap_shared::validation::ValidationErrors;
 use dpcap_shared::work::model_version;
 use dpcap_shared::{StaticOptions, Vessel, static_polar};
 use serde::{Deserialize, Serialize};
@@ -273,6 +275,16 @@ fn items(base: serde_json::Value, own: Vec<serde_json::Value>) -> WorkItems {
     WorkItems { base, cases }
 }
 
+/// The content hash of a DNV-ST-0111 Level 1 result: the same hashing as a work item's (model
+/// version, then the inputs as one JSON document): the vessel's whole definition, the edition
+/// and the directions. A changed thruster power or redundancy group changes it, as any input.
+pub fn level1_hash(vessel: &Vessel, edition: Edition, directions_deg: &[f64]) -> String {
+    let base = json!({"kind": "level1", "vessel": vessel, "edition": edition,
+                      "directions_deg": directions_deg})
+    .to_string();
+    content_hash(&digest_of_base(&base), "{}")
+}
+
 /// The work items of a planned sweep on a vessel. Adaptive sweeps are one item per direction,
 /// starting from the static limit (30 kn where there is none, as `dpcap sweep --adaptive`).
 pub fn sweep_items(vessel: &Vessel, planned: &SweepSpec) -> Result<WorkItems, Problem> {
@@ -315,8 +327,29 @@ pub fn scenario_items(vessel: &Vessel, request: &ScenarioRequest) -> Result<Work
     ))
 }
 
-/// Plans any job on its vessel.
+/// 422: the vessel lacks the time-domain data (it has Level 1 data only), each missing field
+/// named by its path in the vessel.
+pub fn not_simulatable(name: &str, missing: &ValidationErrors) -> Problem {
+    let mut problem = Problem::invalid(missing);
+    problem.title = "vessel cannot be simulated";
+    problem.detail = format!(
+        "vessel '{name}' cannot be simulated: it lacks the time-domain data ({}); its DNV-ST-0111 \
+         Level 1 capability is GET /api/v1/vessels/{name}/level1",
+        missing
+            .0
+            .iter()
+            .map(|e| e.field.as_str())
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    problem
+}
+
+/// Plans any job on its vessel: 422 when the vessel cannot be simulated.
 pub fn job_items(vessel: &Vessel, request: &JobRequest) -> Result<WorkItems, Problem> {
+    vessel
+        .time_domain()
+        .map_err(|missing| not_simulatable(&vessel.name, &missing))?;
     match request {
         JobRequest::Sweep(r) => sweep_items(vessel, &plan(r)?),
         JobRequest::Scenario(r) => scenario_items(vessel, r),
@@ -373,6 +406,55 @@ mod tests {
         assert!(
             a.cases.iter().zip(&c.cases).all(|(x, y)| x.1 != y.1),
             "the duration is an input"
+        );
+    }
+
+    #[test]
+    fn a_level1_only_vessel_is_refused_naming_what_it_lacks() {
+        let vessel = Vessel::builtin("psv-80").unwrap();
+        let r = JobRequest::Sweep(sweep(
+            r#"{"kind":"sweep","vessel":"psv-80","speeds_kn":[5],"directions_deg":[0],"duration_s":60}"#,
+        ));
+        let Err(p) = job_items(&vessel, &r) else {
+            panic!("psv-80 planned")
+        };
+        assert_eq!(p.status.as_u16(), 422);
+        assert!(p.detail.contains("cannot be simulated"), "{}", p.detail);
+        assert!(
+            p.errors.iter().any(|e| e.field == "hull.mass"),
+            "{:?}",
+            p.errors
+        );
+    }
+
+    #[test]
+    fn level1_hashes_follow_power_groups_edition_and_directions() {
+        let vessel = Vessel::builtin("psv-80").unwrap();
+        let dirs: Vec<f64> = (0..36).map(|i| f64::from(i) * 10.0).collect();
+        let a = level1_hash(&vessel, Edition::Dnv2021, &dirs);
+        assert_eq!(a.len(), 64);
+        assert_eq!(a, level1_hash(&vessel, Edition::Dnv2021, &dirs), "stable");
+        assert_ne!(a, level1_hash(&vessel, Edition::Dnv2016, &dirs), "edition");
+        assert_ne!(
+            a,
+            level1_hash(&vessel, Edition::Dnv2021, &dirs[..35]),
+            "directions"
+        );
+        let mut stronger = vessel.clone();
+        stronger.thrusters[2].power_kw = Some(1000.0);
+        assert_ne!(
+            a,
+            level1_hash(&stronger, Edition::Dnv2021, &dirs),
+            "power_kw"
+        );
+        let mut one_group = vessel.clone();
+        if let Some(power) = one_group.power.as_mut() {
+            power.redundancy_groups.pop();
+        }
+        assert_ne!(
+            a,
+            level1_hash(&one_group, Edition::Dnv2021, &dirs),
+            "groups"
         );
     }
 

@@ -3,6 +3,7 @@
 pub mod dashboard;
 pub mod events;
 pub mod jobs;
+pub mod level1;
 pub mod openapi;
 pub mod reruns;
 pub mod results;

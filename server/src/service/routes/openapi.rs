@@ -9,7 +9,7 @@ use utoipa::openapi::security::{HttpAuthScheme, HttpBuilder, SecurityRequirement
 use utoipa::openapi::{Ref, RefOr};
 use utoipa::{Modify, OpenApi};
 
-use super::{events, jobs, reruns, results, vessels, workers};
+use super::{events, jobs, level1, reruns, results, vessels, workers};
 use crate::service::app::Shared;
 use crate::service::problem::{FieldProblem, ProblemBody, ProblemResponse};
 
@@ -21,7 +21,7 @@ pub fn router() -> Router<Shared> {
 #[openapi(
     info(
         title = "dpcap",
-        description = "DP capability: static and dynamic polars, scenarios, reruns. Mutating calls need `Authorization: Bearer <token>` when the server has a token. Every error is an RFC 9457 problem (`application/problem+json`)."
+        description = "DP capability: static and dynamic polars, DNV-ST-0111 Level 1, scenarios, reruns. Mutating calls need `Authorization: Bearer <token>` when the server has a token. Every error is an RFC 9457 problem (`application/problem+json`)."
     ),
     paths(
         workers::health,
@@ -32,6 +32,7 @@ pub fn router() -> Router<Shared> {
         vessels::put_vessel,
         vessels::vessel_revisions,
         vessels::vessel_static_polar,
+        level1::vessel_level1,
         reruns::rerun_vessel,
         jobs::submit_job,
         jobs::list_jobs,
@@ -46,7 +47,8 @@ pub fn router() -> Router<Shared> {
         results::compare_jobs
     ),
     components(
-        schemas(ProblemBody, FieldProblem, vessels::Format, crate::service::status::JobStatus),
+        schemas(ProblemBody, FieldProblem, vessels::Format, level1::Level1Format,
+            dpcap_shared::level1::Edition, crate::service::status::JobStatus),
         responses(ProblemResponse)
     ),
     modifiers(&CommonErrors)

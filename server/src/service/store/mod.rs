@@ -1,7 +1,9 @@
 //! The SQLite store (sqlx, migrations from `migrations/`, WAL), one file per concern: vessels,
-//! jobs (with their finished cases), and the queue of cases. SQL only with bound parameters.
+//! jobs (with their finished cases), the queue of cases, the cache of Level 1 results. SQL only
+//! with bound parameters.
 
 mod jobs;
+mod level1;
 mod queue;
 mod vessels;
 
@@ -14,6 +16,7 @@ use sqlx::sqlite::{
 };
 
 pub use jobs::{CaseRow, JobRow, NewJob};
+pub use level1::NewLevel1;
 pub use queue::{Completion, LeasedCase};
 pub use vessels::VesselRevision;
 

@@ -1,12 +1,18 @@
-//! A sweep's polar: per direction the static limit and (once every case is in) the dynamic one.
+//! A sweep's polar: per direction the static limit and (once every case is in) the dynamic one,
+//! and beside them the vessel's DNV-ST-0111 Level 1 on the sweep's directions.
 
 use axum::Json;
 use axum::extract::State;
 use axum::http::StatusCode;
 use axum::response::{IntoResponse, Response};
+use dpcap_shared::capability::CapabilityError;
 use dpcap_shared::capability::polar_csv;
 use dpcap_shared::dynamic_capability::{AdaptiveLimit, CapabilityPolar, CaseResult};
+use dpcap_shared::level1::Edition;
+use dpcap_shared::level1::capability::{Numbers, level1_hull};
+use dpcap_shared::plant::PlantError;
 use dpcap_shared::sweep::SweepSpec;
+use dpcap_shared::units::mps_to_knots;
 use dpcap_shared::{StaticOptions, static_polar};
 use serde::Serialize;
 use utoipa::ToSchema;
@@ -14,6 +20,8 @@ use utoipa::ToSchema;
 use super::FormatQuery;
 use crate::service::app::{AppState, Shared};
 use crate::service::extract::{Path, Query};
+use crate::service::level1::level1_result;
+use crate::service::planner::not_simulatable;
 use crate::service::planner::{JobRequest, plan};
 use crate::service::problem::{Problem, ProblemResponse};
 use crate::service::routes::jobs::load_job;
@@ -31,6 +39,71 @@ pub struct JobPolar {
     pub complete: bool,
     #[serde(flatten)]
     pub polar: CapabilityPolar,
+    /// DNV-ST-0111 Level 1 of the job's vessel revision on the sweep's directions (edition
+    /// 2021); null when the vessel lacks Level 1 data.
+    pub level1: Option<PolarLevel1>,
+}
+
+/// The intact vessel's DNV-ST-0111 Level 1 per direction of the sweep (edition 2021), beside the
+/// static and dynamic limits; the whole result is `GET /api/v1/vessels/{name}/level1` with
+/// `revision` and these `directions`.
+#[derive(Serialize, ToSchema)]
+pub struct PolarLevel1 {
+    pub edition: Edition,
+    /// DP capability-L1(A, B, C, D) over the sweep's directions (A: those within 330-30 deg).
+    pub notation: String,
+    pub numbers: Numbers,
+    /// The intact DP number per direction of `directions_deg`.
+    pub dp_number: Vec<u8>,
+    /// The intact limiting wind speed per direction, m/s.
+    pub limit_wind_mps: Vec<f64>,
+    /// The same, kn.
+    pub limit_wind_kn: Vec<f64>,
+    /// The Level 1 result's content hash (its `ETag` on the vessel's level1 endpoint).
+    pub content_hash: String,
+}
+
+/// Level 1 beside a sweep's polar: null when the vessel lacks its data (and, logged, when the
+/// computation fails: the polar itself is still answered).
+async fn polar_level1(
+    s: &AppState,
+    job: &JobRow,
+    directions_deg: &[f64],
+) -> Result<Option<PolarLevel1>, Problem> {
+    let vessel = find(&s.store, &job.vessel, Some(job.revision))
+        .await?
+        .vessel;
+    if level1_hull(&vessel).is_err() {
+        return Ok(None);
+    }
+    let edition = Edition::Dnv2021;
+    let result = match level1_result(&s.store, &vessel, edition, directions_deg.to_vec()).await {
+        Ok(r) => r,
+        Err(p) if p.status.is_server_error() => {
+            tracing::warn!(job = job.id, "Level 1 beside the polar: {}", p.detail);
+            return Ok(None);
+        }
+        Err(p) => {
+            tracing::info!(job = job.id, "no Level 1 beside the polar: {}", p.detail);
+            return Ok(None);
+        }
+    };
+    let content_hash = result.content_hash.clone();
+    let report = result.report()?;
+    Ok(Some(PolarLevel1 {
+        edition,
+        notation: report.notation,
+        numbers: report.numbers,
+        limit_wind_kn: report
+            .intact
+            .limit_wind_mps
+            .iter()
+            .map(|&v| mps_to_knots(v))
+            .collect(),
+        dp_number: report.intact.dp_number,
+        limit_wind_mps: report.intact.limit_wind_mps,
+        content_hash,
+    }))
 }
 
 /// A sweep job's plan, or 422 when the job is a scenario.
@@ -112,7 +185,13 @@ pub(super) async fn sweep_polar(s: &AppState, job: &JobRow) -> Result<Polar, Pro
     })
     .await
     .map_err(Problem::internal)?
-    .map_err(|e| Problem::internal(e.to_string()))?;
+    .map_err(|e| match e {
+        // a job stored before submissions checked this
+        CapabilityError::Plant(PlantError::NotSimulatable { name, missing }) => {
+            not_simulatable(&name, &missing)
+        }
+        other => Problem::internal(other.to_string()),
+    })?;
     let mut polar = if planned.adaptive_kn.is_some() {
         CapabilityPolar::adaptive(&statics, &results.adaptive)
     } else {
@@ -133,7 +212,7 @@ pub(super) async fn sweep_polar(s: &AppState, job: &JobRow) -> Result<Polar, Pro
 
 #[utoipa::path(get, path = "/api/v1/jobs/{id}/polar", tag = "results",
     params(("id" = i64, Path, description = "job id"), FormatQuery),
-    responses((status = 200, description = "directions_deg, static_limit_kn, dynamic_limit_kn (null until complete), as `dpcap sweep`",
+    responses((status = 200, description = "directions_deg, static_limit_kn, dynamic_limit_kn (null until complete), as `dpcap sweep`; JSON also `level1`, the vessel's DNV-ST-0111 Level 1 on these directions (null without Level 1 data)",
             content((JobPolar = "application/json"), (String = "text/csv"))),
         (status = 404, response = ProblemResponse),
         (status = 422, response = ProblemResponse)))]
@@ -151,12 +230,14 @@ pub async fn job_polar(
             &[&polar.static_limit_kn, &polar.dynamic_limit_kn],
         )));
     }
+    let level1 = polar_level1(&s, &job, &polar.directions_deg).await?;
     Ok(Json(JobPolar {
         job: id,
         vessel: job.vessel,
         revision: job.revision,
         complete,
         polar,
+        level1,
     })
     .into_response())
 }
