@@ -661,3 +661,267 @@ fn the_openapi_document_is_3_1_and_lists_every_endpoint() {
         );
     }
 }
+
+/// (status, response headers by lower-case name, body) of a GET, with `If-None-Match` when given.
+fn fetch(
+    url: &str,
+    if_none_match: Option<&str>,
+) -> (u16, std::collections::HashMap<String, String>, String) {
+    let mut r = agent().get(url);
+    if let Some(tag) = if_none_match {
+        r = r.header("if-none-match", tag);
+    }
+    let response = r.call().expect("the server answers");
+    let status = response.status().as_u16();
+    let headers = response
+        .headers()
+        .iter()
+        .map(|(k, v)| {
+            (
+                k.as_str().to_lowercase(),
+                v.to_str().unwrap_or_default().to_string(),
+            )
+        })
+        .collect();
+    let body = response.into_body().read_to_string().expect("a body");
+    (status, headers, body)
+}
+
+/// DNV-ST-0111 Level 1 over HTTP (edition 2021 unless said; the numbers are the library's, whose
+/// own tests check them against the reference): psv-80's notation and per-direction numbers,
+/// CSV, the field-named refusals, the content hash as ETag with 304, and a PUT with more
+/// thruster power or another redundancy group giving another hash and numbers that never drop.
+#[test]
+fn level1_over_http_is_the_librarys_kept_by_content_hash_and_follows_the_vessel() {
+    use dpcap_shared::level1::capability::{Level1Options, Level1Report, level1};
+    let dir = tempfile::tempdir().unwrap();
+    let server = Server::start(SERVER, &dir.path().join("dpcap.sqlite"), &[]);
+    let url = server.api("vessels/psv-80/level1");
+    let psv = Vessel::builtin("psv-80").unwrap();
+
+    let (status, headers, text) = fetch(&url, None);
+    assert_eq!(status, 200, "{text}");
+    assert_eq!(headers["content-type"], "application/json");
+    let report: Level1Report = serde_json::from_str(&text).unwrap();
+    let expected = level1(&psv, &Level1Options::default()).unwrap();
+    assert_eq!(report, expected, "the library's result");
+    assert_eq!(report.notation, "DP capability-L1(8, 6, 5, 3)");
+    assert_eq!(report.directions_deg.len(), 36);
+    assert_eq!(report.intact.dp_number.len(), 36);
+    let groups: Vec<&str> = report.failures.iter().map(|f| f.group.as_str()).collect();
+    assert_eq!(groups, ["SWBD 1", "SWBD 2"]);
+    let worst = report.worst_case.as_ref().expect("a worst case");
+    for k in 0..36 {
+        let lowest = report.failures.iter().map(|f| f.dp_number[k]).min();
+        assert_eq!(Some(worst.dp_number[k]), lowest, "worst case at {k}");
+        assert!(worst.dp_number[k] <= report.intact.dp_number[k]);
+    }
+    let hash = headers["content_hash"].clone();
+    assert_eq!(hash.len(), 64);
+    assert_eq!(headers["etag"], format!("\"{hash}\""));
+
+    // the same inputs: the kept result, and 304 for the client that has it
+    let (status, again, same) = fetch(&url, None);
+    assert_eq!((status, &again["etag"]), (200, &headers["etag"]));
+    assert_eq!(same, text);
+    let (status, unchanged, body) = fetch(&url, Some(&headers["etag"]));
+    assert_eq!((status, body.as_str()), (304, ""));
+    assert_eq!(unchanged["content_hash"], hash);
+    let (status, _, _) = fetch(&url, Some("\"something-else\""));
+    assert_eq!(status, 200);
+
+    // CSV: a row per direction
+    let (status, h, csv) = fetch(&format!("{url}?format=csv"), None);
+    assert_eq!((status, h["content-type"].as_str()), (200, "text/csv"));
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(lines.len(), 37);
+    assert_eq!(
+        lines[0],
+        "direction_deg,intact_dp_number,intact_limit_wind_mps,SWBD 1 dp_number,SWBD 1 limit_wind_mps,\
+         SWBD 2 dp_number,SWBD 2 limit_wind_mps,worst_dp_number,worst_limit_wind_mps,worst_group"
+    );
+    let row: Vec<&str> = lines[11].split(',').collect();
+    assert_eq!(row[0], "100");
+    assert_eq!(row[1], report.intact.dp_number[10].to_string());
+    assert_eq!(row[3], report.failures[0].dp_number[10].to_string());
+    assert_eq!(row[9], worst.group[10]);
+
+    // edition and directions are inputs: another hash
+    let (status, h16, text16) = fetch(&format!("{url}?edition=2016&directions=0:90:30"), None);
+    assert_eq!(status, 200, "{text16}");
+    let r16: Level1Report = serde_json::from_str(&text16).unwrap();
+    assert_eq!(
+        (r16.edition.as_str(), r16.directions_deg.len()),
+        ("2016", 4)
+    );
+    assert_ne!(h16["content_hash"], hash);
+
+    // refusals name the field
+    let (s, k, b) = call("GET", &format!("{url}?edition=2019"), None);
+    assert_problem(s, &k, &b, 422, "edition");
+    assert_eq!(b["errors"][0]["field"], "edition");
+    let (s, k, b) = call("GET", &format!("{url}?directions=0:350:0"), None);
+    assert_problem(s, &k, &b, 422, "directions: step must be > 0");
+    let (s, k, b) = call("GET", &format!("{url}?directions=0:359.5:0.5"), None);
+    assert_problem(s, &k, &b, 422, "at most 360 directions");
+    assert_eq!(b["errors"][0]["field"], "directions");
+    let (s, k, b) = call("GET", &format!("{url}?format=pdf"), None);
+    assert_problem(s, &k, &b, 422, "format");
+    let (s, k, b) = call("GET", &server.api("vessels/no-such-boat/level1"), None);
+    assert_problem(s, &k, &b, 404, "no-such-boat");
+    let (s, k, b) = call("GET", &format!("{url}?revision=9"), None);
+    assert_problem(s, &k, &b, 404, "no revision 9");
+    let mut no_los = psv.clone();
+    no_los.name = "psv-no-los".into();
+    no_los.hull.los = None;
+    let (status, _, created) = call(
+        "POST",
+        &server.api("vessels"),
+        Some(&serde_json::to_string(&no_los).unwrap()),
+    );
+    assert_eq!(status, 201, "{created}");
+    let (s, k, b) = call("GET", &server.api("vessels/psv-no-los/level1"), None);
+    assert_problem(s, &k, &b, 422, "hull.los");
+    let fields: Vec<&str> = b["errors"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(|e| e["field"].as_str())
+        .collect();
+    assert_eq!(fields, ["hull.los"], "{b}");
+
+    // more power on the bow tunnels (a PUT, revision 2): another hash, no number lower, some higher
+    let mut stronger = psv.clone();
+    for t in stronger
+        .thrusters
+        .iter_mut()
+        .filter(|t| t.name.starts_with("BT"))
+    {
+        t.power_kw = t.power_kw.map(|p| p * 1.5);
+    }
+    let (status, _, put) = call(
+        "PUT",
+        &server.api("vessels/psv-80"),
+        Some(&serde_json::to_string(&stronger).unwrap()),
+    );
+    assert_eq!((status, put["revision"].as_i64()), (201, Some(2)), "{put}");
+    let (status, h2, text2) = fetch(&url, None);
+    assert_eq!(status, 200, "{text2}");
+    assert_ne!(h2["content_hash"], hash, "power_kw is an input");
+    let (status, _, _) = fetch(&url, Some(&headers["etag"]));
+    assert_eq!(status, 200, "the old tag no longer matches");
+    let r2: Level1Report = serde_json::from_str(&text2).unwrap();
+    assert_eq!(r2, level1(&stronger, &Level1Options::default()).unwrap());
+    let never_lower = |old: &[u8], new: &[u8], what: &str| {
+        for (k, (a, b)) in old.iter().zip(new).enumerate() {
+            assert!(b >= a, "{what} at {} deg: {a} -> {b}", k * 10);
+        }
+    };
+    never_lower(&report.intact.dp_number, &r2.intact.dp_number, "intact");
+    for (a, b) in report.failures.iter().zip(&r2.failures) {
+        never_lower(&a.dp_number, &b.dp_number, &a.group);
+    }
+    let w2 = r2.worst_case.as_ref().unwrap();
+    never_lower(&worst.dp_number, &w2.dp_number, "worst case");
+    let gained = |old: &[f64], new: &[f64]| old.iter().zip(new).any(|(a, b)| b > a);
+    assert!(
+        gained(&report.intact.limit_wind_mps, &r2.intact.limit_wind_mps),
+        "stronger tunnels hold more wind somewhere"
+    );
+    // the first revision's result is still the kept one
+    let (status, h1, _) = fetch(&format!("{url}?revision=1"), None);
+    assert_eq!((status, &h1["content_hash"]), (200, &hash));
+
+    // one redundancy group less: another hash, one failure case
+    let mut one_group = stronger.clone();
+    if let Some(power) = one_group.power.as_mut() {
+        power.redundancy_groups.truncate(1);
+    }
+    let (status, _, put) = call(
+        "PUT",
+        &server.api("vessels/psv-80"),
+        Some(&serde_json::to_string(&one_group).unwrap()),
+    );
+    assert_eq!(status, 201, "{put}");
+    let (status, h3, text3) = fetch(&url, None);
+    assert_eq!(status, 200, "{text3}");
+    assert_ne!(
+        h3["content_hash"], h2["content_hash"],
+        "a redundancy group is an input"
+    );
+    let r3: Level1Report = serde_json::from_str(&text3).unwrap();
+    assert_eq!(r3.failures.len(), 1);
+
+    // kept across a restart
+    drop(server);
+    let server = Server::start(SERVER, &dir.path().join("dpcap.sqlite"), &[]);
+    let (status, h4, _) = fetch(
+        &server.api("vessels/psv-80/level1?revision=1"),
+        Some(&headers["etag"]),
+    );
+    assert_eq!((status, &h4["content_hash"]), (304, &hash));
+}
+
+/// A sweep's polar carries the vessel's Level 1 (edition 2021) on the sweep's directions; a job
+/// on psv-80, which has no time-domain data, is refused naming what it lacks.
+#[test]
+fn a_sweeps_polar_has_level1_beside_it_and_a_level1_only_vessel_is_not_simulated() {
+    use dpcap_shared::level1::capability::{Level1Options, level1};
+    let dir = tempfile::tempdir().unwrap();
+    let server = Server::start(SERVER, &dir.path().join("dpcap.sqlite"), &[]);
+    let id = submit(
+        &server,
+        &json!({"kind": "sweep", "vessel": "tug-model", "speeds_kn": [6.0],
+                "directions_deg": [0.0, 90.0, 180.0], "duration_s": 20.0}),
+    )["id"]
+        .as_i64()
+        .unwrap();
+    wait_done(&server, id, 120);
+    let (status, _, polar) = call("GET", &server.api(&format!("jobs/{id}/polar")), None);
+    assert_eq!(status, 200, "{polar}");
+    let expected = level1(
+        &Vessel::builtin("tug-model").unwrap(),
+        &Level1Options {
+            directions_deg: vec![0.0, 90.0, 180.0],
+            ..Level1Options::default()
+        },
+    )
+    .unwrap();
+    let l1 = &polar["level1"];
+    assert_eq!(l1["edition"], "2021");
+    assert_eq!(l1["notation"], expected.notation);
+    assert_eq!(l1["dp_number"], json!(expected.intact.dp_number));
+    assert_eq!(l1["limit_wind_mps"], json!(expected.intact.limit_wind_mps));
+    let kn: Vec<f64> = expected
+        .intact
+        .limit_wind_mps
+        .iter()
+        .map(|&v| dpcap_shared::units::mps_to_knots(v))
+        .collect();
+    assert_eq!(l1["limit_wind_kn"], json!(kn));
+    assert_eq!(l1["content_hash"].as_str().map(str::len), Some(64));
+    // the existing fields are as they were
+    assert_eq!(polar["directions_deg"], json!([0.0, 90.0, 180.0]));
+    assert!(polar["static_limit_kn"].is_array() && polar["dynamic_limit_kn"].is_array());
+
+    for job in [
+        json!({"kind": "sweep", "vessel": "psv-80", "speeds_kn": [6.0], "directions_deg": [0.0], "duration_s": 20.0}),
+        json!({"kind": "sweep", "vessel": "psv-80", "adaptive": 1.0, "directions_deg": [0.0], "duration_s": 20.0}),
+        json!({"kind": "scenario", "scenario": "paper-joystick", "vessel": "psv-80"}),
+    ] {
+        let (s, k, b) = call("POST", &server.api("jobs"), Some(&job.to_string()));
+        assert_problem(s, &k, &b, 422, "vessel 'psv-80' cannot be simulated");
+        let fields: Vec<&str> = b["errors"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter_map(|e| e["field"].as_str())
+            .collect();
+        assert!(
+            fields.contains(&"hull.mass") && fields.contains(&"thrusters[0].motor"),
+            "{b}"
+        );
+    }
+    let (_, _, listed) = call("GET", &server.api("jobs?vessel=psv-80"), None);
+    assert_eq!(listed, json!([]), "nothing refused was stored");
+}

@@ -662,11 +662,11 @@ fn the_vessel_pages_list_edit_into_a_new_revision_and_rerun() {
 
         b.open(&base, "vessels").await;
         let names = b.js("return [...document.querySelectorAll('#vessels-table tbody a')].map(a => a.textContent)").await;
-        assert_eq!(names, json!(["tug-model"]));
+        assert_eq!(names, json!(["psv-80", "tug-model"]));
         b.screenshot("vessels").await;
         b.assert_no_console_errors("vessels");
 
-        b.find("#vessels-table tbody a")
+        b.find("#vessels-table tbody a[href='#/vessels/tug-model']")
             .await
             .click()
             .await
@@ -730,5 +730,120 @@ fn the_vessel_pages_list_edit_into_a_new_revision_and_rerun() {
         wait_done(&s.server, rerun["id"].as_i64().expect("an id"), 300);
         b.screenshot("vessel").await;
         b.assert_no_console_errors("vessel");
+    });
+}
+
+/// The vessel page of psv-80 (DNV-ST-0111 Level 1 only, edition 2021 then 2016): its notation, the
+/// DP-number and limiting-wind polars as the API's numbers, the per-direction table and the
+/// report link, after a loading state while the server computes.
+#[test]
+fn the_vessel_page_of_a_level1_vessel_shows_its_notation_polars_and_table() {
+    run(async {
+        let dir = tempfile::tempdir().expect("a temporary directory");
+        let server = Server::start(
+            SERVER,
+            &dir.path().join("dpcap.sqlite"),
+            &["--workers", "0"],
+        );
+        let base = server.url.clone();
+        let b = Browser::start().await;
+        b.open(&base, "vessels/psv-80").await;
+        // the page is complete before the computation is: it says it is computing
+        let state = b
+            .js("return !!document.getElementById('level1-loading') || !!document.getElementById('level1-notation')")
+            .await;
+        assert_eq!(state, json!(true));
+        b.until(
+            "the Level 1 notation",
+            120,
+            "return !!document.getElementById('level1-notation')",
+        )
+        .await;
+        let (status, _, report) =
+            call("GET", &server.api("vessels/psv-80/level1?revision=1"), None);
+        assert_eq!(status, 200, "{report}");
+        let notation = b
+            .find("#level1-notation")
+            .await
+            .text()
+            .await
+            .expect("the notation");
+        assert_eq!(json!(notation), report["notation"]);
+        assert_eq!(notation, "DP capability-L1(8, 6, 5, 3)");
+        b.until(
+            "the polars drawn",
+            20,
+            "return ['plot-level1-numbers', 'plot-level1-wind'].every(id => \
+               document.querySelector(`#${id} svg.main-svg g.trace`))",
+        )
+        .await;
+        let dp = traces(&b, "plot-level1-numbers").await;
+        let names: Vec<&Value> = dp.iter().map(|t| &t["name"]).collect();
+        assert_eq!(
+            names,
+            [
+                &json!("intact"),
+                &json!("SWBD 1 lost"),
+                &json!("SWBD 2 lost"),
+                &json!("worst case")
+            ]
+        );
+        let first = |t: &Value| numbers(&t["r"])[..36].to_vec();
+        assert_eq!(first(&dp[0]), numbers(&report["intact"]["dp_number"]));
+        assert_eq!(first(&dp[3]), numbers(&report["worst_case"]["dp_number"]));
+        let wind = traces(&b, "plot-level1-wind").await;
+        assert_eq!(
+            first(&wind[0]),
+            numbers(&report["intact"]["limit_wind_mps"])
+        );
+        let rows = b
+            .js("return document.querySelectorAll('#level1-table tbody tr').length")
+            .await;
+        assert_eq!(rows, json!(36));
+        let head = b
+            .js("return [...document.querySelectorAll('#level1-table thead th')].map(th => th.textContent)")
+            .await;
+        assert_eq!(
+            head,
+            json!([
+                "from (deg)",
+                "intact",
+                "SWBD 1 lost",
+                "SWBD 2 lost",
+                "worst case",
+                "worst group",
+                "binding, intact",
+                "binding, worst case"
+            ])
+        );
+        let link = b
+            .find("#level1-report")
+            .await
+            .attr("href")
+            .await
+            .expect("the link")
+            .unwrap_or_default();
+        assert!(
+            link.ends_with("level1?revision=1&edition=2021&format=html"),
+            "{link}"
+        );
+        b.assert_labelled("vessel psv-80").await;
+        b.screenshot("vessel-level1").await;
+        b.assert_no_console_errors("vessel psv-80");
+
+        // the other edition
+        b.js(
+            "const s = document.getElementById('level1-edition'); s.value = '2016'; \
+              s.dispatchEvent(new Event('change'))",
+        )
+        .await;
+        b.until(
+            "the 2016 result",
+            120,
+            "const n = document.getElementById('level1-notation'); \
+             return !!n && n.parentElement.textContent.includes('edition 2016')",
+        )
+        .await;
+        b.assert_no_console_errors("vessel psv-80, edition 2016");
     });
 }
