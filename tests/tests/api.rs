@@ -689,8 +689,9 @@ fn fetch(
 
 /// DNV-ST-0111 Level 1 over HTTP (edition 2021 unless said; the numbers are the library's, whose
 /// own tests check them against the reference): psv-80's notation and per-direction numbers,
-/// CSV, the field-named refusals, the content hash as ETag with 304, and a PUT with more
-/// thruster power or another redundancy group giving another hash and numbers that never drop.
+/// CSV, the HTML report, the field-named refusals, the content hash as ETag with 304, and PUTs of
+/// more thruster power, more generated power or another redundancy group giving another hash
+/// and (2016 for thruster power, 2021 for generated power) numbers that never drop.
 #[test]
 fn level1_over_http_is_the_librarys_kept_by_content_hash_and_follows_the_vessel() {
     use dpcap_shared::level1::capability::{Level1Options, Level1Report, level1};
@@ -746,6 +747,18 @@ fn level1_over_http_is_the_librarys_kept_by_content_hash_and_follows_the_vessel(
     assert_eq!(row[3], report.failures[0].dp_number[10].to_string());
     assert_eq!(row[9], worst.group[10]);
 
+    // the report: one self-contained HTML file
+    let (status, h, html) = fetch(&format!("{url}?format=html"), None);
+    assert_eq!(status, 200);
+    assert!(h["content-type"].starts_with("text/html"), "{h:?}");
+    assert_eq!(html, dpcap_shared::level1::report::html(&expected));
+    assert!(html.contains("DP capability-L1(8, 6, 5, 3)") && html.contains("<svg"));
+    assert!(
+        !html.contains("http://") && !html.contains("https://"),
+        "nothing from the network"
+    );
+    assert_eq!(h["content_hash"], hash);
+
     // edition and directions are inputs: another hash
     let (status, h16, text16) = fetch(&format!("{url}?edition=2016&directions=0:90:30"), None);
     assert_eq!(status, 200, "{text16}");
@@ -790,7 +803,33 @@ fn level1_over_http_is_the_librarys_kept_by_content_hash_and_follows_the_vessel(
         .collect();
     assert_eq!(fields, ["hull.los"], "{b}");
 
-    // more power on the bow tunnels (a PUT, revision 2): another hash, no number lower, some higher
+    // more power on the bow tunnels (a PUT, revision 2): another hash and the library's result;
+    // in edition 2016 no number lower and some limit higher. (In 2021 more thruster power can
+    // cost thrust where a switchboard limits: the ventilation's load term grows with T_nom,
+    // shared/tests/level1.rs; more generated power never lowers a number, below.)
+    let never_lower = |old: &Level1Report, new: &Level1Report, what: &str| {
+        let pairs = [(&old.intact.dp_number, &new.intact.dp_number)]
+            .into_iter()
+            .chain(
+                old.failures
+                    .iter()
+                    .zip(&new.failures)
+                    .map(|(a, b)| (&a.dp_number, &b.dp_number)),
+            )
+            .chain(
+                old.worst_case
+                    .iter()
+                    .zip(&new.worst_case)
+                    .map(|(a, b)| (&a.dp_number, &b.dp_number)),
+            );
+        for (a, b) in pairs {
+            for (k, (x, y)) in a.iter().zip(b).enumerate() {
+                assert!(y >= x, "{what}: at {} deg {x} -> {y}", k * 10);
+            }
+        }
+    };
+    let r16_before: Level1Report =
+        serde_json::from_str(&fetch(&format!("{url}?edition=2016"), None).2).unwrap();
     let mut stronger = psv.clone();
     for t in stronger
         .thrusters
@@ -812,28 +851,48 @@ fn level1_over_http_is_the_librarys_kept_by_content_hash_and_follows_the_vessel(
     assert_eq!(status, 200, "the old tag no longer matches");
     let r2: Level1Report = serde_json::from_str(&text2).unwrap();
     assert_eq!(r2, level1(&stronger, &Level1Options::default()).unwrap());
-    let never_lower = |old: &[u8], new: &[u8], what: &str| {
-        for (k, (a, b)) in old.iter().zip(new).enumerate() {
-            assert!(b >= a, "{what} at {} deg: {a} -> {b}", k * 10);
-        }
-    };
-    never_lower(&report.intact.dp_number, &r2.intact.dp_number, "intact");
-    for (a, b) in report.failures.iter().zip(&r2.failures) {
-        never_lower(&a.dp_number, &b.dp_number, &a.group);
-    }
-    let w2 = r2.worst_case.as_ref().unwrap();
-    never_lower(&worst.dp_number, &w2.dp_number, "worst case");
+    let r16_after: Level1Report =
+        serde_json::from_str(&fetch(&format!("{url}?edition=2016"), None).2).unwrap();
+    never_lower(&r16_before, &r16_after, "2016, tunnels x 1.5");
     let gained = |old: &[f64], new: &[f64]| old.iter().zip(new).any(|(a, b)| b > a);
     assert!(
-        gained(&report.intact.limit_wind_mps, &r2.intact.limit_wind_mps),
+        gained(
+            &r16_before.intact.limit_wind_mps,
+            &r16_after.intact.limit_wind_mps
+        ),
         "stronger tunnels hold more wind somewhere"
+    );
+    // more generated power (revision 3): never a number lower in 2021
+    let mut more_generated = stronger.clone();
+    if let Some(power) = more_generated.power.as_mut() {
+        for s in &mut power.switchboards {
+            s.generated_kw *= 1.25;
+        }
+    }
+    let (status, _, put) = call(
+        "PUT",
+        &server.api("vessels/psv-80"),
+        Some(&serde_json::to_string(&more_generated).unwrap()),
+    );
+    assert_eq!((status, put["revision"].as_i64()), (201, Some(3)), "{put}");
+    let (status, h3, text3) = fetch(&url, None);
+    assert_eq!(status, 200, "{text3}");
+    assert_ne!(
+        h3["content_hash"], h2["content_hash"],
+        "generated_kw is an input"
+    );
+    let r3: Level1Report = serde_json::from_str(&text3).unwrap();
+    never_lower(&r2, &r3, "2021, switchboards x 1.25");
+    assert!(
+        gained(&r2.intact.limit_wind_mps, &r3.intact.limit_wind_mps),
+        "psv-80 is power limited: more generated power holds more wind somewhere"
     );
     // the first revision's result is still the kept one
     let (status, h1, _) = fetch(&format!("{url}?revision=1"), None);
     assert_eq!((status, &h1["content_hash"]), (200, &hash));
 
     // one redundancy group less: another hash, one failure case
-    let mut one_group = stronger.clone();
+    let mut one_group = more_generated.clone();
     if let Some(power) = one_group.power.as_mut() {
         power.redundancy_groups.truncate(1);
     }
@@ -843,14 +902,14 @@ fn level1_over_http_is_the_librarys_kept_by_content_hash_and_follows_the_vessel(
         Some(&serde_json::to_string(&one_group).unwrap()),
     );
     assert_eq!(status, 201, "{put}");
-    let (status, h3, text3) = fetch(&url, None);
-    assert_eq!(status, 200, "{text3}");
+    let (status, h5, text5) = fetch(&url, None);
+    assert_eq!(status, 200, "{text5}");
     assert_ne!(
-        h3["content_hash"], h2["content_hash"],
+        h5["content_hash"], h3["content_hash"],
         "a redundancy group is an input"
     );
-    let r3: Level1Report = serde_json::from_str(&text3).unwrap();
-    assert_eq!(r3.failures.len(), 1);
+    let r5: Level1Report = serde_json::from_str(&text5).unwrap();
+    assert_eq!(r5.failures.len(), 1);
 
     // kept across a restart
     drop(server);

@@ -2,7 +2,8 @@
 //! real `dpcap-server --workers 0` with a real `dpcap-worker` process over zenoh: the sweep page's
 //! polar reads back as the API's polar, the job form (from the keyboard, to a server with a token)
 //! submits jobs whose live progress reaches 100 %, case and scenario pages draw their time-series
-//! figures, the vessel pages save a revision and rerun. No page logs a console error. Each page's screenshot is kept in
+//! figures, the vessel pages save a revision and rerun and show the DNV-ST-0111 Level 1 panel
+//! (notation, polars, table, report). No page logs a console error. Each page's screenshot is kept in
 //! `target/tmp/dashboard-screenshots/` (or `$DPCAP_SCREENSHOT_DIR`); the docs' screenshots,
 //! `docs/figures/dashboard-*.png`, are written only when `DPCAP_UPDATE_FIGURES=1` asks for them.
 //!
@@ -826,6 +827,13 @@ fn the_vessel_page_of_a_level1_vessel_shows_its_notation_polars_and_table() {
         assert!(
             link.ends_with("level1?revision=1&edition=2021&format=html"),
             "{link}"
+        );
+        let (status, kind, html) = call("GET", &format!("{base}{link}"), None);
+        assert_eq!(status, 200);
+        assert!(kind.starts_with("text/html"), "{kind}");
+        assert!(
+            html.as_str().is_some_and(|t| t.contains(&notation)),
+            "the report has the notation"
         );
         b.assert_labelled("vessel psv-80").await;
         b.screenshot("vessel-level1").await;

@@ -9,6 +9,7 @@ use axum::response::{IntoResponse, Response};
 use axum::routing::get;
 use dpcap_shared::level1::Edition;
 use dpcap_shared::level1::capability::Level1Report;
+use dpcap_shared::level1::report;
 use dpcap_shared::ranges::parse_list;
 use serde::Deserialize;
 use utoipa::{IntoParams, ToSchema};
@@ -33,6 +34,7 @@ pub enum Level1Format {
     #[default]
     Json,
     Csv,
+    Html,
 }
 
 #[derive(Deserialize, IntoParams)]
@@ -55,7 +57,7 @@ pub struct Level1Query {
     responses((status = 200, description = "DNV-ST-0111 Level 1 capability: per direction the DP number and limiting wind speed (m/s), intact, per redundancy group lost and the combined worst case; the notation DP capability-L1(A, B, C, D). Computed on the first request for these inputs (about a second), then kept: `ETag` and `content_hash` are the content hash of the model version, the vessel's definition, the edition and the directions",
             headers(("ETag" = String, description = "the content hash, quoted"),
                     ("content_hash" = String, description = "the content hash (64 hex digits)")),
-            content((Level1Report = "application/json"), (String = "text/csv"))),
+            content((Level1Report = "application/json"), (String = "text/csv"), (String = "text/html"))),
         (status = 304, description = "the result is the one of the `If-None-Match` tag",
             headers(("ETag" = String, description = "the content hash, quoted"),
                     ("content_hash" = String, description = "the content hash (64 hex digits)"))),
@@ -108,6 +110,13 @@ fn body(result: Level1Result, format: Level1Format) -> Result<Response, Problem>
         Level1Format::Csv => (
             [(header::CONTENT_TYPE, "text/csv")],
             level1_csv(&result.report()?),
+        )
+            .into_response(),
+        // the self-contained report (inline SVG, no network), laid out as the standard's
+        // Appendix A
+        Level1Format::Html => (
+            [(header::CONTENT_TYPE, "text/html; charset=utf-8")],
+            report::html(&result.report()?),
         )
             .into_response(),
     })
