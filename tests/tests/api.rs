@@ -22,9 +22,17 @@ fn vessels_revisions_and_static_polar_over_http_persist_in_sqlite() {
     let (status, _, body) = call("GET", &format!("{u}/healthz"), None);
     assert_eq!((status, body["status"].as_str()), (200, Some("ok")));
 
-    // tug-model is there from the first start
+    // the built-in vessels are there from the first start
     let (_, _, list) = call("GET", &format!("{u}/api/v1/vessels"), None);
-    assert_eq!(list[0]["name"], "tug-model");
+    let names: Vec<&str> = list
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(|v| v["name"].as_str())
+        .collect();
+    let mut builtins = dpcap_shared::vessel::builtin_names();
+    builtins.sort_unstable();
+    assert_eq!(names, builtins, "by name");
     let (_, _, tug) = call("GET", &format!("{u}/api/v1/vessels/tug-model"), None);
     let stored: Vessel = serde_json::from_value(tug["vessel"].clone()).unwrap();
     assert_eq!(stored, Vessel::builtin("tug-model").unwrap());
@@ -165,8 +173,8 @@ fn bad_requests_get_problem_json_naming_the_field_and_the_server_stays_up() {
     let (_, _, list) = call("GET", &vessels, None);
     assert_eq!(
         list.as_array().unwrap().len(),
-        1,
-        "nothing invalid was stored"
+        dpcap_shared::vessel::builtin_names().len(),
+        "nothing invalid was stored (the built-in vessels only)"
     );
 }
 
