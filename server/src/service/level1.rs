@@ -16,8 +16,9 @@ use super::planner::level1_hash;
 use super::problem::{FieldProblem, Problem};
 use super::store::{NewLevel1, Store};
 
-/// Most directions one request may ask for (1 deg apart around the compass): a Level 1 result
-/// takes about 40 ms per direction for a vessel with two redundancy groups.
+/// Most directions one request may ask for (1 deg apart around the compass): psv-80 (two
+/// redundancy groups) took 3.2 s for 36 directions on the first request here (debug server,
+/// shared cores), so 360 is about half a minute.
 pub const MAX_DIRECTIONS: usize = 360;
 
 /// The default directions, deg: 0 to 350 in steps of 10 (the standard's).
