@@ -9,7 +9,7 @@ use std::process::ExitCode;
 use anyhow::{Context, Result, anyhow};
 use clap::Args;
 use dpcap_shared::level1::Edition;
-use dpcap_shared::level1::capability::{Level1Error, Level1Options, Level1Report, level1};
+use dpcap_shared::level1::capability::{Level1Error, Level1Options, Level1Report};
 use dpcap_shared::level1::report;
 use dpcap_shared::ranges::parse_list;
 
@@ -51,7 +51,9 @@ pub fn command(args: Level1Args, out: &mut String) -> Result<ExitCode> {
         edition,
         directions_deg,
     };
-    let r = level1(&vessel, &options).map_err(|e| level1_error(&vessel.name, e))?;
+    // directions on all cores: the same report as in order (shared/tests/level1.rs)
+    let r = dpcap_shared::parallel::level1(&vessel, &options)
+        .map_err(|e| level1_error(&vessel.name, e))?;
     match args.format {
         Format::Json => writeln!(out, "{}", serde_json::to_string_pretty(&r)?)?,
         Format::Csv => out.push_str(&csv(&r)),
