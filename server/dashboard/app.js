@@ -207,8 +207,12 @@
   }
 
   function submitForm(vessels, scenarios, onSubmitted) {
+    // a vessel with Level 1 data only cannot run a sweep or a scenario: listed, not selectable
     const vesselOptions = (blank) => [blank ? h("option", { value: "" }, blank) : null,
-      vessels.map((v) => h("option", { value: v.name }, `${v.name} (rev ${v.revision})`))];
+      vessels.filter((v) => v.simulatable !== false)
+        .map((v) => h("option", { value: v.name }, `${v.name} (rev ${v.revision})`)),
+      vessels.filter((v) => v.simulatable === false)
+        .map((v) => h("option", { value: v.name, disabled: true }, `${v.name} (Level 1 only)`))];
     const kind = (value, text, checked) => h("label", {},
       h("input", { type: "radio", name: "kind", value, checked }), ` ${text}`);
     const sweep = h("fieldset", { id: "sweep-fields" }, h("legend", {}, "Sweep"), h("div", { class: "fields" },

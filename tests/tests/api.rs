@@ -708,6 +708,20 @@ fn level1_over_http_is_the_librarys_kept_by_content_hash_and_follows_the_vessel(
     let url = server.api("vessels/psv-80/level1");
     let psv = Vessel::builtin("psv-80").unwrap();
 
+    // the list says which vessels can run sweeps and scenarios
+    let (status, _, list) = fetch(&server.api("vessels"), None);
+    assert_eq!(status, 200, "{list}");
+    let list: serde_json::Value = serde_json::from_str(&list).unwrap();
+    let simulatable = |name: &str| {
+        list.as_array()
+            .unwrap()
+            .iter()
+            .find(|v| v["name"] == name)
+            .map(|v| v["simulatable"].clone())
+    };
+    assert_eq!(simulatable("psv-80"), Some(serde_json::json!(false)));
+    assert_eq!(simulatable("tug-model"), Some(serde_json::json!(true)));
+
     let (status, headers, text) = fetch(&url, None);
     assert_eq!(status, 200, "{text}");
     assert_eq!(headers["content-type"], "application/json");

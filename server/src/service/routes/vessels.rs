@@ -37,6 +37,9 @@ pub struct VesselSummary {
     pub description: String,
     /// How many thrusters it has.
     pub thrusters: usize,
+    /// Whether it has the time-domain data (sweeps and scenarios); every vessel with the Level 1
+    /// data has a Level 1 capability either way.
+    pub simulatable: bool,
 }
 
 impl From<&VesselRevision> for VesselSummary {
@@ -47,6 +50,7 @@ impl From<&VesselRevision> for VesselSummary {
             created_at: r.created_at.clone(),
             description: r.vessel.description.clone(),
             thrusters: r.vessel.thrusters.len(),
+            simulatable: r.vessel.is_simulatable(),
         }
     }
 }
