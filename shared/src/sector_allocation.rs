@@ -156,8 +156,6 @@ fn settings() -> clarabel::solver::DefaultSettings<f64> {
     }
 }
 
-/// Iterations the interior-point solver took, over all solves (for benchmarks).
-pub static ITERATIONS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
 
 /// Cone programs solved by this process (for benchmarks).
 pub static SOLVES: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
@@ -660,10 +658,6 @@ impl Configuration {
                 .map_err(|e| SectorError::Solver(format!("{e:?}")))?;
             solver.solve();
         }
-        ITERATIONS.fetch_add(
-            solver.solution.iterations as usize,
-            std::sync::atomic::Ordering::Relaxed,
-        );
         match solver.solution.status {
             SolverStatus::Solved | SolverStatus::AlmostSolved => {}
             SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible => {
