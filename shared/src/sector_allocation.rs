@@ -156,7 +156,6 @@ fn settings() -> clarabel::solver::DefaultSettings<f64> {
     }
 }
 
-
 /// Cone programs solved by this process (for benchmarks).
 pub static SOLVES: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
 
