@@ -421,3 +421,23 @@ fn rudders_behind_shaft_lines_add_side_force_and_a_shaft_line_vessel_is_level1_o
         "{why}"
     );
 }
+
+#[test]
+fn a_direction_that_holds_nothing_says_why() {
+    // 2016, SWBD 1 lost: AZ2 may not push aft-to-starboard (its skeg zone), the one direction
+    // that with BT2 balances weather from 170 deg (docs/validation.md)
+    let options = Level1Options {
+        edition: Edition::Dnv2016,
+        directions_deg: vec![170.0],
+    };
+    let r = level1(&psv(), &options).unwrap();
+    let lost = &r.failures[0];
+    assert_eq!((lost.group.as_str(), lost.dp_number[0]), ("SWBD 1", 0));
+    assert_eq!(lost.limit_wind_mps[0], 0.0);
+    assert_eq!(
+        lost.details[0].binding,
+        vec![dpcap_shared::level1::capability::NO_DIRECTION]
+    );
+    // in the intact vessel AZ1 is there to do it
+    assert!(r.intact.dp_number[0] >= 10);
+}

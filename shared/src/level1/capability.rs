@@ -29,6 +29,10 @@ use crate::vessel::Vessel;
 /// Resolution of the limiting wind speed, as a fraction of the table's largest wind: 0.01 m/s
 /// at full scale (32.6 m/s).
 const WIND_TOLERANCE: f64 = 3e-4;
+/// What binds where the vessel holds no weather at all from a direction.
+pub const NO_DIRECTION: &str =
+    "no allocation: the live thrusters cannot produce this load's direction at any size";
+
 /// A thruster or pool at least this utilised at the limit is reported as binding.
 const BINDING: f64 = 0.995;
 
@@ -383,7 +387,9 @@ impl Analysis<'_> {
                 hi = mid;
             }
         }
-        Ok(lo)
+        // below the resolution nothing holds: a load of a few newtons passes the feasibility
+        // tolerances of any direction
+        Ok(if lo < tolerance { 0.0 } else { lo })
     }
 
     fn detail(
@@ -441,6 +447,11 @@ impl Analysis<'_> {
             });
         }
         let switchboards = self.pools_at_limit(&sets, allocation.as_ref(), &mut binding);
+        if limit <= 0.0 {
+            // not even the lightest weather holds: the thrusters left cannot produce the load's
+            // direction at all (forbidden zones, too few thrusters), whatever its size
+            binding.push(NO_DIRECTION.to_string());
+        }
         Ok(DirectionDetail {
             direction_deg,
             dp_number,
