@@ -13,6 +13,7 @@ pub mod azimuth;
 pub mod bow_thruster;
 pub mod builtin_scenarios;
 pub mod capability;
+pub mod clarke;
 pub mod controller;
 pub mod current;
 pub mod data;
