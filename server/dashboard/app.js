@@ -406,6 +406,7 @@
     else if (DpPlots.coversHalf(polar.directions_deg)) parts.push("Computed from 0 to 180 deg only; the vessel is not port-starboard symmetric, so the other half is not shown.");
     parts.push("Wind from the direction shown (0 = ahead, 90 = starboard); static limit: thrust balances the mean wind; dynamic: every case up to that speed kept position within the criteria.");
     if (!polar.complete) parts.push("The sweep has not finished: the dynamic limits follow when every case is in.");
+    if (polar.level1) parts.push(`DNV-ST-0111 Level 1 on these directions: ${polar.level1.notation}; its limiting wind (dashed) adds the standard's current and waves, the dynamic factor 1.25 and the thrust losses.`);
     return parts.join(" ");
   }
 

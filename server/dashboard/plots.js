@@ -93,6 +93,11 @@ const DpPlots = (() => {
       data.push(polarTrace(`static, ${other.label}`, d, other.static_limit_kn, mirror, COLORS[0], "dot"));
       data.push(polarTrace(`dynamic, ${other.label}`, d, other.dynamic_limit_kn, mirror, COLORS[1], "dot"));
     }
+    // the standard's answer for the same vessel and directions, when it has the Level 1 data
+    if (polar.level1) {
+      data.push(polarTrace(`DNV-ST-0111 Level 1 (${polar.level1.edition}, intact)`, d,
+        polar.level1.limit_wind_kn, mirror, COLORS[2], "dash"));
+    }
     const layout = baseLayout("Limit mean wind speed per wind direction (kn)", {
       hovermode: "closest",
       legend: { orientation: "h", y: -0.08 },

@@ -420,13 +420,22 @@ fn a_sweeps_page_shows_the_apis_polar_its_cases_and_a_rerun_overlaid() {
             serde_json::from_value(polar["directions_deg"].clone()).expect("directions");
         assert_eq!(directions, [0.0, 45.0, 90.0, 135.0, 180.0]);
         let shown = traces(&b, "polar").await;
-        assert_eq!(shown.len(), 2, "static and dynamic: {shown:?}");
+        assert_eq!(shown.len(), 3, "static, dynamic and Level 1: {shown:?}");
         assert_eq!(
-            (shown[0]["name"].as_str(), shown[1]["name"].as_str()),
-            (Some("static limit"), Some("dynamic limit"))
+            (
+                shown[0]["name"].as_str(),
+                shown[1]["name"].as_str(),
+                shown[2]["name"].as_str()
+            ),
+            (
+                Some("static limit"),
+                Some("dynamic limit"),
+                Some("DNV-ST-0111 Level 1 (2021, intact)")
+            )
         );
         assert_polar_trace(&shown[0], &directions, &polar["static_limit_kn"]);
         assert_polar_trace(&shown[1], &directions, &polar["dynamic_limit_kn"]);
+        assert_polar_trace(&shown[2], &directions, &polar["level1"]["limit_wind_kn"]);
         assert!(
             polar["dynamic_limit_kn"]
                 .as_array()
@@ -438,6 +447,8 @@ fn a_sweeps_page_shows_the_apis_polar_its_cases_and_a_rerun_overlaid() {
             note.contains("mirrored"),
             "the page says the half is mirrored: {note}"
         );
+        let notation = polar["level1"]["notation"].as_str().expect("a notation");
+        assert!(note.contains(notation), "the note gives {notation}: {note}");
 
         // the grid: one cell per case, coloured by its result
         let cases = get(&s, &format!("jobs/{id}/cases"));
@@ -453,7 +464,7 @@ fn a_sweeps_page_shows_the_apis_polar_its_cases_and_a_rerun_overlaid() {
             .select_by_value(&rerun.to_string())
             .await
             .expect("the rerun is offered");
-        b.until("the overlay", 20, "const d = document.getElementById('polar'); return d.data.length === 4 && !!document.getElementById('compare-table')").await;
+        b.until("the overlay", 20, "const d = document.getElementById('polar'); return d.data.length === 5 && !!document.getElementById('compare-table')").await;
         let other = get(&s, &format!("jobs/{rerun}/polar"));
         let shown = traces(&b, "polar").await;
         assert_polar_trace(&shown[2], &directions, &other["static_limit_kn"]);
