@@ -2,6 +2,7 @@
 //! plot maps (direction, speed) to the plane itself: 0 deg (head) up, clockwise, as a DP
 //! capability plot is read.
 
+use dpcap_shared::level1::report::nice_step;
 use std::path::Path;
 
 use anyhow::{Context, Result};
@@ -89,20 +90,6 @@ pub fn polar_svg(path: &Path, title: &str, unit: &str, traces: &[PolarTrace]) ->
     root.present()
         .with_context(|| format!("writing {}", path.display()))?;
     Ok(())
-}
-
-/// 1, 2 or 5 times a power of ten, giving 3 to 8 rings.
-fn nice_step(largest: f64) -> f64 {
-    if largest.is_nan() || largest <= 0.0 {
-        return 1.0;
-    }
-    let raw = largest / 4.0;
-    let power = 10f64.powf(raw.log10().floor());
-    [1.0, 2.0, 5.0, 10.0]
-        .iter()
-        .map(|m| m * power)
-        .find(|s| *s >= raw)
-        .unwrap_or(10.0 * power)
 }
 
 /// One curve of a line chart.

@@ -777,13 +777,15 @@ fn one_dimensional_angle(kind: ThrusterKind) -> f64 {
 }
 
 fn check_demand(tau: [f64; 3]) -> Result<(), AllocationError> {
-    match tau.iter().position(|v| !v.is_finite()) {
-        Some(index) => Err(AllocationError::NonFiniteDemand {
-            index,
-            value: tau[index],
-        }),
+    match first_non_finite(tau) {
+        Some((index, value)) => Err(AllocationError::NonFiniteDemand { index, value }),
         None => Ok(()),
     }
+}
+
+/// The first component of a force (X, Y, N) that is not a finite number, with its index.
+pub(crate) fn first_non_finite(v: [f64; 3]) -> Option<(usize, f64)> {
+    v.iter().position(|x| !x.is_finite()).map(|i| (i, v[i]))
 }
 
 fn solve(solver: &mut DefaultSolver<f64>, b: &Vec<f64>) -> Result<SolverStatus, AllocationError> {

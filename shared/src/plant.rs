@@ -239,6 +239,7 @@ impl Plant {
                     .frontal_area
                     .unwrap_or(hull.beam * hull.draft),
                 lateral_area: vessel.current.lateral_area.unwrap_or(hull.lpp * hull.draft),
+                x_lateral: vessel.current.x_lateral.unwrap_or(0.0),
                 lpp: hull.lpp,
             },
             waves: WaveModel {

@@ -255,6 +255,34 @@ impl Piece {
 }
 
 impl Piece {
+    /// The same piece with every force multiplied by `factor` (>= 0): a loss that does not
+    /// depend on the direction.
+    pub fn scaled(&self, factor: f64) -> Piece {
+        match self {
+            Piece::Disk { radius } => Piece::Disk {
+                radius: radius * factor,
+            },
+            Piece::Arc { from, to, radius } => Piece::Arc {
+                from: *from,
+                to: *to,
+                radius: radius * factor,
+            },
+            Piece::Polygon { points } => Piece::Polygon {
+                points: points.iter().map(|&(a, r)| (a, r * factor)).collect(),
+            },
+            Piece::Segment { axis, lo, hi } => Piece::Segment {
+                axis: *axis,
+                lo: lo * factor,
+                hi: hi * factor,
+            },
+            Piece::RudderFan { t_max, c, tan_max } => Piece::RudderFan {
+                t_max: t_max * factor,
+                c: *c,
+                tan_max: *tan_max,
+            },
+        }
+    }
+
     /// Points whose convex hull (with the origin) holds the piece, N.
     fn outer_points(&self) -> Vec<(f64, f64)> {
         let at = |a: f64, r: f64| (r * a.cos(), r * a.sin());
@@ -759,11 +787,8 @@ impl Configuration {
 }
 
 fn check_finite(v: [f64; 3]) -> Result<(), SectorError> {
-    match v.iter().position(|x| !x.is_finite()) {
-        Some(index) => Err(SectorError::NonFinite {
-            index,
-            value: v[index],
-        }),
+    match crate::allocation::first_non_finite(v) {
+        Some((index, value)) => Err(SectorError::NonFinite { index, value }),
         None => Ok(()),
     }
 }

@@ -24,7 +24,9 @@ pub fn wrap_pi(angle: f64) -> f64 {
 
 /// Wraps an angle (rad) into [0, 2 pi).
 pub fn wrap_two_pi(angle: f64) -> f64 {
-    angle.rem_euclid(TAU)
+    let a = angle.rem_euclid(TAU);
+    // rem_euclid rounds a tiny negative angle up to exactly 2 pi
+    if a >= TAU { 0.0 } else { a }
 }
 
 #[cfg(test)]
@@ -36,6 +38,7 @@ mod tests {
         assert!((wrap_pi(3.0 * PI) - PI).abs() < 1e-12);
         assert!((wrap_pi(-3.0 * PI / 2.0) - PI / 2.0).abs() < 1e-12);
         assert!((wrap_two_pi(-PI / 2.0) - 1.5 * PI).abs() < 1e-12);
+        assert_eq!(wrap_two_pi(-1e-18), 0.0);
         assert!((mps_to_knots(knots_to_mps(8.0)) - 8.0).abs() < 1e-12);
     }
 }

@@ -441,3 +441,70 @@ fn a_direction_that_holds_nothing_says_why() {
     // in the intact vessel AZ1 is there to do it
     assert!(r.intact.dp_number[0] >= 10);
 }
+
+/// [2.1.4.4]: at the limit the effective thrust balances the design load in surge, sway and yaw
+/// at once. The per-direction state the report prints (Tables) must add up to it.
+#[test]
+fn the_state_at_each_limit_balances_the_design_load() {
+    let v = psv();
+    let r = run(&v, Edition::Dnv2021, 30);
+    let scale = 377.52e3;
+    let cases = std::iter::once(&r.intact.details).chain(r.failures.iter().map(|f| &f.details));
+    for details in cases {
+        for d in details {
+            let total: [f64; 3] = std::array::from_fn(|k| {
+                1.25 * (d.wind_load[k] + d.current_load[k] + d.wave_load[k])
+            });
+            for k in 0..3 {
+                assert!((total[k] - d.design_load[k]).abs() <= 1e-9 * scale);
+            }
+            if d.design_load.iter().all(|&f| f == 0.0) {
+                continue;
+            }
+            let mut sum = [0.0; 3];
+            for (t, at) in v.thrusters.iter().zip(&d.thrusters) {
+                let (s, c) = at.angle_deg.to_radians().sin_cos();
+                let (fx, fy) = (at.thrust_n * c, at.thrust_n * s);
+                sum = [sum[0] + fx, sum[1] + fy, sum[2] + t.x * fy - t.y * fx];
+                assert!(at.utilisation <= 1.0 + 1e-6 && at.loss_factor <= 0.9 + 1e-12);
+                assert!(at.alive || at.thrust_n == 0.0);
+            }
+            for k in 0..3 {
+                let arm = if k == 2 { 40.0 } else { 1.0 };
+                assert!(
+                    (sum[k] + d.design_load[k]).abs() <= 1e-5 * scale * arm,
+                    "at {} deg: thrust {sum:?} against load {:?}",
+                    d.direction_deg,
+                    d.design_load
+                );
+            }
+        }
+    }
+}
+
+/// A closed bus-tie joins the two switchboards into one pool of the same power: every thruster
+/// may then draw from all of it, so the intact vessel never holds less.
+#[test]
+fn closing_the_bus_tie_never_lowers_an_intact_number() {
+    let open = psv();
+    let mut closed = psv();
+    closed.power.as_mut().unwrap().bus_ties[0].closed = true;
+    let pools = closed.power.as_ref().unwrap().pools(&[true, true]);
+    assert_eq!(pools.len(), 1);
+    assert!((pools[0].available_kw - 2.0 * 0.9 * 1800.0).abs() < 1e-9);
+    let (a, b) = (
+        run(&open, Edition::Dnv2021, 30),
+        run(&closed, Edition::Dnv2021, 30),
+    );
+    for k in 0..a.directions_deg.len() {
+        assert!(
+            b.intact.dp_number[k] >= a.intact.dp_number[k],
+            "at {}",
+            a.directions_deg[k]
+        );
+        assert!(b.intact.limit_wind_mps[k] >= a.intact.limit_wind_mps[k] - 0.01);
+    }
+    assert!(
+        b.intact.limit_wind_mps.iter().sum::<f64>() > a.intact.limit_wind_mps.iter().sum::<f64>()
+    );
+}

@@ -5,7 +5,6 @@
 
 use std::sync::{Arc, OnceLock};
 
-use axum::http::StatusCode;
 use dpcap_shared::Vessel;
 use dpcap_shared::level1::Edition;
 use dpcap_shared::level1::capability::{Level1Error, Level1Options, Level1Report, level1};
@@ -13,7 +12,7 @@ use dpcap_shared::work::model_version;
 use tokio::sync::Semaphore;
 
 use super::planner::level1_hash;
-use super::problem::{FieldProblem, Problem};
+use super::problem::Problem;
 use super::store::{NewLevel1, Store};
 
 /// Most directions one request may ask for (1 deg apart around the compass): psv-80 (two
@@ -62,7 +61,6 @@ fn permits() -> Arc<Semaphore> {
 pub fn level1_problem(vessel: &str, e: Level1Error) -> Problem {
     match e {
         Level1Error::Missing(errors) => Problem {
-            status: StatusCode::UNPROCESSABLE_ENTITY,
             title: "no Level 1 data",
             detail: format!(
                 "vessel '{vessel}' lacks data DNV-ST-0111 Level 1 needs: {}",
@@ -73,18 +71,24 @@ pub fn level1_problem(vessel: &str, e: Level1Error) -> Problem {
                     .collect::<Vec<_>>()
                     .join("; ")
             ),
-            errors: errors
-                .0
-                .iter()
-                .map(|e| FieldProblem {
-                    field: e.field.clone(),
-                    reason: e.reason.clone(),
-                })
-                .collect(),
+            ..Problem::invalid(&errors)
         },
         Level1Error::Directions(reason) => Problem::field("directions", reason),
         other => Problem::internal(format!("Level 1 of '{vessel}': {other}")),
     }
+}
+
+/// The result kept under `content_hash`, if any.
+async fn kept(store: &Store, content_hash: &str) -> Result<Option<Level1Result>, Problem> {
+    Ok(store
+        .level1_result(content_hash)
+        .await?
+        .map(|json| Level1Result {
+            content_hash: content_hash.to_string(),
+            json,
+            cached: true,
+            report: None,
+        }))
 }
 
 /// The Level 1 result of a vessel definition: from the cache when these inputs were computed
@@ -105,23 +109,13 @@ pub async fn level1_result(
         ));
     }
     let content_hash = level1_hash(vessel, edition, &directions_deg);
-    if let Some(json) = store.level1_result(&content_hash).await? {
-        return Ok(Level1Result {
-            content_hash,
-            json,
-            cached: true,
-            report: None,
-        });
+    if let Some(kept) = kept(store, &content_hash).await? {
+        return Ok(kept);
     }
     let permit = permits().acquire_owned().await.map_err(Problem::internal)?;
     // another request may have computed it while this one waited
-    if let Some(json) = store.level1_result(&content_hash).await? {
-        return Ok(Level1Result {
-            content_hash,
-            json,
-            cached: true,
-            report: None,
-        });
+    if let Some(kept) = kept(store, &content_hash).await? {
+        return Ok(kept);
     }
     let owned = vessel.clone();
     let options = Level1Options {

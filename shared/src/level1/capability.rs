@@ -424,25 +424,13 @@ impl Analysis<'_> {
             let share = slot.and_then(|s| allocation.as_ref().map(|a| a.shares[s]));
             let (fx, fy) = share.map_or((0.0, 0.0), |s| (s.fx, s.fy));
             let angle = fy.atan2(fx);
-            let vent = slot.map_or(0.0, |s| {
-                let reach = sets.config.thrusters[s]
-                    .pieces
-                    .iter()
-                    .map(|p| p.reach())
-                    .fold(0.0, f64::max);
-                reach / (nominal(t, self.edition).ahead * BETA_MISC).max(f64::MIN_POSITIVE)
-            });
             thrusters.push(ThrusterAtLimit {
                 name: t.name.clone(),
                 alive: slot.is_some(),
                 utilisation: share.map_or(0.0, |s| s.utilisation),
                 thrust_n: fx.hypot(fy),
                 angle_deg: angle.to_degrees(),
-                loss_factor: if slot.is_some() {
-                    (BETA_MISC * vent * base.profiles[k].factor(angle)).min(BETA_MISC * vent)
-                } else {
-                    0.0
-                },
+                loss_factor: slot.map_or(0.0, |s| sets.beta[s] * base.profiles[k].factor(angle)),
                 power_kw: share.map_or(0.0, |s| s.power_kw),
             });
         }

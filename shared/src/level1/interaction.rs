@@ -11,7 +11,8 @@ use std::f64::consts::{FRAC_PI_2, PI, SQRT_2, TAU};
 
 use serde::{Deserialize, Serialize};
 
-use super::angle::{from_dnv_angle, wrap_2pi, wrap_pi};
+use super::angle::from_dnv_angle;
+use crate::units::{wrap_pi, wrap_two_pi};
 
 /// One actuator's place and the data the interaction rules need.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -43,7 +44,7 @@ impl Sector {
         self.offset(theta).abs() <= self.half_width
     }
 
-    /// `theta` - centre, in [-pi, pi).
+    /// `theta` - centre, in (-pi, pi].
     pub fn offset(&self, theta: f64) -> f64 {
         wrap_pi(theta - self.centre)
     }
@@ -56,7 +57,7 @@ fn distance(a: &PlacedThruster, b: &PlacedThruster) -> f64 {
 
 /// The thrust angle of i that sends its race onto j: along the vector from j to i.
 fn toward_from(j: &PlacedThruster, i: &PlacedThruster) -> f64 {
-    wrap_2pi((i.y - j.y).atan2(i.x - j.x))
+    wrap_two_pi((i.y - j.y).atan2(i.x - j.x))
 }
 
 /// Forbidden sectors of thruster-thruster interaction, [3.1.11.3] (2016) / [3.11.3] (2021).
@@ -69,6 +70,21 @@ fn toward_from(j: &PlacedThruster, i: &PlacedThruster) -> f64 {
 /// axis); coincident thrusters (s = 0) are skipped. A flushed tunnel needs no sector (the rule's
 /// exception). `alive` shorter than `thrusters` counts the rest as dead.
 pub fn flushing_sectors(thrusters: &[PlacedThruster], alive: &[bool]) -> Vec<Vec<(usize, Sector)>> {
+    flushed_by_each(thrusters, alive, true, |ti, s| {
+        (s < 15.0 * ti.diameter).then(|| (0.1 + ti.diameter / s).atan())
+    })
+}
+
+/// For each alive thruster i, the non-tunnel thrusters j that are alive (`flushed_alive`) or dead
+/// within the reach `half_width(i, s)` gives (None: out of reach), each with the sector of i's
+/// thrust directions that send its race onto j: centred on the vector from j to i. Dead
+/// thrusters and coincident pairs (s = 0) get nothing.
+fn flushed_by_each(
+    thrusters: &[PlacedThruster],
+    alive: &[bool],
+    flushed_alive: bool,
+    half_width: impl Fn(&PlacedThruster, f64) -> Option<f64>,
+) -> Vec<Vec<(usize, Sector)>> {
     let is_alive = |k: usize| alive.get(k).copied().unwrap_or(false);
     thrusters
         .iter()
@@ -80,16 +96,16 @@ pub fn flushing_sectors(thrusters: &[PlacedThruster], alive: &[bool]) -> Vec<Vec
             thrusters
                 .iter()
                 .enumerate()
-                .filter(|&(j, tj)| j != i && is_alive(j) && !tj.tunnel)
+                .filter(|&(j, tj)| j != i && is_alive(j) == flushed_alive && !tj.tunnel)
                 .filter_map(|(j, tj)| {
                     let s = distance(ti, tj);
-                    (s > 0.0 && s < 15.0 * ti.diameter).then(|| {
-                        let sector = Sector {
-                            centre: toward_from(tj, ti),
-                            half_width: (0.1 + ti.diameter / s).atan(),
-                        };
-                        (j, sector)
-                    })
+                    let half_width = if s > 0.0 {
+                        half_width(ti, s)?
+                    } else {
+                        return None;
+                    };
+                    let centre = toward_from(tj, ti);
+                    Some((j, Sector { centre, half_width }))
                 })
                 .collect()
         })
@@ -119,29 +135,22 @@ pub fn dead_flush_centre_factor(s_over_d: f64) -> f64 {
 /// [`flushing_sectors`], half width atan(0.6 D/s) open, atan(0.35 D/s) ducted) and the centre
 /// factor. Readings: tunnels flush like any thruster; s = 0 is skipped.
 pub fn dead_flushing(thrusters: &[PlacedThruster], alive: &[bool]) -> Vec<Vec<DeadFlush>> {
-    let is_alive = |k: usize| alive.get(k).copied().unwrap_or(false);
-    thrusters
-        .iter()
+    let zones = flushed_by_each(thrusters, alive, false, |ti, s| {
+        let (reach, k) = if ti.ducted { (4.0, 0.35) } else { (8.0, 0.6) };
+        (s < reach * ti.diameter).then(|| (k * ti.diameter / s).atan())
+    });
+    zones
+        .into_iter()
         .enumerate()
-        .map(|(i, ti)| {
-            if !is_alive(i) {
-                return Vec::new();
-            }
-            let (reach, k) = if ti.ducted { (4.0, 0.35) } else { (8.0, 0.6) };
-            thrusters
-                .iter()
-                .enumerate()
-                .filter(|&(j, tj)| j != i && !is_alive(j) && !tj.tunnel)
-                .filter_map(|(j, tj)| {
-                    let s = distance(ti, tj);
-                    (s > 0.0 && s < reach * ti.diameter).then(|| DeadFlush {
-                        flushed: j,
-                        sector: Sector {
-                            centre: toward_from(tj, ti),
-                            half_width: (k * ti.diameter / s).atan(),
-                        },
-                        centre_factor: dead_flush_centre_factor(s / ti.diameter),
-                    })
+        .map(|(i, zones)| {
+            zones
+                .into_iter()
+                .map(|(j, sector)| DeadFlush {
+                    flushed: j,
+                    sector,
+                    centre_factor: dead_flush_centre_factor(
+                        distance(&thrusters[i], &thrusters[j]) / thrusters[i].diameter,
+                    ),
                 })
                 .collect()
         })
@@ -302,7 +311,7 @@ pub fn piecewise_factor(breakpoints: &[(f64, f64)], theta: f64) -> f64 {
     let (Some(first), Some(last)) = (breakpoints.first(), breakpoints.last()) else {
         return 1.0;
     };
-    let t0 = wrap_2pi(theta);
+    let t0 = wrap_two_pi(theta);
     let Some(t) = [t0, t0 + TAU, t0 - TAU]
         .into_iter()
         .find(|t| *t >= first.0 && *t <= last.0)

@@ -106,29 +106,31 @@ fn to_body([fx, fy, mz]: [f64; 3]) -> [f64; 3] {
 }
 
 /// Wind load, DNV-ST-0111 [3.1.5.1] (2016 = 2021 [3.5]), for `speed` m/s from `from` rad:
-/// Fx = q A_F (-0.7 cos), Fy = q A_L (0.9 sin), Mz = Fy (x_L + 0.3 (1 - 2 dir/pi) Lpp),
-/// q = rho_air V^2 / 2. Returns (N, N, N m), body frame.
+/// the crate's one implementation of it, `wind::wind_load` (the seed paper's eq. 16).
+/// Returns (N, N, N m), body frame.
 pub fn wind_load(hull: &Level1Hull, speed: f64, from: f64) -> [f64; 3] {
-    let q = 0.5 * hull.rho_air * speed * speed;
-    let (s, c) = from.sin_cos();
-    let fx = q * hull.wind_frontal_area * (-0.7 * c);
-    let fy = q * hull.wind_lateral_area * (0.9 * s);
-    let arm = hull.wind_x_lateral + 0.3 * (1.0 - 2.0 * folded(from) / PI) * hull.lpp;
-    to_body([fx, fy, fy * arm])
+    let model = crate::wind::WindModel {
+        rho_air: hull.rho_air,
+        frontal_area: hull.wind_frontal_area,
+        lateral_area: hull.wind_lateral_area,
+        x_lateral: hull.wind_x_lateral,
+        lpp: hull.lpp,
+    };
+    crate::wind::wind_load(&model, speed, from.sin_cos())
 }
 
 /// Current load, DNV-ST-0111 [3.1.6.1] (2016 = 2021 [3.6]), for `speed` m/s from `from` rad:
-/// Fx = q B T (-0.07 cos) (B T, not the frontal underwater area), Fy = q A_L,cur (0.6 sin),
-/// Mz = Fy (x_L,cur + clamp(0.4 (1 - 2 dir/pi), -0.2, 0.25) Lpp), q = rho_w V^2 / 2.
+/// `current::current_load` with the standard's X area B T (not the frontal underwater area).
 /// Returns (N, N, N m), body frame.
 pub fn current_load(hull: &Level1Hull, speed: f64, from: f64) -> [f64; 3] {
-    let q = 0.5 * hull.rho_water * speed * speed;
-    let (s, c) = from.sin_cos();
-    let fx = q * hull.beam * hull.draft * (-0.07 * c);
-    let fy = q * hull.current_lateral_area * (0.6 * s);
-    let shape = (0.4 * (1.0 - 2.0 * folded(from) / PI)).clamp(-0.2, 0.25);
-    let arm = hull.current_x_lateral + shape * hull.lpp;
-    to_body([fx, fy, fy * arm])
+    let model = crate::current::CurrentModel {
+        rho_water: hull.rho_water,
+        frontal_area: hull.beam * hull.draft,
+        lateral_area: hull.current_lateral_area,
+        x_lateral: hull.current_x_lateral,
+        lpp: hull.lpp,
+    };
+    crate::current::current_load(&model, speed, from.sin_cos())
 }
 
 /// f(T') of [3.1.7.1]: 1 below T' = 1, T'^-3 exp(1 - T'^-3) above.

@@ -915,7 +915,8 @@ impl Rings {
     }
 }
 
-fn nice_step(largest: f64) -> f64 {
+/// A round tick step (1, 2 or 5 times a power of ten) that splits `largest` in about four.
+pub fn nice_step(largest: f64) -> f64 {
     if !largest.is_finite() || largest <= 0.0 {
         return 1.0;
     }

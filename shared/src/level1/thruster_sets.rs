@@ -306,14 +306,20 @@ pub struct ConditionSets {
     pub config: Configuration,
     pub index: Vec<usize>,
     pub pools: Vec<Pool>,
+    /// beta_misc beta_vent of each set (the direction-independent part of its loss)
+    pub beta: Vec<f64>,
 }
 
-/// Per live thruster the base (before ventilation) pieces and nominal thrust of one condition.
+/// One condition's thrusters before the weather: per thruster its profile and nominal thrust,
+/// and per live thruster its pieces at beta = 1 and its power use, built once; a sea state only
+/// scales the pieces by the thruster's beta_misc beta_vent.
 pub struct ConditionBase {
     pub profiles: Vec<Profile>,
     pub nominal: Vec<Nominal>,
     pub pools: Vec<Pool>,
     pub alive: Vec<bool>,
+    /// (thruster index, its set at beta = 1) of every live thruster
+    unit_sets: Vec<(usize, ThrusterSet)>,
 }
 
 impl ConditionBase {
@@ -322,7 +328,7 @@ impl ConditionBase {
             .power
             .as_ref()
             .map_or(vec![], |p| p.pools(&condition.switchboard_alive));
-        ConditionBase {
+        let mut base = ConditionBase {
             profiles: profiles(vessel, edition, &condition.thruster_alive),
             nominal: vessel
                 .thrusters
@@ -331,6 +337,31 @@ impl ConditionBase {
                 .collect(),
             pools,
             alive: condition.thruster_alive.clone(),
+            unit_sets: vec![],
+        };
+        let feeds = vessel.feeds();
+        base.unit_sets = (0..vessel.thrusters.len())
+            .filter(|&k| base.alive[k])
+            .map(|k| (k, base.unit_set(vessel, k, &feeds[k])))
+            .collect();
+        base
+    }
+
+    fn unit_set(&self, vessel: &Vessel, k: usize, feeds: &[usize]) -> ThrusterSet {
+        let t = &vessel.thrusters[k];
+        let power = t.power_kw.and_then(|rated_kw| {
+            let pool = feeds
+                .iter()
+                .find_map(|&s| self.pools.iter().position(|p| p.switchboards.contains(&s)))?;
+            Some(PowerUse { pool, rated_kw })
+        });
+        ThrusterSet {
+            name: t.name.clone(),
+            x: t.x,
+            y: t.y,
+            pieces: self.pieces(vessel, k, 1.0),
+            power,
+            weight: t.allocation_weight,
         }
     }
 
@@ -342,39 +373,24 @@ impl ConditionBase {
         sea: &SeaState,
         from: f64,
     ) -> ConditionSets {
-        let feeds = vessel.feeds();
         let mut thrusters = vec![];
-        let mut index = vec![];
-        for (k, t) in vessel.thrusters.iter().enumerate() {
-            if !self.alive[k] {
-                continue;
-            }
-            let vent = ventilation(vessel, edition, k, self.nominal[k].ahead, sea, from);
-            let beta = BETA_MISC * vent;
-            let pieces = self.pieces(vessel, k, beta);
-            let power = t.power_kw.and_then(|rated_kw| {
-                let pool = feeds[k]
-                    .iter()
-                    .find_map(|&s| self.pools.iter().position(|p| p.switchboards.contains(&s)))?;
-                Some(PowerUse { pool, rated_kw })
-            });
+        let mut beta = vec![];
+        for (k, unit) in &self.unit_sets {
+            let b = BETA_MISC * ventilation(vessel, edition, *k, self.nominal[*k].ahead, sea, from);
             thrusters.push(ThrusterSet {
-                name: t.name.clone(),
-                x: t.x,
-                y: t.y,
-                pieces,
-                power,
-                weight: t.allocation_weight,
+                pieces: unit.pieces.iter().map(|p| p.scaled(b)).collect(),
+                ..unit.clone()
             });
-            index.push(k);
+            beta.push(b);
         }
         ConditionSets {
             config: Configuration {
                 thrusters,
                 pool_kw: self.pools.iter().map(|p| p.available_kw).collect(),
             },
-            index,
+            index: self.unit_sets.iter().map(|(k, _)| *k).collect(),
             pools: self.pools.clone(),
+            beta,
         }
     }
 

@@ -11,8 +11,8 @@
 use std::f64::consts::{FRAC_1_SQRT_2, PI};
 
 use super::Edition;
-use super::angle::wrap_pi;
 use super::loads::TP_OVER_TZ;
+use crate::units::wrap_pi;
 
 /// The 2021 constants kV1..kV5.
 const KV1: f64 = 2.0;
