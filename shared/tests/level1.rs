@@ -455,8 +455,8 @@ fn the_state_at_each_limit_balances_the_design_load() {
             let total: [f64; 3] = std::array::from_fn(|k| {
                 1.25 * (d.wind_load[k] + d.current_load[k] + d.wave_load[k])
             });
-            for k in 0..3 {
-                assert!((total[k] - d.design_load[k]).abs() <= 1e-9 * scale);
+            for (t, design) in total.iter().zip(d.design_load) {
+                assert!((t - design).abs() <= 1e-9 * scale);
             }
             if d.design_load.iter().all(|&f| f == 0.0) {
                 continue;
