@@ -120,6 +120,10 @@ enum Command {
     /// DNV-ST-0111 Level 1 capability: DP numbers and limiting wind per direction, intact and per
     /// redundancy group lost, the notation DP capability-L1(A, B, C, D); plots and HTML report.
     Level1(crate::level1::Level1Args),
+    /// DNV-ST-0111 Level 3 capability: 3 h station-keeping runs per direction (gusts, slow wave
+    /// drift, at least 3 seeds), intact and with each redundancy group lost during the run
+    /// (--failures), the notation DP capability-L3(A, B, C, D); statistics at the limits.
+    Level3(crate::level3::Level3Args),
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -275,6 +279,7 @@ fn execute(cli: Cli, out: &mut String) -> Result<ExitCode> {
         }
         Command::Sweep(args) => crate::sweep::command(args, out),
         Command::Level1(args) => crate::level1::command(args, out),
+        Command::Level3(args) => crate::level3::command(args, out),
         Command::Static {
             vessel,
             directions,

@@ -6,7 +6,7 @@ use anyhow::{Context, Result};
 use dpcap_shared::scenario::Scenario;
 use dpcap_shared::simulation;
 use dpcap_shared::simulation::{Run, TimeSeries};
-use dpcap_shared::vessel::{ThrusterKind, Vessel};
+use dpcap_shared::vessel::{DriveSpec, ThrusterKind, Vessel};
 
 use crate::plot::{Line, Panel, PathPlot, palette, path_svg, stacked_chart};
 
@@ -113,28 +113,36 @@ pub fn write_figures(
         &azimuths,
     )?;
 
-    let voltages = vessel
+    // a DC motor's voltage over its limit; an electric drive's torque over its limit
+    let drives = vessel
         .thrusters
         .iter()
         .enumerate()
         .map(|(k, th)| {
+            let (channel, limit) = match &dynamics.thrusters[k].drive {
+                DriveSpec::Dc(m) => ("voltage_v", m.voltage_limit),
+                DriveSpec::Electric(d) => ("torque_nm", d.torque_limit),
+            };
             line(
                 s,
                 t,
-                &format!("thrusters[{k}].voltage_v"),
+                &format!("thrusters[{k}].{channel}"),
                 &th.name,
                 k,
-                1.0 / dynamics.thrusters[k].motor.voltage_limit,
+                1.0 / limit,
             )
         })
         .collect::<Result<Vec<_>>>()?;
     let panel = Panel {
-        y_label: "voltage / voltage limit".into(),
-        lines: voltages,
+        y_label: "voltage or torque / its limit".into(),
+        lines: drives,
     };
     stacked_chart(
         &save("voltage.svg"),
-        &format!("{}: motor voltages", scenario.name),
+        &format!(
+            "{}: drive commands (DC voltage, electric torque)",
+            scenario.name
+        ),
         "time (s)",
         &[panel],
     )?;

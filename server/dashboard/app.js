@@ -640,11 +640,11 @@
         ["water / air density", `${v.densities.water} / ${v.densities.air} kg/m³`],
       ])),
       h("div", {}, h("h3", {}, "Thrusters"), table(null,
-        ["name", "kind", "x, y (m)", "D (m)", "power (kW)", "max thrust (N)", "slew (deg/s)", "voltage limit (V)"],
+        ["name", "kind", "x, y (m)", "D (m)", "power (kW)", "max thrust (N)", "slew (deg/s)", "drive"],
         v.thrusters.map((t) => h("tr", {}, h("td", {}, t.name), h("td", {}, t.kind), h("td", {}, `${t.x}, ${t.y}`),
           h("td", { class: "num" }, String(t.diameter)), h("td", { class: "num" }, given(t.power_kw)),
           h("td", { class: "num" }, given(t.max_thrust)),
-          h("td", { class: "num" }, given(t.slew_rate_deg_s)), h("td", { class: "num" }, given(t.motor && t.motor.voltage_limit)))),
+          h("td", { class: "num" }, given(t.slew_rate_deg_s)), h("td", {}, t.motor ? `DC motor, ${t.motor.voltage_limit} V` : t.drive ? `electric, ${t.drive.power_limit_kw} kW` : "electric (estimated)"))),
         { id: "thrusters-table" })));
   }
 

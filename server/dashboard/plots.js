@@ -238,7 +238,10 @@ const DpPlots = (() => {
     return stacked("Thrust: commanded vs delivered", panels);
   }
 
+  // DC motors (the tug): armature voltages against their limit. Speed-controlled electric drives
+  // (full-scale vessels): each shaft's speed reference (dashed) and speed.
   function voltages(series, t, vessel) {
+    if (!vessel.thrusters.every((th) => th.motor)) return shaftSpeeds(series, t, vessel);
     const data = vessel.thrusters.map((th, k) => line(t, channel(series, `thrusters[${k}].voltage_v`), th.name, COLORS[k % 8]));
     const limits = [...new Set(vessel.thrusters.map((th) => th.motor.voltage_limit))];
     const shapes = limits.flatMap((v) => [v, -v]).map((v) => ({
@@ -246,6 +249,19 @@ const DpPlots = (() => {
     }));
     const layout = baseLayout(`Motor voltages (dashed: the voltage limit, ±${limits.join(", ±")} V)`, {
       height: 380, shapes, xaxis: axis("time (s)"), yaxis: axis("armature voltage (V)"),
+    });
+    return { data, layout };
+  }
+
+  function shaftSpeeds(series, t, vessel) {
+    const data = vessel.thrusters.flatMap((th, k) => {
+      const ref = series[`thrusters[${k}].speed_ref_rad_s`] || [];
+      const speed = line(t, channel(series, `thrusters[${k}].shaft_speed_rad_s`), th.name, COLORS[k % 8]);
+      if (!ref.length) return [speed];
+      return [speed, line(t, ref, `${th.name} reference`, COLORS[k % 8], { line: { color: COLORS[k % 8], dash: "dash", width: 1 } })];
+    });
+    const layout = baseLayout("Drive shaft speeds (dashed: the ramped speed reference)", {
+      height: 380, xaxis: axis("time (s)"), yaxis: axis("motor speed (rad/s)"),
     });
     return { data, layout };
   }

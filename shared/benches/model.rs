@@ -22,7 +22,7 @@ fn moving_state() -> (PlantState, ActuatorInputs) {
     s.set_azimuth(1, -0.3);
     s.set_azimuth(2, FRAC_PI_2);
     let mut inputs = ActuatorInputs::default();
-    inputs.voltage[..3].copy_from_slice(&[4.0, 3.5, -2.0]);
+    inputs.drive[..3].copy_from_slice(&[4.0, 3.5, -2.0]);
     inputs.azimuth_command[..2].copy_from_slice(&[0.6, -0.5]);
     (s, inputs)
 }
@@ -129,5 +129,37 @@ fn level1(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, plant, allocation, capability, closed_loop, level1);
+/// One DNV-ST-0111 Level 3 case of psv-80: 3 simulated hours at dt 0.1 s, NPD gusts and the
+/// slowly varying drift, BF 7 from the beam, balanced start (the target: <= 0.5 s).
+fn level3(c: &mut Criterion) {
+    use dpcap_shared::level3::{Level3Case, Level3Options, case_scenario};
+    let vessel = Vessel::builtin("psv-80").unwrap();
+    let options = Level3Options::default();
+    let r = options.resolve(&vessel);
+    let case = Level3Case {
+        direction_deg: 90.0,
+        wind_mps: 14.0,
+        seed: 1,
+        group: None,
+    };
+    let mut scenario = case_scenario(&vessel, &options, &r, &case);
+    // the whole 3 h, whatever the outcome
+    scenario.criteria.as_mut().unwrap().stop_on_failure = false;
+    let mut group = c.benchmark_group("level3");
+    group.sample_size(10);
+    group.bench_function("psv-80 one 3 h case", |b| {
+        b.iter(|| dpcap_shared::simulation::simulate(&vessel, black_box(&scenario)).unwrap())
+    });
+    group.finish();
+}
+
+criterion_group!(
+    benches,
+    plant,
+    allocation,
+    capability,
+    closed_loop,
+    level1,
+    level3
+);
 criterion_main!(benches);

@@ -88,18 +88,27 @@ pub enum AllocationError {
     Solver(String),
 }
 
-/// The actuators of a vessel in its thruster order.
+/// The actuators of a vessel in its thruster order, each with the time-domain model's largest
+/// thrust (the maker's `max_thrust`, else the thruster sized to its Level 1 T_nom).
 pub fn actuators(vessel: &Vessel) -> Vec<Actuator> {
+    let dynamics = vessel.time_domain().ok();
+    actuators_with(vessel, |k| match &dynamics {
+        Some(d) => d.thrusters[k].max_thrust,
+        None => crate::thruster_estimates::design_thrust(&vessel.thrusters[k]),
+    })
+}
+
+fn actuators_with(vessel: &Vessel, max_thrust: impl Fn(usize) -> f64) -> Vec<Actuator> {
     vessel
         .thrusters
         .iter()
-        .map(|t| Actuator {
+        .enumerate()
+        .map(|(k, t)| Actuator {
             name: t.name.clone(),
             kind: t.kind,
             x: t.x,
             y: t.y,
-            // a vessel without the maker's thrust has no time-domain model (Vessel::time_domain)
-            max_thrust: t.max_thrust.unwrap_or(0.0),
+            max_thrust: max_thrust(k),
             weight: t.allocation_weight,
         })
         .collect()
@@ -107,13 +116,7 @@ pub fn actuators(vessel: &Vessel) -> Vec<Actuator> {
 
 /// Whether the thrusters can produce any (X, Y, N): a property of their layout alone.
 pub fn is_fully_actuated(vessel: &Vessel) -> bool {
-    let unit: Vec<Actuator> = actuators(vessel)
-        .into_iter()
-        .map(|a| Actuator {
-            max_thrust: 1.0,
-            ..a
-        })
-        .collect();
+    let unit = actuators_with(vessel, |_| 1.0);
     Layout::new(&unit).is_some()
 }
 

@@ -1,8 +1,10 @@
 //! Built-in scenarios: the seed paper's experiments and the DNV-ST-0111 Level 3 simulator tests.
 //!
-//! The DNV tests are specified at full scale (10 m steps, Beaufort-table environments); they are
-//! Froude-scaled to the tug model at its scale lambda = 30: lengths / lambda, speeds and times
-//! / sqrt(lambda).
+//! The DNV tests ([6.1.3.10]) are specified at full scale (10 m steps, full thrust, free floating).
+//! `psv-80-dnv-*` runs them on the full-scale psv-80, with the standard's free-floating loads
+//! (1 m/s current, 20 m/s wind, Hs 2 m) one at a time. `dnv-*` runs them on the tug model,
+//! Froude-scaled at lambda = 30 (lengths / lambda, speeds and times / sqrt(lambda)); its
+//! free-floating tests use Beaufort 4 wind, current and waves together.
 
 use crate::environment::level1_conditions;
 use crate::gust::{GustSpec, Spectrum};
@@ -31,19 +33,52 @@ pub fn paper_gust() -> GustSpec {
 }
 
 fn base(name: &str, description: &str, duration_s: f64, mode: Mode) -> Scenario {
+    on_vessel(&TUG, name, description, duration_s, mode)
+}
+
+/// A vessel the DNV simulator tests are written for: its name, Froude scale and the prefix of
+/// its scenarios' names.
+pub struct TestVessel {
+    pub name: &'static str,
+    pub scale: f64,
+    pub prefix: &'static str,
+}
+
+pub const TUG: TestVessel = TestVessel {
+    name: "tug-model",
+    scale: TUG_SCALE,
+    prefix: "",
+};
+
+pub const PSV_80: TestVessel = TestVessel {
+    name: "psv-80",
+    scale: 1.0,
+    prefix: "psv-80-",
+};
+
+fn on_vessel(
+    vessel: &TestVessel,
+    name: &str,
+    description: &str,
+    duration_s: f64,
+    mode: Mode,
+) -> Scenario {
+    // the tug's 0.02 s step and 10 Hz recording, Froude-scaled (0.1 s and 1.8 Hz at full scale)
+    let time = (TUG_SCALE / vessel.scale).sqrt();
     Scenario {
-        name: name.into(),
+        name: format!("{}{name}", vessel.prefix),
         description: description.into(),
-        vessel: "tug-model".into(),
+        vessel: vessel.name.into(),
         duration_s,
-        dt_s: 0.02,
-        record_hz: 10.0,
+        dt_s: (0.02 * time).min(crate::scenario::MAX_DT_S),
+        record_hz: 10.0 / time,
         controller: None,
         mode,
         environment: EnvironmentSpec::default(),
         criteria: None,
         seed: 1,
         initial: InitialState::default(),
+        failure: None,
     }
 }
 
@@ -103,33 +138,40 @@ fn paper_joystick() -> Scenario {
 }
 
 /// DNV full-thrust test: the lever far beyond capability along one axis, so the allocator delivers
-/// its maximum in that direction.
-fn full_thrust(axis: usize, sign: f64) -> Scenario {
+/// its maximum in that direction. Full scale: 900 s (the tug: 30 s at 1:30, to its steady speed).
+fn full_thrust(vessel: &TestVessel, axis: usize, sign: f64) -> Scenario {
     let names = ["surge", "sway", "yaw"];
     let side = if sign > 0.0 { "pos" } else { "neg" };
     let mut l = [0.0; 3];
     l[axis] = 5.0 * sign;
     let levers = vec![lever(0.0, 0.0, 0.0, 0.0), lever(1.0, l[0], l[1], l[2])];
-    base(
+    let duration = if vessel.scale == TUG_SCALE {
+        30.0
+    } else {
+        900.0 / vessel.scale.sqrt()
+    };
+    on_vessel(
+        vessel,
         &format!("dnv-full-thrust-{}-{side}", names[axis]),
         &format!(
             "DNV-ST-0111 L3: full thrust in {} {}",
             if sign > 0.0 { "+" } else { "-" },
             names[axis]
         ),
-        30.0,
+        duration,
         Mode::Joystick { levers },
     )
 }
 
-/// DNV setpoint step: 10 m surge or sway, or 20 deg yaw, at full scale.
-fn setpoint_step(axis: usize) -> Scenario {
-    let step_m = 10.0 / TUG_SCALE;
+/// DNV setpoint step: 10 m surge or sway, or 20 deg yaw, at full scale (Froude-scaled).
+fn setpoint_step(vessel: &TestVessel, axis: usize) -> Scenario {
+    let step_m = 10.0 / vessel.scale;
     let (x, y, psi, what) = match axis {
         0 => (step_m, 0.0, 0.0, "surge-10m"),
         1 => (0.0, step_m, 0.0, "sway-10m"),
         _ => (0.0, 0.0, 20.0, "yaw-20deg"),
     };
+    let time = vessel.scale.sqrt();
     let setpoints = vec![
         Setpoint {
             t_s: 0.0,
@@ -144,12 +186,19 @@ fn setpoint_step(axis: usize) -> Scenario {
             psi_deg: psi,
         },
     ];
-    let mut s = base(
+    // the tug: 150 s at 1:30; full scale: 900 s, enough for a 110 s loop to settle
+    let duration = if vessel.scale == TUG_SCALE {
+        150.0
+    } else {
+        900.0 / time
+    };
+    let mut s = on_vessel(
+        vessel,
         &format!("dnv-step-{what}"),
         &format!(
-            "DNV-ST-0111 L3: setpoint step {what} (full scale; model {x:.3} m, {y:.3} m, {psi} deg)"
+            "DNV-ST-0111 L3: setpoint step {what} (full scale; here {x:.3} m, {y:.3} m, {psi} deg)"
         ),
-        150.0,
+        duration,
         Mode::StationKeeping { setpoints },
     );
     // a step is a manoeuvre, not a station-keeping test: the run records, nothing fails it
@@ -158,6 +207,46 @@ fn setpoint_step(axis: usize) -> Scenario {
         max_heading_error_deg: 180.0,
         stop_on_failure: false,
     });
+    s
+}
+
+/// The DNV-ST-0111 [6.1.3.10] free-floating tests for a full-scale vessel, one load at a time:
+/// 1 m/s current, 20 m/s wind, or Hs 2 m (Pierson-Moskowitz, Tz 8 s: Tp = 1.4049 Tz) with its
+/// slowly varying drift, from `from_deg`; 600 s, thrusters off.
+fn free_floating_one(vessel: &TestVessel, load: &str, from_deg: f64) -> Scenario {
+    let mut s = on_vessel(
+        vessel,
+        &format!("dnv-free-floating-{load}-{from_deg}"),
+        &format!("DNV-ST-0111 L3: free floating in {load} from {from_deg} deg, thrusters off"),
+        600.0,
+        Mode::FreeFloating,
+    );
+    match load {
+        "current" => {
+            s.environment.current = Some(CurrentSpec {
+                speed_mps: 1.0,
+                from_deg,
+            })
+        }
+        "wind" => {
+            s.environment.wind = Some(WindSpec {
+                speed_kn: mps_to_knots(20.0),
+                from_deg,
+                gust: None,
+            })
+        }
+        _ => {
+            s.environment.waves = Some(WaveSpec {
+                hs_m: 2.0,
+                tp_s: 8.0 * crate::level1::loads::TP_OVER_TZ,
+                from_deg,
+                slow_drift: Some(crate::slow_drift::SlowDriftSpec {
+                    spectrum: crate::wave_spectrum::WaveSpectrum::PiersonMoskowitz,
+                    components: 200,
+                }),
+            })
+        }
+    }
     s
 }
 
@@ -188,6 +277,7 @@ fn free_floating(from_deg: f64) -> Scenario {
             hs_m: c.hs_m,
             tp_s: c.tp_s,
             from_deg,
+            slow_drift: None,
         }),
     };
     s
@@ -202,15 +292,22 @@ pub fn builtin_scenario_names() -> Vec<String> {
 
 fn all_dnv() -> Vec<Scenario> {
     let mut list = vec![];
-    for axis in 0..3 {
-        list.push(full_thrust(axis, 1.0));
-        list.push(full_thrust(axis, -1.0));
-    }
-    for axis in 0..3 {
-        list.push(setpoint_step(axis));
+    for vessel in [&TUG, &PSV_80] {
+        for axis in 0..3 {
+            list.push(full_thrust(vessel, axis, 1.0));
+            list.push(full_thrust(vessel, axis, -1.0));
+        }
+        for axis in 0..3 {
+            list.push(setpoint_step(vessel, axis));
+        }
     }
     for from in [0.0, 90.0, 180.0, 270.0] {
         list.push(free_floating(from));
+    }
+    for load in ["current", "wind", "waves"] {
+        for from in [0.0, 90.0, 180.0, 270.0] {
+            list.push(free_floating_one(&PSV_80, load, from));
+        }
     }
     list
 }
@@ -231,7 +328,7 @@ mod tests {
     #[test]
     fn every_builtin_is_valid_and_found_by_name() {
         let names = builtin_scenario_names();
-        assert_eq!(names.len(), 2 + 6 + 3 + 4);
+        assert_eq!(names.len(), 2 + 6 + 3 + 4 + 6 + 3 + 12);
         for n in names {
             let s = builtin_scenario(&n).unwrap();
             assert_eq!(s.name, n);

@@ -167,6 +167,7 @@ fn level1_limit(
             hs: c.hs_m,
             tp: c.tp_s,
             waves_from: from,
+            slow_drift: 0.0,
         };
         plant.environment_load(&env, 0.0, [0.0; 3])
     };

@@ -13,6 +13,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use std::f64::consts::TAU;
+
 use crate::units::wrap_pi;
 
 /// Gains of eq. (18) per axis (surge, sway, yaw) and the controller's sample rate.
@@ -51,19 +53,42 @@ fn default_reference_yaw_rate() -> f64 {
     3.0
 }
 
+/// Closed-loop natural periods (surge, sway, yaw) at full scale, s: the tug's tuned loop
+/// (`tug-model.toml`: 20 s, 20 s and 12 s at 1:30) brought to full scale. DP loops of 100 to
+/// 150 s in surge and sway are usual.
+pub const FULL_SCALE_PERIODS_S: [f64; 3] = [110.0, 110.0, 66.0];
+/// Closed-loop damping ratio (the tug's).
+pub const DAMPING_RATIO: f64 = 0.8;
+/// Controller and allocator rate at full scale, Hz.
+pub const FULL_SCALE_RATE_HZ: f64 = 1.0;
+/// Reference-model move speed at full scale, m/s (0.2 kn).
+pub const FULL_SCALE_REFERENCE_SPEED_MPS: f64 = 0.1;
+/// Reference-model turn rate at full scale, deg/s.
+pub const FULL_SCALE_REFERENCE_YAW_RATE_DEG_S: f64 = 0.5;
+
 impl ControllerGains {
-    /// Tuned for `tug-model`: closed-loop natural periods of about 20 s in surge and sway and 12 s
-    /// in yaw with damping ratio 0.8 (the model-scale counterpart of a full-scale DP loop of about
-    /// 110 s at 1:30), integral time about ten periods, K_AW = 1/s.
-    pub fn tug_default() -> ControllerGains {
+    /// Gains that place each axis's closed loop at natural period T (`FULL_SCALE_PERIODS_S`,
+    /// Froude-scaled by 1/sqrt(lambda)) with damping ratio zeta: on the axis's inertia
+    /// M = m + a (I_z + a_66 in yaw), K_P = M omega^2 and K_D = 2 zeta omega M, in eq. (18)'s
+    /// non-dimensional units (errors over Loa, forces over the scales' T_ref and T_ref Lpp/2);
+    /// K_I = K_P omega / 10 (integral time ten periods over 2 pi) and K_AW = 3 omega. For the
+    /// tug this reproduces its tuned surge and sway gains (kp 2.2 and 3.4, kd 11 and 17).
+    /// `inertia`: the mass matrix's diagonal (kg, kg, kg m^2).
+    pub fn from_bandwidth(inertia: [f64; 3], scales: Scales, froude_scale: f64) -> ControllerGains {
+        let time = 1.0 / froude_scale.sqrt();
+        let error_unit = [scales.length, scales.length, 1.0];
+        let force_unit = [scales.force, scales.force, scales.moment];
+        let omega: [f64; 3] = std::array::from_fn(|i| TAU / (FULL_SCALE_PERIODS_S[i] * time));
+        let unit = |i: usize| inertia[i] * error_unit[i] / force_unit[i];
+        let kp: [f64; 3] = std::array::from_fn(|i| unit(i) * omega[i] * omega[i]);
         ControllerGains {
-            kp: [2.2, 3.4, 2.6],
-            kd: [11.0, 17.0, 4.1],
-            ki: [0.07, 0.11, 0.3],
-            kaw: [1.0, 1.0, 1.0],
-            rate_hz: default_rate(),
-            reference_speed_mps: default_reference_speed(),
-            reference_yaw_rate_deg_s: default_reference_yaw_rate(),
+            kp,
+            kd: std::array::from_fn(|i| 2.0 * DAMPING_RATIO * omega[i] * unit(i)),
+            ki: std::array::from_fn(|i| kp[i] * omega[i] / 10.0),
+            kaw: omega.map(|w| 3.0 * w),
+            rate_hz: FULL_SCALE_RATE_HZ / time,
+            reference_speed_mps: FULL_SCALE_REFERENCE_SPEED_MPS * time,
+            reference_yaw_rate_deg_s: FULL_SCALE_REFERENCE_YAW_RATE_DEG_S / time,
         }
     }
 }
@@ -221,7 +246,16 @@ mod tests {
             force: 1.0,
             moment: 1.0,
         };
-        let mut c = DpController::new(ControllerGains::tug_default(), scales);
+        let g = ControllerGains {
+            kp: [2.2, 3.4, 2.6],
+            kd: [11.0, 17.0, 4.1],
+            ki: [0.07, 0.11, 0.3],
+            kaw: [1.0, 1.0, 1.0],
+            rate_hz: 10.0,
+            reference_speed_mps: 0.02,
+            reference_yaw_rate_deg_s: 3.0,
+        };
+        let mut c = DpController::new(g.clone(), scales);
         let errors = [0.5, 0.0, 0.0];
         for _ in 0..10_000 {
             let tau = c.demand(errors, [0.0; 3]);
@@ -229,7 +263,6 @@ mod tests {
             c.update(errors, tau, delivered, 0.1, true);
         }
         // equilibrium of xi_dot = ki e - kaw (kp e + xi - 0.5)
-        let g = ControllerGains::tug_default();
         let expected = g.ki[0] * 0.5 / g.kaw[0] - g.kp[0] * 0.5 + 0.5;
         assert!((c.integral()[0] - expected).abs() < 1e-9);
     }

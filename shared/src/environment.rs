@@ -23,6 +23,9 @@ pub struct EnvironmentAt {
     /// Peak period, s.
     pub tp: f64,
     pub waves_from: f64,
+    /// The slowly varying wave drift as a fraction of the mean drift (0: the mean only).
+    #[serde(default)]
+    pub slow_drift: f64,
 }
 
 impl EnvironmentAt {

@@ -55,7 +55,7 @@ impl Integrator {
     pub fn new(plant: &Plant, dt: f64) -> Integrator {
         let mut linear = [0.0; STATE_LEN];
         for (k, t) in plant.thrusters.iter().enumerate() {
-            linear[PlantState::current_index(k)] = -t.motor.decay_rate();
+            linear[PlantState::current_index(k)] = -t.drive.decay_rate();
         }
         let mut it = Integrator {
             dt,

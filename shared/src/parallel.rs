@@ -69,3 +69,47 @@ pub fn level1(
 ) -> Result<crate::level1::capability::Level1Report, crate::level1::capability::Level1Error> {
     crate::level1::capability::level1_with(vessel, options, &AllCores)
 }
+
+/// [`crate::level3::level3`] on all cores: every (condition, direction) search in parallel, the
+/// seeds of each probe in parallel too. The same report as on one core: each case depends only
+/// on its inputs and seed.
+pub fn level3(
+    vessel: &Vessel,
+    options: &crate::level3::Level3Options,
+    done: &(dyn Fn(&crate::level3::Level3CaseResult) + Sync),
+) -> Result<crate::level3::Level3Report, SimulationError> {
+    use crate::level3::{conditions, report, run_case, search_direction, start_numbers};
+    let r = options.resolve(vessel);
+    let conditions = conditions(vessel, options.failures);
+    let starts = start_numbers(vessel, &options.directions_deg);
+    let jobs: Vec<(usize, usize)> = (0..conditions.len())
+        .flat_map(|c| (0..options.directions_deg.len()).map(move |k| (c, k)))
+        .collect();
+    let found = jobs
+        .par_iter()
+        .map(|&(c, k)| {
+            search_direction(
+                options.directions_deg[k],
+                conditions[c].as_deref(),
+                starts[k],
+                options.seeds,
+                &r,
+                |batch| {
+                    batch
+                        .par_iter()
+                        .map(|case| {
+                            let result = run_case(vessel, options, &r, case)?;
+                            done(&result);
+                            Ok(result)
+                        })
+                        .collect()
+                },
+            )
+        })
+        .collect::<Result<Vec<_>, SimulationError>>()?;
+    let mut limits: Vec<Vec<_>> = conditions.iter().map(|_| vec![]).collect();
+    for ((c, _), limit) in jobs.iter().zip(found) {
+        limits[*c].push(limit);
+    }
+    Ok(report(vessel, options, &conditions, &limits))
+}

@@ -1,8 +1,9 @@
 //! The plant: the vessel's complete dynamic model, its state vector and the derivative function
 //! of (state, actuator inputs, environment).
 //!
-//! State: earth-frame pose (x, y, psi), body velocities (u, v, r), and per thruster the motor
-//! current i, the motor speed n_e (rad/s) and the azimuth angle delta. The azimuth angle is part
+//! State: earth-frame pose (x, y, psi), body velocities (u, v, r), and per thruster the drive's
+//! state (the motor current i of a DC motor, A; the motor torque of an electric drive, N m), the
+//! motor speed n_e (rad/s) and the azimuth angle delta. The azimuth angle is part
 //! of the state but its motion is the exact rate-limited slew (`azimuth::slew`), applied by the
 //! integrator, so its derivative here is zero.
 
@@ -10,12 +11,13 @@ use crate::azimuth;
 use crate::bow_thruster;
 use crate::current::{CurrentModel, current_load};
 use crate::dc_motor::DcMotor;
+use crate::electric_drive::ElectricDrive;
 use crate::environment::EnvironmentAt;
 use crate::hull::HullModel;
 use crate::propeller::{Characteristic, open_water};
 use crate::rigid_body::{RigidBody, kinematics};
 use crate::shaft_line::ShaftLine;
-use crate::vessel::{MAX_THRUSTERS, ThrusterKind, TunnelLoss, Vessel};
+use crate::vessel::{DriveSpec, MAX_THRUSTERS, ThrusterKind, TunnelLoss, Vessel};
 use crate::waves::{WaveModel, wave_drift_load};
 use crate::wind::{WindModel, relative_wind, wind_load};
 
@@ -51,7 +53,7 @@ impl PlantState {
     pub fn set_velocity(&mut self, nu: [f64; 3]) {
         self.0[3..6].copy_from_slice(&nu);
     }
-    /// Motor current of thruster k, A.
+    /// Drive state of thruster k: motor current (A, DC motor) or motor torque (N m, electric).
     pub fn current(&self, k: usize) -> f64 {
         self.0[CURRENT + k]
     }
@@ -79,19 +81,73 @@ impl PlantState {
     }
 }
 
-/// What the drives and the azimuth servos are told: motor voltage (V) and azimuth command (rad)
-/// per thruster.
+/// What the drives and the azimuth servos are told per thruster: the drive command (armature
+/// voltage of a DC motor, V; speed reference of an electric drive, rad/s), the azimuth command
+/// (rad), and whether the drive is tripped (its power lost: it delivers no torque).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ActuatorInputs {
-    pub voltage: [f64; MAX_THRUSTERS],
+    pub drive: [f64; MAX_THRUSTERS],
     pub azimuth_command: [f64; MAX_THRUSTERS],
+    pub tripped: [bool; MAX_THRUSTERS],
 }
 
 impl Default for ActuatorInputs {
     fn default() -> Self {
         ActuatorInputs {
-            voltage: [0.0; MAX_THRUSTERS],
+            drive: [0.0; MAX_THRUSTERS],
             azimuth_command: [0.0; MAX_THRUSTERS],
+            tripped: [false; MAX_THRUSTERS],
+        }
+    }
+}
+
+/// A thruster's drive.
+#[derive(Debug, Clone, Copy)]
+pub enum Drive {
+    Dc(DcMotor),
+    Electric(ElectricDrive),
+}
+
+impl Drive {
+    pub fn new(spec: &DriveSpec) -> Drive {
+        match spec {
+            DriveSpec::Dc(m) => Drive::Dc(DcMotor::new(m)),
+            DriveSpec::Electric(d) => Drive::Electric(ElectricDrive::new(d)),
+        }
+    }
+
+    /// The DC motor, if this is one.
+    pub fn dc(&self) -> Option<&DcMotor> {
+        match self {
+            Drive::Dc(m) => Some(m),
+            Drive::Electric(_) => None,
+        }
+    }
+
+    /// The linear decay rate of the drive state that the integrator takes exactly, 1/s.
+    pub fn decay_rate(&self) -> f64 {
+        match self {
+            Drive::Dc(m) => m.decay_rate(),
+            Drive::Electric(d) => d.decay_rate(),
+        }
+    }
+
+    /// Motor torque (N m) at drive state x (current or torque).
+    pub fn torque(&self, x: f64) -> f64 {
+        match self {
+            Drive::Dc(m) => m.torque(x),
+            Drive::Electric(_) => x,
+        }
+    }
+
+    /// Rate of the drive state at motor speed omega for `command` (V or rad/s); `load`: the
+    /// torque the motor needs to hold its speed (N m), which an electric drive feeds forward.
+    /// A tripped drive is disconnected: a DC motor sees no voltage, an electric drive no torque
+    /// command.
+    pub fn state_rate(&self, x: f64, omega: f64, command: f64, load: f64, tripped: bool) -> f64 {
+        match self {
+            Drive::Dc(m) => m.current_rate(x, omega, if tripped { 0.0 } else { command }),
+            Drive::Electric(d) => d.torque_rate(x, omega, command, load, tripped),
         }
     }
 }
@@ -106,7 +162,7 @@ pub struct ThrusterModel {
     pub diameter: f64,
     pub wake_fraction: f64,
     pub characteristic: Characteristic,
-    pub motor: DcMotor,
+    pub drive: Drive,
     pub shaft: ShaftLine,
     /// rad/s (0 for tunnels)
     pub slew_rate: f64,
@@ -137,6 +193,9 @@ pub struct Plant {
     pub wind: WindModel,
     pub current: CurrentModel,
     pub waves: WaveModel,
+    /// The hull's DNV-ST-0111 Level 1 data: when the vessel has it, the mean wave drift is the
+    /// standard's formula ([3.1.7.1]); without it, `waves`' reflection estimate.
+    pub level1: Option<crate::level1::loads::Level1Hull>,
     pub thrusters: Vec<ThrusterModel>,
 }
 
@@ -211,9 +270,9 @@ impl Plant {
                 diameter: t.diameter,
                 wake_fraction: d.wake_fraction,
                 characteristic: Characteristic::new(&d.propeller),
-                motor: DcMotor::new(&d.motor),
+                drive: Drive::new(&d.drive),
                 shaft: ShaftLine::new(d),
-                slew_rate: t.slew_rate_deg_s.unwrap_or(0.0).to_radians(),
+                slew_rate: d.slew_rate_deg_s.to_radians(),
                 max_thrust: d.max_thrust,
                 tunnel_loss: t.tunnel_loss.clone(),
             })
@@ -248,6 +307,7 @@ impl Plant {
                 beam: hull.beam,
                 draft: hull.draft,
             },
+            level1: crate::level1::capability::level1_hull(vessel).ok(),
             thrusters,
         })
     }
@@ -303,14 +363,10 @@ impl Plant {
         (thrust, torque)
     }
 
-    /// Environmental load (X, Y, N) of eq. (15) on the vessel at heading psi moving with nu.
+    /// Environmental load (X, Y, N) of eq. (15) on the vessel at heading psi moving with nu, the
+    /// current as DNV-ST-0111's current load: the static balance (capability polars).
     pub fn environment_load(&self, env: &EnvironmentAt, psi: f64, nu: [f64; 3]) -> [f64; 3] {
-        let mut total = [0.0; 3];
-        if env.wind_speed > 0.0 {
-            let (speed, direction) =
-                relative_wind(env.wind_speed, env.wind_from, psi, nu[0], nu[1]);
-            add(&mut total, wind_load(&self.wind, speed, direction));
-        }
+        let mut total = self.wind_and_wave_load(env, psi, nu);
         if env.current_speed > 0.0 {
             let direction = (env.current_from - psi).sin_cos();
             add(
@@ -318,17 +374,58 @@ impl Plant {
                 current_load(&self.current, env.current_speed, direction),
             );
         }
+        total
+    }
+
+    /// Body-frame velocity relative to the water, (u - u_c, v - v_c, r): the current's water
+    /// velocity (m/s) rotated into the body frame at heading psi (it comes from `current_from`).
+    pub fn relative_velocity(&self, env: &EnvironmentAt, psi: f64, nu: [f64; 3]) -> [f64; 3] {
+        if env.current_speed <= 0.0 {
+            return nu;
+        }
+        let (s, c) = (env.current_from - psi).sin_cos();
+        [
+            nu[0] + env.current_speed * c,
+            nu[1] + env.current_speed * s,
+            nu[2],
+        ]
+    }
+
+    /// The time domain's load on a vessel at rest at heading psi: wind and waves, and the current
+    /// through the hull's forces at the relative velocity (what `derivative` applies).
+    pub fn load_at_rest(&self, env: &EnvironmentAt, psi: f64) -> [f64; 3] {
+        let mut total = self.wind_and_wave_load(env, psi, [0.0; 3]);
+        add(
+            &mut total,
+            self.hull.forces(self.relative_velocity(env, psi, [0.0; 3])),
+        );
+        total
+    }
+
+    /// Wind (on the velocity through the air) and wave drift loads, (X, Y, N).
+    pub fn wind_and_wave_load(&self, env: &EnvironmentAt, psi: f64, nu: [f64; 3]) -> [f64; 3] {
+        let mut total = [0.0; 3];
+        if env.wind_speed > 0.0 {
+            let (speed, direction) =
+                relative_wind(env.wind_speed, env.wind_from, psi, nu[0], nu[1]);
+            add(&mut total, wind_load(&self.wind, speed, direction));
+        }
         if env.hs > 0.0 {
-            let direction = (env.waves_from - psi).sin_cos();
-            add(
-                &mut total,
-                wave_drift_load(&self.waves, env.hs, env.tp, direction),
-            );
+            let from = env.waves_from - psi;
+            let mean = match &self.level1 {
+                Some(hull) => crate::level1::loads::wave_drift_load(hull, env.hs, env.tp, from),
+                None => wave_drift_load(&self.waves, env.hs, env.tp, from.sin_cos()),
+            };
+            // Newman's slowly varying drift: the mean drift times the envelope factor
+            add(&mut total, mean.map(|f| f * (1.0 + env.slow_drift)));
         }
         total
     }
 
-    /// The derivative of the state (eq. 1-14 with the loads of eq. 15-17).
+    /// The derivative of the state (eq. 1-14 with the loads of eq. 15-17). The hull's forces and
+    /// the thrusters' inflow act on the velocity relative to the water: a uniform current acts
+    /// through them (the hull drifts with it when free), not as a separate load; the rigid
+    /// body's Coriolis terms act on the velocity over ground.
     pub fn derivative(
         &self,
         state: &PlantState,
@@ -338,24 +435,33 @@ impl Plant {
         let mut d = PlantState::default();
         let [_, _, psi] = state.pose();
         let nu = state.velocity();
-        let mut force = self.hull.forces(nu);
+        let nu_r = self.relative_velocity(env, psi, nu);
+        let mut force = self.hull.forces(nu_r);
         add(&mut force, self.body.coriolis(nu));
-        add(&mut force, self.environment_load(env, psi, nu));
+        add(&mut force, self.wind_and_wave_load(env, psi, nu));
         for (k, t) in self.thrusters.iter().enumerate() {
-            let (i, omega) = (state.current(k), state.motor_speed(k));
-            let out = self.thruster_output(k, nu, omega, state.azimuth(k));
+            let (x, omega) = (state.current(k), state.motor_speed(k));
+            let out = self.thruster_output(k, nu_r, omega, state.azimuth(k));
             add(&mut force, out.force);
-            d.0[CURRENT + k] = t.motor.current_rate(i, omega, inputs.voltage[k]);
-            d.0[SPEED + k] = t.shaft.acceleration(t.motor.torque(i), omega, out.torque);
+            let load = t.shaft.load_torque(omega, out.torque);
+            d.0[CURRENT + k] =
+                t.drive
+                    .state_rate(x, omega, inputs.drive[k], load, inputs.tripped[k]);
+            d.0[SPEED + k] = t.shaft.acceleration(t.drive.torque(x), omega, out.torque);
         }
         d.set_pose(kinematics(psi, nu));
         d.set_velocity(self.body.acceleration(force));
         d
     }
 
-    /// Total thruster force and each thruster's output at a state.
-    pub fn thruster_forces(&self, state: &PlantState) -> ([f64; 3], Vec<ThrusterOutput>) {
-        let nu = state.velocity();
+    /// Total thruster force and each thruster's output at a state in an environment (its
+    /// current sets the inflow).
+    pub fn thruster_forces(
+        &self,
+        state: &PlantState,
+        env: &EnvironmentAt,
+    ) -> ([f64; 3], Vec<ThrusterOutput>) {
+        let nu = self.relative_velocity(env, state.pose()[2], state.velocity());
         let outputs: Vec<ThrusterOutput> = (0..self.thrusters.len())
             .map(|k| self.thruster_output(k, nu, state.motor_speed(k), state.azimuth(k)))
             .collect();

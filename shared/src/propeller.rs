@@ -36,20 +36,24 @@ impl Characteristic {
     pub fn new(spec: &PropellerSpec) -> Characteristic {
         match spec.table {
             PropellerTable::B4_70 => Characteristic::FourQuadrant {
-                at: B4_70.at.clone(),
-                bt: B4_70.bt.clone(),
+                at: scaled(&B4_70.at, spec.kt_scale),
+                bt: scaled(&B4_70.bt, spec.kt_scale),
                 aq: B4_70.aq.clone(),
                 bq: B4_70.bq.clone(),
             },
             PropellerTable::Ka4_70Nozzle19A => {
                 let pd = spec.pitch_ratio.unwrap_or(1.0);
                 Characteristic::FirstQuadrant {
-                    kt: collapse(&KA4_70_19A.kt_total, pd),
+                    kt: scaled(&collapse(&KA4_70_19A.kt_total, pd), spec.kt_scale),
                     kq: collapse(&KA4_70_19A.kq, pd),
                 }
             }
         }
     }
+}
+
+fn scaled(coefficients: &[f64], factor: f64) -> Vec<f64> {
+    coefficients.iter().map(|c| c * factor).collect()
 }
 
 /// Sums the P/D powers of a regression into coefficients of J^0, J^1, ...

@@ -40,6 +40,19 @@ pub struct Scenario {
     pub seed: u64,
     #[serde(default)]
     pub initial: InitialState,
+    /// A redundancy group lost during the run: a failure transient.
+    #[serde(default)]
+    pub failure: Option<FailureSpec>,
+}
+
+/// At `at_s` the redundancy group `group` (a name in the vessel's `power.redundancy_groups`)
+/// is lost: its thrusters' drives trip and spin down, and the allocator re-plans with the rest.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+#[serde(deny_unknown_fields)]
+pub struct FailureSpec {
+    pub group: String,
+    pub at_s: f64,
 }
 
 fn default_vessel() -> String {
@@ -117,6 +130,10 @@ pub struct WaveSpec {
     pub hs_m: f64,
     pub tp_s: f64,
     pub from_deg: f64,
+    /// The slowly varying drift (Newman's approximation over this spectrum, seeded by the
+    /// scenario's seed) on top of the mean drift; absent: the mean drift only.
+    #[serde(default)]
+    pub slow_drift: Option<crate::slow_drift::SlowDriftSpec>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -240,6 +257,14 @@ impl Scenario {
         c.at("environment", |c| self.check_environment(c));
         if let Some(k) = &self.criteria {
             c.at("criteria", |c| k.check(c));
+        }
+        if let Some(f) = &self.failure {
+            c.at("failure", |c| {
+                if f.group.trim().is_empty() {
+                    c.fail("group", "must name a redundancy group");
+                }
+                c.within("at_s", f.at_s, 0.0, self.duration_s);
+            });
         }
         c.at("initial", |c| {
             for (i, v) in self

@@ -28,7 +28,7 @@ impl ShaftLine {
             max_speed,
         } = thruster.transmission;
         ShaftLine {
-            inertia: thruster.motor.inertia,
+            inertia: thruster.drive.inertia(),
             gear_ratio: thruster.gear_ratio,
             eta_r: thruster.relative_rotative_efficiency,
             eta_idle,
@@ -50,6 +50,12 @@ impl ShaftLine {
         let delivered = motor_torque * self.efficiency(omega); // Q_DC - Q_fric, eq. (5)
         let propeller = open_water_torque / self.eta_r / self.gear_ratio; // eq. (6) at the motor
         (delivered - propeller) / self.inertia
+    }
+
+    /// The motor torque (N m) that holds the motor speed omega against the open-water torque Q_O
+    /// (N m, at the propeller): the propeller's torque through eq. (6) and the gear, over eta_TR.
+    pub fn load_torque(&self, omega: f64, open_water_torque: f64) -> f64 {
+        open_water_torque / self.eta_r / self.gear_ratio / self.efficiency(omega)
     }
 
     /// Propeller speed n_p, rev/s, for the motor speed (rad/s).

@@ -12,8 +12,9 @@ use crate::environment::EnvironmentAt;
 use crate::gust::{Gust, GustSeries, PEAK_SPACING};
 use crate::integrator::Integrator;
 use crate::joystick::levers_at;
-use crate::plant::{ActuatorInputs, Plant, PlantState};
+use crate::plant::{ActuatorInputs, Drive, Plant, PlantState};
 use crate::scenario::{Criteria, Mode, Scenario, Setpoint, ThrusterStart};
+use crate::slow_drift::SlowDrift;
 use crate::thrust_control::ShaftSpeedLoops;
 use crate::units::{knots_to_mps, wrap_pi};
 use crate::validation::ValidationErrors;
@@ -36,6 +37,90 @@ pub struct Summary {
     pub max_thrust_utilisation: f64,
     /// Simulated time, s (shorter than the duration when stopped at a failure).
     pub simulated_s: f64,
+    /// Mean, standard deviation, minimum and maximum of the position deviation (distance from
+    /// the setpoint, m) and of the heading deviation (signed, deg) over every step of the run
+    /// (DNV-ST-0111 Level 3 reports them at the limit, [6.1.3.7]).
+    #[serde(default)]
+    pub statistics: Option<DeviationStatistics>,
+    /// The failure transient, when the scenario loses a redundancy group.
+    #[serde(default)]
+    pub failure: Option<FailureOutcome>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+pub struct DeviationStatistics {
+    pub position_m: Statistics,
+    pub heading_deg: Statistics,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+pub struct Statistics {
+    pub mean: f64,
+    pub std: f64,
+    pub min: f64,
+    pub max: f64,
+}
+
+/// Running sums of one signal.
+#[derive(Debug, Clone, Copy)]
+struct Accumulator {
+    n: f64,
+    sum: f64,
+    sum_sq: f64,
+    min: f64,
+    max: f64,
+}
+
+impl Accumulator {
+    fn new() -> Accumulator {
+        Accumulator {
+            n: 0.0,
+            sum: 0.0,
+            sum_sq: 0.0,
+            min: f64::INFINITY,
+            max: f64::NEG_INFINITY,
+        }
+    }
+
+    fn push(&mut self, x: f64) {
+        self.n += 1.0;
+        self.sum += x;
+        self.sum_sq += x * x;
+        self.min = self.min.min(x);
+        self.max = self.max.max(x);
+    }
+
+    fn statistics(&self) -> Option<Statistics> {
+        (self.n > 0.0).then(|| {
+            let mean = self.sum / self.n;
+            Statistics {
+                mean,
+                std: (self.sum_sq / self.n - mean * mean).max(0.0).sqrt(),
+                min: self.min,
+                max: self.max,
+            }
+        })
+    }
+}
+
+/// What a lost redundancy group did to the run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+pub struct FailureOutcome {
+    pub group: String,
+    /// When the group was lost, s.
+    pub at_s: f64,
+    /// The thrusters it took down.
+    pub thrusters_lost: Vec<String>,
+    /// Largest position deviation after the failure, m.
+    pub max_position_error_m: f64,
+    /// Largest |heading deviation| after the failure, deg.
+    pub max_heading_error_deg: f64,
+    /// Time from the failure until the vessel was last outside the criteria: 0 when it never
+    /// left them, null when it was still outside them at the end (or the run has no criteria).
+    pub recovery_time_s: Option<f64>,
 }
 
 /// Recorded channels, column by column.
@@ -113,6 +198,60 @@ pub fn scales(vessel: &Vessel) -> Scales {
     }
 }
 
+/// The scenario's failure against the vessel: which thrusters its group takes down.
+fn plan_failure(
+    vessel: &Vessel,
+    f: &crate::scenario::FailureSpec,
+) -> Result<PlannedFailure, SimulationError> {
+    let unknown = || {
+        let known: Vec<&str> = vessel
+            .power
+            .iter()
+            .flat_map(|p| p.redundancy_groups.iter().map(|g| g.name.as_str()))
+            .collect();
+        ValidationErrors(vec![crate::validation::FieldError::new(
+            "failure.group",
+            format!(
+                "vessel '{}' has no redundancy group '{}' (it has: {})",
+                vessel.name,
+                f.group,
+                if known.is_empty() {
+                    "none".to_string()
+                } else {
+                    known.join(", ")
+                }
+            ),
+        )])
+    };
+    let power = vessel.power.as_ref().ok_or_else(unknown)?;
+    let names: Vec<&str> = vessel.thrusters.iter().map(|t| t.name.as_str()).collect();
+    let condition = power
+        .conditions(&names, &vessel.feeds())
+        .into_iter()
+        .find(|c| c.group.as_deref() == Some(f.group.as_str()))
+        .ok_or_else(unknown)?;
+    Ok(PlannedFailure {
+        group: f.group.clone(),
+        at_s: f.at_s,
+        lost: condition
+            .thruster_alive
+            .iter()
+            .map(|alive| !alive)
+            .collect(),
+        happened: false,
+        max_position_error: 0.0,
+        max_heading_error: 0.0,
+        last_outside: None,
+        outside_at_end: false,
+    })
+}
+
+/// The waves' random stream: the case's seed moved by a fixed odd constant (the golden ratio's),
+/// so gusts and waves of one seed are independent draws.
+fn wave_seed(seed: u64) -> u64 {
+    seed.wrapping_add(0x9E37_79B9_7F4A_7C15)
+}
+
 /// Runs a scenario on a vessel.
 pub fn simulate(vessel: &Vessel, scenario: &Scenario) -> Result<Run, SimulationError> {
     scenario.validate()?;
@@ -126,10 +265,13 @@ struct Simulation<'a> {
     plant: Plant,
     integrator: Integrator,
     allocator: Allocator,
+    /// every thruster as the allocator sees it
+    actuators: Vec<crate::allocation::Actuator>,
     loops: ShaftSpeedLoops,
     controller: DpController,
     scales: Scales,
     gust: GustSeries,
+    slow_drift: SlowDrift,
     state: PlantState,
     inputs: ActuatorInputs,
     thrust_demand: Vec<f64>,
@@ -147,16 +289,39 @@ struct Simulation<'a> {
     utilisation_sum: f64,
     utilisation_max: f64,
     time: f64,
+    /// thruster indices in the allocator's order: all of them, the survivors after a failure
+    allocated: Vec<usize>,
+    failure: Option<PlannedFailure>,
+    position_deviation: Accumulator,
+    heading_deviation: Accumulator,
+}
+
+/// The scenario's failure, resolved against the vessel.
+struct PlannedFailure {
+    group: String,
+    at_s: f64,
+    /// per thruster: lost with the group
+    lost: Vec<bool>,
+    happened: bool,
+    max_position_error: f64,
+    max_heading_error: f64,
+    /// last time outside the criteria after the failure
+    last_outside: Option<f64>,
+    outside_at_end: bool,
 }
 
 impl<'a> Simulation<'a> {
     fn new(vessel: &Vessel, scenario: &'a Scenario) -> Result<Simulation<'a>, SimulationError> {
         let plant = Plant::new(vessel)?;
-        let gains = scenario
-            .controller
-            .clone()
-            .unwrap_or_else(ControllerGains::tug_default);
         let scales = scales(vessel);
+        let gains = match (&scenario.controller, &vessel.controller) {
+            (Some(g), _) | (None, Some(g)) => g.clone(),
+            (None, None) => {
+                let m = &plant.body.mass_matrix;
+                let inertia = [m[(0, 0)], m[(1, 1)], m[(2, 2)]];
+                ControllerGains::from_bandwidth(inertia, scales, vessel.froude_scale)
+            }
+        };
         let gust = match &scenario.environment.wind {
             Some(w) => match &w.gust {
                 Some(spec) => Gust::new(
@@ -170,6 +335,19 @@ impl<'a> Simulation<'a> {
             },
             None => GustSeries::calm(),
         };
+        let slow_drift = match &scenario.environment.waves {
+            Some(w) => match &w.slow_drift {
+                Some(spec) => SlowDrift::new(
+                    spec,
+                    w.hs_m,
+                    w.tp_s,
+                    scenario.duration_s + 1.0,
+                    wave_seed(scenario.seed),
+                ),
+                None => SlowDrift::none(),
+            },
+            None => SlowDrift::none(),
+        };
         let mut state = PlantState::default();
         let [x, y, psi] = scenario.initial.pose;
         state.set_pose([x, y, psi.to_radians()]);
@@ -181,17 +359,30 @@ impl<'a> Simulation<'a> {
             }
         }
         let mut inputs = ActuatorInputs::default();
+        let free = matches!(scenario.mode, Mode::FreeFloating);
         for k in 0..plant.thrusters.len() {
             inputs.azimuth_command[k] = state.azimuth(k);
+            // free floating: every drive disconnected (no torque, the propellers windmill)
+            inputs.tripped[k] = free;
         }
         let criteria = match scenario.mode {
             Mode::StationKeeping { .. } => Some(scenario.criteria.clone().unwrap_or_default()),
             _ => None,
         };
         let recorder = Recorder::new(&plant, scenario);
+        let actuators = crate::allocation::actuators(vessel);
+        let failure = match &scenario.failure {
+            Some(f) => Some(plan_failure(vessel, f)?),
+            None => None,
+        };
         let mut sim = Simulation {
+            allocated: (0..plant.thrusters.len()).collect(),
+            failure,
+            position_deviation: Accumulator::new(),
+            heading_deviation: Accumulator::new(),
             integrator: Integrator::new(&plant, scenario.dt_s),
-            allocator: Allocator::new(vessel)?,
+            allocator: Allocator::from_actuators(&actuators)?,
+            actuators,
             loops: ShaftSpeedLoops::new(&plant),
             controller: DpController::new(gains, scales),
             thrust_demand: vec![0.0; plant.thrusters.len()],
@@ -201,6 +392,7 @@ impl<'a> Simulation<'a> {
             plant,
             scales,
             gust,
+            slow_drift,
             state,
             inputs,
             tau_requested: [0.0; 3],
@@ -225,18 +417,21 @@ impl<'a> Simulation<'a> {
     /// Starts the thrusters at the static allocation of the mean environmental load.
     fn balance(&mut self) -> Result<(), SimulationError> {
         let mut mean = self.environment(0.0);
+        mean.slow_drift = 0.0;
         if let Some(w) = &self.scenario.environment.wind {
             mean.wind_speed = knots_to_mps(w.speed_kn);
         }
-        let load = self
-            .plant
-            .environment_load(&mean, self.state.pose()[2], self.state.velocity());
+        let load = self.plant.load_at_rest(&mean, self.state.pose()[2]);
         let tau = load.map(|f| -f);
         let allocation = self.allocator.allocate(tau)?;
-        for (k, s) in allocation.thrusters.iter().enumerate() {
-            let (omega, current) = self.loops.steady_state(&self.plant, k, s.thrust);
-            self.state.set_motor(k, current, omega);
+        for (j, s) in allocation.thrusters.iter().enumerate() {
+            let k = self.allocated[j];
+            let (omega, drive_state) = self.loops.steady_state(&self.plant, k, s.thrust);
+            self.state.set_motor(k, drive_state, omega);
             self.speed_reference[k] = omega;
+            if matches!(self.plant.thrusters[k].drive, Drive::Electric(_)) {
+                self.inputs.drive[k] = omega;
+            }
             self.thrust_demand[k] = s.thrust;
             if self.plant.thrusters[k].kind == ThrusterKind::Azimuth {
                 self.state.set_azimuth(k, s.angle);
@@ -262,6 +457,7 @@ impl<'a> Simulation<'a> {
             env.hs = w.hs_m;
             env.tp = w.tp_s;
             env.waves_from = w.from_deg.to_radians();
+            env.slow_drift = self.slow_drift.factor(t) - 1.0;
         }
         env
     }
@@ -315,7 +511,12 @@ impl<'a> Simulation<'a> {
             self.controller
                 .update(errors, tau, allocation.delivered, dt, holding);
         }
-        for (k, s) in allocation.thrusters.iter().enumerate() {
+        // thrusters see the water's velocity (the current is known to the thrust control)
+        let nu_r = self
+            .plant
+            .relative_velocity(&self.environment(self.time), pose[2], nu);
+        for (j, s) in allocation.thrusters.iter().enumerate() {
+            let k = self.allocated[j];
             self.thrust_demand[k] = s.thrust;
             if self.plant.thrusters[k].kind == ThrusterKind::Azimuth {
                 self.inputs.azimuth_command[k] = s.angle;
@@ -325,21 +526,22 @@ impl<'a> Simulation<'a> {
             let delta = self.inputs.azimuth_command[k];
             self.speed_reference[k] =
                 self.loops
-                    .speed_for_thrust(&self.plant, k, s.thrust, nu, delta);
+                    .speed_for_thrust(&self.plant, k, s.thrust, nu_r, delta);
         }
         Ok(())
     }
 
     fn drive(&mut self, dt: f64) {
-        let free = matches!(self.scenario.mode, Mode::FreeFloating);
         for k in 0..self.plant.thrusters.len() {
-            self.inputs.voltage[k] = if free {
+            self.inputs.drive[k] = if self.inputs.tripped[k] {
                 0.0
             } else {
                 // thrust goes with the square of speed, so sqrt(alignment) on the speed
                 let reference = self.speed_reference[k] * self.alignment(k).sqrt();
                 let omega = self.state.motor_speed(k);
-                self.loops.voltage(&self.plant, k, reference, omega, dt)
+                let previous = self.inputs.drive[k];
+                self.loops
+                    .command(&self.plant, k, reference, omega, previous, dt)
             };
         }
     }
@@ -361,20 +563,61 @@ impl<'a> Simulation<'a> {
         let pose = self.state.pose();
         let target = self.setpoint(self.time);
         let position = (pose[0] - target[0]).hypot(pose[1] - target[1]);
-        let heading = wrap_pi(target[2] - pose[2]).abs().to_degrees();
+        let signed_heading = wrap_pi(pose[2] - target[2]).to_degrees();
+        let heading = signed_heading.abs();
         self.max_position_error = self.max_position_error.max(position);
         self.max_heading_error = self.max_heading_error.max(heading);
+        self.position_deviation.push(position);
+        self.heading_deviation.push(signed_heading);
+        let ok = self.criteria.as_ref().is_none_or(|c| {
+            position <= c.max_position_error_loa * self.plant.loa
+                && heading <= c.max_heading_error_deg
+        });
+        if let Some(f) = self.failure.as_mut().filter(|f| f.happened) {
+            f.max_position_error = f.max_position_error.max(position);
+            f.max_heading_error = f.max_heading_error.max(heading);
+            if !ok {
+                f.last_outside = Some(self.time);
+            }
+            f.outside_at_end = !ok;
+        }
         let Some(c) = &self.criteria else { return true };
-        let ok = position <= c.max_position_error_loa * self.plant.loa
-            && heading <= c.max_heading_error_deg;
         if !ok && self.failure_time.is_none() {
             self.failure_time = Some(self.time);
         }
         ok || !c.stop_on_failure
     }
 
+    /// Loses the failure's redundancy group once its time has come: its drives trip and the
+    /// allocator re-plans over the survivors.
+    fn apply_failure(&mut self) -> Result<(), SimulationError> {
+        let Some(f) = self.failure.as_mut() else {
+            return Ok(());
+        };
+        if f.happened || self.time < f.at_s {
+            return Ok(());
+        }
+        f.happened = true;
+        self.allocated = (0..f.lost.len()).filter(|&k| !f.lost[k]).collect();
+        for (k, &lost) in f.lost.iter().enumerate() {
+            if lost {
+                self.inputs.tripped[k] = true;
+                self.thrust_demand[k] = 0.0;
+                self.speed_reference[k] = 0.0;
+            }
+        }
+        let survivors: Vec<_> = self
+            .allocated
+            .iter()
+            .map(|&k| self.actuators[k].clone())
+            .collect();
+        self.allocator = Allocator::from_actuators(&survivors)?;
+        Ok(())
+    }
+
     fn record(&mut self) {
-        let (delivered, outputs) = self.plant.thruster_forces(&self.state);
+        let env = self.environment(self.time);
+        let (delivered, outputs) = self.plant.thruster_forces(&self.state, &env);
         let utilisation = outputs
             .iter()
             .zip(&self.plant.thrusters)
@@ -382,7 +625,6 @@ impl<'a> Simulation<'a> {
             .fold(0.0, f64::max);
         self.utilisation_sum += utilisation;
         self.utilisation_max = self.utilisation_max.max(utilisation);
-        let env = self.environment(self.time);
         let pose = self.state.pose();
         let target = self.setpoint(self.time);
         let sample = Sample {
@@ -413,6 +655,7 @@ impl<'a> Simulation<'a> {
         let mut failed = false;
         for step in 0..steps {
             self.time = step as f64 * dt;
+            self.apply_failure()?;
             if step % control_every == 0 {
                 self.control(control_every as f64 * dt)?;
             }
@@ -451,6 +694,31 @@ impl<'a> Simulation<'a> {
                 mean_thrust_utilisation: self.utilisation_sum / samples,
                 max_thrust_utilisation: self.utilisation_max,
                 simulated_s: self.time,
+                statistics: self.position_deviation.statistics().and_then(|position_m| {
+                    Some(DeviationStatistics {
+                        position_m,
+                        heading_deg: self.heading_deviation.statistics()?,
+                    })
+                }),
+                failure: self.failure.as_ref().map(|f| FailureOutcome {
+                    group: f.group.clone(),
+                    at_s: f.at_s,
+                    thrusters_lost: self
+                        .plant
+                        .thrusters
+                        .iter()
+                        .zip(&f.lost)
+                        .filter(|(_, lost)| **lost)
+                        .map(|(t, _)| t.name.clone())
+                        .collect(),
+                    max_position_error_m: f.max_position_error,
+                    max_heading_error_deg: f.max_heading_error,
+                    recovery_time_s: if f.outside_at_end || self.criteria.is_none() {
+                        None
+                    } else {
+                        Some(f.last_outside.map_or(0.0, |t| t - f.at_s))
+                    },
+                }),
             },
             series: self.recorder.series,
         }
@@ -500,15 +768,22 @@ const VESSEL_CHANNELS: [&str; 19] = [
     "x_over_l",
 ];
 
-const THRUSTER_CHANNELS: [&str; 7] = [
+const THRUSTER_CHANNELS: [&str; 5] = [
     "azimuth_cmd_deg",
     "azimuth_deg",
     "thrust_cmd_n",
     "thrust_n",
     "shaft_speed_rad_s",
-    "voltage_v",
-    "current_a",
 ];
+
+/// The drive's command and state channels: a DC motor's voltage and current, an electric
+/// drive's speed reference and torque.
+fn drive_channels(drive: &Drive) -> [&'static str; 2] {
+    match drive {
+        Drive::Dc(_) => ["voltage_v", "current_a"],
+        Drive::Electric(_) => ["speed_ref_rad_s", "torque_nm"],
+    }
+}
 
 impl Recorder {
     fn new(plant: &Plant, scenario: &Scenario) -> Recorder {
@@ -518,6 +793,7 @@ impl Recorder {
             channels.extend(
                 THRUSTER_CHANNELS
                     .iter()
+                    .chain(&drive_channels(&plant.thrusters[k].drive))
                     .map(|c| format!("thrusters[{k}].{c}")),
             );
         }
@@ -566,7 +842,7 @@ impl Recorder {
                 s.thrust_demand[k],
                 s.thrust[k],
                 s.state.motor_speed(k),
-                s.inputs.voltage[k],
+                s.inputs.drive[k],
                 s.state.current(k),
             ]);
         }

@@ -1,4 +1,6 @@
-//! From each thruster's thrust demand to its motor voltage: a shaft-speed loop per motor.
+//! From each thruster's thrust demand to its drive command: a shaft-speed loop per DC motor (its
+//! voltage), a ramped speed reference for an electric drive (which closes its own speed loop,
+//! `electric_drive.rs`).
 //!
 //! The demand becomes a motor-speed reference by inverting the thruster's own model at the
 //! measured motion (the propeller characteristic at the present inflow, the tunnel's speed loss):
@@ -10,7 +12,7 @@
 //! at every integration step on a reference that the controller refreshes at its own rate (the
 //! inflow changes slowly); its integral stops while the voltage is limited.
 
-use crate::plant::{Plant, ThrusterModel};
+use crate::plant::{Drive, Plant, ThrusterModel};
 use crate::propeller::{bollard_kq, bollard_kt};
 use crate::vessel::MAX_THRUSTERS;
 
@@ -88,29 +90,50 @@ impl ShaftSpeedLoops {
         }
     }
 
-    /// Steady bollard motor speed (rad/s) and current (A) for a thrust (N) of thruster k.
+    /// Steady bollard motor speed (rad/s) and drive state (current A, or torque N m) for a
+    /// thrust (N) of thruster k.
     pub fn steady_state(&self, plant: &Plant, k: usize, thrust: f64) -> (f64, f64) {
         let omega = self.speed_reference(plant, k, thrust);
-        (omega, self.steady_current(plant, k, omega))
+        (omega, self.steady_drive_state(plant, k, omega))
     }
 
-    /// Steady current (A) at motor speed omega against the bollard propeller torque.
-    fn steady_current(&self, plant: &Plant, k: usize, omega: f64) -> f64 {
+    /// Steady drive state at motor speed omega against the bollard propeller torque: the
+    /// current (A) of a DC motor, the torque (N m) of an electric drive.
+    fn steady_drive_state(&self, plant: &Plant, k: usize, omega: f64) -> f64 {
         let t = &plant.thrusters[k];
         let n = t.shaft.propeller_speed(omega);
-        let load = self.torque_per_n2[k] * n * n.abs() / t.shaft.eta_r / t.shaft.gear_ratio;
-        load / (t.motor.ke * t.shaft.efficiency(omega))
+        let load = t
+            .shaft
+            .load_torque(omega, self.torque_per_n2[k] * n * n.abs());
+        match &t.drive {
+            Drive::Dc(m) => load / m.ke,
+            Drive::Electric(_) => load,
+        }
     }
 
-    /// Voltage for thruster k to run at the speed reference (rad/s) from the measured motor speed
-    /// omega, advancing the loop's integral by dt.
-    pub fn voltage(&mut self, plant: &Plant, k: usize, reference: f64, omega: f64, dt: f64) -> f64 {
+    /// The drive command for thruster k to run at the speed reference (rad/s) from the measured
+    /// motor speed omega, `previous` being the last command, over dt (s): a DC motor's voltage
+    /// (advancing the loop's integral), an electric drive's ramped speed reference (its own
+    /// speed loop does the rest).
+    pub fn command(
+        &mut self,
+        plant: &Plant,
+        k: usize,
+        reference: f64,
+        omega: f64,
+        previous: f64,
+        dt: f64,
+    ) -> f64 {
         let t = &plant.thrusters[k];
-        let current = self.steady_current(plant, k, reference);
-        let feedforward = t.motor.ke * reference + t.motor.resistance * current;
+        let motor = match &t.drive {
+            Drive::Dc(m) => *m,
+            Drive::Electric(d) => return d.ramp(previous, reference, dt),
+        };
+        let current = self.steady_drive_state(plant, k, reference);
+        let feedforward = motor.ke * reference + motor.resistance * current;
         let error = reference - omega;
         let unlimited = feedforward + SPEED_KP * error + SPEED_KI * self.integral[k];
-        let limited = t.motor.clamp_voltage(unlimited);
+        let limited = motor.clamp_voltage(unlimited);
         let unsaturated = limited == unlimited || (unlimited - limited).signum() != error.signum();
         if unsaturated && error.abs() < INTEGRATION_BAND {
             self.integral[k] += error * dt;

@@ -41,6 +41,11 @@ pub struct Vessel {
     /// cases); absent: no power limit and no failure cases.
     #[serde(default)]
     pub power: Option<crate::power::PowerSystem>,
+    /// The vessel's tuned DP controller (eq. 18); absent: gains derived from its mass and the
+    /// default closed-loop periods (`ControllerGains::from_bandwidth`). A scenario's own gains
+    /// override both.
+    #[serde(default)]
+    pub controller: Option<crate::controller::ControllerGains>,
 }
 
 fn one() -> f64 {
@@ -79,7 +84,14 @@ pub struct Hull {
     pub beam: f64,
     /// Mean draft, m.
     pub draft: f64,
-    // --- time domain (all or none; a Level 1 vessel may leave them out) ---
+    /// Block coefficient C_B = V / (Lpp B T); derived from `displacement` or `mass` when absent.
+    #[serde(default)]
+    pub block_coefficient: Option<f64>,
+    /// Displaced volume V, m^3.
+    #[serde(default)]
+    pub displacement: Option<f64>,
+    // --- time domain: each value given overrides its estimate (`hull_estimates.rs`), which
+    // needs one of mass, displacement or block_coefficient ---
     /// Displacement mass, kg.
     #[serde(default)]
     pub mass: Option<f64>,
@@ -276,7 +288,7 @@ pub struct Thruster {
     /// Switchboards or prime movers (names in `power.switchboards`) that feed this thruster.
     #[serde(default)]
     pub switchboards: Vec<String>,
-    // --- time domain (all or none for a thruster) ---
+    // --- time domain: each value given overrides its estimate (`thruster_estimates.rs`) ---
     #[serde(default)]
     pub propeller: Option<PropellerSpec>,
     /// Wake fraction w: V_A = V (1 - w).
@@ -297,8 +309,14 @@ pub struct Thruster {
     /// Allocation weight on this thruster's squared thrust (eq. 20 uses 1 for all).
     #[serde(default = "one")]
     pub allocation_weight: f64,
+    /// The seed paper's DC motor (with `transmission`); absent: a speed-controlled electric
+    /// drive, `drive`.
     #[serde(default)]
     pub motor: Option<DcMotorSpec>,
+    /// The speed-controlled electric drive of a full-scale thruster (`electric_drive.rs`);
+    /// absent (and no `motor`): estimated from the rated point.
+    #[serde(default)]
+    pub drive: Option<ElectricDriveSpec>,
     #[serde(default)]
     pub transmission: Option<Transmission>,
 }
@@ -315,6 +333,10 @@ pub struct PropellerSpec {
     /// P/D, for the Ka-series polynomial (0.6 to 1.4).
     #[serde(default)]
     pub pitch_ratio: Option<f64>,
+    /// Factor on the table's K_T (all quadrants): sizes a series propeller to a known bollard
+    /// thrust (`thruster_estimates::rated`); 1 = the table as published.
+    #[serde(default = "one")]
+    pub kt_scale: f64,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -354,6 +376,27 @@ pub struct DcMotorSpec {
     pub inertia: f64,
     /// Largest applied voltage magnitude, V.
     pub voltage_limit: f64,
+}
+
+/// A speed-controlled electric drive (`electric_drive.rs`), quantities at the motor shaft.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+#[serde(deny_unknown_fields)]
+pub struct ElectricDriveSpec {
+    /// Motor speed at the rated (bollard, full power) point, rad/s.
+    pub rated_speed: f64,
+    /// Largest motor torque, N m.
+    pub torque_limit: f64,
+    /// Largest shaft power, kW.
+    pub power_limit_kw: f64,
+    /// Time of the speed reference's ramp from standstill to rated speed, s.
+    pub ramp_time_s: f64,
+    /// Speed-loop time constant, s.
+    pub speed_time_constant_s: f64,
+    /// Torque (current) loop time constant, s.
+    pub torque_time_constant_s: f64,
+    /// Inertia of motor, shaft and propeller with entrained water, referred to the motor, kg m^2.
+    pub inertia: f64,
 }
 
 /// Transmission efficiency eta_TR(n), logarithmic from eta_idle at rest to eta_max at max_speed (eq. 5).
@@ -427,11 +470,12 @@ impl Vessel {
     /// The paper's non-dimensional reference: the largest azimuth thruster's maximum thrust
     /// (the largest of any thruster when there is no azimuth), N.
     pub fn reference_thrust(&self) -> f64 {
+        let actuators = crate::allocation::actuators(self);
         let largest = |azimuth_only: bool| {
-            self.thrusters
+            actuators
                 .iter()
-                .filter(|t| !azimuth_only || t.kind == ThrusterKind::Azimuth)
-                .filter_map(|t| t.max_thrust)
+                .filter(|a| !azimuth_only || a.kind == ThrusterKind::Azimuth)
+                .map(|a| a.max_thrust)
                 .fold(0.0, f64::max)
         };
         let azimuth = largest(true);
@@ -442,39 +486,49 @@ impl Vessel {
         }
     }
 
-    /// The time-domain model's data, or the fields it lacks (each named, with why). A vessel
-    /// described for DNV-ST-0111 Level 1 only (main data, areas, thruster types and powers) cannot
-    /// be simulated until its dynamic data is given.
+    /// The time-domain model's data: what the file gives, the rest estimated from the main data
+    /// (`hull_estimates.rs`, `thruster_estimates.rs`; `estimated` names each estimated field).
+    /// Errors name what no estimate can replace: the hull's mass (or C_B or displacement), and
+    /// shaft lines, which the time domain does not model.
     pub fn time_domain(&self) -> Result<TimeDomain, ValidationErrors> {
-        let mut missing = vec![];
-        let hull = self.hull.dynamics().map_err(|fields| {
-            missing.extend(fields.into_iter().map(|f| format!("hull.{f}")));
+        let rho = self.densities.water;
+        let mut estimated = vec![];
+        let mut missing: Vec<(String, &'static str)> = vec![];
+        let bow_angle = self.hull.bow_angle.or_else(|| {
+            let points: Vec<(f64, f64)> =
+                self.hull.waterline.iter().map(|p| (p[0], p[1])).collect();
+            crate::level1::loads::bow_angle_from_waterline(&points, self.hull.beam)
         });
+        let mut hull_estimated = vec![];
+        let hull = self.hull.dynamics(
+            rho,
+            bow_angle,
+            self.current.lateral_area,
+            &mut hull_estimated,
+        );
+        estimated.extend(hull_estimated.iter().map(|f| format!("hull.{f}")));
+        if let Err((field, reason)) = &hull {
+            missing.push((format!("hull.{field}"), reason));
+        }
         let mut thrusters = vec![];
         for (i, t) in self.thrusters.iter().enumerate() {
-            if t.kind == ThrusterKind::ShaftLine {
-                missing.push(format!("thrusters[{i}].kind"));
-            }
-            match t.dynamics() {
+            let mut fields = vec![];
+            match t.dynamics(rho, self.froude_scale, &mut fields) {
                 Ok(d) => thrusters.push(d),
-                Err(fields) => {
-                    missing.extend(fields.into_iter().map(|f| format!("thrusters[{i}].{f}")))
-                }
+                Err((field, reason)) => missing.push((format!("thrusters[{i}].{field}"), reason)),
             }
+            estimated.extend(fields.iter().map(|f| format!("thrusters[{i}].{f}")));
         }
         match hull {
-            Ok(hull) if missing.is_empty() => Ok(TimeDomain { hull, thrusters }),
+            Ok(hull) if missing.is_empty() => Ok(TimeDomain {
+                hull,
+                thrusters,
+                estimated,
+            }),
             _ => Err(ValidationErrors(
                 missing
                     .into_iter()
-                    .map(|field| {
-                        let reason = if field.ends_with(".kind") {
-                            "shaft_line thrusters are Level 1 only: the time-domain model has azimuth and tunnel thrusters"
-                        } else {
-                            "is required to simulate this vessel in the time domain (it has Level 1 data only)"
-                        };
-                        FieldError::new(field, reason)
-                    })
+                    .map(|(field, reason)| FieldError::new(field, reason))
                     .collect(),
             )),
         }
@@ -605,8 +659,29 @@ pub struct ThrusterDynamics {
     pub relative_rotative_efficiency: f64,
     pub gear_ratio: f64,
     pub max_thrust: f64,
-    pub motor: DcMotorSpec,
+    pub drive: DriveSpec,
     pub transmission: Transmission,
+    /// deg/s (0 for tunnels)
+    pub slew_rate_deg_s: f64,
+}
+
+/// The drive turning a thruster's shaft.
+#[derive(Debug, Clone, PartialEq)]
+pub enum DriveSpec {
+    /// The seed paper's DC motor (eq. 2-3), voltage-controlled.
+    Dc(DcMotorSpec),
+    /// A speed-controlled electric drive (`electric_drive.rs`).
+    Electric(ElectricDriveSpec),
+}
+
+impl DriveSpec {
+    /// Inertia of the shaft line referred to the motor, kg m^2.
+    pub fn inertia(&self) -> f64 {
+        match self {
+            DriveSpec::Dc(m) => m.inertia,
+            DriveSpec::Electric(d) => d.inertia,
+        }
+    }
 }
 
 /// What the time-domain model needs beyond the Level 1 data, in thruster order.
@@ -614,53 +689,70 @@ pub struct ThrusterDynamics {
 pub struct TimeDomain {
     pub hull: HullDynamics,
     pub thrusters: Vec<ThrusterDynamics>,
+    /// The fields estimated because the file leaves them out (`hull.mass`, `thrusters[0].drive`).
+    pub estimated: Vec<String>,
 }
 
-/// `Some(value)` or the field's name pushed onto `missing`.
-fn take<T: Clone>(
+/// The value given, or `estimate()` with `name` recorded as estimated.
+fn given_or<T: Clone>(
     value: &Option<T>,
     name: &'static str,
-    missing: &mut Vec<&'static str>,
-) -> Option<T> {
-    if value.is_none() {
-        missing.push(name);
+    estimated: &mut Vec<&'static str>,
+    estimate: impl FnOnce() -> T,
+) -> T {
+    match value {
+        Some(v) => v.clone(),
+        None => {
+            estimated.push(name);
+            estimate()
+        }
     }
-    value.clone()
 }
 
 impl Hull {
-    /// The time-domain data, or the names of the fields that are absent.
-    pub fn dynamics(&self) -> Result<HullDynamics, Vec<&'static str>> {
-        let mut m = vec![];
-        let d = (
-            take(&self.mass, "mass", &mut m),
-            take(&self.izz, "izz", &mut m),
-            take(&self.x_g, "x_g", &mut m),
-            take(&self.added_mass, "added_mass", &mut m),
-            take(&self.lift, "lift", &mut m),
-            take(&self.crossflow, "crossflow", &mut m),
-            take(&self.resistance, "resistance", &mut m),
-        );
-        match d {
-            (
-                Some(mass),
-                Some(izz),
-                Some(x_g),
-                Some(added_mass),
-                Some(lift),
-                Some(crossflow),
-                Some(resistance),
-            ) => Ok(HullDynamics {
-                mass,
-                izz,
-                x_g,
-                added_mass,
-                lift,
-                crossflow,
-                resistance,
-            }),
-            _ => Err(m),
-        }
+    /// The time-domain data, estimated where absent (names pushed onto `estimated`), or the
+    /// field that no estimate can replace with why. `bow_angle` (rad) and `lateral_area` (the
+    /// underwater lateral area, m^2) shape the estimated cross-flow sections.
+    pub fn dynamics(
+        &self,
+        rho: f64,
+        bow_angle: Option<f64>,
+        lateral_area: Option<f64>,
+        estimated: &mut Vec<&'static str>,
+    ) -> Result<HullDynamics, (&'static str, &'static str)> {
+        use crate::hull_estimates as est;
+        let Some(cb) = est::block_coefficient(self, rho) else {
+            return Err((
+                "block_coefficient",
+                "is required to estimate the time-domain model (or give hull.mass or hull.displacement): the vessel has Level 1 data only",
+            ));
+        };
+        let volume = cb * self.lpp * self.beam * self.draft;
+        let p = est::main_particulars(self, rho, cb);
+        let mass = given_or(&self.mass, "mass", estimated, || rho * volume);
+        let x_g = given_or(&self.x_g, "x_g", estimated, || 0.0);
+        let izz = given_or(&self.izz, "izz", estimated, || {
+            est::yaw_inertia(mass, self.lpp, x_g)
+        });
+        let added_mass = given_or(&self.added_mass, "added_mass", estimated, || {
+            est::added_mass(&p, mass)
+        });
+        let lift = given_or(&self.lift, "lift", estimated, || est::lift(&p, &added_mass));
+        let crossflow = given_or(&self.crossflow, "crossflow", estimated, || {
+            est::crossflow(self, bow_angle, lateral_area)
+        });
+        let resistance = given_or(&self.resistance, "resistance", estimated, || {
+            est::resistance(self, rho, volume)
+        });
+        Ok(HullDynamics {
+            mass,
+            izz,
+            x_g,
+            added_mass,
+            lift,
+            crossflow,
+            resistance,
+        })
     }
 
     fn check(&self, c: &mut Checker) {
@@ -722,23 +814,29 @@ impl Hull {
                 c.non_negative("quadratic", r.quadratic);
             });
         }
-        let given = [
-            self.mass.is_some(),
-            self.izz.is_some(),
-            self.x_g.is_some(),
-            self.added_mass.is_some(),
-            self.lift.is_some(),
-            self.crossflow.is_some(),
-            self.resistance.is_some(),
-        ];
-        if given.iter().any(|&g| g)
-            && let Err(missing) = self.dynamics()
+        if let Some(cb) = self.block_coefficient {
+            c.within("block_coefficient", cb, 0.3, 1.0);
+        }
+        // time-domain data without anything to take the mass from is a half-given model (a NaN
+        // mass arrives as null through JSON): refused, where Level 1 data alone are accepted
+        let dynamic = self.izz.is_some()
+            || self.x_g.is_some()
+            || self.added_mass.is_some()
+            || self.lift.is_some()
+            || self.crossflow.is_some()
+            || self.resistance.is_some();
+        if dynamic
+            && self.mass.is_none()
+            && self.displacement.is_none()
+            && self.block_coefficient.is_none()
         {
-            {
-                for field in missing {
-                    c.fail(field, "is required with the other time-domain data (mass, izz, x_g, added_mass, lift, crossflow, resistance: all or none)");
-                }
-            }
+            c.fail(
+                "mass",
+                "is required with the other time-domain data (or give displacement or block_coefficient)",
+            );
+        }
+        if let Some(v) = self.displacement {
+            c.positive_at_most("displacement", v, self.lpp * self.beam * self.draft);
         }
     }
 
@@ -813,45 +911,77 @@ impl CrossFlow {
 }
 
 impl Thruster {
-    /// The time-domain data, or the names of the fields that are absent.
-    pub fn dynamics(&self) -> Result<ThrusterDynamics, Vec<&'static str>> {
-        let mut m = vec![];
-        let d = (
-            take(&self.propeller, "propeller", &mut m),
-            take(&self.wake_fraction, "wake_fraction", &mut m),
-            take(
+    /// The time-domain data, estimated where absent (names pushed onto `estimated`), or the
+    /// field that makes it impossible with why. `rho`: water density; `lambda`: Froude scale.
+    pub fn dynamics(
+        &self,
+        rho: f64,
+        lambda: f64,
+        estimated: &mut Vec<&'static str>,
+    ) -> Result<ThrusterDynamics, (&'static str, &'static str)> {
+        use crate::thruster_estimates as est;
+        if self.kind == ThrusterKind::ShaftLine {
+            return Err((
+                "kind",
+                "shaft_line thrusters are Level 1 only: the time-domain model has azimuth and tunnel thrusters",
+            ));
+        }
+        let mut propeller = given_or(&self.propeller, "propeller", estimated, || {
+            est::propeller(self)
+        });
+        let sized = self.propeller.is_none();
+        let power = est::shaft_power(self);
+        let design = self.max_thrust.unwrap_or_else(|| est::design_thrust(self));
+        let rated = est::rated(&propeller, rho, self.diameter, design, power, sized);
+        propeller.kt_scale = rated.kt_scale;
+        let max_thrust = given_or(&self.max_thrust, "max_thrust", estimated, || rated.thrust);
+        let gear_ratio = given_or(&self.gear_ratio, "gear_ratio", estimated, || 1.0);
+        let omega_rated = std::f64::consts::TAU * rated.speed * gear_ratio;
+        let drive = match (&self.motor, &self.drive) {
+            (Some(motor), _) => DriveSpec::Dc(motor.clone()),
+            (None, Some(drive)) => DriveSpec::Electric(drive.clone()),
+            (None, None) => {
+                estimated.push("drive");
+                DriveSpec::Electric(est::electric_drive(&rated, gear_ratio, lambda))
+            }
+        };
+        if matches!(drive, DriveSpec::Dc(_)) && self.transmission.is_none() {
+            return Err((
+                "transmission",
+                "is required with a DC motor (eq. 5's efficiency curve)",
+            ));
+        }
+        // an electric drive's losses are in eta_M (Table 3-4), already out of the shaft power
+        let transmission = given_or(&self.transmission, "transmission", estimated, || {
+            Transmission {
+                eta_idle: 1.0,
+                eta_max: 1.0,
+                max_speed: omega_rated,
+            }
+        });
+        let slew_rate_deg_s = match self.kind {
+            ThrusterKind::Azimuth => {
+                given_or(&self.slew_rate_deg_s, "slew_rate_deg_s", estimated, || {
+                    est::slew_rate_deg_s(lambda)
+                })
+            }
+            _ => 0.0,
+        };
+        Ok(ThrusterDynamics {
+            propeller,
+            wake_fraction: given_or(&self.wake_fraction, "wake_fraction", estimated, || 0.0),
+            relative_rotative_efficiency: given_or(
                 &self.relative_rotative_efficiency,
                 "relative_rotative_efficiency",
-                &mut m,
+                estimated,
+                || 1.0,
             ),
-            take(&self.gear_ratio, "gear_ratio", &mut m),
-            take(&self.max_thrust, "max_thrust", &mut m),
-            take(&self.motor, "motor", &mut m),
-            take(&self.transmission, "transmission", &mut m),
-        );
-        if self.kind == ThrusterKind::Azimuth && self.slew_rate_deg_s.is_none() {
-            m.push("slew_rate_deg_s");
-        }
-        match d {
-            (
-                Some(propeller),
-                Some(wake_fraction),
-                Some(relative_rotative_efficiency),
-                Some(gear_ratio),
-                Some(max_thrust),
-                Some(motor),
-                Some(transmission),
-            ) if m.is_empty() => Ok(ThrusterDynamics {
-                propeller,
-                wake_fraction,
-                relative_rotative_efficiency,
-                gear_ratio,
-                max_thrust,
-                motor,
-                transmission,
-            }),
-            _ => Err(m),
-        }
+            gear_ratio,
+            max_thrust,
+            drive,
+            transmission,
+            slew_rate_deg_s,
+        })
     }
 
     /// The Level 1 actuator type: as given, or the one `kind` implies.
@@ -932,6 +1062,7 @@ impl Thruster {
 
     fn check_dynamics(&self, c: &mut Checker) {
         if let Some(p) = &self.propeller {
+            c.at("propeller", |c| c.positive("kt_scale", p.kt_scale));
             c.at("propeller", |c| match p.table {
                 PropellerTable::Ka4_70Nozzle19A => match p.pitch_ratio {
                     Some(pd) => c.within("pitch_ratio", pd, 0.6, 1.4),
@@ -1004,18 +1135,26 @@ impl Thruster {
                 c.positive("max_speed", t.max_speed);
             });
         }
-        let given = self.propeller.is_some()
-            || self.wake_fraction.is_some()
-            || self.relative_rotative_efficiency.is_some()
-            || self.gear_ratio.is_some()
-            || self.motor.is_some()
-            || self.transmission.is_some();
-        if given && let Err(missing) = self.dynamics() {
-            {
-                for field in missing {
-                    c.fail(field, "is required with the other time-domain data of the thruster (propeller, wake_fraction, relative_rotative_efficiency, gear_ratio, max_thrust, motor, transmission, and slew_rate_deg_s for an azimuth: all or none)");
-                }
+        if let Some(d) = &self.drive {
+            if self.motor.is_some() {
+                c.fail(
+                    "drive",
+                    "give a DC motor (motor) or an electric drive (drive), not both",
+                );
             }
+            c.at("drive", |c| {
+                for (name, v) in [
+                    ("rated_speed", d.rated_speed),
+                    ("torque_limit", d.torque_limit),
+                    ("power_limit_kw", d.power_limit_kw),
+                    ("ramp_time_s", d.ramp_time_s),
+                    ("speed_time_constant_s", d.speed_time_constant_s),
+                    ("torque_time_constant_s", d.torque_time_constant_s),
+                    ("inertia", d.inertia),
+                ] {
+                    c.positive(name, v);
+                }
+            });
         }
     }
 }

@@ -34,7 +34,7 @@ fn a_motor_current_step_is_exact_for_any_step_even_far_beyond_explicit_stability
     }
     let plant = Plant::new(&rig).unwrap();
     let mut inputs = ActuatorInputs::default();
-    inputs.voltage[..3].copy_from_slice(&[4.0, -2.5, 1.0]);
+    inputs.drive[..3].copy_from_slice(&[4.0, -2.5, 1.0]);
     let mut start = PlantState::default();
     start.set_azimuth(2, FRAC_PI_2);
     let motor = rig.thrusters[0].motor.as_ref().unwrap();
@@ -48,7 +48,7 @@ fn a_motor_current_step_is_exact_for_any_step_even_far_beyond_explicit_stability
             state = integrator.step(&plant, &state, &inputs, |_| EnvironmentAt::calm(), 0.0);
             let t = n as f64 * dt;
             for (k, thruster) in rig.thrusters.iter().enumerate() {
-                let (v, m) = (inputs.voltage[k], thruster.motor.as_ref().unwrap());
+                let (v, m) = (inputs.drive[k], thruster.motor.as_ref().unwrap());
                 let exact = v / m.resistance * (1.0 - (-t * m.resistance / m.inductance).exp());
                 assert!(
                     (state.current(k) - exact).abs() <= 1e-12 * (v / m.resistance).abs(),
@@ -67,7 +67,7 @@ fn a_motor_current_step_is_exact_for_any_step_even_far_beyond_explicit_stability
 fn manoeuvre(vessel: &Vessel) -> (Plant, PlantState, ActuatorInputs) {
     let plant = Plant::new(vessel).unwrap();
     let mut inputs = ActuatorInputs::default();
-    inputs.voltage[..3].copy_from_slice(&[3.5, 3.0, 2.0]);
+    inputs.drive[..3].copy_from_slice(&[3.5, 3.0, 2.0]);
     let mut start = PlantState::default();
     start.set_velocity([0.2, 0.05, 0.1]);
     for (k, angle) in [0.3, 0.3, FRAC_PI_2].into_iter().enumerate() {

@@ -107,7 +107,7 @@ fn bollard_steady_state_satisfies_eq_2_to_6() {
     *rig.hull.izz.as_mut().unwrap() *= 1e12;
     let plant = Plant::new(&rig).unwrap();
     let mut inputs = ActuatorInputs::default();
-    inputs.voltage[..3].copy_from_slice(&[3.0, 4.0, -2.5]);
+    inputs.drive[..3].copy_from_slice(&[3.0, 4.0, -2.5]);
     let mut start = PlantState::default();
     start.set_azimuth(2, FRAC_PI_2);
     let mut state = start;
@@ -122,19 +122,20 @@ fn bollard_steady_state_satisfies_eq_2_to_6() {
         );
     }
     assert!(state.velocity().iter().all(|v| v.abs() < 1e-9));
-    let (_, outputs) = plant.thruster_forces(&state);
+    let (_, outputs) = plant.thruster_forces(&state, &EnvironmentAt::calm());
     for (k, t) in plant.thrusters.iter().enumerate() {
         let (i, w) = (state.current(k), state.motor_speed(k));
-        let v = inputs.voltage[k];
+        let v = inputs.drive[k];
         // eq. (2) at rest: V = R i + Ke n_e
-        let electrical = v - t.motor.resistance * i - t.motor.ke * w;
+        let motor = t.drive.dc().unwrap();
+        let electrical = v - motor.resistance * i - motor.ke * w;
         assert!(
             electrical.abs() < 1e-9 * v.abs(),
             "{}: {electrical}",
             t.name
         );
         // eq. (4)-(6) at rest: Ke i eta(n) = Q_O / (eta_R gear)
-        let delivered = t.motor.torque(i) * t.shaft.efficiency(w);
+        let delivered = motor.torque(i) * t.shaft.efficiency(w);
         let load = outputs[k].torque / t.shaft.eta_r / t.shaft.gear_ratio;
         assert!(
             (delivered - load).abs() < 1e-9 * load.abs(),
@@ -149,7 +150,7 @@ fn bollard_steady_state_satisfies_eq_2_to_6() {
 fn open_loop_response(dt: f64) -> PlantState {
     let plant = Plant::new(&tug()).unwrap();
     let mut inputs = ActuatorInputs::default();
-    inputs.voltage[..3].copy_from_slice(&[3.5, 3.0, 2.0]);
+    inputs.drive[..3].copy_from_slice(&[3.5, 3.0, 2.0]);
     inputs.azimuth_command[0] = 30f64.to_radians();
     inputs.azimuth_command[1] = 30f64.to_radians();
     let mut start = PlantState::default();
@@ -222,9 +223,9 @@ fn the_derivative_of_a_mirrored_state_is_the_mirrored_derivative() {
     s.set_azimuth(1, -1.1);
     s.set_azimuth(2, FRAC_PI_2);
     let mut inputs = ActuatorInputs::default();
-    inputs.voltage[..3].copy_from_slice(&[3.5, 2.5, -2.0]);
+    inputs.drive[..3].copy_from_slice(&[3.5, 2.5, -2.0]);
     let mut mirrored_inputs = inputs;
-    mirrored_inputs.voltage[..3].copy_from_slice(&[2.5, 3.5, 2.0]);
+    mirrored_inputs.drive[..3].copy_from_slice(&[2.5, 3.5, 2.0]);
     let env = EnvironmentAt {
         wind_speed: 4.0,
         wind_from: 0.7,
@@ -233,6 +234,7 @@ fn the_derivative_of_a_mirrored_state_is_the_mirrored_derivative() {
         hs: 0.03,
         tp: 1.2,
         waves_from: 2.5,
+        slow_drift: 0.0,
     };
     let mirrored_env = EnvironmentAt {
         wind_from: -0.7,

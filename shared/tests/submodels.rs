@@ -59,6 +59,7 @@ fn ka_polynomial_thrust_follows_kt_n2_d4_and_mirrors_in_reverse() {
     let c = Characteristic::new(&PropellerSpec {
         table: PropellerTable::Ka4_70Nozzle19A,
         pitch_ratio: Some(1.0),
+        kt_scale: 1.0,
     });
     let (rho, d, n) = (1000.0, 0.045, 20.0);
     let (kt, _, kq) = ka_coefficients(1.0, 0.3);
@@ -100,6 +101,7 @@ fn b4_70_four_quadrant_series_gives_the_bollard_and_reverse_values() {
     let c = Characteristic::new(&PropellerSpec {
         table: PropellerTable::B4_70,
         pitch_ratio: None,
+        kt_scale: 1.0,
     });
     let (t, _) = open_water(&c, 1000.0, 0.1, 10.0, 0.0);
     let (ct0, _) = fourier_coefficients(&b.at, &b.bt, &b.aq, &b.bq, (0.0, 1.0));

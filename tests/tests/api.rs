@@ -719,7 +719,8 @@ fn level1_over_http_is_the_librarys_kept_by_content_hash_and_follows_the_vessel(
             .find(|v| v["name"] == name)
             .map(|v| v["simulatable"].clone())
     };
-    assert_eq!(simulatable("psv-80"), Some(serde_json::json!(false)));
+    // psv-80's dynamic model is estimated from its Level 1 data and C_B
+    assert_eq!(simulatable("psv-80"), Some(serde_json::json!(true)));
     assert_eq!(simulatable("tug-model"), Some(serde_json::json!(true)));
 
     let (status, headers, text) = fetch(&url, None);
@@ -944,7 +945,7 @@ fn level1_over_http_is_the_librarys_kept_by_content_hash_and_follows_the_vessel(
 }
 
 /// A sweep's polar carries the vessel's Level 1 (edition 2021) on the sweep's directions; a job
-/// on psv-80, which has no time-domain data, is refused naming what it lacks.
+/// on a vessel with Level 1 data only (psv-80 without its C_B) is refused naming what it lacks.
 #[test]
 fn a_sweeps_polar_has_level1_beside_it_and_a_level1_only_vessel_is_not_simulated() {
     use dpcap_shared::level1::capability::{Level1Options, level1};
@@ -985,24 +986,31 @@ fn a_sweeps_polar_has_level1_beside_it_and_a_level1_only_vessel_is_not_simulated
     assert_eq!(polar["directions_deg"], json!([0.0, 90.0, 180.0]));
     assert!(polar["static_limit_kn"].is_array() && polar["dynamic_limit_kn"].is_array());
 
+    // psv-80 without C_B (nor mass, nor displacement): Level 1 only
+    let mut level1_only = Vessel::builtin("psv-80").unwrap();
+    level1_only.name = "psv-80-l1".into();
+    level1_only.hull.block_coefficient = None;
+    let (status, _, put) = call(
+        "PUT",
+        &server.api("vessels/psv-80-l1"),
+        Some(&serde_json::to_string(&level1_only).unwrap()),
+    );
+    assert_eq!(status, 201, "{put}");
     for job in [
-        json!({"kind": "sweep", "vessel": "psv-80", "speeds_kn": [6.0], "directions_deg": [0.0], "duration_s": 20.0}),
-        json!({"kind": "sweep", "vessel": "psv-80", "adaptive": 1.0, "directions_deg": [0.0], "duration_s": 20.0}),
-        json!({"kind": "scenario", "scenario": "paper-joystick", "vessel": "psv-80"}),
+        json!({"kind": "sweep", "vessel": "psv-80-l1", "speeds_kn": [6.0], "directions_deg": [0.0], "duration_s": 20.0}),
+        json!({"kind": "sweep", "vessel": "psv-80-l1", "adaptive": 1.0, "directions_deg": [0.0], "duration_s": 20.0}),
+        json!({"kind": "scenario", "scenario": "paper-joystick", "vessel": "psv-80-l1"}),
     ] {
         let (s, k, b) = call("POST", &server.api("jobs"), Some(&job.to_string()));
-        assert_problem(s, &k, &b, 422, "vessel 'psv-80' cannot be simulated");
+        assert_problem(s, &k, &b, 422, "vessel 'psv-80-l1' cannot be simulated");
         let fields: Vec<&str> = b["errors"]
             .as_array()
             .unwrap()
             .iter()
             .filter_map(|e| e["field"].as_str())
             .collect();
-        assert!(
-            fields.contains(&"hull.mass") && fields.contains(&"thrusters[0].motor"),
-            "{b}"
-        );
+        assert_eq!(fields, vec!["hull.block_coefficient"], "{b}");
     }
-    let (_, _, listed) = call("GET", &server.api("jobs?vessel=psv-80"), None);
+    let (_, _, listed) = call("GET", &server.api("jobs?vessel=psv-80-l1"), None);
     assert_eq!(listed, json!([]), "nothing refused was stored");
 }

@@ -745,7 +745,7 @@ fn the_vessel_pages_list_edit_into_a_new_revision_and_rerun() {
     });
 }
 
-/// The vessel page of psv-80 (DNV-ST-0111 Level 1 only, edition 2021 then 2016): its notation, the
+/// The vessel page of psv-80 (DNV-ST-0111 Level 1, edition 2021 then 2016): its notation, the
 /// DP-number and limiting-wind polars as the API's numbers, the per-direction table and the
 /// report link, after a loading state while the server computes.
 #[test]

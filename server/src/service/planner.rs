@@ -411,9 +411,12 @@ mod tests {
 
     #[test]
     fn a_level1_only_vessel_is_refused_naming_what_it_lacks() {
-        let vessel = Vessel::builtin("psv-80").unwrap();
+        // psv-80 without its C_B: Level 1 data only, nothing to estimate the mass from
+        let mut vessel = Vessel::builtin("psv-80").unwrap();
+        vessel.name = "psv-80-l1".into();
+        vessel.hull.block_coefficient = None;
         let r = JobRequest::Sweep(sweep(
-            r#"{"kind":"sweep","vessel":"psv-80","speeds_kn":[5],"directions_deg":[0],"duration_s":60}"#,
+            r#"{"kind":"sweep","vessel":"psv-80-l1","speeds_kn":[5],"directions_deg":[0],"duration_s":60}"#,
         ));
         let Err(p) = job_items(&vessel, &r) else {
             panic!("psv-80 planned")
@@ -421,7 +424,7 @@ mod tests {
         assert_eq!(p.status.as_u16(), 422);
         assert!(p.detail.contains("cannot be simulated"), "{}", p.detail);
         assert!(
-            p.errors.iter().any(|e| e.field == "hull.mass"),
+            p.errors.iter().any(|e| e.field == "hull.block_coefficient"),
             "{:?}",
             p.errors
         );

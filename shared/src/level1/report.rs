@@ -833,6 +833,44 @@ fn esc_list(items: &[String]) -> String {
 
 // ---- the polars, hand-drawn SVG ----
 
+/// A polar of labelled curves, each `(label, value per direction, dashed)`: DP numbers (rings
+/// 1 to 11) when `numbers`, else limiting winds in m/s. Level 3 draws itself beside Level 1 with it.
+pub fn polar_curves_svg(
+    title: &str,
+    directions_deg: &[f64],
+    curves: &[(String, Vec<f64>, bool)],
+    numbers: bool,
+) -> String {
+    const COLORS: [&str; 4] = ["#1f77b4", "#d62728", "#1f77b4", "#d62728"];
+    let traces: Vec<Trace> = curves
+        .iter()
+        .enumerate()
+        .map(|(i, (label, values, dashed))| Trace {
+            label: label.clone(),
+            color: COLORS[i % COLORS.len()],
+            width: if *dashed { 1.5 } else { 2.5 },
+            dash: dashed.then_some("6 4"),
+            values: values.clone(),
+        })
+        .collect();
+    let largest = traces
+        .iter()
+        .flat_map(|t| t.values.iter().copied())
+        .filter(|v| v.is_finite())
+        .fold(0.0, f64::max);
+    let plot = Polar {
+        title: title.to_string(),
+        unit: if numbers { "" } else { " m/s" },
+        rings: if numbers {
+            Rings::dp_numbers()
+        } else {
+            Rings::up_to(largest)
+        },
+        directions_deg,
+    };
+    plot.svg(&traces, true)
+}
+
 /// One case's values per direction.
 struct CaseView<'a> {
     numbers: &'a [u8],

@@ -1,0 +1,362 @@
+//! `dpcap level3`: the DNV-ST-0111 Level 3 capability of a vessel on all cores, printed as the
+//! Level3Report JSON (the fields of `dpcap level1`'s plus `statistics`), a CSV per direction or
+//! a text table; the DP-number and limiting-wind polars beside Level 1's as SVG files.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use anyhow::{Context, Result, anyhow};
+use clap::Args;
+use dpcap_shared::level3::{Level3Options, Level3Report, MIN_SEEDS};
+use dpcap_shared::ranges::parse_list;
+use indicatif::{ProgressBar, ProgressStyle};
+
+use crate::cli::load_vessel;
+use crate::output::Format;
+
+/// The flags of `dpcap level3`.
+#[derive(Args, Debug)]
+pub struct Level3Args {
+    /// Built-in vessel name or vessel file (TOML, or JSON by extension).
+    #[arg(long)]
+    vessel: String,
+    /// Directions the environment comes from, deg (clockwise from the bow).
+    #[arg(long, default_value = "0:350:10")]
+    directions: String,
+    /// Also lose each redundancy group during the run (failure transients, worst case, C and D).
+    #[arg(long)]
+    failures: bool,
+    /// Realisations per wind speed (DNV-ST-0111: at least 3; the worst decides).
+    #[arg(long, default_value_t = MIN_SEEDS)]
+    seeds: u64,
+    /// Simulated time per case, s (default 3 h, Froude-scaled at model scale).
+    #[arg(long)]
+    duration: Option<f64>,
+    /// Integration step, s (default 0.1 s at full scale).
+    #[arg(long)]
+    dt: Option<f64>,
+    /// When a redundancy group is lost in a failure run, s (default 600 s at full scale).
+    #[arg(long)]
+    failure_at: Option<f64>,
+    /// Constant wind and mean wave drift only (no gust or slow-drift spectra): the quasi-static
+    /// comparison with Level 1.
+    #[arg(long)]
+    no_spectra: bool,
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    format: Format,
+    /// Directory for level3_dp_number.svg and level3_limit_wind.svg.
+    #[arg(long)]
+    plot: Option<PathBuf>,
+    /// Write a self-contained HTML report to this file.
+    #[arg(long)]
+    report: Option<PathBuf>,
+}
+
+impl Level3Args {
+    fn options(&self) -> Result<Level3Options> {
+        let directions_deg =
+            parse_list(&self.directions).map_err(|e| anyhow!("--directions: {e}"))?;
+        if self.seeds == 0 {
+            return Err(anyhow!(
+                "--seeds: must be at least 1 (DNV-ST-0111 asks for 3)"
+            ));
+        }
+        for (flag, value) in [("--duration", self.duration), ("--dt", self.dt)] {
+            if let Some(v) = value
+                && !(v.is_finite() && v > 0.0)
+            {
+                return Err(anyhow!(
+                    "{flag}: must be a positive number of seconds, got {v}"
+                ));
+            }
+        }
+        if let Some(v) = self.failure_at
+            && !(v.is_finite() && v >= 0.0)
+        {
+            return Err(anyhow!("--failure-at: must be a time >= 0 s, got {v}"));
+        }
+        Ok(Level3Options {
+            directions_deg,
+            seeds: self.seeds,
+            duration_s: self.duration,
+            dt_s: self.dt,
+            failures: self.failures,
+            failure_at_s: self.failure_at,
+            gusts: !self.no_spectra,
+            slow_drift: !self.no_spectra,
+            ..Level3Options::default()
+        })
+    }
+}
+
+/// `dpcap level3`: checks the flags, runs the study on all cores, prints and plots.
+pub fn command(args: Level3Args, out: &mut String) -> Result<ExitCode> {
+    let options = args.options()?;
+    let vessel = load_vessel(&args.vessel)?;
+    vessel
+        .time_domain()
+        .map_err(|e| anyhow!("vessel '{}' cannot be simulated: {e}", vessel.name))?;
+    let resolved = options.resolve(&vessel);
+    if resolved.dt_s > dpcap_shared::scenario::MAX_DT_S
+        || resolved.duration_s > dpcap_shared::scenario::MAX_DURATION_S
+    {
+        return Err(anyhow!(
+            "--dt must be at most {} s and --duration at most {} s",
+            dpcap_shared::scenario::MAX_DT_S,
+            dpcap_shared::scenario::MAX_DURATION_S
+        ));
+    }
+    let bar = ProgressBar::new_spinner();
+    if let Ok(style) = ProgressStyle::with_template("{elapsed_precise} {spinner} {pos} runs {msg}")
+    {
+        bar.set_style(style);
+    }
+    let report = dpcap_shared::parallel::level3(&vessel, &options, &|_| bar.inc(1))?;
+    bar.finish_and_clear();
+    match args.format {
+        Format::Json => writeln!(out, "{}", serde_json::to_string_pretty(&report)?)?,
+        Format::Csv => out.push_str(&csv(&report)),
+        Format::Table => out.push_str(&table(&report)),
+    }
+    if let Some(dir) = &args.plot {
+        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+        let level1 = level1_beside(&vessel, &options.directions_deg);
+        write(
+            &dir.join("level3_dp_number.svg"),
+            &polar_svg(&report, level1.as_ref(), true),
+        )?;
+        write(
+            &dir.join("level3_limit_wind.svg"),
+            &polar_svg(&report, level1.as_ref(), false),
+        )?;
+    }
+    if let Some(path) = &args.report {
+        let level1 = level1_beside(&vessel, &options.directions_deg);
+        write(path, &html(&report, level1.as_ref()))?;
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn write(path: &Path, text: &str) -> Result<()> {
+    std::fs::write(path, text).with_context(|| format!("writing {}", path.display()))?;
+    eprintln!("wrote {}", path.display());
+    Ok(())
+}
+
+/// Level 1 at the same directions, to draw beside Level 3 (none without Level 1 data).
+fn level1_beside(
+    vessel: &dpcap_shared::Vessel,
+    directions_deg: &[f64],
+) -> Option<dpcap_shared::level1::capability::Level1Report> {
+    let options = dpcap_shared::level1::capability::Level1Options {
+        directions_deg: directions_deg.to_vec(),
+        ..Default::default()
+    };
+    dpcap_shared::parallel::level1(vessel, &options).ok()
+}
+
+/// One row per direction: intact, each group, the worst case, and the intact statistics.
+pub fn csv(r: &Level3Report) -> String {
+    let mut header = vec![
+        "direction_deg".to_string(),
+        "intact_dp_number".into(),
+        "intact_limit_wind_mps".into(),
+    ];
+    let failures = r.failures.as_deref().unwrap_or(&[]);
+    for f in failures {
+        header.push(format!("\"{} dp_number\"", f.group.replace('"', "\"\"")));
+        header.push(format!(
+            "\"{} limit_wind_mps\"",
+            f.group.replace('"', "\"\"")
+        ));
+    }
+    if r.worst_case.is_some() {
+        header.extend(["worst_dp_number", "worst_limit_wind_mps", "worst_group"].map(String::from));
+    }
+    header.extend(
+        [
+            "intact_position_mean_m",
+            "intact_position_std_m",
+            "intact_position_max_m",
+            "intact_heading_mean_deg",
+            "intact_heading_std_deg",
+            "intact_heading_min_deg",
+            "intact_heading_max_deg",
+        ]
+        .map(String::from),
+    );
+    let mut s = header.join(",") + "\n";
+    let stats = r.statistics.get("intact");
+    for (k, d) in r.directions_deg.iter().enumerate() {
+        let mut row = vec![
+            d.to_string(),
+            r.intact.dp_number[k].to_string(),
+            format!("{:.2}", r.intact.limit_wind_mps[k]),
+        ];
+        for f in failures {
+            row.push(f.dp_number[k].to_string());
+            row.push(format!("{:.2}", f.limit_wind_mps[k]));
+        }
+        if let Some(w) = &r.worst_case {
+            row.push(w.dp_number[k].to_string());
+            row.push(format!("{:.2}", w.limit_wind_mps[k]));
+            row.push(format!("\"{}\"", w.group[k].replace('"', "\"\"")));
+        }
+        match stats.and_then(|s| s[k]) {
+            Some(st) => row.extend(
+                [
+                    st.position_m.mean,
+                    st.position_m.std,
+                    st.position_m.max,
+                    st.heading_deg.mean,
+                    st.heading_deg.std,
+                    st.heading_deg.min,
+                    st.heading_deg.max,
+                ]
+                .map(|v| format!("{v:.3}")),
+            ),
+            None => row.extend(std::iter::repeat_n(String::new(), 7)),
+        }
+        s.push_str(&row.join(","));
+        s.push('\n');
+    }
+    s
+}
+
+/// The notation, then per direction the numbers and limiting winds.
+pub fn table(r: &Level3Report) -> String {
+    let mut s = format!(
+        "{}: {}  ({} runs, {:.0} h simulated)\n",
+        r.vessel,
+        r.notation,
+        r.runs,
+        r.simulated_s / 3600.0
+    );
+    let failures = r.failures.as_deref().unwrap_or(&[]);
+    let _ = write!(s, "{:>8} {:>14}", "dir deg", "intact");
+    for f in failures {
+        let _ = write!(s, " {:>14}", f.group);
+    }
+    if r.worst_case.is_some() {
+        let _ = write!(s, " {:>14}", "worst");
+    }
+    s.push('\n');
+    let cell = |n: u8, w: f64| format!("{n:>2} {w:>7.2} m/s");
+    for (k, d) in r.directions_deg.iter().enumerate() {
+        let _ = write!(
+            s,
+            "{d:>8} {:>14}",
+            cell(r.intact.dp_number[k], r.intact.limit_wind_mps[k])
+        );
+        for f in failures {
+            let _ = write!(s, " {:>14}", cell(f.dp_number[k], f.limit_wind_mps[k]));
+        }
+        if let Some(w) = &r.worst_case {
+            let _ = write!(s, " {:>14}", cell(w.dp_number[k], w.limit_wind_mps[k]));
+        }
+        s.push('\n');
+    }
+    s
+}
+
+/// A polar of Level 3 (solid) beside Level 1 (dashed): DP numbers or limiting winds.
+pub fn polar_svg(
+    r: &Level3Report,
+    level1: Option<&dpcap_shared::level1::capability::Level1Report>,
+    numbers: bool,
+) -> String {
+    let pick3 = |dp: &[u8], w: &[f64]| -> Vec<f64> {
+        if numbers {
+            dp.iter().map(|&n| f64::from(n)).collect()
+        } else {
+            w.to_vec()
+        }
+    };
+    let mut curves = vec![(
+        "Level 3 intact".to_string(),
+        pick3(&r.intact.dp_number, &r.intact.limit_wind_mps),
+        false,
+    )];
+    if let Some(w) = &r.worst_case {
+        curves.push((
+            "Level 3 worst case".into(),
+            pick3(&w.dp_number, &w.limit_wind_mps),
+            false,
+        ));
+    }
+    if let Some(l1) = level1 {
+        curves.push((
+            "Level 1 intact".into(),
+            pick3(&l1.intact.dp_number, &l1.intact.limit_wind_mps),
+            true,
+        ));
+        if let Some(w) = &l1.worst_case {
+            curves.push((
+                "Level 1 worst case".into(),
+                pick3(&w.dp_number, &w.limit_wind_mps),
+                true,
+            ));
+        }
+    }
+    let title = if numbers {
+        "DP number"
+    } else {
+        "limiting wind (m/s)"
+    };
+    dpcap_shared::level1::report::polar_curves_svg(
+        &format!("{}: {} {title}", r.vessel, r.notation),
+        &r.directions_deg,
+        &curves,
+        numbers,
+    )
+}
+
+/// One self-contained HTML page: the notation, both polars and the per-direction table with
+/// the statistics at the limit.
+pub fn html(
+    r: &Level3Report,
+    level1: Option<&dpcap_shared::level1::capability::Level1Report>,
+) -> String {
+    let esc = |t: &str| {
+        t.replace('&', "&amp;")
+            .replace('<', "&lt;")
+            .replace('>', "&gt;")
+    };
+    let mut rows = String::new();
+    let stats = r.statistics.get("intact");
+    for (k, d) in r.directions_deg.iter().enumerate() {
+        let st = stats.and_then(|s| s[k]);
+        let f = |v: Option<f64>| v.map_or("&ndash;".to_string(), |v| format!("{v:.2}"));
+        let _ = write!(
+            rows,
+            "<tr><td>{d}</td><td>{}</td><td>{:.2}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            r.intact.dp_number[k],
+            r.intact.limit_wind_mps[k],
+            f(st.map(|s| s.position_m.mean)),
+            f(st.map(|s| s.position_m.std)),
+            f(st.map(|s| s.position_m.max)),
+            f(st.map(|s| s.heading_deg.mean)),
+            f(st.map(|s| s.heading_deg.std)),
+        );
+    }
+    format!(
+        "<!doctype html><html><head><meta charset=\"utf-8\"><title>{name} DNV-ST-0111 Level 3</title>\
+<style>body{{font-family:sans-serif;margin:2em}}table{{border-collapse:collapse}}td,th{{border:1px solid #999;padding:2px 6px;text-align:right}}</style></head><body>\
+<h1>{name}: {notation}</h1><p>DNV-ST-0111 Level 3: {runs} runs of {hours:.1} h simulated each at most; position within {pos} m and heading within 3 deg of the set-point, the worst of {seeds} realisations per wind.</p>\
+{p1}{p2}<h2>Per direction, intact, at the limiting wind (worst realisation)</h2>\
+<table><tr><th>from (deg)</th><th>DP number</th><th>limit wind (m/s)</th><th>position mean (m)</th><th>position std (m)</th><th>position max (m)</th><th>heading mean (deg)</th><th>heading std (deg)</th></tr>{rows}</table></body></html>\n",
+        name = esc(&r.vessel),
+        notation = esc(&r.notation),
+        runs = r.runs,
+        hours = r
+            .options
+            .duration_s
+            .unwrap_or(dpcap_shared::level3::DURATION_S / r.froude_scale.sqrt())
+            / 3600.0,
+        pos = dpcap_shared::level3::POSITION_LIMIT_M / r.froude_scale,
+        seeds = r.options.seeds,
+        p1 = polar_svg(r, level1, true),
+        p2 = polar_svg(r, level1, false),
+    )
+}

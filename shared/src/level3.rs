@@ -1,0 +1,545 @@
+//! DNV-ST-0111 Level 3 capability (2016 Section 6; DNV-ST-0111.md section 6): time-domain
+//! station keeping in the Level 1 environment of Table 2-1, per direction, at zero speed.
+//!
+//! - A case is one 3 h run (Froude-scaled at model scale) at one mean wind speed from one
+//!   direction, collinear with current and waves of Table 2-1 interpolated at that wind
+//!   (`level1::environment_table::sea_at_wind`). The wind gusts with a spectrum (NPD /
+//!   ISO 19901-1 at full scale, the paper's Davenport at model scale), the waves add the
+//!   slowly varying drift to the Level 1 mean drift (`slow_drift.rs`), and the current is
+//!   constant. Each case starts balanced, that is with DP in operation.
+//! - It passes when the position stays within 5 m (Froude-scaled) of the set-point and the
+//!   heading within 3 deg over the whole run [6.1.4.1]. A wind passes when every one of the
+//!   seeds (at least 3, [6.1.3.6]) passes: the worst realisation decides.
+//! - Per direction, the search steps the DP number from a start guess until a number fails
+//!   and the one below passes. It then bisects the limiting wind between the two rows' winds to
+//!   `resolution_mps`. A row's wind passing means the number is held.
+//! - Failures: the same runs with a redundancy group lost at `failure_at_s`, a failure
+//!   transient. The worst case per direction, and DP capability-L3(A, B, C, D) as Level 1's
+//!   notation.
+//!
+//! What the model leaves out: first-order wave-frequency motion. Level 3 judges the
+//! low-frequency position, and a DP system filters out the wave-frequency motion and does not
+//! counteract it. Running the cases is left to the caller (`run`), as for the dynamic polar.
+
+use serde::{Deserialize, Serialize};
+
+use crate::gust::{GustSpec, Spectrum};
+use crate::level1::environment_table::{
+    EnvironmentRow, notation, sea_at_wind, table_2_1, worst_case,
+};
+use crate::scenario::{
+    Criteria, CurrentSpec, EnvironmentSpec, FailureSpec, InitialState, Mode, Scenario,
+    ThrusterStart, WaveSpec, WindSpec,
+};
+use crate::simulation::{DeviationStatistics, FailureOutcome, SimulationError, simulate};
+use crate::slow_drift::SlowDriftSpec;
+use crate::units::mps_to_knots;
+use crate::vessel::Vessel;
+use crate::wave_spectrum::WaveSpectrum;
+
+/// Level 3's limits at full scale [6.1.4.1].
+pub const POSITION_LIMIT_M: f64 = 5.0;
+pub const HEADING_LIMIT_DEG: f64 = 3.0;
+/// Simulated time per case at full scale [6.1.3.4], s.
+pub const DURATION_S: f64 = 10_800.0;
+/// Realisations per direction the standard asks for [6.1.3.6].
+pub const MIN_SEEDS: u64 = 3;
+
+/// How a Level 3 study runs.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+#[serde(deny_unknown_fields)]
+pub struct Level3Options {
+    /// Environmental directions (from, clockwise from the bow), deg.
+    pub directions_deg: Vec<f64>,
+    /// Realisations per wind speed (the standard: at least 3).
+    pub seeds: u64,
+    /// Simulated time per case, s; absent: 3 h Froude-scaled.
+    #[serde(default)]
+    pub duration_s: Option<f64>,
+    /// Integration step, s; absent: 0.1 s Froude-scaled (0.02 s for the tug).
+    #[serde(default)]
+    pub dt_s: Option<f64>,
+    /// Also run one case per redundancy group lost.
+    #[serde(default)]
+    pub failures: bool,
+    /// When the group is lost, s; absent: 600 s Froude-scaled, after DP has settled.
+    #[serde(default)]
+    pub failure_at_s: Option<f64>,
+    /// Gusts on the mean wind (off: constant wind).
+    #[serde(default = "yes")]
+    pub gusts: bool,
+    /// Slowly varying wave drift on the mean drift (off: the mean drift only).
+    #[serde(default = "yes")]
+    pub slow_drift: bool,
+    /// Wind spectrum; absent: NPD at full scale, the paper's Davenport at model scale.
+    #[serde(default)]
+    pub wind_spectrum: Option<Spectrum>,
+    #[serde(default = "default_wave_spectrum")]
+    pub wave_spectrum: WaveSpectrum,
+    /// Bisection resolution of the limiting wind, m/s (full scale; Froude-scaled).
+    #[serde(default = "default_resolution")]
+    pub resolution_mps: f64,
+}
+
+fn yes() -> bool {
+    true
+}
+fn default_wave_spectrum() -> WaveSpectrum {
+    WaveSpectrum::PiersonMoskowitz
+}
+fn default_resolution() -> f64 {
+    0.1
+}
+
+impl Default for Level3Options {
+    fn default() -> Self {
+        Level3Options {
+            directions_deg: (0..36).map(|i| f64::from(i) * 10.0).collect(),
+            seeds: MIN_SEEDS,
+            duration_s: None,
+            dt_s: None,
+            failures: false,
+            failure_at_s: None,
+            gusts: true,
+            slow_drift: true,
+            wind_spectrum: None,
+            wave_spectrum: default_wave_spectrum(),
+            resolution_mps: default_resolution(),
+        }
+    }
+}
+
+/// One Level 3 run: a mean wind speed (m/s) from a direction (deg), a seed, and the redundancy
+/// group lost (none: intact).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+pub struct Level3Case {
+    pub direction_deg: f64,
+    pub wind_mps: f64,
+    pub seed: u64,
+    #[serde(default)]
+    pub group: Option<String>,
+}
+
+/// One run's outcome.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+pub struct Level3CaseResult {
+    pub case: Level3Case,
+    pub passed: bool,
+    pub max_position_error_m: f64,
+    pub max_heading_error_deg: f64,
+    pub statistics: Option<DeviationStatistics>,
+    pub failure: Option<FailureOutcome>,
+    pub simulated_s: f64,
+}
+
+/// The options' values at the vessel's scale.
+#[derive(Debug, Clone)]
+pub struct Resolved {
+    pub duration_s: f64,
+    pub dt_s: f64,
+    pub failure_at_s: f64,
+    pub resolution_mps: f64,
+    pub position_limit_m: f64,
+    pub wind_spectrum: Spectrum,
+    pub rows: Vec<EnvironmentRow>,
+}
+
+impl Level3Options {
+    /// Durations, limits and the table brought to the vessel's Froude scale lambda.
+    pub fn resolve(&self, vessel: &Vessel) -> Resolved {
+        let lambda = vessel.froude_scale;
+        let time = lambda.sqrt();
+        Resolved {
+            duration_s: self.duration_s.unwrap_or(DURATION_S / time),
+            dt_s: self
+                .dt_s
+                .unwrap_or((0.1 / time).clamp(0.02, crate::scenario::MAX_DT_S)),
+            failure_at_s: self.failure_at_s.unwrap_or(600.0 / time),
+            resolution_mps: self.resolution_mps / time,
+            position_limit_m: POSITION_LIMIT_M / lambda,
+            wind_spectrum: self.wind_spectrum.unwrap_or(if lambda == 1.0 {
+                Spectrum::Npd { height_m: 10.0 }
+            } else {
+                crate::builtin_scenarios::paper_gust().spectrum
+            }),
+            rows: table_2_1(lambda),
+        }
+    }
+}
+
+/// The station-keeping scenario of a case.
+pub fn case_scenario(
+    vessel: &Vessel,
+    options: &Level3Options,
+    r: &Resolved,
+    case: &Level3Case,
+) -> Scenario {
+    let sea = sea_at_wind(&r.rows, case.wind_mps);
+    let from_deg = case.direction_deg;
+    let time = vessel.froude_scale.sqrt();
+    let gust = options.gusts.then(|| GustSpec {
+        spectrum: r.wind_spectrum,
+        components: 100,
+        // the spectrum is that of a 1 h mean wind: nothing slower than an hour
+        f_min_hz: time / 3600.0,
+        f_max_hz: 0.5 * time,
+        peak_fraction: None,
+    });
+    Scenario {
+        name: format!(
+            "level3 {} m/s from {from_deg} deg seed {}{}",
+            case.wind_mps,
+            case.seed,
+            case.group
+                .as_ref()
+                .map_or(String::new(), |g| format!(" without {g}"))
+        ),
+        description: "DNV-ST-0111 Level 3 case".into(),
+        vessel: vessel.name.clone(),
+        duration_s: r.duration_s,
+        dt_s: r.dt_s,
+        // 1 Hz at full scale
+        record_hz: time.min(1.0 / r.dt_s),
+        controller: None,
+        mode: Mode::StationKeeping { setpoints: vec![] },
+        environment: EnvironmentSpec {
+            wind: (case.wind_mps > 0.0).then(|| WindSpec {
+                speed_kn: mps_to_knots(case.wind_mps),
+                from_deg,
+                gust,
+            }),
+            current: (sea.current_mps > 0.0).then_some(CurrentSpec {
+                speed_mps: sea.current_mps,
+                from_deg,
+            }),
+            waves: (sea.hs_m > 0.0 && sea.tp_s > 0.0).then(|| WaveSpec {
+                hs_m: sea.hs_m,
+                tp_s: sea.tp_s,
+                from_deg,
+                slow_drift: options.slow_drift.then_some(SlowDriftSpec {
+                    spectrum: options.wave_spectrum,
+                    components: 200,
+                }),
+            }),
+        },
+        criteria: Some(Criteria {
+            max_position_error_loa: r.position_limit_m / vessel.hull.loa,
+            max_heading_error_deg: HEADING_LIMIT_DEG,
+            stop_on_failure: true,
+        }),
+        seed: case.seed,
+        initial: InitialState {
+            thrusters: ThrusterStart::Balanced,
+            ..InitialState::default()
+        },
+        failure: case.group.as_ref().map(|g| FailureSpec {
+            group: g.clone(),
+            at_s: r.failure_at_s,
+        }),
+    }
+}
+
+/// Runs one case.
+pub fn run_case(
+    vessel: &Vessel,
+    options: &Level3Options,
+    r: &Resolved,
+    case: &Level3Case,
+) -> Result<Level3CaseResult, SimulationError> {
+    let run = simulate(vessel, &case_scenario(vessel, options, r, case))?;
+    let s = run.summary;
+    Ok(Level3CaseResult {
+        case: case.clone(),
+        passed: s.passed,
+        max_position_error_m: s.max_position_error_m,
+        max_heading_error_deg: s.max_heading_error_deg,
+        statistics: s.statistics,
+        failure: s.failure,
+        simulated_s: s.simulated_s,
+    })
+}
+
+/// One direction's Level 3 limit in one condition.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+pub struct DirectionLimit {
+    pub direction_deg: f64,
+    pub dp_number: u8,
+    /// Highest wind seen to hold (every seed), m/s.
+    pub limit_wind_mps: f64,
+    /// The worst realisation at the limit (largest position deviation): its statistics.
+    pub statistics: Option<DeviationStatistics>,
+    /// The worst realisation's failure transient at the limit.
+    pub transient: Option<FailureOutcome>,
+    /// Every run of the search.
+    pub cases: Vec<Level3CaseResult>,
+}
+
+/// The search in one direction for one condition (`group` lost, or intact), starting at DP
+/// number `start`. `run` runs a batch (one wind, every seed) and returns the results in order.
+pub fn search_direction<E>(
+    direction_deg: f64,
+    group: Option<&str>,
+    start: u8,
+    seeds: u64,
+    r: &Resolved,
+    mut run: impl FnMut(&[Level3Case]) -> Result<Vec<Level3CaseResult>, E>,
+) -> Result<DirectionLimit, E> {
+    let mut cases: Vec<Level3CaseResult> = vec![];
+    let mut probe = |wind_mps: f64, cases: &mut Vec<Level3CaseResult>| -> Result<bool, E> {
+        let batch: Vec<Level3Case> = (1..=seeds.max(1))
+            .map(|seed| Level3Case {
+                direction_deg,
+                wind_mps,
+                seed,
+                group: group.map(str::to_string),
+            })
+            .collect();
+        let results = run(&batch)?;
+        let held = results.iter().all(|c| c.passed);
+        cases.extend(results);
+        Ok(held)
+    };
+    let wind = |n: usize| r.rows[n].sea.wind_mps;
+    let top = r.rows.len() - 1;
+    let mut n = usize::from(start).min(top);
+    // the highest number held: up from a holding start, down from a failing one
+    let held = if probe(wind(n), &mut cases)? {
+        while n < top && probe(wind(n + 1), &mut cases)? {
+            n += 1;
+        }
+        Some(n)
+    } else {
+        loop {
+            if n == 0 {
+                break None;
+            }
+            n -= 1;
+            if probe(wind(n), &mut cases)? {
+                break Some(n);
+            }
+        }
+    };
+    let Some(number) = held else {
+        return Ok(finish(direction_deg, 0, 0.0, cases));
+    };
+    let (mut lo, mut hi) = (
+        wind(number),
+        if number < top {
+            wind(number + 1)
+        } else {
+            wind(top)
+        },
+    );
+    while hi - lo > r.resolution_mps {
+        let mid = 0.5 * (lo + hi);
+        if probe(mid, &mut cases)? {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Ok(finish(direction_deg, number as u8, lo, cases))
+}
+
+fn finish(
+    direction_deg: f64,
+    dp_number: u8,
+    limit: f64,
+    cases: Vec<Level3CaseResult>,
+) -> DirectionLimit {
+    let worst = cases
+        .iter()
+        .filter(|c| c.passed && c.case.wind_mps == limit)
+        .max_by(|a, b| a.max_position_error_m.total_cmp(&b.max_position_error_m));
+    DirectionLimit {
+        direction_deg,
+        dp_number,
+        limit_wind_mps: limit,
+        statistics: worst.and_then(|c| c.statistics),
+        transient: worst.and_then(|c| c.failure.clone()),
+        cases,
+    }
+}
+
+/// One condition over all directions.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+pub struct Level3Condition {
+    pub dp_number: Vec<u8>,
+    pub limit_wind_mps: Vec<f64>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+pub struct Level3Failure {
+    pub group: String,
+    pub dp_number: Vec<u8>,
+    pub limit_wind_mps: Vec<f64>,
+    /// Per direction, the worst realisation's transient at the limit.
+    pub transients: Vec<Option<FailureOutcome>>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+pub struct Level3WorstCase {
+    pub dp_number: Vec<u8>,
+    pub limit_wind_mps: Vec<f64>,
+    /// The redundancy group that decides each direction (the dynamic worst-case failure).
+    pub group: Vec<String>,
+}
+
+/// The `dpcap level3` JSON: as `dpcap level1`'s, plus statistics per case and direction.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+pub struct Level3Report {
+    pub vessel: String,
+    pub froude_scale: f64,
+    pub directions_deg: Vec<f64>,
+    /// e.g. "DP capability-L3(10, 8, 6, 4)"
+    pub notation: String,
+    pub numbers: crate::level1::capability::Numbers,
+    pub intact: Level3Condition,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub failures: Option<Vec<Level3Failure>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub worst_case: Option<Level3WorstCase>,
+    /// Per case ("intact" and each group) and direction: the deviation statistics of the worst
+    /// realisation at the limiting wind (null where nothing holds).
+    pub statistics: std::collections::BTreeMap<String, Vec<Option<DeviationStatistics>>>,
+    pub options: Level3Options,
+    /// Runs simulated, and their simulated time, s.
+    pub runs: usize,
+    pub simulated_s: f64,
+}
+
+/// The conditions of a study: intact, then each redundancy group when `failures`.
+pub fn conditions(vessel: &Vessel, failures: bool) -> Vec<Option<String>> {
+    let mut all = vec![None];
+    if failures && let Some(p) = &vessel.power {
+        all.extend(p.redundancy_groups.iter().map(|g| Some(g.name.clone())));
+    }
+    all
+}
+
+/// The start guess per direction: the Level 1 intact number (without its 1.25 factor Level 3
+/// usually holds as much or more), 5 without Level 1 data.
+pub fn start_numbers(vessel: &Vessel, directions_deg: &[f64]) -> Vec<u8> {
+    let options = crate::level1::capability::Level1Options {
+        directions_deg: directions_deg.to_vec(),
+        ..Default::default()
+    };
+    match crate::level1::capability::level1(vessel, &options) {
+        Ok(report) => report.intact.dp_number,
+        Err(_) => vec![5; directions_deg.len()],
+    }
+}
+
+/// The report from every (condition, direction) limit; `limits[c][k]` for condition c of
+/// [`conditions`] and direction k.
+pub fn report(
+    vessel: &Vessel,
+    options: &Level3Options,
+    conditions: &[Option<String>],
+    limits: &[Vec<DirectionLimit>],
+) -> Level3Report {
+    let dirs = &options.directions_deg;
+    let numbers = |l: &[DirectionLimit]| l.iter().map(|d| d.dp_number).collect::<Vec<_>>();
+    let winds = |l: &[DirectionLimit]| l.iter().map(|d| d.limit_wind_mps).collect::<Vec<_>>();
+    let intact = Level3Condition {
+        dp_number: numbers(&limits[0]),
+        limit_wind_mps: winds(&limits[0]),
+    };
+    let failures: Vec<Level3Failure> = conditions[1..]
+        .iter()
+        .zip(&limits[1..])
+        .map(|(g, l)| Level3Failure {
+            group: g.clone().unwrap_or_default(),
+            dp_number: numbers(l),
+            limit_wind_mps: winds(l),
+            transients: l.iter().map(|d| d.transient.clone()).collect(),
+        })
+        .collect();
+    let worst = (!failures.is_empty()).then(|| {
+        let (dp_number, index) = worst_case(
+            &failures
+                .iter()
+                .map(|f| f.dp_number.clone())
+                .collect::<Vec<_>>(),
+        );
+        Level3WorstCase {
+            limit_wind_mps: index
+                .iter()
+                .enumerate()
+                .map(|(k, &g)| failures[g].limit_wind_mps[k])
+                .collect(),
+            group: index.iter().map(|&g| failures[g].group.clone()).collect(),
+            dp_number,
+        }
+    });
+    let n = notation(
+        dirs,
+        &intact.dp_number,
+        worst.as_ref().map(|w| w.dp_number.as_slice()),
+    );
+    let na = |v: Option<u8>| v.map_or_else(|| "NA".to_string(), |v| v.to_string());
+    let mut statistics = std::collections::BTreeMap::new();
+    for (g, l) in conditions.iter().zip(limits) {
+        statistics.insert(
+            g.clone().unwrap_or_else(|| "intact".into()),
+            l.iter().map(|d| d.statistics).collect(),
+        );
+    }
+    let all_runs = limits.iter().flatten().flat_map(|d| &d.cases);
+    Level3Report {
+        vessel: vessel.name.clone(),
+        froude_scale: vessel.froude_scale,
+        directions_deg: dirs.clone(),
+        notation: format!(
+            "DP capability-L3({}, {}, {}, {})",
+            n.a,
+            n.b,
+            na(n.c),
+            na(n.d)
+        ),
+        numbers: n.into(),
+        intact,
+        failures: options.failures.then_some(failures),
+        worst_case: if options.failures { worst } else { None },
+        statistics,
+        options: options.clone(),
+        runs: all_runs.clone().count(),
+        simulated_s: all_runs.map(|c| c.simulated_s).sum(),
+    }
+}
+
+/// The whole study on the calling thread (`parallel::level3` for all cores).
+pub fn level3(vessel: &Vessel, options: &Level3Options) -> Result<Level3Report, SimulationError> {
+    let r = options.resolve(vessel);
+    let conditions = conditions(vessel, options.failures);
+    let starts = start_numbers(vessel, &options.directions_deg);
+    let mut limits = vec![];
+    for group in &conditions {
+        let mut per_direction = vec![];
+        for (k, &d) in options.directions_deg.iter().enumerate() {
+            per_direction.push(search_direction(
+                d,
+                group.as_deref(),
+                starts[k],
+                options.seeds,
+                &r,
+                |batch| {
+                    batch
+                        .iter()
+                        .map(|c| run_case(vessel, options, &r, c))
+                        .collect()
+                },
+            )?);
+        }
+        limits.push(per_direction);
+    }
+    Ok(report(vessel, options, &conditions, &limits))
+}

@@ -1,0 +1,347 @@
+//! The full-scale time domain (Level 3 issue): psv-80's dynamic model estimated from its Level 1
+//! data, the DNV-ST-0111 [6.1.3.10] simulator tests as psv-80 scenarios, failure transients.
+
+use dpcap_shared::builtin_scenarios::builtin_scenario;
+use dpcap_shared::controller::ControllerGains;
+use dpcap_shared::plant::Plant;
+use dpcap_shared::propeller::open_water;
+use dpcap_shared::scenario::{FailureSpec, Mode, Scenario};
+use dpcap_shared::simulation::{Run, scales, simulate};
+use dpcap_shared::thruster_estimates::design_thrust;
+use dpcap_shared::vessel::{DriveSpec, Vessel};
+mod common;
+use common::tug;
+
+fn psv() -> Vessel {
+    Vessel::builtin("psv-80").unwrap()
+}
+
+fn run(name: &str) -> Run {
+    let s = builtin_scenario(name).unwrap_or_else(|| panic!("built-in {name}"));
+    assert_eq!(s.vessel, "psv-80");
+    simulate(&psv(), &s).unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
+fn col<'a>(r: &'a Run, name: &str) -> &'a [f64] {
+    r.series
+        .column(name)
+        .unwrap_or_else(|| panic!("channel {name}"))
+}
+
+fn last(r: &Run, name: &str) -> f64 {
+    *col(r, name).last().unwrap()
+}
+
+#[test]
+fn psv80_is_simulatable_from_its_level1_data_and_c_b() {
+    let v = psv();
+    let td = v.time_domain().unwrap();
+    for field in [
+        "hull.mass",
+        "hull.izz",
+        "hull.added_mass",
+        "hull.lift",
+        "hull.crossflow",
+        "hull.resistance",
+    ] {
+        assert!(td.estimated.iter().any(|f| f == field), "{field} estimated");
+    }
+    // rho C_B Lpp B T
+    assert!((td.hull.mass - 1026.0 * 0.70 * 80.0 * 18.0 * 6.0).abs() < 1e-6);
+    // radius of gyration a quarter of Lpp
+    assert!((td.hull.izz / td.hull.mass - 400.0).abs() < 1e-9);
+    let a = &td.hull.added_mass;
+    assert!(
+        a.sway > 0.5 * td.hull.mass && a.sway < 1.5 * td.hull.mass,
+        "sway added mass {}",
+        a.sway
+    );
+    // the cross-flow sections carry the file's underwater lateral area
+    let cf = &td.hull.crossflow;
+    assert!((cf.sections[0].draft * 80.0 - 490.0).abs() < 1e-9);
+    // the tug gives every value itself: nothing is estimated, its results stay the paper's
+    assert!(tug().time_domain().unwrap().estimated.is_empty());
+}
+
+#[test]
+fn each_estimated_propeller_gives_the_level1_nominal_thrust_at_its_rated_power() {
+    let v = psv();
+    let td = v.time_domain().unwrap();
+    let plant = Plant::new(&v).unwrap();
+    for (k, t) in v.thrusters.iter().enumerate() {
+        let d = &td.thrusters[k];
+        let DriveSpec::Electric(drive) = &d.drive else {
+            panic!("{}: an electric drive", t.name)
+        };
+        let n = drive.rated_speed / std::f64::consts::TAU / d.gear_ratio;
+        let (thrust, torque) = open_water(
+            &plant.thrusters[k].characteristic,
+            1026.0,
+            t.diameter,
+            n,
+            0.0,
+        );
+        let t_nom = design_thrust(t);
+        assert!(
+            (thrust / t_nom - 1.0).abs() < 1e-9,
+            "{}: {thrust} vs T_nom {t_nom}",
+            t.name
+        );
+        // the power at that point is P_B eta_M (Table 3-4: 0.93 for azimuths and tunnels)
+        let power = torque * std::f64::consts::TAU * n;
+        let p_b = t.power_kw.unwrap() * 1e3;
+        assert!(
+            (power / (0.93 * p_b) - 1.0).abs() < 1e-9,
+            "{}: {power} W",
+            t.name
+        );
+        assert!((drive.power_limit_kw * 1e3 - power).abs() < 1e-6);
+        assert!((d.max_thrust / thrust - 1.0).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn bandwidth_gains_reproduce_the_tugs_tuned_surge_and_sway_loop() {
+    let v = tug();
+    let plant = Plant::new(&v).unwrap();
+    let m = &plant.body.mass_matrix;
+    let g = ControllerGains::from_bandwidth(
+        [m[(0, 0)], m[(1, 1)], m[(2, 2)]],
+        scales(&v),
+        v.froude_scale,
+    );
+    let tuned = v.controller.clone().unwrap();
+    for axis in 0..2 {
+        assert!(
+            (g.kp[axis] / tuned.kp[axis] - 1.0).abs() < 0.06,
+            "kp[{axis}] {} vs {}",
+            g.kp[axis],
+            tuned.kp[axis]
+        );
+        assert!(
+            (g.kd[axis] / tuned.kd[axis] - 1.0).abs() < 0.06,
+            "kd[{axis}] {} vs {}",
+            g.kd[axis],
+            tuned.kd[axis]
+        );
+    }
+    assert!((g.rate_hz - 30f64.sqrt()).abs() < 1e-12);
+}
+
+#[test]
+fn full_thrust_moves_the_vessel_along_its_axis_and_ahead_to_a_steady_speed() {
+    for (name, axis, sign) in [
+        ("psv-80-dnv-full-thrust-surge-pos", 0, 1.0),
+        ("psv-80-dnv-full-thrust-surge-neg", 0, -1.0),
+        ("psv-80-dnv-full-thrust-sway-pos", 1, 1.0),
+        ("psv-80-dnv-full-thrust-sway-neg", 1, -1.0),
+        ("psv-80-dnv-full-thrust-yaw-pos", 2, 1.0),
+        ("psv-80-dnv-full-thrust-yaw-neg", 2, -1.0),
+    ] {
+        let r = run(name);
+        let velocity = ["u_mps", "v_mps", "r_deg_s"];
+        let t = col(&r, "t_s");
+        // two minutes in (drives ramped, azimuths turned): moving the right way, and the other
+        // motions small beside it (the joystick holds no heading: later the hull's yaw moment
+        // turns a vessel pushed sideways)
+        let at = t.iter().position(|&x| x >= 120.0).unwrap();
+        let along = col(&r, velocity[axis])[at];
+        assert!(along * sign > 0.0, "{name}: moves the right way ({along})");
+        if axis < 2 {
+            // over ground, along the axis it was pushed (the paper's allocator, saturated by the
+            // 5x lever, trades a little yaw moment for sway: the vessel turns some degrees)
+            let position = ["x_m", "y_m"];
+            let (on, off) = (col(&r, position[axis])[at], col(&r, position[1 - axis])[at]);
+            assert!(
+                on * sign > 3.0 * off.abs(),
+                "{name}: {on} m along, {off} m across"
+            );
+        }
+        let force = ["tau_d_x_n", "tau_d_y_n", "tau_d_n_nm"][axis];
+        assert!(
+            col(&r, force)[at] * sign > 0.0,
+            "{name}: thrust along the axis"
+        );
+    }
+    // ahead, steady: the last minute changes the speed by less than 1 %, and there the thrust
+    // balances the hull's resistance (the estimate's friction resistance)
+    let r = run("psv-80-dnv-full-thrust-surge-pos");
+    let (u, t) = (col(&r, "u_mps"), col(&r, "t_s"));
+    let end = u[u.len() - 1];
+    let minute = t.iter().position(|&x| x >= t[t.len() - 1] - 60.0).unwrap();
+    assert!(
+        (u[minute] / end - 1.0).abs() < 0.01,
+        "{} then {end}",
+        u[minute]
+    );
+    let plant = Plant::new(&psv()).unwrap();
+    let resistance = plant.hull.resistance(end);
+    let thrust = last(&r, "tau_d_x_n");
+    assert!(
+        (thrust / resistance - 1.0).abs() < 0.02,
+        "thrust {thrust} N vs resistance {resistance} N at {end} m/s"
+    );
+    assert!(end > 3.0 && end < 12.0, "full ahead {end} m/s");
+}
+
+#[test]
+fn setpoint_steps_settle_on_the_new_setpoint() {
+    for (name, channel, step, tolerance) in [
+        ("psv-80-dnv-step-surge-10m", "x_m", 10.0, 0.1),
+        ("psv-80-dnv-step-sway-10m", "y_m", 10.0, 0.1),
+        ("psv-80-dnv-step-yaw-20deg", "psi_deg", 20.0, 0.2),
+    ] {
+        let r = run(name);
+        let y = col(&r, channel);
+        let end = y[y.len() - 1];
+        assert!((end - step).abs() < tolerance, "{name}: ends at {end}");
+        let peak = y.iter().copied().fold(f64::MIN, f64::max);
+        assert!(peak < 1.25 * step, "{name}: overshoots to {peak}");
+    }
+}
+
+#[test]
+fn free_floating_drifts_with_current_wind_and_waves() {
+    // (load, from, channel of the drift, sign): from ahead it goes aft, from starboard to port
+    for load in ["current", "wind", "waves"] {
+        for (from, channel, sign) in [
+            (0.0, "x_m", -1.0),
+            (90.0, "y_m", -1.0),
+            (180.0, "x_m", 1.0),
+            (270.0, "y_m", 1.0),
+        ] {
+            let name = format!("psv-80-dnv-free-floating-{load}-{from}");
+            let r = run(&name);
+            let along = last(&r, channel) * sign;
+            let across = last(&r, if channel == "x_m" { "y_m" } else { "x_m" });
+            assert!(along > 1.0, "{name}: drifted {along} m downstream");
+            assert!(
+                across.abs() < along,
+                "{name}: {across} m across, {along} m along"
+            );
+        }
+    }
+    // in a uniform current the hull's forces act on the relative velocity: in beam current the
+    // free hull speeds up toward the current's speed, never past it, as quadratic cross-flow
+    // drag allows (M dv_r/dt = -k v_r |v_r|: v_r = 1 / (1 + k t / M), about 0.1 m/s at 600 s)
+    let r = run("psv-80-dnv-free-floating-current-90");
+    let (u, v, psi) = (col(&r, "u_mps"), col(&r, "v_mps"), col(&r, "psi_deg"));
+    // the water moves toward port (-y, earth frame) at 1 m/s; the hull's velocity through it
+    // (body frame: water velocity (-sin psi, -cos psi)) only decays, the flow dissipating it
+    let relative: Vec<f64> = (0..u.len())
+        .map(|i| {
+            let (s, c) = psi[i].to_radians().sin_cos();
+            (u[i] + s).hypot(v[i] + c)
+        })
+        .collect();
+    assert!(
+        relative.windows(2).all(|w| w[1] <= w[0] + 1e-6),
+        "the relative speed only decays"
+    );
+    let end = relative[relative.len() - 1];
+    assert!(end < 0.2, "still {end} m/s through the water after 600 s");
+    // over ground, the hull turning in the flow overshoots the current's speed by 3 % at most
+    let drift = (0..u.len()).map(|i| {
+        let (s, c) = psi[i].to_radians().sin_cos();
+        -(u[i] * s + v[i] * c)
+    });
+    assert!(drift.fold(0.0, f64::max) < 1.03);
+}
+
+/// psv-80 with its bow tunnels made identical and at one x: mirror-symmetric about the centre
+/// line, SWBD 1 (AZ1 at y = -5.5, BT1) the mirror of SWBD 2.
+fn symmetric_psv() -> Vessel {
+    let mut v = psv();
+    v.thrusters[3].x = v.thrusters[2].x;
+    v.thrusters[3].inlet = v.thrusters[2].inlet;
+    v
+}
+
+fn head_sea_with_failure(vessel: &Vessel, group: &str) -> Run {
+    let level3 = dpcap_shared::level3::Level3Options {
+        directions_deg: vec![0.0],
+        seeds: 1,
+        duration_s: Some(900.0),
+        ..Default::default()
+    };
+    let r = level3.resolve(vessel);
+    let case = dpcap_shared::level3::Level3Case {
+        direction_deg: 0.0,
+        wind_mps: 15.0,
+        seed: 4,
+        group: Some(group.into()),
+    };
+    let mut s: Scenario = dpcap_shared::level3::case_scenario(vessel, &level3, &r, &case);
+    s.criteria.as_mut().unwrap().stop_on_failure = false;
+    s.failure = Some(FailureSpec {
+        group: group.into(),
+        at_s: 300.0,
+    });
+    simulate(vessel, &s).unwrap()
+}
+
+#[test]
+fn losing_one_side_of_a_symmetric_layout_mirrors_the_footprint() {
+    let v = symmetric_psv();
+    let one = head_sea_with_failure(&v, "SWBD 1");
+    let two = head_sea_with_failure(&v, "SWBD 2");
+    let f = one.summary.failure.as_ref().unwrap();
+    assert_eq!(f.thrusters_lost, vec!["AZ1", "BT1"]);
+    assert_eq!(
+        two.summary.failure.as_ref().unwrap().thrusters_lost,
+        vec!["AZ2", "BT2"]
+    );
+    let (x1, y1, p1) = (col(&one, "x_m"), col(&one, "y_m"), col(&one, "psi_deg"));
+    let (x2, y2, p2) = (col(&two, "x_m"), col(&two, "y_m"), col(&two, "psi_deg"));
+    for i in 0..x1.len() {
+        assert!(
+            (x1[i] - x2[i]).abs() < 1e-3,
+            "x at sample {i}: {} vs {}",
+            x1[i],
+            x2[i]
+        );
+        assert!(
+            (y1[i] + y2[i]).abs() < 1e-3,
+            "y at sample {i}: {} vs {}",
+            y1[i],
+            y2[i]
+        );
+        assert!(
+            (p1[i] + p2[i]).abs() < 1e-3,
+            "psi at sample {i}: {} vs {}",
+            p1[i],
+            p2[i]
+        );
+    }
+    // the lost drives spin down: AZ1's thrust is gone a minute after the failure
+    let t = col(&one, "t_s");
+    let later = t.iter().position(|&x| x >= 360.0).unwrap();
+    assert!(
+        col(&one, "thrusters[0].thrust_n")[later].abs() < 0.02 * design_thrust(&v.thrusters[0])
+    );
+    // and the survivors push harder: AZ2 takes the load
+    let before = t.iter().position(|&x| x >= 290.0).unwrap();
+    let az2 = col(&one, "thrusters[1].thrust_n");
+    assert!(
+        az2[later] > 1.5 * az2[before],
+        "AZ2 {} -> {}",
+        az2[before],
+        az2[later]
+    );
+    assert!(f.max_position_error_m > 0.0 && f.at_s == 300.0);
+}
+
+#[test]
+fn an_unknown_failure_group_is_named_in_the_error() {
+    let mut s = builtin_scenario("psv-80-dnv-step-surge-10m").unwrap();
+    s.failure = Some(FailureSpec {
+        group: "SWBD 9".into(),
+        at_s: 10.0,
+    });
+    let e = simulate(&psv(), &s).unwrap_err().to_string();
+    assert!(
+        e.contains("failure.group") && e.contains("SWBD 1, SWBD 2"),
+        "{e}"
+    );
+    assert!(matches!(s.mode, Mode::StationKeeping { .. }));
+}
