@@ -127,6 +127,7 @@ fn sweep_spec(args: &SweepArgs) -> Result<SweepSpec> {
             Start::Idle => ThrusterStart::Idle,
             Start::Balanced => ThrusterStart::Balanced,
         },
+        failure: None,
     };
     Ok(SweepSpec {
         speeds_kn,

@@ -65,8 +65,14 @@ fn allocation(c: &mut Criterion) {
         .unwrap()
         * 0.97;
     let hard = direction.map(|c| c * scale);
-    assert_eq!(allocator.allocate(hard).unwrap().method, Method::Cone);
+    assert_eq!(allocator.allocate_cone(hard).unwrap().method, Method::Cone);
     c.bench_function("allocation clarabel", |b| {
+        b.iter(|| allocator.allocate_cone(black_box(hard)).unwrap())
+    });
+    // the active set guessed (the previous demand's, or the bow thruster the least-norm answer
+    // overdrives) and refined: what a controller step near the limit costs
+    assert_eq!(allocator.allocate(hard).unwrap().method, Method::ActiveSet);
+    c.bench_function("allocation active set (warm)", |b| {
         b.iter(|| allocator.allocate(black_box(hard)).unwrap())
     });
     let beyond = [1.5, 0.3, 0.1];
@@ -74,7 +80,8 @@ fn allocation(c: &mut Criterion) {
         allocator.allocate(beyond).unwrap().method,
         Method::ConeWithSlack
     );
-    c.bench_function("allocation clarabel saturated", |b| {
+    // repeated: the relaxed problem warm-started from the last answer, with its certificate
+    c.bench_function("allocation saturated (warm)", |b| {
         b.iter(|| allocator.allocate(black_box(beyond)).unwrap())
     });
 }

@@ -50,6 +50,8 @@ pub struct Actuator {
 #[serde(rename_all = "snake_case")]
 pub enum Method {
     ClosedForm,
+    /// The previous demand's active bounds, refined on this demand's KKT conditions.
+    ActiveSet,
     Cone,
     ConeWithSlack,
 }
@@ -260,11 +262,17 @@ impl Layout {
     /// `slack_weight`, the relaxed objective instead of the hard B f = tau). Returns `None` when
     /// the refined point fails the optimality checks (a multiplier of the wrong sign, a bound
     /// broken), so the caller keeps the solver's own answer.
+    ///
+    /// `warm`: the start is the previous demand's optimum rather than a solver's answer for this
+    /// one (an active-set warm start). It may then move any distance, but Newton's method must
+    /// converge. The KKT checks make a returned point this problem's optimum either way (the
+    /// problem is convex).
     fn polish(
         &self,
         start: &[f64],
         target: [f64; 3],
         slack_weight: Option<[f64; 3]>,
+        warm: bool,
     ) -> Option<Vec<f64>> {
         const ACTIVE: f64 = 1e-5;
         let slots = self.slots();
@@ -292,6 +300,7 @@ impl Layout {
         };
         let mut z = nalgebra::DVector::zeros(size);
         z.rows_mut(0, n).copy_from_slice(start);
+        let mut converged = false;
         for _ in 0..20 {
             let f = z.rows(0, n).clone_owned();
             let mut jac = DMatrix::<f64>::zeros(size, size);
@@ -355,6 +364,7 @@ impl Layout {
             let step = jac.lu().solve(&res)?;
             z -= &step;
             if step.amax() < 1e-15 * z.amax().max(1.0) {
+                converged = true;
                 break;
             }
         }
@@ -389,13 +399,38 @@ impl Layout {
                     .sqrt();
                 norm <= a.max_thrust / self.force_scale * (1.0 + BOUND_TOLERANCE)
             });
-        let moved = forces.iter().zip(start).all(|(f, s)| (f - s).abs() < 1e-3);
+        let moved = if warm {
+            converged
+        } else {
+            forces.iter().zip(start).all(|(f, s)| (f - s).abs() < 1e-3)
+        };
         (residual_ok
             && multipliers_ok
             && bounds_ok
             && moved
             && forces.iter().all(|f| f.is_finite()))
         .then(|| self.clip(forces))
+    }
+
+    /// Farkas' certificate that B f = target has no solution within the bounds: with the
+    /// multiplier nu = W_s s of the relaxed optimum's slack s, the most any allocation can
+    /// deliver along nu, sum_i T_max,i ||B_i^T nu||, falls short of nu . target.
+    fn proves_infeasible(&self, slack: &[f64; 3], target: [f64; 3]) -> bool {
+        let nu: [f64; 3] = std::array::from_fn(|k| SLACK_WEIGHT[k] * slack[k]);
+        let reach: f64 = self
+            .actuators
+            .iter()
+            .zip(self.slots())
+            .map(|(a, (first, count))| {
+                let along = (first..first + count)
+                    .map(|c| (0..3).map(|r| self.b[(r, c)] * nu[r]).sum::<f64>().powi(2))
+                    .sum::<f64>()
+                    .sqrt();
+                a.max_thrust / self.force_scale * along
+            })
+            .sum();
+        let wanted: f64 = (0..3).map(|k| nu[k] * target[k]).sum();
+        reach < wanted * (1.0 - 1e-9)
     }
 
     /// Cone-program variables: (X_i, Y_i, T_i) per azimuth, T_j per tunnel.
@@ -422,6 +457,11 @@ pub struct Allocator {
     /// constraint right-hand side; its first three entries take each normalised demand
     rhs: Vec<f64>,
     last_angles: Vec<f64>,
+    /// The last demand's optimum when it met the demand (normalised force-variables): the warm
+    /// start of the next demand's active set.
+    previous: Option<Vec<f64>>,
+    /// ... and when it was beyond capability: the warm start of the relaxed problem.
+    previous_saturated: Option<Vec<f64>>,
 }
 
 impl std::fmt::Debug for Allocator {
@@ -624,6 +664,8 @@ impl Allocator {
             relaxed,
             rhs,
             last_angles,
+            previous: None,
+            previous_saturated: None,
         })
     }
 
@@ -635,8 +677,31 @@ impl Allocator {
     pub fn allocate(&mut self, tau: [f64; 3]) -> Result<Allocation, AllocationError> {
         check_demand(tau)?;
         let target = self.layout.normalise(tau);
-        if let Some(forces) = self.closed_form(target) {
-            return Ok(self.finish(&forces, [0.0; 3], Method::ClosedForm));
+        let least_norm = self.least_norm(target);
+        if self.within_bounds(&least_norm) {
+            return Ok(self.finish(&least_norm, [0.0; 3], Method::ClosedForm));
+        }
+        // guesses of the active bounds, each refined on this demand's KKT conditions and kept
+        // when optimal: the previous demand's (demands move little between controller steps),
+        // then the thrusters the least-norm answer overdrives, held at their bounds
+        let clipped = self.layout.clip(least_norm);
+        let guesses = [self.previous.take(), Some(clipped.clone())];
+        for start in guesses.into_iter().flatten() {
+            if let Some(forces) = self.layout.polish(&start, target, None, true) {
+                return Ok(self.finish(&forces, [0.0; 3], Method::ActiveSet));
+            }
+        }
+        // beyond capability: the relaxed problem's optimum from the same kind of guesses, kept
+        // only with a certificate that no allocation meets the demand
+        let guesses = [self.previous_saturated.take(), Some(clipped)];
+        for start in guesses.into_iter().flatten() {
+            if let Some(forces) = self.layout.polish(&start, target, Some(SLACK_WEIGHT), true) {
+                let delivered = self.layout.apply(&forces);
+                let slack: [f64; 3] = std::array::from_fn(|k| target[k] - delivered[k]);
+                if self.layout.proves_infeasible(&slack, target) {
+                    return Ok(self.finish(&forces, slack, Method::ConeWithSlack));
+                }
+            }
         }
         self.allocate_cone(tau)
     }
@@ -654,7 +719,7 @@ impl Allocator {
             let raw = self.forces_from(&self.exact.solution.x);
             let forces = self
                 .layout
-                .polish(&raw, target, None)
+                .polish(&raw, target, None, false)
                 .unwrap_or_else(|| self.layout.clip(raw));
             return Ok(self.finish(&forces, [0.0; 3], Method::Cone));
         }
@@ -665,19 +730,23 @@ impl Allocator {
         let raw = self.forces_from(&self.relaxed.solution.x);
         let forces = self
             .layout
-            .polish(&raw, target, Some(SLACK_WEIGHT))
+            .polish(&raw, target, Some(SLACK_WEIGHT), false)
             .unwrap_or_else(|| self.layout.clip(raw));
         let delivered = self.layout.apply(&forces);
         let slack = std::array::from_fn(|k| target[k] - delivered[k]);
         Ok(self.finish(&forces, slack, Method::ConeWithSlack))
     }
 
-    /// Weighted least-norm solution, if it respects every bound.
-    fn closed_form(&self, target: [f64; 3]) -> Option<Vec<f64>> {
+    /// The weighted least-norm solution of B f = target, bounds ignored.
+    fn least_norm(&self, target: [f64; 3]) -> Vec<f64> {
         let p = &self.layout.pseudo_inverse;
-        let forces: Vec<f64> = (0..self.layout.n_force())
+        (0..self.layout.n_force())
             .map(|i| p[(i, 0)] * target[0] + p[(i, 1)] * target[1] + p[(i, 2)] * target[2])
-            .collect();
+            .collect()
+    }
+
+    /// Whether every thruster's thrust is within its bound.
+    fn within_bounds(&self, forces: &[f64]) -> bool {
         let mut col = 0;
         for a in &self.layout.actuators {
             let limit = a.max_thrust / self.layout.force_scale * (1.0 + BOUND_TOLERANCE);
@@ -686,7 +755,7 @@ impl Allocator {
                 ThrusterKind::Tunnel | ThrusterKind::ShaftLine => forces[col].abs(),
             };
             if thrust > limit {
-                return None;
+                return false;
             }
             col += if a.kind == ThrusterKind::Azimuth {
                 2
@@ -694,7 +763,7 @@ impl Allocator {
                 1
             };
         }
-        Some(forces)
+        true
     }
 
     /// Force-variables (X_i, Y_i per azimuth, T_j per tunnel) from cone-program variables.
@@ -760,6 +829,9 @@ impl Allocator {
         objective += (0..3)
             .map(|k| SLACK_WEIGHT[k] * slack[k] * slack[k])
             .sum::<f64>();
+        let saturated = method == Method::ConeWithSlack;
+        self.previous = (!saturated).then(|| forces.to_vec());
+        self.previous_saturated = saturated.then(|| forces.to_vec());
         Allocation {
             thrusters,
             delivered: self.layout.denormalise(delivered_normalised),

@@ -26,6 +26,9 @@ pub struct CaseSettings {
     pub criteria: Criteria,
     #[serde(default)]
     pub start: ThrusterStart,
+    /// A redundancy group lost in every case at `at_s` (failure transients over the grid).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub failure: Option<crate::scenario::FailureSpec>,
 }
 
 fn default_dt() -> f64 {
@@ -39,6 +42,7 @@ impl Default for CaseSettings {
             dt_s: default_dt(),
             criteria: Criteria::default(),
             start: ThrusterStart::Idle,
+            failure: None,
         }
     }
 }
@@ -99,6 +103,7 @@ pub fn case_scenario(vessel: &Vessel, settings: &CaseSettings, case: &Case) -> S
     s.record_hz = 1.0;
     s.criteria = Some(settings.criteria.clone());
     s.initial.thrusters = settings.start;
+    s.failure = settings.failure.clone();
     s
 }
 

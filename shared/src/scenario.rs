@@ -55,6 +55,41 @@ pub struct FailureSpec {
     pub at_s: f64,
 }
 
+impl FailureSpec {
+    /// A group named, and a time within the run of `duration_s`.
+    pub(crate) fn check(&self, c: &mut Checker, duration_s: f64) {
+        if self.group.trim().is_empty() {
+            c.fail("group", "must name a redundancy group");
+        }
+        c.within("at_s", self.at_s, 0.0, duration_s);
+    }
+
+    /// The group is one of the vessel's redundancy groups (errors name `failure.group`).
+    pub fn check_against(&self, vessel: &crate::vessel::Vessel) -> Result<(), ValidationErrors> {
+        let known: Vec<&str> = vessel
+            .power
+            .iter()
+            .flat_map(|p| p.redundancy_groups.iter().map(|g| g.name.as_str()))
+            .collect();
+        if known.contains(&self.group.as_str()) {
+            return Ok(());
+        }
+        Err(ValidationErrors(vec![crate::validation::FieldError::new(
+            "failure.group",
+            format!(
+                "vessel '{}' has no redundancy group '{}' (it has: {})",
+                vessel.name,
+                self.group,
+                if known.is_empty() {
+                    "none".to_string()
+                } else {
+                    known.join(", ")
+                }
+            ),
+        )]))
+    }
+}
+
 fn default_vessel() -> String {
     "tug-model".into()
 }
@@ -206,6 +241,11 @@ pub const MAX_DURATION_S: f64 = 86_400.0;
 pub const MIN_DT_S: f64 = 1e-4;
 pub const MAX_DT_S: f64 = 0.1;
 
+/// Most integration steps of one run: 5 million (a day of the tug at 0.02 s is 4.3 million, 3 h of
+/// a full-scale Level 3 case at 0.1 s 0.1 million). It bounds what one case can cost a worker
+/// (about 40 s for psv-80).
+pub const MAX_STEPS: f64 = 5.0e6;
+
 /// Largest heading-error criterion, deg: beyond it the vessel may point anywhere.
 pub const MAX_HEADING_CRITERION_DEG: f64 = 180.0;
 
@@ -219,6 +259,16 @@ pub(crate) fn check_duration_and_step(c: &mut Checker, duration_s: f64, dt_s: f6
         );
     }
     c.within("dt_s", dt_s, MIN_DT_S, MAX_DT_S);
+    let steps = duration_s / dt_s;
+    let each_valid = (MIN_DT_S..=MAX_DT_S).contains(&dt_s) && duration_s <= MAX_DURATION_S;
+    if each_valid && steps > MAX_STEPS {
+        c.fail(
+            "dt_s",
+            format!(
+                "duration_s / dt_s is {steps:.0} integration steps, more than the {MAX_STEPS:.0} one run may take (a coarser step or a shorter run)"
+            ),
+        );
+    }
 }
 
 impl Criteria {
@@ -259,12 +309,7 @@ impl Scenario {
             c.at("criteria", |c| k.check(c));
         }
         if let Some(f) = &self.failure {
-            c.at("failure", |c| {
-                if f.group.trim().is_empty() {
-                    c.fail("group", "must name a redundancy group");
-                }
-                c.within("at_s", f.at_s, 0.0, self.duration_s);
-            });
+            c.at("failure", |c| f.check(c, self.duration_s));
         }
         c.at("initial", |c| {
             for (i, v) in self

@@ -203,33 +203,14 @@ fn plan_failure(
     vessel: &Vessel,
     f: &crate::scenario::FailureSpec,
 ) -> Result<PlannedFailure, SimulationError> {
-    let unknown = || {
-        let known: Vec<&str> = vessel
-            .power
-            .iter()
-            .flat_map(|p| p.redundancy_groups.iter().map(|g| g.name.as_str()))
-            .collect();
-        ValidationErrors(vec![crate::validation::FieldError::new(
-            "failure.group",
-            format!(
-                "vessel '{}' has no redundancy group '{}' (it has: {})",
-                vessel.name,
-                f.group,
-                if known.is_empty() {
-                    "none".to_string()
-                } else {
-                    known.join(", ")
-                }
-            ),
-        )])
-    };
-    let power = vessel.power.as_ref().ok_or_else(unknown)?;
+    f.check_against(vessel)?;
     let names: Vec<&str> = vessel.thrusters.iter().map(|t| t.name.as_str()).collect();
-    let condition = power
-        .conditions(&names, &vessel.feeds())
-        .into_iter()
+    let condition = vessel
+        .power
+        .iter()
+        .flat_map(|p| p.conditions(&names, &vessel.feeds()))
         .find(|c| c.group.as_deref() == Some(f.group.as_str()))
-        .ok_or_else(unknown)?;
+        .ok_or_else(|| f.check_against(vessel).unwrap_err())?;
     Ok(PlannedFailure {
         group: f.group.clone(),
         at_s: f.at_s,

@@ -69,6 +69,9 @@ impl SweepSpec {
         check_directions(&mut c, &self.directions_deg);
         check_duration_and_step(&mut c, self.settings.duration_s, self.settings.dt_s);
         c.at("criteria", |c| self.settings.criteria.check(c));
+        if let Some(f) = &self.settings.failure {
+            c.at("failure", |c| f.check(c, self.settings.duration_s));
+        }
         self.check_case_count(&mut c);
         c.finish()
     }
@@ -252,6 +255,12 @@ mod tests {
                 "{bad}"
             );
         }
+        // each within its range, together more steps than one run may take
+        let long = changed(|s| {
+            s.settings.duration_s = 86_400.0;
+            s.settings.dt_s = 1e-4;
+        });
+        assert_eq!(fields(&long), ["dt_s"]);
     }
 
     #[test]

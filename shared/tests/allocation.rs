@@ -67,6 +67,53 @@ fn demands_inside_capability_are_met_to_1e_9() {
         }
     }
     assert!(methods.contains(&Method::ClosedForm) && methods.contains(&Method::Cone));
+    assert!(methods.contains(&Method::ActiveSet));
+}
+
+#[test]
+fn the_warm_started_active_set_is_the_cone_programs_optimum() {
+    // a demand turning slowly round the vessel at 95 % of capability, as a controller asks:
+    // each step's active set comes from the last, and it must be the cone program's answer
+    // (and beyond it, at 105 %: the relaxed problem, warm-started, with its certificate)
+    for (fraction, expected) in [(0.95, Method::ActiveSet), (1.05, Method::ConeWithSlack)] {
+        warm_equals_cold(fraction, expected);
+    }
+}
+
+fn warm_equals_cold(fraction: f64, expected: Method) {
+    let vessel = tug();
+    let mut warm = Allocator::new(&vessel).unwrap();
+    let mut cold = Allocator::new(&vessel).unwrap();
+    let mut active_set = 0;
+    for step in 0..720 {
+        let angle = (step as f64 * 0.5).to_radians();
+        let direction = [angle.cos(), angle.sin(), 0.1 * (3.0 * angle).sin()];
+        let scale = dpcap_shared::capability::max_load_scale(
+            &dpcap_shared::allocation::actuators(&vessel),
+            direction,
+        )
+        .unwrap()
+        .unwrap();
+        let tau = direction.map(|c| c * fraction * scale);
+        let a = warm.allocate(tau).unwrap();
+        let c = cold.allocate_cone(tau).unwrap();
+        assert_eq!(a.saturated, c.saturated, "step {step}");
+        let tol = 1e-9 * vessel.reference_thrust();
+        for (w, c) in a.thrusters.iter().zip(&c.thrusters) {
+            assert!(
+                (w.fx - c.fx).abs() < tol && (w.fy - c.fy).abs() < tol,
+                "step {step} ({:?}): {w:?} vs {c:?}",
+                a.method
+            );
+        }
+        if a.method == expected {
+            active_set += 1;
+        }
+    }
+    assert!(
+        active_set > 300,
+        "the warm start served {active_set} of 720 at {fraction}"
+    );
 }
 
 #[test]

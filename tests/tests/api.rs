@@ -1013,4 +1013,19 @@ fn a_sweeps_polar_has_level1_beside_it_and_a_level1_only_vessel_is_not_simulated
     }
     let (_, _, listed) = call("GET", &server.api("jobs?vessel=psv-80-l1"), None);
     assert_eq!(listed, json!([]), "nothing refused was stored");
+
+    // psv-80 itself runs, its dynamic model estimated; a sweep may lose a redundancy group in
+    // every case, and only one the vessel has
+    let lost = |group: &str| {
+        json!({"kind": "sweep", "vessel": "psv-80", "speeds_kn": [20.0], "directions_deg": [90.0],
+               "duration_s": 60.0, "dt_s": 0.1, "failure": {"group": group, "at_s": 30.0}})
+    };
+    let (s, k, b) = call("POST", &server.api("jobs"), Some(&lost("SWBD 9").to_string()));
+    assert_problem(s, &k, &b, 422, "failure.group");
+    let id = submit(&server, &lost("SWBD 1"))["id"].as_i64().unwrap();
+    wait_done(&server, id, 300);
+    let (status, _, cases) = call("GET", &server.api(&format!("jobs/{id}/cases")), None);
+    assert_eq!(status, 200, "{cases}");
+    assert_eq!(cases.as_array().map(Vec::len), Some(1), "{cases}");
+    assert_eq!(cases[0]["simulated_s"], json!(60.0), "{cases}");
 }

@@ -54,7 +54,7 @@ pub struct SweepRequest {
     /// Directions the wind comes from, deg.
     #[schema(schema_with = schema::directions)]
     pub directions_deg: Values,
-    /// Length of each run, s, in (0, 86400].
+    /// Length of each run, s, in (0, 86400]; duration_s / dt_s at most 5 million steps.
     #[schema(exclusive_minimum = 0.0, maximum = 86400.0)]
     pub duration_s: f64,
     /// Failure criteria (default: 0.7 Loa, 15 deg, stop at the first failure).
@@ -74,6 +74,9 @@ pub struct SweepRequest {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     #[schema(minimum = 0.0001, maximum = 0.1)]
     pub dt_s: Option<f64>,
+    /// A redundancy group lost in every case at `at_s` s: failure transients.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub failure: Option<dpcap_shared::scenario::FailureSpec>,
 }
 
 /// A built-in scenario by name, or a whole scenario document.
@@ -225,6 +228,7 @@ pub fn plan(request: &SweepRequest) -> Result<SweepSpec, Problem> {
             duration_s: request.duration_s,
             dt_s: request.dt_s.unwrap_or(CaseSettings::default().dt_s),
             criteria: request.criteria.clone().unwrap_or_default(),
+            failure: request.failure.clone(),
             ..CaseSettings::default()
         },
         adaptive_kn: request.adaptive,
@@ -321,6 +325,16 @@ pub fn sweep_items(vessel: &Vessel, planned: &SweepSpec) -> Result<WorkItems, Pr
 pub fn scenario_items(vessel: &Vessel, request: &ScenarioRequest) -> Result<WorkItems, Problem> {
     let mut scenario = scenario_of(request)?;
     scenario.vessel = vessel.name.clone();
+    if let Some(f) = &scenario.failure {
+        f.check_against(vessel).map_err(|errors| {
+            let mut errors = errors;
+            errors
+                .0
+                .iter_mut()
+                .for_each(|e| e.field = format!("scenario.{}", e.field));
+            Problem::invalid(&errors)
+        })?;
+    }
     Ok(items(
         json!({"kind": "scenario", "vessel": vessel, "scenario": scenario}),
         vec![json!({})],
@@ -350,6 +364,14 @@ pub fn job_items(vessel: &Vessel, request: &JobRequest) -> Result<WorkItems, Pro
     vessel
         .time_domain()
         .map_err(|missing| not_simulatable(&vessel.name, &missing))?;
+    let failure = match request {
+        JobRequest::Sweep(r) => r.failure.as_ref(),
+        JobRequest::Scenario(_) => None,
+    };
+    if let Some(f) = failure {
+        f.check_against(vessel)
+            .map_err(|errors| Problem::invalid(&errors))?;
+    }
     match request {
         JobRequest::Sweep(r) => sweep_items(vessel, &plan(r)?),
         JobRequest::Scenario(r) => scenario_items(vessel, r),
