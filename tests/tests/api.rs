@@ -1020,7 +1020,11 @@ fn a_sweeps_polar_has_level1_beside_it_and_a_level1_only_vessel_is_not_simulated
         json!({"kind": "sweep", "vessel": "psv-80", "speeds_kn": [20.0], "directions_deg": [90.0],
                "duration_s": 60.0, "dt_s": 0.1, "failure": {"group": group, "at_s": 30.0}})
     };
-    let (s, k, b) = call("POST", &server.api("jobs"), Some(&lost("SWBD 9").to_string()));
+    let (s, k, b) = call(
+        "POST",
+        &server.api("jobs"),
+        Some(&lost("SWBD 9").to_string()),
+    );
     assert_problem(s, &k, &b, 422, "failure.group");
     let id = submit(&server, &lost("SWBD 1"))["id"].as_i64().unwrap();
     wait_done(&server, id, 300);
