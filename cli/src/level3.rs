@@ -43,6 +43,15 @@ pub struct Level3Args {
     /// comparison with Level 1.
     #[arg(long)]
     no_spectra: bool,
+    /// Position measurement noise, standard deviation on x and y, m (seeded per case).
+    #[arg(long, default_value_t = 0.0)]
+    position_noise: f64,
+    /// Heading measurement noise, standard deviation, deg.
+    #[arg(long, default_value_t = 0.0)]
+    heading_noise: f64,
+    /// Delay of the position and heading measurements, s.
+    #[arg(long, default_value_t = 0.0)]
+    sensor_delay: f64,
     #[arg(long, value_enum, default_value_t = Format::Table)]
     format: Format,
     /// Directory for level3_dp_number.svg and level3_limit_wind.svg.
@@ -76,6 +85,22 @@ impl Level3Args {
         {
             return Err(anyhow!("--failure-at: must be a time >= 0 s, got {v}"));
         }
+        for (flag, v) in [
+            ("--position-noise", self.position_noise),
+            ("--heading-noise", self.heading_noise),
+            ("--sensor-delay", self.sensor_delay),
+        ] {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(anyhow!("{flag}: must be a number >= 0, got {v}"));
+            }
+        }
+        let sensors =
+            (self.position_noise > 0.0 || self.heading_noise > 0.0 || self.sensor_delay > 0.0)
+                .then(|| dpcap_shared::sensors::SensorSpec {
+                    position_noise_m: self.position_noise,
+                    heading_noise_deg: self.heading_noise,
+                    delay_s: self.sensor_delay,
+                });
         Ok(Level3Options {
             directions_deg,
             seeds: self.seeds,
@@ -85,6 +110,7 @@ impl Level3Args {
             failure_at_s: self.failure_at,
             gusts: !self.no_spectra,
             slow_drift: !self.no_spectra,
+            sensors,
             ..Level3Options::default()
         })
     }

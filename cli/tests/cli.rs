@@ -560,3 +560,76 @@ fn level1_bad_input_fails_cleanly() {
         "--directions: step must be > 0",
     );
 }
+
+/// `dpcap level3` on psv-80, short runs: the JSON of `dpcap level1`'s fields plus `statistics`,
+/// the same numbers in the CSV and table, the polars beside Level 1, and flags checked.
+#[test]
+fn level3_prints_the_contracted_json_csv_table_and_plots() {
+    let dir = tempfile::tempdir().unwrap();
+    let plots = dir.path().join("figs");
+    let args = [
+        "level3",
+        "--vessel",
+        "psv-80",
+        "--directions",
+        "0,90",
+        "--failures",
+        "--seeds",
+        "1",
+        "--duration",
+        "600",
+        "--format",
+        "json",
+        "--plot",
+        plots.to_str().unwrap(),
+    ];
+    let doc = stdout_json(&dpcap(&args));
+    for field in [
+        "directions_deg",
+        "numbers",
+        "notation",
+        "intact",
+        "failures",
+        "worst_case",
+        "statistics",
+    ] {
+        assert!(doc.get(field).is_some(), "{field} in {doc}");
+    }
+    assert!(
+        doc["notation"]
+            .as_str()
+            .unwrap()
+            .starts_with("DP capability-L3(")
+    );
+    assert_eq!(doc["directions_deg"], serde_json::json!([0.0, 90.0]));
+    let intact = numbers(&doc["intact"]["dp_number"]);
+    assert_eq!(intact.len(), 2);
+    assert_eq!(doc["failures"].as_array().map(Vec::len), Some(2));
+    assert!(
+        doc["statistics"]["intact"][1]["position_m"]["max"]
+            .as_f64()
+            .unwrap()
+            <= 5.0
+    );
+    for f in ["level3_dp_number.svg", "level3_limit_wind.svg"] {
+        let svg = std::fs::read_to_string(plots.join(f)).unwrap();
+        assert!(
+            svg.contains("Level 1 intact") && svg.contains("Level 3 intact"),
+            "{f}"
+        );
+    }
+    let mut csv_args = args[..args.len() - 4].to_vec();
+    csv_args.extend(["--format", "csv"]);
+    let csv = String::from_utf8(dpcap(&csv_args).stdout).unwrap();
+    let row: Vec<&str> = csv.lines().nth(2).unwrap().split(',').collect();
+    assert_eq!(
+        (row[0], row[1]),
+        ("90", intact[1].to_string().as_str()),
+        "{csv}"
+    );
+    assert_clean_failure(
+        &dpcap(&["level3", "--vessel", "psv-80", "--seeds", "0"]),
+        "--seeds",
+    );
+    assert_clean_failure(&dpcap(&["level3", "--vessel", "psv-80", "--dt=-1"]), "--dt");
+}

@@ -79,6 +79,7 @@ fn on_vessel(
         seed: 1,
         initial: InitialState::default(),
         failure: None,
+        sensors: None,
     }
 }
 

@@ -80,6 +80,9 @@ pub struct Level3Options {
     /// Bisection resolution of the limiting wind, m/s (full scale; Froude-scaled).
     #[serde(default = "default_resolution")]
     pub resolution_mps: f64,
+    /// Position and heading measurement noise and delay (seeded per case); absent: none.
+    #[serde(default)]
+    pub sensors: Option<crate::sensors::SensorSpec>,
 }
 
 fn yes() -> bool {
@@ -106,6 +109,7 @@ impl Default for Level3Options {
             wind_spectrum: None,
             wave_spectrum: default_wave_spectrum(),
             resolution_mps: default_resolution(),
+            sensors: None,
         }
     }
 }
@@ -239,6 +243,7 @@ pub fn case_scenario(
             group: g.clone(),
             at_s: r.failure_at_s,
         }),
+        sensors: options.sensors.clone(),
     }
 }
 

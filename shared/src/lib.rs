@@ -37,6 +37,7 @@ pub mod ranges;
 pub mod rigid_body;
 pub mod scenario;
 pub mod sector_allocation;
+pub mod sensors;
 pub mod shaft_line;
 pub mod simulation;
 pub mod slow_drift;

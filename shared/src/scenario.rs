@@ -43,6 +43,10 @@ pub struct Scenario {
     /// A redundancy group lost during the run: a failure transient.
     #[serde(default)]
     pub failure: Option<FailureSpec>,
+    /// Noise and delay of the position and heading the controller sees (seeded by `seed`);
+    /// absent: it sees the true pose.
+    #[serde(default)]
+    pub sensors: Option<crate::sensors::SensorSpec>,
 }
 
 /// At `at_s` the redundancy group `group` (a name in the vessel's `power.redundancy_groups`)
@@ -310,6 +314,9 @@ impl Scenario {
         }
         if let Some(f) = &self.failure {
             c.at("failure", |c| f.check(c, self.duration_s));
+        }
+        if let Some(s) = &self.sensors {
+            c.at("sensors", |c| s.check(c));
         }
         c.at("initial", |c| {
             for (i, v) in self

@@ -233,6 +233,11 @@ fn wave_seed(seed: u64) -> u64 {
     seed.wrapping_add(0x9E37_79B9_7F4A_7C15)
 }
 
+/// The sensors' random stream: the seed moved by twice the waves' constant.
+fn sensor_seed(seed: u64) -> u64 {
+    wave_seed(wave_seed(seed))
+}
+
 /// Runs a scenario on a vessel.
 pub fn simulate(vessel: &Vessel, scenario: &Scenario) -> Result<Run, SimulationError> {
     scenario.validate()?;
@@ -253,6 +258,7 @@ struct Simulation<'a> {
     scales: Scales,
     gust: GustSeries,
     slow_drift: SlowDrift,
+    sensors: Option<crate::sensors::Sensors>,
     state: PlantState,
     inputs: ActuatorInputs,
     thrust_demand: Vec<f64>,
@@ -374,6 +380,10 @@ impl<'a> Simulation<'a> {
             scales,
             gust,
             slow_drift,
+            sensors: scenario
+                .sensors
+                .as_ref()
+                .map(|spec| crate::sensors::Sensors::new(spec, sensor_seed(scenario.seed))),
             state,
             inputs,
             tau_requested: [0.0; 3],
@@ -457,7 +467,11 @@ impl<'a> Simulation<'a> {
     }
 
     fn control(&mut self, dt: f64) -> Result<(), SimulationError> {
-        let pose = self.state.pose();
+        let true_pose = self.state.pose();
+        let pose = match self.sensors.as_mut() {
+            Some(s) => s.measure(self.time, true_pose),
+            None => true_pose,
+        };
         let g = &self.controller.gains;
         let (speed, yaw_rate) = (
             g.reference_speed_mps,

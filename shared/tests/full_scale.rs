@@ -345,3 +345,39 @@ fn an_unknown_failure_group_is_named_in_the_error() {
     );
     assert!(matches!(s.mode, Mode::StationKeeping { .. }));
 }
+
+#[test]
+fn sensor_noise_and_delay_reach_the_controller_seeded() {
+    use dpcap_shared::sensors::SensorSpec;
+    let mut s = builtin_scenario("psv-80-dnv-step-surge-10m").unwrap();
+    s.mode = Mode::StationKeeping { setpoints: vec![] };
+    s.duration_s = 600.0;
+    let clean = simulate(&psv(), &s).unwrap().summary;
+    assert!(
+        clean.max_position_error_m < 1e-9,
+        "calm and exact: {}",
+        clean.max_position_error_m
+    );
+    s.sensors = Some(SensorSpec {
+        position_noise_m: 0.5,
+        heading_noise_deg: 0.1,
+        delay_s: 1.0,
+    });
+    let noisy = simulate(&psv(), &s).unwrap().summary;
+    // the controller answers noise it cannot tell from motion: the vessel moves, a little
+    assert!(
+        noisy.max_position_error_m > 1e-3 && noisy.max_position_error_m < 1.0,
+        "{}",
+        noisy.max_position_error_m
+    );
+    assert_eq!(
+        noisy,
+        simulate(&psv(), &s).unwrap().summary,
+        "the same seed, the same run"
+    );
+    s.seed += 1;
+    assert_ne!(noisy, simulate(&psv(), &s).unwrap().summary);
+    s.sensors.as_mut().unwrap().delay_s = -1.0;
+    let e = simulate(&psv(), &s).unwrap_err().to_string();
+    assert!(e.contains("sensors.delay_s"), "{e}");
+}
