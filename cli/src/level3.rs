@@ -96,7 +96,7 @@ impl Level3Args {
         }
         let sensors =
             (self.position_noise > 0.0 || self.heading_noise > 0.0 || self.sensor_delay > 0.0)
-                .then(|| dpcap_shared::sensors::SensorSpec {
+                .then_some(dpcap_shared::sensors::SensorSpec {
                     position_noise_m: self.position_noise,
                     heading_noise_deg: self.heading_noise,
                     delay_s: self.sensor_delay,
