@@ -84,7 +84,7 @@ fn level1_error(vessel: &str, e: Level1Error) -> anyhow::Error {
     }
 }
 
-fn write(path: &Path, text: &str) -> Result<()> {
+pub(crate) fn write(path: &Path, text: &str) -> Result<()> {
     std::fs::write(path, text).with_context(|| format!("writing {}", path.display()))?;
     eprintln!("wrote {}", path.display());
     Ok(())
@@ -100,7 +100,7 @@ fn plots(r: &Level1Report, dir: &Path) -> Result<()> {
 }
 
 /// A CSV field, quoted when it has to be.
-fn field(text: &str) -> String {
+pub(crate) fn field(text: &str) -> String {
     if text.contains([',', '"', '\n', '\r']) {
         format!("\"{}\"", text.replace('"', "\"\""))
     } else {

@@ -3,7 +3,7 @@
 //! a text table; the DP-number and limiting-wind polars beside Level 1's as SVG files.
 
 use std::fmt::Write as _;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 use anyhow::{Context, Result, anyhow};
@@ -13,6 +13,7 @@ use dpcap_shared::ranges::parse_list;
 use indicatif::{ProgressBar, ProgressStyle};
 
 use crate::cli::load_vessel;
+use crate::level1::{field, write};
 use crate::output::Format;
 
 /// The flags of `dpcap level3`.
@@ -145,9 +146,11 @@ pub fn command(args: Level3Args, out: &mut String) -> Result<ExitCode> {
         Format::Csv => out.push_str(&csv(&report)),
         Format::Table => out.push_str(&table(&report)),
     }
+    let level1 = (args.plot.is_some() || args.report.is_some())
+        .then(|| level1_beside(&vessel, &options.directions_deg))
+        .flatten();
     if let Some(dir) = &args.plot {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
-        let level1 = level1_beside(&vessel, &options.directions_deg);
         write(
             &dir.join("level3_dp_number.svg"),
             &polar_svg(&report, level1.as_ref(), true),
@@ -158,16 +161,9 @@ pub fn command(args: Level3Args, out: &mut String) -> Result<ExitCode> {
         )?;
     }
     if let Some(path) = &args.report {
-        let level1 = level1_beside(&vessel, &options.directions_deg);
         write(path, &html(&report, level1.as_ref()))?;
     }
     Ok(ExitCode::SUCCESS)
-}
-
-fn write(path: &Path, text: &str) -> Result<()> {
-    std::fs::write(path, text).with_context(|| format!("writing {}", path.display()))?;
-    eprintln!("wrote {}", path.display());
-    Ok(())
 }
 
 /// Level 1 at the same directions, to draw beside Level 3 (none without Level 1 data).
@@ -191,11 +187,9 @@ pub fn csv(r: &Level3Report) -> String {
     ];
     let failures = r.failures.as_deref().unwrap_or(&[]);
     for f in failures {
-        header.push(format!("\"{} dp_number\"", f.group.replace('"', "\"\"")));
-        header.push(format!(
-            "\"{} limit_wind_mps\"",
-            f.group.replace('"', "\"\"")
-        ));
+        // as `dpcap level1`'s columns
+        header.push(field(&format!("{}_dp_number", f.group)));
+        header.push(field(&format!("{}_limit_wind_mps", f.group)));
     }
     if r.worst_case.is_some() {
         header.extend(["worst_dp_number", "worst_limit_wind_mps", "worst_group"].map(String::from));
@@ -227,7 +221,7 @@ pub fn csv(r: &Level3Report) -> String {
         if let Some(w) = &r.worst_case {
             row.push(w.dp_number[k].to_string());
             row.push(format!("{:.2}", w.limit_wind_mps[k]));
-            row.push(format!("\"{}\"", w.group[k].replace('"', "\"\"")));
+            row.push(field(&w.group[k]));
         }
         match stats.and_then(|s| s[k]) {
             Some(st) => row.extend(
@@ -292,39 +286,39 @@ pub fn polar_svg(
     level1: Option<&dpcap_shared::level1::capability::Level1Report>,
     numbers: bool,
 ) -> String {
-    let pick3 = |dp: &[u8], w: &[f64]| -> Vec<f64> {
-        if numbers {
-            dp.iter().map(|&n| f64::from(n)).collect()
-        } else {
-            w.to_vec()
-        }
-    };
-    let mut curves = vec![(
-        "Level 3 intact".to_string(),
-        pick3(&r.intact.dp_number, &r.intact.limit_wind_mps),
-        false,
-    )];
-    if let Some(w) = &r.worst_case {
-        curves.push((
-            "Level 3 worst case".into(),
-            pick3(&w.dp_number, &w.limit_wind_mps),
+    // (label, numbers, winds, dashed): Level 3 solid, Level 1 dashed; intact, then worst case
+    let worst = r.worst_case.as_ref();
+    let level1_worst = level1.and_then(|l| l.worst_case.as_ref());
+    let cases = [
+        Some((
+            "Level 3 intact",
+            &r.intact.dp_number,
+            &r.intact.limit_wind_mps,
             false,
-        ));
-    }
-    if let Some(l1) = level1 {
-        curves.push((
-            "Level 1 intact".into(),
-            pick3(&l1.intact.dp_number, &l1.intact.limit_wind_mps),
-            true,
-        ));
-        if let Some(w) = &l1.worst_case {
-            curves.push((
-                "Level 1 worst case".into(),
-                pick3(&w.dp_number, &w.limit_wind_mps),
+        )),
+        worst.map(|w| ("Level 3 worst case", &w.dp_number, &w.limit_wind_mps, false)),
+        level1.map(|l| {
+            (
+                "Level 1 intact",
+                &l.intact.dp_number,
+                &l.intact.limit_wind_mps,
                 true,
-            ));
-        }
-    }
+            )
+        }),
+        level1_worst.map(|w| ("Level 1 worst case", &w.dp_number, &w.limit_wind_mps, true)),
+    ];
+    let curves: Vec<(String, Vec<f64>, bool)> = cases
+        .into_iter()
+        .flatten()
+        .map(|(label, dp, wind, dashed)| {
+            let values = if numbers {
+                dp.iter().map(|&n| f64::from(n)).collect()
+            } else {
+                wind.clone()
+            };
+            (label.to_string(), values, dashed)
+        })
+        .collect();
     let title = if numbers {
         "DP number"
     } else {

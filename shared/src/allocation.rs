@@ -100,7 +100,8 @@ pub fn actuators(vessel: &Vessel) -> Vec<Actuator> {
     })
 }
 
-fn actuators_with(vessel: &Vessel, max_thrust: impl Fn(usize) -> f64) -> Vec<Actuator> {
+/// The actuators of a vessel with each thruster's largest thrust from `max_thrust(k)`.
+pub fn actuators_with(vessel: &Vessel, max_thrust: impl Fn(usize) -> f64) -> Vec<Actuator> {
     vessel
         .thrusters
         .iter()
@@ -684,12 +685,14 @@ impl Allocator {
         // guesses of the active bounds, each refined on this demand's KKT conditions and kept
         // when optimal: the previous demand's (demands move little between controller steps),
         // then the thrusters the least-norm answer overdrives, held at their bounds
+        if let Some(previous) = self.previous.take()
+            && let Some(forces) = self.layout.polish(&previous, target, None, true)
+        {
+            return Ok(self.finish(&forces, [0.0; 3], Method::ActiveSet));
+        }
         let clipped = self.layout.clip(least_norm);
-        let guesses = [self.previous.take(), Some(clipped.clone())];
-        for start in guesses.into_iter().flatten() {
-            if let Some(forces) = self.layout.polish(&start, target, None, true) {
-                return Ok(self.finish(&forces, [0.0; 3], Method::ActiveSet));
-            }
+        if let Some(forces) = self.layout.polish(&clipped, target, None, true) {
+            return Ok(self.finish(&forces, [0.0; 3], Method::ActiveSet));
         }
         // beyond capability: the relaxed problem's optimum from the same kind of guesses, kept
         // only with a certificate that no allocation meets the demand

@@ -24,9 +24,8 @@
 use serde::{Deserialize, Serialize};
 
 use crate::gust::{GustSpec, Spectrum};
-use crate::level1::environment_table::{
-    EnvironmentRow, notation, sea_at_wind, table_2_1, worst_case,
-};
+use crate::level1::capability::{WorstCase, combined_worst_case};
+use crate::level1::environment_table::{EnvironmentRow, notation, sea_at_wind, table_2_1};
 use crate::scenario::{
     Criteria, CurrentSpec, EnvironmentSpec, FailureSpec, InitialState, Mode, Scenario,
     ThrusterStart, WaveSpec, WindSpec,
@@ -388,15 +387,6 @@ pub struct Level3Failure {
     pub transients: Vec<Option<FailureOutcome>>,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
-pub struct Level3WorstCase {
-    pub dp_number: Vec<u8>,
-    pub limit_wind_mps: Vec<f64>,
-    /// The redundancy group that decides each direction (the dynamic worst-case failure).
-    pub group: Vec<String>,
-}
-
 /// The `dpcap level3` JSON: as `dpcap level1`'s, plus statistics per case and direction.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
@@ -411,7 +401,7 @@ pub struct Level3Report {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub failures: Option<Vec<Level3Failure>>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub worst_case: Option<Level3WorstCase>,
+    pub worst_case: Option<WorstCase>,
     /// Per case ("intact" and each group) and direction: the deviation statistics of the worst
     /// realisation at the limiting wind (null where nothing holds).
     pub statistics: std::collections::BTreeMap<String, Vec<Option<DeviationStatistics>>>,
@@ -468,23 +458,17 @@ pub fn report(
             transients: l.iter().map(|d| d.transient.clone()).collect(),
         })
         .collect();
-    let worst = (!failures.is_empty()).then(|| {
-        let (dp_number, index) = worst_case(
-            &failures
-                .iter()
-                .map(|f| f.dp_number.clone())
-                .collect::<Vec<_>>(),
-        );
-        Level3WorstCase {
-            limit_wind_mps: index
-                .iter()
-                .enumerate()
-                .map(|(k, &g)| failures[g].limit_wind_mps[k])
-                .collect(),
-            group: index.iter().map(|&g| failures[g].group.clone()).collect(),
-            dp_number,
-        }
-    });
+    let cases: Vec<(&str, &[u8], &[f64])> = failures
+        .iter()
+        .map(|f| {
+            (
+                f.group.as_str(),
+                f.dp_number.as_slice(),
+                f.limit_wind_mps.as_slice(),
+            )
+        })
+        .collect();
+    let worst = combined_worst_case(&cases);
     let n = notation(
         dirs,
         &intact.dp_number,

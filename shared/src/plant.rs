@@ -144,10 +144,18 @@ impl Drive {
     /// torque the motor needs to hold its speed (N m), which an electric drive feeds forward.
     /// A tripped drive is disconnected: a DC motor sees no voltage, an electric drive no torque
     /// command.
-    pub fn state_rate(&self, x: f64, omega: f64, command: f64, load: f64, tripped: bool) -> f64 {
+    /// `load` is called only by an electric drive (its torque feed-forward).
+    pub fn state_rate(
+        &self,
+        x: f64,
+        omega: f64,
+        command: f64,
+        load: impl FnOnce() -> f64,
+        tripped: bool,
+    ) -> f64 {
         match self {
             Drive::Dc(m) => m.current_rate(x, omega, if tripped { 0.0 } else { command }),
-            Drive::Electric(d) => d.torque_rate(x, omega, command, load, tripped),
+            Drive::Electric(d) => d.torque_rate(x, omega, command, load(), tripped),
         }
     }
 }
@@ -443,7 +451,7 @@ impl Plant {
             let (x, omega) = (state.current(k), state.motor_speed(k));
             let out = self.thruster_output(k, nu_r, omega, state.azimuth(k));
             add(&mut force, out.force);
-            let load = t.shaft.load_torque(omega, out.torque);
+            let load = || t.shaft.load_torque(omega, out.torque);
             d.0[CURRENT + k] =
                 t.drive
                     .state_rate(x, omega, inputs.drive[k], load, inputs.tripped[k]);

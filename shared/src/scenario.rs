@@ -70,15 +70,25 @@ impl FailureSpec {
 
     /// The group is one of the vessel's redundancy groups (errors name `failure.group`).
     pub fn check_against(&self, vessel: &crate::vessel::Vessel) -> Result<(), ValidationErrors> {
+        let known = vessel
+            .power
+            .iter()
+            .any(|p| p.redundancy_groups.iter().any(|g| g.name == self.group));
+        if known {
+            Ok(())
+        } else {
+            Err(self.unknown_group(vessel))
+        }
+    }
+
+    /// The error of a group the vessel does not have, listing the ones it has.
+    pub fn unknown_group(&self, vessel: &crate::vessel::Vessel) -> ValidationErrors {
         let known: Vec<&str> = vessel
             .power
             .iter()
             .flat_map(|p| p.redundancy_groups.iter().map(|g| g.name.as_str()))
             .collect();
-        if known.contains(&self.group.as_str()) {
-            return Ok(());
-        }
-        Err(ValidationErrors(vec![crate::validation::FieldError::new(
+        ValidationErrors(vec![crate::validation::FieldError::new(
             "failure.group",
             format!(
                 "vessel '{}' has no redundancy group '{}' (it has: {})",
@@ -90,7 +100,7 @@ impl FailureSpec {
                     known.join(", ")
                 }
             ),
-        )]))
+        )])
     }
 }
 

@@ -203,14 +203,13 @@ fn plan_failure(
     vessel: &Vessel,
     f: &crate::scenario::FailureSpec,
 ) -> Result<PlannedFailure, SimulationError> {
-    f.check_against(vessel)?;
     let names: Vec<&str> = vessel.thrusters.iter().map(|t| t.name.as_str()).collect();
     let condition = vessel
         .power
         .iter()
         .flat_map(|p| p.conditions(&names, &vessel.feeds()))
         .find(|c| c.group.as_deref() == Some(f.group.as_str()))
-        .ok_or_else(|| f.check_against(vessel).unwrap_err())?;
+        .ok_or_else(|| f.unknown_group(vessel))?;
     Ok(PlannedFailure {
         group: f.group.clone(),
         at_s: f.at_s,
@@ -223,7 +222,6 @@ fn plan_failure(
         max_position_error: 0.0,
         max_heading_error: 0.0,
         last_outside: None,
-        outside_at_end: false,
     })
 }
 
@@ -294,7 +292,6 @@ struct PlannedFailure {
     max_heading_error: f64,
     /// last time outside the criteria after the failure
     last_outside: Option<f64>,
-    outside_at_end: bool,
 }
 
 impl<'a> Simulation<'a> {
@@ -357,7 +354,9 @@ impl<'a> Simulation<'a> {
             _ => None,
         };
         let recorder = Recorder::new(&plant, scenario);
-        let actuators = crate::allocation::actuators(vessel);
+        // the plant's thrust limits: the time-domain model is resolved once
+        let actuators =
+            crate::allocation::actuators_with(vessel, |k| plant.thrusters[k].max_thrust);
         let failure = match &scenario.failure {
             Some(f) => Some(plan_failure(vessel, f)?),
             None => None,
@@ -574,7 +573,6 @@ impl<'a> Simulation<'a> {
             if !ok {
                 f.last_outside = Some(self.time);
             }
-            f.outside_at_end = !ok;
         }
         let Some(c) = &self.criteria else { return true };
         if !ok && self.failure_time.is_none() {
@@ -708,10 +706,11 @@ impl<'a> Simulation<'a> {
                         .collect(),
                     max_position_error_m: f.max_position_error,
                     max_heading_error_deg: f.max_heading_error,
-                    recovery_time_s: if f.outside_at_end || self.criteria.is_none() {
-                        None
-                    } else {
-                        Some(f.last_outside.map_or(0.0, |t| t - f.at_s))
+                    // outside at the last check (the run's end): not recovered
+                    recovery_time_s: match f.last_outside {
+                        _ if self.criteria.is_none() => None,
+                        Some(t) if t == self.time => None,
+                        last => Some(last.map_or(0.0, |t| t - f.at_s)),
                     },
                 }),
             },

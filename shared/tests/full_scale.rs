@@ -381,3 +381,40 @@ fn sensor_noise_and_delay_reach_the_controller_seeded() {
     let e = simulate(&psv(), &s).unwrap_err().to_string();
     assert!(e.contains("sensors.delay_s"), "{e}");
 }
+
+/// On a hull held still, full thrust ahead drives each azimuth to its rated point: the thrust it
+/// delivers is the Level 1 T_nom it was sized to, and the drive's shaft power (torque x speed)
+/// is the rated P_B eta_M, two routes to the same point (the propeller's characteristic and the
+/// drive's limits).
+#[test]
+fn full_thrust_on_a_held_hull_reaches_the_rated_thrust_and_power() {
+    let mut rig = psv();
+    let td = rig.time_domain().unwrap();
+    rig.hull.mass = Some(td.hull.mass * 1e6);
+    rig.hull.izz = Some(td.hull.izz * 1e6);
+    let r = simulate(
+        &rig,
+        &builtin_scenario("psv-80-dnv-full-thrust-surge-pos").unwrap(),
+    )
+    .unwrap();
+    for k in 0..2 {
+        let DriveSpec::Electric(drive) = &td.thrusters[k].drive else {
+            panic!("an electric drive")
+        };
+        let thrust = last(&r, &format!("thrusters[{k}].thrust_n"));
+        let t_nom = design_thrust(&rig.thrusters[k]);
+        assert!(
+            (thrust / t_nom - 1.0).abs() < 0.01,
+            "AZ{}: {thrust} N vs T_nom {t_nom} N",
+            k + 1
+        );
+        let power = last(&r, &format!("thrusters[{k}].torque_nm"))
+            * last(&r, &format!("thrusters[{k}].shaft_speed_rad_s"));
+        let rated = drive.power_limit_kw * 1e3;
+        assert!(
+            (power / rated - 1.0).abs() < 0.01,
+            "AZ{}: {power} W vs rated {rated} W",
+            k + 1
+        );
+    }
+}

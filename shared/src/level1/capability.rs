@@ -646,10 +646,27 @@ pub fn level1_with(
 /// Per direction the lowest failure case (its limiting wind the lowest among the groups with
 /// that number).
 fn worst_case_doc(failures: &[Failure]) -> Option<WorstCase> {
+    let cases: Vec<(&str, &[u8], &[f64])> = failures
+        .iter()
+        .map(|f| {
+            (
+                f.group.as_str(),
+                f.dp_number.as_slice(),
+                f.limit_wind_mps.as_slice(),
+            )
+        })
+        .collect();
+    combined_worst_case(&cases)
+}
+
+/// The combined worst case of failure cases `(group, DP number, limiting wind per direction)`:
+/// per direction the lowest number, and of the groups giving it the one with the lowest wind.
+/// None without failure cases. Level 1 and Level 3 both report it.
+pub fn combined_worst_case(failures: &[(&str, &[u8], &[f64])]) -> Option<WorstCase> {
     if failures.is_empty() {
         return None;
     }
-    let numbers: Vec<Vec<u8>> = failures.iter().map(|f| f.dp_number.clone()).collect();
+    let numbers: Vec<Vec<u8>> = failures.iter().map(|f| f.1.to_vec()).collect();
     let (dp_number, first) = worst_case(&numbers);
     let mut group = vec![];
     let mut limit = vec![];
@@ -657,11 +674,11 @@ fn worst_case_doc(failures: &[Failure]) -> Option<WorstCase> {
         let (g, wind) = failures
             .iter()
             .enumerate()
-            .filter(|(_, f)| f.dp_number[k] == n)
-            .map(|(i, f)| (i, f.limit_wind_mps[k]))
+            .filter(|(_, f)| f.1[k] == n)
+            .map(|(i, f)| (i, f.2[k]))
             .min_by(|a, b| a.1.total_cmp(&b.1))
-            .unwrap_or((g, failures[g].limit_wind_mps[k]));
-        group.push(failures[g].group.clone());
+            .unwrap_or((g, failures[g].2[k]));
+        group.push(failures[g].0.to_string());
         limit.push(wind);
     }
     Some(WorstCase {
