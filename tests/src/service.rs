@@ -44,20 +44,42 @@ impl Drop for Process {
 }
 
 /// A free TCP port on loopback (for zenoh endpoints a test must know in advance).
+///
+/// Taken below Linux's ephemeral range (32768-60999): a port the kernel handed out for port 0
+/// and this function released could be taken again, before the server binds it, by any
+/// outgoing connection or port-0 listener of the parallel tests. Each test process walks its own
+/// block of the range (from its pid), each call the next free port of it.
 pub fn free_port() -> u16 {
-    TcpListener::bind("127.0.0.1:0")
-        .and_then(|l| l.local_addr())
-        .map(|a| a.port())
-        .expect("a free port")
+    use std::sync::atomic::{AtomicU32, Ordering};
+    static NEXT: AtomicU32 = AtomicU32::new(0);
+    const FIRST: u32 = 20_000;
+    const SPAN: u32 = 12_000;
+    let block = (std::process::id() % 60) * 200;
+    loop {
+        let n = NEXT.fetch_add(1, Ordering::Relaxed);
+        let port = (FIRST + (block + n) % SPAN) as u16;
+        if TcpListener::bind(("127.0.0.1", port)).is_ok() {
+            return port;
+        }
+        assert!(n < SPAN, "no free port in {FIRST}..{}", FIRST + SPAN);
+    }
 }
 
 /// Starts a process and returns it with its first stdout line; its log (stderr) goes to `log`,
-/// or nowhere.
+/// or to a temporary file whose tail a failed start reports.
 fn start(exe: &str, args: &[String], log: Option<&Path>) -> (Process, String) {
-    let stderr = match log {
-        Some(path) => Stdio::from(std::fs::File::create(path).expect("the log file")),
-        None => Stdio::null(),
+    let log_file = match log {
+        Some(path) => std::fs::OpenOptions::new()
+            .read(true)
+            .write(true)
+            .create(true)
+            .truncate(true)
+            .open(path)
+            .expect("the log file"),
+        None => tempfile::tempfile().expect("a temporary log file"),
     };
+    let mut reader = log_file.try_clone().expect("the log file again");
+    let stderr = Stdio::from(log_file);
     let mut child = Command::new(exe)
         .args(args)
         .stdout(Stdio::piped())
@@ -68,7 +90,25 @@ fn start(exe: &str, args: &[String], log: Option<&Path>) -> (Process, String) {
     BufReader::new(child.stdout.take().expect("stdout"))
         .read_line(&mut line)
         .expect("first line");
+    if line.is_empty() {
+        let status = child.wait().ok();
+        panic!(
+            "{exe} {} printed nothing and exited ({status:?}); its log ends:\n{}",
+            args.join(" "),
+            log_tail(&mut reader)
+        );
+    }
     (Process { child }, line.trim().to_string())
+}
+
+/// The last 4 kB of a log file.
+fn log_tail(file: &mut std::fs::File) -> String {
+    use std::io::{Read, Seek, SeekFrom};
+    let length = file.seek(SeekFrom::End(0)).unwrap_or(0);
+    let _ = file.seek(SeekFrom::Start(length.saturating_sub(4096)));
+    let mut text = String::new();
+    let _ = file.read_to_string(&mut text);
+    text
 }
 
 pub struct Server {
