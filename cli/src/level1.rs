@@ -99,14 +99,7 @@ fn plots(r: &Level1Report, dir: &Path) -> Result<()> {
     )
 }
 
-/// A CSV field, quoted when it has to be.
-pub(crate) fn field(text: &str) -> String {
-    if text.contains([',', '"', '\n', '\r']) {
-        format!("\"{}\"", text.replace('"', "\"\""))
-    } else {
-        text.to_string()
-    }
-}
+pub(crate) use dpcap_shared::capability::csv_field as field;
 
 /// One row per direction: intact, each group, the worst case and what binds intact.
 pub fn csv(r: &Level1Report) -> String {

@@ -13,7 +13,7 @@ use dpcap_shared::ranges::parse_list;
 use indicatif::{ProgressBar, ProgressStyle};
 
 use crate::cli::load_vessel;
-use crate::level1::{field, write};
+use crate::level1::write;
 use crate::output::Format;
 
 /// The flags of `dpcap level3`.
@@ -143,7 +143,7 @@ pub fn command(args: Level3Args, out: &mut String) -> Result<ExitCode> {
     bar.finish_and_clear();
     match args.format {
         Format::Json => writeln!(out, "{}", serde_json::to_string_pretty(&report)?)?,
-        Format::Csv => out.push_str(&csv(&report)),
+        Format::Csv => out.push_str(&report.to_csv()),
         Format::Table => out.push_str(&table(&report)),
     }
     let level1 = (args.plot.is_some() || args.report.is_some())
@@ -176,72 +176,6 @@ fn level1_beside(
         ..Default::default()
     };
     dpcap_shared::parallel::level1(vessel, &options).ok()
-}
-
-/// One row per direction: intact, each group, the worst case, and the intact statistics.
-pub fn csv(r: &Level3Report) -> String {
-    let mut header = vec![
-        "direction_deg".to_string(),
-        "intact_dp_number".into(),
-        "intact_limit_wind_mps".into(),
-    ];
-    let failures = r.failures.as_deref().unwrap_or(&[]);
-    for f in failures {
-        // as `dpcap level1`'s columns
-        header.push(field(&format!("{}_dp_number", f.group)));
-        header.push(field(&format!("{}_limit_wind_mps", f.group)));
-    }
-    if r.worst_case.is_some() {
-        header.extend(["worst_dp_number", "worst_limit_wind_mps", "worst_group"].map(String::from));
-    }
-    header.extend(
-        [
-            "intact_position_mean_m",
-            "intact_position_std_m",
-            "intact_position_max_m",
-            "intact_heading_mean_deg",
-            "intact_heading_std_deg",
-            "intact_heading_min_deg",
-            "intact_heading_max_deg",
-        ]
-        .map(String::from),
-    );
-    let mut s = header.join(",") + "\n";
-    let stats = r.statistics.get("intact");
-    for (k, d) in r.directions_deg.iter().enumerate() {
-        let mut row = vec![
-            d.to_string(),
-            r.intact.dp_number[k].to_string(),
-            format!("{:.2}", r.intact.limit_wind_mps[k]),
-        ];
-        for f in failures {
-            row.push(f.dp_number[k].to_string());
-            row.push(format!("{:.2}", f.limit_wind_mps[k]));
-        }
-        if let Some(w) = &r.worst_case {
-            row.push(w.dp_number[k].to_string());
-            row.push(format!("{:.2}", w.limit_wind_mps[k]));
-            row.push(field(&w.group[k]));
-        }
-        match stats.and_then(|s| s[k]) {
-            Some(st) => row.extend(
-                [
-                    st.position_m.mean,
-                    st.position_m.std,
-                    st.position_m.max,
-                    st.heading_deg.mean,
-                    st.heading_deg.std,
-                    st.heading_deg.min,
-                    st.heading_deg.max,
-                ]
-                .map(|v| format!("{v:.3}")),
-            ),
-            None => row.extend(std::iter::repeat_n(String::new(), 7)),
-        }
-        s.push_str(&row.join(","));
-        s.push('\n');
-    }
-    s
 }
 
 /// The notation, then per direction the numbers and limiting winds.

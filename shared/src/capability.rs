@@ -101,6 +101,15 @@ pub fn static_polar(
     })
 }
 
+/// A CSV field, quoted when it holds a comma, a quote or a line break (RFC 4180).
+pub fn csv_field(text: &str) -> String {
+    if text.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", text.replace('"', "\"\""))
+    } else {
+        text.to_string()
+    }
+}
+
 /// A polar as CSV: a header row, then one row per direction; a missing limit is an empty cell.
 pub fn polar_csv(header: &[&str], directions_deg: &[f64], columns: &[&[Option<f64>]]) -> String {
     let mut csv = header.join(",");

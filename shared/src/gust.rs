@@ -54,6 +54,17 @@ fn ten() -> f64 {
 }
 
 impl Spectrum {
+    /// Its parameters are physical: positive surface drag, length scale and height.
+    pub(crate) fn check(&self, c: &mut crate::validation::Checker) {
+        match *self {
+            Spectrum::Davenport { kappa, length_m } | Spectrum::Harris { kappa, length_m } => {
+                c.positive("kappa", kappa);
+                c.positive("length_m", length_m);
+            }
+            Spectrum::Npd { height_m } => c.positive("height_m", height_m),
+        }
+    }
+
     /// S(f), (m/s)^2/Hz, at frequency f (Hz) for mean speed u10 (m/s).
     pub fn density(&self, f: f64, u10: f64) -> f64 {
         if u10 <= 0.0 || f <= 0.0 {

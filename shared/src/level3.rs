@@ -23,6 +23,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::capability::csv_field;
 use crate::gust::{GustSpec, Spectrum};
 use crate::level1::capability::{WorstCase, combined_worst_case};
 use crate::level1::environment_table::{EnvironmentRow, notation, sea_at_wind, table_2_1};
@@ -30,9 +31,12 @@ use crate::scenario::{
     Criteria, CurrentSpec, EnvironmentSpec, FailureSpec, InitialState, Mode, Scenario,
     ThrusterStart, WaveSpec, WindSpec,
 };
-use crate::simulation::{DeviationStatistics, FailureOutcome, SimulationError, simulate};
+use crate::simulation::{
+    DeviationStatistics, FailureOutcome, SimulationError, TimeSeries, simulate,
+};
 use crate::slow_drift::SlowDriftSpec;
 use crate::units::mps_to_knots;
+use crate::validation::{Checker, ValidationErrors};
 use crate::vessel::Vessel;
 use crate::wave_spectrum::WaveSpectrum;
 
@@ -49,9 +53,11 @@ pub const MIN_SEEDS: u64 = 3;
 #[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]
 pub struct Level3Options {
-    /// Environmental directions (from, clockwise from the bow), deg.
+    /// Environmental directions (from, clockwise from the bow), deg; absent: 0 to 350 by 10.
+    #[serde(default = "every_ten_degrees")]
     pub directions_deg: Vec<f64>,
     /// Realisations per wind speed (the standard: at least 3).
+    #[serde(default = "min_seeds")]
     pub seeds: u64,
     /// Simulated time per case, s; absent: 3 h Froude-scaled.
     #[serde(default)]
@@ -87,6 +93,12 @@ pub struct Level3Options {
 fn yes() -> bool {
     true
 }
+fn min_seeds() -> u64 {
+    MIN_SEEDS
+}
+fn every_ten_degrees() -> Vec<f64> {
+    (0..36).map(|i| f64::from(i) * 10.0).collect()
+}
 fn default_wave_spectrum() -> WaveSpectrum {
     WaveSpectrum::PiersonMoskowitz
 }
@@ -97,7 +109,7 @@ fn default_resolution() -> f64 {
 impl Default for Level3Options {
     fn default() -> Self {
         Level3Options {
-            directions_deg: (0..36).map(|i| f64::from(i) * 10.0).collect(),
+            directions_deg: every_ten_degrees(),
             seeds: MIN_SEEDS,
             duration_s: None,
             dt_s: None,
@@ -150,7 +162,63 @@ pub struct Resolved {
     pub rows: Vec<EnvironmentRow>,
 }
 
+/// Most directions one study may have (one per degree).
+pub const MAX_DIRECTIONS: usize = 360;
+/// Coarsest bisection resolution, m/s (full scale).
+pub const MAX_RESOLUTION_MPS: f64 = 5.0;
+
 impl Level3Options {
+    /// Every limit at the vessel's scale, each error naming its field as the API spells it.
+    pub fn validate(&self, vessel: &Vessel) -> Result<(), ValidationErrors> {
+        let mut c = Checker::new();
+        let max_seeds = crate::sweep::MAX_SEEDS;
+        if !(1..=max_seeds).contains(&self.seeds) {
+            c.fail(
+                "seeds",
+                format!(
+                    "must be between 1 and {max_seeds} (DNV-ST-0111 asks for at least {MIN_SEEDS}), got {}",
+                    self.seeds
+                ),
+            );
+        }
+        crate::sweep::check_directions(&mut c, &self.directions_deg);
+        if self.directions_deg.len() > MAX_DIRECTIONS {
+            c.fail(
+                "directions_deg",
+                format!(
+                    "at most {MAX_DIRECTIONS} directions, got {}",
+                    self.directions_deg.len()
+                ),
+            );
+        }
+        let r = self.resolve(vessel);
+        crate::scenario::check_duration_and_step(&mut c, r.duration_s, r.dt_s);
+        if self.failures && r.duration_s.is_finite() {
+            let field = if self.failure_at_s.is_some() {
+                "failure_at_s"
+            } else {
+                "duration_s"
+            };
+            if !(r.failure_at_s >= 0.0 && r.failure_at_s < r.duration_s) {
+                c.fail(
+                    field,
+                    format!(
+                        "the failure at {} s must fall within the run of {} s",
+                        r.failure_at_s, r.duration_s
+                    ),
+                );
+            }
+        }
+        c.positive_at_most("resolution_mps", self.resolution_mps, MAX_RESOLUTION_MPS);
+        if let Some(s) = &self.sensors {
+            c.at("sensors", |c| s.check(c));
+        }
+        if let Some(s) = &self.wind_spectrum {
+            c.at("wind_spectrum", |c| s.check(c));
+        }
+        c.finish()
+    }
+
     /// Durations, limits and the table brought to the vessel's Froude scale lambda.
     pub fn resolve(&self, vessel: &Vessel) -> Resolved {
         let lambda = vessel.froude_scale;
@@ -355,18 +423,67 @@ fn finish(
     limit: f64,
     cases: Vec<Level3CaseResult>,
 ) -> DirectionLimit {
-    let worst = cases
-        .iter()
-        .filter(|c| c.passed && c.case.wind_mps == limit)
-        .max_by(|a, b| a.max_position_error_m.total_cmp(&b.max_position_error_m));
-    DirectionLimit {
+    let mut found = DirectionLimit {
         direction_deg,
         dp_number,
         limit_wind_mps: limit,
-        statistics: worst.and_then(|c| c.statistics),
-        transient: worst.and_then(|c| c.failure.clone()),
+        statistics: None,
+        transient: None,
         cases,
+    };
+    let worst = found.worst().cloned();
+    found.statistics = worst.as_ref().and_then(|c| c.statistics);
+    found.transient = worst.and_then(|c| c.failure);
+    found
+}
+
+impl DirectionLimit {
+    /// The worst realisation at the limiting wind: of the runs that held there, the one with
+    /// the largest position deviation (none where nothing holds).
+    pub fn worst(&self) -> Option<&Level3CaseResult> {
+        self.cases
+            .iter()
+            .filter(|c| c.passed && c.case.wind_mps == self.limit_wind_mps)
+            .max_by(|a, b| a.max_position_error_m.total_cmp(&b.max_position_error_m))
     }
+}
+
+/// The channels of a case's footprint: time, the track, the deviations, the wind and each
+/// thruster's thrust (a failure shows as the lost ones' thrust falling to zero).
+fn is_footprint_channel(name: &str) -> bool {
+    matches!(
+        name,
+        "t_s"
+            | "x_m"
+            | "y_m"
+            | "psi_deg"
+            | "position_error_m"
+            | "heading_error_deg"
+            | "wind_speed_mps"
+    ) || name.ends_with(".thrust_n")
+}
+
+/// A case run again to record its footprint at `record_hz` (the same run: recording does not
+/// change it), cut down to the footprint's channels.
+pub fn footprint(
+    vessel: &Vessel,
+    options: &Level3Options,
+    r: &Resolved,
+    case: &Level3Case,
+) -> Result<TimeSeries, SimulationError> {
+    let mut scenario = case_scenario(vessel, options, r, case);
+    // 0.2 Hz at full scale: the low-frequency motion's periods are minutes
+    scenario.record_hz = (0.2 * vessel.froude_scale.sqrt()).min(1.0 / r.dt_s);
+    let mut series = simulate(vessel, &scenario)?.series;
+    let keep: Vec<bool> = series
+        .channels
+        .iter()
+        .map(|c| is_footprint_channel(c))
+        .collect();
+    let mut k = keep.iter();
+    series.columns.retain(|_| *k.next().unwrap_or(&false));
+    series.channels.retain(|c| is_footprint_channel(c));
+    Ok(series)
 }
 
 /// One condition over all directions.
@@ -409,6 +526,77 @@ pub struct Level3Report {
     /// Runs simulated, and their simulated time, s.
     pub runs: usize,
     pub simulated_s: f64,
+}
+
+impl Level3Report {
+    /// One row per direction: intact, each group, the worst case, and the intact statistics.
+    pub fn to_csv(&self) -> String {
+        let r = self;
+        let mut header = vec![
+            "direction_deg".to_string(),
+            "intact_dp_number".into(),
+            "intact_limit_wind_mps".into(),
+        ];
+        let failures = r.failures.as_deref().unwrap_or(&[]);
+        for f in failures {
+            // as `dpcap level1`'s columns
+            header.push(csv_field(&format!("{}_dp_number", f.group)));
+            header.push(csv_field(&format!("{}_limit_wind_mps", f.group)));
+        }
+        if r.worst_case.is_some() {
+            header.extend(
+                ["worst_dp_number", "worst_limit_wind_mps", "worst_group"].map(String::from),
+            );
+        }
+        header.extend(
+            [
+                "intact_position_mean_m",
+                "intact_position_std_m",
+                "intact_position_max_m",
+                "intact_heading_mean_deg",
+                "intact_heading_std_deg",
+                "intact_heading_min_deg",
+                "intact_heading_max_deg",
+            ]
+            .map(String::from),
+        );
+        let mut s = header.join(",") + "\n";
+        let stats = r.statistics.get("intact");
+        for (k, d) in r.directions_deg.iter().enumerate() {
+            let mut row = vec![
+                d.to_string(),
+                r.intact.dp_number[k].to_string(),
+                format!("{:.2}", r.intact.limit_wind_mps[k]),
+            ];
+            for f in failures {
+                row.push(f.dp_number[k].to_string());
+                row.push(format!("{:.2}", f.limit_wind_mps[k]));
+            }
+            if let Some(w) = &r.worst_case {
+                row.push(w.dp_number[k].to_string());
+                row.push(format!("{:.2}", w.limit_wind_mps[k]));
+                row.push(csv_field(&w.group[k]));
+            }
+            match stats.and_then(|s| s[k]) {
+                Some(st) => row.extend(
+                    [
+                        st.position_m.mean,
+                        st.position_m.std,
+                        st.position_m.max,
+                        st.heading_deg.mean,
+                        st.heading_deg.std,
+                        st.heading_deg.min,
+                        st.heading_deg.max,
+                    ]
+                    .map(|v| format!("{v:.3}")),
+                ),
+                None => row.extend(std::iter::repeat_n(String::new(), 7)),
+            }
+            s.push_str(&row.join(","));
+            s.push('\n');
+        }
+        s
+    }
 }
 
 /// The conditions of a study: intact, then each redundancy group when `failures`.

@@ -399,6 +399,7 @@ impl Scenario {
                         if let Some(p) = g.peak_fraction {
                             c.within("peak_fraction", p, 0.0, 1.0);
                         }
+                        c.at("spectrum", |c| g.spectrum.check(c));
                     });
                 }
             });

@@ -134,7 +134,7 @@ impl SweepSpec {
     }
 }
 
-fn check_directions(c: &mut Checker, directions_deg: &[f64]) {
+pub(crate) fn check_directions(c: &mut Checker, directions_deg: &[f64]) {
     if directions_deg.is_empty() {
         c.fail("directions_deg", "must hold at least one value");
     }

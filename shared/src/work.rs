@@ -1,5 +1,6 @@
 //! What travels between the service and its workers: a piece of work (a sweep case, one
-//! direction's adaptive search, or a whole scenario) and its outcome. A work item carries
+//! direction's adaptive search, one direction of a Level 3 study, or a whole scenario) and its
+//! outcome. A work item carries
 //! everything it depends on (vessel, settings, seed), so its outcome depends on nothing else:
 //! whichever worker runs it, in whatever order.
 
@@ -8,6 +9,7 @@ use serde::{Deserialize, Serialize};
 use crate::dynamic_capability::{
     AdaptiveLimit, Case, CaseResult, CaseSettings, adaptive_limit, run_case, run_case_recorded,
 };
+use crate::level3::{DirectionLimit, Level3Options, footprint, search_direction};
 use crate::scenario::Scenario;
 use crate::simulation::{Run, SimulationError, TimeSeries, simulate};
 use crate::vessel::Vessel;
@@ -49,6 +51,26 @@ pub struct AdaptiveInput {
     pub seeds: u64,
 }
 
+/// One direction of a DNV-ST-0111 Level 3 study in one condition (intact, or `group` lost):
+/// the search of `level3::search_direction`, from DP number `start`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Level3Input {
+    pub vessel: Vessel,
+    pub options: Level3Options,
+    pub direction_deg: f64,
+    #[serde(default)]
+    pub group: Option<String>,
+    pub start: u8,
+}
+
+/// A Level 3 direction's outcome: its limit with every run of the search, and the footprint of
+/// the worst realisation at the limit (none where nothing holds).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Level3Output {
+    pub limit: DirectionLimit,
+    pub footprint: Option<TimeSeries>,
+}
+
 /// One time-domain scenario run on a vessel.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ScenarioInput {
@@ -62,6 +84,7 @@ pub struct ScenarioInput {
 pub enum Work {
     Case(Box<CaseInput>),
     Adaptive(Box<AdaptiveInput>),
+    Level3(Box<Level3Input>),
     Scenario(Box<ScenarioInput>),
 }
 
@@ -77,6 +100,7 @@ pub struct CaseOutput {
 pub enum WorkOutput {
     Case(CaseOutput),
     Adaptive(AdaptiveLimit),
+    Level3(Level3Output),
     Scenario(Run),
 }
 
@@ -86,16 +110,18 @@ impl WorkOutput {
         match self {
             WorkOutput::Case(o) => serde_json::to_string(&o.result),
             WorkOutput::Adaptive(a) => serde_json::to_string(a),
+            WorkOutput::Level3(l) => serde_json::to_string(&l.limit),
             WorkOutput::Scenario(r) => serde_json::to_string(&r.summary),
         }
     }
 
     /// The recorded time series, when the work records one (an adaptive search keeps only its
-    /// case summaries).
+    /// case summaries, a Level 3 search its worst realisation's footprint).
     pub fn series(&self) -> Option<&TimeSeries> {
         match self {
             WorkOutput::Case(o) => Some(&o.series),
             WorkOutput::Adaptive(_) => None,
+            WorkOutput::Level3(l) => l.footprint.as_ref(),
             WorkOutput::Scenario(r) => Some(&r.series),
         }
     }
@@ -117,8 +143,34 @@ pub fn run_work(work: &Work) -> Result<WorkOutput, SimulationError> {
                     .collect()
             },
         )?),
+        Work::Level3(input) => WorkOutput::Level3(run_level3(input)?),
         Work::Scenario(s) => WorkOutput::Scenario(simulate(&s.vessel, &s.scenario)?),
     })
+}
+
+/// One Level 3 direction: the search (its seeds one after the other: a worker runs one item
+/// per thread), then the worst realisation at the limit again for its footprint.
+pub fn run_level3(input: &Level3Input) -> Result<Level3Output, SimulationError> {
+    let (vessel, options) = (&input.vessel, &input.options);
+    let r = options.resolve(vessel);
+    let limit = search_direction(
+        input.direction_deg,
+        input.group.as_deref(),
+        input.start,
+        options.seeds,
+        &r,
+        |batch| {
+            batch
+                .iter()
+                .map(|case| crate::level3::run_case(vessel, options, &r, case))
+                .collect()
+        },
+    )?;
+    let footprint = match limit.worst() {
+        Some(worst) => Some(footprint(vessel, options, &r, &worst.case)?),
+        None => None,
+    };
+    Ok(Level3Output { limit, footprint })
 }
 
 /// Runs one case, keeping its time series.

@@ -502,3 +502,94 @@ fn with_a_token_every_mutating_call_needs_it() {
     let (s, k, b) = call("DELETE", &server.api("jobs/1"), None);
     assert_problem(s, &k, &b, 401, "token");
 }
+
+/// A DNV-ST-0111 Level 3 study as a service job: its searches spread over two worker processes,
+/// and the report is the library's, bit for bit. Each search stores the footprint of its worst
+/// realisation at the limit, the failure within it.
+#[test]
+fn a_level3_job_on_two_workers_equals_the_librarys_study_and_keeps_footprints() {
+    use dpcap_shared::level3::{Level3Options, footprint, level3};
+    let dir = tempfile::tempdir().unwrap();
+    let (server, endpoint) = coordinator(&dir.path().join("dpcap.sqlite"), free_port());
+    let _a = worker_with(WORKER, &endpoint, 1, &["--id", "a"], None);
+    let _b = worker_with(WORKER, &endpoint, 1, &["--id", "b"], None);
+    let options = json!({"directions_deg": [0.0, 90.0, 180.0], "seeds": 2, "duration_s": 900.0,
+                         "failures": true, "failure_at_s": 300.0});
+    let accepted = submit(
+        &server,
+        &json!({"kind": "level3", "vessel": "psv-80", "options": options}),
+    );
+    let id = accepted["id"].as_i64().unwrap();
+    assert_eq!(accepted["total"], 9, "3 directions x (intact + 2 groups)");
+    wait_done(&server, id, 600);
+    let (status, _, doc) = call("GET", &server.api(&format!("jobs/{id}/level3")), None);
+    assert_eq!(status, 200, "{doc}");
+    assert_eq!(doc["complete"], true);
+
+    let vessel = dpcap_shared::Vessel::builtin("psv-80").unwrap();
+    let options: Level3Options = serde_json::from_value(options).unwrap();
+    let local = level3(&vessel, &options).unwrap();
+    assert_eq!(doc["report"], json!(local), "the service's report is the library's");
+    assert!(
+        doc["level1"]["notation"]
+            .as_str()
+            .unwrap()
+            .starts_with("DP capability-L1"),
+        "Level 1 beside: {}",
+        doc["level1"]
+    );
+    let cases = cases_of(&server, id);
+    let workers: std::collections::HashSet<&str> =
+        cases.iter().filter_map(|c| c["worker"].as_str()).collect();
+    assert_eq!(workers.len(), 2, "both workers searched: {workers:?}");
+
+    // the beam search without SWBD 1: its footprint is the worst realisation at the limit
+    let search = doc["searches"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|s| s["condition"] == "SWBD 1" && s["direction_deg"] == 90.0)
+        .expect("the SWBD 1 beam search");
+    assert_eq!(search["has_timeseries"], true, "{search}");
+    let case = search["case"].as_i64().unwrap();
+    let (status, _, series) = call(
+        "GET",
+        &server.api(&format!("jobs/{id}/cases/{case}/timeseries")),
+        None,
+    );
+    assert_eq!(status, 200, "{series}");
+    let limit = &local.failures.as_ref().unwrap()[0];
+    assert_eq!(limit.group, "SWBD 1");
+    let r = options.resolve(&vessel);
+    let worst = dpcap_shared::level3::Level3Case {
+        direction_deg: 90.0,
+        wind_mps: limit.limit_wind_mps[1],
+        seed: worst_seed(&cases, case),
+        group: Some("SWBD 1".into()),
+    };
+    let expected = footprint(&vessel, &options, &r, &worst).unwrap();
+    assert_eq!(series, expected.to_json(), "the footprint is the replayed worst case");
+    let t = series["t_s"].as_array().unwrap();
+    assert!(t.last().unwrap().as_f64().unwrap() >= 899.0, "the whole run");
+    let transient = &search["transient"];
+    assert_eq!(transient["at_s"], 300.0, "the failure instant: {transient}");
+}
+
+/// The seed of the realisation that held at the limit with the largest position deviation.
+fn worst_seed(cases: &[Value], case: i64) -> u64 {
+    let search = cases.iter().find(|c| c["case"] == case).unwrap();
+    let limit = search["limit_wind_mps"].as_f64().unwrap();
+    search["cases"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|c| c["passed"] == true && c["case"]["wind_mps"].as_f64() == Some(limit))
+        .max_by(|a, b| {
+            a["max_position_error_m"]
+                .as_f64()
+                .unwrap()
+                .total_cmp(&b["max_position_error_m"].as_f64().unwrap())
+        })
+        .map(|c| c["case"]["seed"].as_u64().unwrap())
+        .unwrap()
+}

@@ -79,6 +79,32 @@ pub struct SweepRequest {
     pub failure: Option<dpcap_shared::scenario::FailureSpec>,
 }
 
+/// The `kind` of a Level 3 request: `"level3"`.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum Level3Tag {
+    Level3,
+}
+
+/// A DNV-ST-0111 Level 3 study, as `dpcap level3`: per direction and condition (intact, and with
+/// `options.failures` each redundancy group lost) the highest DP number whose runs hold the
+/// position within 5 m and the heading within 3 deg, the worst of the seeds. One work item per
+/// direction and condition, searched on a worker. `GET /api/v1/jobs/{id}/level3` is the report.
+#[derive(Debug, Clone, Serialize, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Level3Request {
+    pub kind: Level3Tag,
+    /// A stored vessel's name; it must be simulatable.
+    pub vessel: String,
+    /// The vessel's revision (default: the newest).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(minimum = 1)]
+    pub revision: Option<i64>,
+    /// How the study runs (absent: every default: 36 directions, 3 seeds, 3 h, intact only).
+    #[serde(default)]
+    pub options: dpcap_shared::level3::Level3Options,
+}
+
 /// A built-in scenario by name, or a whole scenario document.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(untagged)]
@@ -110,6 +136,7 @@ pub struct ScenarioRequest {
 pub enum JobRequest {
     Sweep(SweepRequest),
     Scenario(ScenarioRequest),
+    Level3(Level3Request),
 }
 
 impl JobRequest {
@@ -120,11 +147,15 @@ impl JobRequest {
         match value.get("kind").and_then(|k| k.as_str()) {
             Some("sweep") => parse_typed(text).map(JobRequest::Sweep),
             Some("scenario") => parse_typed(text).map(JobRequest::Scenario),
+            Some("level3") => parse_typed(text).map(JobRequest::Level3),
             Some(other) => Err(Problem::field(
                 "kind",
-                format!("must be \"sweep\" or \"scenario\", got \"{other}\""),
+                format!("must be \"sweep\", \"scenario\" or \"level3\", got \"{other}\""),
             )),
-            None => Err(Problem::field("kind", "missing: \"sweep\" or \"scenario\"")),
+            None => Err(Problem::field(
+                "kind",
+                "missing: \"sweep\", \"scenario\" or \"level3\"",
+            )),
         }
     }
 
@@ -132,6 +163,7 @@ impl JobRequest {
         match self {
             JobRequest::Sweep(_) => JobKind::Sweep,
             JobRequest::Scenario(_) => JobKind::Scenario,
+            JobRequest::Level3(_) => JobKind::Level3,
         }
     }
 
@@ -139,6 +171,7 @@ impl JobRequest {
     pub fn vessel(&self) -> Result<(String, Option<i64>), Problem> {
         match self {
             JobRequest::Sweep(r) => Ok((r.vessel.clone(), r.revision)),
+            JobRequest::Level3(r) => Ok((r.vessel.clone(), r.revision)),
             JobRequest::Scenario(r) => {
                 let name = match (&r.vessel, &r.scenario) {
                     (Some(v), _) => v.clone(),
@@ -155,6 +188,7 @@ impl JobRequest {
         match self.with_revision(revision) {
             JobRequest::Sweep(r) => serde_json::to_string(&r),
             JobRequest::Scenario(r) => serde_json::to_string(&r),
+            JobRequest::Level3(r) => serde_json::to_string(&r),
         }
         .map_err(Problem::internal)
     }
@@ -164,6 +198,7 @@ impl JobRequest {
         match kind {
             JobKind::Scenario => serde_json::from_str(text).map(JobRequest::Scenario),
             JobKind::Sweep => serde_json::from_str(text).map(JobRequest::Sweep),
+            JobKind::Level3 => serde_json::from_str(text).map(JobRequest::Level3),
         }
         .map_err(Problem::internal)
     }
@@ -174,6 +209,7 @@ impl JobRequest {
         match &mut copy {
             JobRequest::Sweep(r) => r.revision = Some(revision),
             JobRequest::Scenario(r) => r.revision = Some(revision),
+            JobRequest::Level3(r) => r.revision = Some(revision),
         }
         copy
     }
@@ -341,6 +377,35 @@ pub fn scenario_items(vessel: &Vessel, request: &ScenarioRequest) -> Result<Work
     ))
 }
 
+/// The work items of a Level 3 study: one per condition (intact, then each redundancy group
+/// with `failures`) and direction, each starting from the Level 1 intact DP number there.
+pub fn level3_items(vessel: &Vessel, request: &Level3Request) -> Result<WorkItems, Problem> {
+    use dpcap_shared::level3::{conditions, start_numbers};
+    let options = &request.options;
+    options.validate(vessel).map_err(|errors| {
+        let mut errors = errors;
+        errors
+            .0
+            .iter_mut()
+            .for_each(|e| e.field = format!("options.{}", e.field));
+        Problem::invalid(&errors)
+    })?;
+    let starts = start_numbers(vessel, &options.directions_deg);
+    let own =
+        conditions(vessel, options.failures)
+            .into_iter()
+            .flat_map(|group| {
+                options.directions_deg.iter().zip(&starts).map(
+                    move |(d, start)| json!({"direction_deg": d, "group": group, "start": start}),
+                )
+            })
+            .collect();
+    Ok(items(
+        json!({"kind": "level3", "vessel": vessel, "options": options}),
+        own,
+    ))
+}
+
 /// 422: the vessel lacks the time-domain data (it has Level 1 data only), each missing field
 /// named by its path in the vessel.
 pub fn not_simulatable(name: &str, missing: &ValidationErrors) -> Problem {
@@ -366,7 +431,7 @@ pub fn job_items(vessel: &Vessel, request: &JobRequest) -> Result<WorkItems, Pro
         .map_err(|missing| not_simulatable(&vessel.name, &missing))?;
     let failure = match request {
         JobRequest::Sweep(r) => r.failure.as_ref(),
-        JobRequest::Scenario(_) => None,
+        JobRequest::Scenario(_) | JobRequest::Level3(_) => None,
     };
     if let Some(f) = failure {
         f.check_against(vessel)
@@ -375,6 +440,7 @@ pub fn job_items(vessel: &Vessel, request: &JobRequest) -> Result<WorkItems, Pro
     match request {
         JobRequest::Sweep(r) => sweep_items(vessel, &plan(r)?),
         JobRequest::Scenario(r) => scenario_items(vessel, r),
+        JobRequest::Level3(r) => level3_items(vessel, r),
     }
 }
 
@@ -395,7 +461,7 @@ mod tests {
     fn sweep(json: &str) -> SweepRequest {
         match JobRequest::parse(json).unwrap() {
             JobRequest::Sweep(r) => r,
-            JobRequest::Scenario(_) => panic!("not a sweep"),
+            _ => panic!("not a sweep"),
         }
     }
 
@@ -512,6 +578,7 @@ mod tests {
         let field = |json: &str| match JobRequest::parse(json) {
             Ok(JobRequest::Sweep(r)) => plan(&r).err().map(|p| p.errors[0].field.clone()),
             Ok(JobRequest::Scenario(r)) => scenario_of(&r).err().map(|p| p.errors[0].field.clone()),
+            Ok(JobRequest::Level3(_)) => None,
             Err(p) => p.errors.first().map(|e| e.field.clone()),
         };
         assert_eq!(field(r#"{"kind":"mission"}"#).as_deref(), Some("kind"));

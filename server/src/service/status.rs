@@ -1,5 +1,5 @@
 //! The states and kinds of jobs and cases, as the API answers them and SQLite stores them (the
-//! `CHECK` constraints of `migrations/0002_jobs.sql` list the same words).
+//! `CHECK` constraints of `migrations/0002_jobs.sql` and `0006_level3_jobs.sql` list the same words).
 
 use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
@@ -13,6 +13,8 @@ pub enum JobKind {
     Sweep,
     /// One time-domain run.
     Scenario,
+    /// A DNV-ST-0111 Level 3 study: a search per direction and condition.
+    Level3,
 }
 
 impl JobKind {
@@ -20,6 +22,7 @@ impl JobKind {
         match self {
             JobKind::Sweep => "sweep",
             JobKind::Scenario => "scenario",
+            JobKind::Level3 => "level3",
         }
     }
 }

@@ -7,6 +7,7 @@ use axum::Router;
 use axum::http::{HeaderMap, HeaderName, HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use axum::routing::get;
+use dpcap_shared::capability::csv_field;
 use dpcap_shared::level1::Edition;
 use dpcap_shared::level1::capability::Level1Report;
 use dpcap_shared::level1::report;
@@ -120,15 +121,6 @@ fn body(result: Level1Result, format: Level1Format) -> Result<Response, Problem>
         )
             .into_response(),
     })
-}
-
-/// A CSV field, quoted when it holds a comma, a quote or a line break.
-fn csv_field(text: &str) -> String {
-    if text.contains([',', '"', '\n', '\r']) {
-        format!("\"{}\"", text.replace('"', "\"\""))
-    } else {
-        text.to_string()
-    }
 }
 
 /// One row per direction: the intact DP number and limiting wind (m/s), each redundancy group's

@@ -21,7 +21,7 @@ pub fn router() -> Router<Shared> {
 #[openapi(
     info(
         title = "dpcap",
-        description = "DP capability: static and dynamic polars, DNV-ST-0111 Level 1, scenarios, reruns. Mutating calls need `Authorization: Bearer <token>` when the server has a token. Every error is an RFC 9457 problem (`application/problem+json`)."
+        description = "DP capability: static and dynamic polars, DNV-ST-0111 Level 1 and Level 3, scenarios, reruns. Mutating calls need `Authorization: Bearer <token>` when the server has a token. Every error is an RFC 9457 problem (`application/problem+json`)."
     ),
     paths(
         workers::health,
@@ -40,6 +40,7 @@ pub fn router() -> Router<Shared> {
         jobs::cancel_job,
         events::job_events,
         results::job_polar,
+        results::job_level3,
         results::job_cases,
         results::case_timeseries,
         results::job_timeseries,

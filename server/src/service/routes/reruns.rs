@@ -86,8 +86,8 @@ async fn rerun_vessel(
     let mut jobs = vec![];
     let mut skipped = vec![];
     for job in s.store.jobs(Some(&name), None).await? {
-        let why_not = if job.kind != JobKind::Sweep {
-            Some("not a sweep")
+        let why_not = if job.kind == JobKind::Scenario {
+            Some("a scenario")
         } else if matches!(job.status, JobStatus::Cancelled | JobStatus::Failed) {
             Some("cancelled or failed")
         } else if job.revision == newest.revision {

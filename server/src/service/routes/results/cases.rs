@@ -7,13 +7,18 @@ use dpcap_shared::dynamic_capability::CaseResult;
 use serde::Serialize;
 use utoipa::ToSchema;
 
+use super::level3::{condition_of, level3_request, level3_results};
 use super::polar::{sweep_plan, sweep_results};
+use crate::service::app::AppState;
 use crate::service::app::Shared;
 use crate::service::extract::Path;
 use crate::service::problem::{Problem, ProblemResponse};
 use crate::service::routes::jobs::load_job;
+use crate::service::routes::vessels::find;
 use crate::service::status::JobKind;
 use crate::service::store::CaseRow;
+use crate::service::store::JobRow;
+use dpcap_shared::level3::{DirectionLimit, conditions};
 
 /// How a finished case was computed.
 #[derive(Serialize, ToSchema)]
@@ -65,17 +70,32 @@ pub struct ScenarioCase {
     pub record: CaseRecord,
 }
 
-/// A finished case of a sweep or a scenario.
+/// A Level 3 job's case: one direction's search in one condition, every run it made.
+#[derive(Serialize, ToSchema)]
+pub struct Level3Case {
+    /// "intact" or the redundancy group lost.
+    pub condition: String,
+    #[serde(flatten)]
+    pub limit: DirectionLimit,
+    #[serde(flatten)]
+    pub record: CaseRecord,
+    /// Whether `/cases/{case}/timeseries` has the footprint of the worst realisation at the
+    /// limit (not where nothing holds).
+    pub has_timeseries: bool,
+}
+
+/// A finished case of a sweep, a scenario or a Level 3 study.
 #[derive(Serialize, ToSchema)]
 #[serde(untagged)]
 pub enum CaseDoc {
     Sweep(SweepCase),
     Scenario(ScenarioCase),
+    Level3(Level3Case),
 }
 
 #[utoipa::path(get, path = "/api/v1/jobs/{id}/cases", tag = "results",
     params(("id" = i64, Path, description = "job id")),
-    responses((status = 200, description = "finished cases in case order: a sweep's results (speed_kn, direction_deg, seed, passed, max_position_error_m, ...) or a scenario's summary, each with how it was computed", body = [CaseDoc]),
+    responses((status = 200, description = "finished cases in case order: a sweep's results (speed_kn, direction_deg, seed, passed, max_position_error_m, ...), a scenario's summary, or a Level 3 study's searches (condition, direction_deg, dp_number, limit_wind_mps, cases: every run), each with how it was computed", body = [CaseDoc]),
         (status = 404, response = ProblemResponse),
         (status = 422, response = ProblemResponse)))]
 pub async fn job_cases(
@@ -96,6 +116,9 @@ pub async fn job_cases(
         }
         return Ok(Json(list));
     }
+    if job.kind == JobKind::Level3 {
+        return level3_cases(&s, &job).await.map(Json);
+    }
     let planned = sweep_plan(&job)?;
     let results = sweep_results(&s.store, &job, &planned).await?;
     let list = results
@@ -110,4 +133,25 @@ pub async fn job_cases(
         })
         .collect();
     Ok(Json(list))
+}
+
+async fn level3_cases(s: &AppState, job: &JobRow) -> Result<Vec<CaseDoc>, Problem> {
+    let request = level3_request(job)?;
+    let vessel = find(&s.store, &job.vessel, Some(job.revision))
+        .await?
+        .vessel;
+    let conditions = conditions(&vessel, request.options.failures);
+    let directions = request.options.directions_deg.len();
+    Ok(level3_results(s, job)
+        .await?
+        .into_iter()
+        .map(|(row, limit)| {
+            CaseDoc::Level3(Level3Case {
+                condition: condition_of(&conditions, directions, row.idx),
+                has_timeseries: limit.worst().is_some(),
+                limit,
+                record: CaseRecord::from(&row),
+            })
+        })
+        .collect())
 }

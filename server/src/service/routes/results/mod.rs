@@ -1,9 +1,11 @@
-//! A job's results: a sweep's polar (static beside dynamic, as `dpcap sweep`; `polar.rs`), the
+//! A job's results: a sweep's polar (static beside dynamic, as `dpcap sweep`; `polar.rs`), a
+//! Level 3 study's report (`level3.rs`), the
 //! comparison of two sweeps (`compare.rs`), the finished cases (`cases.rs`) and the recorded time
 //! series (`timeseries.rs`), as JSON or CSV.
 
 mod cases;
 mod compare;
+mod level3;
 mod polar;
 mod timeseries;
 
@@ -17,12 +19,14 @@ use crate::service::app::Shared;
 
 pub use cases::{__path_job_cases, CaseDoc};
 pub use compare::__path_compare_jobs;
+pub use level3::__path_job_level3;
 pub use polar::__path_job_polar;
 pub use timeseries::{__path_case_timeseries, __path_job_timeseries};
 
 pub fn router() -> Router<Shared> {
     Router::new()
         .route("/api/v1/jobs/{id}/polar", get(polar::job_polar))
+        .route("/api/v1/jobs/{id}/level3", get(level3::job_level3))
         .route("/api/v1/jobs/{id}/cases", get(cases::job_cases))
         .route(
             "/api/v1/jobs/{id}/cases/{case}/timeseries",

@@ -65,7 +65,7 @@ pub struct PolarLevel1 {
 
 /// Level 1 beside a sweep's polar: null when the vessel lacks its data (and, logged, when the
 /// computation fails: the polar itself is still answered).
-async fn polar_level1(
+pub(super) async fn polar_level1(
     s: &AppState,
     job: &JobRow,
     directions_deg: &[f64],
@@ -110,6 +110,14 @@ async fn polar_level1(
 pub(super) fn sweep_plan(job: &JobRow) -> Result<SweepSpec, Problem> {
     match JobRequest::from_stored(job.kind, &job.request)? {
         JobRequest::Sweep(r) => plan(&r),
+        JobRequest::Level3(_) => Err(Problem::new(
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "not a sweep",
+            format!(
+                "job {} is a Level 3 study: its report is /api/v1/jobs/{}/level3, no polar",
+                job.id, job.id
+            ),
+        )),
         JobRequest::Scenario(_) => Err(Problem::new(
             StatusCode::UNPROCESSABLE_ENTITY,
             "not a sweep",

@@ -1,0 +1,177 @@
+//! A Level 3 job's report: each work item's search (one direction, one condition) as it comes
+//! in, and once all are in the report of `dpcap level3`, beside the vessel's Level 1.
+
+use axum::Json;
+use axum::extract::State;
+use axum::http::StatusCode;
+use axum::response::{IntoResponse, Response};
+use dpcap_shared::level3::{DirectionLimit, Level3Report, conditions, report};
+use dpcap_shared::simulation::{DeviationStatistics, FailureOutcome};
+use serde::Serialize;
+use utoipa::ToSchema;
+
+use super::FormatQuery;
+use super::polar::{PolarLevel1, polar_level1};
+use crate::service::app::{AppState, Shared};
+use crate::service::extract::{Path, Query};
+use crate::service::planner::{JobRequest, Level3Request};
+use crate::service::problem::{Problem, ProblemResponse};
+use crate::service::routes::jobs::load_job;
+use crate::service::routes::vessels::{Format, csv_response, find};
+use crate::service::store::{CaseRow, JobRow};
+
+/// A Level 3 job's progress and, once complete, its report.
+#[derive(Serialize, ToSchema)]
+pub struct JobLevel3 {
+    pub job: i64,
+    pub vessel: String,
+    pub revision: i64,
+    /// Every direction of every condition is searched.
+    pub complete: bool,
+    /// Searches (direction x condition) finished, of `total`.
+    pub done: i64,
+    pub total: i64,
+    /// The report, as `dpcap level3 --format json` (null until complete).
+    pub report: Option<Level3Report>,
+    /// Each finished search, in case order.
+    pub searches: Vec<Level3Search>,
+    /// DNV-ST-0111 Level 1 of the same vessel revision on the same directions (edition 2021).
+    pub level1: Option<PolarLevel1>,
+}
+
+/// One direction's search in one condition: its limit and the worst realisation there.
+#[derive(Serialize, ToSchema)]
+pub struct Level3Search {
+    /// The case number: its footprint (the worst realisation at the limit) is
+    /// `/api/v1/jobs/{id}/cases/{case}/timeseries`.
+    pub case: i64,
+    /// "intact" or the redundancy group lost.
+    pub condition: String,
+    pub direction_deg: f64,
+    pub dp_number: u8,
+    pub limit_wind_mps: f64,
+    pub statistics: Option<DeviationStatistics>,
+    /// The worst realisation's failure transient at the limit (failure conditions).
+    pub transient: Option<FailureOutcome>,
+    /// Runs the search simulated.
+    pub runs: usize,
+    pub has_timeseries: bool,
+}
+
+/// A Level 3 job's request, or 422 when the job is of another kind.
+pub(super) fn level3_request(job: &JobRow) -> Result<Level3Request, Problem> {
+    match JobRequest::from_stored(job.kind, &job.request)? {
+        JobRequest::Level3(r) => Ok(r),
+        _ => Err(Problem::new(
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "not a Level 3 study",
+            format!(
+                "job {} is a {}: its results are /api/v1/jobs/{}/polar or /timeseries",
+                job.id,
+                job.kind.as_str(),
+                job.id
+            ),
+        )),
+    }
+}
+
+/// Each finished item's search with its stored row.
+pub(super) async fn level3_results(
+    s: &AppState,
+    job: &JobRow,
+) -> Result<Vec<(CaseRow, DirectionLimit)>, Problem> {
+    let rows = s.store.results(job.id).await?;
+    rows.into_iter()
+        .map(|row| {
+            let limit = serde_json::from_str(row.result.as_deref().unwrap_or("null"))
+                .map_err(Problem::internal)?;
+            Ok((row, limit))
+        })
+        .collect()
+}
+
+/// The condition an item searched: items are stored condition by condition, each over every
+/// direction (`planner::level3_items`).
+pub(super) fn condition_of(conditions: &[Option<String>], directions: usize, idx: i64) -> String {
+    let c = usize::try_from(idx).unwrap_or(0) / directions.max(1);
+    conditions
+        .get(c)
+        .cloned()
+        .flatten()
+        .unwrap_or_else(|| "intact".into())
+}
+
+#[utoipa::path(get, path = "/api/v1/jobs/{id}/level3", tag = "results",
+    params(("id" = i64, Path, description = "job id"), FormatQuery),
+    responses((status = 200, description = "progress, each finished search and, once complete, the report of `dpcap level3` (CSV: its table, one row per direction; 409 until complete), beside Level 1",
+            content((JobLevel3 = "application/json"), (String = "text/csv"))),
+        (status = 404, response = ProblemResponse),
+        (status = 409, response = ProblemResponse),
+        (status = 422, response = ProblemResponse)))]
+pub async fn job_level3(
+    State(s): State<Shared>,
+    Path(id): Path<i64>,
+    Query(q): Query<FormatQuery>,
+) -> Result<Response, Problem> {
+    let job = load_job(&s.store, id).await?;
+    let request = level3_request(&job)?;
+    let vessel = find(&s.store, &job.vessel, Some(job.revision))
+        .await?
+        .vessel;
+    let options = &request.options;
+    let conditions = conditions(&vessel, options.failures);
+    let found = level3_results(&s, &job).await?;
+    let directions = options.directions_deg.len();
+    let complete = found.len() as i64 == job.total;
+    let report = complete.then(|| {
+        let mut limits: Vec<Vec<DirectionLimit>> = conditions.iter().map(|_| vec![]).collect();
+        for (row, limit) in &found {
+            let c = usize::try_from(row.idx).unwrap_or(0) / directions.max(1);
+            if let Some(l) = limits.get_mut(c) {
+                l.push(limit.clone());
+            }
+        }
+        report(&vessel, options, &conditions, &limits)
+    });
+    if q.format == Some(Format::Csv) {
+        return match report {
+            Some(r) => Ok(csv_response(r.to_csv())),
+            None => Err(Problem::new(
+                StatusCode::CONFLICT,
+                "study not finished",
+                format!(
+                    "job {id} has {} of {} searches done; its CSV is the finished report",
+                    found.len(),
+                    job.total
+                ),
+            )),
+        };
+    }
+    let searches = found
+        .iter()
+        .map(|(row, l)| Level3Search {
+            case: row.idx,
+            condition: condition_of(&conditions, directions, row.idx),
+            direction_deg: l.direction_deg,
+            dp_number: l.dp_number,
+            limit_wind_mps: l.limit_wind_mps,
+            statistics: l.statistics,
+            transient: l.transient.clone(),
+            runs: l.cases.len(),
+            has_timeseries: l.worst().is_some(),
+        })
+        .collect();
+    let level1 = polar_level1(&s, &job, &options.directions_deg).await?;
+    Ok(Json(JobLevel3 {
+        job: id,
+        vessel: job.vessel,
+        revision: job.revision,
+        complete,
+        done: found.len() as i64,
+        total: job.total,
+        report,
+        searches,
+        level1,
+    })
+    .into_response())
+}
