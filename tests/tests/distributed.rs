@@ -529,7 +529,11 @@ fn a_level3_job_on_two_workers_equals_the_librarys_study_and_keeps_footprints() 
     let vessel = dpcap_shared::Vessel::builtin("psv-80").unwrap();
     let options: Level3Options = serde_json::from_value(options).unwrap();
     let local = level3(&vessel, &options).unwrap();
-    assert_eq!(doc["report"], json!(local), "the service's report is the library's");
+    assert_eq!(
+        doc["report"],
+        json!(local),
+        "the service's report is the library's"
+    );
     assert!(
         doc["level1"]["notation"]
             .as_str()
@@ -568,9 +572,16 @@ fn a_level3_job_on_two_workers_equals_the_librarys_study_and_keeps_footprints() 
         group: Some("SWBD 1".into()),
     };
     let expected = footprint(&vessel, &options, &r, &worst).unwrap();
-    assert_eq!(series, expected.to_json(), "the footprint is the replayed worst case");
+    assert_eq!(
+        series,
+        expected.to_json(),
+        "the footprint is the replayed worst case"
+    );
     let t = series["t_s"].as_array().unwrap();
-    assert!(t.last().unwrap().as_f64().unwrap() >= 899.0, "the whole run");
+    assert!(
+        t.last().unwrap().as_f64().unwrap() >= 899.0,
+        "the whole run"
+    );
     let transient = &search["transient"];
     assert_eq!(transient["at_s"], 300.0, "the failure instant: {transient}");
 }

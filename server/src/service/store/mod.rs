@@ -68,3 +68,82 @@ impl Store {
         self.pool.close().await;
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use sqlx::migrate::Migrator;
+
+    use super::*;
+
+    /// Migration 0006 rebuilds `jobs`: a database of the migrations before it keeps every job
+    /// and case (dropping the old table must not cascade), and then takes Level 3 jobs.
+    #[test]
+    fn the_jobs_rebuild_keeps_every_case_and_admits_level3() {
+        let runtime = tokio::runtime::Builder::new_current_thread()
+            .enable_all()
+            .build()
+            .unwrap();
+        runtime.block_on(async {
+            let dir = tempfile::tempdir().unwrap();
+            let path = dir.path().join("old.sqlite");
+            let all = sqlx::migrate!("../migrations");
+            let before = Migrator {
+                migrations: std::borrow::Cow::Owned(
+                    all.iter().filter(|m| m.version < 6).cloned().collect(),
+                ),
+                ..Migrator::DEFAULT
+            };
+            let options = SqliteConnectOptions::from_str(&format!("sqlite://{}", path.display()))
+                .unwrap()
+                .create_if_missing(true)
+                .foreign_keys(true);
+            let pool = SqlitePool::connect_with(options).await.unwrap();
+            before.run(&pool).await.unwrap();
+            for sql in [
+                "INSERT INTO vessels (name, revision, definition) VALUES ('v', 1, '{}')",
+                "INSERT INTO jobs (kind, vessel, revision, request, total, done) \
+                 VALUES ('sweep', 'v', 1, '{}', 2, 1)",
+                "INSERT INTO cases (job_id, idx, input, status, result) VALUES (1, 0, '{}', 'done', '1')",
+                "INSERT INTO cases (job_id, idx, input) VALUES (1, 1, '{}')",
+            ] {
+                sqlx::query(sql).execute(&pool).await.unwrap();
+            }
+            let refused = sqlx::query(
+                "INSERT INTO jobs (kind, vessel, revision, request, total) VALUES ('level3', 'v', 1, '{}', 1)",
+            )
+            .execute(&pool)
+            .await;
+            assert!(refused.is_err(), "0002's CHECK knows no level3");
+            pool.close().await;
+
+            let store = Store::open(&path).await.unwrap();
+            let (cases, done): (i64, i64) =
+                sqlx::query_as("SELECT COUNT(*), (SELECT done FROM jobs WHERE id = 1) FROM cases")
+                    .fetch_one(&store.pool)
+                    .await
+                    .unwrap();
+            assert_eq!((cases, done), (2, 1), "the job and its cases survive");
+            let broken: Vec<(String, i64, String, i64)> =
+                sqlx::query_as("PRAGMA foreign_key_check")
+                    .fetch_all(&store.pool)
+                    .await
+                    .unwrap();
+            assert!(broken.is_empty(), "{broken:?}");
+            sqlx::query(
+                "INSERT INTO jobs (kind, vessel, revision, request, total) VALUES ('level3', 'v', 1, '{}', 1)",
+            )
+            .execute(&store.pool)
+            .await
+            .unwrap();
+            sqlx::query("DELETE FROM jobs WHERE id = 1")
+                .execute(&store.pool)
+                .await
+                .unwrap();
+            let (left,): (i64,) = sqlx::query_as("SELECT COUNT(*) FROM cases")
+                .fetch_one(&store.pool)
+                .await
+                .unwrap();
+            assert_eq!(left, 0, "cases still cascade with their job");
+        });
+    }
+}
