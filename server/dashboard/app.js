@@ -1,7 +1,8 @@
 // dpcap dashboard: a small vanilla-JS app over the REST API (/api/v1), hash-routed:
 //   #/jobs                     jobs with live progress, the submission form
-//   #/jobs/{id}                a sweep (polar, grid, compare, downloads) or a scenario (figures)
-//   #/jobs/{id}/cases/{case}   one case of a sweep (figures)
+//   #/jobs/{id}                a sweep (polar, grid, compare, downloads), a scenario (figures) or a
+//                              Level 3 study (polars beside Level 1, searches)
+//   #/jobs/{id}/cases/{case}   one case of a sweep (figures), one search of a study (footprint)
 //   #/vessels, #/vessels/{name}[?revision=N]
 "use strict";
 
@@ -168,6 +169,11 @@
   function describeRequest(job) {
     const r = job.request || {};
     if (job.kind === "scenario") return typeof r.scenario === "string" ? r.scenario : `${(r.scenario || {}).name || "inline"} (document)`;
+    if (job.kind === "level3") {
+      const o = r.options || {};
+      const dirs = o.directions_deg ? o.directions_deg.length : 36;
+      return `DNV-ST-0111 Level 3: ${dirs} directions, ${o.seeds || 3} seeds, ${o.duration_s ? `${o.duration_s} s` : "3 h"} runs${o.failures ? "; intact and each group lost" : "; intact"}`;
+    }
     const list = (v) => (Array.isArray(v) ? v.join(", ") : v ? `${v.from}:${v.to}:${v.step}` : "–");
     const speeds = r.adaptive ? `adaptive ±${r.adaptive} kn` : `${list(r.speeds_kn)} kn`;
     return `${speeds}; from ${list(r.directions_deg)}°; ${r.duration_s} s${r.seeds > 1 ? `; ${r.seeds} seeds` : ""}`;
@@ -227,18 +233,25 @@
         field("f-scenario", "Built-in scenario", h("select", {}, scenarios.map((s) => h("option", { value: s.name }, s.name))),
           "as `dpcap scenarios` lists them"),
         field("f-scenario-vessel", "Vessel", h("select", {}, vesselOptions("the scenario's own")))));
+    const level3 = h("fieldset", { id: "level3-fields", hidden: true, disabled: true }, h("legend", {}, "DNV-ST-0111 Level 3"),
+      h("div", { class: "fields" },
+        field("f-l3-vessel", "Vessel", h("select", {}, vesselOptions())),
+        field("f-l3-directions", "Environment directions (deg, from)", h("input", { value: "0:350:10", required: true }), "wind, current and waves collinear"),
+        field("f-l3-seeds", "Realisations per wind", h("input", { type: "number", value: "3", min: "1", step: "1" }), "the standard asks for at least 3; the worst counts"),
+        field("f-l3-duration", "Duration of each run (s)", h("input", { type: "number", min: "1", step: "any", placeholder: "3 h (Froude-scaled)" })),
+        field("f-l3-failures", "Failure transients", h("input", { type: "checkbox" }), "also lose each redundancy group during the run")));
     const result = h("div", { id: "submit-result", "aria-live": "polite" });
     const form = h("form", { class: "panel", id: "submit-form", "aria-labelledby": "submit-heading" },
       h("h2", { id: "submit-heading" }, "Submit a job"),
       h("fieldset", {}, h("legend", {}, "What to run"), kind("sweep", "a sweep (DP capability polar)", true), " ",
-        kind("scenario", "a built-in scenario (one run)")),
-      sweep, scenario,
+        kind("scenario", "a built-in scenario (one run)"), " ", kind("level3", "a DNV-ST-0111 Level 3 study")),
+      sweep, scenario, level3,
       h("div", { class: "actions" }, h("button", { type: "submit", id: "submit-job" }, "Submit job"), result));
     form.addEventListener("change", (e) => {
       if (e.target.name !== "kind") return;
-      const isSweep = e.target.value === "sweep";
-      sweep.hidden = sweep.disabled = !isSweep;
-      scenario.hidden = scenario.disabled = isSweep;
+      for (const [set, value] of [[sweep, "sweep"], [scenario, "scenario"], [level3, "level3"]]) {
+        set.hidden = set.disabled = e.target.value !== value;
+      }
     });
     form.addEventListener("submit", async (e) => {
       e.preventDefault();
@@ -261,7 +274,16 @@
   // The job document the form describes, or {error}.
   function jobRequest(form) {
     const v = (id) => form.querySelector(`#${id}`).value.trim();
-    if (form.querySelector("input[name=kind]:checked").value === "scenario") {
+    const chosen = form.querySelector("input[name=kind]:checked").value;
+    if (chosen === "level3") {
+      const directions = parseValues(v("f-l3-directions"));
+      if (!directions) return { error: "Environment directions: write from:to:step (0:350:10) or a list (0, 90, 180)." };
+      const options = { directions_deg: expand(directions), seeds: +v("f-l3-seeds") || 3,
+        failures: form.querySelector("#f-l3-failures").checked };
+      if (v("f-l3-duration")) options.duration_s = +v("f-l3-duration");
+      return { kind: "level3", vessel: v("f-l3-vessel"), options };
+    }
+    if (chosen === "scenario") {
       const r = { kind: "scenario", scenario: v("f-scenario") };
       if (v("f-scenario-vessel")) r.vessel = v("f-scenario-vessel");
       return r;
@@ -317,6 +339,7 @@
   async function jobPage(view, id) {
     const job = await api(`jobs/${id}`);
     if (job.kind === "scenario") return scenarioPage(view, job);
+    if (job.kind === "level3") return level3Page(view, job);
     return sweepPage(view, job);
   }
 
@@ -338,7 +361,7 @@
       TERMINAL.includes(j.status) ? null : h("button", { class: "danger", type: "button", id: "cancel-job", onclick: async () => {
         try { render(await api(`jobs/${j.id}`, "DELETE")); } catch (e) { flash(problemBox(e), true); }
       } }, "Cancel job"),
-      j.kind === "sweep" ? h("button", { class: "secondary", type: "button", id: "rerun-job", onclick: async () => {
+      j.kind !== "scenario" ? h("button", { class: "secondary", type: "button", id: "rerun-job", onclick: async () => {
         try {
           const a = await api(`jobs/${j.id}/rerun`, "POST", {});
           navigate(`#/jobs/${a.id}`, h("span", {}, `Rerun of job ${j.id} started: ${a.reused} of ${a.total} cases reused.`));
@@ -502,6 +525,124 @@
       ["from (deg)", "limit (kn)", "lowest failing (kn)", "runs", "position error spread over seeds (m)"], rows, { id: "adaptive-table" });
   }
 
+  // ---------------------------------------------------------------- a DNV-ST-0111 Level 3 study
+
+  // Per direction the intact and worst-case limits of the searches done so far (null elsewhere).
+  function level3Limits(doc) {
+    const dirs = doc.report ? doc.report.directions_deg : ((doc.request || {}).directions_deg || []);
+    const at = (d) => dirs.indexOf(d);
+    const blank = () => dirs.map(() => null);
+    const intact = { dp: blank(), wind: blank() };
+    const worst = { dp: blank(), wind: blank(), group: blank() };
+    let anyFailure = false;
+    for (const s of doc.searches) {
+      const k = at(s.direction_deg);
+      if (k < 0) continue;
+      if (s.condition === "intact") {
+        intact.dp[k] = s.dp_number;
+        intact.wind[k] = s.limit_wind_mps;
+        continue;
+      }
+      anyFailure = true;
+      if (worst.wind[k] === null || s.limit_wind_mps < worst.wind[k]) {
+        worst.dp[k] = s.dp_number;
+        worst.wind[k] = s.limit_wind_mps;
+        worst.group[k] = s.condition;
+      }
+    }
+    return { directions_deg: dirs, intact, worst: anyFailure ? worst : null };
+  }
+
+  function searchesTable(id, doc) {
+    const rows = doc.searches.map((s) => {
+      const st = s.statistics;
+      const tr = s.transient;
+      return h("tr", {},
+        h("td", {}, s.condition),
+        h("td", { class: "num" }, fmt(s.direction_deg, 0)),
+        h("td", { class: "num" }, String(s.dp_number)),
+        h("td", { class: "num" }, fmt(s.limit_wind_mps, 2)),
+        h("td", { class: "num" }, st ? `${fmt(st.position_m.mean)} ± ${fmt(st.position_m.std)} (max ${fmt(st.position_m.max)})` : "–"),
+        h("td", { class: "num" }, st ? `${fmt(st.heading_deg.min, 1)} to ${fmt(st.heading_deg.max, 1)}` : "–"),
+        h("td", { class: "num" }, tr ? (tr.recovery_time_s === null ? "not recovered" : `${fmt(tr.recovery_time_s, 0)} s`) : "–"),
+        h("td", { class: "num" }, String(s.runs)),
+        h("td", {}, s.has_timeseries ? h("a", { href: `#/jobs/${id}/cases/${s.case}` }, "footprint") : "–"));
+    });
+    return table("Each search: the limit, the worst realisation's deviations there (mean ± std, max) and, after a failure, the time to recover",
+      ["condition", "from (deg)", "DP number", "limiting wind (m/s)", "position (m)", "heading (deg)", "recovery", "runs", ""],
+      rows, { id: "searches-table" });
+  }
+
+  async function level3Page(view, job) {
+    document.title = `Level 3 study ${job.id} – dpcap`;
+    const header = jobHeader(job, `DNV-ST-0111 Level 3 study ${job.id}: ${job.vessel}, revision ${job.revision}`);
+    const note = h("p", { id: "level3-note", class: "notation" });
+    const numbers = h("div", { id: "plot-level3-numbers", class: "plot compass", role: "img", "aria-label": "DP number polar, Level 3 beside Level 1" });
+    const wind = h("div", { id: "plot-level3-wind", class: "plot compass", role: "img", "aria-label": "limiting wind speed polar, Level 3 beside Level 1" });
+    const searches = h("div", { id: "searches" });
+    const base = `${API}/jobs/${job.id}/level3`;
+    const downloads = h("p", { id: "level3-downloads" });
+    add(view, header.element, note, h("div", { class: "row" }, numbers, wind), downloads,
+      h("h2", {}, "Searches per direction and condition"), searches);
+    const draw = async () => {
+      const doc = await api(`jobs/${job.id}/level3`);
+      doc.request = job.request.options || {};
+      if (!doc.request.directions_deg) doc.request.directions_deg = Array.from({ length: 36 }, (_, i) => 10 * i);
+      const limits = level3Limits(doc);
+      const l3 = doc.report ? doc.report.notation : `Level 3: ${doc.done} of ${doc.total} searches done`;
+      note.replaceChildren(h("strong", { id: "level3-notation" }, l3),
+        ...(doc.level1 ? [" beside ", h("strong", { id: "level1-notation" }, doc.level1.notation),
+          " (Level 1 on the same directions, dashed)"] : [" (the vessel has no Level 1 data)"]));
+      const figures = DpPlots.level3Figures(limits, doc.level1 ? { dp_number: doc.level1.dp_number, limit_wind_mps: doc.level1.limit_wind_mps } : null, l3);
+      plot(numbers, figures.numbers);
+      plot(wind, figures.wind);
+      downloads.replaceChildren(...(doc.complete ? ["Report: ", h("a", { href: base, download: `level3-${job.id}.json` }, "JSON"), " · ",
+        h("a", { href: `${base}?format=csv`, download: `level3-${job.id}.csv` }, "CSV")] : []));
+      searches.replaceChildren(doc.searches.length ? searchesTable(job.id, doc) : h("p", { class: "muted" }, "No search has finished yet."));
+    };
+    await draw();
+    followJob(job, header, () => draw().catch((e) => flash(problemBox(e), true)));
+  }
+
+  // One search of a Level 3 study: its runs, and the footprint of the worst realisation at the
+  // limit with the failure instant marked.
+  async function searchPage(view, job, caseId) {
+    document.title = `Search ${caseId} of Level 3 study ${job.id} – dpcap`;
+    const [stored, cases] = await Promise.all([vesselOf(job), api(`jobs/${job.id}/cases`)]);
+    const c = cases.find((x) => x.case === caseId);
+    if (!c) throw new Error(`job ${job.id} has no finished search ${caseId}`);
+    const vessel = stored.vessel;
+    const scale = vessel.froude_scale || 1;
+    const limitM = 5 / scale;
+    const tr = c.transient;
+    add(view, h("h1", {}, `Level 3 study ${job.id}: ${c.condition}, from ${fmt(c.direction_deg, 0)}°`),
+      h("p", {}, h("a", { href: `#/jobs/${job.id}` }, `← study ${job.id}`)),
+      facts([
+        ["DP number", String(c.dp_number)],
+        ["limiting wind", `${fmt(c.limit_wind_mps, 2)} m/s`],
+        tr ? ["failure", `${tr.group} lost at ${fmt(tr.at_s, 0)} s (${tr.thrusters_lost.join(", ")})`] : null,
+        tr ? ["after the failure", `largest deviation ${fmt(tr.max_position_error_m)} m, ${fmt(tr.max_heading_error_deg, 1)} deg; ${tr.recovery_time_s === null ? "not recovered" : `back within the criteria after ${fmt(tr.recovery_time_s, 0)} s`}`] : null,
+        ["runs of the search", String(c.cases.length)],
+        ["worker", c.reused ? "reused from an earlier job" : c.worker || "–"],
+      ]),
+      table("The search's runs", ["wind (m/s)", "seed", "held", "largest position (m)", "largest heading (deg)", "simulated (s)"],
+        c.cases.map((r) => h("tr", {},
+          h("td", { class: "num" }, fmt(r.case.wind_mps, 2)), h("td", { class: "num" }, String(r.case.seed)),
+          h("td", {}, h("span", { class: r.passed ? "status-done" : "status-failed" }, r.passed ? "held" : "lost")),
+          h("td", { class: "num" }, fmt(r.max_position_error_m)), h("td", { class: "num" }, fmt(r.max_heading_error_deg, 1)),
+          h("td", { class: "num" }, fmt(r.simulated_s, 0)))), { id: "runs-table" }));
+    if (!c.has_timeseries) {
+      add(view, h("p", { class: "muted" }, "Nothing held in this direction: there is no footprint."));
+      return;
+    }
+    const seriesBase = `${API}/jobs/${job.id}/cases/${caseId}/timeseries`;
+    const series = await api(seriesBase);
+    const list = DpPlots.footprintFigures(series, { vessel, limitM, headingLimitDeg: 3, failure: tr ? { group: tr.group, at_s: tr.at_s } : null });
+    const divs = list.map(({ id }) => h("div", { id, class: "plot", role: "img", "aria-label": id.replace("plot-", "") + " plot" }));
+    add(view, h("h2", {}, "Footprint of the worst realisation at the limit"), seriesLinks(seriesBase), divs);
+    list.forEach(({ figure }, i) => plot(divs[i], figure));
+  }
+
   // ---------------------------------------------------------------- runs: a case, a scenario
 
   function seriesLinks(base) {
@@ -521,6 +662,7 @@
   async function casePage(view, id, caseId) {
     document.title = `Case ${caseId} of sweep ${id} – dpcap`;
     const job = await api(`jobs/${id}`);
+    if (job.kind === "level3") return searchPage(view, job, +caseId);
     const [stored, cases] = await Promise.all([vesselOf(job), api(`jobs/${id}/cases`)]);
     const c = cases.find((x) => x.case === +caseId);
     if (!c) throw new Error(`job ${id} has no finished case ${caseId}`);

@@ -170,6 +170,65 @@ const DpPlots = (() => {
     };
   }
 
+  // {numbers, wind}: a Level 3 study's polars beside Level 1 on the same directions. l3:
+  // {directions_deg, intact: {dp, wind}, worst: {dp, wind}|null} with nulls for directions not
+  // searched yet; l1: the job's `level1` (intact), or null.
+  function level3Figures(l3, l1, notation) {
+    const d = l3.directions_deg;
+    const cases = [{ name: "Level 3 intact", dp: l3.intact.dp, wind: l3.intact.wind, color: COLORS[0] }];
+    if (l3.worst) cases.push({ name: "Level 3 worst case", dp: l3.worst.dp, wind: l3.worst.wind, color: COLORS[3] });
+    if (l1) cases.push({ name: "Level 1 intact", dp: l1.dp_number, wind: l1.limit_wind_mps, color: COLORS[0], dash: "dash" });
+    return {
+      numbers: {
+        data: cases.map((c) => compassTrace(c.name, d, c.dp, "", 0, c.color, c.dash)),
+        layout: compassLayout(`DP number per environment direction (${notation})`, { rangemode: "tozero", dtick: 1 }),
+      },
+      wind: {
+        data: cases.map((c) => compassTrace(c.name, d, c.wind, " m/s", 1, c.color, c.dash)),
+        layout: compassLayout("Limiting wind speed per environment direction (m/s)", { ticksuffix: " m/s" }),
+      },
+    };
+  }
+
+  // A Level 3 case's footprint: the track within the position limit with the position at the
+  // failure instant marked, and the deviations and thrusts over time with that instant drawn.
+  // ctx: {vessel, limitM, headingLimitDeg, failure: {group, at_s}|null}
+  function footprintFigures(series, ctx) {
+    const t = channel(series, "t_s");
+    const [x, y] = ["x_m", "y_m"].map((c) => channel(series, c));
+    const f = ctx.failure;
+    const path = pathFigure(series, ctx.vessel, { x: 0, y: 0, r: ctx.limitM, label: `${ctx.limitM} m` });
+    path.layout.title.text = "Footprint: the track of midship within the position limit";
+    // the hull would dwarf a track of metres
+    path.data = path.data.filter((tr) => !tr.name.startsWith("waterline"));
+    const at = f ? t.findIndex((v) => v >= f.at_s) : -1;
+    if (at >= 0) {
+      path.data.push({ type: "scatter", mode: "markers+text", x: [y[at]], y: [x[at]], name: `${f.group} lost (${fmt1(f.at_s)} s)`,
+        text: ["failure"], textposition: "top right", marker: { symbol: "x", size: 14, color: "#d62728" } });
+    }
+    const instant = at >= 0 ? [{ type: "line", xref: "x", yref: "paper", x0: f.at_s, x1: f.at_s, y0: 0, y1: 1,
+      line: { color: "#d62728", dash: "dot", width: 2 } }] : [];
+    const deviations = stacked(`Deviations from the setpoint${f ? ` (dotted: ${f.group} lost at ${fmt1(f.at_s)} s)` : ""}`, [
+      { title: "position (m)", traces: [line(t, channel(series, "position_error_m"), "position deviation", COLORS[0]),
+        line([t[0], t[t.length - 1]], [ctx.limitM, ctx.limitM], `limit ${ctx.limitM} m`, "#777", { line: { color: "#777", dash: "dash", width: 1 } })] },
+      { title: "heading (deg)", traces: [line(t, channel(series, "heading_error_deg"), "heading deviation", COLORS[2]),
+        line([t[0], t[t.length - 1]], [ctx.headingLimitDeg, ctx.headingLimitDeg], `limit ±${ctx.headingLimitDeg} deg`, "#777", { line: { color: "#777", dash: "dash", width: 1 } }),
+        line([t[0], t[t.length - 1]], [-ctx.headingLimitDeg, -ctx.headingLimitDeg], "", "#777", { showlegend: false, line: { color: "#777", dash: "dash", width: 1 } })] },
+    ]);
+    deviations.layout.shapes = instant;
+    const thrust = {
+      data: ctx.vessel.thrusters.map((th, k) => line(t, channel(series, `thrusters[${k}].thrust_n`), th.name, COLORS[k % 8])),
+      layout: baseLayout("Thrust delivered per thruster", { height: 380, shapes: instant, xaxis: axis("time (s)"), yaxis: axis("thrust (N)") }),
+    };
+    return [
+      { id: "plot-footprint", figure: path },
+      { id: "plot-deviations", figure: deviations },
+      { id: "plot-footprint-thrust", figure: thrust },
+    ];
+  }
+
+  const fmt1 = (v) => (+v).toFixed(0);
+
   // ---- time series (the paper's Figures 4-14)
 
   function line(t, y, name, color, extra) {
@@ -346,5 +405,6 @@ const DpPlots = (() => {
     return all.filter(([, f]) => f).map(([id, figure]) => ({ id, figure }));
   }
 
-  return { KN, COLORS, isSymmetric, coversHalf, polarPoints, polarFigure, level1Cases, level1Figures, runFigures, hullOutline };
+  return { KN, COLORS, isSymmetric, coversHalf, polarPoints, polarFigure, level1Cases, level1Figures, level3Figures,
+    footprintFigures, runFigures, hullOutline };
 })();

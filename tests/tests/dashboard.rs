@@ -866,3 +866,98 @@ fn the_vessel_page_of_a_level1_vessel_shows_its_notation_polars_and_table() {
         b.assert_no_console_errors("vessel psv-80, edition 2016");
     });
 }
+
+/// A Level 3 study's page: its notation beside Level 1's, the polars of Level 3 (intact and worst
+/// case) beside Level 1 read back as the API's, a row per search; a failure search's page draws
+/// the footprint with the failure instant marked on the track and on the time axes.
+#[test]
+fn a_level3_studys_page_shows_it_beside_level1_and_a_footprint_with_the_failure() {
+    run(async {
+        let s = service();
+        let base = s.server.url.clone();
+        let id = run_job(
+            &s,
+            &json!({"kind": "level3", "vessel": "psv-80", "options": {
+                "directions_deg": [0.0, 90.0], "seeds": 1, "duration_s": 900.0,
+                "failures": true, "failure_at_s": 300.0}}),
+        );
+        let doc = get(&s, &format!("jobs/{id}/level3"));
+        let b = Browser::start().await;
+        b.open(&base, &format!("jobs/{id}")).await;
+        let shown = b.find("#level3-notation").await.text().await.expect("text");
+        assert_eq!(json!(shown), doc["report"]["notation"]);
+        let l1 = b.find("#level1-notation").await.text().await.expect("text");
+        assert_eq!(json!(l1), doc["level1"]["notation"]);
+        b.until(
+            "the Level 3 polars drawn",
+            20,
+            "return ['plot-level3-numbers', 'plot-level3-wind'].every(id => \
+               document.querySelector(`#${id} svg.main-svg g.trace`))",
+        )
+        .await;
+        let dp = traces(&b, "plot-level3-numbers").await;
+        let names: Vec<&Value> = dp.iter().map(|t| &t["name"]).collect();
+        assert_eq!(
+            names,
+            [
+                &json!("Level 3 intact"),
+                &json!("Level 3 worst case"),
+                &json!("Level 1 intact")
+            ]
+        );
+        let first = |t: &Value| numbers(&t["r"])[..2].to_vec();
+        let report = &doc["report"];
+        assert_eq!(first(&dp[0]), numbers(&report["intact"]["dp_number"]));
+        assert_eq!(first(&dp[1]), numbers(&report["worst_case"]["dp_number"]));
+        assert_eq!(first(&dp[2]), numbers(&doc["level1"]["dp_number"]));
+        let wind = traces(&b, "plot-level3-wind").await;
+        assert_eq!(
+            first(&wind[1]),
+            numbers(&report["worst_case"]["limit_wind_mps"])
+        );
+        let rows = b
+            .js("return document.querySelectorAll('#searches-table tbody tr').length")
+            .await;
+        assert_eq!(rows, json!(6), "2 directions x (intact + 2 groups)");
+        b.screenshot("level3").await;
+        b.assert_no_console_errors("Level 3 study");
+
+        // the beam search without SWBD 1: its footprint
+        let search = doc["searches"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|x| x["condition"] == "SWBD 1" && x["direction_deg"] == 90.0)
+            .cloned()
+            .expect("the SWBD 1 beam search");
+        let case = search["case"].as_i64().unwrap();
+        b.open(&base, &format!("jobs/{id}/cases/{case}")).await;
+        b.until(
+            "the footprint drawn",
+            20,
+            "return ['plot-footprint', 'plot-deviations', 'plot-footprint-thrust'].every(id => \
+               document.querySelector(`#${id} svg.main-svg g.trace`))",
+        )
+        .await;
+        let path = traces(&b, "plot-footprint").await;
+        let marker = path
+            .iter()
+            .find(|t| t["name"] == "SWBD 1 lost (300 s)")
+            .unwrap_or_else(|| panic!("the failure marked on the track: {path:?}"));
+        let series = get(&s, &format!("jobs/{id}/cases/{case}/timeseries"));
+        let t = numbers(&series["t_s"]);
+        let at = t.iter().position(|v| v.unwrap() >= 300.0).unwrap();
+        assert_eq!(numbers(&marker["x"]), [series["y_m"][at].as_f64()]);
+        assert_eq!(numbers(&marker["y"]), [series["x_m"][at].as_f64()]);
+        let instant = b
+            .js("return document.getElementById('plot-deviations').layout.shapes.map(s => s.x0)")
+            .await;
+        assert_eq!(
+            numbers(&instant),
+            [Some(300.0)],
+            "the failure instant on the time axis"
+        );
+        b.screenshot("level3-footprint").await;
+        b.assert_no_console_errors("Level 3 search");
+    });
+}
