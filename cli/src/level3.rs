@@ -34,7 +34,7 @@ pub struct Level3Args {
     /// Simulated time per case, s (default 3 h, Froude-scaled at model scale).
     #[arg(long)]
     duration: Option<f64>,
-    /// Integration step, s (default 0.1 s at full scale).
+    /// Integration step, s (default 0.2 s at full scale, Froude-scaled).
     #[arg(long)]
     dt: Option<f64>,
     /// When a redundancy group is lost in a failure run, s (default 600 s at full scale).

@@ -45,6 +45,9 @@ pub const POSITION_LIMIT_M: f64 = 5.0;
 pub const HEADING_LIMIT_DEG: f64 = 3.0;
 /// Simulated time per case at full scale [6.1.3.4], s.
 pub const DURATION_S: f64 = 10_800.0;
+/// Integration step at full scale, s: a 5 Hz DP controller; the limits agree with those at half
+/// of it (`shared/tests/level3.rs`).
+pub const DT_S: f64 = 0.2;
 /// Realisations per direction the standard asks for [6.1.3.6].
 pub const MIN_SEEDS: u64 = 3;
 
@@ -62,7 +65,7 @@ pub struct Level3Options {
     /// Simulated time per case, s; absent: 3 h Froude-scaled.
     #[serde(default)]
     pub duration_s: Option<f64>,
-    /// Integration step, s; absent: 0.1 s Froude-scaled (0.02 s for the tug).
+    /// Integration step, s; absent: 0.2 s Froude-scaled (0.02 s for the tug).
     #[serde(default)]
     pub dt_s: Option<f64>,
     /// Also run one case per redundancy group lost.
@@ -227,7 +230,7 @@ impl Level3Options {
             duration_s: self.duration_s.unwrap_or(DURATION_S / time),
             dt_s: self
                 .dt_s
-                .unwrap_or((0.1 / time).clamp(0.02, crate::scenario::MAX_DT_S)),
+                .unwrap_or((DT_S / time).clamp(0.02, crate::scenario::MAX_DT_S)),
             failure_at_s: self.failure_at_s.unwrap_or(600.0 / time),
             resolution_mps: self.resolution_mps / time,
             position_limit_m: POSITION_LIMIT_M / lambda,
@@ -334,6 +337,23 @@ pub fn run_case(
     })
 }
 
+/// Runs a batch's cases one after the other, up to the first one lost.
+pub fn run_until_lost<E>(
+    batch: &[Level3Case],
+    mut run: impl FnMut(&Level3Case) -> Result<Level3CaseResult, E>,
+) -> Result<Vec<Level3CaseResult>, E> {
+    let mut results = vec![];
+    for case in batch {
+        let result = run(case)?;
+        let lost = !result.passed;
+        results.push(result);
+        if lost {
+            break;
+        }
+    }
+    Ok(results)
+}
+
 /// One direction's Level 3 limit in one condition.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
@@ -351,7 +371,9 @@ pub struct DirectionLimit {
 }
 
 /// The search in one direction for one condition (`group` lost, or intact), starting at DP
-/// number `start`. `run` runs a batch (one wind, every seed) and returns the results in order.
+/// number `start`. `run` runs a batch (one wind, every seed) and returns the results in order;
+/// it may stop after the first one lost (`run_until_lost`): the search keeps the results up to
+/// that one, whatever came after.
 pub fn search_direction<E>(
     direction_deg: f64,
     group: Option<&str>,
@@ -370,10 +392,15 @@ pub fn search_direction<E>(
                 group: group.map(str::to_string),
             })
             .collect();
-        let results = run(&batch)?;
-        let held = results.iter().all(|c| c.passed);
+        let mut results = run(&batch)?;
+        // the first realisation lost decides: the seeds after it are not part of the search
+        // (a runner may skip them, `run_until_lost`, or run them all in parallel)
+        let lost = results.iter().position(|c| !c.passed);
+        if let Some(first) = lost {
+            results.truncate(first + 1);
+        }
         cases.extend(results);
-        Ok(held)
+        Ok(lost.is_none())
     };
     let wind = |n: usize| r.rows[n].sea.wind_mps;
     let top = r.rows.len() - 1;
@@ -708,12 +735,7 @@ pub fn level3(vessel: &Vessel, options: &Level3Options) -> Result<Level3Report, 
                 starts[k],
                 options.seeds,
                 &r,
-                |batch| {
-                    batch
-                        .iter()
-                        .map(|c| run_case(vessel, options, &r, c))
-                        .collect()
-                },
+                |batch| run_until_lost(batch, |c| run_case(vessel, options, &r, c)),
             )?);
         }
         limits.push(per_direction);

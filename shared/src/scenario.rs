@@ -250,10 +250,13 @@ pub enum ThrusterStart {
 /// Longest run accepted, s.
 pub const MAX_DURATION_S: f64 = 86_400.0;
 
-/// Integration steps accepted, s: below the smallest the runs take too long to be useful, above
-/// the largest the explicit parts of the model lose accuracy.
+/// Integration steps accepted, s: below the smallest the runs take too long to be useful. The
+/// largest is the full-scale Level 3 step (0.2 s, a 5 Hz DP controller), the coarsest step whose
+/// results were checked against half of it (`shared/tests/level3.rs`): the explicit parts of the
+/// model (1 s speed loops of full-scale drives) lose accuracy beyond it. Model-scale vessels need
+/// Froude-scaled steps far below it (the tug: 0.02 s).
 pub const MIN_DT_S: f64 = 1e-4;
-pub const MAX_DT_S: f64 = 0.1;
+pub const MAX_DT_S: f64 = 0.2;
 
 /// Most integration steps of one run: 5 million (a day of the tug at 0.02 s is 4.3 million, 3 h of
 /// a full-scale Level 3 case at 0.1 s 0.1 million). It bounds what one case can cost a worker

@@ -148,8 +148,9 @@ pub fn run_work(work: &Work) -> Result<WorkOutput, SimulationError> {
     })
 }
 
-/// One Level 3 direction: the search (its seeds one after the other: a worker runs one item
-/// per thread), then the worst realisation at the limit again for its footprint.
+/// One Level 3 direction: the search (its seeds one after the other up to the first lost: a
+/// worker runs one item per thread), then the worst realisation at the limit again for its
+/// footprint.
 pub fn run_level3(input: &Level3Input) -> Result<Level3Output, SimulationError> {
     let (vessel, options) = (&input.vessel, &input.options);
     let r = options.resolve(vessel);
@@ -160,10 +161,9 @@ pub fn run_level3(input: &Level3Input) -> Result<Level3Output, SimulationError> 
         options.seeds,
         &r,
         |batch| {
-            batch
-                .iter()
-                .map(|case| crate::level3::run_case(vessel, options, &r, case))
-                .collect()
+            crate::level3::run_until_lost(batch, |case| {
+                crate::level3::run_case(vessel, options, &r, case)
+            })
         },
     )?;
     let footprint = match limit.worst() {

@@ -57,8 +57,17 @@ fn the_search_finds_the_highest_number_held_and_bisects_the_wind_between_rows() 
                 d.limit_wind_mps
             );
         }
-        // every probe ran every seed
-        assert_eq!(d.cases.len() % 3, 0);
+        // a held wind ran every seed, a lost one stopped at its first lost seed (all seeds
+        // lose together here)
+        let held = d.cases.iter().filter(|c| c.passed).count();
+        assert_eq!(held % 3, 0, "{d:?}");
+        assert!(
+            d.cases
+                .iter()
+                .filter(|c| !c.passed)
+                .all(|c| c.case.seed == 1),
+            "{d:?}"
+        );
     }
 }
 
@@ -98,7 +107,7 @@ fn halving_the_step_moves_no_limit_by_a_number_or_one_percent_of_wind() {
     let v = psv();
     let coarse = short(vec![0.0, 90.0, 150.0]);
     let fine = Level3Options {
-        dt_s: Some(0.05),
+        dt_s: Some(0.5 * dpcap_shared::level3::DT_S),
         ..coarse.clone()
     };
     let a = dpcap_shared::parallel::level3(&v, &coarse, &|_| {}).unwrap();
