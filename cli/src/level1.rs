@@ -29,6 +29,10 @@ pub struct Level1Args {
     /// comma list.
     #[arg(long, default_value = "0:350:10")]
     directions: String,
+    /// The factor on the environmental loads: the standard's dynamic allowance 1.25; 1 compares
+    /// with `dpcap level3 --no-spectra` (not a DP capability statement then).
+    #[arg(long, default_value_t = dpcap_shared::level1::loads::DYNAMIC_FACTOR)]
+    dynamic_factor: f64,
     #[arg(long, value_enum, default_value_t = Format::Table)]
     format: Format,
     /// Directory for level1_dp_number.svg and level1_limit_wind.svg.
@@ -50,6 +54,7 @@ pub fn command(args: Level1Args, out: &mut String) -> Result<ExitCode> {
     let options = Level1Options {
         edition,
         directions_deg,
+        dynamic_factor: args.dynamic_factor,
     };
     // directions on all cores: the same report as in order (shared/tests/level1.rs)
     let r = dpcap_shared::parallel::level1(&vessel, &options)
@@ -80,6 +85,7 @@ fn level1_error(vessel: &str, e: Level1Error) -> anyhow::Error {
             )
         }
         Level1Error::Directions(reason) => anyhow!("--directions: {reason}"),
+        Level1Error::DynamicFactor(reason) => anyhow!("--dynamic-factor: {reason}"),
         other => anyhow!(other),
     }
 }

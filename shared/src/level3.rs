@@ -275,8 +275,7 @@ pub fn case_scenario(
         vessel: vessel.name.clone(),
         duration_s: r.duration_s,
         dt_s: r.dt_s,
-        // 1 Hz at full scale
-        record_hz: time.min(1.0 / r.dt_s),
+        record_hz: record_hz(vessel, r),
         controller: None,
         mode: Mode::StationKeeping { setpoints: vec![] },
         environment: EnvironmentSpec {
@@ -324,9 +323,19 @@ pub fn run_case(
     r: &Resolved,
     case: &Level3Case,
 ) -> Result<Level3CaseResult, SimulationError> {
+    run_case_recorded(vessel, options, r, case).map(|(result, _)| result)
+}
+
+/// Runs one case, keeping its recorded series (1 Hz at full scale).
+pub fn run_case_recorded(
+    vessel: &Vessel,
+    options: &Level3Options,
+    r: &Resolved,
+    case: &Level3Case,
+) -> Result<(Level3CaseResult, TimeSeries), SimulationError> {
     let run = simulate(vessel, &case_scenario(vessel, options, r, case))?;
     let s = run.summary;
-    Ok(Level3CaseResult {
+    let result = Level3CaseResult {
         case: case.clone(),
         passed: s.passed,
         max_position_error_m: s.max_position_error_m,
@@ -334,7 +343,8 @@ pub fn run_case(
         statistics: s.statistics,
         failure: s.failure,
         simulated_s: s.simulated_s,
-    })
+    };
+    Ok((result, run.series))
 }
 
 /// Runs a batch's cases one after the other, up to the first one lost.
@@ -490,18 +500,13 @@ fn is_footprint_channel(name: &str) -> bool {
     ) || name.ends_with(".thrust_n")
 }
 
-/// A case run again to record its footprint at `record_hz` (the same run: recording does not
-/// change it), cut down to the footprint's channels.
-pub fn footprint(
-    vessel: &Vessel,
-    options: &Level3Options,
-    r: &Resolved,
-    case: &Level3Case,
-) -> Result<TimeSeries, SimulationError> {
-    let mut scenario = case_scenario(vessel, options, r, case);
-    // 0.2 Hz at full scale: the low-frequency motion's periods are minutes
-    scenario.record_hz = (0.2 * vessel.froude_scale.sqrt()).min(1.0 / r.dt_s);
-    let mut series = simulate(vessel, &scenario)?.series;
+/// A case's footprint from its recorded series: the footprint's channels at 0.2 Hz full scale
+/// (every k-th sample; the low-frequency motion's periods are minutes).
+pub fn footprint_of(mut series: TimeSeries, vessel: &Vessel, r: &Resolved) -> TimeSeries {
+    let recorded_hz = record_hz(vessel, r);
+    let every = (recorded_hz / (0.2 * vessel.froude_scale.sqrt()))
+        .round()
+        .max(1.0) as usize;
     let keep: Vec<bool> = series
         .channels
         .iter()
@@ -510,7 +515,26 @@ pub fn footprint(
     let mut k = keep.iter();
     series.columns.retain(|_| *k.next().unwrap_or(&false));
     series.channels.retain(|c| is_footprint_channel(c));
-    Ok(series)
+    for column in &mut series.columns {
+        *column = column.iter().step_by(every).copied().collect();
+    }
+    series
+}
+
+/// A case run again for its footprint (the same run, so the same footprint as its search's).
+pub fn footprint(
+    vessel: &Vessel,
+    options: &Level3Options,
+    r: &Resolved,
+    case: &Level3Case,
+) -> Result<TimeSeries, SimulationError> {
+    let (_, series) = run_case_recorded(vessel, options, r, case)?;
+    Ok(footprint_of(series, vessel, r))
+}
+
+/// The recorder's rate of a case: 1 Hz at full scale, Froude-scaled, at most one sample a step.
+fn record_hz(vessel: &Vessel, r: &Resolved) -> f64 {
+    vessel.froude_scale.sqrt().min(1.0 / r.dt_s)
 }
 
 /// One condition over all directions.

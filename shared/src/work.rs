@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 use crate::dynamic_capability::{
     AdaptiveLimit, Case, CaseResult, CaseSettings, adaptive_limit, run_case, run_case_recorded,
 };
-use crate::level3::{DirectionLimit, Level3Options, footprint, search_direction};
+use crate::level3::{DirectionLimit, Level3Options, search_direction};
 use crate::scenario::Scenario;
 use crate::simulation::{Run, SimulationError, TimeSeries, simulate};
 use crate::vessel::Vessel;
@@ -149,11 +149,13 @@ pub fn run_work(work: &Work) -> Result<WorkOutput, SimulationError> {
 }
 
 /// One Level 3 direction: the search (its seeds one after the other up to the first lost: a
-/// worker runs one item per thread), then the worst realisation at the limit again for its
-/// footprint.
+/// worker runs one item per thread), keeping the footprint of every run that held; the worst
+/// realisation at the limit's is the item's series.
 pub fn run_level3(input: &Level3Input) -> Result<Level3Output, SimulationError> {
+    use crate::level3::{footprint_of, run_case_recorded, run_until_lost};
     let (vessel, options) = (&input.vessel, &input.options);
     let r = options.resolve(vessel);
+    let mut held: Vec<(crate::level3::Level3Case, TimeSeries)> = vec![];
     let limit = search_direction(
         input.direction_deg,
         input.group.as_deref(),
@@ -161,15 +163,20 @@ pub fn run_level3(input: &Level3Input) -> Result<Level3Output, SimulationError> 
         options.seeds,
         &r,
         |batch| {
-            crate::level3::run_until_lost(batch, |case| {
-                crate::level3::run_case(vessel, options, &r, case)
+            run_until_lost(batch, |case| {
+                let (result, series) = run_case_recorded(vessel, options, &r, case)?;
+                if result.passed {
+                    held.push((case.clone(), footprint_of(series, vessel, &r)));
+                }
+                Ok::<_, SimulationError>(result)
             })
         },
     )?;
-    let footprint = match limit.worst() {
-        Some(worst) => Some(footprint(vessel, options, &r, &worst.case)?),
-        None => None,
-    };
+    let footprint = limit.worst().and_then(|worst| {
+        held.into_iter()
+            .find(|(case, _)| *case == worst.case)
+            .map(|(_, series)| series)
+    });
     Ok(Level3Output { limit, footprint })
 }
 

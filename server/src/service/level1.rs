@@ -121,6 +121,7 @@ pub async fn level1_result(
     let options = Level1Options {
         edition,
         directions_deg,
+        ..Level1Options::default()
     };
     // CPU-bound (about a second for psv-80): never on the event loop; the permit goes with the
     // computation, which finishes even when the client has gone

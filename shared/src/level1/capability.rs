@@ -18,7 +18,9 @@ use super::Edition;
 use super::environment_table::{
     EnvironmentRow, Notation, notation, sea_at_wind, table_2_1, worst_case,
 };
-use super::loads::{Level1Hull, SeaState, bow_angle_from_waterline, c_wl_aft, level1_loads};
+use super::loads::{
+    DYNAMIC_FACTOR, Level1Hull, SeaState, bow_angle_from_waterline, c_wl_aft, level1_loads,
+};
 use super::nominal_thrust::BETA_MISC;
 use super::thruster_sets::{ConditionBase, ConditionSets, nominal};
 use crate::power::Condition;
@@ -40,6 +42,9 @@ const BINDING: f64 = 0.995;
 pub struct Level1Options {
     pub edition: Edition,
     pub directions_deg: Vec<f64>,
+    /// The factor on the environmental loads, the standard's dynamic allowance 1.25
+    /// ([`DYNAMIC_FACTOR`]); 1 compares with a time-domain run in constant weather.
+    pub dynamic_factor: f64,
 }
 
 impl Default for Level1Options {
@@ -47,6 +52,7 @@ impl Default for Level1Options {
         Level1Options {
             edition: Edition::default(),
             directions_deg: (0..36).map(|i| f64::from(i) * 10.0).collect(),
+            dynamic_factor: DYNAMIC_FACTOR,
         }
     }
 }
@@ -57,6 +63,8 @@ pub enum Level1Error {
     Missing(ValidationErrors),
     #[error("directions_deg: {0}")]
     Directions(String),
+    #[error("dynamic_factor: {0}")]
+    DynamicFactor(String),
     #[error("the allocator failed at {direction_deg} deg: {source}")]
     Solver {
         direction_deg: f64,
@@ -88,6 +96,13 @@ pub struct Level1Report {
     pub environment: Vec<EnvironmentDoc>,
     /// Whether the vessel also has the time-domain data (it can be simulated).
     pub simulatable: bool,
+    /// The factor the loads were taken with: the standard's 1.25 unless asked otherwise.
+    #[serde(default = "standard_factor")]
+    pub dynamic_factor: f64,
+}
+
+fn standard_factor() -> f64 {
+    DYNAMIC_FACTOR
 }
 
 /// A, B, C, D of the notation (C, D null when NA).
@@ -320,6 +335,7 @@ pub struct DirectionResult {
 struct Analysis<'a> {
     vessel: &'a Vessel,
     edition: Edition,
+    dynamic_factor: f64,
     hull: Level1Hull,
     rows: Vec<EnvironmentRow>,
 }
@@ -328,7 +344,7 @@ impl Analysis<'_> {
     /// Whether the design load at `sea` from `from` is balanced (a zero load always is).
     fn holds(&self, base: &ConditionBase, sea: &SeaState, from: f64) -> Result<bool, SectorError> {
         let loads = level1_loads(&self.hull, sea, from);
-        let design = loads.design();
+        let design = loads.design(self.dynamic_factor);
         if design.iter().all(|&v| v == 0.0) {
             return Ok(true);
         }
@@ -403,7 +419,7 @@ impl Analysis<'_> {
         let sea = sea_at_wind(&self.rows, limit);
         let loads = level1_loads(&self.hull, &sea, from);
         let sets = base.at(self.vessel, self.edition, &sea, from);
-        let design = loads.design();
+        let design = loads.design(self.dynamic_factor);
         // the state at the limit: the least-effort allocation that balances the design load
         let allocation = if design.iter().all(|&v| v == 0.0) {
             None
@@ -582,10 +598,17 @@ pub fn level1_with(
     map: &impl DirectionMap,
 ) -> Result<Level1Report, Level1Error> {
     check_directions(&options.directions_deg)?;
+    let factor = options.dynamic_factor;
+    if !(factor.is_finite() && factor > 0.0) {
+        return Err(Level1Error::DynamicFactor(format!(
+            "must be a positive number (the standard's is {DYNAMIC_FACTOR}), got {factor}"
+        )));
+    }
     let hull = level1_hull(vessel).map_err(Level1Error::Missing)?;
     let analysis = Analysis {
         vessel,
         edition: options.edition,
+        dynamic_factor: factor,
         hull,
         rows: table_2_1(vessel.froude_scale),
     };
@@ -640,6 +663,7 @@ pub fn level1_with(
             })
             .collect(),
         simulatable: vessel.is_simulatable(),
+        dynamic_factor: factor,
     })
 }
 

@@ -11,6 +11,7 @@ use std::fmt::{self, Write as _};
 
 use super::ActuatorType;
 use super::capability::{DirectionDetail, Level1Report};
+use super::loads::DYNAMIC_FACTOR;
 
 /// The whole report as one HTML document.
 pub fn html(report: &Level1Report) -> String {
@@ -135,10 +136,16 @@ fn title(out: &mut String, r: &Level1Report) -> fmt::Result {
         out,
         "<header>\n<h1>DP capability Level 1: {}</h1>\n<p>Computed to {} (edition {}) by \
          the quasi-static Level 1 method: the environment of Table 2-1 per DP number, the \
-         dynamic allowance 1.25 on wind, current and wave drift.</p>",
+         dynamic allowance {} on wind, current and wave drift{}.</p>",
         esc(&r.vessel),
         edition_text(r),
-        r.edition.as_str()
+        r.edition.as_str(),
+        r.dynamic_factor,
+        if r.dynamic_factor == DYNAMIC_FACTOR {
+            ""
+        } else {
+            " (not the standard's 1.25: a comparison, not a DP capability statement)"
+        },
     )?;
     writeln!(out, "<p class=\"notation\">{}</p>", esc(&r.notation))?;
     if r.froude_scale != 1.0 {
@@ -527,7 +534,13 @@ fn at_wind(winds: &[f64], k: usize) -> String {
 fn intact_details(out: &mut String, r: &Level1Report, u: &Units) -> fmt::Result {
     let details: Vec<(&DirectionDetail, Option<&str>)> =
         r.intact.details.iter().map(|d| (d, None)).collect();
-    details_section(out, "Intact vessel at the limit", &details, u)
+    details_section(
+        out,
+        "Intact vessel at the limit",
+        &details,
+        u,
+        r.dynamic_factor,
+    )
 }
 
 fn worst_details(out: &mut String, r: &Level1Report, u: &Units) -> fmt::Result {
@@ -543,7 +556,13 @@ fn worst_details(out: &mut String, r: &Level1Report, u: &Units) -> fmt::Result {
             Some((failure.details.get(k)?, Some(g.as_str())))
         })
         .collect();
-    details_section(out, "Worst case single failure at the limit", &details, u)
+    details_section(
+        out,
+        "Worst case single failure at the limit",
+        &details,
+        u,
+        r.dynamic_factor,
+    )
 }
 
 /// Tables A-7 to A-10 of one case: per direction the weather and loads at the limit, what binds,
@@ -553,9 +572,10 @@ fn details_section(
     heading: &str,
     details: &[(&DirectionDetail, Option<&str>)],
     u: &Units,
+    factor: f64,
 ) -> fmt::Result {
     writeln!(out, "<section class=\"major\">\n<h2>{heading}</h2>")?;
-    loads_table(out, details, u)?;
+    loads_table(out, details, u, factor)?;
     thrusters_table(out, details, u)?;
     switchboards_table(out, details, u)?;
     writeln!(out, "</section>")
@@ -565,15 +585,17 @@ fn loads_table(
     out: &mut String,
     details: &[(&DirectionDetail, Option<&str>)],
     u: &Units,
+    factor: f64,
 ) -> fmt::Result {
     let with_group = details.iter().any(|(_, g)| g.is_some());
     let (f, m) = (u.force.name, u.moment.name);
     writeln!(
         out,
-        "<table class=\"long\"><caption>Table A-7: weather and design load at the limit (1.25 \
+        "<table class=\"long\"><caption>Table A-7: weather and design load at the limit ({} \
          &times; wind + current + waves)</caption>\n<thead><tr><th>Dir &deg;</th>{}\
          <th>DP no.</th><th>Wind m/s</th><th>Current m/s</th><th>Hs m</th><th>Tp s</th>\
          <th>X {f}</th><th>Y {f}</th><th>N {m}</th><th>Binding</th></tr></thead>\n<tbody>",
+        factor,
         if with_group {
             "<th>Group lost</th>"
         } else {
@@ -1112,6 +1134,7 @@ mod tests {
         let options = Level1Options {
             edition: Edition::Dnv2021,
             directions_deg: vec![0.0, 30.0, 90.0, 180.0, 270.0],
+            ..Level1Options::default()
         };
         level1(&vessel, &options).unwrap()
     }
