@@ -70,15 +70,18 @@ pub fn level1(
     crate::level1::capability::level1_with(vessel, options, &AllCores)
 }
 
-/// [`crate::level3::level3`] on all cores: every (condition, direction) search in parallel, the
-/// seeds of each probe in parallel too. The same report as on one core: each case depends only
+/// [`crate::level3::level3`] on all cores: every (condition, direction) search in parallel (a
+/// study has 36 per condition), the seeds of a probe one after the other up to the first lost, as
+/// a service worker runs them. The same report as on one core: each case depends only
 /// on its inputs and seed.
 pub fn level3(
     vessel: &Vessel,
     options: &crate::level3::Level3Options,
     done: &(dyn Fn(&crate::level3::Level3CaseResult) + Sync),
 ) -> Result<crate::level3::Level3Report, SimulationError> {
-    use crate::level3::{conditions, report, run_case, search_direction, start_numbers};
+    use crate::level3::{
+        conditions, report, run_case, run_until_lost, search_direction, start_numbers,
+    };
     let r = options.resolve(vessel);
     let conditions = conditions(vessel, options.failures);
     let starts = start_numbers(vessel, &options.directions_deg);
@@ -95,14 +98,11 @@ pub fn level3(
                 options.seeds,
                 &r,
                 |batch| {
-                    batch
-                        .par_iter()
-                        .map(|case| {
-                            let result = run_case(vessel, options, &r, case)?;
-                            done(&result);
-                            Ok(result)
-                        })
-                        .collect()
+                    run_until_lost(batch, |case| {
+                        let result = run_case(vessel, options, &r, case)?;
+                        done(&result);
+                        Ok(result)
+                    })
                 },
             )
         })
