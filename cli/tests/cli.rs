@@ -470,6 +470,22 @@ fn level1_prints_the_contracted_json() {
         strip(&doc),
         "the editions give the same result"
     );
+
+    // the comparison with Level 3 without its spectra: the loads without the 1.25
+    assert_eq!(doc["dynamic_factor"], 1.25);
+    let plain = level1_json(&["--vessel", "psv-80", "--dynamic-factor", "1"]);
+    assert_eq!(plain["dynamic_factor"], 1.0);
+    let beam = |d: &Value| d["intact"]["limit_wind_mps"][9].as_f64().unwrap();
+    assert!(
+        beam(&plain) > beam(&doc),
+        "{} vs {}",
+        beam(&plain),
+        beam(&doc)
+    );
+    assert_clean_failure(
+        &dpcap(&["level1", "--vessel", "psv-80", "--dynamic-factor", "0"]),
+        "--dynamic-factor",
+    );
 }
 
 /// The model tug has no redundancy groups: C and D are NA (null in JSON).

@@ -31,6 +31,7 @@ fn run(vessel: &Vessel, edition: Edition, step_deg: usize) -> Level1Report {
     let options = Level1Options {
         edition,
         directions_deg: (0..360).step_by(step_deg).map(|d| d as f64).collect(),
+        ..Level1Options::default()
     };
     level1(vessel, &options).expect("Level 1 runs")
 }
@@ -367,6 +368,7 @@ fn all_cores_give_the_same_report_as_one() {
     let options = Level1Options {
         edition: Edition::Dnv2021,
         directions_deg: (0..360).step_by(60).map(|d| d as f64).collect(),
+        ..Level1Options::default()
     };
     let one = level1(&v, &options).unwrap();
     let all = dpcap_shared::parallel::level1(&v, &options).unwrap();
@@ -429,6 +431,7 @@ fn a_direction_that_holds_nothing_says_why() {
     let options = Level1Options {
         edition: Edition::Dnv2016,
         directions_deg: vec![170.0],
+        ..Level1Options::default()
     };
     let r = level1(&psv(), &options).unwrap();
     let lost = &r.failures[0];
@@ -507,4 +510,47 @@ fn closing_the_bus_tie_never_lowers_an_intact_number() {
     assert!(
         b.intact.limit_wind_mps.iter().sum::<f64>() > a.intact.limit_wind_mps.iter().sum::<f64>()
     );
+}
+
+/// The dynamic factor scales the loads: without the standard's 1.25 no direction holds less, and
+/// where the limit is between rows it rises; the report says which factor it used. A factor that
+/// is not a positive number is refused by name.
+#[test]
+fn a_smaller_dynamic_factor_holds_at_least_as_much_and_is_reported() {
+    let vessel = Vessel::builtin("psv-80").unwrap();
+    let directions_deg = vec![0.0, 30.0, 90.0, 150.0];
+    let with = |dynamic_factor: f64| {
+        level1(
+            &vessel,
+            &Level1Options {
+                directions_deg: directions_deg.clone(),
+                dynamic_factor,
+                ..Level1Options::default()
+            },
+        )
+    };
+    let standard = with(1.25).unwrap();
+    let plain = with(1.0).unwrap();
+    assert_eq!(standard.dynamic_factor, 1.25);
+    assert_eq!(plain.dynamic_factor, 1.0);
+    for (k, d) in directions_deg.iter().enumerate() {
+        let (a, b) = (
+            standard.intact.limit_wind_mps[k],
+            plain.intact.limit_wind_mps[k],
+        );
+        assert!(b >= a, "{d} deg: {b} < {a}");
+        assert!(plain.intact.dp_number[k] >= standard.intact.dp_number[k]);
+    }
+    // the load at the limit is 1.25 times smaller: the wind load grows with the wind squared and
+    // Table 2-1's current and waves grow with the wind too, so the load grows faster than the
+    // wind itself and the limit rises by less than 1.25 (and by more than a few per cent)
+    let (a, b) = (
+        standard.intact.limit_wind_mps[2],
+        plain.intact.limit_wind_mps[2],
+    );
+    assert!(b > 1.05 * a && b < 1.25 * a, "{a} -> {b}");
+    for bad in [0.0, -1.0, f64::NAN] {
+        let error = with(bad).map(|_| ()).unwrap_err().to_string();
+        assert!(error.starts_with("dynamic_factor:"), "{error}");
+    }
 }

@@ -344,7 +344,7 @@ impl Analysis<'_> {
     /// Whether the design load at `sea` from `from` is balanced (a zero load always is).
     fn holds(&self, base: &ConditionBase, sea: &SeaState, from: f64) -> Result<bool, SectorError> {
         let loads = level1_loads(&self.hull, sea, from);
-        let design = loads.design(self.dynamic_factor);
+        let design = loads.design_with(self.dynamic_factor);
         if design.iter().all(|&v| v == 0.0) {
             return Ok(true);
         }
@@ -419,7 +419,7 @@ impl Analysis<'_> {
         let sea = sea_at_wind(&self.rows, limit);
         let loads = level1_loads(&self.hull, &sea, from);
         let sets = base.at(self.vessel, self.edition, &sea, from);
-        let design = loads.design(self.dynamic_factor);
+        let design = loads.design_with(self.dynamic_factor);
         // the state at the limit: the least-effort allocation that balances the design load
         let allocation = if design.iter().all(|&v| v == 0.0) {
             None

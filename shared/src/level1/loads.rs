@@ -85,9 +85,13 @@ impl Loads {
         std::array::from_fn(|k| self.wind[k] + self.current[k] + self.waves[k])
     }
 
-    /// The total times the dynamic factor (the standard's [`DYNAMIC_FACTOR`]): what the
-    /// effective thrust must balance, (N, N, N m).
-    pub fn design(&self, dynamic_factor: f64) -> [f64; 3] {
+    /// The total times [`DYNAMIC_FACTOR`]: what the effective thrust must balance, (N, N, N m).
+    pub fn design(&self) -> [f64; 3] {
+        self.design_with(DYNAMIC_FACTOR)
+    }
+
+    /// The total times another dynamic factor (a comparison, not the standard's load).
+    pub fn design_with(&self, dynamic_factor: f64) -> [f64; 3] {
         self.total().map(|f| f * dynamic_factor)
     }
 }
