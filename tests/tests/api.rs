@@ -287,7 +287,39 @@ fn bad_jobs_are_refused_with_the_field_named() {
     assert_problem(s, &k, &b, 422, "duration_s");
     assert_eq!(b["errors"][0]["field"], "duration_s");
     let (s, k, b) = call("POST", &jobs, Some(&with("kind", json!("mission"))));
-    assert_problem(s, &k, &b, 422, "\"sweep\" or \"scenario\"");
+    assert_problem(s, &k, &b, 422, "\"sweep\", \"scenario\" or \"level3\"");
+    // a Level 3 study: each bad option named under options
+    let level3 = |options: Value| {
+        json!({"kind": "level3", "vessel": "psv-80", "options": options}).to_string()
+    };
+    let (s, k, b) = call(
+        "POST",
+        &jobs,
+        Some(&level3(
+            json!({"seeds": 0, "dt_s": 5.0, "resolution_mps": -1.0}),
+        )),
+    );
+    assert_problem(s, &k, &b, 422, "options.seeds");
+    let fields: Vec<&str> = b["errors"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(|e| e["field"].as_str())
+        .collect();
+    assert_eq!(
+        fields,
+        ["options.seeds", "options.dt_s", "options.resolution_mps"]
+    );
+    let (s, k, b) = call(
+        "POST",
+        &jobs,
+        Some(&level3(
+            json!({"failures": true, "failure_at_s": 900.0, "duration_s": 600.0}),
+        )),
+    );
+    assert_problem(s, &k, &b, 422, "options.failure_at_s");
+    let (s, k, b) = call("POST", &jobs, Some(&level3(json!({"seed": 3}))));
+    assert_problem(s, &k, &b, 422, "seed");
     let (s, k, b) = call(
         "POST",
         &jobs,
