@@ -72,7 +72,7 @@ pub struct ScenarioCase {
 
 /// A Level 3 job's case: one direction's search in one condition, every run it made.
 #[derive(Serialize, ToSchema)]
-pub struct Level3Case {
+pub struct Level3SearchCase {
     /// "intact" or the redundancy group lost.
     pub condition: String,
     #[serde(flatten)]
@@ -90,7 +90,7 @@ pub struct Level3Case {
 pub enum CaseDoc {
     Sweep(SweepCase),
     Scenario(ScenarioCase),
-    Level3(Level3Case),
+    Level3(Level3SearchCase),
 }
 
 #[utoipa::path(get, path = "/api/v1/jobs/{id}/cases", tag = "results",
@@ -146,7 +146,7 @@ async fn level3_cases(s: &AppState, job: &JobRow) -> Result<Vec<CaseDoc>, Proble
         .await?
         .into_iter()
         .map(|(row, limit)| {
-            CaseDoc::Level3(Level3Case {
+            CaseDoc::Level3(Level3SearchCase {
                 condition: condition_of(&conditions, directions, row.idx),
                 has_timeseries: limit.worst().is_some(),
                 limit,
