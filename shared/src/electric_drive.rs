@@ -20,6 +20,10 @@
 //! motor's R, L and Ke are a model basin's.
 //! A tripped drive (its switchboard lost) commands no torque: the torque decays with tau_q and
 //! the propeller coasts down against its own hydrodynamic torque.
+//!
+//! The drives on one power pool share its power (`plant::PowerPool`): when their commands
+//! together would draw more than the pool gives, each drive's positive-power command is cut by
+//! the same factor (the power management's load limiting).
 
 use crate::vessel::ElectricDriveSpec;
 
@@ -75,11 +79,20 @@ impl ElectricDrive {
         load: f64,
         tripped: bool,
     ) -> f64 {
-        let command = if tripped {
+        self.lag_rate(torque, self.command(omega, reference, load, tripped))
+    }
+
+    /// The torque command (N m) of a drive that may be tripped (then none).
+    pub fn command(&self, omega: f64, reference: f64, load: f64, tripped: bool) -> f64 {
+        if tripped {
             0.0
         } else {
             self.torque_command(omega, reference, load)
-        };
+        }
+    }
+
+    /// dQ/dt (N m/s) of the current loop at torque Q toward `command`.
+    pub fn lag_rate(&self, torque: f64, command: f64) -> f64 {
         (command - torque) / self.torque_time_constant
     }
 

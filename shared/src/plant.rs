@@ -139,25 +139,6 @@ impl Drive {
             Drive::Electric(_) => x,
         }
     }
-
-    /// Rate of the drive state at motor speed omega for `command` (V or rad/s); `load`: the
-    /// torque the motor needs to hold its speed (N m), which an electric drive feeds forward.
-    /// A tripped drive is disconnected: a DC motor sees no voltage, an electric drive no torque
-    /// command.
-    /// `load` is called only by an electric drive (its torque feed-forward).
-    pub fn state_rate(
-        &self,
-        x: f64,
-        omega: f64,
-        command: f64,
-        load: impl FnOnce() -> f64,
-        tripped: bool,
-    ) -> f64 {
-        match self {
-            Drive::Dc(m) => m.current_rate(x, omega, if tripped { 0.0 } else { command }),
-            Drive::Electric(d) => d.torque_rate(x, omega, command, load(), tripped),
-        }
-    }
 }
 
 /// One thruster's model.
@@ -205,6 +186,48 @@ pub struct Plant {
     /// standard's formula ([3.1.7.1]); without it, `waves`' reflection estimate.
     pub level1: Option<crate::level1::loads::Level1Hull>,
     pub thrusters: Vec<ThrusterModel>,
+    /// The power pools the electric drives draw on (none without a power system).
+    pub power_pools: Vec<PowerPool>,
+}
+
+/// Thrusters drawing on one power pool (live switchboards joined by closed bus-ties) and the
+/// power it gives them: DNV-ST-0111 [3.1.12]'s, the electrical generation less its 10 %
+/// reserve, as Level 1 takes it (`power::PowerSystem::pools`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct PowerPool {
+    /// indices of the thrusters it feeds
+    pub thrusters: Vec<usize>,
+    /// W available to their shafts
+    pub available_w: f64,
+}
+
+/// The vessel's power pools with the switchboards `switchboard_alive` (one per switchboard). A
+/// thruster fed from several switchboards draws on its first live one's pool (a reading:
+/// Level 1's allocator may take its power from any of them).
+pub fn power_pools(vessel: &Vessel, switchboard_alive: &[bool]) -> Vec<PowerPool> {
+    let Some(power) = &vessel.power else {
+        return vec![];
+    };
+    let feeds = vessel.feeds();
+    power
+        .pools(switchboard_alive)
+        .into_iter()
+        .map(|pool| PowerPool {
+            thrusters: feeds
+                .iter()
+                .enumerate()
+                .filter(|(_, fed_by)| {
+                    fed_by
+                        .iter()
+                        .find(|&&s| switchboard_alive.get(s) == Some(&true))
+                        .is_some_and(|s| pool.switchboards.contains(s))
+                })
+                .map(|(k, _)| k)
+                .collect(),
+            available_w: pool.available_kw * 1e3,
+        })
+        .filter(|p| !p.thrusters.is_empty())
+        .collect()
 }
 
 /// Why a vessel has no time-domain model.
@@ -317,6 +340,10 @@ impl Plant {
             },
             level1: crate::level1::capability::level1_hull(vessel).ok(),
             thrusters,
+            power_pools: power_pools(
+                vessel,
+                &vec![true; vessel.power.as_ref().map_or(0, |p| p.switchboards.len())],
+            ),
         })
     }
 
@@ -447,19 +474,58 @@ impl Plant {
         let mut force = self.hull.forces(nu_r);
         add(&mut force, self.body.coriolis(nu));
         add(&mut force, self.wind_and_wave_load(env, psi, nu));
+        // electric drives' torque commands, cut where a power pool cannot give them all
+        let mut commands = [0.0; MAX_THRUSTERS];
         for (k, t) in self.thrusters.iter().enumerate() {
             let (x, omega) = (state.current(k), state.motor_speed(k));
             let out = self.thruster_output(k, nu_r, omega, state.azimuth(k));
             add(&mut force, out.force);
-            let load = || t.shaft.load_torque(omega, out.torque);
-            d.0[CURRENT + k] =
-                t.drive
-                    .state_rate(x, omega, inputs.drive[k], load, inputs.tripped[k]);
             d.0[SPEED + k] = t.shaft.acceleration(t.drive.torque(x), omega, out.torque);
+            match &t.drive {
+                Drive::Electric(e) => {
+                    let load = t.shaft.load_torque(omega, out.torque);
+                    commands[k] = e.command(omega, inputs.drive[k], load, inputs.tripped[k]);
+                }
+                Drive::Dc(m) => {
+                    let volts = if inputs.tripped[k] {
+                        0.0
+                    } else {
+                        inputs.drive[k]
+                    };
+                    d.0[CURRENT + k] = m.current_rate(x, omega, volts);
+                }
+            }
+        }
+        self.share_power(state, &mut commands);
+        for (k, t) in self.thrusters.iter().enumerate() {
+            if let Drive::Electric(e) = &t.drive {
+                d.0[CURRENT + k] = e.lag_rate(state.current(k), commands[k]);
+            }
         }
         d.set_pose(kinematics(psi, nu));
         d.set_velocity(self.body.acceleration(force));
         d
+    }
+
+    /// Cuts the electric drives' torque commands (N m) on each power pool by one factor where
+    /// their shaft power Q_cmd omega together exceeds what the pool gives. Commands that brake
+    /// (negative power) are left: they draw nothing.
+    fn share_power(&self, state: &PlantState, commands: &mut [f64; MAX_THRUSTERS]) {
+        for pool in &self.power_pools {
+            let drawn: f64 = pool
+                .thrusters
+                .iter()
+                .map(|&k| (commands[k] * state.motor_speed(k)).max(0.0))
+                .sum();
+            if drawn > pool.available_w {
+                let cut = pool.available_w / drawn;
+                for &k in &pool.thrusters {
+                    if commands[k] * state.motor_speed(k) > 0.0 {
+                        commands[k] *= cut;
+                    }
+                }
+            }
+        }
     }
 
     /// Total thruster force and each thruster's output at a state in an environment (its

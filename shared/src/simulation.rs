@@ -218,6 +218,7 @@ fn plan_failure(
             .iter()
             .map(|alive| !alive)
             .collect(),
+        pools_after: crate::plant::power_pools(vessel, &condition.switchboard_alive),
         happened: false,
         max_position_error: 0.0,
         max_heading_error: 0.0,
@@ -287,6 +288,8 @@ struct PlannedFailure {
     at_s: f64,
     /// per thruster: lost with the group
     lost: Vec<bool>,
+    /// the power pools of the switchboards left
+    pools_after: Vec<crate::plant::PowerPool>,
     happened: bool,
     max_position_error: f64,
     max_heading_error: f64,
@@ -581,8 +584,8 @@ impl<'a> Simulation<'a> {
         ok || !c.stop_on_failure
     }
 
-    /// Loses the failure's redundancy group once its time has come: its drives trip and the
-    /// allocator re-plans over the survivors.
+    /// Loses the failure's redundancy group once its time has come: its drives trip, the power
+    /// pools are those of the switchboards left, and the allocator re-plans over the survivors.
     fn apply_failure(&mut self) -> Result<(), SimulationError> {
         let Some(f) = self.failure.as_mut() else {
             return Ok(());
@@ -591,6 +594,7 @@ impl<'a> Simulation<'a> {
             return Ok(());
         }
         f.happened = true;
+        self.plant.power_pools = f.pools_after.clone();
         self.allocated = (0..f.lost.len()).filter(|&k| !f.lost[k]).collect();
         for (k, &lost) in f.lost.iter().enumerate() {
             if lost {

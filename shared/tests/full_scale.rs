@@ -388,10 +388,15 @@ fn sensor_noise_and_delay_reach_the_controller_seeded() {
 /// drive's limits).
 #[test]
 fn full_thrust_on_a_held_hull_reaches_the_rated_thrust_and_power() {
-    let mut rig = psv();
+    let mut rig = held_psv();
     let td = rig.time_domain().unwrap();
-    rig.hull.mass = Some(td.hull.mass * 1e6);
-    rig.hull.izz = Some(td.hull.izz * 1e6);
+    // the drives' own limits: switchboards that give any power
+    if let Some(power) = rig.power.as_mut() {
+        power
+            .switchboards
+            .iter_mut()
+            .for_each(|s| s.generated_kw = 1e6);
+    }
     let r = simulate(
         &rig,
         &builtin_scenario("psv-80-dnv-full-thrust-surge-pos").unwrap(),
@@ -414,6 +419,56 @@ fn full_thrust_on_a_held_hull_reaches_the_rated_thrust_and_power() {
         assert!(
             (power / rated - 1.0).abs() < 0.01,
             "AZ{}: {power} W vs rated {rated} W",
+            k + 1
+        );
+    }
+}
+
+/// psv-80 with a hull a million times heavier: it stays where it is while the thrusters push.
+fn held_psv() -> Vessel {
+    let mut rig = psv();
+    let td = rig.time_domain().unwrap();
+    rig.hull.mass = Some(td.hull.mass * 1e6);
+    rig.hull.izz = Some(td.hull.izz * 1e6);
+    rig
+}
+
+/// The drives share their switchboard's power: full ahead, each azimuth (2,000 kW) draws only
+/// what its switchboard gives its thrusters (1,800 kW less the 10 % reserve, DNV-ST-0111
+/// [3.1.12.3], as Level 1). At bollard pull thrust goes with power to the 2/3 (T ~ n^2,
+/// P ~ n^3), so it delivers (P / P_rated)^(2/3) of T_nom, P_rated being the drive's rated shaft
+/// power P_B eta_M at which it gives T_nom.
+#[test]
+fn drives_on_one_switchboard_share_its_power() {
+    let rig = held_psv();
+    let td = rig.time_domain().unwrap();
+    let r = simulate(
+        &rig,
+        &builtin_scenario("psv-80-dnv-full-thrust-surge-pos").unwrap(),
+    )
+    .unwrap();
+    let available = 0.9 * 1800e3;
+    for k in 0..2 {
+        let power = last(&r, &format!("thrusters[{k}].torque_nm"))
+            * last(&r, &format!("thrusters[{k}].shaft_speed_rad_s"));
+        let tunnel = last(&r, &format!("thrusters[{}].torque_nm", k + 2))
+            * last(&r, &format!("thrusters[{}].shaft_speed_rad_s", k + 2));
+        assert!(
+            ((power + tunnel.max(0.0)) / available - 1.0).abs() < 0.01,
+            "AZ{} {power} W + BT{} {tunnel} W vs {available} W",
+            k + 1,
+            k + 1
+        );
+        let DriveSpec::Electric(drive) = &td.thrusters[k].drive else {
+            panic!("an electric drive")
+        };
+        let rated = drive.power_limit_kw * 1e3;
+        assert!(power < 0.9 * rated, "AZ{}: the pool limits it", k + 1);
+        let thrust = last(&r, &format!("thrusters[{k}].thrust_n"));
+        let expected = design_thrust(&rig.thrusters[k]) * (power / rated).powf(2.0 / 3.0);
+        assert!(
+            (thrust / expected - 1.0).abs() < 0.02,
+            "AZ{}: {thrust} N vs {expected} N",
             k + 1
         );
     }
