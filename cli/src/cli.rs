@@ -104,8 +104,11 @@ enum Command {
         #[arg(long, default_value = "http://127.0.0.1:8080")]
         server: String,
         /// The static and dynamic polar.
-        #[arg(long, conflicts_with_all = ["cases", "timeseries"])]
+        #[arg(long, conflicts_with_all = ["cases", "timeseries", "level3"])]
         polar: bool,
+        /// A Level 3 study's progress and report (CSV: the report's table, once complete).
+        #[arg(long, conflicts_with_all = ["cases", "timeseries"])]
+        level3: bool,
         /// Every case's summary.
         #[arg(long, conflicts_with = "timeseries")]
         cases: bool,
@@ -255,6 +258,7 @@ fn execute(cli: Cli, out: &mut String) -> Result<ExitCode> {
             job,
             server,
             polar,
+            level3,
             cases,
             timeseries,
             format,
@@ -262,6 +266,7 @@ fn execute(cli: Cli, out: &mut String) -> Result<ExitCode> {
             let wanted = match (polar, cases, timeseries) {
                 (_, _, Some(case)) => crate::client::Wanted::TimeSeries(case),
                 (_, true, _) => crate::client::Wanted::Cases,
+                _ if level3 => crate::client::Wanted::Level3,
                 _ => crate::client::Wanted::Polar,
             };
             let text =

@@ -96,16 +96,19 @@ pub fn submit(server: &str, job: &Value, follow: bool, token: Option<&str>) -> R
 
 pub enum Wanted {
     Polar,
+    Level3,
     Cases,
     TimeSeries(i64),
 }
 
-/// A finished job's polar, cases or one case's time series, as the server gives them.
+/// A finished job's polar, Level 3 report, cases or one case's time series, as the server gives
+/// them.
 pub fn results(server: &str, job: i64, wanted: Wanted, csv: bool) -> Result<String> {
     let base = format!("{}/api/v1/jobs/{job}", server.trim_end_matches('/'));
     let format = if csv { "?format=csv" } else { "" };
     let url = match wanted {
         Wanted::Polar => format!("{base}/polar{format}"),
+        Wanted::Level3 => format!("{base}/level3{format}"),
         Wanted::Cases => format!("{base}/cases"),
         Wanted::TimeSeries(case) => format!("{base}/cases/{case}/timeseries{format}"),
     };

@@ -584,6 +584,19 @@ fn a_level3_job_on_two_workers_equals_the_librarys_study_and_keeps_footprints() 
     );
     let transient = &search["transient"];
     assert_eq!(transient["at_s"], 300.0, "the failure instant: {transient}");
+
+    // the command line's client fetches the same report
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_it-dpcap"))
+        .args(["results", &id.to_string(), "--server", &server.url])
+        .args(["--level3", "--format", "csv"])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{out:?}");
+    assert_eq!(
+        String::from_utf8_lossy(&out.stdout).trim_end(),
+        local.to_csv().trim_end(),
+        "dpcap results --level3 --format csv is the study's CSV"
+    );
 }
 
 /// The seed of the realisation that held at the limit with the largest position deviation.
