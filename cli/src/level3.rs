@@ -64,45 +64,20 @@ pub struct Level3Args {
 }
 
 impl Level3Args {
-    fn options(&self) -> Result<Level3Options> {
+    /// The study the flags describe, checked by `Level3Options::validate` at the vessel's scale
+    /// (each error under its flag).
+    fn options(&self, vessel: &dpcap_shared::Vessel) -> Result<Level3Options> {
         let directions_deg =
             parse_list(&self.directions).map_err(|e| anyhow!("--directions: {e}"))?;
-        if self.seeds == 0 {
-            return Err(anyhow!(
-                "--seeds: must be at least 1 (DNV-ST-0111 asks for 3)"
-            ));
-        }
-        for (flag, value) in [("--duration", self.duration), ("--dt", self.dt)] {
-            if let Some(v) = value
-                && !(v.is_finite() && v > 0.0)
-            {
-                return Err(anyhow!(
-                    "{flag}: must be a positive number of seconds, got {v}"
-                ));
-            }
-        }
-        if let Some(v) = self.failure_at
-            && !(v.is_finite() && v >= 0.0)
-        {
-            return Err(anyhow!("--failure-at: must be a time >= 0 s, got {v}"));
-        }
-        for (flag, v) in [
-            ("--position-noise", self.position_noise),
-            ("--heading-noise", self.heading_noise),
-            ("--sensor-delay", self.sensor_delay),
-        ] {
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(anyhow!("{flag}: must be a number >= 0, got {v}"));
-            }
-        }
-        let sensors =
-            (self.position_noise > 0.0 || self.heading_noise > 0.0 || self.sensor_delay > 0.0)
-                .then_some(dpcap_shared::sensors::SensorSpec {
-                    position_noise_m: self.position_noise,
-                    heading_noise_deg: self.heading_noise,
-                    delay_s: self.sensor_delay,
-                });
-        Ok(Level3Options {
+        let sensors = [self.position_noise, self.heading_noise, self.sensor_delay]
+            .iter()
+            .any(|&v| v != 0.0)
+            .then_some(dpcap_shared::sensors::SensorSpec {
+                position_noise_m: self.position_noise,
+                heading_noise_deg: self.heading_noise,
+                delay_s: self.sensor_delay,
+            });
+        let options = Level3Options {
             directions_deg,
             seeds: self.seeds,
             duration_s: self.duration,
@@ -113,27 +88,41 @@ impl Level3Args {
             slow_drift: !self.no_spectra,
             sensors,
             ..Level3Options::default()
-        })
+        };
+        options.validate(vessel).map_err(|errors| {
+            let lines: Vec<String> = errors
+                .0
+                .iter()
+                .map(|e| format!("{}: {}", flag_of(&e.field), e.reason))
+                .collect();
+            anyhow!("{}", lines.join("\n"))
+        })?;
+        Ok(options)
+    }
+}
+
+/// The flag that sets a `Level3Options` field (the field's own name where no flag does).
+fn flag_of(field: &str) -> &str {
+    match field {
+        "directions_deg" => "--directions",
+        "seeds" => "--seeds",
+        "duration_s" => "--duration",
+        "dt_s" => "--dt",
+        "failure_at_s" => "--failure-at",
+        "sensors.position_noise_m" => "--position-noise",
+        "sensors.heading_noise_deg" => "--heading-noise",
+        "sensors.delay_s" => "--sensor-delay",
+        other => other,
     }
 }
 
 /// `dpcap level3`: checks the flags, runs the study on all cores, prints and plots.
 pub fn command(args: Level3Args, out: &mut String) -> Result<ExitCode> {
-    let options = args.options()?;
     let vessel = load_vessel(&args.vessel)?;
     vessel
         .time_domain()
         .map_err(|e| anyhow!("vessel '{}' cannot be simulated: {e}", vessel.name))?;
-    let resolved = options.resolve(&vessel);
-    if resolved.dt_s > dpcap_shared::scenario::MAX_DT_S
-        || resolved.duration_s > dpcap_shared::scenario::MAX_DURATION_S
-    {
-        return Err(anyhow!(
-            "--dt must be at most {} s and --duration at most {} s",
-            dpcap_shared::scenario::MAX_DT_S,
-            dpcap_shared::scenario::MAX_DURATION_S
-        ));
-    }
+    let options = args.options(&vessel)?;
     let bar = ProgressBar::new_spinner();
     if let Ok(style) = ProgressStyle::with_template("{elapsed_precise} {spinner} {pos} runs {msg}")
     {

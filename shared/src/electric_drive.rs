@@ -70,18 +70,6 @@ impl ElectricDrive {
         1.0 / self.torque_time_constant
     }
 
-    /// dQ/dt (N m/s) at torque Q: (Q_cmd - Q) / tau_q; `tripped` commands nothing.
-    pub fn torque_rate(
-        &self,
-        torque: f64,
-        omega: f64,
-        reference: f64,
-        load: f64,
-        tripped: bool,
-    ) -> f64 {
-        self.lag_rate(torque, self.command(omega, reference, load, tripped))
-    }
-
     /// The torque command (N m) of a drive that may be tripped (then none).
     pub fn command(&self, omega: f64, reference: f64, load: f64, tripped: bool) -> f64 {
         if tripped {
@@ -91,7 +79,7 @@ impl ElectricDrive {
         }
     }
 
-    /// dQ/dt (N m/s) of the current loop at torque Q toward `command`.
+    /// dQ/dt (N m/s) of the current loop at torque Q toward `command`: (Q_cmd - Q) / tau_q.
     pub fn lag_rate(&self, torque: f64, command: f64) -> f64 {
         (command - torque) / self.torque_time_constant
     }
@@ -141,7 +129,8 @@ mod tests {
     #[test]
     fn a_tripped_drive_lets_the_torque_decay() {
         let d = drive();
-        assert_eq!(d.torque_rate(500.0, 10.0, 10.0, 500.0, false), 0.0);
-        assert_eq!(d.torque_rate(500.0, 10.0, 10.0, 500.0, true), -5000.0);
+        let rate = |tripped| d.lag_rate(500.0, d.command(10.0, 10.0, 500.0, tripped));
+        assert_eq!(rate(false), 0.0);
+        assert_eq!(rate(true), -5000.0);
     }
 }

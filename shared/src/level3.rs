@@ -475,6 +475,12 @@ fn finish(
 }
 
 impl DirectionLimit {
+    /// The condition searched: the redundancy group its runs lose (none: intact). A search
+    /// always runs at least one case.
+    pub fn group(&self) -> Option<&str> {
+        self.cases.first().and_then(|c| c.case.group.as_deref())
+    }
+
     /// The worst realisation at the limiting wind: of the runs that held there, the one with
     /// the largest position deviation (none where nothing holds).
     pub fn worst(&self) -> Option<&Level3CaseResult> {
@@ -553,6 +559,13 @@ pub struct Level3Failure {
     pub limit_wind_mps: Vec<f64>,
     /// Per direction, the worst realisation's transient at the limit.
     pub transients: Vec<Option<FailureOutcome>>,
+}
+
+impl Level3Failure {
+    /// (group, DP number, limiting wind) per direction: what the combined worst case reads.
+    pub fn curve(&self) -> (&str, &[u8], &[f64]) {
+        (&self.group, &self.dp_number, &self.limit_wind_mps)
+    }
 }
 
 /// The `dpcap level3` JSON: as `dpcap level1`'s, plus statistics per case and direction.
@@ -697,17 +710,7 @@ pub fn report(
             transients: l.iter().map(|d| d.transient.clone()).collect(),
         })
         .collect();
-    let cases: Vec<(&str, &[u8], &[f64])> = failures
-        .iter()
-        .map(|f| {
-            (
-                f.group.as_str(),
-                f.dp_number.as_slice(),
-                f.limit_wind_mps.as_slice(),
-            )
-        })
-        .collect();
-    let worst = combined_worst_case(&cases);
+    let worst = combined_worst_case(failures.iter().map(Level3Failure::curve));
     let n = notation(
         dirs,
         &intact.dp_number,

@@ -473,3 +473,53 @@ fn drives_on_one_switchboard_share_its_power() {
         );
     }
 }
+
+/// No switchboard ever gives its drives more than it has: at every recorded sample of full
+/// thrust ahead, before and after SWBD 1 is lost, the shaft power drawn on each live switchboard
+/// stays within its 1,620 kW (1 %: the cut acts on the torque commands, which the torque follows
+/// through its 0.2 s lag while the shafts speed up); after the loss AZ1 and BT1 draw nothing.
+#[test]
+fn no_switchboard_gives_more_than_its_power_through_a_failure() {
+    let rig = held_psv();
+    let mut scenario = builtin_scenario("psv-80-dnv-full-thrust-surge-pos").unwrap();
+    scenario.failure = Some(dpcap_shared::scenario::FailureSpec {
+        group: "SWBD 1".into(),
+        at_s: 0.5 * scenario.duration_s,
+    });
+    let r = simulate(&rig, &scenario).unwrap();
+    let power = |k: usize| -> Vec<f64> {
+        col(&r, &format!("thrusters[{k}].torque_nm"))
+            .iter()
+            .zip(col(&r, &format!("thrusters[{k}].shaft_speed_rad_s")))
+            .map(|(q, w)| q * w)
+            .collect()
+    };
+    let (az1, az2, bt1, bt2) = (power(0), power(1), power(2), power(3));
+    let t = col(&r, "t_s");
+    let available = 0.9 * 1800e3;
+    let mut drew_after = 0.0_f64;
+    for i in 0..t.len() {
+        for (board, (a, b)) in [("SWBD 1", (az1[i], bt1[i])), ("SWBD 2", (az2[i], bt2[i]))] {
+            let drawn = a.max(0.0) + b.max(0.0);
+            assert!(
+                drawn <= available * 1.01,
+                "{board} at {} s: {drawn} W",
+                t[i]
+            );
+        }
+        if t[i] > 0.5 * scenario.duration_s + 30.0 {
+            drew_after = drew_after.max(az1[i].max(0.0) + bt1[i].max(0.0));
+        }
+    }
+    assert!(
+        drew_after < 1e3,
+        "the lost drives still draw {drew_after} W"
+    );
+    // the board left still gives all it has to the azimuth pushing ahead
+    let last = t.len() - 1;
+    assert!(
+        az2[last] + bt2[last].max(0.0) > 0.99 * available,
+        "{}",
+        az2[last]
+    );
+}

@@ -149,6 +149,13 @@ pub struct Failure {
     pub details: Vec<DirectionDetail>,
 }
 
+impl Failure {
+    /// (group, DP number, limiting wind) per direction: what the combined worst case reads.
+    pub fn curve(&self) -> (&str, &[u8], &[f64]) {
+        (&self.group, &self.dp_number, &self.limit_wind_mps)
+    }
+}
+
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct WorstCase {
@@ -633,7 +640,7 @@ pub fn level1_with(
             details: case.details,
         });
     }
-    let worst = worst_case_doc(&failures);
+    let worst = combined_worst_case(failures.iter().map(Failure::curve));
     let numbers = notation(
         dirs,
         &intact.dp_number,
@@ -667,26 +674,13 @@ pub fn level1_with(
     })
 }
 
-/// Per direction the lowest failure case (its limiting wind the lowest among the groups with
-/// that number).
-fn worst_case_doc(failures: &[Failure]) -> Option<WorstCase> {
-    let cases: Vec<(&str, &[u8], &[f64])> = failures
-        .iter()
-        .map(|f| {
-            (
-                f.group.as_str(),
-                f.dp_number.as_slice(),
-                f.limit_wind_mps.as_slice(),
-            )
-        })
-        .collect();
-    combined_worst_case(&cases)
-}
-
 /// The combined worst case of failure cases `(group, DP number, limiting wind per direction)`:
 /// per direction the lowest number, and of the groups giving it the one with the lowest wind.
 /// None without failure cases. Level 1 and Level 3 both report it.
-pub fn combined_worst_case(failures: &[(&str, &[u8], &[f64])]) -> Option<WorstCase> {
+pub fn combined_worst_case<'a>(
+    failures: impl IntoIterator<Item = (&'a str, &'a [u8], &'a [f64])>,
+) -> Option<WorstCase> {
+    let failures: Vec<_> = failures.into_iter().collect();
     if failures.is_empty() {
         return None;
     }

@@ -7,18 +7,17 @@ use dpcap_shared::dynamic_capability::CaseResult;
 use serde::Serialize;
 use utoipa::ToSchema;
 
-use super::level3::{condition_of, level3_request, level3_results};
+use super::level3::{Study, condition_name};
 use super::polar::{sweep_plan, sweep_results};
 use crate::service::app::AppState;
 use crate::service::app::Shared;
 use crate::service::extract::Path;
 use crate::service::problem::{Problem, ProblemResponse};
 use crate::service::routes::jobs::load_job;
-use crate::service::routes::vessels::find;
 use crate::service::status::JobKind;
 use crate::service::store::CaseRow;
 use crate::service::store::JobRow;
-use dpcap_shared::level3::{DirectionLimit, conditions};
+use dpcap_shared::level3::DirectionLimit;
 
 /// How a finished case was computed.
 #[derive(Serialize, ToSchema)]
@@ -136,21 +135,16 @@ pub async fn job_cases(
 }
 
 async fn level3_cases(s: &AppState, job: &JobRow) -> Result<Vec<CaseDoc>, Problem> {
-    let request = level3_request(job)?;
-    let vessel = find(&s.store, &job.vessel, Some(job.revision))
-        .await?
-        .vessel;
-    let conditions = conditions(&vessel, request.options.failures);
-    let directions = request.options.directions_deg.len();
-    Ok(level3_results(s, job)
-        .await?
+    let study = Study::load(s, job).await?;
+    Ok(study
+        .searches
         .into_iter()
         .map(|(row, limit)| {
             CaseDoc::Level3(Level3SearchCase {
-                condition: condition_of(&conditions, directions, row.idx),
+                condition: condition_name(&limit),
                 has_timeseries: limit.worst().is_some(),
-                limit,
                 record: CaseRecord::from(&row),
+                limit,
             })
         })
         .collect())

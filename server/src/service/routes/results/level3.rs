@@ -5,6 +5,7 @@ use axum::Json;
 use axum::extract::State;
 use axum::http::StatusCode;
 use axum::response::{IntoResponse, Response};
+use dpcap_shared::Vessel;
 use dpcap_shared::level3::{DirectionLimit, Level3Report, conditions, report};
 use dpcap_shared::simulation::{DeviationStatistics, FailureOutcome};
 use serde::Serialize;
@@ -75,30 +76,67 @@ pub(super) fn level3_request(job: &JobRow) -> Result<Level3Request, Problem> {
     }
 }
 
-/// Each finished item's search with its stored row.
-pub(super) async fn level3_results(
-    s: &AppState,
-    job: &JobRow,
-) -> Result<Vec<(CaseRow, DirectionLimit)>, Problem> {
-    let rows = s.store.results(job.id).await?;
-    rows.into_iter()
-        .map(|row| {
-            let limit = serde_json::from_str(row.result.as_deref().unwrap_or("null"))
-                .map_err(Problem::internal)?;
-            Ok((row, limit))
-        })
-        .collect()
+/// A Level 3 job's finished searches with what they are read against: the vessel revision it
+/// ran on and the study's conditions.
+pub(super) struct Study {
+    pub request: Level3Request,
+    pub vessel: Vessel,
+    /// Intact, then each group lost (`level3::conditions`).
+    pub conditions: Vec<Option<String>>,
+    /// Each finished item's stored row and search, in case order.
+    pub searches: Vec<(CaseRow, DirectionLimit)>,
 }
 
-/// The condition an item searched: items are stored condition by condition, each over every
-/// direction (`planner::level3_items`).
-pub(super) fn condition_of(conditions: &[Option<String>], directions: usize, idx: i64) -> String {
-    let c = usize::try_from(idx).unwrap_or(0) / directions.max(1);
-    conditions
-        .get(c)
-        .cloned()
-        .flatten()
-        .unwrap_or_else(|| "intact".into())
+impl Study {
+    pub async fn load(s: &AppState, job: &JobRow) -> Result<Study, Problem> {
+        let request = level3_request(job)?;
+        let vessel = find(&s.store, &job.vessel, Some(job.revision))
+            .await?
+            .vessel;
+        let conditions = conditions(&vessel, request.options.failures);
+        let searches = s
+            .store
+            .results(job.id)
+            .await?
+            .into_iter()
+            .map(|row| {
+                let limit = serde_json::from_str(row.result.as_deref().unwrap_or("null"))
+                    .map_err(Problem::internal)?;
+                Ok((row, limit))
+            })
+            .collect::<Result<_, Problem>>()?;
+        Ok(Study {
+            request,
+            vessel,
+            conditions,
+            searches,
+        })
+    }
+
+    /// The report of the finished study: each search under its condition.
+    fn report(&self) -> Level3Report {
+        let mut limits: Vec<Vec<DirectionLimit>> = self.conditions.iter().map(|_| vec![]).collect();
+        for (_, limit) in &self.searches {
+            let c = self
+                .conditions
+                .iter()
+                .position(|g| g.as_deref() == limit.group());
+            if let Some(c) = c {
+                limits[c].push(limit.clone());
+            }
+        }
+        report(
+            &self.vessel,
+            &self.request.options,
+            &self.conditions,
+            &limits,
+        )
+    }
+}
+
+/// A search's condition as the API names it: "intact" or the group lost.
+pub(super) fn condition_name(limit: &DirectionLimit) -> String {
+    limit.group().unwrap_or("intact").to_string()
 }
 
 #[utoipa::path(get, path = "/api/v1/jobs/{id}/level3", tag = "results",
@@ -114,25 +152,10 @@ pub async fn job_level3(
     Query(q): Query<FormatQuery>,
 ) -> Result<Response, Problem> {
     let job = load_job(&s.store, id).await?;
-    let request = level3_request(&job)?;
-    let vessel = find(&s.store, &job.vessel, Some(job.revision))
-        .await?
-        .vessel;
-    let options = &request.options;
-    let conditions = conditions(&vessel, options.failures);
-    let found = level3_results(&s, &job).await?;
-    let directions = options.directions_deg.len();
-    let complete = found.len() as i64 == job.total;
-    let report = complete.then(|| {
-        let mut limits: Vec<Vec<DirectionLimit>> = conditions.iter().map(|_| vec![]).collect();
-        for (row, limit) in &found {
-            let c = usize::try_from(row.idx).unwrap_or(0) / directions.max(1);
-            if let Some(l) = limits.get_mut(c) {
-                l.push(limit.clone());
-            }
-        }
-        report(&vessel, options, &conditions, &limits)
-    });
+    let study = Study::load(&s, &job).await?;
+    let done = study.searches.len() as i64;
+    let complete = done == job.total;
+    let report = complete.then(|| study.report());
     if q.format == Some(Format::Csv) {
         return match report {
             Some(r) => Ok(csv_response(r.to_csv())),
@@ -140,18 +163,18 @@ pub async fn job_level3(
                 StatusCode::CONFLICT,
                 "study not finished",
                 format!(
-                    "job {id} has {} of {} searches done; its CSV is the finished report",
-                    found.len(),
+                    "job {id} has {done} of {} searches done; its CSV is the finished report",
                     job.total
                 ),
             )),
         };
     }
-    let searches = found
+    let searches = study
+        .searches
         .iter()
         .map(|(row, l)| Level3Search {
             case: row.idx,
-            condition: condition_of(&conditions, directions, row.idx),
+            condition: condition_name(l),
             direction_deg: l.direction_deg,
             dp_number: l.dp_number,
             limit_wind_mps: l.limit_wind_mps,
@@ -161,13 +184,13 @@ pub async fn job_level3(
             has_timeseries: l.worst().is_some(),
         })
         .collect();
-    let level1 = polar_level1(&s, &job, &options.directions_deg).await?;
+    let level1 = polar_level1(&s, &job, &study.request.options.directions_deg).await?;
     Ok(Json(JobLevel3 {
         job: id,
         vessel: job.vessel,
         revision: job.revision,
         complete,
-        done: found.len() as i64,
+        done,
         total: job.total,
         report,
         searches,
