@@ -202,7 +202,8 @@ impl Level3Options {
             } else {
                 "duration_s"
             };
-            if !(r.failure_at_s >= 0.0 && r.failure_at_s < r.duration_s) {
+            // as a scenario's failure: at most the run's end (then it never happens)
+            if !(r.failure_at_s >= 0.0 && r.failure_at_s <= r.duration_s) {
                 c.fail(
                     field,
                     format!(
