@@ -44,6 +44,7 @@ pub mod slow_drift;
 pub mod sweep;
 pub mod thrust_control;
 pub mod thruster_estimates;
+pub mod tracking_allocation;
 pub mod units;
 pub mod validation;
 pub mod vessel;

@@ -7,6 +7,8 @@
 //! of the state but its motion is the exact rate-limited slew (`azimuth::slew`), applied by the
 //! integrator, so its derivative here is zero.
 
+use std::f64::consts::{FRAC_PI_2, PI};
+
 use crate::azimuth;
 use crate::bow_thruster;
 use crate::current::{CurrentModel, current_load};
@@ -157,6 +159,26 @@ pub struct ThrusterModel {
     pub slew_rate: f64,
     pub max_thrust: f64,
     pub tunnel_loss: Option<TunnelLoss>,
+    /// The share of its thrust that reaches the vessel in each direction: DNV-ST-0111 Level 1's
+    /// skeg and dead-thruster flushing factors (by thrust angle) times the ventilation factor of
+    /// the run's sea, [6.1.10.3]'s thruster-hull, thruster-thruster and ventilation losses.
+    /// `None`: no loss (the paper's thrust model, or before a run sets it).
+    pub loss: Option<ThrustLoss>,
+}
+
+/// One thruster's interaction and ventilation losses.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ThrustLoss {
+    pub profile: crate::level1::thruster_sets::Profile,
+    /// beta_vent, constant over a run
+    pub ventilation: f64,
+}
+
+impl ThrustLoss {
+    /// The factor on the thrust pointing at body angle theta (rad).
+    pub fn factor(&self, theta: f64) -> f64 {
+        self.ventilation * self.profile.loss_factor(theta)
+    }
 }
 
 /// Thrust, torque and body-frame force of one thruster at one state.
@@ -197,7 +219,10 @@ pub struct Plant {
 pub struct PowerPool {
     /// indices of the thrusters it feeds
     pub thrusters: Vec<usize>,
-    /// W available to their shafts
+    /// per thruster, the electrical power drawn per W of shaft power: 1 / eta_M (Table 3-4),
+    /// the drive's loss, as Level 1's P_B is the power before it
+    pub draw_per_shaft_w: Vec<f64>,
+    /// W available to their drives
     pub available_w: f64,
 }
 
@@ -212,8 +237,8 @@ pub fn power_pools(vessel: &Vessel, switchboard_alive: &[bool]) -> Vec<PowerPool
     power
         .pools(switchboard_alive)
         .into_iter()
-        .map(|pool| PowerPool {
-            thrusters: feeds
+        .map(|pool| {
+            let thrusters: Vec<usize> = feeds
                 .iter()
                 .enumerate()
                 .filter(|(_, fed_by)| {
@@ -223,8 +248,22 @@ pub fn power_pools(vessel: &Vessel, switchboard_alive: &[bool]) -> Vec<PowerPool
                         .is_some_and(|s| pool.switchboards.contains(s))
                 })
                 .map(|(k, _)| k)
-                .collect(),
-            available_w: pool.available_kw * 1e3,
+                .collect();
+            let draw_per_shaft_w = thrusters
+                .iter()
+                .map(|&k| {
+                    let t = &vessel.thrusters[k];
+                    match (t.power_kw, crate::thruster_estimates::shaft_power(t)) {
+                        (Some(p), Some(shaft)) if shaft > 0.0 => p * 1e3 / shaft,
+                        _ => 1.0,
+                    }
+                })
+                .collect();
+            PowerPool {
+                thrusters,
+                draw_per_shaft_w,
+                available_w: pool.available_kw * 1e3,
+            }
         })
         .filter(|p| !p.thrusters.is_empty())
         .collect()
@@ -306,6 +345,7 @@ impl Plant {
                 slew_rate: d.slew_rate_deg_s.to_radians(),
                 max_thrust: d.max_thrust,
                 tunnel_loss: t.tunnel_loss.clone(),
+                loss: None,
             })
             .collect();
         Ok(Plant {
@@ -360,12 +400,17 @@ impl Plant {
         let direction = delta.sin_cos();
         let va = self.advance_speed(k, nu, direction);
         let (thrust, torque) = self.open_water_thrust(k, omega, va, nu[0]);
-        let force = match t.kind {
-            ThrusterKind::Azimuth => azimuth::forces(thrust, direction, t.x, t.y),
-            ThrusterKind::Tunnel => bow_thruster::forces(thrust, t.x),
+        let (mut force, theta) = match t.kind {
+            ThrusterKind::Azimuth => (azimuth::forces(thrust, direction, t.x, t.y), delta),
+            ThrusterKind::Tunnel => (bow_thruster::forces(thrust, t.x), FRAC_PI_2),
             // a shaft line is an azimuth fixed at 0 (Vessel::time_domain refuses it for now)
-            ThrusterKind::ShaftLine => azimuth::forces(thrust, (0.0, 1.0), t.x, t.y),
+            ThrusterKind::ShaftLine => (azimuth::forces(thrust, (0.0, 1.0), t.x, t.y), 0.0),
         };
+        if let Some(loss) = &t.loss {
+            let pointing = if thrust < 0.0 { theta + PI } else { theta };
+            let factor = loss.factor(pointing);
+            force.iter_mut().for_each(|f| *f *= factor);
+        }
         ThrusterOutput {
             thrust,
             torque,
@@ -515,7 +560,8 @@ impl Plant {
             let drawn: f64 = pool
                 .thrusters
                 .iter()
-                .map(|&k| (commands[k] * state.motor_speed(k)).max(0.0))
+                .zip(&pool.draw_per_shaft_w)
+                .map(|(&k, per)| (commands[k] * state.motor_speed(k)).max(0.0) * per)
                 .sum();
             if drawn > pool.available_w {
                 let cut = pool.available_w / drawn;

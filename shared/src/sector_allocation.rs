@@ -165,13 +165,13 @@ const TOLERANCE: f64 = 1e-7;
 /// the tree has at most prod(2 pieces) leaves).
 const MAX_NODES: usize = 20_000;
 
-fn dir(angle: f64) -> (f64, f64) {
+pub(crate) fn dir(angle: f64) -> (f64, f64) {
     let (s, c) = angle.sin_cos();
     (c, s)
 }
 
 /// Unit normal n with n . (r_a e(a)) = n . (r_b e(b)) = 1: the chord's gauge is n . F.
-fn chord_normal(a: f64, ra: f64, b: f64, rb: f64) -> (f64, f64) {
+pub(crate) fn chord_normal(a: f64, ra: f64, b: f64, rb: f64) -> (f64, f64) {
     let (p, q) = (dir(a), dir(b));
     let (p, q) = ((p.0 * ra, p.1 * ra), (q.0 * rb, q.1 * rb));
     let det = p.0 * q.1 - p.1 * q.0;
@@ -187,7 +187,7 @@ fn in_wedge(theta: f64, from: f64, to: f64) -> bool {
 
 impl Piece {
     /// Angular extent [from, to] of the piece (to >= from).
-    fn span(&self) -> (f64, f64) {
+    pub(crate) fn span(&self) -> (f64, f64) {
         match *self {
             Piece::Disk { .. } => (0.0, TAU),
             Piece::Arc { from, to, .. } => (from, to),
@@ -415,6 +415,9 @@ enum Goal {
     Capability([f64; 3]),
     /// minimise sum w |f|^2 with B f = tau
     Allocate([f64; 3]),
+    /// minimise sum w |f|^2 + sum w_s s^2 with B f + s = tau (normalised, `allocation.rs`'s
+    /// slack weights): always feasible, the nearest attainable force beyond capability
+    Nearest([f64; 3]),
 }
 
 /// One constraint row: sparse terms (variable, coefficient) and the right-hand side.
@@ -465,6 +468,16 @@ impl Configuration {
     pub fn allocate(&self, tau: [f64; 3]) -> Result<Option<Solution>, SectorError> {
         check_finite(tau)?;
         self.search(Goal::Allocate(tau), false)
+    }
+
+    /// The least-effort allocation of the relaxed program B f + s = tau, whose slack s carries
+    /// `allocation.rs`'s heavy weights (heading first): tau itself when it is attainable (to the
+    /// slack's 1e-4 of the thrust), else the nearest attainable force. What a DP loop needs each
+    /// step; `value` is the relaxed objective on normalised forces.
+    pub fn allocate_nearest(&self, tau: [f64; 3]) -> Result<Solution, SectorError> {
+        check_finite(tau)?;
+        self.search(Goal::Nearest(tau), false)?
+            .ok_or_else(|| SectorError::Solver("the relaxed program has no solution".into()))
     }
 
     /// Whether the thrusters balance `load` (N, N, N m): some attainable allocation delivers
@@ -600,7 +613,7 @@ impl Configuration {
         }
         Ok(best.map(|mut b| {
             b.nodes = nodes;
-            if let Goal::Allocate(_) = goal {
+            if let Goal::Allocate(_) | Goal::Nearest(_) = goal {
                 b.value = -b.value;
             }
             b
@@ -695,13 +708,15 @@ impl Configuration {
                     Goal::Capability(_) => {
                         Some((f64::INFINITY, prog.shares(self, &solver.solution.x)))
                     }
-                    Goal::Allocate(_) => None,
+                    Goal::Allocate(_) | Goal::Nearest(_) => None,
                 });
             }
             other => {
                 return match goal {
                     Goal::Allocate(tau) => self.allocate_by_scale(tau, runs, other),
-                    Goal::Capability(_) => Err(SectorError::Solver(format!("{other:?}"))),
+                    Goal::Capability(_) | Goal::Nearest(_) => {
+                        Err(SectorError::Solver(format!("{other:?}")))
+                    }
                 };
             }
         }
@@ -709,6 +724,7 @@ impl Configuration {
         let value = match goal {
             Goal::Capability(_) => x[prog.n - 1],
             Goal::Allocate(_) => -solver.solution.obj_val * prog.scale_force * prog.scale_force,
+            Goal::Nearest(_) => -solver.solution.obj_val,
         };
         Ok(Some((value, prog.shares(self, x))))
     }
@@ -763,8 +779,10 @@ impl Configuration {
                 n += 2;
             }
         }
-        if let Goal::Capability(_) = goal {
-            n += 1; // lambda
+        match goal {
+            Goal::Capability(_) => n += 1, // lambda
+            Goal::Nearest(_) => n += 3,    // slack
+            Goal::Allocate(_) => {}
         }
         let mut prog = Program {
             scale_force,
@@ -836,6 +854,12 @@ impl Program {
                 [0.0; 3]
             }
             Goal::Allocate(tau) => normalised(tau),
+            Goal::Nearest(tau) => {
+                for (r, row) in rows.iter_mut().enumerate() {
+                    row[self.n - 3 + r] = 1.0;
+                }
+                normalised(tau)
+            }
         };
         self.rows.extend(rows);
         self.b.extend(target);
@@ -1000,12 +1024,17 @@ impl Program {
         let mut diagonal = vec![0.0; n];
         match goal {
             Goal::Capability(_) => q[n - 1] = -1.0,
-            Goal::Allocate(_) => {
+            Goal::Allocate(_) | Goal::Nearest(_) => {
                 for (k, t) in config.thrusters.iter().enumerate() {
                     let (o, _, _) = self.vars(t, k);
                     let width = if t.is_planar() { 2 } else { 1 };
                     for d in diagonal.iter_mut().skip(o).take(width) {
                         *d = 2.0 * t.weight;
+                    }
+                }
+                if let Goal::Nearest(_) = goal {
+                    for (r, w) in crate::allocation::SLACK_WEIGHT.iter().enumerate() {
+                        diagonal[n - 3 + r] = 2.0 * w;
                     }
                 }
             }

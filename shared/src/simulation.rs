@@ -6,7 +6,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::allocation::{AllocationError, Allocator};
+use crate::allocation::{Allocation, AllocationError, Allocator};
 use crate::controller::{ControllerGains, DpController, Scales, body_errors, move_reference};
 use crate::environment::EnvironmentAt;
 use crate::gust::{Gust, GustSeries, PEAK_SPACING};
@@ -16,9 +16,10 @@ use crate::plant::{ActuatorInputs, Drive, Plant, PlantState};
 use crate::scenario::{Criteria, Mode, Scenario, Setpoint, ThrusterStart};
 use crate::slow_drift::SlowDrift;
 use crate::thrust_control::ShaftSpeedLoops;
+use crate::tracking_allocation::TrackingAllocator;
 use crate::units::{knots_to_mps, wrap_pi};
 use crate::validation::ValidationErrors;
-use crate::vessel::{ThrusterKind, Vessel};
+use crate::vessel::{ThrustModel, ThrusterKind, Vessel};
 use crate::wind::gusty_speed;
 
 /// What a run sums up to.
@@ -186,6 +187,79 @@ pub enum SimulationError {
     Plant(#[from] crate::plant::PlantError),
     #[error("allocation: {0}")]
     Allocation(#[from] AllocationError),
+    #[error("allocation over the Level 1 thrust sets: {0}")]
+    SectorAllocation(#[from] crate::sector_allocation::SectorError),
+}
+
+/// The allocator of a run, as the vessel's `thrust_model` says.
+enum ThrustAllocator {
+    Paper(Box<Allocator>),
+    Level1(Box<TrackingAllocator>),
+}
+
+impl ThrustAllocator {
+    fn allocate(&mut self, tau: [f64; 3]) -> Result<Allocation, SimulationError> {
+        Ok(match self {
+            ThrustAllocator::Paper(a) => a.allocate(tau)?,
+            ThrustAllocator::Level1(a) => a.allocate(tau)?,
+        })
+    }
+}
+
+/// Simulated seconds between the Level 1 allocator's global searches at full scale (Froude-scaled
+/// for a model): often enough to follow a slow change of the weather across a forbidden sector,
+/// rare enough to cost little (`tracking_allocation.rs`).
+pub const GLOBAL_ALLOCATION_PERIOD_S: f64 = 120.0;
+
+/// The vessel with nothing lost.
+fn intact_condition(vessel: &Vessel) -> crate::power::Condition {
+    crate::power::Condition {
+        group: None,
+        thruster_alive: vec![true; vessel.thrusters.len()],
+        switchboard_alive: vec![true; vessel.power.as_ref().map_or(0, |p| p.switchboards.len())],
+    }
+}
+
+/// The control period of a scenario, s: its controller's rate (10 Hz without one) on its step.
+fn control_period(scenario: &Scenario) -> f64 {
+    let rate = scenario.controller.as_ref().map_or(10.0, |g| g.rate_hz);
+    ((1.0 / (rate * scenario.dt_s)).round()).max(1.0) * scenario.dt_s
+}
+
+/// The Level 1 thrust sets of `condition` at the scenario's sea (ventilation from its waves,
+/// relative to the starting heading), their losses set on the plant's live thrusters, and the
+/// allocator over them.
+fn level1_allocator(
+    vessel: &Vessel,
+    plant: &mut Plant,
+    scenario: &Scenario,
+    condition: &crate::power::Condition,
+) -> Result<TrackingAllocator, SimulationError> {
+    use crate::level1::thruster_sets::ConditionBase;
+    let edition = crate::level1::Edition::default();
+    let waves = scenario.environment.waves.as_ref();
+    let sea = crate::level1::loads::SeaState {
+        wind_mps: 0.0,
+        current_mps: 0.0,
+        hs_m: waves.map_or(0.0, |w| w.hs_m),
+        tp_s: waves.map_or(0.0, |w| w.tp_s),
+    };
+    let from = waves.map_or(0.0, |w| {
+        (w.from_deg - scenario.initial.pose[2]).to_radians()
+    });
+    let base = ConditionBase::new(vessel, edition, condition);
+    let max_thrust: Vec<f64> = plant.thrusters.iter().map(|t| t.max_thrust).collect();
+    let sets = base.time_domain(vessel, edition, &sea, from, &max_thrust);
+    for (j, &k) in sets.index.iter().enumerate() {
+        plant.thrusters[k].loss = Some(crate::plant::ThrustLoss {
+            profile: base.profiles[k].clone(),
+            ventilation: sets.beta[j],
+        });
+    }
+    let period = GLOBAL_ALLOCATION_PERIOD_S / vessel.froude_scale.sqrt();
+    let every = (period / control_period(scenario)).round().max(1.0) as usize;
+    let set_thrust = sets.index.iter().map(|&k| max_thrust[k]).collect();
+    Ok(TrackingAllocator::new(sets.config, set_thrust, every)?)
 }
 
 /// The non-dimensional scales of eq. (18) and the joystick for a vessel.
@@ -219,6 +293,7 @@ fn plan_failure(
             .map(|alive| !alive)
             .collect(),
         pools_after: crate::plant::power_pools(vessel, &condition.switchboard_alive),
+        condition,
         happened: false,
         max_position_error: 0.0,
         max_heading_error: 0.0,
@@ -246,11 +321,12 @@ pub fn simulate(vessel: &Vessel, scenario: &Scenario) -> Result<Run, SimulationE
 }
 
 struct Simulation<'a> {
+    vessel: &'a Vessel,
     scenario: &'a Scenario,
     plant: Plant,
     integrator: Integrator,
-    allocator: Allocator,
-    /// every thruster as the allocator sees it
+    allocator: ThrustAllocator,
+    /// every thruster as the paper's allocator sees it
     actuators: Vec<crate::allocation::Actuator>,
     loops: ShaftSpeedLoops,
     controller: DpController,
@@ -290,6 +366,8 @@ struct PlannedFailure {
     lost: Vec<bool>,
     /// the power pools of the switchboards left
     pools_after: Vec<crate::plant::PowerPool>,
+    /// the vessel after the loss
+    condition: crate::power::Condition,
     happened: bool,
     max_position_error: f64,
     max_heading_error: f64,
@@ -298,7 +376,7 @@ struct PlannedFailure {
 }
 
 impl<'a> Simulation<'a> {
-    fn new(vessel: &Vessel, scenario: &'a Scenario) -> Result<Simulation<'a>, SimulationError> {
+    fn new(vessel: &'a Vessel, scenario: &'a Scenario) -> Result<Simulation<'a>, SimulationError> {
         let plant = Plant::new(vessel)?;
         let scales = scales(vessel);
         let gains = match (&scenario.controller, &vessel.controller) {
@@ -364,13 +442,25 @@ impl<'a> Simulation<'a> {
             Some(f) => Some(plan_failure(vessel, f)?),
             None => None,
         };
+        let mut plant = plant;
+        let allocator = match vessel.thrust_model {
+            ThrustModel::Paper => {
+                ThrustAllocator::Paper(Box::new(Allocator::from_actuators(&actuators)?))
+            }
+            ThrustModel::Level1 => {
+                let intact = intact_condition(vessel);
+                ThrustAllocator::Level1(Box::new(level1_allocator(
+                    vessel, &mut plant, scenario, &intact,
+                )?))
+            }
+        };
         let mut sim = Simulation {
             allocated: (0..plant.thrusters.len()).collect(),
             failure,
             position_deviation: Accumulator::new(),
             heading_deviation: Accumulator::new(),
             integrator: Integrator::new(&plant, scenario.dt_s),
-            allocator: Allocator::from_actuators(&actuators)?,
+            allocator,
             actuators,
             loops: ShaftSpeedLoops::new(&plant),
             controller: DpController::new(gains, scales),
@@ -391,6 +481,7 @@ impl<'a> Simulation<'a> {
             tau_requested: [0.0; 3],
             criteria,
             recorder,
+            vessel,
             scenario,
             max_position_error: 0.0,
             max_heading_error: 0.0,
@@ -603,12 +694,24 @@ impl<'a> Simulation<'a> {
                 self.speed_reference[k] = 0.0;
             }
         }
-        let survivors: Vec<_> = self
-            .allocated
-            .iter()
-            .map(|&k| self.actuators[k].clone())
-            .collect();
-        self.allocator = Allocator::from_actuators(&survivors)?;
+        let paper = matches!(self.allocator, ThrustAllocator::Paper(_));
+        let condition = f.condition.clone();
+        self.allocator = match paper {
+            true => {
+                let survivors: Vec<_> = self
+                    .allocated
+                    .iter()
+                    .map(|&k| self.actuators[k].clone())
+                    .collect();
+                ThrustAllocator::Paper(Box::new(Allocator::from_actuators(&survivors)?))
+            }
+            false => ThrustAllocator::Level1(Box::new(level1_allocator(
+                self.vessel,
+                &mut self.plant,
+                self.scenario,
+                &condition,
+            )?)),
+        };
         Ok(())
     }
 

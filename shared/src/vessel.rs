@@ -46,6 +46,30 @@ pub struct Vessel {
     /// override both.
     #[serde(default)]
     pub controller: Option<crate::controller::ControllerGains>,
+    /// How the time domain treats the thrusters (absent: `level1`).
+    #[serde(default, skip_serializing_if = "ThrustModel::is_default")]
+    pub thrust_model: ThrustModel,
+}
+
+/// The time domain's thrust model.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+#[serde(rename_all = "snake_case")]
+pub enum ThrustModel {
+    /// DNV-ST-0111 Level 1's thrust sets (Level 3 [6.1.10.3]): the allocator keeps out of the
+    /// forbidden sectors and within the switchboards' power (`tracking_allocation.rs`), and the
+    /// thrust loses Level 1's skeg, dead-thruster flushing and ventilation factors.
+    #[default]
+    Level1,
+    /// The seed paper's allocator (eq. 19-22: thrust limits only) and loss-free thrust, as the
+    /// paper's model tug is validated.
+    Paper,
+}
+
+impl ThrustModel {
+    fn is_default(&self) -> bool {
+        *self == ThrustModel::Level1
+    }
 }
 
 fn one() -> f64 {

@@ -433,9 +433,15 @@ fn held_psv() -> Vessel {
     rig
 }
 
+/// Electrical power a drive draws per W of shaft power: P_B / (P_B eta_M).
+fn draw_per_shaft_w(v: &Vessel, k: usize) -> f64 {
+    let t = &v.thrusters[k];
+    t.power_kw.unwrap() * 1e3 / dpcap_shared::thruster_estimates::shaft_power(t).unwrap()
+}
+
 /// The drives share their switchboard's power: full ahead, each azimuth (2,000 kW) draws only
 /// what its switchboard gives its thrusters (1,800 kW less the 10 % reserve, DNV-ST-0111
-/// [3.1.12.3], as Level 1). At bollard pull thrust goes with power to the 2/3 (T ~ n^2,
+/// [3.1.12.3], as Level 1), its electrical draw being the shaft power over eta_M. At bollard pull thrust goes with power to the 2/3 (T ~ n^2,
 /// P ~ n^3), so it delivers (P / P_rated)^(2/3) of T_nom, P_rated being the drive's rated shaft
 /// power P_B eta_M at which it gives T_nom.
 #[test]
@@ -453,8 +459,10 @@ fn drives_on_one_switchboard_share_its_power() {
             * last(&r, &format!("thrusters[{k}].shaft_speed_rad_s"));
         let tunnel = last(&r, &format!("thrusters[{}].torque_nm", k + 2))
             * last(&r, &format!("thrusters[{}].shaft_speed_rad_s", k + 2));
+        let drawn =
+            power * draw_per_shaft_w(&rig, k) + tunnel.max(0.0) * draw_per_shaft_w(&rig, k + 2);
         assert!(
-            ((power + tunnel.max(0.0)) / available - 1.0).abs() < 0.01,
+            (drawn / available - 1.0).abs() < 0.01,
             "AZ{} {power} W + BT{} {tunnel} W vs {available} W",
             k + 1,
             k + 1
@@ -475,7 +483,7 @@ fn drives_on_one_switchboard_share_its_power() {
 }
 
 /// No switchboard ever gives its drives more than it has: at every recorded sample of full
-/// thrust ahead, before and after SWBD 1 is lost, the shaft power drawn on each live switchboard
+/// thrust ahead, before and after SWBD 1 is lost, the power drawn on each live switchboard
 /// stays within its 1,620 kW (1 %: the cut acts on the torque commands, which the torque follows
 /// through its 0.2 s lag while the shafts speed up); after the loss AZ1 and BT1 draw nothing.
 #[test]
@@ -494,7 +502,14 @@ fn no_switchboard_gives_more_than_its_power_through_a_failure() {
             .map(|(q, w)| q * w)
             .collect()
     };
-    let (az1, az2, bt1, bt2) = (power(0), power(1), power(2), power(3));
+    // electrical: shaft power over eta_M
+    let drawn = |k: usize| -> Vec<f64> {
+        power(k)
+            .iter()
+            .map(|p| p * draw_per_shaft_w(&rig, k))
+            .collect()
+    };
+    let (az1, az2, bt1, bt2) = (drawn(0), drawn(1), drawn(2), drawn(3));
     let t = col(&r, "t_s");
     let available = 0.9 * 1800e3;
     let mut drew_after = 0.0_f64;

@@ -108,6 +108,12 @@ impl Profile {
         if self.forbidden.iter().any(|s| s.contains(theta)) {
             return 0.0;
         }
+        self.loss_factor(theta)
+    }
+
+    /// The product of the loss factors at thrust angle theta, forbidden sectors aside: what the
+    /// time domain's thrust loses to the skeg and a dead thruster's wake wherever it points.
+    pub fn loss_factor(&self, theta: f64) -> f64 {
         let polar: f64 = self
             .polar_losses
             .iter()
@@ -394,11 +400,50 @@ impl ConditionBase {
         }
     }
 
+    /// The time domain's sets of the live thrusters (Level 3, `tracking_allocation.rs`): as
+    /// `at`, but each thruster's largest thrust is the plant's `max_thrust[k]` (N, ahead and
+    /// astern) in place of T_nom, and beta_misc is left out: its in-line and cross-flow part is
+    /// what the time domain computes from the propellers' inflow. Forbidden sectors, loss
+    /// factors, ventilation and the pools are Level 1's.
+    pub fn time_domain(
+        &self,
+        vessel: &Vessel,
+        edition: Edition,
+        sea: &SeaState,
+        from: f64,
+        max_thrust: &[f64],
+    ) -> ConditionSets {
+        let mut thrusters = vec![];
+        let mut beta = vec![];
+        for (k, unit) in &self.unit_sets {
+            let b = ventilation(vessel, edition, *k, self.nominal[*k].ahead, sea, from);
+            let thrust = max_thrust[*k] * b;
+            thrusters.push(ThrusterSet {
+                pieces: self.pieces_with(vessel, *k, thrust, thrust),
+                ..unit.clone()
+            });
+            beta.push(b);
+        }
+        ConditionSets {
+            config: Configuration {
+                thrusters,
+                pool_kw: self.pools.iter().map(|p| p.available_kw).collect(),
+            },
+            index: self.unit_sets.iter().map(|(k, _)| *k).collect(),
+            pools: self.pools.clone(),
+            beta,
+        }
+    }
+
     fn pieces(&self, vessel: &Vessel, k: usize, beta: f64) -> Vec<Piece> {
+        let n = self.nominal[k];
+        self.pieces_with(vessel, k, n.ahead * beta, n.astern * beta)
+    }
+
+    /// Thruster k's pieces with `ahead` and `astern` thrust (N) before the profile's losses.
+    fn pieces_with(&self, vessel: &Vessel, k: usize, ahead: f64, astern: f64) -> Vec<Piece> {
         let t = &vessel.thrusters[k];
         let profile = &self.profiles[k];
-        let n = self.nominal[k];
-        let (ahead, astern) = (n.ahead * beta, n.astern * beta);
         match t.kind {
             ThrusterKind::Azimuth => azimuth_pieces(profile, ahead),
             ThrusterKind::Tunnel => vec![axis_segment(profile, FRAC_PI_2, ahead, ahead)],

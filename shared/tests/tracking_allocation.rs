@@ -1,0 +1,207 @@
+//! The time domain's allocator over Level 1's thrust sets (`tracking_allocation.rs`), checked
+//! against the global branch and bound of `sector_allocation.rs` on psv-80's sets (forbidden
+//! sectors between the azimuths, the 2021 skeg loss, switchboard power) along slowly turning
+//! demands, inside and beyond capability:
+//! - every allocation lies in the sets and within the pools' power;
+//! - with a global check every step its objective is the global optimum's, within the switching
+//!   margin; with the default rare checks it is never below the global optimum (it cannot beat
+//!   it) and delivers the demand wherever the global optimum does;
+//! - the same demands give the same allocations (deterministic);
+//! - after a switchboard is lost, the survivors' sets carry the dead thruster's flushing loss.
+
+use std::f64::consts::TAU;
+
+use dpcap_shared::Vessel;
+use dpcap_shared::level1::Edition;
+use dpcap_shared::level1::loads::SeaState;
+use dpcap_shared::level1::thruster_sets::{ConditionBase, ConditionSets};
+use dpcap_shared::power::Condition;
+use dpcap_shared::sector_allocation::Configuration;
+use dpcap_shared::tracking_allocation::{SWITCH_MARGIN, TrackingAllocator};
+
+fn psv() -> Vessel {
+    Vessel::builtin("psv-80").unwrap()
+}
+
+fn condition(v: &Vessel, group: Option<&str>) -> Condition {
+    let names: Vec<&str> = v.thrusters.iter().map(|t| t.name.as_str()).collect();
+    v.power
+        .as_ref()
+        .unwrap()
+        .conditions(&names, &v.feeds())
+        .into_iter()
+        .find(|c| c.group.as_deref() == group)
+        .unwrap()
+}
+
+fn sets(v: &Vessel, group: Option<&str>, hs: f64) -> ConditionSets {
+    let base = ConditionBase::new(v, Edition::Dnv2021, &condition(v, group));
+    let sea = SeaState {
+        wind_mps: 0.0,
+        current_mps: 0.0,
+        hs_m: hs,
+        tp_s: if hs > 0.0 { 8.0 } else { 0.0 },
+    };
+    let thrust: Vec<f64> = v
+        .thrusters
+        .iter()
+        .map(dpcap_shared::thruster_estimates::design_thrust)
+        .collect();
+    base.time_domain(v, Edition::Dnv2021, &sea, 0.5, &thrust)
+}
+
+fn max_thrust(v: &Vessel, s: &ConditionSets) -> Vec<f64> {
+    s.index
+        .iter()
+        .map(|&k| dpcap_shared::thruster_estimates::design_thrust(&v.thrusters[k]))
+        .collect()
+}
+
+/// A demand of magnitude `scale` of the vessel's reach turning once round, with a yaw moment
+/// that changes sign: 720 steps.
+fn demands(reach: f64, scale: f64) -> Vec<[f64; 3]> {
+    (0..720)
+        .map(|i| {
+            let a = TAU * i as f64 / 720.0;
+            let m = scale * reach;
+            [m * a.cos(), m * a.sin(), 0.1 * m * 40.0 * (3.0 * a).sin()]
+        })
+        .collect()
+}
+
+/// Forces within every set (utilisation at most 1, so outside every forbidden sector) and
+/// every pool's power.
+fn assert_attainable(config: &Configuration, forces: &[(f64, f64)]) {
+    let mut pool = vec![0.0; config.pool_kw.len()];
+    for (t, f) in config.thrusters.iter().zip(forces) {
+        let u = t
+            .utilisation(*f)
+            .unwrap_or_else(|| panic!("{}: force {f:?} in no piece", t.name));
+        assert!(u <= 1.0 + 1e-5, "{}: utilisation {u}", t.name);
+        if let Some(p) = t.power {
+            pool[p.pool] += p.rated_kw * u.powf(1.5);
+        }
+    }
+    for (used, have) in pool.iter().zip(&config.pool_kw) {
+        assert!(*used <= have * (1.0 + 1e-4), "pool {used} kW of {have} kW");
+    }
+}
+
+fn objective(config: &Configuration, forces: &[(f64, f64)], tau: [f64; 3], reach: f64) -> f64 {
+    let arm = config
+        .thrusters
+        .iter()
+        .map(|t| t.x.abs().max(t.y.abs()))
+        .fold(0.0, f64::max);
+    let mut delivered = [0.0; 3];
+    let mut effort = 0.0;
+    for (t, f) in config.thrusters.iter().zip(forces) {
+        delivered[0] += f.0;
+        delivered[1] += f.1;
+        delivered[2] += t.x * f.1 - t.y * f.0;
+        effort += t.weight * (f.0 * f.0 + f.1 * f.1) / (reach * reach);
+    }
+    let scale = [reach, reach, reach * arm];
+    effort
+        + (0..3)
+            .map(|k| {
+                dpcap_shared::allocation::SLACK_WEIGHT[k]
+                    * ((delivered[k] - tau[k]) / scale[k]).powi(2)
+            })
+            .sum::<f64>()
+}
+
+fn reach(config: &Configuration) -> f64 {
+    config
+        .thrusters
+        .iter()
+        .flat_map(|t| t.pieces.iter().map(|p| p.reach()))
+        .fold(0.0, f64::max)
+}
+
+fn run(s: &ConditionSets, v: &Vessel, scale: f64, every: usize) -> (usize, Vec<f64>, Vec<f64>) {
+    let r = reach(&s.config);
+    let mut tracking = TrackingAllocator::new(s.config.clone(), max_thrust(v, s), every).unwrap();
+    let mut ours = vec![];
+    let mut best = vec![];
+    for tau in demands(r, scale) {
+        let a = tracking.allocate(tau).unwrap();
+        let forces: Vec<(f64, f64)> = a.thrusters.iter().map(|t| (t.fx, t.fy)).collect();
+        assert_attainable(&s.config, &forces);
+        let global = s.config.allocate_nearest(tau).unwrap();
+        let global_forces: Vec<(f64, f64)> = global.shares.iter().map(|s| (s.fx, s.fy)).collect();
+        ours.push(objective(&s.config, &forces, tau, r));
+        best.push(objective(&s.config, &global_forces, tau, r));
+    }
+    (tracking.global_searches(), ours, best)
+}
+
+#[test]
+fn with_a_global_check_every_step_it_is_the_global_optimum() {
+    let v = psv();
+    for (group, hs) in [(None, 0.0), (None, 4.0), (Some("SWBD 1"), 2.0)] {
+        let s = sets(&v, group, hs);
+        for scale in [0.4, 1.2, 3.0] {
+            let (_, ours, best) = run(&s, &v, scale, 1);
+            for (i, (o, b)) in ours.iter().zip(&best).enumerate() {
+                assert!(
+                    *o <= b * (1.0 + SWITCH_MARGIN) + 1e-9,
+                    "{group:?} scale {scale} step {i}: {o} against the global {b}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn tracking_between_rare_checks_never_beats_the_global_optimum_and_stays_near_it() {
+    let v = psv();
+    let s = sets(&v, None, 0.0);
+    // (demand over reach, share of steps allowed more than 1 % worse, worst ratio allowed):
+    // beyond capability the objective is the squared demand error, and a thruster kept on its
+    // side of a forbidden sector until the next global check costs up to a tenth of that error
+    for (scale, share, worst) in [(0.4, 0.05, 1.1), (1.2, 0.05, 1.1), (3.0, 0.2, 1.3)] {
+        let (searches, ours, best) = run(&s, &v, scale, 150);
+        let mut worse = 0;
+        for (o, b) in ours.iter().zip(&best) {
+            // the tracked power law is below u^1.5 by at most 4e-5 of the rating near rest
+            assert!(*o >= b * (1.0 - 1e-4) - 1e-9, "{o} below the global {b}");
+            assert!(
+                *o <= b * worst + 1e-9,
+                "scale {scale}: {o} against the global {b}"
+            );
+            if *o > b * 1.01 + 1e-9 {
+                worse += 1;
+            }
+        }
+        // tracked, not searched: the periodic checks and a handful more over 720 steps
+        assert!(searches < 20, "scale {scale}: {searches} global searches");
+        assert!(
+            (worse as f64) < share * ours.len() as f64,
+            "scale {scale}: {worse} of {} steps more than 1 % worse than the global optimum",
+            ours.len()
+        );
+    }
+}
+
+#[test]
+fn the_same_demands_give_the_same_allocations() {
+    let v = psv();
+    let s = sets(&v, None, 2.0);
+    let (_, a, _) = run(&s, &v, 1.2, 150);
+    let (_, b, _) = run(&s, &v, 1.2, 150);
+    assert_eq!(a, b);
+}
+
+#[test]
+fn a_lost_switchboard_leaves_its_dead_thrusters_wake_on_the_survivors() {
+    let v = psv();
+    let intact = ConditionBase::new(&v, Edition::Dnv2021, &condition(&v, None));
+    let failed = ConditionBase::new(&v, Edition::Dnv2021, &condition(&v, Some("SWBD 1")));
+    // AZ2 (index 1) with its jet at dead AZ1 (thrust to starboard, +y): forbidden while AZ1 runs, a flushing
+    // loss once it is dead
+    let toward_az1 = std::f64::consts::FRAC_PI_2;
+    assert_eq!(intact.profiles[1].factor(toward_az1), 0.0);
+    let loss = failed.profiles[1].loss_factor(toward_az1);
+    assert!(loss > 0.3 && loss < 0.9, "dead flushing factor {loss}");
+}
