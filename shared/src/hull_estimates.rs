@@ -83,11 +83,18 @@ pub fn lift(p: &MainParticulars, added: &AddedMass) -> LiftCoefficients {
     }
 }
 
+/// The lateral drag coefficient of DNV-ST-0111 Level 1's current load ([3.1.6.1]: Y = q A_L 0.6
+/// sin g, `current.rs`). Hoerner's two-dimensional C_D of a PSV's sections (B/2T about 1.5) is
+/// near 0.9 and gave the estimated psv-80 43 % more beam current load than Level 1.
+pub const LEVEL1_CURRENT_CD: f64 = 0.6;
+
 /// Cross-flow sections: the full beam from the aft perpendicular to the bow's shoulder, then a
 /// waterline closing at the bow angle to the forward perpendicular (entrance length
 /// (B/2) / tan(bow angle); no bow angle: a 30 deg bow). The draft is the hull's everywhere, scaled
 /// so that the sections' lateral area equals the underwater lateral area `lateral_area` when the
-/// file gives it (the skeg and other appendages enter through it). Hoerner's C_D per section.
+/// file gives it (the skeg and other appendages enter through it). C_D is Level 1's current
+/// coefficient (`LEVEL1_CURRENT_CD`), not Hoerner's per section: a vessel described by its
+/// Level 1 data then feels the same beam current in the time domain as in Level 1.
 pub fn crossflow(hull: &Hull, bow_angle: Option<f64>, lateral_area: Option<f64>) -> CrossFlow {
     let half = hull.lpp / 2.0;
     let angle = bow_angle.unwrap_or(PI / 6.0);
@@ -96,7 +103,7 @@ pub fn crossflow(hull: &Hull, bow_angle: Option<f64>, lateral_area: Option<f64>)
     let section = |x: f64, beam: f64| Section { x, beam, draft };
     CrossFlow {
         strips: CROSSFLOW_STRIPS,
-        cd: None,
+        cd: Some(LEVEL1_CURRENT_CD),
         sections: vec![
             section(-half, hull.beam),
             section(half - entrance, hull.beam),

@@ -162,14 +162,6 @@ enum Constraint {
     Pool(usize),
 }
 
-/// A constraint's value, gradient (variable, d/df) and Hessian (variable pairs) at f.
-struct Evaluated {
-    value: f64,
-    gradient: Vec<(usize, f64)>,
-    hessian: Vec<(usize, usize, f64)>,
-    linear: bool,
-}
-
 pub struct TrackingAllocator {
     config: Configuration,
     /// each thruster's pieces with every polygon cut into its chords' triangles, so that a leaf's
@@ -632,11 +624,12 @@ impl TrackingAllocator {
             .map(|(c, _)| c)
     }
 
-    /// Thruster k's power use in its leaf, u^1.5 (`power_law`), with its gradient and Hessian.
-    fn power_term(&self, k: usize, forces: &[f64]) -> Evaluated {
-        let (first, width) = self.slots[k];
+    /// Thruster k's power use in its leaf, u^1.5 (`power_law`), with its gradient and Hessian
+    /// over the thruster's (one or two) variables.
+    fn power_term(&self, k: usize, forces: &[f64]) -> (f64, [f64; 2], [[f64; 2]; 2]) {
+        let first = self.slots[k].0;
         // the gauge u, its gradient and Hessian over the thruster's variables
-        let (u, du, d2u): (f64, Vec<f64>, [[f64; 2]; 2]) = match &self.leaves[k].gauge {
+        let (u, du, d2u): (f64, [f64; 2], [[f64; 2]; 2]) = match &self.leaves[k].gauge {
             Gauge::Radius(r) => {
                 let f = (forces[first], forces[first + 1]);
                 let norm = f.0.hypot(f.1).max(1e-12);
@@ -644,7 +637,7 @@ impl TrackingAllocator {
                 let c = 1.0 / (r * norm);
                 (
                     norm / r,
-                    vec![e.0 / r, e.1 / r],
+                    [e.0 / r, e.1 / r],
                     [
                         [c * (1.0 - e.0 * e.0), -c * e.0 * e.1],
                         [-c * e.0 * e.1, c * (1.0 - e.1 * e.1)],
@@ -658,32 +651,22 @@ impl TrackingAllocator {
                     .max_by(|a, b| along(a).total_cmp(&along(b)))
                     .copied()
                     .unwrap_or((0.0, 0.0));
-                (along(&n), vec![n.0, n.1], [[0.0; 2]; 2])
+                (along(&n), [n.0, n.1], [[0.0; 2]; 2])
             }
             Gauge::Axis { lo, hi } => {
                 let t = forces[first];
                 let h = if t >= 0.0 { *hi } else { *lo };
                 if h == 0.0 {
-                    (0.0, vec![0.0], [[0.0; 2]; 2])
+                    (0.0, [0.0; 2], [[0.0; 2]; 2])
                 } else {
-                    (t / h, vec![1.0 / h], [[0.0; 2]; 2])
+                    (t / h, [1.0 / h, 0.0], [[0.0; 2]; 2])
                 }
             }
         };
         let (p, dp, d2p) = power_law(u);
-        let mut e = Evaluated {
-            value: p,
-            gradient: (0..width).map(|i| (first + i, dp * du[i])).collect(),
-            hessian: vec![],
-            linear: false,
-        };
-        for i in 0..width {
-            for j in 0..width {
-                e.hessian
-                    .push((first + i, first + j, d2p * du[i] * du[j] + dp * d2u[i][j]));
-            }
-        }
-        e
+        let hessian =
+            std::array::from_fn(|i| std::array::from_fn(|j| d2p * du[i] * du[j] + dp * d2u[i][j]));
+        (p, [dp * du[0], dp * du[1]], hessian)
     }
 
     /// A constraint's value alone (`evaluate` without the derivatives).
@@ -729,52 +712,50 @@ impl TrackingAllocator {
         }
     }
 
-    fn evaluate(&self, c: Constraint, forces: &[f64]) -> Evaluated {
+    /// A constraint's value at f, its gradient passed to `gradient(variable, d/df)` and its
+    /// Hessian to `hessian(variable, variable, d2/df2)`; whether it is linear.
+    fn evaluate(
+        &self,
+        c: Constraint,
+        forces: &[f64],
+        mut gradient: impl FnMut(usize, f64),
+        mut hessian: impl FnMut(usize, usize, f64),
+    ) -> (f64, bool) {
         match c {
             Constraint::Bound(k, j) => {
                 let (first, width) = self.slots[k];
                 match self.leaves[k].bounds[j] {
                     Bound::Radius(r) => {
                         let (fx, fy) = (forces[first], forces[first + 1]);
-                        Evaluated {
-                            value: 0.5 * (fx * fx + fy * fy - r * r),
-                            gradient: vec![(first, fx), (first + 1, fy)],
-                            hessian: vec![(first, first, 1.0), (first + 1, first + 1, 1.0)],
-                            linear: false,
-                        }
+                        gradient(first, fx);
+                        gradient(first + 1, fy);
+                        hessian(first, first, 1.0);
+                        hessian(first + 1, first + 1, 1.0);
+                        (0.5 * (fx * fx + fy * fy - r * r), false)
                     }
-                    Bound::Linear { n, c, .. } => {
-                        let mut gradient = vec![(first, n.0)];
-                        let mut value = n.0 * forces[first] - c;
+                    Bound::Linear { n, .. } => {
+                        gradient(first, n.0);
                         if width == 2 {
-                            gradient.push((first + 1, n.1));
-                            value += n.1 * forces[first + 1];
+                            gradient(first + 1, n.1);
                         }
-                        Evaluated {
-                            value,
-                            gradient,
-                            hessian: vec![],
-                            linear: true,
-                        }
+                        (self.value(Constraint::Bound(k, j), forces), true)
                     }
                 }
             }
             Constraint::Pool(p) => {
-                let mut e = Evaluated {
-                    value: -1.0,
-                    gradient: vec![],
-                    hessian: vec![],
-                    linear: false,
-                };
+                let mut value = -1.0;
                 for &(k, share) in &self.pools[p] {
-                    let term = self.power_term(k, forces);
-                    e.value += share * term.value;
-                    e.gradient
-                        .extend(term.gradient.into_iter().map(|(i, g)| (i, share * g)));
-                    e.hessian
-                        .extend(term.hessian.into_iter().map(|(i, j, h)| (i, j, share * h)));
+                    let (first, width) = self.slots[k];
+                    let (power, grad, hess) = self.power_term(k, forces);
+                    value += share * power;
+                    for i in 0..width {
+                        gradient(first + i, share * grad[i]);
+                        for (j, h) in hess[i].iter().enumerate().take(width) {
+                            hessian(first + i, first + j, share * h);
+                        }
+                    }
                 }
-                e
+                (value, false)
             }
         }
     }
@@ -792,13 +773,14 @@ impl TrackingAllocator {
         self.least_squares_multipliers(&mut z, active, &linear_term);
         let (mut jac, mut res, all_linear) = self.kkt(&z, active, &linear_term, true);
         for _ in 0..MAX_NEWTON {
-            let step = jac.clone().lu().solve(&res)?;
+            let step = jac.lu().solve(&res)?;
             let size = step.amax();
             if !size.is_finite() {
                 return None;
             }
             if all_linear {
                 z -= step;
+                (_, res, _) = self.kkt(&z, active, &linear_term, false);
                 break;
             }
             let norm = res.norm();
@@ -820,7 +802,6 @@ impl TrackingAllocator {
                 return None;
             }
         }
-        let (_, res, _) = self.kkt(&z, active, &linear_term, false);
         // stationarity and the active constraints, to what the round-off floor allows
         if res.amax() > 1e-6 {
             return None;
@@ -893,9 +874,7 @@ impl TrackingAllocator {
         let f: Vec<f64> = z.rows(0, n).iter().copied().collect();
         let mut g = DMatrix::<f64>::zeros(m, n);
         for (i, &c) in active.iter().enumerate() {
-            for (v, d) in self.evaluate(c, &f).gradient {
-                g[(i, v)] += d;
-            }
+            self.evaluate(c, &f, |v, d| g[(i, v)] += d, |_, _, _| {});
         }
         let gradient = &self.hessian * DVector::from_column_slice(&f) - linear_term;
         let normal = &g * g.transpose() + DMatrix::<f64>::identity(m, m) * 1e-12;
@@ -926,23 +905,28 @@ impl TrackingAllocator {
         res.rows_mut(0, n)
             .copy_from(&(&self.hessian * f - linear_term));
         let mut all_linear = true;
+        let forces = f.as_slice();
         for (i, &c) in active.iter().enumerate() {
-            let e = self.evaluate(c, f.as_slice());
-            all_linear &= e.linear;
             let mu = z[n + i];
-            for &(v, g) in &e.gradient {
-                res[v] += mu * g;
-                if jacobian {
-                    jac[(v, n + i)] += g;
-                    jac[(n + i, v)] += g;
-                }
-            }
-            if jacobian {
-                for &(a, b, h) in &e.hessian {
-                    jac[(a, b)] += mu * h;
-                }
-            }
-            res[n + i] = e.value;
+            let (value, linear) = if jacobian {
+                let jac = std::cell::RefCell::new(&mut jac);
+                let res = &mut res;
+                self.evaluate(
+                    c,
+                    forces,
+                    |v, g| {
+                        res[v] += mu * g;
+                        let mut j = jac.borrow_mut();
+                        j[(v, n + i)] += g;
+                        j[(n + i, v)] += g;
+                    },
+                    |a, b, h| jac.borrow_mut()[(a, b)] += mu * h,
+                )
+            } else {
+                self.evaluate(c, forces, |v, g| res[v] += mu * g, |_, _, _| {})
+            };
+            all_linear &= linear;
+            res[n + i] = value;
         }
         (jac, res, all_linear)
     }

@@ -538,3 +538,63 @@ fn no_switchboard_gives_more_than_its_power_through_a_failure() {
         az2[last]
     );
 }
+
+/// DNV-ST-0111 [6.1.3.7] compares the time domain's mean loads with Level 1's, the vessel
+/// pinned: for psv-80 the wind and the mean wave drift are Level 1's formulas, and the estimated
+/// hull's beam current drag takes Level 1's coefficient, so the beam current load is Level 1's too.
+#[test]
+fn the_time_domains_mean_loads_at_rest_are_level1s() {
+    use dpcap_shared::environment::EnvironmentAt;
+    use dpcap_shared::level1::capability::level1_hull;
+    use dpcap_shared::level1::environment_table::{sea_at_wind, table_2_1};
+    use dpcap_shared::level1::loads::level1_loads;
+    let v = psv();
+    let hull = level1_hull(&v).unwrap();
+    let plant = Plant::new(&v).unwrap();
+    let sea = sea_at_wind(&table_2_1(1.0), 17.0);
+    for deg in [0.0_f64, 30.0, 90.0, 150.0, 180.0, 270.0] {
+        let from = deg.to_radians();
+        let l1 = level1_loads(&hull, &sea, from);
+        let at = |wind: f64, current: f64, hs: f64| EnvironmentAt {
+            wind_speed: wind,
+            wind_from: from,
+            current_speed: current,
+            current_from: from,
+            hs,
+            tp: sea.tp_s,
+            waves_from: from,
+            slow_drift: 0.0,
+        };
+        let wind = plant.load_at_rest(&at(sea.wind_mps, 0.0, 0.0), 0.0);
+        let waves = plant.load_at_rest(&at(0.0, 0.0, sea.hs_m), 0.0);
+        for k in 0..3 {
+            let scale = 1e3 * if k == 2 { v.hull.lpp } else { 1.0 };
+            assert!(
+                (wind[k] - l1.wind[k]).abs() < 1e-6 * scale,
+                "{deg}: wind {wind:?} vs {:?}",
+                l1.wind
+            );
+            assert!(
+                (waves[k] - l1.waves[k]).abs() < 1e-6 * scale,
+                "{deg}: waves {waves:?} vs {:?}",
+                l1.waves
+            );
+        }
+    }
+    let beam = 90.0_f64.to_radians();
+    let current = plant.load_at_rest(
+        &EnvironmentAt {
+            current_speed: sea.current_mps,
+            current_from: beam,
+            ..EnvironmentAt::calm()
+        },
+        0.0,
+    );
+    let l1 = level1_loads(&hull, &sea, beam).current;
+    assert!(
+        (current[1] / l1[1] - 1.0).abs() < 0.01,
+        "beam current sway {} N against Level 1's {} N",
+        current[1],
+        l1[1]
+    );
+}

@@ -159,3 +159,49 @@ fn a_failure_run_loses_its_group_and_never_holds_more_than_intact() {
     );
     assert!(r.numbers.d.is_some());
 }
+
+/// The consistency check, in two directions the suite can afford: with the gusts and
+/// the slowly varying drift off (one realisation, as nothing is random) against Level 1 without
+/// its dynamic factor, the bow-quarter and beam limits agree within 0.5 m/s. They model the same
+/// loads there (the time-domain hull's current drag takes Level 1's coefficient), the same
+/// thrust sets (forbidden sectors, losses, switchboard power) and the same thrust; what is left
+/// is the time domain's inflow into the propellers and its Level 1 allowance beta_misc left out.
+/// The whole polar (34 of 36 directions within 0.5 m/s) is in docs/validation.md.
+#[test]
+fn without_spectra_the_limits_meet_level1_without_its_dynamic_factor() {
+    use dpcap_shared::level1::capability::{Level1Options, level1};
+    let v = psv();
+    let directions_deg = vec![60.0, 90.0];
+    let l3 = level3(
+        &v,
+        &Level3Options {
+            directions_deg: directions_deg.clone(),
+            seeds: 1,
+            gusts: false,
+            slow_drift: false,
+            ..Level3Options::default()
+        },
+    )
+    .unwrap();
+    let l1 = level1(
+        &v,
+        &Level1Options {
+            directions_deg,
+            dynamic_factor: 1.0,
+            ..Level1Options::default()
+        },
+    )
+    .unwrap();
+    for (k, (w3, w1)) in l3
+        .intact
+        .limit_wind_mps
+        .iter()
+        .zip(&l1.intact.limit_wind_mps)
+        .enumerate()
+    {
+        assert!(
+            (w3 - w1).abs() <= 0.5,
+            "direction {k}: Level 3 {w3} m/s against Level 1 {w1} m/s"
+        );
+    }
+}
