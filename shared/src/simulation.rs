@@ -207,9 +207,9 @@ impl ThrustAllocator {
 }
 
 /// Simulated seconds between the Level 1 allocator's global searches at full scale (Froude-scaled
-/// for a model): often enough to follow a slow change of the weather across a forbidden sector,
-/// rare enough to cost little (`tracking_allocation.rs`).
-pub const GLOBAL_ALLOCATION_PERIOD_S: f64 = 120.0;
+/// for a model): a safety net, as tracking with its jumps across forbidden sectors stays within
+/// 1 % of the global optimum by itself (`shared/tests/tracking_allocation.rs`).
+pub const GLOBAL_ALLOCATION_PERIOD_S: f64 = 600.0;
 
 /// The vessel with nothing lost.
 fn intact_condition(vessel: &Vessel) -> crate::power::Condition {

@@ -4,8 +4,8 @@
 //! demands, inside and beyond capability:
 //! - every allocation lies in the sets and within the pools' power;
 //! - with a global check every step its objective is the global optimum's, within the switching
-//!   margin; with the default rare checks it is never below the global optimum (it cannot beat
-//!   it) and delivers the demand wherever the global optimum does;
+//!   margin; with no check after the first it is never below the global optimum (it cannot
+//!   beat it) and stays near it (the time domain checks every 600 s besides);
 //! - the same demands give the same allocations (deterministic);
 //! - after a switchboard is lost, the survivors' sets carry the dead thruster's flushing loss.
 
@@ -154,14 +154,15 @@ fn with_a_global_check_every_step_it_is_the_global_optimum() {
 }
 
 #[test]
-fn tracking_between_rare_checks_never_beats_the_global_optimum_and_stays_near_it() {
+fn tracking_alone_never_beats_the_global_optimum_and_stays_near_it() {
     let v = psv();
     let s = sets(&v, None, 0.0);
     // (demand over reach, share of steps allowed more than 1 % worse, worst ratio allowed):
     // beyond capability the objective is the squared demand error, and a thruster kept on its
     // side of a forbidden sector until the next global check costs up to a tenth of that error
     for (scale, share, worst) in [(0.4, 0.05, 1.1), (1.2, 0.05, 1.1), (3.0, 0.2, 1.3)] {
-        let (searches, ours, best) = run(&s, &v, scale, 150);
+        // a global search only at the start and where tracking does not settle
+        let (searches, ours, best) = run(&s, &v, scale, usize::MAX);
         let mut worse = 0;
         for (o, b) in ours.iter().zip(&best) {
             // the tracked power law is below u^1.5 by at most 4e-5 of the rating near rest
