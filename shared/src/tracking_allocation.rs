@@ -35,6 +35,8 @@ const MAX_CHANGES: usize = 24;
 const VIOLATION: f64 = 1e-9;
 /// Relative objective gain for which a periodic global check changes the leaves.
 pub const SWITCH_MARGIN: f64 = 1e-3;
+/// Steps before a jump across a forbidden sector that did not pay is tried again.
+const JUMP_COOLDOWN_STEPS: usize = 10;
 /// Demand error (normalised) beyond which the allocation counts as saturated.
 const SATURATED: f64 = 1e-3;
 
@@ -191,6 +193,8 @@ pub struct TrackingAllocator {
     last_angles: Vec<f64>,
     started: bool,
     steps: usize,
+    /// per thruster, the far piece last tried in a jump and the step it was tried at
+    jump_tried: Vec<Option<(usize, usize)>>,
     global_every: usize,
     global_searches: usize,
 }
@@ -307,6 +311,7 @@ impl TrackingAllocator {
             config,
             started: false,
             steps: 0,
+            jump_tried: vec![None; count],
             global_every: global_every.max(1),
             global_searches: 0,
         };
@@ -359,7 +364,19 @@ impl TrackingAllocator {
     /// Step 1-2: the active-set Newton solve in the current leaves; false if it did not settle.
     fn track(&mut self, target: [f64; 3]) -> bool {
         let mut switched = vec![false; self.leaf.len()];
+        // the active sets met so far: one met again is a cycle, which no more changes will end
+        let mut seen: Vec<(Vec<usize>, Vec<Constraint>)> = vec![];
         for _ in 0..MAX_CHANGES {
+            let mut key = self.active.clone();
+            key.sort_by_key(|c| match *c {
+                Constraint::Bound(k, j) => (0, k, j),
+                Constraint::Pool(p) => (1, p, 0),
+            });
+            let key = (self.leaf.clone(), key);
+            if seen.contains(&key) {
+                return false;
+            }
+            seen.push(key);
             let Some((forces, multipliers)) = self.newton(&self.active, target).or_else(|| {
                 // an active set whose equalities cannot all hold (a constraint just added
                 // that the others already fix, as a pool whose thrusters are all at a bound):
@@ -423,6 +440,13 @@ impl TrackingAllocator {
             })
             .collect();
         for (k, far) in pressed {
+            // a jump that did not pay is not tried again for a while (the demand moves slowly)
+            if self.jump_tried[k]
+                .is_some_and(|(leaf, at)| leaf == far && self.steps < at + JUMP_COOLDOWN_STEPS)
+            {
+                continue;
+            }
+            self.jump_tried[k] = Some((far, self.steps));
             let objective = self.objective(&self.forces, target);
             let kept = (
                 self.forces.clone(),
