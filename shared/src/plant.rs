@@ -159,11 +159,52 @@ pub struct ThrusterModel {
     pub slew_rate: f64,
     pub max_thrust: f64,
     pub tunnel_loss: Option<TunnelLoss>,
+    /// A shaft line's rudder (DNV-ST-0111 [3.1.10], Tables 3-5 and 3-6): its angle is the
+    /// thruster's azimuth state, slewed at `slew_rate`.
+    pub rudder: Option<RudderModel>,
     /// The share of its thrust that reaches the vessel in each direction: DNV-ST-0111 Level 1's
     /// skeg and dead-thruster flushing factors (by thrust angle) times the ventilation factor of
     /// the run's sea, [6.1.10.3]'s thruster-hull, thruster-thruster and ventilation losses.
     /// `None`: no loss (the paper's thrust model, or before a run sets it).
     pub loss: Option<ThrustLoss>,
+}
+
+/// A rudder behind a propeller: F = T (1 - Cx a^2, Cy a) ahead (a in deg), none astern.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RudderModel {
+    /// per deg^2
+    pub cx: f64,
+    /// per deg
+    pub cy: f64,
+    /// rad
+    pub max_angle: f64,
+}
+
+impl RudderModel {
+    pub fn new(spec: &crate::vessel::RudderSpec, diameter: f64) -> RudderModel {
+        let (cx, cy) = crate::level1::rudder::rudder_coefficients(spec, diameter);
+        RudderModel {
+            cx,
+            cy,
+            max_angle: crate::level1::rudder::max_rudder_angle_deg(spec).to_radians(),
+        }
+    }
+
+    /// The rudder angle (rad) and propeller thrust (N) that give force (fx, fy) ahead: with
+    /// q = fy / fx, Cx q a^2 + Cy a - q = 0; astern (fx < 0) the rudder stays amidships.
+    pub fn setting(&self, fx: f64, fy: f64) -> (f64, f64) {
+        if fx <= 0.0 || fy == 0.0 || self.cy <= 0.0 {
+            return (0.0, fx);
+        }
+        let q = fy / fx;
+        let a = if self.cx > 0.0 {
+            (-self.cy + (self.cy * self.cy + 4.0 * self.cx * q * q).sqrt()) / (2.0 * self.cx * q)
+        } else {
+            q / self.cy
+        };
+        let a = a.clamp(-self.max_angle.to_degrees(), self.max_angle.to_degrees());
+        (a.to_radians(), fy / (self.cy * a))
+    }
 }
 
 /// One thruster's interaction and ventilation losses.
@@ -345,6 +386,10 @@ impl Plant {
                 slew_rate: d.slew_rate_deg_s.to_radians(),
                 max_thrust: d.max_thrust,
                 tunnel_loss: t.tunnel_loss.clone(),
+                rudder: match (t.kind, &t.rudder) {
+                    (ThrusterKind::ShaftLine, Some(r)) => Some(RudderModel::new(r, t.diameter)),
+                    _ => None,
+                },
                 loss: None,
             })
             .collect();
@@ -403,8 +448,15 @@ impl Plant {
         let (mut force, theta) = match t.kind {
             ThrusterKind::Azimuth => (azimuth::forces(thrust, direction, t.x, t.y), delta),
             ThrusterKind::Tunnel => (bow_thruster::forces(thrust, t.x), FRAC_PI_2),
-            // a shaft line is an azimuth fixed at 0 (Vessel::time_domain refuses it for now)
-            ThrusterKind::ShaftLine => (azimuth::forces(thrust, (0.0, 1.0), t.x, t.y), 0.0),
+            ThrusterKind::ShaftLine => {
+                let (fx, fy) = match &t.rudder {
+                    Some(r) => {
+                        crate::level1::rudder::rudder_forces(thrust, delta.to_degrees(), r.cx, r.cy)
+                    }
+                    None => (thrust, 0.0),
+                };
+                ([fx, fy, t.x * fy - t.y * fx], 0.0)
+            }
         };
         if let Some(loss) = &t.loss {
             let pointing = if thrust < 0.0 { theta + PI } else { theta };

@@ -517,9 +517,9 @@ impl<'a> Simulation<'a> {
                 self.inputs.drive[k] = omega;
             }
             self.thrust_demand[k] = s.thrust;
-            if self.plant.thrusters[k].kind == ThrusterKind::Azimuth {
-                self.state.set_azimuth(k, s.angle);
-                self.inputs.azimuth_command[k] = s.angle;
+            if let Some(angle) = self.commanded_angle(k, s) {
+                self.state.set_azimuth(k, angle);
+                self.inputs.azimuth_command[k] = angle;
             }
         }
         self.controller.preset(allocation.delivered);
@@ -606,8 +606,8 @@ impl<'a> Simulation<'a> {
         for (j, s) in allocation.thrusters.iter().enumerate() {
             let k = self.allocated[j];
             self.thrust_demand[k] = s.thrust;
-            if self.plant.thrusters[k].kind == ThrusterKind::Azimuth {
-                self.inputs.azimuth_command[k] = s.angle;
+            if let Some(angle) = self.commanded_angle(k, s) {
+                self.inputs.azimuth_command[k] = angle;
             }
             // the speed at which the thruster delivers its demand at the present inflow, along
             // the commanded azimuth
@@ -617,6 +617,18 @@ impl<'a> Simulation<'a> {
                     .speed_for_thrust(&self.plant, k, s.thrust, nu_r, delta);
         }
         Ok(())
+    }
+
+    /// The angle thruster k is turned to for setpoint s: an azimuth's thrust angle, a shaft
+    /// line's rudder angle for the force asked of it (`RudderModel::setting`); `None` for a
+    /// thruster that does not turn.
+    fn commanded_angle(&self, k: usize, s: &crate::allocation::ThrusterSetpoint) -> Option<f64> {
+        let t = &self.plant.thrusters[k];
+        match (t.kind, &t.rudder) {
+            (ThrusterKind::Azimuth, _) => Some(s.angle),
+            (ThrusterKind::ShaftLine, Some(rudder)) => Some(rudder.setting(s.fx, s.fy).0),
+            _ => None,
+        }
     }
 
     fn drive(&mut self, dt: f64) {

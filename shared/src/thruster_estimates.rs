@@ -137,6 +137,15 @@ pub fn electric_drive(rated: &Rated, gear: f64, lambda: f64) -> ElectricDriveSpe
     }
 }
 
+/// A rudder's rate at full scale, deg/s: SOLAS II-1/29.3.2's 35 deg on one side to 30 deg on the
+/// other in 28 s (65 / 28).
+pub const FULL_SCALE_RUDDER_RATE_DEG_S: f64 = 65.0 / 28.0;
+
+/// A rudder's rate at the vessel's scale, deg/s.
+pub fn rudder_rate_deg_s(lambda: f64) -> f64 {
+    FULL_SCALE_RUDDER_RATE_DEG_S * lambda.sqrt()
+}
+
 /// Slew rate at the vessel's scale, deg/s.
 pub fn slew_rate_deg_s(lambda: f64) -> f64 {
     FULL_SCALE_SLEW_RATE_DEG_S * lambda.sqrt()

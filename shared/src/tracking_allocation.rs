@@ -22,6 +22,8 @@
 //! Forces are normalised as in `sector_allocation` (by the largest reach; moments by that times
 //! the largest arm).
 
+use std::f64::consts::{PI, TAU};
+
 use nalgebra::{DMatrix, DVector};
 
 use crate::allocation::{Allocation, Method, SLACK_WEIGHT, ThrusterSetpoint};
@@ -37,6 +39,8 @@ const VIOLATION: f64 = 1e-9;
 pub const SWITCH_MARGIN: f64 = 1e-3;
 /// Steps before a jump across a forbidden sector that did not pay is tried again.
 const JUMP_COOLDOWN_STEPS: usize = 10;
+/// Steps between global searches while the demand is beyond what the leaves deliver.
+const SATURATED_CHECK_STEPS: usize = 25;
 /// Demand error (normalised) beyond which the allocation counts as saturated.
 const SATURATED: f64 = 1e-3;
 
@@ -131,6 +135,11 @@ enum Bound {
     /// n . f <= c; `edge` tells a wedge's side (`From` or `To`), which a neighbouring piece may
     /// continue
     Linear { n: (f64, f64), c: f64, edge: Edge },
+    /// the propeller thrust behind a rudder, (F_x + sqrt(F_x^2 + 4 c F_y^2)) / 2 <= t_max
+    /// (`sector_allocation.rs`: `Piece::RudderFan`)
+    RudderThrust { c: f64, t_max: f64 },
+    /// n . f = 0: a planar thruster's force along one axis (a shaft line astern); always active
+    Across { n: (f64, f64) },
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -149,6 +158,25 @@ enum Gauge {
     Chords(Vec<(f64, f64)>),
     /// t / hi ahead, t / lo astern (one-dimensional thruster)
     Axis { lo: f64, hi: f64 },
+    /// the rudder's propeller thrust over t_max
+    Rudder { c: f64, t_max: f64 },
+    /// e . f / hi (a planar thruster along one axis)
+    Along { e: (f64, f64), hi: f64 },
+}
+
+/// (F_x + R) / 2 with R = sqrt(F_x^2 + 4 c F_y^2), its gradient and Hessian: the propeller
+/// thrust that gives force F through a rudder.
+fn rudder_thrust(c: f64, f: (f64, f64)) -> (f64, [f64; 2], [[f64; 2]; 2]) {
+    let r = (f.0 * f.0 + 4.0 * c * f.1 * f.1).sqrt().max(1e-12);
+    let r3 = r * r * r;
+    (
+        0.5 * (f.0 + r),
+        [0.5 * (1.0 + f.0 / r), 2.0 * c * f.1 / r],
+        [
+            [2.0 * c * f.1 * f.1 / r3, -2.0 * c * f.0 * f.1 / r3],
+            [-2.0 * c * f.0 * f.1 / r3, 2.0 * c * f.0 * f.0 / r3],
+        ],
+    )
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -193,6 +221,8 @@ pub struct TrackingAllocator {
     last_angles: Vec<f64>,
     started: bool,
     steps: usize,
+    /// the step of the last global search
+    last_global: usize,
     /// per thruster, the far piece last tried in a jump and the step it was tried at
     jump_tried: Vec<Option<(usize, usize)>>,
     global_every: usize,
@@ -242,16 +272,7 @@ impl TrackingAllocator {
                     weights.push(t.weight);
                 }
                 [] => {}
-                pieces => {
-                    if pieces
-                        .iter()
-                        .any(|p| matches!(p, Piece::Segment { .. } | Piece::RudderFan { .. }))
-                    {
-                        return Err(SectorError::Solver(format!(
-                            "thruster {}: the time-domain allocator takes azimuth and tunnel sets only",
-                            t.name
-                        )));
-                    }
+                _ => {
                     columns.push([1.0, 0.0, -y]);
                     columns.push([0.0, 1.0, x]);
                     weights.extend([t.weight, t.weight]);
@@ -312,6 +333,7 @@ impl TrackingAllocator {
             started: false,
             steps: 0,
             jump_tried: vec![None; count],
+            last_global: 0,
             global_every: global_every.max(1),
             global_searches: 0,
         };
@@ -336,8 +358,13 @@ impl TrackingAllocator {
             tau[2] / (self.force_scale * self.arm),
         ];
         self.steps += 1;
-        let due = self.steps.is_multiple_of(self.global_every);
         let tracked = self.started && self.track(target) && self.jump_gaps(target);
+        // beyond capability the leaves decide how much of the demand is met: there the global
+        // search checks them, at most every SATURATED_CHECK_STEPS
+        let saturated = tracked
+            && self.demand_error(target) > SATURATED
+            && self.steps >= self.last_global + SATURATED_CHECK_STEPS;
+        let due = self.steps.is_multiple_of(self.global_every) || saturated;
         let method = if !tracked {
             self.global(tau, target)?;
             Method::Cone
@@ -382,6 +409,9 @@ impl TrackingAllocator {
                 // that the others already fix, as a pool whose thrusters are all at a bound):
                 // the first set with one constraint fewer that Newton's method solves
                 let i = (0..self.active.len()).rev().find(|&i| {
+                    if self.is_equality(self.active[i]) {
+                        return false;
+                    }
                     let mut fewer = self.active.clone();
                     fewer.remove(i);
                     self.newton(&fewer, target).is_some()
@@ -396,7 +426,7 @@ impl TrackingAllocator {
             if let Some((i, _)) = multipliers
                 .iter()
                 .enumerate()
-                .filter(|(_, m)| **m < -1e-9 * scale)
+                .filter(|(i, m)| **m < -1e-9 * scale && !self.is_equality(self.active[*i]))
                 .min_by(|a, b| a.1.total_cmp(b.1))
             {
                 self.active.remove(i);
@@ -479,7 +509,7 @@ impl TrackingAllocator {
                 let side = self.next[k][self.leaf[k]].of(edge);
                 side.continued.is_none().then_some(side.beyond)?
             }
-            Bound::Radius(_) => None,
+            _ => None,
         }
     }
 
@@ -487,6 +517,7 @@ impl TrackingAllocator {
     /// refined by Newton's method (kept as the solver gave them if that does not settle).
     fn global(&mut self, tau: [f64; 3], target: [f64; 3]) -> Result<(), SectorError> {
         self.global_searches += 1;
+        self.last_global = self.steps;
         let solution = self.config.allocate_nearest(tau)?;
         let mut forces = vec![0.0; self.n];
         for (k, s) in solution.shares.iter().enumerate() {
@@ -507,26 +538,31 @@ impl TrackingAllocator {
         self.active = (0..self.leaf.len())
             .flat_map(|k| (0..self.leaves[k].bounds.len()).map(move |j| Constraint::Bound(k, j)))
             .chain((0..self.pools.len()).map(Constraint::Pool))
-            .filter(|&c| self.value(c, &forces) > -1e-7)
+            .filter(|&c| self.is_equality(c) || self.value(c, &forces) > -1e-7)
             .collect();
-        self.forces = forces;
-        if !self.track(target) {
-            // keep the solver's forces; the next step starts from them with no active set
-            self.active.clear();
-            let mut forces = vec![0.0; self.n];
-            for (k, s) in solution.shares.iter().enumerate() {
-                let (first, width) = self.slots[k];
-                if width == 2 {
-                    forces[first] = s.fx / self.force_scale;
-                    forces[first + 1] = s.fy / self.force_scale;
-                } else if let [Piece::Segment { axis, .. }] =
-                    self.config.thrusters[k].pieces.as_slice()
-                {
-                    let e = dir(*axis);
-                    forces[first] = (e.0 * s.fx + e.1 * s.fy) / self.force_scale;
-                }
-            }
-            self.forces = forces;
+        self.forces = forces.clone();
+        let (leaf, leaves) = (self.leaf.clone(), self.leaves.clone());
+        let found = self.objective(&forces, target);
+        // the refinement must not leave the solver's optimum for a worse leaf
+        if !self.track(target) || self.objective(&self.forces, target) > found * (1.0 + 1e-6) {
+            // keep the solver's forces, moved onto any bound they overstep by its tolerance;
+            // the next step starts from them with no inequality active
+            (self.forces, self.leaf, self.leaves) = (forces, leaf, leaves);
+            let bounds: Vec<Constraint> = (0..self.leaf.len())
+                .flat_map(|k| {
+                    (0..self.leaves[k].bounds.len()).map(move |j| Constraint::Bound(k, j))
+                })
+                .collect();
+            let overstepped: Vec<Constraint> = bounds
+                .iter()
+                .copied()
+                .filter(|&c| self.is_equality(c) || self.value(c, &self.forces) > 0.0)
+                .collect();
+            self.forces = self.start(&overstepped);
+            self.active = bounds
+                .into_iter()
+                .filter(|&c| self.is_equality(c))
+                .collect();
         }
         Ok(())
     }
@@ -537,12 +573,28 @@ impl TrackingAllocator {
         if f.0.hypot(f.1) <= 1e-9 * self.force_scale {
             return None;
         }
-        self.pieces[k]
+        let holding = self.pieces[k]
             .iter()
             .enumerate()
             .filter_map(|(j, p)| p.gauge(f).map(|g| (j, g)))
             .min_by(|a, b| a.1.total_cmp(&b.1))
-            .map(|(j, _)| j)
+            .map(|(j, _)| j);
+        // a solver's force a hair outside every piece (at a rudder's largest angle): the piece
+        // nearest in angle
+        holding.or_else(|| {
+            let theta = f.1.atan2(f.0);
+            let off = |j: usize| {
+                let (from, to) = self.pieces[k][j].span();
+                let d = |a: f64| (theta - a + PI).rem_euclid(TAU) - PI;
+                d(from).abs().min(d(to).abs())
+            };
+            (0..self.pieces[k].len()).min_by(|&a, &b| off(a).total_cmp(&off(b)))
+        })
+    }
+
+    /// Whether a constraint is an equality (always active, its multiplier of either sign).
+    fn is_equality(&self, c: Constraint) -> bool {
+        matches!(c, Constraint::Bound(k, j) if matches!(self.leaves[k].bounds[j], Bound::Across { .. }))
     }
 
     fn set_leaf(&mut self, k: usize, j: usize) {
@@ -553,6 +605,11 @@ impl TrackingAllocator {
         self.leaves[k] = self.leaf_of(k, j);
         self.active
             .retain(|c| !matches!(c, Constraint::Bound(i, _) if *i == k));
+        for (b, bound) in self.leaves[k].bounds.iter().enumerate() {
+            if matches!(bound, Bound::Across { .. }) {
+                self.active.push(Constraint::Bound(k, b));
+            }
+        }
     }
 
     /// The normalised constraints of thruster k's piece j.
@@ -603,7 +660,7 @@ impl TrackingAllocator {
                     gauge: Gauge::Chords(chords),
                 }
             }
-            Piece::Segment { lo, hi, .. } => Leaf {
+            Piece::Segment { lo, hi, .. } if self.slots[k].1 == 1 => Leaf {
                 bounds: vec![
                     Bound::Linear {
                         n: (1.0, 0.0),
@@ -621,10 +678,49 @@ impl TrackingAllocator {
                     hi: hi / s,
                 },
             },
-            // refused in `new`
-            Piece::RudderFan { .. } => Leaf {
-                bounds: vec![],
-                gauge: Gauge::Axis { lo: -1.0, hi: 1.0 },
+            // one of a planar thruster's pieces (a shaft line astern): 0 <= lo <= e . F <= hi
+            Piece::Segment { axis, lo, hi } => {
+                let e = dir(*axis);
+                Leaf {
+                    bounds: vec![
+                        Bound::Across { n: (-e.1, e.0) },
+                        // at rest: the way to the piece beyond (a shaft line going ahead)
+                        Bound::Linear {
+                            n: (-e.0, -e.1),
+                            c: -lo / s,
+                            edge: Edge::From,
+                        },
+                        Bound::Linear {
+                            n: e,
+                            c: hi / s,
+                            edge: Edge::None,
+                        },
+                    ],
+                    gauge: Gauge::Along { e, hi: hi / s },
+                }
+            }
+            Piece::RudderFan { t_max, c, tan_max } => Leaf {
+                bounds: vec![
+                    // -tan F_x - F_y <= 0 and F_y - tan F_x <= 0: the rudder's angles
+                    Bound::Linear {
+                        n: (-tan_max, -1.0),
+                        c: 0.0,
+                        edge: Edge::From,
+                    },
+                    Bound::Linear {
+                        n: (-tan_max, 1.0),
+                        c: 0.0,
+                        edge: Edge::To,
+                    },
+                    Bound::RudderThrust {
+                        c: *c,
+                        t_max: t_max / s,
+                    },
+                ],
+                gauge: Gauge::Rudder {
+                    c: *c,
+                    t_max: t_max / s,
+                },
             },
         }
     }
@@ -633,7 +729,7 @@ impl TrackingAllocator {
     fn neighbour_across(&self, k: usize, j: usize) -> Option<usize> {
         match self.leaves[k].bounds[j] {
             Bound::Linear { edge, .. } => self.next[k][self.leaf[k]].of(edge).continued,
-            Bound::Radius(_) => None,
+            _ => None,
         }
     }
 
@@ -686,6 +782,22 @@ impl TrackingAllocator {
                     (t / h, [1.0 / h, 0.0], [[0.0; 2]; 2])
                 }
             }
+            Gauge::Rudder { c, t_max } => {
+                let (t, g, h) = rudder_thrust(*c, (forces[first], forces[first + 1]));
+                (
+                    t / t_max,
+                    [g[0] / t_max, g[1] / t_max],
+                    [
+                        [h[0][0] / t_max, h[0][1] / t_max],
+                        [h[1][0] / t_max, h[1][1] / t_max],
+                    ],
+                )
+            }
+            Gauge::Along { e, hi } => (
+                (e.0 * forces[first] + e.1 * forces[first + 1]) / hi,
+                [e.0 / hi, e.1 / hi],
+                [[0.0; 2]; 2],
+            ),
         };
         let (p, dp, d2p) = power_law(u);
         let hessian =
@@ -707,6 +819,10 @@ impl TrackingAllocator {
                         n.0 * forces[first] + n.1 * forces[first + 1] - c
                     }
                     Bound::Linear { n, c, .. } => n.0 * forces[first] - c,
+                    Bound::RudderThrust { c, t_max } => {
+                        rudder_thrust(c, (forces[first], forces[first + 1])).0 - t_max
+                    }
+                    Bound::Across { n } => n.0 * forces[first] + n.1 * forces[first + 1],
                 }
             }
             Constraint::Pool(p) => {
@@ -733,6 +849,10 @@ impl TrackingAllocator {
                 let h = if t >= 0.0 { *hi } else { *lo };
                 if h == 0.0 { 0.0 } else { t / h }
             }
+            Gauge::Rudder { c, t_max } => {
+                rudder_thrust(*c, (forces[first], forces[first + 1])).0 / t_max
+            }
+            Gauge::Along { e, hi } => (e.0 * forces[first] + e.1 * forces[first + 1]) / hi,
         }
     }
 
@@ -763,6 +883,21 @@ impl TrackingAllocator {
                             gradient(first + 1, n.1);
                         }
                         (self.value(Constraint::Bound(k, j), forces), true)
+                    }
+                    Bound::Across { n } => {
+                        gradient(first, n.0);
+                        gradient(first + 1, n.1);
+                        (self.value(Constraint::Bound(k, j), forces), true)
+                    }
+                    Bound::RudderThrust { c, t_max } => {
+                        let (t, g, h) = rudder_thrust(c, (forces[first], forces[first + 1]));
+                        for i in 0..2 {
+                            gradient(first + i, g[i]);
+                            for (jj, hij) in h[i].iter().enumerate() {
+                                hessian(first + i, first + jj, *hij);
+                            }
+                        }
+                        (t - t_max, false)
                     }
                 }
             }
@@ -845,6 +980,13 @@ impl TrackingAllocator {
             let Constraint::Bound(k, j) = c else { continue };
             let (first, width) = self.slots[k];
             let value = self.value(c, &f);
+            if let Bound::Across { n } = self.leaves[k].bounds[j] {
+                // an equality: onto its line from either side
+                let size = n.0 * n.0 + n.1 * n.1;
+                f[first] -= value * n.0 / size;
+                f[first + 1] -= value * n.1 / size;
+                continue;
+            }
             if value <= 0.0 {
                 continue;
             }
@@ -866,6 +1008,13 @@ impl TrackingAllocator {
                     }
                 }
                 Bound::Linear { n, c, .. } => f[first] = c / n.0,
+                Bound::RudderThrust { c, t_max } => {
+                    // T(F) is homogeneous of degree 1
+                    let t = rudder_thrust(c, (f[first], f[first + 1])).0;
+                    f[first] *= t_max / t;
+                    f[first + 1] *= t_max / t;
+                }
+                Bound::Across { .. } => {}
             }
         }
         for &c in active {
@@ -955,6 +1104,14 @@ impl TrackingAllocator {
         (jac, res, all_linear)
     }
 
+    /// The largest component of B f - tau at the last forces (normalised).
+    fn demand_error(&self, target: [f64; 3]) -> f64 {
+        let delivered = &self.b * DVector::from_column_slice(&self.forces);
+        (0..3)
+            .map(|r| (delivered[r] - target[r]).abs())
+            .fold(0.0, f64::max)
+    }
+
     fn objective(&self, forces: &[f64], target: [f64; 3]) -> f64 {
         let f = DVector::from_column_slice(forces);
         let weights: f64 = self
@@ -982,7 +1139,12 @@ impl TrackingAllocator {
         for (k, t) in self.config.thrusters.iter().enumerate() {
             let (first, width) = self.slots[k];
             let (fx, fy, signed) = if width == 2 {
-                (self.forces[first] * s, self.forces[first + 1] * s, 1.0)
+                // a shaft line astern: its thrust is negative
+                let sign = match self.pieces[k][self.leaf[k]] {
+                    Piece::Segment { axis, .. } if axis.cos() < 0.0 => -1.0,
+                    _ => 1.0,
+                };
+                (self.forces[first] * s, self.forces[first + 1] * s, sign)
             } else {
                 let e = match t.pieces.as_slice() {
                     [Piece::Segment { axis, .. }] => dir(*axis),

@@ -262,8 +262,7 @@ pub enum ThrusterKind {
     Azimuth,
     /// Transverse tunnel (bow) thruster: thrust along y, either sign.
     Tunnel,
-    /// Shaft-line propeller: thrust along x, ahead or astern (with an optional rudder behind it;
-    /// Level 1 only until the time domain models it).
+    /// Shaft-line propeller: thrust along x, ahead or astern, with an optional rudder behind it.
     ShaftLine,
 }
 
@@ -324,7 +323,7 @@ pub struct Thruster {
     /// Motor speed / propeller speed.
     #[serde(default)]
     pub gear_ratio: Option<f64>,
-    /// Azimuth slewing rate, deg/s (azimuth thrusters only).
+    /// Azimuth slewing rate, or the rudder's rate of a shaft line with a rudder, deg/s.
     #[serde(default)]
     pub slew_rate_deg_s: Option<f64>,
     /// Loss of tunnel thrust with forward speed (tunnel thrusters only; absent = no loss).
@@ -944,12 +943,6 @@ impl Thruster {
         estimated: &mut Vec<&'static str>,
     ) -> Result<ThrusterDynamics, (&'static str, &'static str)> {
         use crate::thruster_estimates as est;
-        if self.kind == ThrusterKind::ShaftLine {
-            return Err((
-                "kind",
-                "shaft_line thrusters are Level 1 only: the time-domain model has azimuth and tunnel thrusters",
-            ));
-        }
         let mut propeller = given_or(&self.propeller, "propeller", estimated, || {
             est::propeller(self)
         });
@@ -983,10 +976,15 @@ impl Thruster {
                 max_speed: omega_rated,
             }
         });
-        let slew_rate_deg_s = match self.kind {
-            ThrusterKind::Azimuth => {
+        let slew_rate_deg_s = match (self.kind, &self.rudder) {
+            (ThrusterKind::Azimuth, _) => {
                 given_or(&self.slew_rate_deg_s, "slew_rate_deg_s", estimated, || {
                     est::slew_rate_deg_s(lambda)
+                })
+            }
+            (ThrusterKind::ShaftLine, Some(_)) => {
+                given_or(&self.slew_rate_deg_s, "slew_rate_deg_s", estimated, || {
+                    est::rudder_rate_deg_s(lambda)
                 })
             }
             _ => 0.0,
@@ -1116,9 +1114,13 @@ impl Thruster {
         }
         match (self.kind, self.slew_rate_deg_s) {
             (ThrusterKind::Azimuth, Some(rate)) => c.positive("slew_rate_deg_s", rate),
-            (ThrusterKind::Tunnel | ThrusterKind::ShaftLine, Some(_)) => {
-                c.fail("slew_rate_deg_s", "applies to azimuth thrusters only")
+            (ThrusterKind::ShaftLine, Some(rate)) if self.rudder.is_some() => {
+                c.positive("slew_rate_deg_s", rate)
             }
+            (ThrusterKind::Tunnel | ThrusterKind::ShaftLine, Some(_)) => c.fail(
+                "slew_rate_deg_s",
+                "applies to azimuths and to the rudders of shaft lines only",
+            ),
             _ => {}
         }
         if let Some(loss) = &self.tunnel_loss {

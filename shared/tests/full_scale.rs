@@ -10,7 +10,7 @@ use dpcap_shared::simulation::{Run, scales, simulate};
 use dpcap_shared::thruster_estimates::design_thrust;
 use dpcap_shared::vessel::{DriveSpec, Vessel};
 mod common;
-use common::tug;
+use common::{tug, twin_screw};
 
 fn psv() -> Vessel {
     Vessel::builtin("psv-80").unwrap()
@@ -597,4 +597,66 @@ fn the_time_domains_mean_loads_at_rest_are_level1s() {
         current[1],
         l1[1]
     );
+}
+
+/// Station keeping in weather from 60 deg off the bow: a rudder turns to make side force, within
+/// its 30 deg, and the vessel is held closer than with the same shaft lines without rudders.
+#[test]
+fn shaft_lines_hold_station_with_their_rudders() {
+    let run = |rudders: bool| {
+        let vessel = twin_screw(rudders);
+        let options = dpcap_shared::level3::Level3Options {
+            directions_deg: vec![60.0],
+            seeds: 1,
+            duration_s: Some(1200.0),
+            ..Default::default()
+        };
+        let r = options.resolve(&vessel);
+        let case = dpcap_shared::level3::Level3Case {
+            direction_deg: 60.0,
+            wind_mps: 8.0,
+            seed: 1,
+            group: None,
+        };
+        let mut s = dpcap_shared::level3::case_scenario(&vessel, &options, &r, &case);
+        s.criteria.as_mut().unwrap().stop_on_failure = false;
+        simulate(&vessel, &s).unwrap()
+    };
+    let with = run(true);
+    let without = run(false);
+    // the screw pushing ahead turns its rudder (the other may back, for yaw, rudder amidships)
+    let largest = |r: &Run, k: usize| {
+        col(r, &format!("thrusters[{k}].azimuth_deg"))
+            .iter()
+            .fold(0.0_f64, |m, a| m.max(a.abs()))
+    };
+    let turned = (0..2).map(|k| largest(&with, k)).fold(0.0, f64::max);
+    assert!(
+        turned > 1.0 && turned <= 30.0 + 1e-9,
+        "rudders: {turned} deg"
+    );
+    assert!((0..2).all(|k| largest(&without, k) == 0.0));
+    assert!(
+        with.summary.max_position_error_m < without.summary.max_position_error_m,
+        "{} m with rudders against {} m without",
+        with.summary.max_position_error_m,
+        without.summary.max_position_error_m
+    );
+}
+
+/// Full ahead on the shaft lines: the vessel reaches the speed where their thrust equals the
+/// estimated resistance, rudders amidships.
+#[test]
+fn shaft_lines_drive_the_vessel_ahead() {
+    let vessel = twin_screw(true);
+    let r = simulate(
+        &vessel,
+        &builtin_scenario("psv-80-dnv-full-thrust-surge-pos").unwrap(),
+    )
+    .unwrap();
+    assert!(last(&r, "u_mps") > 3.0, "{} m/s", last(&r, "u_mps"));
+    for k in 0..2 {
+        assert!(last(&r, &format!("thrusters[{k}].azimuth_deg")).abs() < 1.0);
+        assert!(last(&r, &format!("thrusters[{k}].thrust_n")) > 0.0);
+    }
 }

@@ -396,7 +396,7 @@ fn twin_screw(rudders: bool) -> Vessel {
 }
 
 #[test]
-fn rudders_behind_shaft_lines_add_side_force_and_a_shaft_line_vessel_is_level1_only() {
+fn rudders_behind_shaft_lines_add_side_force() {
     let with = run(&twin_screw(true), Edition::Dnv2021, 30);
     let without = run(&twin_screw(false), Edition::Dnv2021, 30);
     for k in 0..with.directions_deg.len() {
@@ -417,11 +417,8 @@ fn rudders_behind_shaft_lines_add_side_force_and_a_shaft_line_vessel_is_level1_o
     );
     // no power system: no failure cases, C and D NA
     assert!(with.failures.is_empty() && with.numbers.c.is_none());
-    let why = twin_screw(true).time_domain().unwrap_err().to_string();
-    assert!(
-        why.contains("thrusters[0].kind: shaft_line thrusters are Level 1 only"),
-        "{why}"
-    );
+    // and the time domain estimates its shaft lines and rudders (shared/tests/full_scale.rs)
+    assert!(twin_screw(true).time_domain().is_ok());
 }
 
 #[test]

@@ -18,6 +18,7 @@ use dpcap_shared::level1::thruster_sets::{ConditionBase, ConditionSets};
 use dpcap_shared::power::Condition;
 use dpcap_shared::sector_allocation::Configuration;
 use dpcap_shared::tracking_allocation::{SWITCH_MARGIN, TrackingAllocator};
+mod common;
 
 fn psv() -> Vessel {
     Vessel::builtin("psv-80").unwrap()
@@ -111,6 +112,16 @@ fn objective(config: &Configuration, forces: &[(f64, f64)], tau: [f64; 3], reach
             .sum::<f64>()
 }
 
+/// How far the forces fall short of the demand in surge and sway, over the reach.
+fn miss(config: &Configuration, forces: &[(f64, f64)], tau: [f64; 3], reach: f64) -> f64 {
+    let (x, y) = config
+        .thrusters
+        .iter()
+        .zip(forces)
+        .fold((0.0, 0.0), |(x, y), (_, f)| (x + f.0, y + f.1));
+    (x - tau[0]).hypot(y - tau[1]) / reach
+}
+
 fn reach(config: &Configuration) -> f64 {
     config
         .thrusters
@@ -175,8 +186,11 @@ fn tracking_alone_never_beats_the_global_optimum_and_stays_near_it() {
                 worse += 1;
             }
         }
-        // tracked, not searched: the periodic checks and a handful more over 720 steps
-        assert!(searches < 20, "scale {scale}: {searches} global searches");
+        // tracked, not searched: a handful over 720 steps, and one per 25 while saturated
+        assert!(
+            searches < 20 + 720 / 25,
+            "scale {scale}: {searches} global searches"
+        );
         assert!(
             (worse as f64) < share * ours.len() as f64,
             "scale {scale}: {worse} of {} steps more than 1 % worse than the global optimum",
@@ -205,4 +219,49 @@ fn a_lost_switchboard_leaves_its_dead_thrusters_wake_on_the_survivors() {
     assert_eq!(intact.profiles[1].factor(toward_az1), 0.0);
     let loss = failed.profiles[1].loss_factor(toward_az1);
     assert!(loss > 0.3 && loss < 0.9, "dead flushing factor {loss}");
+}
+
+/// Shaft lines with rudders (a propeller's thrust through its rudder, a convex set with a curved
+/// edge; astern along the shaft): the tracked allocation is the global one, inside and beyond
+/// capability, and a rudder makes side force.
+#[test]
+fn shaft_lines_with_rudders_are_tracked_to_the_global_optimum() {
+    let v = common::twin_screw(true);
+    let s = sets(&v, None, 2.0);
+    for scale in [0.4, 1.2, 3.0] {
+        let (_, ours, best) = run(&s, &v, scale, 1);
+        for (i, (o, b)) in ours.iter().zip(&best).enumerate() {
+            assert!(
+                *o <= b * (1.0 + SWITCH_MARGIN) + 1e-9,
+                "scale {scale} step {i}: {o} against the global {b}"
+            );
+        }
+        // alone, a twin screw may keep the wrong screw backing (two local optima, one leaf
+        // change each away from the other) until a global search: more effort, not less
+        // force: within 5 % of the demand of the global optimum between the searches while
+        // saturated (every 25 steps here, 5 s in a run), 10 % at three times the capability
+        let r = reach(&s.config);
+        let mut tracking =
+            TrackingAllocator::new(s.config.clone(), max_thrust(&v, &s), usize::MAX).unwrap();
+        for tau in demands(r, scale) {
+            let ours = tracking.allocate(tau).unwrap();
+            let forces: Vec<(f64, f64)> = ours.thrusters.iter().map(|t| (t.fx, t.fy)).collect();
+            let global = s.config.allocate_nearest(tau).unwrap();
+            let global_forces: Vec<(f64, f64)> =
+                global.shares.iter().map(|s| (s.fx, s.fy)).collect();
+            let (e_ours, e_global) = (
+                miss(&s.config, &forces, tau, r),
+                miss(&s.config, &global_forces, tau, r),
+            );
+            let size = (tau[0].hypot(tau[1]) / r).max(1e-3);
+            let allowed = if scale > 1.5 { 0.1 } else { 0.05 };
+            assert!(
+                e_ours <= e_global + allowed * size,
+                "scale {scale}: misses {e_ours} where the global optimum misses {e_global}"
+            );
+        }
+    }
+    let mut tracking = TrackingAllocator::new(s.config.clone(), max_thrust(&v, &s), 1).unwrap();
+    let a = tracking.allocate([2e5, 1e5, 0.0]).unwrap();
+    assert!(a.thrusters[..2].iter().any(|t| t.fy.abs() > 1e3), "{a:?}");
 }

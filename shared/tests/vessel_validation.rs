@@ -87,7 +87,7 @@ fn physical_ranges_are_checked() {
         "{e}"
     );
     assert!(
-        e.contains("thrusters[2].slew_rate_deg_s: applies to azimuth thrusters only"),
+        e.contains("thrusters[2].slew_rate_deg_s: applies to azimuths and to the rudders of shaft lines only"),
         "{e}"
     );
     assert!(e.contains("hull.lpp: must not exceed loa"), "{e}");

@@ -3,6 +3,7 @@
 use dpcap_shared::{StaticOptions, Vessel, static_polar};
 
 /// The built-in tug.
+#[allow(dead_code)] // not every test file needs it
 pub fn tug() -> Vessel {
     Vessel::builtin("tug-model").expect("the built-in tug loads")
 }
@@ -20,4 +21,33 @@ pub fn static_limits_kn(vessel: &Vessel, directions_deg: &[f64]) -> Vec<f64> {
         .iter()
         .map(|l| l.expect("a limit"))
         .collect()
+}
+
+/// A twin-screw vessel: psv-80's hull and switchboards with two open shaft lines aft (NACA
+/// rudders behind them, or none) in place of the azimuths, and its two bow tunnels.
+#[allow(dead_code)] // not every test file needs it
+pub fn twin_screw(rudders: bool) -> Vessel {
+    let text = Vessel::builtin_source("psv-80").unwrap();
+    let start = text.find("[[thrusters]]").unwrap();
+    let power = text.find("[power]").unwrap();
+    let mut out = text[..start].to_string();
+    for (name, y, board) in [("PS", -4.0, "SWBD 1"), ("SB", 4.0, "SWBD 2")] {
+        out.push_str(&format!(
+            "[[thrusters]]\nname = \"{name}\"\nkind = \"shaft_line\"\ntype = \"shaft_line\"\npitch = \"fpp\"\nx = -38.0\ny = {y}\nz = 2.0\ndiameter = 3.2\npower_kw = 2000.0\nswitchboards = [\"{board}\"]\n"
+        ));
+        if rudders {
+            out.push_str(
+                "rudder = { profile = \"naca_goettingen\", area = 8.0, max_angle_deg = 35.0 }\n",
+            );
+        }
+    }
+    // the two tunnels as psv-80 has them
+    let tunnels = text[start..power]
+        .split("[[thrusters]]")
+        .filter(|t| t.contains("kind = \"tunnel\""))
+        .map(|t| format!("[[thrusters]]{t}"))
+        .collect::<String>();
+    out.push_str(&tunnels);
+    out.push_str(&text[power..]);
+    Vessel::from_toml_str(&out).expect("the twin-screw vessel validates")
 }
