@@ -143,20 +143,27 @@ fn level3(c: &mut Criterion) {
     let vessel = Vessel::builtin("psv-80").unwrap();
     let options = Level3Options::default();
     let r = options.resolve(&vessel);
-    let case = Level3Case {
-        direction_deg: 90.0,
-        wind_mps: 14.0,
-        seed: 1,
-        group: None,
-    };
-    let mut scenario = case_scenario(&vessel, &options, &r, &case);
-    // the whole 3 h, whatever the outcome
-    scenario.criteria.as_mut().unwrap().stop_on_failure = false;
     let mut group = c.benchmark_group("level3");
     group.sample_size(10);
-    group.bench_function("psv-80 one 3 h case", |b| {
-        b.iter(|| dpcap_shared::simulation::simulate(&vessel, black_box(&scenario)).unwrap())
-    });
+    // beam weather at the intact limit (what a study runs), and far beyond it held the whole
+    // 3 h (a search stops such a run at its first exceedance): the allocator saturated throughout
+    for (name, wind_mps) in [
+        ("psv-80 one 3 h case at the beam limit", 10.5),
+        ("psv-80 one 3 h case beyond the beam limit", 14.0),
+    ] {
+        let case = Level3Case {
+            direction_deg: 90.0,
+            wind_mps,
+            seed: 1,
+            group: None,
+        };
+        let mut scenario = case_scenario(&vessel, &options, &r, &case);
+        // the whole 3 h, whatever the outcome
+        scenario.criteria.as_mut().unwrap().stop_on_failure = false;
+        group.bench_function(name, |b| {
+            b.iter(|| dpcap_shared::simulation::simulate(&vessel, black_box(&scenario)).unwrap())
+        });
+    }
     group.finish();
 }
 

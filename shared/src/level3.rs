@@ -327,7 +327,7 @@ pub fn run_case(
     run_case_recorded(vessel, options, r, case).map(|(result, _)| result)
 }
 
-/// Runs one case, keeping its recorded series (1 Hz at full scale).
+/// Runs one case, keeping its recorded series (the footprint's rate, 0.2 Hz at full scale).
 pub fn run_case_recorded(
     vessel: &Vessel,
     options: &Level3Options,
@@ -511,7 +511,7 @@ fn is_footprint_channel(name: &str) -> bool {
 /// (every k-th sample; the low-frequency motion's periods are minutes).
 pub fn footprint_of(mut series: TimeSeries, vessel: &Vessel, r: &Resolved) -> TimeSeries {
     let recorded_hz = record_hz(vessel, r);
-    let every = (recorded_hz / (0.2 * vessel.froude_scale.sqrt()))
+    let every = (recorded_hz / (FOOTPRINT_HZ * vessel.froude_scale.sqrt()))
         .round()
         .max(1.0) as usize;
     let keep: Vec<bool> = series
@@ -539,9 +539,14 @@ pub fn footprint(
     Ok(footprint_of(series, vessel, r))
 }
 
-/// The recorder's rate of a case: 1 Hz at full scale, Froude-scaled, at most one sample a step.
+/// The footprint's rate at full scale, Hz: the low-frequency motion's periods are minutes.
+pub const FOOTPRINT_HZ: f64 = 0.2;
+
+/// The recorder's rate of a case: the footprint's, Froude-scaled, at most one sample a step (a
+/// case's statistics come from every step, not from the record, and 1 Hz kept 5 MB a 3 h run
+/// to drop four samples in five).
 fn record_hz(vessel: &Vessel, r: &Resolved) -> f64 {
-    vessel.froude_scale.sqrt().min(1.0 / r.dt_s)
+    (FOOTPRINT_HZ * vessel.froude_scale.sqrt()).min(1.0 / r.dt_s)
 }
 
 /// One condition over all directions.
