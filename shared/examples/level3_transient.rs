@@ -15,7 +15,9 @@ fn main() {
     let options = Level3Options::default();
     let r = options.resolve(&vessel);
     println!("from {direction_deg} deg, {wind_mps} m/s, {group} lost at 600 s");
-    println!("seed | max before | leaves 5 m after | 10 m after | at +300 s | at +30 min | at 3 h | heading at 3 h | recovered after");
+    println!(
+        "seed | max before | leaves 5 m after | 10 m after | at +300 s | at +30 min | at 3 h | heading at 3 h | recovered after"
+    );
     for seed in 1..=3 {
         let case = Level3Case {
             direction_deg,
@@ -34,12 +36,12 @@ fn main() {
         let run = simulate(&vessel, &scenario).expect("the case runs");
         let s = &run.series;
         let col = |name: &str| s.column(name).expect("a recorded channel");
-        let (t, e, psi) = (col("t_s"), col("position_error_m"), col("heading_error_deg"));
-        let at = |time: f64| {
-            t.iter()
-                .position(|&x| x >= time)
-                .map_or(f64::NAN, |i| e[i])
-        };
+        let (t, e, psi) = (
+            col("t_s"),
+            col("position_error_m"),
+            col("heading_error_deg"),
+        );
+        let at = |time: f64| t.iter().position(|&x| x >= time).map_or(f64::NAN, |i| e[i]);
         let first_beyond = |limit: f64| {
             t.iter()
                 .zip(e)
