@@ -438,7 +438,9 @@ struct Program {
 }
 
 impl Configuration {
-    fn scales(&self) -> (f64, f64) {
+    /// The largest reach (N) and that times the largest arm (N m): the normalisation of forces
+    /// and moments.
+    pub(crate) fn scales(&self) -> (f64, f64) {
         let force = self
             .thrusters
             .iter()

@@ -192,6 +192,14 @@ enum Constraint {
     Pool(usize),
 }
 
+/// A tracking state to return to when a trial (a jump, a global search) does not pay.
+struct Tracked {
+    forces: Vec<f64>,
+    leaf: Vec<usize>,
+    leaves: Vec<Leaf>,
+    active: Vec<Constraint>,
+}
+
 pub struct TrackingAllocator {
     config: Configuration,
     /// each thruster's pieces with every polygon cut into its chords' triangles, so that a leaf's
@@ -216,10 +224,8 @@ pub struct TrackingAllocator {
     leaf: Vec<usize>,
     leaves: Vec<Leaf>,
     active: Vec<Constraint>,
-    multipliers: Vec<f64>,
     forces: Vec<f64>,
     last_angles: Vec<f64>,
-    started: bool,
     steps: usize,
     /// the step of the last global search
     last_global: usize,
@@ -246,16 +252,8 @@ impl TrackingAllocator {
         max_thrust: Vec<f64>,
         global_every: usize,
     ) -> Result<TrackingAllocator, SectorError> {
-        let force_scale = config
-            .thrusters
-            .iter()
-            .flat_map(|t| t.pieces.iter().map(Piece::reach))
-            .fold(0.0, f64::max);
-        let arm = config
-            .thrusters
-            .iter()
-            .map(|t| t.x.abs().max(t.y.abs()))
-            .fold(0.0, f64::max);
+        let (force_scale, moment_scale) = config.scales();
+        let arm = moment_scale / force_scale;
         if !(force_scale > 0.0 && arm > 0.0) {
             return Err(SectorError::Underactuated);
         }
@@ -319,7 +317,6 @@ impl TrackingAllocator {
             leaf: vec![0; count],
             leaves: vec![],
             active: vec![],
-            multipliers: vec![],
             forces: vec![0.0; n],
             last_angles: config
                 .thrusters
@@ -330,7 +327,6 @@ impl TrackingAllocator {
                 })
                 .collect(),
             config,
-            started: false,
             steps: 0,
             jump_tried: vec![None; count],
             last_global: 0,
@@ -358,7 +354,8 @@ impl TrackingAllocator {
             tau[2] / (self.force_scale * self.arm),
         ];
         self.steps += 1;
-        let tracked = self.started && self.track(target) && self.jump_gaps(target);
+        // the first step has no leaves to track from
+        let tracked = self.steps > 1 && self.track(target) && self.jump_gaps(target);
         // beyond capability the leaves decide how much of the demand is met: there the global
         // search checks them, at most every SATURATED_CHECK_STEPS
         let saturated = tracked
@@ -369,22 +366,16 @@ impl TrackingAllocator {
             self.global(tau, target)?;
             Method::Cone
         } else if due {
-            let kept = (self.forces.clone(), self.leaf.clone(), self.active.clone());
+            let kept = self.snapshot();
             let objective = self.objective(&self.forces, target);
-            let multipliers = self.multipliers.clone();
             self.global(tau, target)?;
             if self.objective(&self.forces, target) >= objective * (1.0 - SWITCH_MARGIN) {
-                (self.forces, self.leaf, self.active) = kept;
-                self.multipliers = multipliers;
-                self.leaves = (0..self.leaf.len())
-                    .map(|k| self.leaf_of(k, self.leaf[k]))
-                    .collect();
+                self.restore(kept);
             }
             Method::ActiveSet
         } else {
             Method::ActiveSet
         };
-        self.started = true;
         Ok(self.finish(target, method))
     }
 
@@ -439,7 +430,6 @@ impl TrackingAllocator {
                 continue;
             }
             self.forces = forces;
-            self.multipliers = multipliers;
             // an edge shared with the next piece: continue into it (once per thruster and step)
             let crossing = self.active.iter().find_map(|&c| match c {
                 Constraint::Bound(k, j) if !switched[k] => {
@@ -478,24 +468,12 @@ impl TrackingAllocator {
             }
             self.jump_tried[k] = Some((far, self.steps));
             let objective = self.objective(&self.forces, target);
-            let kept = (
-                self.forces.clone(),
-                self.leaf.clone(),
-                self.leaves.clone(),
-                self.active.clone(),
-                self.multipliers.clone(),
-            );
+            let kept = self.snapshot();
             self.set_leaf(k, far);
             let better = self.track(target)
                 && self.objective(&self.forces, target) < objective * (1.0 - SWITCH_MARGIN);
             if !better {
-                (
-                    self.forces,
-                    self.leaf,
-                    self.leaves,
-                    self.active,
-                    self.multipliers,
-                ) = kept;
+                self.restore(kept);
             }
         }
         true
@@ -590,6 +568,21 @@ impl TrackingAllocator {
             };
             (0..self.pieces[k].len()).min_by(|&a, &b| off(a).total_cmp(&off(b)))
         })
+    }
+
+    /// What tracking changes: the forces, the leaves and the active set.
+    fn snapshot(&self) -> Tracked {
+        Tracked {
+            forces: self.forces.clone(),
+            leaf: self.leaf.clone(),
+            leaves: self.leaves.clone(),
+            active: self.active.clone(),
+        }
+    }
+
+    fn restore(&mut self, kept: Tracked) {
+        (self.forces, self.leaf, self.leaves, self.active) =
+            (kept.forces, kept.leaf, kept.leaves, kept.active);
     }
 
     /// Whether a constraint is an equality (always active, its multiplier of either sign).
@@ -805,26 +798,11 @@ impl TrackingAllocator {
         (p, [dp * du[0], dp * du[1]], hessian)
     }
 
-    /// A constraint's value alone (`evaluate` without the derivatives).
+    /// A constraint's value alone (`evaluate` without the derivatives; a pool's without its
+    /// thrusters' power Hessians).
     fn value(&self, c: Constraint, forces: &[f64]) -> f64 {
         match c {
-            Constraint::Bound(k, j) => {
-                let (first, width) = self.slots[k];
-                match self.leaves[k].bounds[j] {
-                    Bound::Radius(r) => {
-                        let (fx, fy) = (forces[first], forces[first + 1]);
-                        0.5 * (fx * fx + fy * fy - r * r)
-                    }
-                    Bound::Linear { n, c, .. } if width == 2 => {
-                        n.0 * forces[first] + n.1 * forces[first + 1] - c
-                    }
-                    Bound::Linear { n, c, .. } => n.0 * forces[first] - c,
-                    Bound::RudderThrust { c, t_max } => {
-                        rudder_thrust(c, (forces[first], forces[first + 1])).0 - t_max
-                    }
-                    Bound::Across { n } => n.0 * forces[first] + n.1 * forces[first + 1],
-                }
-            }
+            Constraint::Bound(..) => self.evaluate(c, forces, |_, _| {}, |_, _, _| {}).0,
             Constraint::Pool(p) => {
                 self.pools[p]
                     .iter()
@@ -877,17 +855,19 @@ impl TrackingAllocator {
                         hessian(first + 1, first + 1, 1.0);
                         (0.5 * (fx * fx + fy * fy - r * r), false)
                     }
-                    Bound::Linear { n, .. } => {
+                    Bound::Linear { n, c, .. } => {
                         gradient(first, n.0);
+                        let mut value = n.0 * forces[first] - c;
                         if width == 2 {
                             gradient(first + 1, n.1);
+                            value += n.1 * forces[first + 1];
                         }
-                        (self.value(Constraint::Bound(k, j), forces), true)
+                        (value, true)
                     }
                     Bound::Across { n } => {
                         gradient(first, n.0);
                         gradient(first + 1, n.1);
-                        (self.value(Constraint::Bound(k, j), forces), true)
+                        (n.0 * forces[first] + n.1 * forces[first + 1], true)
                     }
                     Bound::RudderThrust { c, t_max } => {
                         let (t, g, h) = rudder_thrust(c, (forces[first], forces[first + 1]));

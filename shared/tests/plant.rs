@@ -281,3 +281,83 @@ fn the_drive_speed_reference_inverts_the_thruster_model_at_the_present_inflow() 
         assert!((bollard - loops.speed_reference(&plant, k, thrust)).abs() < 1e-9 * bollard.abs());
     }
 }
+
+/// A shaft line's rudder setting and Level 1's rudder force are inverses: the angle and thrust
+/// that `RudderModel::setting` gives for a force reproduce it through `rudder_forces`, up to
+/// the largest angle; astern the rudder stays amidships.
+#[test]
+fn rudder_setting_inverts_the_rudder_force() {
+    use dpcap_shared::level1::rudder::rudder_forces;
+    use dpcap_shared::plant::RudderModel;
+    use dpcap_shared::vessel::RudderSpec;
+    let spec: RudderSpec = serde_json::from_str(
+        r#"{"profile": "naca_goettingen", "area": 8.0, "max_angle_deg": 35.0}"#,
+    )
+    .unwrap();
+    let rudder = RudderModel::new(&spec, 3.2);
+    for (thrust, angle_deg) in [(2e5, 0.0), (2e5, 12.0), (1e5, -25.0), (5e4, 29.9)] {
+        let (fx, fy) = rudder_forces(thrust, angle_deg, rudder.cx, rudder.cy);
+        let (a, t) = rudder.setting(fx, fy);
+        assert!(
+            (a.to_degrees() - angle_deg).abs() < 1e-9,
+            "{angle_deg} deg: {}",
+            a.to_degrees()
+        );
+        assert!((t / thrust - 1.0).abs() < 1e-12, "{thrust} N: {t} N");
+    }
+    assert_eq!(rudder.setting(-1e5, 2e4), (0.0, -1e5));
+    // beyond the largest angle the setting stops at it (30 deg, Level 1's cap)
+    assert!((rudder.setting(1e5, 9e4).0.to_degrees() - 30.0).abs() < 1e-9);
+}
+
+/// The Level 1 losses the time domain applies: the force of a thruster pointing at the skeg is
+/// its lossless force times the profile's loss factor at that angle, and one pointing away from
+/// every interaction keeps it all (psv-80, 2021 edition, intact).
+#[test]
+fn the_plants_thrust_loss_is_level1s_factor_at_the_thrust_angle() {
+    use dpcap_shared::level1::Edition;
+    use dpcap_shared::level1::thruster_sets::profiles;
+    use dpcap_shared::plant::ThrustLoss;
+    let v = dpcap_shared::Vessel::builtin("psv-80").unwrap();
+    let mut plant = Plant::new(&v).unwrap();
+    let profile = profiles(&v, Edition::Dnv2021, &[true; 4])[0].clone();
+    let omega = 20.0;
+    for delta in [0.0_f64, 0.3, 2.9, std::f64::consts::PI] {
+        let lossless = plant.thruster_output(0, [0.0; 3], omega, delta);
+        plant.thrusters[0].loss = Some(ThrustLoss {
+            profile: profile.clone(),
+            ventilation: 0.9,
+        });
+        let lossy = plant.thruster_output(0, [0.0; 3], omega, delta);
+        plant.thrusters[0].loss = None;
+        let factor = 0.9 * profile.loss_factor(delta);
+        for i in 0..3 {
+            assert!(
+                (lossy.force[i] - factor * lossless.force[i]).abs() <= 1e-9 * lossless.thrust.abs()
+            );
+        }
+        // the propeller's own thrust and torque are not the vessel's force: unchanged
+        assert_eq!(
+            (lossy.thrust, lossy.torque),
+            (lossless.thrust, lossless.torque)
+        );
+    }
+    // AZ1 (x = -40, y = -5.5) pushing ahead blows aft, clear of the skeg (x = -36, y = 0): no
+    // loss; the largest loss is where its jet blows at the skeg
+    assert_eq!(profile.loss_factor(0.0), 1.0);
+    let (worst, factor) = (0..360)
+        .map(|d| f64::from(d).to_radians())
+        .map(|a| (a, profile.loss_factor(a)))
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .unwrap();
+    let jet = worst + std::f64::consts::PI;
+    let at_skeg = (5.5_f64).atan2(4.0);
+    let off = (jet - at_skeg + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
+        - std::f64::consts::PI;
+    assert!(factor < 0.95, "{factor}");
+    assert!(
+        off.abs() < 30f64.to_radians(),
+        "the jet at {} deg",
+        jet.to_degrees()
+    );
+}

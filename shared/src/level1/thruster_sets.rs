@@ -379,25 +379,10 @@ impl ConditionBase {
         sea: &SeaState,
         from: f64,
     ) -> ConditionSets {
-        let mut thrusters = vec![];
-        let mut beta = vec![];
-        for (k, unit) in &self.unit_sets {
-            let b = BETA_MISC * ventilation(vessel, edition, *k, self.nominal[*k].ahead, sea, from);
-            thrusters.push(ThrusterSet {
-                pieces: unit.pieces.iter().map(|p| p.scaled(b)).collect(),
-                ..unit.clone()
-            });
-            beta.push(b);
-        }
-        ConditionSets {
-            config: Configuration {
-                thrusters,
-                pool_kw: self.pools.iter().map(|p| p.available_kw).collect(),
-            },
-            index: self.unit_sets.iter().map(|(k, _)| *k).collect(),
-            pools: self.pools.clone(),
-            beta,
-        }
+        self.sets(|k, unit| {
+            let b = BETA_MISC * ventilation(vessel, edition, k, self.nominal[k].ahead, sea, from);
+            (unit.pieces.iter().map(|p| p.scaled(b)).collect(), b)
+        })
     }
 
     /// The time domain's sets of the live thrusters (Level 3, `tracking_allocation.rs`): as
@@ -413,13 +398,21 @@ impl ConditionBase {
         from: f64,
         max_thrust: &[f64],
     ) -> ConditionSets {
+        self.sets(|k, _| {
+            let b = ventilation(vessel, edition, k, self.nominal[k].ahead, sea, from);
+            let thrust = max_thrust[k] * b;
+            (self.pieces_with(vessel, k, thrust, thrust), b)
+        })
+    }
+
+    /// The condition's sets with each live thruster's pieces and beta from `set(k, unit set)`.
+    fn sets(&self, mut set: impl FnMut(usize, &ThrusterSet) -> (Vec<Piece>, f64)) -> ConditionSets {
         let mut thrusters = vec![];
         let mut beta = vec![];
         for (k, unit) in &self.unit_sets {
-            let b = ventilation(vessel, edition, *k, self.nominal[*k].ahead, sea, from);
-            let thrust = max_thrust[*k] * b;
+            let (pieces, b) = set(*k, unit);
             thrusters.push(ThrusterSet {
-                pieces: self.pieces_with(vessel, *k, thrust, thrust),
+                pieces,
                 ..unit.clone()
             });
             beta.push(b);
