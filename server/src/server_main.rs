@@ -13,6 +13,7 @@ use dpcap_worker::zenoh_config::{ZenohArgs, open, router_config};
 
 use crate::service::app::{AppState, router};
 use crate::service::coordinator::{Coordinator, JobsChanged};
+use crate::service::metrics::Metrics;
 use crate::service::store::Store;
 
 #[derive(Parser, Debug)]
@@ -26,7 +27,7 @@ struct Args {
     #[arg(long, default_value = "127.0.0.1:8080")]
     listen: SocketAddr,
     /// SQLite database file (created with the migrations applied when missing).
-    #[arg(long, default_value = "./dpcap.sqlite")]
+    #[arg(long, default_value = "./dpcap.sqlite", global = true)]
     database: PathBuf,
     /// Embedded worker threads running cases inside this process, over zenoh like remote
     /// workers (default: one per core; 0 = a pure coordinator).
@@ -43,14 +44,50 @@ struct Args {
     /// taken to hang, and the case goes to another.
     #[arg(long, default_value_t = crate::service::coordinator::DEFAULT_LEASE_S)]
     lease_s: f64,
+    /// Stored time series of results whose jobs all ended more than this many days ago are
+    /// dropped (hourly); they are computed again on demand while this model version runs.
+    /// Default: kept.
+    #[arg(long)]
+    series_retention_days: Option<f64>,
     /// Bearer token required on every mutating call (POST, PUT, DELETE); also DPCAP_TOKEN.
     #[arg(long, env = "DPCAP_TOKEN", hide_env_values = true)]
     token: Option<String>,
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(clap::Subcommand, Debug)]
+enum Command {
+    /// Copy the database into a new file, consistently, while a server runs on it (SQLite's
+    /// online backup API), and check the copy.
+    Backup {
+        /// The new file (not overwritten if it exists).
+        file: PathBuf,
+    },
 }
 
 pub fn main() -> ExitCode {
     let args = Args::parse();
-    dpcap_worker::process::run_service(serve(args))
+    match &args.command {
+        Some(Command::Backup { file }) => {
+            let (from, to) = (args.database.clone(), file.clone());
+            dpcap_worker::process::run_service(backup(from, to))
+        }
+        None => dpcap_worker::process::run_service(serve(args)),
+    }
+}
+
+async fn backup(database: PathBuf, file: PathBuf) -> Result<()> {
+    let stats = crate::service::store::backup(&database, &file).await?;
+    println!(
+        "backed up {} to {}: {} pages, {} bytes in {:.2} s (quick_check ok)",
+        database.display(),
+        file.display(),
+        stats.pages,
+        stats.bytes,
+        stats.seconds
+    );
+    Ok(())
 }
 
 async fn serve(args: Args) -> Result<()> {
@@ -69,16 +106,23 @@ async fn serve(args: Args) -> Result<()> {
             args.drain_s
         );
     }
+    if let Some(days) = args.series_retention_days
+        && !(days.is_finite() && days >= 0.0)
+    {
+        anyhow::bail!("--series-retention-days must be a number of days >= 0, got {days}");
+    }
     let store = Store::open(&args.database)
         .await
         .with_context(|| format!("opening the database {}", args.database.display()))?;
     let session = open(router_config(&args.zenoh)?).await?;
     let changed = JobsChanged::new();
+    let metrics = Metrics::new();
     let coordinator = Coordinator::start(
         store.clone(),
         session.clone(),
         args.lease_s,
         changed.clone(),
+        metrics.clone(),
     )
     .await?;
     let listener = tokio::net::TcpListener::bind(args.listen)
@@ -106,6 +150,9 @@ async fn serve(args: Args) -> Result<()> {
         tokio::spawn(run_worker(session.clone(), options, stopped.clone()))
     });
     coordinator.announce().await;
+    let retention = args
+        .series_retention_days
+        .map(|days| tokio::spawn(drop_old_series(store.clone(), days)));
     let app = router(AppState {
         store: store.clone(),
         shutdown: stopped,
@@ -113,6 +160,8 @@ async fn serve(args: Args) -> Result<()> {
         token: args.token.clone(),
         workers: coordinator.workers.clone(),
         changed,
+        recompute: crate::service::series::recompute_slots(),
+        metrics,
     });
     axum::serve(listener, app)
         .with_graceful_shutdown(async move {
@@ -134,8 +183,23 @@ async fn serve(args: Args) -> Result<()> {
         }
     }
     coordinator.stop();
+    if let Some(task) = retention {
+        task.abort();
+    }
     let _ = session.close().await;
     store.close().await;
     tracing::info!("stopped");
     Ok(())
+}
+
+/// The retention of stored series: at start and every hour.
+async fn drop_old_series(store: Store, days: f64) {
+    loop {
+        match store.drop_old_series(days).await {
+            Ok(0) => {}
+            Ok(n) => tracing::info!("series of {n} results older than {days} days dropped"),
+            Err(e) => tracing::warn!("dropping old series: {e}"),
+        }
+        tokio::time::sleep(Duration::from_secs(3600)).await;
+    }
 }

@@ -180,6 +180,35 @@ pub fn run_level3(input: &Level3Input) -> Result<Level3Output, SimulationError> 
     Ok(Level3Output { limit, footprint })
 }
 
+/// The time series a finished work item recorded, computed again from its inputs and its
+/// summary (`WorkOutput::result_json`): a case's result depends only on its inputs and seed, so
+/// the same model gives the same series bit for bit. A Level 3 search reruns only its worst
+/// realisation at the limit. None where the item records none (an adaptive search, a Level 3
+/// direction where nothing held).
+pub fn recompute_series(work: &Work, summary_json: &str) -> Result<Option<TimeSeries>, String> {
+    match work {
+        Work::Case(input) => run_case_input(input)
+            .map(|o| Some(o.series))
+            .map_err(|e| e.to_string()),
+        Work::Adaptive(_) => Ok(None),
+        Work::Scenario(s) => simulate(&s.vessel, &s.scenario)
+            .map(|r| Some(r.series))
+            .map_err(|e| e.to_string()),
+        Work::Level3(input) => {
+            let limit: DirectionLimit =
+                serde_json::from_str(summary_json).map_err(|e| format!("stored summary: {e}"))?;
+            let Some(worst) = limit.worst() else {
+                return Ok(None);
+            };
+            let r = input.options.resolve(&input.vessel);
+            let (_, series) =
+                crate::level3::run_case_recorded(&input.vessel, &input.options, &r, &worst.case)
+                    .map_err(|e| e.to_string())?;
+            Ok(Some(crate::level3::footprint_of(series, &input.vessel, &r)))
+        }
+    }
+}
+
 /// Runs one case, keeping its time series.
 pub fn run_case_input(input: &CaseInput) -> Result<CaseOutput, SimulationError> {
     let (result, series) = run_case_recorded(&input.vessel, &input.settings, &input.case)?;

@@ -89,16 +89,87 @@ fn in_process(speeds: &[f64], directions: &[f64], duration_s: f64) -> f64 {
     started.elapsed().as_secs_f64()
 }
 
+/// CPU time a process has used so far, s (utime + stime of /proc/<pid>/stat, 100 ticks/s).
+fn cpu_s(pid: u32) -> f64 {
+    let stat = std::fs::read_to_string(format!("/proc/{pid}/stat")).unwrap_or_default();
+    let after = stat.rsplit_once(')').map_or("", |(_, rest)| rest);
+    let fields: Vec<&str> = after.split_whitespace().collect();
+    let ticks = |i: usize| {
+        fields
+            .get(i)
+            .and_then(|f| f.parse::<f64>().ok())
+            .unwrap_or(0.0)
+    };
+    // after the command come the fields from 3 (state) on: utime is field 14, stime 15
+    (ticks(11) + ticks(12)) / 100.0
+}
+
+/// Short cases through a pure coordinator (`--workers 0`) fed by worker processes: results/s
+/// and the coordinator's CPU per case, the wall time from the POST to the job's end.
+fn short_cases(dir: &std::path::Path, cores: usize) {
+    let cases = grid_job(
+        &(1..=40).map(f64::from).collect::<Vec<_>>(),
+        &(0..100).map(|d| f64::from(d) * 3.6).collect::<Vec<_>>(),
+        1.0,
+    );
+    for (workers, threads) in [(1, cores), (2, 1)] {
+        let mut rates = vec![];
+        let mut cpu_per_case = vec![];
+        for _ in 0..REPEATS {
+            let (server, _procs) = cluster(dir, workers, threads);
+            let pid = server.process.child.id();
+            let before = cpu_s(pid);
+            let started = Instant::now();
+            let id = submit(&server, &cases)["id"].as_i64().expect("job id");
+            let followed = events(&server, id);
+            let wall = started.elapsed().as_secs_f64();
+            let end = followed.last().expect("an end event");
+            assert_eq!(end.1["status"], json!("done"));
+            let total = end.1["progress"]["total"].as_f64().unwrap_or(0.0);
+            rates.push(total / wall);
+            cpu_per_case.push((cpu_s(pid) - before) / total * 1e3);
+        }
+        println!(
+            "short cases (4,000 x 1 s): {workers} worker(s) x {threads} thread(s) on a pure coordinator: \
+             {:.0} results/s, coordinator CPU {:.3} ms per case",
+            median(rates),
+            median(cpu_per_case)
+        );
+    }
+}
+
 fn main() {
     // `cargo bench` passes --bench; `cargo test --benches` runs this too: keep that quick
     if !std::env::args().any(|a| a == "--bench") {
         println!("service bench: run with `cargo bench -p dpcap-tests --bench service`");
         return;
     }
-    let dir = tempfile::tempdir().expect("temp dir");
+    // `-- short` (or grid, latency, events) runs only that part
+    let only: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| !a.starts_with('-'))
+        .collect();
+    let part = |name: &str| only.is_empty() || only.iter().any(|o| o == name);
+    let tmp = tempfile::tempdir().expect("temp dir");
+    let dir = tmp.path();
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    if part("short") {
+        short_cases(dir, cores);
+    }
+    if part("grid") {
+        grid(dir, cores);
+    }
+    if part("latency") {
+        latency(dir);
+    }
+    if part("events") {
+        event_stream(dir, cores);
+    }
+}
+
+fn grid(dir: &std::path::Path, cores: usize) {
     let (speeds, directions) = paper_grid();
     let job = grid_job(&speeds, &directions, 600.0);
-    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     println!(
         "machine: {cores} cores; paper grid {} x {} x 600 s",
         speeds.len(),
@@ -110,8 +181,8 @@ fn main() {
     let mut embedded = vec![];
     for _ in 0..REPEATS {
         local.push(in_process(&speeds, &directions, 600.0));
-        remote.push(through_service(dir.path(), 1, cores, &job));
-        embedded.push(through_service(dir.path(), 0, cores, &job));
+        remote.push(through_service(dir, 1, cores, &job));
+        embedded.push(through_service(dir, 0, cores, &job));
     }
     let (l, r, e) = (median(local), median(remote), median(embedded));
     println!("paper grid in process ({cores} rayon threads): {l:.3} s");
@@ -127,19 +198,21 @@ fn main() {
     let mut one = vec![];
     let mut two = vec![];
     for _ in 0..REPEATS {
-        one.push(through_service(dir.path(), 1, 1, &job));
-        two.push(through_service(dir.path(), 2, 1, &job));
+        one.push(through_service(dir, 1, 1, &job));
+        two.push(through_service(dir, 2, 1, &job));
     }
     let (o, t) = (median(one), median(two));
     println!(
         "paper grid, 1 worker x 1 thread: {o:.3} s; 2 workers x 1 thread: {t:.3} s; speed-up {:.2}x",
         o / t
     );
+}
 
-    let (server, _) = cluster(dir.path(), 1, 1);
-    // the worker would take the jobs; submission latency is measured on a coordinator alone
-    drop(server);
-    let db = dir.path().join("latency.sqlite");
+/// Submission latency on a coordinator alone (a worker would take the jobs).
+fn latency(dir: &std::path::Path) {
+    let (speeds, directions) = paper_grid();
+    let job = grid_job(&speeds, &directions, 600.0);
+    let db = dir.join("latency.sqlite");
     let server = Server::start(SERVER, &db, &["--workers", "0"]);
     for (label, job) in [
         ("1 case", grid_job(&[6.0], &[0.0], 600.0)),
@@ -166,10 +239,11 @@ fn main() {
             median(times)
         );
     }
-    drop(server);
+}
 
-    // event stream: many short cases, so progress outpaces the stream's polling
-    let (server, _procs) = cluster(dir.path(), 0, cores);
+/// The event stream: many short cases, so progress outpaces the stream.
+fn event_stream(dir: &std::path::Path, cores: usize) {
+    let (server, _procs) = cluster(dir, 0, cores);
     let many = grid_job(
         &(1..=25).map(f64::from).collect::<Vec<_>>(),
         &(0..=36).map(|d| f64::from(d) * 10.0).collect::<Vec<_>>(),

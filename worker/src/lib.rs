@@ -3,6 +3,7 @@
 
 pub mod process;
 pub mod protocol;
+pub mod series_codec;
 pub mod serve;
 pub mod worker_main;
 pub mod zenoh_config;

@@ -1,22 +1,27 @@
-//! A worker's life over zenoh: announce itself with a liveliness token, lease cases from the
-//! coordinator, run them on a rayon pool of its own, send each result until the coordinator
-//! acknowledges the commit; on stop, finish what is running (within a grace time) and hand back
-//! the rest. The server's embedded workers run this same code on the server's own session.
+//! A worker's life over zenoh: announce itself with a liveliness token, keep a few leased cases
+//! in hand, run them on a rayon pool of its own, and send the results in batches until the
+//! coordinator acknowledges their commit; on stop, finish what is running (within a grace
+//! time) and hand back the rest. The server's embedded workers run this same code on the
+//! server's own session.
+//!
+//! One task, the courier, talks to the coordinator: each `dpcap/results` query carries every
+//! result finished since the last one and asks for as many cases as keep the local queue
+//! `LOOKAHEAD` of work deep. While a round trip is out, results gather; with short cases a
+//! query carries dozens, with long ones it goes as soon as a case ends.
 
-use std::collections::HashSet;
+use std::collections::{HashSet, VecDeque};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use anyhow::{Result, anyhow};
 use dpcap_shared::work::{Work, model_version, run_work};
-use tokio::sync::{Notify, watch};
+use tokio::sync::{Notify, Semaphore, watch};
 use zenoh::Session;
 use zenoh::query::ConsolidationMode;
 
 use crate::protocol::{
-    LEASE_KEY, LeaseReply, LeaseRequest, Leased, Outcome, RELEASE_KEY, RENEW_KEY, RESULT_KEY,
-    ReleaseRequest, ResultAck, ResultHeader, WORK_AVAILABLE_KEY, encode_result, encode_series,
-    worker_token,
+    BatchAck, BatchHeader, Finished, Leased, Outcome, RELEASE_KEY, RENEW_KEY, RESULTS_KEY,
+    ReleaseRequest, WORK_AVAILABLE_KEY, encode_batch, encode_series, worker_token,
 };
 
 #[derive(Debug, Clone)]
@@ -34,31 +39,56 @@ pub struct WorkerOptions {
 pub struct WorkerStats {
     pub completed: u64,
     pub handed_back: u64,
+    /// Results the coordinator had stored already (a lease that expired here meanwhile).
+    pub duplicates: u64,
 }
 
 /// How long an idle worker waits before asking again when no wake-up came.
 const IDLE_POLL: Duration = Duration::from_millis(250);
 /// A zenoh query's time limit: the coordinator answers from its database within milliseconds.
 const QUERY_TIMEOUT: Duration = Duration::from_secs(10);
-/// Wait between attempts to deliver a result while the coordinator is unreachable.
+/// Wait between attempts to deliver results while the coordinator is unreachable.
 const RETRY_DELAY: Duration = Duration::from_millis(500);
-/// How often the leases of running cases are extended at most: a third of the coordinator's
-/// lease, or this when that is longer.
+/// How often the leases of held cases are extended at most: a third of the coordinator's
+/// lease, or this when that is shorter.
 const RENEW_PERIOD: Duration = Duration::from_secs(20);
 const RENEW_TICK: Duration = Duration::from_millis(100);
+/// Cases waiting here cover the threads for this long (from the mean case time seen so far):
+/// enough to hide a round trip, short enough that the end of a job is not held by one worker.
+const LOOKAHEAD_S: f64 = 0.1;
+/// Most cases one query asks for (the coordinator caps it too).
+const MAX_BATCH: usize = 256;
+/// Longest a finished result waits for company while the queue is full.
+const LINGER: Duration = Duration::from_millis(20);
+
+/// A finished case waiting for its acknowledgement.
+struct Done {
+    item: Finished,
+    series: Vec<u8>,
+    at: Instant,
+}
 
 struct Shared {
     session: Session,
     options: WorkerOptions,
     pool: rayon::ThreadPool,
-    wake: Notify,
-    /// Case ids leased and not yet acknowledged.
-    in_flight: Mutex<HashSet<i64>>,
+    /// Leased cases not started yet, with one permit each in `queued`.
+    queue: Mutex<VecDeque<Leased>>,
+    queued: Semaphore,
+    /// Finished cases not yet acknowledged.
+    outbox: Mutex<Vec<Done>>,
+    /// Rung when a result is finished, a thread goes idle, work is announced or stop comes.
+    courier: Notify,
+    /// Case ids leased and not yet acknowledged (waiting, running or in the outbox).
+    held: Mutex<HashSet<i64>>,
+    running: Mutex<usize>,
     stats: Mutex<WorkerStats>,
     /// The last reason a lease was refused, so each new reason is logged once.
     last_refusal: Mutex<String>,
     /// A third of the lease the coordinator grants (learnt from its replies).
     renew_every: Mutex<Duration>,
+    /// Mean wall time per case here, s (exponential average).
+    mean_case_s: Mutex<Option<f64>>,
 }
 
 /// Runs until `stop` turns true, then drains and returns.
@@ -85,34 +115,45 @@ pub async fn run_worker(
         session,
         options,
         pool,
-        wake: Notify::new(),
-        in_flight: Mutex::new(HashSet::new()),
+        queue: Mutex::new(VecDeque::new()),
+        queued: Semaphore::new(0),
+        outbox: Mutex::new(vec![]),
+        courier: Notify::new(),
+        held: Mutex::new(HashSet::new()),
+        running: Mutex::new(0),
         stats: Mutex::new(WorkerStats::default()),
         last_refusal: Mutex::new(String::new()),
         renew_every: Mutex::new(RENEW_PERIOD),
+        mean_case_s: Mutex::new(None),
     });
     let renewer = tokio::spawn(renew_leases(shared.clone()));
     let waker = {
         let shared = shared.clone();
         tokio::spawn(async move {
             while wake_sub.recv_async().await.is_ok() {
-                shared.wake.notify_waiters();
+                shared.courier.notify_one();
             }
         })
     };
-    let slots: Vec<_> = (0..threads)
-        .map(|_| tokio::spawn(slot(shared.clone(), stop.clone())))
+    let runners: Vec<_> = (0..threads)
+        .map(|_| tokio::spawn(runner(shared.clone(), stop.clone())))
         .collect();
+    let courier = tokio::spawn(courier(shared.clone(), stop.clone()));
     let _ = stop.wait_for(|s| *s).await;
-    shared.wake.notify_waiters();
+    shared.courier.notify_one();
+    // cases not started go back at once; running ones get the drain time, their results
+    // leave with the courier's last batches
+    hand_back(&shared, take_queue(&shared)).await;
     let _ = tokio::time::timeout(shared.options.drain, async {
-        for s in slots {
-            let _ = s.await;
+        for r in runners {
+            let _ = r.await;
         }
+        let _ = courier.await;
     })
     .await;
-    // what is still held: cases running past the drain time, or leased with the last result
-    hand_back(&shared).await;
+    // what is still held: cases running past the drain time, or results not acknowledged
+    let left: Vec<i64> = lock(&shared.held).iter().copied().collect();
+    hand_back(&shared, left).await;
     waker.abort();
     renewer.abort();
     drop(token);
@@ -124,36 +165,187 @@ fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
     m.lock().unwrap_or_else(std::sync::PoisonError::into_inner)
 }
 
-/// One case at a time: lease, run, deliver (the acknowledgement brings the next case while
-/// there is work), again.
-async fn slot(shared: Arc<Shared>, mut stop: watch::Receiver<bool>) {
-    let mut next: Option<Leased> = None;
-    while !*stop.borrow() {
-        let leased = match next.take() {
-            Some(l) => Ok(Some(l)),
-            None => lease(&shared).await,
+fn take_queue(shared: &Shared) -> Vec<i64> {
+    let taken: Vec<i64> = lock(&shared.queue).drain(..).map(|l| l.case_id).collect();
+    // their permits stay: a runner that wakes on one finds the queue empty and looks again
+    taken
+}
+
+/// One thread's cases: take the next waiting case, run it, put its result in the outbox.
+async fn runner(shared: Arc<Shared>, mut stop: watch::Receiver<bool>) {
+    loop {
+        if *stop.borrow() {
+            return;
+        }
+        let permit = tokio::select! {
+            p = shared.queued.acquire() => p,
+            _ = stop.changed() => continue,
         };
-        match leased {
-            Ok(Some(leased)) => {
-                lock(&shared.last_refusal).clear();
-                lock(&shared.in_flight).insert(leased.case_id);
-                let more = !*stop.borrow();
-                let message = run_on_pool(&shared, leased.clone(), more).await;
-                next = deliver(&shared, leased.case_id, message).await;
-                if let Some(n) = &next {
-                    // held from here: handed back if the worker stops before running it
-                    lock(&shared.in_flight).insert(n.case_id);
+        let Ok(permit) = permit else { return };
+        permit.forget();
+        // counted as running before it leaves the queue, so the courier never sees it nowhere
+        let leased = {
+            let mut queue = lock(&shared.queue);
+            let leased = queue.pop_front();
+            if leased.is_some() {
+                *lock(&shared.running) += 1;
+            }
+            leased
+        };
+        let Some(leased) = leased else { continue };
+        let done = run_on_pool(&shared, leased).await;
+        *lock(&shared.running) -= 1;
+        note_case_time(&shared, done.item.elapsed_s);
+        lock(&shared.outbox).push(done);
+        shared.courier.notify_one();
+    }
+}
+
+fn note_case_time(shared: &Shared, elapsed_s: f64) {
+    let mut mean = lock(&shared.mean_case_s);
+    *mean = Some(match *mean {
+        Some(m) => 0.8 * m + 0.2 * elapsed_s,
+        None => elapsed_s,
+    });
+}
+
+/// Cases to wait here beyond one per thread, so every thread stays busy for `LOOKAHEAD_S`
+/// after it finishes (from the mean case time seen so far): none for cases longer than that.
+fn lookahead_cases(shared: &Shared) -> usize {
+    let threads = shared.options.threads.max(1) as f64;
+    match *lock(&shared.mean_case_s) {
+        Some(m) if m > 0.0 => ((threads * LOOKAHEAD_S / m).floor() as usize).min(MAX_BATCH),
+        _ => 0,
+    }
+}
+
+/// How many cases to ask for: enough for every idle thread, and to fill the lookahead queue
+/// when it is half empty (so leases travel in batches too).
+fn cases_wanted(shared: &Shared) -> usize {
+    let threads = shared.options.threads.max(1);
+    let (waiting, running) = {
+        let queue = lock(&shared.queue);
+        (queue.len(), *lock(&shared.running))
+    };
+    let extra = lookahead_cases(shared);
+    let in_hand = running + waiting;
+    let idle_thread = in_hand < threads;
+    let lookahead_low = extra > 0 && waiting * 2 <= extra;
+    if idle_thread || lookahead_low {
+        (threads + extra).saturating_sub(in_hand).min(MAX_BATCH)
+    } else {
+        0
+    }
+}
+
+/// The one task that talks to the coordinator: sends what is finished, asks for what keeps the
+/// queue full, and waits when there is neither.
+async fn courier(shared: Arc<Shared>, mut stop: watch::Receiver<bool>) {
+    loop {
+        let stopping = *stop.borrow();
+        let want = if stopping { 0 } else { cases_wanted(&shared) };
+        let batch = take_ready(&shared, stopping || want > 0);
+        if batch.is_empty() && want == 0 {
+            if stopping && lock(&shared.outbox).is_empty() && *lock(&shared.running) == 0 {
+                return;
+            }
+            wait_a_little(&shared, &mut stop, LINGER).await;
+            continue;
+        }
+        match exchange(&shared, &batch, want).await {
+            Ok(ack) => {
+                let got_work = !ack.next.is_empty();
+                accept(&shared, &batch, ack);
+                if !got_work && want > 0 && batch.is_empty() {
+                    wait_a_little(&shared, &mut stop, IDLE_POLL).await;
                 }
             }
-            Ok(None) => {
-                lock(&shared.last_refusal).clear();
-                idle(&shared, &mut stop).await;
-            }
             Err(e) => {
-                note_refusal(&shared, format!("{e:#}"));
-                idle(&shared, &mut stop).await;
+                tracing::warn!(
+                    "{}: delivering {} results: {e:#}",
+                    shared.options.id,
+                    batch.len()
+                );
+                // back to the front, in order: they go with the next attempt
+                {
+                    let mut outbox = lock(&shared.outbox);
+                    let later = std::mem::take(&mut *outbox);
+                    *outbox = batch.into_iter().chain(later).collect();
+                }
+                tokio::time::sleep(RETRY_DELAY).await;
             }
         }
+    }
+}
+
+/// The outbox's results when they should go now: the courier has a lease query to send anyway,
+/// or they fill a batch, or the oldest has waited `LINGER`.
+fn take_ready(shared: &Shared, going_anyway: bool) -> Vec<Done> {
+    let mut outbox = lock(&shared.outbox);
+    let full = outbox.len() >= shared.options.threads.max(1);
+    let old = outbox.first().is_some_and(|d| d.at.elapsed() >= LINGER);
+    if going_anyway || full || old {
+        std::mem::take(&mut *outbox)
+    } else {
+        vec![]
+    }
+}
+
+async fn wait_a_little(shared: &Shared, stop: &mut watch::Receiver<bool>, at_most: Duration) {
+    tokio::select! {
+        () = shared.courier.notified() => {}
+        () = tokio::time::sleep(at_most) => {}
+        _ = stop.changed() => {}
+    }
+}
+
+/// One `dpcap/results` round trip.
+async fn exchange(shared: &Shared, batch: &[Done], want: usize) -> Result<BatchAck> {
+    let header = BatchHeader {
+        worker: shared.options.id.clone(),
+        model_version: model_version(),
+        finished: batch.iter().map(|d| d.item.clone()).collect(),
+        next: want,
+    };
+    let series: Vec<&[u8]> = batch.iter().map(|d| d.series.as_slice()).collect();
+    let bytes = ask(
+        &shared.session,
+        RESULTS_KEY,
+        encode_batch(&header, &series)?,
+    )
+    .await?;
+    Ok(serde_json::from_slice(&bytes)?)
+}
+
+/// Takes in an acknowledgement: the batch is durable (or refused and handed back), the new
+/// cases wait for a thread.
+fn accept(shared: &Shared, batch: &[Done], ack: BatchAck) {
+    {
+        let mut held = lock(&shared.held);
+        for d in batch {
+            held.remove(&d.item.case_id);
+        }
+    }
+    {
+        let mut stats = lock(&shared.stats);
+        stats.completed += ack.stored as u64 + ack.duplicates as u64;
+        stats.duplicates += ack.duplicates as u64;
+    }
+    if ack.duplicates > 0 {
+        tracing::debug!("{} results had been stored already", ack.duplicates);
+    }
+    match ack.refused {
+        Some(reason) => note_refusal(shared, reason),
+        None => lock(&shared.last_refusal).clear(),
+    }
+    if ack.lease_s.is_finite() && ack.lease_s > 0.0 {
+        *lock(&shared.renew_every) = RENEW_PERIOD.min(Duration::from_secs_f64(ack.lease_s / 3.0));
+    }
+    let n = ack.next.len();
+    if n > 0 {
+        lock(&shared.held).extend(ack.next.iter().map(|l| l.case_id));
+        lock(&shared.queue).extend(ack.next);
+        shared.queued.add_permits(n);
     }
 }
 
@@ -163,14 +355,6 @@ fn note_refusal(shared: &Shared, reason: String) {
     if *last != reason {
         tracing::warn!("{}: no lease: {reason}", shared.options.id);
         *last = reason;
-    }
-}
-
-async fn idle(shared: &Shared, stop: &mut watch::Receiver<bool>) {
-    tokio::select! {
-        () = shared.wake.notified() => {}
-        () = tokio::time::sleep(IDLE_POLL) => {}
-        _ = stop.changed() => {}
     }
 }
 
@@ -196,83 +380,50 @@ async fn ask(session: &Session, key: &str, payload: Vec<u8>) -> Result<Vec<u8>> 
     }
 }
 
-async fn lease(shared: &Shared) -> Result<Option<Leased>> {
-    let request = LeaseRequest {
-        worker: shared.options.id.clone(),
-        max: 1,
-        model_version: model_version(),
-    };
-    let bytes = ask(&shared.session, LEASE_KEY, serde_json::to_vec(&request)?).await?;
-    let reply: LeaseReply = serde_json::from_slice(&bytes)?;
-    if reply.lease_s.is_finite() && reply.lease_s > 0.0 {
-        *lock(&shared.renew_every) = RENEW_PERIOD.min(Duration::from_secs_f64(reply.lease_s / 3.0));
-    }
-    Ok(reply.cases.into_iter().next())
-}
-
-/// Runs a leased case on the worker's rayon pool and builds its result message (asking for the
-/// next case with it when `more`).
-async fn run_on_pool(shared: &Shared, leased: Leased, more: bool) -> Vec<u8> {
+/// Runs a leased case on the worker's rayon pool.
+async fn run_on_pool(shared: &Shared, leased: Leased) -> Done {
     let (tx, rx) = tokio::sync::oneshot::channel();
-    let worker = shared.options.id.clone();
+    let case_id = leased.case_id;
     shared.pool.spawn(move || {
         let started = Instant::now();
-        let (outcome, series) = match compute(&leased.work) {
+        let (outcome, series) = match compute(&leased.work, leased.keep_series) {
             Ok((result, series)) => (Outcome::Done { result }, series),
             Err(message) => (Outcome::Failed { message }, vec![]),
         };
-        let header = ResultHeader {
-            worker,
-            case_id: leased.case_id,
-            outcome,
-            model_version: model_version(),
-            elapsed_s: started.elapsed().as_secs_f64(),
-            next: usize::from(more),
-        };
-        tracing::debug!("case {}: {:.1} ms", leased.case_id, header.elapsed_s * 1e3);
-        let _ = tx.send(encode_result(&header, &series).unwrap_or_default());
+        let elapsed_s = started.elapsed().as_secs_f64();
+        tracing::debug!("case {case_id}: {:.1} ms", elapsed_s * 1e3);
+        let _ = tx.send((outcome, series, elapsed_s));
     });
-    rx.await.unwrap_or_default()
+    let (outcome, series, elapsed_s) = rx.await.unwrap_or_else(|_| {
+        let message = "the case's thread ended without a result".to_string();
+        (Outcome::Failed { message }, vec![], 0.0)
+    });
+    Done {
+        item: Finished {
+            case_id,
+            outcome,
+            elapsed_s,
+            series_len: series.len(),
+        },
+        series,
+        at: Instant::now(),
+    }
 }
 
-/// The summary JSON and the series blob of a work item.
-fn compute(work: &str) -> Result<(String, Vec<u8>), String> {
+/// The summary JSON and, when the coordinator keeps it, the series blob of a work item.
+fn compute(work: &str, keep_series: bool) -> Result<(String, Vec<u8>), String> {
     let work: Work = serde_json::from_str(work).map_err(|e| format!("work item: {e}"))?;
     let output = run_work(&work).map_err(|e| e.to_string())?;
     let result = output.result_json().map_err(|e| e.to_string())?;
     let series = match output.series() {
-        Some(s) => encode_series(s).map_err(|e| e.to_string())?,
-        None => vec![],
+        Some(s) if keep_series => encode_series(s).map_err(|e| e.to_string())?,
+        _ => vec![],
     };
     Ok((result, series))
 }
 
-/// Sends a result until the coordinator acknowledges its commit. A worker told to stop keeps
-/// trying for as long as its drain time allows; after that the case is handed back (or, if the
-/// coordinator is gone, its lease expires there).
-async fn deliver(shared: &Shared, case_id: i64, message: Vec<u8>) -> Option<Leased> {
-    let key = format!("{RESULT_KEY}/{case_id}");
-    loop {
-        match ask(&shared.session, &key, message.clone()).await {
-            Ok(bytes) => {
-                let ack: Option<ResultAck> = serde_json::from_slice(&bytes).ok();
-                if ack.as_ref().is_some_and(|a| !a.stored) {
-                    tracing::debug!("case {case_id} had been stored already");
-                }
-                lock(&shared.in_flight).remove(&case_id);
-                lock(&shared.stats).completed += 1;
-                return ack.and_then(|a| a.next.into_iter().next());
-            }
-            Err(e) => {
-                tracing::warn!("{}: delivering case {case_id}: {e}", shared.options.id);
-                tokio::time::sleep(RETRY_DELAY).await;
-            }
-        }
-    }
-}
-
-/// Extends the leases of the cases running here, so a case longer than one lease is not handed
-/// to another worker meanwhile.
+/// Extends the leases of the cases held here, so a case longer than one lease is not handed to
+/// another worker meanwhile.
 async fn renew_leases(shared: Arc<Shared>) {
     let mut last = Instant::now();
     loop {
@@ -282,7 +433,7 @@ async fn renew_leases(shared: Arc<Shared>) {
             continue;
         }
         last = Instant::now();
-        let case_ids: Vec<i64> = lock(&shared.in_flight).iter().copied().collect();
+        let case_ids: Vec<i64> = lock(&shared.held).iter().copied().collect();
         if case_ids.is_empty() {
             continue;
         }
@@ -299,8 +450,7 @@ async fn renew_leases(shared: Arc<Shared>) {
     }
 }
 
-async fn hand_back(shared: &Shared) {
-    let case_ids: Vec<i64> = lock(&shared.in_flight).iter().copied().collect();
+async fn hand_back(shared: &Shared, case_ids: Vec<i64>) {
     if case_ids.is_empty() {
         return;
     }
@@ -313,6 +463,12 @@ async fn hand_back(shared: &Shared) {
     };
     match ask(&shared.session, RELEASE_KEY, payload).await {
         Ok(_) => {
+            {
+                let mut held = lock(&shared.held);
+                for id in &case_ids {
+                    held.remove(id);
+                }
+            }
             lock(&shared.stats).handed_back += case_ids.len() as u64;
             tracing::info!("{}: handed back cases {case_ids:?}", shared.options.id);
         }

@@ -15,6 +15,7 @@ use tower_http::trace::TraceLayer;
 
 use super::auth::require_token;
 use super::coordinator::{JobsChanged, Workers};
+use super::metrics::{self, Metrics};
 use super::problem::{Problem, REQUEST_ID, problem_responses};
 use super::routes;
 use super::store::Store;
@@ -35,6 +36,9 @@ pub struct AppState {
     pub workers: Workers,
     /// Bumped whenever a job may have moved.
     pub changed: JobsChanged,
+    /// Bounds the time series computed again at once (`series::case_series`).
+    pub recompute: Arc<tokio::sync::Semaphore>,
+    pub metrics: Arc<Metrics>,
 }
 
 /// The state as handlers extract it (`State<Shared>`).
@@ -73,6 +77,11 @@ pub fn router(state: AppState) -> Router {
         .merge(routes::events::router())
         .merge(routes::openapi::router())
         .merge(routes::dashboard::router())
+        .route("/metrics", axum::routing::get(metrics::serve))
+        .route_layer(axum::middleware::from_fn_with_state(
+            state.clone(),
+            metrics::track_latency,
+        ))
         .fallback(|| async { Problem::not_found("no such endpoint") })
         .layer(axum::middleware::from_fn_with_state(
             state.clone(),

@@ -1,6 +1,7 @@
 //! The coordinator: the server's side of the zenoh protocol (`dpcap_worker::protocol`). It
-//! answers lease, result and release queries from the SQLite queue, follows the workers'
-//! liveliness tokens, and hands the cases of a vanished worker back to the queue.
+//! answers result batches (each with the worker's next leases), renewals and releases from the
+//! SQLite queue, one transaction per query, follows the workers' liveliness tokens, and hands
+//! the cases of a vanished worker back to the queue.
 
 use std::collections::HashSet;
 use std::sync::{Arc, Mutex};
@@ -9,9 +10,8 @@ use std::time::Duration;
 use anyhow::{Result, anyhow};
 use dpcap_shared::work::model_version;
 use dpcap_worker::protocol::{
-    LEASE_KEY, LeaseReply, LeaseRequest, Leased, Outcome, RELEASE_KEY, RENEW_KEY, RESULT_KEY,
-    ReleaseRequest, ResultAck, WORK_AVAILABLE_KEY, WORKER_TOKEN_KEY, decode_result,
-    worker_of_token,
+    BatchAck, BatchHeader, Leased, Outcome, RELEASE_KEY, RENEW_KEY, RESULTS_KEY, ReleaseRequest,
+    ResultAck, WORK_AVAILABLE_KEY, WORKER_TOKEN_KEY, decode_batch, worker_of_token,
 };
 use tokio::task::JoinHandle;
 use zenoh::Session;
@@ -19,7 +19,8 @@ use zenoh::qos::CongestionControl;
 use zenoh::query::Query;
 use zenoh::sample::SampleKind;
 
-use super::store::{Completion, LeasedCase, Store};
+use super::metrics::Metrics;
+use super::store::{Batch, Completion, LeasedCase, Store};
 
 /// How long a lease lasts (unless its worker renews it) before the case may go to another
 /// worker, s: the backstop for a worker that hangs with its session alive (a dead one loses its
@@ -30,8 +31,8 @@ pub const DEFAULT_LEASE_S: f64 = 120.0;
 const TOKEN_GRACE_S: f64 = 3.0;
 /// How often leases of vanished workers are looked for.
 const REAPER_PERIOD: Duration = Duration::from_secs(1);
-/// Largest batch one lease query may take.
-const MAX_LEASE_BATCH: usize = 64;
+/// Most cases one query may lease.
+const MAX_LEASE_BATCH: usize = 256;
 
 /// A counter bumped whenever a job may have moved (a result stored, a job failed or cancelled):
 /// event streams wait on it instead of polling.
@@ -90,17 +91,14 @@ impl Coordinator {
         session: Session,
         lease_s: f64,
         changed: JobsChanged,
+        metrics: Arc<Metrics>,
     ) -> Result<Coordinator> {
         let workers = Workers::default();
         let mut tasks = vec![];
-        let lease = session
-            .declare_queryable(LEASE_KEY)
-            .await
-            .map_err(|e| anyhow!("declaring {LEASE_KEY}: {e}"))?;
         let results = session
-            .declare_queryable(format!("{RESULT_KEY}/*"))
+            .declare_queryable(RESULTS_KEY)
             .await
-            .map_err(|e| anyhow!("declaring {RESULT_KEY}/*: {e}"))?;
+            .map_err(|e| anyhow!("declaring {RESULTS_KEY}: {e}"))?;
         let release = session
             .declare_queryable(RELEASE_KEY)
             .await
@@ -115,21 +113,15 @@ impl Coordinator {
             .history(true)
             .await
             .map_err(|e| anyhow!("following worker tokens: {e}"))?;
-        let s = store.clone();
+        let (s, c, m) = (store.clone(), changed.clone(), metrics.clone());
         let refused = Arc::new(Mutex::new(HashSet::new()));
         tasks.push(tokio::spawn(async move {
-            while let Ok(q) = lease.recv_async().await {
-                let (s, r) = (s.clone(), refused.clone());
-                tokio::spawn(async move { answer(q, |p| on_lease(s, r, lease_s, p)).await });
-            }
-        }));
-        let (s, c) = (store.clone(), changed.clone());
-        tasks.push(tokio::spawn(async move {
             while let Ok(q) = results.recv_async().await {
-                let (s, c) = (s.clone(), c.clone());
+                let (s, c, r, m) = (s.clone(), c.clone(), refused.clone(), m.clone());
                 tokio::spawn(async move {
-                    answer(q, |p| on_result(s, lease_s, p)).await;
-                    c.bump();
+                    if answer(q, |p| on_batch(s, r, m, lease_s, p)).await {
+                        c.bump();
+                    }
                 });
             }
         }));
@@ -147,7 +139,7 @@ impl Coordinator {
                 tokio::spawn(async move { answer(q, |p| on_renew(s, lease_s, p)).await });
             }
         }));
-        let (s, w) = (store.clone(), workers.clone());
+        let (s, w, m) = (store.clone(), workers.clone(), metrics.clone());
         tasks.push(tokio::spawn(async move {
             while let Ok(sample) = tokens.recv_async().await {
                 let Some(worker) = worker_of_token(sample.key_expr().as_str()) else {
@@ -156,7 +148,10 @@ impl Coordinator {
                 if sample.kind() == SampleKind::Delete {
                     w.lock().remove(worker);
                     match s.release(worker, None).await {
-                        Ok(n) => tracing::info!("worker {worker} left; {n} of its cases re-issued"),
+                        Ok(n) => {
+                            m.lease_reissues.inc_by(n);
+                            tracing::info!("worker {worker} left; {n} of its cases re-issued");
+                        }
                         Err(e) => tracing::error!("re-issuing the cases of {worker}: {e}"),
                     }
                 } else if w.lock().insert(worker.to_string()) {
@@ -164,7 +159,7 @@ impl Coordinator {
                 }
             }
         }));
-        let (s, w, z) = (store, workers.clone(), session.clone());
+        let (s, w, z, m) = (store, workers.clone(), session.clone(), metrics);
         tasks.push(tokio::spawn(async move {
             // a restarted server waits a little for its workers' tokens to come back
             tokio::time::sleep(Duration::from_secs_f64(TOKEN_GRACE_S)).await;
@@ -174,12 +169,14 @@ impl Coordinator {
                     0
                 });
                 if expired > 0 {
+                    m.lease_reissues.inc_by(expired);
                     tracing::warn!("{expired} leases expired (a worker hangs?): re-issued");
                     announce_work(&z).await;
                 }
                 match s.release_orphans(&w.alive(), lease_s, TOKEN_GRACE_S).await {
                     Ok(0) => {}
                     Ok(n) => {
+                        m.lease_reissues.inc_by(n);
                         tracing::info!("{n} cases of workers that are gone re-issued");
                         announce_work(&z).await;
                     }
@@ -218,8 +215,8 @@ pub async fn announce_work(session: &Session) {
 }
 
 /// Replies to a query with its handler's answer, or a reply error saying why (logged at debug:
-/// the asking worker logs it).
-async fn answer<F, Fut>(query: Query, handler: F)
+/// the asking worker logs it). Returns whether the handler succeeded.
+async fn answer<F, Fut>(query: Query, handler: F) -> bool
 where
     F: FnOnce(Vec<u8>) -> Fut,
     Fut: std::future::Future<Output = Result<Vec<u8>>>,
@@ -229,6 +226,7 @@ where
         .map(|p| p.to_bytes().into_owned())
         .unwrap_or_default();
     let outcome = handler(payload).await;
+    let ok = outcome.is_ok();
     let sent = match outcome {
         Ok(reply) => query.reply(query.key_expr().clone(), reply).await,
         Err(e) => {
@@ -239,84 +237,86 @@ where
     if let Err(e) = sent {
         tracing::warn!("replying to {}: {e}", query.key_expr());
     }
+    ok
 }
 
-async fn on_lease(
+/// A worker's batch: its results stored and its next cases leased in one transaction, or,
+/// from a worker running another model, its cases handed back (its numbers come from other
+/// code: not this server's results for these inputs).
+async fn on_batch(
     store: Store,
     refused: Arc<Mutex<HashSet<String>>>,
+    metrics: Arc<Metrics>,
     lease_s: f64,
     payload: Vec<u8>,
 ) -> Result<Vec<u8>> {
-    let request: LeaseRequest = serde_json::from_slice(&payload)?;
-    let max = request.max.clamp(1, MAX_LEASE_BATCH);
-    if request.model_version != model_version() {
-        let first = refused
-            .lock()
-            .unwrap_or_else(std::sync::PoisonError::into_inner)
-            .insert(request.worker.clone());
-        if first {
-            tracing::warn!(
-                "worker {} runs {}, this server {}: it gets no cases",
-                request.worker,
-                request.model_version,
-                model_version()
-            );
-        }
-        return Err(anyhow!(
-            "worker {} runs {}, this server {}: no cases for it",
-            request.worker,
-            request.model_version,
-            model_version()
-        ));
+    let (header, series) = decode_batch(&payload).map_err(|e| anyhow!(e))?;
+    if header.model_version != model_version() {
+        return refuse(&store, &refused, &header, lease_s).await;
     }
-    let cases = store
-        .claim(&request.worker, max, lease_s)
-        .await?
-        .into_iter()
-        .map(leased)
-        .collect();
-    Ok(serde_json::to_vec(&LeaseReply { cases, lease_s })?)
-}
-
-async fn on_result(store: Store, lease_s: f64, payload: Vec<u8>) -> Result<Vec<u8>> {
-    let (header, series) = decode_result(&payload).map_err(|e| anyhow!(e))?;
-    let ours = model_version();
-    let stored = match &header.outcome {
-        Outcome::Done { .. } if header.model_version != ours => {
-            // its numbers come from other code: not this server's result for these inputs
-            tracing::warn!(
-                "case {} from worker {} ({}) rejected: the server runs {ours}",
-                header.case_id,
-                header.worker,
-                header.model_version
-            );
-            store
-                .release(&header.worker, Some(&[header.case_id]))
-                .await?;
-            false
-        }
-        Outcome::Done { result } => {
-            let done = Completion {
-                case: header.case_id,
+    let mut batch = Batch {
+        worker: &header.worker,
+        model_version: &header.model_version,
+        done: Vec::with_capacity(header.finished.len()),
+        failed: vec![],
+    };
+    for (item, series) in header.finished.iter().zip(series) {
+        match &item.outcome {
+            Outcome::Done { result } => batch.done.push(Completion {
+                case: item.case_id,
                 result,
                 series,
-                model_version: &header.model_version,
-                worker: &header.worker,
-            };
-            let max = header.next.min(MAX_LEASE_BATCH);
-            let (stored, next) = store.complete_and_claim(&done, max, lease_s).await?;
-            let next = next.into_iter().map(leased).collect();
-            return Ok(serde_json::to_vec(&ResultAck { stored, next })?);
+            }),
+            Outcome::Failed { message } => {
+                tracing::error!("case {} cannot run: {message}", item.case_id);
+                batch.failed.push((item.case_id, message));
+            }
         }
-        Outcome::Failed { message } => {
-            tracing::error!("case {} cannot run: {message}", header.case_id);
-            store.fail_case(header.case_id, message).await?;
-            false
-        }
-    };
-    Ok(serde_json::to_vec(&ResultAck {
-        stored,
+    }
+    let next = header.next.min(MAX_LEASE_BATCH);
+    let outcome = store.complete_batch(&batch, next, lease_s).await?;
+    metrics.batches.inc();
+    metrics.results_stored.inc_by(outcome.stored as u64);
+    metrics.duplicates.inc_by(outcome.duplicates as u64);
+    Ok(serde_json::to_vec(&BatchAck {
+        stored: outcome.stored,
+        duplicates: outcome.duplicates,
+        next: outcome.leased.into_iter().map(leased).collect(),
+        lease_s,
+        refused: None,
+    })?)
+}
+
+/// The answer to a worker running another model: its cases go back to the queue.
+async fn refuse(
+    store: &Store,
+    refused: &Mutex<HashSet<String>>,
+    header: &BatchHeader,
+    lease_s: f64,
+) -> Result<Vec<u8>> {
+    let reason = format!(
+        "worker {} runs {}, this server {}: no cases for it",
+        header.worker,
+        header.model_version,
+        model_version()
+    );
+    let first = refused
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner)
+        .insert(header.worker.clone());
+    if first {
+        tracing::warn!("{reason}");
+    }
+    let cases: Vec<i64> = header.finished.iter().map(|f| f.case_id).collect();
+    if !cases.is_empty() {
+        store.release(&header.worker, Some(&cases)).await?;
+    }
+    Ok(serde_json::to_vec(&BatchAck {
+        stored: 0,
+        duplicates: 0,
         next: vec![],
+        lease_s,
+        refused: Some(reason),
     })?)
 }
 
@@ -325,6 +325,7 @@ fn leased(c: LeasedCase) -> Leased {
         case_id: c.id,
         job_id: c.job_id,
         work: c.work,
+        keep_series: c.keep_series,
     }
 }
 
@@ -333,10 +334,7 @@ async fn on_renew(store: Store, lease_s: f64, payload: Vec<u8>) -> Result<Vec<u8
     let n = store
         .renew(&request.worker, &request.case_ids, lease_s)
         .await?;
-    Ok(serde_json::to_vec(&ResultAck {
-        stored: n > 0,
-        next: vec![],
-    })?)
+    Ok(serde_json::to_vec(&ResultAck { stored: n > 0 })?)
 }
 
 async fn on_release(store: Store, payload: Vec<u8>) -> Result<Vec<u8>> {
@@ -345,8 +343,5 @@ async fn on_release(store: Store, payload: Vec<u8>) -> Result<Vec<u8>> {
         .release(&request.worker, Some(&request.case_ids))
         .await?;
     tracing::info!("worker {} handed back {n} cases", request.worker);
-    Ok(serde_json::to_vec(&ResultAck {
-        stored: n > 0,
-        next: vec![],
-    })?)
+    Ok(serde_json::to_vec(&ResultAck { stored: n > 0 })?)
 }

@@ -138,9 +138,38 @@ impl Problem {
 }
 
 impl From<sqlx::Error> for Problem {
+    /// A database that cannot write (full disk, read-only file or directory, I/O error) is a
+    /// 503 the client may retry: nothing committed is lost, the write was not made.
     fn from(e: sqlx::Error) -> Problem {
-        Problem::internal(format!("database: {e}"))
+        let why = match sqlite_primary_code(&e) {
+            Some(SQLITE_FULL) => Some("the database's disk is full"),
+            Some(SQLITE_READONLY) => Some("the database is read-only"),
+            Some(SQLITE_IOERR) => Some("the database cannot read or write its file"),
+            _ => None,
+        };
+        match why {
+            Some(why) => Problem::new(
+                StatusCode::SERVICE_UNAVAILABLE,
+                "storage unavailable",
+                format!(
+                    "{why} ({e}); what was committed before is kept, this request changed nothing: retry later"
+                ),
+            ),
+            None => Problem::internal(format!("database: {e}")),
+        }
     }
+}
+
+const SQLITE_READONLY: i64 = 8;
+const SQLITE_IOERR: i64 = 10;
+const SQLITE_FULL: i64 = 13;
+
+/// SQLite's primary result code (the low byte of its extended code) of a database error.
+fn sqlite_primary_code(e: &sqlx::Error) -> Option<i64> {
+    let sqlx::Error::Database(db) = e else {
+        return None;
+    };
+    db.code()?.parse::<i64>().ok().map(|c| c & 0xff)
 }
 
 fn problem_response(
@@ -165,7 +194,7 @@ fn problem_response(
 
 impl IntoResponse for Problem {
     fn into_response(self) -> Response {
-        if self.status.is_server_error() {
+        if self.status == StatusCode::INTERNAL_SERVER_ERROR {
             let mut response = problem_response(
                 self.status,
                 self.title,
@@ -175,7 +204,14 @@ impl IntoResponse for Problem {
             response.extensions_mut().insert(InternalCause(self.detail));
             return response;
         }
-        problem_response(self.status, self.title, self.detail, self.errors)
+        let unavailable = self.status == StatusCode::SERVICE_UNAVAILABLE;
+        let mut response = problem_response(self.status, self.title, self.detail, self.errors);
+        if unavailable {
+            response
+                .headers_mut()
+                .insert(header::RETRY_AFTER, HeaderValue::from_static("30"));
+        }
+        response
     }
 }
 

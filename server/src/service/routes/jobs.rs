@@ -16,7 +16,7 @@ use crate::service::extract::{Path, Query, RawBody, json_text};
 use crate::service::planner::{JobRequest, job_items};
 use crate::service::problem::{Problem, ProblemResponse};
 use crate::service::status::{JobKind, JobStatus};
-use crate::service::store::{JobRow, NewJob, Store, VesselRevision};
+use crate::service::store::{JobRow, NewJob, Purged, Store, VesselRevision};
 
 pub fn router() -> Router<Shared> {
     Router::new()
@@ -231,14 +231,50 @@ async fn get_job(State(s): State<Shared>, Path(id): Path<i64>) -> Result<Json<Jo
     Ok(Json(doc))
 }
 
+#[derive(Deserialize, IntoParams)]
+#[into_params(parameter_in = Query)]
+pub struct DeleteQuery {
+    /// Delete the job, its cases and the results no other job references, instead of only
+    /// cancelling it (a running job is cancelled first).
+    #[serde(default)]
+    purge: bool,
+}
+
+/// A cancelled job, or what purging one deleted.
+#[derive(Serialize, ToSchema)]
+#[serde(untagged)]
+pub enum Deleted {
+    Cancelled(Box<JobDoc>),
+    Purged(Purged),
+}
+
 #[utoipa::path(delete, path = "/api/v1/jobs/{id}", tag = "jobs",
-    params(("id" = i64, Path, description = "job id")),
-    responses((status = 200, description = "the job, cancelled unless it had ended: its unfinished cases are no longer handed out; it and its results are kept", body = JobDoc),
-        (status = 404, response = ProblemResponse)))]
-async fn cancel_job(State(s): State<Shared>, Path(id): Path<i64>) -> Result<Json<JobDoc>, Problem> {
+    params(("id" = i64, Path, description = "job id"), DeleteQuery),
+    responses((status = 200, description = "the job, cancelled unless it had ended: its unfinished cases are no longer handed out; it and its results are kept. With purge=true: what was deleted (the job, its cases, the results only it referenced)", body = Deleted),
+        (status = 404, response = ProblemResponse),
+        (status = 422, response = ProblemResponse)))]
+async fn cancel_job(
+    State(s): State<Shared>,
+    Path(id): Path<i64>,
+    Query(q): Query<DeleteQuery>,
+) -> Result<Json<Deleted>, Problem> {
     load_job(&s.store, id).await?;
     s.store.cancel_job(id).await?;
     s.changed.bump();
+    if q.purge {
+        let purged = s
+            .store
+            .delete_job(id)
+            .await?
+            .ok_or_else(|| Problem::not_found(format!("no job {id}")))?;
+        tracing::info!(
+            "job {id} deleted: {} cases, {} results ({} bytes)",
+            purged.cases,
+            purged.results,
+            purged.result_bytes
+        );
+        return Ok(Json(Deleted::Purged(purged)));
+    }
     let job = load_job(&s.store, id).await?;
-    Ok(Json(JobDoc::of(&job)))
+    Ok(Json(Deleted::Cancelled(Box::new(JobDoc::of(&job)))))
 }

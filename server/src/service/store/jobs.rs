@@ -49,12 +49,39 @@ pub struct CaseRow {
     pub deliveries: i64,
 }
 
+/// A finished case's stored series, or what recomputes it.
+#[derive(Debug, Clone, sqlx::FromRow)]
+pub struct SeriesRow {
+    /// The stored series (`dpcap_worker::series_codec`), when it is kept.
+    pub series: Option<Vec<u8>>,
+    /// The model that computed the case's result.
+    pub model_version: Option<String>,
+    /// The case's own fields and its job's shared ones (the work item, joined).
+    pub input: String,
+    pub work_base: Option<String>,
+    /// The case's summary JSON.
+    pub summary: Option<String>,
+}
+
+impl SeriesRow {
+    /// The case's work item as JSON.
+    pub fn work(&self) -> String {
+        super::queue::merge_objects(self.work_base.as_deref(), &self.input)
+    }
+}
+
+/// A finished case's columns (`CaseRow`), its result from `results` (or, for cases stored
+/// before results had their own table and without a hash, its own column).
+const CASE_COLUMNS: &str = "c.idx, COALESCE(r.summary, c.result) AS result, c.finished_at, \
+    c.reused_from, c.worker, c.attempts, c.deliveries";
+const CASE_JOIN: &str = "FROM cases c LEFT JOIN results r ON r.input_hash = c.input_hash";
+
 const JOB_COLUMNS: &str = "id, kind, vessel, revision, request, status, total, created_at, started_at, finished_at, rerun_of, error, reused, done";
 
 impl Store {
-    /// Writes a job and all its cases in one transaction; a case whose input hash matches a
-    /// finished case is stored finished, with that case's result and series copied. Returns the
-    /// job id and how many cases were reused.
+    /// Writes a job and all its cases in one transaction; a case whose input hash has a stored
+    /// result is stored finished, referencing it. Returns the job id and how many cases were
+    /// reused.
     pub async fn create_job(&self, job: &NewJob<'_>) -> Result<(i64, i64), sqlx::Error> {
         let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
         let (id,): (i64,) = sqlx::query_as(
@@ -70,17 +97,15 @@ impl Store {
         .bind(job.rerun_of)
         .fetch_one(&mut *tx)
         .await?;
-        // every case in one statement (a job may have 100,000): each copies the result and series
-        // of the oldest finished case with its hash, when there is one
+        // every case in one statement (a job may have 100,000): a case whose input hash has a
+        // result is done at once and references it; no result bytes are written
         let cases =
             serde_json::to_string(job.cases).map_err(|e| sqlx::Error::Protocol(e.to_string()))?;
         sqlx::query(sqlx::AssertSqlSafe(format!(
-            "INSERT INTO cases (job_id, idx, input, input_hash, status, result, series, model_version, \
-             reused_from, finished_at) \
-             SELECT ?1, e.key, e.value ->> 0, e.value ->> 1, IIF(d.id IS NULL, 'queued', 'done'), \
-             d.result, d.series, d.model_version, d.id, IIF(d.id IS NULL, NULL, {NOW}) \
-             FROM json_each(?2) e LEFT JOIN cases d ON d.id = (SELECT f.id FROM cases f \
-             WHERE f.input_hash = e.value ->> 1 AND f.status = 'done' ORDER BY f.id LIMIT 1) \
+            "INSERT INTO cases (job_id, idx, input, input_hash, status, reused_from, finished_at) \
+             SELECT ?1, e.key, e.value ->> 0, e.value ->> 1, IIF(r.input_hash IS NULL, 'queued', 'done'), \
+             IIF(r.input_hash IS NULL, NULL, COALESCE(r.case_id, 0)), IIF(r.input_hash IS NULL, NULL, {NOW}) \
+             FROM json_each(?2) e LEFT JOIN results r ON r.input_hash = e.value ->> 1 \
              ORDER BY e.key"
         )))
         .bind(id)
@@ -157,24 +182,41 @@ impl Store {
 
     /// Every finished case of a job, in case order.
     pub async fn results(&self, job: i64) -> Result<Vec<CaseRow>, sqlx::Error> {
-        sqlx::query_as(
-            "SELECT idx, result, finished_at, reused_from, worker, attempts, deliveries FROM cases \
-             WHERE job_id = ? AND status = 'done' ORDER BY idx",
-        )
+        sqlx::query_as(sqlx::AssertSqlSafe(format!(
+            "SELECT {CASE_COLUMNS} {CASE_JOIN} WHERE c.job_id = ? AND c.status = 'done' ORDER BY c.idx"
+        )))
         .bind(job)
         .fetch_all(&self.pool)
         .await
     }
 
-    /// A finished case's time series blob.
-    pub async fn series(&self, job: i64, idx: i64) -> Result<Option<Vec<u8>>, sqlx::Error> {
-        let row: Option<(Option<Vec<u8>>,)> = sqlx::query_as(
-            "SELECT series FROM cases WHERE job_id = ? AND idx = ? AND status = 'done'",
+    /// A finished case's stored series and what recomputing it needs: None when the job has
+    /// no finished case `idx`.
+    pub async fn series(&self, job: i64, idx: i64) -> Result<Option<SeriesRow>, sqlx::Error> {
+        sqlx::query_as(
+            "SELECT COALESCE(r.series, c.series) AS series, COALESCE(r.model_version, c.model_version) \
+             AS model_version, c.input, j.work_base, COALESCE(r.summary, c.result) AS summary \
+             FROM cases c JOIN jobs j ON j.id = c.job_id \
+             LEFT JOIN results r ON r.input_hash = c.input_hash \
+             WHERE c.job_id = ? AND c.idx = ? AND c.status = 'done'",
         )
         .bind(job)
         .bind(idx)
         .fetch_optional(&self.pool)
-        .await?;
-        Ok(row.and_then(|r| r.0))
+        .await
+    }
+
+    /// Jobs by status and cases by status (for `/metrics`).
+    pub async fn status_counts(&self) -> Result<StatusCounts, sqlx::Error> {
+        let jobs = sqlx::query_as("SELECT status, COUNT(*) FROM jobs GROUP BY status")
+            .fetch_all(&self.pool)
+            .await?;
+        let cases = sqlx::query_as("SELECT status, COUNT(*) FROM cases GROUP BY status")
+            .fetch_all(&self.pool)
+            .await?;
+        Ok((jobs, cases))
     }
 }
+
+/// (status, count) of jobs and of cases.
+pub type StatusCounts = (Vec<(String, i64)>, Vec<(String, i64)>);

@@ -2,9 +2,11 @@
 //! jobs (with their finished cases), the queue of cases, the cache of Level 1 results. SQL only
 //! with bound parameters.
 
+mod backup;
 mod jobs;
 mod level1;
 mod queue;
+mod retention;
 mod vessels;
 
 use std::path::Path;
@@ -15,9 +17,11 @@ use sqlx::sqlite::{
     SqliteConnectOptions, SqliteJournalMode, SqlitePool, SqlitePoolOptions, SqliteSynchronous,
 };
 
-pub use jobs::{CaseRow, JobRow, NewJob};
+pub use backup::{BackupStats, backup};
+pub use jobs::{CaseRow, JobRow, NewJob, SeriesRow};
 pub use level1::NewLevel1;
-pub use queue::{Completion, LeasedCase};
+pub use queue::{Batch, BatchOutcome, Completion, LeasedCase};
+pub use retention::Purged;
 pub use vessels::VesselRevision;
 
 #[derive(Clone, Debug)]

@@ -2,7 +2,7 @@
 //! stop or vanish, requeued when they expire) and results stored once per case.
 
 use super::{NOW, Store, now_s};
-use crate::service::status::JobStatus;
+use crate::service::status::{JobKind, JobStatus};
 
 /// A leased case for a worker.
 #[derive(Debug, Clone)]
@@ -11,6 +11,9 @@ pub struct LeasedCase {
     pub job_id: i64,
     /// The whole work item as JSON.
     pub work: String,
+    /// Whether its time series is stored (scenario jobs), or recomputed on demand (the cases
+    /// of sweeps and Level 3 studies: `Store::series`).
+    pub keep_series: bool,
 }
 
 #[derive(sqlx::FromRow)]
@@ -20,10 +23,11 @@ struct RunnableRow {
     input: String,
     work_base: Option<String>,
     job_status: JobStatus,
+    job_kind: JobKind,
 }
 
 /// Joins the job's shared fields and the case's own fields (both JSON objects) into one object.
-fn merge_objects(base: Option<&str>, own: &str) -> String {
+pub(super) fn merge_objects(base: Option<&str>, own: &str) -> String {
     let Some(base) = base else {
         return own.to_string();
     };
@@ -46,9 +50,28 @@ fn merge_objects(base: Option<&str>, own: &str) -> String {
 pub struct Completion<'a> {
     pub case: i64,
     pub result: &'a str,
+    /// The series blob (empty: none kept).
     pub series: &'a [u8],
-    pub model_version: &'a str,
+}
+
+/// A batch of one worker's outcomes.
+pub struct Batch<'a> {
     pub worker: &'a str,
+    pub model_version: &'a str,
+    pub done: Vec<Completion<'a>>,
+    /// Cases that could not run, with the reason: their jobs fail.
+    pub failed: Vec<(i64, &'a str)>,
+}
+
+/// What a batch's transaction did.
+#[derive(Debug, Default)]
+pub struct BatchOutcome {
+    pub stored: usize,
+    /// Results of cases done already: counted on the case, not stored.
+    pub duplicates: usize,
+    pub leased: Vec<LeasedCase>,
+    /// Jobs this batch finished.
+    pub jobs_done: usize,
 }
 
 impl Store {
@@ -66,29 +89,40 @@ impl Store {
         Ok(leased)
     }
 
-    /// Stores a case's result once (a second completion of the same case changes nothing but
-    /// its delivery count) and closes the job when its last case is in. Returns whether this
-    /// call stored it.
-    pub async fn complete(&self, done: &Completion<'_>) -> Result<bool, sqlx::Error> {
-        let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
-        let stored = complete_in(&mut tx, done).await?;
-        tx.commit().await?;
-        Ok(stored)
-    }
-
-    /// `complete` and then `claim` for the same worker in one transaction: a busy worker's
-    /// result and its next case cost one round trip and one commit.
-    pub async fn complete_and_claim(
+    /// Stores a batch of results (each once: a second completion of a case changes nothing
+    /// but its delivery count; a result by content once, whatever cases share it), fails the
+    /// jobs of cases that could not run, closes jobs whose last case is in, and leases the
+    /// worker's next `next` cases: one transaction, one commit.
+    pub async fn complete_batch(
         &self,
-        done: &Completion<'_>,
-        max: usize,
+        batch: &Batch<'_>,
+        next: usize,
         lease_s: f64,
-    ) -> Result<(bool, Vec<LeasedCase>), sqlx::Error> {
+    ) -> Result<BatchOutcome, sqlx::Error> {
         let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
-        let stored = complete_in(&mut tx, done).await?;
-        let leased = claim_in(&mut tx, done.worker, max, lease_s).await?;
+        let mut outcome = BatchOutcome::default();
+        let mut finished_per_job: Vec<(i64, i64)> = vec![];
+        for done in &batch.done {
+            match complete_in(&mut tx, batch, done).await? {
+                Some(job) => {
+                    outcome.stored += 1;
+                    match finished_per_job.iter_mut().find(|(j, _)| *j == job) {
+                        Some((_, n)) => *n += 1,
+                        None => finished_per_job.push((job, 1)),
+                    }
+                }
+                None => outcome.duplicates += 1,
+            }
+        }
+        for (job, n) in finished_per_job {
+            outcome.jobs_done += count_done_in(&mut tx, job, n).await?;
+        }
+        for (case, message) in &batch.failed {
+            fail_case_in(&mut tx, *case, message).await?;
+        }
+        outcome.leased = claim_in(&mut tx, batch.worker, next, lease_s).await?;
         tx.commit().await?;
-        Ok((stored, leased))
+        Ok(outcome)
     }
 
     /// Puts cases whose lease expired (a worker that hangs with its session alive) back in the
@@ -164,24 +198,33 @@ impl Store {
     /// goes back to the queue of its (now ended) job, leased by nobody.
     pub async fn fail_case(&self, case: i64, message: &str) -> Result<(), sqlx::Error> {
         let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
-        sqlx::query(sqlx::AssertSqlSafe(format!(
-            "UPDATE jobs SET status = 'failed', error = ?, finished_at = {NOW} \
-             WHERE id = (SELECT job_id FROM cases WHERE id = ?) AND status IN ('queued', 'running')"
-        )))
-        .bind(message)
-        .bind(case)
-        .execute(&mut *tx)
-        .await?;
-        sqlx::query(
-            "UPDATE cases SET status = 'queued', lease_owner = NULL, lease_expires = NULL \
-             WHERE id = ? AND status = 'leased'",
-        )
-        .bind(case)
-        .execute(&mut *tx)
-        .await?;
+        fail_case_in(&mut tx, case, message).await?;
         tx.commit().await?;
         Ok(())
     }
+}
+
+async fn fail_case_in(
+    tx: &mut sqlx::SqliteConnection,
+    case: i64,
+    message: &str,
+) -> Result<(), sqlx::Error> {
+    sqlx::query(sqlx::AssertSqlSafe(format!(
+        "UPDATE jobs SET status = 'failed', error = ?, finished_at = {NOW} \
+         WHERE id = (SELECT job_id FROM cases WHERE id = ?) AND status IN ('queued', 'running')"
+    )))
+    .bind(message)
+    .bind(case)
+    .execute(&mut *tx)
+    .await?;
+    sqlx::query(
+        "UPDATE cases SET status = 'queued', lease_owner = NULL, lease_expires = NULL \
+         WHERE id = ? AND status = 'leased'",
+    )
+    .bind(case)
+    .execute(&mut *tx)
+    .await?;
+    Ok(())
 }
 
 /// The lease of `Store::claim`, inside the caller's transaction.
@@ -197,7 +240,7 @@ async fn claim_in(
     // few jobs are active; per job the (status, job_id, idx) index yields its queued cases in
     // order
     let found: Vec<RunnableRow> = sqlx::query_as(
-        "SELECT c.id, c.job_id, c.input, j.work_base, j.status AS job_status FROM jobs j \
+        "SELECT c.id, c.job_id, c.input, j.work_base, j.status AS job_status, j.kind AS job_kind FROM jobs j \
          JOIN cases c ON c.job_id = j.id AND c.status = 'queued' \
          WHERE j.status IN ('queued', 'running') ORDER BY j.id, c.idx LIMIT ?",
     )
@@ -232,47 +275,77 @@ async fn claim_in(
             id: r.id,
             job_id: r.job_id,
             work: merge_objects(r.work_base.as_deref(), &r.input),
+            keep_series: r.job_kind == JobKind::Scenario,
         })
         .collect())
 }
 
-/// The result write of `Store::complete`, inside the caller's transaction.
+/// One result of `Store::complete_batch`, inside its transaction: the case's job when this
+/// stored it, None for a duplicate. The result row is keyed by the case's input hash (cases
+/// from before hashes keep theirs on the case).
 async fn complete_in(
     tx: &mut sqlx::SqliteConnection,
+    batch: &Batch<'_>,
     done: &Completion<'_>,
-) -> Result<bool, sqlx::Error> {
-    let stored: Option<(i64,)> = sqlx::query_as(sqlx::AssertSqlSafe(format!(
-        "UPDATE cases SET status = 'done', result = ?, series = ?, model_version = ?, worker = ?, \
-         deliveries = deliveries + 1, lease_owner = NULL, lease_expires = NULL, finished_at = {NOW} \
-         WHERE id = ? AND status != 'done' RETURNING job_id"
+) -> Result<Option<i64>, sqlx::Error> {
+    let series = (!done.series.is_empty()).then_some(done.series);
+    let stored: Option<(i64, Option<String>)> = sqlx::query_as(sqlx::AssertSqlSafe(format!(
+        "UPDATE cases SET status = 'done', worker = ?1, deliveries = deliveries + 1, \
+         lease_owner = NULL, lease_expires = NULL, finished_at = {NOW}, \
+         result = IIF(input_hash IS NULL, ?2, NULL), series = IIF(input_hash IS NULL, ?3, NULL), \
+         model_version = IIF(input_hash IS NULL, ?4, NULL) \
+         WHERE id = ?5 AND status != 'done' RETURNING job_id, input_hash"
     )))
+    .bind(batch.worker)
     .bind(done.result)
-    .bind((!done.series.is_empty()).then_some(done.series))
-    .bind(done.model_version)
-    .bind(done.worker)
+    .bind(series)
+    .bind(batch.model_version)
     .bind(done.case)
     .fetch_optional(&mut *tx)
     .await?;
-    match stored {
-        Some((job,)) => {
-            sqlx::query(sqlx::AssertSqlSafe(format!(
-                "UPDATE jobs SET done = done + 1, \
-                 status = CASE WHEN done + 1 >= total AND status = 'running' THEN 'done' ELSE status END, \
-                 finished_at = CASE WHEN done + 1 >= total AND status = 'running' THEN {NOW} ELSE finished_at END \
-                 WHERE id = ?"
-            )))
-            .bind(job)
+    let Some((job, hash)) = stored else {
+        sqlx::query("UPDATE cases SET deliveries = deliveries + 1 WHERE id = ?")
+            .bind(done.case)
             .execute(&mut *tx)
             .await?;
-        }
-        None => {
-            sqlx::query("UPDATE cases SET deliveries = deliveries + 1 WHERE id = ?")
-                .bind(done.case)
-                .execute(&mut *tx)
-                .await?;
-        }
+        return Ok(None);
+    };
+    if let Some(hash) = hash {
+        // another case with the same input may have stored it first: the same bytes
+        sqlx::query(
+            "INSERT INTO results (input_hash, model_version, summary, series, case_id, worker) \
+             VALUES (?, ?, ?, ?, ?, ?) ON CONFLICT (input_hash) DO NOTHING",
+        )
+        .bind(hash)
+        .bind(batch.model_version)
+        .bind(done.result)
+        .bind(series)
+        .bind(done.case)
+        .bind(batch.worker)
+        .execute(&mut *tx)
+        .await?;
     }
-    Ok(stored.is_some())
+    Ok(Some(job))
+}
+
+/// Counts `n` more finished cases on a job and closes it when they are all in. Returns 1 when
+/// this closed it.
+async fn count_done_in(
+    tx: &mut sqlx::SqliteConnection,
+    job: i64,
+    n: i64,
+) -> Result<usize, sqlx::Error> {
+    let closed: Option<(i64,)> = sqlx::query_as(sqlx::AssertSqlSafe(format!(
+        "UPDATE jobs SET done = done + ?1, \
+         status = CASE WHEN done + ?1 >= total AND status = 'running' THEN 'done' ELSE status END, \
+         finished_at = CASE WHEN done + ?1 >= total AND status = 'running' THEN {NOW} ELSE finished_at END \
+         WHERE id = ?2 RETURNING status = 'done'"
+    )))
+    .bind(n)
+    .bind(job)
+    .fetch_optional(&mut *tx)
+    .await?;
+    Ok(usize::from(closed.is_some_and(|(d,)| d != 0)))
 }
 
 #[cfg(test)]

@@ -8,7 +8,6 @@ use axum::extract::State;
 use axum::http::StatusCode;
 use axum::response::{IntoResponse, Response};
 use dpcap_shared::simulation::TimeSeries;
-use dpcap_worker::protocol::decode_series;
 use serde::{Deserialize, Serialize};
 use utoipa::{IntoParams, ToSchema};
 
@@ -17,6 +16,7 @@ use crate::service::extract::{Path, Query};
 use crate::service::problem::{Problem, ProblemResponse};
 use crate::service::routes::jobs::load_job;
 use crate::service::routes::vessels::{Format, csv_response};
+use crate::service::series::case_series;
 use crate::service::status::JobKind;
 
 /// Channel name -> samples at the recorder rate (`t_s` first).
@@ -32,9 +32,8 @@ pub struct SeriesQuery {
     channels: Option<String>,
 }
 
-/// A stored series, optionally cut down to some channels, as JSON or CSV.
-fn series_response(blob: &[u8], q: &SeriesQuery) -> Result<Response, Problem> {
-    let mut series: TimeSeries = decode_series(blob).map_err(Problem::internal)?;
+/// A series, optionally cut down to some channels, as JSON or CSV.
+fn series_response(mut series: TimeSeries, q: &SeriesQuery) -> Result<Response, Problem> {
     if let Some(list) = &q.channels {
         keep_channels(&mut series, list)?;
     }
@@ -89,12 +88,12 @@ pub async fn case_timeseries(
     Query(q): Query<SeriesQuery>,
 ) -> Result<Response, Problem> {
     load_job(&s.store, id).await?;
-    let blob = s.store.series(id, case).await?.ok_or_else(|| {
-        Problem::not_found(format!(
-            "job {id} has no finished case {case} with a time series"
-        ))
-    })?;
-    series_response(&blob, &q)
+    let row = s
+        .store
+        .series(id, case)
+        .await?
+        .ok_or_else(|| Problem::not_found(format!("job {id} has no finished case {case}")))?;
+    series_response(case_series(&s.recompute, id, case, row).await?, &q)
 }
 
 /// A scenario job's time series (its one case).
@@ -119,8 +118,8 @@ pub async fn job_timeseries(
             ),
         ));
     }
-    let blob = s.store.series(id, 0).await?.ok_or_else(|| {
+    let row = s.store.series(id, 0).await?.ok_or_else(|| {
         Problem::not_found(format!("job {id} has not finished (status {})", job.status))
     })?;
-    series_response(&blob, &q)
+    series_response(case_series(&s.recompute, id, 0, row).await?, &q)
 }
