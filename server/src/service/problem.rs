@@ -270,3 +270,48 @@ pub async fn problem_responses(
     }
     rewritten
 }
+
+#[cfg(test)]
+mod tests {
+    use sqlx::Connection;
+
+    use super::*;
+
+    /// SQLite's own errors for a database that cannot write, as the store meets them.
+    #[test]
+    fn a_database_that_cannot_write_is_a_503_and_other_errors_a_500() {
+        let runtime = tokio::runtime::Builder::new_current_thread()
+            .build()
+            .unwrap();
+        runtime.block_on(async {
+            let mut db = sqlx::SqliteConnection::connect("sqlite::memory:")
+                .await
+                .unwrap();
+            sqlx::query("CREATE TABLE t (x INTEGER)")
+                .execute(&mut db)
+                .await
+                .unwrap();
+            sqlx::query("PRAGMA query_only = ON")
+                .execute(&mut db)
+                .await
+                .unwrap();
+            let readonly = sqlx::query("INSERT INTO t VALUES (1)")
+                .execute(&mut db)
+                .await
+                .unwrap_err();
+            let p = Problem::from(readonly);
+            assert_eq!(p.status, StatusCode::SERVICE_UNAVAILABLE);
+            assert!(p.detail.contains("read-only"), "{}", p.detail);
+            let response = p.into_response();
+            assert_eq!(response.headers()[header::RETRY_AFTER], "30");
+            let other = sqlx::query("SELECT * FROM missing")
+                .execute(&mut db)
+                .await
+                .unwrap_err();
+            assert_eq!(
+                Problem::from(other).status,
+                StatusCode::INTERNAL_SERVER_ERROR
+            );
+        });
+    }
+}
