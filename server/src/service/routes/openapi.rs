@@ -48,7 +48,7 @@ pub fn router() -> Router<Shared> {
         results::compare_jobs
     ),
     components(
-        schemas(ProblemBody, FieldProblem, vessels::Format, level1::Level1Format,
+        schemas(ProblemBody, FieldProblem, vessels::Format, vessels::TableFormat, results::CasesFormat, level1::Level1Format,
             dpcap_shared::level1::Edition, crate::service::status::JobStatus),
         responses(ProblemResponse)
     ),

@@ -75,13 +75,34 @@ pub struct RevisionList {
     pub revisions: Vec<RevisionEntry>,
 }
 
-/// Json (the default) or CSV.
+/// Json (the default), CSV, or Parquet (the time series only; elsewhere a 422 naming `format`).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize, ToSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum Format {
     #[default]
     Json,
     Csv,
+    Parquet,
+}
+
+/// The `format` of the endpoints that answer JSON (the default) or CSV, and no Parquet: the
+/// schema their parameter documents (they parse `Format` and refuse `parquet` with a 422).
+#[derive(Serialize, ToSchema)]
+#[serde(rename_all = "lowercase")]
+pub enum TableFormat {
+    Json,
+    Csv,
+}
+
+/// The format of an endpoint without a Parquet form: `parquet` is a 422 naming `format`.
+pub fn json_or_csv(format: Option<Format>) -> Result<Format, Problem> {
+    match format.unwrap_or_default() {
+        Format::Parquet => Err(Problem::field(
+            "format",
+            "this endpoint answers json or csv; parquet is offered by /cases and the time series",
+        )),
+        other => Ok(other),
+    }
 }
 
 /// A CSV response.
@@ -226,6 +247,7 @@ pub struct PolarQuery {
     /// Directions the environment comes from, deg: a list `0,90` or a range `0:350:10` (the
     /// default).
     directions: Option<String>,
+    #[param(value_type = Option<TableFormat>)]
     format: Option<Format>,
     /// Add the DNV-ST-0111 Level 1 current and waves that go with each wind speed.
     current_and_waves: Option<bool>,
@@ -256,6 +278,7 @@ async fn vessel_static_polar(
     Path(name): Path<String>,
     Query(q): Query<PolarQuery>,
 ) -> Result<Response, Problem> {
+    let format = json_or_csv(q.format)?;
     let found = find(&s.store, &name, q.revision).await?;
     let directions_deg = parse_list(q.directions.as_deref().unwrap_or("0:350:10"))
         .map_err(|e| Problem::field("directions", e))?;
@@ -270,7 +293,7 @@ async fn vessel_static_polar(
         .await
         .map_err(Problem::internal)?
         .map_err(|e| Problem::from_field_message(&e.to_string(), "vessel"))?;
-    if q.format.unwrap_or_default() == Format::Csv {
+    if format == Format::Csv {
         return Ok(csv_response(polar.to_csv()));
     }
     Ok(Json(StaticPolarDoc {

@@ -166,6 +166,25 @@ impl Store {
         .await
     }
 
+    /// A page of a job's finished cases: at most `limit` after case `after`, in case order (a
+    /// page of `/cases` reads only its own rows).
+    pub async fn results_after(
+        &self,
+        job: i64,
+        after: i64,
+        limit: i64,
+    ) -> Result<Vec<CaseRow>, sqlx::Error> {
+        sqlx::query_as(
+            "SELECT idx, result, finished_at, reused_from, worker, attempts, deliveries FROM cases \
+             WHERE job_id = ? AND status = 'done' AND idx > ? ORDER BY idx LIMIT ?",
+        )
+        .bind(job)
+        .bind(after)
+        .bind(limit)
+        .fetch_all(&self.pool)
+        .await
+    }
+
     /// A finished case's time series blob.
     pub async fn series(&self, job: i64, idx: i64) -> Result<Option<Vec<u8>>, sqlx::Error> {
         let row: Option<(Option<Vec<u8>>,)> = sqlx::query_as(

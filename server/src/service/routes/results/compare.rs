@@ -14,7 +14,7 @@ use crate::service::app::Shared;
 use crate::service::extract::{Path, Query};
 use crate::service::problem::{Problem, ProblemResponse};
 use crate::service::routes::jobs::load_job;
-use crate::service::routes::vessels::{Format, csv_response};
+use crate::service::routes::vessels::{Format, csv_response, json_or_csv};
 use crate::service::store::JobRow;
 
 /// One side of a comparison.
@@ -65,6 +65,7 @@ pub async fn compare_jobs(
     Path((a, b)): Path<(i64, i64)>,
     Query(q): Query<FormatQuery>,
 ) -> Result<Response, Problem> {
+    let format = json_or_csv(q.format)?;
     let (job_a, job_b) = (load_job(&s.store, a).await?, load_job(&s.store, b).await?);
     let (pa, pb) = (
         sweep_polar(&s, &job_a).await?,
@@ -82,7 +83,7 @@ pub async fn compare_jobs(
     }
     let static_diff = difference(&pa.polar.static_limit_kn, &pb.polar.static_limit_kn);
     let dynamic_diff = difference(&pa.polar.dynamic_limit_kn, &pb.polar.dynamic_limit_kn);
-    if q.format == Some(Format::Csv) {
+    if format == Format::Csv {
         return Ok(csv_response(polar_csv(
             &[
                 "direction_deg",

@@ -18,7 +18,7 @@ use crate::service::extract::{Path, Query};
 use crate::service::planner::{JobRequest, Level3Request};
 use crate::service::problem::{Problem, ProblemResponse};
 use crate::service::routes::jobs::load_job;
-use crate::service::routes::vessels::{Format, csv_response, find};
+use crate::service::routes::vessels::{Format, csv_response, find, json_or_csv};
 use crate::service::store::{CaseRow, JobRow};
 
 /// A Level 3 job's progress and, once complete, its report.
@@ -99,11 +99,7 @@ impl Study {
             .results(job.id)
             .await?
             .into_iter()
-            .map(|row| {
-                let limit = serde_json::from_str(row.result.as_deref().unwrap_or("null"))
-                    .map_err(Problem::internal)?;
-                Ok((row, limit))
-            })
+            .map(|row| parse_search(&row).map(|limit| (row, limit)))
             .collect::<Result<_, Problem>>()?;
         Ok(Study {
             request,
@@ -134,6 +130,11 @@ impl Study {
     }
 }
 
+/// A stored Level 3 row: one direction's search in one condition.
+pub(super) fn parse_search(row: &CaseRow) -> Result<DirectionLimit, Problem> {
+    serde_json::from_str(row.result.as_deref().unwrap_or("null")).map_err(Problem::internal)
+}
+
 /// A search's condition as the API names it: "intact" or the group lost.
 pub(super) fn condition_name(limit: &DirectionLimit) -> String {
     limit.group().unwrap_or("intact").to_string()
@@ -151,12 +152,13 @@ pub async fn job_level3(
     Path(id): Path<i64>,
     Query(q): Query<FormatQuery>,
 ) -> Result<Response, Problem> {
+    let format = json_or_csv(q.format)?;
     let job = load_job(&s.store, id).await?;
     let study = Study::load(&s, &job).await?;
     let done = study.searches.len() as i64;
     let complete = done == job.total;
     let report = complete.then(|| study.report());
-    if q.format == Some(Format::Csv) {
+    if format == Format::Csv {
         return match report {
             Some(r) => Ok(csv_response(r.to_csv())),
             None => Err(Problem::new(

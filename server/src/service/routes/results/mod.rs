@@ -10,14 +10,17 @@ mod polar;
 mod timeseries;
 
 use axum::Router;
+use axum::http::header;
+use axum::response::{IntoResponse, Response};
 use axum::routing::get;
 use serde::Deserialize;
-use utoipa::IntoParams;
+use utoipa::{IntoParams, ToSchema};
 
-use super::vessels::Format;
+use super::vessels::{Format, TableFormat};
 use crate::service::app::Shared;
+use crate::service::parquet::PARQUET;
 
-pub use cases::{__path_job_cases, CaseDoc};
+pub use cases::{__path_job_cases, CaseDoc, CasesFormat};
 pub use compare::__path_compare_jobs;
 pub use level3::__path_job_level3;
 pub use polar::__path_job_polar;
@@ -39,8 +42,19 @@ pub fn router() -> Router<Shared> {
         .route("/api/v1/jobs/{a}/compare/{b}", get(compare::compare_jobs))
 }
 
+/// A Parquet file (`application/vnd.apache.parquet`), for polars, pandas (pyarrow) and the like.
+#[derive(ToSchema)]
+#[schema(value_type = String, format = Binary)]
+pub struct ParquetFile(#[allow(dead_code)] Vec<u8>);
+
+/// A Parquet file as the response body.
+fn parquet_response(bytes: Vec<u8>) -> Response {
+    ([(header::CONTENT_TYPE, PARQUET)], bytes).into_response()
+}
+
 #[derive(Deserialize, IntoParams)]
 #[into_params(parameter_in = Query)]
 pub struct FormatQuery {
+    #[param(value_type = Option<TableFormat>)]
     pub format: Option<Format>,
 }

@@ -25,7 +25,7 @@ use crate::service::planner::not_simulatable;
 use crate::service::planner::{JobRequest, plan};
 use crate::service::problem::{Problem, ProblemResponse};
 use crate::service::routes::jobs::load_job;
-use crate::service::routes::vessels::{Format, csv_response, find};
+use crate::service::routes::vessels::{Format, csv_response, find, json_or_csv};
 use crate::service::store::{CaseRow, JobRow, Store};
 
 /// A sweep's polar: per direction the static limit and (once every case is in) the dynamic one,
@@ -129,12 +129,10 @@ pub(super) fn sweep_plan(job: &JobRow) -> Result<SweepSpec, Problem> {
     }
 }
 
-/// The rows of a sweep's finished cases: grid cases, or every case each adaptive search ran.
+/// A sweep's finished cases: grid cases, or every case each adaptive search ran.
 pub(super) struct SweepResults {
-    /// The stored rows, one per finished work item.
-    pub rows: Vec<CaseRow>,
-    /// (index into `rows`, case): one per grid case, or every case of each adaptive search
-    pub cases: Vec<(usize, CaseResult)>,
+    /// One per grid case, or every case of each adaptive search.
+    pub cases: Vec<CaseResult>,
     adaptive: Vec<AdaptiveLimit>,
     complete: bool,
 }
@@ -147,25 +145,35 @@ pub(super) async fn sweep_results(
     let rows = store.results(job.id).await?;
     let complete = rows.len() as i64 == job.total;
     let mut out = SweepResults {
-        rows: vec![],
         cases: vec![],
         adaptive: vec![],
         complete,
     };
-    for (at, row) in rows.iter().enumerate() {
-        let text = row.result.as_deref().unwrap_or("null");
-        if planned.adaptive_kn.is_some() {
-            let found: AdaptiveLimit = serde_json::from_str(text).map_err(Problem::internal)?;
-            out.cases
-                .extend(found.cases.iter().map(|c| (at, c.clone())));
-            out.adaptive.push(found);
-        } else {
-            let case: CaseResult = serde_json::from_str(text).map_err(Problem::internal)?;
-            out.cases.push((at, case));
+    for row in &rows {
+        match parse_sweep_row(row, planned.adaptive_kn.is_some())? {
+            SweepRow::Adaptive(found) => {
+                out.cases.extend(found.cases.iter().cloned());
+                out.adaptive.push(found);
+            }
+            SweepRow::Grid(case) => out.cases.push(case),
         }
     }
-    out.rows = rows;
     Ok(out)
+}
+
+/// A stored sweep row: one grid case, or an adaptive search with every case it ran.
+pub(super) enum SweepRow {
+    Grid(CaseResult),
+    Adaptive(AdaptiveLimit),
+}
+
+pub(super) fn parse_sweep_row(row: &CaseRow, adaptive: bool) -> Result<SweepRow, Problem> {
+    let text = row.result.as_deref().unwrap_or("null");
+    Ok(if adaptive {
+        SweepRow::Adaptive(serde_json::from_str(text).map_err(Problem::internal)?)
+    } else {
+        SweepRow::Grid(serde_json::from_str(text).map_err(Problem::internal)?)
+    })
 }
 
 /// A sweep's polar as `dpcap sweep` computes it (`CapabilityPolar`), its dynamic limits null until
@@ -203,8 +211,7 @@ pub(super) async fn sweep_polar(s: &AppState, job: &JobRow) -> Result<Polar, Pro
     let mut polar = if planned.adaptive_kn.is_some() {
         CapabilityPolar::adaptive(&statics, &results.adaptive)
     } else {
-        let cases: Vec<CaseResult> = results.cases.into_iter().map(|c| c.1).collect();
-        CapabilityPolar::grid(&statics, &planned.speeds_kn, &cases)
+        CapabilityPolar::grid(&statics, &planned.speeds_kn, &results.cases)
     };
     if !results.complete {
         polar.dynamic_limit_kn.fill(None);
@@ -229,9 +236,10 @@ pub async fn job_polar(
     Path(id): Path<i64>,
     Query(q): Query<FormatQuery>,
 ) -> Result<Response, Problem> {
+    let format = json_or_csv(q.format)?;
     let job = load_job(&s.store, id).await?;
     let Polar { polar, complete } = sweep_polar(&s, &job).await?;
-    if q.format == Some(Format::Csv) {
+    if format == Format::Csv {
         return Ok(csv_response(polar_csv(
             &["direction_deg", "static_limit_kn", "dynamic_limit_kn"],
             &polar.directions_deg,

@@ -1,5 +1,5 @@
-//! Recorded time series: a sweep case's or a scenario job's, as JSON or CSV, optionally only
-//! some channels.
+//! Recorded time series: a sweep case's or a scenario job's, as JSON, CSV or Parquet, optionally
+//! only some channels.
 
 use std::collections::BTreeMap;
 
@@ -14,9 +14,12 @@ use utoipa::{IntoParams, ToSchema};
 
 use crate::service::app::Shared;
 use crate::service::extract::{Path, Query};
+use crate::service::parquet::series_parquet;
 use crate::service::problem::{Problem, ProblemResponse};
 use crate::service::routes::jobs::load_job;
 use crate::service::routes::vessels::{Format, csv_response};
+
+use super::{ParquetFile, parquet_response};
 use crate::service::status::JobKind;
 
 /// Channel name -> samples at the recorder rate (`t_s` first).
@@ -32,16 +35,19 @@ pub struct SeriesQuery {
     channels: Option<String>,
 }
 
-/// A stored series, optionally cut down to some channels, as JSON or CSV.
+/// A stored series, optionally cut down to some channels, as JSON, CSV or Parquet.
 fn series_response(blob: &[u8], q: &SeriesQuery) -> Result<Response, Problem> {
     let mut series: TimeSeries = decode_series(blob).map_err(Problem::internal)?;
     if let Some(list) = &q.channels {
         keep_channels(&mut series, list)?;
     }
-    if q.format == Some(Format::Csv) {
-        Ok(csv_response(series.to_csv()))
-    } else {
-        Ok(Json(series.to_json()).into_response())
+    match q.format.unwrap_or_default() {
+        Format::Csv => Ok(csv_response(series.to_csv())),
+        Format::Parquet => {
+            let bytes = series_parquet(&series).map_err(Problem::internal)?;
+            Ok(parquet_response(bytes))
+        }
+        Format::Json => Ok(Json(series.to_json()).into_response()),
     }
 }
 
@@ -79,8 +85,9 @@ fn keep_channels(series: &mut TimeSeries, list: &str) -> Result<(), Problem> {
 
 #[utoipa::path(get, path = "/api/v1/jobs/{id}/cases/{case}/timeseries", tag = "results",
     params(("id" = i64, Path, description = "job id"), ("case" = i64, Path, description = "case number"), SeriesQuery),
-    responses((status = 200, description = "channel name -> samples at the recorder rate (CSV: one column each)",
-            content((SeriesDoc = "application/json"), (String = "text/csv"))),
+    responses((status = 200, description = "channel name -> samples at the recorder rate (CSV and Parquet: one column each, Parquet's REQUIRED DOUBLE named as the channel, `t_s` first)",
+            content((SeriesDoc = "application/json"), (String = "text/csv"),
+                (ParquetFile = "application/vnd.apache.parquet"))),
         (status = 404, response = ProblemResponse),
         (status = 422, response = ProblemResponse)))]
 pub async fn case_timeseries(
@@ -100,8 +107,9 @@ pub async fn case_timeseries(
 /// A scenario job's time series (its one case).
 #[utoipa::path(get, path = "/api/v1/jobs/{id}/timeseries", tag = "results",
     params(("id" = i64, Path, description = "job id"), SeriesQuery),
-    responses((status = 200, description = "a scenario job's time series",
-            content((SeriesDoc = "application/json"), (String = "text/csv"))),
+    responses((status = 200, description = "a scenario job's time series (CSV and Parquet: one column per channel)",
+            content((SeriesDoc = "application/json"), (String = "text/csv"),
+                (ParquetFile = "application/vnd.apache.parquet"))),
         (status = 404, response = ProblemResponse),
         (status = 422, response = ProblemResponse)))]
 pub async fn job_timeseries(
