@@ -5,7 +5,8 @@
 #     installed with apt-get (sudo when not root); when that cannot be done, this stops at once
 #     and prints the one command to run;
 #   - a Python venv under the target dir with `requests` (the API docs' Python example, run by
-#     tests/tests/api.rs) and schemathesis (the OpenAPI conformance run against a live server):
+#     tests/tests/api.rs), polars, pandas and pyarrow (the Parquet answers read as dataframes,
+#     tests/tests/dataframes.rs) and schemathesis (the OpenAPI conformance run against a live server):
 #     its `st` is passed to the tests as DPCAP_SCHEMATHESIS, its python3 comes first on PATH.
 # Extra arguments go to `cargo test` (e.g. `tests/run.sh -p dpcap-shared`: then format and lint
 # still cover the workspace).
@@ -72,11 +73,12 @@ venv_ready() {
 import sys
 from importlib.metadata import version
 import requests  # noqa: F401
+import polars, pandas, pyarrow  # noqa: F401
 sys.exit(version("schemathesis") != sys.argv[1])
 EOF
 }
 if ! venv_ready; then
-    echo "installing requests and schemathesis==$SCHEMATHESIS_VERSION into $venv (pip)"
+    echo "installing requests, polars, pandas, pyarrow and schemathesis==$SCHEMATHESIS_VERSION into $venv (pip)"
     if [ ! -x "$venv/bin/pip" ]; then
         rm -rf "$venv"
         if ! python3 -m venv "$venv" 2>/dev/null; then
@@ -87,8 +89,8 @@ if ! venv_ready; then
         fi
     fi
     "$venv/bin/python" -m pip install --quiet --disable-pip-version-check \
-        requests "schemathesis==$SCHEMATHESIS_VERSION"
-    venv_ready || { echo "error: $venv lacks requests or schemathesis $SCHEMATHESIS_VERSION" >&2; exit 1; }
+        requests polars pandas pyarrow "schemathesis==$SCHEMATHESIS_VERSION"
+    venv_ready || { echo "error: $venv lacks requests, polars, pandas, pyarrow or schemathesis $SCHEMATHESIS_VERSION" >&2; exit 1; }
 fi
 venv=$(cd "$venv" && pwd)
 export PATH="$venv/bin:$PATH"
