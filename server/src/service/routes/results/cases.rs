@@ -264,12 +264,14 @@ fn sweep_docs(row: &CaseRow, adaptive: bool) -> Result<Vec<CaseDoc>, Problem> {
                 ("Link" = String, description = "`</api/v1/jobs/{id}/cases?...&cursor=C>; rel=\"next\"`: the next page, same limit and format; absent on the last page")),
             content((Vec<CaseDoc> = "application/json"), (String = "application/x-ndjson"),
                 (ParquetFile = "application/vnd.apache.parquet"))),
+        (status = 206, description = "the byte range asked for (`Range: bytes=...`) of the Parquet file", content((ParquetFile = "application/vnd.apache.parquet"))),
         (status = 404, response = ProblemResponse),
         (status = 422, response = ProblemResponse)))]
 pub async fn job_cases(
     State(s): State<Shared>,
     Path(id): Path<i64>,
     Query(q): Query<CasesQuery>,
+    headers: HeaderMap,
 ) -> Result<Response, Problem> {
     let page = Page::from_query(&q)?;
     let format = q.format.unwrap_or_default();
@@ -283,7 +285,9 @@ pub async fn job_cases(
     let mut response = match format {
         CasesFormat::Json => Json(docs).into_response(),
         CasesFormat::Ndjson => ndjson_response(Body::from(ndjson_lines(&docs)?)),
-        CasesFormat::Parquet => parquet_response(cases_parquet(docs).await?),
+        CasesFormat::Parquet => {
+            parquet_response(cases_parquet(docs).await?, headers.get(header::RANGE))
+        }
     };
     if let (Some(cursor), Some(limit)) = (next, page.limit) {
         next_page_headers(response.headers_mut(), id, limit, cursor, q.format);

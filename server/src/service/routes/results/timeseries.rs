@@ -5,7 +5,7 @@ use std::collections::BTreeMap;
 
 use axum::Json;
 use axum::extract::State;
-use axum::http::StatusCode;
+use axum::http::{HeaderMap, HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use dpcap_shared::simulation::TimeSeries;
 use dpcap_worker::protocol::decode_series;
@@ -36,7 +36,11 @@ pub struct SeriesQuery {
 }
 
 /// A stored series, optionally cut down to some channels, as JSON, CSV or Parquet.
-fn series_response(blob: &[u8], q: &SeriesQuery) -> Result<Response, Problem> {
+fn series_response(
+    blob: &[u8],
+    q: &SeriesQuery,
+    range: Option<&HeaderValue>,
+) -> Result<Response, Problem> {
     let mut series: TimeSeries = decode_series(blob).map_err(Problem::internal)?;
     if let Some(list) = &q.channels {
         keep_channels(&mut series, list)?;
@@ -45,7 +49,7 @@ fn series_response(blob: &[u8], q: &SeriesQuery) -> Result<Response, Problem> {
         Format::Csv => Ok(csv_response(series.to_csv())),
         Format::Parquet => {
             let bytes = series_parquet(&series).map_err(Problem::internal)?;
-            Ok(parquet_response(bytes))
+            Ok(parquet_response(bytes, range))
         }
         Format::Json => Ok(Json(series.to_json()).into_response()),
     }
@@ -88,12 +92,14 @@ fn keep_channels(series: &mut TimeSeries, list: &str) -> Result<(), Problem> {
     responses((status = 200, description = "channel name -> samples at the recorder rate (CSV and Parquet: one column each, Parquet's REQUIRED DOUBLE named as the channel, `t_s` first)",
             content((SeriesDoc = "application/json"), (String = "text/csv"),
                 (ParquetFile = "application/vnd.apache.parquet"))),
+        (status = 206, description = "the byte range asked for (`Range: bytes=...`) of the Parquet file", content((ParquetFile = "application/vnd.apache.parquet"))),
         (status = 404, response = ProblemResponse),
         (status = 422, response = ProblemResponse)))]
 pub async fn case_timeseries(
     State(s): State<Shared>,
     Path((id, case)): Path<(i64, i64)>,
     Query(q): Query<SeriesQuery>,
+    headers: HeaderMap,
 ) -> Result<Response, Problem> {
     load_job(&s.store, id).await?;
     let blob = s.store.series(id, case).await?.ok_or_else(|| {
@@ -101,7 +107,7 @@ pub async fn case_timeseries(
             "job {id} has no finished case {case} with a time series"
         ))
     })?;
-    series_response(&blob, &q)
+    series_response(&blob, &q, headers.get(header::RANGE))
 }
 
 /// A scenario job's time series (its one case).
@@ -110,12 +116,14 @@ pub async fn case_timeseries(
     responses((status = 200, description = "a scenario job's time series (CSV and Parquet: one column per channel)",
             content((SeriesDoc = "application/json"), (String = "text/csv"),
                 (ParquetFile = "application/vnd.apache.parquet"))),
+        (status = 206, description = "the byte range asked for (`Range: bytes=...`) of the Parquet file", content((ParquetFile = "application/vnd.apache.parquet"))),
         (status = 404, response = ProblemResponse),
         (status = 422, response = ProblemResponse)))]
 pub async fn job_timeseries(
     State(s): State<Shared>,
     Path(id): Path<i64>,
     Query(q): Query<SeriesQuery>,
+    headers: HeaderMap,
 ) -> Result<Response, Problem> {
     let job = load_job(&s.store, id).await?;
     if job.kind != JobKind::Scenario {
@@ -130,5 +138,5 @@ pub async fn job_timeseries(
     let blob = s.store.series(id, 0).await?.ok_or_else(|| {
         Problem::not_found(format!("job {id} has not finished (status {})", job.status))
     })?;
-    series_response(&blob, &q)
+    series_response(&blob, &q, headers.get(header::RANGE))
 }
