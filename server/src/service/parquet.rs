@@ -201,7 +201,11 @@ mod tests {
     use ::parquet::record::Field;
     use serde_json::json;
 
-    fn read(bytes: Vec<u8>) -> (Vec<String>, Vec<Vec<(String, Field)>>, String) {
+    /// A row as (column name, value) pairs.
+    type Row = Vec<(String, Field)>;
+
+    /// (column names, rows, the schema as text) of a file.
+    fn read(bytes: Vec<u8>) -> (Vec<String>, Vec<Row>, String) {
         let mut file = tempfile::tempfile().expect("a temporary file");
         std::io::Write::write_all(&mut file, &bytes).expect("written");
         let reader = SerializedFileReader::new(file).expect("a parquet file");
