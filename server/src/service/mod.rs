@@ -8,6 +8,7 @@ pub mod coordinator;
 pub mod extract;
 pub mod level1;
 pub mod metrics;
+pub mod parquet;
 pub mod planner;
 pub mod problem;
 pub mod routes;

@@ -190,6 +190,25 @@ impl Store {
         .await
     }
 
+    /// A page of a job's finished cases: at most `limit` after case `after`, in case order (a
+    /// page of `/cases` reads only its own rows).
+    pub async fn results_after(
+        &self,
+        job: i64,
+        after: i64,
+        limit: i64,
+    ) -> Result<Vec<CaseRow>, sqlx::Error> {
+        sqlx::query_as(sqlx::AssertSqlSafe(format!(
+            "SELECT {CASE_COLUMNS} {CASE_JOIN} WHERE c.job_id = ? AND c.status = 'done' AND c.idx > ? \
+             ORDER BY c.idx LIMIT ?"
+        )))
+        .bind(job)
+        .bind(after)
+        .bind(limit)
+        .fetch_all(&self.pool)
+        .await
+    }
+
     /// A finished case's stored series and what recomputing it needs: None when the job has
     /// no finished case `idx`.
     pub async fn series(&self, job: i64, idx: i64) -> Result<Option<SeriesRow>, sqlx::Error> {

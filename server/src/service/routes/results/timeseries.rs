@@ -1,11 +1,11 @@
-//! Recorded time series: a sweep case's or a scenario job's, as JSON or CSV, optionally only
-//! some channels.
+//! Recorded time series: a sweep case's or a scenario job's, as JSON, CSV or Parquet, optionally
+//! only some channels.
 
 use std::collections::BTreeMap;
 
 use axum::Json;
 use axum::extract::State;
-use axum::http::StatusCode;
+use axum::http::{HeaderMap, HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use dpcap_shared::simulation::TimeSeries;
 use serde::{Deserialize, Serialize};
@@ -13,10 +13,13 @@ use utoipa::{IntoParams, ToSchema};
 
 use crate::service::app::Shared;
 use crate::service::extract::{Path, Query};
+use crate::service::parquet::series_parquet;
 use crate::service::problem::{Problem, ProblemResponse};
 use crate::service::routes::jobs::load_job;
 use crate::service::routes::vessels::{Format, csv_response};
 use crate::service::series::case_series;
+
+use super::{ParquetFile, parquet_response};
 use crate::service::status::JobKind;
 
 /// Channel name -> samples at the recorder rate (`t_s` first).
@@ -32,15 +35,22 @@ pub struct SeriesQuery {
     channels: Option<String>,
 }
 
-/// A series, optionally cut down to some channels, as JSON or CSV.
-fn series_response(mut series: TimeSeries, q: &SeriesQuery) -> Result<Response, Problem> {
+/// A series, optionally cut down to some channels, as JSON, CSV or Parquet.
+fn series_response(
+    mut series: TimeSeries,
+    q: &SeriesQuery,
+    range: Option<&HeaderValue>,
+) -> Result<Response, Problem> {
     if let Some(list) = &q.channels {
         keep_channels(&mut series, list)?;
     }
-    if q.format == Some(Format::Csv) {
-        Ok(csv_response(series.to_csv()))
-    } else {
-        Ok(Json(series.to_json()).into_response())
+    match q.format.unwrap_or_default() {
+        Format::Csv => Ok(csv_response(series.to_csv())),
+        Format::Parquet => {
+            let bytes = series_parquet(&series).map_err(Problem::internal)?;
+            Ok(parquet_response(bytes, range))
+        }
+        Format::Json => Ok(Json(series.to_json()).into_response()),
     }
 }
 
@@ -78,14 +88,17 @@ fn keep_channels(series: &mut TimeSeries, list: &str) -> Result<(), Problem> {
 
 #[utoipa::path(get, path = "/api/v1/jobs/{id}/cases/{case}/timeseries", tag = "results",
     params(("id" = i64, Path, description = "job id"), ("case" = i64, Path, description = "case number"), SeriesQuery),
-    responses((status = 200, description = "channel name -> samples at the recorder rate (CSV: one column each)",
-            content((SeriesDoc = "application/json"), (String = "text/csv"))),
+    responses((status = 200, description = "channel name -> samples at the recorder rate (CSV and Parquet: one column each, Parquet's REQUIRED DOUBLE named as the channel, `t_s` first)",
+            content((SeriesDoc = "application/json"), (String = "text/csv"),
+                (ParquetFile = "application/vnd.apache.parquet"))),
+        (status = 206, description = "the byte range asked for (`Range: bytes=...`) of the Parquet file", content((ParquetFile = "application/vnd.apache.parquet"))),
         (status = 404, response = ProblemResponse),
         (status = 422, response = ProblemResponse)))]
 pub async fn case_timeseries(
     State(s): State<Shared>,
     Path((id, case)): Path<(i64, i64)>,
     Query(q): Query<SeriesQuery>,
+    headers: HeaderMap,
 ) -> Result<Response, Problem> {
     load_job(&s.store, id).await?;
     let row = s
@@ -93,20 +106,24 @@ pub async fn case_timeseries(
         .series(id, case)
         .await?
         .ok_or_else(|| Problem::not_found(format!("job {id} has no finished case {case}")))?;
-    series_response(case_series(&s.recompute, id, case, row).await?, &q)
+    let series = case_series(&s.recompute, id, case, row).await?;
+    series_response(series, &q, headers.get(header::RANGE))
 }
 
 /// A scenario job's time series (its one case).
 #[utoipa::path(get, path = "/api/v1/jobs/{id}/timeseries", tag = "results",
     params(("id" = i64, Path, description = "job id"), SeriesQuery),
-    responses((status = 200, description = "a scenario job's time series",
-            content((SeriesDoc = "application/json"), (String = "text/csv"))),
+    responses((status = 200, description = "a scenario job's time series (CSV and Parquet: one column per channel)",
+            content((SeriesDoc = "application/json"), (String = "text/csv"),
+                (ParquetFile = "application/vnd.apache.parquet"))),
+        (status = 206, description = "the byte range asked for (`Range: bytes=...`) of the Parquet file", content((ParquetFile = "application/vnd.apache.parquet"))),
         (status = 404, response = ProblemResponse),
         (status = 422, response = ProblemResponse)))]
 pub async fn job_timeseries(
     State(s): State<Shared>,
     Path(id): Path<i64>,
     Query(q): Query<SeriesQuery>,
+    headers: HeaderMap,
 ) -> Result<Response, Problem> {
     let job = load_job(&s.store, id).await?;
     if job.kind != JobKind::Scenario {
@@ -121,5 +138,6 @@ pub async fn job_timeseries(
     let row = s.store.series(id, 0).await?.ok_or_else(|| {
         Problem::not_found(format!("job {id} has not finished (status {})", job.status))
     })?;
-    series_response(case_series(&s.recompute, id, 0, row).await?, &q)
+    let series = case_series(&s.recompute, id, 0, row).await?;
+    series_response(series, &q, headers.get(header::RANGE))
 }
