@@ -1,9 +1,8 @@
 //! Operating the service: `/metrics`, online backups while a sweep runs, deleting jobs with the
 //! results only they referenced, and a database that cannot write (full disk, read-only file
-//! system) answering 503 without losing what was committed (a file system that turns
-//! read-only under a running server cannot be made here: Linux refuses to remount one with
-//! files open for writing; the read-only error's 503 is tested in the server's unit tests with
-//! a real SQLite read-only error). Real processes, real SQLite files;
+//! system) answering 503 without losing what was committed. (Linux refuses to remount a file
+//! system read-only while a server has its database open for writing, so the read-only test
+//! starts a server on one.) Real processes, real SQLite files;
 //! the disk tests mount a small tmpfs (root), and say so when the machine cannot.
 
 use std::path::Path;
@@ -218,14 +217,24 @@ fn a_full_disk_or_a_read_only_database_answers_503_and_loses_nothing_committed()
     wait_done(&server, second, 120);
     drop(server);
 
-    // a file system that is read-only when the server starts: a clear error, no server
+    // killed, the server leaves its WAL index; a server started on the file system turned
+    // read-only serves what was committed and answers writes 503
     mount.remount("ro");
-    let out = Command::new(SERVER)
-        .args(["--listen", "127.0.0.1:0", "--workers", "0", "--database"])
-        .arg(dir.path().join("db.sqlite"))
-        .output()
-        .unwrap();
-    assert!(!out.status.success());
-    assert!(String::from_utf8_lossy(&out.stderr).contains("opening the database"));
+    let server = Server::start(SERVER, &dir.path().join("db.sqlite"), &["--workers", "0"]);
+    let (status, _, job) = call("GET", &server.api(&format!("jobs/{second}")), None);
+    assert_eq!(
+        (status, job["status"].clone()),
+        (200, json!("done")),
+        "reads go on"
+    );
+    let (_, _, cases) = call("GET", &server.api(&format!("jobs/{first}/cases")), None);
+    assert_eq!(cases.as_array().unwrap().len(), 4);
+    let (status, kind, body) = call(
+        "POST",
+        &server.api("jobs"),
+        Some(&small_sweep(40.0).to_string()),
+    );
+    assert_problem(status, &kind, &body, 503, "read-only");
+    drop(server);
     mount.remount("rw");
 }
