@@ -403,14 +403,18 @@
       h("h2", {}, "Cases: wind speed × direction"), grid,
       h("h2", {}, "Downloads"), downloads);
     const state = { other: null, otherLabel: null };
+    // a large sweep's cases come a page at a time (its grid would not fit a screen anyway)
+    const paged = job.progress.total > GRID_MAX_CASES;
+    if (paged) grid.replaceChildren(casePages(job, vessel));
     const draw = async () => {
-      const [polar, cases] = await Promise.all([api(`jobs/${job.id}/polar`), api(`jobs/${job.id}/cases`)]);
+      const [polar, cases] = await Promise.all([api(`jobs/${job.id}/polar`),
+        paged ? Promise.resolve(null) : api(`jobs/${job.id}/cases`)]);
       const mirror = DpPlots.coversHalf(polar.directions_deg) && DpPlots.isSymmetric(vessel);
       note.textContent = polarNote(polar, vessel, mirror);
       const other = state.other ? await comparison(job.id, state.other, state.otherLabel, compare) : null;
       plot(polarDiv, DpPlots.polarFigure(polar, mirror, other));
-      grid.replaceChildren(caseGrid(job, polar, cases, vessel));
-      if (polar.adaptive) grid.append(adaptiveTable(polar));
+      if (!paged) grid.replaceChildren(caseGrid(job, polar, cases, vessel));
+      if (polar.adaptive && !paged) grid.append(adaptiveTable(polar));
     };
     await draw();
     compare.before(await compareControl(job, (otherId, label) => {
@@ -479,7 +483,51 @@
       link("polar", `polar-${id}.json`, "polar (JSON)"),
       link("polar?format=csv", `polar-${id}.csv`, "polar (CSV)"),
       link("cases", `cases-${id}.json`, "every case's result (JSON)"),
+      link("cases?format=ndjson", `cases-${id}.ndjson`, "every case's result (NDJSON, streamed)"),
+      link("cases?format=parquet", `cases-${id}.parquet`, "every case's result (Parquet)"),
     ];
+  }
+
+  // Sweeps with more cases than this list them by pages instead of drawing the grid.
+  const GRID_MAX_CASES = 2000;
+  const PAGE = 100;
+
+  // A large sweep's finished cases, PAGE at a time (`/cases?limit&cursor`).
+  function casePages(job, vessel) {
+    const box = h("div", { id: "case-pages" });
+    const cursors = [];
+    const show = async (cursor) => {
+      const query = `limit=${PAGE}` + (cursor === null ? "" : `&cursor=${cursor}`);
+      const cases = await api(`jobs/${job.id}/cases?${query}`);
+      const rows = cases.map((c) => h("tr", { "data-case": String(c.case) },
+        h("td", { class: "num" }, c.has_timeseries ? h("a", { href: `#/jobs/${job.id}/cases/${c.case}` }, String(c.case)) : String(c.case)),
+        h("td", { class: "num" }, fmt(c.speed_kn, 2)), h("td", { class: "num" }, fmt(c.direction_deg, 1)),
+        h("td", { class: "num" }, String(c.seed)),
+        h("td", {}, h("span", { class: c.passed ? "status-done" : "status-failed" }, c.passed ? "passed" : "failed")),
+        h("td", { class: "num" }, fmt(c.max_position_error_m / vessel.hull.loa)),
+        h("td", { class: "num" }, fmt(c.max_heading_error_deg, 1))));
+      const last = cases.length ? cases[cases.length - 1].case : null;
+      const back = h("button", { type: "button", id: "cases-previous", disabled: cursors.length === 0 }, "← previous");
+      const next = h("button", { type: "button", id: "cases-next", disabled: cases.length < PAGE }, "next →");
+      back.addEventListener("click", () => show(cursors.pop() ?? null).catch((e) => box.replaceChildren(problemBox(e))));
+      next.addEventListener("click", () => { cursors.push(cursor); show(last).catch((e) => box.replaceChildren(problemBox(e))); });
+      box.replaceChildren(
+        h("p", {}, `${job.progress.total} cases: too many for a grid, listed ${PAGE} at a time in case order `,
+          "(finished ones only; all of them: the NDJSON or Parquet download)."),
+        table(null, ["case", "speed (kn)", "from (deg)", "seed", "result", "largest position error (Loa)", "largest heading error (deg)"],
+          rows, { id: "cases-table" }),
+        h("p", {}, back, " ", next));
+    };
+    show(null).catch((e) => box.replaceChildren(problemBox(e)));
+    return box;
+  }
+
+  // One finished case of a job without loading all of them (a page of one after the case
+  // before it), or undefined.
+  async function findCase(id, caseId) {
+    const query = caseId > 0 ? `limit=1&cursor=${caseId - 1}` : "limit=1";
+    const found = await api(`jobs/${id}/cases?${query}`);
+    return found.find((x) => x.case === caseId);
   }
 
   // The grid of cases: a row per wind speed, a column per direction; several seeds share a cell
@@ -608,8 +656,7 @@
   // limit with the failure instant marked.
   async function searchPage(view, job, caseId) {
     document.title = `Search ${caseId} of Level 3 study ${job.id} – dpcap`;
-    const [stored, cases] = await Promise.all([vesselOf(job), api(`jobs/${job.id}/cases`)]);
-    const c = cases.find((x) => x.case === caseId);
+    const [stored, c] = await Promise.all([vesselOf(job), findCase(job.id, caseId)]);
     if (!c) throw new Error(`job ${job.id} has no finished search ${caseId}`);
     const vessel = stored.vessel;
     const scale = vessel.froude_scale || 1;
@@ -663,8 +710,7 @@
     document.title = `Case ${caseId} of sweep ${id} – dpcap`;
     const job = await api(`jobs/${id}`);
     if (job.kind === "level3") return searchPage(view, job, +caseId);
-    const [stored, cases] = await Promise.all([vesselOf(job), api(`jobs/${id}/cases`)]);
-    const c = cases.find((x) => x.case === +caseId);
+    const [stored, c] = await Promise.all([vesselOf(job), findCase(id, +caseId)]);
     if (!c) throw new Error(`job ${id} has no finished case ${caseId}`);
     const vessel = stored.vessel;
     const base = `${API}/jobs/${id}/cases/${caseId}/timeseries`;

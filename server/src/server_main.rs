@@ -162,6 +162,8 @@ async fn serve(args: Args) -> Result<()> {
         changed,
         recompute: crate::service::series::recompute_slots(),
         metrics,
+        statics: std::sync::Arc::new(crate::service::memo::Memo::new(64)),
+        polars: std::sync::Arc::new(crate::service::memo::Memo::new(64)),
     });
     axum::serve(listener, app)
         .with_graceful_shutdown(async move {

@@ -144,12 +144,19 @@ pub fn grid_cases(speeds_kn: &[f64], directions_deg: &[f64], seeds: u64) -> Vec<
 }
 
 /// Per direction, the highest grid speed up to which every case (every seed) passes; `None` when
-/// even the lowest speed fails.
+/// even the lowest speed fails. A speed with no result yet counts as passing. One pass over the
+/// results (a 100,000-case sweep has 1,000 directions: comparing every pair would be 10^10).
 pub fn grid_limits(
     speeds_kn: &[f64],
     directions_deg: &[f64],
     results: &[CaseResult],
 ) -> Vec<Option<f64>> {
+    // + 0.0 makes -0.0 the key of 0.0, as == compares them
+    let key = |direction: f64, speed: f64| ((direction + 0.0).to_bits(), (speed + 0.0).to_bits());
+    let mut failed = std::collections::HashSet::new();
+    for r in results.iter().filter(|r| !r.passed) {
+        failed.insert(key(r.direction_deg, r.speed_kn));
+    }
     let mut sorted = speeds_kn.to_vec();
     sorted.sort_by(f64::total_cmp);
     directions_deg
@@ -157,11 +164,7 @@ pub fn grid_limits(
         .map(|&d| {
             let mut limit = None;
             for &s in &sorted {
-                let all_pass = results
-                    .iter()
-                    .filter(|r| r.direction_deg == d && r.speed_kn == s)
-                    .all(|r| r.passed);
-                if !all_pass {
+                if failed.contains(&key(d, s)) {
                     break;
                 }
                 limit = Some(s);

@@ -138,6 +138,75 @@ fn short_cases(dir: &std::path::Path, cores: usize) {
     }
 }
 
+/// Median latency of `n` GETs of `url`, ms.
+fn get_ms(url: &str, n: usize) -> f64 {
+    let times = (0..n)
+        .map(|_| {
+            let started = Instant::now();
+            let (status, _, _) = call("GET", url, None);
+            assert_eq!(status, 200, "{url}");
+            started.elapsed().as_secs_f64() * 1e3
+        })
+        .collect();
+    median(times)
+}
+
+fn file_mb(path: &std::path::Path) -> f64 {
+    let size = |p: &std::path::Path| std::fs::metadata(p).map_or(0, |m| m.len());
+    let wal = path.with_extension("sqlite-wal");
+    (size(path) + size(&wal)) as f64 / 1e6
+}
+
+/// A 100,000-case sweep (100 speeds x 1,000 directions, 1 s cases): submission time, database
+/// size, and the latency of progress, polar and a page of cases while it runs and after.
+fn large_job(dir: &std::path::Path, cores: usize) {
+    let (server, _procs) = cluster(dir, 0, cores);
+    let db = std::fs::read_dir(dir)
+        .expect("bench dir")
+        .filter_map(Result::ok)
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|x| x == "sqlite"))
+        .max_by_key(|p| std::fs::metadata(p).and_then(|m| m.modified()).ok())
+        .expect("the cluster's database");
+    let before = file_mb(&db);
+    let job = grid_job(
+        &(1..=100).map(|s| f64::from(s) * 0.2).collect::<Vec<_>>(),
+        &(0..1000).map(|d| f64::from(d) * 0.36).collect::<Vec<_>>(),
+        1.0,
+    );
+    let started = Instant::now();
+    let id = submit(&server, &job)["id"].as_i64().expect("job id");
+    let submit_s = started.elapsed().as_secs_f64();
+    std::thread::sleep(Duration::from_secs(2));
+    let running = |what: &str| server.api(&format!("jobs/{id}{what}"));
+    let (_, _, progress) = call("GET", &running(""), None);
+    println!(
+        "100,000-case sweep: submitted in {submit_s:.3} s; database {:.1} MB after submission (+{:.1} MB); \
+         while running ({} done): GET job {:.2} ms, polar {:.2} ms, cases?limit=100 {:.2} ms (medians of 20)",
+        file_mb(&db),
+        file_mb(&db) - before,
+        progress["progress"]["done"],
+        get_ms(&running(""), 20),
+        get_ms(&running("/polar"), 20),
+        get_ms(&running("/cases?limit=100&cursor=50000"), 20),
+    );
+    let followed = events(&server, id);
+    let wall = started.elapsed().as_secs_f64();
+    assert_eq!(
+        followed.last().map(|e| e.1["status"].clone()),
+        Some(json!("done"))
+    );
+    println!(
+        "100,000-case sweep done in {wall:.1} s ({:.0} cases/s); database {:.1} MB; then GET job {:.2} ms, \
+         polar {:.2} ms, cases?limit=100 {:.2} ms",
+        100_000.0 / wall,
+        file_mb(&db),
+        get_ms(&running(""), 20),
+        get_ms(&running("/polar"), 20),
+        get_ms(&running("/cases?limit=100&cursor=50000"), 20),
+    );
+}
+
 fn main() {
     // `cargo bench` passes --bench; `cargo test --benches` runs this too: keep that quick
     if !std::env::args().any(|a| a == "--bench") {
@@ -155,6 +224,9 @@ fn main() {
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     if part("short") {
         short_cases(dir, cores);
+    }
+    if part("large") {
+        large_job(dir, cores);
     }
     if part("grid") {
         grid(dir, cores);

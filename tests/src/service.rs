@@ -161,6 +161,37 @@ impl Server {
     }
 }
 
+/// A process started inside the network namespace `netns` (`ip netns exec`, which execs the
+/// program: the child is the process itself), with its first stdout line.
+pub fn start_in_netns(
+    netns: &str,
+    exe: &str,
+    args: &[&str],
+    log: Option<&Path>,
+) -> (Process, String) {
+    let mut all: Vec<String> = ["netns", "exec", netns, exe].map(String::from).to_vec();
+    all.extend(args.iter().map(|a| a.to_string()));
+    start("ip", &all, log)
+}
+
+impl Server {
+    /// A server inside the network namespace `netns`, its HTTP API on `listen`.
+    pub fn start_in_netns(netns: &str, exe: &str, listen: &str, extra: &[&str]) -> Server {
+        let mut args = vec!["--listen", listen];
+        args.extend_from_slice(extra);
+        let (process, line) = start_in_netns(netns, exe, &args, None);
+        let url = line
+            .strip_prefix("listening on ")
+            .unwrap_or_else(|| panic!("listening line, got '{line}'"))
+            .to_string();
+        Server {
+            process,
+            url,
+            log: None,
+        }
+    }
+}
+
 /// A `dpcap-worker` connected to `endpoint`, ready when this returns.
 pub fn worker(exe: &str, endpoint: &str, threads: usize) -> Process {
     worker_with(exe, endpoint, threads, &[], None)

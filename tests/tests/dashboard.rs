@@ -665,6 +665,49 @@ fn case_and_scenario_pages_draw_the_papers_time_series_figures() {
 }
 
 #[test]
+fn a_large_sweeps_page_lists_its_cases_by_pages_and_opens_one() {
+    run(async {
+        let s = service();
+        let base = s.server.url.clone();
+        // 2,100 one-second cases: more than the grid shows
+        let job = json!({"kind": "sweep", "vessel": "tug-model", "speeds_kn": {"from": 1, "to": 21, "step": 1},
+                         "directions_deg": {"from": 0, "to": 99, "step": 1}, "duration_s": 1.0});
+        let id = run_job(&s, &job);
+        let b = Browser::start().await;
+        b.open(&base, &format!("jobs/{id}")).await;
+        let rows = "document.querySelectorAll('#cases-table tr[data-case]')";
+        let first_is = |case: i64| {
+            format!("return {rows}.length === 100 && {rows}[0].dataset.case === '{case}'")
+        };
+        b.until("the first page", 30, &first_is(0)).await;
+        assert_eq!(
+            b.js("return !!document.querySelector('#case-grid')").await,
+            json!(false)
+        );
+        b.find("#cases-next").await.click().await.expect("next");
+        b.until("the second page", 30, &first_is(100)).await;
+        b.find("#cases-previous")
+            .await
+            .click()
+            .await
+            .expect("previous");
+        b.until("the first page again", 30, &first_is(0)).await;
+        b.find("#cases-next").await.click().await.expect("next");
+        b.until("the second page again", 30, &first_is(100)).await;
+        b.find("#cases-table tr[data-case=\"150\"] a")
+            .await
+            .click()
+            .await
+            .expect("the case link");
+        b.ready(&format!("jobs/{id}/cases/150")).await;
+        let series = get(&s, &format!("jobs/{id}/cases/150/timeseries"));
+        assert_run_figures(&b, &series, true, true).await;
+        b.screenshot("large-sweep-case").await;
+        b.assert_no_console_errors("large sweep");
+    });
+}
+
+#[test]
 fn the_vessel_pages_list_edit_into_a_new_revision_and_rerun() {
     run(async {
         let s = service();

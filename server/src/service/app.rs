@@ -15,10 +15,13 @@ use tower_http::trace::TraceLayer;
 
 use super::auth::require_token;
 use super::coordinator::{JobsChanged, Workers};
+use super::memo::Memo;
 use super::metrics::{self, Metrics};
 use super::problem::{Problem, REQUEST_ID, problem_responses};
 use super::routes;
 use super::store::Store;
+use dpcap_shared::capability::StaticPolar;
+use dpcap_shared::dynamic_capability::CapabilityPolar;
 
 /// Largest request body accepted, bytes.
 pub const BODY_LIMIT: usize = 1 << 20;
@@ -39,6 +42,10 @@ pub struct AppState {
     /// Bounds the time series computed again at once (`series::case_series`).
     pub recompute: Arc<tokio::sync::Semaphore>,
     pub metrics: Arc<Metrics>,
+    /// Static polars by vessel revision and directions.
+    pub statics: Arc<Memo<StaticPolar>>,
+    /// Finished sweeps' polars.
+    pub polars: Arc<Memo<CapabilityPolar>>,
 }
 
 /// The state as handlers extract it (`State<Shared>`).

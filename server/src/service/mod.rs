@@ -7,6 +7,7 @@ pub mod auth;
 pub mod coordinator;
 pub mod extract;
 pub mod level1;
+pub mod memo;
 pub mod metrics;
 pub mod parquet;
 pub mod planner;

@@ -5,8 +5,8 @@ use axum::Json;
 use axum::extract::State;
 use axum::http::StatusCode;
 use axum::response::{IntoResponse, Response};
-use dpcap_shared::capability::CapabilityError;
 use dpcap_shared::capability::polar_csv;
+use dpcap_shared::capability::{CapabilityError, StaticPolar};
 use dpcap_shared::dynamic_capability::{AdaptiveLimit, CapabilityPolar, CaseResult};
 use dpcap_shared::level1::Edition;
 use dpcap_shared::level1::capability::{Numbers, level1_hull};
@@ -137,6 +137,17 @@ pub(super) struct SweepResults {
     complete: bool,
 }
 
+impl SweepResults {
+    /// A running grid sweep's, for its polar: no cases read.
+    fn pending() -> SweepResults {
+        SweepResults {
+            cases: vec![],
+            adaptive: vec![],
+            complete: false,
+        }
+    }
+}
+
 pub(super) async fn sweep_results(
     store: &Store,
     job: &JobRow,
@@ -184,12 +195,64 @@ pub(super) struct Polar {
 }
 
 pub(super) async fn sweep_polar(s: &AppState, job: &JobRow) -> Result<Polar, Problem> {
+    // a finished job's polar never changes (its id and creation time name it: SQLite may
+    // give a deleted job's id to the next)
+    let key = format!("{}@{}", job.id, job.created_at);
+    if let Some(polar) = s.polars.get(&key) {
+        return Ok(Polar {
+            polar: (*polar).clone(),
+            complete: true,
+        });
+    }
     let planned = sweep_plan(job)?;
+    let statics = static_limits(s, job, &planned.directions_deg).await?;
+    // while a grid sweep runs its dynamic limits are not given: no need to read its cases
+    let adaptive = planned.adaptive_kn.is_some();
+    let results = if adaptive || job.done >= job.total {
+        sweep_results(&s.store, job, &planned).await?
+    } else {
+        SweepResults::pending()
+    };
+    let mut polar = if adaptive {
+        CapabilityPolar::adaptive(&statics, &results.adaptive)
+    } else {
+        CapabilityPolar::grid(&statics, &planned.speeds_kn, &results.cases)
+    };
+    if !results.complete {
+        polar.dynamic_limit_kn.fill(None);
+    }
+    if polar.adaptive.as_ref().is_some_and(Vec::is_empty) {
+        polar.adaptive = None;
+    }
+    if results.complete {
+        s.polars.put(key, polar.clone());
+    }
+    Ok(Polar {
+        polar,
+        complete: results.complete,
+    })
+}
+
+/// The static polar of a job's vessel revision on its directions, computed once per process
+/// (a revision never changes).
+async fn static_limits(
+    s: &AppState,
+    job: &JobRow,
+    directions_deg: &[f64],
+) -> Result<StaticPolar, Problem> {
+    let key = format!(
+        "{}:{}:{}",
+        job.vessel,
+        job.revision,
+        serde_json::to_string(directions_deg).map_err(Problem::internal)?
+    );
+    if let Some(statics) = s.statics.get(&key) {
+        return Ok((*statics).clone());
+    }
     let vessel = find(&s.store, &job.vessel, Some(job.revision))
         .await?
         .vessel;
-    let results = sweep_results(&s.store, job, &planned).await?;
-    let directions = planned.directions_deg.clone();
+    let directions = directions_deg.to_vec();
     let statics = tokio::task::spawn_blocking(move || {
         static_polar(
             &vessel,
@@ -208,21 +271,7 @@ pub(super) async fn sweep_polar(s: &AppState, job: &JobRow) -> Result<Polar, Pro
         }
         other => Problem::internal(other.to_string()),
     })?;
-    let mut polar = if planned.adaptive_kn.is_some() {
-        CapabilityPolar::adaptive(&statics, &results.adaptive)
-    } else {
-        CapabilityPolar::grid(&statics, &planned.speeds_kn, &results.cases)
-    };
-    if !results.complete {
-        polar.dynamic_limit_kn.fill(None);
-    }
-    if polar.adaptive.as_ref().is_some_and(Vec::is_empty) {
-        polar.adaptive = None;
-    }
-    Ok(Polar {
-        polar,
-        complete: results.complete,
-    })
+    Ok((*s.statics.put(key, statics)).clone())
 }
 
 #[utoipa::path(get, path = "/api/v1/jobs/{id}/polar", tag = "results",
