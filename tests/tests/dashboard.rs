@@ -669,9 +669,10 @@ fn a_large_sweeps_page_lists_its_cases_by_pages_and_opens_one() {
     run(async {
         let s = service();
         let base = s.server.url.clone();
-        // 2,100 one-second cases: more than the grid shows
+        // 2,100 short cases: more than the grid shows (12 s each: a series the figures can
+        // check)
         let job = json!({"kind": "sweep", "vessel": "tug-model", "speeds_kn": {"from": 1, "to": 21, "step": 1},
-                         "directions_deg": {"from": 0, "to": 99, "step": 1}, "duration_s": 1.0});
+                         "directions_deg": {"from": 0, "to": 99, "step": 1}, "duration_s": 12.0});
         let id = run_job(&s, &job);
         let b = Browser::start().await;
         b.open(&base, &format!("jobs/{id}")).await;
