@@ -44,6 +44,10 @@ struct Args {
     /// taken to hang, and the case goes to another.
     #[arg(long, default_value_t = crate::service::coordinator::DEFAULT_LEASE_S)]
     lease_s: f64,
+    /// Nice value of the embedded workers' case threads (0-19; Linux): above 0 simulations yield
+    /// the cores to HTTP and the coordinator.
+    #[arg(long, default_value_t = dpcap_worker::serve::EMBEDDED_CASE_NICE, value_parser = clap::value_parser!(i32).range(0..=19))]
+    case_nice: i32,
     /// Stored time series of results whose jobs all ended more than this many days ago are
     /// dropped (hourly); they are computed again on demand while this model version runs.
     /// Default: kept.
@@ -145,6 +149,7 @@ async fn serve(args: Args) -> Result<()> {
             id: format!("embedded-{}-{}", std::process::id(), session.zid()),
             threads,
             drain: Duration::from_secs_f64(args.drain_s),
+            case_nice: args.case_nice,
         };
         tracing::info!("{threads} embedded worker threads ({})", options.id);
         tokio::spawn(run_worker(session.clone(), options, stopped.clone()))
@@ -164,6 +169,7 @@ async fn serve(args: Args) -> Result<()> {
         metrics,
         statics: std::sync::Arc::new(crate::service::memo::Memo::new(64)),
         polars: std::sync::Arc::new(crate::service::memo::Memo::new(64)),
+        snapshots: Default::default(),
     });
     axum::serve(listener, app)
         .with_graceful_shutdown(async move {

@@ -7,7 +7,7 @@
 use std::time::{Duration, Instant};
 
 use dpcap_shared::dynamic_capability::{CaseSettings, grid_cases};
-use dpcap_tests::service::{Process, Server, call, events, free_port, submit, worker};
+use dpcap_tests::service::{Process, Server, call, events, free_port, submit, worker_with};
 use dpcap_tests::tug;
 use serde_json::{Value, json};
 
@@ -34,22 +34,26 @@ fn grid_job(speeds: &[f64], directions: &[f64], duration_s: f64) -> Value {
 /// A fresh coordinator (fresh database: nothing to reuse) with `workers` processes of
 /// `threads` threads each, or embedded worker threads when `workers` is 0.
 fn cluster(dir: &std::path::Path, workers: usize, threads: usize) -> (Server, Vec<Process>) {
+    cluster_with(dir, workers, threads, &[])
+}
+
+/// As `cluster`, with extra flags for the server and for each worker.
+fn cluster_with(
+    dir: &std::path::Path,
+    workers: usize,
+    threads: usize,
+    flags: &[&str],
+) -> (Server, Vec<Process>) {
     let port = free_port();
     let endpoint = format!("tcp/127.0.0.1:{port}");
     let embedded = if workers == 0 { threads } else { 0 };
     let db = dir.join(format!("bench-{port}.sqlite"));
-    let server = Server::start(
-        SERVER,
-        &db,
-        &[
-            "--workers",
-            &embedded.to_string(),
-            "--zenoh-listen",
-            &endpoint,
-        ],
-    );
+    let embedded = embedded.to_string();
+    let mut server_flags = vec!["--workers", &embedded, "--zenoh-listen", &endpoint];
+    server_flags.extend_from_slice(flags);
+    let server = Server::start(SERVER, &db, &server_flags);
     let procs: Vec<Process> = (0..workers)
-        .map(|_| worker(WORKER, &endpoint, threads))
+        .map(|_| worker_with(WORKER, &endpoint, threads, flags, None))
         .collect();
     let expected = if workers == 0 { 1 } else { workers };
     let deadline = Instant::now() + Duration::from_secs(10);
@@ -112,11 +116,11 @@ fn short_cases(dir: &std::path::Path, cores: usize) {
         &(0..100).map(|d| f64::from(d) * 3.6).collect::<Vec<_>>(),
         1.0,
     );
-    for (workers, threads) in [(1, cores), (2, 1)] {
+    for (workers, threads, nice) in [(1, cores, "10"), (1, cores, "0"), (2, 1, "10"), (2, 1, "0")] {
         let mut rates = vec![];
         let mut cpu_per_case = vec![];
         for _ in 0..REPEATS {
-            let (server, _procs) = cluster(dir, workers, threads);
+            let (server, _procs) = cluster_with(dir, workers, threads, &["--case-nice", nice]);
             let pid = server.process.child.id();
             let before = cpu_s(pid);
             let started = Instant::now();
@@ -130,8 +134,8 @@ fn short_cases(dir: &std::path::Path, cores: usize) {
             cpu_per_case.push((cpu_s(pid) - before) / total * 1e3);
         }
         println!(
-            "short cases (4,000 x 1 s): {workers} worker(s) x {threads} thread(s) on a pure coordinator: \
-             {:.0} results/s, coordinator CPU {:.3} ms per case",
+            "short cases (4,000 x 1 s): {workers} worker(s) x {threads} thread(s), case threads at nice {nice}, \
+             on a pure coordinator: {:.0} results/s, coordinator CPU {:.3} ms per case",
             median(rates),
             median(cpu_per_case)
         );
@@ -196,14 +200,143 @@ fn large_job(dir: &std::path::Path, cores: usize) {
         followed.last().map(|e| e.1["status"].clone()),
         Some(json!("done"))
     );
+    let first_polar = get_ms(&running("/polar"), 1);
     println!(
-        "100,000-case sweep done in {wall:.1} s ({:.0} cases/s); database {:.1} MB; then GET job {:.2} ms, \
-         polar {:.2} ms, cases?limit=100 {:.2} ms",
+        "100,000-case sweep done in {wall:.1} s ({:.0} cases/s); database {:.1} MB; then the first polar \
+         (reads every case) {first_polar:.0} ms; GET job {:.2} ms, polar {:.2} ms, cases?limit=100 {:.2} ms",
         100_000.0 / wall,
         file_mb(&db),
         get_ms(&running(""), 20),
         get_ms(&running("/polar"), 20),
         get_ms(&running("/cases?limit=100&cursor=50000"), 20),
+    );
+}
+
+/// Resident and peak memory of a process, MB (VmRSS, VmHWM).
+fn memory_mb(pid: u32) -> (f64, f64) {
+    let status = std::fs::read_to_string(format!("/proc/{pid}/status")).unwrap_or_default();
+    let kb = |key: &str| {
+        status
+            .lines()
+            .find_map(|l| l.strip_prefix(key))
+            .and_then(|v| v.split_whitespace().next()?.parse::<f64>().ok())
+            .unwrap_or(f64::NAN)
+    };
+    (kb("VmRSS:") / 1e3, kb("VmHWM:") / 1e3)
+}
+
+/// The load test: a sweep running on the embedded workers, 200 event streams open on it, and
+/// 50 clients each submitting small jobs and reading them back for 20 s. Every response is
+/// checked; the figure is the latency of `GET /api/v1/jobs/{id}`.
+fn load(dir: &std::path::Path, cores: usize) {
+    use std::io::Read;
+    use std::sync::Arc;
+    use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+    const CLIENTS: usize = 50;
+    const STREAMS: usize = 200;
+    const FOR: Duration = Duration::from_secs(20);
+    let (server, _procs) = cluster(dir, 0, cores);
+    let pid = server.process.child.id();
+    let idle = memory_mb(pid);
+    let sweep = grid_job(
+        &(4..=15).map(f64::from).collect::<Vec<_>>(),
+        &(0..72).map(|d| f64::from(d) * 5.0).collect::<Vec<_>>(),
+        600.0,
+    );
+    let sweep_id = submit(&server, &sweep)["id"].as_i64().expect("job id");
+    let stop = Arc::new(AtomicBool::new(false));
+    let errors = Arc::new(AtomicUsize::new(0));
+    let events_url = server.api(&format!("jobs/{sweep_id}/events"));
+    let streams: Vec<_> = (0..STREAMS)
+        .map(|_| {
+            let (url, errors) = (events_url.clone(), errors.clone());
+            std::thread::spawn(move || {
+                let Ok(response) = dpcap_tests::service::agent().get(&url).call() else {
+                    errors.fetch_add(1, Ordering::Relaxed);
+                    return 0;
+                };
+                let mut reader = response.into_body().into_reader();
+                let (mut buf, mut bytes) = ([0u8; 4096], 0);
+                while let Ok(n) = reader.read(&mut buf) {
+                    if n == 0 {
+                        break;
+                    }
+                    bytes += n;
+                }
+                bytes
+            })
+        })
+        .collect();
+    std::thread::sleep(Duration::from_secs(1));
+    let clients: Vec<_> = (0..CLIENTS)
+        .map(|c| {
+            let (api, stop, errors) = (server.api(""), stop.clone(), errors.clone());
+            std::thread::spawn(move || {
+                let mut latencies = vec![];
+                let mut n = 0;
+                while !stop.load(Ordering::Relaxed) {
+                    n += 1;
+                    let job = json!({"kind": "sweep", "vessel": "tug-model", "speeds_kn": [6 + c % 5],
+                                     "directions_deg": [n % 36 * 10], "duration_s": 10});
+                    let (status, _, accepted) = call("POST", &format!("{api}jobs"), Some(&job.to_string()));
+                    let Some(id) = accepted["id"].as_i64().filter(|_| status == 202) else {
+                        errors.fetch_add(1, Ordering::Relaxed);
+                        continue;
+                    };
+                    for path in [format!("jobs/{id}"), format!("jobs/{id}/cases"), format!("jobs/{id}/polar")] {
+                        let started = Instant::now();
+                        let (status, _, _) = call("GET", &format!("{api}{path}"), None);
+                        if path == format!("jobs/{id}") {
+                            latencies.push(started.elapsed().as_secs_f64() * 1e3);
+                        }
+                        if status != 200 {
+                            errors.fetch_add(1, Ordering::Relaxed);
+                        }
+                    }
+                }
+                latencies
+            })
+        })
+        .collect();
+    let started = Instant::now();
+    let mut peak = 0.0f64;
+    while started.elapsed() < FOR {
+        std::thread::sleep(Duration::from_millis(500));
+        peak = peak.max(memory_mb(pid).0);
+    }
+    stop.store(true, Ordering::Relaxed);
+    let mut latencies: Vec<f64> = clients
+        .into_iter()
+        .flat_map(|c| c.join().unwrap_or_default())
+        .collect();
+    latencies.sort_by(f64::total_cmp);
+    let (_, _, sweep_doc) = call("GET", &server.api(&format!("jobs/{sweep_id}")), None);
+    let rss_under_load = memory_mb(pid);
+    // the streams end with the sweep
+    let followed = events(&server, sweep_id);
+    let streamed: usize = streams.into_iter().map(|t| t.join().unwrap_or(0)).sum();
+    let at = |q: f64| latencies[((latencies.len() as f64 - 1.0) * q).round() as usize];
+    println!(
+        "load: {CLIENTS} clients x {:.0} s with {STREAMS} event streams open and a {}-case sweep running \
+         ({} done meanwhile): {} GET job answered, p50 {:.2} ms, p99 {:.2} ms, max {:.2} ms; {} errors; \
+         {} kB streamed, the sweep ended {}; server memory idle {:.0} MB, peak under load {:.0} MB, \
+         after {:.0} MB (high-water mark {:.0} MB)",
+        FOR.as_secs_f64(),
+        12 * 72,
+        sweep_doc["progress"]["done"],
+        latencies.len(),
+        at(0.5),
+        at(0.99),
+        latencies.last().copied().unwrap_or(f64::NAN),
+        errors.load(Ordering::Relaxed),
+        streamed / 1000,
+        followed
+            .last()
+            .map_or("?".to_string(), |e| e.1["status"].to_string()),
+        idle.0,
+        peak,
+        rss_under_load.0,
+        rss_under_load.1
     );
 }
 
@@ -224,6 +357,9 @@ fn main() {
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     if part("short") {
         short_cases(dir, cores);
+    }
+    if part("load") {
+        load(dir, cores);
     }
     if part("large") {
         large_job(dir, cores);

@@ -32,7 +32,15 @@ pub struct WorkerOptions {
     pub threads: usize,
     /// On stop, how long running cases may take to finish before they are handed back.
     pub drain: Duration,
+    /// The case threads' nice value (Linux), 0 to 19: above 0 they yield the cores to the
+    /// process's own threads.
+    pub case_nice: i32,
 }
+
+/// The `case_nice` of a server's embedded workers: HTTP and the coordinator keep their latency
+/// under full load. A worker process on a host of its own keeps 0: there the nice value would
+/// only make its batches smaller (more coordinator CPU per case, `docs/benchmarks.md`).
+pub const EMBEDDED_CASE_NICE: i32 = 10;
 
 /// What a worker did, for its log line on exit.
 #[derive(Debug, Clone, Copy, Default)]
@@ -98,9 +106,11 @@ pub async fn run_worker(
     mut stop: watch::Receiver<bool>,
 ) -> Result<WorkerStats> {
     let threads = options.threads.max(1);
+    let nice = options.case_nice.clamp(0, 19);
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .thread_name(|i| format!("dpcap-case-{i}"))
+        .start_handler(move |_| lower_priority(nice))
         .build()?;
     let token = session
         .liveliness()
@@ -159,6 +169,26 @@ pub async fn run_worker(
     drop(token);
     let stats = *lock(&shared.stats);
     Ok(stats)
+}
+
+/// Case threads yield the cores to the process's own threads (zenoh, the coordinator and HTTP
+/// in a server with embedded workers): a simulation never makes a lease, a result or a request
+/// wait. Linux keeps a nice value per thread; elsewhere, or where it is refused, nothing changes.
+fn lower_priority(nice: i32) {
+    if nice == 0 {
+        return;
+    }
+    #[cfg(target_os = "linux")]
+    // SAFETY: setpriority has no memory effects; who = this thread's id.
+    unsafe {
+        let tid = libc::gettid();
+        if libc::setpriority(libc::PRIO_PROCESS, tid as libc::id_t, nice) != 0 {
+            tracing::debug!(
+                "case thread keeps its priority: {}",
+                std::io::Error::last_os_error()
+            );
+        }
+    }
 }
 
 fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {

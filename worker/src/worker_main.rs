@@ -28,6 +28,11 @@ struct Args {
     /// The worker's id (default: its zenoh id).
     #[arg(long)]
     id: Option<String>,
+    /// Nice value of the case threads (0-19; Linux): above 0 they yield the cores to the
+    /// worker's own threads and to anything else on the host (a worker beside the server:
+    /// 10, as the server's embedded workers).
+    #[arg(long, default_value_t = 0, value_parser = clap::value_parser!(i32).range(0..=19))]
+    case_nice: i32,
 }
 
 pub fn main() -> ExitCode {
@@ -71,6 +76,7 @@ async fn work(args: Args) -> Result<()> {
         id: id.clone(),
         threads,
         drain: Duration::from_secs_f64(args.drain_s),
+        case_nice: args.case_nice,
     };
     let stats = run_worker(session.clone(), options, stop).await?;
     tracing::info!(

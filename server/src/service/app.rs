@@ -19,6 +19,7 @@ use super::memo::Memo;
 use super::metrics::{self, Metrics};
 use super::problem::{Problem, REQUEST_ID, problem_responses};
 use super::routes;
+use super::routes::events::Snapshots;
 use super::store::Store;
 use dpcap_shared::capability::StaticPolar;
 use dpcap_shared::dynamic_capability::CapabilityPolar;
@@ -46,6 +47,8 @@ pub struct AppState {
     pub statics: Arc<Memo<StaticPolar>>,
     /// Finished sweeps' polars.
     pub polars: Arc<Memo<CapabilityPolar>>,
+    /// The documents event streams send, one read per job and change.
+    pub snapshots: Arc<Snapshots>,
 }
 
 /// The state as handlers extract it (`State<Shared>`).

@@ -1,6 +1,8 @@
 //! A job's progress as server-sent events.
 
+use std::collections::HashMap;
 use std::convert::Infallible;
+use std::sync::Arc;
 use std::time::Duration;
 
 use axum::Router;
@@ -37,7 +39,7 @@ pub struct JobEvent {
 
 /// Where a stream is: the last document sent and when, whether it ended, the change counter.
 struct Cursor {
-    last: Option<serde_json::Value>,
+    last: Option<String>,
     sent_at: Instant,
     ended: bool,
     changed: tokio::sync::watch::Receiver<u64>,
@@ -55,7 +57,6 @@ async fn job_events(
     Path(id): Path<i64>,
 ) -> Result<Sse<impl Stream<Item = Result<Event, Infallible>>>, Problem> {
     load_job(&s.store, id).await?;
-    let store = s.store.clone();
     let shutdown = s.shutdown.clone();
     let start = Cursor {
         last: None,
@@ -64,13 +65,13 @@ async fn job_events(
         changed: s.changed.subscribe(),
     };
     let stream = futures_util::stream::unfold(start, move |cursor| {
-        next_event(store.clone(), shutdown.clone(), id, cursor)
+        next_event(s.clone(), shutdown.clone(), id, cursor)
     });
     Ok(Sse::new(stream).keep_alive(KeepAlive::default()))
 }
 
 async fn next_event(
-    store: Store,
+    s: Shared,
     mut shutdown: tokio::sync::watch::Receiver<bool>,
     id: i64,
     mut cursor: Cursor,
@@ -79,20 +80,19 @@ async fn next_event(
         return None;
     }
     loop {
-        let Ok(Some(job)) = store.job(id).await else {
-            return None;
-        };
-        let doc = serde_json::to_value(JobDoc::of(&job)).ok()?;
-        let terminal = job.status.is_terminal();
-        let news = cursor.last.as_ref() != Some(&doc);
-        if news && (terminal || cursor.sent_at.elapsed() >= EVENT_SPACING) {
-            let event = Event::default().event("progress").data(doc.to_string());
-            cursor.last = Some(doc);
+        let version = *cursor.changed.borrow_and_update();
+        let snapshot = s.snapshots.get(&s.store, id, version).await?;
+        let news = cursor.last.as_deref() != Some(snapshot.doc.as_str());
+        if news && (snapshot.terminal || cursor.sent_at.elapsed() >= EVENT_SPACING) {
+            let event = Event::default()
+                .event("progress")
+                .data(snapshot.doc.as_str());
+            cursor.last = Some(snapshot.doc.clone());
             cursor.sent_at = Instant::now();
             return Some((Ok(event), cursor));
         }
-        if terminal {
-            let event = Event::default().event("end").data(doc.to_string());
+        if snapshot.terminal {
+            let event = Event::default().event("end").data(snapshot.doc.as_str());
             cursor.ended = true;
             return Some((Ok(event), cursor));
         }
@@ -106,5 +106,43 @@ async fn next_event(
             _ = tokio::time::timeout(wait, cursor.changed.changed()) => {}
             _ = shutdown.changed() => return None,
         }
+    }
+}
+
+/// A job's document as its streams send it.
+pub struct Snapshot {
+    doc: String,
+    terminal: bool,
+    taken: Instant,
+}
+
+/// The newest document of each followed job, read once per change for all its streams: 200
+/// streams of one job cost one database read per commit, not 200.
+#[derive(Default)]
+pub struct Snapshots(tokio::sync::Mutex<HashMap<i64, (u64, Arc<Snapshot>)>>);
+
+impl Snapshots {
+    /// The job's document as of change `version` (or later), read from the database when no
+    /// stream has read it since that change (or within `EVENT_POLL`); None when the job is gone.
+    async fn get(&self, store: &Store, id: i64, version: u64) -> Option<Arc<Snapshot>> {
+        // held across the read: the streams of a job wait for the one that reads
+        let mut map = self.0.lock().await;
+        if let Some((v, snap)) = map.get(&id)
+            && *v == version
+            && snap.taken.elapsed() < EVENT_POLL
+        {
+            return Some(snap.clone());
+        }
+        let job = store.job(id).await.ok()??;
+        let snap = Arc::new(Snapshot {
+            doc: serde_json::to_string(&JobDoc::of(&job)).ok()?,
+            terminal: job.status.is_terminal(),
+            taken: Instant::now(),
+        });
+        if job.status.is_terminal() && map.len() > 1024 {
+            map.retain(|_, (_, s)| !s.terminal);
+        }
+        map.insert(id, (version, snap.clone()));
+        Some(snap)
     }
 }
