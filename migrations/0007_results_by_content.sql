@@ -21,6 +21,6 @@ INSERT OR IGNORE INTO results (input_hash, model_version, summary, series, case_
 UPDATE cases SET result = NULL, series = NULL
     WHERE status = 'done' AND input_hash IN (SELECT input_hash FROM results);
 
--- which jobs reference a result: deleting a job deletes the results only it referenced
-CREATE INDEX cases_by_hash ON cases (input_hash);
-DROP INDEX cases_done_by_hash;
+-- which finished cases reference a result (deleting a job deletes the results no other job's
+-- finished case references) is 0003's index on done cases: a partial index costs nothing when
+-- a job's cases are inserted queued (a full one cost 0.4 s of a 100,000-case submission)

@@ -17,8 +17,8 @@ pub struct Purged {
 }
 
 impl Store {
-    /// Deletes a job, its cases and every result no other job's case references, in one
-    /// transaction. Jobs rerunning it keep their results and lose only the link. None when
+    /// Deletes a job, its cases and every result no other job's finished case references, in
+    /// one transaction (a queued case of another job with that input computes it again). Jobs rerunning it keep their results and lose only the link. None when
     /// there is no such job.
     pub async fn delete_job(&self, job: i64) -> Result<Option<Purged>, sqlx::Error> {
         let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
@@ -30,7 +30,8 @@ impl Store {
             return Ok(None);
         }
         let only_here = "FROM results WHERE input_hash IN (SELECT input_hash FROM cases WHERE job_id = ?1) \
-             AND NOT EXISTS (SELECT 1 FROM cases o WHERE o.input_hash = results.input_hash AND o.job_id != ?1)";
+             AND NOT EXISTS (SELECT 1 FROM cases o WHERE o.input_hash = results.input_hash AND o.job_id != ?1 \
+             AND o.status = 'done')";
         let (results, result_bytes): (i64, i64) = sqlx::query_as(sqlx::AssertSqlSafe(format!(
             "SELECT COUNT(*), COALESCE(SUM(LENGTH(summary) + COALESCE(LENGTH(series), 0)), 0) {only_here}"
         )))
