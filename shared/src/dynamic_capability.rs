@@ -401,6 +401,51 @@ mod tests {
         );
     }
 
+    /// The one-pass `grid_limits` against its definition read literally (every result of a
+    /// direction and speed compared), on a grid with several seeds, gaps and -0.0.
+    #[test]
+    fn grid_limits_agree_with_the_definition_compared_pair_by_pair() {
+        let speeds = [9.0, 6.0, 7.0, 8.0];
+        let directions = [0.0, 45.0, 90.0, 135.0, 180.0];
+        let mut results = vec![];
+        for (i, &d) in directions.iter().enumerate() {
+            for (j, &s) in speeds.iter().enumerate() {
+                for seed in 0..3u64 {
+                    if (i + j + seed as usize) % 7 == 3 {
+                        continue; // a case not in yet
+                    }
+                    let passed = !(i * 5 + j * 3 + seed as usize).is_multiple_of(11);
+                    let direction = if d == 0.0 { -0.0 } else { d };
+                    results.push(result(s, direction, passed));
+                }
+            }
+        }
+        let literal: Vec<Option<f64>> = directions
+            .iter()
+            .map(|&d| {
+                let mut sorted = speeds.to_vec();
+                sorted.sort_by(f64::total_cmp);
+                let mut limit = None;
+                for s in sorted {
+                    let here = results
+                        .iter()
+                        .filter(|r| r.direction_deg == d && r.speed_kn == s);
+                    if !here.clone().all(|r| r.passed) {
+                        break;
+                    }
+                    limit = Some(s);
+                }
+                limit
+            })
+            .collect();
+        assert_eq!(grid_limits(&speeds, &directions, &results), literal);
+        // the data reach both a limit below the top speed and one at it or above none
+        assert!(
+            literal.iter().any(Option::is_some) && literal.iter().any(|l| *l != Some(9.0)),
+            "{literal:?}"
+        );
+    }
+
     #[test]
     fn adaptive_search_brackets_a_threshold_to_the_resolution() {
         let threshold = 9.37;

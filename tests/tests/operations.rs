@@ -56,6 +56,17 @@ fn metrics_count_jobs_cases_results_workers_and_request_latency() {
     assert!(text.trim_end().ends_with("# EOF"));
 }
 
+/// `dpcap-server backup FILE --database DB`.
+fn backup_to(db: &Path, file: &Path) -> std::process::Output {
+    Command::new(SERVER)
+        .arg("backup")
+        .arg(file)
+        .arg("--database")
+        .arg(db)
+        .output()
+        .expect("dpcap-server backup runs")
+}
+
 #[test]
 fn a_backup_taken_while_a_sweep_runs_is_a_consistent_database() {
     let dir = tempfile::tempdir().unwrap();
@@ -65,15 +76,7 @@ fn a_backup_taken_while_a_sweep_runs_is_a_consistent_database() {
                        "directions_deg": {"from": 0, "to": 180, "step": 10}, "duration_s": 20});
     let id = submit(&server, &sweep)["id"].as_i64().unwrap();
     let backup = dir.path().join("backup.sqlite");
-    let out = Command::new(SERVER)
-        .args([
-            "backup",
-            backup.to_str().unwrap(),
-            "--database",
-            db.to_str().unwrap(),
-        ])
-        .output()
-        .unwrap();
+    let out = backup_to(&db, &backup);
     assert!(
         out.status.success(),
         "{}",
@@ -81,15 +84,7 @@ fn a_backup_taken_while_a_sweep_runs_is_a_consistent_database() {
     );
     assert!(String::from_utf8_lossy(&out.stdout).contains("quick_check ok"));
     let (_, _, live) = call("GET", &server.api(&format!("jobs/{id}")), None);
-    let again = Command::new(SERVER)
-        .args([
-            "backup",
-            backup.to_str().unwrap(),
-            "--database",
-            db.to_str().unwrap(),
-        ])
-        .output()
-        .unwrap();
+    let again = backup_to(&db, &backup);
     assert!(
         !again.status.success(),
         "an existing file is not overwritten"

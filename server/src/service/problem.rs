@@ -280,10 +280,7 @@ mod tests {
     /// SQLite's own errors for a database that cannot write, as the store meets them.
     #[test]
     fn a_database_that_cannot_write_is_a_503_and_other_errors_a_500() {
-        let runtime = tokio::runtime::Builder::new_current_thread()
-            .build()
-            .unwrap();
-        runtime.block_on(async {
+        crate::service::store::block_on(async {
             let mut db = sqlx::SqliteConnection::connect("sqlite::memory:")
                 .await
                 .unwrap();

@@ -73,6 +73,16 @@ impl Store {
     }
 }
 
+/// Runs a store test's body on a current-thread runtime (the tests of every store file).
+#[cfg(test)]
+pub(crate) fn block_on<F: std::future::Future>(body: F) -> F::Output {
+    tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .expect("a test runtime")
+        .block_on(body)
+}
+
 #[cfg(test)]
 mod tests {
     use sqlx::migrate::Migrator;
@@ -83,11 +93,7 @@ mod tests {
     /// and case (dropping the old table must not cascade), and then takes Level 3 jobs.
     #[test]
     fn the_jobs_rebuild_keeps_every_case_and_admits_level3() {
-        let runtime = tokio::runtime::Builder::new_current_thread()
-            .enable_all()
-            .build()
-            .unwrap();
-        runtime.block_on(async {
+        block_on(async {
             let dir = tempfile::tempdir().unwrap();
             let path = dir.path().join("old.sqlite");
             let all = sqlx::migrate!("../migrations");

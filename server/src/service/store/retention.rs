@@ -110,11 +110,7 @@ mod tests {
     /// result only with the last job that references it.
     #[test]
     fn results_are_stored_once_and_go_with_the_last_job_that_references_them() {
-        let runtime = tokio::runtime::Builder::new_current_thread()
-            .enable_all()
-            .build()
-            .unwrap();
-        runtime.block_on(async {
+        super::super::block_on(async {
             let dir = tempfile::tempdir().unwrap();
             let store = Store::open(&dir.path().join("db.sqlite")).await.unwrap();
             let cases: Vec<(String, String)> = (0..3)
@@ -189,11 +185,7 @@ mod tests {
 
     #[test]
     fn series_of_jobs_ended_long_ago_are_dropped_and_their_summaries_kept() {
-        let runtime = tokio::runtime::Builder::new_current_thread()
-            .enable_all()
-            .build()
-            .unwrap();
-        runtime.block_on(async {
+        super::super::block_on(async {
             let dir = tempfile::tempdir().unwrap();
             let store = Store::open(&dir.path().join("db.sqlite")).await.unwrap();
             let cases = vec![("{}".to_string(), "h".to_string())];
