@@ -7,8 +7,8 @@ use std::process::ExitCode;
 
 use anyhow::{Context, Result, anyhow, bail};
 use clap::{Parser, Subcommand, ValueEnum};
-use dpcap_shared::ranges::{parse_list, parse_triple};
 use dpcap_shared::vessel::{VesselError, builtin_names};
+use dpcap_shared::work::ranges::{parse_list, parse_triple};
 use dpcap_shared::{Allocator, StaticOptions, Vessel, static_polar};
 
 use crate::output::{Format, plot_static, print_allocation, print_polar};
@@ -158,11 +158,12 @@ enum VesselFormat {
 
 /// A scenario job: a built-in scenario by name, or the document of a scenario file.
 fn scenario_job(name_or_path: &str, vessel: &str) -> Result<serde_json::Value> {
-    let scenario = if dpcap_shared::builtin_scenarios::builtin_scenario(name_or_path).is_some() {
-        serde_json::json!(name_or_path)
-    } else {
-        serde_json::to_value(crate::simulate::load_scenario(name_or_path)?)?
-    };
+    let scenario =
+        if dpcap_shared::simulation::builtin_scenarios::builtin_scenario(name_or_path).is_some() {
+            serde_json::json!(name_or_path)
+        } else {
+            serde_json::to_value(crate::simulate::load_scenario(name_or_path)?)?
+        };
     Ok(serde_json::json!({"kind": "scenario", "scenario": scenario, "vessel": vessel}))
 }
 
@@ -275,8 +276,10 @@ fn execute(cli: Cli, out: &mut String) -> Result<ExitCode> {
             Ok(ExitCode::SUCCESS)
         }
         Command::Scenarios => {
-            for name in dpcap_shared::builtin_scenarios::builtin_scenario_names() {
-                if let Some(s) = dpcap_shared::builtin_scenarios::builtin_scenario(&name) {
+            for name in dpcap_shared::simulation::builtin_scenarios::builtin_scenario_names() {
+                if let Some(s) =
+                    dpcap_shared::simulation::builtin_scenarios::builtin_scenario(&name)
+                {
                     writeln!(out, "{name}\t{}", s.description)?;
                 }
             }

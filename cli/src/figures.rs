@@ -3,10 +3,11 @@
 use std::path::Path;
 
 use anyhow::{Context, Result};
-use dpcap_shared::scenario::Scenario;
-use dpcap_shared::simulation;
-use dpcap_shared::simulation::{Run, TimeSeries};
-use dpcap_shared::vessel::{DriveSpec, ThrusterKind, Vessel};
+use dpcap_shared::estimates::DriveSpec;
+use dpcap_shared::simulation::runner as simulation;
+use dpcap_shared::simulation::runner::{Run, TimeSeries};
+use dpcap_shared::simulation::scenario::Scenario;
+use dpcap_shared::vessel::{ThrusterKind, Vessel};
 
 use crate::plot::{Line, Panel, PathPlot, palette, path_svg, stacked_chart};
 
@@ -174,7 +175,7 @@ pub fn write_figures(
     )?;
 
     if let Some(w) = &scenario.environment.wind {
-        let mean = dpcap_shared::units::knots_to_mps(w.speed_kn);
+        let mean = dpcap_shared::base::units::knots_to_mps(w.speed_kn);
         if mean > 0.0 {
             let wind = line(s, t, "wind_speed_mps", "wind speed", 0, 100.0 / mean)?;
             let reference = Line {
@@ -222,7 +223,7 @@ pub fn write_figures(
         .collect();
     let criteria = scenario.criteria.clone().unwrap_or_default();
     let circle = match scenario.mode {
-        dpcap_shared::scenario::Mode::StationKeeping { .. } => {
+        dpcap_shared::simulation::scenario::Mode::StationKeeping { .. } => {
             let [cx, cy, _] = scenario.initial.pose;
             Some((
                 (cx, cy),

@@ -1,6 +1,6 @@
 //! `dpcap level1`: the DNV-ST-0111 Level 1 capability of a vessel (DP capability-L1(A, B, C, D)),
 //! printed as the Level1Report JSON, a CSV per direction or a text table; the two polars as SVG
-//! files and the self-contained HTML report (both drawn by `dpcap_shared::level1::report`).
+//! files and the self-contained HTML report (both drawn by `dpcap_shared::capability::level1::report`).
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -8,10 +8,10 @@ use std::process::ExitCode;
 
 use anyhow::{Context, Result, anyhow};
 use clap::Args;
-use dpcap_shared::level1::Edition;
-use dpcap_shared::level1::capability::{Level1Error, Level1Options, Level1Report};
-use dpcap_shared::level1::report;
-use dpcap_shared::ranges::parse_list;
+use dpcap_shared::capability::level1::capability::{Level1Error, Level1Options, Level1Report};
+use dpcap_shared::capability::level1::report;
+use dpcap_shared::thrust::Edition;
+use dpcap_shared::work::ranges::parse_list;
 
 use crate::cli::load_vessel;
 use crate::output::Format;
@@ -31,7 +31,7 @@ pub struct Level1Args {
     directions: String,
     /// The factor on the environmental loads: the standard's dynamic allowance 1.25; 1 compares
     /// with `dpcap level3 --no-spectra` (not a DP capability statement then).
-    #[arg(long, default_value_t = dpcap_shared::level1::loads::DYNAMIC_FACTOR)]
+    #[arg(long, default_value_t = dpcap_shared::environment::level1_loads::DYNAMIC_FACTOR)]
     dynamic_factor: f64,
     #[arg(long, value_enum, default_value_t = Format::Table)]
     format: Format,
@@ -57,7 +57,7 @@ pub fn command(args: Level1Args, out: &mut String) -> Result<ExitCode> {
         dynamic_factor: args.dynamic_factor,
     };
     // directions on all cores: the same report as in order (shared/tests/level1.rs)
-    let r = dpcap_shared::parallel::level1(&vessel, &options)
+    let r = dpcap_shared::work::parallel::level1(&vessel, &options)
         .map_err(|e| level1_error(&vessel.name, e))?;
     match args.format {
         Format::Json => writeln!(out, "{}", serde_json::to_string_pretty(&r)?)?,
@@ -105,7 +105,7 @@ fn plots(r: &Level1Report, dir: &Path) -> Result<()> {
     )
 }
 
-pub(crate) use dpcap_shared::capability::csv_field as field;
+pub(crate) use dpcap_shared::capability::static_capability::csv_field as field;
 
 /// One row per direction: intact, each group, the worst case and what binds intact.
 pub fn csv(r: &Level1Report) -> String {

@@ -8,8 +8,8 @@ use std::process::ExitCode;
 
 use anyhow::{Context, Result, anyhow};
 use clap::Args;
-use dpcap_shared::level3::{Level3Options, Level3Report, MIN_SEEDS};
-use dpcap_shared::ranges::parse_list;
+use dpcap_shared::capability::level3::{Level3Options, Level3Report, MIN_SEEDS};
+use dpcap_shared::work::ranges::parse_list;
 use indicatif::{ProgressBar, ProgressStyle};
 
 use crate::cli::load_vessel;
@@ -72,7 +72,7 @@ impl Level3Args {
         let sensors = [self.position_noise, self.heading_noise, self.sensor_delay]
             .iter()
             .any(|&v| v != 0.0)
-            .then_some(dpcap_shared::sensors::SensorSpec {
+            .then_some(dpcap_shared::control::sensors::SensorSpec {
                 position_noise_m: self.position_noise,
                 heading_noise_deg: self.heading_noise,
                 delay_s: self.sensor_delay,
@@ -128,7 +128,7 @@ pub fn command(args: Level3Args, out: &mut String) -> Result<ExitCode> {
     {
         bar.set_style(style);
     }
-    let report = dpcap_shared::parallel::level3(&vessel, &options, &|_| bar.inc(1))?;
+    let report = dpcap_shared::work::parallel::level3(&vessel, &options, &|_| bar.inc(1))?;
     bar.finish_and_clear();
     match args.format {
         Format::Json => writeln!(out, "{}", serde_json::to_string_pretty(&report)?)?,
@@ -159,12 +159,12 @@ pub fn command(args: Level3Args, out: &mut String) -> Result<ExitCode> {
 fn level1_beside(
     vessel: &dpcap_shared::Vessel,
     directions_deg: &[f64],
-) -> Option<dpcap_shared::level1::capability::Level1Report> {
-    let options = dpcap_shared::level1::capability::Level1Options {
+) -> Option<dpcap_shared::capability::level1::capability::Level1Report> {
+    let options = dpcap_shared::capability::level1::capability::Level1Options {
         directions_deg: directions_deg.to_vec(),
         ..Default::default()
     };
-    dpcap_shared::parallel::level1(vessel, &options).ok()
+    dpcap_shared::work::parallel::level1(vessel, &options).ok()
 }
 
 /// The notation, then per direction the numbers and limiting winds.
@@ -206,7 +206,7 @@ pub fn table(r: &Level3Report) -> String {
 /// A polar of Level 3 (solid) beside Level 1 (dashed): DP numbers or limiting winds.
 pub fn polar_svg(
     r: &Level3Report,
-    level1: Option<&dpcap_shared::level1::capability::Level1Report>,
+    level1: Option<&dpcap_shared::capability::level1::capability::Level1Report>,
     numbers: bool,
 ) -> String {
     // (label, numbers, winds, dashed): Level 3 solid, Level 1 dashed; intact, then worst case
@@ -247,7 +247,7 @@ pub fn polar_svg(
     } else {
         "limiting wind (m/s)"
     };
-    dpcap_shared::level1::report::polar_curves_svg(
+    dpcap_shared::capability::level1::report::polar_curves_svg(
         &format!("{}: {} {title}", r.vessel, r.notation),
         &r.directions_deg,
         &curves,
@@ -259,7 +259,7 @@ pub fn polar_svg(
 /// the statistics at the limit.
 pub fn html(
     r: &Level3Report,
-    level1: Option<&dpcap_shared::level1::capability::Level1Report>,
+    level1: Option<&dpcap_shared::capability::level1::capability::Level1Report>,
 ) -> String {
     let esc = |t: &str| {
         t.replace('&', "&amp;")
@@ -295,9 +295,9 @@ pub fn html(
         hours = r
             .options
             .duration_s
-            .unwrap_or(dpcap_shared::level3::DURATION_S / r.froude_scale.sqrt())
+            .unwrap_or(dpcap_shared::capability::level3::DURATION_S / r.froude_scale.sqrt())
             / 3600.0,
-        pos = dpcap_shared::level3::POSITION_LIMIT_M / r.froude_scale,
+        pos = dpcap_shared::capability::level3::POSITION_LIMIT_M / r.froude_scale,
         seeds = r.options.seeds,
         p1 = polar_svg(r, level1, true),
         p2 = polar_svg(r, level1, false),

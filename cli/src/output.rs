@@ -5,7 +5,7 @@ use std::path::Path;
 
 use anyhow::Result;
 use clap::ValueEnum;
-use dpcap_shared::allocation::Allocation;
+use dpcap_shared::allocation::paper::Allocation;
 use dpcap_shared::{StaticPolar, Vessel};
 use plotters::style::RGBColor;
 use serde_json::json;

@@ -2,7 +2,7 @@
 //! plot maps (direction, speed) to the plane itself: 0 deg (head) up, clockwise, as a DP
 //! capability plot is read.
 
-use dpcap_shared::level1::report::nice_step;
+use dpcap_shared::capability::level1::report::nice_step;
 use std::path::Path;
 
 use anyhow::{Context, Result};

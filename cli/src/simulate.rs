@@ -3,9 +3,9 @@
 use std::path::Path;
 
 use anyhow::{Context, Result, bail};
-use dpcap_shared::builtin_scenarios::{builtin_scenario, builtin_scenario_names};
-use dpcap_shared::scenario::Scenario;
-use dpcap_shared::simulation::{Run, simulate};
+use dpcap_shared::simulation::builtin_scenarios::{builtin_scenario, builtin_scenario_names};
+use dpcap_shared::simulation::runner::{Run, simulate};
+use dpcap_shared::simulation::scenario::Scenario;
 use dpcap_shared::vessel::Vessel;
 
 use crate::cli::load_vessel;

@@ -4,8 +4,8 @@ use std::f64::consts::FRAC_PI_2;
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use dpcap_shared::allocation::{Method, actuators};
-use dpcap_shared::capability::max_load_scale;
+use dpcap_shared::allocation::paper::{Method, actuators};
+use dpcap_shared::capability::static_capability::max_load_scale;
 use dpcap_shared::{
     ActuatorInputs, Allocator, EnvironmentAt, Integrator, Plant, PlantState, StaticOptions, Vessel,
     static_polar,
@@ -96,17 +96,24 @@ fn capability(c: &mut Criterion) {
 
 fn closed_loop(c: &mut Criterion) {
     let vessel = Vessel::builtin("tug-model").unwrap();
-    let scenario = dpcap_shared::builtin_scenarios::builtin_scenario("paper-sk-160-8kn").unwrap();
+    let scenario =
+        dpcap_shared::simulation::builtin_scenarios::builtin_scenario("paper-sk-160-8kn").unwrap();
     let mut group = c.benchmark_group("closed loop");
     group.sample_size(20);
     group.bench_function("station keeping 600 s (paper-sk-160-8kn)", |b| {
-        b.iter(|| dpcap_shared::simulation::simulate(&vessel, black_box(&scenario)).unwrap())
+        b.iter(|| {
+            dpcap_shared::simulation::runner::simulate(&vessel, black_box(&scenario)).unwrap()
+        })
     });
     let mut sweep_case = scenario.clone();
     sweep_case.record_hz = 1.0;
     group.bench_function(
         "station keeping 600 s, recorded at 1 Hz (a sweep case)",
-        |b| b.iter(|| dpcap_shared::simulation::simulate(&vessel, black_box(&sweep_case)).unwrap()),
+        |b| {
+            b.iter(|| {
+                dpcap_shared::simulation::runner::simulate(&vessel, black_box(&sweep_case)).unwrap()
+            })
+        },
     );
     group.finish();
 }
@@ -115,8 +122,8 @@ fn closed_loop(c: &mut Criterion) {
 /// (ventilation, skeg, forbidden sectors, dead flushing), power per switchboard, both editions;
 /// and one allocation with sectors and power (the time domain's question).
 fn level1(c: &mut Criterion) {
-    use dpcap_shared::level1::Edition;
-    use dpcap_shared::level1::capability::{Level1Options, level1};
+    use dpcap_shared::capability::level1::capability::{Level1Options, level1};
+    use dpcap_shared::thrust::Edition;
     let vessel = Vessel::builtin("psv-80").unwrap();
     let mut group = c.benchmark_group("level1");
     group.sample_size(10);
@@ -139,7 +146,7 @@ fn level1(c: &mut Criterion) {
 /// One DNV-ST-0111 Level 3 case of psv-80: 3 simulated hours at dt 0.1 s, NPD gusts and the
 /// slowly varying drift, BF 7 from the beam, balanced start (the target: <= 0.5 s).
 fn level3(c: &mut Criterion) {
-    use dpcap_shared::level3::{Level3Case, Level3Options, case_scenario};
+    use dpcap_shared::capability::level3::{Level3Case, Level3Options, case_scenario};
     let vessel = Vessel::builtin("psv-80").unwrap();
     let options = Level3Options::default();
     let r = options.resolve(&vessel);
@@ -161,7 +168,9 @@ fn level3(c: &mut Criterion) {
         // the whole 3 h, whatever the outcome
         scenario.criteria.as_mut().unwrap().stop_on_failure = false;
         group.bench_function(name, |b| {
-            b.iter(|| dpcap_shared::simulation::simulate(&vessel, black_box(&scenario)).unwrap())
+            b.iter(|| {
+                dpcap_shared::simulation::runner::simulate(&vessel, black_box(&scenario)).unwrap()
+            })
         });
     }
     group.finish();

@@ -1,7 +1,7 @@
 //! Prints the Level 1 of a built-in vessel as a markdown table (docs/validation.md):
 //! `cargo run --release -p dpcap-shared --example level1_print -- psv-80 2021`.
 use dpcap_shared::Vessel;
-use dpcap_shared::level1::capability::{Level1Options, level1};
+use dpcap_shared::capability::level1::capability::{Level1Options, level1};
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();

@@ -3,8 +3,8 @@
 use std::time::Instant;
 
 use dpcap_shared::Vessel;
-use dpcap_shared::level1::capability::{Level1Options, level1};
-use dpcap_shared::sector_allocation::SOLVES;
+use dpcap_shared::allocation::sector::SOLVES;
+use dpcap_shared::capability::level1::capability::{Level1Options, level1};
 
 fn main() {
     let vessel = Vessel::builtin("psv-80").expect("psv-80");
@@ -15,7 +15,7 @@ fn main() {
         level1(&vessel, &options).expect("Level 1");
         one.push(t.elapsed().as_secs_f64() * 1e3);
         let t = Instant::now();
-        dpcap_shared::parallel::level1(&vessel, &options).expect("Level 1");
+        dpcap_shared::work::parallel::level1(&vessel, &options).expect("Level 1");
         all.push(t.elapsed().as_secs_f64() * 1e3);
     }
     let median = |v: &mut Vec<f64>| {

@@ -1,7 +1,7 @@
 //! One 3 h psv-80 Level 3 case (beam, 14 m/s, seed 1), timed, with the cone programs its
 //! allocator solved: `cargo run --release -p dpcap-shared --example level3_case_timing`.
 use dpcap_shared::Vessel;
-use dpcap_shared::level3::{Level3Case, Level3Options, case_scenario};
+use dpcap_shared::capability::level3::{Level3Case, Level3Options, case_scenario};
 use std::sync::atomic::Ordering;
 
 fn main() {
@@ -29,11 +29,12 @@ fn main() {
         if let Some(c) = scenario.criteria.as_mut() {
             c.stop_on_failure = false;
         }
-        let before = dpcap_shared::sector_allocation::SOLVES.load(Ordering::Relaxed);
+        let before = dpcap_shared::allocation::sector::SOLVES.load(Ordering::Relaxed);
         let start = std::time::Instant::now();
-        let run = dpcap_shared::simulation::simulate(&vessel, &scenario).expect("the case runs");
+        let run =
+            dpcap_shared::simulation::runner::simulate(&vessel, &scenario).expect("the case runs");
         let elapsed = start.elapsed();
-        let solves = dpcap_shared::sector_allocation::SOLVES.load(Ordering::Relaxed) - before;
+        let solves = dpcap_shared::allocation::sector::SOLVES.load(Ordering::Relaxed) - before;
         println!(
             "from {direction_deg} deg, {wind_mps} m/s: {:.3} s, {solves} cone programs, max deviation {:.2} m",
             elapsed.as_secs_f64(),

@@ -2,10 +2,10 @@
 //! [6.1.3.7]) at each direction's Level 1 limit, and what the thrusters give there:
 //! `cargo run --release -p dpcap-shared --example level3_loads`.
 use dpcap_shared::Vessel;
+use dpcap_shared::capability::level1::capability::level1_hull;
 use dpcap_shared::environment::EnvironmentAt;
-use dpcap_shared::level1::capability::level1_hull;
-use dpcap_shared::level1::environment_table::{sea_at_wind, table_2_1};
-use dpcap_shared::level1::loads::level1_loads;
+use dpcap_shared::environment::level1_loads::level1_loads;
+use dpcap_shared::environment::table_2_1::{sea_at_wind, table_2_1};
 use dpcap_shared::plant::Plant;
 
 fn main() {

@@ -2,9 +2,9 @@
 //! limit in one direction (docs/validation.md), three seeds of 3 h:
 //! `cargo run --release -p dpcap-shared --example level3_transient -- [DIRECTION_DEG [WIND_MPS [GROUP]]]`.
 use dpcap_shared::Vessel;
-use dpcap_shared::level3::{Level3Case, Level3Options, case_scenario};
-use dpcap_shared::scenario::FailureSpec;
-use dpcap_shared::simulation::simulate;
+use dpcap_shared::capability::level3::{Level3Case, Level3Options, case_scenario};
+use dpcap_shared::simulation::runner::simulate;
+use dpcap_shared::simulation::scenario::FailureSpec;
 
 fn main() {
     let mut args = std::env::args().skip(1);

@@ -1,8 +1,8 @@
 //! The thrust allocator (eq. 19-22): exactness inside capability, optimality, the two solution
 //! paths agreeing, mirror symmetry and saturation.
 
-use dpcap_shared::allocation::{Allocation, Method, actuators};
-use dpcap_shared::capability::max_load_scale;
+use dpcap_shared::allocation::paper::{Allocation, Method, actuators};
+use dpcap_shared::capability::static_capability::max_load_scale;
 use dpcap_shared::vessel::ThrusterKind;
 use dpcap_shared::{Allocator, Vessel};
 mod common;
@@ -88,8 +88,8 @@ fn warm_equals_cold(fraction: f64, expected: Method) {
     for step in 0..720 {
         let angle = (step as f64 * 0.5).to_radians();
         let direction = [angle.cos(), angle.sin(), 0.1 * (3.0 * angle).sin()];
-        let scale = dpcap_shared::capability::max_load_scale(
-            &dpcap_shared::allocation::actuators(&vessel),
+        let scale = dpcap_shared::capability::static_capability::max_load_scale(
+            &dpcap_shared::allocation::paper::actuators(&vessel),
             direction,
         )
         .unwrap()

@@ -1,7 +1,7 @@
 //! The static DP capability polar.
 
-use dpcap_shared::allocation::Method;
-use dpcap_shared::units::knots_to_mps;
+use dpcap_shared::allocation::paper::Method;
+use dpcap_shared::base::units::knots_to_mps;
 use dpcap_shared::{Allocator, EnvironmentAt, Plant, StaticOptions, static_polar};
 mod common;
 use common::tug;

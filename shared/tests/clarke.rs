@@ -3,7 +3,7 @@
 //! same numbers, equal to the digits the file prints (to one unit of the last).
 
 use dpcap_shared::Vessel;
-use dpcap_shared::clarke::{MainParticulars, added_mass, displacement_mass, lift};
+use dpcap_shared::estimates::clarke::{MainParticulars, added_mass, displacement_mass, lift};
 
 /// Within one unit of the last digit the file prints (its values were rounded by hand, some
 /// cut rather than rounded: yaw 0.0375 is written 0.037).
@@ -53,8 +53,8 @@ fn a_larger_ship_of_the_same_shape_has_the_same_prime_derivatives() {
         ..model
     };
     let (a, b) = (
-        dpcap_shared::clarke::derivatives(&model),
-        dpcap_shared::clarke::derivatives(&full),
+        dpcap_shared::estimates::clarke::derivatives(&model),
+        dpcap_shared::estimates::clarke::derivatives(&full),
     );
     assert!((a.y_v - b.y_v).abs() < 1e-15 && (a.n_rdot - b.n_rdot).abs() < 1e-15);
     // added masses scale as lambda^3 and lambda^5

@@ -2,9 +2,9 @@
 //! delivery, the paper's scenarios, determinism.
 
 use dpcap_shared::Allocator;
-use dpcap_shared::builtin_scenarios::{builtin_scenario, station_keeping};
-use dpcap_shared::scenario::{Mode, Scenario};
-use dpcap_shared::simulation::{Run, scales, simulate};
+use dpcap_shared::simulation::builtin_scenarios::{builtin_scenario, station_keeping};
+use dpcap_shared::simulation::runner::{Run, scales, simulate};
+use dpcap_shared::simulation::scenario::{Mode, Scenario};
 mod common;
 use common::tug;
 
@@ -176,7 +176,7 @@ fn paper_station_keeping_160_deg_8_kn_stays_inside_0_7_loa() {
     assert!(r.summary.max_position_error_m < 0.7 * tug().hull.loa);
     assert_eq!(r.summary.simulated_s, 600.0);
     let wind = col(&r, "wind_speed_mps");
-    let mean = dpcap_shared::units::knots_to_mps(8.0);
+    let mean = dpcap_shared::base::units::knots_to_mps(8.0);
     let peak = wind.iter().fold(0.0f64, |m, v| m.max((v - mean).abs()));
     assert!(
         peak <= 0.05 * mean * 1.0001 && peak > 0.03 * mean,
@@ -230,7 +230,7 @@ fn halving_the_step_barely_changes_a_station_keeping_run() {
 
 #[test]
 fn halving_the_step_changes_every_adaptive_dynamic_limit_by_less_than_half_a_percent() {
-    use dpcap_shared::dynamic_capability::CaseSettings;
+    use dpcap_shared::capability::dynamic_capability::CaseSettings;
     let vessel = tug();
     let directions: Vec<f64> = (0..19).map(|i| f64::from(i) * 10.0).collect();
     let starts = common::static_limits_kn(&vessel, &directions);
@@ -240,7 +240,7 @@ fn halving_the_step_changes_every_adaptive_dynamic_limit_by_less_than_half_a_per
             ..CaseSettings::default()
         };
         // resolution 0.01 kn, well below the 0.5 % asked of the comparison
-        dpcap_shared::parallel::adaptive_limits(
+        dpcap_shared::work::parallel::adaptive_limits(
             &vessel,
             &settings,
             &directions,

@@ -1,14 +1,15 @@
 //! The full-scale time domain (Level 3 issue): psv-80's dynamic model estimated from its Level 1
 //! data, the DNV-ST-0111 [6.1.3.10] simulator tests as psv-80 scenarios, failure transients.
 
-use dpcap_shared::builtin_scenarios::builtin_scenario;
-use dpcap_shared::controller::ControllerGains;
+use dpcap_shared::control::controller::ControllerGains;
+use dpcap_shared::estimates::DriveSpec;
+use dpcap_shared::estimates::thruster::design_thrust;
 use dpcap_shared::plant::Plant;
-use dpcap_shared::propeller::open_water;
-use dpcap_shared::scenario::{FailureSpec, Mode, Scenario};
-use dpcap_shared::simulation::{Run, scales, simulate};
-use dpcap_shared::thruster_estimates::design_thrust;
-use dpcap_shared::vessel::{DriveSpec, Vessel};
+use dpcap_shared::simulation::builtin_scenarios::builtin_scenario;
+use dpcap_shared::simulation::runner::{Run, scales, simulate};
+use dpcap_shared::simulation::scenario::{FailureSpec, Mode, Scenario};
+use dpcap_shared::thrust::propeller::open_water;
+use dpcap_shared::vessel::Vessel;
 mod common;
 use common::{tug, twin_screw};
 
@@ -258,20 +259,21 @@ fn symmetric_psv() -> Vessel {
 }
 
 fn head_sea_with_failure(vessel: &Vessel, group: &str) -> Run {
-    let level3 = dpcap_shared::level3::Level3Options {
+    let level3 = dpcap_shared::capability::level3::Level3Options {
         directions_deg: vec![0.0],
         seeds: 1,
         duration_s: Some(900.0),
         ..Default::default()
     };
     let r = level3.resolve(vessel);
-    let case = dpcap_shared::level3::Level3Case {
+    let case = dpcap_shared::capability::level3::Level3Case {
         direction_deg: 0.0,
         wind_mps: 15.0,
         seed: 4,
         group: Some(group.into()),
     };
-    let mut s: Scenario = dpcap_shared::level3::case_scenario(vessel, &level3, &r, &case);
+    let mut s: Scenario =
+        dpcap_shared::capability::level3::case_scenario(vessel, &level3, &r, &case);
     s.criteria.as_mut().unwrap().stop_on_failure = false;
     s.failure = Some(FailureSpec {
         group: group.into(),
@@ -348,7 +350,7 @@ fn an_unknown_failure_group_is_named_in_the_error() {
 
 #[test]
 fn sensor_noise_and_delay_reach_the_controller_seeded() {
-    use dpcap_shared::sensors::SensorSpec;
+    use dpcap_shared::control::sensors::SensorSpec;
     let mut s = builtin_scenario("psv-80-dnv-step-surge-10m").unwrap();
     s.mode = Mode::StationKeeping { setpoints: vec![] };
     s.duration_s = 600.0;
@@ -436,7 +438,7 @@ fn held_psv() -> Vessel {
 /// Electrical power a drive draws per W of shaft power: P_B / (P_B eta_M).
 fn draw_per_shaft_w(v: &Vessel, k: usize) -> f64 {
     let t = &v.thrusters[k];
-    t.power_kw.unwrap() * 1e3 / dpcap_shared::thruster_estimates::shaft_power(t).unwrap()
+    t.power_kw.unwrap() * 1e3 / dpcap_shared::estimates::thruster::shaft_power(t).unwrap()
 }
 
 /// The drives share their switchboard's power: full ahead, each azimuth (2,000 kW) draws only
@@ -490,7 +492,7 @@ fn drives_on_one_switchboard_share_its_power() {
 fn no_switchboard_gives_more_than_its_power_through_a_failure() {
     let rig = held_psv();
     let mut scenario = builtin_scenario("psv-80-dnv-full-thrust-surge-pos").unwrap();
-    scenario.failure = Some(dpcap_shared::scenario::FailureSpec {
+    scenario.failure = Some(dpcap_shared::simulation::scenario::FailureSpec {
         group: "SWBD 1".into(),
         at_s: 0.5 * scenario.duration_s,
     });
@@ -544,10 +546,10 @@ fn no_switchboard_gives_more_than_its_power_through_a_failure() {
 /// hull's beam current drag takes Level 1's coefficient, so the beam current load is Level 1's too.
 #[test]
 fn the_time_domains_mean_loads_at_rest_are_level1s() {
+    use dpcap_shared::capability::level1::capability::level1_hull;
     use dpcap_shared::environment::EnvironmentAt;
-    use dpcap_shared::level1::capability::level1_hull;
-    use dpcap_shared::level1::environment_table::{sea_at_wind, table_2_1};
-    use dpcap_shared::level1::loads::level1_loads;
+    use dpcap_shared::environment::level1_loads::level1_loads;
+    use dpcap_shared::environment::table_2_1::{sea_at_wind, table_2_1};
     let v = psv();
     let hull = level1_hull(&v).unwrap();
     let plant = Plant::new(&v).unwrap();
@@ -605,20 +607,20 @@ fn the_time_domains_mean_loads_at_rest_are_level1s() {
 fn shaft_lines_hold_station_with_their_rudders() {
     let run = |rudders: bool| {
         let vessel = twin_screw(rudders);
-        let options = dpcap_shared::level3::Level3Options {
+        let options = dpcap_shared::capability::level3::Level3Options {
             directions_deg: vec![60.0],
             seeds: 1,
             duration_s: Some(1200.0),
             ..Default::default()
         };
         let r = options.resolve(&vessel);
-        let case = dpcap_shared::level3::Level3Case {
+        let case = dpcap_shared::capability::level3::Level3Case {
             direction_deg: 60.0,
             wind_mps: 8.0,
             seed: 1,
             group: None,
         };
-        let mut s = dpcap_shared::level3::case_scenario(&vessel, &options, &r, &case);
+        let mut s = dpcap_shared::capability::level3::case_scenario(&vessel, &options, &r, &case);
         s.criteria.as_mut().unwrap().stop_on_failure = false;
         simulate(&vessel, &s).unwrap()
     };

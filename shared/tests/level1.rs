@@ -15,13 +15,15 @@
 use std::f64::consts::PI;
 
 use dpcap_shared::Vessel;
-use dpcap_shared::level1::Edition;
-use dpcap_shared::level1::capability::{Level1Options, Level1Report, level1, level1_hull};
-use dpcap_shared::level1::environment_table::table_2_1;
-use dpcap_shared::level1::loads::level1_loads;
-use dpcap_shared::level1::thruster_sets::{CHORD_ANGLE, ConditionBase, azimuth_pieces, profiles};
-use dpcap_shared::power::Condition;
-use dpcap_shared::sector_allocation::Piece;
+use dpcap_shared::allocation::sector::Piece;
+use dpcap_shared::capability::level1::capability::{
+    Level1Options, Level1Report, level1, level1_hull,
+};
+use dpcap_shared::environment::level1_loads::level1_loads;
+use dpcap_shared::environment::table_2_1::table_2_1;
+use dpcap_shared::thrust::Edition;
+use dpcap_shared::thrust::thruster_sets::{CHORD_ANGLE, ConditionBase, azimuth_pieces, profiles};
+use dpcap_shared::vessel::power::Condition;
 
 fn psv() -> Vessel {
     Vessel::builtin("psv-80").expect("psv-80 loads")
@@ -94,7 +96,8 @@ fn a_failure_keeps_a_subset_of_the_vessel_and_never_holds_more() {
             power.pools(&c.switchboard_alive),
             power.pools(&intact.switchboard_alive),
         );
-        let kw = |p: &[dpcap_shared::power::Pool]| p.iter().map(|p| p.available_kw).sum::<f64>();
+        let kw =
+            |p: &[dpcap_shared::vessel::power::Pool]| p.iter().map(|p| p.available_kw).sum::<f64>();
         assert!(kw(&lost) < kw(&have));
     }
     for edition in [Edition::Dnv2021, Edition::Dnv2016] {
@@ -172,9 +175,9 @@ fn more_power_never_lowers_a_number_in_2016() {
 /// generated power still never does.
 #[test]
 fn in_2021_more_thruster_power_can_cost_thrust_in_high_seas() {
-    use dpcap_shared::level1::nominal_thrust::nominal_thrust;
-    use dpcap_shared::level1::thruster_sets::actuator_spec;
-    use dpcap_shared::level1::ventilation::{VentilationInput, ventilation_factor};
+    use dpcap_shared::thrust::nominal_thrust::nominal_thrust;
+    use dpcap_shared::thrust::thruster_sets::actuator_spec;
+    use dpcap_shared::thrust::ventilation::{VentilationInput, ventilation_factor};
     let v = psv();
     let az1 = &v.thrusters[0];
     let bf10 = table_2_1(1.0)[10].sea;
@@ -371,7 +374,7 @@ fn all_cores_give_the_same_report_as_one() {
         ..Level1Options::default()
     };
     let one = level1(&v, &options).unwrap();
-    let all = dpcap_shared::parallel::level1(&v, &options).unwrap();
+    let all = dpcap_shared::work::parallel::level1(&v, &options).unwrap();
     assert_eq!(one, all);
 }
 
@@ -436,7 +439,7 @@ fn a_direction_that_holds_nothing_says_why() {
     assert_eq!(lost.limit_wind_mps[0], 0.0);
     assert_eq!(
         lost.details[0].binding,
-        vec![dpcap_shared::level1::capability::NO_DIRECTION]
+        vec![dpcap_shared::capability::level1::capability::NO_DIRECTION]
     );
     // in the intact vessel AZ1 is there to do it
     assert!(r.intact.dp_number[0] >= 10);

@@ -1,4 +1,4 @@
-//! DNV-ST-0111 Level 1 formula modules (`dpcap_shared::level1`) against the standard's own
+//! DNV-ST-0111 Level 1 formula modules (`dpcap_shared::capability::level1`) against the standard's own
 //! example and values computed from the printed formulas (/work/shared/DNV-ST-0111.md).
 //!
 //! * Loads, [3.1.5]-[3.1.7] (2016) = [3.5]-[3.7] (2021): the BF 6 load table of the reference's
@@ -13,20 +13,23 @@
 
 use std::f64::consts::{FRAC_PI_2, PI};
 
-use dpcap_shared::level1::environment_table::{
-    EnvironmentRow, Notation, in_bow_sector, notation, sea_at_wind, table_2_1, worst_case,
-};
-use dpcap_shared::level1::interaction::{
-    PlacedThruster, Skeg, dead_flush_centre_factor, dead_flush_factor, dead_flushing,
-    flushing_sectors, piecewise_factor, skeg_loss_2021, skeg_zone_2016,
-};
-use dpcap_shared::level1::loads::{
+use dpcap_shared::capability::level1::Edition;
+use dpcap_shared::environment::level1_loads::{
     DYNAMIC_FACTOR, Level1Hull, SeaState, bow_angle_from_waterline, c_wl_aft, level1_loads,
 };
-use dpcap_shared::level1::nominal_thrust::{ActuatorSpec, eta_m, eta1, eta2, nominal_thrust};
-use dpcap_shared::level1::rudder::{RudderSpec, rudder_coefficients, rudder_forces};
-use dpcap_shared::level1::ventilation::{VentilationInput, normal_cdf, ventilation_factor};
-use dpcap_shared::level1::{ActuatorType, Edition, Pitch, RudderProfile, TunnelInlet};
+use dpcap_shared::environment::table_2_1::{
+    EnvironmentRow, Notation, in_bow_sector, notation, sea_at_wind, table_2_1, worst_case,
+};
+use dpcap_shared::thrust::interaction::{
+    PlacedThruster, dead_flush_centre_factor, dead_flush_factor, dead_flushing, flushing_sectors,
+    piecewise_factor, skeg_loss_2021, skeg_zone_2016,
+};
+use dpcap_shared::thrust::nominal_thrust::{ActuatorSpec, eta_m, eta1, eta2, nominal_thrust};
+use dpcap_shared::thrust::rudder::{rudder_coefficients, rudder_forces};
+use dpcap_shared::thrust::ventilation::{VentilationInput, normal_cdf, ventilation_factor};
+use dpcap_shared::vessel::RudderSpec;
+use dpcap_shared::vessel::Skeg;
+use dpcap_shared::vessel::{ActuatorType, Pitch, RudderProfile, TunnelInlet};
 
 fn deg(d: f64) -> f64 {
     d.to_radians()

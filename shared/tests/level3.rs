@@ -1,7 +1,9 @@
 //! DNV-ST-0111 Level 3 (`level3.rs`, `parallel::level3`): the search, determinism on any core
 //! count, the time step, and the physics of the limits.
 
-use dpcap_shared::level3::{Level3Case, Level3CaseResult, Level3Options, level3, search_direction};
+use dpcap_shared::capability::level3::{
+    Level3Case, Level3CaseResult, Level3Options, level3, search_direction,
+};
 use dpcap_shared::vessel::Vessel;
 
 fn psv() -> Vessel {
@@ -76,7 +78,7 @@ fn all_cores_give_the_report_of_one_core_bit_for_bit() {
     let v = psv();
     let options = short(vec![0.0, 90.0]);
     let one = level3(&v, &options).unwrap();
-    let all = dpcap_shared::parallel::level3(&v, &options, &|_| {}).unwrap();
+    let all = dpcap_shared::work::parallel::level3(&v, &options, &|_| {}).unwrap();
     assert_eq!(one, all);
     assert!(one.runs > 2);
 }
@@ -84,7 +86,7 @@ fn all_cores_give_the_report_of_one_core_bit_for_bit() {
 #[test]
 fn head_weather_is_held_to_a_higher_number_than_beam_weather() {
     let v = psv();
-    let r = dpcap_shared::parallel::level3(&v, &short(vec![0.0, 90.0]), &|_| {}).unwrap();
+    let r = dpcap_shared::work::parallel::level3(&v, &short(vec![0.0, 90.0]), &|_| {}).unwrap();
     let (head, beam) = (r.intact.dp_number[0], r.intact.dp_number[1]);
     assert!(head > beam, "head {head} vs beam {beam}: {}", r.notation);
     assert!(r.intact.limit_wind_mps[0] > r.intact.limit_wind_mps[1]);
@@ -107,11 +109,11 @@ fn halving_the_step_moves_no_limit_by_a_number_or_one_percent_of_wind() {
     let v = psv();
     let coarse = short(vec![0.0, 90.0, 150.0]);
     let fine = Level3Options {
-        dt_s: Some(0.5 * dpcap_shared::level3::DT_S),
+        dt_s: Some(0.5 * dpcap_shared::capability::level3::DT_S),
         ..coarse.clone()
     };
-    let a = dpcap_shared::parallel::level3(&v, &coarse, &|_| {}).unwrap();
-    let b = dpcap_shared::parallel::level3(&v, &fine, &|_| {}).unwrap();
+    let a = dpcap_shared::work::parallel::level3(&v, &coarse, &|_| {}).unwrap();
+    let b = dpcap_shared::work::parallel::level3(&v, &fine, &|_| {}).unwrap();
     for k in 0..3 {
         let (na, nb) = (a.intact.dp_number[k], b.intact.dp_number[k]);
         assert!(
@@ -137,7 +139,7 @@ fn a_failure_run_loses_its_group_and_never_holds_more_than_intact() {
         failure_at_s: Some(300.0),
         ..short(vec![90.0])
     };
-    let r = dpcap_shared::parallel::level3(&v, &options, &|_| {}).unwrap();
+    let r = dpcap_shared::work::parallel::level3(&v, &options, &|_| {}).unwrap();
     let failures = r.failures.as_ref().unwrap();
     assert_eq!(failures.len(), 2);
     for f in failures {
@@ -169,7 +171,7 @@ fn a_failure_run_loses_its_group_and_never_holds_more_than_intact() {
 /// The whole polar (34 of 36 directions within 0.5 m/s) is in docs/validation.md.
 #[test]
 fn without_spectra_the_limits_meet_level1_without_its_dynamic_factor() {
-    use dpcap_shared::level1::capability::{Level1Options, level1};
+    use dpcap_shared::capability::level1::capability::{Level1Options, level1};
     let v = psv();
     let directions_deg = vec![60.0, 90.0];
     let l3 = level3(

@@ -4,7 +4,7 @@
 #[path = "../build/fingerprint.rs"]
 mod fingerprint;
 
-use dpcap_shared::work::{MODEL_FINGERPRINT, model_version};
+use dpcap_shared::work::items::{MODEL_FINGERPRINT, model_version};
 
 #[test]
 fn the_model_version_carries_the_fingerprint_of_the_model_files() {

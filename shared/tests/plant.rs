@@ -1,6 +1,6 @@
 //! The plant model: equilibrium, dissipation, motor steady state and integrator convergence.
 
-use dpcap_shared::dc_motor::DcMotor;
+use dpcap_shared::plant::dc_motor::DcMotor;
 use dpcap_shared::vessel::DcMotorSpec;
 use dpcap_shared::{ActuatorInputs, EnvironmentAt, Integrator, Plant, PlantState};
 mod common;
@@ -260,7 +260,7 @@ fn the_derivative_of_a_mirrored_state_is_the_mirrored_derivative() {
 
 #[test]
 fn the_drive_speed_reference_inverts_the_thruster_model_at_the_present_inflow() {
-    use dpcap_shared::thrust_control::ShaftSpeedLoops;
+    use dpcap_shared::plant::thrust_control::ShaftSpeedLoops;
     let plant = Plant::new(&tug()).unwrap();
     let loops = ShaftSpeedLoops::new(&plant);
     let nu = [0.12, -0.06, 0.05];
@@ -287,8 +287,8 @@ fn the_drive_speed_reference_inverts_the_thruster_model_at_the_present_inflow() 
 /// the largest angle; astern the rudder stays amidships.
 #[test]
 fn rudder_setting_inverts_the_rudder_force() {
-    use dpcap_shared::level1::rudder::rudder_forces;
     use dpcap_shared::plant::RudderModel;
+    use dpcap_shared::thrust::rudder::rudder_forces;
     use dpcap_shared::vessel::RudderSpec;
     let spec: RudderSpec = serde_json::from_str(
         r#"{"profile": "naca_goettingen", "area": 8.0, "max_angle_deg": 35.0}"#,
@@ -315,9 +315,9 @@ fn rudder_setting_inverts_the_rudder_force() {
 /// every interaction keeps it all (psv-80, 2021 edition, intact).
 #[test]
 fn the_plants_thrust_loss_is_level1s_factor_at_the_thrust_angle() {
-    use dpcap_shared::level1::Edition;
-    use dpcap_shared::level1::thruster_sets::profiles;
     use dpcap_shared::plant::ThrustLoss;
+    use dpcap_shared::thrust::Edition;
+    use dpcap_shared::thrust::thruster_sets::profiles;
     let v = dpcap_shared::Vessel::builtin("psv-80").unwrap();
     let mut plant = Plant::new(&v).unwrap();
     let profile = profiles(&v, Edition::Dnv2021, &[true; 4])[0].clone();

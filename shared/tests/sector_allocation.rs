@@ -7,9 +7,9 @@
 
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
-use dpcap_shared::allocation::actuators;
-use dpcap_shared::capability::max_load_scale;
-use dpcap_shared::sector_allocation::{Configuration, Piece, PowerUse, ThrusterSet};
+use dpcap_shared::allocation::paper::actuators;
+use dpcap_shared::allocation::sector::{Configuration, Piece, PowerUse, ThrusterSet};
+use dpcap_shared::capability::static_capability::max_load_scale;
 use dpcap_shared::vessel::ThrusterKind;
 use dpcap_shared::{Allocator, Vessel};
 use nalgebra::{Matrix3, Vector3};

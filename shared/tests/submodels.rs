@@ -1,8 +1,10 @@
 //! Each sub-model against known values.
 
-use dpcap_shared::data::{B4_70, hoerner_cd};
-use dpcap_shared::hull::{HullModel, crossflow_integrals};
-use dpcap_shared::propeller::{Characteristic, fourier_coefficients, ka_coefficients, open_water};
+use dpcap_shared::base::data::{B4_70, hoerner_cd};
+use dpcap_shared::plant::hull::{HullModel, crossflow_integrals};
+use dpcap_shared::thrust::propeller::{
+    Characteristic, fourier_coefficients, ka_coefficients, open_water,
+};
 use dpcap_shared::vessel::{PropellerSpec, PropellerTable};
 use dpcap_shared::{EnvironmentAt, Plant};
 mod common;
@@ -112,7 +114,7 @@ fn b4_70_four_quadrant_series_gives_the_bollard_and_reverse_values() {
 fn tug_wind_loads_at_0_90_180_deg_match_hand_calculation() {
     let v = tug();
     let plant = Plant::new(&v).unwrap();
-    let speed = dpcap_shared::units::knots_to_mps(10.0);
+    let speed = dpcap_shared::base::units::knots_to_mps(10.0);
     let q = 0.5 * v.densities.air * speed * speed;
     let (af, al, xl, lpp) = (
         v.wind.frontal_area,

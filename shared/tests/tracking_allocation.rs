@@ -12,12 +12,12 @@
 use std::f64::consts::TAU;
 
 use dpcap_shared::Vessel;
-use dpcap_shared::level1::Edition;
-use dpcap_shared::level1::loads::SeaState;
-use dpcap_shared::level1::thruster_sets::{ConditionBase, ConditionSets};
-use dpcap_shared::power::Condition;
-use dpcap_shared::sector_allocation::Configuration;
-use dpcap_shared::tracking_allocation::{SWITCH_MARGIN, TrackingAllocator};
+use dpcap_shared::allocation::sector::Configuration;
+use dpcap_shared::allocation::tracking::{SWITCH_MARGIN, TrackingAllocator};
+use dpcap_shared::environment::level1_loads::SeaState;
+use dpcap_shared::thrust::Edition;
+use dpcap_shared::thrust::thruster_sets::{ConditionBase, ConditionSets};
+use dpcap_shared::vessel::power::Condition;
 mod common;
 
 fn psv() -> Vessel {
@@ -46,7 +46,7 @@ fn sets(v: &Vessel, group: Option<&str>, hs: f64) -> ConditionSets {
     let thrust: Vec<f64> = v
         .thrusters
         .iter()
-        .map(dpcap_shared::thruster_estimates::design_thrust)
+        .map(dpcap_shared::estimates::thruster::design_thrust)
         .collect();
     base.time_domain(v, Edition::Dnv2021, &sea, 0.5, &thrust)
 }
@@ -54,7 +54,7 @@ fn sets(v: &Vessel, group: Option<&str>, hs: f64) -> ConditionSets {
 fn max_thrust(v: &Vessel, s: &ConditionSets) -> Vec<f64> {
     s.index
         .iter()
-        .map(|&k| dpcap_shared::thruster_estimates::design_thrust(&v.thrusters[k]))
+        .map(|&k| dpcap_shared::estimates::thruster::design_thrust(&v.thrusters[k]))
         .collect()
 }
 
@@ -106,7 +106,7 @@ fn objective(config: &Configuration, forces: &[(f64, f64)], tau: [f64; 3], reach
     effort
         + (0..3)
             .map(|k| {
-                dpcap_shared::allocation::SLACK_WEIGHT[k]
+                dpcap_shared::allocation::paper::SLACK_WEIGHT[k]
                     * ((delivered[k] - tau[k]) / scale[k]).powi(2)
             })
             .sum::<f64>()

@@ -14,13 +14,13 @@
 mod common;
 
 use common::tug;
-use dpcap_shared::builtin_scenarios::builtin_scenario;
-use dpcap_shared::dynamic_capability::{
+use dpcap_shared::capability::dynamic_capability::{
     CaseResult, CaseSettings, grid_cases, grid_limits, run_case,
 };
-use dpcap_shared::parallel::{adaptive_limits, run_cases};
-use dpcap_shared::scenario::Criteria;
-use dpcap_shared::simulation::{Run, simulate};
+use dpcap_shared::simulation::builtin_scenarios::builtin_scenario;
+use dpcap_shared::simulation::runner::{Run, simulate};
+use dpcap_shared::simulation::scenario::Criteria;
+use dpcap_shared::work::parallel::{adaptive_limits, run_cases};
 use dpcap_shared::{StaticOptions, static_polar};
 
 /// What ended the first failing run above the grid limit.

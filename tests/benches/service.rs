@@ -6,7 +6,7 @@
 
 use std::time::{Duration, Instant};
 
-use dpcap_shared::dynamic_capability::{CaseSettings, grid_cases};
+use dpcap_shared::capability::dynamic_capability::{CaseSettings, grid_cases};
 use dpcap_tests::service::{Process, Server, call, events, free_port, submit, worker_with};
 use dpcap_tests::tug;
 use serde_json::{Value, json};
@@ -89,7 +89,8 @@ fn in_process(speeds: &[f64], directions: &[f64], duration_s: f64) -> f64 {
     };
     let cases = grid_cases(speeds, directions, 1);
     let started = Instant::now();
-    dpcap_shared::parallel::run_cases(&vessel, &settings, &cases, &|_| {}).expect("the grid runs");
+    dpcap_shared::work::parallel::run_cases(&vessel, &settings, &cases, &|_| {})
+        .expect("the grid runs");
     started.elapsed().as_secs_f64()
 }
 

@@ -180,7 +180,9 @@ fn bad_requests_get_problem_json_naming_the_field_and_the_server_stays_up() {
 
 #[test]
 fn a_sweep_job_runs_on_the_embedded_workers_and_its_polar_equals_the_librarys() {
-    use dpcap_shared::dynamic_capability::{CaseSettings, grid_cases, grid_limits, run_case};
+    use dpcap_shared::capability::dynamic_capability::{
+        CaseSettings, grid_cases, grid_limits, run_case,
+    };
     let dir = tempfile::tempdir().unwrap();
     let server = Server::start(SERVER, &dir.path().join("dpcap.sqlite"), &[]);
     let u = &server.url;
@@ -734,7 +736,7 @@ fn fetch(
 /// and (2016 for thruster power, 2021 for generated power) numbers that never drop.
 #[test]
 fn level1_over_http_is_the_librarys_kept_by_content_hash_and_follows_the_vessel() {
-    use dpcap_shared::level1::capability::{Level1Options, Level1Report, level1};
+    use dpcap_shared::capability::level1::capability::{Level1Options, Level1Report, level1};
     let dir = tempfile::tempdir().unwrap();
     let server = Server::start(SERVER, &dir.path().join("dpcap.sqlite"), &[]);
     let url = server.api("vessels/psv-80/level1");
@@ -806,7 +808,10 @@ fn level1_over_http_is_the_librarys_kept_by_content_hash_and_follows_the_vessel(
     let (status, h, html) = fetch(&format!("{url}?format=html"), None);
     assert_eq!(status, 200);
     assert!(h["content-type"].starts_with("text/html"), "{h:?}");
-    assert_eq!(html, dpcap_shared::level1::report::html(&expected));
+    assert_eq!(
+        html,
+        dpcap_shared::capability::level1::report::html(&expected)
+    );
     assert!(html.contains("DP capability-L1(8, 6, 5, 3)") && html.contains("<svg"));
     assert!(
         !html.contains("http://") && !html.contains("https://"),
@@ -980,7 +985,7 @@ fn level1_over_http_is_the_librarys_kept_by_content_hash_and_follows_the_vessel(
 /// on a vessel with Level 1 data only (psv-80 without its C_B) is refused naming what it lacks.
 #[test]
 fn a_sweeps_polar_has_level1_beside_it_and_a_level1_only_vessel_is_not_simulated() {
-    use dpcap_shared::level1::capability::{Level1Options, level1};
+    use dpcap_shared::capability::level1::capability::{Level1Options, level1};
     let dir = tempfile::tempdir().unwrap();
     let server = Server::start(SERVER, &dir.path().join("dpcap.sqlite"), &[]);
     let id = submit(
@@ -1010,7 +1015,7 @@ fn a_sweeps_polar_has_level1_beside_it_and_a_level1_only_vessel_is_not_simulated
         .intact
         .limit_wind_mps
         .iter()
-        .map(|&v| dpcap_shared::units::mps_to_knots(v))
+        .map(|&v| dpcap_shared::base::units::mps_to_knots(v))
         .collect();
     assert_eq!(l1["limit_wind_kn"], json!(kn));
     assert_eq!(l1["content_hash"].as_str().map(str::len), Some(64));

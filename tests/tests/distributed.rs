@@ -4,8 +4,8 @@
 
 use std::time::Duration;
 
-use dpcap_shared::dynamic_capability::{CaseSettings, grid_cases, grid_limits};
-use dpcap_shared::work::{CaseInput, run_case_input};
+use dpcap_shared::capability::dynamic_capability::{CaseSettings, grid_cases, grid_limits};
+use dpcap_shared::work::items::{CaseInput, run_case_input};
 use dpcap_shared::{StaticOptions, static_polar};
 use dpcap_tests::service::{
     Server, assert_problem, assert_stored_once, call, call_with, events, free_port, submit,
@@ -74,7 +74,8 @@ fn two_workers_over_zenoh_run_a_sweep_whose_polar_and_series_equal_the_librarys(
         ..CaseSettings::default()
     };
     let cases = grid_cases(&speeds, &directions, 1);
-    let local = dpcap_shared::parallel::run_cases(&vessel, &settings, &cases, &|_| {}).unwrap();
+    let local =
+        dpcap_shared::work::parallel::run_cases(&vessel, &settings, &cases, &|_| {}).unwrap();
     let statics = static_polar(
         &vessel,
         &StaticOptions {
@@ -413,9 +414,9 @@ fn scenario_and_adaptive_jobs_run_on_workers_and_equal_the_library() {
     let id = scenario["id"].as_i64().unwrap();
     let job = wait_done(&server, id, 120);
     let vessel = tug();
-    let local = dpcap_shared::simulation::simulate(
+    let local = dpcap_shared::simulation::runner::simulate(
         &vessel,
-        &dpcap_shared::builtin_scenarios::builtin_scenario("paper-joystick").unwrap(),
+        &dpcap_shared::simulation::builtin_scenarios::builtin_scenario("paper-joystick").unwrap(),
     )
     .unwrap();
     assert_eq!(job["summary"], json!(local.summary));
@@ -463,7 +464,7 @@ fn scenario_and_adaptive_jobs_run_on_workers_and_equal_the_library() {
         .iter()
         .map(|l| l.unwrap_or(30.0))
         .collect();
-    let found = dpcap_shared::parallel::adaptive_limits(
+    let found = dpcap_shared::work::parallel::adaptive_limits(
         &vessel,
         &settings,
         &directions,
@@ -508,7 +509,7 @@ fn with_a_token_every_mutating_call_needs_it() {
 /// realisation at the limit, the failure within it.
 #[test]
 fn a_level3_job_on_two_workers_equals_the_librarys_study_and_keeps_footprints() {
-    use dpcap_shared::level3::{Level3Options, footprint, level3};
+    use dpcap_shared::capability::level3::{Level3Options, footprint, level3};
     let dir = tempfile::tempdir().unwrap();
     let (server, endpoint) = coordinator(&dir.path().join("dpcap.sqlite"), free_port());
     let _a = worker_with(WORKER, &endpoint, 1, &["--id", "a"], None);
@@ -565,7 +566,7 @@ fn a_level3_job_on_two_workers_equals_the_librarys_study_and_keeps_footprints() 
     let limit = &local.failures.as_ref().unwrap()[0];
     assert_eq!(limit.group, "SWBD 1");
     let r = options.resolve(&vessel);
-    let worst = dpcap_shared::level3::Level3Case {
+    let worst = dpcap_shared::capability::level3::Level3Case {
         direction_deg: 90.0,
         wind_mps: limit.limit_wind_mps[1],
         seed: worst_seed(&cases, case),

@@ -4,7 +4,7 @@
 
 use std::time::Instant;
 
-use dpcap_shared::dynamic_capability::{Case, CaseSettings, run_case_recorded};
+use dpcap_shared::capability::dynamic_capability::{Case, CaseSettings, run_case_recorded};
 use dpcap_shared::vessel::Vessel;
 use dpcap_worker::protocol::{decode_series, encode_series};
 

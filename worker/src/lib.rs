@@ -10,4 +10,4 @@ pub mod zenoh_config;
 
 /// Running cases on all cores lives in the model crate (so the command line has it without
 /// zenoh); re-exported for the worker's callers.
-pub use dpcap_shared::parallel::{adaptive_limits, run_cases};
+pub use dpcap_shared::work::parallel::{adaptive_limits, run_cases};

@@ -37,7 +37,7 @@ pub fn worker_of_token(key: &str) -> Option<&str> {
 pub struct Leased {
     pub case_id: i64,
     pub job_id: i64,
-    /// A `dpcap_shared::work::Work` as JSON.
+    /// A `dpcap_shared::work::items::Work` as JSON.
     pub work: String,
     /// Whether the coordinator keeps this item's time series (else it recomputes it on
     /// demand): a worker sends the series only then.
@@ -74,7 +74,7 @@ pub struct Finished {
 pub struct BatchHeader {
     /// The worker's id (its liveliness token is `dpcap/worker/<id>`).
     pub worker: String,
-    /// `dpcap_shared::work::model_version()` of the worker: the coordinator stores results of,
+    /// `dpcap_shared::work::items::model_version()` of the worker: the coordinator stores results of,
     /// and leases to, workers running its own model only.
     pub model_version: String,
     pub finished: Vec<Finished>,

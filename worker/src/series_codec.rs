@@ -9,7 +9,7 @@
 //! earlier `DPZ1` format, still read, as is plain JSON): `cargo run --release -p dpcap-worker
 //! --example series_codecs`.
 
-use dpcap_shared::simulation::TimeSeries;
+use dpcap_shared::simulation::runner::TimeSeries;
 
 const MAGIC: &[u8; 4] = b"DPB1";
 /// The JSON-in-zstd format stored before `DPB1`.

@@ -14,7 +14,7 @@ use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use anyhow::{Result, anyhow};
-use dpcap_shared::work::{Work, model_version, run_work};
+use dpcap_shared::work::items::{Work, model_version, run_work};
 use tokio::sync::{Notify, Semaphore, watch};
 use zenoh::Session;
 use zenoh::query::ConsolidationMode;

@@ -21,8 +21,8 @@ use super::problem::{Problem, REQUEST_ID, problem_responses};
 use super::routes;
 use super::routes::events::Snapshots;
 use super::store::Store;
-use dpcap_shared::capability::StaticPolar;
-use dpcap_shared::dynamic_capability::CapabilityPolar;
+use dpcap_shared::capability::dynamic_capability::CapabilityPolar;
+use dpcap_shared::capability::static_capability::StaticPolar;
 
 /// Largest request body accepted, bytes.
 pub const BODY_LIMIT: usize = 1 << 20;

@@ -8,7 +8,7 @@ use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
 use anyhow::{Result, anyhow};
-use dpcap_shared::work::model_version;
+use dpcap_shared::work::items::model_version;
 use dpcap_worker::protocol::{
     BatchAck, BatchHeader, Leased, Outcome, RELEASE_KEY, RENEW_KEY, RESULTS_KEY, ReleaseRequest,
     ResultAck, WORK_AVAILABLE_KEY, WORKER_TOKEN_KEY, decode_batch, worker_of_token,

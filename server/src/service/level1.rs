@@ -6,9 +6,11 @@
 use std::sync::{Arc, OnceLock};
 
 use dpcap_shared::Vessel;
-use dpcap_shared::level1::Edition;
-use dpcap_shared::level1::capability::{Level1Error, Level1Options, Level1Report, level1};
-use dpcap_shared::work::model_version;
+use dpcap_shared::capability::level1::capability::{
+    Level1Error, Level1Options, Level1Report, level1,
+};
+use dpcap_shared::thrust::Edition;
+use dpcap_shared::work::items::model_version;
 use tokio::sync::Semaphore;
 
 use super::planner::level1_hash;

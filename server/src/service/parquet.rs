@@ -13,7 +13,7 @@ use ::parquet::errors::ParquetError;
 use ::parquet::file::properties::WriterProperties;
 use ::parquet::file::writer::SerializedFileWriter;
 use ::parquet::schema::types::Type;
-use dpcap_shared::simulation::TimeSeries;
+use dpcap_shared::simulation::runner::TimeSeries;
 use serde_json::Value;
 
 /// The media type of a Parquet file (registered with IANA in 2024).

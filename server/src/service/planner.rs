@@ -3,13 +3,13 @@
 //! results. The request types are the API's documented request bodies (`ToSchema`, with the
 //! limits `plan` enforces stated in the schema: `super::schema`).
 
-use dpcap_shared::dynamic_capability::CaseSettings;
-use dpcap_shared::level1::Edition;
-use dpcap_shared::ranges::Values;
-use dpcap_shared::scenario::{Criteria, Scenario};
-use dpcap_shared::sweep::{SweepSpec, adaptive_starts};
-use dpcap_shared::validation::ValidationErrors;
-use dpcap_shared::work::model_version;
+use dpcap_shared::base::validation::ValidationErrors;
+use dpcap_shared::capability::dynamic_capability::CaseSettings;
+use dpcap_shared::simulation::scenario::{Criteria, Scenario};
+use dpcap_shared::thrust::Edition;
+use dpcap_shared::work::items::model_version;
+use dpcap_shared::work::ranges::Values;
+use dpcap_shared::work::sweep::{SweepSpec, adaptive_starts};
 use dpcap_shared::{StaticOptions, Vessel, static_polar};
 use serde::{Deserialize, Serialize};
 use serde_json::json;
@@ -76,7 +76,7 @@ pub struct SweepRequest {
     pub dt_s: Option<f64>,
     /// A redundancy group lost in every case at `at_s` s: failure transients.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub failure: Option<dpcap_shared::scenario::FailureSpec>,
+    pub failure: Option<dpcap_shared::simulation::scenario::FailureSpec>,
 }
 
 /// The `kind` of a Level 3 request: `"level3"`.
@@ -102,7 +102,7 @@ pub struct Level3Request {
     pub revision: Option<i64>,
     /// How the study runs (absent: every default: 36 directions, 3 seeds, 3 h, intact only).
     #[serde(default)]
-    pub options: dpcap_shared::level3::Level3Options,
+    pub options: dpcap_shared::capability::level3::Level3Options,
 }
 
 /// A built-in scenario by name, or a whole scenario document.
@@ -218,19 +218,22 @@ impl JobRequest {
 fn scenario_of(r: &ScenarioRequest) -> Result<Scenario, Problem> {
     let scenario = match &r.scenario {
         ScenarioRef::Inline(s) => (**s).clone(),
-        ScenarioRef::Name(name) => dpcap_shared::builtin_scenarios::builtin_scenario(name)
-            .ok_or_else(|| {
-                Problem::field(
-                    "scenario",
-                    format!(
-                        "no built-in scenario '{name}' (known: {})",
-                        dpcap_shared::builtin_scenarios::builtin_scenario_names().join(", ")
-                    ),
-                )
-            })?,
+        ScenarioRef::Name(name) => dpcap_shared::simulation::builtin_scenarios::builtin_scenario(
+            name,
+        )
+        .ok_or_else(|| {
+            Problem::field(
+                "scenario",
+                format!(
+                    "no built-in scenario '{name}' (known: {})",
+                    dpcap_shared::simulation::builtin_scenarios::builtin_scenario_names()
+                        .join(", ")
+                ),
+            )
+        })?,
     };
     scenario.validate().map_err(|errors| {
-        let prefixed = dpcap_shared::validation::ValidationErrors(
+        let prefixed = dpcap_shared::base::validation::ValidationErrors(
             errors
                 .0
                 .into_iter()
@@ -380,7 +383,7 @@ pub fn scenario_items(vessel: &Vessel, request: &ScenarioRequest) -> Result<Work
 /// The work items of a Level 3 study: one per condition (intact, then each redundancy group
 /// with `failures`) and direction, each starting from the Level 1 intact DP number there.
 pub fn level3_items(vessel: &Vessel, request: &Level3Request) -> Result<WorkItems, Problem> {
-    use dpcap_shared::level3::{conditions, start_numbers};
+    use dpcap_shared::capability::level3::{conditions, start_numbers};
     let options = &request.options;
     options.validate(vessel).map_err(|errors| {
         let mut errors = errors;
@@ -447,7 +450,7 @@ pub fn job_items(vessel: &Vessel, request: &JobRequest) -> Result<WorkItems, Pro
 #[cfg(test)]
 mod tests {
     use super::*;
-    use dpcap_shared::work::Work;
+    use dpcap_shared::work::items::Work;
 
     fn merged(base: &str, own: &str) -> Work {
         let mut value: serde_json::Value = serde_json::from_str(base).unwrap();

@@ -6,7 +6,7 @@
 use axum::Json;
 use axum::http::{HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
-use dpcap_shared::validation::ValidationErrors;
+use dpcap_shared::base::validation::ValidationErrors;
 use serde::{Deserialize, Serialize};
 use utoipa::{ToResponse, ToSchema};
 

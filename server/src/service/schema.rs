@@ -3,7 +3,7 @@
 //! schema-driven fuzzer) knows what is accepted. Composite limits that JSON Schema cannot state
 //! (a range's `to` not below its `from`, at most 100,000 cases in a job) are in the descriptions.
 
-use dpcap_shared::builtin_scenarios::builtin_scenario_names;
+use dpcap_shared::simulation::builtin_scenarios::builtin_scenario_names;
 use utoipa::openapi::RefOr;
 use utoipa::openapi::schema::{
     AdditionalProperties, ArrayBuilder, ObjectBuilder, OneOfBuilder, Schema, Type,

@@ -8,8 +8,8 @@
 use std::sync::Arc;
 
 use axum::http::StatusCode;
-use dpcap_shared::simulation::TimeSeries;
-use dpcap_shared::work::{Work, model_version, recompute_series};
+use dpcap_shared::simulation::runner::TimeSeries;
+use dpcap_shared::work::items::{Work, model_version, recompute_series};
 use dpcap_worker::protocol::decode_series;
 use tokio::sync::Semaphore;
 

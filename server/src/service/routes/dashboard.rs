@@ -9,7 +9,7 @@ use axum::Router;
 use axum::http::{HeaderValue, header};
 use axum::response::{IntoResponse, Response};
 use axum::routing::get;
-use dpcap_shared::builtin_scenarios::{builtin_scenario, builtin_scenario_names};
+use dpcap_shared::simulation::builtin_scenarios::{builtin_scenario, builtin_scenario_names};
 use serde_json::json;
 
 const INDEX_HTML: &str = include_str!("../../../dashboard/index.html");

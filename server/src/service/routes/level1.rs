@@ -7,11 +7,11 @@ use axum::Router;
 use axum::http::{HeaderMap, HeaderName, HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use axum::routing::get;
-use dpcap_shared::capability::csv_field;
-use dpcap_shared::level1::Edition;
-use dpcap_shared::level1::capability::Level1Report;
-use dpcap_shared::level1::report;
-use dpcap_shared::ranges::parse_list;
+use dpcap_shared::capability::level1::capability::Level1Report;
+use dpcap_shared::capability::level1::report;
+use dpcap_shared::capability::static_capability::csv_field;
+use dpcap_shared::thrust::Edition;
+use dpcap_shared::work::ranges::parse_list;
 use serde::Deserialize;
 use utoipa::{IntoParams, ToSchema};
 

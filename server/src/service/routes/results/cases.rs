@@ -7,7 +7,7 @@ use axum::body::{Body, Bytes};
 use axum::extract::State;
 use axum::http::{HeaderMap, HeaderName, HeaderValue, header};
 use axum::response::{IntoResponse, Response};
-use dpcap_shared::dynamic_capability::CaseResult;
+use dpcap_shared::capability::dynamic_capability::CaseResult;
 use futures_util::stream;
 use serde::{Deserialize, Serialize};
 use utoipa::{IntoParams, ToSchema};
@@ -23,7 +23,7 @@ use crate::service::routes::jobs::load_job;
 use crate::service::status::JobKind;
 use crate::service::store::CaseRow;
 use crate::service::store::JobRow;
-use dpcap_shared::level3::DirectionLimit;
+use dpcap_shared::capability::level3::DirectionLimit;
 
 /// How a finished case was computed.
 #[derive(Serialize, ToSchema)]

@@ -4,7 +4,7 @@ use axum::Json;
 use axum::extract::State;
 use axum::http::StatusCode;
 use axum::response::{IntoResponse, Response};
-use dpcap_shared::capability::polar_csv;
+use dpcap_shared::capability::static_capability::polar_csv;
 use serde::Serialize;
 use utoipa::ToSchema;
 

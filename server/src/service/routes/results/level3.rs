@@ -6,8 +6,8 @@ use axum::extract::State;
 use axum::http::StatusCode;
 use axum::response::{IntoResponse, Response};
 use dpcap_shared::Vessel;
-use dpcap_shared::level3::{DirectionLimit, Level3Report, conditions, report};
-use dpcap_shared::simulation::{DeviationStatistics, FailureOutcome};
+use dpcap_shared::capability::level3::{DirectionLimit, Level3Report, conditions, report};
+use dpcap_shared::simulation::runner::{DeviationStatistics, FailureOutcome};
 use serde::Serialize;
 use utoipa::ToSchema;
 

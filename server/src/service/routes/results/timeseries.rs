@@ -7,7 +7,7 @@ use axum::Json;
 use axum::extract::State;
 use axum::http::{HeaderMap, HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
-use dpcap_shared::simulation::TimeSeries;
+use dpcap_shared::simulation::runner::TimeSeries;
 use serde::{Deserialize, Serialize};
 use utoipa::{IntoParams, ToSchema};
 

@@ -1,0 +1,143 @@
+//! From each thruster's thrust demand to its drive command: a shaft-speed loop per DC motor (its
+//! voltage), a ramped speed reference for an electric drive (which closes its own speed loop,
+//! `electric_drive.rs`).
+//!
+//! The demand becomes a motor-speed reference by inverting the thruster's own model at the
+//! measured motion (the propeller characteristic at the present inflow, the tunnel's speed loss):
+//! the speed at which the thruster delivers the demanded thrust now. The drive applies the
+//! steady-state voltage for that speed (feedforward V = Ke w + R Q / (Ke eta)) plus a PI correction
+//! on the measured speed. A speed loop, because the DC drive of the paper's model is a speed drive
+//! and its feedback rejects the motor's load changes; the inflow-aware reference, because a bollard
+//! map alone falls short by a quarter of the thrust once the vessel crabs at 0.1 m/s. The loop runs
+//! at every integration step on a reference that the controller refreshes at its own rate (the
+//! inflow changes slowly); its integral stops while the voltage is limited.
+
+use crate::plant::{Drive, Plant, ThrusterModel};
+use crate::thrust::propeller::{bollard_kq, bollard_kt};
+use crate::vessel::MAX_THRUSTERS;
+
+/// Proportional gain, V per rad/s of speed error.
+pub const SPEED_KP: f64 = 0.02;
+/// Integral gain, V per rad of accumulated speed error.
+pub const SPEED_KI: f64 = 0.1;
+/// The integral trims only small speed errors (rad/s): during a spin-up the feedforward and the
+/// proportional term do the work, and integrating the large transient error would overshoot.
+pub const INTEGRATION_BAND: f64 = 10.0;
+
+#[derive(Debug, Clone)]
+pub struct ShaftSpeedLoops {
+    /// per thruster: rho K_T0 D^4 and rho K_Q0 D^5 (bollard thrust and torque per n^2)
+    thrust_per_n2: Vec<f64>,
+    torque_per_n2: Vec<f64>,
+    integral: [f64; MAX_THRUSTERS],
+}
+
+impl ShaftSpeedLoops {
+    pub fn new(plant: &Plant) -> ShaftSpeedLoops {
+        let per_n2 = |t: &ThrusterModel, torque: bool| {
+            let rho = plant.rho_water;
+            if torque {
+                rho * bollard_kq(&t.characteristic) * t.diameter.powi(5)
+            } else {
+                rho * bollard_kt(&t.characteristic) * t.diameter.powi(4)
+            }
+        };
+        ShaftSpeedLoops {
+            thrust_per_n2: plant.thrusters.iter().map(|t| per_n2(t, false)).collect(),
+            torque_per_n2: plant.thrusters.iter().map(|t| per_n2(t, true)).collect(),
+            integral: [0.0; MAX_THRUSTERS],
+        }
+    }
+
+    /// Motor speed reference (rad/s) for a thrust demand (N) of thruster k.
+    pub fn speed_reference(&self, plant: &Plant, k: usize, thrust: f64) -> f64 {
+        let n = thrust.signum() * (thrust.abs() / self.thrust_per_n2[k]).sqrt();
+        plant.thrusters[k].shaft.motor_speed(n)
+    }
+
+    /// Motor speed (rad/s) at which thruster k delivers `thrust` (N) at body velocity nu and
+    /// azimuth delta: secant iterations on the thruster model from the bollard speed.
+    pub fn speed_for_thrust(
+        &self,
+        plant: &Plant,
+        k: usize,
+        thrust: f64,
+        nu: [f64; 3],
+        delta: f64,
+    ) -> f64 {
+        let bollard = self.speed_reference(plant, k, thrust);
+        if thrust == 0.0 {
+            return 0.0;
+        }
+        let va = plant.advance_speed(k, nu, delta.sin_cos());
+        let f = |omega: f64| plant.open_water_thrust(k, omega, va, nu[0]).0 - thrust;
+        let (mut a, mut b) = (bollard, bollard * 1.05);
+        let (mut fa, mut fb) = (f(a), f(b));
+        for _ in 0..6 {
+            if fb == fa || fb.abs() < 1e-9 * thrust.abs() {
+                break;
+            }
+            let c = b - fb * (b - a) / (fb - fa);
+            (a, fa) = (b, fb);
+            b = c.clamp(-4.0 * bollard.abs(), 4.0 * bollard.abs());
+            fb = f(b);
+        }
+        // no solution of the right sign (inflow beyond the thruster's reach): push at bollard speed
+        if b.signum() == bollard.signum() {
+            b
+        } else {
+            bollard
+        }
+    }
+
+    /// Steady bollard motor speed (rad/s) and drive state (current A, or torque N m) for a
+    /// thrust (N) of thruster k.
+    pub fn steady_state(&self, plant: &Plant, k: usize, thrust: f64) -> (f64, f64) {
+        let omega = self.speed_reference(plant, k, thrust);
+        (omega, self.steady_drive_state(plant, k, omega))
+    }
+
+    /// Steady drive state at motor speed omega against the bollard propeller torque: the
+    /// current (A) of a DC motor, the torque (N m) of an electric drive.
+    fn steady_drive_state(&self, plant: &Plant, k: usize, omega: f64) -> f64 {
+        let t = &plant.thrusters[k];
+        let n = t.shaft.propeller_speed(omega);
+        let load = t
+            .shaft
+            .load_torque(omega, self.torque_per_n2[k] * n * n.abs());
+        match &t.drive {
+            Drive::Dc(m) => load / m.ke,
+            Drive::Electric(_) => load,
+        }
+    }
+
+    /// The drive command for thruster k to run at the speed reference (rad/s) from the measured
+    /// motor speed omega, `previous` being the last command, over dt (s): a DC motor's voltage
+    /// (advancing the loop's integral), an electric drive's ramped speed reference (its own
+    /// speed loop does the rest).
+    pub fn command(
+        &mut self,
+        plant: &Plant,
+        k: usize,
+        reference: f64,
+        omega: f64,
+        previous: f64,
+        dt: f64,
+    ) -> f64 {
+        let t = &plant.thrusters[k];
+        let motor = match &t.drive {
+            Drive::Dc(m) => *m,
+            Drive::Electric(d) => return d.ramp(previous, reference, dt),
+        };
+        let current = self.steady_drive_state(plant, k, reference);
+        let feedforward = motor.ke * reference + motor.resistance * current;
+        let error = reference - omega;
+        let unlimited = feedforward + SPEED_KP * error + SPEED_KI * self.integral[k];
+        let limited = motor.clamp_voltage(unlimited);
+        let unsaturated = limited == unlimited || (unlimited - limited).signum() != error.signum();
+        if unsaturated && error.abs() < INTEGRATION_BAND {
+            self.integral[k] += error * dt;
+        }
+        limited
+    }
+}
