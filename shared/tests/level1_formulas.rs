@@ -246,7 +246,8 @@ fn sea_between_the_rows() {
 }
 
 /// The standard's example (Table A-1, Figure A-2): 0/10/20/30 deg as printed, the other
-/// directions filled so that B = 7 and D = 2.
+/// directions filled by hand so that B = 7 and D = 2 (the standard prints only those four rows
+/// and the notation, no vessel data).
 fn example() -> (Vec<f64>, Vec<u8>, Vec<u8>, Vec<u8>) {
     let dirs: Vec<f64> = (0..36).map(|k| 10.0 * k as f64).collect();
     let mut intact = vec![11u8; 36];
@@ -264,8 +265,13 @@ fn example() -> (Vec<f64>, Vec<u8>, Vec<u8>, Vec<u8>) {
     (dirs, intact, swbd1, swbd2)
 }
 
+/// The notation's logic on the standard's example (Figure A-2: "DP Capability L1 (9, 7, 5, 2)"):
+/// the combined worst case curve ([2.4.7]), A and C as the lowest over 330..=30 deg, B and D
+/// over all directions. A and C follow from Table A-1's printed 0-30 deg rows; B = 7 and D = 2
+/// only from the numbers `example` puts at 90 and 270 deg by hand. Nothing here is computed from
+/// a vessel: this checks the A/B/C/D bookkeeping, not a capability.
 #[test]
-fn the_standards_example_notation() {
+fn the_notation_of_the_standards_example_from_given_numbers() {
     let (dirs, intact, swbd1, swbd2) = example();
     let (combined, by) = worst_case(&[swbd1, swbd2]);
     assert_eq!(&combined[..4], &[9, 8, 6, 5]);

@@ -310,9 +310,40 @@ fn rudder_setting_inverts_the_rudder_force() {
     assert!((rudder.setting(1e5, 9e4).0.to_degrees() - 30.0).abs() < 1e-9);
 }
 
-/// The Level 1 losses the time domain applies: the force of a thruster pointing at the skeg is
-/// its lossless force times the profile's loss factor at that angle, and one pointing away from
-/// every interaction keeps it all (psv-80, 2021 edition, intact).
+/// AZ1's 2021 skeg loss factor at body-frame thrust angle `theta` (rad), written out from
+/// DNV-ST-0111 (2021) [3.11.5], Table 3-7 (thruster on the port side of the skeg), for psv-80's
+/// data (AZ1 at x = -40, y = -5.5 m, ducted, D = 3 m; skeg end at x = -36, y = 0). In the DNV
+/// frame (y to port, angles counter-clockwise): s = sqrt((x_skeg - x)^2 + (y_skeg - y)^2) as the
+/// skeg end is forward of the thruster, a_jet = atan(0.6 D / s),
+/// a_flush = pi/2 - atan((x_skeg - x) / (y_skeg - y)), a_max = clamp(a_flush + a_jet, pi/2, pi);
+/// the factor is 1 up to max(a_flush - a_jet, 0), 2 a_max / pi - 1 at a_max and 1 from
+/// min(a_max + 4 a_jet, pi), linear in angle between; theta = -alpha back in the body frame.
+fn az1_skeg_factor(theta: f64) -> f64 {
+    use std::f64::consts::{FRAC_PI_2, PI, TAU};
+    let (x, y_dnv, d) = (-40.0_f64, 5.5_f64, 3.0);
+    let (x_skeg, y_skeg_dnv) = (-36.0_f64, 0.0);
+    let s = (x_skeg - x).hypot(y_skeg_dnv - y_dnv);
+    let jet = (0.6 * d / s).atan();
+    let flush = FRAC_PI_2 - ((x_skeg - x) / (y_skeg_dnv - y_dnv)).atan();
+    let a_max = (flush + jet).clamp(FRAC_PI_2, PI);
+    let (lo, hi) = ((flush - jet).max(0.0), (a_max + 4.0 * jet).min(PI));
+    let f_max = 2.0 * a_max / PI - 1.0;
+    let alpha = (-theta).rem_euclid(TAU);
+    if alpha <= lo || alpha >= hi {
+        1.0
+    } else if alpha <= a_max {
+        1.0 + (alpha - lo) / (a_max - lo) * (f_max - 1.0)
+    } else {
+        f_max + (alpha - a_max) / (hi - a_max) * (1.0 - f_max)
+    }
+}
+
+/// The Level 1 losses the time domain applies (DNV-ST-0111 (2021) [3.11.5] via [6.1.10.3]): the
+/// force of a thruster is its lossless force times beta_vent beta_skeg at its thrust angle
+/// ([3.11.6]: beta_T is the product of the factors that apply), Level 1's own factor; one
+/// pointing away from every interaction keeps it all (psv-80, 2021 edition, intact). The angles
+/// sampled include five inside AZ1's skeg loss sector (180 to 249 deg in the body frame, the
+/// largest loss 0.565 at 219.1 deg), where the factor is checked against Table 3-7 written out.
 #[test]
 fn the_plants_thrust_loss_is_level1s_factor_at_the_thrust_angle() {
     use dpcap_shared::level1::Edition;
@@ -322,7 +353,37 @@ fn the_plants_thrust_loss_is_level1s_factor_at_the_thrust_angle() {
     let mut plant = Plant::new(&v).unwrap();
     let profile = profiles(&v, Edition::Dnv2021, &[true; 4])[0].clone();
     let omega = 20.0;
-    for delta in [0.0_f64, 0.3, 2.9, std::f64::consts::PI] {
+    // the sector by hand: it opens straight aft (alpha = pi, the 4 a_jet side clamped there),
+    // is deepest at 360 deg - a_max, 219.14 deg (a_max = 2.4584 rad), and closes at
+    // 360 deg - (a_flush - a_jet) = 248.81 deg
+    let deepest = 219.14_f64.to_radians();
+    assert!(
+        (az1_skeg_factor(deepest) - 0.5651).abs() < 1e-3,
+        "{}",
+        az1_skeg_factor(deepest)
+    );
+    let inside: Vec<f64> = [185.0_f64, 200.0, 219.14, 235.0, 248.0]
+        .iter()
+        .map(|d| d.to_radians())
+        .collect();
+    for &theta in &inside {
+        let by_hand = az1_skeg_factor(theta);
+        let level1 = profile.loss_factor(theta);
+        assert!(by_hand < 0.99, "{} deg: {by_hand}", theta.to_degrees());
+        assert!(
+            (level1 - by_hand).abs() < 1e-9,
+            "{} deg: Level 1's profile {level1} against Table 3-7 {by_hand}",
+            theta.to_degrees()
+        );
+    }
+    // outside the sector (ahead, abeam, just before straight aft, just past its end) no loss
+    for deg in [0.0_f64, 90.0, 179.0, 250.0, 300.0] {
+        let theta = deg.to_radians();
+        assert_eq!(az1_skeg_factor(theta), 1.0, "{deg} deg");
+        assert_eq!(profile.loss_factor(theta), 1.0, "{deg} deg");
+    }
+    let outside = [0.0_f64, 0.3, 2.9, std::f64::consts::PI];
+    for delta in outside.into_iter().chain(inside.iter().copied()) {
         let lossless = plant.thruster_output(0, [0.0; 3], omega, delta);
         plant.thrusters[0].loss = Some(ThrustLoss {
             profile: profile.clone(),
@@ -331,11 +392,26 @@ fn the_plants_thrust_loss_is_level1s_factor_at_the_thrust_angle() {
         let lossy = plant.thruster_output(0, [0.0; 3], omega, delta);
         plant.thrusters[0].loss = None;
         let factor = 0.9 * profile.loss_factor(delta);
+        assert!(
+            (factor - 0.9 * az1_skeg_factor(delta)).abs() < 1e-9,
+            "{delta} rad"
+        );
         for i in 0..3 {
             assert!(
-                (lossy.force[i] - factor * lossless.force[i]).abs() <= 1e-9 * lossless.thrust.abs()
+                (lossy.force[i] - factor * lossless.force[i]).abs() <= 1e-9 * lossless.thrust.abs(),
+                "{} deg, component {i}: {} N against {factor} x {} N",
+                delta.to_degrees(),
+                lossy.force[i],
+                lossless.force[i]
             );
         }
+        // the force is the lossless one scaled, not turned: |F| / |F_0| is the factor
+        let norm = |f: [f64; 3]| f[0].hypot(f[1]);
+        assert!(
+            (norm(lossy.force) / norm(lossless.force) - factor).abs() < 1e-9,
+            "{} deg",
+            delta.to_degrees()
+        );
         // the propeller's own thrust and torque are not the vessel's force: unchanged
         assert_eq!(
             (lossy.thrust, lossy.torque),
