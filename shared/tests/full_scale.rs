@@ -540,8 +540,27 @@ fn no_switchboard_gives_more_than_its_power_through_a_failure() {
 }
 
 /// DNV-ST-0111 [6.1.3.7] compares the time domain's mean loads with Level 1's, the vessel
-/// pinned: for psv-80 the wind and the mean wave drift are Level 1's formulas, and the estimated
-/// hull's beam current drag takes Level 1's coefficient, so the beam current load is Level 1's too.
+/// pinned. For psv-80 the wind ([3.5]) and the mean wave drift ([3.7]) are Level 1's formulas,
+/// checked to the newton every 30 deg. The current is not: Level 1's [3.6] is
+/// X = -0.07 q B T cos g, Y = -0.6 q A_L sin g, N = Y (x_L + clip(0.4 (1 - 2 g'/pi), -0.2, 0.25)
+/// Lpp), while the time domain's is the hull of eq. (14) in the water's flow (u, v) = -V_c (cos g,
+/// sin g): the cross-flow drag -rho/2 T C_D v|v| over Lpp (C_D taken from Level 1's 0.6 A_L / (Lpp T),
+/// so the beam sway force is Level 1's), the lift q (y_uv |u| v, Lpp n_uv u v), the Munk moment
+/// (a11 - a22) u v, the induced drag q x_vv v^2 and the resistance -R(u) (q = rho/2 Lpp T). They
+/// agree by construction only in beam sway; elsewhere, every 5 deg, the measured differences
+/// (0.75 m/s, Table 2-1's DP 6 row, where Level 1's beam sway force Y_b is 84.8 kN) are:
+/// - sway: up to 0.191 Y_b (+22 % at 60 and 120 deg): the lift term ~ |cos g| sin g adds to a
+///   cross-flow ~ sin g |sin g| where Level 1 is ~ sin g;
+/// - yaw: up to 0.0239 Y_b Lpp (0.16 MN m at 135 deg, 15 % of Level 1's largest current moment):
+///   the time domain's centre of pressure is fore-aft antisymmetric (Munk and lift ~ u v, the
+///   uniform sections' cross-flow moment 0), Level 1's is not (x_L = -1.5 m, the clip at -0.2 and
+///   +0.25 Lpp): no moment at beam against Level 1's +0.13 MN m;
+/// - surge: up to 0.193 Y_b (16.3 kN at 90 deg), the induced drag q x_vv v^2 with x_vv = -(pi/2)
+///   T/L (`hull_estimates::lift`): a low-aspect-ratio wing's drag applied at zero forward speed,
+///   where Level 1 has none; in head current the resistance (1.2 kN) against Level 1's 2.2 kN.
+///
+/// The bounds below sit just above those figures: a change of the hull model or of Level 1's
+/// current formulas that moves either load fails here. Port and starboard mirror exactly.
 #[test]
 fn the_time_domains_mean_loads_at_rest_are_level1s() {
     use dpcap_shared::environment::EnvironmentAt;
@@ -552,7 +571,9 @@ fn the_time_domains_mean_loads_at_rest_are_level1s() {
     let hull = level1_hull(&v).unwrap();
     let plant = Plant::new(&v).unwrap();
     let sea = sea_at_wind(&table_2_1(1.0), 17.0);
-    for deg in [0.0_f64, 30.0, 90.0, 150.0, 180.0, 270.0] {
+    for deg in [
+        0.0_f64, 30.0, 60.0, 90.0, 120.0, 150.0, 180.0, 210.0, 240.0, 270.0, 300.0, 330.0,
+    ] {
         let from = deg.to_radians();
         let l1 = level1_loads(&hull, &sea, from);
         let at = |wind: f64, current: f64, hs: f64| EnvironmentAt {
@@ -581,22 +602,71 @@ fn the_time_domains_mean_loads_at_rest_are_level1s() {
             );
         }
     }
-    let beam = 90.0_f64.to_radians();
-    let current = plant.load_at_rest(
-        &EnvironmentAt {
-            current_speed: sea.current_mps,
-            current_from: beam,
-            ..EnvironmentAt::calm()
-        },
-        0.0,
-    );
-    let l1 = level1_loads(&hull, &sea, beam).current;
+    let current_at = |deg: f64| {
+        plant.load_at_rest(
+            &EnvironmentAt {
+                current_speed: sea.current_mps,
+                current_from: deg.to_radians(),
+                ..EnvironmentAt::calm()
+            },
+            0.0,
+        )
+    };
+    let level1_at = |deg: f64| level1_loads(&hull, &sea, deg.to_radians()).current;
+    // beam: the sway force is Level 1's (the cross-flow C_D is chosen so), to rounding
+    let (beam, l1_beam) = (current_at(90.0), level1_at(90.0));
+    let y_b = l1_beam[1].abs();
+    assert!((y_b - 84.8e3).abs() < 0.1e3, "{y_b} N");
     assert!(
-        (current[1] / l1[1] - 1.0).abs() < 0.01,
+        (beam[1] / l1_beam[1] - 1.0).abs() < 1e-9,
         "beam current sway {} N against Level 1's {} N",
-        current[1],
-        l1[1]
+        beam[1],
+        l1_beam[1]
     );
+    // ... with no moment (uniform sections, u = 0), where Level 1's x_L = -1.5 m gives
+    // N = Y x_L = +0.127 MN m
+    assert!(beam[2].abs() < 1e-6 * y_b * v.hull.lpp, "{beam:?}");
+    assert!(
+        (l1_beam[2] - l1_beam[1] * -1.5).abs() < 1e-6 * y_b,
+        "{l1_beam:?}"
+    );
+    // ... and the induced drag q x_vv v^2 = (rho/2) Lpp T (-(pi/2) T/L) V^2 astern, Level 1 none
+    let (t, speed) = (v.hull.draft, sea.current_mps);
+    let induced = -0.5 * 1026.0 * std::f64::consts::FRAC_PI_2 * t * t * speed * speed;
+    assert!(
+        (beam[0] - induced).abs() < 1e-6 * y_b,
+        "beam surge {} N against q x_vv v^2 = {induced} N",
+        beam[0]
+    );
+    assert!(l1_beam[0].abs() < 1e-6 * y_b);
+    for i in 0..72 {
+        let deg = 5.0 * f64::from(i);
+        let (td, l1) = (current_at(deg), level1_at(deg));
+        let sway = (td[1] - l1[1]).abs() / y_b;
+        let yaw = (td[2] - l1[2]).abs() / (y_b * v.hull.lpp);
+        let surge = (td[0] - l1[0]).abs() / y_b;
+        assert!(
+            sway <= 0.20 && yaw <= 0.025 && surge <= 0.20,
+            "{deg} deg: the time domain's current {td:?} against Level 1's {l1:?} \
+             (sway {sway:.4} Y_b, yaw {yaw:.4} Y_b Lpp, surge {surge:.4} Y_b)"
+        );
+        // both push to leeward, and turn the same way wherever Level 1's moment is larger than
+        // the largest difference
+        assert!(td[1] * l1[1] >= 0.0, "{deg} deg: {td:?} against {l1:?}");
+        if l1[2].abs() > 0.025 * y_b * v.hull.lpp {
+            assert!(td[2] * l1[2] > 0.0, "{deg} deg: {td:?} against {l1:?}");
+        }
+        // port and starboard mirror: (X, Y, N) from -g is (X, -Y, -N) from g
+        let mirror = current_at(360.0 - deg);
+        for (k, sign) in [(0, 1.0), (1, -1.0), (2, -1.0)] {
+            let scale = y_b * if k == 2 { v.hull.lpp } else { 1.0 };
+            assert!(
+                (mirror[k] - sign * td[k]).abs() < 1e-9 * scale,
+                "{deg} deg: {td:?} against {mirror:?} from {} deg",
+                360.0 - deg
+            );
+        }
+    }
 }
 
 /// Station keeping in weather from 60 deg off the bow: a rudder turns to make side force, within
