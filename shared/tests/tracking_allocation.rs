@@ -4,19 +4,20 @@
 //! demands, inside and beyond capability:
 //! - every allocation lies in the sets and within the pools' power;
 //! - with a global check every step its objective is the global optimum's, within the switching
-//!   margin; with no check after the first it is never below the global optimum (it cannot
+//!   margin, the optimum found without the branch and bound by enumerating every combination of
+//!   the thrusters' convex pieces (and the branch and bound finds that optimum); with no check after the first it is never below the global optimum (it cannot
 //!   beat it) and stays near it (the time domain checks every 600 s besides);
 //! - the same demands give the same allocations (deterministic);
 //! - after a switchboard is lost, the survivors' sets carry the dead thruster's flushing loss.
 
-use std::f64::consts::TAU;
+use std::f64::consts::{PI, TAU};
 
 use dpcap_shared::Vessel;
 use dpcap_shared::level1::Edition;
 use dpcap_shared::level1::loads::SeaState;
 use dpcap_shared::level1::thruster_sets::{ConditionBase, ConditionSets};
 use dpcap_shared::power::Condition;
-use dpcap_shared::sector_allocation::Configuration;
+use dpcap_shared::sector_allocation::{Configuration, Piece};
 use dpcap_shared::tracking_allocation::{SWITCH_MARGIN, TrackingAllocator};
 mod common;
 
@@ -147,12 +148,87 @@ fn run(s: &ConditionSets, v: &Vessel, scale: f64, every: usize) -> (usize, Vec<f
     (tracking.global_searches(), ours, best)
 }
 
+/// Force f turned onto the nearest edge of `piece`'s wedge when it lies within a microradian
+/// outside it (or within 1e-6 of the reach of its apex: rest); unchanged otherwise.
+fn onto_piece(piece: &Piece, f: (f64, f64), reach: f64) -> (f64, f64) {
+    let norm = f.0.hypot(f.1);
+    if piece.gauge(f).is_some() {
+        return f;
+    }
+    if norm <= 1e-6 * reach {
+        return (0.0, 0.0);
+    }
+    let (from, to) = match piece {
+        Piece::Arc { from, to, .. } => (*from, *to),
+        Piece::Polygon { points } => (points[0].0, points[points.len() - 1].0),
+        Piece::Segment { axis, .. } => (*axis, *axis),
+        Piece::RudderFan { tan_max, .. } => (-tan_max.atan(), tan_max.atan()),
+        Piece::Disk { .. } => return f,
+    };
+    let theta = f.1.atan2(f.0);
+    let off = |edge: f64| (theta - edge + PI).rem_euclid(TAU) - PI;
+    let edge = if off(from).abs() < off(to).abs() {
+        from
+    } else {
+        to
+    };
+    if off(edge).abs() > 1e-6 {
+        return f;
+    }
+    // along the edge: the force's component on it (a segment's axis keeps its sign)
+    let along = norm * off(edge).cos();
+    (along * edge.cos(), along * edge.sin())
+}
+
+/// The union's optimum without the branch and bound: every way of putting each thruster in one
+/// of its convex pieces (`Piece`s: arcs, chord polygons, segments) is one convex program, and the
+/// optimum over the union of the pieces is the least of those optima. A force in a piece lies in
+/// the thruster's set and its true utilisation is at most that piece's gauge, so each of them is
+/// attainable; the union's optimum lies in some piece whose gauge is its utilisation, so it is
+/// among them. The objective is this file's `objective` of the forces. Returns (objective,
+/// programs solved).
+fn exhaustive_nearest(config: &Configuration, tau: [f64; 3], reach: f64) -> (f64, usize) {
+    let counts: Vec<usize> = config.thrusters.iter().map(|t| t.pieces.len()).collect();
+    let combinations: usize = counts.iter().product();
+    let mut best = f64::INFINITY;
+    for mut index in 0..combinations {
+        let mut one = config.clone();
+        for (t, &n) in one.thrusters.iter_mut().zip(&counts) {
+            t.pieces = vec![t.pieces[index % n].clone()];
+            index /= n;
+        }
+        let solution = one.allocate_nearest(tau).unwrap();
+        // one piece each: the root program is exact, no branching
+        assert_eq!(solution.nodes, 1);
+        // the interior-point solver's force may lie a hair outside its piece's wedge (a
+        // microradian, or a millinewton off a piece's apex): turned onto the wedge's edge
+        let forces: Vec<(f64, f64)> = solution
+            .shares
+            .iter()
+            .zip(&one.thrusters)
+            .map(|(s, t)| onto_piece(&t.pieces[0], (s.fx, s.fy), reach))
+            .collect();
+        assert_attainable(config, &forces);
+        best = best.min(objective(config, &forces, tau, reach));
+    }
+    (best, combinations)
+}
+
+/// With a global check every step the tracked allocation adopts the branch and bound's leaves
+/// when they are better by `SWITCH_MARGIN`; both are checked here against the exhaustive
+/// enumeration of the pieces (`exhaustive_nearest`), every 8th step of each turning demand: the
+/// tracked objective is within the margin above the enumeration's optimum and never below it
+/// (less the 1e-4 of the tracked power law near rest), and the branch and bound finds that
+/// optimum to the solver's tolerance. A search that prunes the piece holding the optimum fails.
 #[test]
 fn with_a_global_check_every_step_it_is_the_global_optimum() {
     let v = psv();
+    let mut programs = 0;
     for (group, hs) in [(None, 0.0), (None, 4.0), (Some("SWBD 1"), 2.0)] {
         let s = sets(&v, group, hs);
+        let r = reach(&s.config);
         for scale in [0.4, 1.2, 3.0] {
+            let taus = demands(r, scale);
             let (_, ours, best) = run(&s, &v, scale, 1);
             for (i, (o, b)) in ours.iter().zip(&best).enumerate() {
                 assert!(
@@ -160,8 +236,26 @@ fn with_a_global_check_every_step_it_is_the_global_optimum() {
                     "{group:?} scale {scale} step {i}: {o} against the global {b}"
                 );
             }
+            for i in (0..ours.len()).step_by(8) {
+                let (exact, n) = exhaustive_nearest(&s.config, taus[i], r);
+                programs += n;
+                let (o, b) = (ours[i], best[i]);
+                assert!(
+                    o <= exact * (1.0 + SWITCH_MARGIN) + 1e-9,
+                    "{group:?} scale {scale} step {i}: tracked {o} against the enumeration's {exact}"
+                );
+                assert!(
+                    o >= exact * (1.0 - 1e-4) - 1e-9,
+                    "{group:?} scale {scale} step {i}: tracked {o} below the enumeration's {exact}"
+                );
+                assert!(
+                    (b - exact).abs() <= 1e-6 * exact + 1e-9,
+                    "{group:?} scale {scale} step {i}: branch and bound {b} against the enumeration's {exact}"
+                );
+            }
         }
     }
+    assert!(programs > 0);
 }
 
 #[test]
