@@ -2,17 +2,18 @@
 
 use std::fmt::Write as _;
 use std::io::Write as _;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::ExitCode;
 
-use anyhow::{Context, Result, anyhow, bail};
+use anyhow::{Result, anyhow};
 use clap::{Parser, Subcommand, ValueEnum};
 use dpcap_shared::ranges::{parse_list, parse_triple};
-use dpcap_shared::vessel::{VesselError, builtin_names};
+use dpcap_shared::vessel::builtin_names;
 use dpcap_shared::{Allocator, StaticOptions, Vessel, static_polar};
 
 use crate::output::{Format, plot_static, print_allocation, print_polar};
 use crate::sweep::SweepFlags;
+use crate::vessels::{load_vessel, read_vessel_file};
 
 #[derive(Parser, Debug)]
 #[command(
@@ -348,33 +349,4 @@ fn vessel_command(command: VesselCommand, out: &mut String) -> Result<ExitCode> 
             Ok(ExitCode::SUCCESS)
         }
     }
-}
-
-/// A built-in vessel by name, else a vessel file.
-pub fn load_vessel(name_or_path: &str) -> Result<Vessel> {
-    if builtin_names().contains(&name_or_path) {
-        return Ok(Vessel::builtin(name_or_path)?);
-    }
-    let path = Path::new(name_or_path);
-    if !path.exists() {
-        bail!(
-            "unknown vessel '{name_or_path}': not a built-in vessel ({}) and no such file",
-            builtin_names().join(", ")
-        );
-    }
-    read_vessel_file(path).with_context(|| format!("vessel file {}", path.display()))
-}
-
-fn read_vessel_file(path: &Path) -> Result<Vessel, anyhow::Error> {
-    let text =
-        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
-    let is_json = path
-        .extension()
-        .is_some_and(|e| e.eq_ignore_ascii_case("json"));
-    let parsed: Result<Vessel, VesselError> = if is_json {
-        Vessel::from_json_str(&text)
-    } else {
-        Vessel::from_toml_str(&text)
-    };
-    Ok(parsed?)
 }

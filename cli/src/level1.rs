@@ -13,8 +13,8 @@ use dpcap_shared::level1::capability::{Level1Error, Level1Options, Level1Report}
 use dpcap_shared::level1::report;
 use dpcap_shared::ranges::parse_list;
 
-use crate::cli::load_vessel;
 use crate::output::Format;
+use crate::vessels::load_vessel;
 
 /// The flags of `dpcap level1`.
 #[derive(Args, Debug)]

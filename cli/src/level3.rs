@@ -12,9 +12,9 @@ use dpcap_shared::level3::{Level3Options, Level3Report, MIN_SEEDS};
 use dpcap_shared::ranges::parse_list;
 use indicatif::{ProgressBar, ProgressStyle};
 
-use crate::cli::load_vessel;
 use crate::level1::write;
 use crate::output::Format;
+use crate::vessels::load_vessel;
 
 /// The flags of `dpcap level3`.
 #[derive(Args, Debug)]

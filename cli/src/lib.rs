@@ -11,5 +11,6 @@ pub mod output;
 pub mod plot;
 pub mod simulate;
 pub mod sweep;
+pub mod vessels;
 
 pub use cli::main;

@@ -11,7 +11,6 @@ use plotters::style::RGBColor;
 use serde_json::json;
 
 use crate::plot::{PolarTrace, polar_svg};
-use crate::sweep::SweepOutput;
 
 /// How a command prints its result.
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -107,51 +106,6 @@ pub fn print_polar(out: &mut String, polar: &StaticPolar, format: Format) -> Res
                     polar.directions_deg[i],
                     cell(polar.limit_wind_kn[i]),
                     cell(polar.limit_wind_mps[i])
-                )?;
-            }
-        }
-    }
-    Ok(())
-}
-
-pub fn print_sweep(out: &mut String, s: &SweepOutput, format: Format) -> Result<()> {
-    let cell = |v: Option<f64>| v.map_or(String::new(), |v| format!("{v:.2}"));
-    let polar = &s.polar;
-    match format {
-        Format::Json => writeln!(out, "{}", serde_json::to_string_pretty(s)?)?,
-        Format::Csv => {
-            writeln!(out, "direction_deg,static_limit_kn,dynamic_limit_kn")?;
-            for i in 0..polar.directions_deg.len() {
-                writeln!(
-                    out,
-                    "{},{},{}",
-                    polar.directions_deg[i],
-                    cell(polar.static_limit_kn[i]),
-                    cell(polar.dynamic_limit_kn[i])
-                )?;
-            }
-        }
-        Format::Table => {
-            writeln!(
-                out,
-                "DP capability of {}: {} cases, {:.0} s simulated in {:.1} s",
-                s.vessel,
-                s.cases.len(),
-                s.simulated_s,
-                s.wall_s
-            )?;
-            writeln!(
-                out,
-                "{:>10} {:>12} {:>13}",
-                "from deg", "static kn", "dynamic kn"
-            )?;
-            for i in 0..polar.directions_deg.len() {
-                writeln!(
-                    out,
-                    "{:>10} {:>12} {:>13}",
-                    polar.directions_deg[i],
-                    cell(polar.static_limit_kn[i]),
-                    cell(polar.dynamic_limit_kn[i])
                 )?;
             }
         }

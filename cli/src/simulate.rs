@@ -8,8 +8,8 @@ use dpcap_shared::scenario::Scenario;
 use dpcap_shared::simulation::{Run, simulate};
 use dpcap_shared::vessel::Vessel;
 
-use crate::cli::load_vessel;
 use crate::figures::write_figures;
+use crate::vessels::load_vessel;
 
 /// A built-in scenario by name, else a scenario file (TOML, or JSON by extension).
 pub fn load_scenario(name_or_path: &str) -> Result<Scenario> {

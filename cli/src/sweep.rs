@@ -1,6 +1,7 @@
 //! `dpcap sweep`: the static polar beside the dynamic one from a grid (or an adaptive search) of
 //! station-keeping runs on all cores.
 
+use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -20,9 +21,9 @@ use indicatif::{ProgressBar, ProgressStyle};
 use plotters::style::RGBColor;
 use serde::Serialize;
 
-use crate::cli::load_vessel;
-use crate::output::{Format, print_sweep};
+use crate::output::Format;
 use crate::plot::{PolarTrace, polar_svg};
+use crate::vessels::load_vessel;
 
 /// The flags of a sweep that `dpcap sweep` runs and `dpcap submit` sends.
 #[derive(Args, Debug)]
@@ -309,4 +310,50 @@ pub fn plot(output: &SweepOutput, path: &Path) -> Result<()> {
         output.vessel
     );
     polar_svg(path, &title, "kn", &traces)
+}
+
+/// What `dpcap sweep` prints: the JSON document, the polar as CSV, or a table.
+pub fn print_sweep(out: &mut String, s: &SweepOutput, format: Format) -> Result<()> {
+    let cell = |v: Option<f64>| v.map_or(String::new(), |v| format!("{v:.2}"));
+    let polar = &s.polar;
+    match format {
+        Format::Json => writeln!(out, "{}", serde_json::to_string_pretty(s)?)?,
+        Format::Csv => {
+            writeln!(out, "direction_deg,static_limit_kn,dynamic_limit_kn")?;
+            for i in 0..polar.directions_deg.len() {
+                writeln!(
+                    out,
+                    "{},{},{}",
+                    polar.directions_deg[i],
+                    cell(polar.static_limit_kn[i]),
+                    cell(polar.dynamic_limit_kn[i])
+                )?;
+            }
+        }
+        Format::Table => {
+            writeln!(
+                out,
+                "DP capability of {}: {} cases, {:.0} s simulated in {:.1} s",
+                s.vessel,
+                s.cases.len(),
+                s.simulated_s,
+                s.wall_s
+            )?;
+            writeln!(
+                out,
+                "{:>10} {:>12} {:>13}",
+                "from deg", "static kn", "dynamic kn"
+            )?;
+            for i in 0..polar.directions_deg.len() {
+                writeln!(
+                    out,
+                    "{:>10} {:>12} {:>13}",
+                    polar.directions_deg[i],
+                    cell(polar.static_limit_kn[i]),
+                    cell(polar.dynamic_limit_kn[i])
+                )?;
+            }
+        }
+    }
+    Ok(())
 }

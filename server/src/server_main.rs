@@ -11,9 +11,10 @@ use clap::Parser;
 use dpcap_worker::serve::{WorkerOptions, run_worker};
 use dpcap_worker::zenoh_config::{ZenohArgs, open, router_config};
 
-use crate::service::app::{AppState, router};
+use crate::service::app::router;
 use crate::service::coordinator::{Coordinator, JobsChanged};
 use crate::service::metrics::Metrics;
+use crate::service::state::AppState;
 use crate::service::store::Store;
 
 #[derive(Parser, Debug)]

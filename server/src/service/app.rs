@@ -1,6 +1,6 @@
-//! The service's shared state and its router: one router per resource (`routes/`), merged here
-//! under the layers every request passes (request id and trace, problem+json for every error,
-//! the bearer token on mutating calls, the body limit).
+//! The service's router: one router per resource (`routes/`), merged here under the layers every
+//! request passes (request id and trace, problem+json for every error, the bearer token on
+//! mutating calls, the body limit). The state they share is `state.rs`.
 
 use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -14,45 +14,12 @@ use tower_http::request_id::{
 use tower_http::trace::TraceLayer;
 
 use super::auth::require_token;
-use super::coordinator::{JobsChanged, Workers};
-use super::memo::Memo;
-use super::metrics::{self, Metrics};
 use super::problem::{Problem, REQUEST_ID, problem_responses};
 use super::routes;
-use super::routes::events::Snapshots;
-use super::store::Store;
-use dpcap_shared::capability::StaticPolar;
-use dpcap_shared::dynamic_capability::CapabilityPolar;
+use super::state::AppState;
 
 /// Largest request body accepted, bytes.
 pub const BODY_LIMIT: usize = 1 << 20;
-
-/// What every handler may use.
-#[derive(Clone)]
-pub struct AppState {
-    pub store: Store,
-    /// Turns true when the server shuts down, so open event streams end.
-    pub shutdown: tokio::sync::watch::Receiver<bool>,
-    /// The coordinator's zenoh session (to wake idle workers on new work).
-    pub session: zenoh::Session,
-    /// The bearer token mutating calls must carry, if any.
-    pub token: Option<String>,
-    pub workers: Workers,
-    /// Bumped whenever a job may have moved.
-    pub changed: JobsChanged,
-    /// Bounds the time series computed again at once (`series::case_series`).
-    pub recompute: Arc<tokio::sync::Semaphore>,
-    pub metrics: Arc<Metrics>,
-    /// Static polars by vessel revision and directions.
-    pub statics: Arc<Memo<StaticPolar>>,
-    /// Finished sweeps' polars.
-    pub polars: Arc<Memo<CapabilityPolar>>,
-    /// The documents event streams send, one read per job and change.
-    pub snapshots: Arc<Snapshots>,
-}
-
-/// The state as handlers extract it (`State<Shared>`).
-pub type Shared = Arc<AppState>;
 
 /// Request ids: this process's start and a counter, unique across restarts in one log.
 #[derive(Clone)]
@@ -87,10 +54,10 @@ pub fn router(state: AppState) -> Router {
         .merge(routes::events::router())
         .merge(routes::openapi::router())
         .merge(routes::dashboard::router())
-        .route("/metrics", axum::routing::get(metrics::serve))
+        .route("/metrics", axum::routing::get(routes::metrics::serve))
         .route_layer(axum::middleware::from_fn_with_state(
             state.clone(),
-            metrics::track_latency,
+            routes::metrics::track_latency,
         ))
         .fallback(|| async { Problem::not_found("no such endpoint") })
         .layer(axum::middleware::from_fn_with_state(

@@ -9,8 +9,8 @@ use axum::http::{HeaderValue, Method, StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use subtle::ConstantTimeEq;
 
-use super::app::AppState;
 use super::problem::Problem;
+use super::state::AppState;
 
 pub async fn require_token(
     State(s): State<Arc<AppState>>,

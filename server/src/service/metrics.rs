@@ -1,23 +1,16 @@
 //! `/metrics`: the service in the Prometheus text format (OpenMetrics). Counters the
 //! coordinator and the HTTP layer bump as things happen; the state of jobs and cases read from
-//! SQLite at each scrape (two grouped counts over indexes).
+//! SQLite at each scrape (two grouped counts over indexes). The route and the latency middleware
+//! are `routes/metrics.rs`.
 
 use std::sync::Arc;
-use std::time::Instant;
 
-use axum::extract::{MatchedPath, Request, State};
-use axum::http::header;
-use axum::middleware::Next;
-use axum::response::{IntoResponse, Response};
 use prometheus_client::encoding::EncodeLabelSet;
 use prometheus_client::metrics::counter::Counter;
 use prometheus_client::metrics::family::Family;
 use prometheus_client::metrics::gauge::Gauge;
 use prometheus_client::metrics::histogram::{Histogram, exponential_buckets};
 use prometheus_client::registry::Registry;
-
-use crate::service::app::Shared;
-use crate::service::problem::Problem;
 
 #[derive(Clone, Debug, Hash, PartialEq, Eq, EncodeLabelSet)]
 struct StatusLabel {
@@ -103,47 +96,33 @@ impl Metrics {
     }
 }
 
-/// Middleware: each request's latency, by method and route template.
-pub async fn track_latency(
-    State(s): State<Shared>,
-    matched: Option<MatchedPath>,
-    request: Request,
-    next: Next,
-) -> Response {
-    let labels = RequestLabels {
-        method: request.method().to_string(),
-        route: matched.map_or_else(|| "unmatched".to_string(), |m| m.as_str().to_string()),
-    };
-    let started = Instant::now();
-    let response = next.run(request).await;
-    s.metrics
-        .requests
-        .get_or_create(&labels)
-        .observe(started.elapsed().as_secs_f64());
-    response
-}
+impl Metrics {
+    /// One request's latency, s, by method and route template.
+    pub fn observe_request(&self, method: String, route: String, seconds: f64) {
+        self.requests
+            .get_or_create(&RequestLabels { method, route })
+            .observe(seconds);
+    }
 
-/// GET /metrics.
-pub async fn serve(State(s): State<Shared>) -> Result<Response, Problem> {
-    let (jobs, cases) = s.store.status_counts().await?;
-    let m = &s.metrics;
-    m.jobs.clear();
-    for (status, n) in jobs {
-        m.jobs.get_or_create(&StatusLabel { status }).set(n);
+    /// The text exposition (OpenMetrics), with jobs and cases by status as counted now and the
+    /// workers alive.
+    pub fn encode(
+        &self,
+        jobs: Vec<(String, i64)>,
+        cases: Vec<(String, i64)>,
+        workers_alive: usize,
+    ) -> Result<String, std::fmt::Error> {
+        self.jobs.clear();
+        for (status, n) in jobs {
+            self.jobs.get_or_create(&StatusLabel { status }).set(n);
+        }
+        self.cases.clear();
+        for (status, n) in cases {
+            self.cases.get_or_create(&StatusLabel { status }).set(n);
+        }
+        self.workers.set(workers_alive as i64);
+        let mut text = String::new();
+        prometheus_client::encoding::text::encode(&mut text, &self.registry)?;
+        Ok(text)
     }
-    m.cases.clear();
-    for (status, n) in cases {
-        m.cases.get_or_create(&StatusLabel { status }).set(n);
-    }
-    m.workers.set(s.workers.alive().len() as i64);
-    let mut text = String::new();
-    prometheus_client::encoding::text::encode(&mut text, &m.registry).map_err(Problem::internal)?;
-    Ok((
-        [(
-            header::CONTENT_TYPE,
-            "application/openmetrics-text; version=1.0.0; charset=utf-8",
-        )],
-        text,
-    )
-        .into_response())
 }

@@ -15,5 +15,7 @@ pub mod problem;
 pub mod routes;
 pub mod schema;
 pub mod series;
+pub mod snapshots;
+pub mod state;
 pub mod status;
 pub mod store;

@@ -1,8 +1,6 @@
 //! A job's progress as server-sent events.
 
-use std::collections::HashMap;
 use std::convert::Infallible;
-use std::sync::Arc;
 use std::time::Duration;
 
 use axum::Router;
@@ -13,10 +11,10 @@ use futures_util::Stream;
 use tokio::time::Instant;
 
 use super::jobs::{JobDoc, load_job};
-use crate::service::app::Shared;
 use crate::service::extract::Path;
 use crate::service::problem::{Problem, ProblemResponse};
-use crate::service::store::Store;
+use crate::service::snapshots::EVENT_POLL;
+use crate::service::state::Shared;
 
 pub fn router() -> Router<Shared> {
     Router::new().route("/api/v1/jobs/{id}/events", get(job_events))
@@ -24,8 +22,6 @@ pub fn router() -> Router<Shared> {
 
 /// Progress events of a stream are at least this far apart (the end event is not held back).
 const EVENT_SPACING: Duration = Duration::from_millis(100);
-/// A stream looks at its job at least this often even when nothing says it changed.
-const EVENT_POLL: Duration = Duration::from_millis(1000);
 
 /// One server-sent event of a job's stream.
 #[derive(serde::Serialize, utoipa::ToSchema)]
@@ -81,7 +77,12 @@ async fn next_event(
     }
     loop {
         let version = *cursor.changed.borrow_and_update();
-        let snapshot = s.snapshots.get(&s.store, id, version).await?;
+        let snapshot = s
+            .snapshots
+            .get(&s.store, id, version, |job| {
+                serde_json::to_string(&JobDoc::of(job)).ok()
+            })
+            .await?;
         let news = cursor.last.as_deref() != Some(snapshot.doc.as_str());
         if news && (snapshot.terminal || cursor.sent_at.elapsed() >= EVENT_SPACING) {
             let event = Event::default()
@@ -106,43 +107,5 @@ async fn next_event(
             _ = tokio::time::timeout(wait, cursor.changed.changed()) => {}
             _ = shutdown.changed() => return None,
         }
-    }
-}
-
-/// A job's document as its streams send it.
-pub struct Snapshot {
-    doc: String,
-    terminal: bool,
-    taken: Instant,
-}
-
-/// The newest document of each followed job, read once per change for all its streams: 200
-/// streams of one job cost one database read per commit, not 200.
-#[derive(Default)]
-pub struct Snapshots(tokio::sync::Mutex<HashMap<i64, (u64, Arc<Snapshot>)>>);
-
-impl Snapshots {
-    /// The job's document as of change `version` (or later), read from the database when no
-    /// stream has read it since that change (or within `EVENT_POLL`); None when the job is gone.
-    async fn get(&self, store: &Store, id: i64, version: u64) -> Option<Arc<Snapshot>> {
-        // held across the read: the streams of a job wait for the one that reads
-        let mut map = self.0.lock().await;
-        if let Some((v, snap)) = map.get(&id)
-            && *v == version
-            && snap.taken.elapsed() < EVENT_POLL
-        {
-            return Some(snap.clone());
-        }
-        let job = store.job(id).await.ok()??;
-        let snap = Arc::new(Snapshot {
-            doc: serde_json::to_string(&JobDoc::of(&job)).ok()?,
-            terminal: job.status.is_terminal(),
-            taken: Instant::now(),
-        });
-        if job.status.is_terminal() && map.len() > 1024 {
-            map.retain(|_, (_, s)| !s.terminal);
-        }
-        map.insert(id, (version, snap.clone()));
-        Some(snap)
     }
 }

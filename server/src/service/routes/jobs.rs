@@ -10,11 +10,11 @@ use serde::{Deserialize, Serialize};
 use utoipa::{IntoParams, ToSchema};
 
 use super::vessels::find;
-use crate::service::app::{AppState, Shared};
 use crate::service::coordinator::announce_work;
 use crate::service::extract::{Path, Query, RawBody, json_text};
 use crate::service::planner::{JobRequest, job_items};
 use crate::service::problem::{Problem, ProblemResponse};
+use crate::service::state::{AppState, Shared};
 use crate::service::status::{JobKind, JobStatus};
 use crate::service::store::{JobRow, NewJob, Purged, Store, VesselRevision};
 

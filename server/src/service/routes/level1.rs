@@ -16,10 +16,10 @@ use serde::Deserialize;
 use utoipa::{IntoParams, ToSchema};
 
 use super::vessels::find;
-use crate::service::app::Shared;
 use crate::service::extract::{Path, Query};
 use crate::service::level1::{DEFAULT_DIRECTIONS, Level1Result, level1_result};
 use crate::service::problem::{Problem, ProblemResponse};
+use crate::service::state::Shared;
 
 pub fn router() -> Router<Shared> {
     Router::new().route("/api/v1/vessels/{name}/level1", get(vessel_level1))

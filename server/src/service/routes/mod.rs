@@ -4,6 +4,7 @@ pub mod dashboard;
 pub mod events;
 pub mod jobs;
 pub mod level1;
+pub mod metrics;
 pub mod openapi;
 pub mod reruns;
 pub mod results;

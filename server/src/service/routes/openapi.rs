@@ -10,8 +10,8 @@ use utoipa::openapi::{Ref, RefOr};
 use utoipa::{Modify, OpenApi};
 
 use super::{events, jobs, level1, reruns, results, vessels, workers};
-use crate::service::app::Shared;
 use crate::service::problem::{FieldProblem, ProblemBody, ProblemResponse};
+use crate::service::state::Shared;
 
 pub fn router() -> Router<Shared> {
     Router::new().route("/api/openapi.json", get(serve))

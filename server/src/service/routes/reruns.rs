@@ -12,10 +12,10 @@ use utoipa::ToSchema;
 
 use super::jobs::{JobAccepted, create_job, job_vessel, load_job};
 use super::vessels::find;
-use crate::service::app::Shared;
 use crate::service::extract::{JsonBody, Path};
 use crate::service::planner::JobRequest;
 use crate::service::problem::{Problem, ProblemResponse};
+use crate::service::state::Shared;
 use crate::service::status::{JobKind, JobStatus};
 
 pub fn router() -> Router<Shared> {

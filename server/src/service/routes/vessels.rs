@@ -12,9 +12,9 @@ use dpcap_shared::{StaticOptions, Vessel, static_polar};
 use serde::{Deserialize, Serialize};
 use utoipa::{IntoParams, ToSchema};
 
-use crate::service::app::Shared;
 use crate::service::extract::{Path, Query, RawBody, json_text};
 use crate::service::problem::{Problem, ProblemResponse};
+use crate::service::state::Shared;
 use crate::service::store::{Store, VesselRevision};
 
 pub fn router() -> Router<Shared> {

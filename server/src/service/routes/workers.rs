@@ -7,8 +7,8 @@ use utoipa::ToSchema;
 
 use axum::extract::State;
 
-use crate::service::app::Shared;
 use crate::service::problem::Problem;
+use crate::service::state::Shared;
 
 pub fn router() -> Router<Shared> {
     Router::new()

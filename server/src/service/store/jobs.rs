@@ -1,7 +1,7 @@
 //! Jobs and their finished cases: a job and all its cases are written in one transaction before
 //! the API answers 202; a case whose content hash matches a finished one reuses its result.
 
-use super::{NOW, Store};
+use super::db::{NOW, Store};
 use crate::service::status::{JobKind, JobStatus};
 
 /// A job as stored.

@@ -1,6 +1,6 @@
 //! The cache of DNV-ST-0111 Level 1 results, by content hash (`migrations/0005_level1_cache.sql`).
 
-use super::Store;
+use super::db::Store;
 
 /// A result to keep.
 pub struct NewLevel1<'a> {

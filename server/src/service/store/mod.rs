@@ -1,77 +1,22 @@
 //! The SQLite store (sqlx, migrations from `migrations/`, WAL), one file per concern: vessels,
 //! jobs (with their finished cases), the queue of cases, the cache of Level 1 results. SQL only
-//! with bound parameters.
+//! with bound parameters. `Store` and its pool are `db.rs`; the other files add its methods.
 
 mod backup;
+mod db;
 mod jobs;
 mod level1;
 mod queue;
 mod retention;
 mod vessels;
 
-use std::path::Path;
-use std::str::FromStr;
-use std::time::Duration;
-
-use sqlx::sqlite::{
-    SqliteConnectOptions, SqliteJournalMode, SqlitePool, SqlitePoolOptions, SqliteSynchronous,
-};
-
 pub use backup::{BackupStats, backup};
+pub use db::Store;
 pub use jobs::{CaseRow, JobRow, NewJob, SeriesRow};
 pub use level1::NewLevel1;
 pub use queue::{Batch, BatchOutcome, Completion, LeasedCase};
 pub use retention::Purged;
 pub use vessels::VesselRevision;
-
-#[derive(Clone, Debug)]
-pub struct Store {
-    pool: SqlitePool,
-}
-
-/// SQLite's current time as the API prints timestamps.
-const NOW: &str = "strftime('%Y-%m-%dT%H:%M:%fZ', 'now')";
-
-/// Unix seconds (lease expiries).
-fn now_s() -> f64 {
-    std::time::SystemTime::now()
-        .duration_since(std::time::UNIX_EPOCH)
-        .map_or(0.0, |d| d.as_secs_f64())
-}
-
-impl Store {
-    /// Opens (creating if missing) the database file, applies the migrations and makes sure the
-    /// built-in vessels exist.
-    pub async fn open(path: &Path) -> Result<Store, sqlx::Error> {
-        let url = format!("sqlite://{}", path.display());
-        let options = SqliteConnectOptions::from_str(&url)?
-            .create_if_missing(true)
-            .journal_mode(SqliteJournalMode::Wal)
-            .synchronous(SqliteSynchronous::Normal)
-            .busy_timeout(Duration::from_secs(10))
-            .foreign_keys(true);
-        let pool = SqlitePoolOptions::new()
-            .max_connections(8)
-            .connect_with(options)
-            .await?;
-        sqlx::migrate!("../migrations").run(&pool).await?;
-        let store = Store { pool };
-        store.seed_builtins().await?;
-        Ok(store)
-    }
-
-    /// Whether the database answers.
-    pub async fn ping(&self) -> Result<(), sqlx::Error> {
-        sqlx::query("SELECT 1")
-            .execute(&self.pool)
-            .await
-            .map(|_| ())
-    }
-
-    pub async fn close(&self) {
-        self.pool.close().await;
-    }
-}
 
 /// Runs a store test's body on a current-thread runtime (the tests of every store file).
 #[cfg(test)]
@@ -85,7 +30,10 @@ pub(crate) fn block_on<F: std::future::Future>(body: F) -> F::Output {
 
 #[cfg(test)]
 mod tests {
+    use std::str::FromStr;
+
     use sqlx::migrate::Migrator;
+    use sqlx::sqlite::{SqliteConnectOptions, SqlitePool};
 
     use super::*;
 

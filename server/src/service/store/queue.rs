@@ -1,7 +1,7 @@
 //! The durable queue of cases: leases to workers (renewed while they run, handed back when they
 //! stop or vanish, requeued when they expire) and results stored once per case.
 
-use super::{NOW, Store, now_s};
+use super::db::{NOW, Store, now_s};
 use crate::service::status::{JobKind, JobStatus};
 
 /// A leased case for a worker.

@@ -2,7 +2,7 @@
 //! referenced; series of jobs finished long ago are dropped (they are computed again on demand
 //! while the model that computed them runs: `series::case_series`).
 
-use super::Store;
+use super::db::Store;
 
 /// What deleting a job removed.
 #[derive(Debug, Clone, Copy, Default, serde::Serialize, utoipa::ToSchema)]

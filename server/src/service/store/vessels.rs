@@ -5,7 +5,7 @@ use dpcap_shared::vessel::builtin_names;
 use serde::Serialize;
 use utoipa::ToSchema;
 
-use super::Store;
+use super::db::Store;
 
 /// One stored revision of a vessel.
 #[derive(Debug, Clone, Serialize, ToSchema)]

@@ -12,14 +12,14 @@ use futures_util::stream;
 use serde::{Deserialize, Serialize};
 use utoipa::{IntoParams, ToSchema};
 
+use super::formats::{ParquetFile, parquet_response};
 use super::level3::{condition_name, parse_search};
 use super::polar::{SweepRow, parse_sweep_row, sweep_plan};
-use super::{ParquetFile, parquet_response};
-use crate::service::app::Shared;
 use crate::service::extract::{Path, Query};
 use crate::service::parquet::records_parquet;
 use crate::service::problem::{Problem, ProblemResponse};
 use crate::service::routes::jobs::load_job;
+use crate::service::state::Shared;
 use crate::service::status::JobKind;
 use crate::service::store::CaseRow;
 use crate::service::store::JobRow;

@@ -8,13 +8,13 @@ use dpcap_shared::capability::polar_csv;
 use serde::Serialize;
 use utoipa::ToSchema;
 
-use super::FormatQuery;
+use super::formats::FormatQuery;
 use super::polar::{Polar, sweep_polar};
-use crate::service::app::Shared;
 use crate::service::extract::{Path, Query};
 use crate::service::problem::{Problem, ProblemResponse};
 use crate::service::routes::jobs::load_job;
 use crate::service::routes::vessels::{Format, csv_response, json_or_csv};
+use crate::service::state::Shared;
 use crate::service::store::JobRow;
 
 /// One side of a comparison.

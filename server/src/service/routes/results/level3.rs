@@ -11,14 +11,14 @@ use dpcap_shared::simulation::{DeviationStatistics, FailureOutcome};
 use serde::Serialize;
 use utoipa::ToSchema;
 
-use super::FormatQuery;
+use super::formats::FormatQuery;
 use super::polar::{PolarLevel1, polar_level1};
-use crate::service::app::{AppState, Shared};
 use crate::service::extract::{Path, Query};
 use crate::service::planner::{JobRequest, Level3Request};
 use crate::service::problem::{Problem, ProblemResponse};
 use crate::service::routes::jobs::load_job;
 use crate::service::routes::vessels::{Format, csv_response, find, json_or_csv};
+use crate::service::state::{AppState, Shared};
 use crate::service::store::{CaseRow, JobRow};
 
 /// A Level 3 job's progress and, once complete, its report.

@@ -1,24 +1,20 @@
 //! A job's results: a sweep's polar (static beside dynamic, as `dpcap sweep`; `polar.rs`), a
 //! Level 3 study's report (`level3.rs`), the
 //! comparison of two sweeps (`compare.rs`), the finished cases (`cases.rs`) and the recorded time
-//! series (`timeseries.rs`), as JSON or CSV.
+//! series (`timeseries.rs`), as JSON or CSV; what they share (`?format=`, Parquet bodies) is
+//! `formats.rs`.
 
 mod cases;
 mod compare;
+mod formats;
 mod level3;
 mod polar;
 mod timeseries;
 
 use axum::Router;
-use axum::http::{HeaderValue, StatusCode, header};
-use axum::response::{IntoResponse, Response};
 use axum::routing::get;
-use serde::Deserialize;
-use utoipa::{IntoParams, ToSchema};
 
-use super::vessels::{Format, TableFormat};
-use crate::service::app::Shared;
-use crate::service::parquet::PARQUET;
+use crate::service::state::Shared;
 
 pub use cases::{__path_job_cases, CaseDoc, CasesFormat};
 pub use compare::__path_compare_jobs;
@@ -40,86 +36,4 @@ pub fn router() -> Router<Shared> {
             get(timeseries::job_timeseries),
         )
         .route("/api/v1/jobs/{a}/compare/{b}", get(compare::compare_jobs))
-}
-
-/// A Parquet file (`application/vnd.apache.parquet`), for polars, pandas (pyarrow) and the like.
-#[derive(ToSchema)]
-#[schema(value_type = String, format = Binary)]
-pub struct ParquetFile(#[allow(dead_code)] Vec<u8>);
-
-/// A Parquet file as the response body, whole or the one byte range asked for: polars reads a
-/// URL by ranges (the footer first) and refuses a server that ignores them. The file is made
-/// anew for each request, the same bytes while the job's cases stay the same.
-fn parquet_response(bytes: Vec<u8>, range: Option<&HeaderValue>) -> Response {
-    let total = bytes.len();
-    let asked = range
-        .and_then(|r| r.to_str().ok())
-        .and_then(|r| byte_range(r, total));
-    let Some((first, last)) = asked else {
-        let kind = [
-            (header::CONTENT_TYPE, PARQUET),
-            (header::ACCEPT_RANGES, "bytes"),
-        ];
-        return (kind, bytes).into_response();
-    };
-    let headers = [
-        (header::CONTENT_TYPE, PARQUET.to_string()),
-        (header::ACCEPT_RANGES, "bytes".to_string()),
-        (
-            header::CONTENT_RANGE,
-            format!("bytes {first}-{last}/{total}"),
-        ),
-    ];
-    let part = bytes[first..=last].to_vec();
-    (StatusCode::PARTIAL_CONTENT, headers, part).into_response()
-}
-
-/// One range of `bytes=A-B`, `bytes=A-` or `bytes=-N` within `total` bytes, as (first, last)
-/// inclusive; several ranges or one outside the body are answered with the whole body (RFC 9110
-/// lets a server ignore Range).
-fn byte_range(header: &str, total: usize) -> Option<(usize, usize)> {
-    let spec = header.trim().strip_prefix("bytes=")?;
-    if spec.contains(',') || total == 0 {
-        return None;
-    }
-    let (a, b) = spec.split_once('-')?;
-    let (a, b) = (a.trim(), b.trim());
-    let (first, last) = if a.is_empty() {
-        let n: usize = b.parse().ok()?;
-        (total.saturating_sub(n), total - 1)
-    } else {
-        let first: usize = a.parse().ok()?;
-        let last = if b.is_empty() {
-            total - 1
-        } else {
-            b.parse::<usize>().ok()?.min(total - 1)
-        };
-        (first, last)
-    };
-    (first <= last && first < total).then_some((first, last))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::byte_range;
-
-    #[test]
-    fn byte_ranges() {
-        assert_eq!(byte_range("bytes=0-3", 10), Some((0, 3)));
-        assert_eq!(byte_range("bytes=4-", 10), Some((4, 9)));
-        assert_eq!(byte_range("bytes=-8", 10), Some((2, 9)));
-        assert_eq!(byte_range("bytes=-80", 10), Some((0, 9)));
-        assert_eq!(byte_range("bytes=5-99", 10), Some((5, 9)));
-        assert_eq!(byte_range("bytes=10-12", 10), None);
-        assert_eq!(byte_range("bytes=0-1,4-5", 10), None);
-        assert_eq!(byte_range("bytes=-0", 10), None);
-        assert_eq!(byte_range("lines=1-2", 10), None);
-    }
-}
-
-#[derive(Deserialize, IntoParams)]
-#[into_params(parameter_in = Query)]
-pub struct FormatQuery {
-    #[param(value_type = Option<TableFormat>)]
-    pub format: Option<Format>,
 }

@@ -17,8 +17,7 @@ use dpcap_shared::{StaticOptions, static_polar};
 use serde::Serialize;
 use utoipa::ToSchema;
 
-use super::FormatQuery;
-use crate::service::app::{AppState, Shared};
+use super::formats::FormatQuery;
 use crate::service::extract::{Path, Query};
 use crate::service::level1::level1_result;
 use crate::service::planner::not_simulatable;
@@ -26,6 +25,7 @@ use crate::service::planner::{JobRequest, plan};
 use crate::service::problem::{Problem, ProblemResponse};
 use crate::service::routes::jobs::load_job;
 use crate::service::routes::vessels::{Format, csv_response, find, json_or_csv};
+use crate::service::state::{AppState, Shared};
 use crate::service::store::{CaseRow, JobRow, Store};
 
 /// A sweep's polar: per direction the static limit and (once every case is in) the dynamic one,
