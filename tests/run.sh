@@ -98,14 +98,25 @@ export DPCAP_SCHEMATHESIS="$venv/bin/st"
 export DPCAP_CHROMIUM="$chromium" DPCAP_CHROMEDRIVER="$chromedriver"
 "$DPCAP_SCHEMATHESIS" --version
 
+# Each step runs even when one before it failed, and the tests run past a failing test binary
+# (--no-fail-fast), so one run names every failure; the exit status is non-zero if any step failed.
+failed=()
+
 echo "== format"
-cargo fmt --all -- --check
+cargo fmt --all -- --check || failed+=("format: cargo fmt --all -- --check")
 
 echo "== lint"
-cargo clippy --workspace --all-targets --locked -- -D warnings
+cargo clippy --workspace --all-targets --locked -- -D warnings || failed+=("lint: cargo clippy")
 
 echo "== tests"
 if [ "$#" -eq 0 ]; then
     set -- --workspace
 fi
-cargo test --all-targets --locked "$@"
+cargo test --all-targets --locked --no-fail-fast "$@" || failed+=("tests: cargo test (the failures are listed above)")
+
+if [ "${#failed[@]}" -gt 0 ]; then
+    echo "== FAILED" >&2
+    printf '    %s\n' "${failed[@]}" >&2
+    exit 1
+fi
+echo "== all passed"

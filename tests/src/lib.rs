@@ -8,4 +8,5 @@ pub fn tug() -> Vessel {
     Vessel::builtin("tug-model").expect("the built-in tug loads")
 }
 
+pub mod privileged;
 pub mod service;

@@ -3,12 +3,14 @@
 //! system) answering 503 without losing what was committed. (Linux refuses to remount a file
 //! system read-only while a server has its database open for writing, so the read-only test
 //! starts a server on one.) Real processes, real SQLite files;
-//! the disk tests mount a small tmpfs (root), and say so when the machine cannot.
+//! the disk tests mount a small tmpfs (root), and say so when the machine cannot (a failure when
+//! `DPCAP_PRIVILEGED_TESTS=required`: `dpcap_tests::privileged`).
 
 use std::path::Path;
 use std::process::Command;
 
-use dpcap_tests::service::{Server, assert_problem, call, submit, wait_done};
+use dpcap_tests::privileged;
+use dpcap_tests::service::{Server, assert_problem, call, submit, wait_done, wait_for};
 use serde_json::{Value, json};
 
 const SERVER: &str = env!("CARGO_BIN_EXE_it-server");
@@ -74,7 +76,18 @@ fn a_backup_taken_while_a_sweep_runs_is_a_consistent_database() {
     let server = Server::start(SERVER, &db, &["--workers", "2"]);
     let sweep = json!({"kind": "sweep", "vessel": "tug-model", "speeds_kn": {"from": 2, "to": 12, "step": 1},
                        "directions_deg": {"from": 0, "to": 180, "step": 10}, "duration_s": 20});
-    let id = submit(&server, &sweep)["id"].as_i64().unwrap();
+    let accepted = submit(&server, &sweep);
+    let (id, total) = (
+        accepted["id"].as_i64().unwrap(),
+        accepted["total"].as_i64().unwrap(),
+    );
+    assert_eq!(total, 11 * 19);
+    // taken while the sweep runs: after its first case finished, before its last
+    let job_url = server.api(&format!("jobs/{id}"));
+    let done = |j: &Value| j["progress"]["done"].as_i64().unwrap_or(-1);
+    let started = wait_for(&job_url, |j| done(j) >= 1, 120);
+    assert!(done(&started) >= 1, "no case finished: {started}");
+    let (_, _, at_start) = call("GET", &job_url, None);
     let backup = dir.path().join("backup.sqlite");
     let out = backup_to(&db, &backup);
     assert!(
@@ -83,7 +96,11 @@ fn a_backup_taken_while_a_sweep_runs_is_a_consistent_database() {
         String::from_utf8_lossy(&out.stderr)
     );
     assert!(String::from_utf8_lossy(&out.stdout).contains("quick_check ok"));
-    let (_, _, live) = call("GET", &server.api(&format!("jobs/{id}")), None);
+    let (_, _, live) = call("GET", &job_url, None);
+    assert!(
+        done(&live) < total && live["status"] == "running",
+        "the sweep ended before the backup did: {live}"
+    );
     let again = backup_to(&db, &backup);
     assert!(
         !again.status.success(),
@@ -102,6 +119,16 @@ fn a_backup_taken_while_a_sweep_runs_is_a_consistent_database() {
     assert_eq!(job["progress"]["done"].as_i64(), Some(finished), "{job}");
     assert!(finished <= live["progress"]["done"].as_i64().unwrap_or(i64::MAX));
     assert_eq!(job["progress"]["total"], json!(11 * 19));
+    // the copy is the sweep as it was at one moment between the reads before and after it
+    assert!(
+        done(&at_start) <= finished,
+        "{finished} finished in the copy, {at_start} before it"
+    );
+    assert!(
+        0 < finished && finished < total,
+        "the copy holds a sweep mid-way: {finished} of {total}"
+    );
+    assert_eq!(job["status"], json!("running"), "{job}");
 }
 
 #[test]
@@ -148,18 +175,25 @@ fn purging_a_job_deletes_the_results_only_it_referenced() {
     assert_problem(status, &kind, &body, 422, "purge");
 }
 
-/// A tmpfs of `size` mounted at `dir` for the test, unmounted on drop; None where this machine
-/// cannot mount (not root, or no CAP_SYS_ADMIN).
+/// A tmpfs of `size` mounted at `dir` for the test, unmounted on drop; Err (why) where this
+/// machine cannot mount (not root, or no CAP_SYS_ADMIN).
 struct Mount(std::path::PathBuf);
 
 impl Mount {
-    fn tmpfs(dir: &Path, size: &str) -> Option<Mount> {
-        let ok = Command::new("mount")
-            .args(["-t", "tmpfs", "-o", &format!("size={size}"), "tmpfs"])
-            .arg(dir)
-            .status()
-            .is_ok_and(|s| s.success());
-        ok.then(|| Mount(dir.to_path_buf()))
+    fn tmpfs(dir: &Path, size: &str) -> Result<Mount, String> {
+        let dir_text = dir.to_str().ok_or("a temporary directory that is UTF-8")?;
+        privileged::probe(
+            "mount",
+            &[
+                "-t",
+                "tmpfs",
+                "-o",
+                &format!("size={size}"),
+                "tmpfs",
+                dir_text,
+            ],
+        )?;
+        Ok(Mount(dir.to_path_buf()))
     }
 
     fn remount(&self, option: &str) {
@@ -189,9 +223,13 @@ fn fill(dir: &Path) {
 #[test]
 fn a_full_disk_or_a_read_only_database_answers_503_and_loses_nothing_committed() {
     let dir = tempfile::tempdir().unwrap();
-    let Some(mount) = Mount::tmpfs(dir.path(), "24m") else {
-        println!("SKIPPED: this machine cannot mount a tmpfs (needs root): no disk-full test");
-        return;
+    let mount = match Mount::tmpfs(dir.path(), "24m") {
+        Ok(mount) => mount,
+        Err(why) => {
+            return privileged::skip(&format!(
+                "this machine cannot mount a tmpfs (needs root): no disk-full or read-only test: {why}"
+            ));
+        }
     };
     let server = Server::start(SERVER, &dir.path().join("db.sqlite"), &["--workers", "1"]);
     let first = submit(&server, &small_sweep(20.0))["id"].as_i64().unwrap();
@@ -232,4 +270,219 @@ fn a_full_disk_or_a_read_only_database_answers_503_and_loses_nothing_committed()
     assert_problem(status, &kind, &body, 503, "read-only");
     drop(server);
     mount.remount("rw");
+}
+
+/// A SQLite file opened with sqlx (one connection: `ATTACH` holds for every query), with a
+/// runtime to run the queries on: the database as an older server, or an operator, left it.
+struct Sqlite {
+    runtime: tokio::runtime::Runtime,
+    pool: sqlx::SqlitePool,
+}
+
+impl Sqlite {
+    /// Opens (creating) `path`; with `up_to`, applies the migrations of `migrations/` up to that
+    /// version first.
+    fn open(path: &Path, up_to: Option<i64>) -> Sqlite {
+        use std::str::FromStr;
+        let runtime = tokio::runtime::Builder::new_current_thread()
+            .enable_all()
+            .build()
+            .unwrap();
+        let pool = runtime.block_on(async {
+            let url = format!("sqlite://{}", path.display());
+            let options = sqlx::sqlite::SqliteConnectOptions::from_str(&url)
+                .unwrap()
+                .create_if_missing(true)
+                .foreign_keys(true);
+            let pool = sqlx::sqlite::SqlitePoolOptions::new()
+                .max_connections(1)
+                .connect_with(options)
+                .await
+                .unwrap();
+            if let Some(last) = up_to {
+                let all = sqlx::migrate!("../migrations");
+                let before = sqlx::migrate::Migrator {
+                    migrations: std::borrow::Cow::Owned(
+                        all.iter().filter(|m| m.version <= last).cloned().collect(),
+                    ),
+                    ..sqlx::migrate::Migrator::DEFAULT
+                };
+                assert_eq!(before.iter().count() as i64, last, "migrations 1..={last}");
+                before.run(&pool).await.unwrap();
+            }
+            pool
+        });
+        Sqlite { runtime, pool }
+    }
+
+    /// Runs a statement; the rows it changed.
+    fn exec(&self, sql: &str) -> u64 {
+        self.runtime
+            .block_on(sqlx::query(sqlx::AssertSqlSafe(sql)).execute(&self.pool))
+            .unwrap_or_else(|e| panic!("{sql}: {e}"))
+            .rows_affected()
+    }
+
+    /// The rows of a query, as tuples.
+    fn rows<T>(&self, sql: &str) -> Vec<T>
+    where
+        T: for<'r> sqlx::FromRow<'r, sqlx::sqlite::SqliteRow> + Send + Unpin,
+    {
+        self.runtime
+            .block_on(sqlx::query_as(sqlx::AssertSqlSafe(sql)).fetch_all(&self.pool))
+            .unwrap_or_else(|e| panic!("{sql}: {e}"))
+    }
+
+    fn close(self) {
+        self.runtime.block_on(self.pool.close());
+    }
+}
+
+/// A sweep case's time series is not stored: it is computed again from the case's inputs, which
+/// gives the stored result's series only with the model that computed it. A result computed by
+/// another model version (a database kept across an upgrade) answers 410 Gone, naming that
+/// version and the rerun; a case of this version in the same job still answers 200.
+#[test]
+fn a_series_computed_by_another_model_version_answers_410() {
+    let dir = tempfile::tempdir().unwrap();
+    let db = dir.path().join("db.sqlite");
+    let server = Server::start(SERVER, &db, &["--workers", "1"]);
+    let sweep = json!({"kind": "sweep", "vessel": "tug-model", "speeds_kn": [6, 8],
+                       "directions_deg": [90], "duration_s": 20});
+    let id = submit(&server, &sweep)["id"].as_i64().unwrap();
+    wait_done(&server, id, 120);
+    let series = |server: &Server, case: i64| {
+        call(
+            "GET",
+            &server.api(&format!("jobs/{id}/cases/{case}/timeseries")),
+            None,
+        )
+    };
+    let (status, _, computed) = series(&server, 0);
+    assert_eq!(status, 200, "{computed}");
+    assert!(computed["t_s"].as_array().is_some_and(|t| t.len() > 1));
+    drop(server);
+
+    let sqlite = Sqlite::open(&db, None);
+    let changed = sqlite.exec(&format!(
+        "UPDATE results SET model_version = 'dpcap-model 0.0.1-older' WHERE input_hash = \
+         (SELECT input_hash FROM cases WHERE job_id = {id} AND idx = 0)"
+    ));
+    assert_eq!(changed, 1, "case 0's result is one row");
+    sqlite.close();
+
+    let server = Server::start(SERVER, &db, &["--workers", "0"]);
+    let (status, kind, body) = series(&server, 0);
+    assert_problem(status, &kind, &body, 410, "dpcap-model 0.0.1-older");
+    assert!(
+        body["detail"]
+            .as_str()
+            .is_some_and(|d| d.contains(&format!("/api/v1/jobs/{id}/rerun"))),
+        "{body}"
+    );
+    let (status, _, other) = series(&server, 1);
+    assert_eq!(status, 200, "the case of this model version: {other}");
+    // the case itself and its summary are still served
+    let (status, _, cases) = call("GET", &server.api(&format!("jobs/{id}/cases")), None);
+    assert_eq!((status, cases.as_array().map(Vec::len)), (200, Some(2)));
+}
+
+/// Migration 0007 moved the results that 0006 kept in each case's row (a reused case held a copy)
+/// into `results`, one row per input hash. A database of 0006 with such rows (the jobs of a live
+/// server, written back in 0006's form: a sweep and the same sweep again, reused) opened by
+/// today's server serves every job, case, polar and series as before; each result is in
+/// `results` once, referenced by the cases of both jobs, and no case keeps an inline copy.
+#[test]
+fn migration_0007_moves_inline_results_into_results_once() {
+    let dir = tempfile::tempdir().unwrap();
+    let source = dir.path().join("source.sqlite");
+    let server = Server::start(SERVER, &source, &["--workers", "1"]);
+    let first = submit(&server, &small_sweep(20.0))["id"].as_i64().unwrap();
+    wait_done(&server, first, 120);
+    let second = submit(&server, &small_sweep(20.0));
+    assert_eq!(second["reused"], json!(4));
+    let second = second["id"].as_i64().unwrap();
+    wait_done(&server, second, 60);
+    let paths = [
+        format!("jobs/{first}"),
+        format!("jobs/{second}"),
+        format!("jobs/{first}/cases"),
+        format!("jobs/{second}/cases"),
+        format!("jobs/{first}/polar"),
+        format!("jobs/{second}/polar"),
+        format!("jobs/{first}/cases/3/timeseries"),
+        format!("jobs/{second}/cases/1/timeseries"),
+    ];
+    let answers = |server: &Server| -> Vec<Value> {
+        paths
+            .iter()
+            .map(|p| {
+                let (status, _, body) = call("GET", &server.api(p), None);
+                assert_eq!(status, 200, "{p}: {body}");
+                body
+            })
+            .collect()
+    };
+    let before = answers(&server);
+    drop(server);
+
+    // the same rows as 0006 kept them: each case with its result, series and model version
+    let old = dir.path().join("old.sqlite");
+    let sqlite = Sqlite::open(&old, Some(6));
+    sqlite.exec(&format!("ATTACH DATABASE '{}' AS src", source.display()));
+    sqlite
+        .exec("INSERT INTO vessels SELECT name, revision, definition, created_at FROM src.vessels");
+    sqlite.exec(
+        "INSERT INTO jobs (id, kind, vessel, revision, request, status, total, created_at, \
+         started_at, finished_at, work_base, rerun_of, error, reused, done) \
+         SELECT id, kind, vessel, revision, request, status, total, created_at, started_at, \
+         finished_at, work_base, rerun_of, error, reused, done FROM src.jobs",
+    );
+    let copied = sqlite.exec(
+        "INSERT INTO cases (id, job_id, idx, input, status, lease_owner, lease_expires, result, \
+         series, finished_at, input_hash, reused_from, model_version, worker, attempts, deliveries) \
+         SELECT c.id, c.job_id, c.idx, c.input, c.status, c.lease_owner, c.lease_expires, r.summary, \
+         r.series, c.finished_at, c.input_hash, c.reused_from, r.model_version, c.worker, c.attempts, \
+         c.deliveries FROM src.cases c JOIN src.results r ON r.input_hash = c.input_hash",
+    );
+    assert_eq!(copied, 8, "both jobs' cases, each with its result inline");
+    let results: Vec<(String, String, String)> = sqlite
+        .rows("SELECT input_hash, model_version, summary FROM src.results ORDER BY input_hash");
+    assert_eq!(results.len(), 4);
+    let tables: Vec<(String,)> = sqlite
+        .rows("SELECT name FROM main.sqlite_master WHERE type = 'table' AND name = 'results'");
+    assert!(tables.is_empty(), "0006 has no results table");
+    sqlite.exec("DETACH DATABASE src");
+    sqlite.close();
+
+    let server = Server::start(SERVER, &old, &["--workers", "0"]);
+    let after = answers(&server);
+    for ((path, a), b) in paths.iter().zip(&after).zip(&before) {
+        assert_eq!(a, b, "{path} is served as before the migration");
+    }
+    drop(server);
+
+    let sqlite = Sqlite::open(&old, None);
+    let (version,): (i64,) = sqlite.rows("SELECT MAX(version) FROM _sqlx_migrations")[0];
+    assert_eq!(version, 7, "migrated to 0007");
+    let moved: Vec<(String, String, String)> =
+        sqlite.rows("SELECT input_hash, model_version, summary FROM results ORDER BY input_hash");
+    assert_eq!(moved, results, "each result once, unchanged");
+    let inline: Vec<(i64,)> =
+        sqlite.rows("SELECT COUNT(*) FROM cases WHERE result IS NOT NULL OR series IS NOT NULL");
+    assert_eq!(inline[0].0, 0, "no case keeps its own copy");
+    // every finished case of both jobs references its result, made from the oldest case
+    let refs: Vec<(i64, i64, i64)> = sqlite.rows(
+        "SELECT c.job_id, c.idx, r.case_id FROM cases c JOIN results r ON r.input_hash = c.input_hash \
+         WHERE c.status = 'done' ORDER BY c.job_id, c.idx",
+    );
+    assert_eq!(refs.len(), 8, "{refs:?}");
+    let firsts: Vec<(i64,)> = sqlite.rows(&format!(
+        "SELECT id FROM cases WHERE job_id = {first} ORDER BY idx"
+    ));
+    for (job, idx, case_id) in &refs {
+        assert!([first, second].contains(job));
+        assert_eq!(*case_id, firsts[*idx as usize].0, "job {job} case {idx}");
+    }
+    sqlite.close();
 }

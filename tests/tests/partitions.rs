@@ -3,11 +3,13 @@
 //! and healed mid-sweep with `ip link set ... down`. Every case is stored exactly once, the job
 //! completes, nothing is lost, and results that arrive after their case went to another worker
 //! are counted as duplicates, not stored. Needs root (CAP_NET_ADMIN); where namespaces cannot
-//! be created the tests say so and skip.
+//! be created the tests say so and skip, or fail when `DPCAP_PRIVILEGED_TESTS=required`
+//! (`dpcap_tests::privileged`).
 
 use std::process::Command;
 use std::time::{Duration, Instant};
 
+use dpcap_tests::privileged;
 use dpcap_tests::service::{
     Process, Server, assert_stored_once, call, start_in_netns, submit, wait_done, wait_for,
 };
@@ -40,17 +42,15 @@ struct Net {
 }
 
 impl Net {
-    /// None where this machine cannot create network namespaces.
-    fn new(test: u32, workers: usize) -> Option<Net> {
+    /// Err (why) where this machine cannot create network namespaces.
+    fn new(test: u32, workers: usize) -> Result<Net, String> {
         let pid = std::process::id();
         let net = Net {
             tag: format!("{}{test}", pid % 100_000),
             octet: 100 + (pid * 4 + test) % 150,
             workers,
         };
-        if !ip(&["netns", "add", &net.ns("c")]) {
-            return None;
-        }
+        privileged::probe("ip", &["netns", "add", &net.ns("c")])?;
         for w in 1..=workers {
             must(&["netns", "add", &net.ns(&format!("w{w}"))]);
         }
@@ -100,7 +100,7 @@ impl Net {
             must(&["-n", &net.ns("c"), "link", "set", &a, "up"]);
             must(&["-n", &ns, "link", "set", &b, "up"]);
         }
-        Some(net)
+        Ok(net)
     }
 
     fn ns(&self, name: &str) -> String {
@@ -174,10 +174,11 @@ impl Drop for Net {
     }
 }
 
-fn skip() {
-    println!(
-        "SKIPPED: this machine cannot create network namespaces (needs root): no partition test"
-    );
+/// Where namespaces cannot be made: a skip, or a failure where they are required.
+fn skip(why: String) {
+    privileged::skip(&format!(
+        "this machine cannot create network namespaces (needs root): no partition test: {why}"
+    ));
 }
 
 /// About 470 cases of 25-50 ms: long enough to cut a link mid-sweep.
@@ -232,8 +233,9 @@ fn metric(server: &Server, name: &str) -> f64 {
 
 #[test]
 fn a_worker_cut_off_longer_than_its_lease_delivers_late_results_as_duplicates() {
-    let Some(net) = Net::new(0, 2) else {
-        return skip();
+    let net = match Net::new(0, 2) {
+        Ok(net) => net,
+        Err(why) => return skip(why),
     };
     let dir = tempfile::tempdir().unwrap();
     let server = net.coordinator(&dir.path().join("db.sqlite"));
@@ -267,8 +269,9 @@ fn a_worker_cut_off_longer_than_its_lease_delivers_late_results_as_duplicates() 
 
 #[test]
 fn a_coordinator_cut_off_from_every_worker_gets_the_job_done_after_the_heal() {
-    let Some(net) = Net::new(1, 2) else {
-        return skip();
+    let net = match Net::new(1, 2) {
+        Ok(net) => net,
+        Err(why) => return skip(why),
     };
     let dir = tempfile::tempdir().unwrap();
     let server = net.coordinator(&dir.path().join("db.sqlite"));
@@ -293,8 +296,9 @@ fn a_coordinator_cut_off_from_every_worker_gets_the_job_done_after_the_heal() {
 
 #[test]
 fn a_worker_restarted_in_another_namespace_takes_up_the_work() {
-    let Some(net) = Net::new(2, 3) else {
-        return skip();
+    let net = match Net::new(2, 3) {
+        Ok(net) => net,
+        Err(why) => return skip(why),
     };
     let dir = tempfile::tempdir().unwrap();
     let server = net.coordinator(&dir.path().join("db.sqlite"));
