@@ -578,7 +578,10 @@ fn level1_bad_input_fails_cleanly() {
 }
 
 /// `dpcap level3` on psv-80, short runs: the JSON of `dpcap level1`'s fields plus `statistics`,
-/// the same numbers in the CSV and table, the polars beside Level 1, and flags checked.
+/// the same numbers in the CSV and table, the polars beside Level 1, and flags checked. Each
+/// redundancy group is lost at 200 s of the 600 s runs (the default, 600 s, would be the runs'
+/// end: no transient at all): every failure case records its transient, and holds less wind
+/// than the intact vessel.
 #[test]
 fn level3_prints_the_contracted_json_csv_table_and_plots() {
     let dir = tempfile::tempdir().unwrap();
@@ -594,6 +597,8 @@ fn level3_prints_the_contracted_json_csv_table_and_plots() {
         "1",
         "--duration",
         "600",
+        "--failure-at",
+        "200",
         "--format",
         "json",
         "--plot",
@@ -621,6 +626,38 @@ fn level3_prints_the_contracted_json_csv_table_and_plots() {
     let intact = numbers(&doc["intact"]["dp_number"]);
     assert_eq!(intact.len(), 2);
     assert_eq!(doc["failures"].as_array().map(Vec::len), Some(2));
+    let intact_wind: Vec<f64> = doc["intact"]["limit_wind_mps"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect();
+    let worst = numbers(&doc["worst_case"]["dp_number"]);
+    for failure in doc["failures"].as_array().unwrap() {
+        let group = failure["group"].as_str().unwrap();
+        let transients = failure["transients"].as_array().unwrap();
+        assert_eq!(transients.len(), 2, "one per direction: {failure}");
+        for t in transients {
+            assert_eq!(t["group"], group, "{t}");
+            assert_eq!(t["at_s"], 200.0, "the group is lost inside the run: {t}");
+            assert!(!t["thrusters_lost"].as_array().unwrap().is_empty(), "{t}");
+            let moved = t["max_position_error_m"].as_f64().unwrap();
+            assert!(
+                moved > 0.0 && moved <= 5.0,
+                "a transient, within Level 3's 5 m: {t}"
+            );
+        }
+        let dp = numbers(&failure["dp_number"]);
+        for k in 0..2 {
+            let wind = failure["limit_wind_mps"][k].as_f64().unwrap();
+            assert!(
+                wind < intact_wind[k],
+                "{group} at direction {k}: {wind} m/s, intact {}",
+                intact_wind[k]
+            );
+            assert!(dp[k] <= intact[k] && worst[k] <= dp[k], "{failure}");
+        }
+    }
     assert!(
         doc["statistics"]["intact"][1]["position_m"]["max"]
             .as_f64()

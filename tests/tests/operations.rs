@@ -75,7 +75,7 @@ fn a_backup_taken_while_a_sweep_runs_is_a_consistent_database() {
     let db = dir.path().join("db.sqlite");
     let server = Server::start(SERVER, &db, &["--workers", "2"]);
     let sweep = json!({"kind": "sweep", "vessel": "tug-model", "speeds_kn": {"from": 2, "to": 12, "step": 1},
-                       "directions_deg": {"from": 0, "to": 180, "step": 10}, "duration_s": 20});
+                       "directions_deg": {"from": 0, "to": 180, "step": 10}, "duration_s": 200});
     let accepted = submit(&server, &sweep);
     let (id, total) = (
         accepted["id"].as_i64().unwrap(),
