@@ -227,7 +227,10 @@ fn memory_mb(pid: u32) -> (f64, f64) {
 
 /// The load test: a sweep running on the embedded workers, 200 event streams open on it, and
 /// 50 clients each submitting small jobs and reading them back for 20 s. Every response is
-/// checked; the figure is the latency of `GET /api/v1/jobs/{id}`.
+/// checked, and any error (a refused or failed request, a status other than 202/200, a stream
+/// that does not open with 200 or ends without its `end` event, a client thread that panicked)
+/// fails the bench after the figures are printed; the figure is the latency of
+/// `GET /api/v1/jobs/{id}` (p50, p99, max).
 fn load(dir: &std::path::Path, cores: usize) {
     use std::io::Read;
     use std::sync::Arc;
@@ -251,19 +254,29 @@ fn load(dir: &std::path::Path, cores: usize) {
         .map(|_| {
             let (url, errors) = (events_url.clone(), errors.clone());
             std::thread::spawn(move || {
-                let Ok(response) = dpcap_tests::service::agent().get(&url).call() else {
-                    errors.fetch_add(1, Ordering::Relaxed);
-                    return 0;
+                let response = match dpcap_tests::service::agent().get(&url).call() {
+                    Ok(r) if r.status().as_u16() == 200 => r,
+                    _ => {
+                        errors.fetch_add(1, Ordering::Relaxed);
+                        return 0;
+                    }
                 };
                 let mut reader = response.into_body().into_reader();
-                let (mut buf, mut bytes) = ([0u8; 4096], 0);
-                while let Ok(n) = reader.read(&mut buf) {
-                    if n == 0 {
-                        break;
+                let (mut buf, mut text) = ([0u8; 4096], Vec::new());
+                loop {
+                    match reader.read(&mut buf) {
+                        Ok(0) => break,
+                        Ok(n) => text.extend_from_slice(&buf[..n]),
+                        Err(_) => {
+                            errors.fetch_add(1, Ordering::Relaxed);
+                            break;
+                        }
                     }
-                    bytes += n;
                 }
-                bytes
+                if !String::from_utf8_lossy(&text).contains("event: end") {
+                    errors.fetch_add(1, Ordering::Relaxed);
+                }
+                text.len()
             })
         })
         .collect();
@@ -307,14 +320,28 @@ fn load(dir: &std::path::Path, cores: usize) {
     stop.store(true, Ordering::Relaxed);
     let mut latencies: Vec<f64> = clients
         .into_iter()
-        .flat_map(|c| c.join().unwrap_or_default())
+        .flat_map(|c| {
+            c.join().unwrap_or_else(|_| {
+                errors.fetch_add(1, Ordering::Relaxed);
+                vec![]
+            })
+        })
         .collect();
+    assert!(!latencies.is_empty(), "no GET job answered");
     latencies.sort_by(f64::total_cmp);
     let (_, _, sweep_doc) = call("GET", &server.api(&format!("jobs/{sweep_id}")), None);
     let rss_under_load = memory_mb(pid);
     // the streams end with the sweep
     let followed = events(&server, sweep_id);
-    let streamed: usize = streams.into_iter().map(|t| t.join().unwrap_or(0)).sum();
+    let streamed: usize = streams
+        .into_iter()
+        .map(|t| {
+            t.join().unwrap_or_else(|_| {
+                errors.fetch_add(1, Ordering::Relaxed);
+                0
+            })
+        })
+        .sum();
     let at = |q: f64| latencies[((latencies.len() as f64 - 1.0) * q).round() as usize];
     println!(
         "load: {CLIENTS} clients x {:.0} s with {STREAMS} event streams open and a {}-case sweep running \
@@ -337,6 +364,13 @@ fn load(dir: &std::path::Path, cores: usize) {
         peak,
         rss_under_load.0,
         rss_under_load.1
+    );
+    let errors = errors.load(Ordering::Relaxed);
+    assert_eq!(errors, 0, "load: {errors} errors (see above)");
+    assert_eq!(
+        followed.last().map(|e| e.1["status"].clone()),
+        Some(json!("done")),
+        "the sweep under load ends done"
     );
 }
 
