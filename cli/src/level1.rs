@@ -13,8 +13,8 @@ use dpcap_shared::capability::level1::report;
 use dpcap_shared::thrust::Edition;
 use dpcap_shared::work::ranges::parse_list;
 
-use crate::cli::load_vessel;
 use crate::output::Format;
+use crate::vessels::load_vessel;
 
 /// The flags of `dpcap level1`.
 #[derive(Args, Debug)]
