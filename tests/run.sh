@@ -108,6 +108,13 @@ cargo fmt --all -- --check || failed+=("format: cargo fmt --all -- --check")
 echo "== lint"
 cargo clippy --workspace --all-targets --locked -- -D warnings || failed+=("lint: cargo clippy")
 
+echo "== library docs"
+# the model crate documented as a library: no rustdoc warning (broken intra-doc links denied) and
+# its examples run (`--all-targets` below runs no doctest)
+RUSTDOCFLAGS="-D warnings" cargo doc -p dpcap-shared --no-deps --features parallel --locked ||
+    failed+=("library docs: cargo doc -p dpcap-shared")
+cargo test -p dpcap-shared --doc --locked || failed+=("doctests: cargo test -p dpcap-shared --doc")
+
 echo "== tests"
 if [ "$#" -eq 0 ]; then
     set -- --workspace

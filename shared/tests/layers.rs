@@ -173,15 +173,25 @@ fn no_layer_of_the_model_crate_uses_a_layer_above_it() {
 }
 
 #[test]
-fn lib_rs_declares_the_layers_bottom_to_top() {
+fn lib_rs_lists_the_layers_bottom_to_top_and_declares_each() {
     let lib = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("src/lib.rs"))
         .expect("lib.rs");
-    let declared: Vec<&str> = lib
+    // the crate doc's numbered list, "//! 3. [`environment`]: ..."
+    let listed: Vec<&str> = lib
+        .lines()
+        .filter_map(|l| l.strip_prefix("//! ")?.split_once(". [`")?.1.split_once('`'))
+        .map(|(name, _)| name)
+        .collect();
+    assert_eq!(listed, LAYERS, "lib.rs's list of layers");
+    let mut declared: Vec<&str> = lib
         .lines()
         .filter_map(|l| l.strip_prefix("pub mod "))
         .map(|l| l.trim_end_matches(';'))
         .collect();
-    assert_eq!(declared, LAYERS);
+    declared.sort();
+    let mut layers = LAYERS.to_vec();
+    layers.sort();
+    assert_eq!(declared, layers, "lib.rs's modules");
 }
 
 #[test]

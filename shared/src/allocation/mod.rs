@@ -1,10 +1,12 @@
 //! Thrust allocation: turning a demanded (X, Y, N) into thruster forces. [`least_norm`] is the
-//! weighted least-norm closed form all of them start from; [`paper`] is the seed paper's
-//! allocator (eq. 19-22, a cone program where bounds bind); [`sector`] the exact branch and
-//! bound over forbidden sectors, losses and power cones (Level 1 and capability); [`tracking`]
-//! the time domain's allocator that follows the previous solution within those sets, with its
-//! Newton solver in [`newton`]. Uses the vessel, the thrust model's sets and the estimates.
+//! weighted least-norm closed form that the paper's and the sector allocator try first;
+//! [`paper`] is the seed paper's allocator (eq. 19-22, a cone program where bounds bind);
+//! [`sector`] the exact branch and bound over forbidden sectors, losses and power cones (Level 1
+//! and capability); [`tracking`] the time domain's allocator that follows the previous solution
+//! within those sets (its constraints and its Newton solver in files of their own). Uses the
+//! vessel, the thrust model's sets and the estimates.
 
+mod layout;
 pub mod least_norm;
 pub mod paper;
 pub mod sector;

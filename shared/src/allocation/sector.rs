@@ -36,6 +36,10 @@
 //! and since every relaxation is an outer bound, the best node found is the global optimum over
 //! the union (to the solver's tolerance). With no sector, no loss and no power limit the root is
 //! exact and this is one cone program, the same as `allocation.rs`.
+//!
+//! About 870 lines, kept whole: the branch and bound, the cone program of a node and the check of
+//! its answer against the true sets are one algorithm over one node's state; the sets and their
+//! geometry are in `thrust::sets`.
 
 use std::collections::BinaryHeap;
 use std::f64::consts::TAU;

@@ -6,6 +6,9 @@
 //! motor speed n_e (rad/s) and the azimuth angle delta. The azimuth angle is part
 //! of the state but its motion is the exact rate-limited slew (`azimuth::slew`), applied by the
 //! integrator, so its derivative here is zero.
+//!
+//! About 650 lines, kept whole: the state vector's layout, the thrusters' models and the
+//! derivative that reads both are one piece; each physical sub-model is in its own file beside it.
 
 use std::f64::consts::{FRAC_PI_2, PI};
 

@@ -4,5 +4,7 @@
 
 pub mod builtin_scenarios;
 pub mod integrator;
+pub mod outcome;
+pub mod recorder;
 pub mod runner;
 pub mod scenario;

@@ -3,8 +3,10 @@
 //!
 //! A run depends only on the vessel, the scenario and its seed: no clock, no thread, no global
 //! state, so the same inputs give bit-identical results on any machine or worker.
-
-use serde::{Deserialize, Serialize};
+//!
+//! About 690 lines, kept whole: a step of the closed loop (controller, allocation, planned failure,
+//! integration, statistics) works on one `Simulation` state; what a run returns is in
+//! `outcome.rs`, the recording in `recorder.rs`.
 
 use crate::allocation::paper::{Allocation, AllocationError, Allocator};
 use crate::allocation::tracking::TrackingAllocator;
@@ -21,165 +23,13 @@ use crate::environment::wind::gusty_speed;
 use crate::plant::thrust_control::ShaftSpeedLoops;
 use crate::plant::{ActuatorInputs, Drive, Plant, PlantState};
 use crate::simulation::integrator::Integrator;
+use crate::simulation::outcome::Accumulator;
+pub use crate::simulation::outcome::{
+    DeviationStatistics, FailureOutcome, Run, Statistics, Summary, TimeSeries,
+};
+use crate::simulation::recorder::{Recorder, Sample};
 use crate::simulation::scenario::{Criteria, Mode, Scenario, Setpoint, ThrusterStart};
 use crate::vessel::{ThrustModel, ThrusterKind, Vessel};
-
-/// What a run sums up to.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
-pub struct Summary {
-    /// Station keeping: within the criteria for the whole run; other modes: true.
-    pub passed: bool,
-    /// Time of the first failure, s.
-    pub failure_time_s: Option<f64>,
-    /// Largest distance of midship from the setpoint (other modes: from the start), m.
-    pub max_position_error_m: f64,
-    pub max_heading_error_deg: f64,
-    /// max over thrusters of |T| / T_max, averaged over the recorded samples and at its largest.
-    pub mean_thrust_utilisation: f64,
-    pub max_thrust_utilisation: f64,
-    /// Simulated time, s (shorter than the duration when stopped at a failure).
-    pub simulated_s: f64,
-    /// Mean, standard deviation, minimum and maximum of the position deviation (distance from
-    /// the setpoint, m) and of the heading deviation (signed, deg) over every step of the run
-    /// (DNV-ST-0111 Level 3 reports them at the limit, [6.1.3.7]).
-    #[serde(default)]
-    pub statistics: Option<DeviationStatistics>,
-    /// The failure transient, when the scenario loses a redundancy group.
-    #[serde(default)]
-    pub failure: Option<FailureOutcome>,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
-pub struct DeviationStatistics {
-    pub position_m: Statistics,
-    pub heading_deg: Statistics,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
-pub struct Statistics {
-    pub mean: f64,
-    pub std: f64,
-    pub min: f64,
-    pub max: f64,
-}
-
-/// Running sums of one signal.
-#[derive(Debug, Clone, Copy)]
-struct Accumulator {
-    n: f64,
-    sum: f64,
-    sum_sq: f64,
-    min: f64,
-    max: f64,
-}
-
-impl Accumulator {
-    fn new() -> Accumulator {
-        Accumulator {
-            n: 0.0,
-            sum: 0.0,
-            sum_sq: 0.0,
-            min: f64::INFINITY,
-            max: f64::NEG_INFINITY,
-        }
-    }
-
-    fn push(&mut self, x: f64) {
-        self.n += 1.0;
-        self.sum += x;
-        self.sum_sq += x * x;
-        self.min = self.min.min(x);
-        self.max = self.max.max(x);
-    }
-
-    fn statistics(&self) -> Option<Statistics> {
-        (self.n > 0.0).then(|| {
-            let mean = self.sum / self.n;
-            Statistics {
-                mean,
-                std: (self.sum_sq / self.n - mean * mean).max(0.0).sqrt(),
-                min: self.min,
-                max: self.max,
-            }
-        })
-    }
-}
-
-/// What a lost redundancy group did to the run.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
-pub struct FailureOutcome {
-    pub group: String,
-    /// When the group was lost, s.
-    pub at_s: f64,
-    /// The thrusters it took down.
-    pub thrusters_lost: Vec<String>,
-    /// Largest position deviation after the failure, m.
-    pub max_position_error_m: f64,
-    /// Largest |heading deviation| after the failure, deg.
-    pub max_heading_error_deg: f64,
-    /// Time from the failure until the vessel was last outside the criteria: 0 when it never
-    /// left them, null when it was still outside them at the end (or the run has no criteria).
-    pub recovery_time_s: Option<f64>,
-}
-
-/// Recorded channels, column by column.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
-pub struct TimeSeries {
-    pub channels: Vec<String>,
-    pub columns: Vec<Vec<f64>>,
-}
-
-impl TimeSeries {
-    pub fn column(&self, name: &str) -> Option<&[f64]> {
-        self.channels
-            .iter()
-            .position(|c| c == name)
-            .map(|i| self.columns[i].as_slice())
-    }
-
-    pub fn len(&self) -> usize {
-        self.columns.first().map_or(0, Vec::len)
-    }
-
-    pub fn is_empty(&self) -> bool {
-        self.len() == 0
-    }
-
-    /// The channels as one JSON object of arrays.
-    pub fn to_json(&self) -> serde_json::Value {
-        let map = self
-            .channels
-            .iter()
-            .zip(&self.columns)
-            .map(|(c, v)| (c.clone(), serde_json::json!(v)))
-            .collect::<serde_json::Map<_, _>>();
-        serde_json::Value::Object(map)
-    }
-
-    /// CSV with a header row.
-    pub fn to_csv(&self) -> String {
-        let mut out = self.channels.join(",");
-        out.push('\n');
-        for row in 0..self.len() {
-            let cells: Vec<String> = self.columns.iter().map(|c| c[row].to_string()).collect();
-            out.push_str(&cells.join(","));
-            out.push('\n');
-        }
-        out
-    }
-}
-
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
-pub struct Run {
-    pub summary: Summary,
-    pub series: TimeSeries,
-}
 
 #[derive(Debug, thiserror::Error)]
 pub enum SimulationError {
@@ -839,133 +689,6 @@ impl<'a> Simulation<'a> {
                 }),
             },
             series: self.recorder.series,
-        }
-    }
-}
-
-struct Sample<'s> {
-    time: f64,
-    state: &'s PlantState,
-    inputs: &'s ActuatorInputs,
-    requested: [f64; 3],
-    delivered: [f64; 3],
-    thrust_demand: &'s [f64],
-    thrust: Vec<f64>,
-    env: EnvironmentAt,
-    position_error: f64,
-    heading_error: f64,
-}
-
-struct Recorder {
-    thrusters: usize,
-    /// Loa, m: the paper's displacement plots are in ship lengths
-    loa: f64,
-    series: TimeSeries,
-}
-
-/// Channels of every run, in order; per thruster k the `thrusters[k].*` block follows.
-const VESSEL_CHANNELS: [&str; 19] = [
-    "t_s",
-    "x_m",
-    "y_m",
-    "psi_deg",
-    "u_mps",
-    "v_mps",
-    "r_deg_s",
-    "tau_r_x_n",
-    "tau_r_y_n",
-    "tau_r_n_nm",
-    "tau_d_x_n",
-    "tau_d_y_n",
-    "tau_d_n_nm",
-    "wind_speed_mps",
-    "wind_from_deg",
-    "position_error_m",
-    "heading_error_deg",
-    "setpoint_distance_loa",
-    "x_over_l",
-];
-
-const THRUSTER_CHANNELS: [&str; 5] = [
-    "azimuth_cmd_deg",
-    "azimuth_deg",
-    "thrust_cmd_n",
-    "thrust_n",
-    "shaft_speed_rad_s",
-];
-
-/// The drive's command and state channels: a DC motor's voltage and current, an electric
-/// drive's speed reference and torque.
-fn drive_channels(drive: &Drive) -> [&'static str; 2] {
-    match drive {
-        Drive::Dc(_) => ["voltage_v", "current_a"],
-        Drive::Electric(_) => ["speed_ref_rad_s", "torque_nm"],
-    }
-}
-
-impl Recorder {
-    fn new(plant: &Plant, scenario: &Scenario) -> Recorder {
-        let mut channels: Vec<String> = VESSEL_CHANNELS.iter().map(|c| c.to_string()).collect();
-        channels.push("y_over_l".into());
-        for k in 0..plant.thrusters.len() {
-            channels.extend(
-                THRUSTER_CHANNELS
-                    .iter()
-                    .chain(&drive_channels(&plant.thrusters[k].drive))
-                    .map(|c| format!("thrusters[{k}].{c}")),
-            );
-        }
-        let capacity = (scenario.duration_s * scenario.record_hz) as usize + 2;
-        let columns = channels
-            .iter()
-            .map(|_| Vec::with_capacity(capacity))
-            .collect();
-        Recorder {
-            thrusters: plant.thrusters.len(),
-            loa: plant.loa,
-            series: TimeSeries { channels, columns },
-        }
-    }
-
-    fn push(&mut self, s: &Sample) {
-        let [x, y, psi] = s.state.pose();
-        let [u, v, r] = s.state.velocity();
-        let loa_len = self.loa;
-        let mut row = vec![
-            s.time,
-            x,
-            y,
-            psi.to_degrees(),
-            u,
-            v,
-            r.to_degrees(),
-            s.requested[0],
-            s.requested[1],
-            s.requested[2],
-            s.delivered[0],
-            s.delivered[1],
-            s.delivered[2],
-            s.env.wind_speed,
-            s.env.wind_from.to_degrees(),
-            s.position_error,
-            s.heading_error,
-            s.position_error / loa_len,
-            x / loa_len,
-            y / loa_len,
-        ];
-        for k in 0..self.thrusters {
-            row.extend([
-                s.inputs.azimuth_command[k].to_degrees(),
-                s.state.azimuth(k).to_degrees(),
-                s.thrust_demand[k],
-                s.thrust[k],
-                s.state.motor_speed(k),
-                s.inputs.drive[k],
-                s.state.current(k),
-            ]);
-        }
-        for (column, value) in self.series.columns.iter_mut().zip(row) {
-            column.push(value);
         }
     }
 }

@@ -11,5 +11,6 @@
 
 pub mod capability;
 pub mod report;
+pub mod results;
 
 pub use crate::thrust::Edition;
