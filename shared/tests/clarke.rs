@@ -1,4 +1,4 @@
-//! The Clarke et al. (1983) regression (`clarke.rs`) against the tug's hand-derived coefficients
+//! The Clarke et al. (1983) regression (`estimates/clarke.rs`) against the tug's hand-derived coefficients
 //! (shared/vessels/tug-model.toml, whose comments cite the same formulas): two derivations of the
 //! same numbers, equal to the digits the file prints (to one unit of the last).
 

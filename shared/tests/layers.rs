@@ -179,7 +179,12 @@ fn lib_rs_lists_the_layers_bottom_to_top_and_declares_each() {
     // the crate doc's numbered list, "//! 3. [`environment`]: ..."
     let listed: Vec<&str> = lib
         .lines()
-        .filter_map(|l| l.strip_prefix("//! ")?.split_once(". [`")?.1.split_once('`'))
+        .filter_map(|l| {
+            l.strip_prefix("//! ")?
+                .split_once(". [`")?
+                .1
+                .split_once('`')
+        })
         .map(|(name, _)| name)
         .collect();
     assert_eq!(listed, LAYERS, "lib.rs's list of layers");

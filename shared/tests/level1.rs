@@ -1,4 +1,4 @@
-//! DNV-ST-0111 Level 1 capability (`level1/capability.rs`, `level1/thruster_sets.rs`) as a DP
+//! DNV-ST-0111 Level 1 capability (`capability/level1/capability.rs`, `thrust/thruster_sets.rs`) as a DP
 //! engineer checks it. Edition 2021 unless a test says otherwise.
 //! - symmetry: a port-starboard symmetric vessel gives mirror-symmetric numbers, and the loss of
 //!   a group mirrors the loss of its twin;

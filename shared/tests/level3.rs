@@ -1,4 +1,4 @@
-//! DNV-ST-0111 Level 3 (`level3.rs`, `parallel::level3`): the search, determinism on any core
+//! DNV-ST-0111 Level 3 (`capability/level3/`, `parallel::level3`): the search, determinism on any core
 //! count, the time step, and the physics of the limits.
 
 use dpcap_shared::capability::level3::{

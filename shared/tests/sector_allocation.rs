@@ -1,5 +1,5 @@
-//! The allocator with forbidden sectors, losses and power (`sector_allocation.rs`):
-//! - with no sector, loss or power limit it equals the seed paper's allocator (`allocation.rs`),
+//! The allocator with forbidden sectors, losses and power (`allocation/sector.rs`):
+//! - with no sector, loss or power limit it equals the seed paper's allocator (`allocation/paper.rs`),
 //!   capability and allocation alike;
 //! - with forbidden sectors (DNV-ST-0111 [3.1.11.3]) it equals a brute-force search over the
 //!   azimuth angles on a fine grid, to the grid's resolution, on random loads and demands;

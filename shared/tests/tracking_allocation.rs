@@ -1,5 +1,5 @@
-//! The time domain's allocator over Level 1's thrust sets (`tracking_allocation.rs`), checked
-//! against the global branch and bound of `sector_allocation.rs` on psv-80's sets (forbidden
+//! The time domain's allocator over Level 1's thrust sets (`allocation/tracking/`), checked
+//! against the global branch and bound of `allocation/sector.rs` on psv-80's sets (forbidden
 //! sectors between the azimuths, the 2021 skeg loss, switchboard power) along slowly turning
 //! demands, inside and beyond capability:
 //! - every allocation lies in the sets and within the pools' power;

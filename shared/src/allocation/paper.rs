@@ -526,7 +526,7 @@ fn solve(solver: &mut DefaultSolver<f64>, b: &Vec<f64>) -> Result<SolverStatus, 
     Ok(solver.solution.status)
 }
 
-/// Normalised configuration and cone constraints for the capability program (`capability.rs`).
+/// Normalised configuration and cone constraints for the capability program (`capability/static_capability.rs`).
 pub(crate) struct CapabilityProgram {
     pub program: ConeProgram,
     pub force_scale: f64,

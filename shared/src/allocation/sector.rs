@@ -35,7 +35,7 @@
 //! most violated thruster's run is split in two. Runs of one piece are exact, so the search ends,
 //! and since every relaxation is an outer bound, the best node found is the global optimum over
 //! the union (to the solver's tolerance). With no sector, no loss and no power limit the root is
-//! exact and this is one cone program, the same as `allocation.rs`.
+//! exact and this is one cone program, the same as `allocation/paper.rs`.
 //!
 //! About 870 lines, kept whole: the branch and bound, the cone program of a node and the check of
 //! its answer against the true sets are one algorithm over one node's state; the sets and their
@@ -172,7 +172,7 @@ enum Goal {
     Capability([f64; 3]),
     /// minimise sum w |f|^2 with B f = tau
     Allocate([f64; 3]),
-    /// minimise sum w |f|^2 + sum w_s s^2 with B f + s = tau (normalised, `allocation.rs`'s
+    /// minimise sum w |f|^2 + sum w_s s^2 with B f + s = tau (normalised, `allocation/paper.rs`'s
     /// slack weights): always feasible, the nearest attainable force beyond capability
     Nearest([f64; 3]),
 }
@@ -230,7 +230,7 @@ impl Configuration {
     }
 
     /// The least-effort allocation of the relaxed program B f + s = tau, whose slack s carries
-    /// `allocation.rs`'s heavy weights (heading first): tau itself when it is attainable (to the
+    /// `allocation/paper.rs`'s heavy weights (heading first): tau itself when it is attainable (to the
     /// slack's 1e-4 of the thrust), else the nearest attainable force. What a DP loop needs each
     /// step; `value` is the relaxed objective on normalised forces.
     pub fn allocate_nearest(&self, tau: [f64; 3]) -> Result<Solution, SectorError> {

@@ -1,7 +1,7 @@
 //! Current load, DNV-ST-0111 Level 1 [3.1.6.1]: X = q B T (-0.07 cos g), Y = q A_L,cur (0.6 sin g),
 //! N = Y (x_L,cur + clip(0.4 (1 - 2 g'/pi), -0.2, 0.25) Lpp), q = 1/2 rho_w V_c^2, g the relative
 //! direction the current comes from. As for wind, Y and N carry the sign of this crate's
-//! y-to-starboard axes. The time domain and Level 1 (`level1/loads.rs`) both use it.
+//! y-to-starboard axes. The time domain and Level 1 (`environment/level1_loads.rs`) both use it.
 
 use std::f64::consts::PI;
 

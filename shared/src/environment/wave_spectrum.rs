@@ -1,5 +1,5 @@
 //! Wave spectra S(omega) (m^2 s/rad) of a sea state of significant height Hs (m) and peak period
-//! Tp (s), for the slowly varying wave drift of Level 3 (`slow_drift.rs`). Source: DNV-RP-C205
+//! Tp (s), for the slowly varying wave drift of Level 3 (`environment/slow_drift.rs`). Source: DNV-RP-C205
 //! (2021) section 3.5.5:
 //!
 //! - Pierson-Moskowitz: S_PM = 5/16 Hs^2 omega_p^4 omega^-5 exp(-5/4 (omega / omega_p)^-4),

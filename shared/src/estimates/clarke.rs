@@ -1,7 +1,7 @@
 //! Hull derivatives from main particulars: the regression of Clarke, Gedling & Hine (1983, "The
 //! application of manoeuvring criteria in hull design using linear theory", Trans. RINA 125),
 //! the source the tug's hand-derived coefficients cite (shared/vessels/tug-model.toml), in the
-//! form this crate's hull model takes them (`vessel.rs`: added masses in kg, kg m^2; Oltmann &
+//! form this crate's hull model takes them (`vessel/definition.rs`: added masses in kg, kg m^2; Oltmann &
 //! Sharma lift coefficients on 1/2 rho Lpp T with the yaw rate as r Lpp, less the ideal-fluid
 //! parts the model already has).
 //!

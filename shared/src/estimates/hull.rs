@@ -84,7 +84,7 @@ pub fn lift(p: &MainParticulars, added: &AddedMass) -> LiftCoefficients {
 }
 
 /// The lateral drag coefficient of DNV-ST-0111 Level 1's current load ([3.1.6.1]: Y = q A_L 0.6
-/// sin g, `current.rs`). Hoerner's two-dimensional C_D of a PSV's sections (B/2T about 1.5) is
+/// sin g, `environment/current.rs`). Hoerner's two-dimensional C_D of a PSV's sections (B/2T about 1.5) is
 /// near 0.9 and gave the estimated psv-80 43 % more beam current load than Level 1.
 pub const LEVEL1_CURRENT_CD: f64 = 0.6;
 

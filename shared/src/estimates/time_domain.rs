@@ -9,7 +9,7 @@ use crate::vessel::{
 
 impl Vessel {
     /// The time-domain model's data: what the file gives, the rest estimated from the main data
-    /// (`hull_estimates.rs`, `thruster_estimates.rs`; `estimated` names each estimated field).
+    /// (`estimates/hull.rs`, `estimates/thruster.rs`; `estimated` names each estimated field).
     /// Errors name what no estimate can replace: the hull's mass (or C_B or displacement), and
     /// shaft lines, which the time domain does not model.
     pub fn time_domain(&self) -> Result<TimeDomain, ValidationErrors> {
@@ -93,7 +93,7 @@ pub struct ThrusterDynamics {
 pub enum DriveSpec {
     /// The seed paper's DC motor (eq. 2-3), voltage-controlled.
     Dc(DcMotorSpec),
-    /// A speed-controlled electric drive (`electric_drive.rs`).
+    /// A speed-controlled electric drive (`plant/electric_drive.rs`).
     Electric(ElectricDriveSpec),
 }
 

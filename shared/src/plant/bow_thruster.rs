@@ -2,7 +2,7 @@
 //! forward speed.
 //!
 //! Thrust and torque come from the propeller characteristic in K_T(J) form (eq. 11, see
-//! `propeller.rs`) with the advance speed of eq. (12). Eq. (13) in the paper reads N_b = Y_p x_bt;
+//! `thrust/propeller.rs`) with the advance speed of eq. (12). Eq. (13) in the paper reads N_b = Y_p x_bt;
 //! the moment is the bow thruster's own force times its arm, N_b = Y_b x_bt.
 
 use std::f64::consts::PI;

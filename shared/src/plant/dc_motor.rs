@@ -2,7 +2,7 @@
 //!
 //! di/dt = -(R/L) i - (Ke/L) n_e + V/L;  Q_DC = Ke i.
 //! The armature's electrical time constant L/R is far below the integration step at model scale,
-//! so the integrator takes the linear decay -(R/L) i exactly (see `integrator.rs`): this module
+//! so the integrator takes the linear decay -(R/L) i exactly (see `simulation/integrator.rs`): this module
 //! exposes it apart from the rest of the right-hand side.
 
 use crate::vessel::DcMotorSpec;

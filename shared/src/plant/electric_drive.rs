@@ -11,8 +11,8 @@
 //!
 //! and the shaft obeys the seed paper's eq. (4) with Q in place of Q_DC.
 //!
-//! How it relates to the paper's DC motor (`dc_motor.rs`, eq. 2-3): there the armature current
-//! i obeys di/dt = (V - R i - Ke omega) / L, and the shaft-speed loop (`thrust_control.rs`) sets
+//! How it relates to the paper's DC motor (`plant/dc_motor.rs`, eq. 2-3): there the armature current
+//! i obeys di/dt = (V - R i - Ke omega) / L, and the shaft-speed loop (`plant/thrust_control.rs`) sets
 //! V. The electrical lag is L / R, and the torque and power limits follow from the voltage limit
 //! through the back-EMF. Here the converter's current loop is closed inside the drive. So the
 //! state is the torque itself, L / R becomes tau_q, and the limits are the converter's explicit

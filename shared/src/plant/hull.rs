@@ -2,7 +2,7 @@
 //! X_h = X_I + X_HL - R_T, Y_h = Y_I + Y_HL + Y_HC, N_h = N_I + N_HL + N_HC.
 //!
 //! - Ideal fluid (I): added-mass forces. Their acceleration part lives in the constant mass
-//!   matrix (`rigid_body.rs`); the velocity part (Coriolis of the added mass, with the Munk
+//!   matrix (`plant/rigid_body.rs`); the velocity part (Coriolis of the added mass, with the Munk
 //!   moment (a11 - a22) u v) is here.
 //! - Lift (HL): the hull as a low-aspect-ratio wing, forces proportional to u v and u r, signed so
 //!   that sway and yaw are damped ahead and astern alike.

@@ -1,6 +1,6 @@
 //! From each thruster's thrust demand to its drive command: a shaft-speed loop per DC motor (its
 //! voltage), a ramped speed reference for an electric drive (which closes its own speed loop,
-//! `electric_drive.rs`).
+//! `plant/electric_drive.rs`).
 //!
 //! The demand becomes a motor-speed reference by inverting the thruster's own model at the
 //! measured motion (the propeller characteristic at the present inflow, the tunnel's speed loss):

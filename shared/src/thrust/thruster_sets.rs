@@ -1,5 +1,5 @@
 //! The attainable forces of each live thruster in one Level 1 condition, as convex pieces for the
-//! allocator (`sector_allocation.rs`): nominal thrust (Tables 3-1 to 3-4, or the maker's
+//! allocator (`allocation/sector.rs`): nominal thrust (Tables 3-1 to 3-4, or the maker's
 //! `max_thrust`), beta_misc, ventilation (per sea state and direction), rudders, the forbidden
 //! sectors toward working thrusters ([3.1.11.3]), flushing of dead thrusters ([3.1.11.4]) and
 //! the skeg ([3.1.11.5]: a forbidden zone in 2016, a loss factor in 2021).
@@ -386,7 +386,7 @@ impl ConditionBase {
         })
     }
 
-    /// The time domain's sets of the live thrusters (Level 3, `tracking_allocation.rs`): as
+    /// The time domain's sets of the live thrusters (Level 3, `allocation/tracking/`): as
     /// `at`, but each thruster's largest thrust is the plant's `max_thrust[k]` (N, ahead and
     /// astern) in place of T_nom, and beta_misc is left out: its in-line and cross-flow part is
     /// what the time domain computes from the propellers' inflow. Forbidden sectors, loss

@@ -58,7 +58,7 @@ pub struct Vessel {
 #[serde(rename_all = "snake_case")]
 pub enum ThrustModel {
     /// DNV-ST-0111 Level 1's thrust sets (Level 3 [6.1.10.3]): the allocator keeps out of the
-    /// forbidden sectors and within the switchboards' power (`tracking_allocation.rs`), and the
+    /// forbidden sectors and within the switchboards' power (`allocation/tracking/`), and the
     /// thrust loses Level 1's skeg, dead-thruster flushing and ventilation factors.
     #[default]
     Level1,
@@ -115,7 +115,7 @@ pub struct Hull {
     /// Displaced volume V, m^3.
     #[serde(default)]
     pub displacement: Option<f64>,
-    // --- time domain: each value given overrides its estimate (`hull_estimates.rs`), which
+    // --- time domain: each value given overrides its estimate (`estimates/hull.rs`), which
     // needs one of mass, displacement or block_coefficient ---
     /// Displacement mass, kg.
     #[serde(default)]
@@ -312,7 +312,7 @@ pub struct Thruster {
     /// Switchboards or prime movers (names in `power.switchboards`) that feed this thruster.
     #[serde(default)]
     pub switchboards: Vec<String>,
-    // --- time domain: each value given overrides its estimate (`thruster_estimates.rs`) ---
+    // --- time domain: each value given overrides its estimate (`estimates/thruster.rs`) ---
     #[serde(default)]
     pub propeller: Option<PropellerSpec>,
     /// Wake fraction w: V_A = V (1 - w).
@@ -337,7 +337,7 @@ pub struct Thruster {
     /// drive, `drive`.
     #[serde(default)]
     pub motor: Option<DcMotorSpec>,
-    /// The speed-controlled electric drive of a full-scale thruster (`electric_drive.rs`);
+    /// The speed-controlled electric drive of a full-scale thruster (`plant/electric_drive.rs`);
     /// absent (and no `motor`): estimated from the rated point.
     #[serde(default)]
     pub drive: Option<ElectricDriveSpec>,
@@ -399,7 +399,7 @@ pub struct DcMotorSpec {
     pub voltage_limit: f64,
 }
 
-/// A speed-controlled electric drive (`electric_drive.rs`), quantities at the motor shaft.
+/// A speed-controlled electric drive (`plant/electric_drive.rs`), quantities at the motor shaft.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(deny_unknown_fields)]

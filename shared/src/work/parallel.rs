@@ -49,7 +49,7 @@ pub fn adaptive_limits(
 }
 
 /// DNV-ST-0111 Level 1 with the directions of each condition on all cores (the same report as
-/// `level1::capability::level1`).
+/// `capability::level1::capability::level1`).
 pub struct AllCores;
 
 impl crate::capability::level1::capability::DirectionMap for AllCores {

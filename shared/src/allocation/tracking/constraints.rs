@@ -10,7 +10,7 @@ use super::*;
 /// from t to -t for ever. It draws at most 4e-5 of the rated power less than u^1.5 does.
 pub(super) const POWER_LAW_BLEND: f64 = 0.01;
 
-/// P / P_B at utilisation u (DNV-ST-0111's part-load law u^1.5, `sector_allocation.rs`), with
+/// P / P_B at utilisation u (DNV-ST-0111's part-load law u^1.5, `allocation/sector.rs`), with
 /// its first and second derivatives.
 pub(super) fn power_law(u: f64) -> (f64, f64, f64) {
     let u0 = POWER_LAW_BLEND;
@@ -97,7 +97,7 @@ pub(super) enum Bound {
     /// continue
     Linear { n: (f64, f64), c: f64, edge: Edge },
     /// the propeller thrust behind a rudder, (F_x + sqrt(F_x^2 + 4 c F_y^2)) / 2 <= t_max
-    /// (`sector_allocation.rs`: `Piece::RudderFan`)
+    /// (`allocation/sector.rs`: `Piece::RudderFan`)
     RudderThrust { c: f64, t_max: f64 },
     /// n . f = 0: a planar thruster's force along one axis (a shaft line astern); always active
     Across { n: (f64, f64) },

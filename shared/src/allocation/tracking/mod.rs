@@ -1,9 +1,9 @@
 //! The time domain's thrust allocator over DNV-ST-0111 Level 1's thrust sets: the forbidden
-//! sectors, the direction-dependent loss factors and the power pools of `sector_allocation`
+//! sectors, the direction-dependent loss factors and the power pools of `allocation::sector`
 //! (DNV-ST-0111 [3.1.11]-[3.1.12]; [6.1.10.3] asks the Level 3 model for the same losses), solved
 //! at the DP loop's rate.
 //!
-//! The program is `sector_allocation`'s relaxed one (eq. 20 plus `allocation.rs`'s heavy slack
+//! The program is `allocation::sector`'s relaxed one (eq. 20 plus `allocation/paper.rs`'s heavy slack
 //! weights on B f + s = tau, so that beyond capability the heading is kept first). Branch and
 //! bound over the pieces costs a few hundred microseconds, far too much for every step of a 3 h
 //! run at 5 Hz, so each step instead:
@@ -19,7 +19,7 @@
 //!    are better by more than `SWITCH_MARGIN`: so a thruster crosses a forbidden sector only
 //!    when that is clearly worth it, not back and forth with each gust.
 //!
-//! Forces are normalised as in `sector_allocation` (by the largest reach; moments by that times
+//! Forces are normalised as in `allocation::sector` (by the largest reach; moments by that times
 //! the largest arm).
 
 use std::f64::consts::{PI, TAU};

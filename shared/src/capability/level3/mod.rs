@@ -3,9 +3,9 @@
 //!
 //! - A case is one 3 h run (Froude-scaled at model scale) at one mean wind speed from one
 //!   direction, collinear with current and waves of Table 2-1 interpolated at that wind
-//!   (`level1::environment_table::sea_at_wind`). The wind gusts with a spectrum (NPD /
+//!   (`environment::table_2_1::sea_at_wind`). The wind gusts with a spectrum (NPD /
 //!   ISO 19901-1 at full scale, the paper's Davenport at model scale), the waves add the
-//!   slowly varying drift to the Level 1 mean drift (`slow_drift.rs`), and the current is
+//!   slowly varying drift to the Level 1 mean drift (`environment/slow_drift.rs`), and the current is
 //!   constant. Each case starts balanced, that is with DP in operation.
 //! - It passes when the position stays within 5 m (Froude-scaled) of the set-point and the
 //!   heading within 3 deg over the whole run [6.1.4.1]. A wind passes when every one of the
