@@ -226,3 +226,43 @@ fn the_check_finds_an_upward_use_and_passes_a_downward_one() {
     assert!(violations(prose, &plant).is_empty());
     assert!(violations("use crate::vessel::Vessel;", &plant).is_empty());
 }
+
+/// The model's own tests are the quick inner loop: their build holds no service crate.
+#[test]
+fn the_model_crate_and_its_tests_depend_on_no_service_crate() {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let manifest = Path::new(env!("CARGO_MANIFEST_DIR")).join("Cargo.toml");
+    let out = std::process::Command::new(cargo)
+        .args(["tree", "--offline", "--locked", "-e", "normal,dev,build"])
+        .args([
+            "--prefix",
+            "none",
+            "--format",
+            "{p}",
+            "--features",
+            "parallel",
+            "--manifest-path",
+        ])
+        .arg(&manifest)
+        .output()
+        .expect("cargo tree runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let tree = String::from_utf8_lossy(&out.stdout);
+    assert!(tree.lines().any(|l| l.starts_with("clarabel ")), "{tree}");
+    let service: Vec<&str> = tree
+        .lines()
+        .filter(|l| {
+            ["axum ", "sqlx ", "zenoh ", "tokio "]
+                .iter()
+                .any(|c| l.starts_with(c))
+        })
+        .collect();
+    assert!(
+        service.is_empty(),
+        "the model's test build pulls in {service:?}"
+    );
+}
