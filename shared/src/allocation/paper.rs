@@ -160,6 +160,23 @@ pub(crate) fn csc(rows: &[Vec<f64>], n: usize) -> CscMatrix<f64> {
     CscMatrix::new(m, n, colptr, rowval, nzval)
 }
 
+/// The diagonal matrix diag(d) in CSC form (zeros left out, as `csc` does): the quadratic
+/// objectives' P.
+pub(crate) fn diagonal_csc(diagonal: &[f64]) -> CscMatrix<f64> {
+    let n = diagonal.len();
+    let mut colptr = vec![0];
+    let mut rowval = vec![];
+    let mut nzval = vec![];
+    for (c, &d) in diagonal.iter().enumerate() {
+        if d != 0.0 {
+            rowval.push(c);
+            nzval.push(d);
+        }
+        colptr.push(rowval.len());
+    }
+    CscMatrix::new(n, n, colptr, rowval, nzval)
+}
+
 /// Constraint rows shared by the allocation and capability programs, for `extra` trailing
 /// variables: the equality block first (B f in the first three rows, to be completed by the
 /// caller), then the thrust bounds, then one second-order cone per azimuth.
@@ -269,14 +286,7 @@ fn objective_matrix(layout: &Layout, prog: &ConeProgram, slack_weight: [f64; 3])
     {
         *d = 2.0 * w;
     }
-    let rows: Vec<Vec<f64>> = (0..n)
-        .map(|r| {
-            (0..n)
-                .map(|c| if r == c { diagonal[r] } else { 0.0 })
-                .collect()
-        })
-        .collect();
-    csc(&rows, n)
+    diagonal_csc(&diagonal)
 }
 
 fn build_solver(layout: &Layout, with_slack: bool) -> Result<DefaultSolver<f64>, AllocationError> {

@@ -50,7 +50,7 @@ use clarabel::solver::{
 };
 
 use crate::allocation::least_norm::LeastNorm;
-use crate::allocation::paper::csc;
+use crate::allocation::paper::{csc, diagonal_csc};
 use crate::thrust::sets::in_wedge;
 pub use crate::thrust::sets::{Configuration, Piece, PowerUse, ThrusterSet};
 pub(crate) use crate::thrust::sets::{chord_normal, convex_hull, dir};
@@ -799,14 +799,7 @@ impl Program {
                 }
             }
         }
-        let rows: Vec<Vec<f64>> = (0..n)
-            .map(|r| {
-                (0..n)
-                    .map(|c| if r == c { diagonal[r] } else { 0.0 })
-                    .collect()
-            })
-            .collect();
-        (csc(&rows, n), q)
+        (diagonal_csc(&diagonal), q)
     }
 
     fn matrices(
