@@ -49,7 +49,7 @@ use clarabel::solver::{
     ZeroConeT,
 };
 
-use crate::allocation::least_norm::LeastNorm;
+use crate::allocation::least_norm;
 use crate::allocation::paper::{csc, diagonal_csc};
 use crate::thrust::sets::in_wedge;
 pub use crate::thrust::sets::{Configuration, Piece, PowerUse, ThrusterSet};
@@ -280,11 +280,12 @@ impl Configuration {
     }
 
     /// The weighted least-norm forces that deliver tau, ignoring every bound
-    /// ([`LeastNorm`]). `None` when B has rank < 3.
+    /// ([`least_norm::forces_once`]). `None` when B has rank < 3.
     fn least_norm(&self, tau: [f64; 3]) -> Option<Vec<Share>> {
-        let mut owners = vec![];
-        let mut columns = vec![];
-        let mut weights = vec![];
+        let n = 2 * self.thrusters.len();
+        let mut owners = Vec::with_capacity(n);
+        let mut columns = Vec::with_capacity(n);
+        let mut weights = Vec::with_capacity(n);
         for (k, t) in self.thrusters.iter().enumerate() {
             let arm = |(ex, ey): (f64, f64)| [ex, ey, t.x * ey - t.y * ex];
             let mut push = |d| {
@@ -300,7 +301,7 @@ impl Configuration {
                 }
             }
         }
-        let forces = LeastNorm::new(&columns, &weights)?.forces(tau);
+        let forces = least_norm::forces_once(&columns, &weights, tau)?;
         let mut shares = vec![
             Share {
                 fx: 0.0,
