@@ -109,17 +109,20 @@ echo "== lint"
 cargo clippy --workspace --all-targets --locked -- -D warnings || failed+=("lint: cargo clippy")
 
 echo "== library docs"
-# the model crate documented as a library: no rustdoc warning (broken intra-doc links denied) and
-# its examples run (`--all-targets` below runs no doctest)
+# the model crate documented as a library: no rustdoc warning (broken intra-doc links denied)
 RUSTDOCFLAGS="-D warnings" cargo doc -p dpcap-shared --no-deps --features parallel --locked ||
     failed+=("library docs: cargo doc -p dpcap-shared")
-cargo test -p dpcap-shared --doc --locked || failed+=("doctests: cargo test -p dpcap-shared --doc")
 
 echo "== tests"
 if [ "$#" -eq 0 ]; then
     set -- --workspace
 fi
 cargo test --all-targets --locked --no-fail-fast "$@" || failed+=("tests: cargo test (the failures are listed above)")
+# `--all-targets` runs no doctest: the library's examples (its front page) run here, on the
+# libraries the tests above built (`--workspace`: the same features, nothing rebuilt)
+if [ "$1" = "--workspace" ]; then
+    cargo test --workspace --doc --locked || failed+=("doctests: cargo test --workspace --doc")
+fi
 
 if [ "${#failed[@]}" -gt 0 ]; then
     echo "== FAILED" >&2
