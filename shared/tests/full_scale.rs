@@ -558,7 +558,7 @@ fn no_switchboard_gives_more_than_its_power_through_a_failure() {
 ///   uniform sections' cross-flow moment 0), Level 1's is not (x_L = -1.5 m, the clip at -0.2 and
 ///   +0.25 Lpp): no moment at beam against Level 1's +0.13 MN m;
 /// - surge: up to 0.193 Y_b (16.3 kN at 90 deg), the induced drag q x_vv v^2 with x_vv = -(pi/2)
-///   T/L (`hull_estimates::lift`): a low-aspect-ratio wing's drag applied at zero forward speed,
+///   T/L (`estimates::hull::lift`): a low-aspect-ratio wing's drag applied at zero forward speed,
 ///   where Level 1 has none; in head current the resistance (1.2 kN) against Level 1's 2.2 kN.
 ///
 /// The bounds below sit just above those figures: a change of the hull model or of Level 1's
@@ -634,7 +634,8 @@ fn the_time_domains_mean_loads_at_rest_are_level1s() {
     );
     // ... and the induced drag q x_vv v^2 = (rho/2) Lpp T (-(pi/2) T/L) V^2 astern, Level 1 none
     let (t, speed) = (v.hull.draft, sea.current_mps);
-    let induced = -0.5 * 1026.0 * std::f64::consts::FRAC_PI_2 * t * t * speed * speed;
+    let rho = v.densities.water;
+    let induced = -0.5 * rho * std::f64::consts::FRAC_PI_2 * t * t * speed * speed;
     assert!(
         (beam[0] - induced).abs() < 1e-6 * y_b,
         "beam surge {} N against q x_vv v^2 = {induced} N",

@@ -31,13 +31,15 @@ struct Violation {
     to: String,
 }
 
-/// The code of a line without its comment (`//` outside a string literal).
+/// The code of a line without its comment (`//` outside a string literal; the character
+/// literal `'"'` opens no string).
 fn code_of(line: &str) -> &str {
     let mut in_string = false;
     let mut previous = ' ';
     for (i, c) in line.char_indices() {
+        let char_literal = !in_string && previous == '\'' && line[i + 1..].starts_with('\'');
         match c {
-            '"' if previous != '\\' => in_string = !in_string,
+            '"' if previous != '\\' && !char_literal => in_string = !in_string,
             '/' if !in_string && previous == '/' => return &line[..i - 1],
             _ => {}
         }
@@ -224,6 +226,9 @@ fn the_check_finds_an_upward_use_and_passes_a_downward_one() {
     let prose =
         "// see crate::work::sweep\nlet s = \"a // b\"; // crate::work\nuse dpcap_crate::work;";
     assert!(violations(prose, &plant).is_empty());
+    // a '"' character literal does not hide the rest of its line
+    let quote = "if c == '\"' { s = \"a // b\"; crate::work::items::x() }";
+    assert_eq!(violations(quote, &plant).len(), 1);
     assert!(violations("use crate::vessel::Vessel;", &plant).is_empty());
 }
 

@@ -1,5 +1,6 @@
-//! DNV-ST-0111 Level 1 formula modules (`dpcap_shared::capability::level1`) against the standard's own
-//! example and values computed from the printed formulas (/work/shared/DNV-ST-0111.md).
+//! DNV-ST-0111 Level 1's formula modules (`dpcap_shared::environment::{level1_loads, table_2_1}`
+//! and `dpcap_shared::thrust`) against the standard's own example and values computed from the
+//! printed formulas (/work/shared/DNV-ST-0111.md).
 //!
 //! * Loads, [3.1.5]-[3.1.7] (2016) = [3.5]-[3.7] (2021): the BF 6 load table of the reference's
 //!   section 3.3 (WB's test hull, recomputed from the 2016 formulas), mirror symmetry, scaling.

@@ -5,8 +5,9 @@
 //! - every allocation lies in the sets and within the pools' power;
 //! - with a global check every step its objective is the global optimum's, within the switching
 //!   margin, the optimum found without the branch and bound by enumerating every combination of
-//!   the thrusters' convex pieces (and the branch and bound finds that optimum); with no check after the first it is never below the global optimum (it cannot
-//!   beat it) and stays near it (the time domain checks every 600 s besides);
+//!   the thrusters' convex pieces (and the branch and bound finds that optimum); with no check
+//!   after the first it is never below the global optimum (it cannot beat it) and stays near it
+//!   (the time domain checks every 600 s besides);
 //! - the same demands give the same allocations (deterministic);
 //! - after a switchboard is lost, the survivors' sets carry the dead thruster's flushing loss.
 
@@ -158,13 +159,10 @@ fn onto_piece(piece: &Piece, f: (f64, f64), reach: f64) -> (f64, f64) {
     if norm <= 1e-6 * reach {
         return (0.0, 0.0);
     }
-    let (from, to) = match piece {
-        Piece::Arc { from, to, .. } => (*from, *to),
-        Piece::Polygon { points } => (points[0].0, points[points.len() - 1].0),
-        Piece::Segment { axis, .. } => (*axis, *axis),
-        Piece::RudderFan { tan_max, .. } => (-tan_max.atan(), tan_max.atan()),
-        Piece::Disk { .. } => return f,
-    };
+    if let Piece::Disk { .. } = piece {
+        return f;
+    }
+    let (from, to) = piece.span();
     let theta = f.1.atan2(f.0);
     let off = |edge: f64| (theta - edge + PI).rem_euclid(TAU) - PI;
     let edge = if off(from).abs() < off(to).abs() {

@@ -7,7 +7,9 @@
 use std::time::{Duration, Instant};
 
 use dpcap_shared::capability::dynamic_capability::{CaseSettings, grid_cases};
-use dpcap_tests::service::{Process, Server, call, events, free_port, submit, worker_with};
+use dpcap_tests::service::{
+    Process, Server, call, events, free_port, submit, wait_for, worker_with,
+};
 use dpcap_tests::tug;
 use serde_json::{Value, json};
 
@@ -56,14 +58,13 @@ fn cluster_with(
         .map(|_| worker_with(WORKER, &endpoint, threads, flags, None))
         .collect();
     let expected = if workers == 0 { 1 } else { workers };
-    let deadline = Instant::now() + Duration::from_secs(10);
-    while Instant::now() < deadline {
-        let (_, _, w) = call("GET", &server.api("workers"), None);
-        if w["workers"].as_array().map_or(0, Vec::len) >= expected {
-            break;
-        }
-        std::thread::sleep(Duration::from_millis(20));
-    }
+    // a figure measured on fewer workers than it says would be wrong: they must all be there
+    let alive = |w: &Value| w["workers"].as_array().map_or(0, Vec::len);
+    let workers = wait_for(&server.api("workers"), |w| alive(w) >= expected, 10);
+    assert!(
+        alive(&workers) >= expected,
+        "{expected} workers within 10 s: {workers}"
+    );
     (server, procs)
 }
 

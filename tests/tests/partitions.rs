@@ -188,11 +188,9 @@ fn sweep() -> Value {
 }
 
 fn workers_alive(server: &Server, n: usize) {
-    wait_for(
-        &server.api("workers"),
-        |w| w["workers"].as_array().map_or(0, Vec::len) >= n,
-        30,
-    );
+    let alive = |w: &Value| w["workers"].as_array().map_or(0, Vec::len);
+    let workers = wait_for(&server.api("workers"), |w| alive(w) >= n, 30);
+    assert!(alive(&workers) >= n, "{n} workers within 30 s: {workers}");
 }
 
 fn started(server: &Server) -> (i64, i64) {

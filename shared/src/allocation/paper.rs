@@ -551,3 +551,27 @@ pub(crate) fn capability_program(actuators: &[Actuator]) -> Option<CapabilityPro
         moment_scale: layout.moment_scale,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `diagonal_csc` is `csc` of the dense diagonal matrix, zeros left out alike.
+    #[test]
+    fn the_diagonal_builder_is_the_dense_builder_on_a_diagonal() {
+        let diagonal = [2.0, 0.0, 0.5, 3.0, 0.0];
+        let n = diagonal.len();
+        let dense: Vec<Vec<f64>> = (0..n)
+            .map(|r| {
+                (0..n)
+                    .map(|c| if r == c { diagonal[r] } else { 0.0 })
+                    .collect()
+            })
+            .collect();
+        let (a, b) = (diagonal_csc(&diagonal), csc(&dense, n));
+        assert_eq!((a.m, a.n), (b.m, b.n));
+        assert_eq!(a.colptr, b.colptr);
+        assert_eq!(a.rowval, b.rowval);
+        assert_eq!(a.nzval, b.nzval);
+    }
+}

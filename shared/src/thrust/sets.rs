@@ -90,7 +90,7 @@ pub(crate) fn in_wedge(theta: f64, from: f64, to: f64) -> bool {
 
 impl Piece {
     /// Angular extent [from, to] of the piece (to >= from).
-    pub(crate) fn span(&self) -> (f64, f64) {
+    pub fn span(&self) -> (f64, f64) {
         match *self {
             Piece::Disk { .. } => (0.0, TAU),
             Piece::Arc { from, to, .. } => (from, to),

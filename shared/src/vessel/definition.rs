@@ -355,7 +355,7 @@ pub struct PropellerSpec {
     #[serde(default)]
     pub pitch_ratio: Option<f64>,
     /// Factor on the table's K_T (all quadrants): sizes a series propeller to a known bollard
-    /// thrust (`thruster_estimates::rated`); 1 = the table as published.
+    /// thrust (`estimates::thruster::rated`); 1 = the table as published.
     #[serde(default = "one")]
     pub kt_scale: f64,
 }
