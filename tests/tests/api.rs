@@ -443,9 +443,11 @@ fn a_cancelled_job_stops_handing_out_cases() {
     assert_eq!(job["status"], "cancelled");
     assert_eq!(job["progress"]["done"], 0, "no worker ran (--workers 0)");
 
-    // cancelled while a worker runs it: 20 cases of half an hour, one at a time
+    // cancelled while a worker runs it: 198 short cases, one at a time. Short, so the worker
+    // keeps a lookahead queue of several leased cases (LOOKAHEAD_S of work): had the cancel not
+    // reached the worker, the queue would run to its end after it
     let _worker = worker(WORKER, &endpoint, 1);
-    let running = sweep(json!({"from": 1.0, "to": 5.5, "step": 0.5}), 1800.0);
+    let running = sweep(json!({"from": 0.5, "to": 25.0, "step": 0.25}), 120.0);
     let part = wait_for(
         &job_url(running),
         |j| j["progress"]["done"].as_i64() >= Some(1),
@@ -465,9 +467,11 @@ fn a_cancelled_job_stops_handing_out_cases() {
     let (_, _, job) = call("GET", &job_url(running), None);
     let done = job["progress"]["done"].as_i64().unwrap();
     assert_eq!(job["status"], "cancelled", "{job}");
+    // with one thread, at most the case running at the cancel and one whose result was on
+    // its way finish after it
     assert!(
-        done <= at_cancel + 1,
-        "at most the case running at the cancel finished after it: {done} done, {at_cancel} at the cancel"
+        done <= at_cancel + 2,
+        "no case started after the cancel: {done} done, {at_cancel} at the cancel"
     );
     assert!(done < job["progress"]["total"].as_i64().unwrap(), "{job}");
     let (_, _, job) = call("GET", &job_url(queued), None);

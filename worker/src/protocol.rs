@@ -10,6 +10,8 @@
 //! - `dpcap/renew` (query, payload [`ReleaseRequest`]) -> [`ResultAck`]: leases of the cases a
 //!   worker holds extended (a long scenario outlives one lease).
 //! - `dpcap/work/available` (put by the server): new work, wake up.
+//! - `dpcap/work/cancelled` (put by the server, payload the job id in decimal): a job was
+//!   cancelled; its leased cases not started yet are dropped and handed back.
 //! - `dpcap/worker/<id>` (liveliness token per worker): when it vanishes, the server re-issues
 //!   that worker's leased cases.
 
@@ -20,6 +22,7 @@ pub const RESULTS_KEY: &str = "dpcap/results";
 pub const RELEASE_KEY: &str = "dpcap/release";
 pub const RENEW_KEY: &str = "dpcap/renew";
 pub const WORK_AVAILABLE_KEY: &str = "dpcap/work/available";
+pub const JOB_CANCELLED_KEY: &str = "dpcap/work/cancelled";
 pub const WORKER_TOKEN_KEY: &str = "dpcap/worker";
 
 /// The liveliness token of a worker.

@@ -20,8 +20,8 @@ use zenoh::Session;
 use zenoh::query::ConsolidationMode;
 
 use crate::protocol::{
-    BatchAck, BatchHeader, Finished, Leased, Outcome, RELEASE_KEY, RENEW_KEY, RESULTS_KEY,
-    ReleaseRequest, WORK_AVAILABLE_KEY, encode_batch, encode_series, worker_token,
+    BatchAck, BatchHeader, Finished, JOB_CANCELLED_KEY, Leased, Outcome, RELEASE_KEY, RENEW_KEY,
+    RESULTS_KEY, ReleaseRequest, WORK_AVAILABLE_KEY, encode_batch, encode_series, worker_token,
 };
 
 #[derive(Debug, Clone)]
@@ -97,6 +97,9 @@ struct Shared {
     renew_every: Mutex<Duration>,
     /// Mean wall time per case here, s (exponential average).
     mean_case_s: Mutex<Option<f64>>,
+    /// Jobs announced cancelled: a lease of one that was in flight at the cancel is dropped
+    /// on arrival (8 bytes per cancelled job for the worker's life).
+    cancelled_jobs: Mutex<HashSet<i64>>,
 }
 
 /// Runs until `stop` turns true, then drains and returns.
@@ -121,6 +124,10 @@ pub async fn run_worker(
         .declare_subscriber(WORK_AVAILABLE_KEY)
         .await
         .map_err(|e| anyhow!("subscribing to {WORK_AVAILABLE_KEY}: {e}"))?;
+    let cancel_sub = session
+        .declare_subscriber(JOB_CANCELLED_KEY)
+        .await
+        .map_err(|e| anyhow!("subscribing to {JOB_CANCELLED_KEY}: {e}"))?;
     let shared = Arc::new(Shared {
         session,
         options,
@@ -135,6 +142,7 @@ pub async fn run_worker(
         last_refusal: Mutex::new(String::new()),
         renew_every: Mutex::new(RENEW_PERIOD),
         mean_case_s: Mutex::new(None),
+        cancelled_jobs: Mutex::new(HashSet::new()),
     });
     let renewer = tokio::spawn(renew_leases(shared.clone()));
     let waker = {
@@ -142,6 +150,18 @@ pub async fn run_worker(
         tokio::spawn(async move {
             while wake_sub.recv_async().await.is_ok() {
                 shared.courier.notify_one();
+            }
+        })
+    };
+    let canceller = {
+        let shared = shared.clone();
+        tokio::spawn(async move {
+            while let Ok(sample) = cancel_sub.recv_async().await {
+                let text = sample.payload().try_to_string().unwrap_or_default();
+                match text.trim().parse::<i64>() {
+                    Ok(job) => drop_cancelled(&shared, job).await,
+                    Err(_) => tracing::warn!("a cancel notice without a job id: {text:?}"),
+                }
             }
         })
     };
@@ -165,6 +185,7 @@ pub async fn run_worker(
     let left: Vec<i64> = lock(&shared.held).iter().copied().collect();
     hand_back(&shared, left).await;
     waker.abort();
+    canceller.abort();
     renewer.abort();
     drop(token);
     let stats = *lock(&shared.stats);
@@ -193,6 +214,24 @@ fn lower_priority(nice: i32) {
 
 fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
     m.lock().unwrap_or_else(std::sync::PoisonError::into_inner)
+}
+
+/// A job was cancelled: its cases waiting here go back unstarted (a running one finishes; its
+/// result is kept like any other).
+async fn drop_cancelled(shared: &Shared, job: i64) {
+    lock(&shared.cancelled_jobs).insert(job);
+    let dropped: Vec<i64> = {
+        let mut queue = lock(&shared.queue);
+        let (of_job, others): (Vec<Leased>, Vec<Leased>) =
+            queue.drain(..).partition(|l| l.job_id == job);
+        queue.extend(others);
+        of_job.into_iter().map(|l| l.case_id).collect()
+    };
+    // their permits stay, as in take_queue
+    if !dropped.is_empty() {
+        tracing::info!("{}: job {job} cancelled", shared.options.id);
+        hand_back(shared, dropped).await;
+    }
 }
 
 fn take_queue(shared: &Shared) -> Vec<i64> {
@@ -285,7 +324,11 @@ async fn courier(shared: Arc<Shared>, mut stop: watch::Receiver<bool>) {
         match exchange(&shared, &batch, want).await {
             Ok(ack) => {
                 let got_work = !ack.next.is_empty();
-                accept(&shared, &batch, ack);
+                let stale = accept(&shared, &batch, ack);
+                if !stale.is_empty() {
+                    lock(&shared.held).extend(stale.iter().copied());
+                    hand_back(&shared, stale).await;
+                }
                 if !got_work && want > 0 && batch.is_empty() {
                     wait_a_little(&shared, &mut stop, IDLE_POLL).await;
                 }
@@ -348,8 +391,8 @@ async fn exchange(shared: &Shared, batch: &[Done], want: usize) -> Result<BatchA
 }
 
 /// Takes in an acknowledgement: the batch is durable (or refused and handed back), the new
-/// cases wait for a thread.
-fn accept(shared: &Shared, batch: &[Done], ack: BatchAck) {
+/// cases wait for a thread. Returns the leases of jobs cancelled meanwhile, to hand back.
+fn accept(shared: &Shared, batch: &[Done], ack: BatchAck) -> Vec<i64> {
     {
         let mut held = lock(&shared.held);
         for d in batch {
@@ -371,12 +414,19 @@ fn accept(shared: &Shared, batch: &[Done], ack: BatchAck) {
     if ack.lease_s.is_finite() && ack.lease_s > 0.0 {
         *lock(&shared.renew_every) = RENEW_PERIOD.min(Duration::from_secs_f64(ack.lease_s / 3.0));
     }
-    let n = ack.next.len();
+    let (next, of_cancelled): (Vec<Leased>, Vec<Leased>) = {
+        let cancelled = lock(&shared.cancelled_jobs);
+        ack.next
+            .into_iter()
+            .partition(|l| !cancelled.contains(&l.job_id))
+    };
+    let n = next.len();
     if n > 0 {
-        lock(&shared.held).extend(ack.next.iter().map(|l| l.case_id));
-        lock(&shared.queue).extend(ack.next);
+        lock(&shared.held).extend(next.iter().map(|l| l.case_id));
+        lock(&shared.queue).extend(next);
         shared.queued.add_permits(n);
     }
+    of_cancelled.into_iter().map(|l| l.case_id).collect()
 }
 
 /// Logs why no lease came, once per new reason (a refused worker asks four times a second).

@@ -10,8 +10,8 @@ use std::time::Duration;
 use anyhow::{Result, anyhow};
 use dpcap_shared::work::items::model_version;
 use dpcap_worker::protocol::{
-    BatchAck, BatchHeader, Leased, Outcome, RELEASE_KEY, RENEW_KEY, RESULTS_KEY, ReleaseRequest,
-    ResultAck, WORK_AVAILABLE_KEY, WORKER_TOKEN_KEY, decode_batch, worker_of_token,
+    BatchAck, BatchHeader, JOB_CANCELLED_KEY, Leased, Outcome, RELEASE_KEY, RENEW_KEY, RESULTS_KEY,
+    ReleaseRequest, ResultAck, WORK_AVAILABLE_KEY, WORKER_TOKEN_KEY, decode_batch, worker_of_token,
 };
 use tokio::task::JoinHandle;
 use zenoh::Session;
@@ -211,6 +211,18 @@ pub async fn announce_work(session: &Session) {
         .await
     {
         tracing::warn!("announcing work: {e}");
+    }
+}
+
+/// Tells the workers a job was cancelled, so the cases of it they hold and have not started are
+/// dropped (without it a worker runs its whole lookahead queue of a cancelled job).
+pub async fn announce_cancel(session: &Session, job: i64) {
+    if let Err(e) = session
+        .put(JOB_CANCELLED_KEY, job.to_string())
+        .congestion_control(CongestionControl::Block)
+        .await
+    {
+        tracing::warn!("announcing the cancel of job {job}: {e}");
     }
 }
 

@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 use utoipa::{IntoParams, ToSchema};
 
 use super::vessels::find;
-use crate::service::coordinator::announce_work;
+use crate::service::coordinator::{announce_cancel, announce_work};
 use crate::service::extract::{Path, Query, RawBody, json_text};
 use crate::service::planner::{JobRequest, job_items};
 use crate::service::problem::{Problem, ProblemResponse};
@@ -259,7 +259,9 @@ async fn cancel_job(
     Query(q): Query<DeleteQuery>,
 ) -> Result<Json<Deleted>, Problem> {
     load_job(&s.store, id).await?;
-    s.store.cancel_job(id).await?;
+    if s.store.cancel_job(id).await? {
+        announce_cancel(&s.session, id).await;
+    }
     s.changed.bump();
     if q.purge {
         let purged = s
