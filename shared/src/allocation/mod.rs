@@ -9,5 +9,6 @@
 mod layout;
 pub mod least_norm;
 pub mod paper;
+pub(crate) mod ray_cast;
 pub mod sector;
 pub mod tracking;

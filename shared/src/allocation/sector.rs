@@ -51,6 +51,7 @@ use clarabel::solver::{
 
 use crate::allocation::least_norm;
 use crate::allocation::paper::{csc, diagonal_csc};
+use crate::allocation::ray_cast::{Compiled, Stop};
 use crate::thrust::sets::in_wedge;
 pub use crate::thrust::sets::{Configuration, Piece, PowerUse, ThrusterSet};
 pub(crate) use crate::thrust::sets::{chord_normal, convex_hull, dir};
@@ -104,6 +105,8 @@ fn settings() -> clarabel::solver::DefaultSettings<f64> {
 
 /// Cone programs solved by this process (for benchmarks).
 pub static SOLVES: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+/// Nodes decided by the ray cast (`allocation/ray_cast.rs`) in this process (for benchmarks).
+pub static CASTS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
 
 /// Feasibility tolerance on utilisation and power (relative).
 const TOLERANCE: f64 = 1e-7;
@@ -177,6 +180,16 @@ enum Goal {
     Nearest([f64; 3]),
 }
 
+/// How a search ends.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Until {
+    /// the optimum
+    Best,
+    /// (capability only) the first allocation of lambda = 1, i.e. of the load itself: nodes are
+    /// decided at lambda = 1 by the ray cast, by the least-effort program where it cannot tell
+    Reached,
+}
+
 /// One constraint row: sparse terms (variable, coefficient) and the right-hand side.
 type Row = (Vec<(usize, f64)>, f64);
 
@@ -219,14 +232,27 @@ impl Configuration {
         if load.iter().all(|&v| v == 0.0) {
             return Ok(None);
         }
-        self.search(Goal::Capability(load), false)
+        self.search(Goal::Capability(load), Until::Best)
+    }
+
+    /// [`Configuration::max_load_scale`] with every node solved as a cone program (clarabel):
+    /// the reference the ray cast is tested against.
+    pub fn max_load_scale_by_programs(
+        &self,
+        load: [f64; 3],
+    ) -> Result<Option<Solution>, SectorError> {
+        check_finite(load)?;
+        if load.iter().all(|&v| v == 0.0) {
+            return Ok(None);
+        }
+        self.search_with(Goal::Capability(load), Until::Best, false)
     }
 
     /// The least-effort allocation (eq. 20: minimise sum w_i |f_i|^2) that delivers tau exactly;
     /// `None` when no allocation of the sets delivers it.
     pub fn allocate(&self, tau: [f64; 3]) -> Result<Option<Solution>, SectorError> {
         check_finite(tau)?;
-        self.search(Goal::Allocate(tau), false)
+        self.search(Goal::Allocate(tau), Until::Best)
     }
 
     /// The least-effort allocation of the relaxed program B f + s = tau, whose slack s carries
@@ -235,7 +261,7 @@ impl Configuration {
     /// step; `value` is the relaxed objective on normalised forces.
     pub fn allocate_nearest(&self, tau: [f64; 3]) -> Result<Solution, SectorError> {
         check_finite(tau)?;
-        self.search(Goal::Nearest(tau), false)?
+        self.search(Goal::Nearest(tau), Until::Best)?
             .ok_or_else(|| SectorError::Solver("the relaxed program has no solution".into()))
     }
 
@@ -256,7 +282,10 @@ impl Configuration {
                 nodes: 0,
             }));
         }
-        self.search(Goal::Allocate(tau), true)
+        // its value is no scale or effort: 0, as for the closed form's answer
+        Ok(self
+            .search(Goal::Capability(load), Until::Reached)?
+            .map(|s| Solution { value: 0.0, ..s }))
     }
 
     /// Whether every share lies in its thruster's true set and every pool's power holds.
@@ -321,7 +350,17 @@ impl Configuration {
         Some(shares)
     }
 
-    fn search(&self, goal: Goal, first_found: bool) -> Result<Option<Solution>, SectorError> {
+    fn search(&self, goal: Goal, until: Until) -> Result<Option<Solution>, SectorError> {
+        self.search_with(goal, until, true)
+    }
+
+    /// The branch and bound; `cast`: capability nodes by the ray cast where it can tell.
+    fn search_with(
+        &self,
+        goal: Goal,
+        until: Until,
+        cast: bool,
+    ) -> Result<Option<Solution>, SectorError> {
         let (sf, sm) = self.scales();
         if !(sf > 0.0 && sm > 0.0) {
             return Err(SectorError::Underactuated);
@@ -329,6 +368,10 @@ impl Configuration {
         let root = Node {
             bound: f64::INFINITY,
             runs: self.thrusters.iter().map(|t| (0, t.pieces.len())).collect(),
+        };
+        let compiled = match goal {
+            Goal::Capability(_) if cast => Some(Compiled::new(self)),
+            _ => None,
         };
         let mut open = BinaryHeap::from([root]);
         let mut best: Option<Solution> = None;
@@ -344,7 +387,10 @@ impl Configuration {
                 return Err(SectorError::Solver(format!("more than {MAX_NODES} nodes")));
             }
             nodes += 1;
-            let solved = self.solve_node(goal, &node.runs)?;
+            let solved = match &compiled {
+                Some(c) => self.cast_node(c, goal, until, &node.runs)?,
+                None => self.solve_node(goal, &node.runs)?,
+            };
             let Some((value, shares)) = solved else {
                 continue;
             };
@@ -358,7 +404,7 @@ impl Configuration {
                         shares: self.true_shares(&shares),
                         nodes,
                     });
-                    if first_found {
+                    if until != Until::Best {
                         break;
                     }
                 }
@@ -427,6 +473,59 @@ impl Configuration {
                 }
             })
             .collect()
+    }
+
+    /// A capability node by the ray cast (decided at lambda = 1 when `until` is `Reached`), or
+    /// by its cone program where the cast cannot tell (the ray along A's boundary).
+    fn cast_node(
+        &self,
+        compiled: &Compiled,
+        goal: Goal,
+        until: Until,
+        runs: &[Run],
+    ) -> Result<Option<(f64, Vec<Share>)>, SectorError> {
+        let Goal::Capability(load) = goal else {
+            return self.solve_node(goal, runs);
+        };
+        let reach = until == Until::Reached;
+        // the load itself, by the least-effort program (well posed where lambda = 0 is not)
+        let by_program = || self.solve_node(Goal::Allocate(load.map(|v| -v)), runs);
+        let stop = if reach {
+            Stop::Decided { threshold: 1.0 }
+        } else {
+            Stop::Converged
+        };
+        CASTS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let Some(cast) = compiled.cast(runs, load.map(|v| -v), stop) else {
+            return if reach {
+                by_program()
+            } else {
+                self.solve_node(goal, runs)
+            };
+        };
+        let shares = |scale: f64| {
+            cast.parts
+                .iter()
+                .map(|&(fx, fy, u)| Share {
+                    fx: fx * scale,
+                    fy: fy * scale,
+                    utilisation: u * scale,
+                    power_kw: 0.0,
+                })
+                .collect()
+        };
+        if !reach {
+            return Ok(Some((cast.lo, shares(1.0))));
+        }
+        Ok(if cast.hi < 1.0 {
+            None
+        } else if cast.lo > 0.0 {
+            // the forces that deliver lambda times the load, scaled back to it (the sets are
+            // star-shaped, so they stay inside)
+            Some((cast.lo, shares(1.0 / cast.lo)))
+        } else {
+            by_program()?
+        })
     }
 
     /// Solves one node's convex program: `None` when infeasible.
