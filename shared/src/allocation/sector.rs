@@ -288,6 +288,49 @@ impl Configuration {
             .map(|s| Solution { value: 0.0, ..s }))
     }
 
+    /// The forces that hold `load` (N, N, N m) where it is the largest the sets balance (to a
+    /// limit's resolution): the least-norm closed form where that is attainable (then it is the
+    /// least-effort allocation), else the allocation of the largest scale of the load, scaled
+    /// back to the load itself. At an exact limit that allocation is the only one there is (the
+    /// support point of the attainable set where the load's ray leaves it), so it is what the
+    /// least-effort allocation tends to as the limit is resolved finer; away from a limit the
+    /// least-effort allocation ([`Configuration::allocate`]) says more. `None` when the load is
+    /// not balanced.
+    pub fn allocation_at_limit(&self, load: [f64; 3]) -> Result<Option<Solution>, SectorError> {
+        check_finite(load)?;
+        let tau = load.map(|v| -v);
+        if let Some(shares) = self.least_norm(tau)
+            && self.attainable(&shares)
+        {
+            return Ok(Some(Solution {
+                value: 0.0,
+                shares: self.true_shares(&shares),
+                nodes: 0,
+            }));
+        }
+        let Some(largest) = self.max_load_scale(load)? else {
+            return Ok(None);
+        };
+        let lambda = largest.value;
+        if !(lambda.is_finite() && lambda >= 1.0 - 1e-9) {
+            return Ok(None);
+        }
+        let scaled: Vec<Share> = largest
+            .shares
+            .iter()
+            .map(|s| Share {
+                fx: s.fx / lambda,
+                fy: s.fy / lambda,
+                ..*s
+            })
+            .collect();
+        Ok(Some(Solution {
+            value: 0.0,
+            shares: self.true_shares(&scaled),
+            nodes: largest.nodes,
+        }))
+    }
+
     /// Whether every share lies in its thruster's true set and every pool's power holds.
     fn attainable(&self, shares: &[Share]) -> bool {
         let mut pool_kw = vec![0.0; self.pool_kw.len()];

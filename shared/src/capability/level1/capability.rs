@@ -144,11 +144,16 @@ impl Analysis<'_> {
         let loads = level1_loads(&self.hull, &sea, from);
         let sets = base.at(self.vessel, self.edition, &sea, from);
         let design = loads.design_with(self.dynamic_factor);
-        // the state at the limit: the least-effort allocation that balances the design load
+        // the state at the limit: the allocation that balances the design load there (the only
+        // one at an exact limit); where the table's last row holds with thrust to spare, the
+        // least-effort one
+        let at_top = usize::from(dp_number) + 1 >= self.rows.len();
         let allocation = if design.iter().all(|&v| v == 0.0) {
             None
-        } else {
+        } else if at_top {
             sets.config.allocate(design.map(|v| -v))?
+        } else {
+            sets.config.allocation_at_limit(design)?
         };
         let mut binding = vec![];
         if let Some(a) = &allocation {

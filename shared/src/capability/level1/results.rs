@@ -119,7 +119,8 @@ pub struct DirectionDetail {
     pub switchboards: Vec<SwitchboardAtLimit>,
 }
 
-/// Table: one thruster at the limit (least-effort allocation of the design load).
+/// Table: one thruster at the limit (the allocation that holds the design load there,
+/// `Configuration::allocation_at_limit`; least-effort where the last row holds with thrust to spare).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct ThrusterAtLimit {

@@ -194,8 +194,8 @@ pub(super) fn thrusters_table(
 ) -> fmt::Result {
     writeln!(
         out,
-        "<table class=\"long\"><caption>Tables A-8 / A-9: thrusters at the limit (least-effort \
-         allocation of the design load)</caption>\n<thead><tr><th>Dir &deg;</th><th>Thruster</th>\
+        "<table class=\"long\"><caption>Tables A-8 / A-9: thrusters at the limit (the allocation \
+         that holds the design load there)</caption>\n<thead><tr><th>Dir &deg;</th><th>Thruster</th>\
          <th>Utilisation %</th><th>Thrust {}</th><th>Angle &deg;</th><th>Loss factor \
          &beta;<sub>T</sub></th><th>Power {}</th></tr></thead>",
         u.force.name, u.power.name

@@ -1,0 +1,8 @@
+use dpcap_shared::Vessel;
+use dpcap_shared::capability::level1::capability::{Level1Options, level1};
+fn main() {
+    let vessel = Vessel::builtin("psv-80").unwrap();
+    for _ in 0..40 {
+        level1(&vessel, &Level1Options::default()).unwrap();
+    }
+}
