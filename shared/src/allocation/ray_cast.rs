@@ -36,10 +36,19 @@ enum Shape {
         to: (f64, f64),
         r: f64,
     },
-    /// Extreme points (with the origin): a polygon's vertices, a segment's two ends.
+    /// Extreme points (with the origin): a segment's two ends.
     Points {
         first: usize,
         last: usize,
+    },
+    /// A polygon's vertices, with what bounds its support without visiting them: the largest
+    /// radius and the unit directions of its first and last vertex (a wedge under 180 deg).
+    Polygon {
+        first: usize,
+        last: usize,
+        reach: f64,
+        from: (f64, f64),
+        to: (f64, f64),
     },
     /// F_x <= t - c F_y^2 / t with |F_y| <= F_y,max (the rudder's largest angle).
     Fan {
@@ -158,12 +167,38 @@ impl Compiled {
     }
 
     /// The most thruster k's run [first, last) gives in direction z (normalised), and where.
+    /// Polygons (tens of vertices each) are visited last, and only where their bound beats
+    /// the best so far.
     fn thruster_support(&self, k: usize, run: (usize, usize), z: (f64, f64)) -> (f64, (f64, f64)) {
+        let shapes = &self.shapes[k][run.0..run.1];
         let mut best = (0.0, (0.0, 0.0));
-        for shape in &self.shapes[k][run.0..run.1] {
+        for shape in shapes
+            .iter()
+            .filter(|s| !matches!(s, Shape::Polygon { .. }))
+        {
             let (h, p) = self.shape_support(shape, z);
             if h > best.0 {
                 best = (h, p);
+            }
+        }
+        for shape in shapes {
+            if let Shape::Polygon {
+                reach, from, to, ..
+            } = *shape
+            {
+                let inside = from.0 * z.1 - from.1 * z.0 >= 0.0 && z.0 * to.1 - z.1 * to.0 >= 0.0;
+                let bound = if inside {
+                    reach * (z.0 * z.0 + z.1 * z.1).sqrt()
+                } else {
+                    reach * (from.0 * z.0 + from.1 * z.1).max(to.0 * z.0 + to.1 * z.1)
+                };
+                if bound <= best.0 {
+                    continue;
+                }
+                let (h, p) = self.shape_support(shape, z);
+                if h > best.0 {
+                    best = (h, p);
+                }
             }
         }
         best
@@ -180,7 +215,7 @@ impl Compiled {
         };
         match *shape {
             Shape::Disk { r } => {
-                let n = z.0.hypot(z.1);
+                let n = (z.0 * z.0 + z.1 * z.1).sqrt();
                 if n > 0.0 {
                     return (r * n, (r * z.0 / n, r * z.1 / n));
                 }
@@ -188,14 +223,14 @@ impl Compiled {
             Shape::Arc { from, to, r } => {
                 // z inside the wedge: cross(from, z) >= 0 and cross(z, to) >= 0 (width <= pi)
                 let inside = from.0 * z.1 - from.1 * z.0 >= 0.0 && z.0 * to.1 - z.1 * to.0 >= 0.0;
-                let n = z.0.hypot(z.1);
+                let n = (z.0 * z.0 + z.1 * z.1).sqrt();
                 if inside && n > 0.0 {
                     return (r * n, (r * z.0 / n, r * z.1 / n));
                 }
                 offer((r * from.0, r * from.1));
                 offer((r * to.0, r * to.1));
             }
-            Shape::Points { first, last } => {
+            Shape::Points { first, last } | Shape::Polygon { first, last, .. } => {
                 for &p in &self.points[first..last] {
                     offer(p);
                 }
@@ -487,12 +522,19 @@ fn compile(piece: &Piece, scale: f64, points: &mut Vec<(f64, f64)>) -> Shape {
             to: dir(to),
             r: radius / scale,
         },
-        Piece::Polygon { points: ref pts } => {
+        Piece::Polygon {
+            points: ref pts,
+            ref xy,
+        } => {
             let first = points.len();
-            points.extend(pts.iter().map(|&(a, r)| at(a, r)));
-            Shape::Points {
+            points.extend(xy.iter().map(|&(x, y)| (x / scale, y / scale)));
+            let (from, to) = piece.span();
+            Shape::Polygon {
                 first,
                 last: points.len(),
+                reach: pts.iter().map(|p| p.1).fold(0.0, f64::max) / scale,
+                from: dir(from),
+                to: dir(to),
             }
         }
         Piece::Segment { axis, lo, hi } => {

@@ -838,7 +838,7 @@ impl Program {
                 self.wedge(o, from, to);
                 self.disk(o, u, radius);
             }
-            Piece::Polygon { ref points } => {
+            Piece::Polygon { ref points, .. } => {
                 let (from, to) = piece.span();
                 self.wedge(o, from, to);
                 for w in points.windows(2) {

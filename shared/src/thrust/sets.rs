@@ -23,6 +23,9 @@ pub enum Piece {
     /// a_n - a_0 < pi, every vertex turning toward the origin.
     Polygon {
         points: Vec<(f64, f64)>,
+        /// The same vertices in Cartesian coordinates, N: (r_k cos a_k, r_k sin a_k), kept so
+        /// that gauges and support points need no trigonometry ([`Piece::polygon`] makes it).
+        xy: Vec<(f64, f64)>,
     },
     /// Thrust t e(axis), t in [lo, hi] (lo <= 0 <= hi).
     Segment {
@@ -75,10 +78,19 @@ pub(crate) fn dir(angle: f64) -> (f64, f64) {
 
 /// Unit normal n with n . (r_a e(a)) = n . (r_b e(b)) = 1: the chord's gauge is n . F.
 pub(crate) fn chord_normal(a: f64, ra: f64, b: f64, rb: f64) -> (f64, f64) {
-    let (p, q) = (dir(a), dir(b));
-    let (p, q) = ((p.0 * ra, p.1 * ra), (q.0 * rb, q.1 * rb));
+    chord_normal_xy(polar(a, ra), polar(b, rb))
+}
+
+/// [`chord_normal`] of the chord between points p and q.
+pub(crate) fn chord_normal_xy(p: (f64, f64), q: (f64, f64)) -> (f64, f64) {
     let det = p.0 * q.1 - p.1 * q.0;
     ((q.1 - p.1) / det, (p.0 - q.0) / det)
+}
+
+/// The point r e(a).
+fn polar(a: f64, r: f64) -> (f64, f64) {
+    let e = dir(a);
+    (e.0 * r, e.1 * r)
 }
 
 /// Whether angle `theta` lies in [from, to] (mod 2 pi), with a small tolerance.
@@ -89,12 +101,18 @@ pub(crate) fn in_wedge(theta: f64, from: f64, to: f64) -> bool {
 }
 
 impl Piece {
+    /// The polygon (0, r_0 e(a_0), ..., r_n e(a_n)) of `points` (a_k, r_k).
+    pub fn polygon(points: Vec<(f64, f64)>) -> Piece {
+        let xy = points.iter().map(|&(a, r)| polar(a, r)).collect();
+        Piece::Polygon { points, xy }
+    }
+
     /// Angular extent [from, to] of the piece (to >= from).
     pub fn span(&self) -> (f64, f64) {
         match *self {
             Piece::Disk { .. } => (0.0, TAU),
             Piece::Arc { from, to, .. } => (from, to),
-            Piece::Polygon { ref points } => (points[0].0, points[points.len() - 1].0),
+            Piece::Polygon { ref points, .. } => (points[0].0, points[points.len() - 1].0),
             Piece::Segment { axis, .. } => (axis, axis),
             Piece::RudderFan { tan_max, .. } => (-tan_max.atan(), tan_max.atan()),
         }
@@ -104,7 +122,7 @@ impl Piece {
     pub fn reach(&self) -> f64 {
         match *self {
             Piece::Disk { radius } | Piece::Arc { radius, .. } => radius,
-            Piece::Polygon { ref points } => points.iter().map(|p| p.1).fold(0.0, f64::max),
+            Piece::Polygon { ref points, .. } => points.iter().map(|p| p.1).fold(0.0, f64::max),
             Piece::Segment { lo, hi, .. } => hi.max(-lo),
             Piece::RudderFan { t_max, .. } => t_max,
         }
@@ -113,25 +131,29 @@ impl Piece {
     /// The piece's gauge of force f (the utilisation that gives it), or `None` outside its
     /// wedge (or off its axis).
     pub fn gauge(&self, f: (f64, f64)) -> Option<f64> {
-        let norm = f.0.hypot(f.1);
+        self.gauge_at(f, f.0.hypot(f.1), f.1.atan2(f.0))
+    }
+
+    /// [`Piece::gauge`] with f's norm and angle given (a thruster's pieces share them).
+    fn gauge_at(&self, f: (f64, f64), norm: f64, theta: f64) -> Option<f64> {
         let scale = self.reach().max(f64::MIN_POSITIVE);
         if norm <= 1e-12 * scale {
             return Some(0.0);
         }
-        let theta = f.1.atan2(f.0);
         match *self {
             Piece::Disk { radius } => Some(norm / radius),
             Piece::Arc { from, to, radius } => in_wedge(theta, from, to).then_some(norm / radius),
-            Piece::Polygon { ref points } => {
+            Piece::Polygon { ref points, ref xy } => {
                 let (from, to) = self.span();
                 in_wedge(theta, from, to).then(|| {
-                    points
-                        .windows(2)
-                        .map(|w| {
-                            let n = chord_normal(w[0].0, w[0].1, w[1].0, w[1].1);
-                            n.0 * f.0 + n.1 * f.1
-                        })
-                        .fold(f64::NEG_INFINITY, f64::max)
+                    // a convex polygon seen from the origin: the gauge is that of the chord
+                    // whose angles hold theta (the largest of all the chords' gauges)
+                    let offset = (theta - from).rem_euclid(TAU);
+                    let offset = if offset > to - from { 0.0 } else { offset };
+                    let after = points.partition_point(|p| p.0 - from <= offset);
+                    let k = after.clamp(1, points.len() - 1) - 1;
+                    let n = chord_normal_xy(xy[k], xy[k + 1]);
+                    n.0 * f.0 + n.1 * f.1
                 })
             }
             Piece::Segment { axis, lo, hi } => {
@@ -170,8 +192,9 @@ impl Piece {
                 to: *to,
                 radius: radius * factor,
             },
-            Piece::Polygon { points } => Piece::Polygon {
+            Piece::Polygon { points, xy } => Piece::Polygon {
                 points: points.iter().map(|&(a, r)| (a, r * factor)).collect(),
+                xy: xy.iter().map(|&(x, y)| (x * factor, y * factor)).collect(),
             },
             Piece::Segment { axis, lo, hi } => Piece::Segment {
                 axis: *axis,
@@ -201,7 +224,7 @@ impl Piece {
                     at(to, radius),
                 ]
             }
-            Piece::Polygon { ref points } => points.iter().map(|&(a, r)| at(a, r)).collect(),
+            Piece::Polygon { ref xy, .. } => xy.clone(),
             Piece::Segment { axis, lo, hi } => vec![at(axis, hi), at(axis, lo)],
             Piece::RudderFan { t_max, tan_max, .. } => {
                 vec![(t_max, t_max * tan_max), (t_max, -t_max * tan_max)]
@@ -248,9 +271,10 @@ impl ThrusterSet {
 
     /// The true utilisation of force f: the smallest gauge over the pieces that hold it.
     pub fn utilisation(&self, f: (f64, f64)) -> Option<f64> {
+        let (norm, theta) = (f.0.hypot(f.1), f.1.atan2(f.0));
         self.pieces
             .iter()
-            .filter_map(|p| p.gauge(f))
+            .filter_map(|p| p.gauge_at(f, norm, theta))
             .min_by(f64::total_cmp)
     }
 

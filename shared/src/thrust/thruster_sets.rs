@@ -279,9 +279,7 @@ fn convex_polygons(points: &[(f64, f64)]) -> Vec<Piece> {
         // left out (conservative) rather than make an ill-conditioned chord through the origin
         if p.1 <= 1e-6 * reach {
             if current.len() >= 2 {
-                pieces.push(Piece::Polygon {
-                    points: std::mem::take(&mut current),
-                });
+                pieces.push(Piece::polygon(std::mem::take(&mut current)));
             }
             current.clear();
             continue;
@@ -296,13 +294,13 @@ fn convex_polygons(points: &[(f64, f64)]) -> Vec<Piece> {
         };
         if !current.is_empty() && (!turns_in || p.0 - current[0].0 >= PI - 1e-9) {
             let last = current[current.len() - 1];
-            pieces.push(Piece::Polygon { points: current });
+            pieces.push(Piece::polygon(current));
             current = vec![last];
         }
         current.push(p);
     }
     if current.len() >= 2 {
-        pieces.push(Piece::Polygon { points: current });
+        pieces.push(Piece::polygon(current));
     }
     pieces.into_iter().filter(|p| p.reach() > 0.0).collect()
 }

@@ -80,9 +80,9 @@ pub(super) fn sides(pieces: &[Piece]) -> Vec<Sides> {
 /// A polygon piece as one triangle (0, p_k, p_k+1) per chord; any other piece as it is.
 pub(super) fn triangles(piece: &Piece) -> Vec<Piece> {
     match piece {
-        Piece::Polygon { points } if points.len() > 2 => points
+        Piece::Polygon { points, .. } if points.len() > 2 => points
             .windows(2)
-            .map(|w| Piece::Polygon { points: w.to_vec() })
+            .map(|w| Piece::polygon(w.to_vec()))
             .collect(),
         other => vec![other.clone()],
     }
@@ -190,7 +190,7 @@ impl TrackingAllocator {
                 ],
                 gauge: Gauge::Radius(radius / s),
             },
-            Piece::Polygon { points } => {
+            Piece::Polygon { points, .. } => {
                 let chords: Vec<(f64, f64)> = points
                     .windows(2)
                     .map(|w| chord_normal(w[0].0, w[0].1 / s, w[1].0, w[1].1 / s))
