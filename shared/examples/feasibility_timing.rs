@@ -11,7 +11,7 @@ use dpcap_shared::thrust::thruster_sets::{ConditionBase, ConditionSets};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-fn questions(n: usize, seed: u64) -> Vec<(ConditionSets, [f64; 3])> {
+fn questions(n: usize, seed: u64, near_limit: bool) -> Vec<(ConditionSets, [f64; 3])> {
     let v = Vessel::builtin("psv-80").expect("psv-80");
     let names: Vec<&str> = v.thrusters.iter().map(|t| t.name.as_str()).collect();
     let conditions = v
@@ -36,7 +36,16 @@ fn questions(n: usize, seed: u64) -> Vec<(ConditionSets, [f64; 3])> {
             let angle: f64 = rng.random_range(0.0..std::f64::consts::TAU);
             let size = rng.random_range(1e4..3e6);
             let moment = rng.random_range(-1e8..1e8);
-            (sets, [size * angle.cos(), size * angle.sin(), moment])
+            let load = [size * angle.cos(), size * angle.sin(), moment];
+            // Level 1's questions lie near the limit: the load scaled to 0.7-1.3 of its largest
+            let largest = sets.config.max_load_scale_by_programs(load);
+            let factor = match largest {
+                // (a scale of about 0, the cone program's noise where the load's direction cannot be
+                // produced, would shrink the load to micronewtons)
+                Ok(Some(s)) if near_limit && s.value > 1e-3 => s.value * rng.random_range(0.7..1.3),
+                _ => 1.0,
+            };
+            (sets, load.map(|v| v * factor))
         })
         .collect()
 }
@@ -58,8 +67,67 @@ fn timed(qs: &[(ConditionSets, [f64; 3])], f: impl Fn(&ConditionSets, [f64; 3]))
     )
 }
 
+/// The questions' largest scales, for instruction counts:
+/// `valgrind --tool=callgrind --toggle-collect='feasibility_timing::measured_*' ... COUNT=1`.
+#[inline(never)]
+fn measured_scales(qs: &[(ConditionSets, [f64; 3])]) -> f64 {
+    qs.iter()
+        .map(|(s, l)| {
+            s.config
+                .max_load_scale(*l)
+                .expect("scale")
+                .map_or(0.0, |r| r.value)
+        })
+        .sum()
+}
+
+#[inline(never)]
+fn measured_balances(qs: &[(ConditionSets, [f64; 3])]) -> usize {
+    qs.iter()
+        .filter(|(s, l)| s.config.balances(*l).expect("balances").is_some())
+        .count()
+}
+
 fn main() {
-    let qs = questions(10_000, 3);
+    let near = std::env::var("NEAR").is_ok();
+    let qs = questions(10_000, 3, near);
+    if std::env::var("COUNT").is_ok() {
+        println!("{} {}", measured_scales(&qs), measured_balances(&qs));
+        return;
+    }
+    if std::env::var("SLOW").is_ok() {
+        let mut v: Vec<(f64, usize, usize)> = qs
+            .iter()
+            .map(|(s, l)| {
+                let before = dpcap_shared::allocation::sector::SOLVES
+                    .load(std::sync::atomic::Ordering::Relaxed);
+                let t = Instant::now();
+                let r = s.config.max_load_scale(*l).expect("scale");
+                let el = t.elapsed().as_secs_f64() * 1e6;
+                let solves = dpcap_shared::allocation::sector::SOLVES
+                    .load(std::sync::atomic::Ordering::Relaxed)
+                    - before;
+                (
+                    el,
+                    r.map_or(0, |r| r.nodes) * 100 + solves,
+                    s.config.thrusters.iter().map(|t| t.pieces.len()).sum(),
+                )
+            })
+            .collect();
+        v.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let mut hist = std::collections::BTreeMap::new();
+        for x in &v {
+            *hist.entry(x.1).or_insert(0) += 1;
+        }
+        println!("nodes histogram {hist:?}");
+        for x in v.iter().rev().take(15) {
+            println!("{x:?}");
+        }
+        for x in v.iter().skip(v.len() * 98 / 100).step_by(20) {
+            println!("p98+ {x:?}");
+        }
+        return;
+    }
     for round in 0..3 {
         let scale = timed(&qs, |s, l| {
             s.config.max_load_scale(l).expect("scale");

@@ -11,7 +11,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 /// Random questions: (sets, load) over every condition and both editions.
-fn questions(n: usize, seed: u64) -> Vec<(ConditionSets, [f64; 3])> {
+fn questions(n: usize, seed: u64, near_limit: bool) -> Vec<(ConditionSets, [f64; 3])> {
     let v = Vessel::builtin("psv-80").unwrap();
     let names: Vec<&str> = v.thrusters.iter().map(|t| t.name.as_str()).collect();
     let conditions = v.power.as_ref().unwrap().conditions(&names, &v.feeds());
@@ -34,7 +34,16 @@ fn questions(n: usize, seed: u64) -> Vec<(ConditionSets, [f64; 3])> {
             let angle: f64 = rng.random_range(0.0..std::f64::consts::TAU);
             let size = rng.random_range(1e4..3e6);
             let moment = rng.random_range(-1e8..1e8);
-            (sets, [size * angle.cos(), size * angle.sin(), moment])
+            let load = [size * angle.cos(), size * angle.sin(), moment];
+            // Level 1's questions lie near the limit: the load scaled to 0.7-1.3 of its largest
+            let largest = sets.config.max_load_scale_by_programs(load);
+            let factor = match largest {
+                // (a scale of about 0, the cone program's noise where the load's direction cannot be
+                // produced, would shrink the load to micronewtons)
+                Ok(Some(s)) if near_limit && s.value > 1e-3 => s.value * rng.random_range(0.7..1.3),
+                _ => 1.0,
+            };
+            (sets, load.map(|v| v * factor))
         })
         .collect()
 }
@@ -44,7 +53,7 @@ fn the_largest_scale_equals_the_cone_programs_on_10000_random_questions() {
     // relative to the scale, with the cone program's own accuracy near a scale of 0 (it answers
     // up to 5e-8 where nothing of the load's direction can be produced and the cast answers 0)
     let mut worst: (f64, usize) = (0.0, 0);
-    for (k, (sets, load)) in questions(10_000, 7).iter().enumerate() {
+    for (k, (sets, load)) in questions(10_000, 7, false).iter().enumerate() {
         let fast = sets.config.max_load_scale(*load).unwrap();
         let reference = sets.config.max_load_scale_by_programs(*load).unwrap();
         let (a, b) = (fast.map(|s| s.value), reference.map(|s| s.value));
@@ -65,7 +74,12 @@ fn the_largest_scale_equals_the_cone_programs_on_10000_random_questions() {
 #[test]
 fn feasibility_equals_the_cone_programs_largest_scale_on_random_questions() {
     let mut disagreements = vec![];
-    for (k, (sets, load)) in questions(10_000, 11).iter().enumerate() {
+    let (mut feasible_ones, mut all) = (0, 0);
+    for (k, (sets, load)) in questions(5_000, 11, false)
+        .iter()
+        .chain(&questions(5_000, 13, true))
+        .enumerate()
+    {
         let feasible = sets.config.balances(*load).unwrap().is_some();
         let scale = sets
             .config
@@ -75,6 +89,10 @@ fn feasibility_equals_the_cone_programs_largest_scale_on_random_questions() {
         if (scale - 1.0).abs() > 1e-6 && feasible != (scale >= 1.0) {
             disagreements.push((k, scale, feasible));
         }
+        feasible_ones += usize::from(feasible);
+        all += 1;
     }
     assert!(disagreements.is_empty(), "{disagreements:?}");
+    // the loads near the limit make about a quarter of the questions feasible
+    assert!(feasible_ones * 6 > all, "{feasible_ones} of {all} feasible");
 }

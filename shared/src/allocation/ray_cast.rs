@@ -8,7 +8,7 @@
 //! the ray pierces is refined until its plane and the support plane parallel to it are within
 //! `GAP` of each other along the ray. Both bounds are certified: the triangle lies in A (lambda at
 //! least the lower one, attained by the convex combination of the triangle's allocations) and
-//! the support plane bounds A (lambda at most the upper one), so the answer is exact to `GAP`.
+//! the support plane bounds A (lambda at most the upper one), so the answer is exact to `GAP` (1e-9, the cone programs' own tolerance).
 //!
 //! The structure it uses, checked against the cone program in `allocation/sector.rs` (the
 //! reference, and the fallback where the ray runs along A's boundary): every set holds the origin
@@ -17,7 +17,7 @@
 use crate::thrust::sets::{Configuration, Piece, dir};
 
 /// Relative gap between the certified bounds at which a cast stops.
-const GAP: f64 = 1e-10;
+const GAP: f64 = 1e-9;
 /// Most portal refinements (each costs one support evaluation) before giving up to the
 /// reference.
 const MAX_STEPS: usize = 80;
@@ -88,6 +88,9 @@ pub(crate) struct Cast {
     /// An allocation that delivers `lo` times the load: per thruster (F_x N, F_y N, utilisation
     /// bound).
     pub parts: Vec<(f64, f64, f64)>,
+    /// The normal of the support plane that gives `hi` (normalised units): it bounds any subset
+    /// of the set too ([`Compiled::bound`]).
+    pub normal: [f64; 3],
 }
 
 /// When a cast may stop before the bounds meet: as soon as the answer to "is the largest scale
@@ -95,7 +98,14 @@ pub(crate) struct Cast {
 #[derive(Debug, Clone, Copy)]
 pub(crate) enum Stop {
     Converged,
-    Decided { threshold: f64 },
+    Decided {
+        threshold: f64,
+    },
+    /// As soon as the largest scale is known to be under `floor` (a node that cannot beat the
+    /// best answer so far), else converged.
+    Above {
+        floor: f64,
+    },
 }
 
 fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
@@ -299,7 +309,8 @@ impl Compiled {
             }
             let members = &mut members[..n];
             members.sort_by(|a, b| b.1.total_cmp(&a.1));
-            let mut price = f64::INFINITY;
+            // the cube of the price, compared in cubes: one cube root per pool at the end
+            let mut price_cubed = f64::INFINITY;
             let mut spent = 0.0;
             for saturated in 0..n {
                 let rest = 1.0 - spent;
@@ -310,14 +321,16 @@ impl Compiled {
                     .iter()
                     .map(|&(_, q, s)| s * q * q * q)
                     .sum();
-                let m = (cubes / rest).cbrt();
-                let fits_above = saturated == 0 || members[saturated - 1].1 >= m;
-                if members[saturated].1 <= m && fits_above {
-                    price = m;
+                let m3 = cubes / rest;
+                let cube = |q: f64| q * q * q;
+                let fits_above = saturated == 0 || cube(members[saturated - 1].1) >= m3;
+                if cube(members[saturated].1) <= m3 && fits_above {
+                    price_cubed = m3;
                     break;
                 }
                 spent += members[saturated].2;
             }
+            let price = price_cubed.cbrt();
             for &(k, q, _) in members.iter() {
                 let u = if price.is_finite() {
                     (q / price).powi(2).min(1.0)
@@ -351,11 +364,12 @@ impl Compiled {
             return None;
         }
         let d = [d[0] / size, d[1] / size, d[2] / size];
-        let threshold = match stop {
-            Stop::Converged => f64::NAN,
-            Stop::Decided { threshold } => threshold * size,
+        let (threshold, floor) = match stop {
+            Stop::Converged => (f64::NAN, f64::NAN),
+            Stop::Decided { threshold } => (threshold * size, threshold * size),
+            Stop::Above { floor } => (f64::NAN, floor * size),
         };
-        let found = self.portal(runs, d, threshold)?;
+        let found = self.portal(runs, d, (threshold, floor))?;
         Some(Cast {
             lo: found.lo / size,
             hi: found.hi / size,
@@ -364,7 +378,31 @@ impl Compiled {
                 .into_iter()
                 .map(|(fx, fy, u)| (fx * self.scale_force, fy * self.scale_force, u))
                 .collect(),
+            normal: found.normal,
         })
+    }
+
+    /// An upper bound on the largest scale of `load_dir` (N, N, N m) in the runs' set, from
+    /// one support plane of normal `normal` (a [`Cast::normal`]): a child node's bound from its
+    /// parent's answer, before it is cast. Infinite where the plane does not face the load.
+    pub(crate) fn bound(
+        &self,
+        runs: &[(usize, usize)],
+        load_dir: [f64; 3],
+        normal: [f64; 3],
+    ) -> f64 {
+        let d = [
+            load_dir[0] / self.scale_force,
+            load_dir[1] / self.scale_force,
+            load_dir[2] / self.scale_moment,
+        ];
+        let facing = dot(normal, d);
+        if facing.is_nan() || facing <= 0.0 || self.arms.len() > 16 {
+            return f64::INFINITY;
+        }
+        let mut p = self.vertex();
+        self.support(runs, normal, &mut p);
+        dot(normal, p.v) / facing
     }
 
     fn vertex(&self) -> Vertex {
@@ -375,18 +413,21 @@ impl Compiled {
     }
 
     /// The cast along the unit direction d in normalised units.
-    fn portal(&self, runs: &[(usize, usize)], d: [f64; 3], threshold: f64) -> Option<Cast> {
-        let zero = |hi: f64| Cast {
+    /// `stops`: the cast ends once lambda is known to be at least the first or under the
+    /// second (NaN: never).
+    fn portal(&self, runs: &[(usize, usize)], d: [f64; 3], stops: (f64, f64)) -> Option<Cast> {
+        let zero = |hi: f64, normal: [f64; 3]| Cast {
             lo: 0.0,
             hi,
             parts: vec![(0.0, 0.0, 0.0); self.arms.len()],
+            normal,
         };
         let mut v1 = self.vertex();
         self.support(runs, d, &mut v1);
         let h = dot(v1.v, d);
         if h <= TINY {
             // A lies behind the plane through the origin normal to d
-            return Some(zero(h.max(0.0)));
+            return Some(zero(h.max(0.0), d));
         }
         let mut n = cross(v1.v, d);
         if norm(n) <= 1e-12 * norm(v1.v) {
@@ -395,6 +436,7 @@ impl Compiled {
                 lo: h,
                 hi: h,
                 parts: v1.parts,
+                normal: d,
             });
         }
         let mut v2 = self.vertex();
@@ -417,7 +459,7 @@ impl Compiled {
             let size = norm(n);
             if dot(v3.v, n) <= TINY * size {
                 // A lies behind a plane through the origin that d points out of
-                return Some(zero(0.0));
+                return Some(zero(0.0, n));
             }
             if det(v3.v, v1.v, d) < 0.0 {
                 std::mem::swap(&mut v2, &mut v3);
@@ -435,7 +477,7 @@ impl Compiled {
         if !found {
             return None;
         }
-        self.refine(runs, d, threshold, [v1, v2, v3])
+        self.refine(runs, d, stops, [v1, v2, v3])
     }
 
     /// Refines a portal (v1, v2, v3 counter-clockwise seen from outside, pierced by the ray).
@@ -443,12 +485,13 @@ impl Compiled {
         &self,
         runs: &[(usize, usize)],
         d: [f64; 3],
-        threshold: f64,
+        (threshold, floor): (f64, f64),
         portal: [Vertex; 3],
     ) -> Option<Cast> {
         let [mut v1, mut v2, mut v3] = portal;
         let mut p = self.vertex();
         let mut hi = f64::INFINITY;
+        let mut best_normal = d;
         for _ in 0..MAX_STEPS {
             let n = cross(sub(v2.v, v1.v), sub(v3.v, v1.v));
             let nd = dot(n, d);
@@ -458,13 +501,18 @@ impl Compiled {
             }
             let lo = dot(n, v1.v) / nd;
             self.support(runs, n, &mut p);
-            hi = hi.min(dot(n, p.v) / nd);
-            let done = hi - lo <= GAP * hi.max(TINY) || lo >= threshold || hi < threshold;
+            let bound = dot(n, p.v) / nd;
+            if bound < hi {
+                hi = bound;
+                best_normal = n;
+            }
+            let done = hi - lo <= GAP * hi.max(TINY) || lo >= threshold || hi < floor;
             if done {
                 return Some(Cast {
                     lo: lo.min(hi),
                     hi,
                     parts: blend(&v1, &v2, &v3, d),
+                    normal: best_normal,
                 });
             }
             let a1 = det(p.v, v1.v, d);

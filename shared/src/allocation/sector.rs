@@ -419,6 +419,7 @@ impl Configuration {
         let mut open = BinaryHeap::from([root]);
         let mut best: Option<Solution> = None;
         let mut nodes = 0;
+        let last_normal = std::cell::Cell::new(None);
         while let Some(node) = open.pop() {
             if best
                 .as_ref()
@@ -431,7 +432,10 @@ impl Configuration {
             }
             nodes += 1;
             let solved = match &compiled {
-                Some(c) => self.cast_node(c, goal, until, &node.runs)?,
+                Some(c) => {
+                    let beat = best.as_ref().map(|b| b.value * (1.0 + 1e-9));
+                    self.cast_node(c, goal, until, &node.runs, beat, &last_normal)?
+                }
                 None => self.solve_node(goal, &node.runs)?,
             };
             let Some((value, shares)) = solved else {
@@ -453,10 +457,23 @@ impl Configuration {
                 }
                 Some(k) => {
                     let share = shares[k];
+                    let normal = last_normal.take();
                     for run in self.thrusters[k].split(node.runs[k], (share.fx, share.fy)) {
                         let mut runs = node.runs.clone();
                         runs[k] = run;
-                        open.push(Node { bound: value, runs });
+                        // the parent's support plane bounds the child too: one support
+                        // evaluation orders the children and prunes the hopeless ones
+                        let mut bound = value;
+                        if let (Some(c), Some(n), Goal::Capability(load)) =
+                            (&compiled, normal, goal)
+                        {
+                            bound = bound.min(c.bound(&runs, load.map(|v| -v), n));
+                        }
+                        let reachable = until != Until::Reached || bound >= 1.0;
+                        let beaten = best.as_ref().is_some_and(|b| bound <= b.value);
+                        if reachable && !beaten {
+                            open.push(Node { bound, runs });
+                        }
                     }
                 }
             }
@@ -526,17 +543,20 @@ impl Configuration {
         goal: Goal,
         until: Until,
         runs: &[Run],
+        beat: Option<f64>,
+        normal: &std::cell::Cell<Option<[f64; 3]>>,
     ) -> Result<Option<(f64, Vec<Share>)>, SectorError> {
+        normal.set(None);
         let Goal::Capability(load) = goal else {
             return self.solve_node(goal, runs);
         };
         let reach = until == Until::Reached;
         // the load itself, by the least-effort program (well posed where lambda = 0 is not)
         let by_program = || self.solve_node(Goal::Allocate(load.map(|v| -v)), runs);
-        let stop = if reach {
-            Stop::Decided { threshold: 1.0 }
-        } else {
-            Stop::Converged
+        let stop = match (reach, beat) {
+            (true, _) => Stop::Decided { threshold: 1.0 },
+            (false, Some(floor)) => Stop::Above { floor },
+            (false, None) => Stop::Converged,
         };
         CASTS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         let Some(cast) = compiled.cast(runs, load.map(|v| -v), stop) else {
@@ -546,6 +566,7 @@ impl Configuration {
                 self.solve_node(goal, runs)
             };
         };
+        normal.set(Some(cast.normal));
         let shares = |scale: f64| {
             cast.parts
                 .iter()
@@ -558,7 +579,9 @@ impl Configuration {
                 .collect()
         };
         if !reach {
-            return Ok(Some((cast.lo, shares(1.0))));
+            // under the best answer so far: nothing to gain here
+            let beaten = beat.is_some_and(|floor| cast.hi < floor);
+            return Ok((!beaten).then(|| (cast.lo, shares(1.0))));
         }
         Ok(if cast.hi < 1.0 {
             None
