@@ -1,54 +1,17 @@
 //! Median and 99th percentile of one static capability question on psv-80's Level 1 sets
 //! (random directions, weather and loads; every condition, both editions): the largest scale
 //! and the yes-or-no question, by the ray cast and by the cone programs alone, each question
-//! timed on its own: `cargo run --release -p dpcap-shared --example feasibility_timing`.
+//! timed on its own: `cargo run --release -p dpcap-shared --example feasibility_timing`
+//! (docs/benchmarks.md). Environment: `NEAR=1` loads near the limit (0.7-1.3 of the largest
+//! scale) instead of random ones; `SLOW=1` the slowest questions and the branch-and-bound nodes
+//! they took; `COUNT=1` one pass of each question kind, for instruction counts.
 use std::time::Instant;
 
-use dpcap_shared::Vessel;
-use dpcap_shared::environment::table_2_1::{sea_at_wind, table_2_1};
-use dpcap_shared::thrust::Edition;
-use dpcap_shared::thrust::thruster_sets::{ConditionBase, ConditionSets};
-use rand::{Rng, SeedableRng};
-use rand_chacha::ChaCha8Rng;
+use dpcap_shared::thrust::thruster_sets::ConditionSets;
 
-fn questions(n: usize, seed: u64, near_limit: bool) -> Vec<(ConditionSets, [f64; 3])> {
-    let v = Vessel::builtin("psv-80").expect("psv-80");
-    let names: Vec<&str> = v.thrusters.iter().map(|t| t.name.as_str()).collect();
-    let conditions = v
-        .power
-        .as_ref()
-        .expect("power")
-        .conditions(&names, &v.feeds());
-    let rows = table_2_1(v.froude_scale);
-    let top = rows.last().map_or(1.0, |r| r.sea.wind_mps);
-    let bases: Vec<(Edition, ConditionBase)> = [Edition::Dnv2016, Edition::Dnv2021]
-        .iter()
-        .flat_map(|&e| conditions.iter().map(move |c| (e, c)))
-        .map(|(e, c)| (e, ConditionBase::new(&v, e, c)))
-        .collect();
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    (0..n)
-        .map(|_| {
-            let (edition, base) = &bases[rng.random_range(0..bases.len())];
-            let from = rng.random_range(0.0..std::f64::consts::TAU);
-            let sea = sea_at_wind(&rows, rng.random_range(0.0..top));
-            let sets = base.at(&v, *edition, &sea, from);
-            let angle: f64 = rng.random_range(0.0..std::f64::consts::TAU);
-            let size = rng.random_range(1e4..3e6);
-            let moment = rng.random_range(-1e8..1e8);
-            let load = [size * angle.cos(), size * angle.sin(), moment];
-            // Level 1's questions lie near the limit: the load scaled to 0.7-1.3 of its largest
-            let largest = sets.config.max_load_scale_by_programs(load);
-            let factor = match largest {
-                // (a scale of about 0, the cone program's noise where the load's direction cannot be
-                // produced, would shrink the load to micronewtons)
-                Ok(Some(s)) if near_limit && s.value > 1e-3 => s.value * rng.random_range(0.7..1.3),
-                _ => 1.0,
-            };
-            (sets, load.map(|v| v * factor))
-        })
-        .collect()
-}
+#[path = "../tests/support/questions.rs"]
+mod support;
+use support::questions;
 
 fn percentiles(mut t: Vec<f64>) -> (f64, f64) {
     t.sort_by(f64::total_cmp);

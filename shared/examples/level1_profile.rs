@@ -1,3 +1,6 @@
+//! psv-80's Level 1 run N times (default 40) on one core, for profilers: `perf record
+//! target/release/examples/level1_profile`, or `valgrind --tool=callgrind ... level1_profile 2`
+//! for the instruction counts in docs/benchmarks.md.
 use dpcap_shared::Vessel;
 use dpcap_shared::capability::level1::capability::{Level1Options, level1};
 fn main() {

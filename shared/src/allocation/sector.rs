@@ -266,21 +266,13 @@ impl Configuration {
     }
 
     /// Whether the thrusters balance `load` (N, N, N m): some attainable allocation delivers
-    /// -load. Stops at the first one found (not the least-effort one) or when no node is left:
-    /// a well-posed convex program per node even where nothing can be balanced, unlike the
-    /// degenerate lambda = 0 of `max_load_scale`.
+    /// -load. Stops at the first one found (not the least-effort one) or when no node is left;
+    /// each node is decided at lambda = 1 by the ray cast, by its least-effort program (well
+    /// posed even where nothing can be balanced) where the cast cannot tell.
     pub fn balances(&self, load: [f64; 3]) -> Result<Option<Solution>, SectorError> {
         check_finite(load)?;
-        let tau = load.map(|v| -v);
-        if let Some(shares) = self.least_norm(tau)
-            && self.attainable(&shares)
-        {
-            // the closed form already lies in every thruster's true set and within power
-            return Ok(Some(Solution {
-                value: 0.0,
-                shares: self.true_shares(&shares),
-                nodes: 0,
-            }));
+        if let Some(closed) = self.attainable_closed_form(load.map(|v| -v)) {
+            return Ok(Some(closed));
         }
         // its value is no scale or effort: 0, as for the closed form's answer
         Ok(self
@@ -298,15 +290,8 @@ impl Configuration {
     /// not balanced.
     pub fn allocation_at_limit(&self, load: [f64; 3]) -> Result<Option<Solution>, SectorError> {
         check_finite(load)?;
-        let tau = load.map(|v| -v);
-        if let Some(shares) = self.least_norm(tau)
-            && self.attainable(&shares)
-        {
-            return Ok(Some(Solution {
-                value: 0.0,
-                shares: self.true_shares(&shares),
-                nodes: 0,
-            }));
+        if let Some(closed) = self.attainable_closed_form(load.map(|v| -v)) {
+            return Ok(Some(closed));
         }
         let Some(largest) = self.max_load_scale(load)? else {
             return Ok(None);
@@ -329,6 +314,17 @@ impl Configuration {
             shares: self.true_shares(&scaled),
             nodes: largest.nodes,
         }))
+    }
+
+    /// The weighted least-norm allocation of tau where it lies in every thruster's true set and
+    /// within every pool's power (then it is the least-effort allocation too).
+    fn attainable_closed_form(&self, tau: [f64; 3]) -> Option<Solution> {
+        let shares = self.least_norm(tau)?;
+        self.attainable(&shares).then(|| Solution {
+            value: 0.0,
+            shares: self.true_shares(&shares),
+            nodes: 0,
+        })
     }
 
     /// Whether every share lies in its thruster's true set and every pool's power holds.
