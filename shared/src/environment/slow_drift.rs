@@ -107,32 +107,41 @@ impl SlowDrift {
 }
 
 /// |sum a exp(i (omega t + phi))|^2 / sum a^2 at t = 0, spacing, 2 spacing, ...: each component
-/// is advanced by its rotation exp(i omega spacing), re-normalised to unit modulus every
-/// step so that rounding cannot grow over the run.
+/// is advanced by its rotation exp(i omega spacing) and set exactly from its phase every
+/// `REANCHOR` samples, so rounding cannot grow over the run (as the gust series,
+/// `environment::gust`); a rotation's modulus error is an ulp, so 256 of them move the
+/// envelope by about 1e-13 of itself.
 fn envelope(components: &[(f64, f64, f64)], spacing: f64, count: usize) -> Vec<f64> {
+    const REANCHOR: usize = 256;
     let power: f64 = components.iter().map(|c| c.0 * c.0).sum();
     if power <= 0.0 {
         return vec![1.0; count.max(1)];
     }
-    let mut z: Vec<(f64, f64)> = components
-        .iter()
-        .map(|&(a, _, phi)| (a * phi.cos(), a * phi.sin()))
-        .collect();
+    let exact = |i: usize| -> Vec<(f64, f64)> {
+        components
+            .iter()
+            .map(|&(a, w, phi)| {
+                let (s, c) = (w * i as f64 * spacing + phi).sin_cos();
+                (a * c, a * s)
+            })
+            .collect()
+    };
     let step: Vec<(f64, f64)> = components
         .iter()
         .map(|&(_, w, _)| ((w * spacing).cos(), (w * spacing).sin()))
         .collect();
-    let amplitude: Vec<f64> = components.iter().map(|c| c.0).collect();
+    let mut z = exact(0);
     let mut out = Vec::with_capacity(count);
-    for _ in 0..count {
+    for i in 0..count {
+        if i > 0 && i % REANCHOR == 0 {
+            z = exact(i);
+        }
         let (re, im) = z
             .iter()
             .fold((0.0, 0.0), |(re, im), &(x, y)| (re + x, im + y));
         out.push((re * re + im * im) / power);
-        for ((zi, &(c, s)), &a) in z.iter_mut().zip(&step).zip(&amplitude) {
-            let (x, y) = (zi.0 * c - zi.1 * s, zi.0 * s + zi.1 * c);
-            let norm = a / x.hypot(y);
-            *zi = (x * norm, y * norm);
+        for (zi, &(c, s)) in z.iter_mut().zip(&step) {
+            *zi = (zi.0 * c - zi.1 * s, zi.0 * s + zi.1 * c);
         }
     }
     out
