@@ -8,7 +8,8 @@
 //! the ray pierces is refined until its plane and the support plane parallel to it are within
 //! `GAP` of each other along the ray. Both bounds are certified: the triangle lies in A (lambda at
 //! least the lower one, attained by the convex combination of the triangle's allocations) and
-//! the support plane bounds A (lambda at most the upper one), so the answer is exact to `GAP` (1e-9, the cone programs' own tolerance).
+//! the support plane bounds A (lambda at most the upper one), so the answer is exact to
+//! `GAP` (1e-9, the cone programs' own tolerance).
 //!
 //! The structure it uses, checked against the cone program in `allocation/sector.rs` (the
 //! reference, and the fallback where the ray runs along A's boundary): every set holds the origin
@@ -457,9 +458,12 @@ impl Compiled {
         for _ in 0..MAX_STEPS {
             self.support(runs, n, &mut v3);
             let size = norm(n);
-            if dot(v3.v, n) <= TINY * size {
-                // A lies behind a plane through the origin that d points out of
-                return Some(zero(0.0, n));
+            let h = dot(v3.v, n);
+            if h <= TINY * size {
+                // A lies (almost) behind a plane through the origin that d points out of: the
+                // plane bounds lambda by h / (n . d), an answer only where that is about 0
+                let hi = h.max(0.0) / dot(n, d);
+                return (hi <= TINY).then(|| zero(hi, n));
             }
             if det(v3.v, v1.v, d) < 0.0 {
                 std::mem::swap(&mut v2, &mut v3);
