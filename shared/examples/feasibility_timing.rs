@@ -3,8 +3,8 @@
 //! and the yes-or-no question, by the ray cast and by the cone programs alone, each question
 //! timed on its own: `cargo run --release -p dpcap-shared --example feasibility_timing`
 //! (docs/benchmarks.md). Environment: `NEAR=1` loads near the limit (0.7-1.3 of the largest
-//! scale) instead of random ones; `SLOW=1` the slowest questions and the branch-and-bound nodes
-//! they took; `COUNT=1` one pass of each question kind, for instruction counts.
+//! scale) instead of random ones; `COUNT=1` one pass of each question kind, for instruction
+//! counts.
 use std::time::Instant;
 
 use dpcap_shared::thrust::thruster_sets::ConditionSets;
@@ -56,39 +56,6 @@ fn main() {
     let qs = questions(10_000, 3, near);
     if std::env::var("COUNT").is_ok() {
         println!("{} {}", measured_scales(&qs), measured_balances(&qs));
-        return;
-    }
-    if std::env::var("SLOW").is_ok() {
-        let mut v: Vec<(f64, usize, usize)> = qs
-            .iter()
-            .map(|(s, l)| {
-                let before = dpcap_shared::allocation::sector::SOLVES
-                    .load(std::sync::atomic::Ordering::Relaxed);
-                let t = Instant::now();
-                let r = s.config.max_load_scale(*l).expect("scale");
-                let el = t.elapsed().as_secs_f64() * 1e6;
-                let solves = dpcap_shared::allocation::sector::SOLVES
-                    .load(std::sync::atomic::Ordering::Relaxed)
-                    - before;
-                (
-                    el,
-                    r.map_or(0, |r| r.nodes) * 100 + solves,
-                    s.config.thrusters.iter().map(|t| t.pieces.len()).sum(),
-                )
-            })
-            .collect();
-        v.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let mut hist = std::collections::BTreeMap::new();
-        for x in &v {
-            *hist.entry(x.1).or_insert(0) += 1;
-        }
-        println!("nodes histogram {hist:?}");
-        for x in v.iter().rev().take(15) {
-            println!("{x:?}");
-        }
-        for x in v.iter().skip(v.len() * 98 / 100).step_by(20) {
-            println!("p98+ {x:?}");
-        }
         return;
     }
     for round in 0..3 {

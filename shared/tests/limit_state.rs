@@ -49,10 +49,10 @@ fn difference_just_inside(inside: f64) -> (f64, usize) {
 
 /// Measured on psv-80 (utilisation, worst over 106 limits): 0.163 at 1e-2 inside, 0.068 at
 /// 1e-3, 0.023 at 1e-4, 0.011 at 1e-5, 0.0098 at 1e-6 and 1e-7, 0.0027 at 1e-8. The allocations
-/// within a distance e of a curved boundary spread as sqrt(e); the plateau is four limits in
-/// beam-quartering weather (intact, 120-130 and 230-240 deg) where an azimuth on the pool with
-/// power to spare lies on a flat face of the attainable set, so several allocations hold the
-/// load and the least-effort one differs from the reported one by up to 0.01.
+/// within a distance e of a curved boundary spread as sqrt(e). The pause between 1e-6 and 1e-7
+/// comes from four beam-quartering limits (intact, 120-130 and 230-240 deg: an azimuth on the
+/// pool with power to spare); it is not explained here (a flat face of the attainable set would
+/// keep the difference at 1e-8, the cone program's tolerance on such a thin set may not).
 #[test]
 fn the_least_effort_allocation_just_inside_each_limit_approaches_the_reported_state() {
     let (far, compared) = difference_just_inside(1e-2);
@@ -67,5 +67,5 @@ fn the_least_effort_allocation_just_inside_each_limit_approaches_the_reported_st
         middle <= 0.3 * far,
         "{middle} at 1e-4 against {far} at 1e-2"
     );
-    assert!(near <= 0.01, "{near} at 1e-8 inside");
+    assert!(near <= 0.005, "{near} at 1e-8 inside (0.0027 measured)");
 }

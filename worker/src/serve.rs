@@ -220,14 +220,7 @@ fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
 /// result is kept like any other).
 async fn drop_cancelled(shared: &Shared, job: i64) {
     lock(&shared.cancelled_jobs).insert(job);
-    let dropped: Vec<i64> = {
-        let mut queue = lock(&shared.queue);
-        let (of_job, others): (Vec<Leased>, Vec<Leased>) =
-            queue.drain(..).partition(|l| l.job_id == job);
-        queue.extend(others);
-        of_job.into_iter().map(|l| l.case_id).collect()
-    };
-    // their permits stay, as in take_queue
+    let dropped = take_waiting(shared, |l| l.job_id == job);
     if !dropped.is_empty() {
         tracing::info!("{}: job {job} cancelled", shared.options.id);
         hand_back(shared, dropped).await;
@@ -235,9 +228,16 @@ async fn drop_cancelled(shared: &Shared, job: i64) {
 }
 
 fn take_queue(shared: &Shared) -> Vec<i64> {
-    let taken: Vec<i64> = lock(&shared.queue).drain(..).map(|l| l.case_id).collect();
-    // their permits stay: a runner that wakes on one finds the queue empty and looks again
-    taken
+    take_waiting(shared, |_| true)
+}
+
+/// Takes the waiting cases that `which` picks out of the queue (the others keep their order);
+/// their permits stay: a runner that wakes on one finds the queue shorter and looks again.
+fn take_waiting(shared: &Shared, which: impl Fn(&Leased) -> bool) -> Vec<i64> {
+    let mut queue = lock(&shared.queue);
+    let (taken, kept): (Vec<Leased>, Vec<Leased>) = queue.drain(..).partition(|l| which(l));
+    queue.extend(kept);
+    taken.into_iter().map(|l| l.case_id).collect()
 }
 
 /// One thread's cases: take the next waiting case, run it, put its result in the outbox.

@@ -205,24 +205,23 @@ impl Coordinator {
 }
 
 pub async fn announce_work(session: &Session) {
-    if let Err(e) = session
-        .put(WORK_AVAILABLE_KEY, "")
-        .congestion_control(CongestionControl::Block)
-        .await
-    {
-        tracing::warn!("announcing work: {e}");
-    }
+    notify(session, WORK_AVAILABLE_KEY, String::new()).await;
 }
 
 /// Tells the workers a job was cancelled, so the cases of it they hold and have not started are
 /// dropped (without it a worker runs its whole lookahead queue of a cancelled job).
 pub async fn announce_cancel(session: &Session, job: i64) {
+    notify(session, JOB_CANCELLED_KEY, job.to_string()).await;
+}
+
+/// A notice to every worker (a put: nothing waits for an answer; a lost one costs a poll).
+async fn notify(session: &Session, key: &str, payload: String) {
     if let Err(e) = session
-        .put(JOB_CANCELLED_KEY, job.to_string())
+        .put(key, payload)
         .congestion_control(CongestionControl::Block)
         .await
     {
-        tracing::warn!("announcing the cancel of job {job}: {e}");
+        tracing::warn!("announcing on {key}: {e}");
     }
 }
 

@@ -24,6 +24,9 @@ const GAP: f64 = 1e-9;
 const MAX_STEPS: usize = 80;
 /// Zero for normalised quantities (forces over the largest reach).
 const TINY: f64 = 1e-13;
+/// Most thrusters a cast takes (its support evaluations keep them on the stack); larger
+/// configurations go to the cone programs.
+const MAX_THRUSTERS: usize = 16;
 
 /// One piece in normalised forces, ready for support evaluations.
 #[derive(Debug, Clone)]
@@ -197,8 +200,7 @@ impl Compiled {
                 reach, from, to, ..
             } = *shape
             {
-                let inside = from.0 * z.1 - from.1 * z.0 >= 0.0 && z.0 * to.1 - z.1 * to.0 >= 0.0;
-                let bound = if inside {
+                let bound = if inside_wedge(from, to, z) {
                     reach * (z.0 * z.0 + z.1 * z.1).sqrt()
                 } else {
                     reach * (from.0 * z.0 + from.1 * z.1).max(to.0 * z.0 + to.1 * z.1)
@@ -232,10 +234,8 @@ impl Compiled {
                 }
             }
             Shape::Arc { from, to, r } => {
-                // z inside the wedge: cross(from, z) >= 0 and cross(z, to) >= 0 (width <= pi)
-                let inside = from.0 * z.1 - from.1 * z.0 >= 0.0 && z.0 * to.1 - z.1 * to.0 >= 0.0;
                 let n = (z.0 * z.0 + z.1 * z.1).sqrt();
-                if inside && n > 0.0 {
+                if inside_wedge(from, to, z) && n > 0.0 {
                     return (r * n, (r * z.0 / n, r * z.1 / n));
                 }
                 offer((r * from.0, r * from.1));
@@ -261,7 +261,7 @@ impl Compiled {
 
     /// The support point of A in direction y (normalised load space), with its allocation.
     fn support(&self, runs: &[(usize, usize)], y: [f64; 3], out: &mut Vertex) {
-        let mut gains = [0.0f64; 16];
+        let mut gains = [0.0f64; MAX_THRUSTERS];
         out.parts.clear();
         for (k, &(ay, ax)) in self.arms.iter().enumerate() {
             if self.power[k].is_some_and(|(_, s)| !s.is_finite()) {
@@ -288,9 +288,9 @@ impl Compiled {
     /// power best: maximise sum c_i u_i subject to sum s_i u_i^1.5 <= 1 and u_i <= 1 (s_i the
     /// thruster's rated power over the pool's), whose optimum is u_i = min(1, (q_i / m)^2) with
     /// q_i = c_i / s_i and m the pool's price of power.
-    fn fill_pools(&self, gains: &[f64; 16], out: &mut Vertex) {
+    fn fill_pools(&self, gains: &[f64; MAX_THRUSTERS], out: &mut Vertex) {
         for pool in 0..self.pools {
-            let mut members = [(0usize, 0.0f64, 0.0f64); 16];
+            let mut members = [(0usize, 0.0f64, 0.0f64); MAX_THRUSTERS];
             let mut n = 0;
             let mut demand = 0.0;
             for (k, p) in self.power.iter().enumerate() {
@@ -352,14 +352,10 @@ impl Compiled {
         load_dir: [f64; 3],
         stop: Stop,
     ) -> Option<Cast> {
-        if self.arms.len() > 16 {
+        if self.arms.len() > MAX_THRUSTERS {
             return None;
         }
-        let d = [
-            load_dir[0] / self.scale_force,
-            load_dir[1] / self.scale_force,
-            load_dir[2] / self.scale_moment,
-        ];
+        let d = self.normalised(load_dir);
         let size = norm(d);
         if !(size > 0.0 && size.is_finite()) {
             return None;
@@ -392,18 +388,22 @@ impl Compiled {
         load_dir: [f64; 3],
         normal: [f64; 3],
     ) -> f64 {
-        let d = [
-            load_dir[0] / self.scale_force,
-            load_dir[1] / self.scale_force,
-            load_dir[2] / self.scale_moment,
-        ];
-        let facing = dot(normal, d);
-        if facing.is_nan() || facing <= 0.0 || self.arms.len() > 16 {
+        let facing = dot(normal, self.normalised(load_dir));
+        if facing.is_nan() || facing <= 0.0 || self.arms.len() > MAX_THRUSTERS {
             return f64::INFINITY;
         }
         let mut p = self.vertex();
         self.support(runs, normal, &mut p);
         dot(normal, p.v) / facing
+    }
+
+    /// A load (N, N, N m) in normalised units.
+    fn normalised(&self, load: [f64; 3]) -> [f64; 3] {
+        [
+            load[0] / self.scale_force,
+            load[1] / self.scale_force,
+            load[2] / self.scale_moment,
+        ]
     }
 
     fn vertex(&self) -> Vertex {
@@ -534,6 +534,12 @@ impl Compiled {
     }
 }
 
+/// Whether direction z lies in the wedge between the unit vectors `from` and `to` (counter-
+/// clockwise, at most 180 deg apart): cross(from, z) >= 0 and cross(z, to) >= 0.
+fn inside_wedge(from: (f64, f64), to: (f64, f64), z: (f64, f64)) -> bool {
+    from.0 * z.1 - from.1 * z.0 >= 0.0 && z.0 * to.1 - z.1 * to.0 >= 0.0
+}
+
 /// The allocation of the point where the ray pierces the triangle (v1, v2, v3): the convex
 /// combination of the vertices' allocations with the point's barycentric weights.
 fn blend(v1: &Vertex, v2: &Vertex, v3: &Vertex, d: [f64; 3]) -> Vec<(f64, f64, f64)> {
@@ -574,17 +580,14 @@ fn compile(piece: &Piece, scale: f64, points: &mut Vec<(f64, f64)>) -> Shape {
             to: dir(to),
             r: radius / scale,
         },
-        Piece::Polygon {
-            points: ref pts,
-            ref xy,
-        } => {
+        Piece::Polygon { ref xy, .. } => {
             let first = points.len();
             points.extend(xy.iter().map(|&(x, y)| (x / scale, y / scale)));
             let (from, to) = piece.span();
             Shape::Polygon {
                 first,
                 last: points.len(),
-                reach: pts.iter().map(|p| p.1).fold(0.0, f64::max) / scale,
+                reach: piece.reach() / scale,
                 from: dir(from),
                 to: dir(to),
             }

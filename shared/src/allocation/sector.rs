@@ -228,11 +228,7 @@ impl Configuration {
     /// capability question of DNV-ST-0111 Level 1 ([3.1.2.2]: the load already carries the dynamic
     /// factor). `None` when the load is zero or can be balanced at any scale.
     pub fn max_load_scale(&self, load: [f64; 3]) -> Result<Option<Solution>, SectorError> {
-        check_finite(load)?;
-        if load.iter().all(|&v| v == 0.0) {
-            return Ok(None);
-        }
-        self.search(Goal::Capability(load), Until::Best)
+        self.largest_scale(load, true)
     }
 
     /// [`Configuration::max_load_scale`] with every node solved as a cone program (clarabel):
@@ -241,11 +237,15 @@ impl Configuration {
         &self,
         load: [f64; 3],
     ) -> Result<Option<Solution>, SectorError> {
+        self.largest_scale(load, false)
+    }
+
+    fn largest_scale(&self, load: [f64; 3], cast: bool) -> Result<Option<Solution>, SectorError> {
         check_finite(load)?;
         if load.iter().all(|&v| v == 0.0) {
             return Ok(None);
         }
-        self.search_with(Goal::Capability(load), Until::Best, false)
+        self.search_with(Goal::Capability(load), Until::Best, cast)
     }
 
     /// The least-effort allocation (eq. 20: minimise sum w_i |f_i|^2) that delivers tau exactly;
@@ -283,9 +283,10 @@ impl Configuration {
     /// The forces that hold `load` (N, N, N m) where it is the largest the sets balance (to a
     /// limit's resolution): the least-norm closed form where that is attainable (then it is the
     /// least-effort allocation), else the allocation of the largest scale of the load, scaled
-    /// back to the load itself. At an exact limit that allocation is the only one there is (the
-    /// support point of the attainable set where the load's ray leaves it), so it is what the
-    /// least-effort allocation tends to as the limit is resolved finer; away from a limit the
+    /// back to the load itself: the support point of the attainable set where the load's ray
+    /// leaves it, which on a curved boundary is the only allocation of an exact limit, so what
+    /// the least-effort allocation tends to as the limit is resolved finer (where the boundary
+    /// is flat there are others, `shared/tests/limit_state.rs`); away from a limit the
     /// least-effort allocation ([`Configuration::allocate`]) says more. `None` when the load is
     /// not balanced.
     pub fn allocation_at_limit(&self, load: [f64; 3]) -> Result<Option<Solution>, SectorError> {
@@ -408,8 +409,9 @@ impl Configuration {
             bound: f64::INFINITY,
             runs: self.thrusters.iter().map(|t| (0, t.pieces.len())).collect(),
         };
+        // capability nodes by the cast: the compiled sets and the ray's direction, -load
         let compiled = match goal {
-            Goal::Capability(_) if cast => Some(Compiled::new(self)),
+            Goal::Capability(load) if cast => Some((Compiled::new(self), load.map(|v| -v))),
             _ => None,
         };
         let mut open = BinaryHeap::from([root]);
@@ -428,9 +430,9 @@ impl Configuration {
             }
             nodes += 1;
             let solved = match &compiled {
-                Some(c) => {
+                Some((c, toward)) => {
                     let beat = best.as_ref().map(|b| b.value * (1.0 + 1e-9));
-                    self.cast_node(c, goal, until, &node.runs, beat, &last_normal)?
+                    self.cast_node(c, *toward, until, &node.runs, beat, &last_normal)?
                 }
                 None => self.solve_node(goal, &node.runs)?,
             };
@@ -460,10 +462,8 @@ impl Configuration {
                         // the parent's support plane bounds the child too: one support
                         // evaluation orders the children and prunes the hopeless ones
                         let mut bound = value;
-                        if let (Some(c), Some(n), Goal::Capability(load)) =
-                            (&compiled, normal, goal)
-                        {
-                            bound = bound.min(c.bound(&runs, load.map(|v| -v), n));
+                        if let (Some((c, toward)), Some(n)) = (&compiled, normal) {
+                            bound = bound.min(c.bound(&runs, *toward, n));
                         }
                         let reachable = until != Until::Reached || bound >= 1.0;
                         let beaten = best.as_ref().is_some_and(|b| bound <= b.value);
@@ -531,35 +531,33 @@ impl Configuration {
             .collect()
     }
 
-    /// A capability node by the ray cast (decided at lambda = 1 when `until` is `Reached`), or
-    /// by its cone program where the cast cannot tell (the ray along A's boundary).
+    /// A capability node by the ray cast along `toward` (= -load; decided at lambda = 1 when
+    /// `until` is `Reached`), or by its cone program where the cast cannot tell (the ray along
+    /// A's boundary).
     fn cast_node(
         &self,
         compiled: &Compiled,
-        goal: Goal,
+        toward: [f64; 3],
         until: Until,
         runs: &[Run],
         beat: Option<f64>,
         normal: &std::cell::Cell<Option<[f64; 3]>>,
     ) -> Result<Option<(f64, Vec<Share>)>, SectorError> {
         normal.set(None);
-        let Goal::Capability(load) = goal else {
-            return self.solve_node(goal, runs);
-        };
         let reach = until == Until::Reached;
         // the load itself, by the least-effort program (well posed where lambda = 0 is not)
-        let by_program = || self.solve_node(Goal::Allocate(load.map(|v| -v)), runs);
+        let by_program = || self.solve_node(Goal::Allocate(toward), runs);
         let stop = match (reach, beat) {
             (true, _) => Stop::Decided { threshold: 1.0 },
             (false, Some(floor)) => Stop::Above { floor },
             (false, None) => Stop::Converged,
         };
         CASTS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-        let Some(cast) = compiled.cast(runs, load.map(|v| -v), stop) else {
+        let Some(cast) = compiled.cast(runs, toward, stop) else {
             return if reach {
                 by_program()
             } else {
-                self.solve_node(goal, runs)
+                self.solve_node(Goal::Capability(toward.map(|v| -v)), runs)
             };
         };
         normal.set(Some(cast.normal));

@@ -158,6 +158,36 @@ mod tests {
         }
     }
 
+    /// The rotated phasors against the sum evaluated from the phases at each sample: before,
+    /// at and after a re-anchoring, and late in a 3 h run.
+    #[test]
+    fn the_envelope_is_the_phasor_sum_at_every_sample() {
+        let components: Vec<(f64, f64, f64)> = (0..50)
+            .map(|k| {
+                let k = f64::from(k);
+                (0.1 + 0.01 * k, 0.02 + 0.003 * k, 0.7 * k)
+            })
+            .collect();
+        let (spacing, count) = (0.2, 54_000);
+        let fast = envelope(&components, spacing, count);
+        let power: f64 = components.iter().map(|c| c.0 * c.0).sum();
+        for i in [0, 1, 255, 256, 257, 30_000, count - 1] {
+            let t = i as f64 * spacing;
+            let (re, im) = components
+                .iter()
+                .fold((0.0, 0.0), |(re, im), &(a, w, phi)| {
+                    let (s, c) = (w * t + phi).sin_cos();
+                    (re + a * c, im + a * s)
+                });
+            let exact = (re * re + im * im) / power;
+            assert!(
+                (fast[i] - exact).abs() <= 1e-12 * (1.0 + exact),
+                "sample {i}: {} against {exact}",
+                fast[i]
+            );
+        }
+    }
+
     #[test]
     fn the_mean_factor_is_one_so_the_mean_drift_is_level_1s() {
         let d = SlowDrift::new(&spec(), 4.0, 9.0, 3.0 * 3600.0, 7);

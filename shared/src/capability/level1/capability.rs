@@ -91,7 +91,7 @@ impl Analysis<'_> {
             }
         }
         let n = usize::from(dp_number);
-        let limit = if n + 1 >= self.rows.len() {
+        let limit = if self.holds_to_the_end(dp_number) {
             self.rows[n].sea.wind_mps
         } else {
             self.limit_between(
@@ -107,6 +107,11 @@ impl Analysis<'_> {
             limit_wind_mps: limit,
             detail,
         })
+    }
+
+    /// Whether DP number `dp_number` is the table's last row: no limit lies beyond it.
+    fn holds_to_the_end(&self, dp_number: u8) -> bool {
+        usize::from(dp_number) + 1 >= self.rows.len()
     }
 
     /// The highest wind in [lo, hi] that holds (lo holds, hi does not), by bisection on the
@@ -147,10 +152,9 @@ impl Analysis<'_> {
         // the state at the limit: the allocation that balances the design load there (the only
         // one at an exact limit); where the table's last row holds with thrust to spare, the
         // least-effort one
-        let at_top = usize::from(dp_number) + 1 >= self.rows.len();
         let allocation = if design.iter().all(|&v| v == 0.0) {
             None
-        } else if at_top {
+        } else if self.holds_to_the_end(dp_number) {
             sets.config.allocate(design.map(|v| -v))?
         } else {
             sets.config.allocation_at_limit(design)?
