@@ -188,7 +188,11 @@ assert page.height == 3, page.height
 empty = pl.read_parquet(f"{server}/api/v1/jobs/{sweep}/cases?format=parquet&cursor=99999")
 assert empty.height == 0, empty
 assert len(pd.read_parquet(f"{server}/api/v1/jobs/{sweep}/cases?format=parquet&cursor=99999")) == 0
-print("dataframes ok")
+print("dataframes ok", flush=True)
+# every check has passed: leave without the interpreter's teardown, where the thread pools of
+# polars and pyarrow together abort about one run in six ("terminate called without an active
+# exception", after this line was printed)
+os._exit(0)
 "#;
 
 #[test]
