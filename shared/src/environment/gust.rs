@@ -179,16 +179,21 @@ impl Gust {
     pub fn sampled(&self, duration: f64, spacing: f64) -> GustSeries {
         let count = (duration / spacing).ceil().max(1.0) as usize + 2;
         let mut values = vec![0.0; count];
-        for ((&a, &w), &p) in self.amplitudes.iter().zip(&self.omegas).zip(&self.phases) {
-            let (step_sin, step_cos) = (w * spacing).sin_cos();
-            let (mut s, mut c) = (0.0, 0.0);
-            for (i, value) in values.iter_mut().enumerate() {
-                if i % 256 == 0 {
-                    (s, c) = (w * i as f64 * spacing + p).sin_cos();
-                }
-                *value += a * c;
-                (c, s) = (c * step_cos - s * step_sin, s * step_cos + c * step_sin);
-            }
+        let components: Vec<(f64, f64, f64)> = self
+            .amplitudes
+            .iter()
+            .zip(&self.omegas)
+            .zip(&self.phases)
+            .map(|((&a, &w), &p)| (a, w, p))
+            .collect();
+        // four phasors at a time: their rotations are independent chains the processor overlaps,
+        // and each sample still takes the components in their order (the same sums to the bit)
+        let mut quads = components.chunks_exact(4);
+        for quad in quads.by_ref() {
+            add_components::<4>(&mut values, quad, spacing);
+        }
+        for one in quads.remainder().chunks(1) {
+            add_components::<1>(&mut values, one, spacing);
         }
         GustSeries { spacing, values }
     }
@@ -196,6 +201,33 @@ impl Gust {
     /// Standard deviation of the realisation, sqrt(sum a_k^2 / 2), m/s.
     pub fn standard_deviation(&self) -> f64 {
         (self.amplitudes.iter().map(|a| a * a).sum::<f64>() / 2.0).sqrt()
+    }
+}
+
+/// Adds M components (a, omega, phi) to the samples, each by its phasor rotated a fixed step
+/// per sample and re-anchored exactly from its phase every 256 samples.
+fn add_components<const M: usize>(
+    values: &mut [f64],
+    components: &[(f64, f64, f64)],
+    spacing: f64,
+) {
+    let amplitude: [f64; M] = std::array::from_fn(|k| components[k].0);
+    let step: [(f64, f64); M] = std::array::from_fn(|k| (components[k].1 * spacing).sin_cos());
+    let (mut s, mut c) = ([0.0; M], [0.0; M]);
+    for (i, value) in values.iter_mut().enumerate() {
+        if i % 256 == 0 {
+            for (k, &(_, w, p)) in components.iter().enumerate() {
+                (s[k], c[k]) = (w * i as f64 * spacing + p).sin_cos();
+            }
+        }
+        for k in 0..M {
+            *value += amplitude[k] * c[k];
+            let (step_sin, step_cos) = step[k];
+            (c[k], s[k]) = (
+                c[k] * step_cos - s[k] * step_sin,
+                s[k] * step_cos + c[k] * step_sin,
+            );
+        }
     }
 }
 
