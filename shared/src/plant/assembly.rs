@@ -87,6 +87,10 @@ impl PlantState {
     }
 }
 
+/// Per thruster, (sin, cos) of the angle its thrust points at (`Plant::direction`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Directions(pub [(f64, f64); MAX_THRUSTERS]);
+
 /// What the drives and the azimuth servos are told per thruster: the drive command (armature
 /// voltage of a DC motor, V; speed reference of an electric drive, rad/s), the azimuth command
 /// (rad), and whether the drive is tripped (its power lost: it delivers no torque).
@@ -445,8 +449,19 @@ impl Plant {
         omega: f64,
         delta: f64,
     ) -> ThrusterOutput {
+        self.thruster_output_toward(k, nu, omega, delta, self.direction(k, delta))
+    }
+
+    /// `thruster_output` with `direction` = `self.direction(k, delta)` known.
+    fn thruster_output_toward(
+        &self,
+        k: usize,
+        nu: [f64; 3],
+        omega: f64,
+        delta: f64,
+        direction: (f64, f64),
+    ) -> ThrusterOutput {
         let t = &self.thrusters[k];
-        let direction = delta.sin_cos();
         let va = self.advance_speed(k, nu, direction);
         let (thrust, torque) = self.open_water_thrust(k, omega, va, nu[0]);
         let (mut force, theta) = match t.kind {
@@ -472,6 +487,40 @@ impl Plant {
             torque,
             force,
         }
+    }
+
+    /// (sin delta, cos delta) of an azimuth at angle delta (rad), the only kind whose thrust turns
+    /// with it; (0, 1) for the others (whose models do not read it).
+    pub fn direction(&self, k: usize, delta: f64) -> (f64, f64) {
+        match self.thrusters[k].kind {
+            ThrusterKind::Azimuth => delta.sin_cos(),
+            ThrusterKind::Tunnel | ThrusterKind::ShaftLine => (0.0, 1.0),
+        }
+    }
+
+    /// Every thruster's `direction` in a state.
+    pub fn directions(&self, state: &PlantState) -> Directions {
+        let mut d = Directions([(0.0, 1.0); MAX_THRUSTERS]);
+        for k in 0..self.thrusters.len() {
+            d.0[k] = self.direction(k, state.azimuth(k));
+        }
+        d
+    }
+
+    /// `directions` of `state`, taking those of `known`'s where the angle is the same (the
+    /// stages of a step in which an azimuth does not slew).
+    pub fn directions_like(
+        &self,
+        state: &PlantState,
+        known: (&PlantState, &Directions),
+    ) -> Directions {
+        let mut d = *known.1;
+        for k in 0..self.thrusters.len() {
+            if state.azimuth(k) != known.0.azimuth(k) {
+                d.0[k] = self.direction(k, state.azimuth(k));
+            }
+        }
+        d
     }
 
     /// Advance speed V_A (m/s) of thruster k: eq. (7) along an azimuth's axis given as
@@ -570,6 +619,17 @@ impl Plant {
         inputs: &ActuatorInputs,
         env: &EnvironmentAt,
     ) -> PlantState {
+        self.derivative_with(state, &self.directions(state), inputs, env)
+    }
+
+    /// `derivative` with the state's `directions` known.
+    pub fn derivative_with(
+        &self,
+        state: &PlantState,
+        directions: &Directions,
+        inputs: &ActuatorInputs,
+        env: &EnvironmentAt,
+    ) -> PlantState {
         let mut d = PlantState::default();
         let [_, _, psi] = state.pose();
         let nu = state.velocity();
@@ -581,7 +641,8 @@ impl Plant {
         let mut commands = [0.0; MAX_THRUSTERS];
         for (k, t) in self.thrusters.iter().enumerate() {
             let (x, omega) = (state.current(k), state.motor_speed(k));
-            let out = self.thruster_output(k, nu_r, omega, state.azimuth(k));
+            let out =
+                self.thruster_output_toward(k, nu_r, omega, state.azimuth(k), directions.0[k]);
             add(&mut force, out.force);
             d.0[SPEED + k] = t.shaft.acceleration(t.drive.torque(x), omega, out.torque);
             match &t.drive {

@@ -69,7 +69,7 @@ impl ShaftSpeedLoops {
         if thrust == 0.0 {
             return 0.0;
         }
-        let va = plant.advance_speed(k, nu, delta.sin_cos());
+        let va = plant.advance_speed(k, nu, plant.direction(k, delta));
         let f = |omega: f64| plant.open_water_thrust(k, omega, va, nu[0]).0 - thrust;
         let (mut a, mut b) = (bollard, bollard * 1.05);
         let (mut fa, mut fb) = (f(a), f(b));

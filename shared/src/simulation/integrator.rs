@@ -9,7 +9,7 @@
 
 use crate::environment::EnvironmentAt;
 use crate::plant::azimuth::slew;
-use crate::plant::{ActuatorInputs, Plant, PlantState, STATE_LEN};
+use crate::plant::{ActuatorInputs, Directions, Plant, PlantState, STATE_LEN};
 
 /// Per-component ETDRK4 coefficients for one step h (component's linear coefficient c, z = c h).
 #[derive(Debug, Clone)]
@@ -87,10 +87,11 @@ impl Integrator {
         &self,
         plant: &Plant,
         y: &PlantState,
+        directions: &Directions,
         inputs: &ActuatorInputs,
         env: &EnvironmentAt,
     ) -> [f64; STATE_LEN] {
-        let f = plant.derivative(y, inputs, env);
+        let f = plant.derivative_with(y, directions, inputs, env);
         std::array::from_fn(|j| f.0[j] - self.linear[j] * y.0[j])
     }
 
@@ -123,22 +124,27 @@ impl Integrator {
         let env_start = environment(t);
         let env_mid = environment(t + h / 2.0);
         let env_end = environment(t + h);
-        let nu = self.nonlinear(plant, y, inputs, &env_start);
+        // the azimuths' directions, computed once per angle: b slews as far as a, and an
+        // azimuth at its command has one angle throughout
+        let directions = plant.directions(y);
+        let nu = self.nonlinear(plant, y, &directions, inputs, &env_start);
         let mut a = PlantState(std::array::from_fn(|j| {
             self.e_half[j] * y.0[j] + self.a_half[j] * nu[j]
         }));
         self.slew_to(&mut a, y, inputs, h / 2.0);
-        let na = self.nonlinear(plant, &a, inputs, &env_mid);
+        let directions = plant.directions_like(&a, (y, &directions));
+        let na = self.nonlinear(plant, &a, &directions, inputs, &env_mid);
         let mut b = PlantState(std::array::from_fn(|j| {
             self.e_half[j] * y.0[j] + self.a_half[j] * na[j]
         }));
         self.slew_to(&mut b, y, inputs, h / 2.0);
-        let nb = self.nonlinear(plant, &b, inputs, &env_mid);
+        let nb = self.nonlinear(plant, &b, &directions, inputs, &env_mid);
         let mut c = PlantState(std::array::from_fn(|j| {
             self.e_half[j] * a.0[j] + self.a_half[j] * (2.0 * nb[j] - nu[j])
         }));
         self.slew_to(&mut c, y, inputs, h);
-        let nc = self.nonlinear(plant, &c, inputs, &env_end);
+        let directions = plant.directions_like(&c, (&a, &directions));
+        let nc = self.nonlinear(plant, &c, &directions, inputs, &env_end);
         let mut next = PlantState(std::array::from_fn(|j| {
             self.e_full[j] * y.0[j]
                 + self.f1[j] * nu[j]
