@@ -67,7 +67,7 @@ pub struct SweepArgs {
     #[command(flatten)]
     sweep: SweepFlags,
     /// Integration step, s.
-    #[arg(long, default_value_t = 0.02)]
+    #[arg(long, default_value_t = dpcap_shared::simulation::scenario::DEFAULT_DT_S)]
     dt: f64,
     /// Thrusters at rest when the wind sets in (the paper), or already balancing it.
     #[arg(long, value_enum, default_value_t = Start::Idle)]

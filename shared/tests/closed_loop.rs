@@ -213,10 +213,10 @@ fn free_floating_drifts_downwind() {
 
 #[test]
 fn halving_the_step_barely_changes_a_station_keeping_run() {
-    let mut coarse = station_keeping("dt", 8.0, 160.0, 600.0, 3);
+    // the default step against half of it
+    let coarse = station_keeping("dt", 8.0, 160.0, 600.0, 3);
     let mut fine = coarse.clone();
-    fine.dt_s = 0.01;
-    coarse.dt_s = 0.02;
+    fine.dt_s = coarse.dt_s / 2.0;
     let (a, b) = (
         simulate(&tug(), &coarse).unwrap().summary,
         simulate(&tug(), &fine).unwrap().summary,
@@ -251,16 +251,18 @@ fn halving_the_step_changes_every_adaptive_dynamic_limit_by_less_than_half_a_per
         )
         .unwrap()
     };
-    let (coarse, fine) = (limits(0.02), limits(0.01));
+    let step = CaseSettings::default().dt_s;
+    let (coarse, fine) = (limits(step), limits(step / 2.0));
     for (c, f) in coarse.iter().zip(&fine) {
         assert!(f.limit_kn > 0.0);
         let change = (c.limit_kn / f.limit_kn - 1.0).abs();
         assert!(
             change < 0.005,
-            "{} deg: {} kn at dt 0.02 vs {} kn at dt 0.01",
+            "{} deg: {} kn at dt {step} vs {} kn at dt {}",
             c.direction_deg,
             c.limit_kn,
-            f.limit_kn
+            f.limit_kn,
+            step / 2.0
         );
     }
 }

@@ -6,7 +6,7 @@ use dpcap_shared::thrust::propeller::{
     Characteristic, fourier_coefficients, ka_coefficients, open_water,
 };
 use dpcap_shared::vessel::{PropellerSpec, PropellerTable};
-use dpcap_shared::{EnvironmentAt, Plant};
+use dpcap_shared::{EnvironmentAt, Plant, Vessel};
 mod common;
 use common::tug;
 use std::f64::consts::PI;
@@ -171,6 +171,46 @@ fn crossflow_drag_of_a_constant_section_equals_the_analytic_integral() {
     // the same through the raw integral with a different strip count
     let (ry, _) = crossflow_integrals(hull.strips(), vv, r);
     assert!((ry * -0.5 * v.densities.water - y).abs() < 1e-15);
+}
+
+/// The moments' closed form against the strip-by-strip Gauss integration (exact on each side of
+/// the zero of w) on both built-in hulls, across sway-yaw combinations whose zero lies anywhere
+/// along the hull, beyond it, on a strip edge, with no yaw and with no sway.
+#[test]
+fn crossflow_by_moments_equals_the_strip_by_strip_integration() {
+    for name in ["tug-model", "psv-80"] {
+        let v = Vessel::builtin(name).unwrap();
+        let hull = HullModel::new(&v.hull, &v.time_domain().unwrap().hull, v.densities.water);
+        let half = v.hull.lpp / 2.0;
+        let edge = hull.strips()[3].x1;
+        let speed = (v.hull.lpp * 9.81).sqrt() * 0.1;
+        let mut cases: Vec<(f64, f64)> = vec![(speed, 0.0), (0.0, speed / half), (-speed, 0.0)];
+        cases.push((-edge * speed / half, speed / half));
+        for i in 0..400 {
+            let a = f64::from(i) * 0.618_033_988_75;
+            let (vv, r) = (
+                speed * (a * 1.7).sin(),
+                2.0 * speed / half * (a * 2.3).cos(),
+            );
+            cases.push((vv, r));
+        }
+        for (vv, r) in cases {
+            let (y, n) = hull.crossflow(vv, r);
+            let (gy, gn) = crossflow_integrals(hull.strips(), vv, r);
+            let k = -0.5 * v.densities.water;
+            let scale = (vv.abs() + r.abs() * half).powi(2) * v.hull.lpp * v.hull.draft;
+            assert!(
+                (y - k * gy).abs() <= 1e-12 * scale * v.densities.water,
+                "{name} v {vv} r {r}: {y} against {}",
+                k * gy
+            );
+            assert!(
+                (n - k * gn).abs() <= 1e-12 * scale * half * v.densities.water,
+                "{name} v {vv} r {r}: {n} against {}",
+                k * gn
+            );
+        }
+    }
 }
 
 #[test]

@@ -35,7 +35,7 @@ pub struct CaseSettings {
 }
 
 fn default_dt() -> f64 {
-    0.02
+    crate::simulation::scenario::DEFAULT_DT_S
 }
 
 impl Default for CaseSettings {

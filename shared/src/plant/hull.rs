@@ -7,7 +7,10 @@
 //! - Lift (HL): the hull as a low-aspect-ratio wing, forces proportional to u v and u r, signed so
 //!   that sway and yaw are damped ahead and astern alike.
 //! - Cross-flow drag (HC): Y_HC = -rho/2 int T(x) C_D(x) |v + x r| (v + x r) dx and N_HC the same
-//!   with x, integrated exactly strip by strip (see `crossflow`).
+//!   with x, integrated exactly over the strips (T C_D constant on each): on each side of the
+//!   zero of w = v + x r, |w| w is +-(v^2 + 2 v r x + r^2 x^2), so both integrals are the
+//!   strips' moments int T C_D x^k dx (k = 0..3), summed once per hull, times powers of v and r
+//!   (see `crossflow`).
 //! - Resistance R_T(u) against the surge speed.
 
 use crate::base::data::hoerner_cd;
@@ -27,8 +30,8 @@ pub struct HullModel {
     resistance_linear: f64,
     resistance_quadratic: f64,
     strips: Vec<Strip>,
-    /// Two Gauss-Legendre points per strip: (x, half-width times T C_D).
-    gauss: Vec<(f64, f64)>,
+    /// int T C_D x^k dx (k = 0..3) from the aft end to each strip's aft edge, and to the fore end
+    moments: Vec<[f64; 4]>,
     rho: f64,
 }
 
@@ -52,7 +55,7 @@ impl HullModel {
             lift: dynamics.lift.clone(),
             resistance_linear: dynamics.resistance.linear,
             resistance_quadratic: dynamics.resistance.quadratic,
-            gauss: gauss_points(&strips),
+            moments: moments(&strips),
             strips,
             rho: rho_water,
         }
@@ -89,35 +92,35 @@ impl HullModel {
         u * (self.resistance_linear + self.resistance_quadratic * u.abs())
     }
 
-    /// Cross-flow drag (Y_HC, N_HC): the Gauss sum over all strips, with the one strip that
-    /// holds the zero of w = v + x r (if any) integrated in two pieces instead.
+    /// Cross-flow drag (Y_HC, N_HC), N and N m: the strips' moments (`moments`) on each side of
+    /// the zero of w = v + x r, where |w| w keeps one sign.
     pub fn crossflow(&self, v: f64, r: f64) -> (f64, f64) {
-        let (mut y, mut n) = (0.0, 0.0);
-        for &(x, weight) in &self.gauss {
-            let w = v + x * r;
-            let f = weight * w.abs() * w;
-            y += f;
-            n += x * f;
-        }
-        if r != 0.0 {
-            let zero = -v / r;
-            if let Some((k, s)) = self
-                .strips
-                .iter()
-                .enumerate()
-                .find(|(_, s)| zero > s.x0 && zero < s.x1)
-            {
-                for &(x, weight) in &self.gauss[2 * k..2 * k + 2] {
-                    let w = v + x * r;
-                    y -= weight * w.abs() * w;
-                    n -= weight * x * w.abs() * w;
-                }
-                let (dy, dn) = crossflow_integrals(std::slice::from_ref(s), v, r);
-                y += dy;
-                n += dn;
-            }
-        }
+        let (aft, fore) = (self.strips[0].x0, self.strips[self.strips.len() - 1].x1);
+        let zero = -v / r;
+        let (y, n) = if r != 0.0 && zero > aft && zero < fore {
+            let to_zero = self.moments_to(zero);
+            let whole = self.moments[self.moments.len() - 1];
+            let beyond: [f64; 4] = std::array::from_fn(|k| whole[k] - to_zero[k]);
+            // aft of the zero w has the sign of -r, ahead of it that of r
+            let (ya, na) = signed_square_moments(v, r, -r.signum(), &to_zero);
+            let (yf, nf) = signed_square_moments(v, r, r.signum(), &beyond);
+            (ya + yf, na + nf)
+        } else {
+            let sign = (v + 0.5 * (aft + fore) * r).signum();
+            signed_square_moments(v, r, sign, &self.moments[self.moments.len() - 1])
+        };
         (-0.5 * self.rho * y, -0.5 * self.rho * n)
+    }
+
+    /// The moments int T C_D x^k dx from the aft end to x (within the hull).
+    fn moments_to(&self, x: f64) -> [f64; 4] {
+        let i = self
+            .strips
+            .partition_point(|s| s.x1 <= x)
+            .min(self.strips.len() - 1);
+        let s = &self.strips[i];
+        let part = power_integrals(s.x0, x);
+        std::array::from_fn(|k| self.moments[i][k] + s.draft_cd * part[k])
     }
 
     /// All hull forces of eq. (14) except the added-mass accelerations.
@@ -162,18 +165,37 @@ pub fn strips(hull: &Hull, crossflow: &CrossFlow) -> Vec<Strip> {
         .collect()
 }
 
-fn gauss_points(strips: &[Strip]) -> Vec<(f64, f64)> {
-    const OFFSET: f64 = 0.577_350_269_189_625_8; // 1/sqrt(3)
-    strips
-        .iter()
-        .flat_map(|s| {
-            let (mid, half) = (0.5 * (s.x0 + s.x1), 0.5 * (s.x1 - s.x0));
-            [
-                (mid - half * OFFSET, half * s.draft_cd),
-                (mid + half * OFFSET, half * s.draft_cd),
-            ]
-        })
-        .collect()
+/// int x^k dx over [a, b], k = 0..3.
+fn power_integrals(a: f64, b: f64) -> [f64; 4] {
+    std::array::from_fn(|k| {
+        let p = k as i32 + 1;
+        (b.powi(p) - a.powi(p)) / f64::from(p)
+    })
+}
+
+/// The strips' moments int T C_D x^k dx from the aft end to each strip's aft edge, then to the
+/// fore end (one more entry than strips).
+fn moments(strips: &[Strip]) -> Vec<[f64; 4]> {
+    let mut sum = [0.0; 4];
+    let mut out = vec![sum];
+    for s in strips {
+        let part = power_integrals(s.x0, s.x1);
+        for k in 0..4 {
+            sum[k] += s.draft_cd * part[k];
+        }
+        out.push(sum);
+    }
+    out
+}
+
+/// (int T C_D |w| w dx, int T C_D x |w| w dx) over a stretch where w = v + x r has `sign`,
+/// from its moments m_k = int T C_D x^k dx: |w| w = sign (v^2 + 2 v r x + r^2 x^2).
+fn signed_square_moments(v: f64, r: f64, sign: f64, m: &[f64; 4]) -> (f64, f64) {
+    let (a, b, c) = (v * v, 2.0 * v * r, r * r);
+    (
+        sign * (a * m[0] + b * m[1] + c * m[2]),
+        sign * (a * m[1] + b * m[2] + c * m[3]),
+    )
 }
 
 /// Beam and draft at x, linearly interpolated in the section table (constant beyond its ends).

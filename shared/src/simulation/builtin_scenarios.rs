@@ -63,14 +63,15 @@ fn on_vessel(
     duration_s: f64,
     mode: Mode,
 ) -> Scenario {
-    // the tug's 0.02 s step and 10 Hz recording, Froude-scaled (0.1 s and 1.8 Hz at full scale)
+    // the tug's step and 10 Hz recording, Froude-scaled (0.14 s and 1.8 Hz at full scale)
     let time = (TUG_SCALE / vessel.scale).sqrt();
     Scenario {
         name: format!("{}{name}", vessel.prefix),
         description: description.into(),
         vessel: vessel.name.into(),
         duration_s,
-        dt_s: (0.02 * time).min(crate::simulation::scenario::MAX_DT_S),
+        dt_s: (crate::simulation::scenario::DEFAULT_DT_S * time)
+            .min(crate::simulation::scenario::MAX_DT_S),
         record_hz: 10.0 / time,
         controller: None,
         mode,
