@@ -233,26 +233,109 @@ fn memory_mb(pid: u32) -> (f64, f64) {
 /// that does not open with 200 or ends without its `end` event, a client thread that panicked)
 /// fails the bench after the figures are printed; the figure is the latency of
 /// `GET /api/v1/jobs/{id}` (p50, p99, max).
-fn load(dir: &std::path::Path, cores: usize) {
-    use std::io::Read;
-    use std::sync::Arc;
-    use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+/// What a load test's clients measured.
+struct LoadFigures {
+    /// `GET /api/v1/jobs/{id}` latencies, ms, sorted
+    latencies: Vec<f64>,
+    errors: usize,
+    /// what the event streams carried: kB (Rust clients) or streams that ended (Python)
+    streams: String,
+    /// cases of the long sweep done when the clients stopped
+    sweep_done: u64,
+}
+
+/// 50 clients submitting small sweeps and reading each back, beside 200 event streams on an
+/// 864-case sweep, all on the machine's cores: the clients in Rust (`python` false) or in
+/// Python (`tests/load/clients.py`, as a design tool or a notebook would call the API).
+fn load(dir: &std::path::Path, cores: usize, python: bool) {
     const CLIENTS: usize = 50;
     const STREAMS: usize = 200;
     const FOR: Duration = Duration::from_secs(20);
     let (server, _procs) = cluster(dir, 0, cores);
     let pid = server.process.child.id();
     let idle = memory_mb(pid);
+    // cases of 1 h: the sweep must outlast the clients (asserted below)
     let sweep = grid_job(
         &(4..=15).map(f64::from).collect::<Vec<_>>(),
         &(0..72).map(|d| f64::from(d) * 5.0).collect::<Vec<_>>(),
-        600.0,
+        3600.0,
     );
     let sweep_id = submit(&server, &sweep)["id"].as_i64().expect("job id");
+    let mut peak = 0.0f64;
+    let mut watch = |done: &dyn Fn() -> bool| {
+        while !done() {
+            std::thread::sleep(Duration::from_millis(500));
+            peak = peak.max(memory_mb(pid).0);
+        }
+    };
+    let mut figures = if python {
+        python_clients(&server, sweep_id, CLIENTS, STREAMS, FOR, &mut watch)
+    } else {
+        rust_clients(&server, sweep_id, CLIENTS, STREAMS, FOR, &mut watch)
+    };
+    let latencies = &mut figures.latencies;
+    assert!(!latencies.is_empty(), "no GET job answered");
+    latencies.sort_by(f64::total_cmp);
+    let rss_under_load = memory_mb(pid);
+    let done_meanwhile = figures.sweep_done;
+    let followed = events(&server, sweep_id);
+    let at = |q: f64| latencies[((latencies.len() as f64 - 1.0) * q).round() as usize];
+    println!(
+        "load ({} clients): {CLIENTS} clients x {:.0} s with {STREAMS} event streams open and a {}-case \
+         sweep running ({} done meanwhile): {} GET job answered, p50 {:.2} ms, p99 {:.2} ms, max {:.2} ms; \
+         {} errors; {}, the sweep ended {}; server memory idle {:.0} MB, peak under load {:.0} MB, \
+         after {:.0} MB (high-water mark {:.0} MB)",
+        if python { "Python" } else { "Rust" },
+        FOR.as_secs_f64(),
+        12 * 72,
+        done_meanwhile,
+        latencies.len(),
+        at(0.5),
+        at(0.99),
+        latencies.last().copied().unwrap_or(f64::NAN),
+        figures.errors,
+        figures.streams,
+        followed
+            .last()
+            .map_or("?".to_string(), |e| e.1["status"].to_string()),
+        idle.0,
+        peak,
+        rss_under_load.0,
+        rss_under_load.1
+    );
+    assert_eq!(
+        figures.errors, 0,
+        "load: {} errors (see above)",
+        figures.errors
+    );
+    // the streams end with the sweep: it was still running when the clients' last read
+    assert!(
+        done_meanwhile < 12 * 72,
+        "the sweep ended before the clients did: no load beside them"
+    );
+    assert_eq!(
+        followed.last().map(|e| e.1["status"].clone()),
+        Some(json!("done")),
+        "the sweep under load ends done"
+    );
+}
+
+/// The load test's clients as threads of this process; `watch` runs while they do.
+fn rust_clients(
+    server: &Server,
+    sweep_id: i64,
+    clients: usize,
+    streams: usize,
+    run_for: Duration,
+    watch: &mut dyn FnMut(&dyn Fn() -> bool),
+) -> LoadFigures {
+    use std::io::Read;
+    use std::sync::Arc;
+    use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
     let stop = Arc::new(AtomicBool::new(false));
     let errors = Arc::new(AtomicUsize::new(0));
     let events_url = server.api(&format!("jobs/{sweep_id}/events"));
-    let streams: Vec<_> = (0..STREAMS)
+    let streams: Vec<_> = (0..streams)
         .map(|_| {
             let (url, errors) = (events_url.clone(), errors.clone());
             std::thread::spawn(move || {
@@ -283,7 +366,7 @@ fn load(dir: &std::path::Path, cores: usize) {
         })
         .collect();
     std::thread::sleep(Duration::from_secs(1));
-    let clients: Vec<_> = (0..CLIENTS)
+    let clients: Vec<_> = (0..clients)
         .map(|c| {
             let (api, stop, errors) = (server.api(""), stop.clone(), errors.clone());
             std::thread::spawn(move || {
@@ -314,13 +397,9 @@ fn load(dir: &std::path::Path, cores: usize) {
         })
         .collect();
     let started = Instant::now();
-    let mut peak = 0.0f64;
-    while started.elapsed() < FOR {
-        std::thread::sleep(Duration::from_millis(500));
-        peak = peak.max(memory_mb(pid).0);
-    }
+    watch(&|| started.elapsed() >= run_for);
     stop.store(true, Ordering::Relaxed);
-    let mut latencies: Vec<f64> = clients
+    let latencies: Vec<f64> = clients
         .into_iter()
         .flat_map(|c| {
             c.join().unwrap_or_else(|_| {
@@ -329,12 +408,8 @@ fn load(dir: &std::path::Path, cores: usize) {
             })
         })
         .collect();
-    assert!(!latencies.is_empty(), "no GET job answered");
-    latencies.sort_by(f64::total_cmp);
-    let (_, _, sweep_doc) = call("GET", &server.api(&format!("jobs/{sweep_id}")), None);
-    let rss_under_load = memory_mb(pid);
+    let (_, _, sweep) = call("GET", &server.api(&format!("jobs/{sweep_id}")), None);
     // the streams end with the sweep
-    let followed = events(&server, sweep_id);
     let streamed: usize = streams
         .into_iter()
         .map(|t| {
@@ -344,36 +419,79 @@ fn load(dir: &std::path::Path, cores: usize) {
             })
         })
         .sum();
-    let at = |q: f64| latencies[((latencies.len() as f64 - 1.0) * q).round() as usize];
-    println!(
-        "load: {CLIENTS} clients x {:.0} s with {STREAMS} event streams open and a {}-case sweep running \
-         ({} done meanwhile): {} GET job answered, p50 {:.2} ms, p99 {:.2} ms, max {:.2} ms; {} errors; \
-         {} kB streamed, the sweep ended {}; server memory idle {:.0} MB, peak under load {:.0} MB, \
-         after {:.0} MB (high-water mark {:.0} MB)",
-        FOR.as_secs_f64(),
-        12 * 72,
-        sweep_doc["progress"]["done"],
-        latencies.len(),
-        at(0.5),
-        at(0.99),
-        latencies.last().copied().unwrap_or(f64::NAN),
-        errors.load(Ordering::Relaxed),
-        streamed / 1000,
-        followed
-            .last()
-            .map_or("?".to_string(), |e| e.1["status"].to_string()),
-        idle.0,
-        peak,
-        rss_under_load.0,
-        rss_under_load.1
-    );
-    let errors = errors.load(Ordering::Relaxed);
-    assert_eq!(errors, 0, "load: {errors} errors (see above)");
-    assert_eq!(
-        followed.last().map(|e| e.1["status"].clone()),
-        Some(json!("done")),
-        "the sweep under load ends done"
-    );
+    LoadFigures {
+        latencies,
+        errors: errors.load(Ordering::Relaxed),
+        streams: format!("{} kB streamed", streamed / 1000),
+        sweep_done: sweep["progress"]["done"].as_u64().unwrap_or(u64::MAX),
+    }
+}
+
+/// The load test's clients as Python processes (`tests/load/clients.py`, with `requests`; the
+/// interpreter is `DPCAP_PYTHON` or `python3`): fails, never skips, where they cannot run.
+fn python_clients(
+    server: &Server,
+    sweep_id: i64,
+    clients: usize,
+    streams: usize,
+    run_for: Duration,
+    watch: &mut dyn FnMut(&dyn Fn() -> bool),
+) -> LoadFigures {
+    let python = std::env::var("DPCAP_PYTHON").unwrap_or_else(|_| "python3".into());
+    let script = concat!(env!("CARGO_MANIFEST_DIR"), "/load/clients.py");
+    let mut child = std::process::Command::new(&python)
+        .arg(script)
+        .args(["--api", &server.api("")])
+        .args(["--job", &sweep_id.to_string()])
+        .args(["--clients", &clients.to_string()])
+        .args(["--streams", &streams.to_string()])
+        .args(["--seconds", &run_for.as_secs_f64().to_string()])
+        // one interpreter for all clients: DPCAP_LOAD_PROCESSES=1 (their GIL waits then count)
+        .args([
+            "--processes",
+            &std::env::var("DPCAP_LOAD_PROCESSES").unwrap_or_else(|_| clients.to_string()),
+        ])
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .unwrap_or_else(|e| panic!("{python} {script} does not start: {e}"));
+    // read while it runs: its figures are more than a pipe holds
+    let mut stdout = child.stdout.take().expect("piped");
+    let reader = std::thread::spawn(move || {
+        let mut text = String::new();
+        std::io::Read::read_to_string(&mut stdout, &mut text).map(|_| text)
+    });
+    let child = std::sync::Mutex::new(child);
+    watch(&|| {
+        child
+            .lock()
+            .map(|mut c| !matches!(c.try_wait(), Ok(None)))
+            .unwrap_or(true)
+    });
+    let status = child
+        .into_inner()
+        .expect("the clients' process")
+        .wait()
+        .expect("the Python clients end");
+    assert!(status.success(), "the Python clients failed: {status}");
+    let text = reader
+        .join()
+        .expect("the reader")
+        .expect("the clients' output");
+    let figures: Value = serde_json::from_str(text.trim())
+        .unwrap_or_else(|e| panic!("the Python clients printed no figures ({e}): {text}"));
+    let latencies = figures["latencies_ms"]
+        .as_array()
+        .map(|v| v.iter().filter_map(Value::as_f64).collect())
+        .unwrap_or_default();
+    LoadFigures {
+        latencies,
+        errors: figures["errors"].as_u64().unwrap_or(u64::MAX) as usize,
+        streams: format!(
+            "{} of {streams} streams ended with the sweep",
+            figures["streams_ended"]
+        ),
+        sweep_done: figures["sweep_done"].as_u64().unwrap_or(u64::MAX),
+    }
 }
 
 fn main() {
@@ -395,7 +513,10 @@ fn main() {
         short_cases(dir, cores);
     }
     if part("load") {
-        load(dir, cores);
+        load(dir, cores, false);
+    }
+    if part("load-python") {
+        load(dir, cores, true);
     }
     if part("large") {
         large_job(dir, cores);
