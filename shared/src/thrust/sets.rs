@@ -26,6 +26,8 @@ pub enum Piece {
         /// The same vertices in Cartesian coordinates, N: (r_k cos a_k, r_k sin a_k), kept so
         /// that gauges and support points need no trigonometry ([`Piece::polygon`] makes it).
         xy: Vec<(f64, f64)>,
+        /// The largest r_k, N: the polygon's reach, which every gauge asks for.
+        reach: f64,
     },
     /// Thrust t e(axis), t in [lo, hi] (lo <= 0 <= hi).
     Segment {
@@ -104,7 +106,8 @@ impl Piece {
     /// The polygon (0, r_0 e(a_0), ..., r_n e(a_n)) of `points` (a_k, r_k).
     pub fn polygon(points: Vec<(f64, f64)>) -> Piece {
         let xy = points.iter().map(|&(a, r)| polar(a, r)).collect();
-        Piece::Polygon { points, xy }
+        let reach = points.iter().map(|p| p.1).fold(0.0, f64::max);
+        Piece::Polygon { points, xy, reach }
     }
 
     /// Angular extent [from, to] of the piece (to >= from).
@@ -122,7 +125,7 @@ impl Piece {
     pub fn reach(&self) -> f64 {
         match *self {
             Piece::Disk { radius } | Piece::Arc { radius, .. } => radius,
-            Piece::Polygon { ref points, .. } => points.iter().map(|p| p.1).fold(0.0, f64::max),
+            Piece::Polygon { reach, .. } => reach,
             Piece::Segment { lo, hi, .. } => hi.max(-lo),
             Piece::RudderFan { t_max, .. } => t_max,
         }
@@ -143,7 +146,9 @@ impl Piece {
         match *self {
             Piece::Disk { radius } => Some(norm / radius),
             Piece::Arc { from, to, radius } => in_wedge(theta, from, to).then_some(norm / radius),
-            Piece::Polygon { ref points, ref xy } => {
+            Piece::Polygon {
+                ref points, ref xy, ..
+            } => {
                 let (from, to) = self.span();
                 in_wedge(theta, from, to).then(|| {
                     // a convex polygon seen from the origin: the gauge is that of the chord
@@ -192,9 +197,10 @@ impl Piece {
                 to: *to,
                 radius: radius * factor,
             },
-            Piece::Polygon { points, xy } => Piece::Polygon {
+            Piece::Polygon { points, xy, reach } => Piece::Polygon {
                 points: points.iter().map(|&(a, r)| (a, r * factor)).collect(),
                 xy: xy.iter().map(|&(x, y)| (x * factor, y * factor)).collect(),
+                reach: reach * factor,
             },
             Piece::Segment { axis, lo, hi } => Piece::Segment {
                 axis: *axis,

@@ -90,6 +90,8 @@ pub struct TrackingAllocator {
     jump_tried: Vec<Option<(usize, usize)>>,
     global_every: usize,
     global_searches: usize,
+    /// Newton's method's buffers
+    workspace: std::cell::RefCell<newton::Workspace>,
 }
 
 impl std::fmt::Debug for TrackingAllocator {
@@ -189,6 +191,7 @@ impl TrackingAllocator {
             last_global: 0,
             global_every: global_every.max(1),
             global_searches: 0,
+            workspace: Default::default(),
         };
         allocator.leaves = (0..count).map(|k| allocator.leaf_of(k, 0)).collect();
         Ok(allocator)

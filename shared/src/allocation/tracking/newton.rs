@@ -2,8 +2,73 @@
 //! program (eq. 20 with `paper`'s slack weights on B f + s = tau, the active constraints of
 //! [`super::constraints`] as equalities): its start, least-squares multipliers, the KKT system
 //! and the step control.
+//!
+//! The allocator solves it several times per control step, every step of a 3 h run, so the
+//! systems are assembled and solved in the allocator's reusable buffers (`Workspace`), with no
+//! allocation per iteration.
 
 use super::*;
+
+/// Reusable buffers of Newton's method, row-major dense matrices of the KKT size n + m.
+#[derive(Debug, Default)]
+pub(super) struct Workspace {
+    linear: Vec<f64>,
+    z: Vec<f64>,
+    trial: Vec<f64>,
+    step: Vec<f64>,
+    jac: Vec<f64>,
+    trial_jac: Vec<f64>,
+    res: Vec<f64>,
+    trial_res: Vec<f64>,
+    factor: Vec<f64>,
+    g: Vec<f64>,
+    gradient: Vec<f64>,
+}
+
+/// Solves a x = b in place (a: dim x dim row-major, overwritten by its LU factors; b becomes x)
+/// by Gaussian elimination with partial pivoting; false if a is singular.
+fn solve_in_place(a: &mut [f64], b: &mut [f64], dim: usize) -> bool {
+    for col in 0..dim {
+        let pivot = (col..dim)
+            .max_by(|&i, &j| a[i * dim + col].abs().total_cmp(&a[j * dim + col].abs()))
+            .unwrap_or(col);
+        let p = a[pivot * dim + col];
+        if p == 0.0 || !p.is_finite() {
+            return false;
+        }
+        if pivot != col {
+            for j in 0..dim {
+                a.swap(col * dim + j, pivot * dim + j);
+            }
+            b.swap(col, pivot);
+        }
+        for row in col + 1..dim {
+            let factor = a[row * dim + col] / p;
+            if factor != 0.0 {
+                for j in col + 1..dim {
+                    a[row * dim + j] -= factor * a[col * dim + j];
+                }
+                b[row] -= factor * b[col];
+            }
+        }
+    }
+    for row in (0..dim).rev() {
+        let mut sum = b[row];
+        for j in row + 1..dim {
+            sum -= a[row * dim + j] * b[j];
+        }
+        b[row] = sum / a[row * dim + row];
+    }
+    true
+}
+
+fn norm(v: &[f64]) -> f64 {
+    v.iter().map(|x| x * x).sum::<f64>().sqrt()
+}
+
+fn amax(v: &[f64]) -> f64 {
+    v.iter().fold(0.0, |m: f64, x| m.max(x.abs()))
+}
 
 impl TrackingAllocator {
     /// Newton's method on the KKT conditions with `active` as equalities, from the last forces:
@@ -15,37 +80,63 @@ impl TrackingAllocator {
         active: &[Constraint],
         target: [f64; 3],
     ) -> Option<(Vec<f64>, Vec<f64>)> {
+        let mut guard = self.workspace.borrow_mut();
+        let w = &mut *guard;
         let (n, m) = (self.n, active.len());
-        let ws = DVector::from_row_slice(&SLACK_WEIGHT);
-        let linear_term = self.b.transpose() * ws.component_mul(&DVector::from_row_slice(&target));
-        let mut z = DVector::<f64>::zeros(n + m);
-        z.rows_mut(0, n).copy_from_slice(&self.start(active));
-        self.least_squares_multipliers(&mut z, active, &linear_term);
-        let (mut jac, mut res, all_linear) = self.kkt(&z, active, &linear_term, true);
+        let dim = n + m;
+        // B^T W_s tau
+        w.linear.clear();
+        w.linear.extend((0..n).map(|i| {
+            (0..3)
+                .map(|r| self.b[(r, i)] * SLACK_WEIGHT[r] * target[r])
+                .sum::<f64>()
+        }));
+        w.z.clear();
+        w.z.resize(dim, 0.0);
+        self.start_into(active, &mut w.z[..n]);
+        self.least_squares_multipliers(w, active);
+        let all_linear = self.kkt(&w.z, active, &w.linear, &mut w.jac, &mut w.res, true);
         for _ in 0..MAX_NEWTON {
-            let step = jac.lu().solve(&res)?;
-            let size = step.amax();
+            w.factor.clear();
+            w.factor.extend_from_slice(&w.jac);
+            w.step.clear();
+            w.step.extend_from_slice(&w.res);
+            if !solve_in_place(&mut w.factor, &mut w.step, dim) {
+                return None;
+            }
+            let size = amax(&w.step);
             if !size.is_finite() {
                 return None;
             }
             if all_linear {
-                z -= step;
-                (_, res, _) = self.kkt(&z, active, &linear_term, false);
+                w.z.iter_mut().zip(&w.step).for_each(|(z, s)| *z -= s);
+                self.kkt(&w.z, active, &w.linear, &mut w.jac, &mut w.res, false);
                 break;
             }
-            let norm = res.norm();
+            let before = norm(&w.res);
             let mut alpha = 1.0;
             loop {
-                let trial = &z - &step * alpha;
-                let (j, r, _) = self.kkt(&trial, active, &linear_term, true);
-                if r.norm() < norm || alpha < 1e-3 {
-                    (z, jac, res) = (trial, j, r);
+                w.trial.clear();
+                w.trial
+                    .extend(w.z.iter().zip(&w.step).map(|(z, s)| z - s * alpha));
+                self.kkt(
+                    &w.trial,
+                    active,
+                    &w.linear,
+                    &mut w.trial_jac,
+                    &mut w.trial_res,
+                    true,
+                );
+                if norm(&w.trial_res) < before || alpha < 1e-3 {
+                    std::mem::swap(&mut w.z, &mut w.trial);
+                    std::mem::swap(&mut w.jac, &mut w.trial_jac);
+                    std::mem::swap(&mut w.res, &mut w.trial_res);
                     break;
                 }
                 alpha *= 0.5;
             }
             // the slack weights (1e4-1e6 against 1) leave a round-off floor near 1e-11
-            if alpha * size <= 1e-9 * (1.0 + z.rows(0, n).amax()) {
+            if alpha * size <= 1e-9 * (1.0 + amax(&w.z[..n])) {
                 break;
             }
             if alpha < 1e-3 {
@@ -53,24 +144,28 @@ impl TrackingAllocator {
             }
         }
         // stationarity and the active constraints, to what the round-off floor allows
-        if res.amax() > 1e-6 {
+        if amax(&w.res) > 1e-6 {
             return None;
         }
-        Some((
-            z.rows(0, n).iter().copied().collect(),
-            z.rows(n, m).iter().copied().collect(),
-        ))
+        Some((w.z[..n].to_vec(), w.z[n..].to_vec()))
     }
 
     /// Newton's start: the last forces moved onto each violated active constraint (a radius or
     /// chord by scaling, an edge by projection, a pool by scaling its thrusters' forces), so that
     /// a constraint that has just become active does not start Newton's method far outside.
     pub(super) fn start(&self, active: &[Constraint]) -> Vec<f64> {
-        let mut f = self.forces.clone();
+        let mut f = vec![0.0; self.n];
+        self.start_into(active, &mut f);
+        f
+    }
+
+    /// `start` written into `f` (n values).
+    fn start_into(&self, active: &[Constraint], f: &mut [f64]) {
+        f.copy_from_slice(&self.forces);
         for &c in active {
             let Constraint::Bound(k, j) = c else { continue };
             let (first, width) = self.slots[k];
-            let value = self.value(c, &f);
+            let value = self.value(c, f);
             if let Bound::Across { n } = self.leaves[k].bounds[j] {
                 // an equality: onto its line from either side
                 let size = n.0 * n.0 + n.1 * n.1;
@@ -110,7 +205,7 @@ impl TrackingAllocator {
         }
         for &c in active {
             let Constraint::Pool(p) = c else { continue };
-            let used = self.value(c, &f) + 1.0;
+            let used = self.value(c, f) + 1.0;
             if used > 1.0 {
                 // u^1.5: forces scaled by s draw s^1.5 the power
                 let scale = used.powf(-1.0 / 1.5);
@@ -120,79 +215,95 @@ impl TrackingAllocator {
                 }
             }
         }
-        f
     }
 
     /// Multipliers that best satisfy stationarity at z's forces: least squares on
-    /// grad L = H f - B^T W_s tau + G^T mu.
-    pub(super) fn least_squares_multipliers(
-        &self,
-        z: &mut DVector<f64>,
-        active: &[Constraint],
-        linear_term: &DVector<f64>,
-    ) {
+    /// grad L = H f - B^T W_s tau + G^T mu, into z's multipliers.
+    fn least_squares_multipliers(&self, w: &mut Workspace, active: &[Constraint]) {
         let (n, m) = (self.n, active.len());
         if m == 0 {
             return;
         }
-        let f: Vec<f64> = z.rows(0, n).iter().copied().collect();
-        let mut g = DMatrix::<f64>::zeros(m, n);
+        let f = &w.z[..n];
+        w.g.clear();
+        w.g.resize(m * n, 0.0);
         for (i, &c) in active.iter().enumerate() {
-            self.evaluate(c, &f, |v, d| g[(i, v)] += d, |_, _, _| {});
+            let row = &mut w.g[i * n..(i + 1) * n];
+            self.evaluate(c, f, |v, d| row[v] += d, |_, _, _| {});
         }
-        let gradient = &self.hessian * DVector::from_column_slice(&f) - linear_term;
-        let normal = &g * g.transpose() + DMatrix::<f64>::identity(m, m) * 1e-12;
-        if let Some(mu) = normal.lu().solve(&(-(&g * gradient))) {
-            z.rows_mut(n, m).copy_from(&mu);
+        w.gradient.clear();
+        w.gradient.extend(
+            (0..n).map(|i| (0..n).map(|j| self.hessian[(i, j)] * f[j]).sum::<f64>() - w.linear[i]),
+        );
+        // (G G^T + 1e-12 I) mu = -G gradient
+        w.factor.clear();
+        w.factor.resize(m * m, 0.0);
+        for i in 0..m {
+            for k in 0..m {
+                let dot: f64 = (0..n).map(|j| w.g[i * n + j] * w.g[k * n + j]).sum();
+                w.factor[i * m + k] = dot + if i == k { 1e-12 } else { 0.0 };
+            }
+        }
+        w.step.clear();
+        w.step
+            .extend((0..m).map(|i| -(0..n).map(|j| w.g[i * n + j] * w.gradient[j]).sum::<f64>()));
+        if solve_in_place(&mut w.factor, &mut w.step, m) {
+            w.z[n..].copy_from_slice(&w.step);
         }
     }
 
-    /// The KKT residual at z = (f, mu) with `active` as equalities and, with `jacobian`, its
-    /// Jacobian; whether every active constraint is linear.
-    pub(super) fn kkt(
+    /// The KKT residual at z = (f, mu) with `active` as equalities into `res`, and with
+    /// `jacobian` its Jacobian into `jac` (row-major); whether every active constraint is linear.
+    fn kkt(
         &self,
-        z: &DVector<f64>,
+        z: &[f64],
         active: &[Constraint],
-        linear_term: &DVector<f64>,
+        linear: &[f64],
+        jac: &mut Vec<f64>,
+        res: &mut Vec<f64>,
         jacobian: bool,
-    ) -> (DMatrix<f64>, DVector<f64>, bool) {
+    ) -> bool {
         let (n, m) = (self.n, active.len());
-        let f = z.rows(0, n);
-        let mut jac = if jacobian {
-            let mut j = DMatrix::<f64>::zeros(n + m, n + m);
-            j.view_mut((0, 0), (n, n)).copy_from(&self.hessian);
-            j
-        } else {
-            DMatrix::zeros(0, 0)
-        };
-        let mut res = DVector::<f64>::zeros(n + m);
-        res.rows_mut(0, n)
-            .copy_from(&(&self.hessian * f - linear_term));
+        let dim = n + m;
+        let f = &z[..n];
+        if jacobian {
+            jac.clear();
+            jac.resize(dim * dim, 0.0);
+            for i in 0..n {
+                for j in 0..n {
+                    jac[i * dim + j] = self.hessian[(i, j)];
+                }
+            }
+        }
+        res.clear();
+        res.extend(
+            (0..n).map(|i| (0..n).map(|j| self.hessian[(i, j)] * f[j]).sum::<f64>() - linear[i]),
+        );
+        res.resize(dim, 0.0);
         let mut all_linear = true;
-        let forces = f.as_slice();
         for (i, &c) in active.iter().enumerate() {
             let mu = z[n + i];
             let (value, linear) = if jacobian {
-                let jac = std::cell::RefCell::new(&mut jac);
-                let res = &mut res;
+                let jac = std::cell::RefCell::new(&mut *jac);
+                let res = &mut *res;
                 self.evaluate(
                     c,
-                    forces,
+                    f,
                     |v, g| {
                         res[v] += mu * g;
                         let mut j = jac.borrow_mut();
-                        j[(v, n + i)] += g;
-                        j[(n + i, v)] += g;
+                        j[v * dim + n + i] += g;
+                        j[(n + i) * dim + v] += g;
                     },
-                    |a, b, h| jac.borrow_mut()[(a, b)] += mu * h,
+                    |a, b, h| jac.borrow_mut()[a * dim + b] += mu * h,
                 )
             } else {
-                self.evaluate(c, forces, |v, g| res[v] += mu * g, |_, _, _| {})
+                self.evaluate(c, f, |v, g| res[v] += mu * g, |_, _, _| {})
             };
             all_linear &= linear;
             res[n + i] = value;
         }
-        (jac, res, all_linear)
+        all_linear
     }
 
     /// The largest component of B f - tau at the last forces (normalised).
