@@ -65,7 +65,7 @@ use Failed::{Heading, Position};
 /// 3 seeds (kn), spread of the largest excursion over the seeds (m), first failure above the
 /// grid limit.
 const TABLE: [Row; 19] = [
-    row(0.0, "14.68", 13.0, "13.68", "0.008", (Position, "522")),
+    row(0.0, "14.68", 13.0, "13.68", "0.008", (Heading, "504")),
     row(10.0, "12.27", 10.0, "10.34", "0.099", (Heading, "5.5")),
     row(20.0, "9.39", 8.0, "8.79", "0.057", (Position, "17")),
     row(30.0, "8.10", 7.0, "7.70", "0.102", (Position, "17")),

@@ -43,6 +43,45 @@ impl EnvironmentAt {
     }
 }
 
+/// The sine and cosine of the directions an environment's wind, current and waves come from,
+/// with the angles they belong to: a run's are the same at every stage, so they are computed once
+/// and turned into the body frame by rotation (`relative`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EarthDirections {
+    angles: [f64; 3],
+    sin_cos: [(f64, f64); 3],
+}
+
+impl EarthDirections {
+    pub fn of(env: &EnvironmentAt) -> EarthDirections {
+        let angles = [env.wind_from, env.current_from, env.waves_from];
+        EarthDirections {
+            angles,
+            sin_cos: angles.map(f64::sin_cos),
+        }
+    }
+
+    /// `env`'s: `known` where its angles are env's, else computed.
+    pub fn for_env(known: Option<&EarthDirections>, env: &EnvironmentAt) -> EarthDirections {
+        match known {
+            Some(k) if k.angles == [env.wind_from, env.current_from, env.waves_from] => *k,
+            _ => EarthDirections::of(env),
+        }
+    }
+
+    /// (sin, cos) of each direction less the heading psi, from (sin psi, cos psi): wind,
+    /// current, waves.
+    pub fn relative(&self, (sin_psi, cos_psi): (f64, f64)) -> [(f64, f64); 3] {
+        self.sin_cos
+            .map(|(s, c)| (s * cos_psi - c * sin_psi, c * cos_psi + s * sin_psi))
+    }
+
+    /// The angles, rad: wind, current, waves.
+    pub fn angles(&self) -> [f64; 3] {
+        self.angles
+    }
+}
+
 /// Current and sea state that DNV-ST-0111 Level 1 pairs with a mean wind speed, at model scale.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Level1Conditions {

@@ -157,9 +157,19 @@ pub fn period_function(t_rel: f64) -> f64 {
 /// Reading: the standard prints "C_WLaft in [0.85, 1.15]" next to h1B without saying what
 /// applies outside; C_WLaft is clipped into that range (as WB and VV do).
 pub fn wave_surge_shape(bow_angle: f64, c_wl_aft: f64, dir: f64) -> f64 {
+    let (h1a, h1b) = surge_shape_ends(bow_angle, c_wl_aft);
+    surge_shape_between(h1a, h1b, dir)
+}
+
+/// h1A and h1B of `wave_surge_shape`: the hull's, the same in every direction.
+fn surge_shape_ends(bow_angle: f64, c_wl_aft: f64) -> (f64, f64) {
     let h1a = 0.8 * bow_angle.max(0.0).powf(0.45);
     let c = c_wl_aft.clamp(0.85, 1.15);
-    let h1b = 0.7 * c * c;
+    (h1a, 0.7 * c * c)
+}
+
+/// `wave_surge_shape` from h1A and h1B.
+fn surge_shape_between(h1a: f64, h1b: f64, dir: f64) -> f64 {
     let h1 = h1a + dir / PI * (h1b - h1a);
     let h2 = 0.05 + 0.95 * (1.45 * (dir - 1.75)).atan();
     0.09 * h1 * h2
@@ -172,20 +182,54 @@ pub fn wave_surge_shape(bow_angle: f64, c_wl_aft: f64, dir: f64) -> f64 {
 /// T'_surge = Tz / (0.9 Lpp^0.33), T'_sway = Tz / (0.75 B^0.5).
 /// Hs = 0 or Tp = 0 (no waves) gives zero. Returns (N, N, N m), body frame.
 pub fn wave_drift_load(hull: &Level1Hull, hs: f64, tp: f64, from: f64) -> [f64; 3] {
-    if hs <= 0.0 || tp <= 0.0 {
-        return [0.0; 3];
+    match WaveDriftSea::new(hull, hs, tp) {
+        Some(sea) => sea.load(hull, from, from.sin_cos().0),
+        None => [0.0; 3],
     }
-    let q = 0.5 * hull.rho_water * GRAVITY_DNV * hs * hs;
-    let tz = tp / TP_OVER_TZ;
-    let dir = folded(from);
-    let (s, _) = from.sin_cos();
-    let t_surge = tz / (0.9 * hull.lpp.powf(0.33));
-    let t_sway = tz / (0.75 * hull.beam.sqrt());
-    let h = wave_surge_shape(hull.bow_angle, hull.c_wl_aft, dir);
-    let fx = q * hull.beam * h * period_function(t_surge);
-    let fy = q * hull.los * (0.09 * s) * period_function(t_sway);
-    let arm = hull.x_los + (0.05 - 0.14 * dir / PI) * hull.los;
-    to_body([fx, fy, fy * arm])
+}
+
+/// What `wave_drift_load` takes from the sea and the hull alone, for a time domain that asks
+/// for the load of one sea at every stage from a slowly turning heading.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WaveDriftSea {
+    pub hs: f64,
+    pub tp: f64,
+    /// q B f(T'_surge) and q Los 0.09 f(T'_sway), N
+    surge: f64,
+    sway: f64,
+    h1a: f64,
+    h1b: f64,
+}
+
+impl WaveDriftSea {
+    /// `None` without waves (Hs or Tp not positive).
+    pub fn new(hull: &Level1Hull, hs: f64, tp: f64) -> Option<WaveDriftSea> {
+        if hs <= 0.0 || tp <= 0.0 {
+            return None;
+        }
+        let q = 0.5 * hull.rho_water * GRAVITY_DNV * hs * hs;
+        let tz = tp / TP_OVER_TZ;
+        let t_surge = tz / (0.9 * hull.lpp.powf(0.33));
+        let t_sway = tz / (0.75 * hull.beam.sqrt());
+        let (h1a, h1b) = surge_shape_ends(hull.bow_angle, hull.c_wl_aft);
+        Some(WaveDriftSea {
+            hs,
+            tp,
+            surge: q * hull.beam * period_function(t_surge),
+            sway: q * hull.los * 0.09 * period_function(t_sway),
+            h1a,
+            h1b,
+        })
+    }
+
+    /// The load (N, N, N m, body frame) of waves from `from` rad, whose sine is `sin_from`.
+    pub fn load(&self, hull: &Level1Hull, from: f64, sin_from: f64) -> [f64; 3] {
+        let dir = folded(from);
+        let fx = self.surge * surge_shape_between(self.h1a, self.h1b, dir);
+        let fy = self.sway * sin_from;
+        let arm = hull.x_los + (0.05 - 0.14 * dir / PI) * hull.los;
+        to_body([fx, fy, fy * arm])
+    }
 }
 
 /// C_WLaft = A_WLaft / (Lpp/2 B) of [3.1.7.1]: `a_wl_aft` the waterplane area aft of Lpp/2 (m^2).

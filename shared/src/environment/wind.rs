@@ -32,7 +32,11 @@ pub fn wind_load(w: &WindModel, speed: f64, (sin_g, cos_g): (f64, f64)) -> [f64;
 /// over a vessel at heading psi moving with body velocities (u, v), for a true wind of `speed`
 /// from the earth direction `from` (rad).
 pub fn relative_wind(speed: f64, from: f64, psi: f64, u: f64, v: f64) -> (f64, (f64, f64)) {
-    let (s, c) = (from - psi).sin_cos();
+    relative_wind_toward(speed, (from - psi).sin_cos(), u, v)
+}
+
+/// `relative_wind` with (sin, cos) of (from - psi) given.
+pub fn relative_wind_toward(speed: f64, (s, c): (f64, f64), u: f64, v: f64) -> (f64, (f64, f64)) {
     // velocity of the air relative to the hull, body frame; it blows toward -(c, s)
     let ax = -speed * c - u;
     let ay = -speed * s - v;

@@ -13,16 +13,18 @@
 use std::f64::consts::{FRAC_PI_2, PI};
 
 use crate::environment::EnvironmentAt;
+use crate::environment::conditions::EarthDirections;
 use crate::environment::current::{CurrentModel, current_load};
+use crate::environment::level1_loads::WaveDriftSea;
 use crate::environment::waves::{WaveModel, wave_drift_load};
-use crate::environment::wind::{WindModel, relative_wind, wind_load};
+use crate::environment::wind::{WindModel, relative_wind_toward, wind_load};
 use crate::estimates::DriveSpec;
 use crate::plant::azimuth;
 use crate::plant::bow_thruster;
 use crate::plant::dc_motor::DcMotor;
 use crate::plant::electric_drive::ElectricDrive;
 use crate::plant::hull::HullModel;
-use crate::plant::rigid_body::{RigidBody, kinematics};
+use crate::plant::rigid_body::{RigidBody, kinematics_toward};
 use crate::plant::shaft_line::ShaftLine;
 use crate::thrust::propeller::{Characteristic, open_water};
 use crate::vessel::{MAX_THRUSTERS, ThrusterKind, TunnelLoss, Vessel};
@@ -259,6 +261,8 @@ pub struct Plant {
     pub thrusters: Vec<ThrusterModel>,
     /// The power pools the electric drives draw on (none without a power system).
     pub power_pools: Vec<PowerPool>,
+    /// What the run's environment keeps constant, once `hold` has seen it.
+    pub steady: Steady,
 }
 
 /// Thrusters drawing on one power pool (live switchboards joined by closed bus-ties) and the
@@ -437,6 +441,7 @@ impl Plant {
                 vessel,
                 &vec![true; vessel.power.as_ref().map_or(0, |p| p.switchboards.len())],
             ),
+            steady: Steady::default(),
         })
     }
 
@@ -568,12 +573,65 @@ impl Plant {
         if env.current_speed <= 0.0 {
             return nu;
         }
-        let (s, c) = (env.current_from - psi).sin_cos();
-        [
-            nu[0] + env.current_speed * c,
-            nu[1] + env.current_speed * s,
-            nu[2],
-        ]
+        relative_velocity_toward(env, (env.current_from - psi).sin_cos(), nu)
+    }
+
+    /// The weather's directions relative to the bow at heading psi, by rotation of the run's
+    /// earth directions (`steady`, where they are env's) through (sin psi, cos psi).
+    fn bearings(&self, env: &EnvironmentAt, psi: f64, heading: (f64, f64)) -> Bearings {
+        let from = EarthDirections::for_env(self.steady.from.as_ref(), env);
+        let [wind, current, waves] = from.relative(heading);
+        Bearings {
+            wind,
+            current,
+            waves,
+            waves_angle: env.waves_from - psi,
+        }
+    }
+
+    /// Keeps what `env` holds constant over a run (its directions' sines and cosines, its
+    /// sea's wave drift coefficients) for the derivatives that follow: any environment still
+    /// gets its own load, this one sooner.
+    pub fn hold(&mut self, env: &EnvironmentAt) {
+        self.steady = Steady {
+            from: Some(EarthDirections::of(env)),
+            sea: self
+                .level1
+                .as_ref()
+                .and_then(|hull| WaveDriftSea::new(hull, env.hs, env.tp)),
+        };
+    }
+
+    /// Wind and wave drift loads (X, Y, N) at the bearings of one heading.
+    fn wind_and_wave_toward(
+        &self,
+        env: &EnvironmentAt,
+        bearings: &Bearings,
+        nu: [f64; 3],
+    ) -> [f64; 3] {
+        let mut total = [0.0; 3];
+        if env.wind_speed > 0.0 {
+            let (speed, direction) =
+                relative_wind_toward(env.wind_speed, bearings.wind, nu[0], nu[1]);
+            add(&mut total, wind_load(&self.wind, speed, direction));
+        }
+        if env.hs > 0.0 {
+            let mean = match &self.level1 {
+                Some(hull) => {
+                    let sea = match self.steady.sea {
+                        Some(sea) if (sea.hs, sea.tp) == (env.hs, env.tp) => Some(sea),
+                        _ => WaveDriftSea::new(hull, env.hs, env.tp),
+                    };
+                    sea.map_or([0.0; 3], |sea| {
+                        sea.load(hull, bearings.waves_angle, bearings.waves.0)
+                    })
+                }
+                None => wave_drift_load(&self.waves, env.hs, env.tp, bearings.waves),
+            };
+            // Newman's slowly varying drift: the mean drift times the envelope factor
+            add(&mut total, mean.map(|f| f * (1.0 + env.slow_drift)));
+        }
+        total
     }
 
     /// The time domain's load on a vessel at rest at heading psi: wind and waves, and the current
@@ -589,24 +647,20 @@ impl Plant {
 
     /// Wind (on the velocity through the air) and wave drift loads, (X, Y, N).
     pub fn wind_and_wave_load(&self, env: &EnvironmentAt, psi: f64, nu: [f64; 3]) -> [f64; 3] {
-        let mut total = [0.0; 3];
-        if env.wind_speed > 0.0 {
-            let (speed, direction) =
-                relative_wind(env.wind_speed, env.wind_from, psi, nu[0], nu[1]);
-            add(&mut total, wind_load(&self.wind, speed, direction));
-        }
-        if env.hs > 0.0 {
-            let from = env.waves_from - psi;
-            let mean = match &self.level1 {
-                Some(hull) => {
-                    crate::environment::level1_loads::wave_drift_load(hull, env.hs, env.tp, from)
-                }
-                None => wave_drift_load(&self.waves, env.hs, env.tp, from.sin_cos()),
-            };
-            // Newman's slowly varying drift: the mean drift times the envelope factor
-            add(&mut total, mean.map(|f| f * (1.0 + env.slow_drift)));
-        }
-        total
+        let direct = |on: bool, from: f64| {
+            if on {
+                (from - psi).sin_cos()
+            } else {
+                (0.0, 1.0)
+            }
+        };
+        let bearings = Bearings {
+            wind: direct(env.wind_speed > 0.0, env.wind_from),
+            current: (0.0, 1.0),
+            waves: direct(env.hs > 0.0, env.waves_from),
+            waves_angle: env.waves_from - psi,
+        };
+        self.wind_and_wave_toward(env, &bearings, nu)
     }
 
     /// The derivative of the state (eq. 1-14 with the loads of eq. 15-17). The hull's forces and
@@ -633,10 +687,17 @@ impl Plant {
         let mut d = PlantState::default();
         let [_, _, psi] = state.pose();
         let nu = state.velocity();
-        let nu_r = self.relative_velocity(env, psi, nu);
+        // one sine and cosine of the heading turns every direction into the body frame
+        let heading = psi.sin_cos();
+        let bearings = self.bearings(env, psi, heading);
+        let nu_r = if env.current_speed > 0.0 {
+            relative_velocity_toward(env, bearings.current, nu)
+        } else {
+            nu
+        };
         let mut force = self.hull.forces(nu_r);
         add(&mut force, self.body.coriolis(nu));
-        add(&mut force, self.wind_and_wave_load(env, psi, nu));
+        add(&mut force, self.wind_and_wave_toward(env, &bearings, nu));
         // electric drives' torque commands, cut where a power pool cannot give them all
         let mut commands = [0.0; MAX_THRUSTERS];
         for (k, t) in self.thrusters.iter().enumerate() {
@@ -666,7 +727,7 @@ impl Plant {
                 d.0[CURRENT + k] = e.lag_rate(state.current(k), commands[k]);
             }
         }
-        d.set_pose(kinematics(psi, nu));
+        d.set_pose(kinematics_toward(heading, nu));
         d.set_velocity(self.body.acceleration(force));
         d
     }
@@ -714,4 +775,31 @@ fn add(total: &mut [f64; 3], f: [f64; 3]) {
     total[0] += f[0];
     total[1] += f[1];
     total[2] += f[2];
+}
+
+/// nu less the current's water velocity, the current coming from the body-frame direction whose
+/// (sin, cos) is given.
+fn relative_velocity_toward(env: &EnvironmentAt, (s, c): (f64, f64), nu: [f64; 3]) -> [f64; 3] {
+    [
+        nu[0] + env.current_speed * c,
+        nu[1] + env.current_speed * s,
+        nu[2],
+    ]
+}
+
+/// Where the wind, the current and the waves come from relative to the bow: (sin, cos) of each
+/// earth direction less the heading, and the waves' angle (rad).
+struct Bearings {
+    wind: (f64, f64),
+    current: (f64, f64),
+    waves: (f64, f64),
+    waves_angle: f64,
+}
+
+/// What a run's environment keeps constant (`Plant::hold`).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Steady {
+    pub from: Option<EarthDirections>,
+    /// the Level 1 wave drift of the run's sea
+    pub sea: Option<WaveDriftSea>,
 }

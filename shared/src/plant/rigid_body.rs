@@ -66,6 +66,10 @@ impl RigidBody {
 
 /// Earth-frame rates (x_dot, y_dot, psi_dot) of the body velocities at heading psi.
 pub fn kinematics(psi: f64, nu: [f64; 3]) -> [f64; 3] {
-    let (s, c) = psi.sin_cos();
+    kinematics_toward(psi.sin_cos(), nu)
+}
+
+/// `kinematics` with (sin psi, cos psi) given.
+pub fn kinematics_toward((s, c): (f64, f64), nu: [f64; 3]) -> [f64; 3] {
     [nu[0] * c - nu[1] * s, nu[0] * s + nu[1] * c, nu[2]]
 }

@@ -65,14 +65,38 @@ impl ShaftSpeedLoops {
         nu: [f64; 3],
         delta: f64,
     ) -> f64 {
+        self.speed_for_thrust_from(plant, k, thrust, nu, delta, None)
+    }
+
+    /// `speed_for_thrust` from a guess of the speed (rad/s): the last control step's answer
+    /// brought to the new demand (T goes with n^2), where the inflow has barely changed, so the
+    /// secant starts a step or two from the root instead of four or five.
+    pub fn speed_for_thrust_from(
+        &self,
+        plant: &Plant,
+        k: usize,
+        thrust: f64,
+        nu: [f64; 3],
+        delta: f64,
+        guess: Option<f64>,
+    ) -> f64 {
         let bollard = self.speed_reference(plant, k, thrust);
         if thrust == 0.0 {
             return 0.0;
         }
         let va = plant.advance_speed(k, nu, plant.direction(k, delta));
         let f = |omega: f64| plant.open_water_thrust(k, omega, va, nu[0]).0 - thrust;
-        let (mut a, mut b) = (bollard, bollard * 1.05);
-        let (mut fa, mut fb) = (f(a), f(b));
+        let start = guess
+            .filter(|g| g.signum() == bollard.signum() && g.abs() <= 4.0 * bollard.abs())
+            .unwrap_or(bollard);
+        let fa = f(start);
+        if fa.abs() < 1e-9 * thrust.abs() {
+            return start;
+        }
+        // the second point 5 % off the bollard start, 0.1 % off a guess
+        let spread = if start == bollard { 1.05 } else { 1.001 };
+        let (mut a, mut b) = (start, start * spread);
+        let (mut fa, mut fb) = (fa, f(b));
         for _ in 0..6 {
             if fb == fa || fb.abs() < 1e-9 * thrust.abs() {
                 break;

@@ -341,6 +341,8 @@ impl<'a> Simulation<'a> {
             utilisation_max: 0.0,
             time: 0.0,
         };
+        let start = sim.environment(0.0);
+        sim.plant.hold(&start);
         if scenario.initial.thrusters == ThrusterStart::Balanced
             && !matches!(scenario.mode, Mode::FreeFloating)
         {
@@ -456,6 +458,10 @@ impl<'a> Simulation<'a> {
             .relative_velocity(&self.environment(self.time), pose[2], nu);
         for (j, s) in allocation.thrusters.iter().enumerate() {
             let k = self.allocated[j];
+            // the last speed brought to the new demand (T goes with n^2) starts the search
+            let (last_thrust, last_speed) = (self.thrust_demand[k], self.speed_reference[k]);
+            let guess = (last_thrust * s.thrust > 0.0)
+                .then(|| last_speed * (s.thrust / last_thrust).sqrt());
             self.thrust_demand[k] = s.thrust;
             if let Some(angle) = self.commanded_angle(k, s) {
                 self.inputs.azimuth_command[k] = angle;
@@ -465,7 +471,7 @@ impl<'a> Simulation<'a> {
             let delta = self.inputs.azimuth_command[k];
             self.speed_reference[k] =
                 self.loops
-                    .speed_for_thrust(&self.plant, k, s.thrust, nu_r, delta);
+                    .speed_for_thrust_from(&self.plant, k, s.thrust, nu_r, delta, guess);
         }
         Ok(())
     }

@@ -29,35 +29,43 @@ pub(super) struct Workspace {
 /// by Gaussian elimination with partial pivoting; false if a is singular.
 fn solve_in_place(a: &mut [f64], b: &mut [f64], dim: usize) -> bool {
     for col in 0..dim {
-        let pivot = (col..dim)
-            .max_by(|&i, &j| a[i * dim + col].abs().total_cmp(&a[j * dim + col].abs()))
-            .unwrap_or(col);
+        let mut pivot = col;
+        for row in col + 1..dim {
+            if a[row * dim + col].abs() > a[pivot * dim + col].abs() {
+                pivot = row;
+            }
+        }
         let p = a[pivot * dim + col];
         if p == 0.0 || !p.is_finite() {
             return false;
         }
         if pivot != col {
-            for j in 0..dim {
-                a.swap(col * dim + j, pivot * dim + j);
-            }
+            let (upper, lower) = a.split_at_mut(pivot * dim);
+            upper[col * dim..(col + 1) * dim].swap_with_slice(&mut lower[..dim]);
             b.swap(col, pivot);
         }
-        for row in col + 1..dim {
-            let factor = a[row * dim + col] / p;
+        // rows below the pivot row, each less its multiple of the pivot row
+        let (upper, lower) = a.split_at_mut((col + 1) * dim);
+        let pivot_row = &upper[col * dim + col + 1..(col + 1) * dim];
+        let (b_upper, b_lower) = b.split_at_mut(col + 1);
+        for (row, rhs) in lower.chunks_exact_mut(dim).zip(b_lower.iter_mut()) {
+            let factor = row[col] / p;
             if factor != 0.0 {
-                for j in col + 1..dim {
-                    a[row * dim + j] -= factor * a[col * dim + j];
+                for (x, &y) in row[col + 1..].iter_mut().zip(pivot_row) {
+                    *x -= factor * y;
                 }
-                b[row] -= factor * b[col];
+                *rhs -= factor * b_upper[col];
             }
         }
     }
     for row in (0..dim).rev() {
-        let mut sum = b[row];
-        for j in row + 1..dim {
-            sum -= a[row * dim + j] * b[j];
-        }
-        b[row] = sum / a[row * dim + row];
+        let coefficients = &a[row * dim + row + 1..(row + 1) * dim];
+        let sum: f64 = coefficients
+            .iter()
+            .zip(&b[row + 1..])
+            .map(|(c, x)| c * x)
+            .sum();
+        b[row] = (b[row] - sum) / a[row * dim + row];
     }
     true
 }
