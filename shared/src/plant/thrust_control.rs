@@ -30,6 +30,9 @@ pub struct ShaftSpeedLoops {
     thrust_per_n2: Vec<f64>,
     torque_per_n2: Vec<f64>,
     integral: [f64; MAX_THRUSTERS],
+    /// per thruster, the last speed reference and its steady drive state (the reference changes
+    /// at the controller's rate, the loop runs every step)
+    held: [(f64, f64); MAX_THRUSTERS],
 }
 
 impl ShaftSpeedLoops {
@@ -46,6 +49,7 @@ impl ShaftSpeedLoops {
             thrust_per_n2: plant.thrusters.iter().map(|t| per_n2(t, false)).collect(),
             torque_per_n2: plant.thrusters.iter().map(|t| per_n2(t, true)).collect(),
             integral: [0.0; MAX_THRUSTERS],
+            held: [(f64::NAN, 0.0); MAX_THRUSTERS],
         }
     }
 
@@ -153,7 +157,10 @@ impl ShaftSpeedLoops {
             Drive::Dc(m) => *m,
             Drive::Electric(d) => return d.ramp(previous, reference, dt),
         };
-        let current = self.steady_drive_state(plant, k, reference);
+        if self.held[k].0 != reference {
+            self.held[k] = (reference, self.steady_drive_state(plant, k, reference));
+        }
+        let current = self.held[k].1;
         let feedforward = motor.ke * reference + motor.resistance * current;
         let error = reference - omega;
         let unlimited = feedforward + SPEED_KP * error + SPEED_KI * self.integral[k];

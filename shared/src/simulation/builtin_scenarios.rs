@@ -63,7 +63,7 @@ fn on_vessel(
     duration_s: f64,
     mode: Mode,
 ) -> Scenario {
-    // the tug's step and 10 Hz recording, Froude-scaled (0.14 s and 1.8 Hz at full scale)
+    // the tug's step and 10 Hz recording, Froude-scaled (0.18 s and 1.8 Hz at full scale)
     let time = (TUG_SCALE / vessel.scale).sqrt();
     Scenario {
         name: format!("{}{name}", vessel.prefix),

@@ -120,13 +120,29 @@ impl Integrator {
         environment: impl Fn(f64) -> EnvironmentAt,
         t: f64,
     ) -> PlantState {
+        self.step_from(plant, (y, None), inputs, environment, t).0
+    }
+
+    /// `step` from y and, if known, the directions of a state (the last step's end), taken
+    /// where its angles are y's; returns the next state and its directions.
+    pub fn step_from(
+        &self,
+        plant: &Plant,
+        (y, known): (&PlantState, Option<&(PlantState, Directions)>),
+        inputs: &ActuatorInputs,
+        environment: impl Fn(f64) -> EnvironmentAt,
+        t: f64,
+    ) -> (PlantState, Directions) {
         let h = self.dt;
         let env_start = environment(t);
         let env_mid = environment(t + h / 2.0);
         let env_end = environment(t + h);
-        // the azimuths' directions, computed once per angle: b slews as far as a, and an
-        // azimuth at its command has one angle throughout
-        let directions = plant.directions(y);
+        // the azimuths' directions, computed once per angle: b slews as far as a, the step's
+        // end as far as c, and an azimuth at its command has one angle throughout
+        let directions = match known {
+            Some((state, directions)) => plant.directions_like(y, (state, directions)),
+            None => plant.directions(y),
+        };
         let nu = self.nonlinear(plant, y, &directions, inputs, &env_start);
         let mut a = PlantState(std::array::from_fn(|j| {
             self.e_half[j] * y.0[j] + self.a_half[j] * nu[j]
@@ -152,7 +168,7 @@ impl Integrator {
                 + self.f3[j] * nc[j]
         }));
         self.slew_to(&mut next, y, inputs, h);
-        next
+        (next, directions)
     }
 }
 

@@ -208,6 +208,8 @@ struct Simulation<'a> {
     failure: Option<PlannedFailure>,
     position_deviation: Accumulator,
     heading_deviation: Accumulator,
+    /// the last state the integrator reached and its thrusters' directions
+    directions: Option<(PlantState, crate::plant::Directions)>,
 }
 
 /// The scenario's failure, resolved against the vessel.
@@ -311,6 +313,7 @@ impl<'a> Simulation<'a> {
             failure,
             position_deviation: Accumulator::new(),
             heading_deviation: Accumulator::new(),
+            directions: None,
             integrator: Integrator::new(&plant, scenario.dt_s),
             allocator,
             actuators,
@@ -641,12 +644,14 @@ impl<'a> Simulation<'a> {
                 break;
             }
             let t = self.time;
-            let next = {
+            let (next, directions) = {
                 let env = |time: f64| self.environment(time);
+                let from = (&self.state, self.directions.as_ref());
                 self.integrator
-                    .step(&self.plant, &self.state, &self.inputs, env, t)
+                    .step_from(&self.plant, from, &self.inputs, env, t)
             };
             self.state = next;
+            self.directions = Some((next, directions));
         }
         if !failed {
             self.time = steps as f64 * dt;

@@ -107,11 +107,11 @@ impl FailureSpec {
 fn default_vessel() -> String {
     "tug-model".into()
 }
-/// The tug's step, s (40 Hz: 10 Hz control every 4th step). Its adaptive dynamic limits equal
-/// those at half the step (`shared/tests/closed_loop.rs`) and its transients are within 1 % of
-/// the converged ones; at 0.05 s the limits still hold but the first seconds' transients do not
-/// (the shaft-speed loops run at the integration step), see docs/model.md.
-pub const DEFAULT_DT_S: f64 = 0.025;
+/// The tug's step, s (30 Hz: 10 Hz control every 3rd step). Its adaptive dynamic limits equal
+/// those at half the step (`shared/tests/closed_loop.rs`) and its onset transients are within
+/// 1 % of those at 0.005 s; at 0.05 s the limits still hold but the first seconds' transients do
+/// not (the shaft-speed loops run at the integration step), see docs/model.md.
+pub const DEFAULT_DT_S: f64 = 1.0 / 30.0;
 
 fn default_dt() -> f64 {
     DEFAULT_DT_S
