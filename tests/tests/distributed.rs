@@ -25,9 +25,12 @@ fn coordinator(db: &std::path::Path, port: u16) -> (Server, String) {
 }
 
 /// A day of simulated free floating: seconds of work for one worker thread.
+/// A day of station keeping in a steady 8 kn wind at a 0.02 s step: 4.3 million steps, several
+/// seconds of work (a day of free floating at the default step takes about one).
 fn day_long_scenario() -> Value {
-    json!({"kind": "scenario", "scenario": {"name": "long", "duration_s": 86400.0, "record_hz": 0.1,
-           "mode": {"kind": "free_floating"}}})
+    json!({"kind": "scenario", "scenario": {"name": "long", "duration_s": 86400.0, "dt_s": 0.02,
+           "record_hz": 0.1, "mode": {"kind": "station_keeping", "setpoints": []},
+           "environment": {"wind": {"speed_kn": 8.0, "from_deg": 160.0}}}})
 }
 
 fn cases_of(server: &Server, id: i64) -> Vec<Value> {

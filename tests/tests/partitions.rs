@@ -182,9 +182,11 @@ fn skip(why: String) {
 }
 
 /// About 470 cases of 25-50 ms: long enough to cut a link mid-sweep.
+/// 468 cases of 20 min at a 0.02 s step: well over the cut's 8 s of work on two workers (with
+/// 300 s cases at the default step the sweep ended within the cut).
 fn sweep() -> Value {
     json!({"kind": "sweep", "vessel": "tug-model", "speeds_kn": {"from": 2, "to": 8, "step": 0.5},
-           "directions_deg": {"from": 0, "to": 350, "step": 10}, "duration_s": 300})
+           "directions_deg": {"from": 0, "to": 350, "step": 10}, "duration_s": 1200, "dt_s": 0.02})
 }
 
 fn workers_alive(server: &Server, n: usize) {
