@@ -110,7 +110,8 @@ fn default_vessel() -> String {
 /// The tug's step, s (30 Hz: 10 Hz control every 3rd step). Its adaptive dynamic limits equal
 /// those at half the step (`shared/tests/closed_loop.rs`) and its onset transients are within
 /// 1 % of those at 0.005 s; at 0.05 s the limits still hold but the first seconds' transients do
-/// not (the shaft-speed loops run at the integration step), see docs/model.md.
+/// not (the motors' electromechanical mode is integrated too coarsely, and the shaft-speed loops
+/// are sampled at the step), see docs/model.md.
 pub const DEFAULT_DT_S: f64 = 1.0 / 30.0;
 
 fn default_dt() -> f64 {
