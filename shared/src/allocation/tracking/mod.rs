@@ -239,22 +239,38 @@ impl TrackingAllocator {
         Ok(self.finish(target, method))
     }
 
-    /// Step 1-2: the active-set Newton solve in the current leaves; false if it did not settle.
-    fn track(&mut self, target: [f64; 3]) -> bool {
-        let mut switched = vec![false; self.leaf.len()];
-        // the active sets met so far: one met again is a cycle, which no more changes will end
-        let mut seen: Vec<(Vec<usize>, Vec<Constraint>)> = vec![];
-        for _ in 0..MAX_CHANGES {
-            let mut key = self.active.clone();
-            key.sort_by_key(|c| match *c {
+    /// A fingerprint of the leaves and the active set (in any order): a hash, deterministic
+    /// (the standard hasher's fixed keys); two sets sharing one (about 1 in 2^64) would end a
+    /// step's tracking early and hand it to the global search, never give a wrong answer.
+    fn active_set_key(&self) -> u64 {
+        use std::hash::{Hash, Hasher};
+        let mut order: [(u8, usize, usize); 64] = [(0, 0, 0); 64];
+        let count = self.active.len().min(order.len());
+        for (slot, c) in order.iter_mut().zip(&self.active) {
+            *slot = match *c {
                 Constraint::Bound(k, j) => (0, k, j),
                 Constraint::Pool(p) => (1, p, 0),
-            });
-            let key = (self.leaf.clone(), key);
-            if seen.contains(&key) {
+            };
+        }
+        order[..count].sort_unstable();
+        let mut hasher = std::collections::hash_map::DefaultHasher::new();
+        self.leaf.hash(&mut hasher);
+        order[..count].hash(&mut hasher);
+        self.active.len().hash(&mut hasher);
+        hasher.finish()
+    }
+
+    /// Step 1-2: the active-set Newton solve in the current leaves; false if it did not settle.
+    fn track(&mut self, target: [f64; 3]) -> bool {
+        let mut switched = [false; crate::vessel::MAX_THRUSTERS];
+        // the active sets met so far: one met again is a cycle, which no more changes will end
+        let mut seen = [0u64; MAX_CHANGES];
+        for change in 0..MAX_CHANGES {
+            let key = self.active_set_key();
+            if seen[..change].contains(&key) {
                 return false;
             }
-            seen.push(key);
+            seen[change] = key;
             let Some((forces, multipliers)) = self.newton(&self.active, target).or_else(|| {
                 // an active set whose equalities cannot all hold (a constraint just added
                 // that the others already fix, as a pool whose thrusters are all at a bound):
@@ -470,7 +486,7 @@ impl TrackingAllocator {
 
     fn finish(&mut self, target: [f64; 3], method: Method) -> Allocation {
         let s = self.force_scale;
-        let mut thrusters = vec![];
+        let mut thrusters = Vec::with_capacity(self.config.thrusters.len());
         for (k, t) in self.config.thrusters.iter().enumerate() {
             let (first, width) = self.slots[k];
             let (fx, fy, signed) = if width == 2 {
@@ -505,7 +521,7 @@ impl TrackingAllocator {
                 fy,
             });
         }
-        let delivered = &self.b * DVector::from_column_slice(&self.forces);
+        let delivered = self.delivered(&self.forces);
         let saturated = (0..3).any(|r| (delivered[r] - target[r]).abs() > SATURATED);
         Allocation {
             objective: self.objective(&self.forces, target),

@@ -316,14 +316,18 @@ impl TrackingAllocator {
 
     /// The largest component of B f - tau at the last forces (normalised).
     pub(super) fn demand_error(&self, target: [f64; 3]) -> f64 {
-        let delivered = &self.b * DVector::from_column_slice(&self.forces);
+        let delivered = self.delivered(&self.forces);
         (0..3)
             .map(|r| (delivered[r] - target[r]).abs())
             .fold(0.0, f64::max)
     }
 
+    /// B f (normalised).
+    pub(super) fn delivered(&self, forces: &[f64]) -> [f64; 3] {
+        std::array::from_fn(|r| (0..self.n).map(|i| self.b[(r, i)] * forces[i]).sum())
+    }
+
     pub(super) fn objective(&self, forces: &[f64], target: [f64; 3]) -> f64 {
-        let f = DVector::from_column_slice(forces);
         let weights: f64 = self
             .config
             .thrusters
@@ -336,7 +340,7 @@ impl TrackingAllocator {
                         .sum::<f64>()
             })
             .sum();
-        let delivered = &self.b * f;
+        let delivered = self.delivered(forces);
         weights
             + (0..3)
                 .map(|r| SLACK_WEIGHT[r] * (delivered[r] - target[r]).powi(2))
