@@ -234,23 +234,8 @@ fn halving_the_step_changes_every_adaptive_dynamic_limit_by_less_than_half_a_per
     let vessel = tug();
     let directions: Vec<f64> = (0..19).map(|i| f64::from(i) * 10.0).collect();
     let starts = common::static_limits_kn(&vessel, &directions);
-    let limits = |dt: f64| {
-        let settings = CaseSettings {
-            dt_s: dt,
-            ..CaseSettings::default()
-        };
-        // resolution 0.01 kn, well below the 0.5 % asked of the comparison
-        dpcap_shared::work::parallel::adaptive_limits(
-            &vessel,
-            &settings,
-            &directions,
-            &starts,
-            0.01,
-            1,
-            &|_| {},
-        )
-        .unwrap()
-    };
+    // resolution 0.01 kn, well below the 0.5 % asked of the comparison
+    let limits = |dt: f64| common::adaptive_limits_at_step(&vessel, &directions, &starts, dt);
     let step = CaseSettings::default().dt_s;
     let (coarse, fine) = (limits(step), limits(step / 2.0));
     for (c, f) in coarse.iter().zip(&fine) {

@@ -136,3 +136,31 @@ fn at_the_real_motors_stiffness_the_error_still_falls_with_the_step_and_stays_sm
     }
     assert!(e[1] < 1e-3, "relative error at the 0.02 s step: {e:?}");
 }
+
+/// Carrying the step's end directions into the next step (what the runner does) gives the
+/// same states to the bit as computing them afresh, while the azimuths slew and once they
+/// have stopped on their commands.
+#[test]
+fn carried_directions_change_no_step() {
+    let plant = Plant::new(&tug()).unwrap();
+    let integrator = Integrator::new(&plant, 1.0 / 30.0);
+    let mut start = PlantState::default();
+    start.set_azimuth(2, FRAC_PI_2);
+    start.set_velocity([0.05, -0.02, 0.01]);
+    let mut inputs = ActuatorInputs::default();
+    inputs.drive[..3].copy_from_slice(&[4.0, 3.5, -2.0]);
+    // 60 deg/s: 2.5 rad takes about 2.4 s, the 150 steps 5 s
+    inputs.azimuth_command[..3].copy_from_slice(&[2.5, -1.2, FRAC_PI_2]);
+    let env = |_: f64| EnvironmentAt::wind(4.0, 2.8);
+    let (mut fresh, mut carried) = (start, start);
+    let mut known = None;
+    for n in 0..150 {
+        let t = n as f64 / 30.0;
+        fresh = integrator.step(&plant, &fresh, &inputs, env, t);
+        let (next, directions) =
+            integrator.step_from(&plant, (&carried, known.as_ref()), &inputs, env, t);
+        (carried, known) = (next, Some(directions));
+        assert_eq!(fresh, carried, "step {n}");
+    }
+    assert!((fresh.azimuth(0) - 2.5).abs() < 1e-12, "the slew has ended");
+}

@@ -2,7 +2,7 @@
 
 use dpcap_shared::plant::dc_motor::DcMotor;
 use dpcap_shared::vessel::DcMotorSpec;
-use dpcap_shared::{ActuatorInputs, EnvironmentAt, Integrator, Plant, PlantState};
+use dpcap_shared::{ActuatorInputs, EnvironmentAt, Integrator, Plant, PlantState, Vessel};
 mod common;
 use common::tug;
 use nalgebra::Vector3;
@@ -270,14 +270,31 @@ fn the_drive_speed_reference_inverts_the_thruster_model_at_the_present_inflow() 
         (2, -0.2, FRAC_PI_2),
         (2, 0.25, FRAC_PI_2),
     ] {
-        let omega = loops.speed_for_thrust(&plant, k, thrust, nu, delta);
+        let omega = loops.speed_for_thrust(&plant, k, thrust, nu, delta, None);
         let delivered = plant.thruster_output(k, nu, omega, delta).thrust;
         assert!(
             (delivered - thrust).abs() < 1e-6 * thrust.abs(),
             "thruster {k}: {delivered} N for {thrust} N"
         );
+        // the same speed from a guess near it, far from it, and one of the wrong sign (the
+        // far and wrong ones ignored)
+        for guess in [
+            1.001 * omega,
+            0.97 * omega,
+            0.7 * omega,
+            2.5 * omega,
+            -omega,
+        ] {
+            let from_guess = loops.speed_for_thrust(&plant, k, thrust, nu, delta, Some(guess));
+            let delivered = plant.thruster_output(k, nu, from_guess, delta).thrust;
+            assert!(
+                (delivered - thrust).abs() < 1e-6 * thrust.abs()
+                    && (from_guess - omega).abs() < 1e-6 * omega.abs(),
+                "thruster {k} from {guess}: {from_guess} against {omega} rad/s"
+            );
+        }
         // and at rest it is the bollard speed of the characteristic
-        let bollard = loops.speed_for_thrust(&plant, k, thrust, [0.0; 3], delta);
+        let bollard = loops.speed_for_thrust(&plant, k, thrust, [0.0; 3], delta, None);
         assert!((bollard - loops.speed_reference(&plant, k, thrust)).abs() < 1e-9 * bollard.abs());
     }
 }
@@ -436,4 +453,68 @@ fn the_plants_thrust_loss_is_level1s_factor_at_the_thrust_angle() {
         "the jet at {} deg",
         jet.to_degrees()
     );
+}
+
+/// A plant holding one run's environment (`Plant::hold`: its directions' sines and cosines,
+/// psv-80's Level 1 wave drift factors) gives the same derivative as a fresh plant, for that
+/// environment (rotation instead of a sine and cosine per direction: to rounding) and for
+/// another one of other directions and another sea (the held values must not be used there).
+#[test]
+fn a_plant_holding_a_runs_environment_gives_every_environment_its_own_derivative() {
+    let vessel = Vessel::builtin("psv-80").unwrap();
+    let fresh = Plant::new(&vessel).unwrap();
+    let mut holding = Plant::new(&vessel).unwrap();
+    let held = EnvironmentAt {
+        wind_speed: 14.0,
+        wind_from: 0.7,
+        current_speed: 0.8,
+        current_from: 1.9,
+        hs: 3.5,
+        tp: 8.0,
+        waves_from: 2.5,
+        slow_drift: 0.2,
+    };
+    holding.hold(&held);
+    let other = EnvironmentAt {
+        wind_from: -2.2,
+        current_from: 0.3,
+        hs: 5.0,
+        tp: 10.0,
+        waves_from: -1.0,
+        ..held
+    };
+    let mut s = PlantState::default();
+    s.set_velocity([0.4, -0.3, 0.01]);
+    s.set_pose([1.0, -2.0, 0.35]);
+    for k in 0..vessel.thrusters.len() {
+        s.set_azimuth(k, 0.3 * k as f64);
+        s.set_motor(k, 1e4, 30.0);
+    }
+    let inputs = ActuatorInputs::default();
+    for env in [held, other] {
+        let (a, b) = (
+            fresh.derivative(&s, &inputs, &env),
+            holding.derivative(&s, &inputs, &env),
+        );
+        for j in 0..a.0.len() {
+            let scale = a.0[j].abs().max(1e-9);
+            assert!(
+                (a.0[j] - b.0[j]).abs() <= 1e-12 * scale,
+                "entry {j}: {} fresh against {} holding ({env:?})",
+                a.0[j],
+                b.0[j]
+            );
+        }
+        // and the waves and the current count: without them the velocity rates differ
+        let calm = holding.derivative(
+            &s,
+            &inputs,
+            &EnvironmentAt {
+                hs: 0.0,
+                current_speed: 0.0,
+                ..env
+            },
+        );
+        assert!((calm.velocity()[1] - b.velocity()[1]).abs() > 1e-6 * b.velocity()[1].abs());
+    }
 }

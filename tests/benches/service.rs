@@ -268,10 +268,17 @@ fn load(dir: &std::path::Path, cores: usize, python: bool) {
             peak = peak.max(memory_mb(pid).0);
         }
     };
+    let run = LoadRun {
+        server: &server,
+        sweep_id,
+        clients: CLIENTS,
+        streams: STREAMS,
+        run_for: FOR,
+    };
     let mut figures = if python {
-        python_clients(&server, sweep_id, CLIENTS, STREAMS, FOR, &mut watch)
+        python_clients(&run, &mut watch)
     } else {
-        rust_clients(&server, sweep_id, CLIENTS, STREAMS, FOR, &mut watch)
+        rust_clients(&run, &mut watch)
     };
     let latencies = &mut figures.latencies;
     assert!(!latencies.is_empty(), "no GET job answered");
@@ -320,15 +327,25 @@ fn load(dir: &std::path::Path, cores: usize, python: bool) {
     );
 }
 
-/// The load test's clients as threads of this process; `watch` runs while they do.
-fn rust_clients(
-    server: &Server,
+/// What a load test's clients are told: the server, the long sweep whose events they follow,
+/// how many clients and streams, for how long.
+struct LoadRun<'a> {
+    server: &'a Server,
     sweep_id: i64,
     clients: usize,
     streams: usize,
     run_for: Duration,
-    watch: &mut dyn FnMut(&dyn Fn() -> bool),
-) -> LoadFigures {
+}
+
+/// The load test's clients as threads of this process; `watch` runs while they do.
+fn rust_clients(run: &LoadRun, watch: &mut dyn FnMut(&dyn Fn() -> bool)) -> LoadFigures {
+    let LoadRun {
+        server,
+        sweep_id,
+        clients,
+        streams,
+        run_for,
+    } = *run;
     use std::io::Read;
     use std::sync::Arc;
     use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -429,27 +446,20 @@ fn rust_clients(
 
 /// The load test's clients as Python processes (`tests/load/clients.py`, with `requests`; the
 /// interpreter is `DPCAP_PYTHON` or `python3`): fails, never skips, where they cannot run.
-fn python_clients(
-    server: &Server,
-    sweep_id: i64,
-    clients: usize,
-    streams: usize,
-    run_for: Duration,
-    watch: &mut dyn FnMut(&dyn Fn() -> bool),
-) -> LoadFigures {
+fn python_clients(run: &LoadRun, watch: &mut dyn FnMut(&dyn Fn() -> bool)) -> LoadFigures {
     let python = std::env::var("DPCAP_PYTHON").unwrap_or_else(|_| "python3".into());
     let script = concat!(env!("CARGO_MANIFEST_DIR"), "/load/clients.py");
     let mut child = std::process::Command::new(&python)
         .arg(script)
-        .args(["--api", &server.api("")])
-        .args(["--job", &sweep_id.to_string()])
-        .args(["--clients", &clients.to_string()])
-        .args(["--streams", &streams.to_string()])
-        .args(["--seconds", &run_for.as_secs_f64().to_string()])
+        .args(["--api", &run.server.api("")])
+        .args(["--job", &run.sweep_id.to_string()])
+        .args(["--clients", &run.clients.to_string()])
+        .args(["--streams", &run.streams.to_string()])
+        .args(["--seconds", &run.run_for.as_secs_f64().to_string()])
         // one interpreter for all clients: DPCAP_LOAD_PROCESSES=1 (their GIL waits then count)
         .args([
             "--processes",
-            &std::env::var("DPCAP_LOAD_PROCESSES").unwrap_or_else(|_| clients.to_string()),
+            &std::env::var("DPCAP_LOAD_PROCESSES").unwrap_or_else(|_| run.clients.to_string()),
         ])
         .stdout(std::process::Stdio::piped())
         .spawn()
@@ -487,8 +497,8 @@ fn python_clients(
         latencies,
         errors: figures["errors"].as_u64().unwrap_or(u64::MAX) as usize,
         streams: format!(
-            "{} of {streams} streams ended with the sweep",
-            figures["streams_ended"]
+            "{} of {} streams ended with the sweep",
+            figures["streams_ended"], run.streams
         ),
         sweep_done: figures["sweep_done"].as_u64().unwrap_or(u64::MAX),
     }

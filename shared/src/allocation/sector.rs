@@ -207,6 +207,9 @@ struct Program {
     socs: Vec<[Row; 3]>,
 }
 
+/// A node's value and the shares that attain it, or `None` (nothing attainable there).
+type NodeAnswer = Option<(f64, Vec<Share>)>;
+
 impl Configuration {
     /// The largest reach (N) and that times the largest arm (N m): the normalisation of forces
     /// and moments.
@@ -417,7 +420,6 @@ impl Configuration {
         let mut open = BinaryHeap::from([root]);
         let mut best: Option<Solution> = None;
         let mut nodes = 0;
-        let last_normal = std::cell::Cell::new(None);
         while let Some(node) = open.pop() {
             if best
                 .as_ref()
@@ -429,12 +431,12 @@ impl Configuration {
                 return Err(SectorError::Solver(format!("more than {MAX_NODES} nodes")));
             }
             nodes += 1;
-            let solved = match &compiled {
+            let (solved, normal) = match &compiled {
                 Some((c, toward)) => {
                     let beat = best.as_ref().map(|b| b.value * (1.0 + 1e-9));
-                    self.cast_node(c, *toward, until, &node.runs, beat, &last_normal)?
+                    self.cast_node(c, *toward, until, &node.runs, beat)?
                 }
-                None => self.solve_node(goal, &node.runs)?,
+                None => (self.solve_node(goal, &node.runs)?, None),
             };
             let Some((value, shares)) = solved else {
                 continue;
@@ -455,7 +457,6 @@ impl Configuration {
                 }
                 Some(k) => {
                     let share = shares[k];
-                    let normal = last_normal.take();
                     for run in self.thrusters[k].split(node.runs[k], (share.fx, share.fy)) {
                         let mut runs = node.runs.clone();
                         runs[k] = run;
@@ -533,7 +534,8 @@ impl Configuration {
 
     /// A capability node by the ray cast along `toward` (= -load; decided at lambda = 1 when
     /// `until` is `Reached`), or by its cone program where the cast cannot tell (the ray along
-    /// A's boundary).
+    /// A's boundary); with the normal of the cast's support plane, which bounds the node's
+    /// children too (none from a cone program).
     fn cast_node(
         &self,
         compiled: &Compiled,
@@ -541,9 +543,7 @@ impl Configuration {
         until: Until,
         runs: &[Run],
         beat: Option<f64>,
-        normal: &std::cell::Cell<Option<[f64; 3]>>,
-    ) -> Result<Option<(f64, Vec<Share>)>, SectorError> {
-        normal.set(None);
+    ) -> Result<(NodeAnswer, Option<[f64; 3]>), SectorError> {
         let reach = until == Until::Reached;
         // the load itself, by the least-effort program (well posed where lambda = 0 is not)
         let by_program = || self.solve_node(Goal::Allocate(toward), runs);
@@ -554,13 +554,14 @@ impl Configuration {
         };
         CASTS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         let Some(cast) = compiled.cast(runs, toward, stop) else {
-            return if reach {
-                by_program()
+            let solved = if reach {
+                by_program()?
             } else {
-                self.solve_node(Goal::Capability(toward.map(|v| -v)), runs)
+                self.solve_node(Goal::Capability(toward.map(|v| -v)), runs)?
             };
+            return Ok((solved, None));
         };
-        normal.set(Some(cast.normal));
+        let normal = Some(cast.normal);
         let shares = |scale: f64| {
             cast.parts
                 .iter()
@@ -575,9 +576,9 @@ impl Configuration {
         if !reach {
             // under the best answer so far: nothing to gain here
             let beaten = beat.is_some_and(|floor| cast.hi < floor);
-            return Ok((!beaten).then(|| (cast.lo, shares(1.0))));
+            return Ok(((!beaten).then(|| (cast.lo, shares(1.0))), normal));
         }
-        Ok(if cast.hi < 1.0 {
+        let solved = if cast.hi < 1.0 {
             None
         } else if cast.lo > 0.0 {
             // the forces that deliver lambda times the load, scaled back to it (the sets are
@@ -585,15 +586,12 @@ impl Configuration {
             Some((cast.lo, shares(1.0 / cast.lo)))
         } else {
             by_program()?
-        })
+        };
+        Ok((solved, normal))
     }
 
     /// Solves one node's convex program: `None` when infeasible.
-    fn solve_node(
-        &self,
-        goal: Goal,
-        runs: &[Run],
-    ) -> Result<Option<(f64, Vec<Share>)>, SectorError> {
+    fn solve_node(&self, goal: Goal, runs: &[Run]) -> Result<NodeAnswer, SectorError> {
         SOLVES.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         let prog = self.build(goal, runs);
         let (p, q) = prog.objective(self, goal);

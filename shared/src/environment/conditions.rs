@@ -75,11 +75,6 @@ impl EarthDirections {
         self.sin_cos
             .map(|(s, c)| (s * cos_psi - c * sin_psi, c * cos_psi + s * sin_psi))
     }
-
-    /// The angles, rad: wind, current, waves.
-    pub fn angles(&self) -> [f64; 3] {
-        self.angles
-    }
 }
 
 /// Current and sea state that DNV-ST-0111 Level 1 pairs with a mean wind speed, at model scale.

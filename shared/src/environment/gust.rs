@@ -305,22 +305,28 @@ mod tests {
 
     #[test]
     fn sampled_series_matches_the_sum_of_cosines() {
-        let spec = GustSpec {
-            spectrum: davenport(),
-            components: 64,
-            f_min_hz: 0.002,
-            f_max_hz: 0.5,
-            peak_fraction: Some(0.05),
-        };
-        let g = Gust::new(&spec, 4.0, 600.0, 3);
-        let series = g.sampled(600.0, PEAK_SPACING);
-        for i in [0usize, 1, 255, 256, 257, 3000, 6000] {
-            let t = i as f64 * PEAK_SPACING;
-            assert!((series.at(t) - g.speed(t)).abs() < 1e-12, "{i}");
+        // 64 components: four at a time only; 67: and three one by one
+        for components in [64, 67] {
+            let spec = GustSpec {
+                spectrum: davenport(),
+                components,
+                f_min_hz: 0.002,
+                f_max_hz: 0.5,
+                peak_fraction: Some(0.05),
+            };
+            let g = Gust::new(&spec, 4.0, 600.0, 3);
+            let series = g.sampled(600.0, PEAK_SPACING);
+            for i in [0usize, 1, 255, 256, 257, 3000, 6000] {
+                let t = i as f64 * PEAK_SPACING;
+                assert!(
+                    (series.at(t) - g.speed(t)).abs() < 1e-12,
+                    "{components}: {i}"
+                );
+            }
+            // between samples: linear interpolation of a gust band-limited to 0.5 Hz
+            let t = 123.45;
+            assert!((series.at(t) - g.speed(t)).abs() < 0.01 * 0.2);
         }
-        // between samples: linear interpolation of a gust band-limited to 0.5 Hz
-        let t = 123.45;
-        assert!((series.at(t) - g.speed(t)).abs() < 0.01 * 0.2);
     }
 
     #[test]

@@ -89,9 +89,13 @@ impl PlantState {
     }
 }
 
-/// Per thruster, (sin, cos) of the angle its thrust points at (`Plant::direction`).
+/// Per thruster, the azimuth angle of a state (rad) and (sin, cos) of the angle its thrust
+/// points at there (`Plant::direction`).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Directions(pub [(f64, f64); MAX_THRUSTERS]);
+pub struct Directions {
+    angles: [f64; MAX_THRUSTERS],
+    sin_cos: [(f64, f64); MAX_THRUSTERS],
+}
 
 /// What the drives and the azimuth servos are told per thruster: the drive command (armature
 /// voltage of a DC motor, V; speed reference of an electric drive, rad/s), the azimuth command
@@ -262,7 +266,7 @@ pub struct Plant {
     /// The power pools the electric drives draw on (none without a power system).
     pub power_pools: Vec<PowerPool>,
     /// What the run's environment keeps constant, once `hold` has seen it.
-    pub steady: Steady,
+    steady: Steady,
 }
 
 /// Thrusters drawing on one power pool (live switchboards joined by closed bus-ties) and the
@@ -503,26 +507,18 @@ impl Plant {
         }
     }
 
-    /// Every thruster's `direction` in a state.
-    pub fn directions(&self, state: &PlantState) -> Directions {
-        let mut d = Directions([(0.0, 1.0); MAX_THRUSTERS]);
+    /// Every thruster's `direction` in a state, computed afresh except where `known` (another
+    /// state's) has the same angle: the stages of a step in which an azimuth does not slew.
+    pub fn directions(&self, state: &PlantState, known: Option<&Directions>) -> Directions {
+        let mut d = known.copied().unwrap_or(Directions {
+            angles: [f64::NAN; MAX_THRUSTERS],
+            sin_cos: [(0.0, 1.0); MAX_THRUSTERS],
+        });
         for k in 0..self.thrusters.len() {
-            d.0[k] = self.direction(k, state.azimuth(k));
-        }
-        d
-    }
-
-    /// `directions` of `state`, taking those of `known`'s where the angle is the same (the
-    /// stages of a step in which an azimuth does not slew).
-    pub fn directions_like(
-        &self,
-        state: &PlantState,
-        known: (&PlantState, &Directions),
-    ) -> Directions {
-        let mut d = *known.1;
-        for k in 0..self.thrusters.len() {
-            if state.azimuth(k) != known.0.azimuth(k) {
-                d.0[k] = self.direction(k, state.azimuth(k));
+            let angle = state.azimuth(k);
+            if angle != d.angles[k] {
+                d.angles[k] = angle;
+                d.sin_cos[k] = self.direction(k, angle);
             }
         }
         d
@@ -673,7 +669,7 @@ impl Plant {
         inputs: &ActuatorInputs,
         env: &EnvironmentAt,
     ) -> PlantState {
-        self.derivative_with(state, &self.directions(state), inputs, env)
+        self.derivative_with(state, &self.directions(state, None), inputs, env)
     }
 
     /// `derivative` with the state's `directions` known.
@@ -702,8 +698,13 @@ impl Plant {
         let mut commands = [0.0; MAX_THRUSTERS];
         for (k, t) in self.thrusters.iter().enumerate() {
             let (x, omega) = (state.current(k), state.motor_speed(k));
-            let out =
-                self.thruster_output_toward(k, nu_r, omega, state.azimuth(k), directions.0[k]);
+            let out = self.thruster_output_toward(
+                k,
+                nu_r,
+                omega,
+                state.azimuth(k),
+                directions.sin_cos[k],
+            );
             add(&mut force, out.force);
             d.0[SPEED + k] = t.shaft.acceleration(t.drive.torque(x), omega, out.torque);
             match &t.drive {
@@ -798,8 +799,8 @@ struct Bearings {
 
 /// What a run's environment keeps constant (`Plant::hold`).
 #[derive(Debug, Clone, Default, PartialEq)]
-pub struct Steady {
-    pub from: Option<EarthDirections>,
+struct Steady {
+    from: Option<EarthDirections>,
     /// the Level 1 wave drift of the run's sea
-    pub sea: Option<WaveDriftSea>,
+    sea: Option<WaveDriftSea>,
 }

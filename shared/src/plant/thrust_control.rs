@@ -60,22 +60,11 @@ impl ShaftSpeedLoops {
     }
 
     /// Motor speed (rad/s) at which thruster k delivers `thrust` (N) at body velocity nu and
-    /// azimuth delta: secant iterations on the thruster model from the bollard speed.
+    /// azimuth delta: secant iterations on the thruster model, from `guess` (rad/s) where it
+    /// has the bollard speed's sign and gives the thrust to 10 %, else from the bollard speed. The
+    /// runner's guess is the last control step's answer brought to the new demand (T goes with
+    /// n^2): the inflow has barely changed, so the search starts a step or two from the root.
     pub fn speed_for_thrust(
-        &self,
-        plant: &Plant,
-        k: usize,
-        thrust: f64,
-        nu: [f64; 3],
-        delta: f64,
-    ) -> f64 {
-        self.speed_for_thrust_from(plant, k, thrust, nu, delta, None)
-    }
-
-    /// `speed_for_thrust` from a guess of the speed (rad/s): the last control step's answer
-    /// brought to the new demand (T goes with n^2), where the inflow has barely changed, so the
-    /// secant starts a step or two from the root instead of four or five.
-    pub fn speed_for_thrust_from(
         &self,
         plant: &Plant,
         k: usize,
@@ -90,10 +79,13 @@ impl ShaftSpeedLoops {
         }
         let va = plant.advance_speed(k, nu, plant.direction(k, delta));
         let f = |omega: f64| plant.open_water_thrust(k, omega, va, nu[0]).0 - thrust;
-        let start = guess
+        // a guess within 10 % of the thrust, else the bollard speed (the secant's six steps
+        // are sized for a start that close)
+        let (start, fa) = guess
             .filter(|g| g.signum() == bollard.signum() && g.abs() <= 4.0 * bollard.abs())
-            .unwrap_or(bollard);
-        let fa = f(start);
+            .map(|g| (g, f(g)))
+            .filter(|(_, fg)| fg.abs() <= 0.1 * thrust.abs())
+            .unwrap_or_else(|| (bollard, f(bollard)));
         if fa.abs() < 1e-9 * thrust.abs() {
             return start;
         }

@@ -123,12 +123,12 @@ impl Integrator {
         self.step_from(plant, (y, None), inputs, environment, t).0
     }
 
-    /// `step` from y and, if known, the directions of a state (the last step's end), taken
-    /// where its angles are y's; returns the next state and its directions.
+    /// `step` from y and, if known, the directions of another state (the last step's end),
+    /// taken where its angles are y's; returns the next state and its directions.
     pub fn step_from(
         &self,
         plant: &Plant,
-        (y, known): (&PlantState, Option<&(PlantState, Directions)>),
+        (y, known): (&PlantState, Option<&Directions>),
         inputs: &ActuatorInputs,
         environment: impl Fn(f64) -> EnvironmentAt,
         t: f64,
@@ -139,16 +139,13 @@ impl Integrator {
         let env_end = environment(t + h);
         // the azimuths' directions, computed once per angle: b slews as far as a, the step's
         // end as far as c, and an azimuth at its command has one angle throughout
-        let directions = match known {
-            Some((state, directions)) => plant.directions_like(y, (state, directions)),
-            None => plant.directions(y),
-        };
+        let directions = plant.directions(y, known);
         let nu = self.nonlinear(plant, y, &directions, inputs, &env_start);
         let mut a = PlantState(std::array::from_fn(|j| {
             self.e_half[j] * y.0[j] + self.a_half[j] * nu[j]
         }));
         self.slew_to(&mut a, y, inputs, h / 2.0);
-        let directions = plant.directions_like(&a, (y, &directions));
+        let directions = plant.directions(&a, Some(&directions));
         let na = self.nonlinear(plant, &a, &directions, inputs, &env_mid);
         let mut b = PlantState(std::array::from_fn(|j| {
             self.e_half[j] * y.0[j] + self.a_half[j] * na[j]
@@ -159,7 +156,7 @@ impl Integrator {
             self.e_half[j] * a.0[j] + self.a_half[j] * (2.0 * nb[j] - nu[j])
         }));
         self.slew_to(&mut c, y, inputs, h);
-        let directions = plant.directions_like(&c, (&a, &directions));
+        let directions = plant.directions(&c, Some(&directions));
         let nc = self.nonlinear(plant, &c, &directions, inputs, &env_end);
         let mut next = PlantState(std::array::from_fn(|j| {
             self.e_full[j] * y.0[j]

@@ -208,8 +208,8 @@ struct Simulation<'a> {
     failure: Option<PlannedFailure>,
     position_deviation: Accumulator,
     heading_deviation: Accumulator,
-    /// the last state the integrator reached and its thrusters' directions
-    directions: Option<(PlantState, crate::plant::Directions)>,
+    /// the thrusters' directions at the last state the integrator reached
+    directions: Option<crate::plant::Directions>,
 }
 
 /// The scenario's failure, resolved against the vessel.
@@ -474,7 +474,7 @@ impl<'a> Simulation<'a> {
             let delta = self.inputs.azimuth_command[k];
             self.speed_reference[k] =
                 self.loops
-                    .speed_for_thrust_from(&self.plant, k, s.thrust, nu_r, delta, guess);
+                    .speed_for_thrust(&self.plant, k, s.thrust, nu_r, delta, guess);
         }
         Ok(())
     }
@@ -651,7 +651,7 @@ impl<'a> Simulation<'a> {
                     .step_from(&self.plant, from, &self.inputs, env, t)
             };
             self.state = next;
-            self.directions = Some((next, directions));
+            self.directions = Some(directions);
         }
         if !failed {
             self.time = steps as f64 * dt;

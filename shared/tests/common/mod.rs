@@ -23,6 +23,31 @@ pub fn static_limits_kn(vessel: &Vessel, directions_deg: &[f64]) -> Vec<f64> {
         .collect()
 }
 
+/// The adaptive dynamic limits (kn) of `vessel` in `directions_deg`, searched from `starts_kn`
+/// (the static limits) with one seed and 600 s cases at step `dt_s`, to 0.01 kn.
+#[allow(dead_code)] // not every test file needs it
+pub fn adaptive_limits_at_step(
+    vessel: &Vessel,
+    directions_deg: &[f64],
+    starts_kn: &[f64],
+    dt_s: f64,
+) -> Vec<dpcap_shared::capability::dynamic_capability::AdaptiveLimit> {
+    let settings = dpcap_shared::capability::dynamic_capability::CaseSettings {
+        dt_s,
+        ..Default::default()
+    };
+    dpcap_shared::work::parallel::adaptive_limits(
+        vessel,
+        &settings,
+        directions_deg,
+        starts_kn,
+        0.01,
+        1,
+        &|_| {},
+    )
+    .expect("the adaptive limits")
+}
+
 /// A twin-screw vessel: psv-80's hull and switchboards with two open shaft lines aft (NACA
 /// rudders behind them, or none) in place of the azimuths, and its two bow tunnels.
 #[allow(dead_code)] // not every test file needs it

@@ -240,9 +240,7 @@ impl TrackingAllocator {
             self.evaluate(c, f, |v, d| row[v] += d, |_, _, _| {});
         }
         w.gradient.clear();
-        w.gradient.extend(
-            (0..n).map(|i| (0..n).map(|j| self.hessian[(i, j)] * f[j]).sum::<f64>() - w.linear[i]),
-        );
+        w.gradient.extend(self.objective_gradient(f, &w.linear));
         // (G G^T + 1e-12 I) mu = -G gradient
         w.factor.clear();
         w.factor.resize(m * m, 0.0);
@@ -284,9 +282,7 @@ impl TrackingAllocator {
             }
         }
         res.clear();
-        res.extend(
-            (0..n).map(|i| (0..n).map(|j| self.hessian[(i, j)] * f[j]).sum::<f64>() - linear[i]),
-        );
+        res.extend(self.objective_gradient(f, linear));
         res.resize(dim, 0.0);
         let mut all_linear = true;
         for (i, &c) in active.iter().enumerate() {
@@ -320,6 +316,20 @@ impl TrackingAllocator {
         (0..3)
             .map(|r| (delivered[r] - target[r]).abs())
             .fold(0.0, f64::max)
+    }
+
+    /// The objective's gradient H f - B^T W_s tau (`linear`), one variable after another.
+    fn objective_gradient<'a>(
+        &'a self,
+        f: &'a [f64],
+        linear: &'a [f64],
+    ) -> impl Iterator<Item = f64> + 'a {
+        (0..self.n).map(move |i| {
+            (0..self.n)
+                .map(|j| self.hessian[(i, j)] * f[j])
+                .sum::<f64>()
+                - linear[i]
+        })
     }
 
     /// B f (normalised).
