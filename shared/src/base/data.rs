@@ -148,6 +148,9 @@ mod tests {
         assert_eq!(KA4_70_19A.kt_total.len(), 8);
         assert_eq!(KA4_70_19A.kt_nozzle.len(), 18);
         assert_eq!(KA4_70_19A.kq.len(), 10);
+        // thrust::propeller collapses K_T and K_Q into seven powers of J
+        let powers = KA4_70_19A.kt_total.iter().chain(&KA4_70_19A.kq);
+        assert!(powers.map(|t| t.j_exponent).all(|j| (0..=6).contains(&j)));
         assert_eq!(HOERNER.len(), 20);
         assert_eq!(LEVEL1_ENVIRONMENT.len(), 12);
         assert_eq!(LEVEL1_ENVIRONMENT[6].wind_mps, 13.8);

@@ -20,6 +20,10 @@ use crate::vessel::{PropellerSpec, PropellerTable};
 /// Largest advance ratio of the Ka-series regression's range.
 pub const KA_MAX_J: f64 = 1.0;
 
+/// Coefficients of J^0 ... J^6: the Ka regression's highest power of J is 6 (Oosterveld 1970).
+/// A fixed array lets Horner's rule unroll, where the time domain evaluates it at every stage.
+pub type KaPolynomial = [f64; 7];
+
 #[derive(Debug, Clone)]
 pub enum Characteristic {
     FourQuadrant {
@@ -29,7 +33,7 @@ pub enum Characteristic {
         bq: Vec<f64>,
     },
     /// Polynomial coefficients in powers of J (index = power), P/D already applied.
-    FirstQuadrant { kt: Vec<f64>, kq: Vec<f64> },
+    FirstQuadrant { kt: KaPolynomial, kq: KaPolynomial },
 }
 
 impl Characteristic {
@@ -44,7 +48,7 @@ impl Characteristic {
             PropellerTable::Ka4_70Nozzle19A => {
                 let pd = spec.pitch_ratio.unwrap_or(1.0);
                 Characteristic::FirstQuadrant {
-                    kt: scaled(&collapse(&KA4_70_19A.kt_total, pd), spec.kt_scale),
+                    kt: collapse(&KA4_70_19A.kt_total, pd).map(|c| c * spec.kt_scale),
                     kq: collapse(&KA4_70_19A.kq, pd),
                 }
             }
@@ -56,10 +60,10 @@ fn scaled(coefficients: &[f64], factor: f64) -> Vec<f64> {
     coefficients.iter().map(|c| c * factor).collect()
 }
 
-/// Sums the P/D powers of a regression into coefficients of J^0, J^1, ...
-fn collapse(terms: &[PolynomialTerm], pd: f64) -> Vec<f64> {
-    let degree = terms.iter().map(|t| t.j_exponent).max().unwrap_or(0) as usize;
-    let mut c = vec![0.0; degree + 1];
+/// Sums the P/D powers of a regression into coefficients of J^0, J^1, ... (the table's powers
+/// of J are 0 to 6, checked by `base::data`'s tests).
+fn collapse(terms: &[PolynomialTerm], pd: f64) -> KaPolynomial {
+    let mut c = [0.0; 7];
     for t in terms {
         c[t.j_exponent as usize] += t.coef * pd.powi(t.pd_exponent);
     }
