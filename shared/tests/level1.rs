@@ -12,6 +12,8 @@
 //!   thruster once that thruster is dead;
 //! - psv-80: its numbers pinned as docs/validation.md reports them (both editions).
 
+mod common;
+
 use std::f64::consts::PI;
 
 use dpcap_shared::Vessel;
@@ -38,15 +40,7 @@ fn run(vessel: &Vessel, edition: Edition, step_deg: usize) -> Level1Report {
     level1(vessel, &options).expect("Level 1 runs")
 }
 
-/// psv-80 with its second tunnel made the twin of the first: symmetric about the centre line.
-fn symmetric_psv() -> Vessel {
-    let mut v = psv();
-    let bt1 = v.thrusters[2].clone();
-    let bt2 = &mut v.thrusters[3];
-    bt2.x = bt1.x;
-    bt2.inlet = bt1.inlet;
-    v
-}
+use common::symmetric_psv;
 
 /// Index of the direction mirrored about the bow (d -> 360 - d) in a 0..360 step list.
 fn mirror(k: usize, n: usize) -> usize {

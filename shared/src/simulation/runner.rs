@@ -129,11 +129,10 @@ fn plan_failure(
     vessel: &Vessel,
     f: &crate::simulation::scenario::FailureSpec,
 ) -> Result<PlannedFailure, SimulationError> {
-    let names: Vec<&str> = vessel.thrusters.iter().map(|t| t.name.as_str()).collect();
     let condition = vessel
-        .power
-        .iter()
-        .flat_map(|p| p.conditions(&names, &vessel.feeds()))
+        .conditions()
+        .into_iter()
+        .skip(1)
         .find(|c| c.group.as_deref() == Some(f.group.as_str()))
         .ok_or_else(|| f.unknown_group(vessel))?;
     Ok(PlannedFailure {

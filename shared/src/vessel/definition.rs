@@ -488,6 +488,20 @@ impl Vessel {
         toml::to_string(self).unwrap_or_default()
     }
 
+    /// The intact condition first, then one per redundancy group lost (only the intact one
+    /// without a power system).
+    pub fn conditions(&self) -> Vec<crate::vessel::power::Condition> {
+        let names: Vec<&str> = self.thrusters.iter().map(|t| t.name.as_str()).collect();
+        match &self.power {
+            Some(p) => p.conditions(&names, &self.feeds()),
+            None => vec![crate::vessel::power::Condition {
+                group: None,
+                thruster_alive: vec![true; names.len()],
+                switchboard_alive: vec![],
+            }],
+        }
+    }
+
     /// Each thruster's feeding switchboards as indices into `power.switchboards`.
     pub fn feeds(&self) -> Vec<Vec<usize>> {
         self.thrusters

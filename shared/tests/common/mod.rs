@@ -76,3 +76,15 @@ pub fn twin_screw(rudders: bool) -> Vessel {
     out.push_str(&text[power..]);
     Vessel::from_toml_str(&out).expect("the twin-screw vessel validates")
 }
+
+/// psv-80 with its second tunnel made the twin of the first: symmetric about the centre line
+/// (its tunnels differ in position and inlet otherwise).
+#[allow(dead_code)] // not every test file needs it
+pub fn symmetric_psv() -> Vessel {
+    let mut v = Vessel::builtin("psv-80").expect("psv-80 loads");
+    let bt1 = v.thrusters[2].clone();
+    let bt2 = &mut v.thrusters[3];
+    bt2.x = bt1.x;
+    bt2.inlet = bt1.inlet;
+    v
+}

@@ -345,15 +345,7 @@ pub fn level1_with(
         hull,
         rows: table_2_1(vessel.froude_scale),
     };
-    let names: Vec<&str> = vessel.thrusters.iter().map(|t| t.name.as_str()).collect();
-    let conditions = match &vessel.power {
-        Some(p) => p.conditions(&names, &vessel.feeds()),
-        None => vec![Condition {
-            group: None,
-            thruster_alive: vec![true; names.len()],
-            switchboard_alive: vec![],
-        }],
-    };
+    let conditions = vessel.conditions();
     let dirs = &options.directions_deg;
     let intact = case_doc(analysis.case(&conditions[0], dirs, map)?);
     let mut failures = vec![];

@@ -1,0 +1,262 @@
+//! Capability at a site (`capability/site/`) as a DP engineer checks it:
+//! - agreement with Level 1: collinear weather on Table 2-1's relation at Level 1's limiting wind
+//!   needs the thrusters fully (utilisation 1), and a little more wind is too much, on psv-80
+//!   (full scale) and the tug (model scale: the site's weather is Froude-scaled to it);
+//! - invariance: turning the weather and the heading together changes nothing; mirroring every
+//!   direction on a port-starboard symmetric vessel mirrors nothing away;
+//! - failures only remove: no failure case needs less than the intact vessel;
+//! - operability: a series of one repeated state is 0 % or 100 % workable, the best heading each
+//!   hour is never below any fixed heading, the worst case never above intact.
+
+mod common;
+
+use dpcap_shared::Vessel;
+use dpcap_shared::capability::level1::capability::{Level1Options, level1};
+use dpcap_shared::capability::site::operability::{
+    OperabilityOptions, Series, summarise, utilisation_table,
+};
+use dpcap_shared::capability::site::utilisation::{SiteModel, SiteOptions};
+use dpcap_shared::capability::site::weather::WeatherState;
+use dpcap_shared::environment::table_2_1::{sea_at_wind, table_2_1};
+
+fn model(vessel: &Vessel) -> SiteModel<'_> {
+    SiteModel::new(vessel, SiteOptions::default()).expect("the vessel has the Level 1 data")
+}
+
+#[test]
+fn utilisation_is_one_at_level1_limiting_wind() {
+    for name in ["psv-80", "tug-model"] {
+        let vessel = Vessel::builtin(name).unwrap();
+        let options = Level1Options {
+            directions_deg: (0..360).step_by(30).map(f64::from).collect(),
+            ..Level1Options::default()
+        };
+        let report = level1(&vessel, &options).unwrap();
+        let site = model(&vessel);
+        // the site's weather is full scale, Level 1's at the vessel's scale
+        let root = vessel.froude_scale.sqrt();
+        let rows = table_2_1(1.0);
+        let last = rows.last().unwrap().sea.wind_mps;
+        let mut checked = 0;
+        for (k, &d) in report.directions_deg.iter().enumerate() {
+            let limit = report.intact.limit_wind_mps[k] * root;
+            if limit <= 0.0 || limit >= last - 1e-9 {
+                continue;
+            }
+            let at = |wind: f64| {
+                let w = WeatherState::collinear(&sea_at_wind(&rows, wind), d.to_radians());
+                site.utilisation(0, &w, 0.0).unwrap()
+            };
+            let (u, beyond) = (at(limit), at(limit + 0.02 * root));
+            assert!(
+                (0.995..=1.0 + 1e-6).contains(&u) && beyond > 1.0,
+                "{name} from {d} deg: utilisation {u} at the limit {limit} m/s, {beyond} beyond"
+            );
+            checked += 1;
+        }
+        assert!(
+            checked >= 6,
+            "{name}: only {checked} directions had a limit"
+        );
+    }
+}
+
+fn weather(wind_from_deg: f64, current_from_deg: f64, waves_from_deg: f64) -> WeatherState {
+    WeatherState {
+        wind_mps: 14.0,
+        wind_from: wind_from_deg.to_radians(),
+        hs_m: 3.5,
+        tp_s: 8.5,
+        waves_from: waves_from_deg.to_radians(),
+        current_mps: 0.6,
+        current_from: current_from_deg.to_radians(),
+    }
+}
+
+#[test]
+fn turning_weather_and_heading_together_changes_nothing() {
+    let vessel = Vessel::builtin("psv-80").unwrap();
+    let site = model(&vessel);
+    for case in 0..site.cases.len() {
+        for turn in [37.0, 180.0, 301.0] {
+            let a = site
+                .utilisation(case, &weather(20.0, 250.0, 60.0), 0.0)
+                .unwrap();
+            let turned = weather(20.0 + turn, 250.0 + turn, 60.0 + turn);
+            let b = site
+                .utilisation(case, &turned, f64::to_radians(turn))
+                .unwrap();
+            assert!(
+                (a - b).abs() < 1e-9 * a,
+                "case {case}, turned {turn}: {a} against {b}"
+            );
+        }
+    }
+}
+
+#[test]
+fn mirrored_weather_on_a_symmetric_vessel_mirrors_the_utilisation() {
+    let vessel = common::symmetric_psv();
+    let site = model(&vessel);
+    for (wind, current, waves) in [
+        (30.0, 100.0, 45.0),
+        (135.0, 200.0, 160.0),
+        (80.0, 10.0, 90.0),
+    ] {
+        let a = site
+            .breakdown(0, &weather(wind, current, waves), 0.0)
+            .unwrap();
+        let b = site
+            .breakdown(0, &weather(-wind, -current, -waves), 0.0)
+            .unwrap();
+        let (ua, ub) = (a.utilisation.unwrap(), b.utilisation.unwrap());
+        assert!(
+            (ua - ub).abs() < 1e-7 * ua,
+            "{wind}/{current}/{waves}: {ua} against {ub}"
+        );
+        assert!((a.design_load[1] + b.design_load[1]).abs() < 1e-6 * a.design_load[1].abs());
+    }
+}
+
+#[test]
+fn no_failure_needs_less_than_the_intact_vessel() {
+    let vessel = Vessel::builtin("psv-80").unwrap();
+    let site = model(&vessel);
+    assert!(site.cases.len() >= 3, "psv-80 has two redundancy groups");
+    for heading in (0..360).step_by(45) {
+        let w = weather(10.0, 40.0, 20.0);
+        let psi = f64::from(heading).to_radians();
+        let intact = site.utilisation(0, &w, psi).unwrap();
+        for case in 1..site.cases.len() {
+            let failed = site.utilisation(case, &w, psi).unwrap();
+            assert!(
+                failed >= intact * (1.0 - 1e-9),
+                "heading {heading}: {failed} < {intact}"
+            );
+        }
+    }
+    // the breakdown: every live thruster at most fully used where the whole is under 1
+    let b = site.breakdown(0, &weather(10.0, 40.0, 20.0), 0.0).unwrap();
+    assert!(b.utilisation.unwrap() < 1.0);
+    assert!(
+        b.thrusters
+            .iter()
+            .flatten()
+            .all(|&u| (0.0..=1.0 + 1e-7).contains(&u))
+    );
+    assert!(b.pools.iter().all(|&p| (0.0..=1.0 + 1e-7).contains(&p)));
+}
+
+fn series(states: Vec<WeatherState>) -> Series {
+    let months = (0..states.len()).map(|k| (k % 12) as u8 + 1).collect();
+    Series {
+        weather: states.into_iter().map(Some).collect(),
+        months,
+        first_time: "2000-01-01T00:00:00Z".into(),
+        last_time: "2000-01-02T00:00:00Z".into(),
+        step_h: 1.0,
+    }
+}
+
+#[test]
+fn operability_of_one_repeated_state_is_all_or_nothing() {
+    let vessel = Vessel::builtin("psv-80").unwrap();
+    let site = model(&vessel);
+    let headings: Vec<f64> = (0..360).step_by(30).map(f64::from).collect();
+    let options = OperabilityOptions {
+        utilisation_limit: 1.0,
+        window_hours: Some(6.0),
+        sector_deg: None,
+    };
+    let state = WeatherState {
+        wind_mps: 20.0,
+        hs_m: 5.5,
+        tp_s: 10.0,
+        current_mps: 0.9,
+        ..weather(90.0, 90.0, 90.0)
+    };
+    let s = series(vec![state; 24]);
+    let table = utilisation_table(&site, &s, &headings, true).unwrap();
+    let report = summarise(&s, &table, &options);
+    for (j, &h) in headings.iter().enumerate() {
+        let u = site.utilisation(0, &state, h.to_radians()).unwrap();
+        let expected = if u <= 1.0 { 1.0 } else { 0.0 };
+        assert_eq!(report.intact.workable_share[j], expected, "heading {h}");
+        let windows = report.intact.windows.as_ref().unwrap();
+        assert_eq!(windows.start_share[j], expected);
+        assert_eq!(windows.p50_wait_h[j], (expected == 1.0).then_some(0.0));
+    }
+    // a beam sea that some headings hold and others do not
+    assert!(report.intact.workable_share.contains(&1.0));
+    assert!(report.intact.workable_share.contains(&0.0));
+}
+
+#[test]
+fn best_heading_beats_every_fixed_one_and_failures_never_help() {
+    let vessel = Vessel::builtin("psv-80").unwrap();
+    let site = model(&vessel);
+    let headings: Vec<f64> = (0..360).step_by(20).map(f64::from).collect();
+    // weather turning and growing through the day, the current across it
+    let states: Vec<WeatherState> = (0..48)
+        .map(|k| {
+            let k = f64::from(k);
+            WeatherState {
+                wind_mps: 6.0 + 0.6 * k,
+                wind_from: (15.0 * k).to_radians(),
+                hs_m: 1.0 + 0.14 * k,
+                tp_s: 6.0 + 0.1 * k,
+                waves_from: (15.0 * k + 20.0).to_radians(),
+                current_mps: 0.5,
+                current_from: (90.0 + 7.0 * k).to_radians(),
+            }
+        })
+        .collect();
+    let s = series(states);
+    let options = OperabilityOptions {
+        utilisation_limit: 1.0,
+        window_hours: Some(4.0),
+        sector_deg: Some((300.0, 60.0)),
+    };
+    let table = utilisation_table(&site, &s, &headings, true).unwrap();
+    let r = summarise(&s, &table, &options);
+    let best = &r.best_heading;
+    for (j, &fixed) in r.intact.workable_share.iter().enumerate() {
+        assert!(
+            best.intact.workable_share >= fixed,
+            "heading {}",
+            headings[j]
+        );
+    }
+    let worst = r.worst_case.as_ref().unwrap();
+    for (j, &w) in worst.workable_share.iter().enumerate() {
+        assert!(w <= r.intact.workable_share[j]);
+        for f in &r.failures {
+            assert!(w <= f.case.workable_share[j]);
+        }
+    }
+    let best_worst = best.worst_case.as_ref().unwrap();
+    assert!(best_worst.workable_share <= best.intact.workable_share);
+    let sector = r.best_in_sector.as_ref().unwrap();
+    assert!(sector.intact.workable_share <= best.intact.workable_share);
+    assert_eq!(
+        sector.headings_deg,
+        vec![0.0, 20.0, 40.0, 60.0, 300.0, 320.0, 340.0]
+    );
+    // the weather is strong enough that the policies and the cases differ, so the checks bite
+    assert!(best_worst.workable_share < best.intact.workable_share);
+    assert!(
+        r.intact
+            .workable_share
+            .iter()
+            .all(|&f| f < best.intact.workable_share)
+    );
+    // the chosen heading is the least utilised one of its hour
+    for (k, h) in best.intact.heading_deg.iter().enumerate() {
+        let chosen = h.unwrap();
+        let u = |d: f64| {
+            site.utilisation(0, &s.weather[k].unwrap(), d.to_radians())
+                .unwrap()
+        };
+        assert!(headings.iter().all(|&d| u(chosen) <= u(d) + 1e-12));
+    }
+}
