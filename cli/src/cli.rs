@@ -128,6 +128,14 @@ enum Command {
     /// drift, at least 3 seeds), intact and with each redundancy group lost during the run
     /// (--failures), the notation DP capability-L3(A, B, C, D); statistics at the limits.
     Level3(crate::level3::Level3Args),
+    /// Thrust utilisation at one weather state (wind, waves and current from their own
+    /// directions, an external force): per heading the whole, each thruster and each power
+    /// pool, intact and per redundancy group lost; the best heading and the safe sectors.
+    Utilisation(crate::site::UtilisationArgs),
+    /// Operability over a hindcast: the share of hours workable per heading, at the best heading
+    /// each hour (or within a sector), intact, per group lost and the worst case; by month;
+    /// weather windows.
+    Operability(crate::site::OperabilityArgs),
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -289,6 +297,8 @@ fn execute(cli: Cli, out: &mut String) -> Result<ExitCode> {
         Command::Sweep(args) => crate::sweep::command(args, out),
         Command::Level1(args) => crate::level1::command(args, out),
         Command::Level3(args) => crate::level3::command(args, out),
+        Command::Utilisation(args) => crate::site::utilisation_command(args, out),
+        Command::Operability(args) => crate::site::operability_command(args, out),
         Command::Static {
             vessel,
             directions,

@@ -10,6 +10,7 @@ pub mod level3;
 pub mod output;
 pub mod plot;
 pub mod simulate;
+pub mod site;
 pub mod sweep;
 pub mod vessels;
 

@@ -686,3 +686,244 @@ fn level3_prints_the_contracted_json_csv_table_and_plots() {
     );
     assert_clean_failure(&dpcap(&["level3", "--vessel", "psv-80", "--dt=-1"]), "--dt");
 }
+
+/// Three days of hourly weather in metocean-api's NORA3 layout (its two comment lines, its
+/// column names, the waves' direction going towards), growing from calm to a gale from the west
+/// and easing again; `bad` replaces one line's Hs.
+fn nora3_like(bad: Option<&str>) -> String {
+    let mut s = String::from(
+        "#NORA3_wave_sub DATA. LONGITUDE:1.3358, LATITUDE:53.3249\n\
+         #NORA3_wind_sub DATA. LONGITUDE:1.32, LATITUDE:53.3237\n\
+         time,wind_speed_10m,wind_direction_10m,hs,tp,thq\n",
+    );
+    for h in 0..72 {
+        let x = 1.0 - (f64::from(h) - 36.0).abs() / 36.0;
+        let hs = match (h, bad) {
+            (40, Some(v)) => v.to_string(),
+            _ => format!("{:.2}", 0.5 + 5.0 * x),
+        };
+        let day = 1 + h / 24;
+        s.push_str(&format!(
+            "2000-03-{day:02} {:02}:00:00,{:.2},270.0,{hs},{:.2},90.0\n",
+            h % 24,
+            4.0 + 24.0 * x,
+            5.0 + 6.0 * x
+        ));
+    }
+    s
+}
+
+#[test]
+fn operability_prints_the_contracted_json() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("nora3.csv");
+    std::fs::write(&file, nora3_like(None)).unwrap();
+    let plots = dir.path().join("plots");
+    let doc = stdout_json(&dpcap(&[
+        "operability",
+        "--vessel",
+        "psv-80",
+        "--hindcast",
+        file.to_str().unwrap(),
+        "--headings",
+        "0:330:30",
+        "--failures",
+        "--window-hours",
+        "6",
+        "--format",
+        "json",
+        "--plot",
+        plots.to_str().unwrap(),
+    ]));
+    assert_eq!(doc["headings_deg"].as_array().unwrap().len(), 12);
+    assert_eq!(
+        (doc["hours"].as_u64(), doc["skipped_hours"].as_u64()),
+        (Some(72), Some(0))
+    );
+    assert_eq!(doc["credit"], "MET Norway (NORA3 hindcast)");
+    assert_eq!(doc["file_conventions"]["waves"], "towards");
+    assert!(doc["conventions"].as_str().unwrap().contains("FROM"));
+    let share = |case: &Value, j: usize| case["workable_share"][j].as_f64().unwrap();
+    let intact = &doc["intact"];
+    let worst = &doc["worst_case"];
+    let failures = doc["failures"].as_array().unwrap();
+    assert_eq!(failures.len(), 2);
+    assert_eq!(failures[0]["group"], "SWBD 1");
+    for j in 0..12 {
+        // every month but March has no data
+        let months = intact["by_month"][j].as_array().unwrap();
+        assert_eq!(months.len(), 12);
+        assert!(
+            months
+                .iter()
+                .enumerate()
+                .all(|(m, v)| v.is_null() == (m != 2))
+        );
+        assert!(share(worst, j) <= share(intact, j));
+    }
+    // beam-on to a westerly gale (heading 0 or 180) loses hours the head-to-wind heading keeps
+    assert!(share(intact, 0) < share(intact, 9) || share(worst, 0) < share(worst, 9));
+    let best = &doc["best_heading"];
+    for j in 0..12 {
+        assert!(best["intact"]["workable_share"].as_f64().unwrap() >= share(intact, j));
+    }
+    assert_eq!(best["intact"]["heading_deg"].as_array().unwrap().len(), 72);
+    assert_eq!(best["worst_case"]["by_month"].as_array().unwrap().len(), 12);
+    let windows = &best["intact"]["windows"];
+    assert_eq!(windows["duration_h"], 6.0);
+    for f in ["operability_rose.svg", "operability_months.svg"] {
+        let svg = std::fs::read_to_string(plots.join(f)).unwrap();
+        assert!(svg.contains("<svg") && svg.contains("MET Norway"), "{f}");
+    }
+    for format in ["csv", "table"] {
+        let out = dpcap(&[
+            "operability",
+            "--vessel",
+            "psv-80",
+            "--hindcast",
+            file.to_str().unwrap(),
+            "--headings",
+            "0:330:30",
+            "--format",
+            format,
+        ]);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let text = String::from_utf8_lossy(&out.stdout);
+        assert!(text.contains("best"), "{text}");
+    }
+}
+
+#[test]
+fn operability_bad_files_name_the_line_and_column() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("bad.csv");
+    std::fs::write(&file, nora3_like(Some("999"))).unwrap();
+    let path = file.to_str().unwrap();
+    // the header's three lines come first: hour 40 is line 44
+    assert_clean_failure(
+        &dpcap(&["operability", "--vessel", "psv-80", "--hindcast", path]),
+        "line 44, column 'hs'",
+    );
+    let doc = stdout_json(&dpcap(&[
+        "operability",
+        "--vessel",
+        "psv-80",
+        "--hindcast",
+        path,
+        "--skip-gaps",
+        "--format",
+        "json",
+    ]));
+    assert_eq!(
+        (doc["hours"].as_u64(), doc["skipped_hours"].as_u64()),
+        (Some(71), Some(1))
+    );
+    std::fs::write(&file, nora3_like(Some("abc"))).unwrap();
+    assert_clean_failure(
+        &dpcap(&[
+            "operability",
+            "--vessel",
+            "psv-80",
+            "--hindcast",
+            path,
+            "--skip-gaps",
+        ]),
+        "not a number: 'abc'",
+    );
+    std::fs::write(&file, nora3_like(None).replace(",thq", ",mwd")).unwrap();
+    assert_clean_failure(
+        &dpcap(&["operability", "--vessel", "psv-80", "--hindcast", path]),
+        "column 'thq' is not in the file",
+    );
+    let out = dpcap(&[
+        "operability",
+        "--vessel",
+        "psv-80",
+        "--hindcast",
+        path,
+        "--column",
+        "wave_direction=mwd",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert_clean_failure(
+        &dpcap(&[
+            "operability",
+            "--vessel",
+            "psv-80",
+            "--hindcast",
+            path,
+            "--utilisation-limit",
+            "0",
+        ]),
+        "--utilisation-limit",
+    );
+    assert_clean_failure(
+        &dpcap(&[
+            "operability",
+            "--vessel",
+            "psv-80",
+            "--hindcast",
+            "/no/such/file.csv",
+        ]),
+        "reading /no/such/file.csv",
+    );
+}
+
+#[test]
+fn utilisation_prints_each_thruster_per_heading_and_the_best_heading() {
+    let args = [
+        "utilisation",
+        "--vessel",
+        "psv-80",
+        "--wind",
+        "20",
+        "--wind-from",
+        "90",
+        "--hs",
+        "4",
+        "--tp",
+        "8",
+        "--current",
+        "0.5",
+        "--headings",
+        "0:330:30",
+        "--failures",
+        "--format",
+        "json",
+    ];
+    let doc = stdout_json(&dpcap(&args));
+    let intact = &doc["intact"];
+    let headings = intact["headings"].as_array().unwrap();
+    assert_eq!(headings.len(), 12);
+    let total = |h: &Value| h["utilisation"].as_f64().unwrap();
+    // head to the weather (heading 90) needs least, beam-on (0, 180) most
+    assert_eq!(intact["best_heading_deg"], 90.0);
+    assert!(total(&headings[0]) > 1.0 && total(&headings[3]) < 1.0);
+    assert_eq!(headings[0]["thrusters"].as_array().unwrap().len(), 4);
+    let sectors = intact["safe_sectors_deg"].as_array().unwrap();
+    assert!(
+        sectors
+            .iter()
+            .any(|s| s[0].as_f64().unwrap() <= 90.0 && 90.0 <= s[1].as_f64().unwrap())
+    );
+    let failures = doc["failures"].as_array().unwrap();
+    assert_eq!(failures[1]["group"], "SWBD 2");
+    // a lost thruster shows as null
+    assert!(failures[0]["headings"][0]["thrusters"][0].is_null());
+    assert_clean_failure(
+        &dpcap(&["utilisation", "--vessel", "psv-80", "--wind=-3"]),
+        "--wind: must be >= 0",
+    );
+    assert_clean_failure(
+        &dpcap(&["utilisation", "--vessel", "psv-80", "--hs", "2"]),
+        "--tp: must be > 0 where --hs > 0",
+    );
+}

@@ -116,3 +116,46 @@ pub fn level3(
     }
     Ok(report(vessel, options, &conditions, &limits))
 }
+
+/// Steps of a series per task of [`site_utilisation_table`]: a few milliseconds of work each.
+const SITE_CHUNK: usize = 64;
+
+/// [`crate::capability::site::operability::utilisation_table`] on all cores: chunks of steps of
+/// every condition in parallel. The same table as on one core (each step depends only on its
+/// weather).
+pub fn site_utilisation_table(
+    model: &crate::capability::site::utilisation::SiteModel,
+    series: &crate::capability::site::operability::Series,
+    headings_deg: &[f64],
+    failures: bool,
+) -> Result<
+    crate::capability::site::operability::UtilisationTable,
+    crate::capability::site::utilisation::SiteError,
+> {
+    use crate::capability::site::operability::{UtilisationTable, utilisation_rows};
+    let count = if failures { model.cases.len() } else { 1 };
+    let chunks: Vec<(usize, usize)> = (0..count)
+        .flat_map(|c| {
+            (0..series.weather.len())
+                .step_by(SITE_CHUNK)
+                .map(move |s| (c, s))
+        })
+        .collect();
+    let rows = chunks
+        .par_iter()
+        .map(|&(case, start)| {
+            let end = (start + SITE_CHUNK).min(series.weather.len());
+            utilisation_rows(model, case, &series.weather[start..end], headings_deg)
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let mut cases: Vec<(Option<String>, Vec<f64>)> = (0..count)
+        .map(|c| (model.cases[c].group.clone(), vec![]))
+        .collect();
+    for ((case, _), part) in chunks.iter().zip(rows) {
+        cases[*case].1.extend(part);
+    }
+    Ok(UtilisationTable {
+        headings_deg: headings_deg.to_vec(),
+        cases,
+    })
+}

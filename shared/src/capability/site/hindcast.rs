@@ -41,6 +41,7 @@ impl Columns {
 
 /// Whether a file's directions say where a load comes from or where it goes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(rename_all = "lowercase")]
 pub enum Convention {
     /// Meteorological: the direction it comes from (the default for every column).
@@ -63,9 +64,8 @@ impl Convention {
 #[derive(Debug, Clone, PartialEq)]
 pub struct ReadOptions {
     pub columns: Columns,
-    pub wind_convention: Convention,
-    pub wave_convention: Convention,
-    pub current_convention: Convention,
+    /// How the file's directions are written (see [`FileConventions::of`]).
+    pub conventions: FileConventions,
     /// A current (m/s, FROM deg) for every step where the file has none.
     pub constant_current: Option<(f64, f64)>,
     pub skip_gaps: bool,
@@ -75,13 +75,47 @@ impl Default for ReadOptions {
     fn default() -> Self {
         ReadOptions {
             columns: Columns::nora3(),
-            wind_convention: Convention::From,
-            wave_convention: Convention::From,
-            current_convention: Convention::From,
+            conventions: FileConventions::default(),
             constant_current: None,
             skip_gaps: false,
         }
     }
+}
+
+/// How a file's wind, wave and current directions are written; every answer names them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+pub struct FileConventions {
+    pub wind: Convention,
+    pub waves: Convention,
+    pub current: Convention,
+}
+
+impl FileConventions {
+    /// FROM for every column, except where the file's comment lines name a metocean-api
+    /// product whose directions go TOWARDS (metocean-api's own convention table): its NORA3
+    /// wave products (`NORA3_wave`, `NORA3_wave_sub`: `thq`, `Pdir`) and its NorKyst-800
+    /// currents. Read from the file, so a user who exported one need not know it.
+    pub fn of(text: &[u8]) -> FileConventions {
+        let comments = comment_lines(text);
+        let named = |what: &str| comments.iter().any(|l| l.contains(what));
+        let mut c = FileConventions::default();
+        if named("NORA3_wave") {
+            c.waves = Convention::Towards;
+        }
+        if named("Norkyst") || named("NorKyst") {
+            c.current = Convention::Towards;
+        }
+        c
+    }
+}
+
+fn comment_lines(text: &[u8]) -> Vec<String> {
+    String::from_utf8_lossy(text)
+        .lines()
+        .take_while(|l| l.starts_with('#'))
+        .map(str::to_string)
+        .collect()
 }
 
 #[derive(Debug, thiserror::Error, PartialEq)]
@@ -172,9 +206,11 @@ fn parse_line(
     };
     let raw = |k: usize| record.get(k).unwrap_or("");
     let (seconds, month, iso) = parse_time(raw(at.time)).map_err(|r| fail(at.time, r))?;
+    const SPEED: (f64, f64) = (0.0, f64::MAX);
+    const DIRECTION: (f64, f64) = (0.0, 360.0);
     // a value, None where missing; out-of-range values are errors even where gaps are skipped
     let value = |k: usize, range: (f64, f64)| -> Result<Option<f64>, HindcastError> {
-        match number(raw(k)) {
+        match number(raw(k), range == DIRECTION) {
             Value::Missing(_) if options.skip_gaps => Ok(None),
             Value::Missing(what) => Err(fail(
                 k,
@@ -188,8 +224,6 @@ fn parse_line(
             Value::Number(v) => Ok(Some(v)),
         }
     };
-    const SPEED: (f64, f64) = (0.0, f64::MAX);
-    const DIRECTION: (f64, f64) = (0.0, 360.0);
     let wind = (value(at.wind.0, SPEED)?, value(at.wind.1, DIRECTION)?);
     let (hs, tp) = (value(at.hs, SPEED)?, value(at.tp, SPEED)?);
     let waves = value(at.waves, DIRECTION)?;
@@ -212,12 +246,24 @@ fn parse_line(
     let weather = (|| {
         Some(WeatherState {
             wind_mps: wind.0?,
-            wind_from: options.wind_convention.coming_from_deg(wind.1?).to_radians(),
+            wind_from: options
+                .conventions
+                .wind
+                .coming_from_deg(wind.1?)
+                .to_radians(),
             hs_m: hs?,
             tp_s: tp?,
-            waves_from: options.wave_convention.coming_from_deg(waves?).to_radians(),
+            waves_from: options
+                .conventions
+                .waves
+                .coming_from_deg(waves?)
+                .to_radians(),
             current_mps: current.0?,
-            current_from: options.current_convention.coming_from_deg(current.1?).to_radians(),
+            current_from: options
+                .conventions
+                .current
+                .coming_from_deg(current.1?)
+                .to_radians(),
         })
     })();
     Ok(Line {
@@ -235,16 +281,18 @@ enum Value<'a> {
     Bad(&'a str),
 }
 
-/// The missing-value codes of buoy and hindcast files.
+/// The missing-value codes of buoy and hindcast files. 99 is one only where it cannot be a
+/// value: a wind speed, Hs or Tp, not a direction.
 const MISSING_CODES: [f64; 5] = [99.0, 999.0, 9999.0, -999.0, -9999.0];
 
-fn number(text: &str) -> Value<'_> {
+fn number(text: &str, direction: bool) -> Value<'_> {
     if text.is_empty() {
         return Value::Missing("empty");
     }
+    let code = |v: f64| MISSING_CODES.contains(&v) && !(direction && v == 99.0);
     match text.parse::<f64>() {
         Ok(v) if v.is_nan() => Value::Missing("NaN"),
-        Ok(v) if MISSING_CODES.contains(&v) => Value::Missing("a missing-value code"),
+        Ok(v) if code(v) => Value::Missing("a missing-value code"),
         Ok(v) if v.is_finite() => Value::Number(v),
         Ok(_) => Value::Bad(text),
         Err(_) => Value::Bad(text),
@@ -329,6 +377,149 @@ fn time_error(k: usize, lines: &[Line], reason: String) -> HindcastError {
     }
 }
 
+/// A current series of its own (another file: another place or other years), as velocity
+/// components so that it interpolates across a turn of direction.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CurrentSeries {
+    seconds: Vec<i64>,
+    /// The water's velocity, m/s: east and north components (where it goes).
+    east: Vec<f64>,
+    north: Vec<f64>,
+}
+
+impl CurrentSeries {
+    /// Reads `time`, `speed` (m/s) and `direction` (deg, in `convention`) columns of a CSV.
+    pub fn read_csv(
+        text: &[u8],
+        (time, speed, direction): (&str, &str, &str),
+        convention: Convention,
+    ) -> Result<CurrentSeries, HindcastError> {
+        let options = ReadOptions {
+            // the series reader wants wind and wave columns: read the current through them
+            columns: Columns {
+                time: time.into(),
+                wind_speed: speed.into(),
+                wind_direction: direction.into(),
+                hs: speed.into(),
+                tp: speed.into(),
+                wave_direction: direction.into(),
+                current: None,
+            },
+            conventions: FileConventions {
+                wind: convention,
+                ..FileConventions::default()
+            },
+            constant_current: None,
+            skip_gaps: false,
+        };
+        let series = read_csv(text, &options)?;
+        let start = parse_time(&series.first_time)
+            .map_err(HindcastError::Format)?
+            .0;
+        let step = (series.step_h * 3600.0).round() as i64;
+        let mut c = CurrentSeries {
+            seconds: vec![],
+            east: vec![],
+            north: vec![],
+        };
+        for (k, w) in series.weather.iter().enumerate() {
+            let w = w.ok_or_else(|| HindcastError::Format("the current has gaps".into()))?;
+            // it comes from wind_from: it goes the other way
+            let (s, cs) = w.wind_from.sin_cos();
+            c.seconds.push(start + k as i64 * step);
+            c.east.push(-w.wind_mps * s);
+            c.north.push(-w.wind_mps * cs);
+        }
+        Ok(c)
+    }
+
+    /// Speed (m/s) and FROM direction (rad) at time t (s), interpolated; `None` outside.
+    fn at(&self, t: i64) -> Option<(f64, f64)> {
+        let k = self.seconds.partition_point(|&s| s <= t);
+        if k == 0 || (k == self.seconds.len() && t > self.seconds[k - 1]) {
+            return None;
+        }
+        let (a, b) = (k - 1, k.min(self.seconds.len() - 1));
+        let f = if a == b {
+            0.0
+        } else {
+            (t - self.seconds[a]) as f64 / (self.seconds[b] - self.seconds[a]) as f64
+        };
+        let east = self.east[a] + f * (self.east[b] - self.east[a]);
+        let north = self.north[a] + f * (self.north[b] - self.north[a]);
+        Some((east.hypot(north), (-east).atan2(-north)))
+    }
+
+    /// The current at the same date and time of day as `t` (s) in the first of the series'
+    /// years that has it (29 February as the 28th where that year has none).
+    fn same_time_of_year(&self, t: i64) -> Option<(f64, f64)> {
+        let utc = jiff::tz::Offset::UTC;
+        let when = utc.to_datetime(jiff::Timestamp::from_second(t).ok()?);
+        let first = utc
+            .to_datetime(jiff::Timestamp::from_second(*self.seconds.first()?).ok()?)
+            .year();
+        let last = utc
+            .to_datetime(jiff::Timestamp::from_second(*self.seconds.last()?).ok()?)
+            .year();
+        (first..=last).find_map(|year| {
+            let day = if when.month() == 2 && when.day() == 29 {
+                28
+            } else {
+                when.day()
+            };
+            let moved = jiff::civil::date(year, when.month(), day).to_datetime(when.time());
+            self.at(utc.to_timestamp(moved).ok()?.as_second())
+        })
+    }
+}
+
+/// Gives every step of `series` the current of `current` at the same date and time of day (a
+/// stand-in current from another place or years, for studies of a site without its own);
+/// errors where a step's date is in none of the current's years.
+pub fn with_stand_in_current(
+    series: &mut Series,
+    current: &CurrentSeries,
+) -> Result<(), HindcastError> {
+    let start = parse_time(&series.first_time)
+        .map_err(HindcastError::Format)?
+        .0;
+    let step = (series.step_h * 3600.0).round() as i64;
+    for (k, w) in series.weather.iter_mut().enumerate() {
+        let t = start + k as i64 * step;
+        let (speed, from) = current.same_time_of_year(t).ok_or_else(|| {
+            HindcastError::Format(format!(
+                "the current has no value at the date and time of {} in any of its years",
+                utc_text(t)
+            ))
+        })?;
+        if let Some(w) = w {
+            w.current_mps = speed;
+            w.current_from = from.rem_euclid(std::f64::consts::TAU);
+        }
+    }
+    Ok(())
+}
+
+fn utc_text(t: i64) -> String {
+    jiff::Timestamp::from_second(t).map_or(t.to_string(), |ts| ts.to_string())
+}
+
+/// Whom a file's data credits, read from its comment lines: MET Norway for its NORA3 and
+/// NorKyst-800 hindcasts (their licence asks for the credit wherever results are shown).
+pub fn credit(text: &[u8]) -> Option<String> {
+    let comments = comment_lines(text);
+    let named = |what: &str| comments.iter().any(|l| l.contains(what));
+    if named("NORA3") {
+        Some("MET Norway (NORA3 hindcast)".into())
+    } else if named("Norkyst") || named("NorKyst") {
+        Some("MET Norway (NorKyst-800)".into())
+    } else if named("MET Norway") {
+        Some("MET Norway".into())
+    } else {
+        None
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -355,6 +546,80 @@ mod tests {
         assert_eq!(s.first_time, "2000-01-31T23:00:00Z");
         let w = s.weather[1].unwrap();
         assert!((w.wind_from - 90f64.to_radians()).abs() < 1e-12 && w.hs_m == 1.6);
+        assert!((w.waves_from - 80f64.to_radians()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_stand_in_current_comes_from_the_same_time_of_another_year() {
+        let current = "time,speed,dir\n2017-01-02 00:00,0.2,90\n2017-01-02 02:00,0.4,90\n2018-01-01 00:00,0.3,0\n2018-01-01 02:00,0.3,0\n";
+        // a gap in the current is an error of its own: make it regular at 2 h
+        assert!(
+            CurrentSeries::read_csv(
+                current.as_bytes(),
+                ("time", "speed", "dir"),
+                Convention::Towards
+            )
+            .is_err()
+        );
+        // 200 days from 2 January 2017, every 2 h, going east at 0.2 and 0.4 m/s in turn
+        let mut rows = String::from("time,speed,dir\n");
+        for h in (0..24 * 200).step_by(2) {
+            let t =
+                jiff::civil::date(2017, 1, 2).at(0, 0, 0, 0) + jiff::SignedDuration::from_hours(h);
+            rows.push_str(&format!("{t},{},90\n", if h % 4 == 2 { 0.4 } else { 0.2 }));
+        }
+        let c = CurrentSeries::read_csv(
+            rows.as_bytes(),
+            ("time", "speed", "dir"),
+            Convention::Towards,
+        )
+        .unwrap();
+        let mut s = read(
+            "2000-01-02 00:00,8,270,1,6,260\n2000-01-02 01:00,8,270,1,6,260\n",
+            false,
+        )
+        .unwrap();
+        with_stand_in_current(&mut s, &c).unwrap();
+        let w = s.weather[1].unwrap();
+        // halfway between 0.2 and 0.4 m/s, going east: coming from the west
+        assert!((w.current_mps - 0.3).abs() < 1e-12);
+        assert!((w.current_from.to_degrees() - 270.0).abs() < 1e-9);
+        // 29 February reads the 28th
+        let mut leap = read(
+            "2000-02-29 00:00,8,270,1,6,260\n2000-02-29 01:00,8,270,1,6,260\n",
+            false,
+        )
+        .unwrap();
+        with_stand_in_current(&mut leap, &c).unwrap();
+        // 1 January is in none of the current's days
+        let mut jan1 = read(
+            "2000-01-01 00:00,8,270,1,6,260\n2000-01-01 01:00,8,270,1,6,260\n",
+            false,
+        )
+        .unwrap();
+        let e = with_stand_in_current(&mut jan1, &c)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("2000-01-01T00:00:00Z"), "{e}");
+    }
+
+    #[test]
+    fn metocean_api_nora3_waves_go_towards() {
+        let text = b"#NORA3_wave_sub DATA. LONGITUDE:1.3358\n#NORA3_wind_sub DATA.\ntime,x\n";
+        let c = FileConventions::of(text);
+        assert_eq!(
+            (c.wind, c.waves, c.current),
+            (Convention::From, Convention::Towards, Convention::From)
+        );
+        assert_eq!(credit(text).as_deref(), Some("MET Norway (NORA3 hindcast)"));
+        let options = ReadOptions {
+            conventions: c,
+            ..ReadOptions::default()
+        };
+        let body = "time,wind_speed_10m,wind_direction_10m,hs,tp,thq\n2000-01-01 00:00,8,230,1,5,50\n2000-01-01 01:00,8,230,1,5,350\n";
+        let s = read_csv(body.as_bytes(), &options).unwrap();
+        let from = |k: usize| s.weather[k].unwrap().waves_from.to_degrees();
+        assert!((from(0) - 230.0).abs() < 1e-9 && (from(1) - 170.0).abs() < 1e-9);
     }
 
     #[test]

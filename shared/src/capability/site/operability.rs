@@ -16,6 +16,7 @@
 
 use serde::Serialize;
 
+use crate::base::validation::{Checker, ValidationErrors};
 use crate::capability::site::utilisation::{SiteError, SiteModel};
 use crate::capability::site::weather::WeatherState;
 
@@ -422,6 +423,100 @@ pub fn window(flags: &[Option<bool>], hours: f64, step_h: f64) -> Window {
         start_share,
         p50_wait_h: quantile(0.5),
         p90_wait_h: quantile(0.9),
+    }
+}
+
+/// The most headings one question may ask (one per degree, twice over).
+pub const MAX_HEADINGS: usize = 720;
+
+/// What an operability question asks besides the vessel and the weather.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OperabilityRequest {
+    /// The vessel's headings, deg (nautical).
+    pub headings_deg: Vec<f64>,
+    /// Every redundancy group's loss and the worst case too.
+    pub failures: bool,
+    pub options: OperabilityOptions,
+}
+
+impl OperabilityRequest {
+    /// Errors name the field: `headings_deg`, `utilisation_limit`, `window_hours`, `sector_deg`.
+    pub fn check(&self) -> Result<(), ValidationErrors> {
+        let mut c = Checker::new();
+        let h = &self.headings_deg;
+        if h.is_empty() || h.len() > MAX_HEADINGS {
+            c.fail(
+                "headings_deg",
+                format!("must hold 1 to {MAX_HEADINGS} headings, got {}", h.len()),
+            );
+        }
+        if let Some(bad) = h.iter().find(|v| !v.is_finite()) {
+            c.fail("headings_deg", format!("must be finite numbers, got {bad}"));
+        }
+        let o = &self.options;
+        c.positive_at_most("utilisation_limit", o.utilisation_limit, 10.0);
+        if let Some(w) = o.window_hours {
+            c.positive_at_most("window_hours", w, 24.0 * 366.0);
+        }
+        if let Some((a, b)) = o.sector_deg {
+            c.finite("sector_deg", a);
+            c.finite("sector_deg", b);
+        }
+        c.finish()
+    }
+}
+
+/// The conventions every operability answer names.
+pub const CONVENTIONS: &str = "headings: the vessel's heading, deg clockwise from north; \
+    weather directions: where wind, waves and current come FROM, deg clockwise from north";
+
+/// An operability answer: the vessel, the criterion, the data's source and the result.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+pub struct OperabilityReport {
+    pub vessel: String,
+    pub edition: crate::thrust::Edition,
+    pub dynamic_factor: f64,
+    pub conventions: String,
+    /// How a state is judged.
+    pub criterion: String,
+    /// Where the weather comes from (a file name), and whom its data credits.
+    pub source: Option<String>,
+    pub credit: Option<String>,
+    /// How the source's directions were read (each turned to FROM where it went TOWARDS).
+    pub file_conventions: Option<crate::capability::site::hindcast::FileConventions>,
+    #[serde(flatten)]
+    pub result: Operability,
+}
+
+/// The whole answer from a computed table.
+pub fn report(
+    model: &SiteModel,
+    series: &Series,
+    table: &UtilisationTable,
+    request: &OperabilityRequest,
+    source: Option<String>,
+    credit: Option<String>,
+    file_conventions: Option<crate::capability::site::hindcast::FileConventions>,
+) -> OperabilityReport {
+    let o = model.options();
+    OperabilityReport {
+        vessel: model.vessel().name.clone(),
+        edition: o.edition,
+        dynamic_factor: o.dynamic_factor,
+        conventions: CONVENTIONS.to_string(),
+        criterion: format!(
+            "DNV-ST-0111 Level 1 loads with each from its own direction, times {}, plus the \
+             external force, against Level 1's thrust ({} edition): workable where the \
+             utilisation (1 / the largest scale of the load balanced) is at most {}",
+            o.dynamic_factor,
+            o.edition.as_str(),
+            request.options.utilisation_limit
+        ),
+        source,
+        credit,
+        file_conventions,
+        result: summarise(series, table, &request.options),
     }
 }
 

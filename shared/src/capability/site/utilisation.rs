@@ -208,6 +208,53 @@ impl<'a> SiteModel<'a> {
     }
 }
 
+/// One condition's utilisation at every heading of one weather state (IMCA M 140's envelope),
+/// its best heading and its safe sectors.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+pub struct Envelope {
+    /// `None` intact, else the redundancy group lost.
+    pub group: Option<String>,
+    pub headings: Vec<HeadingUtilisation>,
+    /// The least utilised heading (deg) and its utilisation; null where no heading can hold
+    /// the load's direction.
+    pub best_heading_deg: Option<f64>,
+    pub best_utilisation: Option<f64>,
+    /// Runs of consecutive headings (first, last, deg) whose utilisation is at most the limit.
+    pub safe_sectors_deg: Vec<[f64; 2]>,
+}
+
+impl SiteModel<'_> {
+    /// Case `case`'s envelope at weather `w` over `headings_deg`, safe up to `limit`.
+    pub fn envelope(
+        &self,
+        case: usize,
+        w: &WeatherState,
+        headings_deg: &[f64],
+        limit: f64,
+    ) -> Result<Envelope, SiteError> {
+        let headings = headings_deg
+            .iter()
+            .map(|&h| self.breakdown(case, w, h))
+            .collect::<Result<Vec<_>, _>>()?;
+        let totals: Vec<f64> = headings
+            .iter()
+            .map(|h| h.utilisation.unwrap_or(f64::INFINITY))
+            .collect();
+        let best = best_heading(headings_deg, &totals).filter(|(_, u)| u.is_finite());
+        Ok(Envelope {
+            group: self.cases[case].group.clone(),
+            headings,
+            best_heading_deg: best.map(|b| b.0),
+            best_utilisation: best.map(|b| b.1),
+            safe_sectors_deg: safe_sectors(headings_deg, &totals, limit)
+                .into_iter()
+                .map(|(a, b)| [a, b])
+                .collect(),
+        })
+    }
+}
+
 /// 1 / lambda, infinite where no scale of the load is balanced.
 fn utilisation_of_scale(lambda: f64) -> f64 {
     if lambda > 0.0 {

@@ -1,0 +1,749 @@
+//! `dpcap utilisation` (one weather state: the thrust utilisation per heading, intact and per
+//! failure, the best heading and the safe sectors) and `dpcap operability` (a hindcast: the
+//! share of hours workable per heading policy and condition, by month, and weather windows).
+//! Directions are nautical, deg; the weather's come FROM unless a flag says otherwise.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use anyhow::{Context, Result, anyhow};
+use clap::{Args, ValueEnum};
+use dpcap_shared::capability::site::hindcast::{
+    Columns, Convention, CurrentSeries, FileConventions, ReadOptions, credit, read_csv,
+    with_stand_in_current,
+};
+use dpcap_shared::capability::site::operability::{
+    OperabilityOptions, OperabilityReport, OperabilityRequest, report,
+};
+use dpcap_shared::capability::site::utilisation::{Envelope, SiteError, SiteModel, SiteOptions};
+use dpcap_shared::capability::site::weather::{Axes, ExternalForce, WeatherState};
+use dpcap_shared::environment::level1_loads::DYNAMIC_FACTOR;
+use dpcap_shared::thrust::Edition;
+use dpcap_shared::work::ranges::{parse_list, parse_triple};
+
+use crate::level1::field;
+use crate::output::Format;
+use crate::plot::{Line, Panel, PolarTrace, palette, polar_svg, stacked_chart};
+use crate::vessels::load_vessel;
+
+/// What both commands share: the vessel, the criterion and the headings.
+#[derive(Args, Debug)]
+pub struct CriterionArgs {
+    /// Built-in vessel name or vessel file (TOML, or JSON by extension).
+    #[arg(long)]
+    vessel: String,
+    /// The vessel's headings, deg clockwise from north: FROM:TO:STEP or a comma list.
+    #[arg(long, default_value = "0:350:10")]
+    headings: String,
+    /// Every redundancy group's loss and the worst case, beside intact.
+    #[arg(long)]
+    failures: bool,
+    /// Workable where the utilisation is at most this (an operator's guideline is often 0.8).
+    #[arg(long, default_value_t = 1.0)]
+    utilisation_limit: f64,
+    /// The factor on the environmental loads (Level 1's 1.25; not on the external force).
+    #[arg(long, default_value_t = DYNAMIC_FACTOR)]
+    dynamic_factor: f64,
+    /// DNV-ST-0111 edition where the texts differ: 2021 or 2016.
+    #[arg(long, default_value = "2021")]
+    edition: String,
+    /// A constant external force FX,FY,MZ (N, N, N m): a tow, a pipelay tension, a hawser.
+    #[arg(long)]
+    external: Option<String>,
+    /// The axes of --external: vessel (x forward, y starboard) or earth (x north, y east).
+    #[arg(long, value_enum, default_value_t = ExternalAxes::Vessel)]
+    external_axes: ExternalAxes,
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    format: Format,
+    /// Directory for the plots (SVG).
+    #[arg(long)]
+    plot: Option<PathBuf>,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum ExternalAxes {
+    Vessel,
+    Earth,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq)]
+enum DirectionConvention {
+    /// FROM, unless the file's comments name a product whose directions go towards.
+    Auto,
+    From,
+    Towards,
+}
+
+impl DirectionConvention {
+    fn or(self, file: Convention) -> Convention {
+        match self {
+            DirectionConvention::Auto => file,
+            DirectionConvention::From => Convention::From,
+            DirectionConvention::Towards => Convention::Towards,
+        }
+    }
+}
+
+/// The flags of `dpcap utilisation`.
+#[derive(Args, Debug)]
+pub struct UtilisationArgs {
+    #[command(flatten)]
+    criterion: CriterionArgs,
+    /// Mean wind speed at 10 m, m/s (full scale).
+    #[arg(long, default_value_t = 0.0)]
+    wind: f64,
+    /// Where the wind comes from, deg clockwise from north.
+    #[arg(long, default_value_t = 0.0)]
+    wind_from: f64,
+    /// Significant wave height, m.
+    #[arg(long, default_value_t = 0.0)]
+    hs: f64,
+    /// Peak period, s.
+    #[arg(long, default_value_t = 0.0)]
+    tp: f64,
+    /// Where the waves come from, deg; the wind's direction if not given.
+    #[arg(long)]
+    waves_from: Option<f64>,
+    /// Current speed, m/s.
+    #[arg(long, default_value_t = 0.0)]
+    current: f64,
+    /// Where the current comes from, deg; the wind's direction if not given.
+    #[arg(long)]
+    current_from: Option<f64>,
+}
+
+/// The flags of `dpcap operability`.
+#[derive(Args, Debug)]
+pub struct OperabilityArgs {
+    #[command(flatten)]
+    criterion: CriterionArgs,
+    /// Hindcast CSV: time (UTC), wind speed (10 m, 1 h mean) and direction, Hs, Tp, mean wave
+    /// direction, optionally current speed and direction; metocean-api's NORA3 names by default.
+    #[arg(long)]
+    hindcast: PathBuf,
+    /// A column's name in the file, KEY=NAME, repeatable; keys: time, wind_speed,
+    /// wind_direction, hs, tp, wave_direction, current_speed, current_direction.
+    #[arg(long = "column")]
+    columns: Vec<String>,
+    /// A constant current for every hour: SPEED,FROM (m/s, deg), where the file has none.
+    #[arg(long)]
+    current: Option<String>,
+    /// How the file's wind directions are written; auto: FROM unless the file's comments name
+    /// a metocean-api product whose directions go towards.
+    #[arg(long, value_enum, default_value_t = DirectionConvention::Auto)]
+    wind_convention: DirectionConvention,
+    /// Waves: auto reads metocean-api's NORA3 wave products (thq) as TOWARDS, as it writes them.
+    #[arg(long, value_enum, default_value_t = DirectionConvention::Auto)]
+    wave_convention: DirectionConvention,
+    /// Currents are often written going TOWARDS (the oceanographic convention).
+    #[arg(long, value_enum, default_value_t = DirectionConvention::Auto)]
+    current_convention: DirectionConvention,
+    /// A current series from another file (another place or years: a stand-in where the site
+    /// has none of its own): each hour takes its current at the same date and time of day.
+    #[arg(long, conflicts_with = "current")]
+    current_file: Option<PathBuf>,
+    /// The current file's TIME,SPEED,DIRECTION columns (metocean-api's NorKyst-800 names by
+    /// default); its convention is --current-convention's.
+    #[arg(
+        long,
+        default_value = "time,current_speed_0m_m_s,current_direction_0m_deg"
+    )]
+    current_file_columns: String,
+    /// Keep hours with missing values or missing times as skipped (counted), not an error.
+    #[arg(long)]
+    skip_gaps: bool,
+    /// The weather window asked for, h.
+    #[arg(long)]
+    window_hours: Option<f64>,
+    /// Also the best heading within FROM:TO (deg, clockwise).
+    #[arg(long)]
+    sector: Option<String>,
+}
+
+fn site_options(args: &CriterionArgs) -> Result<SiteOptions> {
+    let edition: Edition = args
+        .edition
+        .parse()
+        .map_err(|e| anyhow!("--edition: {e}"))?;
+    let external = match &args.external {
+        Some(text) => {
+            let [fx_n, fy_n, mz_nm] = parse_triple(text).map_err(|e| anyhow!("--external: {e}"))?;
+            ExternalForce {
+                fx_n,
+                fy_n,
+                mz_nm,
+                axes: match args.external_axes {
+                    ExternalAxes::Vessel => Axes::Vessel,
+                    ExternalAxes::Earth => Axes::Earth,
+                },
+            }
+        }
+        None => ExternalForce::default(),
+    };
+    Ok(SiteOptions {
+        edition,
+        dynamic_factor: args.dynamic_factor,
+        external,
+    })
+}
+
+/// The model's error in the command line's words, fields under their flags.
+fn site_error(vessel: &str, e: SiteError) -> anyhow::Error {
+    match e {
+        SiteError::Missing(errors) => {
+            let lines: Vec<String> = errors.0.iter().map(|f| format!("  {f}")).collect();
+            anyhow!(
+                "vessel '{vessel}' lacks the Level 1 data:\n{}",
+                lines.join("\n")
+            )
+        }
+        SiteError::Invalid(errors) => flag_errors(&errors),
+        other => anyhow!(other),
+    }
+}
+
+fn flag_errors(errors: &dpcap_shared::base::validation::ValidationErrors) -> anyhow::Error {
+    let lines: Vec<String> = errors
+        .0
+        .iter()
+        .map(|f| format!("--{}: {}", f.field.replace('_', "-"), f.reason))
+        .collect();
+    anyhow!(lines.join("\n"))
+}
+
+/// The weather's field errors under `dpcap utilisation`'s flags (wind_mps is --wind, ...).
+fn weather_flag_errors(errors: &dpcap_shared::base::validation::ValidationErrors) -> anyhow::Error {
+    let flag = |field: &str| {
+        match field {
+            "wind_mps" => "wind",
+            "hs_m" => "hs",
+            "tp_s" => "tp",
+            "current_mps" => "current",
+            other => other,
+        }
+        .replace('_', "-")
+    };
+    let lines: Vec<String> = errors
+        .0
+        .iter()
+        .map(|f| format!("--{}: {}", flag(&f.field), f.reason.replace("hs_m", "--hs")))
+        .collect();
+    anyhow!(lines.join("\n"))
+}
+
+fn headings(args: &CriterionArgs) -> Result<Vec<f64>> {
+    parse_list(&args.headings).map_err(|e| anyhow!("--headings: {e}"))
+}
+
+/// `dpcap utilisation`.
+pub fn utilisation_command(args: UtilisationArgs, out: &mut String) -> Result<ExitCode> {
+    let c = &args.criterion;
+    let vessel = load_vessel(&c.vessel)?;
+    let headings_deg = headings(c)?;
+    let weather = WeatherState {
+        wind_mps: args.wind,
+        wind_from: args.wind_from.to_radians(),
+        hs_m: args.hs,
+        tp_s: args.tp,
+        waves_from: args.waves_from.unwrap_or(args.wind_from).to_radians(),
+        current_mps: args.current,
+        current_from: args.current_from.unwrap_or(args.wind_from).to_radians(),
+    };
+    weather.validate().map_err(|e| weather_flag_errors(&e))?;
+    let request = OperabilityRequest {
+        headings_deg: headings_deg.clone(),
+        failures: c.failures,
+        options: OperabilityOptions {
+            utilisation_limit: c.utilisation_limit,
+            window_hours: None,
+            sector_deg: None,
+        },
+    };
+    request.check().map_err(|e| flag_errors(&e))?;
+    let model =
+        SiteModel::new(&vessel, site_options(c)?).map_err(|e| site_error(&vessel.name, e))?;
+    let count = if c.failures { model.cases.len() } else { 1 };
+    let envelopes = (0..count)
+        .map(|k| model.envelope(k, &weather, &headings_deg, c.utilisation_limit))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| site_error(&vessel.name, e))?;
+    let names: Vec<&str> = vessel.thrusters.iter().map(|t| t.name.as_str()).collect();
+    match c.format {
+        Format::Json => {
+            let doc = serde_json::json!({
+                "vessel": vessel.name,
+                "conventions": dpcap_shared::capability::site::operability::CONVENTIONS,
+                "weather": {
+                    "wind_mps": args.wind, "wind_from_deg": args.wind_from,
+                    "hs_m": args.hs, "tp_s": args.tp,
+                    "waves_from_deg": args.waves_from.unwrap_or(args.wind_from),
+                    "current_mps": args.current,
+                    "current_from_deg": args.current_from.unwrap_or(args.wind_from),
+                },
+                "external": model.options().external,
+                "dynamic_factor": c.dynamic_factor,
+                "utilisation_limit": c.utilisation_limit,
+                "thrusters": names,
+                "headings_deg": headings_deg,
+                "intact": envelopes[0],
+                "failures": &envelopes[1..],
+            });
+            writeln!(out, "{doc:#}")?;
+        }
+        Format::Csv => out.push_str(&envelope_csv(&names, &envelopes)),
+        Format::Table => out.push_str(&envelope_table(&names, &envelopes, c.utilisation_limit)),
+    }
+    if let Some(dir) = &c.plot {
+        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+        utilisation_plot(&dir.join("utilisation.svg"), &envelopes)?;
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn case_name(e: &Envelope) -> String {
+    e.group.clone().unwrap_or_else(|| "intact".into())
+}
+
+fn percent(u: Option<f64>) -> String {
+    u.map_or("-".into(), |u| format!("{:.1}", 100.0 * u))
+}
+
+fn envelope_csv(names: &[&str], envelopes: &[Envelope]) -> String {
+    let mut s = String::from("case,heading_deg,utilisation");
+    for n in names {
+        s.push(',');
+        s.push_str(&field(&format!("{n}_utilisation")));
+    }
+    s.push('\n');
+    for e in envelopes {
+        for h in &e.headings {
+            let mut row = vec![
+                field(&case_name(e)),
+                h.heading_deg.to_string(),
+                h.utilisation.map_or(String::new(), |u| u.to_string()),
+            ];
+            row.extend(
+                h.thrusters
+                    .iter()
+                    .map(|t| t.map_or(String::new(), |u| u.to_string())),
+            );
+            s.push_str(&row.join(","));
+            s.push('\n');
+        }
+    }
+    s
+}
+
+fn envelope_table(names: &[&str], envelopes: &[Envelope], limit: f64) -> String {
+    let mut s = String::new();
+    for e in envelopes {
+        let _ = writeln!(
+            s,
+            "{} (utilisation, %; safe up to {:.0} %)",
+            case_name(e),
+            100.0 * limit
+        );
+        let _ = writeln!(s, "heading  total  {}", names.join("  "));
+        for h in &e.headings {
+            let each: Vec<String> = h.thrusters.iter().map(|&t| percent(t)).collect();
+            let _ = writeln!(
+                s,
+                "{:>7}  {:>5}  {}",
+                h.heading_deg,
+                percent(h.utilisation),
+                each.join("  ")
+            );
+        }
+        let best = match (e.best_heading_deg, e.best_utilisation) {
+            (Some(h), u) => format!("{h} deg at {} %", percent(u)),
+            _ => "none".into(),
+        };
+        let sectors: Vec<String> = e
+            .safe_sectors_deg
+            .iter()
+            .map(|[a, b]| format!("{a} to {b}"))
+            .collect();
+        let _ = writeln!(
+            s,
+            "best heading: {best}; safe sectors: {}\n",
+            if sectors.is_empty() {
+                "none".into()
+            } else {
+                sectors.join(", ")
+            }
+        );
+    }
+    s
+}
+
+fn utilisation_plot(path: &Path, envelopes: &[Envelope]) -> Result<()> {
+    let traces: Vec<PolarTrace> = envelopes
+        .iter()
+        .enumerate()
+        .map(|(k, e)| PolarTrace {
+            label: e.group.as_deref().unwrap_or("intact"),
+            color: palette(k),
+            points: e
+                .headings
+                .iter()
+                .map(|h| (h.heading_deg, h.utilisation.map_or(f64::NAN, |u| 100.0 * u)))
+                .collect(),
+        })
+        .collect();
+    polar_svg(path, "Thrust utilisation by heading", "%", &traces)?;
+    eprintln!("wrote {}", path.display());
+    Ok(())
+}
+
+fn read_options(args: &OperabilityArgs, text: &[u8]) -> Result<ReadOptions> {
+    let mut columns = Columns::nora3();
+    let mut current = (None, None);
+    for entry in &args.columns {
+        let (key, name) = entry
+            .split_once('=')
+            .ok_or_else(|| anyhow!("--column: '{entry}' is not KEY=NAME"))?;
+        let name = name.to_string();
+        match key {
+            "time" => columns.time = name,
+            "wind_speed" => columns.wind_speed = name,
+            "wind_direction" => columns.wind_direction = name,
+            "hs" => columns.hs = name,
+            "tp" => columns.tp = name,
+            "wave_direction" => columns.wave_direction = name,
+            "current_speed" => current.0 = Some(name),
+            "current_direction" => current.1 = Some(name),
+            other => {
+                return Err(anyhow!(
+                    "--column: unknown key '{other}' (time, wind_speed, wind_direction, hs, tp, \
+                     wave_direction, current_speed, current_direction)"
+                ));
+            }
+        }
+    }
+    columns.current = match current {
+        (Some(s), Some(d)) => Some((s, d)),
+        (None, None) => None,
+        _ => {
+            return Err(anyhow!(
+                "--column: name both current_speed and current_direction"
+            ));
+        }
+    };
+    let constant_current = match &args.current {
+        Some(text) => {
+            let v = parse_list(text).map_err(|e| anyhow!("--current: {e}"))?;
+            match v[..] {
+                [speed, from] if speed >= 0.0 => Some((speed, from)),
+                _ => return Err(anyhow!("--current: give SPEED,FROM with SPEED >= 0 m/s")),
+            }
+        }
+        None => None,
+    };
+    if constant_current.is_some() && columns.current.is_some() {
+        return Err(anyhow!(
+            "--current: the file's current columns are named too; give one"
+        ));
+    }
+    let file = FileConventions::of(text);
+    Ok(ReadOptions {
+        columns,
+        conventions: FileConventions {
+            wind: args.wind_convention.or(file.wind),
+            waves: args.wave_convention.or(file.waves),
+            current: args.current_convention.or(file.current),
+        },
+        constant_current,
+        skip_gaps: args.skip_gaps,
+    })
+}
+
+/// `dpcap operability`.
+pub fn operability_command(args: OperabilityArgs, out: &mut String) -> Result<ExitCode> {
+    let c = &args.criterion;
+    let vessel = load_vessel(&c.vessel)?;
+    let sector_deg = match &args.sector {
+        Some(text) => {
+            let parts: Vec<&str> = text.split(':').collect();
+            let parse = |p: &str| p.trim().parse::<f64>().ok().filter(|v| v.is_finite());
+            match parts[..] {
+                [a, b] => Some((
+                    parse(a).ok_or_else(|| anyhow!("--sector: '{a}' is not a number"))?,
+                    parse(b).ok_or_else(|| anyhow!("--sector: '{b}' is not a number"))?,
+                )),
+                _ => return Err(anyhow!("--sector: '{text}' is not FROM:TO")),
+            }
+        }
+        None => None,
+    };
+    let request = OperabilityRequest {
+        headings_deg: headings(c)?,
+        failures: c.failures,
+        options: OperabilityOptions {
+            utilisation_limit: c.utilisation_limit,
+            window_hours: args.window_hours,
+            sector_deg,
+        },
+    };
+    request.check().map_err(|e| flag_errors(&e))?;
+    let text = std::fs::read(&args.hindcast)
+        .with_context(|| format!("reading {}", args.hindcast.display()))?;
+    let mut read = read_options(&args, &text)?;
+    let mut series =
+        read_csv(&text, &read).map_err(|e| anyhow!("{}: {e}", args.hindcast.display()))?;
+    let mut source = args
+        .hindcast
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned());
+    if let Some(path) = &args.current_file {
+        let current_text =
+            std::fs::read(path).with_context(|| format!("reading {}", path.display()))?;
+        let columns: Vec<&str> = args
+            .current_file_columns
+            .split(',')
+            .map(str::trim)
+            .collect();
+        let [time, speed, direction] = columns[..] else {
+            return Err(anyhow!("--current-file-columns: give TIME,SPEED,DIRECTION"));
+        };
+        let convention = args
+            .current_convention
+            .or(FileConventions::of(&current_text).current);
+        read.conventions.current = convention;
+        let current = CurrentSeries::read_csv(&current_text, (time, speed, direction), convention)
+            .map_err(|e| anyhow!("{}: {e}", path.display()))?;
+        with_stand_in_current(&mut series, &current)
+            .map_err(|e| anyhow!("{}: {e}", path.display()))?;
+        let name = path
+            .file_name()
+            .map_or(String::new(), |n| n.to_string_lossy().into_owned());
+        source = Some(format!(
+            "{}; current: {name} at the same date and time of day (a stand-in)",
+            source.unwrap_or_default()
+        ));
+    }
+    let model =
+        SiteModel::new(&vessel, site_options(c)?).map_err(|e| site_error(&vessel.name, e))?;
+    let table = dpcap_shared::work::parallel::site_utilisation_table(
+        &model,
+        &series,
+        &request.headings_deg,
+        request.failures,
+    )
+    .map_err(|e| site_error(&vessel.name, e))?;
+    let r = report(
+        &model,
+        &series,
+        &table,
+        &request,
+        source,
+        credit(&text),
+        Some(read.conventions),
+    );
+    match c.format {
+        Format::Json => writeln!(out, "{}", serde_json::to_string_pretty(&r)?)?,
+        Format::Csv => out.push_str(&operability_csv(&r)),
+        Format::Table => out.push_str(&operability_table(&r)),
+    }
+    if let Some(dir) = &c.plot {
+        operability_plots(&r, dir)?;
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The fixed-heading cases of a report: (name, case), intact first, the worst case last.
+fn fixed_cases(
+    r: &OperabilityReport,
+) -> Vec<(
+    String,
+    &dpcap_shared::capability::site::operability::CaseOperability,
+)> {
+    let mut cases = vec![("intact".to_string(), &r.result.intact)];
+    cases.extend(r.result.failures.iter().map(|f| (f.group.clone(), &f.case)));
+    if let Some(w) = &r.result.worst_case {
+        cases.push(("worst_case".into(), w));
+    }
+    cases
+}
+
+/// One row per heading, then one for the best heading: the workable share of each case.
+fn operability_csv(r: &OperabilityReport) -> String {
+    let cases = fixed_cases(r);
+    let names: Vec<String> = cases
+        .iter()
+        .map(|(n, _)| field(&format!("{n}_workable_share")))
+        .collect();
+    let mut s = format!("heading_deg,{}\n", names.join(","));
+    for (j, h) in r.result.headings_deg.iter().enumerate() {
+        let values: Vec<String> = cases
+            .iter()
+            .map(|(_, c)| c.workable_share[j].to_string())
+            .collect();
+        let _ = writeln!(s, "{h},{}", values.join(","));
+    }
+    let b = &r.result.best_heading;
+    let mut best = vec![b.intact.workable_share.to_string()];
+    best.extend(b.failures.iter().map(|f| f.case.workable_share.to_string()));
+    if let Some(w) = &b.worst_case {
+        best.push(w.workable_share.to_string());
+    }
+    let _ = writeln!(s, "best,{}", best.join(","));
+    s
+}
+
+fn operability_table(r: &OperabilityReport) -> String {
+    let res = &r.result;
+    let mut s = format!(
+        "{}: {} h from {} to {} ({} skipped), workable at utilisation <= {:.0} %\n",
+        r.vessel,
+        res.hours,
+        res.first_time,
+        res.last_time,
+        res.skipped_hours,
+        100.0 * res.utilisation_limit
+    );
+    if let Some(source) = &r.source {
+        let _ = writeln!(s, "weather: {source}");
+    }
+    if let Some(credit) = &r.credit {
+        let _ = writeln!(s, "weather data: {credit}");
+    }
+    if let Some(c) = &r.file_conventions {
+        let _ = writeln!(
+            s,
+            "the file's directions read as: wind {:?}, waves {:?}, current {:?}",
+            c.wind, c.waves, c.current
+        );
+    }
+    let _ = writeln!(s, "{}\n", r.conventions);
+    let cases = fixed_cases(r);
+    let names: Vec<&str> = cases.iter().map(|(n, _)| n.as_str()).collect();
+    let _ = writeln!(s, "workable share, %\nheading  {}", names.join("  "));
+    for (j, h) in res.headings_deg.iter().enumerate() {
+        let values: Vec<String> = cases
+            .iter()
+            .map(|(n, c)| format!("{:>w$.1}", 100.0 * c.workable_share[j], w = n.len()))
+            .collect();
+        let _ = writeln!(s, "{h:>7}  {}", values.join("  "));
+    }
+    let b = &res.best_heading;
+    let mut best = vec![format!("{:>6.1}", 100.0 * b.intact.workable_share)];
+    best.extend(
+        b.failures
+            .iter()
+            .map(|f| format!("{:.1}", 100.0 * f.case.workable_share)),
+    );
+    if let Some(w) = &b.worst_case {
+        best.push(format!("{:.1}", 100.0 * w.workable_share));
+    }
+    let _ = writeln!(s, "   best  {}", best.join("  "));
+    let months: Vec<String> = b
+        .intact
+        .by_month
+        .iter()
+        .map(|m| m.map_or("-".into(), |v| format!("{:.0}", 100.0 * v)))
+        .collect();
+    let _ = writeln!(
+        s,
+        "\nbest heading, intact, by month (Jan to Dec), %: {}",
+        months.join(" ")
+    );
+    if let Some(w) = &b.worst_case {
+        let months: Vec<String> = w
+            .by_month
+            .iter()
+            .map(|m| m.map_or("-".into(), |v| format!("{:.0}", 100.0 * v)))
+            .collect();
+        let _ = writeln!(
+            s,
+            "best heading, worst case, by month, %: {}",
+            months.join(" ")
+        );
+    }
+    for (name, window) in [
+        ("intact", &b.intact.windows),
+        (
+            "worst case",
+            &b.worst_case.as_ref().and_then(|w| w.windows.clone()),
+        ),
+    ] {
+        if let Some(w) = window {
+            let hours = |h: Option<f64>| h.map_or("never".into(), |h| format!("{h} h"));
+            let _ = writeln!(
+                s,
+                "{} h windows at the best heading, {name}: {:.1} % of start times; wait P50 {}, P90 {}",
+                w.duration_h,
+                100.0 * w.start_share,
+                hours(w.p50_wait_h),
+                hours(w.p90_wait_h)
+            );
+        }
+    }
+    s
+}
+
+fn operability_plots(r: &OperabilityReport, dir: &Path) -> Result<()> {
+    std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    let res = &r.result;
+    let rose: Vec<PolarTrace> = fixed_cases(r)
+        .iter()
+        .filter(|(n, _)| n == "intact" || n == "worst_case")
+        .enumerate()
+        .map(|(k, (n, c))| PolarTrace {
+            label: if n == "intact" {
+                "intact"
+            } else {
+                "worst case"
+            },
+            color: palette(k),
+            points: res
+                .headings_deg
+                .iter()
+                .zip(&c.workable_share)
+                .map(|(&h, &v)| (h, 100.0 * v))
+                .collect(),
+        })
+        .collect();
+    let credit = r
+        .credit
+        .as_deref()
+        .map_or(String::new(), |c| format!(" (data: {c})"));
+    let path = dir.join("operability_rose.svg");
+    polar_svg(
+        &path,
+        &format!("Workable share by heading{credit}"),
+        "%",
+        &rose,
+    )?;
+    eprintln!("wrote {}", path.display());
+    let b = &res.best_heading;
+    let mut lines = vec![month_line("best heading, intact", 0, &b.intact.by_month)];
+    if let Some(w) = &b.worst_case {
+        lines.push(month_line("best heading, worst case", 1, &w.by_month));
+    }
+    let panels = [Panel {
+        y_label: "workable share, %".into(),
+        lines,
+    }];
+    let path = dir.join("operability_months.svg");
+    stacked_chart(
+        &path,
+        &format!("Workable share by month{credit}"),
+        "month",
+        &panels,
+    )?;
+    eprintln!("wrote {}", path.display());
+    Ok(())
+}
+
+fn month_line(label: &str, k: usize, by_month: &[Option<f64>]) -> Line {
+    Line {
+        label: label.into(),
+        color: palette(k),
+        points: by_month
+            .iter()
+            .enumerate()
+            .filter_map(|(m, v)| v.map(|v| (m as f64 + 1.0, 100.0 * v)))
+            .collect(),
+    }
+}
