@@ -397,39 +397,9 @@ fn utilisation_plot(path: &Path, envelopes: &[Envelope]) -> Result<()> {
 }
 
 fn read_options(args: &OperabilityArgs, text: &[u8]) -> Result<ReadOptions> {
-    let mut columns = Columns::nora3();
-    let mut current = (None, None);
-    for entry in &args.columns {
-        let (key, name) = entry
-            .split_once('=')
-            .ok_or_else(|| anyhow!("--column: '{entry}' is not KEY=NAME"))?;
-        let name = name.to_string();
-        match key {
-            "time" => columns.time = name,
-            "wind_speed" => columns.wind_speed = name,
-            "wind_direction" => columns.wind_direction = name,
-            "hs" => columns.hs = name,
-            "tp" => columns.tp = name,
-            "wave_direction" => columns.wave_direction = name,
-            "current_speed" => current.0 = Some(name),
-            "current_direction" => current.1 = Some(name),
-            other => {
-                return Err(anyhow!(
-                    "--column: unknown key '{other}' (time, wind_speed, wind_direction, hs, tp, \
-                     wave_direction, current_speed, current_direction)"
-                ));
-            }
-        }
-    }
-    columns.current = match current {
-        (Some(s), Some(d)) => Some((s, d)),
-        (None, None) => None,
-        _ => {
-            return Err(anyhow!(
-                "--column: name both current_speed and current_direction"
-            ));
-        }
-    };
+    let columns = Columns::nora3()
+        .with_names(args.columns.iter().map(String::as_str))
+        .map_err(|e| anyhow!("--column: {e}"))?;
     let constant_current = match &args.current {
         Some(text) => {
             let v = parse_list(text).map_err(|e| anyhow!("--current: {e}"))?;
@@ -542,53 +512,13 @@ pub fn operability_command(args: OperabilityArgs, out: &mut String) -> Result<Ex
     );
     match c.format {
         Format::Json => writeln!(out, "{}", serde_json::to_string_pretty(&r)?)?,
-        Format::Csv => out.push_str(&operability_csv(&r)),
+        Format::Csv => out.push_str(&r.to_csv()),
         Format::Table => out.push_str(&operability_table(&r)),
     }
     if let Some(dir) = &c.plot {
         operability_plots(&r, dir)?;
     }
     Ok(ExitCode::SUCCESS)
-}
-
-/// The fixed-heading cases of a report: (name, case), intact first, the worst case last.
-fn fixed_cases(
-    r: &OperabilityReport,
-) -> Vec<(
-    String,
-    &dpcap_shared::capability::site::operability::CaseOperability,
-)> {
-    let mut cases = vec![("intact".to_string(), &r.result.intact)];
-    cases.extend(r.result.failures.iter().map(|f| (f.group.clone(), &f.case)));
-    if let Some(w) = &r.result.worst_case {
-        cases.push(("worst_case".into(), w));
-    }
-    cases
-}
-
-/// One row per heading, then one for the best heading: the workable share of each case.
-fn operability_csv(r: &OperabilityReport) -> String {
-    let cases = fixed_cases(r);
-    let names: Vec<String> = cases
-        .iter()
-        .map(|(n, _)| field(&format!("{n}_workable_share")))
-        .collect();
-    let mut s = format!("heading_deg,{}\n", names.join(","));
-    for (j, h) in r.result.headings_deg.iter().enumerate() {
-        let values: Vec<String> = cases
-            .iter()
-            .map(|(_, c)| c.workable_share[j].to_string())
-            .collect();
-        let _ = writeln!(s, "{h},{}", values.join(","));
-    }
-    let b = &r.result.best_heading;
-    let mut best = vec![b.intact.workable_share.to_string()];
-    best.extend(b.failures.iter().map(|f| f.case.workable_share.to_string()));
-    if let Some(w) = &b.worst_case {
-        best.push(w.workable_share.to_string());
-    }
-    let _ = writeln!(s, "best,{}", best.join(","));
-    s
 }
 
 fn operability_table(r: &OperabilityReport) -> String {
@@ -616,7 +546,7 @@ fn operability_table(r: &OperabilityReport) -> String {
         );
     }
     let _ = writeln!(s, "{}\n", r.conventions);
-    let cases = fixed_cases(r);
+    let cases = r.fixed_cases();
     let names: Vec<&str> = cases.iter().map(|(n, _)| n.as_str()).collect();
     let _ = writeln!(s, "workable share, %\nheading  {}", names.join("  "));
     for (j, h) in res.headings_deg.iter().enumerate() {
@@ -685,7 +615,8 @@ fn operability_table(r: &OperabilityReport) -> String {
 fn operability_plots(r: &OperabilityReport, dir: &Path) -> Result<()> {
     std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
     let res = &r.result;
-    let rose: Vec<PolarTrace> = fixed_cases(r)
+    let rose: Vec<PolarTrace> = r
+        .fixed_cases()
         .iter()
         .filter(|(n, _)| n == "intact" || n == "worst_case")
         .enumerate()

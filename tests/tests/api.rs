@@ -289,7 +289,13 @@ fn bad_jobs_are_refused_with_the_field_named() {
     assert_problem(s, &k, &b, 422, "duration_s");
     assert_eq!(b["errors"][0]["field"], "duration_s");
     let (s, k, b) = call("POST", &jobs, Some(&with("kind", json!("mission"))));
-    assert_problem(s, &k, &b, 422, "\"sweep\", \"scenario\" or \"level3\"");
+    assert_problem(
+        s,
+        &k,
+        &b,
+        422,
+        "\"sweep\", \"scenario\", \"level3\" or \"operability\"",
+    );
     // a Level 3 study: each bad option named under options
     let level3 = |options: Value| {
         json!({"kind": "level3", "vessel": "psv-80", "options": options}).to_string()
@@ -695,6 +701,10 @@ fn the_openapi_document_is_3_1_and_lists_every_endpoint() {
         ("/api/v1/jobs/{id}", "delete"),
         ("/api/v1/jobs/{id}/events", "get"),
         ("/api/v1/jobs/{id}/polar", "get"),
+        ("/api/v1/jobs/{id}/operability", "get"),
+        ("/api/v1/hindcasts", "post"),
+        ("/api/v1/hindcasts", "get"),
+        ("/api/v1/hindcasts/{id}", "get"),
         ("/api/v1/jobs/{id}/cases", "get"),
         ("/api/v1/jobs/{id}/cases/{case}/timeseries", "get"),
         ("/api/v1/jobs/{id}/timeseries", "get"),
@@ -1073,4 +1083,196 @@ fn a_sweeps_polar_has_level1_beside_it_and_a_level1_only_vessel_is_not_simulated
     assert_eq!(status, 200, "{cases}");
     assert_eq!(cases.as_array().map(Vec::len), Some(1), "{cases}");
     assert_eq!(cases[0]["simulated_s"], json!(60.0), "{cases}");
+}
+
+/// Five days of hourly weather in metocean-api's NORA3 layout (its comment lines and names,
+/// waves going towards), a westerly gale building and easing; `hs_at_60` replaces one Hs.
+fn hindcast_text(hs_at_60: Option<&str>) -> String {
+    let mut s = String::from(
+        "#NORA3_wave_sub DATA. LONGITUDE:1.3358, LATITUDE:53.3249\n\
+         #NORA3_wind_sub DATA. LONGITUDE:1.32, LATITUDE:53.3237\n\
+         time,wind_speed_10m,wind_direction_10m,hs,tp,thq\n",
+    );
+    for h in 0..120 {
+        let x = (1.0 - (f64::from(h) - 60.0).abs() / 60.0).powi(2);
+        let hs = match (h, hs_at_60) {
+            (60, Some(v)) => v.to_string(),
+            _ => format!("{:.2}", 0.6 + 6.0 * x),
+        };
+        s.push_str(&format!(
+            "2000-01-{:02} {:02}:00:00,{:.2},{:.1},{hs},{:.2},{:.1}\n",
+            1 + h / 24,
+            h % 24,
+            5.0 + 25.0 * x,
+            250.0 + 0.3 * f64::from(h),
+            5.0 + 7.0 * x,
+            70.0 + 0.3 * f64::from(h)
+        ));
+    }
+    s
+}
+
+fn upload(server: &Server, query: &str, body: &str) -> (u16, Value) {
+    let response = agent()
+        .post(&server.api(&format!("hindcasts{query}")))
+        .header("content-type", "text/csv")
+        .send(body)
+        .expect("the server answers");
+    let status = response.status().as_u16();
+    let text = response.into_body().read_to_string().unwrap();
+    (
+        status,
+        serde_json::from_str(&text).unwrap_or(Value::String(text)),
+    )
+}
+
+#[test]
+fn an_operability_question_runs_on_the_workers_and_answers_as_the_command_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let server = Server::start(SERVER, &dir.path().join("dpcap.sqlite"), &[]);
+    let text = hindcast_text(None);
+    let (status, stored) = upload(&server, "?name=gale.csv", &text);
+    assert_eq!(status, 201, "{stored}");
+    assert_eq!(stored["summary"]["steps"], 120);
+    assert_eq!(stored["summary"]["credit"], "MET Norway (NORA3 hindcast)");
+    assert_eq!(stored["reading"]["conventions"]["waves"], "towards");
+    let id = stored["id"].as_str().unwrap().to_string();
+    // the same bytes read the same way are the same hindcast
+    let (again, same) = upload(&server, "?name=other-name.csv", &text);
+    assert_eq!((again, &same["id"]), (200, &stored["id"]));
+
+    let job = json!({"kind": "operability", "vessel": "psv-80", "hindcast": id,
+        "options": {"headings_deg": {"from": 0.0, "to": 330.0, "step": 30.0}, "failures": true,
+                    "window_hours": 6.0, "sector_deg": [300.0, 60.0]}});
+    let accepted = submit(&server, &job);
+    // 120 h in chunks of 96, for intact and the two groups
+    assert_eq!(accepted["total"], 6);
+    let job_id = accepted["id"].as_i64().unwrap();
+    wait_done(&server, job_id, 120);
+    let (status, _, answer) = call(
+        "GET",
+        &server.api(&format!("jobs/{job_id}/operability")),
+        None,
+    );
+    assert_eq!(status, 200, "{answer}");
+
+    // the command line on the same file and options
+    let file = dir.path().join("gale.csv");
+    std::fs::write(&file, &text).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_it-dpcap"))
+        .args([
+            "operability",
+            "--vessel",
+            "psv-80",
+            "--hindcast",
+            file.to_str().unwrap(),
+            "--headings",
+            "0:330:30",
+            "--failures",
+            "--window-hours",
+            "6",
+            "--sector",
+            "300:60",
+            "--format",
+            "json",
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let mut local: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let mut remote = answer.clone();
+    local.as_object_mut().unwrap().remove("source");
+    remote.as_object_mut().unwrap().remove("source");
+    assert_eq!(remote, local, "the service's answer is the command line's");
+    // the gale costs hours: the checks are not vacuous
+    let share = answer["worst_case"]["workable_share"][0].as_f64().unwrap();
+    assert!(share < 1.0, "{share}");
+
+    // asked again: every chunk is stored by content already
+    let again = submit(&server, &job);
+    assert_eq!(again["reused"], again["total"]);
+    let csv = agent()
+        .get(&server.api(&format!("jobs/{job_id}/operability?format=csv")))
+        .call()
+        .unwrap()
+        .into_body()
+        .read_to_string()
+        .unwrap();
+    assert!(
+        csv.starts_with("heading_deg,intact_workable_share,SWBD 1_workable_share"),
+        "{csv}"
+    );
+    let (status, kind, body) = call("GET", &server.api(&format!("jobs/{job_id}/polar")), None);
+    assert_problem(status, &kind, &body, 422, "/operability");
+    let (status, _, cases) = call("GET", &server.api(&format!("jobs/{job_id}/cases")), None);
+    assert_eq!(status, 200);
+    assert_eq!(cases[0]["values"], 96 * 12);
+}
+
+#[test]
+fn bad_hindcasts_and_operability_jobs_are_refused_and_nothing_is_stored() {
+    let dir = tempfile::tempdir().unwrap();
+    let server = Server::start(
+        SERVER,
+        &dir.path().join("dpcap.sqlite"),
+        &["--workers", "0"],
+    );
+    let (status, body) = upload(&server, "", &hindcast_text(Some("999")));
+    assert_eq!(status, 422, "{body}");
+    // three header lines, then hour 60 on line 64
+    assert!(
+        body["detail"]
+            .as_str()
+            .unwrap()
+            .contains("line 64, column 'hs'"),
+        "{body}"
+    );
+    assert_eq!(body["errors"][0]["field"], "body");
+    let (status, body) = upload(&server, "?columns=hs", &hindcast_text(None));
+    assert_eq!(
+        (status, &body["errors"][0]["field"]),
+        (422, &json!("columns")),
+        "{body}"
+    );
+    let (_, _, listed) = call("GET", &server.api("hindcasts"), None);
+    assert_eq!(listed, json!([]), "a refused upload stores nothing");
+    // skipping the gap stores it, with the hour counted
+    let (status, stored) = upload(&server, "?skip_gaps=true", &hindcast_text(Some("999")));
+    assert_eq!(
+        (status, &stored["summary"]["skipped"]),
+        (201, &json!(1)),
+        "{stored}"
+    );
+    let id = stored["id"].as_str().unwrap();
+
+    let post = |job: Value| call("POST", &server.api("jobs"), Some(&job.to_string()));
+    let (status, kind, body) =
+        post(json!({"kind": "operability", "vessel": "psv-80", "hindcast": "nope"}));
+    assert_problem(status, &kind, &body, 422, "no hindcast nope");
+    assert_eq!(body["errors"][0]["field"], "hindcast");
+    let (status, kind, body) = post(
+        json!({"kind": "operability", "vessel": "psv-80", "hindcast": id,
+        "options": {"utilisation_limit": 0.0}}),
+    );
+    assert_problem(status, &kind, &body, 422, "utilisation_limit");
+    assert_eq!(body["errors"][0]["field"], "options.utilisation_limit");
+    let (status, kind, body) = post(
+        json!({"kind": "operability", "vessel": "psv-80", "hindcast": id,
+        "options": {"headings_deg": {"from": 0.0, "to": 10.0, "step": 0.0}}}),
+    );
+    assert_problem(status, &kind, &body, 422, "step");
+    let (status, kind, body) = post(
+        json!({"kind": "operability", "vessel": "psv-80", "hindcast": id,
+        "options": {"site": {"dynamic_factor": -1.0}}}),
+    );
+    assert_problem(status, &kind, &body, 422, "dynamic_factor");
+    let (status, kind, body) =
+        post(json!({"kind": "operability", "vessel": "no-such", "hindcast": id}));
+    assert_problem(status, &kind, &body, 422, "no-such");
+    let (_, _, jobs) = call("GET", &server.api("jobs"), None);
+    assert_eq!(jobs, json!([]), "no refused job is stored");
 }

@@ -105,6 +105,144 @@ pub struct Level3Request {
     pub options: dpcap_shared::capability::level3::Level3Options,
 }
 
+/// The `kind` of an operability request: `"operability"`.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum OperabilityTag {
+    Operability,
+}
+
+/// Operability at a site, as `dpcap operability`: per heading (fixed, and the best each hour)
+/// and condition the share of a hindcast's hours the vessel keeps position. The work items are
+/// chunks of hours of one condition (every heading); `GET /api/v1/jobs/{id}/operability` is the
+/// answer.
+#[derive(Debug, Clone, Serialize, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct OperabilityJobRequest {
+    pub kind: OperabilityTag,
+    /// A stored vessel's name; it needs the Level 1 data only.
+    pub vessel: String,
+    /// The vessel's revision (default: the newest).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(minimum = 1)]
+    pub revision: Option<i64>,
+    /// A stored hindcast's id (`POST /api/v1/hindcasts`).
+    pub hindcast: String,
+    #[serde(default)]
+    pub options: OperabilityJobOptions,
+}
+
+/// The question's options (every one has a default).
+#[derive(Debug, Clone, Serialize, Deserialize, ToSchema)]
+#[serde(default, deny_unknown_fields)]
+pub struct OperabilityJobOptions {
+    /// The vessel's headings, deg clockwise from north (default 0 to 350 by 10), at most 720.
+    #[schema(schema_with = schema::directions)]
+    pub headings_deg: Values,
+    /// Every redundancy group's loss and the worst case too.
+    pub failures: bool,
+    /// Workable where the utilisation is at most this, in (0, 10] (default 1).
+    #[schema(exclusive_minimum = 0.0, maximum = 10.0)]
+    pub utilisation_limit: f64,
+    /// A weather window's length, h.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub window_hours: Option<f64>,
+    /// The best heading within [from, to] (deg, clockwise) too.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sector_deg: Option<[f64; 2]>,
+    /// The factor on the environmental loads (default 1.25) and the edition, and a constant
+    /// external force.
+    #[schema(value_type = Object)]
+    pub site: dpcap_shared::capability::site::utilisation::SiteOptions,
+}
+
+impl Default for OperabilityJobOptions {
+    fn default() -> Self {
+        OperabilityJobOptions {
+            headings_deg: Values::Range {
+                from: 0.0,
+                to: 350.0,
+                step: 10.0,
+            },
+            failures: false,
+            utilisation_limit: 1.0,
+            window_hours: None,
+            sector_deg: None,
+            site: Default::default(),
+        }
+    }
+}
+
+impl OperabilityJobOptions {
+    /// The model's request, errors under `options.`.
+    pub fn request(
+        &self,
+    ) -> Result<dpcap_shared::capability::site::operability::OperabilityRequest, Problem> {
+        use dpcap_shared::capability::site::operability::{OperabilityOptions, OperabilityRequest};
+        let headings_deg = self
+            .headings_deg
+            .expand("options.headings_deg")
+            .map_err(|e| Problem::invalid(&ValidationErrors(vec![e])))?;
+        let request = OperabilityRequest {
+            headings_deg,
+            failures: self.failures,
+            options: OperabilityOptions {
+                utilisation_limit: self.utilisation_limit,
+                window_hours: self.window_hours,
+                sector_deg: self.sector_deg.map(|[a, b]| (a, b)),
+            },
+        };
+        request.check().map_err(|mut errors| {
+            errors
+                .0
+                .iter_mut()
+                .for_each(|e| e.field = format!("options.{}", e.field));
+            Problem::invalid(&errors)
+        })?;
+        Ok(request)
+    }
+}
+
+/// Hours of a hindcast per operability work item: every heading of one condition, tens of
+/// milliseconds of work.
+pub const OPERABILITY_CHUNK: usize = 96;
+
+/// The work items of an operability question: per condition (intact, then each group with
+/// `failures`) the hindcast in chunks of hours.
+pub fn operability_items(
+    vessel: &Vessel,
+    request: &OperabilityJobRequest,
+    series: &dpcap_shared::capability::site::operability::Series,
+) -> Result<WorkItems, Problem> {
+    use dpcap_shared::capability::site::utilisation::{SiteError, SiteModel};
+    let asked = request.options.request()?;
+    let model = SiteModel::new(vessel, request.options.site).map_err(|e| match e {
+        SiteError::Missing(missing) => Problem::invalid(&missing),
+        SiteError::Invalid(mut errors) => {
+            errors
+                .0
+                .iter_mut()
+                .for_each(|e| e.field = format!("options.site.{}", e.field));
+            Problem::invalid(&errors)
+        }
+        other => Problem::internal(other),
+    })?;
+    let conditions = if asked.failures { model.cases.len() } else { 1 };
+    let own = (0..conditions)
+        .flat_map(|case| {
+            series
+                .weather
+                .chunks(OPERABILITY_CHUNK)
+                .map(move |chunk| json!({"case": case, "weather": chunk}))
+        })
+        .collect();
+    Ok(items(
+        json!({"kind": "operability", "vessel": vessel, "site": request.options.site,
+               "headings_deg": asked.headings_deg}),
+        own,
+    ))
+}
+
 /// A built-in scenario by name, or a whole scenario document.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(untagged)]
@@ -137,6 +275,7 @@ pub enum JobRequest {
     Sweep(SweepRequest),
     Scenario(ScenarioRequest),
     Level3(Level3Request),
+    Operability(OperabilityJobRequest),
 }
 
 impl JobRequest {
@@ -148,13 +287,16 @@ impl JobRequest {
             Some("sweep") => parse_typed(text).map(JobRequest::Sweep),
             Some("scenario") => parse_typed(text).map(JobRequest::Scenario),
             Some("level3") => parse_typed(text).map(JobRequest::Level3),
+            Some("operability") => parse_typed(text).map(JobRequest::Operability),
             Some(other) => Err(Problem::field(
                 "kind",
-                format!("must be \"sweep\", \"scenario\" or \"level3\", got \"{other}\""),
+                format!(
+                    "must be \"sweep\", \"scenario\", \"level3\" or \"operability\", got \"{other}\""
+                ),
             )),
             None => Err(Problem::field(
                 "kind",
-                "missing: \"sweep\", \"scenario\" or \"level3\"",
+                "missing: \"sweep\", \"scenario\", \"level3\" or \"operability\"",
             )),
         }
     }
@@ -164,6 +306,7 @@ impl JobRequest {
             JobRequest::Sweep(_) => JobKind::Sweep,
             JobRequest::Scenario(_) => JobKind::Scenario,
             JobRequest::Level3(_) => JobKind::Level3,
+            JobRequest::Operability(_) => JobKind::Operability,
         }
     }
 
@@ -172,6 +315,7 @@ impl JobRequest {
         match self {
             JobRequest::Sweep(r) => Ok((r.vessel.clone(), r.revision)),
             JobRequest::Level3(r) => Ok((r.vessel.clone(), r.revision)),
+            JobRequest::Operability(r) => Ok((r.vessel.clone(), r.revision)),
             JobRequest::Scenario(r) => {
                 let name = match (&r.vessel, &r.scenario) {
                     (Some(v), _) => v.clone(),
@@ -189,6 +333,7 @@ impl JobRequest {
             JobRequest::Sweep(r) => serde_json::to_string(&r),
             JobRequest::Scenario(r) => serde_json::to_string(&r),
             JobRequest::Level3(r) => serde_json::to_string(&r),
+            JobRequest::Operability(r) => serde_json::to_string(&r),
         }
         .map_err(Problem::internal)
     }
@@ -199,6 +344,7 @@ impl JobRequest {
             JobKind::Scenario => serde_json::from_str(text).map(JobRequest::Scenario),
             JobKind::Sweep => serde_json::from_str(text).map(JobRequest::Sweep),
             JobKind::Level3 => serde_json::from_str(text).map(JobRequest::Level3),
+            JobKind::Operability => serde_json::from_str(text).map(JobRequest::Operability),
         }
         .map_err(Problem::internal)
     }
@@ -210,6 +356,7 @@ impl JobRequest {
             JobRequest::Sweep(r) => r.revision = Some(revision),
             JobRequest::Scenario(r) => r.revision = Some(revision),
             JobRequest::Level3(r) => r.revision = Some(revision),
+            JobRequest::Operability(r) => r.revision = Some(revision),
         }
         copy
     }
@@ -427,14 +574,24 @@ pub fn not_simulatable(name: &str, missing: &ValidationErrors) -> Problem {
     problem
 }
 
-/// Plans any job on its vessel: 422 when the vessel cannot be simulated.
-pub fn job_items(vessel: &Vessel, request: &JobRequest) -> Result<WorkItems, Problem> {
+/// Plans any job on its vessel: 422 when the vessel cannot be simulated (an operability
+/// question needs only the Level 1 data, and its hindcast read as `series`).
+pub fn job_items(
+    vessel: &Vessel,
+    request: &JobRequest,
+    series: Option<&dpcap_shared::capability::site::operability::Series>,
+) -> Result<WorkItems, Problem> {
+    if let JobRequest::Operability(r) = request {
+        let series =
+            series.ok_or_else(|| Problem::internal("an operability job without its hindcast"))?;
+        return operability_items(vessel, r, series);
+    }
     vessel
         .time_domain()
         .map_err(|missing| not_simulatable(&vessel.name, &missing))?;
     let failure = match request {
         JobRequest::Sweep(r) => r.failure.as_ref(),
-        JobRequest::Scenario(_) | JobRequest::Level3(_) => None,
+        JobRequest::Scenario(_) | JobRequest::Level3(_) | JobRequest::Operability(_) => None,
     };
     if let Some(f) = failure {
         f.check_against(vessel)
@@ -444,6 +601,11 @@ pub fn job_items(vessel: &Vessel, request: &JobRequest) -> Result<WorkItems, Pro
         JobRequest::Sweep(r) => sweep_items(vessel, &plan(r)?),
         JobRequest::Scenario(r) => scenario_items(vessel, r),
         JobRequest::Level3(r) => level3_items(vessel, r),
+        JobRequest::Operability(r) => operability_items(
+            vessel,
+            r,
+            series.ok_or_else(|| Problem::internal("no hindcast"))?,
+        ),
     }
 }
 
@@ -509,7 +671,7 @@ mod tests {
         let r = JobRequest::Sweep(sweep(
             r#"{"kind":"sweep","vessel":"psv-80-l1","speeds_kn":[5],"directions_deg":[0],"duration_s":60}"#,
         ));
-        let Err(p) = job_items(&vessel, &r) else {
+        let Err(p) = job_items(&vessel, &r, None) else {
             panic!("psv-80 planned")
         };
         assert_eq!(p.status.as_u16(), 422);
@@ -582,9 +744,24 @@ mod tests {
             Ok(JobRequest::Sweep(r)) => plan(&r).err().map(|p| p.errors[0].field.clone()),
             Ok(JobRequest::Scenario(r)) => scenario_of(&r).err().map(|p| p.errors[0].field.clone()),
             Ok(JobRequest::Level3(_)) => None,
+            Ok(JobRequest::Operability(r)) => {
+                r.options.request().err().map(|p| p.errors[0].field.clone())
+            }
             Err(p) => p.errors.first().map(|e| e.field.clone()),
         };
         assert_eq!(field(r#"{"kind":"mission"}"#).as_deref(), Some("kind"));
+        assert_eq!(
+            field(r#"{"kind":"operability","vessel":"v","hindcast":"h","options":{"window_hours":-1}}"#)
+                .as_deref(),
+            Some("options.window_hours")
+        );
+        assert_eq!(
+            field(
+                r#"{"kind":"operability","vessel":"v","hindcast":"h","options":{"heading":[0]}}"#
+            )
+            .as_deref(),
+            Some("options.heading")
+        );
         assert_eq!(
             field(r#"{"kind":"sweep","vessel":"t","directions_deg":[0],"duration_s":60}"#)
                 .as_deref(),

@@ -1,5 +1,5 @@
 //! The states and kinds of jobs and cases, as the API answers them and SQLite stores them (the
-//! `CHECK` constraints of `migrations/0002_jobs.sql` and `0006_level3_jobs.sql` list the same words).
+//! `CHECK` constraints of `migrations/0002_jobs.sql` and `0006_level3_jobs.sql`, `0008_operability.sql` list the same words).
 
 use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
@@ -15,6 +15,8 @@ pub enum JobKind {
     Scenario,
     /// A DNV-ST-0111 Level 3 study: a search per direction and condition.
     Level3,
+    /// Operability over a hindcast: chunks of hours per condition.
+    Operability,
 }
 
 impl JobKind {
@@ -23,6 +25,7 @@ impl JobKind {
             JobKind::Sweep => "sweep",
             JobKind::Scenario => "scenario",
             JobKind::Level3 => "level3",
+            JobKind::Operability => "operability",
         }
     }
 }

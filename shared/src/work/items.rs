@@ -6,10 +6,14 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::base::validation::{FieldError, ValidationErrors};
 use crate::capability::dynamic_capability::{
     AdaptiveLimit, Case, CaseResult, CaseSettings, adaptive_limit, run_case, run_case_recorded,
 };
 use crate::capability::level3::{DirectionLimit, Level3Options, search_direction};
+use crate::capability::site::operability::{rows_to_wire, utilisation_rows};
+use crate::capability::site::utilisation::{SiteError, SiteModel, SiteOptions};
+use crate::capability::site::weather::WeatherState;
 use crate::simulation::runner::{Run, SimulationError, TimeSeries, simulate};
 use crate::simulation::scenario::Scenario;
 use crate::vessel::Vessel;
@@ -78,6 +82,19 @@ pub struct ScenarioInput {
     pub scenario: Scenario,
 }
 
+/// A chunk of a weather series for one condition of a site question: the utilisation of each
+/// step at every heading (`capability::site::operability::utilisation_rows`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct OperabilityInput {
+    pub vessel: Vessel,
+    pub site: SiteOptions,
+    pub headings_deg: Vec<f64>,
+    /// The condition: 0 intact, then the redundancy groups in the vessel's order.
+    pub case: usize,
+    /// The chunk's steps (null: skipped).
+    pub weather: Vec<Option<WeatherState>>,
+}
+
 /// A unit of work for a worker.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
@@ -86,6 +103,16 @@ pub enum Work {
     Adaptive(Box<AdaptiveInput>),
     Level3(Box<Level3Input>),
     Scenario(Box<ScenarioInput>),
+    Operability(Box<OperabilityInput>),
+}
+
+/// Why a work item could not run.
+#[derive(Debug, thiserror::Error)]
+pub enum WorkError {
+    #[error(transparent)]
+    Simulation(#[from] SimulationError),
+    #[error(transparent)]
+    Site(#[from] SiteError),
 }
 
 /// A sweep case's outcome: the summary row and the recorded time series.
@@ -102,6 +129,8 @@ pub enum WorkOutput {
     Adaptive(AdaptiveLimit),
     Level3(Level3Output),
     Scenario(Run),
+    /// Step-major utilisation of a chunk ([`rows_to_wire`]'s encoding).
+    Operability(Vec<Option<f64>>),
 }
 
 impl WorkOutput {
@@ -112,6 +141,7 @@ impl WorkOutput {
             WorkOutput::Adaptive(a) => serde_json::to_string(a),
             WorkOutput::Level3(l) => serde_json::to_string(&l.limit),
             WorkOutput::Scenario(r) => serde_json::to_string(&r.summary),
+            WorkOutput::Operability(rows) => serde_json::to_string(rows),
         }
     }
 
@@ -123,12 +153,13 @@ impl WorkOutput {
             WorkOutput::Adaptive(_) => None,
             WorkOutput::Level3(l) => l.footprint.as_ref(),
             WorkOutput::Scenario(r) => Some(&r.series),
+            WorkOutput::Operability(_) => None,
         }
     }
 }
 
 /// Runs one work item on the calling thread.
-pub fn run_work(work: &Work) -> Result<WorkOutput, SimulationError> {
+pub fn run_work(work: &Work) -> Result<WorkOutput, WorkError> {
     Ok(match work {
         Work::Case(input) => WorkOutput::Case(run_case_input(input)?),
         Work::Adaptive(a) => WorkOutput::Adaptive(adaptive_limit(
@@ -145,6 +176,19 @@ pub fn run_work(work: &Work) -> Result<WorkOutput, SimulationError> {
         )?),
         Work::Level3(input) => WorkOutput::Level3(run_level3(input)?),
         Work::Scenario(s) => WorkOutput::Scenario(simulate(&s.vessel, &s.scenario)?),
+        Work::Operability(o) => {
+            let model = SiteModel::new(&o.vessel, o.site)?;
+            if o.case >= model.cases.len() {
+                return Err(WorkError::Site(SiteError::Invalid(ValidationErrors(vec![
+                    FieldError::new(
+                        "case",
+                        format!("the vessel has {} conditions", model.cases.len()),
+                    ),
+                ]))));
+            }
+            let rows = utilisation_rows(&model, o.case, &o.weather, &o.headings_deg)?;
+            WorkOutput::Operability(rows_to_wire(&rows))
+        }
     })
 }
 
@@ -190,7 +234,7 @@ pub fn recompute_series(work: &Work, summary_json: &str) -> Result<Option<TimeSe
         Work::Case(input) => run_case_input(input)
             .map(|o| Some(o.series))
             .map_err(|e| e.to_string()),
-        Work::Adaptive(_) => Ok(None),
+        Work::Adaptive(_) | Work::Operability(_) => Ok(None),
         Work::Scenario(s) => simulate(&s.vessel, &s.scenario)
             .map(|r| Some(r.series))
             .map_err(|e| e.to_string()),

@@ -16,7 +16,9 @@ use crate::service::planner::{JobRequest, job_items};
 use crate::service::problem::{Problem, ProblemResponse};
 use crate::service::state::{AppState, Shared};
 use crate::service::status::{JobKind, JobStatus};
-use crate::service::store::{JobRow, NewJob, Purged, Store, VesselRevision};
+use crate::service::store::{HindcastRow, JobRow, NewJob, Purged, Store, VesselRevision};
+use dpcap_shared::capability::site::hindcast::{ReadOptions, read_csv};
+use dpcap_shared::capability::site::operability::Series;
 
 pub fn router() -> Router<Shared> {
     Router::new()
@@ -128,6 +130,22 @@ pub async fn job_vessel(
     })
 }
 
+/// The stored hindcast an operability job names: an unknown one is the request's fault.
+pub async fn job_hindcast(store: &Store, id: &str) -> Result<HindcastRow, Problem> {
+    store.hindcast(id).await?.ok_or_else(|| {
+        Problem::field(
+            "hindcast",
+            format!("no hindcast {id}: upload it with POST /api/v1/hindcasts"),
+        )
+    })
+}
+
+/// A stored hindcast read as it was on upload.
+pub fn read_hindcast(row: &HindcastRow) -> Result<Series, Problem> {
+    let reading: ReadOptions = serde_json::from_str(&row.reading).map_err(Problem::internal)?;
+    read_csv(&row.content, &reading).map_err(Problem::internal)
+}
+
 /// Plans and stores a job (reusing every finished case with the same inputs).
 pub async fn create_job(
     s: &AppState,
@@ -138,10 +156,18 @@ pub async fn create_job(
     let found = job_vessel(&s.store, &name, revision).await?;
     let vessel = found.vessel.clone();
     let planned = request.clone();
-    // an adaptive plan computes the static polar: off the async threads
-    let items = tokio::task::spawn_blocking(move || job_items(&vessel, &planned))
-        .await
-        .map_err(Problem::internal)??;
+    let hindcast = match &request {
+        JobRequest::Operability(r) => Some(job_hindcast(&s.store, &r.hindcast).await?),
+        _ => None,
+    };
+    // an adaptive plan computes the static polar, an operability one reads its hindcast: off
+    // the async threads
+    let items = tokio::task::spawn_blocking(move || {
+        let series = hindcast.as_ref().map(read_hindcast).transpose()?;
+        job_items(&vessel, &planned, series.as_ref())
+    })
+    .await
+    .map_err(Problem::internal)??;
     let stored = request.to_stored(found.revision)?;
     let (id, reused) = s
         .store

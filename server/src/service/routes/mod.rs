@@ -2,6 +2,7 @@
 
 pub mod dashboard;
 pub mod events;
+pub mod hindcasts;
 pub mod jobs;
 pub mod level1;
 pub mod metrics;

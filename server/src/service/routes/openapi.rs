@@ -9,7 +9,7 @@ use utoipa::openapi::security::{HttpAuthScheme, HttpBuilder, SecurityRequirement
 use utoipa::openapi::{Ref, RefOr};
 use utoipa::{Modify, OpenApi};
 
-use super::{events, jobs, level1, reruns, results, vessels, workers};
+use super::{events, hindcasts, jobs, level1, reruns, results, vessels, workers};
 use crate::service::problem::{FieldProblem, ProblemBody, ProblemResponse};
 use crate::service::state::Shared;
 
@@ -21,7 +21,7 @@ pub fn router() -> Router<Shared> {
 #[openapi(
     info(
         title = "dpcap",
-        description = "DP capability: static and dynamic polars, DNV-ST-0111 Level 1 and Level 3, scenarios, reruns. Mutating calls need `Authorization: Bearer <token>` when the server has a token. Every error is an RFC 9457 problem (`application/problem+json`)."
+        description = "DP capability: static and dynamic polars, DNV-ST-0111 Level 1 and Level 3, operability over uploaded hindcasts, scenarios, reruns. Mutating calls need `Authorization: Bearer <token>` when the server has a token. Every error is an RFC 9457 problem (`application/problem+json`)."
     ),
     paths(
         workers::health,
@@ -33,6 +33,9 @@ pub fn router() -> Router<Shared> {
         vessels::vessel_revisions,
         vessels::vessel_static_polar,
         level1::vessel_level1,
+        hindcasts::upload_hindcast,
+        hindcasts::list_hindcasts,
+        hindcasts::get_hindcast,
         reruns::rerun_vessel,
         jobs::submit_job,
         jobs::list_jobs,
@@ -41,6 +44,7 @@ pub fn router() -> Router<Shared> {
         events::job_events,
         results::job_polar,
         results::job_level3,
+        results::job_operability,
         results::job_cases,
         results::case_timeseries,
         results::job_timeseries,

@@ -1,9 +1,11 @@
 //! The SQLite store (sqlx, migrations from `migrations/`, WAL), one file per concern: vessels,
-//! jobs (with their finished cases), the queue of cases, the cache of Level 1 results. SQL only
+//! jobs (with their finished cases), the queue of cases, the cache of Level 1 results, uploaded
+//! hindcasts. SQL only
 //! with bound parameters. `Store` and its pool are `db.rs`; the other files add its methods.
 
 mod backup;
 mod db;
+mod hindcasts;
 mod jobs;
 mod level1;
 mod queue;
@@ -12,6 +14,7 @@ mod vessels;
 
 pub use backup::{BackupStats, backup};
 pub use db::Store;
+pub use hindcasts::{HindcastRow, NewHindcast};
 pub use jobs::{CaseRow, JobRow, NewJob, SeriesRow};
 pub use level1::NewLevel1;
 pub use queue::{Batch, BatchOutcome, Completion, LeasedCase};

@@ -12,7 +12,8 @@ use crate::capability::site::operability::Series;
 use crate::capability::site::weather::WeatherState;
 
 /// Where each quantity is read from.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Columns {
     pub time: String,
     pub wind_speed: String,
@@ -36,6 +37,45 @@ impl Columns {
             wave_direction: "thq".into(),
             current: None,
         }
+    }
+
+    /// The keys [`Columns::set`] takes.
+    pub const KEYS: &'static str = "time, wind_speed, wind_direction, hs, tp, wave_direction, \
+        current_speed, current_direction";
+
+    /// Names the columns of a `KEY=NAME,KEY=NAME` list (the command line's repeated `--column`
+    /// and the API's `columns`); both current columns or neither.
+    pub fn with_names<'a>(
+        mut self,
+        entries: impl IntoIterator<Item = &'a str>,
+    ) -> Result<Columns, String> {
+        let mut current = self
+            .current
+            .take()
+            .map_or((None, None), |(s, d)| (Some(s), Some(d)));
+        for entry in entries {
+            let (key, name) = entry
+                .split_once('=')
+                .ok_or_else(|| format!("'{entry}' is not KEY=NAME"))?;
+            let name = name.trim().to_string();
+            match key.trim() {
+                "time" => self.time = name,
+                "wind_speed" => self.wind_speed = name,
+                "wind_direction" => self.wind_direction = name,
+                "hs" => self.hs = name,
+                "tp" => self.tp = name,
+                "wave_direction" => self.wave_direction = name,
+                "current_speed" => current.0 = Some(name),
+                "current_direction" => current.1 = Some(name),
+                other => return Err(format!("unknown key '{other}' ({})", Columns::KEYS)),
+            }
+        }
+        self.current = match current {
+            (Some(s), Some(d)) => Some((s, d)),
+            (None, None) => None,
+            _ => return Err("name both current_speed and current_direction".into()),
+        };
+        Ok(self)
     }
 }
 
@@ -61,7 +101,8 @@ impl Convention {
     }
 }
 
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct ReadOptions {
     pub columns: Columns,
     /// How the file's directions are written (see [`FileConventions::of`]).
@@ -83,7 +124,7 @@ impl Default for ReadOptions {
 }
 
 /// How a file's wind, wave and current directions are written; every answer names them.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 #[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct FileConventions {
     pub wind: Convention,
@@ -374,6 +415,33 @@ fn time_error(k: usize, lines: &[Line], reason: String) -> HindcastError {
         line: lines[k].line,
         column: "time".into(),
         reason: format!("{} at {}", reason, lines[k].iso),
+    }
+}
+
+/// What reading a hindcast found: its steps, the skipped ones, its times and whom it credits.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+pub struct HindcastSummary {
+    pub steps: usize,
+    pub skipped: usize,
+    pub step_h: f64,
+    pub first_time: String,
+    pub last_time: String,
+    pub credit: Option<String>,
+    pub conventions: FileConventions,
+}
+
+impl HindcastSummary {
+    pub fn of(series: &Series, text: &[u8], reading: &ReadOptions) -> HindcastSummary {
+        HindcastSummary {
+            steps: series.weather.len(),
+            skipped: series.skipped(),
+            step_h: series.step_h,
+            first_time: series.first_time.clone(),
+            last_time: series.last_time.clone(),
+            credit: credit(text),
+            conventions: reading.conventions,
+        }
     }
 }
 

@@ -68,6 +68,29 @@ pub fn utilisation_rows(
     Ok(rows)
 }
 
+/// Utilisation rows as they travel in JSON, which has no NaN or infinity: `null` for a skipped
+/// step, `f64::MAX` for a load whose direction no scale holds (above any limit).
+pub fn rows_to_wire(rows: &[f64]) -> Vec<Option<f64>> {
+    rows.iter()
+        .map(|&u| match u {
+            u if u.is_nan() => None,
+            u if u.is_infinite() => Some(f64::MAX),
+            u => Some(u),
+        })
+        .collect()
+}
+
+/// [`rows_to_wire`]'s rows back.
+pub fn rows_from_wire(rows: &[Option<f64>]) -> Vec<f64> {
+    rows.iter()
+        .map(|u| match u {
+            None => f64::NAN,
+            Some(u) if *u == f64::MAX => f64::INFINITY,
+            Some(u) => *u,
+        })
+        .collect()
+}
+
 /// [`utilisation_rows`] of the whole series for every condition (the first only unless
 /// `failures`), on the calling thread.
 pub fn utilisation_table(
@@ -487,6 +510,51 @@ pub struct OperabilityReport {
     pub file_conventions: Option<crate::capability::site::hindcast::FileConventions>,
     #[serde(flatten)]
     pub result: Operability,
+}
+
+impl OperabilityReport {
+    /// The fixed-heading cases: (name, case), intact first, the worst case last.
+    pub fn fixed_cases(&self) -> Vec<(String, &CaseOperability)> {
+        let mut cases = vec![("intact".to_string(), &self.result.intact)];
+        cases.extend(
+            self.result
+                .failures
+                .iter()
+                .map(|f| (f.group.clone(), &f.case)),
+        );
+        if let Some(w) = &self.result.worst_case {
+            cases.push(("worst_case".into(), w));
+        }
+        cases
+    }
+
+    /// One row per heading, then one for the best heading: each case's workable share.
+    pub fn to_csv(&self) -> String {
+        use std::fmt::Write as _;
+        let cases = self.fixed_cases();
+        let names: Vec<String> = cases
+            .iter()
+            .map(|(n, _)| {
+                crate::capability::static_capability::csv_field(&format!("{n}_workable_share"))
+            })
+            .collect();
+        let mut s = format!("heading_deg,{}\n", names.join(","));
+        for (j, h) in self.result.headings_deg.iter().enumerate() {
+            let values: Vec<String> = cases
+                .iter()
+                .map(|(_, c)| c.workable_share[j].to_string())
+                .collect();
+            let _ = writeln!(s, "{h},{}", values.join(","));
+        }
+        let b = &self.result.best_heading;
+        let mut best = vec![b.intact.workable_share.to_string()];
+        best.extend(b.failures.iter().map(|f| f.case.workable_share.to_string()));
+        if let Some(w) = &b.worst_case {
+            best.push(w.workable_share.to_string());
+        }
+        let _ = writeln!(s, "best,{}", best.join(","));
+        s
+    }
 }
 
 /// The whole answer from a computed table.

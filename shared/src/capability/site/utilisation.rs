@@ -25,7 +25,8 @@ use crate::thrust::thruster_sets::ConditionBase;
 use crate::vessel::Vessel;
 
 /// How the design load is made.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct SiteOptions {
     pub edition: Edition,
     /// The factor on the environmental loads (not on the external force): Level 1's 1.25.

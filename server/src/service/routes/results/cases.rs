@@ -96,6 +96,7 @@ pub enum CaseDoc {
     Sweep(SweepCase),
     Scenario(ScenarioCase),
     Level3(Level3SearchCase),
+    Operability(OperabilityChunkCase),
 }
 
 /// `json` (the default: one array), `ndjson` (one document per line, streamed) or `parquet` (one
@@ -186,11 +187,24 @@ fn cursor_case(text: &str) -> Result<i64, Problem> {
     Ok(text.parse::<i64>().unwrap_or(i64::MAX))
 }
 
+/// An operability job's case: a chunk of hours of one condition at every heading (the whole
+/// answer is `/api/v1/jobs/{id}/operability`).
+#[derive(Serialize, ToSchema)]
+pub struct OperabilityChunkCase {
+    /// Utilisations computed (steps x headings; skipped steps count as null).
+    pub values: usize,
+    /// The largest finite utilisation of the chunk (null where none is).
+    pub utilisation_max: Option<f64>,
+    #[serde(flatten)]
+    pub record: CaseRecord,
+}
+
 /// How a job's stored rows become case documents (decided once per job).
 #[derive(Clone, Copy)]
 enum Builder {
     Scenario,
     Level3,
+    Operability,
     Sweep { adaptive: bool },
 }
 
@@ -199,6 +213,7 @@ impl Builder {
         Ok(match job.kind {
             JobKind::Scenario => Builder::Scenario,
             JobKind::Level3 => Builder::Level3,
+            JobKind::Operability => Builder::Operability,
             JobKind::Sweep => Builder::Sweep {
                 adaptive: sweep_plan(job)?.adaptive_kn.is_some(),
             },
@@ -212,6 +227,7 @@ impl Builder {
             match self {
                 Builder::Scenario => out.push(scenario_doc(row)?),
                 Builder::Level3 => out.push(level3_doc(row)?),
+                Builder::Operability => out.push(operability_doc(row)?),
                 Builder::Sweep { adaptive } => out.extend(sweep_docs(row, adaptive)?),
             }
         }
@@ -224,6 +240,17 @@ fn scenario_doc(row: &CaseRow) -> Result<CaseDoc, Problem> {
         serde_json::from_str(row.result.as_deref().unwrap_or("null")).map_err(Problem::internal)?;
     Ok(CaseDoc::Scenario(ScenarioCase {
         summary,
+        record: CaseRecord::from(row),
+    }))
+}
+
+fn operability_doc(row: &CaseRow) -> Result<CaseDoc, Problem> {
+    let rows: Vec<Option<f64>> =
+        serde_json::from_str(row.result.as_deref().unwrap_or("[]")).map_err(Problem::internal)?;
+    let finite = rows.iter().flatten().filter(|u| **u < f64::MAX);
+    Ok(CaseDoc::Operability(OperabilityChunkCase {
+        values: rows.len(),
+        utilisation_max: finite.copied().reduce(f64::max),
         record: CaseRecord::from(row),
     }))
 }

@@ -118,6 +118,14 @@ pub(super) fn sweep_plan(job: &JobRow) -> Result<SweepSpec, Problem> {
                 job.id, job.id
             ),
         )),
+        JobRequest::Operability(_) => Err(Problem::new(
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "not a sweep",
+            format!(
+                "job {} is an operability question: its answer is /api/v1/jobs/{}/operability, no polar",
+                job.id, job.id
+            ),
+        )),
         JobRequest::Scenario(_) => Err(Problem::new(
             StatusCode::UNPROCESSABLE_ENTITY,
             "not a sweep",

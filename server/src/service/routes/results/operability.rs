@@ -1,0 +1,113 @@
+//! An operability job's answer once every chunk is in: the JSON of `dpcap operability` (CSV: its
+//! table, one row per heading and one for the best heading), from the stored chunks' utilisation
+//! and the hindcast they came from.
+
+use axum::Json;
+use axum::extract::State;
+use axum::http::StatusCode;
+use axum::response::{IntoResponse, Response};
+use dpcap_shared::capability::site::operability::{
+    OperabilityReport, UtilisationTable, report, rows_from_wire,
+};
+use dpcap_shared::capability::site::utilisation::SiteModel;
+
+use super::formats::FormatQuery;
+use crate::service::extract::{Path, Query};
+use crate::service::planner::{JobRequest, OperabilityJobRequest};
+use crate::service::problem::{Problem, ProblemResponse};
+use crate::service::routes::jobs::{job_hindcast, load_job, read_hindcast};
+use crate::service::routes::vessels::{Format, csv_response, find, json_or_csv};
+use crate::service::state::Shared;
+use crate::service::store::JobRow;
+
+/// An operability job's request, or 422 when the job is of another kind.
+fn operability_request(job: &JobRow) -> Result<OperabilityJobRequest, Problem> {
+    match JobRequest::from_stored(job.kind, &job.request)? {
+        JobRequest::Operability(r) => Ok(r),
+        _ => Err(Problem::new(
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "not an operability question",
+            format!(
+                "job {} is a {}: its results are /api/v1/jobs/{}/polar, /level3 or /timeseries",
+                job.id,
+                job.kind.as_str(),
+                job.id
+            ),
+        )),
+    }
+}
+
+#[utoipa::path(get, path = "/api/v1/jobs/{id}/operability", tag = "results",
+    params(("id" = i64, Path, description = "job id"), FormatQuery),
+    responses((status = 200, description = "the answer of `dpcap operability` (CSV: its table, one row per heading and one for the best heading)",
+            content((OperabilityReport = "application/json"), (String = "text/csv"))),
+        (status = 404, response = ProblemResponse),
+        (status = 409, response = ProblemResponse),
+        (status = 422, response = ProblemResponse)))]
+pub async fn job_operability(
+    State(s): State<Shared>,
+    Path(id): Path<i64>,
+    Query(q): Query<FormatQuery>,
+) -> Result<Response, Problem> {
+    let format = json_or_csv(q.format)?;
+    let job = load_job(&s.store, id).await?;
+    let request = operability_request(&job)?;
+    let rows = s.store.results(job.id).await?;
+    let done = rows.len() as i64;
+    if done < job.total {
+        return Err(Problem::new(
+            StatusCode::CONFLICT,
+            "question not answered yet",
+            format!(
+                "job {id} has {done} of {} chunks done; its answer needs them all",
+                job.total
+            ),
+        ));
+    }
+    let vessel = find(&s.store, &job.vessel, Some(job.revision))
+        .await?
+        .vessel;
+    let hindcast = job_hindcast(&s.store, &request.hindcast).await?;
+    let answer = tokio::task::spawn_blocking(move || -> Result<OperabilityReport, Problem> {
+        let series = read_hindcast(&hindcast)?;
+        let asked = request.options.request()?;
+        let model = SiteModel::new(&vessel, request.options.site).map_err(Problem::internal)?;
+        let conditions = if asked.failures { model.cases.len() } else { 1 };
+        // the items are condition-major, each condition's chunks in time order
+        let mut cases: Vec<(Option<String>, Vec<f64>)> = (0..conditions)
+            .map(|c| (model.cases[c].group.clone(), vec![]))
+            .collect();
+        let per_condition = rows.len() / conditions.max(1);
+        for (k, row) in rows.iter().enumerate() {
+            let chunk: Vec<Option<f64>> =
+                serde_json::from_str(row.result.as_deref().unwrap_or("[]"))
+                    .map_err(Problem::internal)?;
+            cases[k / per_condition.max(1)]
+                .1
+                .extend(rows_from_wire(&chunk));
+        }
+        let table = UtilisationTable {
+            headings_deg: asked.headings_deg.clone(),
+            cases,
+        };
+        let source = Some(format!("hindcast {} ({})", hindcast.name, hindcast.id));
+        let credit = dpcap_shared::capability::site::hindcast::credit(&hindcast.content);
+        let reading: dpcap_shared::capability::site::hindcast::ReadOptions =
+            serde_json::from_str(&hindcast.reading).map_err(Problem::internal)?;
+        Ok(report(
+            &model,
+            &series,
+            &table,
+            &asked,
+            source,
+            credit,
+            Some(reading.conventions),
+        ))
+    })
+    .await
+    .map_err(Problem::internal)??;
+    Ok(match format {
+        Format::Csv => csv_response(answer.to_csv()),
+        _ => Json(answer).into_response(),
+    })
+}
