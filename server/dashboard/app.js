@@ -169,6 +169,10 @@
   function describeRequest(job) {
     const r = job.request || {};
     if (job.kind === "scenario") return typeof r.scenario === "string" ? r.scenario : `${(r.scenario || {}).name || "inline"} (document)`;
+    if (job.kind === "operability") {
+      const o = r.options || {};
+      return `operability over hindcast ${String(r.hindcast).slice(0, 12)}…${o.failures ? "; intact and each group lost" : "; intact"}${o.window_hours ? `; ${o.window_hours} h windows` : ""}`;
+    }
     if (job.kind === "level3") {
       const o = r.options || {};
       const dirs = o.directions_deg ? o.directions_deg.length : 36;
@@ -340,6 +344,7 @@
     const job = await api(`jobs/${id}`);
     if (job.kind === "scenario") return scenarioPage(view, job);
     if (job.kind === "level3") return level3Page(view, job);
+    if (job.kind === "operability") return operabilityPage(view, job);
     return sweepPage(view, job);
   }
 
@@ -647,6 +652,42 @@
       downloads.replaceChildren(...(doc.complete ? ["Report: ", h("a", { href: base, download: `level3-${job.id}.json` }, "JSON"), " · ",
         h("a", { href: `${base}?format=csv`, download: `level3-${job.id}.csv` }, "CSV")] : []));
       searches.replaceChildren(doc.searches.length ? searchesTable(job.id, doc) : h("p", { class: "muted" }, "No search has finished yet."));
+    };
+    await draw();
+    followJob(job, header, () => draw().catch((e) => flash(problemBox(e), true)));
+  }
+
+  // An operability question: the rose of workable shares per heading, the month x heading heat
+  // map, the best heading's shares, once every chunk is in.
+  async function operabilityPage(view, job) {
+    document.title = `Operability ${job.id} – dpcap`;
+    const header = jobHeader(job, `Operability ${job.id}: ${job.vessel}, revision ${job.revision}`);
+    const note = h("div", { id: "operability-note" });
+    const rose = h("div", { id: "plot-operability-rose", class: "plot compass", role: "img", "aria-label": "workable share per heading" });
+    const months = h("div", { id: "plot-operability-months", class: "plot", role: "img", "aria-label": "workable share by month and heading" });
+    const base = `${API}/jobs/${job.id}/operability`;
+    add(view, header.element, note, h("div", { class: "row" }, rose, months));
+    const draw = async () => {
+      let doc;
+      try {
+        doc = await api(`jobs/${job.id}/operability`);
+      } catch (e) {
+        if (e.status !== 409) throw e;
+        note.replaceChildren(h("p", { class: "muted" }, (e.problem && e.problem.detail) || "not answered yet"));
+        return;
+      }
+      const pct = (x) => `${fmt(100 * x, 1)} %`;
+      const best = doc.best_heading;
+      note.replaceChildren(
+        h("p", { id: "operability-best" }, "At the best heading each hour: ", h("strong", {}, pct(best.intact.workable_share)), " intact",
+          best.worst_case ? [", ", h("strong", {}, pct(best.worst_case.workable_share)), " after the worst single failure"] : "",
+          ` of ${doc.hours} h (${doc.skipped_hours} skipped), ${doc.first_time} to ${doc.last_time}.`),
+        h("p", { class: "muted", id: "operability-credit" }, doc.conventions, doc.credit ? `. Weather data: ${doc.credit}.` : "."),
+        h("p", {}, "Answer: ", h("a", { href: base, download: `operability-${job.id}.json` }, "JSON"), " · ",
+          h("a", { href: `${base}?format=csv`, download: `operability-${job.id}.csv` }, "CSV")));
+      const figures = DpPlots.operabilityFigures(doc);
+      plot(rose, figures.rose);
+      plot(months, figures.months);
     };
     await draw();
     followJob(job, header, () => draw().catch((e) => flash(problemBox(e), true)));

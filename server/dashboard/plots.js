@@ -190,6 +190,36 @@ const DpPlots = (() => {
     };
   }
 
+  // {rose, months}: an operability answer's workable share per heading (intact and worst case,
+  // each at fixed headings) and the month x heading heat map of the worst case (intact without
+  // failures); the caption credits the weather data's source.
+  function operabilityFigures(doc) {
+    const d = doc.headings_deg;
+    const pct = (v) => v.map((x) => (x === null ? null : 100 * x));
+    const credit = doc.credit ? `<br><sub>weather data: ${doc.credit}</sub>` : "";
+    const cases = [{ name: "intact", share: doc.intact.workable_share, color: COLORS[0] }];
+    if (doc.worst_case) cases.push({ name: "worst case", share: doc.worst_case.workable_share, color: COLORS[3] });
+    const heat = doc.worst_case || doc.intact;
+    const months = ["Jan", "Feb", "Mar", "Apr", "May", "Jun", "Jul", "Aug", "Sep", "Oct", "Nov", "Dec"];
+    return {
+      rose: {
+        data: cases.map((c) => compassTrace(c.name, d, pct(c.share), " %", 1, c.color)),
+        layout: compassLayout(`Workable share per heading (%)${credit}`, { range: [0, 100], ticksuffix: " %" }),
+      },
+      months: {
+        data: [{
+          type: "heatmap", x: d, y: months, z: months.map((_, m) => heat.by_month.map((h) => (h[m] === null ? null : 100 * h[m]))),
+          zmin: 0, zmax: 100, colorscale: "Viridis", colorbar: { title: { text: "%" } },
+          hovertemplate: "heading %{x}°, %{y}: %{z:.1f} %<extra></extra>",
+        }],
+        layout: baseLayout(`Workable share by month and heading, ${doc.worst_case ? "worst case" : "intact"} (%)${credit}`, {
+          xaxis: { title: { text: "heading (deg)" }, dtick: 30 }, yaxis: { autorange: "reversed", dtick: 1 },
+          margin: { l: 50, r: 20, t: 80, b: 50 },
+        }),
+      },
+    };
+  }
+
   // A Level 3 case's footprint: the track within the position limit with the position at the
   // failure instant marked, and the deviations and thrusts over time with that instant drawn.
   // ctx: {vessel, limitM, headingLimitDeg, failure: {group, at_s}|null}
@@ -406,5 +436,5 @@ const DpPlots = (() => {
   }
 
   return { KN, COLORS, isSymmetric, coversHalf, polarPoints, polarFigure, level1Cases, level1Figures, level3Figures,
-    footprintFigures, runFigures, hullOutline };
+    operabilityFigures, footprintFigures, runFigures, hullOutline };
 })();

@@ -1,8 +1,8 @@
 //! The HTTP service as a client sees it: a real `dpcap-server` process, a real SQLite file, real HTTP.
 
 use dpcap_tests::service::{
-    Server, agent, assert_problem, assert_stored_once, call, free_port, submit, wait_done,
-    wait_for, worker,
+    Server, agent, assert_problem, assert_stored_once, call, free_port, hindcast_text, submit,
+    upload_hindcast as upload, wait_done, wait_for, worker,
 };
 use std::process::Command;
 
@@ -1083,47 +1083,6 @@ fn a_sweeps_polar_has_level1_beside_it_and_a_level1_only_vessel_is_not_simulated
     assert_eq!(status, 200, "{cases}");
     assert_eq!(cases.as_array().map(Vec::len), Some(1), "{cases}");
     assert_eq!(cases[0]["simulated_s"], json!(60.0), "{cases}");
-}
-
-/// Five days of hourly weather in metocean-api's NORA3 layout (its comment lines and names,
-/// waves going towards), a westerly gale building and easing; `hs_at_60` replaces one Hs.
-fn hindcast_text(hs_at_60: Option<&str>) -> String {
-    let mut s = String::from(
-        "#NORA3_wave_sub DATA. LONGITUDE:1.3358, LATITUDE:53.3249\n\
-         #NORA3_wind_sub DATA. LONGITUDE:1.32, LATITUDE:53.3237\n\
-         time,wind_speed_10m,wind_direction_10m,hs,tp,thq\n",
-    );
-    for h in 0..120 {
-        let x = (1.0 - (f64::from(h) - 60.0).abs() / 60.0).powi(2);
-        let hs = match (h, hs_at_60) {
-            (60, Some(v)) => v.to_string(),
-            _ => format!("{:.2}", 0.6 + 6.0 * x),
-        };
-        s.push_str(&format!(
-            "2000-01-{:02} {:02}:00:00,{:.2},{:.1},{hs},{:.2},{:.1}\n",
-            1 + h / 24,
-            h % 24,
-            5.0 + 25.0 * x,
-            250.0 + 0.3 * f64::from(h),
-            5.0 + 7.0 * x,
-            70.0 + 0.3 * f64::from(h)
-        ));
-    }
-    s
-}
-
-fn upload(server: &Server, query: &str, body: &str) -> (u16, Value) {
-    let response = agent()
-        .post(&server.api(&format!("hindcasts{query}")))
-        .header("content-type", "text/csv")
-        .send(body)
-        .expect("the server answers");
-    let status = response.status().as_u16();
-    let text = response.into_body().read_to_string().unwrap();
-    (
-        status,
-        serde_json::from_str(&text).unwrap_or(Value::String(text)),
-    )
 }
 
 #[test]

@@ -1005,3 +1005,75 @@ fn a_level3_studys_page_shows_it_beside_level1_and_a_footprint_with_the_failure(
         b.assert_no_console_errors("Level 3 search");
     });
 }
+
+/// An operability question's page: the rose of workable shares per heading (intact and worst
+/// case) and the month x heading heat map read back as the API's answer, the best heading's
+/// shares and the weather data's credit (MET Norway) beside them.
+#[test]
+fn an_operability_page_draws_the_rose_and_the_month_map_with_the_credit() {
+    run(async {
+        let s = service();
+        let base = s.server.url.clone();
+        let (status, stored) = dpcap_tests::service::upload_hindcast(
+            &s.server,
+            "?name=gale.csv",
+            &dpcap_tests::service::hindcast_text(None),
+        );
+        assert_eq!(status, 201, "{stored}");
+        let id = run_job(
+            &s,
+            &json!({"kind": "operability", "vessel": "psv-80", "hindcast": stored["id"],
+                "options": {"headings_deg": {"from": 0.0, "to": 330.0, "step": 30.0}, "failures": true}}),
+        );
+        let doc = get(&s, &format!("jobs/{id}/operability"));
+        let b = Browser::start().await;
+        b.open(&base, &format!("jobs/{id}")).await;
+        b.until(
+            "the operability plots drawn",
+            20,
+            "return ['plot-operability-rose', 'plot-operability-months'].every(id => \
+               document.querySelector(`#${id} svg.main-svg g.trace`) || \
+               document.querySelector(`#${id} svg.main-svg g.hm`))",
+        )
+        .await;
+        let rose = traces(&b, "plot-operability-rose").await;
+        let names: Vec<&Value> = rose.iter().map(|t| &t["name"]).collect();
+        assert_eq!(names, [&json!("intact"), &json!("worst case")]);
+        let percent = |v: &Value| -> Vec<Option<f64>> {
+            numbers(v).iter().map(|x| x.map(|x| 100.0 * x)).collect()
+        };
+        let twelve = |t: &Value| numbers(&t["r"])[..12].to_vec();
+        assert_eq!(twelve(&rose[0]), percent(&doc["intact"]["workable_share"]));
+        assert_eq!(
+            twelve(&rose[1]),
+            percent(&doc["worst_case"]["workable_share"])
+        );
+        // January's row of the heat map is the worst case's January per heading
+        let january = b
+            .js("return document.getElementById('plot-operability-months').data[0].z[0]")
+            .await;
+        let expected: Vec<Option<f64>> = doc["worst_case"]["by_month"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|h| h[0].as_f64().map(|x| 100.0 * x))
+            .collect();
+        assert_eq!(numbers(&january), expected);
+        let credit = b
+            .find("#operability-credit")
+            .await
+            .text()
+            .await
+            .expect("text");
+        assert!(credit.contains("MET Norway"), "{credit}");
+        let best = b
+            .find("#operability-best")
+            .await
+            .text()
+            .await
+            .expect("text");
+        assert!(best.contains("after the worst single failure"), "{best}");
+        b.screenshot("operability").await;
+        b.assert_no_console_errors("operability");
+    });
+}
