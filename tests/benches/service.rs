@@ -537,6 +537,9 @@ fn main() {
     if part("latency") {
         latency(dir);
     }
+    if part("operability") {
+        operability(dir, cores);
+    }
     if part("events") {
         event_stream(dir, cores);
     }
@@ -638,4 +641,139 @@ fn event_stream(dir: &std::path::Path, cores: usize) {
         followed.len() as f64 / wall,
         total as f64 / wall
     );
+}
+
+/// The NORA3 year (`../shared/data/metocean/`, or `$DPCAP_METOCEAN_DIR`): a bench without it
+/// fails, naming where it looked.
+fn nora3_year() -> (std::path::PathBuf, String) {
+    let dir = std::env::var_os("DPCAP_METOCEAN_DIR").map_or_else(
+        || std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/data/metocean"),
+        std::path::PathBuf::from,
+    );
+    let path = dir.join("nora3-southern-north-sea-2000-hourly.csv");
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| {
+        panic!(
+            "the NORA3 year at {}: {e} (set DPCAP_METOCEAN_DIR)",
+            path.display()
+        )
+    });
+    (path, text)
+}
+
+/// The NORA3 year x 36 headings x intact and each group lost on psv-80: in process on one
+/// thread and on every core, and through the service with 1 and with 2 embedded worker
+/// threads (upload, job, answer); every answer equal to the in-process one.
+fn operability(dir: &std::path::Path, cores: usize) {
+    use dpcap_shared::capability::site::hindcast::{FileConventions, ReadOptions, read_csv};
+    use dpcap_shared::capability::site::operability::{
+        OperabilityOptions, OperabilityRequest, report,
+    };
+    use dpcap_shared::capability::site::utilisation::{SiteModel, SiteOptions};
+    let (_, text) = nora3_year();
+    let vessel = dpcap_shared::Vessel::builtin("psv-80").expect("psv-80");
+    let reading = ReadOptions {
+        conventions: FileConventions::of(text.as_bytes()),
+        ..ReadOptions::default()
+    };
+    let series = read_csv(text.as_bytes(), &reading).expect("the NORA3 year reads");
+    let headings: Vec<f64> = (0..36).map(|k| f64::from(k) * 10.0).collect();
+    let request = OperabilityRequest {
+        headings_deg: headings.clone(),
+        failures: true,
+        options: OperabilityOptions {
+            utilisation_limit: 1.0,
+            window_hours: Some(12.0),
+            sector_deg: None,
+        },
+    };
+    let model = SiteModel::new(&vessel, SiteOptions::default()).expect("psv-80 has Level 1 data");
+    let questions = series.weather.len() * headings.len() * model.cases.len();
+    println!(
+        "machine: {cores} cores; psv-80, NORA3 2000 ({} h) x 36 headings x {} conditions = {questions} questions",
+        series.weather.len(),
+        model.cases.len()
+    );
+    let in_process = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .expect("a pool");
+        let started = Instant::now();
+        let table = pool.install(|| {
+            dpcap_shared::work::parallel::site_utilisation_table(&model, &series, &headings, true)
+        });
+        let wall = started.elapsed().as_secs_f64();
+        let answer = report(
+            &model,
+            &series,
+            &table.expect("the table"),
+            &request,
+            None,
+            None,
+            None,
+        );
+        (wall, serde_json::to_value(&answer.result).expect("JSON"))
+    };
+    let job = |id: &str| {
+        json!({"kind": "operability", "vessel": "psv-80", "hindcast": id,
+        "options": {"failures": true, "window_hours": 12.0}})
+    };
+    let service = |threads: usize| {
+        let (server, _procs) = cluster(dir, 0, threads);
+        let started = Instant::now();
+        let (status, stored) = dpcap_tests::service::upload_hindcast(&server, "?name=nora3", &text);
+        assert_eq!(status, 201, "{stored}");
+        let id = submit(&server, &job(stored["id"].as_str().expect("an id")))["id"]
+            .as_i64()
+            .expect("job id");
+        let followed = events(&server, id);
+        assert_eq!(
+            followed.last().map(|e| e.1["status"].clone()),
+            Some(json!("done"))
+        );
+        let (status, _, answer) = call("GET", &server.api(&format!("jobs/{id}/operability")), None);
+        assert_eq!(status, 200, "{answer}");
+        (started.elapsed().as_secs_f64(), answer)
+    };
+    let (mut one, mut all, mut s1, mut s2) = (vec![], vec![], vec![], vec![]);
+    let mut errors = 0;
+    let mut reference: Value;
+    for _ in 0..REPEATS {
+        let (t, a) = in_process(1);
+        one.push(t);
+        reference = a;
+        let (t, a) = in_process(cores);
+        all.push(t);
+        errors += usize::from(a != reference);
+        for (threads, times) in [(1, &mut s1), (cores.min(2), &mut s2)] {
+            let (t, mut answer) = service(threads);
+            times.push(t);
+            for key in [
+                "vessel",
+                "edition",
+                "dynamic_factor",
+                "conventions",
+                "criterion",
+                "source",
+                "credit",
+                "file_conventions",
+            ] {
+                answer.as_object_mut().map(|o| o.remove(key));
+            }
+            errors += usize::from(answer != reference);
+        }
+    }
+    let (one, all, s1, s2) = (median(one), median(all), median(s1), median(s2));
+    println!(
+        "operability, in process: 1 thread {one:.2} s ({:.1} us per question), {cores} threads {all:.2} s ({:.2}x)",
+        1e6 * one / questions as f64,
+        one / all
+    );
+    println!(
+        "operability, through the service (upload, job, answer): 1 worker thread {s1:.2} s, 2 {s2:.2} s ({:.2}x); service / in process on 2: {:.2}",
+        s1 / s2,
+        s2 / all
+    );
+    println!("operability: {errors} answers differing from the in-process one");
+    assert_eq!(errors, 0, "every answer is the in-process one");
 }
