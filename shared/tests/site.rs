@@ -260,3 +260,84 @@ fn best_heading_beats_every_fixed_one_and_failures_never_help() {
         assert!(headings.iter().all(|&d| u(chosen) <= u(d) + 1e-12));
     }
 }
+
+/// MET Norway's NORA3 year beside the repository (`../shared/data/metocean/`, or
+/// `$DPCAP_METOCEAN_DIR`); `None` (with a notice) where it is absent, a failure where
+/// `DPCAP_METOCEAN=required` says it must be there.
+fn nora3_year() -> Option<Vec<u8>> {
+    let dir = std::env::var_os("DPCAP_METOCEAN_DIR").map_or_else(
+        || std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/data/metocean"),
+        std::path::PathBuf::from,
+    );
+    let path = dir.join("nora3-southern-north-sea-2000-hourly.csv");
+    match std::fs::read(&path) {
+        Ok(bytes) => Some(bytes),
+        Err(e) if std::env::var("DPCAP_METOCEAN").as_deref() == Ok("required") => {
+            panic!("{}: {e}", path.display())
+        }
+        Err(e) => {
+            eprintln!("NOT RUN: no NORA3 year at {} ({e})", path.display());
+            None
+        }
+    }
+}
+
+#[test]
+fn the_nora3_january_reads_as_metocean_api_writes_it_and_psv80_holds_at_its_best_heading() {
+    use dpcap_shared::capability::site::hindcast::{
+        Convention, FileConventions, ReadOptions, credit, read_csv,
+    };
+    let Some(text) = nora3_year() else { return };
+    let conventions = FileConventions::of(&text);
+    assert_eq!(conventions.waves, Convention::Towards);
+    assert_eq!(
+        credit(&text).as_deref(),
+        Some("MET Norway (NORA3 hindcast)")
+    );
+    let reading = ReadOptions {
+        conventions,
+        ..ReadOptions::default()
+    };
+    let year = read_csv(&text, &reading).expect("the year reads");
+    assert_eq!((year.weather.len(), year.skipped()), (8784, 0));
+    // as written the waves run against the wind; read towards, they come with it
+    let against = year
+        .weather
+        .iter()
+        .flatten()
+        .filter(|w| w.hs_m > 1.5)
+        .map(|w| (w.waves_from - w.wind_from).cos())
+        .sum::<f64>();
+    assert!(
+        against > 0.0,
+        "waves read as coming with the wind: {against}"
+    );
+    let january = Series {
+        weather: year.weather[..744].to_vec(),
+        months: year.months[..744].to_vec(),
+        ..year.clone()
+    };
+    let vessel = Vessel::builtin("psv-80").unwrap();
+    let site = model(&vessel);
+    let headings: Vec<f64> = (0..36).map(|k| f64::from(k) * 10.0).collect();
+    let table = utilisation_table(&site, &january, &headings, false).unwrap();
+    let options = OperabilityOptions {
+        utilisation_limit: 1.0,
+        window_hours: Some(12.0),
+        sector_deg: None,
+    };
+    let r = summarise(&january, &table, &options);
+    // docs/validation.md: all January at the best heading, not at heading 0
+    assert_eq!(r.best_heading.intact.workable_share, 1.0);
+    assert!(
+        r.intact.workable_share[0] < 1.0,
+        "{}",
+        r.intact.workable_share[0]
+    );
+    assert_eq!(r.best_heading.intact.by_month[0], Some(1.0));
+    assert!(
+        r.best_heading.intact.by_month[1..]
+            .iter()
+            .all(Option::is_none)
+    );
+}
