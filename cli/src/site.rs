@@ -120,8 +120,13 @@ pub struct OperabilityArgs {
     criterion: CriterionArgs,
     /// Hindcast CSV: time (UTC), wind speed (10 m, 1 h mean) and direction, Hs, Tp, mean wave
     /// direction, optionally current speed and direction; metocean-api's NORA3 names by default.
+    #[arg(long, required_unless_present = "scatter", conflicts_with = "scatter")]
+    hindcast: Option<PathBuf>,
+    /// A scatter diagram instead: CSV with hs, tp or tz, probability (or occurrences), and
+    /// optionally wind_speed, current_speed, direction (FROM, deg) and month per cell; a cell
+    /// without wind takes Table 2-1's wind for its Hs. No weather windows (no persistence).
     #[arg(long)]
-    hindcast: PathBuf,
+    scatter: Option<PathBuf>,
     /// A column's name in the file, KEY=NAME, repeatable; keys: time, wind_speed,
     /// wind_direction, hs, tp, wave_direction, current_speed, current_direction.
     #[arg(long = "column")]
@@ -456,13 +461,17 @@ pub fn operability_command(args: OperabilityArgs, out: &mut String) -> Result<Ex
         },
     };
     request.check().map_err(|e| flag_errors(&e))?;
-    let text = std::fs::read(&args.hindcast)
-        .with_context(|| format!("reading {}", args.hindcast.display()))?;
+    if let Some(path) = &args.scatter {
+        return scatter_command(&args, &vessel, &request, path, out);
+    }
+    let Some(hindcast) = &args.hindcast else {
+        return Err(anyhow!("--hindcast or --scatter: give one"));
+    };
+    let text =
+        std::fs::read(hindcast).with_context(|| format!("reading {}", hindcast.display()))?;
     let mut read = read_options(&args, &text)?;
-    let mut series =
-        read_csv(&text, &read).map_err(|e| anyhow!("{}: {e}", args.hindcast.display()))?;
-    let mut source = args
-        .hindcast
+    let mut series = read_csv(&text, &read).map_err(|e| anyhow!("{}: {e}", hindcast.display()))?;
+    let mut source = hindcast
         .file_name()
         .map(|n| n.to_string_lossy().into_owned());
     if let Some(path) = &args.current_file {
@@ -517,6 +526,105 @@ pub fn operability_command(args: OperabilityArgs, out: &mut String) -> Result<Ex
     }
     if let Some(dir) = &c.plot {
         operability_plots(&r, dir)?;
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// `dpcap operability --scatter`: the workable probability per heading and at the best heading.
+fn scatter_command(
+    args: &OperabilityArgs,
+    vessel: &dpcap_shared::Vessel,
+    request: &OperabilityRequest,
+    path: &Path,
+    out: &mut String,
+) -> Result<ExitCode> {
+    use dpcap_shared::capability::site::scatter::{read_scatter_csv, scatter_operability};
+    if request.options.window_hours.is_some() || request.options.sector_deg.is_some() {
+        return Err(anyhow!(
+            "--window-hours and --sector need a time series (--hindcast): a scatter diagram has no persistence"
+        ));
+    }
+    let text = std::fs::read(path).with_context(|| format!("reading {}", path.display()))?;
+    let cells = read_scatter_csv(&text).map_err(|e| anyhow!("{}: {e}", path.display()))?;
+    let c = &args.criterion;
+    let model =
+        SiteModel::new(vessel, site_options(c)?).map_err(|e| site_error(&vessel.name, e))?;
+    let r = scatter_operability(
+        &model,
+        &cells,
+        &request.headings_deg,
+        request.failures,
+        request.options.utilisation_limit,
+    )
+    .map_err(|e| site_error(&vessel.name, e))?;
+    let mut cases = vec![("intact".to_string(), &r.intact)];
+    cases.extend(r.failures.iter().map(|f| (f.group.clone(), &f.case)));
+    if let Some(w) = &r.worst_case {
+        cases.push(("worst_case".into(), w));
+    }
+    let b = &r.best_heading;
+    let mut best = vec![b.intact.workable_share];
+    best.extend(b.failures.iter().map(|f| f.case.workable_share));
+    best.extend(b.worst_case.iter().map(|w| w.workable_share));
+    match c.format {
+        Format::Json => {
+            let mut doc = serde_json::to_value(&r)?;
+            if let Some(o) = doc.as_object_mut() {
+                o.insert("vessel".into(), serde_json::json!(vessel.name));
+                o.insert(
+                    "conventions".into(),
+                    serde_json::json!(dpcap_shared::capability::site::operability::CONVENTIONS),
+                );
+                o.insert(
+                    "source".into(),
+                    serde_json::json!(path.file_name().map(|n| n.to_string_lossy().into_owned())),
+                );
+                o.insert("dynamic_factor".into(), serde_json::json!(c.dynamic_factor));
+            }
+            writeln!(out, "{doc:#}")?;
+        }
+        Format::Csv => {
+            let names: Vec<String> = cases
+                .iter()
+                .map(|(n, _)| field(&format!("{n}_workable_share")))
+                .collect();
+            writeln!(out, "heading_deg,{}", names.join(","))?;
+            for (j, h) in r.headings_deg.iter().enumerate() {
+                let v: Vec<String> = cases
+                    .iter()
+                    .map(|(_, k)| k.workable_share[j].to_string())
+                    .collect();
+                writeln!(out, "{h},{}", v.join(","))?;
+            }
+            let v: Vec<String> = best.iter().map(f64::to_string).collect();
+            writeln!(out, "best,{}", v.join(","))?;
+        }
+        Format::Table => {
+            writeln!(
+                out,
+                "{}: {} cells, probability total {}, workable at utilisation <= {:.0} %\n{}\n",
+                vessel.name,
+                r.cells,
+                r.probability_total,
+                100.0 * r.utilisation_limit,
+                dpcap_shared::capability::site::operability::CONVENTIONS
+            )?;
+            let names: Vec<&str> = cases.iter().map(|(n, _)| n.as_str()).collect();
+            writeln!(
+                out,
+                "workable probability, %\nheading  {}",
+                names.join("  ")
+            )?;
+            for (j, h) in r.headings_deg.iter().enumerate() {
+                let v: Vec<String> = cases
+                    .iter()
+                    .map(|(n, k)| format!("{:>w$.1}", 100.0 * k.workable_share[j], w = n.len()))
+                    .collect();
+                writeln!(out, "{h:>7}  {}", v.join("  "))?;
+            }
+            let v: Vec<String> = best.iter().map(|x| format!("{:.1}", 100.0 * x)).collect();
+            writeln!(out, "   best  {}", v.join("  "))?;
+        }
     }
     Ok(ExitCode::SUCCESS)
 }

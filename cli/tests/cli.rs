@@ -927,3 +927,70 @@ fn utilisation_prints_each_thruster_per_heading_and_the_best_heading() {
         "--tp: must be > 0 where --hs > 0",
     );
 }
+
+#[test]
+fn operability_of_a_scatter_diagram_sums_its_workable_cells() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("scatter.csv");
+    // Hs, Tz and occurrences of an omnidirectional scatter: wind and current from Table 2-1
+    std::fs::write(
+        &file,
+        "# three cells\nhs,tz,probability\n1.0,5.5,600\n3.5,7.5,300\n7.0,9.5,100\n",
+    )
+    .unwrap();
+    let path = file.to_str().unwrap();
+    let doc = stdout_json(&dpcap(&[
+        "operability",
+        "--vessel",
+        "psv-80",
+        "--scatter",
+        path,
+        "--headings",
+        "0,90",
+        "--failures",
+        "--format",
+        "json",
+    ]));
+    assert_eq!(
+        (doc["probability_total"].as_f64(), doc["cells"].as_u64()),
+        (Some(1000.0), Some(3))
+    );
+    // every share is a sum of cells: a multiple of 0.1 here
+    let shares = doc["intact"]["workable_share"].as_array().unwrap();
+    for s in shares
+        .iter()
+        .chain(doc["worst_case"]["workable_share"].as_array().unwrap())
+    {
+        let tenths = 10.0 * s.as_f64().unwrap();
+        assert!((tenths - tenths.round()).abs() < 1e-9, "{s}");
+    }
+    assert!(
+        doc["best_heading"]["intact"]["workable_share"]
+            .as_f64()
+            .unwrap()
+            >= shares[1].as_f64().unwrap()
+    );
+    assert_eq!(doc["failures"][0]["group"], "SWBD 1");
+    assert!(doc["intact"]["by_month"].is_null());
+    let table = dpcap(&["operability", "--vessel", "psv-80", "--scatter", path]);
+    assert!(table.status.success());
+    assert!(String::from_utf8_lossy(&table.stdout).contains("probability total 1000"));
+    assert_clean_failure(
+        &dpcap(&[
+            "operability",
+            "--vessel",
+            "psv-80",
+            "--scatter",
+            path,
+            "--window-hours",
+            "6",
+        ]),
+        "a scatter diagram has no persistence",
+    );
+    std::fs::write(&file, "hs,tz,probability\n1.0,5.5,600\n3.5,-2,300\n").unwrap();
+    assert_clean_failure(
+        &dpcap(&["operability", "--vessel", "psv-80", "--scatter", path]),
+        "line 3, column 'tz'",
+    );
+    assert_clean_failure(&dpcap(&["operability", "--vessel", "psv-80"]), "--hindcast");
+}

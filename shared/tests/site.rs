@@ -341,3 +341,53 @@ fn the_nora3_january_reads_as_metocean_api_writes_it_and_psv80_holds_at_its_best
             .all(Option::is_none)
     );
 }
+
+#[test]
+fn a_three_cell_scatter_is_the_sum_of_its_workable_cells() {
+    use dpcap_shared::capability::site::scatter::{Cell, scatter_operability};
+    let vessel = Vessel::builtin("psv-80").unwrap();
+    let site = model(&vessel);
+    let cell = |hs_m: f64, wind_mps: f64, probability: f64| Cell {
+        hs_m,
+        tp_s: 4.0 + 1.2 * hs_m,
+        probability,
+        wind_mps: Some(wind_mps),
+        current_mps: Some(0.5),
+        from_deg: Some(90.0),
+        month: None,
+    };
+    // calm, fresh and a storm from the east, in parts per thousand
+    let cells = [
+        cell(1.0, 6.0, 600.0),
+        cell(3.5, 15.0, 300.0),
+        cell(7.0, 27.0, 100.0),
+    ];
+    let headings = [0.0, 90.0];
+    let r = scatter_operability(&site, &cells, &headings, true, 1.0).unwrap();
+    assert_eq!((r.probability_total, r.cells), (1000.0, 3));
+    for (j, &h) in headings.iter().enumerate() {
+        // by hand: each cell's utilisation at the heading, the workable ones' probability summed
+        let by_hand: f64 = cells
+            .iter()
+            .filter(|c| {
+                let w = c.weather(&dpcap_shared::environment::table_2_1::table_2_1(1.0));
+                site.utilisation(0, &w, h.to_radians()).unwrap() <= 1.0
+            })
+            .map(|c| c.probability)
+            .sum::<f64>()
+            / 1000.0;
+        assert_eq!(r.intact.workable_share[j], by_hand, "heading {h}");
+    }
+    // beam-on (heading 0) to an easterly storm loses cells that head-on (90) keeps
+    assert!(r.intact.workable_share[0] < r.intact.workable_share[1]);
+    assert!(r.best_heading.intact.workable_share >= r.intact.workable_share[1]);
+    let worst = r.worst_case.as_ref().unwrap();
+    assert!(
+        worst
+            .workable_share
+            .iter()
+            .zip(&r.intact.workable_share)
+            .all(|(w, i)| w <= i)
+    );
+    assert!(r.intact.by_month.is_none(), "cells without months");
+}
