@@ -136,6 +136,11 @@ enum Command {
     /// each hour (or within a sector), intact, per group lost and the worst case; by month;
     /// weather windows.
     Operability(crate::site::OperabilityArgs),
+    /// The limiting wind per direction at a site: its own relation of wind to Hs, Tp and
+    /// current (Table 2-1 without one), the waves and the current off the wind by offsets, an
+    /// external force; intact, per group lost and the worst case (Level 2-Site with Level 1's
+    /// loads: plots and tables, no numbers).
+    Site(crate::site::SiteArgs),
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -299,6 +304,7 @@ fn execute(cli: Cli, out: &mut String) -> Result<ExitCode> {
         Command::Level3(args) => crate::level3::command(args, out),
         Command::Utilisation(args) => crate::site::utilisation_command(args, out),
         Command::Operability(args) => crate::site::operability_command(args, out),
+        Command::Site(args) => crate::site::site_command(args, out),
         Command::Static {
             vessel,
             directions,

@@ -113,6 +113,26 @@ pub struct UtilisationArgs {
     current_from: Option<f64>,
 }
 
+/// The flags of `dpcap site`.
+#[derive(Args, Debug)]
+pub struct SiteArgs {
+    #[command(flatten)]
+    criterion: CriterionArgs,
+    /// Directions the wind comes from, deg clockwise from the bow: FROM:TO:STEP or a list.
+    #[arg(long, default_value = "0:350:10")]
+    directions: String,
+    /// The site's relation of wind to sea and current: CSV with wind_mps, hs_m, tp_s,
+    /// current_mps per row, the wind rising (full scale); Table 2-1 without it.
+    #[arg(long)]
+    relation: Option<PathBuf>,
+    /// Where the waves come from relative to the wind, deg clockwise.
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    waves_offset: f64,
+    /// Where the current comes from relative to the wind, deg clockwise.
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    current_offset: f64,
+}
+
 /// The flags of `dpcap operability`.
 #[derive(Args, Debug)]
 pub struct OperabilityArgs {
@@ -431,6 +451,174 @@ fn read_options(args: &OperabilityArgs, text: &[u8]) -> Result<ReadOptions> {
         constant_current,
         skip_gaps: args.skip_gaps,
     })
+}
+
+/// The relation file's rows.
+fn read_relation(path: &Path) -> Result<dpcap_shared::capability::site::site_limits::SiteRelation> {
+    use dpcap_shared::capability::site::site_limits::SiteRelation;
+    use dpcap_shared::environment::level1_loads::SeaState;
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    let mut lines = text
+        .lines()
+        .filter(|l| !l.trim().is_empty() && !l.starts_with('#'));
+    let header: Vec<&str> = lines
+        .next()
+        .unwrap_or("")
+        .split(',')
+        .map(str::trim)
+        .collect();
+    let column = |name: &str| {
+        header.iter().position(|h| *h == name).ok_or_else(|| {
+            anyhow!(
+                "{}: no column '{name}' (wind_mps, hs_m, tp_s, current_mps)",
+                path.display()
+            )
+        })
+    };
+    let at = [
+        column("wind_mps")?,
+        column("hs_m")?,
+        column("tp_s")?,
+        column("current_mps")?,
+    ];
+    let mut rows = vec![];
+    for (k, line) in lines.enumerate() {
+        let cells: Vec<&str> = line.split(',').map(str::trim).collect();
+        let v = |j: usize| -> Result<f64> {
+            let text = cells.get(at[j]).copied().unwrap_or("");
+            text.parse::<f64>().map_err(|_| {
+                anyhow!(
+                    "{}: row {}, column '{}': not a number: '{text}'",
+                    path.display(),
+                    k + 1,
+                    header[at[j]]
+                )
+            })
+        };
+        rows.push(SeaState {
+            wind_mps: v(0)?,
+            hs_m: v(1)?,
+            tp_s: v(2)?,
+            current_mps: v(3)?,
+        });
+    }
+    SiteRelation::from_rows(&rows).map_err(|e| anyhow!("{}: {e}", path.display()))
+}
+
+/// `dpcap site`: the limiting wind per direction at the site's relation and offsets.
+pub fn site_command(args: SiteArgs, out: &mut String) -> Result<ExitCode> {
+    use dpcap_shared::capability::site::site_limits::{Offsets, SiteRelation, site_limits};
+    let c = &args.criterion;
+    let vessel = load_vessel(&c.vessel)?;
+    let directions = parse_list(&args.directions).map_err(|e| anyhow!("--directions: {e}"))?;
+    if directions.len() > 3600 {
+        return Err(anyhow!(
+            "--directions: at most 3600, got {}",
+            directions.len()
+        ));
+    }
+    for (flag, v) in [
+        ("--waves-offset", args.waves_offset),
+        ("--current-offset", args.current_offset),
+    ] {
+        if !v.is_finite() {
+            return Err(anyhow!("{flag}: must be a finite number, got {v}"));
+        }
+    }
+    let relation = match &args.relation {
+        Some(path) => read_relation(path)?,
+        None => SiteRelation::table_2_1(),
+    };
+    let offsets = Offsets {
+        waves_deg: args.waves_offset,
+        current_deg: args.current_offset,
+    };
+    let model =
+        SiteModel::new(&vessel, site_options(c)?).map_err(|e| site_error(&vessel.name, e))?;
+    let r = site_limits(&model, &relation, offsets, &directions, c.failures)
+        .map_err(|e| site_error(&vessel.name, e))?;
+    let mut cases: Vec<(String, &Vec<f64>)> = vec![("intact".into(), &r.intact)];
+    cases.extend(
+        r.failures
+            .iter()
+            .map(|f| (f.group.clone(), &f.limit_wind_mps)),
+    );
+    if let Some(w) = &r.worst_case {
+        cases.push(("worst_case".into(), &w.limit_wind_mps));
+    }
+    match c.format {
+        Format::Json => {
+            let mut doc = serde_json::to_value(&r)?;
+            if let Some(o) = doc.as_object_mut() {
+                o.insert("vessel".into(), serde_json::json!(vessel.name));
+                o.insert(
+                    "relation".into(),
+                    serde_json::json!(
+                        args.relation
+                            .as_ref()
+                            .map_or("Table 2-1 (full scale)".to_string(), |p| p
+                                .display()
+                                .to_string())
+                    ),
+                );
+                o.insert("dynamic_factor".into(), serde_json::json!(c.dynamic_factor));
+                o.insert(
+                    "conventions".into(),
+                    serde_json::json!("directions: where the wind comes FROM, deg clockwise from the bow; offsets: the waves' and the current's direction less the wind's"),
+                );
+            }
+            writeln!(out, "{doc:#}")?;
+        }
+        Format::Csv => {
+            let names: Vec<String> = cases
+                .iter()
+                .map(|(n, _)| field(&format!("{n}_limit_wind_mps")))
+                .collect();
+            writeln!(out, "direction_deg,{}", names.join(","))?;
+            for (k, d) in r.directions_deg.iter().enumerate() {
+                let v: Vec<String> = cases.iter().map(|(_, l)| l[k].to_string()).collect();
+                writeln!(out, "{d},{}", v.join(","))?;
+            }
+        }
+        Format::Table => {
+            writeln!(
+                out,
+                "{}: limiting wind (m/s) per wind direction (from, relative to the bow); waves {:+} deg and current {:+} deg off the wind; up to {} m/s",
+                vessel.name, offsets.waves_deg, offsets.current_deg, r.strongest_wind_mps
+            )?;
+            let names: Vec<&str> = cases.iter().map(|(n, _)| n.as_str()).collect();
+            writeln!(out, "direction  {}", names.join("  "))?;
+            for (k, d) in r.directions_deg.iter().enumerate() {
+                let v: Vec<String> = cases
+                    .iter()
+                    .map(|(n, l)| format!("{:>w$.2}", l[k], w = n.len()))
+                    .collect();
+                writeln!(out, "{d:>9}  {}", v.join("  "))?;
+            }
+        }
+    }
+    if let Some(dir) = &c.plot {
+        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+        let traces: Vec<PolarTrace> = cases
+            .iter()
+            .enumerate()
+            .map(|(k, (n, l))| PolarTrace {
+                label: n.as_str(),
+                color: palette(k),
+                points: r
+                    .directions_deg
+                    .iter()
+                    .copied()
+                    .zip(l.iter().copied())
+                    .collect(),
+            })
+            .collect();
+        let path = dir.join("site_limit_wind.svg");
+        polar_svg(&path, "Limiting wind at the site (m/s)", "m/s", &traces)?;
+        eprintln!("wrote {}", path.display());
+    }
+    Ok(ExitCode::SUCCESS)
 }
 
 /// `dpcap operability`.

@@ -994,3 +994,83 @@ fn operability_of_a_scatter_diagram_sums_its_workable_cells() {
     );
     assert_clean_failure(&dpcap(&["operability", "--vessel", "psv-80"]), "--hindcast");
 }
+
+#[test]
+fn site_prints_the_limiting_wind_per_direction_with_offsets_and_a_relation() {
+    let doc = stdout_json(&dpcap(&[
+        "site",
+        "--vessel",
+        "psv-80",
+        "--directions",
+        "0:330:30",
+        "--failures",
+        "--format",
+        "json",
+    ]));
+    let level1 = level1_json(&["--vessel", "psv-80", "--directions", "0:330:30"]);
+    // Table 2-1, collinear: Level 1's limiting winds
+    for (a, b) in doc["intact"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .zip(level1["intact"]["limit_wind_mps"].as_array().unwrap())
+    {
+        assert!(
+            (a.as_f64().unwrap() - b.as_f64().unwrap()).abs() <= 0.05,
+            "{a} against {b}"
+        );
+    }
+    assert_eq!(doc["failures"][1]["group"], "SWBD 2");
+    assert_eq!(doc["worst_case"]["group"].as_array().unwrap().len(), 12);
+    let dir = tempfile::tempdir().unwrap();
+    let relation = dir.path().join("site.csv");
+    // a site whose seas are higher for the wind than Table 2-1's
+    std::fs::write(
+        &relation,
+        "wind_mps,hs_m,tp_s,current_mps\n0,0,0,0.5\n10,3,8,0.6\n20,7,11,0.8\n30,11,13,1.0\n",
+    )
+    .unwrap();
+    let plots = dir.path().join("plots");
+    let own = stdout_json(&dpcap(&[
+        "site",
+        "--vessel",
+        "psv-80",
+        "--directions",
+        "0:330:30",
+        "--relation",
+        relation.to_str().unwrap(),
+        "--waves-offset",
+        "-30",
+        "--current-offset",
+        "90",
+        "--format",
+        "json",
+        "--plot",
+        plots.to_str().unwrap(),
+    ]));
+    assert_eq!(
+        own["offsets"],
+        serde_json::json!({"waves_deg": -30.0, "current_deg": 90.0})
+    );
+    assert_eq!(own["strongest_wind_mps"], 30.0);
+    assert!(
+        std::fs::read_to_string(plots.join("site_limit_wind.svg"))
+            .unwrap()
+            .contains("<svg")
+    );
+    std::fs::write(
+        &relation,
+        "wind_mps,hs_m,tp_s,current_mps\n10,3,8,0.6\n5,3,8,0.6\n",
+    )
+    .unwrap();
+    assert_clean_failure(
+        &dpcap(&[
+            "site",
+            "--vessel",
+            "psv-80",
+            "--relation",
+            relation.to_str().unwrap(),
+        ]),
+        "relation[1].wind_mps: must rise from row to row",
+    );
+}

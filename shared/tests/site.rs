@@ -391,3 +391,84 @@ fn a_three_cell_scatter_is_the_sum_of_its_workable_cells() {
     );
     assert!(r.intact.by_month.is_none(), "cells without months");
 }
+
+#[test]
+fn site_limits_on_table_2_1_collinear_are_level1s_limiting_winds() {
+    use dpcap_shared::capability::site::site_limits::{
+        Offsets, SiteRelation, site_limits, weather_at,
+    };
+    let vessel = Vessel::builtin("psv-80").unwrap();
+    let directions: Vec<f64> = (0..360).step_by(30).map(f64::from).collect();
+    let l1 = level1(
+        &vessel,
+        &Level1Options {
+            directions_deg: directions.clone(),
+            ..Level1Options::default()
+        },
+    )
+    .unwrap();
+    let site = model(&vessel);
+    let relation = SiteRelation::table_2_1();
+    let r = site_limits(&site, &relation, Offsets::default(), &directions, true).unwrap();
+    let close = |a: &[f64], b: &[f64], what: &str| {
+        for (k, (x, y)) in a.iter().zip(b).enumerate() {
+            assert!(
+                (x - y).abs() <= 0.05,
+                "{what} at {} deg: {x} against Level 1's {y}",
+                directions[k]
+            );
+        }
+    };
+    close(&r.intact, &l1.intact.limit_wind_mps, "intact");
+    for (f, g) in r.failures.iter().zip(&l1.failures) {
+        assert_eq!(f.group, g.group);
+        close(&f.limit_wind_mps, &g.limit_wind_mps, &f.group);
+    }
+    // the utilisation is 1 at a limit below the table's end
+    for (k, &d) in directions.iter().enumerate() {
+        let v = r.intact[k];
+        if v > 0.0 && v < relation.strongest() {
+            let u = |wind: f64| {
+                site.utilisation(0, &weather_at(&relation, Offsets::default(), d, wind), 0.0)
+                    .unwrap()
+            };
+            assert!(
+                u(v) <= 1.0 && u(v + 0.01) > 1.0,
+                "{d} deg: {} {}",
+                u(v),
+                u(v + 0.01)
+            );
+        }
+    }
+}
+
+#[test]
+fn site_limits_mirror_with_the_weather_on_a_symmetric_vessel() {
+    use dpcap_shared::capability::site::site_limits::{Offsets, SiteRelation, site_limits};
+    let vessel = common::symmetric_psv();
+    let site = model(&vessel);
+    let relation = SiteRelation::table_2_1();
+    let directions = [30.0, 90.0, 150.0];
+    let mirrored = [330.0, 270.0, 210.0];
+    let offsets = Offsets {
+        waves_deg: 20.0,
+        current_deg: 70.0,
+    };
+    let back = Offsets {
+        waves_deg: -20.0,
+        current_deg: -70.0,
+    };
+    let a = site_limits(&site, &relation, offsets, &directions, false).unwrap();
+    let b = site_limits(&site, &relation, back, &mirrored, false).unwrap();
+    for (x, y) in a.intact.iter().zip(&b.intact) {
+        assert!((x - y).abs() <= 0.01, "{x} against {y}");
+    }
+    // the current across the wind changes the limits: the offsets are not ignored
+    let collinear = site_limits(&site, &relation, Offsets::default(), &directions, false).unwrap();
+    assert!(
+        a.intact
+            .iter()
+            .zip(&collinear.intact)
+            .any(|(x, y)| (x - y).abs() > 0.1)
+    );
+}
