@@ -184,6 +184,9 @@ pub struct OperabilityArgs {
     /// Also the best heading within FROM:TO (deg, clockwise).
     #[arg(long)]
     sector: Option<String>,
+    /// Write the self-contained HTML report (tables, the polar, the credit) to this file.
+    #[arg(long)]
+    report: Option<PathBuf>,
 }
 
 fn site_options(args: &CriterionArgs) -> Result<SiteOptions> {
@@ -715,6 +718,9 @@ pub fn operability_command(args: OperabilityArgs, out: &mut String) -> Result<Ex
     if let Some(dir) = &c.plot {
         operability_plots(&r, dir)?;
     }
+    if let Some(path) = &args.report {
+        crate::level1::write(path, &dpcap_shared::capability::site::report::html(&r))?;
+    }
     Ok(ExitCode::SUCCESS)
 }
 
@@ -727,6 +733,11 @@ fn scatter_command(
     out: &mut String,
 ) -> Result<ExitCode> {
     use dpcap_shared::capability::site::scatter::{read_scatter_csv, scatter_operability};
+    if args.report.is_some() {
+        return Err(anyhow!(
+            "--report: the report is of a time series (--hindcast)"
+        ));
+    }
     if request.options.window_hours.is_some() || request.options.sector_deg.is_some() {
         return Err(anyhow!(
             "--window-hours and --sector need a time series (--hindcast): a scatter diagram has no persistence"

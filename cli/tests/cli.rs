@@ -775,6 +775,30 @@ fn operability_prints_the_contracted_json() {
         let svg = std::fs::read_to_string(plots.join(f)).unwrap();
         assert!(svg.contains("<svg") && svg.contains("MET Norway"), "{f}");
     }
+    let report = dir.path().join("operability.html");
+    let out = dpcap(&[
+        "operability",
+        "--vessel",
+        "psv-80",
+        "--hindcast",
+        file.to_str().unwrap(),
+        "--headings",
+        "0:330:30",
+        "--failures",
+        "--window-hours",
+        "6",
+        "--report",
+        report.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let html = std::fs::read_to_string(&report).unwrap();
+    assert!(html.starts_with("<!DOCTYPE html>") && html.contains("<svg"));
+    assert!(html.contains("MET Norway (NORA3 hindcast)") && html.contains("worst case"));
+    assert!(!html.contains("<script"), "self-contained, no script");
     for format in ["csv", "table"] {
         let out = dpcap(&[
             "operability",

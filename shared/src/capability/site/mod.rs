@@ -3,10 +3,12 @@
 //! condition, the best heading and the safe sectors ([`utilisation`]); operability over a
 //! hindcast ([`operability`]) read from its file's text ([`hindcast`]), or over a scatter diagram
 //! ([`scatter`]); the limiting wind per direction for a site's relation of wind, sea and current
-//! ([`site_limits`]: Level 2-Site with Level 1's loads).
+//! ([`site_limits`]: Level 2-Site with Level 1's loads); the operability report as HTML
+//! ([`report`]).
 
 pub mod hindcast;
 pub mod operability;
+pub mod report;
 pub mod scatter;
 pub mod site_limits;
 pub mod utilisation;

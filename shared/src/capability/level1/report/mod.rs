@@ -22,7 +22,7 @@ pub use format::esc;
 use format::*;
 use input_tables::*;
 use polar::*;
-pub use polar::{nice_step, polar_curves_svg};
+pub use polar::{nice_step, polar_curves_svg, polar_percent_svg};
 use result_tables::*;
 
 /// The whole report as one HTML document.
@@ -103,7 +103,8 @@ fn write_report(out: &mut String, r: &Level1Report) -> fmt::Result {
     )
 }
 
-const CSS: &str = "\
+/// The reports' style sheet (the operability report uses it too).
+pub const CSS: &str = "\
 body{font-family:\"DejaVu Sans\",\"Liberation Sans\",Arial,Helvetica,sans-serif;font-size:10pt;\
 color:#111;max-width:190mm;margin:1em auto;padding:0 1em;line-height:1.35}
 h1{font-size:17pt;margin:0.2em 0}h2{font-size:13pt;border-bottom:1px solid #888;margin-top:1.4em}

@@ -41,6 +41,37 @@ pub fn polar_curves_svg(
     plot.svg(&traces, true)
 }
 
+/// A polar of labelled shares in percent, each `(label, value per direction, dashed)`, rings
+/// every 20 % to 100 %: the operability report's workable share per heading.
+pub fn polar_percent_svg(
+    title: &str,
+    directions_deg: &[f64],
+    curves: &[(String, Vec<f64>, bool)],
+) -> String {
+    const COLORS: [&str; 4] = ["#1f77b4", "#d62728", "#2ca02c", "#ff7f0e"];
+    let traces: Vec<Trace> = curves
+        .iter()
+        .enumerate()
+        .map(|(i, (label, values, dashed))| Trace {
+            label: label.clone(),
+            color: COLORS[i % COLORS.len()],
+            width: if *dashed { 1.5 } else { 2.5 },
+            dash: dashed.then_some("6 4"),
+            values: values.clone(),
+        })
+        .collect();
+    let plot = Polar {
+        title: title.to_string(),
+        unit: " %",
+        rings: Rings {
+            outer: 100.0,
+            radii: vec![20.0, 40.0, 60.0, 80.0, 100.0],
+        },
+        directions_deg,
+    };
+    plot.svg(&traces, false)
+}
+
 /// One case's values per direction.
 pub(super) struct CaseView<'a> {
     pub(super) numbers: &'a [u8],

@@ -1,0 +1,155 @@
+//! The operability report: one self-contained HTML file (the Level 1 report's style, inline SVG;
+//! no script, no network): the criterion and conventions, the weather's source and credit, the
+//! best heading's shares by month, the workable share per heading as a polar and a table, and the
+//! weather windows. A pure function of the answer: the same answer gives the same bytes.
+
+use std::fmt::{self, Write as _};
+
+use crate::capability::level1::report::{CSS, esc, polar_percent_svg};
+use crate::capability::site::operability::{BestHeadingCase, OperabilityReport};
+
+/// The whole report as one HTML document.
+pub fn html(r: &OperabilityReport) -> String {
+    let mut out = String::new();
+    write_report(&mut out, r).expect("writing to a String cannot fail");
+    out
+}
+
+const MONTHS: [&str; 12] = [
+    "Jan", "Feb", "Mar", "Apr", "May", "Jun", "Jul", "Aug", "Sep", "Oct", "Nov", "Dec",
+];
+
+fn percent(v: Option<f64>) -> String {
+    v.map_or("&ndash;".into(), |v| format!("{:.1}", 100.0 * v))
+}
+
+fn write_report(out: &mut String, r: &OperabilityReport) -> fmt::Result {
+    let res = &r.result;
+    writeln!(
+        out,
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>Operability of {v}</title>\n<style>{CSS}</style>\n</head>\n<body>\n<h1>Operability of {v}</h1>",
+        v = esc(&r.vessel)
+    )?;
+    writeln!(
+        out,
+        "<p>{} h from {} to {} ({} skipped, step {} h).</p>\n<p class=\"note\">{}.<br>{}.</p>",
+        res.hours,
+        esc(&res.first_time),
+        esc(&res.last_time),
+        res.skipped_hours,
+        res.step_h,
+        esc(&r.criterion),
+        esc(&r.conventions)
+    )?;
+    if let Some(source) = &r.source {
+        writeln!(out, "<p class=\"note\">Weather: {}.</p>", esc(source))?;
+    }
+    if let Some(credit) = &r.credit {
+        writeln!(out, "<p class=\"note\">Weather data: {}.</p>", esc(credit))?;
+    }
+    best_section(out, r)?;
+    headings_section(out, r)?;
+    writeln!(
+        out,
+        "<footer>dpcap {} &middot; operability{}</footer>\n</body>\n</html>",
+        env!("CARGO_PKG_VERSION"),
+        r.credit.as_deref().map_or(String::new(), |c| format!(
+            " &middot; weather data: {}",
+            esc(c)
+        ))
+    )
+}
+
+/// The best heading each hour: shares per case by month and over the record, and its windows.
+fn best_section(out: &mut String, r: &OperabilityReport) -> fmt::Result {
+    let b = &r.result.best_heading;
+    let mut cases: Vec<(String, &BestHeadingCase)> = vec![("intact".into(), &b.intact)];
+    cases.extend(
+        b.failures
+            .iter()
+            .map(|f| (format!("{} lost", f.group), &f.case)),
+    );
+    if let Some(w) = &b.worst_case {
+        cases.push(("worst case".into(), w));
+    }
+    writeln!(
+        out,
+        "<section>\n<h2>At the best heading each hour</h2>\n<table>\n<caption>Workable share, %</caption>\n<thead><tr><th>case</th>{}<th>year</th></tr></thead>\n<tbody>",
+        MONTHS
+            .iter()
+            .map(|m| format!("<th>{m}</th>"))
+            .collect::<String>()
+    )?;
+    for (name, c) in &cases {
+        let months: String = c
+            .by_month
+            .iter()
+            .map(|m| format!("<td class=\"n\">{}</td>", percent(*m)))
+            .collect();
+        writeln!(
+            out,
+            "<tr><td>{}</td>{months}<td class=\"n\">{}</td></tr>",
+            esc(name),
+            percent(Some(c.workable_share))
+        )?;
+    }
+    writeln!(out, "</tbody>\n</table>")?;
+    for (name, c) in &cases {
+        if let Some(w) = &c.windows {
+            let hours = |h: Option<f64>| h.map_or("never".into(), |h| format!("{h} h"));
+            writeln!(
+                out,
+                "<p>{} h windows, {}: {} % of start times; wait P50 {}, P90 {}.</p>",
+                w.duration_h,
+                esc(name),
+                percent(Some(w.start_share)),
+                hours(w.p50_wait_h),
+                hours(w.p90_wait_h)
+            )?;
+        }
+    }
+    writeln!(out, "</section>")
+}
+
+/// Per fixed heading: the polar and the table of every case.
+fn headings_section(out: &mut String, r: &OperabilityReport) -> fmt::Result {
+    let res = &r.result;
+    let cases = r.fixed_cases();
+    let curves: Vec<(String, Vec<f64>, bool)> = cases
+        .iter()
+        .filter(|(n, _)| n == "intact" || n == "worst_case")
+        .map(|(n, c)| {
+            (
+                n.replace('_', " "),
+                c.workable_share.iter().map(|v| 100.0 * v).collect(),
+                false,
+            )
+        })
+        .collect();
+    writeln!(
+        out,
+        "<section>\n<h2>At a fixed heading</h2>\n<figure>{}</figure>",
+        polar_percent_svg("Workable share per heading (%)", &res.headings_deg, &curves)
+    )?;
+    writeln!(
+        out,
+        "<table>\n<caption>Workable share, %, per heading (deg)</caption>\n<thead><tr><th>heading</th>{}</tr></thead>\n<tbody>",
+        cases
+            .iter()
+            .map(|(n, _)| format!("<th>{}</th>", esc(&n.replace('_', " "))))
+            .collect::<String>()
+    )?;
+    for (j, h) in res.headings_deg.iter().enumerate() {
+        let cells: String = cases
+            .iter()
+            .map(|(_, c)| {
+                format!(
+                    "<td class=\"n\">{}</td>",
+                    percent(Some(c.workable_share[j]))
+                )
+            })
+            .collect();
+        writeln!(out, "<tr><td class=\"n\">{h}</td>{cells}</tr>")?;
+    }
+    writeln!(out, "</tbody>\n</table>\n</section>")
+}
