@@ -342,3 +342,57 @@ fn bad_page_parameters_and_formats_are_refused_naming_the_field() {
         assert_eq!(b["errors"][0]["field"], "format", "{path}: {b}");
     }
 }
+
+/// An operability job's per-step results as Parquet, read by polars: one row per step,
+/// condition and heading, whose workable shares per condition and heading are the JSON answer's.
+const OPERABILITY_CHECKS: &str = r#"
+import json, os, urllib.request
+import polars as pl
+
+server, job = os.environ["DPCAP_SERVER"], os.environ["JOB"]
+answer = json.loads(urllib.request.urlopen(f"{server}/api/v1/jobs/{job}/operability").read())
+df = pl.read_parquet(f"{server}/api/v1/jobs/{job}/operability?format=parquet")
+assert df.columns == ["time", "month", "condition", "heading_deg", "utilisation", "workable"], df.columns
+assert [str(t) for t in df.dtypes] == ["String", "Int64", "String", "Float64", "Float64", "Boolean"], df.dtypes
+headings = answer["headings_deg"]
+assert df.height == answer["hours"] * len(headings) * 3, df.height
+assert df["time"][0] == answer["first_time"] and df["time"][-1] == answer["last_time"]
+cases = [("intact", answer["intact"])] + [(f["group"], f) for f in answer["failures"]]
+for name, case in cases:
+    shares = (df.filter(pl.col("condition") == name).group_by("heading_deg")
+              .agg(pl.col("workable").mean()).sort("heading_deg"))
+    assert shares["heading_deg"].to_list() == headings
+    for got, want in zip(shares["workable"].to_list(), case["workable_share"]):
+        assert abs(got - want) < 1e-12, (name, got, want)
+print("operability dataframe ok", flush=True)
+os._exit(0)
+"#;
+
+#[test]
+fn an_operability_answer_per_step_as_parquet_has_the_json_shares() {
+    python_with_dataframes();
+    let dir = tempfile::tempdir().unwrap();
+    let server = Server::start(SERVER, &dir.path().join("dpcap.sqlite"), &[]);
+    let (status, stored) = dpcap_tests::service::upload_hindcast(
+        &server,
+        "",
+        &dpcap_tests::service::hindcast_text(None),
+    );
+    assert_eq!(status, 201, "{stored}");
+    let job = submit(
+        &server,
+        &json!({"kind": "operability", "vessel": "psv-80", "hindcast": stored["id"],
+                "options": {"headings_deg": [0.0, 45.0, 90.0], "failures": true}}),
+    )["id"]
+        .as_i64()
+        .expect("an id");
+    wait_done(&server, job, 120);
+    let out = run_python(
+        OPERABILITY_CHECKS,
+        &[
+            ("DPCAP_SERVER", server.url.clone()),
+            ("JOB", job.to_string()),
+        ],
+    );
+    assert!(out.contains("operability dataframe ok"), "{out}");
+}

@@ -35,6 +35,87 @@ pub fn series_parquet(series: &TimeSeries) -> Result<Vec<u8>, ParquetError> {
     write_file(fields, &columns)
 }
 
+/// An operability job's per-step results as Parquet, one row per step, condition and heading:
+/// `time` (ISO 8601 UTC), `month`, `condition` ("intact" or the group lost), `heading_deg`,
+/// `utilisation` (null where the step was skipped or no scale of the load is balanced),
+/// `workable` (null where skipped).
+pub fn utilisation_parquet(
+    series: &dpcap_shared::capability::site::operability::Series,
+    table: &dpcap_shared::capability::site::operability::UtilisationTable,
+    limit: f64,
+) -> Result<Vec<u8>, ParquetError> {
+    let times = series.times();
+    let n = table.headings_deg.len();
+    let rows = series.weather.len() * n * table.cases.len();
+    let (mut time, mut month, mut condition, mut heading) = (
+        Vec::with_capacity(rows),
+        Vec::with_capacity(rows),
+        Vec::with_capacity(rows),
+        Vec::with_capacity(rows),
+    );
+    let (mut utilisation, mut u_levels) = (Vec::with_capacity(rows), Vec::with_capacity(rows));
+    let (mut workable, mut w_levels) = (Vec::with_capacity(rows), Vec::with_capacity(rows));
+    for (group, values) in &table.cases {
+        let name = ByteArray::from(group.as_deref().unwrap_or("intact"));
+        for (k, step) in values.chunks(n).enumerate() {
+            for (j, &u) in step.iter().enumerate() {
+                time.push(ByteArray::from(times[k].as_str()));
+                month.push(i64::from(series.months[k]));
+                condition.push(name.clone());
+                heading.push(table.headings_deg[j]);
+                u_levels.push(i16::from(u.is_finite()));
+                if u.is_finite() {
+                    utilisation.push(u);
+                }
+                w_levels.push(i16::from(!u.is_nan()));
+                if !u.is_nan() {
+                    workable.push(u <= limit);
+                }
+            }
+        }
+    }
+    let text = |name: &str| {
+        field(
+            name,
+            PhysicalType::BYTE_ARRAY,
+            Some(LogicalType::String),
+            Repetition::REQUIRED,
+        )
+    };
+    let fields = vec![
+        text("time")?,
+        field("month", PhysicalType::INT64, None, Repetition::REQUIRED)?,
+        text("condition")?,
+        field(
+            "heading_deg",
+            PhysicalType::DOUBLE,
+            None,
+            Repetition::REQUIRED,
+        )?,
+        field(
+            "utilisation",
+            PhysicalType::DOUBLE,
+            None,
+            Repetition::OPTIONAL,
+        )?,
+        field(
+            "workable",
+            PhysicalType::BOOLEAN,
+            None,
+            Repetition::OPTIONAL,
+        )?,
+    ];
+    let columns = [
+        Column::Text(time, None),
+        Column::Int(month, None),
+        Column::Text(condition, None),
+        Column::Double(heading, None),
+        Column::Double(utilisation, Some(u_levels)),
+        Column::Bool(workable, Some(w_levels)),
+    ];
+    write_file(fields, &columns)
+}
+
 /// Flat JSON records as Parquet, one column per key: the first record's keys in its order, then
 /// each new key as met. A column's type is inferred over every row: all booleans BOOLEAN, all
 /// integers INT64, any other numbers DOUBLE, strings UTF-8 BYTE_ARRAY; arrays, objects and mixed

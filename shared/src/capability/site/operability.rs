@@ -37,6 +37,28 @@ impl Series {
     pub fn skipped(&self) -> usize {
         self.weather.iter().filter(|w| w.is_none()).count()
     }
+
+    /// Each step's time, ISO 8601 UTC (from the first time and the step).
+    pub fn times(&self) -> Vec<String> {
+        let utc = jiff::tz::Offset::UTC;
+        let Ok(first) = self
+            .first_time
+            .parse::<jiff::Timestamp>()
+            .map(|t| t.as_second())
+        else {
+            return vec![String::new(); self.weather.len()];
+        };
+        let step = (self.step_h * 3600.0).round() as i64;
+        (0..self.weather.len() as i64)
+            .map(|k| {
+                jiff::Timestamp::from_second(first + k * step).map_or(String::new(), |t| {
+                    utc.to_datetime(t)
+                        .strftime("%Y-%m-%dT%H:%M:%SZ")
+                        .to_string()
+                })
+            })
+            .collect()
+    }
 }
 
 /// The utilisation of every step and heading of a series, per condition of a [`SiteModel`].

@@ -11,14 +11,21 @@ use dpcap_shared::capability::site::operability::{
 };
 use dpcap_shared::capability::site::utilisation::SiteModel;
 
-use super::formats::FormatQuery;
+use super::formats::{FormatQuery, ParquetFile, parquet_response};
 use crate::service::extract::{Path, Query};
+use crate::service::parquet::utilisation_parquet;
 use crate::service::planner::{JobRequest, OperabilityJobRequest};
 use crate::service::problem::{Problem, ProblemResponse};
 use crate::service::routes::jobs::{job_hindcast, load_job, read_hindcast};
 use crate::service::routes::vessels::{Format, csv_response, find, json_or_csv};
 use crate::service::state::Shared;
 use crate::service::store::JobRow;
+
+/// The answer, or the per-step results as Parquet.
+enum Answer {
+    Report(Box<OperabilityReport>),
+    Parquet(Vec<u8>),
+}
 
 /// An operability job's request, or 422 when the job is of another kind.
 fn operability_request(job: &JobRow) -> Result<OperabilityJobRequest, Problem> {
@@ -39,8 +46,9 @@ fn operability_request(job: &JobRow) -> Result<OperabilityJobRequest, Problem> {
 
 #[utoipa::path(get, path = "/api/v1/jobs/{id}/operability", tag = "results",
     params(("id" = i64, Path, description = "job id"), FormatQuery),
-    responses((status = 200, description = "the answer of `dpcap operability` (CSV: its table, one row per heading and one for the best heading)",
-            content((OperabilityReport = "application/json"), (String = "text/csv"))),
+    responses((status = 200, description = "the answer of `dpcap operability` (CSV: its table, one row per heading and one for the best heading; Parquet: one row per step, condition and heading with its time, month, utilisation and whether it is workable)",
+            content((OperabilityReport = "application/json"), (String = "text/csv"), (ParquetFile = "application/vnd.apache.parquet"))),
+        (status = 206, description = "the byte range asked of the Parquet file", content((ParquetFile = "application/vnd.apache.parquet"))),
         (status = 404, response = ProblemResponse),
         (status = 409, response = ProblemResponse),
         (status = 422, response = ProblemResponse)))]
@@ -48,8 +56,15 @@ pub async fn job_operability(
     State(s): State<Shared>,
     Path(id): Path<i64>,
     Query(q): Query<FormatQuery>,
+    headers: axum::http::HeaderMap,
 ) -> Result<Response, Problem> {
-    let format = json_or_csv(q.format)?;
+    let range = headers.get(axum::http::header::RANGE).cloned();
+    let parquet = q.format == Some(Format::Parquet);
+    let format = if parquet {
+        Format::Json
+    } else {
+        json_or_csv(q.format)?
+    };
     let job = load_job(&s.store, id).await?;
     let request = operability_request(&job)?;
     let rows = s.store.results(job.id).await?;
@@ -68,7 +83,7 @@ pub async fn job_operability(
         .await?
         .vessel;
     let hindcast = job_hindcast(&s.store, &request.hindcast).await?;
-    let answer = tokio::task::spawn_blocking(move || -> Result<OperabilityReport, Problem> {
+    let answer = tokio::task::spawn_blocking(move || -> Result<Answer, Problem> {
         let series = read_hindcast(&hindcast)?;
         let asked = request.options.request()?;
         let model = SiteModel::new(&vessel, request.options.site).map_err(Problem::internal)?;
@@ -94,7 +109,12 @@ pub async fn job_operability(
         let credit = dpcap_shared::capability::site::hindcast::credit(&hindcast.content);
         let reading: dpcap_shared::capability::site::hindcast::ReadOptions =
             serde_json::from_str(&hindcast.reading).map_err(Problem::internal)?;
-        Ok(report(
+        if parquet {
+            let bytes = utilisation_parquet(&series, &table, asked.options.utilisation_limit)
+                .map_err(Problem::internal)?;
+            return Ok(Answer::Parquet(bytes));
+        }
+        Ok(Answer::Report(Box::new(report(
             &model,
             &series,
             &table,
@@ -102,12 +122,13 @@ pub async fn job_operability(
             source,
             credit,
             Some(reading.conventions),
-        ))
+        ))))
     })
     .await
     .map_err(Problem::internal)??;
-    Ok(match format {
-        Format::Csv => csv_response(answer.to_csv()),
-        _ => Json(answer).into_response(),
+    Ok(match (answer, format) {
+        (Answer::Parquet(bytes), _) => parquet_response(bytes, range.as_ref()),
+        (Answer::Report(r), Format::Csv) => csv_response(r.to_csv()),
+        (Answer::Report(r), _) => Json(*r).into_response(),
     })
 }
