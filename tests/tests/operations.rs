@@ -464,7 +464,11 @@ fn migration_0007_moves_inline_results_into_results_once() {
 
     let sqlite = Sqlite::open(&old, None);
     let (version,): (i64,) = sqlite.rows("SELECT MAX(version) FROM _sqlx_migrations")[0];
-    assert_eq!(version, 7, "migrated to 0007");
+    // every migration ran: 0007 and those after it
+    let newest = std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../migrations"))
+        .expect("the migrations")
+        .count() as i64;
+    assert_eq!(version, newest, "migrated through 0007 to the newest");
     let moved: Vec<(String, String, String)> =
         sqlite.rows("SELECT input_hash, model_version, summary FROM results ORDER BY input_hash");
     assert_eq!(moved, results, "each result once, unchanged");

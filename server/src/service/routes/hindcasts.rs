@@ -107,7 +107,7 @@ fn reading(q: &UploadQuery, text: &[u8]) -> Result<ReadOptions, Problem> {
     let columns = Columns::nora3()
         .with_names(entries)
         .map_err(|e| Problem::field("columns", e))?;
-    let constant_current = match q.current.as_deref() {
+    let constant_current = match q.current.as_deref().filter(|c| !c.trim().is_empty()) {
         None => None,
         Some(text) => {
             let parts: Vec<Option<f64>> = text
@@ -147,7 +147,8 @@ fn reading(q: &UploadQuery, text: &[u8]) -> Result<ReadOptions, Problem> {
 #[utoipa::path(post, path = "/api/v1/hindcasts", tag = "hindcasts", params(UploadQuery),
     request_body(content = String, content_type = "text/csv",
         description = "a CSV hindcast: time (UTC), wind speed (10 m, 1 h mean) and direction, Hs, Tp, mean wave direction, optionally current speed and direction; metocean-api's NORA3 names unless `columns` says otherwise"),
-    responses((status = 201, description = "read and stored", body = HindcastDoc),
+    responses((status = 201, description = "read and stored", body = HindcastDoc,
+            links(("hindcast" = (operation_id = "get_hindcast", parameters(("id" = "$response.body#/id")))))),
         (status = 200, description = "the same bytes read the same way were stored before", body = HindcastDoc),
         (status = 413, response = ProblemResponse),
         (status = 422, response = ProblemResponse)))]
@@ -170,7 +171,11 @@ pub async fn upload_hindcast(
     h.update(b"\n");
     h.update(reading_json.as_bytes());
     let id = hex::encode(h.finalize());
-    let name = q.name.clone().unwrap_or_else(|| "hindcast".into());
+    let name = q
+        .name
+        .clone()
+        .filter(|n| !n.trim().is_empty())
+        .unwrap_or_else(|| "hindcast".into());
     let new = s
         .store
         .store_hindcast(&NewHindcast {

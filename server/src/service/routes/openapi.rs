@@ -53,7 +53,7 @@ pub fn router() -> Router<Shared> {
     ),
     components(
         schemas(ProblemBody, FieldProblem, vessels::Format, vessels::TableFormat, results::CasesFormat, level1::Level1Format,
-            dpcap_shared::thrust::Edition, crate::service::status::JobStatus),
+            dpcap_shared::thrust::Edition, crate::service::status::JobStatus, hindcasts::ConventionChoice),
         responses(ProblemResponse)
     ),
     modifiers(&CommonErrors)
