@@ -39,7 +39,7 @@ impl Columns {
         }
     }
 
-    /// The keys [`Columns::set`] takes.
+    /// The keys [`Columns::with_names`] takes.
     pub const KEYS: &'static str = "time, wind_speed, wind_direction, hs, tp, wave_direction, \
         current_speed, current_direction";
 
