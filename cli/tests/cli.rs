@@ -944,7 +944,7 @@ fn utilisation_prints_each_thruster_per_heading_and_the_best_heading() {
     assert!(failures[0]["headings"][0]["thrusters"][0].is_null());
     assert_clean_failure(
         &dpcap(&["utilisation", "--vessel", "psv-80", "--wind=-3"]),
-        "--wind: must be >= 0",
+        "--wind: must be between 0 and 100",
     );
     assert_clean_failure(
         &dpcap(&["utilisation", "--vessel", "psv-80", "--hs", "2"]),

@@ -705,6 +705,7 @@ fn the_openapi_document_is_3_1_and_lists_every_endpoint() {
         ("/api/v1/hindcasts", "post"),
         ("/api/v1/hindcasts", "get"),
         ("/api/v1/hindcasts/{id}", "get"),
+        ("/api/v1/vessels/{name}/utilisation", "get"),
         ("/api/v1/jobs/{id}/cases", "get"),
         ("/api/v1/jobs/{id}/cases/{case}/timeseries", "get"),
         ("/api/v1/jobs/{id}/timeseries", "get"),
@@ -1234,4 +1235,71 @@ fn bad_hindcasts_and_operability_jobs_are_refused_and_nothing_is_stored() {
     assert_problem(status, &kind, &body, 422, "no-such");
     let (_, _, jobs) = call("GET", &server.api("jobs"), None);
     assert_eq!(jobs, json!([]), "no refused job is stored");
+}
+
+#[test]
+fn utilisation_over_http_is_the_command_lines_envelope() {
+    let dir = tempfile::tempdir().unwrap();
+    let server = Server::start(
+        SERVER,
+        &dir.path().join("dpcap.sqlite"),
+        &["--workers", "0"],
+    );
+    let query = "wind_mps=20&wind_from_deg=90&hs_m=4&tp_s=8&current_mps=0.5&headings=0:330:30&failures=true";
+    let (status, _, doc) = call(
+        "GET",
+        &server.api(&format!("vessels/psv-80/utilisation?{query}")),
+        None,
+    );
+    assert_eq!(status, 200, "{doc}");
+    let out = Command::new(env!("CARGO_BIN_EXE_it-dpcap"))
+        .args([
+            "utilisation",
+            "--vessel",
+            "psv-80",
+            "--wind",
+            "20",
+            "--wind-from",
+            "90",
+            "--hs",
+            "4",
+            "--tp",
+            "8",
+            "--current",
+            "0.5",
+            "--headings",
+            "0:330:30",
+            "--failures",
+            "--format",
+            "json",
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let local: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(
+        doc["intact"], local["intact"],
+        "the same envelope as the command line's"
+    );
+    assert_eq!(doc["failures"], local["failures"]);
+    assert_eq!(doc["thrusters"], json!(["AZ1", "AZ2", "BT1", "BT2"]));
+    assert_eq!(doc["intact"]["best_heading_deg"], 90.0);
+    let (status, kind, body) = call(
+        "GET",
+        &server.api("vessels/psv-80/utilisation?hs_m=3"),
+        None,
+    );
+    assert_problem(status, &kind, &body, 422, "tp_s");
+    let (status, kind, body) = call(
+        "GET",
+        &server.api("vessels/psv-80/utilisation?headings=0:10:0"),
+        None,
+    );
+    assert_problem(status, &kind, &body, 422, "headings");
+    let (status, kind, body) = call("GET", &server.api("vessels/nope/utilisation"), None);
+    assert_problem(status, &kind, &body, 404, "nope");
 }

@@ -49,6 +49,7 @@ pub fn router(state: AppState) -> Router {
         .merge(routes::vessels::router())
         .merge(routes::level1::router())
         .merge(routes::hindcasts::router())
+        .merge(routes::utilisation::router())
         .merge(routes::jobs::router())
         .merge(routes::results::router())
         .merge(routes::reruns::router())

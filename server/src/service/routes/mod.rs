@@ -9,5 +9,6 @@ pub mod metrics;
 pub mod openapi;
 pub mod reruns;
 pub mod results;
+pub mod utilisation;
 pub mod vessels;
 pub mod workers;

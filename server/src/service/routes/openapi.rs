@@ -9,7 +9,7 @@ use utoipa::openapi::security::{HttpAuthScheme, HttpBuilder, SecurityRequirement
 use utoipa::openapi::{Ref, RefOr};
 use utoipa::{Modify, OpenApi};
 
-use super::{events, hindcasts, jobs, level1, reruns, results, vessels, workers};
+use super::{events, hindcasts, jobs, level1, reruns, results, utilisation, vessels, workers};
 use crate::service::problem::{FieldProblem, ProblemBody, ProblemResponse};
 use crate::service::state::Shared;
 
@@ -33,6 +33,7 @@ pub fn router() -> Router<Shared> {
         vessels::vessel_revisions,
         vessels::vessel_static_polar,
         level1::vessel_level1,
+        utilisation::vessel_utilisation,
         hindcasts::upload_hindcast,
         hindcasts::list_hindcasts,
         hindcasts::get_hindcast,
@@ -53,7 +54,8 @@ pub fn router() -> Router<Shared> {
     ),
     components(
         schemas(ProblemBody, FieldProblem, vessels::Format, vessels::TableFormat, results::CasesFormat, level1::Level1Format,
-            dpcap_shared::thrust::Edition, crate::service::status::JobStatus, hindcasts::ConventionChoice),
+            dpcap_shared::thrust::Edition, crate::service::status::JobStatus, hindcasts::ConventionChoice,
+            dpcap_shared::capability::site::weather::Axes),
         responses(ProblemResponse)
     ),
     modifiers(&CommonErrors)

@@ -247,7 +247,10 @@ fn parse_line(
     };
     let raw = |k: usize| record.get(k).unwrap_or("");
     let (seconds, month, iso) = parse_time(raw(at.time)).map_err(|r| fail(at.time, r))?;
-    const SPEED: (f64, f64) = (0.0, f64::MAX);
+    // the bounds of `WeatherState::check`: physical values only
+    const SPEED: (f64, f64) = (0.0, 100.0);
+    const SEA: (f64, f64) = (0.0, 40.0);
+    const CURRENT: (f64, f64) = (0.0, 10.0);
     const DIRECTION: (f64, f64) = (0.0, 360.0);
     // a value, None where missing; out-of-range values are errors even where gaps are skipped
     let value = |k: usize, range: (f64, f64)| -> Result<Option<f64>, HindcastError> {
@@ -266,10 +269,10 @@ fn parse_line(
         }
     };
     let wind = (value(at.wind.0, SPEED)?, value(at.wind.1, DIRECTION)?);
-    let (hs, tp) = (value(at.hs, SPEED)?, value(at.tp, SPEED)?);
+    let (hs, tp) = (value(at.hs, SEA)?, value(at.tp, SEA)?);
     let waves = value(at.waves, DIRECTION)?;
     let current = match at.current {
-        Some((s, d)) => (value(s, SPEED)?, value(d, DIRECTION)?),
+        Some((s, d)) => (value(s, CURRENT)?, value(d, DIRECTION)?),
         None => {
             let (speed, from) = options.constant_current.unwrap_or((0.0, 0.0));
             (Some(speed), Some(from))

@@ -89,7 +89,9 @@ pub struct HeadingUtilisation {
 impl<'a> SiteModel<'a> {
     pub fn new(vessel: &'a Vessel, options: SiteOptions) -> Result<SiteModel<'a>, SiteError> {
         let mut c = crate::base::validation::Checker::new();
-        c.at("dynamic_factor", |c| c.positive("", options.dynamic_factor));
+        c.at("dynamic_factor", |c| {
+            c.positive_at_most("", options.dynamic_factor, 10.0)
+        });
         c.at("external", |c| options.external.check(c));
         c.finish().map_err(SiteError::Invalid)?;
         let hull = level1_hull(vessel).map_err(SiteError::Missing)?;

@@ -63,13 +63,14 @@ impl WeatherState {
         }
     }
 
-    /// Every value finite, the speeds and the wave height not negative, a positive peak period
-    /// where there are waves; errors name the field under `prefix`.
+    /// Every value finite and physical (a wind up to 100 m/s, Hs and Tp up to 40 m and s, a
+    /// current up to 10 m/s, none negative), a positive peak period where there are waves;
+    /// errors name the field.
     pub fn check(&self, c: &mut Checker) {
-        c.non_negative("wind_mps", self.wind_mps);
-        c.non_negative("hs_m", self.hs_m);
-        c.non_negative("tp_s", self.tp_s);
-        c.non_negative("current_mps", self.current_mps);
+        c.within("wind_mps", self.wind_mps, 0.0, 100.0);
+        c.within("hs_m", self.hs_m, 0.0, 40.0);
+        c.within("tp_s", self.tp_s, 0.0, 40.0);
+        c.within("current_mps", self.current_mps, 0.0, 10.0);
         for (field, value) in [
             ("wind_from", self.wind_from),
             ("waves_from", self.waves_from),
@@ -94,6 +95,7 @@ impl WeatherState {
 
 /// The axes an external force is given in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 #[serde(rename_all = "lowercase")]
 pub enum Axes {
     /// Body axes: x forward, y to starboard, the moment clockwise seen from above.
@@ -107,6 +109,7 @@ pub enum Axes {
 /// A constant force on the vessel (N, N, N m), not multiplied by the dynamic factor: it is the
 /// operation's own steady load, not the weather's.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct ExternalForce {
     pub fx_n: f64,
     pub fy_n: f64,
@@ -131,10 +134,11 @@ impl ExternalForce {
         }
     }
 
+    /// Finite and within what any vessel's thrusters could meet (10^9 N, 10^12 N m).
     pub fn check(&self, c: &mut Checker) {
-        c.finite("fx_n", self.fx_n);
-        c.finite("fy_n", self.fy_n);
-        c.finite("mz_nm", self.mz_nm);
+        c.within("fx_n", self.fx_n, -1e9, 1e9);
+        c.within("fy_n", self.fy_n, -1e9, 1e9);
+        c.within("mz_nm", self.mz_nm, -1e12, 1e12);
     }
 }
 
