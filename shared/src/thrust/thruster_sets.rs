@@ -410,9 +410,14 @@ impl ConditionBase {
         let mut beta = vec![];
         for (k, unit) in &self.unit_sets {
             let (pieces, b) = set(*k, unit);
+            // field by field: `..unit.clone()` would copy the unit's pieces only to drop them
             thrusters.push(ThrusterSet {
+                name: unit.name.clone(),
+                x: unit.x,
+                y: unit.y,
                 pieces,
-                ..unit.clone()
+                power: unit.power,
+                weight: unit.weight,
             });
             beta.push(b);
         }
