@@ -96,6 +96,15 @@ venv=$(cd "$venv" && pwd)
 export PATH="$venv/bin:$PATH"
 export DPCAP_SCHEMATHESIS="$venv/bin/st"
 export DPCAP_CHROMIUM="$chromium" DPCAP_CHROMEDRIVER="$chromedriver"
+# MET Norway's hindcast beside the repository (../shared/data/metocean, never copied in): where
+# the folder is there its tests must run (a file missing from it fails them); where it is not,
+# they say NOT RUN, and this says so before the tests start
+metocean=${DPCAP_METOCEAN_DIR:-$PWD/../shared/data/metocean}
+if [ -d "$metocean" ]; then
+    export DPCAP_METOCEAN=required DPCAP_METOCEAN_DIR="$metocean"
+else
+    echo "note: no metocean data at $metocean: the tests on the NORA3 year will not run"
+fi
 "$DPCAP_SCHEMATHESIS" --version
 
 # Each step runs even when one before it failed, and the tests run past a failing test binary

@@ -10,14 +10,14 @@ use std::process::ExitCode;
 use anyhow::{Context, Result, anyhow};
 use clap::{Args, ValueEnum};
 use dpcap_shared::capability::site::hindcast::{
-    Columns, Convention, CurrentSeries, FileConventions, ReadOptions, credit, read_csv,
+    ConventionChoice, CurrentSeries, FileConventions, ReadOptions, credit, read_csv,
     with_stand_in_current,
 };
 use dpcap_shared::capability::site::operability::{
     OperabilityOptions, OperabilityReport, OperabilityRequest, report,
 };
 use dpcap_shared::capability::site::utilisation::{Envelope, SiteError, SiteModel, SiteOptions};
-use dpcap_shared::capability::site::weather::{Axes, ExternalForce, WeatherState};
+use dpcap_shared::capability::site::weather::{Axes, ExternalForce, WeatherInput};
 use dpcap_shared::environment::level1_loads::DYNAMIC_FACTOR;
 use dpcap_shared::thrust::Edition;
 use dpcap_shared::work::ranges::{parse_list, parse_triple};
@@ -26,6 +26,7 @@ use crate::level1::field;
 use crate::output::Format;
 use crate::plot::{Line, Panel, PolarTrace, palette, polar_svg, stacked_chart};
 use crate::vessels::load_vessel;
+use dpcap_shared::capability::site::report::cases_csv;
 
 /// What both commands share: the vessel, the criterion and the headings.
 #[derive(Args, Debug)]
@@ -65,24 +66,6 @@ pub struct CriterionArgs {
 enum ExternalAxes {
     Vessel,
     Earth,
-}
-
-#[derive(Clone, Copy, Debug, ValueEnum, PartialEq)]
-enum DirectionConvention {
-    /// FROM, unless the file's comments name a product whose directions go towards.
-    Auto,
-    From,
-    Towards,
-}
-
-impl DirectionConvention {
-    fn or(self, file: Convention) -> Convention {
-        match self {
-            DirectionConvention::Auto => file,
-            DirectionConvention::From => Convention::From,
-            DirectionConvention::Towards => Convention::Towards,
-        }
-    }
 }
 
 /// The flags of `dpcap utilisation`.
@@ -154,16 +137,16 @@ pub struct OperabilityArgs {
     /// A constant current for every hour: SPEED,FROM (m/s, deg), where the file has none.
     #[arg(long)]
     current: Option<String>,
-    /// How the file's wind directions are written; auto: FROM unless the file's comments name
-    /// a metocean-api product whose directions go towards.
-    #[arg(long, value_enum, default_value_t = DirectionConvention::Auto)]
-    wind_convention: DirectionConvention,
+    /// How the file's wind directions are written, auto, from or towards; auto: FROM unless the
+    /// file's comments name a metocean-api product whose directions go towards.
+    #[arg(long, default_value = "auto")]
+    wind_convention: ConventionChoice,
     /// Waves: auto reads metocean-api's NORA3 wave products (thq) as TOWARDS, as it writes them.
-    #[arg(long, value_enum, default_value_t = DirectionConvention::Auto)]
-    wave_convention: DirectionConvention,
+    #[arg(long, default_value = "auto")]
+    wave_convention: ConventionChoice,
     /// Currents are often written going TOWARDS (the oceanographic convention).
-    #[arg(long, value_enum, default_value_t = DirectionConvention::Auto)]
-    current_convention: DirectionConvention,
+    #[arg(long, default_value = "auto")]
+    current_convention: ConventionChoice,
     /// A current series from another file (another place or years: a stand-in where the site
     /// has none of its own): each hour takes its current at the same date and time of day.
     #[arg(long, conflicts_with = "current")]
@@ -232,32 +215,35 @@ fn site_error(vessel: &str, e: SiteError) -> anyhow::Error {
 }
 
 fn flag_errors(errors: &dpcap_shared::base::validation::ValidationErrors) -> anyhow::Error {
+    flag_errors_as(errors, |field| field)
+}
+
+/// Each field error under its flag: `flag` renames a field where the flag is not its name
+/// with dashes.
+fn flag_errors_as<'a>(
+    errors: &'a dpcap_shared::base::validation::ValidationErrors,
+    flag: impl Fn(&'a str) -> &'a str,
+) -> anyhow::Error {
     let lines: Vec<String> = errors
         .0
         .iter()
-        .map(|f| format!("--{}: {}", f.field.replace('_', "-"), f.reason))
+        .map(|f| format!("--{}: {}", flag(&f.field).replace('_', "-"), f.reason))
         .collect();
     anyhow!(lines.join("\n"))
 }
 
-/// The weather's field errors under `dpcap utilisation`'s flags (wind_mps is --wind, ...).
-fn weather_flag_errors(errors: &dpcap_shared::base::validation::ValidationErrors) -> anyhow::Error {
-    let flag = |field: &str| {
-        match field {
-            "wind_mps" => "wind",
-            "hs_m" => "hs",
-            "tp_s" => "tp",
-            "current_mps" => "current",
-            other => other,
-        }
-        .replace('_', "-")
-    };
-    let lines: Vec<String> = errors
-        .0
-        .iter()
-        .map(|f| format!("--{}: {}", flag(&f.field), f.reason.replace("hs_m", "--hs")))
-        .collect();
-    anyhow!(lines.join("\n"))
+/// A `WeatherInput` field's flag in `dpcap utilisation` (wind_mps is --wind, ...).
+fn weather_flag(field: &str) -> &str {
+    match field {
+        "wind_mps" => "wind",
+        "wind_from_deg" => "wind_from",
+        "hs_m" => "hs",
+        "tp_s" => "tp",
+        "waves_from_deg" => "waves_from",
+        "current_mps" => "current",
+        "current_from_deg" => "current_from",
+        other => other,
+    }
 }
 
 fn headings(args: &CriterionArgs) -> Result<Vec<f64>> {
@@ -269,16 +255,24 @@ pub fn utilisation_command(args: UtilisationArgs, out: &mut String) -> Result<Ex
     let c = &args.criterion;
     let vessel = load_vessel(&c.vessel)?;
     let headings_deg = headings(c)?;
-    let weather = WeatherState {
+    let input = WeatherInput {
         wind_mps: args.wind,
-        wind_from: args.wind_from.to_radians(),
+        wind_from_deg: args.wind_from,
         hs_m: args.hs,
         tp_s: args.tp,
-        waves_from: args.waves_from.unwrap_or(args.wind_from).to_radians(),
+        waves_from_deg: args.waves_from,
         current_mps: args.current,
-        current_from: args.current_from.unwrap_or(args.wind_from).to_radians(),
+        current_from_deg: args.current_from,
     };
-    weather.validate().map_err(|e| weather_flag_errors(&e))?;
+    // the reasons name the waves' field too: by its flag here
+    let weather = input.state().map_err(|e| {
+        anyhow!(
+            "{}",
+            flag_errors_as(&e, weather_flag)
+                .to_string()
+                .replace("hs_m > 0", "--hs > 0")
+        )
+    })?;
     let request = OperabilityRequest {
         headings_deg: headings_deg.clone(),
         failures: c.failures,
@@ -302,13 +296,7 @@ pub fn utilisation_command(args: UtilisationArgs, out: &mut String) -> Result<Ex
             let doc = serde_json::json!({
                 "vessel": vessel.name,
                 "conventions": dpcap_shared::capability::site::operability::CONVENTIONS,
-                "weather": {
-                    "wind_mps": args.wind, "wind_from_deg": args.wind_from,
-                    "hs_m": args.hs, "tp_s": args.tp,
-                    "waves_from_deg": args.waves_from.unwrap_or(args.wind_from),
-                    "current_mps": args.current,
-                    "current_from_deg": args.current_from.unwrap_or(args.wind_from),
-                },
+                "weather": input.resolved(),
                 "external": model.options().external,
                 "dynamic_factor": c.dynamic_factor,
                 "utilisation_limit": c.utilisation_limit,
@@ -327,6 +315,35 @@ pub fn utilisation_command(args: UtilisationArgs, out: &mut String) -> Result<Ex
         utilisation_plot(&dir.join("utilisation.svg"), &envelopes)?;
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// A table of cases: a first column `key` (`width` wide) holding `keys`, one column per case
+/// (as wide as its name) with `cell` of its values, and where given a row `best`.
+fn cases_table(
+    key: &str,
+    width: usize,
+    keys: &[f64],
+    cases: &[(String, &[f64])],
+    best: Option<&[f64]>,
+    cell: impl Fn(f64) -> String,
+) -> String {
+    let names: Vec<&str> = cases.iter().map(|(n, _)| n.as_str()).collect();
+    let mut s = format!("{key:>width$}  {}\n", names.join("  "));
+    let mut row = |first: String, values: Vec<f64>| {
+        let v: Vec<String> = values
+            .iter()
+            .zip(&names)
+            .map(|(&x, n)| format!("{:>w$}", cell(x), w = n.len()))
+            .collect();
+        let _ = writeln!(s, "{first:>width$}  {}", v.join("  "));
+    };
+    for (j, k) in keys.iter().enumerate() {
+        row(k.to_string(), cases.iter().map(|(_, v)| v[j]).collect());
+    }
+    if let Some(best) = best {
+        row("best".into(), best.to_vec());
+    }
+    s
 }
 
 fn case_name(e: &Envelope) -> String {
@@ -425,88 +442,25 @@ fn utilisation_plot(path: &Path, envelopes: &[Envelope]) -> Result<()> {
 }
 
 fn read_options(args: &OperabilityArgs, text: &[u8]) -> Result<ReadOptions> {
-    let columns = Columns::nora3()
-        .with_names(args.columns.iter().map(String::as_str))
-        .map_err(|e| anyhow!("--column: {e}"))?;
-    let constant_current = match &args.current {
-        Some(text) => {
-            let v = parse_list(text).map_err(|e| anyhow!("--current: {e}"))?;
-            match v[..] {
-                [speed, from] if speed >= 0.0 => Some((speed, from)),
-                _ => return Err(anyhow!("--current: give SPEED,FROM with SPEED >= 0 m/s")),
-            }
-        }
-        None => None,
-    };
-    if constant_current.is_some() && columns.current.is_some() {
-        return Err(anyhow!(
-            "--current: the file's current columns are named too; give one"
-        ));
-    }
-    let file = FileConventions::of(text);
-    Ok(ReadOptions {
-        columns,
-        conventions: FileConventions {
-            wind: args.wind_convention.or(file.wind),
-            waves: args.wave_convention.or(file.waves),
-            current: args.current_convention.or(file.current),
-        },
-        constant_current,
-        skip_gaps: args.skip_gaps,
-    })
-}
-
-/// The relation file's rows.
-fn read_relation(path: &Path) -> Result<dpcap_shared::capability::site::site_limits::SiteRelation> {
-    use dpcap_shared::capability::site::site_limits::SiteRelation;
-    use dpcap_shared::environment::level1_loads::SeaState;
-    let text =
-        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
-    let mut lines = text
-        .lines()
-        .filter(|l| !l.trim().is_empty() && !l.starts_with('#'));
-    let header: Vec<&str> = lines
-        .next()
-        .unwrap_or("")
-        .split(',')
-        .map(str::trim)
-        .collect();
-    let column = |name: &str| {
-        header.iter().position(|h| *h == name).ok_or_else(|| {
-            anyhow!(
-                "{}: no column '{name}' (wind_mps, hs_m, tp_s, current_mps)",
-                path.display()
-            )
-        })
-    };
-    let at = [
-        column("wind_mps")?,
-        column("hs_m")?,
-        column("tp_s")?,
-        column("current_mps")?,
-    ];
-    let mut rows = vec![];
-    for (k, line) in lines.enumerate() {
-        let cells: Vec<&str> = line.split(',').map(str::trim).collect();
-        let v = |j: usize| -> Result<f64> {
-            let text = cells.get(at[j]).copied().unwrap_or("");
-            text.parse::<f64>().map_err(|_| {
-                anyhow!(
-                    "{}: row {}, column '{}': not a number: '{text}'",
-                    path.display(),
-                    k + 1,
-                    header[at[j]]
-                )
-            })
+    ReadOptions::asked(
+        text,
+        args.columns.iter().map(String::as_str),
+        [
+            args.wind_convention,
+            args.wave_convention,
+            args.current_convention,
+        ],
+        args.current.as_deref(),
+        args.skip_gaps,
+    )
+    .map_err(|e| {
+        let flag = if e.field == "columns" {
+            "column"
+        } else {
+            &e.field
         };
-        rows.push(SeaState {
-            wind_mps: v(0)?,
-            hs_m: v(1)?,
-            tp_s: v(2)?,
-            current_mps: v(3)?,
-        });
-    }
-    SiteRelation::from_rows(&rows).map_err(|e| anyhow!("{}: {e}", path.display()))
+        anyhow!("--{flag}: {}", e.reason)
+    })
 }
 
 /// `dpcap site`: the limiting wind per direction at the site's relation and offsets.
@@ -530,7 +484,11 @@ pub fn site_command(args: SiteArgs, out: &mut String) -> Result<ExitCode> {
         }
     }
     let relation = match &args.relation {
-        Some(path) => read_relation(path)?,
+        Some(path) => {
+            let text =
+                std::fs::read(path).with_context(|| format!("reading {}", path.display()))?;
+            SiteRelation::read_csv(&text).map_err(|e| anyhow!("{}: {e}", path.display()))?
+        }
         None => SiteRelation::table_2_1(),
     };
     let offsets = Offsets {
@@ -541,15 +499,7 @@ pub fn site_command(args: SiteArgs, out: &mut String) -> Result<ExitCode> {
         SiteModel::new(&vessel, site_options(c)?).map_err(|e| site_error(&vessel.name, e))?;
     let r = site_limits(&model, &relation, offsets, &directions, c.failures)
         .map_err(|e| site_error(&vessel.name, e))?;
-    let mut cases: Vec<(String, &Vec<f64>)> = vec![("intact".into(), &r.intact)];
-    cases.extend(
-        r.failures
-            .iter()
-            .map(|f| (f.group.clone(), &f.limit_wind_mps)),
-    );
-    if let Some(w) = &r.worst_case {
-        cases.push(("worst_case".into(), &w.limit_wind_mps));
-    }
+    let cases = r.cases();
     match c.format {
         Format::Json => {
             let mut doc = serde_json::to_value(&r)?;
@@ -573,32 +523,27 @@ pub fn site_command(args: SiteArgs, out: &mut String) -> Result<ExitCode> {
             }
             writeln!(out, "{doc:#}")?;
         }
-        Format::Csv => {
-            let names: Vec<String> = cases
-                .iter()
-                .map(|(n, _)| field(&format!("{n}_limit_wind_mps")))
-                .collect();
-            writeln!(out, "direction_deg,{}", names.join(","))?;
-            for (k, d) in r.directions_deg.iter().enumerate() {
-                let v: Vec<String> = cases.iter().map(|(_, l)| l[k].to_string()).collect();
-                writeln!(out, "{d},{}", v.join(","))?;
-            }
-        }
+        Format::Csv => out.push_str(&cases_csv(
+            "direction_deg",
+            &r.directions_deg,
+            "_limit_wind_mps",
+            &cases,
+            None,
+        )),
         Format::Table => {
             writeln!(
                 out,
                 "{}: limiting wind (m/s) per wind direction (from, relative to the bow); waves {:+} deg and current {:+} deg off the wind; up to {} m/s",
                 vessel.name, offsets.waves_deg, offsets.current_deg, r.strongest_wind_mps
             )?;
-            let names: Vec<&str> = cases.iter().map(|(n, _)| n.as_str()).collect();
-            writeln!(out, "direction  {}", names.join("  "))?;
-            for (k, d) in r.directions_deg.iter().enumerate() {
-                let v: Vec<String> = cases
-                    .iter()
-                    .map(|(n, l)| format!("{:>w$.2}", l[k], w = n.len()))
-                    .collect();
-                writeln!(out, "{d:>9}  {}", v.join("  "))?;
-            }
+            out.push_str(&cases_table(
+                "direction",
+                9,
+                &r.directions_deg,
+                &cases,
+                None,
+                |v| format!("{v:.2}"),
+            ));
         }
     }
     if let Some(dir) = &c.plot {
@@ -756,15 +701,8 @@ fn scatter_command(
         request.options.utilisation_limit,
     )
     .map_err(|e| site_error(&vessel.name, e))?;
-    let mut cases = vec![("intact".to_string(), &r.intact)];
-    cases.extend(r.failures.iter().map(|f| (f.group.clone(), &f.case)));
-    if let Some(w) = &r.worst_case {
-        cases.push(("worst_case".into(), w));
-    }
-    let b = &r.best_heading;
-    let mut best = vec![b.intact.workable_share];
-    best.extend(b.failures.iter().map(|f| f.case.workable_share));
-    best.extend(b.worst_case.iter().map(|w| w.workable_share));
+    let cases = r.fixed_cases();
+    let best = r.best_heading.shares();
     match c.format {
         Format::Json => {
             let mut doc = serde_json::to_value(&r)?;
@@ -782,47 +720,31 @@ fn scatter_command(
             }
             writeln!(out, "{doc:#}")?;
         }
-        Format::Csv => {
-            let names: Vec<String> = cases
-                .iter()
-                .map(|(n, _)| field(&format!("{n}_workable_share")))
-                .collect();
-            writeln!(out, "heading_deg,{}", names.join(","))?;
-            for (j, h) in r.headings_deg.iter().enumerate() {
-                let v: Vec<String> = cases
-                    .iter()
-                    .map(|(_, k)| k.workable_share[j].to_string())
-                    .collect();
-                writeln!(out, "{h},{}", v.join(","))?;
-            }
-            let v: Vec<String> = best.iter().map(f64::to_string).collect();
-            writeln!(out, "best,{}", v.join(","))?;
-        }
+        Format::Csv => out.push_str(&cases_csv(
+            "heading_deg",
+            &r.headings_deg,
+            "_workable_share",
+            &cases,
+            Some(&best),
+        )),
         Format::Table => {
             writeln!(
                 out,
-                "{}: {} cells, probability total {}, workable at utilisation <= {:.0} %\n{}\n",
+                "{}: {} cells, probability total {}, workable at utilisation <= {:.0} %\n{}\n\nworkable probability, %",
                 vessel.name,
                 r.cells,
                 r.probability_total,
                 100.0 * r.utilisation_limit,
                 dpcap_shared::capability::site::operability::CONVENTIONS
             )?;
-            let names: Vec<&str> = cases.iter().map(|(n, _)| n.as_str()).collect();
-            writeln!(
-                out,
-                "workable probability, %\nheading  {}",
-                names.join("  ")
-            )?;
-            for (j, h) in r.headings_deg.iter().enumerate() {
-                let v: Vec<String> = cases
-                    .iter()
-                    .map(|(n, k)| format!("{:>w$.1}", 100.0 * k.workable_share[j], w = n.len()))
-                    .collect();
-                writeln!(out, "{h:>7}  {}", v.join("  "))?;
-            }
-            let v: Vec<String> = best.iter().map(|x| format!("{:.1}", 100.0 * x)).collect();
-            writeln!(out, "   best  {}", v.join("  "))?;
+            out.push_str(&cases_table(
+                "heading",
+                7,
+                &r.headings_deg,
+                &cases,
+                Some(&best),
+                |v| format!("{:.1}", 100.0 * v),
+            ));
         }
     }
     Ok(ExitCode::SUCCESS)
@@ -853,27 +775,21 @@ fn operability_table(r: &OperabilityReport) -> String {
         );
     }
     let _ = writeln!(s, "{}\n", r.conventions);
-    let cases = r.fixed_cases();
-    let names: Vec<&str> = cases.iter().map(|(n, _)| n.as_str()).collect();
-    let _ = writeln!(s, "workable share, %\nheading  {}", names.join("  "));
-    for (j, h) in res.headings_deg.iter().enumerate() {
-        let values: Vec<String> = cases
-            .iter()
-            .map(|(n, c)| format!("{:>w$.1}", 100.0 * c.workable_share[j], w = n.len()))
-            .collect();
-        let _ = writeln!(s, "{h:>7}  {}", values.join("  "));
-    }
+    let cases: Vec<(String, &[f64])> = r
+        .fixed_cases()
+        .into_iter()
+        .map(|(n, c)| (n, c.workable_share.as_slice()))
+        .collect();
     let b = &res.best_heading;
-    let mut best = vec![format!("{:>6.1}", 100.0 * b.intact.workable_share)];
-    best.extend(
-        b.failures
-            .iter()
-            .map(|f| format!("{:.1}", 100.0 * f.case.workable_share)),
-    );
-    if let Some(w) = &b.worst_case {
-        best.push(format!("{:.1}", 100.0 * w.workable_share));
-    }
-    let _ = writeln!(s, "   best  {}", best.join("  "));
+    s.push_str("workable share, %\n");
+    s.push_str(&cases_table(
+        "heading",
+        7,
+        &res.headings_deg,
+        &cases,
+        Some(&b.shares()),
+        |v| format!("{:.1}", 100.0 * v),
+    ));
     let months: Vec<String> = b
         .intact
         .by_month

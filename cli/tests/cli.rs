@@ -761,8 +761,9 @@ fn operability_prints_the_contracted_json() {
         );
         assert!(share(worst, j) <= share(intact, j));
     }
-    // beam-on to a westerly gale (heading 0 or 180) loses hours the head-to-wind heading keeps
-    assert!(share(intact, 0) < share(intact, 9) || share(worst, 0) < share(worst, 9));
+    // beam-on to a westerly gale (heading 0) loses hours the head-to-wind heading (270) keeps,
+    // intact and after a failure
+    assert!(share(intact, 0) < share(intact, 9) && share(worst, 0) < share(worst, 9));
     let best = &doc["best_heading"];
     for j in 0..12 {
         assert!(best["intact"]["workable_share"].as_f64().unwrap() >= share(intact, j));

@@ -472,3 +472,53 @@ fn site_limits_mirror_with_the_weather_on_a_symmetric_vessel() {
             .any(|(x, y)| (x - y).abs() > 0.1)
     );
 }
+
+#[test]
+fn something_binds_beyond_the_limit_and_nothing_is_overdrawn_within_it() {
+    // the thrusters at the largest scale of a load too large: a thruster or a pool at its
+    // limit (else the scale could grow); within the limit none above it
+    let vessel = Vessel::builtin("psv-80").unwrap();
+    let site = model(&vessel);
+    let mut beyond = 0;
+    for case in 0..site.cases.len() {
+        for (wind, heading) in [
+            (12.0, 0.0),
+            (20.0, 0.0),
+            (30.0, 45.0),
+            (35.0, 90.0),
+            (25.0, 300.0),
+        ] {
+            let w = WeatherState {
+                wind_mps: wind,
+                hs_m: 0.2 * wind,
+                tp_s: 4.0 + 0.3 * wind,
+                ..weather(90.0, 120.0, 80.0)
+            };
+            let b = site.breakdown(case, &w, heading).unwrap();
+            let most = b
+                .thrusters
+                .iter()
+                .flatten()
+                .chain(&b.pools)
+                .fold(0.0_f64, |m, &u| m.max(u));
+            match b.utilisation {
+                Some(u) if u > 1.0 => {
+                    beyond += 1;
+                    assert!(
+                        (most - 1.0).abs() < 1e-6,
+                        "case {case}, {wind} m/s: at most {most} beyond the limit ({u})"
+                    );
+                }
+                Some(_) => assert!(
+                    most <= 1.0 + 1e-7,
+                    "case {case}, {wind} m/s: {most} within the limit"
+                ),
+                None => {}
+            }
+        }
+    }
+    assert!(
+        beyond >= 3,
+        "only {beyond} states beyond the limit: the check would be vacuous"
+    );
+}

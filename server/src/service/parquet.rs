@@ -44,7 +44,7 @@ pub fn utilisation_parquet(
     table: &dpcap_shared::capability::site::operability::UtilisationTable,
     limit: f64,
 ) -> Result<Vec<u8>, ParquetError> {
-    let times = series.times();
+    let times = series.times().map_err(ParquetError::General)?;
     let n = table.headings_deg.len();
     let rows = series.weather.len() * n * table.cases.len();
     let (mut time, mut month, mut condition, mut heading) = (

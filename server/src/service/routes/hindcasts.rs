@@ -8,7 +8,7 @@ use axum::response::{IntoResponse, Response};
 use axum::routing::get;
 use axum::{Json, Router};
 use dpcap_shared::capability::site::hindcast::{
-    Columns, Convention, FileConventions, HindcastSummary, ReadOptions, read_csv,
+    ConventionChoice, HindcastSummary, ReadOptions, read_csv,
 };
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
@@ -32,27 +32,6 @@ pub fn router() -> Router<Shared> {
                 .layer(DefaultBodyLimit::max(HINDCAST_LIMIT)),
         )
         .route("/api/v1/hindcasts/{id}", get(get_hindcast))
-}
-
-/// How a file's directions are written: auto reads FROM, except the metocean-api products
-/// whose directions go towards (its NORA3 wave products, its NorKyst-800 currents).
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize, ToSchema)]
-#[serde(rename_all = "lowercase")]
-pub enum ConventionChoice {
-    #[default]
-    Auto,
-    From,
-    Towards,
-}
-
-impl ConventionChoice {
-    fn or(self, file: Convention) -> Convention {
-        match self {
-            ConventionChoice::Auto => file,
-            ConventionChoice::From => Convention::From,
-            ConventionChoice::Towards => Convention::Towards,
-        }
-    }
 }
 
 /// How an uploaded file is read.
@@ -101,47 +80,17 @@ fn doc(row: &HindcastRow) -> Result<HindcastDoc, Problem> {
 
 /// The reading the query asks for, against the file's own conventions.
 fn reading(q: &UploadQuery, text: &[u8]) -> Result<ReadOptions, Problem> {
-    let entries: Vec<&str> = q.columns.as_deref().map_or(vec![], |c| {
+    let entries = q.columns.as_deref().map_or(vec![], |c| {
         c.split(',').filter(|e| !e.trim().is_empty()).collect()
     });
-    let columns = Columns::nora3()
-        .with_names(entries)
-        .map_err(|e| Problem::field("columns", e))?;
-    let constant_current = match q.current.as_deref().filter(|c| !c.trim().is_empty()) {
-        None => None,
-        Some(text) => {
-            let parts: Vec<Option<f64>> = text
-                .split(',')
-                .map(|p| p.trim().parse::<f64>().ok().filter(|v| v.is_finite()))
-                .collect();
-            match parts[..] {
-                [Some(speed), Some(from)] if speed >= 0.0 => Some((speed, from)),
-                _ => {
-                    return Err(Problem::field(
-                        "current",
-                        format!("'{text}' is not SPEED,FROM with SPEED >= 0 m/s"),
-                    ));
-                }
-            }
-        }
-    };
-    if constant_current.is_some() && columns.current.is_some() {
-        return Err(Problem::field(
-            "current",
-            "the file's current columns are named too; give one",
-        ));
-    }
-    let file = FileConventions::of(text);
-    Ok(ReadOptions {
-        columns,
-        conventions: FileConventions {
-            wind: q.wind_convention.unwrap_or_default().or(file.wind),
-            waves: q.wave_convention.unwrap_or_default().or(file.waves),
-            current: q.current_convention.unwrap_or_default().or(file.current),
-        },
-        constant_current,
-        skip_gaps: q.skip_gaps.unwrap_or(false),
-    })
+    ReadOptions::asked(
+        text,
+        entries,
+        [q.wind_convention, q.wave_convention, q.current_convention].map(Option::unwrap_or_default),
+        q.current.as_deref(),
+        q.skip_gaps.unwrap_or(false),
+    )
+    .map_err(|e| Problem::field(&e.field, e.reason))
 }
 
 #[utoipa::path(post, path = "/api/v1/hindcasts", tag = "hindcasts", params(UploadQuery),

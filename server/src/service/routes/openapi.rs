@@ -54,7 +54,7 @@ pub fn router() -> Router<Shared> {
     ),
     components(
         schemas(ProblemBody, FieldProblem, vessels::Format, vessels::TableFormat, results::CasesFormat, level1::Level1Format,
-            dpcap_shared::thrust::Edition, crate::service::status::JobStatus, hindcasts::ConventionChoice,
+            dpcap_shared::thrust::Edition, crate::service::status::JobStatus, dpcap_shared::capability::site::hindcast::ConventionChoice,
             dpcap_shared::capability::site::weather::Axes),
         responses(ProblemResponse)
     ),

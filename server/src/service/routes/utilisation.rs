@@ -6,8 +6,9 @@
 use axum::Json;
 use axum::Router;
 use axum::routing::get;
+use dpcap_shared::capability::site::operability::{OperabilityOptions, OperabilityRequest};
 use dpcap_shared::capability::site::utilisation::{Envelope, SiteError, SiteModel, SiteOptions};
-use dpcap_shared::capability::site::weather::{Axes, ExternalForce, WeatherState};
+use dpcap_shared::capability::site::weather::{Axes, ExternalForce, WeatherInput};
 use dpcap_shared::thrust::Edition;
 use dpcap_shared::work::ranges::parse_list;
 use serde::{Deserialize, Serialize};
@@ -80,7 +81,8 @@ pub struct UtilisationDoc {
     pub vessel: String,
     pub revision: i64,
     pub conventions: String,
-    pub weather: WeatherDoc,
+    /// The weather asked about, its waves' and current's directions filled in.
+    pub weather: WeatherInput,
     /// The vessel's thrusters, in the order of each heading's `thrusters`.
     pub thrusters: Vec<String>,
     pub headings_deg: Vec<f64>,
@@ -88,18 +90,6 @@ pub struct UtilisationDoc {
     pub intact: Envelope,
     /// One per redundancy group lost (with `failures`).
     pub failures: Vec<Envelope>,
-}
-
-/// The weather asked about, deg as given.
-#[derive(Debug, Serialize, ToSchema)]
-pub struct WeatherDoc {
-    pub wind_mps: f64,
-    pub wind_from_deg: f64,
-    pub hs_m: f64,
-    pub tp_s: f64,
-    pub waves_from_deg: f64,
-    pub current_mps: f64,
-    pub current_from_deg: f64,
 }
 
 #[utoipa::path(get, path = "/api/v1/vessels/{name}/utilisation", tag = "vessels",
@@ -115,51 +105,36 @@ pub async fn vessel_utilisation(
     let found = find(&s.store, &name, q.revision).await?;
     let headings_deg = parse_list(q.headings.as_deref().unwrap_or("0:350:10"))
         .map_err(|e| Problem::field("headings", e))?;
-    if headings_deg.len() > 720 {
-        return Err(Problem::field(
-            "headings",
-            format!("at most 720, got {}", headings_deg.len()),
-        ));
-    }
-    let wind_from = q.wind_from_deg.unwrap_or(0.0);
-    let doc = WeatherDoc {
+    let input = WeatherInput {
         wind_mps: q.wind_mps.unwrap_or(0.0),
-        wind_from_deg: wind_from,
+        wind_from_deg: q.wind_from_deg.unwrap_or(0.0),
         hs_m: q.hs_m.unwrap_or(0.0),
         tp_s: q.tp_s.unwrap_or(0.0),
-        waves_from_deg: q.waves_from_deg.unwrap_or(wind_from),
+        waves_from_deg: q.waves_from_deg,
         current_mps: q.current_mps.unwrap_or(0.0),
-        current_from_deg: q.current_from_deg.unwrap_or(wind_from),
+        current_from_deg: q.current_from_deg,
     };
-    let weather = WeatherState {
-        wind_mps: doc.wind_mps,
-        wind_from: doc.wind_from_deg.to_radians(),
-        hs_m: doc.hs_m,
-        tp_s: doc.tp_s,
-        waves_from: doc.waves_from_deg.to_radians(),
-        current_mps: doc.current_mps,
-        current_from: doc.current_from_deg.to_radians(),
-    };
-    for (field, deg) in [
-        ("wind_from_deg", doc.wind_from_deg),
-        ("waves_from_deg", doc.waves_from_deg),
-        ("current_from_deg", doc.current_from_deg),
-    ] {
-        if !(deg.is_finite() && (-360.0..=720.0).contains(&deg)) {
-            return Err(Problem::field(
-                field,
-                format!("must be between -360 and 720, got {deg}"),
-            ));
-        }
-    }
-    weather.validate().map_err(|e| Problem::invalid(&e))?;
+    let weather = input.state().map_err(|e| Problem::invalid(&e))?;
     let limit = q.utilisation_limit.unwrap_or(1.0);
-    if !(limit > 0.0 && limit <= 10.0) {
-        return Err(Problem::field(
-            "utilisation_limit",
-            format!("must be in (0, 10], got {limit}"),
-        ));
+    // the headings and the limit as an operability question checks them
+    OperabilityRequest {
+        headings_deg: headings_deg.clone(),
+        failures: false,
+        options: OperabilityOptions {
+            utilisation_limit: limit,
+            window_hours: None,
+            sector_deg: None,
+        },
     }
+    .check()
+    .map_err(|mut e| {
+        for f in &mut e.0 {
+            if f.field == "headings_deg" {
+                f.field = "headings".into();
+            }
+        }
+        Problem::invalid(&e)
+    })?;
     let options = SiteOptions {
         edition: q.edition.unwrap_or_default(),
         dynamic_factor: q
@@ -199,7 +174,7 @@ pub async fn vessel_utilisation(
         vessel: found.name.clone(),
         revision: found.revision,
         conventions: dpcap_shared::capability::site::operability::CONVENTIONS.to_string(),
-        weather: doc,
+        weather: input.resolved(),
         thrusters: found
             .vessel
             .thrusters

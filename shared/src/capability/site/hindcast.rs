@@ -8,8 +8,9 @@
 //! 99 / 999 / 9999 codes of buoy files) and gaps in the times are errors unless `skip_gaps`:
 //! then each such step is kept as skipped, and counted.
 
+use crate::base::validation::FieldError;
 use crate::capability::site::operability::Series;
-use crate::capability::site::weather::WeatherState;
+use crate::capability::site::weather::{MAX_CURRENT_MPS, MAX_SEA, MAX_WIND_MPS, WeatherState};
 
 /// Where each quantity is read from.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -101,6 +102,57 @@ impl Convention {
     }
 }
 
+/// How a caller asks for a column's convention: as the file says (`auto`: FROM, unless its
+/// comment lines name a product that writes towards, [`FileConventions::of`]), or either one.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+#[serde(rename_all = "lowercase")]
+pub enum ConventionChoice {
+    #[default]
+    Auto,
+    From,
+    Towards,
+}
+
+impl ConventionChoice {
+    /// The convention to read with, `file` being the file's own.
+    pub fn or(self, file: Convention) -> Convention {
+        match self {
+            ConventionChoice::Auto => file,
+            ConventionChoice::From => Convention::From,
+            ConventionChoice::Towards => Convention::Towards,
+        }
+    }
+}
+
+impl std::str::FromStr for ConventionChoice {
+    type Err = String;
+
+    fn from_str(text: &str) -> Result<Self, String> {
+        match text {
+            "auto" => Ok(ConventionChoice::Auto),
+            "from" => Ok(ConventionChoice::From),
+            "towards" => Ok(ConventionChoice::Towards),
+            other => Err(format!("'{other}' is not auto, from or towards")),
+        }
+    }
+}
+
+/// A constant current `SPEED,FROM` (m/s, deg), as the command line's `--current` and the
+/// API's `current` give it.
+pub fn parse_constant_current(text: &str) -> Result<(f64, f64), String> {
+    let parts: Vec<Option<f64>> = text
+        .split(',')
+        .map(|p| p.trim().parse::<f64>().ok().filter(|v| v.is_finite()))
+        .collect();
+    match parts[..] {
+        [Some(speed), Some(from)] if (0.0..=MAX_CURRENT_MPS).contains(&speed) => Ok((speed, from)),
+        _ => Err(format!(
+            "'{text}' is not SPEED,FROM with SPEED in [0, {MAX_CURRENT_MPS}] m/s"
+        )),
+    }
+}
+
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 #[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct ReadOptions {
@@ -120,6 +172,46 @@ impl Default for ReadOptions {
             constant_current: None,
             skip_gaps: false,
         }
+    }
+}
+
+impl ReadOptions {
+    /// The reading a caller asks for of the file `text`: columns by `KEY=NAME` entries over
+    /// metocean-api's NORA3 names, each direction's convention (wind, waves, current) against
+    /// the file's own, a constant current `SPEED,FROM` where the file has none. Errors name the
+    /// field: `columns` or `current`.
+    pub fn asked<'a>(
+        text: &[u8],
+        columns: impl IntoIterator<Item = &'a str>,
+        [wind, waves, current]: [ConventionChoice; 3],
+        constant_current: Option<&str>,
+        skip_gaps: bool,
+    ) -> Result<ReadOptions, FieldError> {
+        let columns = Columns::nora3()
+            .with_names(columns)
+            .map_err(|e| FieldError::new("columns", e))?;
+        let constant_current = constant_current
+            .filter(|c| !c.trim().is_empty())
+            .map(parse_constant_current)
+            .transpose()
+            .map_err(|e| FieldError::new("current", e))?;
+        if constant_current.is_some() && columns.current.is_some() {
+            return Err(FieldError::new(
+                "current",
+                "the file's current columns are named too; give one",
+            ));
+        }
+        let file = FileConventions::of(text);
+        Ok(ReadOptions {
+            columns,
+            conventions: FileConventions {
+                wind: wind.or(file.wind),
+                waves: waves.or(file.waves),
+                current: current.or(file.current),
+            },
+            constant_current,
+            skip_gaps,
+        })
     }
 }
 
@@ -184,8 +276,11 @@ struct Line {
     weather: Option<WeatherState>,
 }
 
-/// Reads a CSV hindcast (lines starting with `#` are comments).
-pub fn read_csv(text: &[u8], options: &ReadOptions) -> Result<Series, HindcastError> {
+/// A CSV reader of `text` (lines starting with `#` are comments, cells trimmed) and its header:
+/// the hindcast's, a scatter diagram's and a site relation's.
+pub(crate) fn open_csv(
+    text: &[u8],
+) -> Result<(csv::Reader<&[u8]>, csv::StringRecord), HindcastError> {
     let mut reader = csv::ReaderBuilder::new()
         .comment(Some(b'#'))
         .trim(csv::Trim::All)
@@ -194,14 +289,48 @@ pub fn read_csv(text: &[u8], options: &ReadOptions) -> Result<Series, HindcastEr
         .headers()
         .map_err(|e| HindcastError::Format(format!("the header: {e}")))?
         .clone();
+    Ok((reader, header))
+}
+
+/// The error of a column `column` the header lacks, listing those it has.
+pub(crate) fn missing_column(header: &csv::StringRecord, column: &str) -> HindcastError {
+    HindcastError::MissingColumn {
+        column: column.to_string(),
+        found: header.iter().collect::<Vec<_>>().join(", "),
+    }
+}
+
+/// Cell `k` of a record as a number within [lo, hi]; errors name the line and the column.
+pub(crate) fn number_in(
+    record: &csv::StringRecord,
+    header: &csv::StringRecord,
+    k: usize,
+    (lo, hi): (f64, f64),
+) -> Result<f64, HindcastError> {
+    let text = record.get(k).unwrap_or("");
+    let fail = |reason: String| HindcastError::Value {
+        line: record.position().map_or(0, |p| p.line()),
+        column: header.get(k).unwrap_or("?").to_string(),
+        reason,
+    };
+    let v: f64 = text
+        .parse()
+        .map_err(|_| fail(format!("not a number: '{text}'")))?;
+    if v.is_finite() && (lo..=hi).contains(&v) {
+        Ok(v)
+    } else {
+        Err(fail(format!("{v} is outside [{lo}, {hi}]")))
+    }
+}
+
+/// Reads a CSV hindcast (lines starting with `#` are comments).
+pub fn read_csv(text: &[u8], options: &ReadOptions) -> Result<Series, HindcastError> {
+    let (mut reader, header) = open_csv(text)?;
     let index = |name: &str| {
         header
             .iter()
             .position(|h| h == name)
-            .ok_or_else(|| HindcastError::MissingColumn {
-                column: name.to_string(),
-                found: header.iter().collect::<Vec<_>>().join(", "),
-            })
+            .ok_or_else(|| missing_column(&header, name))
     };
     let c = &options.columns;
     let at = ColumnIndex {
@@ -248,9 +377,9 @@ fn parse_line(
     let raw = |k: usize| record.get(k).unwrap_or("");
     let (seconds, month, iso) = parse_time(raw(at.time)).map_err(|r| fail(at.time, r))?;
     // the bounds of `WeatherState::check`: physical values only
-    const SPEED: (f64, f64) = (0.0, 100.0);
-    const SEA: (f64, f64) = (0.0, 40.0);
-    const CURRENT: (f64, f64) = (0.0, 10.0);
+    const SPEED: (f64, f64) = (0.0, MAX_WIND_MPS);
+    const SEA: (f64, f64) = (0.0, MAX_SEA);
+    const CURRENT: (f64, f64) = (0.0, MAX_CURRENT_MPS);
     const DIRECTION: (f64, f64) = (0.0, 360.0);
     // a value, None where missing; out-of-range values are errors even where gaps are skipped
     let value = |k: usize, range: (f64, f64)| -> Result<Option<f64>, HindcastError> {
@@ -362,6 +491,12 @@ fn parse_time(text: &str) -> Result<(i64, u8, String), String> {
     Ok((seconds, civil.month() as u8, iso))
 }
 
+/// The month (1 to 12, UTC) of a time (s since the epoch).
+fn month_of(seconds: i64) -> u8 {
+    jiff::Timestamp::from_second(seconds)
+        .map_or(1, |t| jiff::tz::Offset::UTC.to_datetime(t).month() as u8)
+}
+
 /// The lines as a series of one step: gaps in the times filled with skipped steps where asked.
 fn regular(lines: Vec<Line>, skip_gaps: bool) -> Result<Series, HindcastError> {
     let (Some(first), Some(second)) = (lines.first(), lines.get(1)) else {
@@ -400,10 +535,10 @@ fn regular(lines: Vec<Line>, skip_gaps: bool) -> Result<Series, HindcastError> {
                     ),
                 ));
             }
-            // the missing steps: skipped, in the month of the step before
-            for _ in 1..gap / step {
+            // the missing steps: skipped, each in its own month
+            for i in 1..gap / step {
                 series.weather.push(None);
-                series.months.push(lines[k - 1].month);
+                series.months.push(month_of(p + i * step));
             }
         }
         previous = Some(l.seconds);
@@ -453,6 +588,8 @@ impl HindcastSummary {
 #[derive(Debug, Clone, PartialEq)]
 pub struct CurrentSeries {
     seconds: Vec<i64>,
+    /// The first and the last year it covers.
+    years: (i16, i16),
     /// The water's velocity, m/s: east and north components (where it goes).
     east: Vec<f64>,
     north: Vec<f64>,
@@ -484,20 +621,21 @@ impl CurrentSeries {
             skip_gaps: false,
         };
         let series = read_csv(text, &options)?;
-        let start = parse_time(&series.first_time)
-            .map_err(HindcastError::Format)?
-            .0;
-        let step = (series.step_h * 3600.0).round() as i64;
+        let seconds = series.seconds().map_err(HindcastError::Format)?;
+        let year = |t: i64| {
+            jiff::Timestamp::from_second(t)
+                .map_or(1970, |t| jiff::tz::Offset::UTC.to_datetime(t).year())
+        };
         let mut c = CurrentSeries {
-            seconds: vec![],
+            years: (year(seconds[0]), year(seconds[seconds.len() - 1])),
+            seconds,
             east: vec![],
             north: vec![],
         };
-        for (k, w) in series.weather.iter().enumerate() {
+        for w in &series.weather {
             let w = w.ok_or_else(|| HindcastError::Format("the current has gaps".into()))?;
             // it comes from wind_from: it goes the other way
             let (s, cs) = w.wind_from.sin_cos();
-            c.seconds.push(start + k as i64 * step);
             c.east.push(-w.wind_mps * s);
             c.north.push(-w.wind_mps * cs);
         }
@@ -526,13 +664,7 @@ impl CurrentSeries {
     fn same_time_of_year(&self, t: i64) -> Option<(f64, f64)> {
         let utc = jiff::tz::Offset::UTC;
         let when = utc.to_datetime(jiff::Timestamp::from_second(t).ok()?);
-        let first = utc
-            .to_datetime(jiff::Timestamp::from_second(*self.seconds.first()?).ok()?)
-            .year();
-        let last = utc
-            .to_datetime(jiff::Timestamp::from_second(*self.seconds.last()?).ok()?)
-            .year();
-        (first..=last).find_map(|year| {
+        (self.years.0..=self.years.1).find_map(|year| {
             let day = if when.month() == 2 && when.day() == 29 {
                 28
             } else {
@@ -551,12 +683,8 @@ pub fn with_stand_in_current(
     series: &mut Series,
     current: &CurrentSeries,
 ) -> Result<(), HindcastError> {
-    let start = parse_time(&series.first_time)
-        .map_err(HindcastError::Format)?
-        .0;
-    let step = (series.step_h * 3600.0).round() as i64;
-    for (k, w) in series.weather.iter_mut().enumerate() {
-        let t = start + k as i64 * step;
+    let seconds = series.seconds().map_err(HindcastError::Format)?;
+    for (w, &t) in series.weather.iter_mut().zip(&seconds) {
         let (speed, from) = current.same_time_of_year(t).ok_or_else(|| {
             HindcastError::Format(format!(
                 "the current has no value at the date and time of {} in any of its years",

@@ -17,7 +17,7 @@
 use serde::Serialize;
 
 use crate::base::validation::{Checker, ValidationErrors};
-use crate::capability::site::utilisation::{SiteError, SiteModel};
+use crate::capability::site::utilisation::{SiteError, SiteModel, best_heading};
 use crate::capability::site::weather::WeatherState;
 
 /// A regular weather time series: one state per step (`None` where skipped), with each step's
@@ -38,24 +38,32 @@ impl Series {
         self.weather.iter().filter(|w| w.is_none()).count()
     }
 
-    /// Each step's time, ISO 8601 UTC (from the first time and the step).
-    pub fn times(&self) -> Vec<String> {
-        let utc = jiff::tz::Offset::UTC;
-        let Ok(first) = self
+    /// Each step's time, s since the epoch (UTC), from the first time and the step.
+    pub fn seconds(&self) -> Result<Vec<i64>, String> {
+        let first = self
             .first_time
             .parse::<jiff::Timestamp>()
-            .map(|t| t.as_second())
-        else {
-            return vec![String::new(); self.weather.len()];
-        };
+            .map_err(|e| format!("the series' first time '{}': {e}", self.first_time))?
+            .as_second();
         let step = (self.step_h * 3600.0).round() as i64;
-        (0..self.weather.len() as i64)
-            .map(|k| {
-                jiff::Timestamp::from_second(first + k * step).map_or(String::new(), |t| {
-                    utc.to_datetime(t)
-                        .strftime("%Y-%m-%dT%H:%M:%SZ")
-                        .to_string()
-                })
+        Ok((0..self.weather.len() as i64)
+            .map(|k| first + k * step)
+            .collect())
+    }
+
+    /// Each step's time, ISO 8601 UTC.
+    pub fn times(&self) -> Result<Vec<String>, String> {
+        let utc = jiff::tz::Offset::UTC;
+        self.seconds()?
+            .into_iter()
+            .map(|t| {
+                jiff::Timestamp::from_second(t)
+                    .map(|t| {
+                        utc.to_datetime(t)
+                            .strftime("%Y-%m-%dT%H:%M:%SZ")
+                            .to_string()
+                    })
+                    .map_err(|e| e.to_string())
             })
             .collect()
     }
@@ -307,7 +315,7 @@ pub fn in_sector(h: f64, from: f64, to: f64) -> bool {
 
 /// Per step and heading the highest utilisation of the failure cases (NaN where skipped); `None`
 /// without failure cases.
-fn worst_of<'a>(failures: impl Iterator<Item = &'a [f64]>) -> Option<Vec<f64>> {
+pub(crate) fn worst_of<'a>(failures: impl Iterator<Item = &'a [f64]>) -> Option<Vec<f64>> {
     failures.fold(None, |worst: Option<Vec<f64>>, rows| {
         Some(match worst {
             None => rows.to_vec(),
@@ -377,16 +385,9 @@ fn best_case(
     let mut flags = vec![];
     for step in rows.chunks(n) {
         // the first of the least utilised headings; none at a skipped step
-        let best =
-            chosen
-                .iter()
-                .filter(|&&j| !step[j].is_nan())
-                .fold(None, |best: Option<usize>, &j| match best {
-                    Some(b) if step[b] <= step[j] => Some(b),
-                    _ => Some(j),
-                });
-        heading_deg.push(best.map(|j| headings[j]));
-        flags.push(best.map(|j| step[j] <= limit));
+        let best = best_heading(chosen.iter().map(|&j| (headings[j], step[j])));
+        heading_deg.push(best.map(|(h, _)| h));
+        flags.push(best.map(|(_, u)| u <= limit));
     }
     BestHeadingCase {
         workable_share: share(flags.iter()),
@@ -552,30 +553,28 @@ impl OperabilityReport {
 
     /// One row per heading, then one for the best heading: each case's workable share.
     pub fn to_csv(&self) -> String {
-        use std::fmt::Write as _;
-        let cases = self.fixed_cases();
-        let names: Vec<String> = cases
-            .iter()
-            .map(|(n, _)| {
-                crate::capability::static_capability::csv_field(&format!("{n}_workable_share"))
-            })
+        let cases: Vec<(String, &[f64])> = self
+            .fixed_cases()
+            .into_iter()
+            .map(|(n, c)| (n, c.workable_share.as_slice()))
             .collect();
-        let mut s = format!("heading_deg,{}\n", names.join(","));
-        for (j, h) in self.result.headings_deg.iter().enumerate() {
-            let values: Vec<String> = cases
-                .iter()
-                .map(|(_, c)| c.workable_share[j].to_string())
-                .collect();
-            let _ = writeln!(s, "{h},{}", values.join(","));
-        }
-        let b = &self.result.best_heading;
-        let mut best = vec![b.intact.workable_share.to_string()];
-        best.extend(b.failures.iter().map(|f| f.case.workable_share.to_string()));
-        if let Some(w) = &b.worst_case {
-            best.push(w.workable_share.to_string());
-        }
-        let _ = writeln!(s, "best,{}", best.join(","));
-        s
+        crate::capability::site::report::cases_csv(
+            "heading_deg",
+            &self.result.headings_deg,
+            "_workable_share",
+            &cases,
+            Some(&self.result.best_heading.shares()),
+        )
+    }
+}
+
+impl BestHeading {
+    /// The workable share of each condition (intact, each group, the worst case).
+    pub fn shares(&self) -> Vec<f64> {
+        let mut v = vec![self.intact.workable_share];
+        v.extend(self.failures.iter().map(|f| f.case.workable_share));
+        v.extend(self.worst_case.iter().map(|w| w.workable_share));
+        v
     }
 }
 

@@ -7,6 +7,35 @@ use std::fmt::{self, Write as _};
 
 use crate::capability::level1::report::{CSS, esc, polar_percent_svg};
 use crate::capability::site::operability::{BestHeadingCase, OperabilityReport};
+use crate::capability::static_capability::csv_field;
+
+/// A table of cases as CSV: a first column `key` holding `keys`, one column per case named
+/// `{case}{suffix}`, and where given a last row `best` (the best heading's values, one per
+/// case). The operability answers' and the site limits' CSV.
+pub fn cases_csv(
+    key: &str,
+    keys: &[f64],
+    suffix: &str,
+    cases: &[(String, &[f64])],
+    best: Option<&[f64]>,
+) -> String {
+    let names: Vec<String> = cases
+        .iter()
+        .map(|(n, _)| csv_field(&format!("{n}{suffix}")))
+        .collect();
+    let mut s = format!("{key},{}\n", names.join(","));
+    let row = |s: &mut String, first: &str, values: &mut dyn Iterator<Item = f64>| {
+        let v: Vec<String> = values.map(|v| v.to_string()).collect();
+        let _ = writeln!(s, "{first},{}", v.join(","));
+    };
+    for (j, k) in keys.iter().enumerate() {
+        row(&mut s, &k.to_string(), &mut cases.iter().map(|(_, v)| v[j]));
+    }
+    if let Some(best) = best {
+        row(&mut s, "best", &mut best.iter().copied());
+    }
+    s
+}
 
 /// The whole report as one HTML document.
 pub fn html(r: &OperabilityReport) -> String {

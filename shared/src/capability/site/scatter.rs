@@ -13,9 +13,10 @@
 
 use serde::Serialize;
 
-use crate::capability::site::hindcast::HindcastError;
+use crate::capability::site::hindcast::{HindcastError, missing_column, number_in, open_csv};
+use crate::capability::site::operability::{utilisation_rows, worst_of};
 use crate::capability::site::utilisation::{SiteError, SiteModel};
-use crate::capability::site::weather::WeatherState;
+use crate::capability::site::weather::{MAX_CURRENT_MPS, MAX_SEA, MAX_WIND_MPS, WeatherState};
 use crate::environment::level1_loads::TP_OVER_TZ;
 use crate::environment::table_2_1::{EnvironmentRow, sea_at_wind, table_2_1};
 
@@ -76,19 +77,9 @@ impl Cell {
 /// `occurrences`), optionally `wind_speed`, `current_speed`, `direction` (FROM, deg) and `month`
 /// (1 to 12); lines starting with `#` are comments. Errors name the line and the column.
 pub fn read_scatter_csv(text: &[u8]) -> Result<Vec<Cell>, HindcastError> {
-    let mut reader = csv::ReaderBuilder::new()
-        .comment(Some(b'#'))
-        .trim(csv::Trim::All)
-        .from_reader(text);
-    let header = reader
-        .headers()
-        .map_err(|e| HindcastError::Format(format!("the header: {e}")))?
-        .clone();
+    let (mut reader, header) = open_csv(text)?;
     let find = |names: &[&str]| header.iter().position(|h| names.contains(&h));
-    let missing = |what: &str| HindcastError::MissingColumn {
-        column: what.to_string(),
-        found: header.iter().collect::<Vec<_>>().join(", "),
-    };
+    let missing = |what: &str| missing_column(&header, what);
     let hs = find(&["hs", "hs_m"]).ok_or_else(|| missing("hs"))?;
     let (period, is_tz) = match (find(&["tp", "tp_s"]), find(&["tz", "tz_s"])) {
         (Some(k), _) => (k, false),
@@ -104,29 +95,12 @@ pub fn read_scatter_csv(text: &[u8]) -> Result<Vec<Cell>, HindcastError> {
     let mut cells = vec![];
     for record in reader.records() {
         let record = record.map_err(|e| HindcastError::Format(e.to_string()))?;
-        let line = record.position().map_or(0, |p| p.line());
-        let value = |k: usize, lo: f64, hi: f64| -> Result<f64, HindcastError> {
-            let text = record.get(k).unwrap_or("");
-            let v: f64 = text.parse().map_err(|_| HindcastError::Value {
-                line,
-                column: header.get(k).unwrap_or("?").to_string(),
-                reason: format!("not a number: '{text}'"),
-            })?;
-            if v.is_finite() && (lo..=hi).contains(&v) {
-                Ok(v)
-            } else {
-                Err(HindcastError::Value {
-                    line,
-                    column: header.get(k).unwrap_or("?").to_string(),
-                    reason: format!("{v} is outside [{lo}, {hi}]"),
-                })
-            }
-        };
+        let value = |k: usize, lo: f64, hi: f64| number_in(&record, &header, k, (lo, hi));
         let optional = |k: Option<usize>, lo: f64, hi: f64| k.map(|k| value(k, lo, hi)).transpose();
-        let (h, t) = (value(hs, 0.0, 40.0)?, value(period, 0.0, 40.0)?);
+        let (h, t) = (value(hs, 0.0, MAX_SEA)?, value(period, 0.0, MAX_SEA)?);
         if h > 0.0 && t <= 0.0 {
             return Err(HindcastError::Value {
-                line,
+                line: record.position().map_or(0, |p| p.line()),
                 column: header.get(period).unwrap_or("?").to_string(),
                 reason: format!("must be > 0 where Hs is {h} m"),
             });
@@ -135,8 +109,8 @@ pub fn read_scatter_csv(text: &[u8]) -> Result<Vec<Cell>, HindcastError> {
             hs_m: h,
             tp_s: if is_tz { TP_OVER_TZ * t } else { t },
             probability: value(probability, 0.0, f64::MAX)?,
-            wind_mps: optional(wind, 0.0, 100.0)?,
-            current_mps: optional(current, 0.0, 10.0)?,
+            wind_mps: optional(wind, 0.0, MAX_WIND_MPS)?,
+            current_mps: optional(current, 0.0, MAX_CURRENT_MPS)?,
             from_deg: optional(direction, 0.0, 360.0)?,
             month: optional(month, 1.0, 12.0)?.map(|m| m.round() as u8),
         });
@@ -192,6 +166,33 @@ pub struct ScatterBestHeading {
     pub worst_case: Option<ScatterBest>,
 }
 
+impl ScatterBestHeading {
+    /// The workable share of each condition (intact, each group, the worst case).
+    pub fn shares(&self) -> Vec<f64> {
+        let mut v = vec![self.intact.workable_share];
+        v.extend(self.failures.iter().map(|f| f.case.workable_share));
+        v.extend(self.worst_case.iter().map(|w| w.workable_share));
+        v
+    }
+}
+
+impl ScatterOperability {
+    /// The fixed-heading cases: (name, workable share per heading), intact first, the worst
+    /// case last.
+    pub fn fixed_cases(&self) -> Vec<(String, &[f64])> {
+        let mut cases = vec![("intact".to_string(), self.intact.workable_share.as_slice())];
+        cases.extend(
+            self.failures
+                .iter()
+                .map(|f| (f.group.clone(), f.case.workable_share.as_slice())),
+        );
+        if let Some(w) = &self.worst_case {
+            cases.push(("worst_case".into(), w.workable_share.as_slice()));
+        }
+        cases
+    }
+}
+
 /// Operability over a scatter diagram.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
@@ -216,25 +217,14 @@ pub fn scatter_operability(
     limit: f64,
 ) -> Result<ScatterOperability, SiteError> {
     let rows = table_2_1(1.0);
-    let weather: Vec<WeatherState> = cells.iter().map(|c| c.weather(&rows)).collect();
+    let weather: Vec<Option<WeatherState>> = cells.iter().map(|c| Some(c.weather(&rows))).collect();
     let count = if failures { model.cases.len() } else { 1 };
-    // per condition, per cell, per heading
-    let mut utilisation = vec![];
-    for case in 0..count {
-        let mut of_case = Vec::with_capacity(cells.len() * headings_deg.len());
-        for w in &weather {
-            for &h in headings_deg {
-                of_case.push(model.utilisation(case, w, h.to_radians())?);
-            }
-        }
-        utilisation.push(of_case);
-    }
+    // per condition, cell-major as a series is step-major
+    let utilisation = (0..count)
+        .map(|case| utilisation_rows(model, case, &weather, headings_deg))
+        .collect::<Result<Vec<_>, _>>()?;
     let n = headings_deg.len();
-    let worst: Option<Vec<f64>> = (count > 1).then(|| {
-        (0..cells.len() * n)
-            .map(|k| utilisation[1..].iter().map(|u| u[k]).fold(0.0, f64::max))
-            .collect()
-    });
+    let worst = worst_of(utilisation[1..].iter().map(Vec::as_slice));
     let months = cells.iter().all(|c| c.month.is_some());
     let fixed = |u: &[f64]| ScatterCase {
         workable_share: (0..n)

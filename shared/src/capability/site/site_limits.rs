@@ -13,8 +13,9 @@
 use serde::Serialize;
 
 use crate::base::validation::{Checker, ValidationErrors};
+use crate::capability::site::hindcast::{HindcastError, missing_column, number_in, open_csv};
 use crate::capability::site::utilisation::{SiteError, SiteModel};
-use crate::capability::site::weather::WeatherState;
+use crate::capability::site::weather::{MAX_CURRENT_MPS, MAX_SEA, MAX_WIND_MPS, WeatherState};
 use crate::environment::level1_loads::SeaState;
 use crate::environment::table_2_1::{EnvironmentRow, sea_at_wind, table_2_1};
 
@@ -66,6 +67,37 @@ impl SiteRelation {
                 .map(|&sea| EnvironmentRow { dp_number: 0, sea })
                 .collect(),
         })
+    }
+
+    /// A site's rows from CSV: columns `wind_mps`, `hs_m`, `tp_s`, `current_mps` (lines
+    /// starting with `#` are comments); errors name the line and the column, or the row and
+    /// the field ([`SiteRelation::from_rows`]).
+    pub fn read_csv(text: &[u8]) -> Result<SiteRelation, HindcastError> {
+        let (mut reader, header) = open_csv(text)?;
+        let column = |name: &str| {
+            header
+                .iter()
+                .position(|h| h == name)
+                .ok_or_else(|| missing_column(&header, name))
+        };
+        let at = [
+            column("wind_mps")?,
+            column("hs_m")?,
+            column("tp_s")?,
+            column("current_mps")?,
+        ];
+        let mut rows = vec![];
+        for record in reader.records() {
+            let record = record.map_err(|e| HindcastError::Format(e.to_string()))?;
+            let v = |j: usize, hi: f64| number_in(&record, &header, at[j], (0.0, hi));
+            rows.push(SeaState {
+                wind_mps: v(0, MAX_WIND_MPS)?,
+                hs_m: v(1, MAX_SEA)?,
+                tp_s: v(2, MAX_SEA)?,
+                current_mps: v(3, MAX_CURRENT_MPS)?,
+            });
+        }
+        SiteRelation::from_rows(&rows).map_err(|e| HindcastError::Format(e.to_string()))
     }
 
     /// The sea and current at `wind_mps`.
@@ -133,6 +165,22 @@ pub struct SiteLimits {
     pub intact: Vec<f64>,
     pub failures: Vec<SiteFailure>,
     pub worst_case: Option<SiteWorstCase>,
+}
+
+impl SiteLimits {
+    /// The cases: (name, limiting wind per direction), intact first, the worst case last.
+    pub fn cases(&self) -> Vec<(String, &[f64])> {
+        let mut cases = vec![("intact".to_string(), self.intact.as_slice())];
+        cases.extend(
+            self.failures
+                .iter()
+                .map(|f| (f.group.clone(), f.limit_wind_mps.as_slice())),
+        );
+        if let Some(w) = &self.worst_case {
+            cases.push(("worst_case".into(), w.limit_wind_mps.as_slice()));
+        }
+        cases
+    }
 }
 
 /// The limiting wind (m/s, full scale) of condition `case` with the wind from `from_deg`.

@@ -18,7 +18,7 @@ use crate::allocation::sector::{SectorError, Solution};
 use crate::base::validation::ValidationErrors;
 use crate::capability::site::weather::{ExternalForce, WeatherState};
 use crate::environment::level1_loads::{
-    DYNAMIC_FACTOR, Level1Hull, current_load, level1_hull, wave_drift_load, wind_load,
+    DYNAMIC_FACTOR, Level1Hull, Loads, current_load, level1_hull, wave_drift_load, wind_load,
 };
 use crate::thrust::Edition;
 use crate::thrust::thruster_sets::ConditionBase;
@@ -124,13 +124,15 @@ impl<'a> SiteModel<'a> {
     pub fn design_load(&self, w: &WeatherState, psi: f64) -> ([f64; 3], WeatherState) {
         let w = w.froude_scaled(self.vessel.froude_scale);
         let h = &self.hull;
-        let wind = wind_load(h, w.wind_mps, w.wind_from - psi);
-        let current = current_load(h, w.current_mps, w.current_from - psi);
-        let waves = wave_drift_load(h, w.hs_m, w.tp_s, w.waves_from - psi);
+        // Level 1's loads, each from its own direction
+        let loads = Loads {
+            wind: wind_load(h, w.wind_mps, w.wind_from - psi),
+            current: current_load(h, w.current_mps, w.current_from - psi),
+            waves: wave_drift_load(h, w.hs_m, w.tp_s, w.waves_from - psi),
+        };
+        let design = loads.design_with(self.options.dynamic_factor);
         let external = self.options.external.in_body(psi);
-        let f = self.options.dynamic_factor;
-        let load = std::array::from_fn(|k| f * (wind[k] + current[k] + waves[k]) + external[k]);
-        (load, w)
+        (std::array::from_fn(|k| design[k] + external[k]), w)
     }
 
     /// The largest scale of the design load that case `case` balances at heading psi (rad),
@@ -183,7 +185,9 @@ impl<'a> SiteModel<'a> {
         let allocation = if load.iter().all(|&v| v == 0.0) {
             None
         } else if total <= 1.0 {
-            sets.config.allocate(load.map(|v| -v))?
+            // the least-effort allocation, or (where it misses the load by the programs'
+            // tolerance, at a limit) the one of the largest scale
+            sets.config.allocate(load.map(|v| -v))?.or(largest)
         } else {
             largest
         };
@@ -244,7 +248,8 @@ impl SiteModel<'_> {
             .iter()
             .map(|h| h.utilisation.unwrap_or(f64::INFINITY))
             .collect();
-        let best = best_heading(headings_deg, &totals).filter(|(_, u)| u.is_finite());
+        let best = best_heading(headings_deg.iter().copied().zip(totals.iter().copied()))
+            .filter(|(_, u)| u.is_finite());
         Ok(Envelope {
             group: self.cases[case].group.clone(),
             headings,
@@ -267,13 +272,13 @@ fn utilisation_of_scale(lambda: f64) -> f64 {
     }
 }
 
-/// The heading (deg) of `headings_deg` whose utilisation is least (the first of equals), with
-/// that utilisation; `None` for no headings.
-pub fn best_heading(headings_deg: &[f64], utilisation: &[f64]) -> Option<(f64, f64)> {
-    headings_deg
-        .iter()
-        .zip(utilisation)
-        .fold(None, |best: Option<(f64, f64)>, (&h, &u)| match best {
+/// The heading (deg) of `(heading, utilisation)` pairs whose utilisation is least (the first of
+/// equals), with that utilisation; NaN (a skipped step) is passed over; `None` for no heading.
+pub fn best_heading(pairs: impl IntoIterator<Item = (f64, f64)>) -> Option<(f64, f64)> {
+    pairs
+        .into_iter()
+        .filter(|(_, u)| !u.is_nan())
+        .fold(None, |best: Option<(f64, f64)>, (h, u)| match best {
             Some((_, b)) if b <= u => best,
             _ => Some((h, u)),
         })
@@ -347,9 +352,8 @@ mod tests {
             vec![(0.0, 0.0), (90.0, 90.0)]
         );
         assert_eq!(safe_sectors(&h, &[0.1; 8], 1.0), vec![(0.0, 315.0)]);
-        assert_eq!(
-            best_heading(&h, &[0.5, 0.4, 0.4, 2.0, 1.0, 1.0, 1.0, 1.0]),
-            Some((45.0, 0.4))
-        );
+        let u = [0.5, 0.4, 0.4, 2.0, 1.0, f64::NAN, 1.0, 1.0];
+        assert_eq!(best_heading(h.iter().copied().zip(u)), Some((45.0, 0.4)));
+        assert_eq!(best_heading([(0.0, f64::NAN)]), None);
     }
 }

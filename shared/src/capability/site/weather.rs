@@ -11,6 +11,12 @@ use serde::{Deserialize, Serialize};
 use crate::base::validation::{Checker, ValidationErrors};
 use crate::environment::level1_loads::SeaState;
 
+/// The largest physical values of a weather state: a wind (m/s), an Hs (m) or Tp (s), a
+/// current (m/s). Its check and a hindcast's reading both hold to them.
+pub const MAX_WIND_MPS: f64 = 100.0;
+pub const MAX_SEA: f64 = 40.0;
+pub const MAX_CURRENT_MPS: f64 = 10.0;
+
 /// Wind (10 m, 1 h mean), waves and current, each with the earth direction it comes from.
 /// Speeds m/s, lengths m, periods s, directions rad.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
@@ -67,10 +73,10 @@ impl WeatherState {
     /// current up to 10 m/s, none negative), a positive peak period where there are waves;
     /// errors name the field.
     pub fn check(&self, c: &mut Checker) {
-        c.within("wind_mps", self.wind_mps, 0.0, 100.0);
-        c.within("hs_m", self.hs_m, 0.0, 40.0);
-        c.within("tp_s", self.tp_s, 0.0, 40.0);
-        c.within("current_mps", self.current_mps, 0.0, 10.0);
+        c.within("wind_mps", self.wind_mps, 0.0, MAX_WIND_MPS);
+        c.within("hs_m", self.hs_m, 0.0, MAX_SEA);
+        c.within("tp_s", self.tp_s, 0.0, MAX_SEA);
+        c.within("current_mps", self.current_mps, 0.0, MAX_CURRENT_MPS);
         for (field, value) in [
             ("wind_from", self.wind_from),
             ("waves_from", self.waves_from),
@@ -90,6 +96,62 @@ impl WeatherState {
         let mut c = Checker::new();
         self.check(&mut c);
         c.finish()
+    }
+}
+
+/// A weather state as a person gives one: directions in deg (FROM, nautical), the waves' and the
+/// current's the wind's where not given. The command line's `dpcap utilisation` and the API's
+/// `/utilisation` take it; their answers echo it resolved.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+pub struct WeatherInput {
+    pub wind_mps: f64,
+    pub wind_from_deg: f64,
+    pub hs_m: f64,
+    pub tp_s: f64,
+    pub waves_from_deg: Option<f64>,
+    pub current_mps: f64,
+    pub current_from_deg: Option<f64>,
+}
+
+impl WeatherInput {
+    /// With the waves' and the current's directions filled in.
+    pub fn resolved(&self) -> WeatherInput {
+        WeatherInput {
+            waves_from_deg: Some(self.waves_from_deg.unwrap_or(self.wind_from_deg)),
+            current_from_deg: Some(self.current_from_deg.unwrap_or(self.wind_from_deg)),
+            ..*self
+        }
+    }
+
+    /// The state, checked: directions within [-360, 720] deg and [`WeatherState::check`]'s
+    /// bounds; errors name this input's fields.
+    pub fn state(&self) -> Result<WeatherState, ValidationErrors> {
+        let r = self.resolved();
+        let (waves, current) = (
+            r.waves_from_deg.unwrap_or(r.wind_from_deg),
+            r.current_from_deg.unwrap_or(r.wind_from_deg),
+        );
+        let mut c = Checker::new();
+        for (field, deg) in [
+            ("wind_from_deg", r.wind_from_deg),
+            ("waves_from_deg", waves),
+            ("current_from_deg", current),
+        ] {
+            c.within(field, deg, -360.0, 720.0);
+        }
+        // the directions first: the state's own check would name them again, in rad
+        c.finish()?;
+        let state = WeatherState {
+            wind_mps: r.wind_mps,
+            wind_from: r.wind_from_deg.to_radians(),
+            hs_m: r.hs_m,
+            tp_s: r.tp_s,
+            waves_from: waves.to_radians(),
+            current_mps: r.current_mps,
+            current_from: current.to_radians(),
+        };
+        state.validate().map(|()| state)
     }
 }
 

@@ -11,18 +11,7 @@ pub fn polar_curves_svg(
     curves: &[(String, Vec<f64>, bool)],
     numbers: bool,
 ) -> String {
-    const COLORS: [&str; 4] = ["#1f77b4", "#d62728", "#1f77b4", "#d62728"];
-    let traces: Vec<Trace> = curves
-        .iter()
-        .enumerate()
-        .map(|(i, (label, values, dashed))| Trace {
-            label: label.clone(),
-            color: COLORS[i % COLORS.len()],
-            width: if *dashed { 1.5 } else { 2.5 },
-            dash: dashed.then_some("6 4"),
-            values: values.clone(),
-        })
-        .collect();
+    let traces = curve_traces(curves, &["#1f77b4", "#d62728", "#1f77b4", "#d62728"]);
     let largest = traces
         .iter()
         .flat_map(|t| t.values.iter().copied())
@@ -48,18 +37,7 @@ pub fn polar_percent_svg(
     directions_deg: &[f64],
     curves: &[(String, Vec<f64>, bool)],
 ) -> String {
-    const COLORS: [&str; 4] = ["#1f77b4", "#d62728", "#2ca02c", "#ff7f0e"];
-    let traces: Vec<Trace> = curves
-        .iter()
-        .enumerate()
-        .map(|(i, (label, values, dashed))| Trace {
-            label: label.clone(),
-            color: COLORS[i % COLORS.len()],
-            width: if *dashed { 1.5 } else { 2.5 },
-            dash: dashed.then_some("6 4"),
-            values: values.clone(),
-        })
-        .collect();
+    let traces = curve_traces(curves, &["#1f77b4", "#d62728", "#2ca02c", "#ff7f0e"]);
     let plot = Polar {
         title: title.to_string(),
         unit: " %",
@@ -70,6 +48,21 @@ pub fn polar_percent_svg(
         directions_deg,
     };
     plot.svg(&traces, false)
+}
+
+/// Labelled curves `(label, value per direction, dashed)` as traces, coloured in turn.
+fn curve_traces(curves: &[(String, Vec<f64>, bool)], colors: &[&'static str]) -> Vec<Trace> {
+    curves
+        .iter()
+        .enumerate()
+        .map(|(i, (label, values, dashed))| Trace {
+            label: label.clone(),
+            color: colors[i % colors.len()],
+            width: if *dashed { 1.5 } else { 2.5 },
+            dash: dashed.then_some("6 4"),
+            values: values.clone(),
+        })
+        .collect()
 }
 
 /// One case's values per direction.
