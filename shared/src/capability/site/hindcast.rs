@@ -838,6 +838,12 @@ mod tests {
         // the 99 and the missing 02:00 are both skipped
         assert_eq!(s.weather.len(), 4);
         assert_eq!(s.skipped(), 2);
+        // a gap across midnight at a month's end: the skipped step is in the new month
+        let across = "2000-01-31 23:00,8,270,1.5,6,260\n2000-02-01 01:00,8,270,1.5,6,260\n";
+        let mut body2 = String::from("2000-01-31 22:00,8,270,1.5,6,260\n");
+        body2.push_str(across);
+        let s = read(&body2, true).unwrap();
+        assert_eq!((s.skipped(), s.months), (1, vec![1, 1, 2, 2]));
         let bad = read(
             "2000-01-01 00:00,8,370,1.5,6,260\n2000-01-01 01:00,8,2,1,6,2\n",
             true,
