@@ -13,7 +13,7 @@ mod common;
 use dpcap_shared::Vessel;
 use dpcap_shared::capability::level1::capability::{Level1Options, level1};
 use dpcap_shared::capability::site::operability::{
-    OperabilityOptions, Series, summarise, utilisation_table,
+    OperabilityOptions, Series, WINDOW_CURVE_HOURS, summarise, utilisation_table,
 };
 use dpcap_shared::capability::site::utilisation::{SiteModel, SiteOptions};
 use dpcap_shared::capability::site::weather::WeatherState;
@@ -250,6 +250,18 @@ fn best_heading_beats_every_fixed_one_and_failures_never_help() {
             .iter()
             .all(|&f| f < best.intact.workable_share)
     );
+    // the window curve: longer windows start no more often, the asked length is on it
+    let curve = &best.intact.window_curve;
+    assert_eq!(curve.len(), WINDOW_CURVE_HOURS.len());
+    assert!(
+        curve
+            .windows(2)
+            .all(|w| w[1].start_share <= w[0].start_share)
+    );
+    assert!(curve[0].start_share > curve[curve.len() - 1].start_share);
+    let four = best.intact.windows.as_ref().unwrap();
+    let (lo, hi) = (&curve[2], &curve[3]); // 3 h and 6 h bracket the asked 4 h
+    assert!(four.start_share <= lo.start_share && four.start_share >= hi.start_share);
     // the chosen heading is the least utilised one of its hour
     for (k, h) in best.intact.heading_deg.iter().enumerate() {
         let chosen = h.unwrap();

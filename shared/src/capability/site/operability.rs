@@ -175,7 +175,13 @@ pub struct BestHeadingCase {
     /// The heading chosen per step (deg), null where skipped.
     pub heading_deg: Vec<Option<f64>>,
     pub windows: Option<Window>,
+    /// The weather-window curve: windows of each of [`WINDOW_CURVE_HOURS`].
+    pub window_curve: Vec<Window>,
 }
+
+/// The window lengths of the weather-window curve, h: an hour to three days, the spans of
+/// marine operations from a lift to a pipelay.
+pub const WINDOW_CURVE_HOURS: [f64; 10] = [1.0, 2.0, 3.0, 6.0, 12.0, 18.0, 24.0, 36.0, 48.0, 72.0];
 
 /// Weather windows of one length, per heading.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -396,6 +402,10 @@ fn best_case(
         windows: options
             .window_hours
             .map(|h| window(&flags, h, series.step_h)),
+        window_curve: WINDOW_CURVE_HOURS
+            .iter()
+            .map(|&h| window(&flags, h, series.step_h))
+            .collect(),
     }
 }
 
