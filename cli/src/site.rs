@@ -9,6 +9,7 @@ use std::process::ExitCode;
 
 use anyhow::{Context, Result, anyhow};
 use clap::{Args, ValueEnum};
+use dpcap_shared::capability::site::builtin_sites::{builtin_site, builtin_site_names};
 use dpcap_shared::capability::site::hindcast::{
     ConventionChoice, CurrentSeries, FileConventions, ReadOptions, credit, read_csv,
     with_stand_in_current,
@@ -16,6 +17,7 @@ use dpcap_shared::capability::site::hindcast::{
 use dpcap_shared::capability::site::operability::{
     OperabilityOptions, OperabilityReport, OperabilityRequest, report,
 };
+use dpcap_shared::capability::site::scatter::{Cell, read_scatter_csv, scatter_operability};
 use dpcap_shared::capability::site::utilisation::{Envelope, SiteError, SiteModel, SiteOptions};
 use dpcap_shared::capability::site::weather::{Axes, ExternalForce, WeatherInput};
 use dpcap_shared::environment::level1_loads::DYNAMIC_FACTOR;
@@ -27,6 +29,7 @@ use crate::output::Format;
 use crate::plot::{Line, Panel, PolarTrace, palette, polar_svg, stacked_chart};
 use crate::vessels::load_vessel;
 use dpcap_shared::capability::site::report::cases_csv;
+use serde_json::json;
 
 /// What both commands share: the vessel, the criterion and the headings.
 #[derive(Args, Debug)]
@@ -123,13 +126,22 @@ pub struct OperabilityArgs {
     criterion: CriterionArgs,
     /// Hindcast CSV: time (UTC), wind speed (10 m, 1 h mean) and direction, Hs, Tp, mean wave
     /// direction, optionally current speed and direction; metocean-api's NORA3 names by default.
-    #[arg(long, required_unless_present = "scatter", conflicts_with = "scatter")]
+    #[arg(
+        long,
+        required_unless_present_any = ["scatter", "site"],
+        conflicts_with_all = ["scatter", "site"]
+    )]
     hindcast: Option<PathBuf>,
     /// A scatter diagram instead: CSV with hs, tp or tz, probability (or occurrences), and
     /// optionally wind_speed, current_speed, direction (FROM, deg) and month per cell; a cell
     /// without wind takes Table 2-1's wind for its Hs. No weather windows (no persistence).
-    #[arg(long)]
+    #[arg(long, conflicts_with = "site")]
     scatter: Option<PathBuf>,
+    /// A built-in site's scatter instead: north-atlantic or north-pacific (Bales 1983's
+    /// open-ocean annual sea states; no directions, so the headings are relative to the
+    /// weather).
+    #[arg(long)]
+    site: Option<String>,
     /// A column's name in the file, KEY=NAME, repeatable; keys: time, wind_speed,
     /// wind_direction, hs, tp, wave_direction, current_speed, current_direction.
     #[arg(long = "column")]
@@ -598,7 +610,20 @@ pub fn operability_command(args: OperabilityArgs, out: &mut String) -> Result<Ex
     };
     request.check().map_err(|e| flag_errors(&e))?;
     if let Some(path) = &args.scatter {
-        return scatter_command(&args, &vessel, &request, path, out);
+        let text = std::fs::read(path).with_context(|| format!("reading {}", path.display()))?;
+        let cells = read_scatter_csv(&text).map_err(|e| anyhow!("{}: {e}", path.display()))?;
+        let source = json!({"source": path.file_name().map(|n| n.to_string_lossy().into_owned())});
+        return scatter_command(&args, &vessel, &request, &cells, source, out);
+    }
+    if let Some(name) = &args.site {
+        let site = builtin_site(name).ok_or_else(|| {
+            anyhow!(
+                "--site: no built-in site '{name}' (there are: {})",
+                builtin_site_names()
+            )
+        })?;
+        let source = json!({"site": site.name, "source": site.title, "credit": site.source});
+        return scatter_command(&args, &vessel, &request, &site.cells, source, out);
     }
     let Some(hindcast) = &args.hindcast else {
         return Err(anyhow!("--hindcast or --scatter: give one"));
@@ -669,15 +694,16 @@ pub fn operability_command(args: OperabilityArgs, out: &mut String) -> Result<Ex
     Ok(ExitCode::SUCCESS)
 }
 
-/// `dpcap operability --scatter`: the workable probability per heading and at the best heading.
+/// `dpcap operability --scatter` or `--site`: the workable probability per heading and at the
+/// best heading; `source` (an object) names where the cells came from in the JSON.
 fn scatter_command(
     args: &OperabilityArgs,
     vessel: &dpcap_shared::Vessel,
     request: &OperabilityRequest,
-    path: &Path,
+    cells: &[Cell],
+    source: serde_json::Value,
     out: &mut String,
 ) -> Result<ExitCode> {
-    use dpcap_shared::capability::site::scatter::{read_scatter_csv, scatter_operability};
     if args.report.is_some() {
         return Err(anyhow!(
             "--report: the report is of a time series (--hindcast)"
@@ -688,14 +714,12 @@ fn scatter_command(
             "--window-hours and --sector need a time series (--hindcast): a scatter diagram has no persistence"
         ));
     }
-    let text = std::fs::read(path).with_context(|| format!("reading {}", path.display()))?;
-    let cells = read_scatter_csv(&text).map_err(|e| anyhow!("{}: {e}", path.display()))?;
     let c = &args.criterion;
     let model =
         SiteModel::new(vessel, site_options(c)?).map_err(|e| site_error(&vessel.name, e))?;
     let r = scatter_operability(
         &model,
-        &cells,
+        cells,
         &request.headings_deg,
         request.failures,
         request.options.utilisation_limit,
@@ -712,10 +736,9 @@ fn scatter_command(
                     "conventions".into(),
                     serde_json::json!(dpcap_shared::capability::site::operability::CONVENTIONS),
                 );
-                o.insert(
-                    "source".into(),
-                    serde_json::json!(path.file_name().map(|n| n.to_string_lossy().into_owned())),
-                );
+                if let Some(source) = source.as_object() {
+                    o.extend(source.clone());
+                }
                 o.insert("dynamic_factor".into(), serde_json::json!(c.dynamic_factor));
             }
             writeln!(out, "{doc:#}")?;

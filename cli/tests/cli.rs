@@ -1021,6 +1021,57 @@ fn operability_of_a_scatter_diagram_sums_its_workable_cells() {
 }
 
 #[test]
+fn a_built_in_site_is_its_cited_table_read_as_a_scatter_file() {
+    use dpcap_shared::capability::site::builtin_sites::builtin_site;
+    let ask = |source: &[&str]| {
+        let mut args = vec![
+            "operability",
+            "--vessel",
+            "psv-80",
+            "--headings",
+            "0:330:30",
+        ];
+        args.extend_from_slice(source);
+        args.extend_from_slice(&["--failures", "--format", "json"]);
+        stdout_json(&dpcap(&args))
+    };
+    let built_in = ask(&["--site", "north-atlantic"]);
+    assert_eq!(built_in["site"], "north-atlantic");
+    assert!(
+        built_in["credit"]
+            .as_str()
+            .unwrap()
+            .contains("Bales (1983)")
+    );
+    assert!((built_in["probability_total"].as_f64().unwrap() - 99.85).abs() < 1e-9);
+    // the same cells written out as a scatter file answer the same
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("atlantic.csv");
+    let mut text = String::from("hs,tp,probability,wind_speed\n");
+    for c in builtin_site("north-atlantic").unwrap().cells {
+        let wind = c.wind_mps.unwrap();
+        text += &format!("{},{},{},{wind:?}\n", c.hs_m, c.tp_s, c.probability);
+    }
+    std::fs::write(&file, text).unwrap();
+    let from_file = ask(&["--scatter", file.to_str().unwrap()]);
+    for key in ["intact", "worst_case", "failures", "best_heading"] {
+        assert_eq!(built_in[key], from_file[key], "{key}");
+    }
+    // beam-on is the hard side: it loses sea states that head-on keeps, and a failure more
+    let share = |case: &Value, j: usize| case["workable_share"][j].as_f64().unwrap();
+    let (intact, worst) = (&built_in["intact"], &built_in["worst_case"]);
+    assert!(share(intact, 3) < share(intact, 0));
+    assert!(share(worst, 3) < share(intact, 3));
+    // the rougher North Pacific is no more workable beam-on
+    let pacific = ask(&["--site", "north-pacific"]);
+    assert!(share(&pacific["intact"], 3) <= share(intact, 3));
+    assert_clean_failure(
+        &dpcap(&["operability", "--vessel", "psv-80", "--site", "mars"]),
+        "no built-in site 'mars' (there are: north-atlantic, north-pacific)",
+    );
+}
+
+#[test]
 fn site_prints_the_limiting_wind_per_direction_with_offsets_and_a_relation() {
     let doc = stdout_json(&dpcap(&[
         "site",

@@ -10,6 +10,7 @@ const B4_70_FOURIER: &str = include_str!("../../data/b4-70-four-quadrant-fourier
 const KA4_70_POLYNOMIAL: &str = include_str!("../../data/ka4-70-19a-polynomial.csv");
 const HOERNER_CROSSFLOW: &str = include_str!("../../data/hoerner-crossflow-drag.csv");
 const DNV_LEVEL1: &str = include_str!("../../data/dnv-st0111-level1-environment.csv");
+const BALES_SEA_STATES: &str = include_str!("../../data/bales-1983-open-ocean-sea-states.csv");
 
 /// Four-quadrant Fourier coefficients: C_T*(beta) = sum AT cos(k beta) + BT sin(k beta), same for C_Q*.
 #[derive(Debug, Clone)]
@@ -46,6 +47,24 @@ pub struct Level1Row {
     pub current_mps: f64,
 }
 
+/// One sea state of Bales (1983)'s open-ocean occurrence table, as printed: an open end of a
+/// range (">14", "<0.05") is its bound, with `open` set.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SeaStateRow {
+    pub ocean: String,
+    pub sea_state: String,
+    /// Mean significant wave height, m.
+    pub hs_mean_m: f64,
+    /// Mean sustained wind at 19.5 m, kn.
+    pub wind_mean_kn: f64,
+    /// Probability over the year, %.
+    pub probability_pct: f64,
+    /// Most probable modal period, s; none for the calm sea states.
+    pub tp_s: Option<f64>,
+    /// Whether any figure was printed as an open bound ("<", ">").
+    pub open: bool,
+}
+
 fn data_rows(text: &str) -> impl Iterator<Item = Vec<&str>> {
     text.lines()
         .map(str::trim)
@@ -59,6 +78,33 @@ fn num(field: &str) -> f64 {
         .parse()
         .unwrap_or_else(|_| panic!("embedded table holds a non-number: {field}"))
 }
+
+/// A figure that may be printed as an open bound: (its number, whether it was open).
+fn bound(field: &str) -> (f64, bool) {
+    match field.strip_prefix(['<', '>']) {
+        Some(rest) => (num(rest), true),
+        None => (num(field), false),
+    }
+}
+
+pub static BALES_1983: LazyLock<Vec<SeaStateRow>> = LazyLock::new(|| {
+    data_rows(BALES_SEA_STATES)
+        .map(|row| {
+            let (hs, hs_open) = bound(row[3]);
+            let (wind, wind_open) = bound(row[5]);
+            let (p, p_open) = bound(row[6]);
+            SeaStateRow {
+                ocean: row[0].to_string(),
+                sea_state: row[1].to_string(),
+                hs_mean_m: hs,
+                wind_mean_kn: wind,
+                probability_pct: p,
+                tp_s: (row[8] != "-").then(|| num(row[8])),
+                open: hs_open || wind_open || p_open,
+            }
+        })
+        .collect()
+});
 
 pub static B4_70: LazyLock<FourierTable> = LazyLock::new(|| {
     let mut t = FourierTable {
@@ -154,6 +200,9 @@ mod tests {
         assert_eq!(HOERNER.len(), 20);
         assert_eq!(LEVEL1_ENVIRONMENT.len(), 12);
         assert_eq!(LEVEL1_ENVIRONMENT[6].wind_mps, 13.8);
+        assert_eq!(BALES_1983.len(), 18);
+        assert_eq!(BALES_1983[5].probability_pct, 18.7);
+        assert!(BALES_1983[8].open && BALES_1983[8].probability_pct == 0.05);
     }
 
     #[test]

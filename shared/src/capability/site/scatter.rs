@@ -208,6 +208,12 @@ pub struct ScatterOperability {
     pub best_heading: ScatterBestHeading,
 }
 
+/// The cells' weather states (full scale), as a work item carries them.
+pub fn scatter_weather(cells: &[Cell]) -> Vec<Option<WeatherState>> {
+    let rows = table_2_1(1.0);
+    cells.iter().map(|c| Some(c.weather(&rows))).collect()
+}
+
 /// The scatter's operability for every condition (the first only unless `failures`).
 pub fn scatter_operability(
     model: &SiteModel,
@@ -216,13 +222,31 @@ pub fn scatter_operability(
     failures: bool,
     limit: f64,
 ) -> Result<ScatterOperability, SiteError> {
-    let rows = table_2_1(1.0);
-    let weather: Vec<Option<WeatherState>> = cells.iter().map(|c| Some(c.weather(&rows))).collect();
+    let weather = scatter_weather(cells);
     let count = if failures { model.cases.len() } else { 1 };
     // per condition, cell-major as a series is step-major
     let utilisation = (0..count)
         .map(|case| utilisation_rows(model, case, &weather, headings_deg))
         .collect::<Result<Vec<_>, _>>()?;
+    Ok(scatter_summary(
+        model,
+        cells,
+        headings_deg,
+        &utilisation,
+        limit,
+    ))
+}
+
+/// The shares of computed utilisation: `utilisation[condition]` cell-major over `headings_deg`,
+/// intact first, then the model's groups in order.
+pub fn scatter_summary(
+    model: &SiteModel,
+    cells: &[Cell],
+    headings_deg: &[f64],
+    utilisation: &[Vec<f64>],
+    limit: f64,
+) -> ScatterOperability {
+    let count = utilisation.len();
     let n = headings_deg.len();
     let worst = worst_of(utilisation[1..].iter().map(Vec::as_slice));
     let months = cells.iter().all(|c| c.month.is_some());
@@ -246,7 +270,7 @@ pub fn scatter_operability(
     let groups: Vec<String> = (1..count)
         .map(|c| model.cases[c].group.clone().unwrap_or_default())
         .collect();
-    Ok(ScatterOperability {
+    ScatterOperability {
         headings_deg: headings_deg.to_vec(),
         probability_total: cells.iter().map(|c| c.probability).sum(),
         cells: cells.len(),
@@ -273,7 +297,7 @@ pub fn scatter_operability(
                 .collect(),
             worst_case: worst.as_deref().map(best),
         },
-    })
+    }
 }
 
 /// The probability of the cells that `within` admits and `ok` finds workable, over theirs.
