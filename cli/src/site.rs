@@ -17,7 +17,9 @@ use dpcap_shared::capability::site::hindcast::{
 use dpcap_shared::capability::site::operability::{
     OperabilityOptions, OperabilityReport, OperabilityRequest, report,
 };
-use dpcap_shared::capability::site::scatter::{Cell, read_scatter_csv, scatter_operability};
+use dpcap_shared::capability::site::scatter::{
+    Cell, ScatterReport, ScatterSource, read_scatter_csv, scatter_operability,
+};
 use dpcap_shared::capability::site::utilisation::{Envelope, SiteError, SiteModel, SiteOptions};
 use dpcap_shared::capability::site::weather::{Axes, ExternalForce, WeatherInput};
 use dpcap_shared::environment::level1_loads::DYNAMIC_FACTOR;
@@ -29,7 +31,6 @@ use crate::output::Format;
 use crate::plot::{Line, Panel, PolarTrace, palette, polar_svg, stacked_chart};
 use crate::vessels::load_vessel;
 use dpcap_shared::capability::site::report::cases_csv;
-use serde_json::json;
 
 /// What both commands share: the vessel, the criterion and the headings.
 #[derive(Args, Debug)]
@@ -612,7 +613,10 @@ pub fn operability_command(args: OperabilityArgs, out: &mut String) -> Result<Ex
     if let Some(path) = &args.scatter {
         let text = std::fs::read(path).with_context(|| format!("reading {}", path.display()))?;
         let cells = read_scatter_csv(&text).map_err(|e| anyhow!("{}: {e}", path.display()))?;
-        let source = json!({"source": path.file_name().map(|n| n.to_string_lossy().into_owned())});
+        let source = ScatterSource {
+            source: path.file_name().map(|n| n.to_string_lossy().into_owned()),
+            ..Default::default()
+        };
         return scatter_command(&args, &vessel, &request, &cells, source, out);
     }
     if let Some(name) = &args.site {
@@ -622,7 +626,11 @@ pub fn operability_command(args: OperabilityArgs, out: &mut String) -> Result<Ex
                 builtin_site_names()
             )
         })?;
-        let source = json!({"site": site.name, "source": site.title, "credit": site.source});
+        let source = ScatterSource {
+            site: Some(site.name.into()),
+            source: Some(site.title.into()),
+            credit: Some(site.source.into()),
+        };
         return scatter_command(&args, &vessel, &request, &site.cells, source, out);
     }
     let Some(hindcast) = &args.hindcast else {
@@ -695,13 +703,13 @@ pub fn operability_command(args: OperabilityArgs, out: &mut String) -> Result<Ex
 }
 
 /// `dpcap operability --scatter` or `--site`: the workable probability per heading and at the
-/// best heading; `source` (an object) names where the cells came from in the JSON.
+/// best heading; `source` names where the cells came from.
 fn scatter_command(
     args: &OperabilityArgs,
     vessel: &dpcap_shared::Vessel,
     request: &OperabilityRequest,
     cells: &[Cell],
-    source: serde_json::Value,
+    source: ScatterSource,
     out: &mut String,
 ) -> Result<ExitCode> {
     if args.report.is_some() {
@@ -725,52 +733,39 @@ fn scatter_command(
         request.options.utilisation_limit,
     )
     .map_err(|e| site_error(&vessel.name, e))?;
-    let cases = r.fixed_cases();
-    let best = r.best_heading.shares();
+    let answer = ScatterReport::new(&model, source, r);
     match c.format {
-        Format::Json => {
-            let mut doc = serde_json::to_value(&r)?;
-            if let Some(o) = doc.as_object_mut() {
-                o.insert("vessel".into(), serde_json::json!(vessel.name));
-                o.insert(
-                    "conventions".into(),
-                    serde_json::json!(dpcap_shared::capability::site::operability::CONVENTIONS),
-                );
-                if let Some(source) = source.as_object() {
-                    o.extend(source.clone());
-                }
-                o.insert("dynamic_factor".into(), serde_json::json!(c.dynamic_factor));
-            }
-            writeln!(out, "{doc:#}")?;
-        }
-        Format::Csv => out.push_str(&cases_csv(
-            "heading_deg",
-            &r.headings_deg,
-            "_workable_share",
-            &cases,
-            Some(&best),
-        )),
-        Format::Table => {
-            writeln!(
-                out,
-                "{}: {} cells, probability total {}, workable at utilisation <= {:.0} %\n{}\n\nworkable probability, %",
-                vessel.name,
-                r.cells,
-                r.probability_total,
-                100.0 * r.utilisation_limit,
-                dpcap_shared::capability::site::operability::CONVENTIONS
-            )?;
-            out.push_str(&cases_table(
-                "heading",
-                7,
-                &r.headings_deg,
-                &cases,
-                Some(&best),
-                |v| format!("{:.1}", 100.0 * v),
-            ));
-        }
+        Format::Json => writeln!(out, "{}", serde_json::to_string_pretty(&answer)?)?,
+        Format::Csv => out.push_str(&answer.to_csv()),
+        Format::Table => out.push_str(&scatter_table(&answer)),
     }
     Ok(ExitCode::SUCCESS)
+}
+
+fn scatter_table(answer: &ScatterReport) -> String {
+    let r = &answer.result;
+    let mut s = format!(
+        "{}: {} cells, probability total {}, workable at utilisation <= {:.0} %\n{}\n",
+        answer.vessel,
+        r.cells,
+        // the sum of printed figures, without the float's last-digit noise
+        (r.probability_total * 1e9).round() / 1e9,
+        100.0 * r.utilisation_limit,
+        answer.conventions
+    );
+    if let Some(credit) = &answer.credit {
+        s += &format!("data: {credit}\n");
+    }
+    s += "\nworkable probability, %\n";
+    s += &cases_table(
+        "heading",
+        7,
+        &r.headings_deg,
+        &r.fixed_cases(),
+        Some(&r.best_heading.shares()),
+        |v| format!("{:.1}", 100.0 * v),
+    );
+    s
 }
 
 fn operability_table(r: &OperabilityReport) -> String {

@@ -588,6 +588,19 @@ impl BestHeading {
     }
 }
 
+/// How a weather state is judged, in words, for every operability answer.
+pub fn criterion(model: &SiteModel, utilisation_limit: f64) -> String {
+    let o = model.options();
+    format!(
+        "DNV-ST-0111 Level 1 loads with each from its own direction, times {}, plus the \
+         external force, against Level 1's thrust ({} edition): workable where the \
+         utilisation (1 / the largest scale of the load balanced) is at most {}",
+        o.dynamic_factor,
+        o.edition.as_str(),
+        utilisation_limit
+    )
+}
+
 /// The whole answer from a computed table.
 pub fn report(
     model: &SiteModel,
@@ -604,14 +617,7 @@ pub fn report(
         edition: o.edition,
         dynamic_factor: o.dynamic_factor,
         conventions: CONVENTIONS.to_string(),
-        criterion: format!(
-            "DNV-ST-0111 Level 1 loads with each from its own direction, times {}, plus the \
-             external force, against Level 1's thrust ({} edition): workable where the \
-             utilisation (1 / the largest scale of the load balanced) is at most {}",
-            o.dynamic_factor,
-            o.edition.as_str(),
-            request.options.utilisation_limit
-        ),
+        criterion: criterion(model, request.options.utilisation_limit),
         source,
         credit,
         file_conventions,

@@ -14,7 +14,7 @@
 use serde::Serialize;
 
 use crate::capability::site::hindcast::{HindcastError, missing_column, number_in, open_csv};
-use crate::capability::site::operability::{utilisation_rows, worst_of};
+use crate::capability::site::operability::{CONVENTIONS, criterion, utilisation_rows, worst_of};
 use crate::capability::site::utilisation::{SiteError, SiteModel};
 use crate::capability::site::weather::{MAX_CURRENT_MPS, MAX_SEA, MAX_WIND_MPS, WeatherState};
 use crate::environment::level1_loads::TP_OVER_TZ;
@@ -206,6 +206,63 @@ pub struct ScatterOperability {
     pub failures: Vec<ScatterFailure>,
     pub worst_case: Option<ScatterCase>,
     pub best_heading: ScatterBestHeading,
+}
+
+/// An answer over a scatter diagram: the vessel, the criterion, where the cells came from and
+/// the result (the JSON of `dpcap operability --scatter` or `--site`, and of the service's
+/// operability job on a site).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+pub struct ScatterReport {
+    pub vessel: String,
+    pub edition: crate::thrust::Edition,
+    pub dynamic_factor: f64,
+    pub conventions: String,
+    pub criterion: String,
+    /// A built-in site's name, where the cells are one's.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub site: Option<String>,
+    /// Where the cells come from (a file name or a site's title), and the citation.
+    pub source: Option<String>,
+    pub credit: Option<String>,
+    #[serde(flatten)]
+    pub result: ScatterOperability,
+}
+
+/// Where a scatter's cells come from, as its answer names them.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ScatterSource {
+    pub site: Option<String>,
+    pub source: Option<String>,
+    pub credit: Option<String>,
+}
+
+impl ScatterReport {
+    pub fn new(model: &SiteModel, from: ScatterSource, result: ScatterOperability) -> Self {
+        let o = model.options();
+        ScatterReport {
+            vessel: model.vessel().name.clone(),
+            edition: o.edition,
+            dynamic_factor: o.dynamic_factor,
+            conventions: CONVENTIONS.to_string(),
+            criterion: criterion(model, result.utilisation_limit),
+            site: from.site,
+            source: from.source,
+            credit: from.credit,
+            result,
+        }
+    }
+
+    /// One row per heading, then one for the best heading: each case's workable share.
+    pub fn to_csv(&self) -> String {
+        crate::capability::site::report::cases_csv(
+            "heading_deg",
+            &self.result.headings_deg,
+            "_workable_share",
+            &self.result.fixed_cases(),
+            Some(&self.result.best_heading.shares()),
+        )
+    }
 }
 
 /// The cells' weather states (full scale), as a work item carries them.
