@@ -1174,6 +1174,81 @@ fn an_operability_question_runs_on_the_workers_and_answers_as_the_command_line()
 }
 
 #[test]
+fn a_built_in_sites_operability_runs_on_the_workers_and_answers_as_the_command_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let server = Server::start(SERVER, &dir.path().join("dpcap.sqlite"), &[]);
+    let job = json!({"kind": "operability", "vessel": "psv-80", "site": "north-atlantic",
+        "options": {"headings_deg": {"from": 0.0, "to": 330.0, "step": 30.0}, "failures": true}});
+    let accepted = submit(&server, &job);
+    // the site's 8 cells in one chunk, for intact and the two groups
+    assert_eq!(accepted["total"], 3);
+    let job_id = accepted["id"].as_i64().unwrap();
+    wait_done(&server, job_id, 120);
+    let (status, _, answer) = call(
+        "GET",
+        &server.api(&format!("jobs/{job_id}/operability")),
+        None,
+    );
+    assert_eq!(status, 200, "{answer}");
+    let out = Command::new(env!("CARGO_BIN_EXE_it-dpcap"))
+        .args([
+            "operability",
+            "--vessel",
+            "psv-80",
+            "--site",
+            "north-atlantic",
+            "--headings",
+            "0:330:30",
+            "--failures",
+            "--format",
+            "json",
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let local: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(answer, local, "the service's answer is the command line's");
+    assert!(answer["credit"].as_str().unwrap().contains("Bales (1983)"));
+    // beam-on loses sea states: the comparison is not of two empty answers
+    let beam = answer["worst_case"]["workable_share"][3].as_f64().unwrap();
+    assert!(beam < 1.0, "{beam}");
+    let (status, kind, body) = call(
+        "GET",
+        &server.api(&format!("jobs/{job_id}/operability?format=parquet")),
+        None,
+    );
+    assert_problem(
+        status,
+        &kind,
+        &body,
+        422,
+        "Parquet per step is of a hindcast",
+    );
+    let post = |job: Value| call("POST", &server.api("jobs"), Some(&job.to_string()));
+    let (status, kind, body) =
+        post(json!({"kind": "operability", "vessel": "psv-80", "site": "mars"}));
+    assert_problem(status, &kind, &body, 422, "no built-in site 'mars'");
+    assert_eq!(body["errors"][0]["field"], "site");
+    let (status, kind, body) = post(json!({"kind": "operability", "vessel": "psv-80"}));
+    assert_problem(status, &kind, &body, 422, "a hindcast");
+    assert_eq!(body["errors"][0]["field"], "hindcast");
+    let (status, kind, body) = post(
+        json!({"kind": "operability", "vessel": "psv-80", "site": "north-pacific", "hindcast": "x"}),
+    );
+    assert_problem(status, &kind, &body, 422, "not both");
+    let (status, kind, body) = post(
+        json!({"kind": "operability", "vessel": "psv-80", "site": "north-pacific",
+               "options": {"window_hours": 12.0}}),
+    );
+    assert_problem(status, &kind, &body, 422, "no persistence");
+    assert_eq!(body["errors"][0]["field"], "options.window_hours");
+}
+
+#[test]
 fn bad_hindcasts_and_operability_jobs_are_refused_and_nothing_is_stored() {
     let dir = tempfile::tempdir().unwrap();
     let server = Server::start(

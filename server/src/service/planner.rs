@@ -5,6 +5,7 @@
 
 use dpcap_shared::base::validation::ValidationErrors;
 use dpcap_shared::capability::dynamic_capability::CaseSettings;
+use dpcap_shared::capability::site::weather::WeatherState;
 use dpcap_shared::simulation::scenario::{Criteria, Scenario};
 use dpcap_shared::thrust::Edition;
 use dpcap_shared::work::items::model_version;
@@ -113,9 +114,9 @@ pub enum OperabilityTag {
 }
 
 /// Operability at a site, as `dpcap operability`: per heading (fixed, and the best each hour)
-/// and condition the share of a hindcast's hours the vessel keeps position. The work items are
-/// chunks of hours of one condition (every heading); `GET /api/v1/jobs/{id}/operability` is the
-/// answer.
+/// and condition the share of a hindcast's hours, or of a built-in site's probability, the
+/// vessel keeps position. The work items are chunks of hours (or the site's cells) of one
+/// condition (every heading); `GET /api/v1/jobs/{id}/operability` is the answer.
 #[derive(Debug, Clone, Serialize, Deserialize, ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct OperabilityJobRequest {
@@ -126,8 +127,13 @@ pub struct OperabilityJobRequest {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     #[schema(minimum = 1)]
     pub revision: Option<i64>,
-    /// A stored hindcast's id (`POST /api/v1/hindcasts`).
-    pub hindcast: String,
+    /// A stored hindcast's id (`POST /api/v1/hindcasts`); or `site`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hindcast: Option<String>,
+    /// A built-in site's name (`north-atlantic`, `north-pacific`: Bales 1983's open-ocean
+    /// annual sea states, a scatter without directions); or `hindcast`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub site: Option<String>,
     #[serde(default)]
     pub options: OperabilityJobOptions,
 }
@@ -207,12 +213,53 @@ impl OperabilityJobOptions {
 /// milliseconds of work.
 pub const OPERABILITY_CHUNK: usize = 96;
 
+/// Where an operability question's weather comes from.
+#[derive(Debug, Clone, PartialEq)]
+pub enum WeatherSource<'a> {
+    Hindcast(&'a str),
+    Site(&'a str),
+}
+
+impl OperabilityJobRequest {
+    /// The hindcast or the site: exactly one is given.
+    pub fn weather_source(&self) -> Result<WeatherSource<'_>, Problem> {
+        match (&self.hindcast, &self.site) {
+            (Some(h), None) => Ok(WeatherSource::Hindcast(h)),
+            (None, Some(s)) => {
+                // a scatter diagram has no persistence and no order of hours
+                if self.options.window_hours.is_some() {
+                    return Err(Problem::field(
+                        "options.window_hours",
+                        "a site is a scatter diagram: it has no persistence, so no weather windows (give a hindcast)",
+                    ));
+                }
+                if self.options.sector_deg.is_some() {
+                    return Err(Problem::field(
+                        "options.sector_deg",
+                        "a site's answer has no per-hour best heading in a sector (give a hindcast)",
+                    ));
+                }
+                Ok(WeatherSource::Site(s))
+            }
+            (Some(_), Some(_)) => Err(Problem::field(
+                "site",
+                "give a hindcast or a site, not both",
+            )),
+            (None, None) => Err(Problem::field(
+                "hindcast",
+                "an operability question needs a hindcast (an uploaded one's id) or a site \
+                 (a built-in one's name)",
+            )),
+        }
+    }
+}
+
 /// The work items of an operability question: per condition (intact, then each group with
-/// `failures`) the hindcast in chunks of hours.
+/// `failures`) the weather (a hindcast's steps, a site's cells) in chunks.
 pub fn operability_items(
     vessel: &Vessel,
     request: &OperabilityJobRequest,
-    series: &dpcap_shared::capability::site::operability::Series,
+    weather: &[Option<WeatherState>],
 ) -> Result<WorkItems, Problem> {
     use dpcap_shared::capability::site::utilisation::{SiteError, SiteModel};
     let asked = request.options.request()?;
@@ -230,8 +277,7 @@ pub fn operability_items(
     let conditions = if asked.failures { model.cases.len() } else { 1 };
     let own = (0..conditions)
         .flat_map(|case| {
-            series
-                .weather
+            weather
                 .chunks(OPERABILITY_CHUNK)
                 .map(move |chunk| json!({"case": case, "weather": chunk}))
         })
@@ -575,16 +621,17 @@ pub fn not_simulatable(name: &str, missing: &ValidationErrors) -> Problem {
 }
 
 /// Plans any job on its vessel: 422 when the vessel cannot be simulated (an operability
-/// question needs only the Level 1 data, and its hindcast read as `series`).
+/// question needs only the Level 1 data, and its weather read: a hindcast's steps or a site's
+/// cells).
 pub fn job_items(
     vessel: &Vessel,
     request: &JobRequest,
-    series: Option<&dpcap_shared::capability::site::operability::Series>,
+    weather: Option<&[Option<WeatherState>]>,
 ) -> Result<WorkItems, Problem> {
     if let JobRequest::Operability(r) = request {
-        let series =
-            series.ok_or_else(|| Problem::internal("an operability job without its hindcast"))?;
-        return operability_items(vessel, r, series);
+        let weather =
+            weather.ok_or_else(|| Problem::internal("an operability job without its weather"))?;
+        return operability_items(vessel, r, weather);
     }
     vessel
         .time_domain()
@@ -604,7 +651,7 @@ pub fn job_items(
         JobRequest::Operability(r) => operability_items(
             vessel,
             r,
-            series.ok_or_else(|| Problem::internal("no hindcast"))?,
+            weather.ok_or_else(|| Problem::internal("no weather"))?,
         ),
     }
 }

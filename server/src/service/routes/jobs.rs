@@ -12,13 +12,18 @@ use utoipa::{IntoParams, ToSchema};
 use super::vessels::find;
 use crate::service::coordinator::{announce_cancel, announce_work};
 use crate::service::extract::{Path, Query, RawBody, json_text};
-use crate::service::planner::{JobRequest, job_items};
+use crate::service::planner::{JobRequest, OperabilityJobRequest, WeatherSource, job_items};
 use crate::service::problem::{Problem, ProblemResponse};
 use crate::service::state::{AppState, Shared};
 use crate::service::status::{JobKind, JobStatus};
 use crate::service::store::{HindcastRow, JobRow, NewJob, Purged, Store, VesselRevision};
+use dpcap_shared::capability::site::builtin_sites::{
+    BuiltinSite, builtin_site, builtin_site_names,
+};
 use dpcap_shared::capability::site::hindcast::{ReadOptions, read_csv};
 use dpcap_shared::capability::site::operability::Series;
+use dpcap_shared::capability::site::scatter::scatter_weather;
+use dpcap_shared::capability::site::weather::WeatherState;
 
 pub fn router() -> Router<Shared> {
     Router::new()
@@ -146,6 +151,54 @@ pub fn read_hindcast(row: &HindcastRow) -> Result<Series, Problem> {
     read_csv(&row.content, &reading).map_err(Problem::internal)
 }
 
+/// An operability job's weather, found: a stored hindcast (read off the async threads with
+/// [`JobWeather::read`]) or a built-in site.
+pub enum JobWeather {
+    Hindcast(HindcastRow),
+    Site(BuiltinSite),
+}
+
+/// The weather as read.
+pub enum Weather {
+    Series(Series),
+    Site(BuiltinSite),
+}
+
+impl JobWeather {
+    /// What the request names: an unknown hindcast or site is the request's fault.
+    pub async fn find(store: &Store, r: &OperabilityJobRequest) -> Result<JobWeather, Problem> {
+        Ok(match r.weather_source()? {
+            WeatherSource::Hindcast(id) => JobWeather::Hindcast(job_hindcast(store, id).await?),
+            WeatherSource::Site(name) => JobWeather::Site(builtin_site(name).ok_or_else(|| {
+                Problem::field(
+                    "site",
+                    format!(
+                        "no built-in site '{name}' (there are: {})",
+                        builtin_site_names()
+                    ),
+                )
+            })?),
+        })
+    }
+
+    pub fn read(self) -> Result<Weather, Problem> {
+        Ok(match self {
+            JobWeather::Hindcast(row) => Weather::Series(read_hindcast(&row)?),
+            JobWeather::Site(site) => Weather::Site(site),
+        })
+    }
+}
+
+impl Weather {
+    /// The weather states the work items carry, in order.
+    pub fn states(&self) -> Vec<Option<WeatherState>> {
+        match self {
+            Weather::Series(series) => series.weather.clone(),
+            Weather::Site(site) => scatter_weather(&site.cells),
+        }
+    }
+}
+
 /// Plans and stores a job (reusing every finished case with the same inputs).
 pub async fn create_job(
     s: &AppState,
@@ -156,15 +209,15 @@ pub async fn create_job(
     let found = job_vessel(&s.store, &name, revision).await?;
     let vessel = found.vessel.clone();
     let planned = request.clone();
-    let hindcast = match &request {
-        JobRequest::Operability(r) => Some(job_hindcast(&s.store, &r.hindcast).await?),
+    let weather = match &request {
+        JobRequest::Operability(r) => Some(JobWeather::find(&s.store, r).await?),
         _ => None,
     };
     // an adaptive plan computes the static polar, an operability one reads its hindcast: off
     // the async threads
     let items = tokio::task::spawn_blocking(move || {
-        let series = hindcast.as_ref().map(read_hindcast).transpose()?;
-        job_items(&vessel, &planned, series.as_ref())
+        let states = weather.map(|w| w.read().map(|w| w.states())).transpose()?;
+        job_items(&vessel, &planned, states.as_deref())
     })
     .await
     .map_err(Problem::internal)??;

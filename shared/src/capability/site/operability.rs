@@ -69,13 +69,16 @@ impl Series {
     }
 }
 
+/// One condition's group (none: intact) and its utilisation, step-major.
+pub type ConditionRows = (Option<String>, Vec<f64>);
+
 /// The utilisation of every step and heading of a series, per condition of a [`SiteModel`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct UtilisationTable {
     pub headings_deg: Vec<f64>,
     /// Per condition (intact first): its group and the utilisation step-major (step k, heading j
     /// at k * headings + j), NaN at a skipped step.
-    pub cases: Vec<(Option<String>, Vec<f64>)>,
+    pub cases: Vec<ConditionRows>,
 }
 
 /// The utilisation of `weather`'s steps at every heading for condition `case`, step-major; NaN

@@ -6,9 +6,12 @@ use axum::Json;
 use axum::extract::State;
 use axum::http::StatusCode;
 use axum::response::{IntoResponse, Response};
+use dpcap_shared::capability::site::builtin_sites::BuiltinSite;
+use dpcap_shared::capability::site::hindcast::ReadOptions;
 use dpcap_shared::capability::site::operability::{
-    OperabilityReport, UtilisationTable, report, rows_from_wire,
+    ConditionRows, OperabilityReport, OperabilityRequest, UtilisationTable, report, rows_from_wire,
 };
+use dpcap_shared::capability::site::scatter::{ScatterReport, ScatterSource, scatter_summary};
 use dpcap_shared::capability::site::utilisation::SiteModel;
 
 use super::formats::{FormatQuery, ParquetFile, parquet_response};
@@ -16,14 +19,15 @@ use crate::service::extract::{Path, Query};
 use crate::service::parquet::utilisation_parquet;
 use crate::service::planner::{JobRequest, OperabilityJobRequest};
 use crate::service::problem::{Problem, ProblemResponse};
-use crate::service::routes::jobs::{job_hindcast, load_job, read_hindcast};
+use crate::service::routes::jobs::{JobWeather, load_job, read_hindcast};
 use crate::service::routes::vessels::{Format, csv_response, find, json_or_csv};
 use crate::service::state::Shared;
-use crate::service::store::JobRow;
+use crate::service::store::{CaseRow, HindcastRow, JobRow};
 
 /// The answer, or the per-step results as Parquet.
 enum Answer {
     Report(Box<OperabilityReport>),
+    Scatter(Box<ScatterReport>),
     Parquet(Vec<u8>),
 }
 
@@ -82,47 +86,17 @@ pub async fn job_operability(
     let vessel = find(&s.store, &job.vessel, Some(job.revision))
         .await?
         .vessel;
-    let hindcast = job_hindcast(&s.store, &request.hindcast).await?;
+    let weather = JobWeather::find(&s.store, &request).await?;
     let answer = tokio::task::spawn_blocking(move || -> Result<Answer, Problem> {
-        let series = read_hindcast(&hindcast)?;
         let asked = request.options.request()?;
         let model = SiteModel::new(&vessel, request.options.site).map_err(Problem::internal)?;
-        let conditions = if asked.failures { model.cases.len() } else { 1 };
-        // the items are condition-major, each condition's chunks in time order
-        let mut cases: Vec<(Option<String>, Vec<f64>)> = (0..conditions)
-            .map(|c| (model.cases[c].group.clone(), vec![]))
-            .collect();
-        let per_condition = rows.len() / conditions.max(1);
-        for (k, row) in rows.iter().enumerate() {
-            let chunk: Vec<Option<f64>> =
-                serde_json::from_str(row.result.as_deref().unwrap_or("[]"))
-                    .map_err(Problem::internal)?;
-            cases[k / per_condition.max(1)]
-                .1
-                .extend(rows_from_wire(&chunk));
+        let cases = stored_cases(&model, &asked, &rows)?;
+        match weather {
+            JobWeather::Hindcast(hindcast) => {
+                hindcast_answer(&model, &asked, hindcast, cases, parquet)
+            }
+            JobWeather::Site(site) => site_answer(&model, &asked, site, cases, parquet),
         }
-        let table = UtilisationTable {
-            headings_deg: asked.headings_deg.clone(),
-            cases,
-        };
-        let source = Some(format!("hindcast {} ({})", hindcast.name, hindcast.id));
-        let credit = dpcap_shared::capability::site::hindcast::credit(&hindcast.content);
-        let reading: dpcap_shared::capability::site::hindcast::ReadOptions =
-            serde_json::from_str(&hindcast.reading).map_err(Problem::internal)?;
-        if parquet {
-            let bytes = utilisation_parquet(&series, &table, asked.options.utilisation_limit)
-                .map_err(Problem::internal)?;
-            return Ok(Answer::Parquet(bytes));
-        }
-        Ok(Answer::Report(Box::new(report(
-            &model,
-            &series,
-            &table,
-            &asked,
-            source,
-            credit,
-            Some(reading.conventions),
-        ))))
     })
     .await
     .map_err(Problem::internal)??;
@@ -130,5 +104,95 @@ pub async fn job_operability(
         (Answer::Parquet(bytes), _) => parquet_response(bytes, range.as_ref()),
         (Answer::Report(r), Format::Csv) => csv_response(r.to_csv()),
         (Answer::Report(r), _) => Json(*r).into_response(),
+        (Answer::Scatter(r), Format::Csv) => csv_response(r.to_csv()),
+        (Answer::Scatter(r), _) => Json(*r).into_response(),
     })
+}
+
+/// Per condition its group and utilisation, step- (or cell-) major: the items are
+/// condition-major, each condition's chunks in order.
+fn stored_cases(
+    model: &SiteModel,
+    asked: &OperabilityRequest,
+    rows: &[CaseRow],
+) -> Result<Vec<ConditionRows>, Problem> {
+    let conditions = if asked.failures { model.cases.len() } else { 1 };
+    let mut cases: Vec<ConditionRows> = (0..conditions)
+        .map(|c| (model.cases[c].group.clone(), vec![]))
+        .collect();
+    let per_condition = (rows.len() / conditions.max(1)).max(1);
+    for (k, row) in rows.iter().enumerate() {
+        let chunk: Vec<Option<f64>> = serde_json::from_str(row.result.as_deref().unwrap_or("[]"))
+            .map_err(Problem::internal)?;
+        cases[k / per_condition].1.extend(rows_from_wire(&chunk));
+    }
+    Ok(cases)
+}
+
+fn hindcast_answer(
+    model: &SiteModel,
+    asked: &OperabilityRequest,
+    hindcast: HindcastRow,
+    cases: Vec<ConditionRows>,
+    parquet: bool,
+) -> Result<Answer, Problem> {
+    let series = read_hindcast(&hindcast)?;
+    let table = UtilisationTable {
+        headings_deg: asked.headings_deg.clone(),
+        cases,
+    };
+    if parquet {
+        let bytes = utilisation_parquet(&series, &table, asked.options.utilisation_limit)
+            .map_err(Problem::internal)?;
+        return Ok(Answer::Parquet(bytes));
+    }
+    let source = Some(format!("hindcast {} ({})", hindcast.name, hindcast.id));
+    let credit = dpcap_shared::capability::site::hindcast::credit(&hindcast.content);
+    let reading: ReadOptions =
+        serde_json::from_str(&hindcast.reading).map_err(Problem::internal)?;
+    Ok(Answer::Report(Box::new(report(
+        model,
+        &series,
+        &table,
+        asked,
+        source,
+        credit,
+        Some(reading.conventions),
+    ))))
+}
+
+/// A built-in site's answer: `dpcap operability --site`'s.
+fn site_answer(
+    model: &SiteModel,
+    asked: &OperabilityRequest,
+    site: BuiltinSite,
+    cases: Vec<ConditionRows>,
+    parquet: bool,
+) -> Result<Answer, Problem> {
+    if parquet {
+        return Err(Problem::new(
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "no per-step results",
+            format!(
+                "site {} is a scatter diagram: its answer is JSON or CSV; Parquet per step is of a hindcast",
+                site.name
+            ),
+        ));
+    }
+    let utilisation: Vec<Vec<f64>> = cases.into_iter().map(|(_, u)| u).collect();
+    let result = scatter_summary(
+        model,
+        &site.cells,
+        &asked.headings_deg,
+        &utilisation,
+        asked.options.utilisation_limit,
+    );
+    let from = ScatterSource {
+        site: Some(site.name.into()),
+        source: Some(site.title.into()),
+        credit: Some(site.source.into()),
+    };
+    Ok(Answer::Scatter(Box::new(ScatterReport::new(
+        model, from, result,
+    ))))
 }
