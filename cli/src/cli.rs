@@ -124,6 +124,10 @@ enum Command {
     /// DNV-ST-0111 Level 1 capability: DP numbers and limiting wind per direction, intact and per
     /// redundancy group lost, the notation DP capability-L1(A, B, C, D); plots and HTML report.
     Level1(crate::level1::Level1Args),
+    /// DNV-ST-0111 Level 2 capability: Level 1's method with the vessel's own load coefficients
+    /// (wind, current, wave drift) and a dynamic factor per load, DP capability-L2(A, B, C, D);
+    /// Level 1 beside it and both methods' loads at Level 1's B and D numbers.
+    Level2(crate::level2::Level2Args),
     /// DNV-ST-0111 Level 3 capability: 3 h station-keeping runs per direction (gusts, slow wave
     /// drift, at least 3 seeds), intact and with each redundancy group lost during the run
     /// (--failures), the notation DP capability-L3(A, B, C, D); statistics at the limits.
@@ -301,6 +305,7 @@ fn execute(cli: Cli, out: &mut String) -> Result<ExitCode> {
         }
         Command::Sweep(args) => crate::sweep::command(args, out),
         Command::Level1(args) => crate::level1::command(args, out),
+        Command::Level2(args) => crate::level2::command(args, out),
         Command::Level3(args) => crate::level3::command(args, out),
         Command::Utilisation(args) => crate::site::utilisation_command(args, out),
         Command::Operability(args) => crate::site::operability_command(args, out),

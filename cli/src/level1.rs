@@ -189,6 +189,13 @@ pub fn table(r: &Level1Report) -> String {
         );
     }
     s.push('\n');
+    s.push_str(&table_body(r));
+    s
+}
+
+/// The thrusters and the per-direction table.
+pub fn table_body(r: &Level1Report) -> String {
+    let mut s = String::new();
     thruster_table(&mut s, r);
     s.push('\n');
     direction_table(&mut s, r);

@@ -6,6 +6,7 @@ pub mod cli;
 pub mod client;
 pub mod figures;
 pub mod level1;
+pub mod level2;
 pub mod level3;
 pub mod output;
 pub mod plot;

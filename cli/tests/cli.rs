@@ -1072,6 +1072,67 @@ fn a_built_in_site_is_its_cited_table_read_as_a_scatter_file() {
 }
 
 #[test]
+fn level2_on_level1s_tabulated_formulas_reports_level1s_numbers_beside_them() {
+    let dir = tempfile::tempdir().unwrap();
+    let tables = dir.path().join("psv80-level1.toml");
+    let out = dpcap(&[
+        "level2",
+        "--vessel",
+        "psv-80",
+        "--tabulate-level1",
+        "--step",
+        "10",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    std::fs::write(&tables, &out.stdout).unwrap();
+    let path = tables.to_str().unwrap();
+    let report = dir.path().join("level2.html");
+    let doc = stdout_json(&dpcap(&[
+        "level2",
+        "--vessel",
+        "psv-80",
+        "--coefficients",
+        path,
+        "--format",
+        "json",
+        "--report",
+        report.to_str().unwrap(),
+    ]));
+    let level1 = stdout_json(&dpcap(&[
+        "level1", "--vessel", "psv-80", "--format", "json",
+    ]));
+    assert_eq!(doc["level1"]["notation"], level1["notation"]);
+    assert_eq!(doc["level2"]["numbers"], level1["numbers"]);
+    assert!(
+        doc["notation"]
+            .as_str()
+            .unwrap()
+            .starts_with("DP capability-L2(")
+    );
+    assert_eq!(doc["comparison"][0]["number"], "B");
+    assert_eq!(doc["comparison"][1]["number"], "D");
+    assert_eq!(doc["comparison"][0]["level2"].as_array().unwrap().len(), 36);
+    let page = std::fs::read_to_string(&report).unwrap();
+    assert!(page.contains(doc["notation"].as_str().unwrap()));
+    assert!(page.contains("Level 1 beside Level 2"));
+    // a broken table names its field; a vessel without Level 2 data says what it lacks
+    let text = std::fs::read_to_string(&tables).unwrap();
+    std::fs::write(&tables, text.replace("wind = 1.25", "wind = -1.0")).unwrap();
+    assert_clean_failure(
+        &dpcap(&["level2", "--vessel", "psv-80", "--coefficients", path]),
+        "level2.dynamic_factors.wind",
+    );
+    assert_clean_failure(
+        &dpcap(&["level2", "--vessel", "psv-80"]),
+        "level2: is required for Level 2",
+    );
+}
+
+#[test]
 fn site_prints_the_limiting_wind_per_direction_with_offsets_and_a_relation() {
     let doc = stdout_json(&dpcap(&[
         "site",

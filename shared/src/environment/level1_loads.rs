@@ -15,8 +15,9 @@ use crate::base::validation::{FieldError, ValidationErrors};
 use crate::vessel::Vessel;
 
 /// The dynamic factor on the environmental loads in Level 1, DNV-ST-0111 [3.1.2.2] (2016) /
-/// [3.2.2] (2021). Thrust is not multiplied.
-pub const DYNAMIC_FACTOR: f64 = 1.25;
+/// [3.2.2] (2021): 1.25. Thrust is not multiplied. (Defined with the vessel's Level 2 data, whose
+/// default per load it is.)
+pub use crate::vessel::load_coefficients::DYNAMIC_FACTOR;
 
 /// Gravity, m/s^2. The standard uses g in the wave formula [3.1.7.1] without giving a value;
 /// 9.81 is what the two public 2021 implementations (WB, VV) use.

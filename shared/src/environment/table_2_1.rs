@@ -101,17 +101,23 @@ pub struct Notation {
     pub d: Option<u8>,
 }
 
-impl fmt::Display for Notation {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+impl Notation {
+    /// "DP capability-L{level}(A, B, C, D)", NA for a missing C or D.
+    pub fn label(&self, level: u8) -> String {
         let na = |n: Option<u8>| n.map_or_else(|| "NA".to_string(), |v| v.to_string());
-        write!(
-            f,
-            "DP capability-L1({}, {}, {}, {})",
+        format!(
+            "DP capability-L{level}({}, {}, {}, {})",
             self.a,
             self.b,
             na(self.c),
             na(self.d)
         )
+    }
+}
+
+impl fmt::Display for Notation {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.label(1))
     }
 }
 

@@ -40,6 +40,9 @@ impl Vessel {
         });
         self.check_thrusters(&mut c);
         self.check_power(&mut c);
+        if let Some(level2) = &self.level2 {
+            c.at("level2", |c| level2.check(c));
+        }
         c.finish()
     }
 

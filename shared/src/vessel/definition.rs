@@ -50,6 +50,10 @@ pub struct Vessel {
     /// How the time domain treats the thrusters (absent: `level1`).
     #[serde(default, skip_serializing_if = "ThrustModel::is_default")]
     pub thrust_model: ThrustModel,
+    /// DNV-ST-0111 Level 2's vessel-specific load coefficients and dynamic factors (`dpcap
+    /// level2`; site questions use its tables too); absent: Level 1's formulas only.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub level2: Option<crate::vessel::load_coefficients::Level2Loads>,
 }
 
 /// The time domain's thrust model.

@@ -16,7 +16,8 @@ use crate::allocation::sector::{SectorError, Solution};
 use crate::base::validation::ValidationErrors;
 pub use crate::capability::level1::results::*;
 pub use crate::environment::level1_loads::level1_hull;
-use crate::environment::level1_loads::{DYNAMIC_FACTOR, Level1Hull, SeaState, level1_loads};
+use crate::environment::level1_loads::{DYNAMIC_FACTOR, Level1Hull, SeaState};
+use crate::environment::level2_loads::LoadModel;
 use crate::environment::table_2_1::{EnvironmentRow, notation, sea_at_wind, table_2_1, worst_case};
 use crate::thrust::Edition;
 use crate::thrust::nominal_thrust::BETA_MISC;
@@ -59,16 +60,15 @@ pub struct DirectionResult {
 struct Analysis<'a> {
     vessel: &'a Vessel,
     edition: Edition,
-    dynamic_factor: f64,
-    hull: Level1Hull,
+    /// Level 1's formulas, or Level 2's tables, and the factors on them.
+    loads: LoadModel<'a>,
     rows: Vec<EnvironmentRow>,
 }
 
 impl Analysis<'_> {
     /// Whether the design load at `sea` from `from` is balanced (a zero load always is).
     fn holds(&self, base: &ConditionBase, sea: &SeaState, from: f64) -> Result<bool, SectorError> {
-        let loads = level1_loads(&self.hull, sea, from);
-        let design = loads.design_with(self.dynamic_factor);
+        let design = self.loads.design(&self.loads.loads(sea, from));
         if design.iter().all(|&v| v == 0.0) {
             return Ok(true);
         }
@@ -146,9 +146,9 @@ impl Analysis<'_> {
     ) -> Result<DirectionDetail, SectorError> {
         let from = direction_deg.to_radians();
         let sea = sea_at_wind(&self.rows, limit);
-        let loads = level1_loads(&self.hull, &sea, from);
+        let loads = self.loads.loads(&sea, from);
         let sets = base.at(self.vessel, self.edition, &sea, from);
-        let design = loads.design_with(self.dynamic_factor);
+        let design = self.loads.design(&loads);
         // the state at the limit: the allocation that balances the design load there (the only
         // one at an exact limit); where the table's last row holds with thrust to spare, the
         // least-effort one
@@ -330,7 +330,6 @@ pub fn level1_with(
     options: &Level1Options,
     map: &impl DirectionMap,
 ) -> Result<Level1Report, Level1Error> {
-    check_directions(&options.directions_deg)?;
     let factor = options.dynamic_factor;
     if !(factor.is_finite() && factor > 0.0) {
         return Err(Level1Error::DynamicFactor(format!(
@@ -338,11 +337,22 @@ pub fn level1_with(
         )));
     }
     let hull = level1_hull(vessel).map_err(Level1Error::Missing)?;
+    capability(vessel, options, LoadModel::level1(hull, factor), 1, map)
+}
+
+/// The capability with the loads of `loads`, its notation at Level `level` (1 or 2).
+pub fn capability(
+    vessel: &Vessel,
+    options: &Level1Options,
+    loads: LoadModel,
+    level: u8,
+    map: &impl DirectionMap,
+) -> Result<Level1Report, Level1Error> {
+    check_directions(&options.directions_deg)?;
     let analysis = Analysis {
         vessel,
         edition: options.edition,
-        dynamic_factor: factor,
-        hull,
+        loads,
         rows: table_2_1(vessel.froude_scale),
     };
     let conditions = vessel.conditions();
@@ -369,13 +379,13 @@ pub fn level1_with(
         edition: options.edition,
         froude_scale: vessel.froude_scale,
         directions_deg: dirs.clone(),
-        notation: numbers.to_string(),
+        notation: numbers.label(level),
         numbers: numbers.into(),
         intact,
         failures,
         worst_case: worst,
         thrusters: thruster_summaries(vessel, options.edition),
-        hull: hull_summary(vessel, &analysis.hull),
+        hull: hull_summary(vessel, &analysis.loads.hull),
         environment: analysis
             .rows
             .iter()
@@ -388,7 +398,7 @@ pub fn level1_with(
             })
             .collect(),
         simulatable: vessel.is_simulatable(),
-        dynamic_factor: factor,
+        dynamic_factor: analysis.loads.factors.wind,
     })
 }
 

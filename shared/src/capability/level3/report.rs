@@ -177,7 +177,6 @@ pub fn report(
         &intact.dp_number,
         worst.as_ref().map(|w| w.dp_number.as_slice()),
     );
-    let na = |v: Option<u8>| v.map_or_else(|| "NA".to_string(), |v| v.to_string());
     let mut statistics = std::collections::BTreeMap::new();
     for (g, l) in conditions.iter().zip(limits) {
         statistics.insert(
@@ -190,13 +189,7 @@ pub fn report(
         vessel: vessel.name.clone(),
         froude_scale: vessel.froude_scale,
         directions_deg: dirs.clone(),
-        notation: format!(
-            "DP capability-L3({}, {}, {}, {})",
-            n.a,
-            n.b,
-            na(n.c),
-            na(n.d)
-        ),
+        notation: n.label(3),
         numbers: n.into(),
         intact,
         failures: options.failures.then_some(failures),

@@ -594,10 +594,18 @@ impl BestHeading {
 /// How a weather state is judged, in words, for every operability answer.
 pub fn criterion(model: &SiteModel, utilisation_limit: f64) -> String {
     let o = model.options();
+    let loads = match &model.vessel().level2 {
+        Some(l2) => format!(
+            "Level 2 loads (the vessel's coefficients, {}; Level 1's formulas for any load \
+             without a table)",
+            l2.source
+        ),
+        None => "DNV-ST-0111 Level 1 loads".to_string(),
+    };
     format!(
-        "DNV-ST-0111 Level 1 loads with each from its own direction, times {}, plus the \
-         external force, against Level 1's thrust ({} edition): workable where the \
-         utilisation (1 / the largest scale of the load balanced) is at most {}",
+        "{loads} with each from its own direction, times {}, plus the external force, \
+         against Level 1's thrust ({} edition): workable where the utilisation (1 / the \
+         largest scale of the load balanced) is at most {}",
         o.dynamic_factor,
         o.edition.as_str(),
         utilisation_limit

@@ -1,6 +1,6 @@
 //! Thrust utilisation at one weather state and heading (IMCA M 140's utilisation envelope): the
-//! design load of Level 1's formulas with each load from its own direction, plus the external
-//! forces, against the thrust sets of each condition (intact, each redundancy group lost).
+//! design load of Level 1's formulas (the vessel's Level 2 coefficients where it has them) with
+//! each load from its own direction, plus the external forces, against the thrust sets of each condition (intact, each redundancy group lost).
 //!
 //! - The total utilisation is 1 / lambda, lambda the largest scale of the design load that the
 //!   condition's thrusters balance (`Configuration::max_load_scale`, exact to 1e-9): 1 at the
@@ -17,9 +17,8 @@
 use crate::allocation::sector::{SectorError, Solution};
 use crate::base::validation::ValidationErrors;
 use crate::capability::site::weather::{ExternalForce, WeatherState};
-use crate::environment::level1_loads::{
-    DYNAMIC_FACTOR, Level1Hull, Loads, current_load, level1_hull, wave_drift_load, wind_load,
-};
+use crate::environment::level1_loads::{DYNAMIC_FACTOR, Loads, level1_hull};
+use crate::environment::level2_loads::LoadModel;
 use crate::thrust::Edition;
 use crate::thrust::thruster_sets::ConditionBase;
 use crate::vessel::Vessel;
@@ -64,7 +63,9 @@ pub struct SiteCase {
 pub struct SiteModel<'a> {
     vessel: &'a Vessel,
     options: SiteOptions,
-    hull: Level1Hull,
+    /// Level 1's formulas, or the vessel's Level 2 tables where it has them, with the one
+    /// dynamic factor of `options`.
+    loads: LoadModel<'a>,
     pub cases: Vec<SiteCase>,
 }
 
@@ -106,7 +107,7 @@ impl<'a> SiteModel<'a> {
         Ok(SiteModel {
             vessel,
             options,
-            hull,
+            loads: LoadModel::with_tables(hull, vessel.level2.as_ref(), options.dynamic_factor),
             cases,
         })
     }
@@ -123,14 +124,14 @@ impl<'a> SiteModel<'a> {
     /// heading `psi` (rad), and the weather at the vessel's scale.
     pub fn design_load(&self, w: &WeatherState, psi: f64) -> ([f64; 3], WeatherState) {
         let w = w.froude_scaled(self.vessel.froude_scale);
-        let h = &self.hull;
-        // Level 1's loads, each from its own direction
+        let m = &self.loads;
+        // each load from its own direction
         let loads = Loads {
-            wind: wind_load(h, w.wind_mps, w.wind_from - psi),
-            current: current_load(h, w.current_mps, w.current_from - psi),
-            waves: wave_drift_load(h, w.hs_m, w.tp_s, w.waves_from - psi),
+            wind: m.wind(w.wind_mps, w.wind_from - psi),
+            current: m.current(w.current_mps, w.current_from - psi),
+            waves: m.waves(w.hs_m, w.tp_s, w.waves_from - psi),
         };
-        let design = loads.design_with(self.options.dynamic_factor);
+        let design = m.design(&loads);
         let external = self.options.external.in_body(psi);
         (std::array::from_fn(|k| design[k] + external[k]), w)
     }

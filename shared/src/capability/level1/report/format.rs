@@ -87,7 +87,7 @@ impl Units {
 }
 
 /// `v` with `decimals` decimals; "&ndash;" when not finite; no "-0".
-pub(super) fn fixed(v: f64, decimals: usize) -> String {
+pub fn fixed(v: f64, decimals: usize) -> String {
     if !v.is_finite() {
         return "&ndash;".into();
     }
@@ -101,7 +101,7 @@ pub(super) fn fixed(v: f64, decimals: usize) -> String {
 
 /// About four significant figures (at most 6 decimals, trailing zeros dropped), as the tables
 /// print measured data.
-pub(super) fn num(v: f64) -> String {
+pub fn num(v: f64) -> String {
     if !v.is_finite() {
         return "&ndash;".into();
     }

@@ -18,8 +18,8 @@ mod input_tables;
 mod polar;
 mod result_tables;
 
-pub use format::esc;
 use format::*;
+pub use format::{esc, fixed, num};
 use input_tables::*;
 use polar::*;
 pub use polar::{nice_step, polar_curves_svg, polar_percent_svg};
@@ -28,7 +28,23 @@ use result_tables::*;
 /// The whole report as one HTML document.
 pub fn html(report: &Level1Report) -> String {
     let mut out = String::new();
-    write_report(&mut out, report).expect("writing to a String cannot fail");
+    write_report(&mut out, report, None).expect("writing to a String cannot fail");
+    out
+}
+
+/// What another method's report (Level 2) puts into Level 1's layout: its own title, and
+/// sections after the results.
+pub trait Extras {
+    /// The DNV-ST-0111 level in the page's title and footer.
+    fn level(&self) -> u8;
+    fn title(&self, out: &mut String) -> fmt::Result;
+    fn appendix(&self, out: &mut String) -> fmt::Result;
+}
+
+/// Level 1's layout on `report`, with `extras`' title and sections.
+pub fn html_with(report: &Level1Report, extras: &dyn Extras) -> String {
+    let mut out = String::new();
+    write_report(&mut out, report, Some(extras)).expect("writing to a String cannot fail");
     out
 }
 
@@ -57,7 +73,8 @@ fn dp_number_polar(report: &Level1Report, standalone: bool) -> String {
     plot.svg(&traces, standalone)
 }
 
-fn limit_wind_polar(report: &Level1Report, standalone: bool) -> String {
+/// The limiting-wind polar, inline (`standalone`: as a file of its own).
+pub fn limit_wind_polar(report: &Level1Report, standalone: bool) -> String {
     let traces = traces(report, |c| c.winds.to_vec());
     let largest = report
         .environment
@@ -75,10 +92,14 @@ fn limit_wind_polar(report: &Level1Report, standalone: bool) -> String {
     plot.svg(&traces, standalone)
 }
 
-fn write_report(out: &mut String, r: &Level1Report) -> fmt::Result {
+fn write_report(out: &mut String, r: &Level1Report, extras: Option<&dyn Extras>) -> fmt::Result {
     let units = Units::of(r);
-    head(out, r)?;
-    title(out, r)?;
+    let level = extras.map_or(1, |e| e.level());
+    head(out, r, level)?;
+    match extras {
+        Some(e) => e.title(out)?,
+        None => title(out, r)?,
+    }
     numbers_section(out, r)?;
     environment_table(out, r)?;
     writeln!(
@@ -96,9 +117,12 @@ fn write_report(out: &mut String, r: &Level1Report) -> fmt::Result {
     per_direction_table(out, r)?;
     intact_details(out, r, &units)?;
     worst_details(out, r, &units)?;
+    if let Some(e) = extras {
+        e.appendix(out)?;
+    }
     writeln!(
         out,
-        "<footer>dpcap {} &middot; DNV-ST-0111 Level 1</footer>\n</body>\n</html>",
+        "<footer>dpcap {} &middot; DNV-ST-0111 Level {level}</footer>\n</body>\n</html>",
         env!("CARGO_PKG_VERSION")
     )
 }
@@ -127,17 +151,18 @@ table.long{break-inside:auto}thead{display:table-header-group}tr,tbody.dir{break
 h2,h3,caption{break-after:avoid}}
 ";
 
-fn head(out: &mut String, r: &Level1Report) -> fmt::Result {
+fn head(out: &mut String, r: &Level1Report, level: u8) -> fmt::Result {
     writeln!(
         out,
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
-         <title>DNV-ST-0111 Level 1 DP capability: {}</title>\n<style>\n{CSS}</style>\n\
+         <title>DNV-ST-0111 Level {level} DP capability: {}</title>\n<style>\n{CSS}</style>\n\
          </head>\n<body>",
         esc(&r.vessel)
     )
 }
 
-fn edition_text(r: &Level1Report) -> &'static str {
+/// The edition's full name.
+pub fn edition_text(r: &Level1Report) -> &'static str {
     match r.edition {
         crate::thrust::Edition::Dnv2016 => "DNVGL-ST-0111, July 2016",
         crate::thrust::Edition::Dnv2021 => "DNV-ST-0111, December 2021",
