@@ -706,6 +706,8 @@ fn the_openapi_document_is_3_1_and_lists_every_endpoint() {
         ("/api/v1/hindcasts", "get"),
         ("/api/v1/hindcasts/{id}", "get"),
         ("/api/v1/vessels/{name}/utilisation", "get"),
+        ("/api/v1/vessels/{name}/site-limits", "get"),
+        ("/api/v1/vessels/{name}/site-limits", "post"),
         ("/api/v1/jobs/{id}/cases", "get"),
         ("/api/v1/jobs/{id}/cases/{case}/timeseries", "get"),
         ("/api/v1/jobs/{id}/timeseries", "get"),
@@ -1377,4 +1379,207 @@ fn utilisation_over_http_is_the_command_lines_envelope() {
     assert_problem(status, &kind, &body, 422, "headings");
     let (status, kind, body) = call("GET", &server.api("vessels/nope/utilisation"), None);
     assert_problem(status, &kind, &body, 404, "nope");
+}
+
+/// A JSON object without some of its fields.
+fn without(doc: &Value, fields: &[&str]) -> Value {
+    let mut doc = doc.clone();
+    if let Some(o) = doc.as_object_mut() {
+        for f in fields {
+            o.remove(*f);
+        }
+    }
+    doc
+}
+
+/// `dpcap site --vessel psv-80 ARGS --format FORMAT`'s output.
+fn site_command(args: &[&str], format: &str) -> String {
+    let out = Command::new(env!("CARGO_BIN_EXE_it-dpcap"))
+        .args(["site", "--vessel", "psv-80", "--format", format])
+        .args(args)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).unwrap()
+}
+
+/// The limiting winds of Level 2-Site over HTTP are the command line's, field for field (the
+/// answer adds only the revision): Table 2-1 by GET, a site's own rows by POST against
+/// `--relation FILE`, the CSV by `Accept: text/csv` against `--format csv`.
+#[test]
+fn site_limits_over_http_are_the_command_lines() {
+    let dir = tempfile::tempdir().unwrap();
+    let server = Server::start(
+        SERVER,
+        &dir.path().join("dpcap.sqlite"),
+        &["--workers", "0"],
+    );
+    let url = server.api(
+        "vessels/psv-80/site-limits?directions=0:330:30&waves_offset_deg=30&current_offset_deg=-45&failures=true",
+    );
+    let flags = [
+        "--directions",
+        "0:330:30",
+        "--waves-offset",
+        "30",
+        "--current-offset",
+        "-45",
+        "--failures",
+    ];
+    let (status, kind, doc) = call("GET", &url, None);
+    assert_eq!((status, kind.as_str()), (200, "application/json"), "{doc}");
+    assert_eq!(doc["revision"], 1);
+    let local: Value = serde_json::from_str(&site_command(&flags, "json")).unwrap();
+    assert_eq!(
+        without(&doc, &["revision"]),
+        local,
+        "the same answer as `dpcap site`"
+    );
+    assert_eq!(doc["failures"].as_array().map(Vec::len), Some(2));
+    assert_eq!(
+        doc["worst_case"]["limit_wind_mps"].as_array().map(Vec::len),
+        Some(12)
+    );
+
+    // the CSV, by content negotiation and by `format`
+    let response = agent()
+        .get(&url)
+        .header("accept", "text/csv")
+        .call()
+        .expect("the server answers");
+    assert_eq!(response.headers()["content-type"], "text/csv");
+    let csv = response.into_body().read_to_string().unwrap();
+    assert_eq!(csv, site_command(&flags, "csv"));
+    let (_, kind, by_format) = call("GET", &format!("{url}&format=csv"), None);
+    assert_eq!((kind.as_str(), by_format), ("text/csv", json!(csv)));
+
+    // a milder site than Table 2-1: its rows in the body, and in a file for the command line
+    let rows = [
+        [0.0, 0.0, 0.0, 0.2],
+        [10.0, 1.5, 6.0, 0.4],
+        [25.0, 3.5, 9.0, 0.6],
+    ];
+    let file = dir.path().join("site.csv");
+    let mut text = String::from("# a site\nwind_mps,hs_m,tp_s,current_mps\n");
+    for r in &rows {
+        text.push_str(&format!("{},{},{},{}\n", r[0], r[1], r[2], r[3]));
+    }
+    std::fs::write(&file, text).unwrap();
+    let body = json!({"relation": rows.iter().map(|r| json!({
+        "wind_mps": r[0], "hs_m": r[1], "tp_s": r[2], "current_mps": r[3]})).collect::<Vec<_>>()});
+    let (status, _, posted) = call("POST", &url, Some(&body.to_string()));
+    assert_eq!(status, 200, "{posted}");
+    let path = file.to_str().unwrap();
+    let local: Value = serde_json::from_str(&site_command(
+        &[&flags[..], &["--relation", path]].concat(),
+        "json",
+    ))
+    .unwrap();
+    assert_eq!(local["relation"], json!(path));
+    assert_eq!(posted["relation"], "the request's 3 rows");
+    assert_eq!(
+        without(&posted, &["relation", "revision"]),
+        without(&local, &["relation"]),
+        "the same answer as `dpcap site --relation`"
+    );
+    assert_eq!(posted["strongest_wind_mps"], 25.0);
+    assert_ne!(
+        posted["intact"], doc["intact"],
+        "the site's relation counts"
+    );
+    // an empty body is Table 2-1
+    let (status, _, empty) = call("POST", &url, Some(""));
+    assert_eq!((status, &empty["intact"]), (200, &doc["intact"]));
+}
+
+/// What the site limits refuse, each as problem+json naming the field, nothing a 500.
+#[test]
+fn site_limits_refuse_bad_input_naming_the_field() {
+    let dir = tempfile::tempdir().unwrap();
+    let server = Server::start(
+        SERVER,
+        &dir.path().join("dpcap.sqlite"),
+        &["--workers", "0"],
+    );
+    let get = |query: &str| {
+        call(
+            "GET",
+            &server.api(&format!("vessels/psv-80/site-limits?{query}")),
+            None,
+        )
+    };
+    let (status, kind, body) = call("GET", &server.api("vessels/nope/site-limits"), None);
+    assert_problem(status, &kind, &body, 404, "nope");
+    for (query, field) in [
+        ("waves_offset_deg=400", "waves_offset_deg"),
+        ("current_offset_deg=NaN", "current_offset_deg"),
+        ("current_offset_deg=east", "current_offset_deg"),
+        ("directions=0:10:0", "directions"),
+        ("directions=90:0:10", "directions"),
+        ("directions=0:359.9:0.01", "directions"),
+        ("directions=a,b", "directions"),
+        ("dynamic_factor=0", "dynamic_factor"),
+        ("fx_n=1e10", "fx_n"),
+        ("format=parquet", "format"),
+    ] {
+        let (status, kind, body) = get(query);
+        assert_problem(status, &kind, &body, 422, field);
+        assert_eq!(body["errors"][0]["field"], field, "{query}: {body}");
+    }
+    // a parameter of the utilisation's, not of this question
+    let (status, kind, body) = get("wind_mps=20");
+    assert_problem(status, &kind, &body, 422, "wind_mps");
+    let post = |body: &str| {
+        call(
+            "POST",
+            &server.api("vessels/psv-80/site-limits?directions=0,90"),
+            Some(body),
+        )
+    };
+    let row = |w: f64, hs: f64, tp: f64| json!({"wind_mps": w, "hs_m": hs, "tp_s": tp, "current_mps": 0.5});
+    for (body, field) in [
+        (json!({"relation": [row(0.0, 0.0, 0.0)]}), "relation"),
+        (
+            json!({"relation": [row(10.0, 2.0, 7.0), row(5.0, 3.0, 8.0)]}),
+            "relation[1].wind_mps",
+        ),
+        (
+            json!({"relation": [row(0.0, 0.0, 0.0), row(10.0, 2.0, 0.0)]}),
+            "relation[1].tp_s",
+        ),
+        (
+            json!({"relation": [row(0.0, 0.0, 0.0), row(150.0, 2.0, 7.0)]}),
+            "relation[1].wind_mps",
+        ),
+        (
+            json!({"relation": [row(0.0, -1.0, 0.0), row(10.0, 2.0, 7.0)]}),
+            "relation[0].hs_m",
+        ),
+        (
+            json!({"relation": [{"wind_mps": 1.0}, row(10.0, 2.0, 7.0)]}),
+            "relation[0]",
+        ),
+        (json!({"rows": []}), "rows"),
+    ] {
+        let (status, kind, problem) = post(&body.to_string());
+        assert_problem(status, &kind, &problem, 422, field);
+        assert!(
+            problem["errors"][0]["field"]
+                .as_str()
+                .is_some_and(|f| f.starts_with(field)),
+            "{body}: {problem}"
+        );
+    }
+    let (status, kind, problem) = post("{not json");
+    assert_problem(status, &kind, &problem, 400, "malformed JSON");
+    let (status, _, health) = call("GET", &format!("{}/healthz", server.url), None);
+    assert_eq!(
+        (status, &health["status"]),
+        (200, &json!("ok")),
+        "the server is up"
+    );
 }

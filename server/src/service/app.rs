@@ -50,6 +50,7 @@ pub fn router(state: AppState) -> Router {
         .merge(routes::level1::router())
         .merge(routes::hindcasts::router())
         .merge(routes::utilisation::router())
+        .merge(routes::site_limits::router())
         .merge(routes::jobs::router())
         .merge(routes::results::router())
         .merge(routes::reruns::router())

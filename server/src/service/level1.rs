@@ -47,8 +47,8 @@ impl Level1Result {
 }
 
 /// Computations running at once: one per core, so a burst of requests cannot take every core
-/// from the coordinator and the embedded workers for long.
-fn permits() -> Arc<Semaphore> {
+/// from the coordinator and the embedded workers for long (the site limits share them).
+pub(crate) fn permits() -> Arc<Semaphore> {
     static PERMITS: OnceLock<Arc<Semaphore>> = OnceLock::new();
     PERMITS
         .get_or_init(|| {

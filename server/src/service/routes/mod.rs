@@ -9,6 +9,7 @@ pub mod metrics;
 pub mod openapi;
 pub mod reruns;
 pub mod results;
+pub mod site_limits;
 pub mod utilisation;
 pub mod vessels;
 pub mod workers;

@@ -9,7 +9,9 @@ use utoipa::openapi::security::{HttpAuthScheme, HttpBuilder, SecurityRequirement
 use utoipa::openapi::{Ref, RefOr};
 use utoipa::{Modify, OpenApi};
 
-use super::{events, hindcasts, jobs, level1, reruns, results, utilisation, vessels, workers};
+use super::{
+    events, hindcasts, jobs, level1, reruns, results, site_limits, utilisation, vessels, workers,
+};
 use crate::service::problem::{FieldProblem, ProblemBody, ProblemResponse};
 use crate::service::state::Shared;
 
@@ -21,7 +23,7 @@ pub fn router() -> Router<Shared> {
 #[openapi(
     info(
         title = "dpcap",
-        description = "DP capability: static and dynamic polars, DNV-ST-0111 Level 1 and Level 3, operability over uploaded hindcasts, scenarios, reruns. Mutating calls need `Authorization: Bearer <token>` when the server has a token. Every error is an RFC 9457 problem (`application/problem+json`)."
+        description = "DP capability: static and dynamic polars, DNV-ST-0111 Level 1, Level 2-Site limiting winds and Level 3, operability over uploaded hindcasts, scenarios, reruns. Mutating calls need `Authorization: Bearer <token>` when the server has a token. Every error is an RFC 9457 problem (`application/problem+json`)."
     ),
     paths(
         workers::health,
@@ -34,6 +36,8 @@ pub fn router() -> Router<Shared> {
         vessels::vessel_static_polar,
         level1::vessel_level1,
         utilisation::vessel_utilisation,
+        site_limits::get_site_limits,
+        site_limits::post_site_limits,
         hindcasts::upload_hindcast,
         hindcasts::list_hindcasts,
         hindcasts::get_hindcast,
