@@ -658,15 +658,16 @@
   }
 
   // An operability question: the rose of workable shares per heading, the month x heading heat
-  // map, the best heading's shares, once every chunk is in.
+  // map, the best heading's shares and its weather-window curve, once every chunk is in.
   async function operabilityPage(view, job) {
     document.title = `Operability ${job.id} – dpcap`;
     const header = jobHeader(job, `Operability ${job.id}: ${job.vessel}, revision ${job.revision}`);
     const note = h("div", { id: "operability-note" });
     const rose = h("div", { id: "plot-operability-rose", class: "plot compass", role: "img", "aria-label": "workable share per heading" });
     const months = h("div", { id: "plot-operability-months", class: "plot", role: "img", "aria-label": "workable share by month and heading" });
+    const windows = h("div", { id: "plot-operability-windows", class: "plot", role: "img", "aria-label": "weather-window curve: start share by window length" });
     const base = `${API}/jobs/${job.id}/operability`;
-    add(view, header.element, note, h("div", { class: "row" }, rose, months));
+    add(view, header.element, note, h("div", { class: "row" }, rose, months), windows);
     const draw = async () => {
       let doc;
       try {
@@ -688,6 +689,7 @@
       const figures = DpPlots.operabilityFigures(doc);
       plot(rose, figures.rose);
       plot(months, figures.months);
+      plot(windows, DpPlots.windowCurveFigure(doc));
     };
     await draw();
     followJob(job, header, () => draw().catch((e) => flash(problemBox(e), true)));
@@ -942,6 +944,94 @@
     return { panel, load };
   }
 
+  // ---------------------------------------------------------------- one weather state, a site
+
+  // A panel that asks the API on its form's submit (and once at first): `ask` fetches and draws
+  // into `body`, a later answer replacing an earlier one.
+  function askingPanel(id, title, intro, fields, ask) {
+    const body = h("div", { id: `${id}-body`, "aria-live": "polite" });
+    const form = h("form", { id: `${id}-form` }, h("div", { class: "fields" }, fields),
+      h("div", { class: "actions" }, h("button", { type: "submit", id: `${id}-submit` }, "Compute")));
+    let asked = 0;
+    const load = async () => {
+      const mine = ++asked;
+      try {
+        const draw = await ask();
+        if (mine === asked && body.isConnected) draw(body);
+      } catch (e) {
+        if (mine === asked) body.replaceChildren(problemBox(e));
+      }
+    };
+    form.addEventListener("submit", (e) => {
+      e.preventDefault();
+      load();
+    });
+    const panel = h("section", { class: "panel", id }, h("h2", {}, title), h("p", { class: "muted" }, intro), form, body);
+    return { panel, load };
+  }
+
+  const numberInput = (value, attrs) => h("input", Object.assign({ type: "number", value, step: "any", required: true }, attrs));
+
+  // The thrust utilisation per heading at one weather state (`GET .../utilisation`), intact
+  // and the worst failure; optionally each group lost.
+  function utilisationPanel(name, revision) {
+    const input = (id) => document.getElementById(id);
+    const each = h("input", { type: "checkbox" });
+    const fields = [
+      field("util-wind", "Wind (m/s, 10 m, 1 h mean)", numberInput("20", { min: "0", max: "100" })),
+      field("util-wind-from", "Wind from (deg, from north)", numberInput("90"), "waves and current from the same direction"),
+      field("util-hs", "Hs (m)", numberInput("4", { min: "0", max: "40" })),
+      field("util-tp", "Tp (s)", numberInput("8", { min: "0", max: "40" })),
+      field("util-current", "Current (m/s)", numberInput("0.5", { min: "0", max: "10" })),
+      field("util-headings", "Vessel headings (deg, from north)", h("input", { value: "0:350:10", required: true }), "from:to:step or a list"),
+      field("util-each", "Each group lost", each, "beside intact and the worst case"),
+    ];
+    const ask = async () => {
+      const q = new URLSearchParams({ revision, wind_mps: input("util-wind").value, wind_from_deg: input("util-wind-from").value,
+        hs_m: input("util-hs").value, tp_s: input("util-tp").value, current_mps: input("util-current").value,
+        headings: input("util-headings").value.replace(/\s+/g, ""), failures: "true" });
+      const doc = await api(`vessels/${encodeURIComponent(name)}/utilisation?${q}`);
+      return (body) => {
+        const div = h("div", { id: "plot-utilisation", class: "plot compass", role: "img", "aria-label": "thrust utilisation per heading polar" });
+        const best = (e) => (e.best_heading_deg === null ? "none holds" : `${fmt(e.best_heading_deg, 0)}° at ${fmt(100 * e.best_utilisation, 1)} %`);
+        body.replaceChildren(h("p", { id: "utilisation-best" }, `Best heading intact: ${best(doc.intact)}`,
+          doc.failures.map((f) => `; ${f.group} lost: ${best(f)}`), ". ", h("span", { class: "muted" }, doc.conventions)), div);
+        plot(div, DpPlots.utilisationFigure(doc, each.checked));
+      };
+    };
+    const p = askingPanel("utilisation", "Thrust utilisation at one weather state",
+      "Per vessel heading the utilisation of Level 1's design load (1 / the largest scale of it the thrusters balance; at most 100 % holds), intact, after the worst single failure and, if asked, each group lost. Gaps: the thrusters cannot produce the load's direction.",
+      fields, ask);
+    each.addEventListener("change", p.load);
+    return p;
+  }
+
+  // The Level 2-Site limiting wind per direction at Table 2-1's relation (`GET .../site-limits`).
+  function siteLimitsPanel(name, revision) {
+    const input = (id) => document.getElementById(id);
+    const fields = [
+      field("site-directions", "Wind directions (deg, from the bow)", h("input", { value: "0:350:10", required: true }), "from:to:step or a list"),
+      field("site-waves-offset", "Waves off the wind (deg)", numberInput("0", { min: "-360", max: "360" }), "clockwise; 0: collinear"),
+      field("site-current-offset", "Current off the wind (deg)", numberInput("0", { min: "-360", max: "360" })),
+    ];
+    const base = `${API}/vessels/${encodeURIComponent(name)}/site-limits`;
+    const ask = async () => {
+      const q = new URLSearchParams({ revision, directions: input("site-directions").value.replace(/\s+/g, ""),
+        waves_offset_deg: input("site-waves-offset").value, current_offset_deg: input("site-current-offset").value, failures: "true" });
+      const doc = await api(`${base}?${q}`);
+      return (body) => {
+        const div = h("div", { id: "plot-site-limits", class: "plot compass", role: "img", "aria-label": "limiting wind at the site polar" });
+        body.replaceChildren(h("p", {}, "Answer: ", h("a", { href: `${base}?${q}`, download: `${name}-site-limits.json` }, "JSON"), " · ",
+          h("a", { id: "site-limits-csv", href: `${base}?${q}&format=csv`, download: `${name}-site-limits.csv` }, "CSV"),
+          h("span", { class: "muted" }, ` (a site's own relation: POST its rows, docs/api.md). ${doc.conventions}.`)), div);
+        plot(div, DpPlots.siteLimitsFigure(doc));
+      };
+    };
+    return askingPanel("site-limits", "Limiting wind at a site (Level 2-Site)",
+      "Per wind direction (from, relative to the bow) the wind up to which the vessel holds, Hs, Tp and current rising with the wind as Table 2-1 relates them and coming from their offsets to it; intact and after the worst single failure. A direction that holds Table 2-1's strongest wind shows that wind.",
+      fields, ask);
+  }
+
   function vesselEditor(name, stored) {
     const text = h("textarea", { id: "vessel-json", rows: "22", spellcheck: "false" });
     text.value = JSON.stringify(stored.vessel, null, 2);
@@ -1013,15 +1103,19 @@
     const jobsBox = h("div", { id: "vessel-jobs-box" }, jobs);
     const refreshJobs = async () => jobsBox.replaceChildren(await vesselJobs(name));
     const level1 = level1Panel(name, stored.revision);
+    const utilisation = utilisationPanel(name, stored.revision);
+    const site = siteLimitsPanel(name, stored.revision);
     add(view, h("h1", {}, `Vessel ${name}, revision ${stored.revision} of ${newest}`),
       h("p", {}, h("a", { href: "#/vessels" }, "← all vessels")),
       h("h2", {}, "Revisions"), revLinks,
       h("h2", {}, "Parameters"), vesselParameters(stored.vessel),
-      level1.panel,
+      level1.panel, utilisation.panel, site.panel,
       vesselEditor(name, stored), rerunPanel(name, refreshJobs),
       h("h2", {}, "Jobs on this vessel"), jobsBox);
-    // the computation may take a moment: the page is complete without it, the panel says so
+    // the computations may take a moment: the page is complete without them, the panels say so
     level1.load();
+    utilisation.load();
+    site.load();
   }
 
   // ---------------------------------------------------------------- router

@@ -220,6 +220,78 @@ const DpPlots = (() => {
     };
   }
 
+  // Per heading the worst of the failure cases' utilisations: null where any of them cannot
+  // produce the load's direction (no finite utilisation), or without failures.
+  function worstUtilisation(doc) {
+    if (!doc.failures.length) return null;
+    return doc.headings_deg.map((_, k) => {
+      const each = doc.failures.map((f) => f.headings[k].utilisation);
+      return each.some((u) => u === null) ? null : Math.max(...each);
+    });
+  }
+
+  // The thrust utilisation (%) per vessel heading at one weather state: intact, the worst
+  // failure, with `each` every group lost (dotted), and the limit (dashed). Gaps: headings
+  // where the thrusters cannot produce the load's direction at all.
+  function utilisationFigure(doc, each) {
+    const d = doc.headings_deg;
+    const pct = (v) => v.map((x) => (x === null ? null : 100 * x));
+    const total = (e) => pct(e.headings.map((h) => h.utilisation));
+    const data = [compassTrace("intact", d, total(doc.intact), " %", 1, COLORS[0])];
+    const worst = worstUtilisation(doc);
+    if (worst) data.push(compassTrace("worst case", d, pct(worst), " %", 1, COLORS[3]));
+    if (each) {
+      doc.failures.forEach((f, i) => data.push(
+        compassTrace(`${f.group} lost`, d, total(f), " %", 1, COLORS[(i + 4) % COLORS.length], "dot")));
+    }
+    data.push(compassTrace(`limit (${fmt1(100 * doc.utilisation_limit)} %)`, d, d.map(() => 100 * doc.utilisation_limit),
+      " %", 0, "#777", "dash"));
+    const w = doc.weather;
+    const title = `Thrust utilisation per heading (%): wind ${w.wind_mps} m/s from ${w.wind_from_deg}°, ` +
+      `Hs ${w.hs_m} m, Tp ${w.tp_s} s, current ${w.current_mps} m/s`;
+    return { data, layout: compassLayout(title, { ticksuffix: " %" }) };
+  }
+
+  // The Level 2-Site limiting wind (m/s) per wind direction: intact and the worst case.
+  function siteLimitsFigure(doc) {
+    const d = doc.directions_deg;
+    const data = [compassTrace("intact", d, doc.intact, " m/s", 2, COLORS[0])];
+    if (doc.worst_case) data.push(compassTrace("worst case", d, doc.worst_case.limit_wind_mps, " m/s", 2, COLORS[3]));
+    const o = doc.offsets;
+    const title = `Limiting wind per wind direction at the site (m/s): ${doc.relation}, ` +
+      `waves ${o.waves_deg}°, current ${o.current_deg}° off the wind`;
+    return { data, layout: compassLayout(title, { range: [0, doc.strongest_wind_mps], ticksuffix: " m/s" }) };
+  }
+
+  // The weather-window curve at the best heading each hour: the share of start times that begin
+  // a window (%) against its length (h), intact and the worst case, the waits in the hover.
+  function windowCurveFigure(doc) {
+    const best = doc.best_heading;
+    const credit = doc.credit ? `<br><sub>weather data: ${doc.credit}</sub>` : "";
+    const hours = (h) => (h === null ? "never" : `${h} h`);
+    const curve = (name, windows, color) => ({
+      type: "scatter", mode: "lines+markers", name, line: { color, width: 2.5 }, marker: { size: 7 }, cliponaxis: false,
+      x: windows.map((w) => w.duration_h), y: windows.map((w) => 100 * w.start_share),
+      customdata: windows.map((w) => [hours(w.p50_wait_h), hours(w.p90_wait_h)]),
+      hovertemplate: `%{x} h windows: %{y:.1f} % of start times; wait P50 %{customdata[0]}, P90 %{customdata[1]}<extra>${name}</extra>`,
+    });
+    const data = [curve("intact", best.intact.window_curve, COLORS[0])];
+    if (best.worst_case) data.push(curve("worst case", best.worst_case.window_curve, COLORS[3]));
+    const ticks = best.intact.window_curve.map((w) => w.duration_h);
+    return {
+      data,
+      layout: baseLayout(`Weather windows at the best heading: start share by window length (%)${credit}`, {
+        hovermode: "closest",
+        height: 440,
+        // the log axis spreads the short windows, where the curve falls fastest
+        xaxis: axis("window length (h)", { type: "log", tickvals: ticks, ticktext: ticks.map(String) }),
+        yaxis: axis("start share (%)", { range: [0, 100] }),
+        legend: { orientation: "h", y: -0.28 },
+        margin: { l: 90, r: 30, t: 80, b: 90 },
+      }),
+    };
+  }
+
   // A Level 3 case's footprint: the track within the position limit with the position at the
   // failure instant marked, and the deviations and thrusts over time with that instant drawn.
   // ctx: {vessel, limitM, headingLimitDeg, failure: {group, at_s}|null}
@@ -436,5 +508,5 @@ const DpPlots = (() => {
   }
 
   return { KN, COLORS, isSymmetric, coversHalf, polarPoints, polarFigure, level1Cases, level1Figures, level3Figures,
-    operabilityFigures, footprintFigures, runFigures, hullOutline };
+    operabilityFigures, utilisationFigure, siteLimitsFigure, windowCurveFigure, footprintFigures, runFigures, hullOutline };
 })();

@@ -1007,10 +1007,11 @@ fn a_level3_studys_page_shows_it_beside_level1_and_a_footprint_with_the_failure(
 }
 
 /// An operability question's page: the rose of workable shares per heading (intact and worst
-/// case) and the month x heading heat map read back as the API's answer, the best heading's
-/// shares and the weather data's credit (MET Norway) beside them.
+/// case), the month x heading heat map and the best heading's weather-window curve read back as
+/// the API's answer, the best heading's shares and the weather data's credit (MET Norway)
+/// beside them and in the figures' captions.
 #[test]
-fn an_operability_page_draws_the_rose_and_the_month_map_with_the_credit() {
+fn an_operability_page_draws_the_rose_the_month_map_and_the_window_curve_with_the_credit() {
     run(async {
         let s = service();
         let base = s.server.url.clone();
@@ -1059,6 +1060,31 @@ fn an_operability_page_draws_the_rose_and_the_month_map_with_the_credit() {
             .map(|h| h[0].as_f64().map(|x| 100.0 * x))
             .collect();
         assert_eq!(numbers(&january), expected);
+        // the weather-window curve: start share (%) against the window's length (h)
+        let curve = traces(&b, "plot-operability-windows").await;
+        let names: Vec<&Value> = curve.iter().map(|t| &t["name"]).collect();
+        assert_eq!(names, [&json!("intact"), &json!("worst case")]);
+        for (trace, case) in curve.iter().zip(["intact", "worst_case"]) {
+            let windows = doc["best_heading"][case]["window_curve"]
+                .as_array()
+                .expect("a window curve");
+            assert_eq!(windows.len(), 10, "{case}");
+            let field = |f: &str, scale: f64| -> Vec<Option<f64>> {
+                windows
+                    .iter()
+                    .map(|w| w[f].as_f64().map(|x| scale * x))
+                    .collect()
+            };
+            assert_eq!(numbers(&trace["x"]), field("duration_h", 1.0), "{case}");
+            assert_eq!(numbers(&trace["y"]), field("start_share", 100.0), "{case}");
+        }
+        let title = b
+            .js("return document.getElementById('plot-operability-windows').layout.title.text")
+            .await;
+        assert!(
+            title.as_str().is_some_and(|t| t.contains("MET Norway")),
+            "{title}"
+        );
         let credit = b
             .find("#operability-credit")
             .await
@@ -1075,5 +1101,163 @@ fn an_operability_page_draws_the_rose_and_the_month_map_with_the_credit() {
         assert!(best.contains("after the worst single failure"), "{best}");
         b.screenshot("operability").await;
         b.assert_no_console_errors("operability");
+    });
+}
+
+/// The vessel page's weather-state and site panels for psv-80: the utilisation polar (intact,
+/// worst case, then each group lost when asked) and the Level 2-Site limiting-wind polar (intact,
+/// worst case) read back as the API's answers, and drawn anew when the form changes.
+#[test]
+fn the_vessel_page_draws_the_utilisation_and_site_limit_polars() {
+    run(async {
+        let dir = tempfile::tempdir().expect("a temporary directory");
+        let server = Server::start(
+            SERVER,
+            &dir.path().join("dpcap.sqlite"),
+            &["--workers", "0"],
+        );
+        let base = server.url.clone();
+        let api = |path: &str| {
+            let (status, _, body) = call("GET", &server.api(path), None);
+            assert_eq!(status, 200, "GET {path}: {body}");
+            body
+        };
+        let b = Browser::start().await;
+        b.open(&base, "vessels/psv-80").await;
+        b.until(
+            "the utilisation and site polars drawn",
+            60,
+            "return ['plot-utilisation', 'plot-site-limits'].every(id => \
+               document.querySelector(`#${id} svg.main-svg g.trace`))",
+        )
+        .await;
+
+        // the form's defaults: 20 m/s from 90 deg, Hs 4 m, Tp 8 s, 0.5 m/s current
+        let doc = api(
+            "vessels/psv-80/utilisation?revision=1&wind_mps=20&wind_from_deg=90&hs_m=4&tp_s=8\
+             &current_mps=0.5&headings=0:350:10&failures=true",
+        );
+        let percent = |e: &Value| -> Vec<Option<f64>> {
+            e["headings"]
+                .as_array()
+                .expect("headings")
+                .iter()
+                .map(|h| h["utilisation"].as_f64().map(|u| 100.0 * u))
+                .collect()
+        };
+        let first = |t: &Value, key: &str| numbers(&t[key])[..36].to_vec();
+        let polar = traces(&b, "plot-utilisation").await;
+        let names: Vec<&Value> = polar.iter().map(|t| &t["name"]).collect();
+        assert_eq!(
+            names,
+            [
+                &json!("intact"),
+                &json!("worst case"),
+                &json!("limit (100 %)")
+            ]
+        );
+        assert_eq!(first(&polar[0], "r"), percent(&doc["intact"]));
+        let worst: Vec<Option<f64>> = (0..36)
+            .map(|k| {
+                let each: Vec<Option<f64>> = doc["failures"]
+                    .as_array()
+                    .expect("failures")
+                    .iter()
+                    .map(|f| percent(f)[k])
+                    .collect();
+                each.iter()
+                    .copied()
+                    .collect::<Option<Vec<f64>>>()
+                    .map(|v| v.into_iter().fold(f64::MIN, f64::max))
+            })
+            .collect();
+        assert_eq!(first(&polar[1], "r"), worst);
+        assert!(
+            worst.iter().flatten().count() > 0,
+            "the worst case has data"
+        );
+        let best = b
+            .find("#utilisation-best")
+            .await
+            .text()
+            .await
+            .expect("text");
+        let heading = doc["intact"]["best_heading_deg"]
+            .as_f64()
+            .expect("a best heading");
+        assert!(
+            best.starts_with(&format!("Best heading intact: {heading:.0}°")),
+            "{best}"
+        );
+
+        // each group lost too
+        b.js(
+            "const c = document.getElementById('util-each'); c.checked = true; \
+              c.dispatchEvent(new Event('change'))",
+        )
+        .await;
+        b.until(
+            "each group's trace",
+            30,
+            "const d = document.getElementById('plot-utilisation'); \
+             return !!d && !!d.data && d.data.length === 5",
+        )
+        .await;
+        let polar = traces(&b, "plot-utilisation").await;
+        assert_eq!(polar[2]["name"], "SWBD 1 lost");
+        assert_eq!(first(&polar[2], "r"), percent(&doc["failures"][0]));
+        assert_eq!(polar[3]["name"], "SWBD 2 lost");
+
+        // the site polar at Table 2-1, then with the waves 90 deg off the wind
+        let site = |query: &str| {
+            api(&format!(
+                "vessels/psv-80/site-limits?revision=1&directions=0:350:10{query}&failures=true"
+            ))
+        };
+        let assert_site = |polar: &[Value], doc: &Value| {
+            let names: Vec<&Value> = polar.iter().map(|t| &t["name"]).collect();
+            assert_eq!(names, [&json!("intact"), &json!("worst case")]);
+            assert_eq!(first(&polar[0], "r"), numbers(&doc["intact"]));
+            assert_eq!(
+                first(&polar[1], "r"),
+                numbers(&doc["worst_case"]["limit_wind_mps"])
+            );
+            assert_eq!(first(&polar[0], "theta"), numbers(&doc["directions_deg"]));
+        };
+        let table = site("&waves_offset_deg=0&current_offset_deg=0");
+        assert_site(&traces(&b, "plot-site-limits").await, &table);
+        b.js(
+            "document.getElementById('site-waves-offset').value = '90'; \
+              document.getElementById('site-limits-submit').click()",
+        )
+        .await;
+        b.until(
+            "the site polar with the waves off the wind",
+            30,
+            "const d = document.getElementById('plot-site-limits'); \
+             return !!d && !!d.layout && d.layout.title.text.includes('waves 90°')",
+        )
+        .await;
+        let offset = site("&waves_offset_deg=90&current_offset_deg=0");
+        assert_ne!(offset["intact"], table["intact"], "the offset counts");
+        assert_site(&traces(&b, "plot-site-limits").await, &offset);
+        let link = b
+            .find("#site-limits-csv")
+            .await
+            .attr("href")
+            .await
+            .expect("the link")
+            .unwrap_or_default();
+        let (status, kind, csv) = call("GET", &format!("{base}{link}"), None);
+        assert_eq!((status, kind.as_str()), (200, "text/csv"));
+        assert!(
+            csv.as_str()
+                .is_some_and(|t| t.starts_with("direction_deg,intact_limit_wind_mps")),
+            "{csv}"
+        );
+        b.assert_labelled("vessel psv-80 with the site panels")
+            .await;
+        b.screenshot("vessel-site").await;
+        b.assert_no_console_errors("vessel psv-80 with the site panels");
     });
 }
