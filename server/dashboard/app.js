@@ -689,7 +689,13 @@
       const figures = DpPlots.operabilityFigures(doc);
       plot(rose, figures.rose);
       plot(months, figures.months);
-      plot(windows, DpPlots.windowCurveFigure(doc));
+      // a built-in site's answer is over a scatter diagram: no persistence, so no windows
+      if (best.intact.window_curve) {
+        plot(windows, DpPlots.windowCurveFigure(doc));
+      } else {
+        windows.classList.remove("plot");
+        windows.replaceChildren(h("p", { class: "muted" }, "No weather windows: the answer is over a scatter diagram, which has no persistence."));
+      }
     };
     await draw();
     followJob(job, header, () => draw().catch((e) => flash(problemBox(e), true)));
