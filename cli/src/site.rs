@@ -531,7 +531,9 @@ pub fn site_command(args: SiteArgs, out: &mut String) -> Result<ExitCode> {
                 o.insert("dynamic_factor".into(), serde_json::json!(c.dynamic_factor));
                 o.insert(
                     "conventions".into(),
-                    serde_json::json!("directions: where the wind comes FROM, deg clockwise from the bow; offsets: the waves' and the current's direction less the wind's"),
+                    serde_json::json!(
+                        dpcap_shared::capability::site::site_limits::SITE_LIMITS_CONVENTIONS
+                    ),
                 );
             }
             writeln!(out, "{doc:#}")?;

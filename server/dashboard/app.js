@@ -171,7 +171,8 @@
     if (job.kind === "scenario") return typeof r.scenario === "string" ? r.scenario : `${(r.scenario || {}).name || "inline"} (document)`;
     if (job.kind === "operability") {
       const o = r.options || {};
-      return `operability over hindcast ${String(r.hindcast).slice(0, 12)}…${o.failures ? "; intact and each group lost" : "; intact"}${o.window_hours ? `; ${o.window_hours} h windows` : ""}`;
+      const over = r.site ? `built-in site ${r.site}` : `hindcast ${String(r.hindcast).slice(0, 12)}…`;
+      return `operability over ${over}${o.failures ? "; intact and each group lost" : "; intact"}${o.window_hours ? `; ${o.window_hours} h windows` : ""}`;
     }
     if (job.kind === "level3") {
       const o = r.options || {};
@@ -680,15 +681,22 @@
       const pct = (x) => `${fmt(100 * x, 1)} %`;
       const best = doc.best_heading;
       note.replaceChildren(
-        h("p", { id: "operability-best" }, "At the best heading each hour: ", h("strong", {}, pct(best.intact.workable_share)), " intact",
+        h("p", { id: "operability-best" }, doc.probability_total === undefined ? "At the best heading each hour: " : "At the best heading of each sea state: ", h("strong", {}, pct(best.intact.workable_share)), " intact",
           best.worst_case ? [", ", h("strong", {}, pct(best.worst_case.workable_share)), " after the worst single failure"] : "",
-          ` of ${doc.hours} h (${doc.skipped_hours} skipped), ${doc.first_time} to ${doc.last_time}.`),
+          doc.probability_total === undefined
+            ? ` of ${doc.hours} h (${doc.skipped_hours} skipped), ${doc.first_time} to ${doc.last_time}.`
+            : ` of the sea states' probability (${doc.cells} cells, ${doc.source || "a scatter diagram"}; headings relative to the weather).`),
         h("p", { class: "muted", id: "operability-credit" }, doc.conventions, doc.credit ? `. Weather data: ${doc.credit}.` : "."),
         h("p", {}, "Answer: ", h("a", { href: base, download: `operability-${job.id}.json` }, "JSON"), " · ",
           h("a", { href: `${base}?format=csv`, download: `operability-${job.id}.csv` }, "CSV")));
       const figures = DpPlots.operabilityFigures(doc);
       plot(rose, figures.rose);
-      plot(months, figures.months);
+      if (figures.months) {
+        plot(months, figures.months);
+      } else {
+        months.classList.remove("plot");
+        months.replaceChildren(h("p", { class: "muted" }, "No month map: the scatter diagram has no months."));
+      }
       // a built-in site's answer is over a scatter diagram: no persistence, so no windows
       if (best.intact.window_curve) {
         plot(windows, DpPlots.windowCurveFigure(doc));

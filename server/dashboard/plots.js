@@ -206,7 +206,8 @@ const DpPlots = (() => {
         data: cases.map((c) => compassTrace(c.name, d, pct(c.share), " %", 1, c.color)),
         layout: compassLayout(`Workable share per heading (%)${credit}`, { range: [0, 100], ticksuffix: " %" }),
       },
-      months: {
+      // a scatter without months (a built-in site) has no month map
+      months: heat.by_month ? {
         data: [{
           type: "heatmap", x: d, y: months, z: months.map((_, m) => heat.by_month.map((h) => (h[m] === null ? null : 100 * h[m]))),
           zmin: 0, zmax: 100, colorscale: "Viridis", colorbar: { title: { text: "%" } },
@@ -216,7 +217,7 @@ const DpPlots = (() => {
           xaxis: { title: { text: "heading (deg)" }, dtick: 30 }, yaxis: { autorange: "reversed", dtick: 1 },
           margin: { l: 50, r: 20, t: 80, b: 50 },
         }),
-      },
+      } : null,
     };
   }
 

@@ -1101,6 +1101,34 @@ fn an_operability_page_draws_the_rose_the_month_map_and_the_window_curve_with_th
         assert!(best.contains("after the worst single failure"), "{best}");
         b.screenshot("operability").await;
         b.assert_no_console_errors("operability");
+
+        // a built-in site's answer: the rose of its scatter, no months and no windows, its
+        // citation named
+        let site = run_job(
+            &s,
+            &json!({"kind": "operability", "vessel": "psv-80", "site": "north-atlantic",
+                "options": {"headings_deg": {"from": 0.0, "to": 330.0, "step": 30.0}, "failures": true}}),
+        );
+        let doc = get(&s, &format!("jobs/{site}/operability"));
+        b.open(&base, &format!("jobs/{site}")).await;
+        b.until(
+            "the site's rose drawn",
+            20,
+            "const d = document.getElementById('plot-operability-rose'); \
+             return !!(d && d.data && d.data.length > 0 && document.getElementById('operability-best'))",
+        )
+        .await;
+        let rose = traces(&b, "plot-operability-rose").await;
+        assert_eq!(twelve(&rose[0]), percent(&doc["intact"]["workable_share"]));
+        let page = b.js("return document.body.innerText").await;
+        let text = page.as_str().unwrap_or_default();
+        assert!(
+            text.contains("No month map") && text.contains("No weather windows"),
+            "{text}"
+        );
+        assert!(text.contains("Bales (1983)"), "{text}");
+        assert!(text.contains("built-in site north-atlantic"), "{text}");
+        b.assert_no_console_errors("operability at a site");
     });
 }
 

@@ -11,6 +11,7 @@ use axum::routing::get;
 use axum::{Json, Router};
 use dpcap_shared::base::validation::{Checker, ValidationErrors};
 use dpcap_shared::capability::site::report::cases_csv;
+use dpcap_shared::capability::site::site_limits::SITE_LIMITS_CONVENTIONS;
 use dpcap_shared::capability::site::site_limits::{Offsets, SiteLimits, SiteRelation, site_limits};
 use dpcap_shared::capability::site::utilisation::{SiteError, SiteModel, SiteOptions};
 use dpcap_shared::capability::site::weather::{
@@ -46,9 +47,6 @@ const MAX_OFFSET_DEG: f64 = 360.0;
 
 /// The relation's name in the answer when none is given (the command line's words).
 const TABLE_2_1: &str = "Table 2-1 (full scale)";
-
-/// The command line's words for the directions (`dpcap site --format json`).
-const CONVENTIONS: &str = "directions: where the wind comes FROM, deg clockwise from the bow; offsets: the waves' and the current's direction less the wind's";
 
 /// The question (directions relative to the bow, where the wind comes FROM).
 #[derive(Debug, Deserialize, IntoParams)]
@@ -204,7 +202,7 @@ async fn answer(
         revision: found.revision,
         relation: relation_name,
         dynamic_factor: options.dynamic_factor,
-        conventions: CONVENTIONS.to_string(),
+        conventions: SITE_LIMITS_CONVENTIONS.to_string(),
         limits,
     })
     .into_response())

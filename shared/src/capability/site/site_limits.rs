@@ -167,6 +167,10 @@ pub struct SiteLimits {
     pub worst_case: Option<SiteWorstCase>,
 }
 
+/// The conventions every site-limits answer names.
+pub const SITE_LIMITS_CONVENTIONS: &str = "directions: where the wind comes FROM, deg clockwise \
+    from the bow; offsets: the waves' and the current's direction less the wind's";
+
 impl SiteLimits {
     /// The cases: (name, limiting wind per direction), intact first, the worst case last.
     pub fn cases(&self) -> Vec<(String, &[f64])> {
