@@ -18,7 +18,7 @@ use dpcap_shared::vessel::load_coefficients::Level2Loads;
 use dpcap_shared::work::parallel::AllCores;
 use dpcap_shared::work::ranges::parse_list;
 
-use crate::level1::{csv as level1_csv, table_body, write};
+use crate::level1::{table_body, write};
 use crate::output::Format;
 use crate::vessels::load_vessel;
 
@@ -84,7 +84,7 @@ pub fn command(args: Level2Args, out: &mut String) -> Result<ExitCode> {
     let r = level2_with(&vessel, &options, &AllCores).map_err(|e| level2_error(&vessel.name, e))?;
     match args.format {
         Format::Json => writeln!(out, "{}", serde_json::to_string_pretty(&r)?)?,
-        Format::Csv => out.push_str(&csv(&r)),
+        Format::Csv => out.push_str(&r.to_csv()),
         Format::Table => out.push_str(&table(&r)),
     }
     if let Some(dir) = &args.plot {
@@ -164,24 +164,6 @@ fn level2_error(vessel: &str, e: Level1Error) -> anyhow::Error {
         Level1Error::Directions(reason) => anyhow!("--directions: {reason}"),
         other => anyhow!(other),
     }
-}
-
-/// Level 2's rows (as `dpcap level1 --format csv`), then Level 1's intact number and wind.
-fn csv(r: &Level2Report) -> String {
-    let mut s = String::new();
-    for (k, line) in level1_csv(&r.level2).lines().enumerate() {
-        let extra = if k == 0 {
-            "level1_intact_dp_number,level1_intact_limit_wind_mps".to_string()
-        } else {
-            let i = k - 1;
-            format!(
-                "{},{:.4}",
-                r.level1.intact.dp_number[i], r.level1.intact.limit_wind_mps[i]
-            )
-        };
-        let _ = writeln!(s, "{line},{extra}");
-    }
-    s
 }
 
 fn table(r: &Level2Report) -> String {

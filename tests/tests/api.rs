@@ -1315,6 +1315,100 @@ fn bad_hindcasts_and_operability_jobs_are_refused_and_nothing_is_stored() {
 }
 
 #[test]
+fn level2_over_http_is_the_command_lines_and_a_vessel_without_its_data_is_refused() {
+    use dpcap_shared::capability::level1::capability::level1_hull;
+    use dpcap_shared::environment::level2_loads::tabulate_level1;
+    let dir = tempfile::tempdir().unwrap();
+    let server = Server::start(
+        SERVER,
+        &dir.path().join("dpcap.sqlite"),
+        &["--workers", "0"],
+    );
+    // psv-80 with Level 1's formulas as its Level 2 tables, the wind's factor lighter
+    let mut vessel = Vessel::builtin("psv-80").unwrap();
+    vessel.name = "psv-80-l2".into();
+    let hull = level1_hull(&vessel).unwrap();
+    let mut tables = tabulate_level1(&hull, 10.0, &[6.0, 8.0, 10.0, 12.0]);
+    tables.dynamic_factors.wind = 1.1;
+    vessel.level2 = Some(tables);
+    let text = serde_json::to_string(&vessel).unwrap();
+    let (status, _, created) = call("POST", &server.api("vessels"), Some(&text));
+    assert_eq!(status, 201, "{created}");
+    let (status, _, doc) = call(
+        "GET",
+        &server.api("vessels/psv-80-l2/level2?directions=0:330:30"),
+        None,
+    );
+    assert_eq!(status, 200, "{doc}");
+    let file = dir.path().join("psv-80-l2.json");
+    std::fs::write(&file, &text).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_it-dpcap"))
+        .args([
+            "level2",
+            "--vessel",
+            file.to_str().unwrap(),
+            "--directions",
+            "0:330:30",
+            "--format",
+            "json",
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let local: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(doc, local, "the service's answer is the command line's");
+    assert!(
+        doc["notation"]
+            .as_str()
+            .unwrap()
+            .starts_with("DP capability-L2(")
+    );
+    assert_eq!(doc["dynamic_factors"]["wind"], 1.1);
+    // the lighter wind factor holds more wind somewhere than Level 1 beside it
+    let winds = |r: &Value| -> Vec<f64> {
+        r["intact"]["limit_wind_mps"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|w| w.as_f64().unwrap())
+            .collect()
+    };
+    let (l2, l1) = (winds(&doc["level2"]), winds(&doc["level1"]));
+    assert!(
+        l2.iter().zip(&l1).any(|(a, b)| a > &(b + 0.1)),
+        "{l2:?} {l1:?}"
+    );
+    for (format, start) in [("csv", "direction_deg,"), ("html", "<!DOCTYPE html>")] {
+        let body = agent()
+            .get(&server.api(&format!("vessels/psv-80-l2/level2?format={format}")))
+            .call()
+            .unwrap()
+            .into_body()
+            .read_to_string()
+            .unwrap();
+        assert!(body.starts_with(start), "{format}: {body:.80}");
+    }
+    let (status, kind, body) = call("GET", &server.api("vessels/psv-80/level2"), None);
+    assert_problem(status, &kind, &body, 422, "no Level 2 load coefficients");
+    assert_eq!(body["errors"][0]["field"], "level2");
+    // a broken table is refused on upload, naming its field
+    vessel.name = "psv-80-bad".into();
+    if let Some(t) = vessel.level2.as_mut().and_then(|l| l.wind.as_mut()) {
+        t.cx.pop();
+    }
+    let (status, kind, body) = call(
+        "POST",
+        &server.api("vessels"),
+        Some(&serde_json::to_string(&vessel).unwrap()),
+    );
+    assert_problem(status, &kind, &body, 422, "level2.wind.cx");
+}
+
+#[test]
 fn utilisation_over_http_is_the_command_lines_envelope() {
     let dir = tempfile::tempdir().unwrap();
     let server = Server::start(

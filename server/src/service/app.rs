@@ -48,6 +48,7 @@ pub fn router(state: AppState) -> Router {
         .merge(routes::workers::router())
         .merge(routes::vessels::router())
         .merge(routes::level1::router())
+        .merge(routes::level2::router())
         .merge(routes::hindcasts::router())
         .merge(routes::utilisation::router())
         .merge(routes::site_limits::router())

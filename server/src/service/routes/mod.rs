@@ -5,6 +5,7 @@ pub mod events;
 pub mod hindcasts;
 pub mod jobs;
 pub mod level1;
+pub mod level2;
 pub mod metrics;
 pub mod openapi;
 pub mod reruns;

@@ -10,7 +10,8 @@ use utoipa::openapi::{Ref, RefOr};
 use utoipa::{Modify, OpenApi};
 
 use super::{
-    events, hindcasts, jobs, level1, reruns, results, site_limits, utilisation, vessels, workers,
+    events, hindcasts, jobs, level1, level2, reruns, results, site_limits, utilisation, vessels,
+    workers,
 };
 use crate::service::problem::{FieldProblem, ProblemBody, ProblemResponse};
 use crate::service::state::Shared;
@@ -35,6 +36,7 @@ pub fn router() -> Router<Shared> {
         vessels::vessel_revisions,
         vessels::vessel_static_polar,
         level1::vessel_level1,
+        level2::vessel_level2,
         utilisation::vessel_utilisation,
         site_limits::get_site_limits,
         site_limits::post_site_limits,

@@ -167,3 +167,56 @@ fn compare(
         level2: sets(level2),
     }
 }
+
+impl Level2Report {
+    /// One row per direction: Level 2's DP number and limiting wind (m/s) intact, per group lost
+    /// and in the worst case (with its group), then Level 1's intact number and wind beside.
+    pub fn to_csv(&self) -> String {
+        use crate::capability::static_capability::csv_field;
+        let r = &self.level2;
+        let mut head = vec![
+            "direction_deg".to_string(),
+            "intact_dp_number".into(),
+            "intact_limit_wind_mps".into(),
+        ];
+        for f in &r.failures {
+            head.push(csv_field(&format!("{}_dp_number", f.group)));
+            head.push(csv_field(&format!("{}_limit_wind_mps", f.group)));
+        }
+        head.extend(
+            [
+                "worst_dp_number",
+                "worst_limit_wind_mps",
+                "worst_group",
+                "level1_intact_dp_number",
+                "level1_intact_limit_wind_mps",
+            ]
+            .map(String::from),
+        );
+        let mut out = head.join(",") + "\n";
+        for (k, d) in r.directions_deg.iter().enumerate() {
+            let mut row = vec![
+                d.to_string(),
+                r.intact.dp_number[k].to_string(),
+                format!("{:.4}", r.intact.limit_wind_mps[k]),
+            ];
+            for f in &r.failures {
+                row.push(f.dp_number[k].to_string());
+                row.push(format!("{:.4}", f.limit_wind_mps[k]));
+            }
+            match &r.worst_case {
+                Some(w) => row.extend([
+                    w.dp_number[k].to_string(),
+                    format!("{:.4}", w.limit_wind_mps[k]),
+                    csv_field(&w.group[k]),
+                ]),
+                None => row.extend([String::new(), String::new(), String::new()]),
+            }
+            row.push(self.level1.intact.dp_number[k].to_string());
+            row.push(format!("{:.4}", self.level1.intact.limit_wind_mps[k]));
+            out.push_str(&row.join(","));
+            out.push('\n');
+        }
+        out
+    }
+}
