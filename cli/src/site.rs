@@ -11,9 +11,10 @@ use anyhow::{Context, Result, anyhow};
 use clap::{Args, ValueEnum};
 use dpcap_shared::capability::site::builtin_sites::{builtin_site, builtin_site_names};
 use dpcap_shared::capability::site::hindcast::{
-    ConventionChoice, CurrentSeries, FileConventions, ReadOptions, credit, read_csv,
+    ConventionChoice, CurrentSeries, FileConventions, HindcastError, ReadOptions, credit,
     with_stand_in_current,
 };
+use dpcap_shared::capability::site::hindcast_parquet::{hindcast_csv, read_hindcast};
 use dpcap_shared::capability::site::operability::{
     OperabilityOptions, OperabilityReport, OperabilityRequest, report,
 };
@@ -125,8 +126,9 @@ pub struct SiteArgs {
 pub struct OperabilityArgs {
     #[command(flatten)]
     criterion: CriterionArgs,
-    /// Hindcast CSV: time (UTC), wind speed (10 m, 1 h mean) and direction, Hs, Tp, mean wave
-    /// direction, optionally current speed and direction; metocean-api's NORA3 names by default.
+    /// Hindcast CSV or Parquet (by its magic number): time (UTC), wind speed (10 m, 1 h mean)
+    /// and direction, Hs, Tp, mean wave direction, optionally current speed and direction;
+    /// metocean-api's NORA3 names by default.
     #[arg(
         long,
         required_unless_present_any = ["scatter", "site"],
@@ -638,10 +640,12 @@ pub fn operability_command(args: OperabilityArgs, out: &mut String) -> Result<Ex
     let Some(hindcast) = &args.hindcast else {
         return Err(anyhow!("--hindcast or --scatter: give one"));
     };
-    let text =
-        std::fs::read(hindcast).with_context(|| format!("reading {}", hindcast.display()))?;
+    let raw = std::fs::read(hindcast).with_context(|| format!("reading {}", hindcast.display()))?;
+    let in_file = |e: HindcastError| anyhow!("{}: {e}", hindcast.display());
+    // a Parquet file's rows as CSV text: its conventions and credit are read from that
+    let text = hindcast_csv(&raw).map_err(in_file)?.into_owned();
     let mut read = read_options(&args, &text)?;
-    let mut series = read_csv(&text, &read).map_err(|e| anyhow!("{}: {e}", hindcast.display()))?;
+    let mut series = read_hindcast(&raw, &read).map_err(in_file)?;
     let mut source = hindcast
         .file_name()
         .map(|n| n.to_string_lossy().into_owned());

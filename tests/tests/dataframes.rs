@@ -396,3 +396,99 @@ fn an_operability_answer_per_step_as_parquet_has_the_json_shares() {
     );
     assert!(out.contains("operability dataframe ok"), "{out}");
 }
+
+/// A hindcast as pandas writes it (`to_parquet`: nanosecond UTC timestamps, float columns, a
+/// null where a value is missing) reads as the same series as its CSV: the command line and the
+/// upload answer the same, and a missing value names its Parquet row.
+#[test]
+fn a_hindcast_in_parquet_reads_as_its_csv() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("gale.csv");
+    let parquet = dir.path().join("gale.parquet");
+    let broken = dir.path().join("broken.parquet");
+    std::fs::write(&csv, dpcap_tests::service::hindcast_text(None)).unwrap();
+    run_python(
+        r##"
+import os
+import pandas as pd
+df = pd.read_csv(os.environ["CSV"], comment="#")
+df["time"] = pd.to_datetime(df["time"], utc=True)
+df.to_parquet(os.environ["PARQUET"], index=False)
+df.loc[4, "hs"] = float("nan")
+df.to_parquet(os.environ["BROKEN"], index=False)
+"##,
+        &[
+            ("CSV", csv.display().to_string()),
+            ("PARQUET", parquet.display().to_string()),
+            ("BROKEN", broken.display().to_string()),
+        ],
+    );
+    let operability = |file: &std::path::Path| -> Value {
+        let out = Command::new(env!("CARGO_BIN_EXE_it-dpcap"))
+            .args(["operability", "--vessel", "psv-80", "--hindcast"])
+            .arg(file)
+            // the CSV's comments name NORA3's waves (towards); the Parquet file has none
+            .args([
+                "--wave-convention",
+                "towards",
+                "--headings",
+                "0:330:30",
+                "--failures",
+            ])
+            .args(["--window-hours", "6", "--format", "json"])
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        serde_json::from_slice(&out.stdout).unwrap()
+    };
+    let (a, b) = (operability(&csv), operability(&parquet));
+    for key in [
+        "hours",
+        "first_time",
+        "last_time",
+        "intact",
+        "worst_case",
+        "best_heading",
+    ] {
+        assert_eq!(a[key], b[key], "{key}");
+    }
+    assert_eq!(b["hours"], 120);
+    let out = Command::new(env!("CARGO_BIN_EXE_it-dpcap"))
+        .args(["operability", "--vessel", "psv-80", "--hindcast"])
+        .arg(&broken)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success());
+    assert!(stderr.contains("row 5, column 'hs'"), "{stderr}");
+
+    let server = Server::start(
+        SERVER,
+        &dir.path().join("dpcap.sqlite"),
+        &["--workers", "0"],
+    );
+    let upload = |bytes: Vec<u8>| {
+        agent()
+            .post(&server.api("hindcasts?name=gale.parquet&wave_convention=towards"))
+            .header("content-type", "application/vnd.apache.parquet")
+            .config()
+            .http_status_as_error(false)
+            .build()
+            .send(&bytes[..])
+            .unwrap()
+    };
+    let mut response = upload(std::fs::read(&parquet).unwrap());
+    assert_eq!(response.status().as_u16(), 201);
+    let stored: Value =
+        serde_json::from_str(&response.body_mut().read_to_string().unwrap()).unwrap();
+    assert_eq!(stored["summary"]["steps"], 120, "{stored}");
+    assert_eq!(stored["summary"]["first_time"], a["first_time"]);
+    let mut refused = upload(std::fs::read(&broken).unwrap());
+    assert_eq!(refused.status().as_u16(), 422);
+    let problem = refused.body_mut().read_to_string().unwrap();
+    assert!(problem.contains("row 5, column 'hs'"), "{problem}");
+}

@@ -8,8 +8,9 @@ use axum::response::{IntoResponse, Response};
 use axum::routing::get;
 use axum::{Json, Router};
 use dpcap_shared::capability::site::hindcast::{
-    ConventionChoice, HindcastSummary, ReadOptions, read_csv,
+    ConventionChoice, HindcastError, HindcastSummary, ReadOptions,
 };
+use dpcap_shared::capability::site::hindcast_parquet::{hindcast_csv, read_hindcast};
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 use utoipa::{IntoParams, ToSchema};
@@ -95,7 +96,7 @@ fn reading(q: &UploadQuery, text: &[u8]) -> Result<ReadOptions, Problem> {
 
 #[utoipa::path(post, path = "/api/v1/hindcasts", tag = "hindcasts", params(UploadQuery),
     request_body(content = String, content_type = "text/csv",
-        description = "a CSV hindcast: time (UTC), wind speed (10 m, 1 h mean) and direction, Hs, Tp, mean wave direction, optionally current speed and direction; metocean-api's NORA3 names unless `columns` says otherwise"),
+        description = "a CSV or Parquet hindcast (Parquet by its magic number; kept as the CSV of its rows): time (UTC), wind speed (10 m, 1 h mean) and direction, Hs, Tp, mean wave direction, optionally current speed and direction; metocean-api's NORA3 names unless `columns` says otherwise"),
     responses((status = 201, description = "read and stored", body = HindcastDoc,
             links(("hindcast" = (operation_id = "get_hindcast", parameters(("id" = "$response.body#/id")))))),
         (status = 200, description = "the same bytes read the same way were stored before", body = HindcastDoc),
@@ -104,15 +105,24 @@ fn reading(q: &UploadQuery, text: &[u8]) -> Result<ReadOptions, Problem> {
 pub async fn upload_hindcast(
     State(s): State<Shared>,
     Query(q): Query<UploadQuery>,
-    RawBody(body): RawBody,
+    RawBody(raw): RawBody,
 ) -> Result<Response, Problem> {
-    let reading = reading(&q, &body)?;
-    let text = body.clone();
-    let options = reading.clone();
-    let series = tokio::task::spawn_blocking(move || read_csv(&text, &options))
-        .await
-        .map_err(Problem::internal)?
-        .map_err(|e| Problem::field("body", e.to_string()))?;
+    let name = q
+        .name
+        .clone()
+        .filter(|n| !n.trim().is_empty())
+        .unwrap_or_else(|| "hindcast".into());
+    // a Parquet body is kept as the CSV of its rows (one format to read back); its errors name
+    // the Parquet row
+    let (body, reading, series) = tokio::task::spawn_blocking(move || -> Result<_, Problem> {
+        let body_error = |e: HindcastError| Problem::field("body", e.to_string());
+        let text = hindcast_csv(&raw).map_err(body_error)?.into_owned();
+        let reading = reading(&q, &text)?;
+        let series = read_hindcast(&raw, &reading).map_err(body_error)?;
+        Ok((text, reading, series))
+    })
+    .await
+    .map_err(Problem::internal)??;
     let summary = HindcastSummary::of(&series, &body, &reading);
     let reading_json = serde_json::to_string(&reading).map_err(Problem::internal)?;
     let mut h = Sha256::new();
@@ -120,11 +130,6 @@ pub async fn upload_hindcast(
     h.update(b"\n");
     h.update(reading_json.as_bytes());
     let id = hex::encode(h.finalize());
-    let name = q
-        .name
-        .clone()
-        .filter(|n| !n.trim().is_empty())
-        .unwrap_or_else(|| "hindcast".into());
     let new = s
         .store
         .store_hindcast(&NewHindcast {

@@ -259,6 +259,13 @@ pub enum HindcastError {
         column: String,
         reason: String,
     },
+    /// A Parquet file's row (1: the first row of data).
+    #[error("row {row}, column '{column}': {reason}")]
+    Row {
+        row: u64,
+        column: String,
+        reason: String,
+    },
     #[error("column '{column}' is not in the file (its columns: {found})")]
     MissingColumn { column: String, found: String },
     #[error("{0}")]

@@ -8,6 +8,8 @@
 
 pub mod builtin_sites;
 pub mod hindcast;
+#[cfg(feature = "parquet")]
+pub mod hindcast_parquet;
 pub mod operability;
 pub mod report;
 pub mod scatter;
