@@ -31,7 +31,7 @@ use crate::level1::field;
 use crate::output::Format;
 use crate::plot::{Line, Panel, PolarTrace, palette, polar_svg, stacked_chart};
 use crate::vessels::load_vessel;
-use dpcap_shared::capability::site::report::cases_csv;
+use dpcap_shared::capability::site::report::{CasesPage, Values, cases_csv, cases_html};
 
 /// What both commands share: the vessel, the criterion and the headings.
 #[derive(Args, Debug)]
@@ -65,6 +65,10 @@ pub struct CriterionArgs {
     /// Directory for the plots (SVG).
     #[arg(long)]
     plot: Option<PathBuf>,
+    /// Write the self-contained HTML report (the criterion, the polar, the table, the data's
+    /// credit) to this file.
+    #[arg(long)]
+    report: Option<PathBuf>,
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -182,9 +186,6 @@ pub struct OperabilityArgs {
     /// Also the best heading within FROM:TO (deg, clockwise).
     #[arg(long)]
     sector: Option<String>,
-    /// Write the self-contained HTML report (tables, the polar, the credit) to this file.
-    #[arg(long)]
-    report: Option<PathBuf>,
 }
 
 fn site_options(args: &CriterionArgs) -> Result<SiteOptions> {
@@ -329,7 +330,82 @@ pub fn utilisation_command(args: UtilisationArgs, out: &mut String) -> Result<Ex
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
         utilisation_plot(&dir.join("utilisation.svg"), &envelopes)?;
     }
+    if let Some(path) = &c.report {
+        let page = utilisation_report(
+            &model,
+            &weather,
+            &headings_deg,
+            &envelopes,
+            c.utilisation_limit,
+        );
+        crate::level1::write(path, &page)?;
+    }
     Ok(ExitCode::SUCCESS)
+}
+
+/// The utilisation report: per heading each case's total utilisation and the worst case's.
+fn utilisation_report(
+    model: &SiteModel,
+    weather: &dpcap_shared::capability::site::weather::WeatherState,
+    headings_deg: &[f64],
+    envelopes: &[Envelope],
+    limit: f64,
+) -> String {
+    let totals: Vec<Vec<f64>> = envelopes
+        .iter()
+        .map(|e| {
+            e.headings
+                .iter()
+                .map(|h| h.utilisation.unwrap_or(f64::INFINITY))
+                .collect()
+        })
+        .collect();
+    let worst: Option<Vec<f64>> = (totals.len() > 1).then(|| {
+        (0..headings_deg.len())
+            .map(|j| totals[1..].iter().map(|t| t[j]).fold(0.0, f64::max))
+            .collect()
+    });
+    let mut cases: Vec<(String, &[f64])> = envelopes
+        .iter()
+        .zip(&totals)
+        .map(|(e, t)| {
+            (
+                e.group.clone().unwrap_or_else(|| "intact".into()),
+                t.as_slice(),
+            )
+        })
+        .collect();
+    if let Some(w) = &worst {
+        cases.push(("worst_case".into(), w.as_slice()));
+    }
+    let deg = f64::to_degrees;
+    let page = CasesPage {
+        title: format!("Thrust utilisation of {}", model.vessel().name),
+        notes: vec![
+            format!(
+                "Wind {} m/s from {:.0} deg, Hs {} m and Tp {} s from {:.0} deg, current {} m/s from {:.0} deg",
+                weather.wind_mps,
+                deg(weather.wind_from),
+                weather.hs_m,
+                weather.tp_s,
+                deg(weather.waves_from),
+                weather.current_mps,
+                deg(weather.current_from)
+            ),
+            "Utilisation: 1 / the largest scale of the design load the thrusters balance (100 % at \
+             the limit; none where they cannot produce its direction)"
+                .to_string(),
+            dpcap_shared::capability::site::operability::criterion(model, limit),
+            dpcap_shared::capability::site::operability::CONVENTIONS.to_string(),
+        ],
+        credit: None,
+        key: "heading deg",
+        keys: headings_deg,
+        cases,
+        last_row: None,
+        values: Values::Utilisation,
+    };
+    cases_html(&page)
 }
 
 /// A table of cases: a first column `key` (`width` wide) holding `keys`, one column per case
@@ -583,6 +659,33 @@ pub fn site_command(args: SiteArgs, out: &mut String) -> Result<ExitCode> {
         polar_svg(&path, "Limiting wind at the site (m/s)", "m/s", &traces)?;
         eprintln!("wrote {}", path.display());
     }
+    if let Some(path) = &c.report {
+        let relation = args
+            .relation
+            .as_ref()
+            .map_or("Table 2-1 (full scale)".to_string(), |p| {
+                p.display().to_string()
+            });
+        let page = CasesPage {
+            title: format!("Limiting wind at a site: {}", vessel.name),
+            notes: vec![
+                format!(
+                    "Level 2-Site: the site's relation of wind to sea and current ({relation}), the \
+                     waves {} deg and the current {} deg off the wind",
+                    args.waves_offset, args.current_offset
+                ),
+                dpcap_shared::capability::site::operability::criterion(&model, 1.0),
+                dpcap_shared::capability::site::site_limits::SITE_LIMITS_CONVENTIONS.to_string(),
+            ],
+            credit: None,
+            key: "direction deg",
+            keys: &r.directions_deg,
+            cases,
+            last_row: None,
+            values: Values::WindMps,
+        };
+        crate::level1::write(path, &cases_html(&page))?;
+    }
     Ok(ExitCode::SUCCESS)
 }
 
@@ -702,7 +805,7 @@ pub fn operability_command(args: OperabilityArgs, out: &mut String) -> Result<Ex
     if let Some(dir) = &c.plot {
         operability_plots(&r, dir)?;
     }
-    if let Some(path) = &args.report {
+    if let Some(path) = &c.report {
         crate::level1::write(path, &dpcap_shared::capability::site::report::html(&r))?;
     }
     Ok(ExitCode::SUCCESS)
@@ -718,11 +821,6 @@ fn scatter_command(
     source: ScatterSource,
     out: &mut String,
 ) -> Result<ExitCode> {
-    if args.report.is_some() {
-        return Err(anyhow!(
-            "--report: the report is of a time series (--hindcast)"
-        ));
-    }
     if request.options.window_hours.is_some() || request.options.sector_deg.is_some() {
         return Err(anyhow!(
             "--window-hours and --sector need a time series (--hindcast): a scatter diagram has no persistence"
@@ -744,6 +842,32 @@ fn scatter_command(
         Format::Json => writeln!(out, "{}", serde_json::to_string_pretty(&answer)?)?,
         Format::Csv => out.push_str(&answer.to_csv()),
         Format::Table => out.push_str(&scatter_table(&answer)),
+    }
+    if let Some(path) = &c.report {
+        let r = &answer.result;
+        let page = CasesPage {
+            title: format!("Operability of {} over a scatter diagram", answer.vessel),
+            notes: vec![
+                format!(
+                    "{} cells{}, probability total {}",
+                    r.cells,
+                    answer
+                        .source
+                        .as_deref()
+                        .map_or(String::new(), |s| format!(" ({s})")),
+                    (r.probability_total * 1e9).round() / 1e9
+                ),
+                answer.criterion.clone(),
+                answer.conventions.clone(),
+            ],
+            credit: answer.credit.as_deref(),
+            key: "heading deg",
+            keys: &r.headings_deg,
+            cases: r.fixed_cases(),
+            last_row: Some(("best heading", r.best_heading.shares())),
+            values: Values::Share,
+        };
+        crate::level1::write(path, &cases_html(&page))?;
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -1133,6 +1133,69 @@ fn level2_on_level1s_tabulated_formulas_reports_level1s_numbers_beside_them() {
 }
 
 #[test]
+fn the_site_commands_write_their_reports() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = |name: &str| dir.path().join(name).to_str().unwrap().to_string();
+    let runs: [(&[&str], &str, &str); 3] = [
+        (
+            &[
+                "operability",
+                "--vessel",
+                "psv-80",
+                "--site",
+                "north-pacific",
+                "--failures",
+            ],
+            "scatter.html",
+            "Bales (1983)",
+        ),
+        (
+            &[
+                "site",
+                "--vessel",
+                "psv-80",
+                "--failures",
+                "--waves-offset",
+                "30",
+            ],
+            "site.html",
+            "the waves 30 deg",
+        ),
+        (
+            &[
+                "utilisation",
+                "--vessel",
+                "psv-80",
+                "--wind",
+                "20",
+                "--hs",
+                "4",
+                "--tp",
+                "8",
+            ],
+            "utilisation.html",
+            "Wind 20 m/s from 0 deg",
+        ),
+    ];
+    for (args, name, needle) in runs {
+        let path = file(name);
+        let mut all = args.to_vec();
+        all.extend_from_slice(&["--report", &path]);
+        let out = dpcap(&all);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let page = std::fs::read_to_string(&path).unwrap();
+        assert!(page.starts_with("<!DOCTYPE html>"), "{name}");
+        assert!(page.contains(needle), "{name}: {needle}");
+        assert_eq!(page.matches("<svg").count(), 1, "{name}: one polar");
+        assert!(page.contains("<th>intact</th>"), "{name}");
+    }
+}
+
+#[test]
 fn site_prints_the_limiting_wind_per_direction_with_offsets_and_a_relation() {
     let doc = stdout_json(&dpcap(&[
         "site",

@@ -5,7 +5,7 @@
 
 use std::fmt::{self, Write as _};
 
-use crate::capability::level1::report::{CSS, esc, polar_percent_svg};
+use crate::capability::level1::report::{CSS, esc, polar_percent_svg, polar_unit_svg};
 use crate::capability::site::operability::{BestHeadingCase, OperabilityReport};
 use crate::capability::static_capability::csv_field;
 
@@ -181,4 +181,120 @@ fn headings_section(out: &mut String, r: &OperabilityReport) -> fmt::Result {
         writeln!(out, "<tr><td class=\"n\">{h}</td>{cells}</tr>")?;
     }
     writeln!(out, "</tbody>\n</table>\n</section>")
+}
+
+/// What a cases page's values are.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Values {
+    /// Shares 0 to 1, shown in % on rings to 100 %.
+    Share,
+    /// Utilisation (1: the limit), shown in %; rings to the largest.
+    Utilisation,
+    /// Limiting winds, m/s.
+    WindMps,
+}
+
+/// A report of cases per heading or direction (`dpcap operability --scatter|--site`, `dpcap
+/// site`, `dpcap utilisation`): notes, a polar of the intact and worst cases, the table.
+pub struct CasesPage<'a> {
+    pub title: String,
+    /// Paragraphs of plain text (escaped here): the criterion, the conventions, the source.
+    pub notes: Vec<String>,
+    pub credit: Option<&'a str>,
+    /// The first column's name, e.g. "heading deg".
+    pub key: &'a str,
+    pub keys: &'a [f64],
+    /// (name, value per key; NaN or infinite: none), intact first.
+    pub cases: Vec<(String, &'a [f64])>,
+    /// A last row, e.g. the best heading's values per case.
+    pub last_row: Option<(&'a str, Vec<f64>)>,
+    pub values: Values,
+}
+
+/// The page as one self-contained HTML document.
+pub fn cases_html(page: &CasesPage) -> String {
+    let mut out = String::new();
+    write_cases(&mut out, page).expect("writing to a String cannot fail");
+    out
+}
+
+fn shown(values: Values, v: f64) -> String {
+    if !v.is_finite() {
+        return "&ndash;".into();
+    }
+    match values {
+        Values::Share | Values::Utilisation => format!("{:.1}", 100.0 * v),
+        Values::WindMps => format!("{v:.2}"),
+    }
+}
+
+fn write_cases(out: &mut String, p: &CasesPage) -> fmt::Result {
+    writeln!(
+        out,
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{t}</title>\n<style>{CSS}</style>\n</head>\n<body>\n<h1>{t}</h1>",
+        t = esc(&p.title)
+    )?;
+    for note in &p.notes {
+        writeln!(out, "<p class=\"note\">{}.</p>", esc(note))?;
+    }
+    if let Some(credit) = p.credit {
+        writeln!(out, "<p class=\"note\">Data: {}.</p>", esc(credit))?;
+    }
+    let scale = if p.values == Values::WindMps {
+        1.0
+    } else {
+        100.0
+    };
+    let curves: Vec<(String, Vec<f64>, bool)> = p
+        .cases
+        .iter()
+        .filter(|(n, _)| n == "intact" || n == "worst_case")
+        .map(|(n, v)| {
+            let shown = v
+                .iter()
+                .map(|x| if x.is_finite() { scale * x } else { f64::NAN });
+            (n.replace('_', " "), shown.collect(), false)
+        })
+        .collect();
+    let polar = match p.values {
+        Values::Share => polar_percent_svg(&p.title, p.keys, &curves),
+        Values::Utilisation => polar_unit_svg(&p.title, " %", p.keys, &curves),
+        Values::WindMps => polar_unit_svg(&p.title, " m/s", p.keys, &curves),
+    };
+    let unit = if p.values == Values::WindMps {
+        "m/s"
+    } else {
+        "%"
+    };
+    writeln!(
+        out,
+        "<figure>{polar}</figure>\n<table>\n<caption>{unit}</caption>\n<thead><tr><th>{}</th>{}</tr></thead>\n<tbody>",
+        esc(p.key),
+        p.cases
+            .iter()
+            .map(|(n, _)| format!("<th>{}</th>", esc(&n.replace('_', " "))))
+            .collect::<String>()
+    )?;
+    for (j, k) in p.keys.iter().enumerate() {
+        let cells: String = p
+            .cases
+            .iter()
+            .map(|(_, v)| format!("<td class=\"n\">{}</td>", shown(p.values, v[j])))
+            .collect();
+        writeln!(out, "<tr><td class=\"n\">{k}</td>{cells}</tr>")?;
+    }
+    if let Some((name, row)) = &p.last_row {
+        let cells: String = row
+            .iter()
+            .map(|v| format!("<td class=\"n\">{}</td>", shown(p.values, *v)))
+            .collect();
+        writeln!(out, "<tr><th>{}</th>{cells}</tr>", esc(name))?;
+    }
+    writeln!(
+        out,
+        "</tbody>\n</table>\n<footer>dpcap {}{}</footer>\n</body>\n</html>",
+        env!("CARGO_PKG_VERSION"),
+        p.credit
+            .map_or(String::new(), |c| format!(" &middot; data: {}", esc(c)))
+    )
 }

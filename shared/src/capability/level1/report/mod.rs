@@ -22,7 +22,7 @@ use format::*;
 pub use format::{esc, fixed, num};
 use input_tables::*;
 use polar::*;
-pub use polar::{nice_step, polar_curves_svg, polar_percent_svg};
+pub use polar::{nice_step, polar_curves_svg, polar_percent_svg, polar_unit_svg};
 use result_tables::*;
 
 /// The whole report as one HTML document.

@@ -30,6 +30,29 @@ pub fn polar_curves_svg(
     plot.svg(&traces, true)
 }
 
+/// A polar of labelled curves in any unit (`unit` as " m/s" or " %"), rings to the largest
+/// value: the site reports' limiting winds and utilisation.
+pub fn polar_unit_svg(
+    title: &str,
+    unit: &'static str,
+    directions_deg: &[f64],
+    curves: &[(String, Vec<f64>, bool)],
+) -> String {
+    let traces = curve_traces(curves, &["#1f77b4", "#d62728", "#2ca02c", "#ff7f0e"]);
+    let largest = traces
+        .iter()
+        .flat_map(|t| t.values.iter().copied())
+        .filter(|v| v.is_finite())
+        .fold(0.0, f64::max);
+    let plot = Polar {
+        title: title.to_string(),
+        unit,
+        rings: Rings::up_to(largest),
+        directions_deg,
+    };
+    plot.svg(&traces, false)
+}
+
 /// A polar of labelled shares in percent, each `(label, value per direction, dashed)`, rings
 /// every 20 % to 100 %: the operability report's workable share per heading.
 pub fn polar_percent_svg(
