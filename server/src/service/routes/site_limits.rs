@@ -14,9 +14,7 @@ use dpcap_shared::capability::site::report::cases_csv;
 use dpcap_shared::capability::site::site_limits::SITE_LIMITS_CONVENTIONS;
 use dpcap_shared::capability::site::site_limits::{Offsets, SiteLimits, SiteRelation, site_limits};
 use dpcap_shared::capability::site::utilisation::{SiteError, SiteModel, SiteOptions};
-use dpcap_shared::capability::site::weather::{
-    Axes, ExternalForce, MAX_CURRENT_MPS, MAX_SEA, MAX_WIND_MPS,
-};
+use dpcap_shared::capability::site::weather::{Axes, MAX_CURRENT_MPS, MAX_SEA, MAX_WIND_MPS};
 use dpcap_shared::environment::level1_loads::SeaState;
 use dpcap_shared::thrust::Edition;
 use dpcap_shared::work::ranges::parse_list;
@@ -308,18 +306,12 @@ fn relation(rows: &[RelationRow]) -> Result<SiteRelation, Problem> {
 }
 
 fn site_options(q: &SiteLimitsQuery) -> SiteOptions {
-    SiteOptions {
-        edition: q.edition.unwrap_or_default(),
-        dynamic_factor: q
-            .dynamic_factor
-            .unwrap_or(SiteOptions::default().dynamic_factor),
-        external: ExternalForce {
-            fx_n: q.fx_n.unwrap_or(0.0),
-            fy_n: q.fy_n.unwrap_or(0.0),
-            mz_nm: q.mz_nm.unwrap_or(0.0),
-            axes: q.axes.unwrap_or_default(),
-        },
-    }
+    super::utilisation::site_options(
+        q.edition,
+        q.dynamic_factor,
+        [q.fx_n, q.fy_n, q.mz_nm],
+        q.axes,
+    )
 }
 
 /// The model's refusals as 422s naming the query parameters (the model nests the external

@@ -135,18 +135,12 @@ pub async fn vessel_utilisation(
         }
         Problem::invalid(&e)
     })?;
-    let options = SiteOptions {
-        edition: q.edition.unwrap_or_default(),
-        dynamic_factor: q
-            .dynamic_factor
-            .unwrap_or(SiteOptions::default().dynamic_factor),
-        external: ExternalForce {
-            fx_n: q.fx_n.unwrap_or(0.0),
-            fy_n: q.fy_n.unwrap_or(0.0),
-            mz_nm: q.mz_nm.unwrap_or(0.0),
-            axes: q.axes.unwrap_or_default(),
-        },
-    };
+    let options = site_options(
+        q.edition,
+        q.dynamic_factor,
+        [q.fx_n, q.fy_n, q.mz_nm],
+        q.axes,
+    );
     let failures = q.failures.unwrap_or(false);
     let vessel = found.vessel.clone();
     let headings = headings_deg.clone();
@@ -186,4 +180,23 @@ pub async fn vessel_utilisation(
         intact,
         failures: envelopes.collect(),
     }))
+}
+
+/// The criterion's options from a query's fields (each absent: its default; no external force).
+pub(crate) fn site_options(
+    edition: Option<dpcap_shared::thrust::Edition>,
+    dynamic_factor: Option<f64>,
+    [fx_n, fy_n, mz_nm]: [Option<f64>; 3],
+    axes: Option<dpcap_shared::capability::site::weather::Axes>,
+) -> SiteOptions {
+    SiteOptions {
+        edition: edition.unwrap_or_default(),
+        dynamic_factor: dynamic_factor.unwrap_or(SiteOptions::default().dynamic_factor),
+        external: ExternalForce {
+            fx_n: fx_n.unwrap_or(0.0),
+            fy_n: fy_n.unwrap_or(0.0),
+            mz_nm: mz_nm.unwrap_or(0.0),
+            axes: axes.unwrap_or_default(),
+        },
+    }
 }

@@ -12,18 +12,13 @@ pub fn polar_curves_svg(
     numbers: bool,
 ) -> String {
     let traces = curve_traces(curves, &["#1f77b4", "#d62728", "#1f77b4", "#d62728"]);
-    let largest = traces
-        .iter()
-        .flat_map(|t| t.values.iter().copied())
-        .filter(|v| v.is_finite())
-        .fold(0.0, f64::max);
     let plot = Polar {
         title: title.to_string(),
         unit: if numbers { "" } else { " m/s" },
         rings: if numbers {
             Rings::dp_numbers()
         } else {
-            Rings::up_to(largest)
+            Rings::up_to(largest(&traces))
         },
         directions_deg,
     };
@@ -39,15 +34,10 @@ pub fn polar_unit_svg(
     curves: &[(String, Vec<f64>, bool)],
 ) -> String {
     let traces = curve_traces(curves, &["#1f77b4", "#d62728", "#2ca02c", "#ff7f0e"]);
-    let largest = traces
-        .iter()
-        .flat_map(|t| t.values.iter().copied())
-        .filter(|v| v.is_finite())
-        .fold(0.0, f64::max);
     let plot = Polar {
         title: title.to_string(),
         unit,
-        rings: Rings::up_to(largest),
+        rings: Rings::up_to(largest(&traces)),
         directions_deg,
     };
     plot.svg(&traces, false)
@@ -71,6 +61,15 @@ pub fn polar_percent_svg(
         directions_deg,
     };
     plot.svg(&traces, false)
+}
+
+/// The largest finite value of the traces (0 without one).
+fn largest(traces: &[Trace]) -> f64 {
+    traces
+        .iter()
+        .flat_map(|t| t.values.iter().copied())
+        .filter(|v| v.is_finite())
+        .fold(0.0, f64::max)
 }
 
 /// Labelled curves `(label, value per direction, dashed)` as traces, coloured in turn.
