@@ -24,6 +24,10 @@ pub struct Columns {
     pub wave_direction: String,
     /// The current's speed and direction columns, if the file has them.
     pub current: Option<(String, String)>,
+    /// The wind's eastward and northward components (m/s) instead of its speed and direction
+    /// (ERA5's `u10`, `v10`): the direction they give is where the wind comes FROM.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub wind_components: Option<(String, String)>,
 }
 
 impl Columns {
@@ -37,6 +41,36 @@ impl Columns {
             tp: "tp".into(),
             wave_direction: "thq".into(),
             current: None,
+            wind_components: None,
+        }
+    }
+
+    /// metocean-api's ERA5 names (ECMWF's short names): Hs `swh`, Tp `pp1d`, the mean wave
+    /// direction `mwd` (FROM), the wind as `wind_speed_10m` and `wind_direction_10m` where the
+    /// file has them (its ERA5_ts product), else from the components `u10` and `v10`.
+    pub fn era5(header: &[&str]) -> Columns {
+        let has = |name: &str| header.contains(&name);
+        Columns {
+            hs: "swh".into(),
+            tp: "pp1d".into(),
+            wave_direction: "mwd".into(),
+            wind_components: (!has("wind_speed_10m") && has("u10") && has("v10"))
+                .then(|| ("u10".into(), "v10".into())),
+            ..Columns::nora3()
+        }
+    }
+
+    /// The names of the file's own product: ERA5's where its header has ERA5's wave columns and
+    /// not NORA3's, else NORA3's.
+    pub fn of_file(text: &[u8]) -> Columns {
+        let Ok((_, header)) = open_csv(text) else {
+            return Columns::nora3();
+        };
+        let names: Vec<&str> = header.iter().collect();
+        if names.contains(&"swh") && names.contains(&"mwd") && !names.contains(&"hs") {
+            Columns::era5(&names)
+        } else {
+            Columns::nora3()
         }
     }
 
@@ -187,7 +221,7 @@ impl ReadOptions {
         constant_current: Option<&str>,
         skip_gaps: bool,
     ) -> Result<ReadOptions, FieldError> {
-        let columns = Columns::nora3()
+        let columns = Columns::of_file(text)
             .with_names(columns)
             .map_err(|e| FieldError::new("columns", e))?;
         let constant_current = constant_current
@@ -342,7 +376,10 @@ pub fn read_csv(text: &[u8], options: &ReadOptions) -> Result<Series, HindcastEr
     let c = &options.columns;
     let at = ColumnIndex {
         time: index(&c.time)?,
-        wind: (index(&c.wind_speed)?, index(&c.wind_direction)?),
+        wind: match &c.wind_components {
+            Some((u, v)) => Wind::Components(index(u)?, index(v)?),
+            None => Wind::SpeedDirection(index(&c.wind_speed)?, index(&c.wind_direction)?),
+        },
         hs: index(&c.hs)?,
         tp: index(&c.tp)?,
         waves: index(&c.wave_direction)?,
@@ -360,9 +397,16 @@ pub fn read_csv(text: &[u8], options: &ReadOptions) -> Result<Series, HindcastEr
     regular(lines, options.skip_gaps)
 }
 
+/// Where a line's wind is.
+enum Wind {
+    SpeedDirection(usize, usize),
+    /// Eastward and northward components.
+    Components(usize, usize),
+}
+
 struct ColumnIndex {
     time: usize,
-    wind: (usize, usize),
+    wind: Wind,
     hs: usize,
     tp: usize,
     waves: usize,
@@ -404,7 +448,23 @@ fn parse_line(
             Value::Number(v) => Ok(Some(v)),
         }
     };
-    let wind = (value(at.wind.0, SPEED)?, value(at.wind.1, DIRECTION)?);
+    // (speed, direction FROM in the file's convention)
+    let wind = match at.wind {
+        Wind::SpeedDirection(s, d) => (value(s, SPEED)?, value(d, DIRECTION)?),
+        Wind::Components(u, v) => {
+            let component = (-MAX_WIND_MPS, MAX_WIND_MPS);
+            match (value(u, component)?, value(v, component)?) {
+                (Some(u), Some(v)) => {
+                    // the direction the wind comes FROM, clockwise from north
+                    let from = (180.0 + u.atan2(v).to_degrees()).rem_euclid(360.0);
+                    // components have no convention: undo the turn below that reads one
+                    let from = options.conventions.wind.coming_from_deg(from);
+                    (Some(u.hypot(v)), Some(from))
+                }
+                _ => (None, None),
+            }
+        }
+    };
     let (hs, tp) = (value(at.hs, SEA)?, value(at.tp, SEA)?);
     let waves = value(at.waves, DIRECTION)?;
     let current = match at.current {
@@ -619,6 +679,7 @@ impl CurrentSeries {
                 tp: speed.into(),
                 wave_direction: direction.into(),
                 current: None,
+                wind_components: None,
             },
             conventions: FileConventions {
                 wind: convention,
@@ -721,6 +782,11 @@ pub fn credit(text: &[u8]) -> Option<String> {
         Some("MET Norway (NorKyst-800)".into())
     } else if named("MET Norway") {
         Some("MET Norway".into())
+    } else if named("ERA5") {
+        Some(
+            "Copernicus Climate Change Service (C3S): ERA5 reanalysis (Hersbach et al. 2020)"
+                .into(),
+        )
     } else {
         None
     }
@@ -729,6 +795,41 @@ pub fn credit(text: &[u8]) -> Option<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn era5_names_read_as_they_are_and_its_wind_components_give_where_it_comes_from() {
+        // metocean-api's ERA5 product: ECMWF's short names, the wind as components
+        let text = "#ERA5;LONGITUDE:1.3000;LATITUDE:53.3000\n\
+                    time,u10,v10,swh,pp1d,mwd\n\
+                    2000-01-01 00:00:00,0.0,-10.0,2.0,8.0,10.0\n\
+                    2000-01-01 01:00:00,-6.0,0.0,2.5,8.5,95.0\n";
+        let options = ReadOptions::asked(
+            text.as_bytes(),
+            [],
+            [ConventionChoice::Auto; 3],
+            None,
+            false,
+        )
+        .unwrap();
+        assert_eq!(options.columns.hs, "swh");
+        let series = read_csv(text.as_bytes(), &options).unwrap();
+        let [a, b] = [0, 1].map(|k| series.weather[k].unwrap());
+        // blowing south is from the north; blowing west is from the east
+        assert!((a.wind_mps - 10.0).abs() < 1e-12 && a.wind_from.to_degrees().abs() < 1e-9);
+        assert!((b.wind_mps - 6.0).abs() < 1e-12);
+        assert!((b.wind_from.to_degrees() - 90.0).abs() < 1e-9);
+        assert!((b.waves_from.to_degrees() - 95.0).abs() < 1e-9 && b.tp_s == 8.5);
+        assert!(credit(text.as_bytes()).unwrap().contains("ERA5"));
+        // its time-series product has the wind's speed but no peak period: the error says so
+        let ts =
+            "time,wind_speed_10m,wind_direction_10m,swh,mwp,mwd\n2000-01-01 00:00:00,5,10,1,6,20\n";
+        let options =
+            ReadOptions::asked(ts.as_bytes(), [], [ConventionChoice::Auto; 3], None, false)
+                .unwrap();
+        assert!(options.columns.wind_components.is_none());
+        let e = read_csv(ts.as_bytes(), &options).unwrap_err().to_string();
+        assert!(e.starts_with("column 'pp1d' is not in the file"), "{e}");
+    }
 
     const HEAD: &str = "# a comment\ntime,wind_speed_10m,wind_direction_10m,hs,tp,thq\n";
 
