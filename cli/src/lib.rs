@@ -12,6 +12,7 @@ pub mod output;
 pub mod plot;
 pub mod simulate;
 pub mod site;
+pub mod study;
 pub mod sweep;
 pub mod vessels;
 

@@ -1196,6 +1196,79 @@ fn the_site_commands_write_their_reports() {
 }
 
 #[test]
+fn study_writes_its_contract_json_and_finds_the_least_power_for_a_target() {
+    let doc = stdout_json(&dpcap(&[
+        "study",
+        "--vessel",
+        "psv-80",
+        "--vary",
+        "thrusters.BT1.power_kw=600:1600:100",
+        "--link",
+        "thrusters.BT2.power_kw=thrusters.BT1.power_kw",
+        "--target",
+        "L1(0, 0, NA, 4)",
+        "--format",
+        "json",
+    ]));
+    assert_eq!(doc["axes"][0]["path"], "thrusters.BT1.power_kw");
+    assert_eq!(doc["axes"][0]["values"].as_array().unwrap().len(), 11);
+    let variants = doc["variants"].as_array().unwrap();
+    assert_eq!(variants.len(), 11);
+    let v = &variants[3];
+    assert_eq!(v["values"]["thrusters.BT2.power_kw"], 900.0);
+    assert_eq!(v["status"], "ok");
+    assert_eq!(v["installed_power_kw"], 5800.0);
+    // the 900 kW variant is psv-80 itself: its Level 1 as dpcap level1 writes it
+    let own = stdout_json(&dpcap(&[
+        "level1", "--vessel", "psv-80", "--format", "json",
+    ]));
+    for key in ["notation", "numbers", "intact", "worst_case"] {
+        assert_eq!(v["level1"][key], own[key], "{key}");
+    }
+    assert_eq!(doc["least"]["value"], 1000.0);
+    assert_eq!(doc["least"]["below"], 900.0);
+    let csv = dpcap(&[
+        "study",
+        "--vessel",
+        "psv-80",
+        "--vary",
+        "thrusters.BT1.power_kw=800,900",
+        "--format",
+        "csv",
+    ]);
+    let text = String::from_utf8_lossy(&csv.stdout);
+    assert!(
+        text.starts_with("thrusters.BT1.power_kw,installed_power_kw,"),
+        "{text}"
+    );
+    assert_eq!(text.lines().count(), 3);
+    let listed = dpcap(&["study", "--vessel", "psv-80", "--list-parameters"]);
+    assert!(String::from_utf8_lossy(&listed.stdout).contains("thrusters.BT1.power_kw = 900"));
+    assert_clean_failure(
+        &dpcap(&[
+            "study",
+            "--vessel",
+            "psv-80",
+            "--vary",
+            "thrusters.BT1.power_kv=1,2",
+        ]),
+        "near it: thrusters.BT1.power_kw",
+    );
+    assert_clean_failure(
+        &dpcap(&[
+            "study",
+            "--vessel",
+            "psv-80",
+            "--vary",
+            "hull.lpp=1:1000:0.1",
+            "--vary",
+            "hull.beam=1:100:1",
+        ]),
+        "more than the limit of 100000",
+    );
+}
+
+#[test]
 fn site_prints_the_limiting_wind_per_direction_with_offsets_and_a_relation() {
     let doc = stdout_json(&dpcap(&[
         "site",

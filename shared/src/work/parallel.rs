@@ -159,3 +159,17 @@ pub fn site_utilisation_table(
         cases,
     })
 }
+
+/// A study's variants on all cores (each variant's directions in order): the same answer as
+/// [`crate::capability::study::VariantsInOrder`], each variant depending on its inputs only.
+pub struct AllVariants;
+
+impl crate::capability::study::VariantMap for AllVariants {
+    fn map(
+        &self,
+        count: usize,
+        f: &(dyn Fn(usize) -> crate::capability::study::Variant + Sync),
+    ) -> Vec<crate::capability::study::Variant> {
+        (0..count).into_par_iter().map(f).collect()
+    }
+}

@@ -1,0 +1,234 @@
+//! `dpcap study`: a design study of a vessel, its parameters varied by path (`--vary
+//! PATH=FROM:TO:STEP|V1,V2,...`, `--link PATH=AXIS`), each variant's DNV-ST-0111 Level 1 with
+//! its installed power and thrust, on all cores; with `--target 'L1(A, B, C, D)'` on one axis,
+//! the least value that meets it. `--list-parameters` prints the paths a vessel offers.
+
+use std::fmt::Write as _;
+use std::process::ExitCode;
+
+use anyhow::{Result, anyhow};
+use clap::Args;
+use dpcap_shared::capability::level1::capability::Level1Options;
+use dpcap_shared::capability::study::design::{Axis, Link, NotationTarget};
+use dpcap_shared::capability::study::parameters::{near, parameters};
+use dpcap_shared::capability::study::{StudyReport, level1_study};
+use dpcap_shared::thrust::Edition;
+use dpcap_shared::work::parallel::AllVariants;
+use dpcap_shared::work::ranges::parse_list;
+
+use crate::output::Format;
+use crate::vessels::load_vessel;
+
+/// The flags of `dpcap study`.
+#[derive(Args, Debug)]
+pub struct StudyArgs {
+    /// Built-in vessel name or vessel file (TOML, or JSON by extension): the base design.
+    #[arg(long)]
+    vessel: String,
+    /// An axis: PATH=FROM:TO:STEP or PATH=V1,V2,... (repeatable; `--list-parameters` shows the
+    /// paths).
+    #[arg(long = "vary")]
+    vary: Vec<String>,
+    /// A parameter that takes an axis's value: PATH=AXIS_PATH (repeatable).
+    #[arg(long = "link")]
+    links: Vec<String>,
+    /// What each variant is judged by (level1 for now).
+    #[arg(long, default_value = "level1")]
+    objective: String,
+    /// DNV-ST-0111 edition where the texts differ: 2021 or 2016.
+    #[arg(long, default_value = "2021")]
+    edition: String,
+    /// A notation to reach, read as "at least": 'L1(8, 6, 5, 3)' (C, D may be NA).
+    #[arg(long)]
+    target: Option<String>,
+    /// The design of the variants: full (every combination).
+    #[arg(long, default_value = "full")]
+    design: String,
+    /// Print the vessel's parameters (path and value) and stop.
+    #[arg(long)]
+    list_parameters: bool,
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    format: Format,
+}
+
+/// `PATH=VALUES` as an axis.
+fn axis(text: &str) -> Result<Axis> {
+    let (path, values) = text
+        .split_once('=')
+        .ok_or_else(|| anyhow!("--vary: '{text}' is not PATH=FROM:TO:STEP or PATH=V1,V2,..."))?;
+    let values = parse_list(values).map_err(|e| anyhow!("--vary {path}: {e}"))?;
+    Ok(Axis {
+        path: path.trim().to_string(),
+        values,
+    })
+}
+
+fn link(text: &str) -> Result<Link> {
+    let (path, follows) = text
+        .split_once('=')
+        .ok_or_else(|| anyhow!("--link: '{text}' is not PATH=AXIS_PATH"))?;
+    Ok(Link {
+        path: path.trim().to_string(),
+        follows: follows.trim().to_string(),
+    })
+}
+
+/// `dpcap study`.
+pub fn command(args: StudyArgs, out: &mut String) -> Result<ExitCode> {
+    let vessel = load_vessel(&args.vessel)?;
+    let known = parameters(&vessel);
+    if args.list_parameters {
+        for (path, value) in &known {
+            writeln!(out, "{path} = {value}")?;
+        }
+        return Ok(ExitCode::SUCCESS);
+    }
+    if args.objective != "level1" {
+        return Err(anyhow!(
+            "--objective: '{}' is not built yet; level1 is (level2-site, operability and level3 \
+             are to come)",
+            args.objective
+        ));
+    }
+    if args.design != "full" {
+        return Err(anyhow!(
+            "--design: '{}' is not built yet; full is",
+            args.design
+        ));
+    }
+    let axes = args
+        .vary
+        .iter()
+        .map(|t| axis(t))
+        .collect::<Result<Vec<_>>>()?;
+    let links = args
+        .links
+        .iter()
+        .map(|t| link(t))
+        .collect::<Result<Vec<_>>>()?;
+    // an unknown path fails the study at once, naming the paths near it
+    for path in axes
+        .iter()
+        .map(|a| &a.path)
+        .chain(links.iter().map(|l| &l.path))
+    {
+        if !known.iter().any(|(p, _)| p == path) {
+            let near = near(path, &known);
+            return Err(anyhow!(
+                "no parameter '{path}'{} (dpcap study --vessel {} --list-parameters lists them)",
+                if near.is_empty() {
+                    String::new()
+                } else {
+                    format!("; near it: {}", near.join(", "))
+                },
+                args.vessel
+            ));
+        }
+    }
+    let target = args
+        .target
+        .as_deref()
+        .map(str::parse::<NotationTarget>)
+        .transpose()
+        .map_err(|e| anyhow!("--target: {e}"))?;
+    let options = Level1Options {
+        edition: args
+            .edition
+            .parse::<Edition>()
+            .map_err(|e| anyhow!("--edition: {e}"))?,
+        ..Level1Options::default()
+    };
+    let r = level1_study(&vessel, axes, links, &options, target, &AllVariants)
+        .map_err(|e| anyhow!("--vary: {e}"))?;
+    match args.format {
+        Format::Json => writeln!(out, "{}", serde_json::to_string_pretty(&r)?)?,
+        Format::Csv => out.push_str(&csv(&r)),
+        Format::Table => out.push_str(&table(&r)),
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// One row per variant: its values, installed power and thrust, status and numbers.
+fn csv(r: &StudyReport) -> String {
+    use dpcap_shared::capability::static_capability::csv_field;
+    let paths: Vec<&String> = r
+        .variants
+        .first()
+        .map_or(vec![], |v| v.values.keys().collect());
+    let mut s = paths
+        .iter()
+        .map(|p| csv_field(p))
+        .chain(
+            [
+                "installed_power_kw",
+                "installed_thrust_n",
+                "status",
+                "notation",
+                "A",
+                "B",
+                "C",
+                "D",
+            ]
+            .map(String::from),
+        )
+        .collect::<Vec<_>>()
+        .join(",")
+        + "\n";
+    let opt = |v: Option<u8>| v.map_or(String::new(), |n| n.to_string());
+    for v in &r.variants {
+        let mut row: Vec<String> = v.values.values().map(f64::to_string).collect();
+        row.push(v.installed_power_kw.to_string());
+        row.push(
+            v.installed_thrust_n
+                .map_or(String::new(), |t| t.to_string()),
+        );
+        row.push(csv_field(&v.status));
+        match &v.level1 {
+            Some(l) => row.extend([
+                csv_field(&l.notation),
+                l.numbers.a.to_string(),
+                l.numbers.b.to_string(),
+                opt(l.numbers.c),
+                opt(l.numbers.d),
+            ]),
+            None => row.extend(std::iter::repeat_n(String::new(), 5)),
+        }
+        s += &(row.join(",") + "\n");
+    }
+    s
+}
+
+fn table(r: &StudyReport) -> String {
+    let mut s = format!(
+        "Level 1 study of {} ({} variants, edition {})\n",
+        r.vessel,
+        r.variants.len(),
+        r.edition.as_str()
+    );
+    for v in &r.variants {
+        let values: Vec<String> = v.values.iter().map(|(p, x)| format!("{p} = {x}")).collect();
+        let result = v
+            .level1
+            .as_ref()
+            .map_or_else(|| v.status.clone(), |l| l.notation.clone());
+        let _ = writeln!(
+            s,
+            "{}  ({:.0} kW): {result}",
+            values.join(", "),
+            v.installed_power_kw
+        );
+    }
+    if let Some(l) = &r.least {
+        let _ = match (l.value, &l.reason) {
+            (Some(v), _) => writeln!(
+                s,
+                "least value meeting the target: {v}{}",
+                l.below
+                    .map_or(String::new(), |b| format!(" ({b} does not)"))
+            ),
+            (None, Some(reason)) => writeln!(s, "no least value: {reason}"),
+            (None, None) => Ok(()),
+        };
+    }
+    s
+}

@@ -1,0 +1,295 @@
+//! A study's variants: axes over the vessel's parameters, linked parameters that move with an
+//! axis, and the full-factorial design (every combination, the first axis slowest). Targets read
+//! as "at least" a notation, and the least value of an axis that meets one.
+
+use serde::{Deserialize, Serialize};
+
+use crate::capability::level1::results::Numbers;
+
+/// One axis: a parameter's path and its values.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+pub struct Axis {
+    pub path: String,
+    pub values: Vec<f64>,
+}
+
+/// A parameter that takes an axis's value (AZ2's power with AZ1's, kept symmetric).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+pub struct Link {
+    pub path: String,
+    /// The axis's path it follows.
+    pub follows: String,
+}
+
+/// The most variants one study may have.
+pub const MAX_VARIANTS: usize = 100_000;
+
+/// Why a design cannot be made.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum DesignError {
+    #[error("a study needs at least one axis")]
+    NoAxis,
+    #[error("axis '{0}' has no values")]
+    Empty(String),
+    #[error("axis '{path}': {value} is not a finite number")]
+    NotFinite { path: String, value: f64 },
+    #[error("'{0}' is varied twice")]
+    Twice(String),
+    #[error("link '{path}' follows '{follows}', which is not an axis")]
+    Unlinked { path: String, follows: String },
+    #[error("{count} variants, more than the limit of {MAX_VARIANTS}")]
+    TooMany { count: usize },
+}
+
+/// Every combination of the axes' values (the first axis slowest), each as (path, value) pairs
+/// with the links' values after the axes'.
+pub fn full_factorial(
+    axes: &[Axis],
+    links: &[Link],
+) -> Result<Vec<Vec<(String, f64)>>, DesignError> {
+    check(axes, links)?;
+    let count = axes
+        .iter()
+        .try_fold(1usize, |n, a| n.checked_mul(a.values.len()))
+        .filter(|&n| n <= MAX_VARIANTS)
+        .ok_or(DesignError::TooMany {
+            count: axes.iter().map(|a| a.values.len()).product(),
+        })?;
+    Ok((0..count)
+        .map(|mut k| {
+            let mut chosen = vec![0.0; axes.len()];
+            for (j, axis) in axes.iter().enumerate().rev() {
+                chosen[j] = axis.values[k % axis.values.len()];
+                k /= axis.values.len();
+            }
+            let mut values: Vec<(String, f64)> = axes
+                .iter()
+                .zip(&chosen)
+                .map(|(a, &v)| (a.path.clone(), v))
+                .collect();
+            for link in links {
+                let j = axes.iter().position(|a| a.path == link.follows);
+                values.extend(j.map(|j| (link.path.clone(), chosen[j])));
+            }
+            values
+        })
+        .collect())
+}
+
+fn check(axes: &[Axis], links: &[Link]) -> Result<(), DesignError> {
+    if axes.is_empty() {
+        return Err(DesignError::NoAxis);
+    }
+    let mut seen = std::collections::HashSet::new();
+    for a in axes {
+        if a.values.is_empty() {
+            return Err(DesignError::Empty(a.path.clone()));
+        }
+        if let Some(&value) = a.values.iter().find(|v| !v.is_finite()) {
+            return Err(DesignError::NotFinite {
+                path: a.path.clone(),
+                value,
+            });
+        }
+        if !seen.insert(a.path.as_str()) {
+            return Err(DesignError::Twice(a.path.clone()));
+        }
+    }
+    for l in links {
+        if !axes.iter().any(|a| a.path == l.follows) {
+            return Err(DesignError::Unlinked {
+                path: l.path.clone(),
+                follows: l.follows.clone(),
+            });
+        }
+        if !seen.insert(l.path.as_str()) {
+            return Err(DesignError::Twice(l.path.clone()));
+        }
+    }
+    Ok(())
+}
+
+/// A notation target read as "at least": `L1(8, 6, 5, 3)`; C and D may be `NA` (no demand).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+pub struct NotationTarget {
+    pub a: u8,
+    pub b: u8,
+    pub c: Option<u8>,
+    pub d: Option<u8>,
+}
+
+impl std::str::FromStr for NotationTarget {
+    type Err = String;
+
+    fn from_str(text: &str) -> Result<Self, String> {
+        let bad = || format!("'{text}' is not a target like 'L1(8, 6, 5, 3)'");
+        let inner = text
+            .trim()
+            .trim_start_matches("DP capability-")
+            .strip_prefix("L1(")
+            .and_then(|t| t.strip_suffix(')'))
+            .ok_or_else(bad)?;
+        let parts: Vec<&str> = inner.split(',').map(str::trim).collect();
+        let [a, b, c, d] = parts[..] else {
+            return Err(bad());
+        };
+        let number = |p: &str| p.parse::<u8>().ok().filter(|n| *n <= 11).ok_or_else(bad);
+        let optional = |p: &str| {
+            if p.eq_ignore_ascii_case("NA") {
+                Ok(None)
+            } else {
+                number(p).map(Some)
+            }
+        };
+        Ok(NotationTarget {
+            a: number(a)?,
+            b: number(b)?,
+            c: optional(c)?,
+            d: optional(d)?,
+        })
+    }
+}
+
+impl NotationTarget {
+    /// Whether `numbers` are at least the target's (a demanded C or D needs failure cases).
+    pub fn met_by(&self, numbers: &Numbers) -> bool {
+        let at_least = |want: Option<u8>, got: Option<u8>| match want {
+            None => true,
+            Some(w) => got.is_some_and(|g| g >= w),
+        };
+        numbers.a >= self.a
+            && numbers.b >= self.b
+            && at_least(self.c, numbers.c)
+            && at_least(self.d, numbers.d)
+    }
+}
+
+/// The least value of a one-axis study that meets the target: the grid's least meeting value,
+/// reported with the value below it that does not. No monotonicity is assumed: a value above
+/// that fails again is reported too, so a caller sees where more is not better.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+pub struct Least {
+    /// The variant found (its index in the study), null where none meets the target.
+    pub variant: Option<usize>,
+    pub value: Option<f64>,
+    /// The next value below that does not meet it (null at the grid's first value).
+    pub below: Option<f64>,
+    /// Values above the found one that fail again (the objective is not monotone there).
+    pub failing_above: Vec<f64>,
+    pub reason: Option<String>,
+}
+
+/// The least meeting value of `values` (the axis's, any order) given `meets` per variant (None:
+/// the variant failed).
+pub fn least_meeting(values: &[f64], meets: &[Option<bool>]) -> Least {
+    let mut order: Vec<usize> = (0..values.len()).collect();
+    order.sort_by(|&i, &j| values[i].total_cmp(&values[j]));
+    let found = order.iter().position(|&i| meets[i] == Some(true));
+    match found {
+        None => Least {
+            variant: None,
+            value: None,
+            below: None,
+            failing_above: vec![],
+            reason: Some("no variant meets the target".into()),
+        },
+        Some(k) => {
+            let i = order[k];
+            Least {
+                variant: Some(i),
+                value: Some(values[i]),
+                below: (k > 0).then(|| values[order[k - 1]]),
+                failing_above: order[k + 1..]
+                    .iter()
+                    .filter(|&&j| meets[j] == Some(false))
+                    .map(|&j| values[j])
+                    .collect(),
+                reason: None,
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_full_factorial_varies_the_last_axis_fastest_and_links_follow() {
+        let axes = [
+            Axis {
+                path: "a".into(),
+                values: vec![1.0, 2.0],
+            },
+            Axis {
+                path: "b".into(),
+                values: vec![10.0, 20.0, 30.0],
+            },
+        ];
+        let links = [Link {
+            path: "c".into(),
+            follows: "a".into(),
+        }];
+        let v = full_factorial(&axes, &links).unwrap();
+        assert_eq!(v.len(), 6);
+        assert_eq!(
+            v[4],
+            vec![("a".into(), 2.0), ("b".into(), 20.0), ("c".into(), 2.0)]
+        );
+        let bad = [Link {
+            path: "c".into(),
+            follows: "z".into(),
+        }];
+        assert!(full_factorial(&axes, &bad).is_err());
+        let huge = vec![
+            Axis {
+                path: "x".into(),
+                values: vec![0.0; 1000],
+            },
+            Axis {
+                path: "y".into(),
+                values: vec![0.0; 1000],
+            },
+        ];
+        assert_eq!(
+            full_factorial(&huge, &[]).unwrap_err().to_string(),
+            "1000000 variants, more than the limit of 100000"
+        );
+    }
+
+    #[test]
+    fn targets_read_as_at_least() {
+        let t: NotationTarget = "L1(8, 6, 5, 3)".parse().unwrap();
+        let n = |a, b, c, d| Numbers { a, b, c, d };
+        assert!(t.met_by(&n(8, 6, Some(5), Some(3))));
+        assert!(t.met_by(&n(9, 7, Some(6), Some(4))));
+        assert!(!t.met_by(&n(8, 6, Some(5), Some(2))));
+        assert!(!t.met_by(&n(8, 6, None, None)));
+        let na: NotationTarget = "L1(8, 6, NA, NA)".parse().unwrap();
+        assert!(na.met_by(&n(8, 6, None, None)));
+        assert!("L1(8, 6, 5)".parse::<NotationTarget>().is_err());
+    }
+
+    #[test]
+    fn the_least_meeting_value_names_the_one_below_and_failures_above() {
+        let values = [900.0, 600.0, 700.0, 800.0, 1000.0];
+        let meets = [
+            Some(true),
+            Some(false),
+            Some(false),
+            Some(true),
+            Some(false),
+        ];
+        let l = least_meeting(&values, &meets);
+        assert_eq!(
+            (l.value, l.below, l.variant),
+            (Some(800.0), Some(700.0), Some(3))
+        );
+        assert_eq!(l.failing_above, vec![1000.0]);
+        assert!(least_meeting(&values, &[Some(false); 5]).value.is_none());
+    }
+}
