@@ -1230,6 +1230,22 @@ fn a_built_in_sites_operability_runs_on_the_workers_and_answers_as_the_command_l
         422,
         "Parquet per step is of a hindcast",
     );
+    // the site resource: the names a job takes, each with its citation and cells
+    let (status, _, sites) = call("GET", &server.api("sites"), None);
+    assert_eq!(status, 200);
+    let names: Vec<&str> = sites
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(names, ["north-atlantic", "north-pacific"]);
+    let (_, _, site) = call("GET", &server.api("sites/north-atlantic"), None);
+    assert_eq!(site["cells"].as_array().unwrap().len(), 8);
+    assert_eq!(site["probability_total"], answer["probability_total"]);
+    assert_eq!(site["source"], answer["credit"]);
+    let (status, kind, body) = call("GET", &server.api("sites/mars"), None);
+    assert_problem(status, &kind, &body, 404, "no built-in site 'mars'");
     let post = |job: Value| call("POST", &server.api("jobs"), Some(&job.to_string()));
     let (status, kind, body) =
         post(json!({"kind": "operability", "vessel": "psv-80", "site": "mars"}));

@@ -52,6 +52,7 @@ pub fn router(state: AppState) -> Router {
         .merge(routes::hindcasts::router())
         .merge(routes::utilisation::router())
         .merge(routes::site_limits::router())
+        .merge(routes::sites::router())
         .merge(routes::jobs::router())
         .merge(routes::results::router())
         .merge(routes::reruns::router())

@@ -11,6 +11,7 @@ pub mod openapi;
 pub mod reruns;
 pub mod results;
 pub mod site_limits;
+pub mod sites;
 pub mod utilisation;
 pub mod vessels;
 pub mod workers;

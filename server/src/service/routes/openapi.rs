@@ -10,8 +10,8 @@ use utoipa::openapi::{Ref, RefOr};
 use utoipa::{Modify, OpenApi};
 
 use super::{
-    events, hindcasts, jobs, level1, level2, reruns, results, site_limits, utilisation, vessels,
-    workers,
+    events, hindcasts, jobs, level1, level2, reruns, results, site_limits, sites, utilisation,
+    vessels, workers,
 };
 use crate::service::problem::{FieldProblem, ProblemBody, ProblemResponse};
 use crate::service::state::Shared;
@@ -40,6 +40,8 @@ pub fn router() -> Router<Shared> {
         utilisation::vessel_utilisation,
         site_limits::get_site_limits,
         site_limits::post_site_limits,
+        sites::list_sites,
+        sites::get_site,
         hindcasts::upload_hindcast,
         hindcasts::list_hindcasts,
         hindcasts::get_hindcast,
