@@ -980,6 +980,7 @@ fn operability_of_a_scatter_diagram_sums_its_workable_cells() {
         (doc["probability_total"].as_f64(), doc["cells"].as_u64()),
         (Some(1000.0), Some(3))
     );
+    assert_eq!(doc["skipped_hours"], 0);
     // every share is a sum of cells: a multiple of 0.1 here
     let shares = doc["intact"]["workable_share"].as_array().unwrap();
     for s in shares

@@ -201,6 +201,8 @@ pub struct ScatterOperability {
     /// The cells' probabilities summed (the shares are over it).
     pub probability_total: f64,
     pub cells: usize,
+    /// Always 0: a scatter diagram skips nothing (every operability answer has the field).
+    pub skipped_hours: usize,
     pub utilisation_limit: f64,
     pub intact: ScatterCase,
     pub failures: Vec<ScatterFailure>,
@@ -331,6 +333,7 @@ pub fn scatter_summary(
         headings_deg: headings_deg.to_vec(),
         probability_total: cells.iter().map(|c| c.probability).sum(),
         cells: cells.len(),
+        skipped_hours: 0,
         utilisation_limit: limit,
         intact: fixed(&utilisation[0]),
         failures: groups
