@@ -177,7 +177,10 @@ fn csv(r: &StudyReport) -> String {
     let opt = |v: Option<u8>| v.map_or(String::new(), |n| n.to_string());
     for v in &r.variants {
         let mut row: Vec<String> = v.values.values().map(f64::to_string).collect();
-        row.push(v.installed_power_kw.to_string());
+        row.push(
+            v.installed_power_kw
+                .map_or(String::new(), |p| p.to_string()),
+        );
         row.push(
             v.installed_thrust_n
                 .map_or(String::new(), |t| t.to_string()),
@@ -211,12 +214,10 @@ fn table(r: &StudyReport) -> String {
             .level1
             .as_ref()
             .map_or_else(|| v.status.clone(), |l| l.notation.clone());
-        let _ = writeln!(
-            s,
-            "{}  ({:.0} kW): {result}",
-            values.join(", "),
-            v.installed_power_kw
-        );
+        let power = v
+            .installed_power_kw
+            .map_or(String::new(), |p| format!("  ({p:.0} kW)"));
+        let _ = writeln!(s, "{}{power}: {result}", values.join(", "));
     }
     if let Some(l) = &r.least {
         let _ = match (l.value, &l.reason) {

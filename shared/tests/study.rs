@@ -34,7 +34,7 @@ fn the_variant_at_the_vessels_own_value_is_its_own_level1_exactly() {
     let at_900 = &r.variants[3];
     assert_eq!(at_900.values["thrusters.BT1.power_kw"], 900.0);
     assert_eq!(at_900.level1.as_ref(), Some(&own));
-    assert_eq!(at_900.installed_power_kw, 5800.0);
+    assert_eq!(at_900.installed_power_kw, Some(5800.0));
     // on all cores as in order
     let in_order = level1_study(
         &psv,
@@ -130,6 +130,7 @@ fn a_variant_the_vessel_cannot_take_fails_with_its_reason_and_the_study_goes_on(
         r.variants[0].status
     );
     assert!(r.variants[0].level1.is_none());
+    assert_eq!(r.variants[0].installed_power_kw, None);
     assert_eq!(r.variants[1].status, "ok");
     let own = level1(&psv, &options).unwrap();
     assert_eq!(

@@ -46,8 +46,9 @@ impl From<Level1Report> for Level1Objective {
 pub struct Variant {
     /// Path to value, the links' too.
     pub values: BTreeMap<String, f64>,
-    /// The thrusters' installed power, kW (those that give one).
-    pub installed_power_kw: f64,
+    /// The thrusters' installed power, kW (those that give one); null where the variant is not
+    /// a vessel (its values failed validation).
+    pub installed_power_kw: Option<f64>,
     /// The thrusters' nominal thrust ahead, summed, N (null where the variant failed).
     pub installed_thrust_n: Option<f64>,
     /// `ok`, or why the variant has no result (the vessel validation's message).
@@ -65,7 +66,7 @@ pub fn level1_variant(
     map: &impl DirectionMap,
 ) -> Variant {
     let listed: BTreeMap<String, f64> = values.iter().cloned().collect();
-    let failed = |power: f64, status: String| Variant {
+    let failed = |power: Option<f64>, status: String| Variant {
         values: listed.clone(),
         installed_power_kw: power,
         installed_thrust_n: None,
@@ -74,18 +75,18 @@ pub fn level1_variant(
     };
     let vessel = match with_values(base, values) {
         Ok(v) => v,
-        Err(e) => return failed(installed_power_kw(base), e.to_string()),
+        Err(e) => return failed(None, e.to_string()),
     };
     let power = installed_power_kw(&vessel);
     match level1_with(&vessel, options, map) {
         Ok(r) => Variant {
             values: listed,
-            installed_power_kw: power,
+            installed_power_kw: Some(power),
             installed_thrust_n: Some(r.thrusters.iter().map(|t| t.nominal_thrust_n).sum()),
             status: "ok".into(),
             level1: Some(r.into()),
         },
-        Err(e) => failed(power, e.to_string()),
+        Err(e) => failed(Some(power), e.to_string()),
     }
 }
 

@@ -80,13 +80,13 @@ fn slot<'a>(doc: &'a mut Value, path: &str) -> Option<&'a mut Value> {
     while !rest.is_empty() {
         here = match here {
             Value::Object(map) => {
-                // keys may hold dots? none of the vessel's do; names of items may have spaces
+                // the vessel's keys have no dots (items' names may have spaces and dots)
                 let (key, tail) = rest.split_once('.').unwrap_or((rest, ""));
                 rest = tail;
                 map.get_mut(key)?
             }
             Value::Array(items) => {
-                // a name may contain dots: take the longest name that matches
+                // the first item whose name (or index) ends at a segment boundary of the path
                 let found = items.iter().enumerate().find_map(|(i, item)| {
                     let name = segment(item, i);
                     let tail = rest.strip_prefix(name.as_str())?;
