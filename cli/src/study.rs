@@ -9,7 +9,7 @@ use std::process::ExitCode;
 use anyhow::{Result, anyhow};
 use clap::Args;
 use dpcap_shared::capability::level1::capability::Level1Options;
-use dpcap_shared::capability::study::design::{Axis, Link, NotationTarget};
+use dpcap_shared::capability::study::design::{Axis, Design, Link, NotationTarget};
 use dpcap_shared::capability::study::parameters::{near, parameters};
 use dpcap_shared::capability::study::{StudyReport, level1_study};
 use dpcap_shared::thrust::Edition;
@@ -41,7 +41,8 @@ pub struct StudyArgs {
     /// A notation to reach, read as "at least": 'L1(8, 6, 5, 3)' (C, D may be NA).
     #[arg(long)]
     target: Option<String>,
-    /// The design of the variants: full (every combination).
+    /// The design of the variants: full (every combination) or sobol:N (N space-filling points,
+    /// for many axes; N a power of 2 gives every axis's values in equal shares).
     #[arg(long, default_value = "full")]
     design: String,
     /// Print the vessel's parameters (path and value) and stop.
@@ -90,12 +91,7 @@ pub fn command(args: StudyArgs, out: &mut String) -> Result<ExitCode> {
             args.objective
         ));
     }
-    if args.design != "full" {
-        return Err(anyhow!(
-            "--design: '{}' is not built yet; full is",
-            args.design
-        ));
-    }
+    let design: Design = args.design.parse().map_err(|e| anyhow!("--design: {e}"))?;
     let axes = args
         .vary
         .iter()
@@ -138,7 +134,7 @@ pub fn command(args: StudyArgs, out: &mut String) -> Result<ExitCode> {
             .map_err(|e| anyhow!("--edition: {e}"))?,
         ..Level1Options::default()
     };
-    let r = level1_study(&vessel, axes, links, &options, target, &AllVariants)
+    let r = level1_study(&vessel, design, axes, links, &options, target, &AllVariants)
         .map_err(|e| anyhow!("--vary: {e}"))?;
     match args.format {
         Format::Json => writeln!(out, "{}", serde_json::to_string_pretty(&r)?)?,

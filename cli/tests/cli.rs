@@ -3,7 +3,7 @@
 use std::process::{Command, Output};
 
 use dpcap_shared::Vessel;
-use serde_json::Value;
+use serde_json::{Value, json};
 
 fn dpcap(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_dpcap"))
@@ -1243,6 +1243,39 @@ fn study_writes_its_contract_json_and_finds_the_least_power_for_a_target() {
         "{text}"
     );
     assert_eq!(text.lines().count(), 3);
+    let sobol = stdout_json(&dpcap(&[
+        "study",
+        "--vessel",
+        "psv-80",
+        "--vary",
+        "thrusters.BT1.power_kw=600:1300:100",
+        "--vary",
+        "thrusters.AZ1.x=-42,-38",
+        "--design",
+        "sobol:8",
+        "--format",
+        "json",
+    ]));
+    assert_eq!(sobol["design"], json!({"sobol": 8}));
+    let powers: std::collections::BTreeSet<u64> = sobol["variants"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v["values"]["thrusters.BT1.power_kw"].as_f64().unwrap() as u64)
+        .collect();
+    assert_eq!(powers.len(), 8, "8 points take each of the 8 powers once");
+    assert_clean_failure(
+        &dpcap(&[
+            "study",
+            "--vessel",
+            "psv-80",
+            "--vary",
+            "hull.lpp=80",
+            "--design",
+            "latin",
+        ]),
+        "--design: 'latin' is not full or sobol:N",
+    );
     let listed = dpcap(&["study", "--vessel", "psv-80", "--list-parameters"]);
     assert!(String::from_utf8_lossy(&listed.stdout).contains("thrusters.BT1.power_kw = 900"));
     assert_clean_failure(

@@ -7,7 +7,7 @@
 
 use dpcap_shared::Vessel;
 use dpcap_shared::capability::level1::capability::{Level1Options, level1};
-use dpcap_shared::capability::study::design::{Axis, Link};
+use dpcap_shared::capability::study::design::{Axis, Design, Link};
 use dpcap_shared::capability::study::parameters::with_values;
 use dpcap_shared::capability::study::{Level1Objective, VariantsInOrder, level1_study};
 use dpcap_shared::thrust::Edition;
@@ -28,7 +28,16 @@ fn powers() -> Vec<f64> {
 fn the_variant_at_the_vessels_own_value_is_its_own_level1_exactly() {
     let psv = Vessel::builtin("psv-80").unwrap();
     let options = Level1Options::default();
-    let r = level1_study(&psv, bt1(powers()), vec![], &options, None, &AllVariants).unwrap();
+    let r = level1_study(
+        &psv,
+        Design::Full,
+        bt1(powers()),
+        vec![],
+        &options,
+        None,
+        &AllVariants,
+    )
+    .unwrap();
     assert_eq!(r.variants.len(), 7);
     let own: Level1Objective = level1(&psv, &options).unwrap().into();
     let at_900 = &r.variants[3];
@@ -38,6 +47,7 @@ fn the_variant_at_the_vessels_own_value_is_its_own_level1_exactly() {
     // on all cores as in order
     let in_order = level1_study(
         &psv,
+        Design::Full,
         bt1(powers()),
         vec![],
         &options,
@@ -54,7 +64,16 @@ fn in_the_2016_edition_more_tunnel_power_never_lowers_a_number() {
         edition: Edition::Dnv2016,
         ..Level1Options::default()
     };
-    let r = level1_study(&psv, bt1(powers()), vec![], &options, None, &AllVariants).unwrap();
+    let r = level1_study(
+        &psv,
+        Design::Full,
+        bt1(powers()),
+        vec![],
+        &options,
+        None,
+        &AllVariants,
+    )
+    .unwrap();
     let numbers: Vec<[u8; 4]> = r
         .variants
         .iter()
@@ -82,6 +101,7 @@ fn the_least_power_for_d_4_meets_it_and_the_value_below_does_not() {
     let target = "L1(0, 0, NA, 4)".parse().unwrap();
     let r = level1_study(
         &psv,
+        Design::Full,
         bt1(values),
         links,
         &options,
@@ -114,6 +134,7 @@ fn a_variant_the_vessel_cannot_take_fails_with_its_reason_and_the_study_goes_on(
     let options = Level1Options::default();
     let r = level1_study(
         &psv,
+        Design::Full,
         vec![Axis {
             path: "hull.lpp".into(),
             values: vec![-1.0, 80.0],

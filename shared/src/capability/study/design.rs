@@ -41,6 +41,95 @@ pub enum DesignError {
     Unlinked { path: String, follows: String },
     #[error("{count} variants, more than the limit of {MAX_VARIANTS}")]
     TooMany { count: usize },
+    #[error("{0} axes, more than a Sobol design's {max} dimensions", max = sobol_burley::NUM_DIMENSIONS)]
+    TooManyAxes(usize),
+}
+
+/// How a study's variants are chosen.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+#[serde(rename_all = "snake_case")]
+pub enum Design {
+    /// Every combination.
+    Full,
+    /// N points of an Owen-scrambled Sobol sequence (Burley 2020), each axis taking the value
+    /// at position floor(u n) of its n values: space-filling for many axes, every axis's values
+    /// in equal shares where n divides N (N a power of 2).
+    Sobol(u32),
+}
+
+impl std::str::FromStr for Design {
+    type Err = String;
+
+    fn from_str(text: &str) -> Result<Self, String> {
+        match text.trim() {
+            "full" => Ok(Design::Full),
+            t => {
+                let n = t
+                    .strip_prefix("sobol:")
+                    .and_then(|n| n.parse::<u32>().ok())
+                    .filter(|&n| (1..=SOBOL_MAX).contains(&n))
+                    .ok_or_else(|| {
+                        format!("'{t}' is not full or sobol:N with N from 1 to {SOBOL_MAX}")
+                    })?;
+                Ok(Design::Sobol(n))
+            }
+        }
+    }
+}
+
+/// The Sobol sequence's length (the crate's 2^16).
+pub const SOBOL_MAX: u32 = 1 << 16;
+
+/// The variants of `design`, each as (path, value) pairs with the links' values after the axes'.
+pub fn variants(
+    design: Design,
+    axes: &[Axis],
+    links: &[Link],
+) -> Result<Vec<Vec<(String, f64)>>, DesignError> {
+    match design {
+        Design::Full => full_factorial(axes, links),
+        Design::Sobol(n) => sobol(axes, links, n),
+    }
+}
+
+/// `n` Sobol points (seed 0: the same study gives the same variants).
+fn sobol(axes: &[Axis], links: &[Link], n: u32) -> Result<Vec<Vec<(String, f64)>>, DesignError> {
+    check(axes, links)?;
+    if axes.len() > sobol_burley::NUM_DIMENSIONS as usize {
+        return Err(DesignError::TooManyAxes(axes.len()));
+    }
+    if n as usize > MAX_VARIANTS {
+        return Err(DesignError::TooMany { count: n as usize });
+    }
+    Ok((0..n)
+        .map(|i| {
+            let chosen: Vec<f64> = axes
+                .iter()
+                .enumerate()
+                .map(|(d, a)| {
+                    let u = f64::from(sobol_burley::sample(i, d as u32, 0));
+                    let k = ((u * a.values.len() as f64) as usize).min(a.values.len() - 1);
+                    a.values[k]
+                })
+                .collect();
+            with_links(axes, links, &chosen)
+        })
+        .collect())
+}
+
+/// The axes' chosen values and the links' after them.
+fn with_links(axes: &[Axis], links: &[Link], chosen: &[f64]) -> Vec<(String, f64)> {
+    let mut values: Vec<(String, f64)> = axes
+        .iter()
+        .zip(chosen)
+        .map(|(a, &v)| (a.path.clone(), v))
+        .collect();
+    for link in links {
+        let j = axes.iter().position(|a| a.path == link.follows);
+        values.extend(j.map(|j| (link.path.clone(), chosen[j])));
+    }
+    values
 }
 
 /// Every combination of the axes' values (the first axis slowest), each as (path, value) pairs
@@ -64,16 +153,7 @@ pub fn full_factorial(
                 chosen[j] = axis.values[k % axis.values.len()];
                 k /= axis.values.len();
             }
-            let mut values: Vec<(String, f64)> = axes
-                .iter()
-                .zip(&chosen)
-                .map(|(a, &v)| (a.path.clone(), v))
-                .collect();
-            for link in links {
-                let j = axes.iter().position(|a| a.path == link.follows);
-                values.extend(j.map(|j| (link.path.clone(), chosen[j])));
-            }
-            values
+            with_links(axes, links, &chosen)
         })
         .collect())
 }
@@ -259,6 +339,29 @@ mod tests {
             full_factorial(&huge, &[]).unwrap_err().to_string(),
             "1000000 variants, more than the limit of 100000"
         );
+    }
+
+    #[test]
+    fn a_sobol_design_gives_every_axis_its_values_in_equal_shares() {
+        let axis = |p: &str, n: usize| Axis {
+            path: p.into(),
+            values: (0..n).map(|k| k as f64).collect(),
+        };
+        let axes = [axis("a", 16), axis("b", 4), axis("c", 8)];
+        let v = variants(Design::Sobol(16), &axes, &[]).unwrap();
+        assert_eq!(v.len(), 16);
+        for (j, n) in [(0, 16), (1, 4), (2, 8)] {
+            let mut counts = vec![0; n];
+            for point in &v {
+                counts[point[j].1 as usize] += 1;
+            }
+            assert!(counts.iter().all(|&c| c == 16 / n), "axis {j}: {counts:?}");
+        }
+        // the same design again is the same variants; the points are not a grid's diagonal
+        assert_eq!(v, variants(Design::Sobol(16), &axes, &[]).unwrap());
+        assert!(v.iter().any(|p| p[1].1 as usize != p[0].1 as usize / 4));
+        assert_eq!("sobol:64".parse::<Design>(), Ok(Design::Sobol(64)));
+        assert!("sobol:0".parse::<Design>().is_err() && "latin".parse::<Design>().is_err());
     }
 
     #[test]

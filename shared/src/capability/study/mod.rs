@@ -16,7 +16,7 @@ use crate::capability::level1::capability::{
 };
 use crate::capability::level1::results::{Case, Numbers, WorstCase};
 use crate::vessel::Vessel;
-use design::{Axis, Least, Link, NotationTarget, full_factorial, least_meeting};
+use design::{Axis, Design, Least, Link, NotationTarget, least_meeting, variants};
 use parameters::with_values;
 
 /// A variant's Level 1, as `dpcap level1` writes these fields.
@@ -102,6 +102,7 @@ pub struct StudyReport {
     pub vessel: String,
     pub objective: String,
     pub edition: crate::thrust::Edition,
+    pub design: Design,
     pub axes: Vec<Axis>,
     pub links: Vec<Link>,
     pub variants: Vec<Variant>,
@@ -127,22 +128,23 @@ impl VariantMap for VariantsInOrder {
     }
 }
 
-/// A Level 1 study over the full-factorial design of `axes`.
+/// A Level 1 study over `design`'s variants of `axes`.
 pub fn level1_study(
     base: &Vessel,
+    design: Design,
     axes: Vec<Axis>,
     links: Vec<Link>,
     options: &Level1Options,
     target: Option<NotationTarget>,
     map: &impl VariantMap,
 ) -> Result<StudyReport, design::DesignError> {
-    let design = full_factorial(&axes, &links)?;
+    let chosen = variants(design, &axes, &links)?;
     let in_order = crate::capability::level1::capability::InOrder;
-    let variants = map.map(design.len(), &|k| {
-        level1_variant(base, &design[k], options, &in_order)
+    let variants = map.map(chosen.len(), &|k| {
+        level1_variant(base, &chosen[k], options, &in_order)
     });
     let least = match (&target, axes.as_slice()) {
-        (Some(t), [axis]) => {
+        (Some(t), [axis]) if design == Design::Full => {
             let meets: Vec<Option<bool>> = variants
                 .iter()
                 .map(|v| v.level1.as_ref().map(|l| t.met_by(&l.numbers)))
@@ -154,7 +156,7 @@ pub fn level1_study(
             value: None,
             below: None,
             failing_above: vec![],
-            reason: Some("the least value is searched on a one-axis study".into()),
+            reason: Some("the least value is searched on a one-axis full study".into()),
         }),
         (None, _) => None,
     };
@@ -162,6 +164,7 @@ pub fn level1_study(
         vessel: base.name.clone(),
         objective: "level1".into(),
         edition: options.edition,
+        design,
         axes,
         links,
         variants,
