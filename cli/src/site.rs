@@ -14,7 +14,7 @@ use dpcap_shared::capability::site::hindcast::{
     ConventionChoice, CurrentSeries, FileConventions, HindcastError, ReadOptions, credit,
     with_stand_in_current,
 };
-use dpcap_shared::capability::site::hindcast_parquet::{hindcast_csv, read_hindcast};
+use dpcap_shared::capability::site::hindcast_parquet::HindcastFile;
 use dpcap_shared::capability::site::operability::{
     OperabilityOptions, OperabilityReport, OperabilityRequest, report,
 };
@@ -746,9 +746,10 @@ pub fn operability_command(args: OperabilityArgs, out: &mut String) -> Result<Ex
     let raw = std::fs::read(hindcast).with_context(|| format!("reading {}", hindcast.display()))?;
     let in_file = |e: HindcastError| anyhow!("{}: {e}", hindcast.display());
     // a Parquet file's rows as CSV text: its conventions and credit are read from that
-    let text = hindcast_csv(&raw).map_err(in_file)?.into_owned();
-    let mut read = read_options(&args, &text)?;
-    let mut series = read_hindcast(&raw, &read).map_err(in_file)?;
+    let file = HindcastFile::of(&raw).map_err(in_file)?;
+    let text = &file.text;
+    let mut read = read_options(&args, text)?;
+    let mut series = file.read(&read).map_err(in_file)?;
     let mut source = hindcast
         .file_name()
         .map(|n| n.to_string_lossy().into_owned());

@@ -10,7 +10,7 @@ use axum::{Json, Router};
 use dpcap_shared::capability::site::hindcast::{
     ConventionChoice, HindcastError, HindcastSummary, ReadOptions,
 };
-use dpcap_shared::capability::site::hindcast_parquet::{hindcast_csv, read_hindcast};
+use dpcap_shared::capability::site::hindcast_parquet::HindcastFile;
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 use utoipa::{IntoParams, ToSchema};
@@ -116,10 +116,10 @@ pub async fn upload_hindcast(
     // the Parquet row
     let (body, reading, series) = tokio::task::spawn_blocking(move || -> Result<_, Problem> {
         let body_error = |e: HindcastError| Problem::field("body", e.to_string());
-        let text = hindcast_csv(&raw).map_err(body_error)?.into_owned();
-        let reading = reading(&q, &text)?;
-        let series = read_hindcast(&raw, &reading).map_err(body_error)?;
-        Ok((text, reading, series))
+        let file = HindcastFile::of(&raw).map_err(body_error)?;
+        let reading = reading(&q, &file.text)?;
+        let series = file.read(&reading).map_err(body_error)?;
+        Ok((file.text.into_owned(), reading, series))
     })
     .await
     .map_err(Problem::internal)??;

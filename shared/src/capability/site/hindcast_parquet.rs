@@ -105,31 +105,39 @@ pub fn parquet_to_csv(bytes: &[u8]) -> Result<Vec<u8>, HindcastError> {
         .map_err(|e| HindcastError::Format(e.to_string()))
 }
 
-/// The hindcast's text to read: a Parquet file's rows as CSV, a CSV file as it is.
-pub fn hindcast_csv(bytes: &[u8]) -> Result<std::borrow::Cow<'_, [u8]>, HindcastError> {
-    Ok(if is_parquet(bytes) {
-        std::borrow::Cow::Owned(parquet_to_csv(bytes)?)
-    } else {
-        std::borrow::Cow::Borrowed(bytes)
-    })
+/// A hindcast file as the reader takes it: its text (a Parquet file's rows as CSV, converted
+/// once) and whether it came from Parquet, so that errors name a Parquet file's row.
+pub struct HindcastFile<'a> {
+    pub text: std::borrow::Cow<'a, [u8]>,
+    pub parquet: bool,
 }
 
-/// A hindcast file, CSV or Parquet, read: a Parquet file's errors name its row (line 2 of the
-/// CSV it becomes is its row 1).
-pub fn read_hindcast(bytes: &[u8], options: &ReadOptions) -> Result<Series, HindcastError> {
-    if !is_parquet(bytes) {
-        return read_csv(bytes, options);
+impl<'a> HindcastFile<'a> {
+    /// A CSV file as it is, a Parquet file converted.
+    pub fn of(bytes: &'a [u8]) -> Result<HindcastFile<'a>, HindcastError> {
+        let parquet = is_parquet(bytes);
+        let text = if parquet {
+            std::borrow::Cow::Owned(parquet_to_csv(bytes)?)
+        } else {
+            std::borrow::Cow::Borrowed(bytes)
+        };
+        Ok(HindcastFile { text, parquet })
     }
-    read_csv(&parquet_to_csv(bytes)?, options).map_err(|e| match e {
-        HindcastError::Value {
-            line,
-            column,
-            reason,
-        } => HindcastError::Row {
-            row: line.saturating_sub(1),
-            column,
-            reason,
-        },
-        other => other,
-    })
+
+    /// The series: a Parquet file's errors name its row (line 2 of the CSV it becomes is its
+    /// row 1).
+    pub fn read(&self, options: &ReadOptions) -> Result<Series, HindcastError> {
+        read_csv(&self.text, options).map_err(|e| match e {
+            HindcastError::Value {
+                line,
+                column,
+                reason,
+            } if self.parquet => HindcastError::Row {
+                row: line.saturating_sub(1),
+                column,
+                reason,
+            },
+            other => other,
+        })
+    }
 }
