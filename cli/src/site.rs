@@ -795,7 +795,7 @@ pub fn operability_command(args: OperabilityArgs, out: &mut String) -> Result<Ex
         &table,
         &request,
         source,
-        credit(&text),
+        credit(text),
         Some(read.conventions),
     );
     match c.format {
