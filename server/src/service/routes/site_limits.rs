@@ -14,7 +14,7 @@ use dpcap_shared::capability::site::report::cases_csv;
 use dpcap_shared::capability::site::site_limits::SITE_LIMITS_CONVENTIONS;
 use dpcap_shared::capability::site::site_limits::{Offsets, SiteLimits, SiteRelation, site_limits};
 use dpcap_shared::capability::site::utilisation::{SiteError, SiteModel, SiteOptions};
-use dpcap_shared::capability::site::weather::{Axes, MAX_CURRENT_MPS, MAX_SEA, MAX_WIND_MPS};
+use dpcap_shared::capability::site::weather::Axes;
 use dpcap_shared::environment::level1_loads::SeaState;
 use dpcap_shared::thrust::Edition;
 use dpcap_shared::work::ranges::parse_list;
@@ -274,8 +274,8 @@ fn offsets(q: &SiteLimitsQuery) -> Result<Offsets, Problem> {
     })
 }
 
-/// The body's rows as a relation: within the physical bounds the CSV reader holds them to
-/// (`SiteRelation::read_csv`), then the relation's own checks; errors name `relation[k].field`.
+/// The body's rows as a relation (`SiteRelation::from_rows` checks them); errors name
+/// `relation[k].field`.
 fn relation(rows: &[RelationRow]) -> Result<SiteRelation, Problem> {
     let mut c = Checker::new();
     if rows.len() > MAX_ROWS {
@@ -283,14 +283,6 @@ fn relation(rows: &[RelationRow]) -> Result<SiteRelation, Problem> {
             "relation",
             format!("at most {MAX_ROWS} rows, got {}", rows.len()),
         );
-    }
-    for (k, r) in rows.iter().enumerate() {
-        c.at(&format!("relation[{k}]"), |c| {
-            c.within("wind_mps", r.wind_mps, 0.0, MAX_WIND_MPS);
-            c.within("hs_m", r.hs_m, 0.0, MAX_SEA);
-            c.within("tp_s", r.tp_s, 0.0, MAX_SEA);
-            c.within("current_mps", r.current_mps, 0.0, MAX_CURRENT_MPS);
-        });
     }
     c.finish().map_err(|e| Problem::invalid(&e))?;
     let seas: Vec<SeaState> = rows

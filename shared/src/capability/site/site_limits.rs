@@ -37,7 +37,7 @@ impl SiteRelation {
     }
 
     /// A site's own rows (wind m/s, Hs m, Tp s, current m/s): at least two, wind rising, every
-    /// value finite and not negative, Tp > 0 where Hs > 0; errors name `relation[k].field`.
+    /// value finite and within the weather's physical bounds, Tp > 0 where Hs > 0; errors name `relation[k].field`.
     pub fn from_rows(rows: &[SeaState]) -> Result<SiteRelation, ValidationErrors> {
         let mut c = Checker::new();
         if rows.len() < 2 {
@@ -48,10 +48,10 @@ impl SiteRelation {
         }
         for (k, r) in rows.iter().enumerate() {
             c.at(&format!("relation[{k}]"), |c| {
-                c.non_negative("wind_mps", r.wind_mps);
-                c.non_negative("hs_m", r.hs_m);
-                c.non_negative("tp_s", r.tp_s);
-                c.non_negative("current_mps", r.current_mps);
+                c.within("wind_mps", r.wind_mps, 0.0, MAX_WIND_MPS);
+                c.within("hs_m", r.hs_m, 0.0, MAX_SEA);
+                c.within("tp_s", r.tp_s, 0.0, MAX_SEA);
+                c.within("current_mps", r.current_mps, 0.0, MAX_CURRENT_MPS);
                 if r.hs_m > 0.0 && r.tp_s <= 0.0 {
                     c.fail("tp_s", "must be > 0 where hs_m > 0");
                 }
