@@ -10,7 +10,7 @@ use anyhow::{Result, anyhow};
 use clap::Args;
 use dpcap_shared::capability::level1::capability::Level1Options;
 use dpcap_shared::capability::study::design::{Axis, Design, Link, NotationTarget};
-use dpcap_shared::capability::study::parameters::{near, parameters};
+use dpcap_shared::capability::study::parameters::{check_paths, parameters};
 use dpcap_shared::capability::study::{StudyReport, level1_study};
 use dpcap_shared::thrust::Edition;
 use dpcap_shared::work::parallel::AllVariants;
@@ -103,24 +103,13 @@ pub fn command(args: StudyArgs, out: &mut String) -> Result<ExitCode> {
         .map(|t| link(t))
         .collect::<Result<Vec<_>>>()?;
     // an unknown path fails the study at once, naming the paths near it
-    for path in axes
-        .iter()
-        .map(|a| &a.path)
-        .chain(links.iter().map(|l| &l.path))
-    {
-        if !known.iter().any(|(p, _)| p == path) {
-            let near = near(path, &known);
-            return Err(anyhow!(
-                "no parameter '{path}'{} (dpcap study --vessel {} --list-parameters lists them)",
-                if near.is_empty() {
-                    String::new()
-                } else {
-                    format!("; near it: {}", near.join(", "))
-                },
-                args.vessel
-            ));
-        }
-    }
+    let paths = axes.iter().map(|a| a.path.as_str());
+    check_paths(&vessel, paths.chain(links.iter().map(|l| l.path.as_str()))).map_err(|e| {
+        anyhow!(
+            "{e} (dpcap study --vessel {} --list-parameters lists them)",
+            args.vessel
+        )
+    })?;
     let target = args
         .target
         .as_deref()

@@ -93,14 +93,16 @@ async fn kept(store: &Store, content_hash: &str) -> Result<Option<Level1Result>,
         }))
 }
 
-/// The Level 1 result of a vessel definition: from the cache when these inputs were computed
-/// before, else computed (off the async threads) and kept.
-pub async fn level1_result(
-    store: &Store,
-    vessel: &Vessel,
-    edition: Edition,
-    directions_deg: Vec<f64>,
-) -> Result<Level1Result, Problem> {
+/// The `directions` parameter of the Level 1 and Level 2 routes: a list or range (the default
+/// `0:350:10`), at most [`MAX_DIRECTIONS`]; errors name `directions`.
+pub fn directions_param(text: Option<&str>) -> Result<Vec<f64>, Problem> {
+    let directions = dpcap_shared::work::ranges::parse_list(text.unwrap_or(DEFAULT_DIRECTIONS))
+        .map_err(|e| Problem::field("directions", e))?;
+    check_count(&directions)?;
+    Ok(directions)
+}
+
+fn check_count(directions_deg: &[f64]) -> Result<(), Problem> {
     if directions_deg.len() > MAX_DIRECTIONS {
         return Err(Problem::field(
             "directions",
@@ -110,6 +112,18 @@ pub async fn level1_result(
             ),
         ));
     }
+    Ok(())
+}
+
+/// The Level 1 result of a vessel definition: from the cache when these inputs were computed
+/// before, else computed (off the async threads) and kept.
+pub async fn level1_result(
+    store: &Store,
+    vessel: &Vessel,
+    edition: Edition,
+    directions_deg: Vec<f64>,
+) -> Result<Level1Result, Problem> {
+    check_count(&directions_deg)?;
     let content_hash = level1_hash(vessel, edition, &directions_deg);
     if let Some(kept) = kept(store, &content_hash).await? {
         return Ok(kept);

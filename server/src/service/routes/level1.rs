@@ -11,13 +11,12 @@ use dpcap_shared::capability::level1::capability::Level1Report;
 use dpcap_shared::capability::level1::report;
 use dpcap_shared::capability::static_capability::csv_field;
 use dpcap_shared::thrust::Edition;
-use dpcap_shared::work::ranges::parse_list;
 use serde::Deserialize;
 use utoipa::{IntoParams, ToSchema};
 
 use super::vessels::find;
 use crate::service::extract::{Path, Query};
-use crate::service::level1::{DEFAULT_DIRECTIONS, Level1Result, level1_result};
+use crate::service::level1::{Level1Result, directions_param, level1_result};
 use crate::service::problem::{Problem, ProblemResponse};
 use crate::service::state::Shared;
 
@@ -71,8 +70,7 @@ pub async fn vessel_level1(
     headers: HeaderMap,
 ) -> Result<Response, Problem> {
     let found = find(&s.store, &name, q.revision).await?;
-    let directions_deg = parse_list(q.directions.as_deref().unwrap_or(DEFAULT_DIRECTIONS))
-        .map_err(|e| Problem::field("directions", e))?;
+    let directions_deg = directions_param(q.directions.as_deref())?;
     let edition = q.edition.unwrap_or_default();
     let result = level1_result(&s.store, &found.vessel, edition, directions_deg).await?;
     let tag = format!("\"{}\"", result.content_hash);

@@ -12,14 +12,13 @@ use dpcap_shared::capability::level1::capability::{Level1Error, Level1Options};
 use dpcap_shared::capability::level2::{Level2Report, level2_with, report};
 use dpcap_shared::thrust::Edition;
 use dpcap_shared::work::parallel::AllCores;
-use dpcap_shared::work::ranges::parse_list;
 use serde::Deserialize;
 use utoipa::IntoParams;
 
 use super::level1::Level1Format;
 use super::vessels::find;
 use crate::service::extract::{Path, Query};
-use crate::service::level1::{DEFAULT_DIRECTIONS, MAX_DIRECTIONS, level1_problem, permits};
+use crate::service::level1::{directions_param, level1_problem, permits};
 use crate::service::problem::{Problem, ProblemResponse};
 use crate::service::state::Shared;
 
@@ -53,17 +52,7 @@ pub async fn vessel_level2(
     Query(q): Query<Level2Query>,
 ) -> Result<Response, Problem> {
     let found = find(&s.store, &name, q.revision).await?;
-    let directions_deg = parse_list(q.directions.as_deref().unwrap_or(DEFAULT_DIRECTIONS))
-        .map_err(|e| Problem::field("directions", e))?;
-    if directions_deg.len() > MAX_DIRECTIONS {
-        return Err(Problem::field(
-            "directions",
-            format!(
-                "at most {MAX_DIRECTIONS} directions, got {}",
-                directions_deg.len()
-            ),
-        ));
-    }
+    let directions_deg = directions_param(q.directions.as_deref())?;
     let options = Level1Options {
         edition: q.edition.unwrap_or_default(),
         directions_deg,

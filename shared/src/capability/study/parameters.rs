@@ -73,6 +73,25 @@ pub fn near(path: &str, known: &[(String, f64)]) -> Vec<String> {
     scored.into_iter().take(5).map(|(_, p)| p.clone()).collect()
 }
 
+/// Every path the vessel has, or the first it lacks with the paths near it (a study checks its
+/// axes and links before its variants).
+pub fn check_paths<'a>(
+    vessel: &Vessel,
+    paths: impl IntoIterator<Item = &'a str>,
+) -> Result<(), ParameterError> {
+    let known = parameters(vessel);
+    match paths
+        .into_iter()
+        .find(|p| !known.iter().any(|(k, _)| k == p))
+    {
+        Some(path) => Err(ParameterError::Unknown {
+            path: path.to_string(),
+            near: near(path, &known),
+        }),
+        None => Ok(()),
+    }
+}
+
 /// The value slot at `path` in `doc`, following named items by name and others by index.
 fn slot<'a>(doc: &'a mut Value, path: &str) -> Option<&'a mut Value> {
     let mut here = doc;
