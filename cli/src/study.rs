@@ -16,8 +16,22 @@ use dpcap_shared::thrust::Edition;
 use dpcap_shared::work::parallel::AllVariants;
 use dpcap_shared::work::ranges::parse_list;
 
-use crate::output::Format;
+use dpcap_shared::work::parquet::records_parquet;
+
 use crate::vessels::load_vessel;
+
+/// Binary output on stdout, refused on a terminal (redirect it to a file).
+fn write_binary(bytes: &[u8]) -> Result<()> {
+    use std::io::{IsTerminal, Write};
+    let mut stdout = std::io::stdout().lock();
+    if stdout.is_terminal() {
+        return Err(anyhow!(
+            "--format parquet writes a binary file to stdout: redirect it (> study.parquet)"
+        ));
+    }
+    stdout.write_all(bytes)?;
+    Ok(stdout.flush()?)
+}
 
 /// The flags of `dpcap study`.
 #[derive(Args, Debug)]
@@ -48,8 +62,19 @@ pub struct StudyArgs {
     /// Print the vessel's parameters (path and value) and stop.
     #[arg(long)]
     list_parameters: bool,
-    #[arg(long, value_enum, default_value_t = Format::Table)]
-    format: Format,
+    /// json, csv (one row per variant), parquet (the same rows, written to stdout, which must
+    /// not be a terminal) or table.
+    #[arg(long, value_enum, default_value_t = StudyFormat::Table)]
+    format: StudyFormat,
+}
+
+/// What `dpcap study` writes.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StudyFormat {
+    Json,
+    Csv,
+    Parquet,
+    Table,
 }
 
 /// `PATH=VALUES` as an axis.
@@ -126,64 +151,12 @@ pub fn command(args: StudyArgs, out: &mut String) -> Result<ExitCode> {
     let r = level1_study(&vessel, design, axes, links, &options, target, &AllVariants)
         .map_err(|e| anyhow!("--vary: {e}"))?;
     match args.format {
-        Format::Json => writeln!(out, "{}", serde_json::to_string_pretty(&r)?)?,
-        Format::Csv => out.push_str(&csv(&r)),
-        Format::Table => out.push_str(&table(&r)),
+        StudyFormat::Json => writeln!(out, "{}", serde_json::to_string_pretty(&r)?)?,
+        StudyFormat::Csv => out.push_str(&r.to_csv()),
+        StudyFormat::Parquet => write_binary(&records_parquet(&r.records())?)?,
+        StudyFormat::Table => out.push_str(&table(&r)),
     }
     Ok(ExitCode::SUCCESS)
-}
-
-/// One row per variant: its values, installed power and thrust, status and numbers.
-fn csv(r: &StudyReport) -> String {
-    use dpcap_shared::capability::static_capability::csv_field;
-    let paths: Vec<&String> = r
-        .variants
-        .first()
-        .map_or(vec![], |v| v.values.keys().collect());
-    let mut s = paths
-        .iter()
-        .map(|p| csv_field(p))
-        .chain(
-            [
-                "installed_power_kw",
-                "installed_thrust_n",
-                "status",
-                "notation",
-                "A",
-                "B",
-                "C",
-                "D",
-            ]
-            .map(String::from),
-        )
-        .collect::<Vec<_>>()
-        .join(",")
-        + "\n";
-    let opt = |v: Option<u8>| v.map_or(String::new(), |n| n.to_string());
-    for v in &r.variants {
-        let mut row: Vec<String> = v.values.values().map(f64::to_string).collect();
-        row.push(
-            v.installed_power_kw
-                .map_or(String::new(), |p| p.to_string()),
-        );
-        row.push(
-            v.installed_thrust_n
-                .map_or(String::new(), |t| t.to_string()),
-        );
-        row.push(csv_field(&v.status));
-        match &v.level1 {
-            Some(l) => row.extend([
-                csv_field(&l.notation),
-                l.numbers.a.to_string(),
-                l.numbers.b.to_string(),
-                opt(l.numbers.c),
-                opt(l.numbers.d),
-            ]),
-            None => row.extend(std::iter::repeat_n(String::new(), 5)),
-        }
-        s += &(row.join(",") + "\n");
-    }
-    s
 }
 
 fn table(r: &StudyReport) -> String {

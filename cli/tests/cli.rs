@@ -3,7 +3,7 @@
 use std::process::{Command, Output};
 
 use dpcap_shared::Vessel;
-use serde_json::{Value, json};
+use serde_json::Value;
 
 fn dpcap(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_dpcap"))
@@ -1243,6 +1243,22 @@ fn study_writes_its_contract_json_and_finds_the_least_power_for_a_target() {
         "{text}"
     );
     assert_eq!(text.lines().count(), 3);
+    // the same rows as Parquet on a piped stdout
+    let parquet = dpcap(&[
+        "study",
+        "--vessel",
+        "psv-80",
+        "--vary",
+        "thrusters.BT1.power_kw=800,900",
+        "--format",
+        "parquet",
+    ]);
+    assert!(parquet.status.success());
+    assert!(
+        parquet.stdout.starts_with(b"PAR1") && parquet.stdout.ends_with(b"PAR1"),
+        "{} bytes",
+        parquet.stdout.len()
+    );
     let sobol = stdout_json(&dpcap(&[
         "study",
         "--vessel",
@@ -1256,7 +1272,7 @@ fn study_writes_its_contract_json_and_finds_the_least_power_for_a_target() {
         "--format",
         "json",
     ]));
-    assert_eq!(sobol["design"], json!({"sobol": 8}));
+    assert_eq!(sobol["design"], "sobol:8");
     let powers: std::collections::BTreeSet<u64> = sobol["variants"]
         .as_array()
         .unwrap()

@@ -294,7 +294,7 @@ fn bad_jobs_are_refused_with_the_field_named() {
         &k,
         &b,
         422,
-        "\"sweep\", \"scenario\", \"level3\" or \"operability\"",
+        "\"sweep\", \"scenario\", \"level3\", \"operability\" or \"study\"",
     );
     // a Level 3 study: each bad option named under options
     let level3 = |options: Value| {

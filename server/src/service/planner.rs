@@ -314,6 +314,9 @@ pub struct ScenarioRequest {
     pub revision: Option<i64>,
 }
 
+/// The job kinds a request may name.
+const KINDS: &str = "\"sweep\", \"scenario\", \"level3\", \"operability\" or \"study\"";
+
 /// A job request, by its `kind`.
 #[derive(Debug, Clone, Serialize, ToSchema)]
 #[serde(untagged)]
@@ -322,6 +325,7 @@ pub enum JobRequest {
     Scenario(ScenarioRequest),
     Level3(Level3Request),
     Operability(OperabilityJobRequest),
+    Study(super::study::StudyRequest),
 }
 
 impl JobRequest {
@@ -334,16 +338,12 @@ impl JobRequest {
             Some("scenario") => parse_typed(text).map(JobRequest::Scenario),
             Some("level3") => parse_typed(text).map(JobRequest::Level3),
             Some("operability") => parse_typed(text).map(JobRequest::Operability),
+            Some("study") => parse_typed(text).map(JobRequest::Study),
             Some(other) => Err(Problem::field(
                 "kind",
-                format!(
-                    "must be \"sweep\", \"scenario\", \"level3\" or \"operability\", got \"{other}\""
-                ),
+                format!("must be {KINDS}, got \"{other}\""),
             )),
-            None => Err(Problem::field(
-                "kind",
-                "missing: \"sweep\", \"scenario\", \"level3\" or \"operability\"",
-            )),
+            None => Err(Problem::field("kind", format!("missing: {KINDS}"))),
         }
     }
 
@@ -353,6 +353,7 @@ impl JobRequest {
             JobRequest::Scenario(_) => JobKind::Scenario,
             JobRequest::Level3(_) => JobKind::Level3,
             JobRequest::Operability(_) => JobKind::Operability,
+            JobRequest::Study(_) => JobKind::Study,
         }
     }
 
@@ -362,6 +363,7 @@ impl JobRequest {
             JobRequest::Sweep(r) => Ok((r.vessel.clone(), r.revision)),
             JobRequest::Level3(r) => Ok((r.vessel.clone(), r.revision)),
             JobRequest::Operability(r) => Ok((r.vessel.clone(), r.revision)),
+            JobRequest::Study(r) => Ok((r.vessel.clone(), r.revision)),
             JobRequest::Scenario(r) => {
                 let name = match (&r.vessel, &r.scenario) {
                     (Some(v), _) => v.clone(),
@@ -380,6 +382,7 @@ impl JobRequest {
             JobRequest::Scenario(r) => serde_json::to_string(&r),
             JobRequest::Level3(r) => serde_json::to_string(&r),
             JobRequest::Operability(r) => serde_json::to_string(&r),
+            JobRequest::Study(r) => serde_json::to_string(&r),
         }
         .map_err(Problem::internal)
     }
@@ -391,6 +394,7 @@ impl JobRequest {
             JobKind::Sweep => serde_json::from_str(text).map(JobRequest::Sweep),
             JobKind::Level3 => serde_json::from_str(text).map(JobRequest::Level3),
             JobKind::Operability => serde_json::from_str(text).map(JobRequest::Operability),
+            JobKind::Study => serde_json::from_str(text).map(JobRequest::Study),
         }
         .map_err(Problem::internal)
     }
@@ -403,6 +407,7 @@ impl JobRequest {
             JobRequest::Scenario(r) => r.revision = Some(revision),
             JobRequest::Level3(r) => r.revision = Some(revision),
             JobRequest::Operability(r) => r.revision = Some(revision),
+            JobRequest::Study(r) => r.revision = Some(revision),
         }
         copy
     }
@@ -488,7 +493,9 @@ pub fn content_hash(base_digest: &[u8], own: &str) -> String {
     hex::encode(h.finalize())
 }
 
-fn digest_of_base(base: &str) -> Vec<u8> {
+/// The digest every work item's hash of a job starts from: the model version and the fields the
+/// items share.
+pub fn digest_of_base(base: &str) -> Vec<u8> {
     let mut h = Sha256::new();
     h.update(model_version().as_bytes());
     h.update(b"\n");
@@ -633,12 +640,19 @@ pub fn job_items(
             weather.ok_or_else(|| Problem::internal("an operability job without its weather"))?;
         return operability_items(vessel, r, weather);
     }
+    // a study needs the Level 1 data only
+    if let JobRequest::Study(r) = request {
+        return super::study::study_items(vessel, r);
+    }
     vessel
         .time_domain()
         .map_err(|missing| not_simulatable(&vessel.name, &missing))?;
     let failure = match request {
         JobRequest::Sweep(r) => r.failure.as_ref(),
-        JobRequest::Scenario(_) | JobRequest::Level3(_) | JobRequest::Operability(_) => None,
+        JobRequest::Scenario(_)
+        | JobRequest::Level3(_)
+        | JobRequest::Operability(_)
+        | JobRequest::Study(_) => None,
     };
     if let Some(f) = failure {
         f.check_against(vessel)
@@ -653,6 +667,7 @@ pub fn job_items(
             r,
             weather.ok_or_else(|| Problem::internal("no weather"))?,
         ),
+        JobRequest::Study(r) => super::study::study_items(vessel, r),
     }
 }
 
@@ -790,7 +805,7 @@ mod tests {
         let field = |json: &str| match JobRequest::parse(json) {
             Ok(JobRequest::Sweep(r)) => plan(&r).err().map(|p| p.errors[0].field.clone()),
             Ok(JobRequest::Scenario(r)) => scenario_of(&r).err().map(|p| p.errors[0].field.clone()),
-            Ok(JobRequest::Level3(_)) => None,
+            Ok(JobRequest::Level3(_) | JobRequest::Study(_)) => None,
             Ok(JobRequest::Operability(r)) => {
                 r.options.request().err().map(|p| p.errors[0].field.clone())
             }

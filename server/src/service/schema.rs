@@ -66,6 +66,24 @@ pub fn directions() -> RefOr<Schema> {
     )
 }
 
+/// Directions of a study's Level 1, deg, optional.
+pub fn optional_directions() -> RefOr<Schema> {
+    values(
+        "Directions of the Level 1 analysis, deg, at most 360: a list or {from, to, step} with to >= from",
+        || number(None, None, None),
+        true,
+    )
+}
+
+/// The values of a study's axis.
+pub fn axis_values() -> RefOr<Schema> {
+    values(
+        "The axis's values: a list or {from, to, step} with to >= from (a value the vessel cannot take fails that variant)",
+        || number(None, None, None),
+        false,
+    )
+}
+
 /// Failure criteria of a sweep's cases.
 pub fn criteria() -> RefOr<Schema> {
     let object = ObjectBuilder::new()

@@ -1,5 +1,5 @@
 //! The states and kinds of jobs and cases, as the API answers them and SQLite stores them (the
-//! `CHECK` constraints of `migrations/0002_jobs.sql` and `0006_level3_jobs.sql`, `0008_operability.sql` list the same words).
+//! `CHECK` constraints of `migrations/0002_jobs.sql` and `0006_level3_jobs.sql`, `0008_operability.sql`, `0009_study_jobs.sql` list the same words).
 
 use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
@@ -17,6 +17,8 @@ pub enum JobKind {
     Level3,
     /// Operability over a hindcast: chunks of hours per condition.
     Operability,
+    /// A design study: one case per variant of the vessel.
+    Study,
 }
 
 impl JobKind {
@@ -26,6 +28,7 @@ impl JobKind {
             JobKind::Scenario => "scenario",
             JobKind::Level3 => "level3",
             JobKind::Operability => "operability",
+            JobKind::Study => "study",
         }
     }
 }

@@ -1,5 +1,6 @@
 //! What travels between the service and its workers: a piece of work (a sweep case, one
-//! direction's adaptive search, one direction of a Level 3 study, or a whole scenario) and its
+//! direction's adaptive search, one direction of a Level 3 study, a chunk of an operability
+//! question, one variant of a design study, or a whole scenario) and its
 //! outcome. A work item carries
 //! everything it depends on (vessel, settings, seed), so its outcome depends on nothing else:
 //! whichever worker runs it, in whatever order.
@@ -14,6 +15,7 @@ use crate::capability::level3::{DirectionLimit, Level3Options, search_direction}
 use crate::capability::site::operability::{rows_to_wire, utilisation_rows};
 use crate::capability::site::utilisation::{SiteError, SiteModel, SiteOptions};
 use crate::capability::site::weather::WeatherState;
+use crate::capability::study::{Variant, VariantInput, run_variant};
 use crate::simulation::runner::{Run, SimulationError, TimeSeries, simulate};
 use crate::simulation::scenario::Scenario;
 use crate::vessel::Vessel;
@@ -104,6 +106,8 @@ pub enum Work {
     Level3(Box<Level3Input>),
     Scenario(Box<ScenarioInput>),
     Operability(Box<OperabilityInput>),
+    /// One variant of a design study.
+    Study(Box<VariantInput>),
 }
 
 /// Why a work item could not run.
@@ -131,6 +135,8 @@ pub enum WorkOutput {
     Scenario(Run),
     /// Step-major utilisation of a chunk ([`rows_to_wire`]'s encoding).
     Operability(Vec<Option<f64>>),
+    /// A study's variant (its failure to validate included: that is its result).
+    Study(Box<Variant>),
 }
 
 impl WorkOutput {
@@ -142,6 +148,7 @@ impl WorkOutput {
             WorkOutput::Level3(l) => serde_json::to_string(&l.limit),
             WorkOutput::Scenario(r) => serde_json::to_string(&r.summary),
             WorkOutput::Operability(rows) => serde_json::to_string(rows),
+            WorkOutput::Study(v) => serde_json::to_string(v),
         }
     }
 
@@ -153,7 +160,7 @@ impl WorkOutput {
             WorkOutput::Adaptive(_) => None,
             WorkOutput::Level3(l) => l.footprint.as_ref(),
             WorkOutput::Scenario(r) => Some(&r.series),
-            WorkOutput::Operability(_) => None,
+            WorkOutput::Operability(_) | WorkOutput::Study(_) => None,
         }
     }
 }
@@ -189,6 +196,11 @@ pub fn run_work(work: &Work) -> Result<WorkOutput, WorkError> {
             let rows = utilisation_rows(&model, o.case, &o.weather, &o.headings_deg)?;
             WorkOutput::Operability(rows_to_wire(&rows))
         }
+        // one variant per thread: its directions in order
+        Work::Study(input) => WorkOutput::Study(Box::new(run_variant(
+            input,
+            &crate::capability::level1::capability::InOrder,
+        ))),
     })
 }
 
@@ -234,7 +246,7 @@ pub fn recompute_series(work: &Work, summary_json: &str) -> Result<Option<TimeSe
         Work::Case(input) => run_case_input(input)
             .map(|o| Some(o.series))
             .map_err(|e| e.to_string()),
-        Work::Adaptive(_) | Work::Operability(_) => Ok(None),
+        Work::Adaptive(_) | Work::Operability(_) | Work::Study(_) => Ok(None),
         Work::Scenario(s) => simulate(&s.vessel, &s.scenario)
             .map(|r| Some(r.series))
             .map_err(|e| e.to_string()),

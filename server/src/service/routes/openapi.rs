@@ -24,7 +24,7 @@ pub fn router() -> Router<Shared> {
 #[openapi(
     info(
         title = "dpcap",
-        description = "DP capability: static and dynamic polars, DNV-ST-0111 Level 1, Level 2-Site limiting winds and Level 3, operability over uploaded hindcasts, scenarios, reruns. Mutating calls need `Authorization: Bearer <token>` when the server has a token. Every error is an RFC 9457 problem (`application/problem+json`)."
+        description = "DP capability: static and dynamic polars, DNV-ST-0111 Level 1, Level 2-Site limiting winds and Level 3, operability over uploaded hindcasts and built-in sites, design studies, scenarios, reruns. Mutating calls need `Authorization: Bearer <token>` when the server has a token. Every error is an RFC 9457 problem (`application/problem+json`)."
     ),
     paths(
         workers::health,
@@ -35,6 +35,7 @@ pub fn router() -> Router<Shared> {
         vessels::put_vessel,
         vessels::vessel_revisions,
         vessels::vessel_static_polar,
+        vessels::vessel_parameters,
         level1::vessel_level1,
         level2::vessel_level2,
         utilisation::vessel_utilisation,
@@ -54,6 +55,7 @@ pub fn router() -> Router<Shared> {
         results::job_polar,
         results::job_level3,
         results::job_operability,
+        results::job_study,
         results::job_cases,
         results::case_timeseries,
         results::job_timeseries,

@@ -26,6 +26,34 @@ pub fn router() -> Router<Shared> {
             "/api/v1/vessels/{name}/static-polar",
             get(vessel_static_polar),
         )
+        .route("/api/v1/vessels/{name}/parameters", get(vessel_parameters))
+}
+
+/// A number of a vessel's document, as a study's axis addresses it.
+#[derive(Serialize, ToSchema)]
+pub struct ParameterDoc {
+    /// e.g. `thrusters.BT1.power_kw`: named items by name, others by index.
+    pub path: String,
+    pub value: f64,
+}
+
+#[utoipa::path(get, path = "/api/v1/vessels/{name}/parameters", tag = "vessels",
+    params(("name" = String, Path, description = "vessel name"), RevisionQuery),
+    responses((status = 200, description = "every number of the vessel's document with its path, in the document's order: what a study's `axes` and `links` may vary (`dpcap study --list-parameters`)", body = [ParameterDoc]),
+        (status = 404, response = ProblemResponse)))]
+pub async fn vessel_parameters(
+    State(s): State<Shared>,
+    Path(name): Path<String>,
+    Query(q): Query<RevisionQuery>,
+) -> Result<Json<Vec<ParameterDoc>>, Problem> {
+    let found = find(&s.store, &name, q.revision).await?;
+    let listed = dpcap_shared::capability::study::parameters::parameters(&found.vessel);
+    Ok(Json(
+        listed
+            .into_iter()
+            .map(|(path, value)| ParameterDoc { path, value })
+            .collect(),
+    ))
 }
 
 /// A vessel's newest revision, in brief.

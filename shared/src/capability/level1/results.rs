@@ -9,7 +9,7 @@ use crate::environment::level1_loads::DYNAMIC_FACTOR;
 use crate::environment::table_2_1::Notation;
 use crate::thrust::Edition;
 
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Level1Options {
     pub edition: Edition,
     pub directions_deg: Vec<f64>,

@@ -46,9 +46,9 @@ pub enum DesignError {
 }
 
 /// How a study's variants are chosen.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
-#[serde(rename_all = "snake_case")]
+/// Written as `full` or `sobol:N`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(into = "String", try_from = "String")]
 pub enum Design {
     /// Every combination.
     Full,
@@ -75,6 +75,23 @@ impl std::str::FromStr for Design {
                 Ok(Design::Sobol(n))
             }
         }
+    }
+}
+
+impl From<Design> for String {
+    fn from(design: Design) -> String {
+        match design {
+            Design::Full => "full".into(),
+            Design::Sobol(n) => format!("sobol:{n}"),
+        }
+    }
+}
+
+impl TryFrom<String> for Design {
+    type Error = String;
+
+    fn try_from(text: String) -> Result<Self, String> {
+        text.parse()
     }
 }
 
@@ -192,7 +209,7 @@ fn check(axes: &[Axis], links: &[Link]) -> Result<(), DesignError> {
 }
 
 /// A notation target read as "at least": `L1(8, 6, 5, 3)`; C and D may be `NA` (no demand).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct NotationTarget {
     pub a: u8,
@@ -250,7 +267,7 @@ impl NotationTarget {
 /// The least value of a one-axis study that meets the target: the grid's least meeting value,
 /// reported with the value below it that does not. No monotonicity is assumed: a value above
 /// that fails again is reported too, so a caller sees where more is not better.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Least {
     /// The variant found (its index in the study), null where none meets the target.

@@ -2,14 +2,17 @@
 //! parameters addressed by path ([`parameters`]) over a design of variants ([`design`]), computes
 //! each variant's objective (DNV-ST-0111 Level 1 here) with its installed power and thrust, and
 //! finds the least value of an axis that meets a target. A variant is a pure function of its
-//! inputs (the base vessel, its values, the options), so it can be a work item of its own.
+//! inputs ([`VariantInput`]: the base vessel, its values, the objective), so it is a work item
+//! of its own: a [`Study`] plans the variants, [`run_variant`] computes one wherever it runs,
+//! [`Study::report`] gathers them.
 
 pub mod design;
 pub mod parameters;
+pub mod table;
 
 use std::collections::BTreeMap;
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::capability::level1::capability::{
     DirectionMap, Level1Options, Level1Report, level1_with,
@@ -20,7 +23,7 @@ use design::{Axis, Design, Least, Link, NotationTarget, least_meeting, variants}
 use parameters::with_values;
 
 /// A variant's Level 1, as `dpcap level1` writes these fields.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Level1Objective {
     pub notation: String,
@@ -41,7 +44,7 @@ impl From<Level1Report> for Level1Objective {
 }
 
 /// One variant: its values, what it installs, and its objective or why it has none.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Variant {
     /// Path to value, the links' too.
@@ -53,19 +56,48 @@ pub struct Variant {
     pub installed_thrust_n: Option<f64>,
     /// `ok`, or why the variant has no result (the vessel validation's message).
     pub status: String,
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub level1: Option<Level1Objective>,
 }
 
-/// The vessel with `values` applied and its Level 1 (directions by `map`): a failed variant
-/// carries its reason in `status`, never an error.
-pub fn level1_variant(
-    base: &Vessel,
-    values: &[(String, f64)],
-    options: &Level1Options,
-    map: &impl DirectionMap,
-) -> Variant {
-    let listed: BTreeMap<String, f64> = values.iter().cloned().collect();
+/// What a study judges each variant by, with the options that change its answer.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "name", rename_all = "snake_case")]
+pub enum Objective {
+    /// DNV-ST-0111 Level 1: the numbers, intact and worst case, and the limiting winds.
+    Level1 { options: Level1Options },
+}
+
+impl Objective {
+    /// The name `--objective` and the report give it.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Objective::Level1 { .. } => "level1",
+        }
+    }
+
+    /// Whether a variant's result meets `target` (None: the variant has no result).
+    fn meets(&self, target: &NotationTarget, variant: &Variant) -> Option<bool> {
+        match self {
+            Objective::Level1 { .. } => variant.level1.as_ref().map(|l| target.met_by(&l.numbers)),
+        }
+    }
+}
+
+/// Everything one variant's result depends on: a work item (its content hash is its identity).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct VariantInput {
+    /// The base vessel, before the values.
+    pub vessel: Vessel,
+    /// (path, value), the axes' then the links'.
+    pub values: Vec<(String, f64)>,
+    pub objective: Objective,
+}
+
+/// The variant's vessel and its objective (directions by `map`): a variant whose values fail
+/// validation carries the reason in `status`, never an error.
+pub fn run_variant(input: &VariantInput, map: &impl DirectionMap) -> Variant {
+    let listed: BTreeMap<String, f64> = input.values.iter().cloned().collect();
     let failed = |power: Option<f64>, status: String| Variant {
         values: listed.clone(),
         installed_power_kw: power,
@@ -73,20 +105,22 @@ pub fn level1_variant(
         status,
         level1: None,
     };
-    let vessel = match with_values(base, values) {
+    let vessel = match with_values(&input.vessel, &input.values) {
         Ok(v) => v,
         Err(e) => return failed(None, e.to_string()),
     };
     let power = installed_power_kw(&vessel);
-    match level1_with(&vessel, options, map) {
-        Ok(r) => Variant {
-            values: listed,
-            installed_power_kw: Some(power),
-            installed_thrust_n: Some(r.thrusters.iter().map(|t| t.nominal_thrust_n).sum()),
-            status: "ok".into(),
-            level1: Some(r.into()),
+    match &input.objective {
+        Objective::Level1 { options } => match level1_with(&vessel, options, map) {
+            Ok(r) => Variant {
+                values: listed,
+                installed_power_kw: Some(power),
+                installed_thrust_n: Some(r.thrusters.iter().map(|t| t.nominal_thrust_n).sum()),
+                status: "ok".into(),
+                level1: Some(r.into()),
+            },
+            Err(e) => failed(Some(power), e.to_string()),
         },
-        Err(e) => failed(Some(power), e.to_string()),
     }
 }
 
@@ -95,21 +129,87 @@ pub fn installed_power_kw(vessel: &Vessel) -> f64 {
     vessel.thrusters.iter().filter_map(|t| t.power_kw).sum()
 }
 
+/// A study's question, the base vessel aside: what varies, how, and what is asked of each
+/// variant.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Study {
+    pub design: Design,
+    pub axes: Vec<Axis>,
+    pub links: Vec<Link>,
+    pub objective: Objective,
+    pub target: Option<NotationTarget>,
+}
+
+impl Study {
+    /// Each variant's (path, value) pairs, in the report's order.
+    pub fn variants(&self) -> Result<Vec<Vec<(String, f64)>>, design::DesignError> {
+        variants(self.design, &self.axes, &self.links)
+    }
+
+    /// The work item of each variant on `base`.
+    pub fn inputs(&self, base: &Vessel) -> Result<Vec<VariantInput>, design::DesignError> {
+        Ok(self
+            .variants()?
+            .into_iter()
+            .map(|values| VariantInput {
+                vessel: base.clone(),
+                values,
+                objective: self.objective.clone(),
+            })
+            .collect())
+    }
+
+    /// The report of `vessel`'s study from its variants' results (in [`Study::variants`]'
+    /// order), with the least value meeting the target where there is one.
+    pub fn report(&self, vessel: &str, variants: Vec<Variant>) -> StudyReport {
+        let least = self.target.map(|t| match self.axes.as_slice() {
+            [axis] if self.design == Design::Full => {
+                let meets: Vec<Option<bool>> = variants
+                    .iter()
+                    .map(|v| self.objective.meets(&t, v))
+                    .collect();
+                least_meeting(&axis.values, &meets)
+            }
+            _ => Least {
+                variant: None,
+                value: None,
+                below: None,
+                failing_above: vec![],
+                reason: Some("the least value is searched on a one-axis full study".into()),
+            },
+        });
+        let Objective::Level1 { options } = &self.objective;
+        StudyReport {
+            vessel: vessel.to_string(),
+            objective: self.objective.name().into(),
+            edition: options.edition,
+            design: self.design,
+            axes: self.axes.clone(),
+            links: self.links.clone(),
+            variants,
+            target: self.target,
+            least,
+        }
+    }
+}
+
 /// A study's answer (the `dpcap study` JSON).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct StudyReport {
     pub vessel: String,
     pub objective: String,
     pub edition: crate::thrust::Edition,
+    /// `full` or `sobol:N`.
+    #[cfg_attr(feature = "openapi", schema(value_type = String, example = "full"))]
     pub design: Design,
     pub axes: Vec<Axis>,
     pub links: Vec<Link>,
     pub variants: Vec<Variant>,
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub target: Option<NotationTarget>,
     /// With a target on a one-axis study: the least value that meets it.
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub least: Option<Least>,
 }
 
@@ -128,6 +228,18 @@ impl VariantMap for VariantsInOrder {
     }
 }
 
+/// `study` of `base` in process, its variants by `map` (each variant's directions in order).
+pub fn run_study(
+    base: &Vessel,
+    study: &Study,
+    map: &impl VariantMap,
+) -> Result<StudyReport, design::DesignError> {
+    let inputs = study.inputs(base)?;
+    let in_order = crate::capability::level1::capability::InOrder;
+    let variants = map.map(inputs.len(), &|k| run_variant(&inputs[k], &in_order));
+    Ok(study.report(&base.name, variants))
+}
+
 /// A Level 1 study over `design`'s variants of `axes`.
 pub fn level1_study(
     base: &Vessel,
@@ -138,37 +250,14 @@ pub fn level1_study(
     target: Option<NotationTarget>,
     map: &impl VariantMap,
 ) -> Result<StudyReport, design::DesignError> {
-    let chosen = variants(design, &axes, &links)?;
-    let in_order = crate::capability::level1::capability::InOrder;
-    let variants = map.map(chosen.len(), &|k| {
-        level1_variant(base, &chosen[k], options, &in_order)
-    });
-    let least = match (&target, axes.as_slice()) {
-        (Some(t), [axis]) if design == Design::Full => {
-            let meets: Vec<Option<bool>> = variants
-                .iter()
-                .map(|v| v.level1.as_ref().map(|l| t.met_by(&l.numbers)))
-                .collect();
-            Some(least_meeting(&axis.values, &meets))
-        }
-        (Some(_), _) => Some(Least {
-            variant: None,
-            value: None,
-            below: None,
-            failing_above: vec![],
-            reason: Some("the least value is searched on a one-axis full study".into()),
-        }),
-        (None, _) => None,
-    };
-    Ok(StudyReport {
-        vessel: base.name.clone(),
-        objective: "level1".into(),
-        edition: options.edition,
+    let study = Study {
         design,
         axes,
         links,
-        variants,
+        objective: Objective::Level1 {
+            options: options.clone(),
+        },
         target,
-        least,
-    })
+    };
+    run_study(base, &study, map)
 }

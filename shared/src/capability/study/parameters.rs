@@ -25,7 +25,7 @@ fn near_text(near: &[String]) -> String {
 }
 
 /// The vessel as its document (the JSON of its file).
-fn document(vessel: &Vessel) -> Value {
+pub fn document(vessel: &Vessel) -> Value {
     serde_json::to_value(vessel).expect("a vessel is always a JSON document")
 }
 
@@ -121,20 +121,29 @@ fn slot<'a>(doc: &'a mut Value, path: &str) -> Option<&'a mut Value> {
     Some(here)
 }
 
-/// The vessel with each `(path, value)` set, validated: an unknown path names the paths near
-/// it; a value the vessel cannot take fails with the vessel validation's message.
-pub fn with_values(vessel: &Vessel, values: &[(String, f64)]) -> Result<Vessel, ParameterError> {
-    let mut doc = document(vessel);
+/// The vessel's document (its file's JSON) with each `(path, value)` set: what a variant is,
+/// before its validation. Two variants with the same document are the same vessel, so a study
+/// keys a variant's result by it. An unknown path names the paths near it.
+pub fn applied(doc: &Value, values: &[(String, f64)]) -> Result<Value, ParameterError> {
+    let mut out = doc.clone();
     for (path, v) in values {
-        let target = slot(&mut doc, path).filter(|t| t.is_number());
-        let Some(target) = target else {
+        let Some(target) = slot(&mut out, path).filter(|t| t.is_number()) else {
+            let mut known = vec![];
+            walk(doc, "", &mut known);
             return Err(ParameterError::Unknown {
                 path: path.clone(),
-                near: near(path, &parameters(vessel)),
+                near: near(path, &known),
             });
         };
         *target = serde_json::Number::from_f64(*v).map_or(Value::Null, Value::Number);
     }
+    Ok(out)
+}
+
+/// The vessel with each `(path, value)` set, validated: an unknown path names the paths near
+/// it; a value the vessel cannot take fails with the vessel validation's message.
+pub fn with_values(vessel: &Vessel, values: &[(String, f64)]) -> Result<Vessel, ParameterError> {
+    let doc = applied(&document(vessel), values)?;
     let invalid = |reason: String| ParameterError::Invalid {
         path: values
             .iter()

@@ -16,7 +16,6 @@ use super::formats::{ParquetFile, parquet_response};
 use super::level3::{condition_name, parse_search};
 use super::polar::{SweepRow, parse_sweep_row, sweep_plan};
 use crate::service::extract::{Path, Query};
-use crate::service::parquet::records_parquet;
 use crate::service::problem::{Problem, ProblemResponse};
 use crate::service::routes::jobs::load_job;
 use crate::service::state::Shared;
@@ -24,6 +23,7 @@ use crate::service::status::JobKind;
 use crate::service::store::CaseRow;
 use crate::service::store::JobRow;
 use dpcap_shared::capability::level3::DirectionLimit;
+use dpcap_shared::work::parquet::records_parquet;
 
 /// How a finished case was computed.
 #[derive(Serialize, ToSchema)]
@@ -89,7 +89,18 @@ pub struct Level3SearchCase {
     pub has_timeseries: bool,
 }
 
-/// A finished case of a sweep, a scenario or a Level 3 study.
+/// A design study's case: one variant, as the study's report lists it (the whole study is
+/// `/api/v1/jobs/{id}/study`).
+#[derive(Serialize, ToSchema)]
+pub struct StudyVariantCase {
+    #[serde(flatten)]
+    pub variant: dpcap_shared::capability::study::Variant,
+    #[serde(flatten)]
+    pub record: CaseRecord,
+}
+
+/// A finished case of a sweep, a scenario, a Level 3 study, an operability question or a design
+/// study.
 #[derive(Serialize, ToSchema)]
 #[serde(untagged)]
 pub enum CaseDoc {
@@ -97,6 +108,7 @@ pub enum CaseDoc {
     Scenario(ScenarioCase),
     Level3(Level3SearchCase),
     Operability(OperabilityChunkCase),
+    Study(StudyVariantCase),
 }
 
 /// `json` (the default: one array), `ndjson` (one document per line, streamed) or `parquet` (one
@@ -205,6 +217,7 @@ enum Builder {
     Scenario,
     Level3,
     Operability,
+    Study,
     Sweep { adaptive: bool },
 }
 
@@ -214,6 +227,7 @@ impl Builder {
             JobKind::Scenario => Builder::Scenario,
             JobKind::Level3 => Builder::Level3,
             JobKind::Operability => Builder::Operability,
+            JobKind::Study => Builder::Study,
             JobKind::Sweep => Builder::Sweep {
                 adaptive: sweep_plan(job)?.adaptive_kn.is_some(),
             },
@@ -228,6 +242,7 @@ impl Builder {
                 Builder::Scenario => out.push(scenario_doc(row)?),
                 Builder::Level3 => out.push(level3_doc(row)?),
                 Builder::Operability => out.push(operability_doc(row)?),
+                Builder::Study => out.push(study_doc(row)?),
                 Builder::Sweep { adaptive } => out.extend(sweep_docs(row, adaptive)?),
             }
         }
@@ -251,6 +266,15 @@ fn operability_doc(row: &CaseRow) -> Result<CaseDoc, Problem> {
     Ok(CaseDoc::Operability(OperabilityChunkCase {
         values: rows.len(),
         utilisation_max: finite.copied().reduce(f64::max),
+        record: CaseRecord::from(row),
+    }))
+}
+
+fn study_doc(row: &CaseRow) -> Result<CaseDoc, Problem> {
+    let variant =
+        serde_json::from_str(row.result.as_deref().unwrap_or("null")).map_err(Problem::internal)?;
+    Ok(CaseDoc::Study(StudyVariantCase {
+        variant,
         record: CaseRecord::from(row),
     }))
 }

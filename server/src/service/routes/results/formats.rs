@@ -6,8 +6,8 @@ use axum::response::{IntoResponse, Response};
 use serde::Deserialize;
 use utoipa::{IntoParams, ToSchema};
 
-use crate::service::parquet::PARQUET;
 use crate::service::routes::vessels::{Format, TableFormat};
+use dpcap_shared::work::parquet::PARQUET;
 
 #[derive(Deserialize, IntoParams)]
 #[into_params(parameter_in = Query)]

@@ -1,5 +1,5 @@
 //! A job's results: a sweep's polar (static beside dynamic, as `dpcap sweep`; `polar.rs`), a
-//! Level 3 study's report (`level3.rs`), an operability question's answer (`operability.rs`), the
+//! Level 3 study's report (`level3.rs`), an operability question's answer (`operability.rs`), a design study's report (`study.rs`), the
 //! comparison of two sweeps (`compare.rs`), the finished cases (`cases.rs`) and the recorded time
 //! series (`timeseries.rs`), as JSON or CSV; what they share (`?format=`, Parquet bodies) is
 //! `formats.rs`.
@@ -10,6 +10,7 @@ mod formats;
 mod level3;
 mod operability;
 mod polar;
+mod study;
 mod timeseries;
 
 use axum::Router;
@@ -22,6 +23,7 @@ pub use compare::__path_compare_jobs;
 pub use level3::__path_job_level3;
 pub use operability::__path_job_operability;
 pub use polar::__path_job_polar;
+pub use study::__path_job_study;
 pub use timeseries::{__path_case_timeseries, __path_job_timeseries};
 
 pub fn router() -> Router<Shared> {
@@ -32,6 +34,7 @@ pub fn router() -> Router<Shared> {
             "/api/v1/jobs/{id}/operability",
             get(operability::job_operability),
         )
+        .route("/api/v1/jobs/{id}/study", get(study::job_study))
         .route("/api/v1/jobs/{id}/cases", get(cases::job_cases))
         .route(
             "/api/v1/jobs/{id}/cases/{case}/timeseries",

@@ -16,13 +16,13 @@ use dpcap_shared::capability::site::utilisation::SiteModel;
 
 use super::formats::{FormatQuery, ParquetFile, parquet_response};
 use crate::service::extract::{Path, Query};
-use crate::service::parquet::utilisation_parquet;
 use crate::service::planner::{JobRequest, OperabilityJobRequest};
 use crate::service::problem::{Problem, ProblemResponse};
 use crate::service::routes::jobs::{JobWeather, load_job, read_hindcast};
 use crate::service::routes::vessels::{Format, csv_response, find, json_or_csv};
 use crate::service::state::Shared;
 use crate::service::store::{CaseRow, HindcastRow, JobRow};
+use dpcap_shared::work::parquet::utilisation_parquet;
 
 /// The answer, or the per-step results as Parquet.
 enum Answer {

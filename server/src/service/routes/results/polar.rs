@@ -126,6 +126,14 @@ pub(super) fn sweep_plan(job: &JobRow) -> Result<SweepSpec, Problem> {
                 job.id, job.id
             ),
         )),
+        JobRequest::Study(_) => Err(Problem::new(
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "not a sweep",
+            format!(
+                "job {} is a design study: its report is /api/v1/jobs/{}/study, no polar",
+                job.id, job.id
+            ),
+        )),
         JobRequest::Scenario(_) => Err(Problem::new(
             StatusCode::UNPROCESSABLE_ENTITY,
             "not a sweep",

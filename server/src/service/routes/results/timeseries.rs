@@ -12,12 +12,12 @@ use serde::{Deserialize, Serialize};
 use utoipa::{IntoParams, ToSchema};
 
 use crate::service::extract::{Path, Query};
-use crate::service::parquet::series_parquet;
 use crate::service::problem::{Problem, ProblemResponse};
 use crate::service::routes::jobs::load_job;
 use crate::service::routes::vessels::{Format, csv_response};
 use crate::service::series::case_series;
 use crate::service::state::Shared;
+use dpcap_shared::work::parquet::series_parquet;
 
 use super::formats::{ParquetFile, parquet_response};
 use crate::service::status::JobKind;

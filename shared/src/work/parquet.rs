@@ -1,19 +1,20 @@
-//! Dataframes out of the API: Parquet files of a time series (one DOUBLE column per channel) and
-//! of flat JSON records (the `/cases` documents, one column per key, its type inferred over all
-//! rows), for polars, pandas and the like. Pure functions: bytes in memory, no I/O.
+//! Dataframes out of the API and the command line (feature `parquet`): Parquet files of a time
+//! series (one DOUBLE column per channel), of an operability question's steps, and of flat JSON
+//! records (the `/cases` documents, a study's variants: one column per key, its type inferred
+//! over all rows), for polars, pandas and the like. Pure functions: bytes in memory, no I/O.
 //!
 //! Written with the `parquet` crate's low-level column writers rather than its Arrow layer, whose
 //! crates would add much to a cold build for two flat tables.
 
 use std::sync::Arc;
 
+use crate::simulation::runner::TimeSeries;
 use ::parquet::basic::{Compression, LogicalType, Repetition, Type as PhysicalType};
 use ::parquet::data_type::{BoolType, ByteArray, ByteArrayType, DoubleType, Int64Type};
 use ::parquet::errors::ParquetError;
 use ::parquet::file::properties::WriterProperties;
 use ::parquet::file::writer::SerializedFileWriter;
 use ::parquet::schema::types::Type;
-use dpcap_shared::simulation::runner::TimeSeries;
 use serde_json::Value;
 
 /// The media type of a Parquet file (registered with IANA in 2024).
@@ -40,8 +41,8 @@ pub fn series_parquet(series: &TimeSeries) -> Result<Vec<u8>, ParquetError> {
 /// `utilisation` (null where the step was skipped or no scale of the load is balanced),
 /// `workable` (null where skipped).
 pub fn utilisation_parquet(
-    series: &dpcap_shared::capability::site::operability::Series,
-    table: &dpcap_shared::capability::site::operability::UtilisationTable,
+    series: &crate::capability::site::operability::Series,
+    table: &crate::capability::site::operability::UtilisationTable,
     limit: f64,
 ) -> Result<Vec<u8>, ParquetError> {
     let times = series.times().map_err(ParquetError::General)?;
@@ -252,7 +253,7 @@ fn write_file(fields: Vec<Arc<Type>>, columns: &[Column]) -> Result<Vec<u8>, Par
         .build()?;
     let properties = WriterProperties::builder()
         .set_compression(Compression::SNAPPY)
-        .set_created_by(format!("dpcap-server {}", env!("CARGO_PKG_VERSION")))
+        .set_created_by(format!("dpcap {}", env!("CARGO_PKG_VERSION")))
         .build();
     let mut writer = SerializedFileWriter::new(vec![], Arc::new(schema), Arc::new(properties))?;
     let mut group = writer.next_row_group()?;

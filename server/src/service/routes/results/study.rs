@@ -1,0 +1,92 @@
+//! A design study's report once every variant is in: the JSON of `dpcap study`, its CSV (one
+//! row per variant) or the same rows as Parquet, gathered from the stored variants (each kept by
+//! its content hash, so a reused one reads as computed).
+
+use axum::Json;
+use axum::extract::State;
+use axum::http::StatusCode;
+use axum::response::{IntoResponse, Response};
+use dpcap_shared::capability::study::{StudyReport, Variant};
+
+use super::formats::{FormatQuery, ParquetFile, parquet_response};
+use crate::service::extract::{Path, Query};
+use crate::service::planner::JobRequest;
+use crate::service::problem::{Problem, ProblemResponse};
+use crate::service::routes::jobs::load_job;
+use crate::service::routes::vessels::{Format, csv_response, find};
+use crate::service::state::Shared;
+use crate::service::store::JobRow;
+use crate::service::study::StudyRequest;
+use dpcap_shared::work::parquet::records_parquet;
+
+/// A study job's request, or 422 when the job is of another kind.
+fn study_request(job: &JobRow) -> Result<StudyRequest, Problem> {
+    match JobRequest::from_stored(job.kind, &job.request)? {
+        JobRequest::Study(r) => Ok(r),
+        _ => Err(Problem::new(
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "not a design study",
+            format!(
+                "job {} is a {}: its results are /api/v1/jobs/{}/cases",
+                job.id,
+                job.kind.as_str(),
+                job.id
+            ),
+        )),
+    }
+}
+
+#[utoipa::path(get, path = "/api/v1/jobs/{id}/study", tag = "results",
+    params(("id" = i64, Path, description = "job id"), FormatQuery),
+    responses((status = 200, description = "the report of `dpcap study`: `axes` (each `path` and `values`), `variants` (each `values` by path, `installed_power_kw`, `installed_thrust_n`, `status` and its objective's report, e.g. `level1`), with a target `least`. CSV and Parquet: one row per variant (its values by path, installed power and thrust, status, notation, A to D, the least limiting wind intact and in the worst case)",
+            content((StudyReport = "application/json"), (String = "text/csv"), (ParquetFile = "application/vnd.apache.parquet"))),
+        (status = 206, description = "the byte range asked of the Parquet file", content((ParquetFile = "application/vnd.apache.parquet"))),
+        (status = 404, response = ProblemResponse),
+        (status = 409, response = ProblemResponse),
+        (status = 422, response = ProblemResponse)))]
+pub async fn job_study(
+    State(s): State<Shared>,
+    Path(id): Path<i64>,
+    Query(q): Query<FormatQuery>,
+    headers: axum::http::HeaderMap,
+) -> Result<Response, Problem> {
+    let range = headers.get(axum::http::header::RANGE).cloned();
+    let job = load_job(&s.store, id).await?;
+    let request = study_request(&job)?;
+    let rows = s.store.results(job.id).await?;
+    let done = rows.len() as i64;
+    if done < job.total {
+        return Err(Problem::new(
+            StatusCode::CONFLICT,
+            "study not finished yet",
+            format!(
+                "job {id} has {done} of {} variants done; its report needs them all (each \
+                 finished one is in /api/v1/jobs/{id}/cases)",
+                job.total
+            ),
+        ));
+    }
+    let vessel = find(&s.store, &job.vessel, Some(job.revision))
+        .await?
+        .vessel;
+    let format = q.format.unwrap_or_default();
+    let report = tokio::task::spawn_blocking(move || -> Result<StudyReport, Problem> {
+        let study = request.study(&vessel)?;
+        let variants = rows
+            .iter()
+            .map(|row| serde_json::from_str::<Variant>(row.result.as_deref().unwrap_or("null")))
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(Problem::internal)?;
+        Ok(study.report(&vessel.name, variants))
+    })
+    .await
+    .map_err(Problem::internal)??;
+    Ok(match format {
+        Format::Json => Json(report).into_response(),
+        Format::Csv => csv_response(report.to_csv()),
+        Format::Parquet => parquet_response(
+            records_parquet(&report.records()).map_err(Problem::internal)?,
+            range.as_ref(),
+        ),
+    })
+}

@@ -1,0 +1,230 @@
+//! Design studies through the service as deployed: `dpcap-server --workers 0` as the coordinator,
+//! two `dpcap-worker` processes over zenoh, a SQLite file, HTTP. A study's variants are work
+//! items kept by the content hash of each variant's own vessel: the report equals the model
+//! library's, a rerun reuses what it can and recomputes what a change touched.
+
+use dpcap_shared::Vessel;
+use dpcap_shared::capability::level1::capability::Level1Options;
+use dpcap_shared::capability::study::design::{Axis, Design, Link};
+use dpcap_shared::capability::study::{Objective, Study, run_study};
+use dpcap_shared::work::parallel::AllVariants;
+use dpcap_tests::service::{Server, assert_problem, call, submit, wait_done, worker};
+use serde_json::{Value, json};
+
+const SERVER: &str = env!("CARGO_BIN_EXE_it-server");
+const WORKER: &str = env!("CARGO_BIN_EXE_it-worker");
+
+/// psv-80's bow tunnels' power, BT2 kept equal to BT1, for at least D = 4.
+fn tunnel_study(to_kw: f64) -> Value {
+    json!({"kind": "study", "vessel": "psv-80",
+           "axes": [{"path": "thrusters.BT1.power_kw", "values": {"from": 600.0, "to": to_kw, "step": 100.0}}],
+           "links": [{"path": "thrusters.BT2.power_kw", "follows": "thrusters.BT1.power_kw"}],
+           "target": "L1(0, 0, NA, 4)"})
+}
+
+fn report(server: &Server, id: i64) -> Value {
+    let (status, _, doc) = call("GET", &server.api(&format!("jobs/{id}/study")), None);
+    assert_eq!(status, 200, "{doc}");
+    doc
+}
+
+/// (reused, recomputed) of a 202.
+fn counts(accepted: &Value) -> (i64, i64) {
+    (
+        accepted["reused"].as_i64().unwrap(),
+        accepted["recomputed"].as_i64().unwrap(),
+    )
+}
+
+#[test]
+fn a_study_on_two_workers_equals_the_librarys_and_reruns_recompute_only_what_changed() {
+    let dir = tempfile::tempdir().unwrap();
+    let port = dpcap_tests::service::free_port();
+    let endpoint = format!("tcp/127.0.0.1:{port}");
+    let server = Server::start(
+        SERVER,
+        &dir.path().join("dpcap.sqlite"),
+        &["--workers", "0", "--zenoh-listen", &endpoint],
+    );
+    let _workers = [worker(WORKER, &endpoint, 1), worker(WORKER, &endpoint, 1)];
+
+    let first = submit(&server, &tunnel_study(1200.0));
+    assert_eq!(first["total"], 7, "{first}");
+    let id = first["id"].as_i64().unwrap();
+    wait_done(&server, id, 300);
+    let doc = report(&server, id);
+
+    // the model library's study of the same vessel, in process
+    let psv = Vessel::builtin("psv-80").unwrap();
+    let study = Study {
+        design: Design::Full,
+        axes: vec![Axis {
+            path: "thrusters.BT1.power_kw".into(),
+            values: (6..=12).map(|k| f64::from(k) * 100.0).collect(),
+        }],
+        links: vec![Link {
+            path: "thrusters.BT2.power_kw".into(),
+            follows: "thrusters.BT1.power_kw".into(),
+        }],
+        objective: Objective::Level1 {
+            options: Level1Options::default(),
+        },
+        target: Some("L1(0, 0, NA, 4)".parse().unwrap()),
+    };
+    let library = run_study(&psv, &study, &AllVariants).unwrap();
+    assert_eq!(doc, serde_json::to_value(&library).unwrap());
+    assert_eq!(doc["least"]["value"], 1000.0, "{}", doc["least"]);
+    assert_eq!(doc["least"]["below"], 900.0);
+    assert_eq!(doc["variants"][3]["installed_power_kw"], 5800.0);
+
+    let (status, kind, _) = call(
+        "GET",
+        &server.api(&format!("jobs/{id}/study?format=csv")),
+        None,
+    );
+    assert_eq!((status, kind.as_str()), (200, "text/csv"));
+    let (_, _, csv) = call(
+        "GET",
+        &server.api(&format!("jobs/{id}/study?format=csv")),
+        None,
+    );
+    let text = csv.as_str().unwrap_or_default();
+    assert!(text.starts_with("thrusters.BT1.power_kw,thrusters.BT2.power_kw,installed_power_kw,"));
+    assert_eq!(text.lines().count(), 8, "{text}");
+
+    // the same study again: nothing to compute
+    let again = submit(&server, &tunnel_study(1200.0));
+    assert_eq!(
+        (counts(&again), again["status"].clone()),
+        ((7, 0), json!("done"))
+    );
+    // an axis two values longer: only the two new variants are computed
+    let longer = submit(&server, &tunnel_study(1400.0));
+    assert_eq!(counts(&longer), (7, 2), "{longer}");
+    wait_done(&server, longer["id"].as_i64().unwrap(), 300);
+
+    // the base vessel's tunnel power changes: every variant sets it, so none of them changed
+    let (_, _, current) = call("GET", &server.api("vessels/psv-80"), None);
+    let mut vessel = current["vessel"].clone();
+    let bt1 = vessel["thrusters"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .position(|t| t["name"] == "BT1")
+        .unwrap();
+    vessel["thrusters"][bt1]["power_kw"] = json!(1100.0);
+    let put = |v: &Value| {
+        let (status, _, put) = call("PUT", &server.api("vessels/psv-80"), Some(&v.to_string()));
+        assert_eq!(status, 201, "{put}");
+    };
+    put(&vessel);
+    let rerun = |job: i64| {
+        let (status, _, doc) = call(
+            "POST",
+            &server.api(&format!("jobs/{job}/rerun")),
+            Some("{}"),
+        );
+        assert_eq!(status, 202, "{doc}");
+        doc
+    };
+    let same = rerun(id);
+    assert_eq!(
+        (same["revision"].clone(), counts(&same)),
+        (json!(2), (7, 0)),
+        "{same}"
+    );
+    // its hull changes: every variant is recomputed
+    let area = vessel["wind"]["lateral_area"].as_f64().unwrap();
+    vessel["wind"]["lateral_area"] = json!(area * 1.2);
+    put(&vessel);
+    let hull = rerun(id);
+    assert_eq!(
+        (hull["revision"].clone(), counts(&hull)),
+        (json!(3), (0, 7)),
+        "{hull}"
+    );
+    let hull_id = hull["id"].as_i64().unwrap();
+    wait_done(&server, hull_id, 300);
+    let bigger = report(&server, hull_id);
+    let limit =
+        |doc: &Value, k: usize| doc["variants"][k]["level1"]["intact"]["limit_wind_mps"].clone();
+    let (before, after) = (limit(&doc, 3), limit(&bigger, 3));
+    let pairs = before
+        .as_array()
+        .unwrap()
+        .iter()
+        .zip(after.as_array().unwrap());
+    assert!(
+        pairs.clone().all(|(b, a)| a.as_f64() <= b.as_f64())
+            && pairs.clone().any(|(b, a)| a.as_f64() < b.as_f64()),
+        "a larger wind area holds less wind, never more"
+    );
+}
+
+#[test]
+fn a_bad_study_is_refused_naming_its_field_and_a_bad_variant_fails_alone() {
+    let dir = tempfile::tempdir().unwrap();
+    let server = Server::start(
+        SERVER,
+        &dir.path().join("dpcap.sqlite"),
+        &["--workers", "1"],
+    );
+    let refused = |job: Value, field: &str, needle: &str| {
+        let (status, kind, body) = call("POST", &server.api("jobs"), Some(&job.to_string()));
+        assert_problem(status, &kind, &body, 422, needle);
+        assert_eq!(body["errors"][0]["field"], field, "{body}");
+    };
+    refused(
+        json!({"kind": "study", "vessel": "psv-80", "axes": [{"path": "thrusters.BT1.power_kv", "values": [1.0]}]}),
+        "axes[0].path",
+        "near it: thrusters.BT1.power_kw",
+    );
+    refused(
+        json!({"kind": "study", "vessel": "psv-80", "axes": [
+            {"path": "hull.lpp", "values": {"from": 60.0, "to": 100.0, "step": 0.01}},
+            {"path": "hull.beam", "values": {"from": 10.0, "to": 30.0, "step": 0.1}}]}),
+        "design",
+        "more than the limit of 100000",
+    );
+    refused(
+        json!({"kind": "study", "vessel": "psv-80", "axes": [{"path": "hull.lpp", "values": [80.0]}], "target": "L1(8, 6)"}),
+        "target",
+        "is not a target like",
+    );
+    refused(
+        json!({"kind": "study", "vessel": "psv-80", "axes": [{"path": "hull.lpp", "values": [80.0]}],
+               "links": [{"path": "wind.lateral_area", "follows": "hull.beam"}]}),
+        "links",
+        "not an axis",
+    );
+
+    // a negative power is no vessel: that variant says why, the others are computed
+    let accepted = submit(
+        &server,
+        &json!({"kind": "study", "vessel": "psv-80",
+                "axes": [{"path": "thrusters.BT1.power_kw", "values": [-100.0, 900.0]}]}),
+    );
+    let id = accepted["id"].as_i64().unwrap();
+    wait_done(&server, id, 300);
+    let doc = report(&server, id);
+    let bad = &doc["variants"][0];
+    assert!(
+        bad["status"]
+            .as_str()
+            .unwrap()
+            .contains("thrusters.BT1.power_kw"),
+        "{bad}"
+    );
+    assert!(bad.get("level1").is_none() && bad["installed_power_kw"].is_null());
+    assert_eq!(doc["variants"][1]["status"], "ok");
+    let (status, _, listed) = call("GET", &server.api("vessels/psv-80/parameters"), None);
+    assert_eq!(status, 200);
+    assert!(
+        listed
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|p| p["path"] == "thrusters.BT1.power_kw" && p["value"] == 900.0),
+        "{listed}"
+    );
+}
