@@ -55,8 +55,9 @@ pub struct StudyArgs {
     /// A notation to reach, read as "at least": 'L1(8, 6, 5, 3)' (C, D may be NA).
     #[arg(long)]
     target: Option<String>,
-    /// The design of the variants: full (every combination) or sobol:N (N space-filling points,
-    /// for many axes; N a power of 2 gives every axis's values in equal shares).
+    /// The design of the variants: full (every combination), sobol:N (N space-filling points,
+    /// for many axes; N a power of 2 gives every axis's values in equal shares) or tornado
+    /// (each axis at its least and greatest value around the base design).
     #[arg(long, default_value = "full")]
     design: String,
     /// Print the vessel's parameters (path and value) and stop.
@@ -188,6 +189,38 @@ fn table(r: &StudyReport) -> String {
             (None, Some(reason)) => writeln!(s, "no least value: {reason}"),
             (None, None) => Ok(()),
         };
+    }
+    if let Some(p) = &r.least_power {
+        let _ = match (p.variant, p.installed_power_kw) {
+            (Some(k), Some(kw)) => writeln!(
+                s,
+                "least installed power meeting the target: {kw:.0} kW (variant {k}; {} of {} meet it)",
+                p.meeting,
+                r.variants.len()
+            ),
+            _ => writeln!(s, "no least power: no variant meets the target"),
+        };
+    }
+    let _ = writeln!(
+        s,
+        "Pareto front (installed power against the worst case's mean limiting wind): variants {:?}",
+        r.pareto
+    );
+    if let Some(t) = &r.tornado {
+        let mps = |x: Option<f64>| x.map_or("-".to_string(), |x| format!("{x:.2}"));
+        let _ = writeln!(s, "tornado around the base ({} m/s):", mps(t.base_mps));
+        for b in &t.bars {
+            let _ = writeln!(
+                s,
+                "  {}: {} at {}, {} at {} (swing {} m/s)",
+                b.path,
+                mps(b.low_mps),
+                b.low_value,
+                mps(b.high_mps),
+                b.high_value,
+                mps(b.swing_mps)
+            );
+        }
     }
     s
 }

@@ -3,12 +3,15 @@
 //! - the variant at the vessel's own value is the vessel's own Level 1, exactly;
 //! - in the 2016 edition more tunnel power never lowers a number;
 //! - the least power for a target notation meets it, and the value below does not;
-//! - a variant the vessel cannot take fails with the validation's reason, and the study goes on.
+//! - a variant the vessel cannot take fails with the validation's reason, and the study goes on;
+//! - the least installed power over two axes meets the target and nothing with less does; the
+//!   Pareto front dominates every other variant; a tornado centres on the base vessel.
 
 use dpcap_shared::Vessel;
 use dpcap_shared::capability::level1::capability::{Level1Options, level1};
 use dpcap_shared::capability::study::design::{Axis, Design, Link};
 use dpcap_shared::capability::study::parameters::with_values;
+use dpcap_shared::capability::study::searches::capability_mps;
 use dpcap_shared::capability::study::{Level1Objective, VariantsInOrder, level1_study};
 use dpcap_shared::thrust::Edition;
 use dpcap_shared::work::parallel::AllVariants;
@@ -158,4 +161,132 @@ fn a_variant_the_vessel_cannot_take_fails_with_its_reason_and_the_study_goes_on(
         r.variants[1].level1.as_ref().unwrap().notation,
         own.notation
     );
+}
+
+/// The tunnels' power (BT2 with BT1) and the azimuths' (AZ2 with AZ1).
+fn tunnels_and_azimuths() -> (Vec<Axis>, Vec<Link>) {
+    let link = |path: &str, follows: &str| Link {
+        path: path.into(),
+        follows: follows.into(),
+    };
+    let axes = vec![
+        Axis {
+            path: "thrusters.BT1.power_kw".into(),
+            values: vec![600.0, 900.0, 1200.0, 1500.0],
+        },
+        Axis {
+            path: "thrusters.AZ1.power_kw".into(),
+            values: vec![1600.0, 2000.0, 2400.0],
+        },
+    ];
+    let links = vec![
+        link("thrusters.BT2.power_kw", "thrusters.BT1.power_kw"),
+        link("thrusters.AZ2.power_kw", "thrusters.AZ1.power_kw"),
+    ];
+    (axes, links)
+}
+
+#[test]
+fn the_least_power_over_two_axes_meets_the_target_and_the_pareto_front_dominates_the_rest() {
+    let psv = Vessel::builtin("psv-80").unwrap();
+    let (axes, links) = tunnels_and_azimuths();
+    let target = "L1(0, 0, NA, 4)".parse().unwrap();
+    let options = Level1Options::default();
+    let r = level1_study(
+        &psv,
+        Design::Full,
+        axes,
+        links,
+        &options,
+        Some(target),
+        &AllVariants,
+    )
+    .unwrap();
+    let found = r.least_power.as_ref().unwrap();
+    let k = found.variant.unwrap();
+    let meets = |v: &dpcap_shared::capability::study::Variant| {
+        v.level1.as_ref().unwrap().numbers.d.unwrap() >= 4
+    };
+    assert!(meets(&r.variants[k]));
+    let least_kw = found.installed_power_kw.unwrap();
+    for v in &r.variants {
+        if v.installed_power_kw.unwrap() < least_kw {
+            assert!(
+                !meets(v),
+                "{:?} has less power and meets the target",
+                v.values
+            );
+        }
+    }
+    assert!(
+        found.meeting > 0 && found.meeting < r.variants.len(),
+        "{found:?}"
+    );
+    // the front: power and capability both rise along it, and each other variant is dominated
+    let figure = |k: usize| capability_mps(&r.variants[k]).unwrap();
+    let power = |k: usize| r.variants[k].installed_power_kw.unwrap();
+    assert!(r.pareto.len() >= 2, "{:?}", r.pareto);
+    for w in r.pareto.windows(2) {
+        assert!(power(w[1]) > power(w[0]) && figure(w[1]) > figure(w[0]));
+    }
+    for k in (0..r.variants.len()).filter(|k| !r.pareto.contains(k)) {
+        assert!(
+            r.pareto
+                .iter()
+                .any(|&f| power(f) <= power(k) && figure(f) >= figure(k)),
+            "variant {k} is not dominated"
+        );
+    }
+}
+
+#[test]
+fn a_tornado_centres_on_the_base_and_a_larger_wind_area_holds_less() {
+    let psv = Vessel::builtin("psv-80").unwrap();
+    let options = Level1Options {
+        edition: Edition::Dnv2016,
+        ..Level1Options::default()
+    };
+    let axes = vec![
+        Axis {
+            path: "wind.lateral_area".into(),
+            values: vec![500.0, 700.0, 900.0],
+        },
+        Axis {
+            path: "thrusters.BT1.power_kw".into(),
+            values: vec![600.0, 1200.0],
+        },
+    ];
+    let r = level1_study(
+        &psv,
+        Design::Tornado,
+        axes,
+        vec![],
+        &options,
+        None,
+        &AllVariants,
+    )
+    .unwrap();
+    assert_eq!(r.variants.len(), 5);
+    // the centre is psv-80 itself
+    let own = level1(&psv, &options).unwrap();
+    let mean = |w: &[f64]| w.iter().sum::<f64>() / w.len() as f64;
+    let tornado = r.tornado.as_ref().unwrap();
+    assert_eq!(
+        tornado.base_mps,
+        Some(mean(&own.worst_case.as_ref().unwrap().limit_wind_mps))
+    );
+    let bar = |path: &str| tornado.bars.iter().find(|b| b.path == path).unwrap();
+    let base = tornado.base_mps.unwrap();
+    let area = bar("wind.lateral_area");
+    assert!(
+        area.low_mps.unwrap() > base && area.high_mps.unwrap() < base,
+        "{area:?}"
+    );
+    let tunnel = bar("thrusters.BT1.power_kw");
+    assert!(
+        tunnel.low_mps.unwrap() <= base && tunnel.high_mps.unwrap() >= base,
+        "{tunnel:?}"
+    );
+    // the widest swing first
+    assert!(tornado.bars[0].swing_mps >= tornado.bars[1].swing_mps);
 }

@@ -1,6 +1,7 @@
 //! Service benchmarks with real processes: the paper's grid through `dpcap-server` and
 //! `dpcap-worker`s over zenoh against the same grid in process; one worker thread against two
-//! worker processes of one thread; job submission latency; the event stream's rate.
+//! worker processes of one thread; job submission latency; the event stream's rate; a
+//! 1,000-variant design study (`-- study`).
 //!
 //! `cargo bench -p dpcap-tests --bench service` prints every figure (medians of the repeats).
 
@@ -543,6 +544,89 @@ fn main() {
     if part("events") {
         event_stream(dir, cores);
     }
+    if part("study") {
+        study(dir, cores);
+    }
+}
+
+/// psv-80's three axes of ten values: the tunnels' power (BT2 with BT1), the azimuths' power
+/// (AZ2 with AZ1) and the wind area: 1,000 variants, each a Level 1 in 36 directions.
+fn thousand_variants() -> Value {
+    json!({"kind": "study", "vessel": "psv-80",
+           "axes": [
+               {"path": "thrusters.BT1.power_kw", "values": {"from": 600.0, "to": 1500.0, "step": 100.0}},
+               {"path": "thrusters.AZ1.power_kw", "values": {"from": 1600.0, "to": 2500.0, "step": 100.0}},
+               {"path": "wind.lateral_area", "values": {"from": 500.0, "to": 950.0, "step": 50.0}}],
+           "links": [
+               {"path": "thrusters.BT2.power_kw", "follows": "thrusters.BT1.power_kw"},
+               {"path": "thrusters.AZ2.power_kw", "follows": "thrusters.AZ1.power_kw"}]})
+}
+
+/// A 1,000-variant Level 1 study through the service: the wall time from the POST to the end
+/// event on 1 and 2 worker processes of one thread (and one of two threads), the coordinator's
+/// CPU per variant, and the same study in process on all cores.
+fn study(dir: &std::path::Path, cores: usize) {
+    let job = thousand_variants();
+    let mut walls = std::collections::BTreeMap::new();
+    for (workers, threads) in [(1, 1), (2, 1), (1, cores)] {
+        let mut wall = vec![];
+        let mut cpu_per_variant = vec![];
+        for _ in 0..REPEATS {
+            let (server, _procs) = cluster(dir, workers, threads);
+            let pid = server.process.child.id();
+            let before = cpu_s(pid);
+            let started = Instant::now();
+            let id = submit(&server, &job)["id"].as_i64().expect("job id");
+            let followed = events(&server, id);
+            wall.push(started.elapsed().as_secs_f64());
+            assert_eq!(
+                followed.last().map(|e| e.1["status"].clone()),
+                Some(json!("done"))
+            );
+            cpu_per_variant.push((cpu_s(pid) - before) / 1000.0 * 1e3);
+            let (status, _, report) = call("GET", &server.api(&format!("jobs/{id}/study")), None);
+            assert_eq!(status, 200, "{report}");
+            let variants = report["variants"].as_array().expect("variants");
+            let failed = variants.iter().filter(|v| v["status"] != "ok").count();
+            assert_eq!(
+                (variants.len(), failed),
+                (1000, 0),
+                "1,000 variants, 0 failed"
+            );
+        }
+        let median_wall = median(wall);
+        walls.insert((workers, threads), median_wall);
+        println!(
+            "study (1,000 psv-80 variants, Level 1 in 36 directions): {workers} worker(s) x \
+             {threads} thread(s): {median_wall:.2} s, coordinator CPU {:.3} ms per variant; 0 failed",
+            median(cpu_per_variant)
+        );
+    }
+    println!(
+        "study: 2 workers x 1 thread against 1 x 1: {:.2}x",
+        walls[&(1, 1)] / walls[&(2, 1)]
+    );
+    let vessel = dpcap_shared::Vessel::builtin("psv-80").expect("psv-80");
+    let in_process: Vec<f64> = (0..REPEATS)
+        .map(|_| {
+            let started = Instant::now();
+            let request: dpcap_server::service::study::StudyRequest =
+                serde_json::from_value(job.clone()).expect("the request");
+            let planned = request.study(&vessel).expect("the study");
+            let r = dpcap_shared::capability::study::run_study(
+                &vessel,
+                &planned,
+                &dpcap_shared::work::parallel::AllVariants,
+            )
+            .expect("it runs");
+            assert_eq!(r.variants.len(), 1000);
+            started.elapsed().as_secs_f64()
+        })
+        .collect();
+    println!(
+        "study in process on {cores} rayon threads: {:.2} s",
+        median(in_process)
+    );
 }
 
 fn grid(dir: &std::path::Path, cores: usize) {

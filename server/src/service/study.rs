@@ -66,7 +66,8 @@ pub struct StudyRequest {
     /// Parameters that take an axis's value (AZ2's power with AZ1's).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub links: Vec<Link>,
-    /// `full` (every combination, the default) or `sobol:N` (N space-filling points).
+    /// `full` (every combination, the default), `sobol:N` (N space-filling points) or
+    /// `tornado` (each axis at its ends around the base design: the report's `tornado`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     #[schema(value_type = Option<String>, example = "full")]
     pub design: Option<String>,
@@ -188,7 +189,7 @@ fn design_problem(e: DesignError) -> Problem {
 /// keeps them in its hash; the worker reports why).
 pub fn study_items(vessel: &Vessel, request: &StudyRequest) -> Result<WorkItems, Problem> {
     let study = request.study(vessel)?;
-    let chosen = study.variants().map_err(design_problem)?;
+    let chosen = study.variants(vessel).map_err(design_problem)?;
     let objective = serde_json::to_value(&study.objective).map_err(Problem::internal)?;
     let doc = document(vessel);
     let digest =

@@ -56,6 +56,9 @@ pub enum Design {
     /// at position floor(u n) of its n values: space-filling for many axes, every axis's values
     /// in equal shares where n divides N (N a power of 2).
     Sobol(u32),
+    /// One at a time around the base design, for a tornado chart: the base vessel first, then
+    /// per axis its least and its greatest value with every other axis at the base's value.
+    Tornado,
 }
 
 impl std::str::FromStr for Design {
@@ -64,13 +67,16 @@ impl std::str::FromStr for Design {
     fn from_str(text: &str) -> Result<Self, String> {
         match text.trim() {
             "full" => Ok(Design::Full),
+            "tornado" => Ok(Design::Tornado),
             t => {
                 let n = t
                     .strip_prefix("sobol:")
                     .and_then(|n| n.parse::<u32>().ok())
                     .filter(|&n| (1..=SOBOL_MAX).contains(&n))
                     .ok_or_else(|| {
-                        format!("'{t}' is not full or sobol:N with N from 1 to {SOBOL_MAX}")
+                        format!(
+                            "'{t}' is not full, tornado or sobol:N with N from 1 to {SOBOL_MAX}"
+                        )
                     })?;
                 Ok(Design::Sobol(n))
             }
@@ -83,6 +89,7 @@ impl From<Design> for String {
         match design {
             Design::Full => "full".into(),
             Design::Sobol(n) => format!("sobol:{n}"),
+            Design::Tornado => "tornado".into(),
         }
     }
 }
@@ -99,14 +106,49 @@ impl TryFrom<String> for Design {
 pub const SOBOL_MAX: u32 = 1 << 16;
 
 /// The variants of `design`, each as (path, value) pairs with the links' values after the axes'.
+/// `base` is each axis's value in the base vessel (a tornado design's centre).
 pub fn variants(
     design: Design,
     axes: &[Axis],
     links: &[Link],
+    base: &[f64],
 ) -> Result<Vec<Vec<(String, f64)>>, DesignError> {
     match design {
         Design::Full => full_factorial(axes, links),
         Design::Sobol(n) => sobol(axes, links, n),
+        Design::Tornado => tornado(axes, links, base),
+    }
+}
+
+/// The base, then per axis its least and greatest value, the others at the base's.
+fn tornado(
+    axes: &[Axis],
+    links: &[Link],
+    base: &[f64],
+) -> Result<Vec<Vec<(String, f64)>>, DesignError> {
+    check(axes, links)?;
+    let mut out = vec![with_links(axes, links, base)];
+    for (j, axis) in axes.iter().enumerate() {
+        let (low, high) = axis.range();
+        for end in [low, high] {
+            let mut chosen = base.to_vec();
+            chosen[j] = end;
+            out.push(with_links(axes, links, &chosen));
+        }
+    }
+    Ok(out)
+}
+
+impl Axis {
+    /// The least and the greatest value.
+    pub fn range(&self) -> (f64, f64) {
+        let low = self.values.iter().copied().fold(f64::INFINITY, f64::min);
+        let high = self
+            .values
+            .iter()
+            .copied()
+            .fold(f64::NEG_INFINITY, f64::max);
+        (low, high)
     }
 }
 
@@ -365,7 +407,7 @@ mod tests {
             values: (0..n).map(|k| k as f64).collect(),
         };
         let axes = [axis("a", 16), axis("b", 4), axis("c", 8)];
-        let v = variants(Design::Sobol(16), &axes, &[]).unwrap();
+        let v = variants(Design::Sobol(16), &axes, &[], &[]).unwrap();
         assert_eq!(v.len(), 16);
         for (j, n) in [(0, 16), (1, 4), (2, 8)] {
             let mut counts = vec![0; n];
@@ -375,10 +417,25 @@ mod tests {
             assert!(counts.iter().all(|&c| c == 16 / n), "axis {j}: {counts:?}");
         }
         // the same design again is the same variants; the points are not a grid's diagonal
-        assert_eq!(v, variants(Design::Sobol(16), &axes, &[]).unwrap());
+        assert_eq!(v, variants(Design::Sobol(16), &axes, &[], &[]).unwrap());
         assert!(v.iter().any(|p| p[1].1 as usize != p[0].1 as usize / 4));
         assert_eq!("sobol:64".parse::<Design>(), Ok(Design::Sobol(64)));
         assert!("sobol:0".parse::<Design>().is_err() && "latin".parse::<Design>().is_err());
+        // a tornado: the base, then each axis at its ends with the other at the base
+        let t = variants(Design::Tornado, &axes[..2], &[], &[5.0, 1.0]).unwrap();
+        let pairs = |v: &Vec<(String, f64)>| v.iter().map(|p| p.1).collect::<Vec<_>>();
+        let t: Vec<Vec<f64>> = t.iter().map(pairs).collect();
+        assert_eq!(
+            t,
+            vec![
+                vec![5.0, 1.0],
+                vec![0.0, 1.0],
+                vec![15.0, 1.0],
+                vec![5.0, 0.0],
+                vec![5.0, 3.0]
+            ]
+        );
+        assert_eq!("tornado".parse::<Design>(), Ok(Design::Tornado));
     }
 
     #[test]

@@ -8,6 +8,7 @@
 
 pub mod design;
 pub mod parameters;
+pub mod searches;
 pub mod table;
 
 use std::collections::BTreeMap;
@@ -77,7 +78,7 @@ impl Objective {
     }
 
     /// Whether a variant's result meets `target` (None: the variant has no result).
-    fn meets(&self, target: &NotationTarget, variant: &Variant) -> Option<bool> {
+    pub fn meets(&self, target: &NotationTarget, variant: &Variant) -> Option<bool> {
         match self {
             Objective::Level1 { .. } => variant.level1.as_ref().map(|l| target.met_by(&l.numbers)),
         }
@@ -141,15 +142,26 @@ pub struct Study {
 }
 
 impl Study {
-    /// Each variant's (path, value) pairs, in the report's order.
-    pub fn variants(&self) -> Result<Vec<Vec<(String, f64)>>, design::DesignError> {
-        variants(self.design, &self.axes, &self.links)
+    /// Each variant's (path, value) pairs on `base`, in the report's order.
+    pub fn variants(&self, base: &Vessel) -> Result<Vec<Vec<(String, f64)>>, design::DesignError> {
+        let known = parameters::parameters(base);
+        let at_base: Vec<f64> = self
+            .axes
+            .iter()
+            .map(|a| {
+                known
+                    .iter()
+                    .find(|(p, _)| *p == a.path)
+                    .map_or(f64::NAN, |(_, v)| *v)
+            })
+            .collect();
+        variants(self.design, &self.axes, &self.links, &at_base)
     }
 
     /// The work item of each variant on `base`.
     pub fn inputs(&self, base: &Vessel) -> Result<Vec<VariantInput>, design::DesignError> {
         Ok(self
-            .variants()?
+            .variants(base)?
             .into_iter()
             .map(|values| VariantInput {
                 vessel: base.clone(),
@@ -178,6 +190,14 @@ impl Study {
                 reason: Some("the least value is searched on a one-axis full study".into()),
             },
         });
+        let least_power = self
+            .target
+            .map(|t| searches::least_power(&self.objective, &t, &variants));
+        let pareto = searches::pareto_front(&variants);
+        let tornado = (self.design == Design::Tornado).then(|| {
+            let (base_mps, bars) = searches::tornado_bars(&self.axes, &variants);
+            Tornado { base_mps, bars }
+        });
         let Objective::Level1 { options } = &self.objective;
         StudyReport {
             vessel: vessel.to_string(),
@@ -189,6 +209,9 @@ impl Study {
             variants,
             target: self.target,
             least,
+            least_power,
+            pareto,
+            tornado,
         }
     }
 }
@@ -211,6 +234,25 @@ pub struct StudyReport {
     /// With a target on a one-axis study: the least value that meets it.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub least: Option<Least>,
+    /// With a target: the variant of least installed power that meets it, over every axis.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub least_power: Option<searches::LeastPower>,
+    /// The variants (indices) on the Pareto front of installed power against the capability
+    /// figure (the worst case's mean limiting wind, else intact), by increasing power.
+    #[serde(default)]
+    pub pareto: Vec<usize>,
+    /// A tornado design's sensitivity of the capability figure to each axis.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tornado: Option<Tornado>,
+}
+
+/// The capability figure at the base design and each axis's bar, the widest swing first.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+pub struct Tornado {
+    /// The base design's capability figure, m/s.
+    pub base_mps: Option<f64>,
+    pub bars: Vec<searches::TornadoBar>,
 }
 
 /// How a study's variants are computed: in order, or on all cores

@@ -1,10 +1,11 @@
 //! A study as a flat table, one row per variant: its values by path, installed power and
-//! thrust, status, and its objective's figures (for Level 1: the notation, A to D, and the least
-//! limiting wind intact and in the worst case). The CSV of `dpcap study` and of the API, and the
+//! thrust, status, and its objective's figures (for Level 1: the notation, A to D, and the mean
+//! limiting wind over the directions intact and in the worst case). The CSV of `dpcap study` and of the API, and the
 //! records their Parquet files are written from.
 
 use serde_json::{Map, Value, json};
 
+use super::searches::mean_limits;
 use super::{StudyReport, Variant};
 use crate::capability::static_capability::csv_field;
 
@@ -15,13 +16,9 @@ const LEVEL1_COLUMNS: [&str; 7] = [
     "B",
     "C",
     "D",
-    "intact_min_limit_wind_mps",
-    "worst_case_min_limit_wind_mps",
+    "intact_mean_limit_wind_mps",
+    "worst_case_mean_limit_wind_mps",
 ];
-
-fn least(values: &[f64]) -> Option<f64> {
-    values.iter().copied().reduce(f64::min)
-}
 
 /// One variant's row: every column present (null where the variant has no figure).
 fn record(paths: &[String], v: &Variant) -> Map<String, Value> {
@@ -33,14 +30,15 @@ fn record(paths: &[String], v: &Variant) -> Map<String, Value> {
     row.insert("installed_thrust_n".into(), json!(v.installed_thrust_n));
     row.insert("status".into(), json!(v.status));
     let l = v.level1.as_ref();
+    let means = mean_limits(v);
     let figures = [
         json!(l.map(|l| &l.notation)),
         json!(l.map(|l| l.numbers.a)),
         json!(l.map(|l| l.numbers.b)),
         json!(l.and_then(|l| l.numbers.c)),
         json!(l.and_then(|l| l.numbers.d)),
-        json!(l.and_then(|l| least(&l.intact.limit_wind_mps))),
-        json!(l.and_then(|l| l.worst_case.as_ref().and_then(|w| least(&w.limit_wind_mps)))),
+        json!(means.map(|m| m.0)),
+        json!(means.and_then(|m| m.1)),
     ];
     for (name, value) in LEVEL1_COLUMNS.iter().zip(figures) {
         row.insert((*name).into(), value);

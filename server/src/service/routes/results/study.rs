@@ -38,7 +38,7 @@ fn study_request(job: &JobRow) -> Result<StudyRequest, Problem> {
 
 #[utoipa::path(get, path = "/api/v1/jobs/{id}/study", tag = "results",
     params(("id" = i64, Path, description = "job id"), FormatQuery),
-    responses((status = 200, description = "the report of `dpcap study`: `axes` (each `path` and `values`), `variants` (each `values` by path, `installed_power_kw`, `installed_thrust_n`, `status` and its objective's report, e.g. `level1`), with a target `least`. CSV and Parquet: one row per variant (its values by path, installed power and thrust, status, notation, A to D, the least limiting wind intact and in the worst case)",
+    responses((status = 200, description = "the report of `dpcap study`: `axes` (each `path` and `values`), `variants` (each `values` by path, `installed_power_kw`, `installed_thrust_n`, `status` and its objective's report, e.g. `level1`), with a target `least`. CSV and Parquet: one row per variant (its values by path, installed power and thrust, status, notation, A to D, the mean limiting wind over the directions intact and in the worst case)",
             content((StudyReport = "application/json"), (String = "text/csv"), (ParquetFile = "application/vnd.apache.parquet"))),
         (status = 206, description = "the byte range asked of the Parquet file", content((ParquetFile = "application/vnd.apache.parquet"))),
         (status = 404, response = ProblemResponse),
