@@ -13,6 +13,7 @@ pub mod plot;
 pub mod simulate;
 pub mod site;
 pub mod study;
+pub mod study_plots;
 pub mod sweep;
 pub mod vessels;
 

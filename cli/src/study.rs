@@ -67,6 +67,10 @@ pub struct StudyArgs {
     /// not be a terminal) or table.
     #[arg(long, value_enum, default_value_t = StudyFormat::Table)]
     format: StudyFormat,
+    /// Write the study's charts as SVG into this folder: the objective against the axis (one
+    /// axis), a heat map (two axes), the Pareto front, the tornado (a tornado design).
+    #[arg(long)]
+    plot: Option<std::path::PathBuf>,
 }
 
 /// What `dpcap study` writes.
@@ -156,6 +160,11 @@ pub fn command(args: StudyArgs, out: &mut String) -> Result<ExitCode> {
         StudyFormat::Csv => out.push_str(&r.to_csv()),
         StudyFormat::Parquet => write_binary(&records_parquet(&r.records())?)?,
         StudyFormat::Table => out.push_str(&table(&r)),
+    }
+    if let Some(dir) = &args.plot {
+        for file in crate::study_plots::plot_study(&r, dir)? {
+            eprintln!("wrote {}", file.display());
+        }
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -1228,6 +1228,33 @@ fn study_writes_its_contract_json_and_finds_the_least_power_for_a_target() {
     }
     assert_eq!(doc["least"]["value"], 1000.0);
     assert_eq!(doc["least"]["below"], 900.0);
+    // the charts: the objective against the axis, the Pareto front; a tornado design's bars
+    let dir = tempfile::tempdir().unwrap();
+    let plots = dir.path().display().to_string();
+    let tornado = stdout_json(&dpcap(&[
+        "study",
+        "--vessel",
+        "psv-80",
+        "--design",
+        "tornado",
+        "--vary",
+        "thrusters.BT1.power_kw=600,1200",
+        "--vary",
+        "wind.lateral_area=500,900",
+        "--format",
+        "json",
+        "--plot",
+        &plots,
+    ]));
+    assert_eq!(tornado["variants"].as_array().unwrap().len(), 5);
+    assert_eq!(tornado["tornado"]["bars"].as_array().unwrap().len(), 2);
+    for (file, text) in [
+        ("study-pareto.svg", "Pareto front"),
+        ("study-tornado.svg", "wind.lateral_area"),
+    ] {
+        let svg = std::fs::read_to_string(dir.path().join(file)).unwrap();
+        assert!(svg.contains("<svg") && svg.contains(text), "{file}");
+    }
     let csv = dpcap(&[
         "study",
         "--vessel",

@@ -1,0 +1,330 @@
+//! `dpcap study --plot DIR`: a study's charts as SVG. The objective against the first axis (the
+//! DP numbers A to D with the target's, and the mean limiting wind intact and in the worst case),
+//! a heat map over two axes, the Pareto front of installed power against the capability figure,
+//! and a tornado design's bars.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result};
+use dpcap_shared::capability::study::searches::{capability_mps, mean_limits};
+use dpcap_shared::capability::study::{StudyReport, Tornado, Variant};
+use plotters::prelude::*;
+
+use crate::plot::{Line, Panel, palette, stacked_chart};
+
+/// Writes the charts that fit the study into `dir`; returns the files written.
+pub fn plot_study(r: &StudyReport, dir: &Path) -> Result<Vec<PathBuf>> {
+    std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    let mut written = vec![];
+    if r.axes.len() == 1 && r.tornado.is_none() {
+        let path = dir.join("study-axis.svg");
+        axis_chart(r, &path)?;
+        written.push(path);
+    }
+    if r.axes.len() == 2 && r.tornado.is_none() {
+        let path = dir.join("study-heatmap.svg");
+        heat_map(r, &path)?;
+        written.push(path);
+    }
+    let path = dir.join("study-pareto.svg");
+    pareto_chart(r, &path)?;
+    written.push(path);
+    if let Some(t) = &r.tornado {
+        let path = dir.join("study-tornado.svg");
+        tornado_chart(r, t, &path)?;
+        written.push(path);
+    }
+    Ok(written)
+}
+
+/// (axis value, figure) of the variants that have one, by axis value.
+fn along(r: &StudyReport, figure: impl Fn(&Variant) -> Option<f64>) -> Vec<(f64, f64)> {
+    let path = &r.axes[0].path;
+    let mut points: Vec<(f64, f64)> = r
+        .variants
+        .iter()
+        .filter_map(|v| Some((*v.values.get(path)?, figure(v)?)))
+        .collect();
+    points.sort_by(|a, b| a.0.total_cmp(&b.0));
+    points
+}
+
+fn axis_chart(r: &StudyReport, path: &Path) -> Result<()> {
+    let numbers = |v: &Variant| v.level1.as_ref().map(|l| l.numbers);
+    let mut dp = vec![];
+    let letters: [(&str, fn(_) -> Option<u8>); 4] = [
+        (
+            "A",
+            |n: dpcap_shared::capability::level1::results::Numbers| Some(n.a),
+        ),
+        ("B", |n| Some(n.b)),
+        ("C", |n| n.c),
+        ("D", |n| n.d),
+    ];
+    let (lo, hi) = r.axes[0].range();
+    for (k, (name, get)) in letters.iter().enumerate() {
+        let points = along(r, |v| numbers(v).and_then(get).map(f64::from));
+        if points.is_empty() {
+            continue;
+        }
+        dp.push(Line {
+            label: (*name).to_string(),
+            color: palette(k),
+            points,
+        });
+        let wanted = r.target.and_then(|t| match *name {
+            "A" => Some(t.a),
+            "B" => Some(t.b),
+            "C" => t.c,
+            _ => t.d,
+        });
+        if let Some(w) = wanted.filter(|w| *w > 0) {
+            dp.push(Line {
+                label: format!("target {name} = {w}"),
+                color: lighter(palette(k)),
+                points: vec![(lo, f64::from(w)), (hi, f64::from(w))],
+            });
+        }
+    }
+    let wind = vec![
+        Line {
+            label: "intact".into(),
+            color: palette(0),
+            points: along(r, |v| mean_limits(v).map(|m| m.0)),
+        },
+        Line {
+            label: "worst case".into(),
+            color: palette(1),
+            points: along(r, |v| mean_limits(v).and_then(|m| m.1)),
+        },
+    ];
+    stacked_chart(
+        path,
+        &format!(
+            "{}: DNV-ST-0111 Level 1 against {}",
+            r.vessel, r.axes[0].path
+        ),
+        &r.axes[0].path,
+        &[
+            Panel {
+                y_label: "DP number".into(),
+                lines: dp,
+            },
+            Panel {
+                y_label: "mean limiting wind, m/s".into(),
+                lines: wind,
+            },
+        ],
+    )
+}
+
+/// Half way to white: a target line beside its number's.
+fn lighter(c: RGBColor) -> RGBColor {
+    let half = |x: u8| ((u16::from(x) + 255) / 2) as u8;
+    RGBColor(half(c.0), half(c.1), half(c.2))
+}
+
+/// A blue (low) to red (high) scale on [0, 1].
+fn heat(u: f64) -> RGBColor {
+    let u = u.clamp(0.0, 1.0);
+    let mix = |a: f64, b: f64| (a + (b - a) * u).round() as u8;
+    RGBColor(mix(49.0, 215.0), mix(130.0, 48.0), mix(189.0, 39.0))
+}
+
+/// The capability figure over the two axes' grid, each cell labelled with its D number.
+fn heat_map(r: &StudyReport, path: &Path) -> Result<()> {
+    let (xs, ys) = (&r.axes[0].values, &r.axes[1].values);
+    let cells: Vec<(usize, usize, Option<f64>, String)> = r
+        .variants
+        .iter()
+        .filter_map(|v| {
+            let i = xs
+                .iter()
+                .position(|x| Some(x) == v.values.get(&r.axes[0].path))?;
+            let j = ys
+                .iter()
+                .position(|y| Some(y) == v.values.get(&r.axes[1].path))?;
+            let label = v.level1.as_ref().map_or("-".to_string(), |l| {
+                l.numbers.d.map_or("NA".into(), |d| d.to_string())
+            });
+            Some((i, j, capability_mps(v), label))
+        })
+        .collect();
+    let figures = cells.iter().filter_map(|c| c.2);
+    let (lo, hi) = figures.fold((f64::MAX, f64::MIN), |(a, b), f| (a.min(f), b.max(f)));
+    let root = SVGBackend::new(path, (900, 760)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let (title, body) = root.split_vertically(50);
+    title.titled(
+        &format!(
+            "{}: worst case's mean limiting wind (m/s, colour) and D (label)",
+            r.vessel
+        ),
+        ("sans-serif", 20),
+    )?;
+    let mut chart = ChartBuilder::on(&body)
+        .margin(14)
+        .x_label_area_size(44)
+        .y_label_area_size(80)
+        .build_cartesian_2d(0.0..xs.len() as f64, 0.0..ys.len() as f64)?;
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_desc(r.axes[0].path.as_str())
+        .y_desc(r.axes[1].path.as_str())
+        .x_labels(xs.len().min(12))
+        .y_labels(ys.len().min(12))
+        .x_label_formatter(&|x| label_at(xs, *x))
+        .y_label_formatter(&|y| label_at(ys, *y))
+        .draw()?;
+    for (i, j, figure, label) in &cells {
+        let (x, y) = (*i as f64, *j as f64);
+        let color = figure.map_or(RGBColor(220, 220, 220), |f| {
+            heat(if hi > lo { (f - lo) / (hi - lo) } else { 0.5 })
+        });
+        chart.draw_series(std::iter::once(Rectangle::new(
+            [(x, y), (x + 1.0, y + 1.0)],
+            color.filled(),
+        )))?;
+        chart.draw_series(std::iter::once(Text::new(
+            label.clone(),
+            (x + 0.42, y + 0.62),
+            ("sans-serif", 14).into_font().color(&WHITE),
+        )))?;
+    }
+    root.present()
+        .with_context(|| format!("writing {}", path.display()))?;
+    Ok(())
+}
+
+/// The value of a grid cell's centre on an axis of cells.
+fn label_at(values: &[f64], at: f64) -> String {
+    let k = at.floor() as usize;
+    values.get(k).map_or(String::new(), |v| format!("{v}"))
+}
+
+/// Every variant's (installed power, capability figure), the front joined.
+fn pareto_chart(r: &StudyReport, path: &Path) -> Result<()> {
+    let point = |v: &Variant| Some((v.installed_power_kw?, capability_mps(v)?));
+    let all: Vec<(f64, f64)> = r.variants.iter().filter_map(point).collect();
+    let front: Vec<(f64, f64)> = r
+        .pareto
+        .iter()
+        .filter_map(|&k| point(r.variants.get(k)?))
+        .collect();
+    let span = |f: fn(&(f64, f64)) -> f64| {
+        let (a, b) = all
+            .iter()
+            .map(f)
+            .fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(x), b.max(x)));
+        let pad = ((b - a) * 0.08).max(1.0);
+        if a > b {
+            (0.0, 1.0)
+        } else {
+            (a - pad, b + pad)
+        }
+    };
+    let ((x0, x1), (y0, y1)) = (span(|p| p.0), span(|p| p.1));
+    let root = SVGBackend::new(path, (900, 640)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let (title, body) = root.split_vertically(50);
+    title.titled(
+        &format!(
+            "{}: installed power against capability (Pareto front)",
+            r.vessel
+        ),
+        ("sans-serif", 20),
+    )?;
+    let mut chart = ChartBuilder::on(&body)
+        .margin(14)
+        .x_label_area_size(44)
+        .y_label_area_size(70)
+        .build_cartesian_2d(x0..x1, y0..y1)?;
+    chart
+        .configure_mesh()
+        .x_desc("installed thruster power, kW")
+        .y_desc("worst case's mean limiting wind, m/s")
+        .draw()?;
+    let grey = RGBColor(150, 150, 150);
+    chart
+        .draw_series(all.iter().map(|&p| Circle::new(p, 3, grey.filled())))?
+        .label("variants")
+        .legend(move |(x, y)| Circle::new((x + 10, y), 3, grey.filled()));
+    let red = palette(1);
+    chart
+        .draw_series(LineSeries::new(front.clone(), red.stroke_width(2)))?
+        .label("Pareto front")
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], red.stroke_width(2)));
+    chart.draw_series(front.iter().map(|&p| Circle::new(p, 5, red.filled())))?;
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::LowerRight)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()?;
+    root.present()
+        .with_context(|| format!("writing {}", path.display()))?;
+    Ok(())
+}
+
+/// Each axis's bar from its low to its high value's figure around the base's, widest on top.
+fn tornado_chart(r: &StudyReport, t: &Tornado, path: &Path) -> Result<()> {
+    let base = t.base_mps.unwrap_or(0.0);
+    let ends = t
+        .bars
+        .iter()
+        .flat_map(|b| [b.low_mps, b.high_mps])
+        .flatten()
+        .chain([base]);
+    let (lo, hi) = ends.fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(x), b.max(x)));
+    let pad = ((hi - lo) * 0.1).max(0.1);
+    let n = t.bars.len() as f64;
+    let root = SVGBackend::new(path, (960, 120 + 70 * t.bars.len() as u32)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let (title, body) = root.split_vertically(50);
+    title.titled(
+        &format!(
+            "{}: sensitivity of the worst case's mean limiting wind (base {base:.2} m/s)",
+            r.vessel
+        ),
+        ("sans-serif", 20),
+    )?;
+    let mut chart = ChartBuilder::on(&body)
+        .margin(14)
+        .x_label_area_size(44)
+        .y_label_area_size(230)
+        .build_cartesian_2d((lo - pad)..(hi + pad), 0.0..n)?;
+    let names: Vec<String> = t.bars.iter().map(|b| b.path.clone()).collect();
+    chart
+        .configure_mesh()
+        .disable_y_mesh()
+        .x_desc("worst case's mean limiting wind, m/s")
+        .y_labels(t.bars.len())
+        .y_label_formatter(&|y| {
+            let k = (n - y.floor() - 1.0) as usize;
+            names.get(k).cloned().unwrap_or_default()
+        })
+        .draw()?;
+    for (k, b) in t.bars.iter().enumerate() {
+        let y = n - k as f64 - 1.0;
+        for (end, value, color) in [
+            (b.low_mps, b.low_value, palette(0)),
+            (b.high_mps, b.high_value, palette(1)),
+        ] {
+            let Some(end) = end else { continue };
+            chart.draw_series(std::iter::once(Rectangle::new(
+                [(base, y + 0.2), (end, y + 0.8)],
+                color.mix(0.8).filled(),
+            )))?;
+            chart.draw_series(std::iter::once(Text::new(
+                format!("{value}"),
+                (end, y + 0.5),
+                ("sans-serif", 13).into_font(),
+            )))?;
+        }
+    }
+    chart.draw_series(LineSeries::new(vec![(base, 0.0), (base, n)], BLACK))?;
+    root.present()
+        .with_context(|| format!("writing {}", path.display()))?;
+    Ok(())
+}
