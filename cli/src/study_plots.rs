@@ -6,6 +6,7 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
+use dpcap_shared::capability::level1::results::Numbers;
 use dpcap_shared::capability::study::searches::{capability_mps, mean_limits};
 use dpcap_shared::capability::study::{StudyReport, Tornado, Variant};
 use plotters::prelude::*;
@@ -52,17 +53,9 @@ fn along(r: &StudyReport, figure: impl Fn(&Variant) -> Option<f64>) -> Vec<(f64,
 fn axis_chart(r: &StudyReport, path: &Path) -> Result<()> {
     let numbers = |v: &Variant| v.level1.as_ref().map(|l| l.numbers);
     let mut dp = vec![];
-    let letters: [(&str, fn(_) -> Option<u8>); 4] = [
-        (
-            "A",
-            |n: dpcap_shared::capability::level1::results::Numbers| Some(n.a),
-        ),
-        ("B", |n| Some(n.b)),
-        ("C", |n| n.c),
-        ("D", |n| n.d),
-    ];
     let (lo, hi) = r.axes[0].range();
-    for (k, (name, get)) in letters.iter().enumerate() {
+    for (k, name) in ["A", "B", "C", "D"].iter().enumerate() {
+        let get = |n: Numbers| [Some(n.a), Some(n.b), n.c, n.d][k];
         let points = along(r, |v| numbers(v).and_then(get).map(f64::from));
         if points.is_empty() {
             continue;
