@@ -174,6 +174,11 @@
       const over = r.site ? `built-in site ${r.site}` : `hindcast ${String(r.hindcast).slice(0, 12)}…`;
       return `operability over ${over}${o.failures ? "; intact and each group lost" : "; intact"}${o.window_hours ? `; ${o.window_hours} h windows` : ""}`;
     }
+    if (job.kind === "study") {
+      const list = (v) => (Array.isArray(v) ? v.join(", ") : `${v.from}:${v.to}:${v.step}`);
+      const axes = (r.axes || []).map((a) => `${a.path} = ${list(a.values)}`).join("; ");
+      return `design study (${r.objective || "level1"}, ${r.design || "full"}): ${axes}${r.target ? `; target ${r.target}` : ""}`;
+    }
     if (job.kind === "level3") {
       const o = r.options || {};
       const dirs = o.directions_deg ? o.directions_deg.length : 36;
@@ -346,6 +351,7 @@
     if (job.kind === "scenario") return scenarioPage(view, job);
     if (job.kind === "level3") return level3Page(view, job);
     if (job.kind === "operability") return operabilityPage(view, job);
+    if (job.kind === "study") return studyPage(view, job);
     return sweepPage(view, job);
   }
 
@@ -707,6 +713,89 @@
     };
     await draw();
     followJob(job, header, () => draw().catch((e) => flash(problemBox(e), true)));
+  }
+
+  // A design study: its charts (the objective against one axis, a heat map over two, the Pareto
+  // front, a tornado), the target searches' answers and one row per variant opening its page.
+  async function studyPage(view, job) {
+    document.title = `Study ${job.id} – dpcap`;
+    const header = jobHeader(job, `Design study ${job.id}: ${job.vessel}, revision ${job.revision}`);
+    const note = h("div", { id: "study-note" });
+    const box = (id, label) => h("div", { id, class: "plot", role: "img", "aria-label": label });
+    const plots = { axis: box("plot-study-axis", "DP numbers against the axis"), heatmap: box("plot-study-heatmap", "capability over two axes"),
+      pareto: box("plot-study-pareto", "installed power against capability"), tornado: box("plot-study-tornado", "sensitivity to each axis") };
+    const variants = h("div", { id: "study-variants" });
+    const base = `${API}/jobs/${job.id}/study`;
+    add(view, header.element, note, ...Object.values(plots), variants);
+    const draw = async () => {
+      let doc;
+      try {
+        doc = await api(`jobs/${job.id}/study`);
+      } catch (e) {
+        if (e.status !== 409) throw e;
+        note.replaceChildren(h("p", { class: "muted" }, (e.problem && e.problem.detail) || "not finished yet"));
+        return;
+      }
+      const failed = doc.variants.filter((v) => v.status !== "ok").length;
+      const found = [];
+      if (doc.least) {
+        found.push(h("p", { id: "study-least" }, doc.least.value === null ? `No least value: ${doc.least.reason}.`
+          : [`Least ${doc.axes[0].path} meeting the target: `, h("strong", {}, fmt(doc.least.value, 0)),
+            doc.least.below === null ? "" : ` (${fmt(doc.least.below, 0)} does not)`,
+            doc.least.failing_above.length ? `; above it ${doc.least.failing_above.join(", ")} fail again` : "", "."]));
+      }
+      if (doc.least_power) {
+        const lp = doc.least_power;
+        found.push(h("p", { id: "study-least-power" }, lp.variant === null ? "No variant meets the target."
+          : ["Least installed power meeting the target: ", h("strong", {}, `${fmt(lp.installed_power_kw, 0)} kW`), " (",
+            h("a", { href: `#/jobs/${job.id}/variants/${lp.variant}` }, `variant ${lp.variant}`), `; ${lp.meeting} of ${doc.variants.length} meet it).`]));
+      }
+      note.replaceChildren(
+        h("p", {}, `${doc.variants.length} variants (${doc.design}), DNV-ST-0111 Level 1 edition ${doc.edition}; ${failed} failed validation.`),
+        ...found,
+        h("p", {}, "Report: ", h("a", { href: base, download: `study-${job.id}.json` }, "JSON"), " · ",
+          h("a", { href: `${base}?format=csv`, download: `study-${job.id}.csv` }, "CSV"), " · ",
+          h("a", { href: `${base}?format=parquet`, download: `study-${job.id}.parquet` }, "Parquet")));
+      const figures = DpPlots.studyFigures(doc);
+      for (const [name, div] of Object.entries(plots)) {
+        if (figures[name]) plot(div, figures[name]);
+        else div.remove();
+      }
+      const paths = doc.axes.map((a) => a.path).concat(doc.links.map((l) => l.path));
+      const rows = doc.variants.map((v, k) => h("tr", {},
+        h("td", {}, h("a", { href: `#/jobs/${job.id}/variants/${k}` }, String(k))),
+        paths.map((p) => h("td", { class: "num" }, fmt(v.values[p], 1))),
+        h("td", { class: "num" }, v.installed_power_kw === null ? "–" : fmt(v.installed_power_kw, 0)),
+        h("td", {}, v.level1 ? v.level1.notation : v.status),
+        h("td", { class: "num" }, v.level1 ? fmt(DpPlots.variantCapability(v), 2) : "–"),
+        h("td", {}, doc.pareto.includes(k) ? "Pareto" : "")));
+      variants.replaceChildren(table("Variants", ["variant", ...paths, "installed power (kW)", "Level 1", "worst case's mean limiting wind (m/s)", ""],
+        rows, { id: "study-table" }));
+    };
+    await draw();
+    followJob(job, header, () => draw().catch((e) => flash(problemBox(e), true)));
+  }
+
+  // One variant of a study: its values and its Level 1, as the vessel page draws a vessel's.
+  async function variantPage(view, id, k) {
+    const job = await api(`jobs/${id}`);
+    document.title = `Variant ${k} of study ${id} – dpcap`;
+    const doc = await api(`jobs/${id}/study`);
+    const v = doc.variants[+k];
+    if (!v) throw new Error(`study ${id} has no variant ${k}`);
+    add(view, h("h1", {}, `Variant ${k} of study `, jobLink(job.id), `: ${job.vessel}, revision ${job.revision}`),
+      facts([...Object.entries(v.values).map(([p, x]) => [p, fmt(x, 2)]),
+        ["installed power", v.installed_power_kw === null ? "–" : `${fmt(v.installed_power_kw, 0)} kW`],
+        ["status", v.status]]));
+    if (!v.level1) return;
+    const report = Object.assign({ directions_deg: doc.directions_deg, edition: doc.edition, environment: [{ dp_number: 11 }],
+      failures: [] }, v.level1);
+    const figures = DpPlots.level1Figures(report);
+    const numbers = h("div", { id: "plot-variant-numbers", class: "plot compass", role: "img", "aria-label": "DP number polar" });
+    const wind = h("div", { id: "plot-variant-wind", class: "plot compass", role: "img", "aria-label": "limiting wind speed polar" });
+    add(view, h("p", { class: "notation" }, h("strong", { id: "variant-notation" }, v.level1.notation)), h("div", { class: "row" }, numbers, wind));
+    plot(numbers, figures.numbers);
+    plot(wind, figures.wind);
   }
 
   // One search of a Level 3 study: its runs, and the footprint of the worst realisation at the
@@ -1138,6 +1227,7 @@
     [/^#\/jobs$/, jobsPage],
     [/^#\/jobs\/(\d+)$/, jobPage],
     [/^#\/jobs\/(\d+)\/cases\/(\d+)$/, casePage],
+    [/^#\/jobs\/(\d+)\/variants\/(\d+)$/, variantPage],
     [/^#\/vessels$/, vesselsPage],
     [/^#\/vessels\/([^/?]+)(?:\?revision=(\d+))?$/, vesselPage],
   ];

@@ -221,6 +221,83 @@ const DpPlots = (() => {
     };
   }
 
+  // ---- design studies
+
+  // A variant's capability figure: the mean limiting wind over the directions, m/s, in the worst
+  // case where there is one, else intact (the figure of the report's Pareto front and tornado).
+  function variantCapability(v) {
+    if (!v.level1) return null;
+    const w = (v.level1.worst_case || v.level1.intact).limit_wind_mps;
+    return w.length ? w.reduce((a, b) => a + b, 0) / w.length : null;
+  }
+
+  // {axis, heatmap, pareto, tornado}: a study's figures (null where the study has no such one):
+  // the DP numbers against a one-axis study's value with the target's as dashed lines, the
+  // capability over a two-axis grid with D in each cell, installed power against capability with
+  // the Pareto front, and a tornado design's bars around the base.
+  function studyFigures(doc) {
+    const variants = doc.variants;
+    const ok = variants.map((v, k) => [v, k]).filter(([v]) => v.level1);
+    const figures = { axis: null, heatmap: null, pareto: null, tornado: null };
+    const [first, second] = doc.axes;
+    if (doc.axes.length === 1 && !doc.tornado) {
+      const x = ok.map(([v]) => v.values[first.path]);
+      const letters = [["A", (n) => n.A], ["B", (n) => n.B], ["C", (n) => n.C], ["D", (n) => n.D]];
+      const data = letters.map(([name, get], i) => ({
+        type: "scatter", mode: "lines+markers", name, x, y: ok.map(([v]) => get(v.level1.numbers)),
+        line: { color: COLORS[i], shape: "hv" },
+      }));
+      if (doc.target) {
+        letters.forEach(([name], i) => {
+          const want = doc.target[name.toLowerCase()];
+          if (want) data.push({ type: "scatter", mode: "lines", name: `target ${name} ≥ ${want}`, x: [Math.min(...first.values), Math.max(...first.values)],
+            y: [want, want], line: { color: COLORS[i], dash: "dash", width: 1 } });
+        });
+      }
+      figures.axis = { data, layout: baseLayout(`DP numbers against ${first.path}`, {
+        xaxis: axis(first.path), yaxis: axis("DP number", { dtick: 1, rangemode: "tozero" }) }) };
+    }
+    if (doc.axes.length === 2 && !doc.tornado) {
+      const at = (v) => [first.values.indexOf(v.values[first.path]), second.values.indexOf(v.values[second.path])];
+      const z = second.values.map(() => first.values.map(() => null));
+      const text = second.values.map(() => first.values.map(() => ""));
+      variants.forEach((v) => {
+        const [i, j] = at(v);
+        if (i < 0 || j < 0) return;
+        z[j][i] = variantCapability(v);
+        text[j][i] = v.level1 ? `D ${v.level1.numbers.D === null ? "NA" : v.level1.numbers.D}` : "failed";
+      });
+      figures.heatmap = { data: [{ type: "heatmap", x: first.values, y: second.values, z, text, texttemplate: "%{text}",
+        colorscale: "Viridis", colorbar: { title: { text: "m/s" } },
+        hovertemplate: `${first.path} %{x}<br>${second.path} %{y}<br>%{z:.2f} m/s, %{text}<extra></extra>` }],
+      layout: baseLayout("Worst case's mean limiting wind (m/s) and D", { xaxis: axis(first.path), yaxis: axis(second.path), hovermode: "closest" }) };
+    }
+    const point = (k) => [variants[k].installed_power_kw, variantCapability(variants[k])];
+    const front = doc.pareto.map(point);
+    figures.pareto = { data: [
+      { type: "scatter", mode: "markers", name: "variants", x: ok.map(([, k]) => point(k)[0]), y: ok.map(([, k]) => point(k)[1]),
+        customdata: ok.map(([, k]) => k), marker: { color: "#999", size: 7 }, hovertemplate: "variant %{customdata}: %{x} kW, %{y:.2f} m/s<extra></extra>" },
+      { type: "scatter", mode: "lines+markers", name: "Pareto front", x: front.map((p) => p[0]), y: front.map((p) => p[1]),
+        customdata: doc.pareto, marker: { color: COLORS[3], size: 9 }, line: { color: COLORS[3] },
+        hovertemplate: "variant %{customdata}: %{x} kW, %{y:.2f} m/s<extra></extra>" }],
+    layout: baseLayout("Installed thruster power against capability", { hovermode: "closest",
+      xaxis: axis("installed thruster power (kW)"), yaxis: axis("worst case's mean limiting wind (m/s)") }) };
+    if (doc.tornado) {
+      const t = doc.tornado;
+      const bars = t.bars.slice().reverse();
+      const base = t.base_mps;
+      const side = (name, get, value, color) => ({ type: "bar", orientation: "h", name, base,
+        y: bars.map((b) => b.path), x: bars.map((b) => (get(b) === null ? null : get(b) - base)),
+        text: bars.map((b) => `${value(b)}`), textposition: "outside", marker: { color },
+        hovertemplate: "%{y} at %{text}: %{base:.2f} %{x:+.2f} m/s<extra></extra>" });
+      figures.tornado = { data: [side("least value", (b) => b.low_mps, (b) => b.low_value, COLORS[0]),
+        side("greatest value", (b) => b.high_mps, (b) => b.high_value, COLORS[1])],
+      layout: baseLayout(`Sensitivity of the worst case's mean limiting wind (base ${base === null ? "–" : base.toFixed(2)} m/s)`, { barmode: "overlay", hovermode: "closest",
+        xaxis: axis("worst case's mean limiting wind (m/s)"), yaxis: axis("", { automargin: true }), margin: { l: 220, r: 30, t: 50, b: 55 } }) };
+    }
+    return figures;
+  }
+
   // Per heading the worst of the failure cases' utilisations: null where any of them cannot
   // produce the load's direction (no finite utilisation), or without failures.
   function worstUtilisation(doc) {
@@ -509,5 +586,5 @@ const DpPlots = (() => {
   }
 
   return { KN, COLORS, isSymmetric, coversHalf, polarPoints, polarFigure, level1Cases, level1Figures, level3Figures,
-    operabilityFigures, utilisationFigure, siteLimitsFigure, windowCurveFigure, footprintFigures, runFigures, hullOutline };
+    operabilityFigures, studyFigures, variantCapability, utilisationFigure, siteLimitsFigure, windowCurveFigure, footprintFigures, runFigures, hullOutline };
 })();

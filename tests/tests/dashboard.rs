@@ -1289,3 +1289,139 @@ fn the_vessel_page_draws_the_utilisation_and_site_limit_polars() {
         b.assert_no_console_errors("vessel psv-80 with the site panels");
     });
 }
+
+/// A design study's pages: a two-axis study draws its heat map (the API's figure per cell) and
+/// its Pareto front (the API's front), lists its variants, and a variant opens its own Level 1
+/// polars; a one-axis study draws the DP numbers against the axis with the target's line, and a
+/// tornado design its bars.
+#[test]
+fn a_studys_page_draws_the_heat_map_pareto_front_axis_and_tornado_and_opens_a_variant() {
+    run(async {
+        let s = service();
+        let base = s.server.url.clone();
+        let bt = json!({"path": "thrusters.BT1.power_kw", "values": [600.0, 900.0, 1200.0]});
+        let id = run_job(
+            &s,
+            &json!({"kind": "study", "vessel": "psv-80",
+                "axes": [bt, {"path": "thrusters.AZ1.power_kw", "values": [1600.0, 2400.0]}],
+                "links": [{"path": "thrusters.BT2.power_kw", "follows": "thrusters.BT1.power_kw"}],
+                "target": "L1(0, 0, NA, 4)"}),
+        );
+        let doc = get(&s, &format!("jobs/{id}/study"));
+        let b = Browser::start().await;
+        b.open(&base, &format!("jobs/{id}")).await;
+        b.until(
+            "the study's heat map and front drawn",
+            20,
+            "return ['plot-study-heatmap', 'plot-study-pareto'].every(id => \
+               document.getElementById(id) && document.getElementById(id).data) && \
+               !!document.getElementById('study-table')",
+        )
+        .await;
+        // the heat map's cells are each variant's worst case mean limiting wind
+        let z = b
+            .js("return document.getElementById('plot-study-heatmap').data[0].z")
+            .await;
+        let mean = |v: &Value| {
+            let w = numbers(&v["level1"]["worst_case"]["limit_wind_mps"]);
+            w.iter().flatten().sum::<f64>() / w.len() as f64
+        };
+        let variants = doc["variants"].as_array().unwrap();
+        // variant k = 2 i + j: BT power i (x), azimuth power j (y)
+        for (k, v) in variants.iter().enumerate() {
+            let cell = z[k % 2][k / 2].as_f64().unwrap();
+            assert!((cell - mean(v)).abs() < 1e-9, "variant {k}: {cell}");
+        }
+        let pareto = traces(&b, "plot-study-pareto").await;
+        let front = b
+            .js("return document.getElementById('plot-study-pareto').data[1].customdata")
+            .await;
+        assert_eq!(front, doc["pareto"]);
+        assert_eq!(pareto[1]["name"], "Pareto front");
+        assert!(
+            b.js("return !document.getElementById('plot-study-axis')")
+                .await
+                == json!(true)
+        );
+        let rows = b
+            .js("return document.querySelectorAll('#study-table tbody tr').length")
+            .await;
+        assert_eq!(rows, json!(6));
+        let least = b
+            .find("#study-least-power")
+            .await
+            .text()
+            .await
+            .expect("text");
+        assert!(least.contains("kW"), "{least}");
+        b.screenshot("study").await;
+        b.assert_no_console_errors("study");
+
+        // a variant's own Level 1 page
+        b.open(&base, &format!("jobs/{id}/variants/3")).await;
+        b.until(
+            "the variant's polars drawn",
+            20,
+            "const d = document.getElementById('plot-variant-wind'); return !!(d && d.data)",
+        )
+        .await;
+        let notation = b
+            .find("#variant-notation")
+            .await
+            .text()
+            .await
+            .expect("text");
+        assert_eq!(
+            notation,
+            doc["variants"][3]["level1"]["notation"].as_str().unwrap()
+        );
+        let wind = traces(&b, "plot-variant-wind").await;
+        assert_eq!(wind[0]["name"], "intact");
+        b.assert_no_console_errors("variant");
+
+        // one axis: the DP numbers against it and the target's D; a tornado's bars
+        let one = run_job(
+            &s,
+            &json!({"kind": "study", "vessel": "psv-80", "axes": [bt], "target": "L1(0, 0, NA, 4)"}),
+        );
+        b.open(&base, &format!("jobs/{one}")).await;
+        b.until(
+            "the axis chart drawn",
+            20,
+            "const d = document.getElementById('plot-study-axis'); return !!(d && d.data)",
+        )
+        .await;
+        let axis = traces(&b, "plot-study-axis").await;
+        let names: Vec<&str> = axis.iter().filter_map(|t| t["name"].as_str()).collect();
+        assert_eq!(names, ["A", "B", "C", "D", "target D ≥ 4"]);
+        assert_eq!(
+            numbers(&axis[0]["x"]),
+            [Some(600.0), Some(900.0), Some(1200.0)]
+        );
+        let tornado = run_job(
+            &s,
+            &json!({"kind": "study", "vessel": "psv-80", "design": "tornado",
+                "axes": [bt, {"path": "wind.lateral_area", "values": [500.0, 900.0]}]}),
+        );
+        let t = get(&s, &format!("jobs/{tornado}/study"));
+        b.open(&base, &format!("jobs/{tornado}")).await;
+        b.until(
+            "the tornado drawn",
+            20,
+            "const d = document.getElementById('plot-study-tornado'); return !!(d && d.data)",
+        )
+        .await;
+        let bars = traces(&b, "plot-study-tornado").await;
+        // the widest bar on top: plotly draws the last category highest
+        let paths: Vec<String> = t["tornado"]["bars"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .rev()
+            .map(|b| b["path"].as_str().unwrap().to_string())
+            .collect();
+        assert_eq!(bars[0]["y"], json!(paths));
+        b.screenshot("study-tornado").await;
+        b.assert_no_console_errors("tornado");
+    });
+}

@@ -203,6 +203,7 @@ impl Study {
             vessel: vessel.to_string(),
             objective: self.objective.name().into(),
             edition: options.edition,
+            directions_deg: options.directions_deg.clone(),
             design: self.design,
             axes: self.axes.clone(),
             links: self.links.clone(),
@@ -223,7 +224,9 @@ pub struct StudyReport {
     pub vessel: String,
     pub objective: String,
     pub edition: crate::thrust::Edition,
-    /// `full` or `sobol:N`.
+    /// The directions of every variant's Level 1 (its per-direction arrays follow them), deg.
+    pub directions_deg: Vec<f64>,
+    /// `full`, `sobol:N` or `tornado`.
     #[cfg_attr(feature = "openapi", schema(value_type = String, example = "full"))]
     pub design: Design,
     pub axes: Vec<Axis>,
