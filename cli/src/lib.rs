@@ -14,6 +14,7 @@ pub mod simulate;
 pub mod site;
 pub mod study;
 pub mod study_plots;
+pub mod study_report;
 pub mod sweep;
 pub mod vessels;
 

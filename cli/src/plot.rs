@@ -133,8 +133,25 @@ fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
 
 /// Panels stacked vertically over a shared x axis (time), each with its legend.
 pub fn stacked_chart(path: &Path, title: &str, x_label: &str, panels: &[Panel]) -> Result<()> {
-    let height = 90 + 260 * panels.len() as u32;
-    let root = SVGBackend::new(path, (960, height)).into_drawing_area();
+    let root = SVGBackend::new(path, stacked_size(panels)).into_drawing_area();
+    stacked_on(&root, title, x_label, panels)?;
+    root.present()
+        .with_context(|| format!("writing {}", path.display()))?;
+    Ok(())
+}
+
+/// The size of a stacked chart of `panels`, px.
+pub fn stacked_size(panels: &[Panel]) -> (u32, u32) {
+    (960, 90 + 260 * panels.len() as u32)
+}
+
+/// [`stacked_chart`] drawn on `root` (a file's or a string's SVG).
+pub fn stacked_on(
+    root: &DrawingArea<SVGBackend<'_>, plotters::coord::Shift>,
+    title: &str,
+    x_label: &str,
+    panels: &[Panel],
+) -> Result<()> {
     root.fill(&WHITE)?;
     let (title_area, body) = root.split_vertically(50);
     title_area.titled(title, ("sans-serif", 22))?;
@@ -181,8 +198,6 @@ pub fn stacked_chart(path: &Path, title: &str, x_label: &str, panels: &[Panel]) 
             .label_font(("sans-serif", 13))
             .draw()?;
     }
-    root.present()
-        .with_context(|| format!("writing {}", path.display()))?;
     Ok(())
 }
 

@@ -71,6 +71,9 @@ pub struct StudyArgs {
     /// axis), a heat map (two axes), the Pareto front, the tornado (a tornado design).
     #[arg(long)]
     plot: Option<std::path::PathBuf>,
+    /// Write the study as one HTML page (prints to PDF): the findings, the charts, the variants.
+    #[arg(long)]
+    report: Option<std::path::PathBuf>,
 }
 
 /// What `dpcap study` writes.
@@ -165,6 +168,11 @@ pub fn command(args: StudyArgs, out: &mut String) -> Result<ExitCode> {
         for file in crate::study_plots::plot_study(&r, dir)? {
             eprintln!("wrote {}", file.display());
         }
+    }
+    if let Some(path) = &args.report {
+        let html = crate::study_report::study_html(&r)?;
+        std::fs::write(path, html).map_err(|e| anyhow!("--report {}: {e}", path.display()))?;
+        eprintln!("wrote {}", path.display());
     }
     Ok(ExitCode::SUCCESS)
 }

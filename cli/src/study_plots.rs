@@ -9,33 +9,53 @@ use anyhow::{Context, Result};
 use dpcap_shared::capability::level1::results::Numbers;
 use dpcap_shared::capability::study::searches::{capability_mps, mean_limits};
 use dpcap_shared::capability::study::{StudyReport, Tornado, Variant};
+use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::plot::{Line, Panel, palette, stacked_chart};
+use crate::plot::{Line, Panel, palette, stacked_on, stacked_size};
 
-/// Writes the charts that fit the study into `dir`; returns the files written.
-pub fn plot_study(r: &StudyReport, dir: &Path) -> Result<Vec<PathBuf>> {
-    std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
-    let mut written = vec![];
+/// The charts that fit the study, as (file name, SVG): the objective against the axis (one
+/// axis), a heat map (two axes), the Pareto front, the tornado (a tornado design).
+pub fn study_charts(r: &StudyReport) -> Result<Vec<(&'static str, String)>> {
+    let mut charts = vec![];
     if r.axes.len() == 1 && r.tornado.is_none() {
-        let path = dir.join("study-axis.svg");
-        axis_chart(r, &path)?;
-        written.push(path);
+        charts.push(("study-axis.svg", axis_chart(r)?));
     }
     if r.axes.len() == 2 && r.tornado.is_none() {
-        let path = dir.join("study-heatmap.svg");
-        heat_map(r, &path)?;
-        written.push(path);
+        charts.push(("study-heatmap.svg", heat_map(r)?));
     }
-    let path = dir.join("study-pareto.svg");
-    pareto_chart(r, &path)?;
-    written.push(path);
+    charts.push(("study-pareto.svg", pareto_chart(r)?));
     if let Some(t) = &r.tornado {
-        let path = dir.join("study-tornado.svg");
-        tornado_chart(r, t, &path)?;
-        written.push(path);
+        charts.push(("study-tornado.svg", tornado_chart(r, t)?));
     }
-    Ok(written)
+    Ok(charts)
+}
+
+/// Writes the charts into `dir`; returns the files written.
+pub fn plot_study(r: &StudyReport, dir: &Path) -> Result<Vec<PathBuf>> {
+    std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    study_charts(r)?
+        .into_iter()
+        .map(|(name, svg)| {
+            let path = dir.join(name);
+            std::fs::write(&path, svg).with_context(|| format!("writing {}", path.display()))?;
+            Ok(path)
+        })
+        .collect()
+}
+
+/// An SVG drawn by `draw` on a canvas of `size` px.
+fn svg(
+    size: (u32, u32),
+    draw: impl FnOnce(&DrawingArea<SVGBackend<'_>, Shift>) -> Result<()>,
+) -> Result<String> {
+    let mut out = String::new();
+    {
+        let root = SVGBackend::with_string(&mut out, size).into_drawing_area();
+        draw(&root)?;
+        root.present()?;
+    }
+    Ok(out)
 }
 
 /// (axis value, figure) of the variants that have one, by axis value.
@@ -50,7 +70,7 @@ fn along(r: &StudyReport, figure: impl Fn(&Variant) -> Option<f64>) -> Vec<(f64,
     points
 }
 
-fn axis_chart(r: &StudyReport, path: &Path) -> Result<()> {
+fn axis_chart(r: &StudyReport) -> Result<String> {
     let numbers = |v: &Variant| v.level1.as_ref().map(|l| l.numbers);
     let mut dp = vec![];
     let (lo, hi) = r.axes[0].range();
@@ -91,24 +111,23 @@ fn axis_chart(r: &StudyReport, path: &Path) -> Result<()> {
             points: along(r, |v| mean_limits(v).and_then(|m| m.1)),
         },
     ];
-    stacked_chart(
-        path,
-        &format!(
-            "{}: DNV-ST-0111 Level 1 against {}",
-            r.vessel, r.axes[0].path
-        ),
-        &r.axes[0].path,
-        &[
-            Panel {
-                y_label: "DP number".into(),
-                lines: dp,
-            },
-            Panel {
-                y_label: "mean limiting wind, m/s".into(),
-                lines: wind,
-            },
-        ],
-    )
+    let panels = [
+        Panel {
+            y_label: "DP number".into(),
+            lines: dp,
+        },
+        Panel {
+            y_label: "mean limiting wind, m/s".into(),
+            lines: wind,
+        },
+    ];
+    let title = format!(
+        "{}: DNV-ST-0111 Level 1 against {}",
+        r.vessel, r.axes[0].path
+    );
+    svg(stacked_size(&panels), |root| {
+        stacked_on(root, &title, &r.axes[0].path, &panels)
+    })
 }
 
 /// Half way to white: a target line beside its number's.
@@ -125,7 +144,7 @@ fn heat(u: f64) -> RGBColor {
 }
 
 /// The capability figure over the two axes' grid, each cell labelled with its D number.
-fn heat_map(r: &StudyReport, path: &Path) -> Result<()> {
+fn heat_map(r: &StudyReport) -> Result<String> {
     let (xs, ys) = (&r.axes[0].values, &r.axes[1].values);
     let cells: Vec<(usize, usize, Option<f64>, String)> = r
         .variants
@@ -145,49 +164,48 @@ fn heat_map(r: &StudyReport, path: &Path) -> Result<()> {
         .collect();
     let figures = cells.iter().filter_map(|c| c.2);
     let (lo, hi) = figures.fold((f64::MAX, f64::MIN), |(a, b), f| (a.min(f), b.max(f)));
-    let root = SVGBackend::new(path, (900, 760)).into_drawing_area();
-    root.fill(&WHITE)?;
-    let (title, body) = root.split_vertically(50);
-    title.titled(
-        &format!(
-            "{}: worst case's mean limiting wind (m/s, colour) and D (label)",
-            r.vessel
-        ),
-        ("sans-serif", 20),
-    )?;
-    let mut chart = ChartBuilder::on(&body)
-        .margin(14)
-        .x_label_area_size(44)
-        .y_label_area_size(80)
-        .build_cartesian_2d(0.0..xs.len() as f64, 0.0..ys.len() as f64)?;
-    chart
-        .configure_mesh()
-        .disable_mesh()
-        .x_desc(r.axes[0].path.as_str())
-        .y_desc(r.axes[1].path.as_str())
-        .x_labels(xs.len().min(12))
-        .y_labels(ys.len().min(12))
-        .x_label_formatter(&|x| label_at(xs, *x))
-        .y_label_formatter(&|y| label_at(ys, *y))
-        .draw()?;
-    for (i, j, figure, label) in &cells {
-        let (x, y) = (*i as f64, *j as f64);
-        let color = figure.map_or(RGBColor(220, 220, 220), |f| {
-            heat(if hi > lo { (f - lo) / (hi - lo) } else { 0.5 })
-        });
-        chart.draw_series(std::iter::once(Rectangle::new(
-            [(x, y), (x + 1.0, y + 1.0)],
-            color.filled(),
-        )))?;
-        chart.draw_series(std::iter::once(Text::new(
-            label.clone(),
-            (x + 0.42, y + 0.62),
-            ("sans-serif", 14).into_font().color(&WHITE),
-        )))?;
-    }
-    root.present()
-        .with_context(|| format!("writing {}", path.display()))?;
-    Ok(())
+    svg((900, 760), |root| {
+        root.fill(&WHITE)?;
+        let (title, body) = root.split_vertically(50);
+        title.titled(
+            &format!(
+                "{}: worst case's mean limiting wind (m/s, colour) and D (label)",
+                r.vessel
+            ),
+            ("sans-serif", 20),
+        )?;
+        let mut chart = ChartBuilder::on(&body)
+            .margin(14)
+            .x_label_area_size(44)
+            .y_label_area_size(80)
+            .build_cartesian_2d(0.0..xs.len() as f64, 0.0..ys.len() as f64)?;
+        chart
+            .configure_mesh()
+            .disable_mesh()
+            .x_desc(r.axes[0].path.as_str())
+            .y_desc(r.axes[1].path.as_str())
+            .x_labels(xs.len().min(12))
+            .y_labels(ys.len().min(12))
+            .x_label_formatter(&|x| label_at(xs, *x))
+            .y_label_formatter(&|y| label_at(ys, *y))
+            .draw()?;
+        for (i, j, figure, label) in &cells {
+            let (x, y) = (*i as f64, *j as f64);
+            let color = figure.map_or(RGBColor(220, 220, 220), |f| {
+                heat(if hi > lo { (f - lo) / (hi - lo) } else { 0.5 })
+            });
+            chart.draw_series(std::iter::once(Rectangle::new(
+                [(x, y), (x + 1.0, y + 1.0)],
+                color.filled(),
+            )))?;
+            chart.draw_series(std::iter::once(Text::new(
+                label.clone(),
+                (x + 0.42, y + 0.62),
+                ("sans-serif", 14).into_font().color(&WHITE),
+            )))?;
+        }
+        Ok(())
+    })
 }
 
 /// The value of a grid cell's centre on an axis of cells.
@@ -197,7 +215,7 @@ fn label_at(values: &[f64], at: f64) -> String {
 }
 
 /// Every variant's (installed power, capability figure), the front joined.
-fn pareto_chart(r: &StudyReport, path: &Path) -> Result<()> {
+fn pareto_chart(r: &StudyReport) -> Result<String> {
     let point = |v: &Variant| Some((v.installed_power_kw?, capability_mps(v)?));
     let all: Vec<(f64, f64)> = r.variants.iter().filter_map(point).collect();
     let front: Vec<(f64, f64)> = r
@@ -218,50 +236,49 @@ fn pareto_chart(r: &StudyReport, path: &Path) -> Result<()> {
         }
     };
     let ((x0, x1), (y0, y1)) = (span(|p| p.0), span(|p| p.1));
-    let root = SVGBackend::new(path, (900, 640)).into_drawing_area();
-    root.fill(&WHITE)?;
-    let (title, body) = root.split_vertically(50);
-    title.titled(
-        &format!(
-            "{}: installed power against capability (Pareto front)",
-            r.vessel
-        ),
-        ("sans-serif", 20),
-    )?;
-    let mut chart = ChartBuilder::on(&body)
-        .margin(14)
-        .x_label_area_size(44)
-        .y_label_area_size(70)
-        .build_cartesian_2d(x0..x1, y0..y1)?;
-    chart
-        .configure_mesh()
-        .x_desc("installed thruster power, kW")
-        .y_desc("worst case's mean limiting wind, m/s")
-        .draw()?;
-    let grey = RGBColor(150, 150, 150);
-    chart
-        .draw_series(all.iter().map(|&p| Circle::new(p, 3, grey.filled())))?
-        .label("variants")
-        .legend(move |(x, y)| Circle::new((x + 10, y), 3, grey.filled()));
-    let red = palette(1);
-    chart
-        .draw_series(LineSeries::new(front.clone(), red.stroke_width(2)))?
-        .label("Pareto front")
-        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], red.stroke_width(2)));
-    chart.draw_series(front.iter().map(|&p| Circle::new(p, 5, red.filled())))?;
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::LowerRight)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()?;
-    root.present()
-        .with_context(|| format!("writing {}", path.display()))?;
-    Ok(())
+    svg((900, 640), |root| {
+        root.fill(&WHITE)?;
+        let (title, body) = root.split_vertically(50);
+        title.titled(
+            &format!(
+                "{}: installed power against capability (Pareto front)",
+                r.vessel
+            ),
+            ("sans-serif", 20),
+        )?;
+        let mut chart = ChartBuilder::on(&body)
+            .margin(14)
+            .x_label_area_size(44)
+            .y_label_area_size(70)
+            .build_cartesian_2d(x0..x1, y0..y1)?;
+        chart
+            .configure_mesh()
+            .x_desc("installed thruster power, kW")
+            .y_desc("worst case's mean limiting wind, m/s")
+            .draw()?;
+        let grey = RGBColor(150, 150, 150);
+        chart
+            .draw_series(all.iter().map(|&p| Circle::new(p, 3, grey.filled())))?
+            .label("variants")
+            .legend(move |(x, y)| Circle::new((x + 10, y), 3, grey.filled()));
+        let red = palette(1);
+        chart
+            .draw_series(LineSeries::new(front.clone(), red.stroke_width(2)))?
+            .label("Pareto front")
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], red.stroke_width(2)));
+        chart.draw_series(front.iter().map(|&p| Circle::new(p, 5, red.filled())))?;
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::LowerRight)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .draw()?;
+        Ok(())
+    })
 }
 
 /// Each axis's bar from its low to its high value's figure around the base's, widest on top.
-fn tornado_chart(r: &StudyReport, t: &Tornado, path: &Path) -> Result<()> {
+fn tornado_chart(r: &StudyReport, t: &Tornado) -> Result<String> {
     let base = t.base_mps.unwrap_or(0.0);
     let ends = t
         .bars
@@ -272,52 +289,51 @@ fn tornado_chart(r: &StudyReport, t: &Tornado, path: &Path) -> Result<()> {
     let (lo, hi) = ends.fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(x), b.max(x)));
     let pad = ((hi - lo) * 0.1).max(0.1);
     let n = t.bars.len() as f64;
-    let root = SVGBackend::new(path, (960, 120 + 70 * t.bars.len() as u32)).into_drawing_area();
-    root.fill(&WHITE)?;
-    let (title, body) = root.split_vertically(50);
-    title.titled(
-        &format!(
-            "{}: sensitivity of the worst case's mean limiting wind (base {base:.2} m/s)",
-            r.vessel
-        ),
-        ("sans-serif", 20),
-    )?;
-    let mut chart = ChartBuilder::on(&body)
-        .margin(14)
-        .x_label_area_size(44)
-        .y_label_area_size(230)
-        .build_cartesian_2d((lo - pad)..(hi + pad), 0.0..n)?;
-    let names: Vec<String> = t.bars.iter().map(|b| b.path.clone()).collect();
-    chart
-        .configure_mesh()
-        .disable_y_mesh()
-        .x_desc("worst case's mean limiting wind, m/s")
-        .y_labels(t.bars.len())
-        .y_label_formatter(&|y| {
-            let k = (n - y.floor() - 1.0) as usize;
-            names.get(k).cloned().unwrap_or_default()
-        })
-        .draw()?;
-    for (k, b) in t.bars.iter().enumerate() {
-        let y = n - k as f64 - 1.0;
-        for (end, value, color) in [
-            (b.low_mps, b.low_value, palette(0)),
-            (b.high_mps, b.high_value, palette(1)),
-        ] {
-            let Some(end) = end else { continue };
-            chart.draw_series(std::iter::once(Rectangle::new(
-                [(base, y + 0.2), (end, y + 0.8)],
-                color.mix(0.8).filled(),
-            )))?;
-            chart.draw_series(std::iter::once(Text::new(
-                format!("{value}"),
-                (end, y + 0.5),
-                ("sans-serif", 13).into_font(),
-            )))?;
+    svg((960, 120 + 70 * t.bars.len() as u32), |root| {
+        root.fill(&WHITE)?;
+        let (title, body) = root.split_vertically(50);
+        title.titled(
+            &format!(
+                "{}: sensitivity of the worst case's mean limiting wind (base {base:.2} m/s)",
+                r.vessel
+            ),
+            ("sans-serif", 20),
+        )?;
+        let mut chart = ChartBuilder::on(&body)
+            .margin(14)
+            .x_label_area_size(44)
+            .y_label_area_size(230)
+            .build_cartesian_2d((lo - pad)..(hi + pad), 0.0..n)?;
+        let names: Vec<String> = t.bars.iter().map(|b| b.path.clone()).collect();
+        chart
+            .configure_mesh()
+            .disable_y_mesh()
+            .x_desc("worst case's mean limiting wind, m/s")
+            .y_labels(t.bars.len())
+            .y_label_formatter(&|y| {
+                let k = (n - y.floor() - 1.0) as usize;
+                names.get(k).cloned().unwrap_or_default()
+            })
+            .draw()?;
+        for (k, b) in t.bars.iter().enumerate() {
+            let y = n - k as f64 - 1.0;
+            for (end, value, color) in [
+                (b.low_mps, b.low_value, palette(0)),
+                (b.high_mps, b.high_value, palette(1)),
+            ] {
+                let Some(end) = end else { continue };
+                chart.draw_series(std::iter::once(Rectangle::new(
+                    [(base, y + 0.2), (end, y + 0.8)],
+                    color.mix(0.8).filled(),
+                )))?;
+                chart.draw_series(std::iter::once(Text::new(
+                    format!("{value}"),
+                    (end, y + 0.5),
+                    ("sans-serif", 13).into_font(),
+                )))?;
+            }
         }
-    }
-    chart.draw_series(LineSeries::new(vec![(base, 0.0), (base, n)], BLACK))?;
-    root.present()
-        .with_context(|| format!("writing {}", path.display()))?;
-    Ok(())
+        chart.draw_series(LineSeries::new(vec![(base, 0.0), (base, n)], BLACK))?;
+        Ok(())
+    })
 }

@@ -1245,7 +1245,14 @@ fn study_writes_its_contract_json_and_finds_the_least_power_for_a_target() {
         "json",
         "--plot",
         &plots,
+        "--report",
+        &format!("{plots}/study.html"),
     ]));
+    let html = std::fs::read_to_string(dir.path().join("study.html")).unwrap();
+    assert!(
+        html.contains("Tornado around the base design") && html.matches("<svg").count() == 2,
+        "the report's findings and its two charts"
+    );
     assert_eq!(tornado["variants"].as_array().unwrap().len(), 5);
     assert_eq!(tornado["tornado"]["bars"].as_array().unwrap().len(), 2);
     for (file, text) in [
