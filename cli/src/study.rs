@@ -56,7 +56,8 @@ pub struct StudyArgs {
     #[arg(long)]
     target: Option<String>,
     /// The design of the variants: full (every combination), sobol:N (N space-filling points,
-    /// for many axes; N a power of 2 gives every axis's values in equal shares) or tornado
+    /// for many axes; N a power of 2 gives every axis's values in equal shares), latin:N (a
+    /// Latin hypercube of N points) or tornado
     /// (each axis at its least and greatest value around the base design).
     #[arg(long, default_value = "full")]
     design: String,

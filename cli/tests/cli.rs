@@ -1324,7 +1324,7 @@ fn study_writes_its_contract_json_and_finds_the_least_power_for_a_target() {
             "--design",
             "latin",
         ]),
-        "--design: 'latin' is not full, tornado or sobol:N",
+        "--design: 'latin' is not full, tornado, sobol:N or latin:N",
     );
     let listed = dpcap(&["study", "--vessel", "psv-80", "--list-parameters"]);
     assert!(String::from_utf8_lossy(&listed.stdout).contains("thrusters.BT1.power_kw = 900"));

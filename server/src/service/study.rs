@@ -66,7 +66,8 @@ pub struct StudyRequest {
     /// Parameters that take an axis's value (AZ2's power with AZ1's).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub links: Vec<Link>,
-    /// `full` (every combination, the default), `sobol:N` (N space-filling points) or
+    /// `full` (every combination, the default), `sobol:N` (N space-filling points), `latin:N`
+    /// (a Latin hypercube of N points) or
     /// `tornado` (each axis at its ends around the base design: the report's `tornado`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     #[schema(value_type = Option<String>, example = "full")]

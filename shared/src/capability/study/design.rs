@@ -56,6 +56,10 @@ pub enum Design {
     /// at position floor(u n) of its n values: space-filling for many axes, every axis's values
     /// in equal shares where n divides N (N a power of 2).
     Sobol(u32),
+    /// N points of a Latin hypercube (McKay, Beckman and Conover 1979): each axis's range cut
+    /// into N strata, every stratum used once per axis, the strata paired at random (ChaCha8,
+    /// seed 0: the same study gives the same variants), each point at its stratum's centre.
+    Latin(u32),
     /// One at a time around the base design, for a tornado chart: the base vessel first, then
     /// per axis its least and its greatest value with every other axis at the base's value.
     Tornado,
@@ -69,16 +73,19 @@ impl std::str::FromStr for Design {
             "full" => Ok(Design::Full),
             "tornado" => Ok(Design::Tornado),
             t => {
-                let n = t
-                    .strip_prefix("sobol:")
-                    .and_then(|n| n.parse::<u32>().ok())
-                    .filter(|&n| (1..=SOBOL_MAX).contains(&n))
+                let points = |prefix: &str| {
+                    t.strip_prefix(prefix)
+                        .and_then(|n| n.parse::<u32>().ok())
+                        .filter(|&n| (1..=SOBOL_MAX).contains(&n))
+                };
+                points("sobol:")
+                    .map(Design::Sobol)
+                    .or_else(|| points("latin:").map(Design::Latin))
                     .ok_or_else(|| {
                         format!(
-                            "'{t}' is not full, tornado or sobol:N with N from 1 to {SOBOL_MAX}"
+                            "'{t}' is not full, tornado, sobol:N or latin:N with N from 1 to {SOBOL_MAX}"
                         )
-                    })?;
-                Ok(Design::Sobol(n))
+                    })
             }
         }
     }
@@ -89,6 +96,7 @@ impl From<Design> for String {
         match design {
             Design::Full => "full".into(),
             Design::Sobol(n) => format!("sobol:{n}"),
+            Design::Latin(n) => format!("latin:{n}"),
             Design::Tornado => "tornado".into(),
         }
     }
@@ -116,8 +124,42 @@ pub fn variants(
     match design {
         Design::Full => full_factorial(axes, links),
         Design::Sobol(n) => sobol(axes, links, n),
+        Design::Latin(n) => latin(axes, links, n),
         Design::Tornado => tornado(axes, links, base),
     }
+}
+
+/// `n` points of a Latin hypercube: per axis a random order of the n strata (seed 0).
+fn latin(axes: &[Axis], links: &[Link], n: u32) -> Result<Vec<Vec<(String, f64)>>, DesignError> {
+    use rand::SeedableRng;
+    use rand::seq::SliceRandom;
+    check(axes, links)?;
+    if n as usize > MAX_VARIANTS {
+        return Err(DesignError::TooMany { count: n as usize });
+    }
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0);
+    let strata: Vec<Vec<u32>> = axes
+        .iter()
+        .map(|_| {
+            let mut order: Vec<u32> = (0..n).collect();
+            order.shuffle(&mut rng);
+            order
+        })
+        .collect();
+    Ok((0..n as usize)
+        .map(|i| {
+            let chosen: Vec<f64> = axes
+                .iter()
+                .zip(&strata)
+                .map(|(a, order)| {
+                    let u = (f64::from(order[i]) + 0.5) / f64::from(n);
+                    let k = ((u * a.values.len() as f64) as usize).min(a.values.len() - 1);
+                    a.values[k]
+                })
+                .collect();
+            with_links(axes, links, &chosen)
+        })
+        .collect())
 }
 
 /// The base, then per axis its least and greatest value, the others at the base's.
@@ -421,6 +463,19 @@ mod tests {
         assert!(v.iter().any(|p| p[1].1 as usize != p[0].1 as usize / 4));
         assert_eq!("sobol:64".parse::<Design>(), Ok(Design::Sobol(64)));
         assert!("sobol:0".parse::<Design>().is_err() && "latin".parse::<Design>().is_err());
+        // a Latin hypercube of 8 points on axes of 8 and 4 values: each value of the first once,
+        // each of the second twice, and the same points again
+        let lhs = variants(Design::Latin(8), &[axis("a", 8), axis("b", 4)], &[], &[]).unwrap();
+        for (j, n) in [(0, 8), (1, 4)] {
+            let mut counts = vec![0; n];
+            for point in &lhs {
+                counts[point[j].1 as usize] += 1;
+            }
+            assert!(counts.iter().all(|&c| c == 8 / n), "axis {j}: {counts:?}");
+        }
+        let again = variants(Design::Latin(8), &[axis("a", 8), axis("b", 4)], &[], &[]).unwrap();
+        assert_eq!(lhs, again);
+        assert_eq!("latin:8".parse::<Design>(), Ok(Design::Latin(8)));
         // a tornado: the base, then each axis at its ends with the other at the base
         let t = variants(Design::Tornado, &axes[..2], &[], &[5.0, 1.0]).unwrap();
         let pairs = |v: &Vec<(String, f64)>| v.iter().map(|p| p.1).collect::<Vec<_>>();
