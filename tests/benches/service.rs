@@ -1,6 +1,7 @@
 //! Service benchmarks with real processes: the paper's grid through `dpcap-server` and
 //! `dpcap-worker`s over zenoh against the same grid in process; one worker thread against two
-//! worker processes of one thread; job submission latency; the event stream's rate.
+//! worker processes of one thread; near-free work items through one coordinator; job
+//! submission latency; the event stream's rate.
 //!
 //! `cargo bench -p dpcap-tests --bench service` prints every figure (medians of the repeats).
 
@@ -140,6 +141,56 @@ fn short_cases(dir: &std::path::Path, cores: usize) {
              on a pure coordinator: {:.0} results/s, coordinator CPU {:.3} ms per case",
             median(rates),
             median(cpu_per_case)
+        );
+    }
+}
+
+/// Work items that cost almost nothing on a worker, through one pure coordinator
+/// (`--workers 0`): a 40,000-case sweep whose cases are one integration step each (`duration_s`
+/// equal to `dt_s`), real cases of a real sweep, each stored by its content hash. The figures:
+/// results/s from the POST to the job's end, the coordinator's CPU per item (from before the
+/// POST to the end: planning, the batches, the event stream), of which the submission (POST to
+/// 202), and the workers' CPU per item, medians of 3.
+fn trivial_cases(dir: &std::path::Path, cores: usize) {
+    const SPEEDS: usize = 200;
+    const DIRECTIONS: usize = 200;
+    let total = (SPEEDS * DIRECTIONS) as f64;
+    let mut job = grid_job(
+        &(1..=SPEEDS).map(|s| s as f64 * 0.1).collect::<Vec<_>>(),
+        &(0..DIRECTIONS).map(|d| d as f64 * 1.8).collect::<Vec<_>>(),
+        0.05,
+    );
+    job["dt_s"] = json!(0.05);
+    for (workers, threads) in [(1, cores), (2, 1)] {
+        let (mut rates, mut coordinator, mut submission, mut worker) =
+            (vec![], vec![], vec![], vec![]);
+        for _ in 0..REPEATS {
+            let (server, procs) = cluster_with(dir, workers, threads, &["--case-nice", "0"]);
+            let pid = server.process.child.id();
+            let workers_cpu = || -> f64 { procs.iter().map(|p| cpu_s(p.child.id())).sum() };
+            let (before, workers_before) = (cpu_s(pid), workers_cpu());
+            let started = Instant::now();
+            let id = submit(&server, &job)["id"].as_i64().expect("job id");
+            let submitted = cpu_s(pid);
+            let followed = events(&server, id);
+            let wall = started.elapsed().as_secs_f64();
+            let end = followed.last().expect("an end event");
+            assert_eq!(end.1["status"], json!("done"));
+            assert_eq!(end.1["progress"]["total"].as_f64(), Some(total));
+            assert_eq!(end.1["progress"]["done"].as_f64(), Some(total));
+            rates.push(total / wall);
+            coordinator.push((cpu_s(pid) - before) / total * 1e3);
+            submission.push((submitted - before) / total * 1e3);
+            worker.push((workers_cpu() - workers_before) / total * 1e3);
+        }
+        println!(
+            "trivial items (40,000 sweep cases of one 0.05 s step): {workers} worker(s) x {threads} thread(s) \
+             on a pure coordinator: {:.0} results/s, coordinator CPU {:.4} ms per item \
+             (submission {:.4} ms of it), workers' CPU {:.4} ms per item",
+            median(rates),
+            median(coordinator),
+            median(submission),
+            median(worker)
         );
     }
 }
@@ -521,6 +572,9 @@ fn main() {
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     if part("short") {
         short_cases(dir, cores);
+    }
+    if part("trivial") {
+        trivial_cases(dir, cores);
     }
     if part("load") {
         load(dir, cores, false);
