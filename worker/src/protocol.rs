@@ -40,7 +40,9 @@ pub fn worker_of_token(key: &str) -> Option<&str> {
 pub struct Leased {
     pub case_id: i64,
     pub job_id: i64,
-    /// A `dpcap_shared::work::items::Work` as JSON.
+    /// A `dpcap_shared::work::items::Work` as JSON, or, when the acknowledgement carries a base
+    /// for its job (`BatchAck::bases`), the item's own fields, to join with it
+    /// ([`merge_objects`]).
     pub work: String,
     /// Whether the coordinator keeps this item's time series (else it recomputes it on
     /// demand): a worker sends the series only then.
@@ -83,6 +85,19 @@ pub struct BatchHeader {
     pub finished: Vec<Finished>,
     /// How many more cases the worker takes with the acknowledgement.
     pub next: usize,
+    /// Whether the worker joins work items with their job's shared fields itself: then the
+    /// acknowledgement sends those fields (the vessel: kilobytes) once per job in `bases`, not
+    /// in every item. A worker without the field gets whole items; a coordinator that does not
+    /// know it sends whole items and no bases.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub bases: bool,
+}
+
+/// The fields every work item of a job shares (a JSON object).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct JobBase {
+    pub job_id: i64,
+    pub fields: String,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -96,6 +111,10 @@ pub struct BatchAck {
     pub next: Vec<Leased>,
     /// The leases last this long from now, s: a result after it may find the case re-issued.
     pub lease_s: f64,
+    /// The shared fields of the jobs of `next` (asked for by `BatchHeader::bases`): an item of
+    /// a job listed here holds only its own fields.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub bases: Vec<JobBase>,
     /// Why the coordinator refused the batch (another model version): its cases were handed
     /// back, nothing was stored or leased.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -113,6 +132,26 @@ pub struct ResultAck {
 pub struct ReleaseRequest {
     pub worker: String,
     pub case_ids: Vec<i64>,
+}
+
+/// Joins the job's shared fields and the case's own fields (both JSON objects) into one object.
+pub fn merge_objects(base: Option<&str>, own: &str) -> String {
+    let Some(base) = base else {
+        return own.to_string();
+    };
+    let inner = |text: &str| {
+        let t = text.trim();
+        t.strip_prefix('{')
+            .and_then(|t| t.strip_suffix('}'))
+            .unwrap_or(t)
+            .trim()
+            .to_string()
+    };
+    let own_fields = inner(own);
+    if own_fields.is_empty() {
+        return base.to_string();
+    }
+    format!("{{{},{own_fields}}}", inner(base))
 }
 
 /// A batch message: the JSON header, a newline, then the items' series blobs one after the
@@ -175,6 +214,7 @@ mod tests {
             model_version: "m".into(),
             finished: vec![item(7, 16), item(8, 0), item(9, 3)],
             next: 2,
+            bases: true,
         };
         let series: [&[u8]; 3] = [b"{\"x\":[1]}\n\nrest!", b"", b"\n\n\n"];
         let bytes = encode_batch(&header, &series).unwrap();
@@ -194,5 +234,18 @@ mod tests {
     fn tokens_name_their_worker() {
         assert_eq!(worker_of_token(&worker_token("abc")), Some("abc"));
         assert_eq!(worker_of_token("dpcap/lease"), None);
+    }
+
+    #[test]
+    fn work_items_are_the_job_base_joined_with_the_case_fields() {
+        assert_eq!(
+            merge_objects(Some(r#"{"v":{"a":1}}"#), r#"{"b":{"c":2}}"#),
+            r#"{"v":{"a":1},"b":{"c":2}}"#
+        );
+        assert_eq!(merge_objects(Some(r#"{"a":1}"#), "{}"), r#"{"a":1}"#);
+        assert_eq!(merge_objects(None, r#"{"x":1}"#), r#"{"x":1}"#);
+        let merged: serde_json::Value =
+            serde_json::from_str(&merge_objects(Some(r#"{"a":"}"}"#), r#"{"b":"{"}"#)).unwrap();
+        assert_eq!(merged, serde_json::json!({"a": "}", "b": "{"}));
     }
 }

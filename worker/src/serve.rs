@@ -21,7 +21,8 @@ use zenoh::query::ConsolidationMode;
 
 use crate::protocol::{
     BatchAck, BatchHeader, Finished, JOB_CANCELLED_KEY, Leased, Outcome, RELEASE_KEY, RENEW_KEY,
-    RESULTS_KEY, ReleaseRequest, WORK_AVAILABLE_KEY, encode_batch, encode_series, worker_token,
+    RESULTS_KEY, ReleaseRequest, WORK_AVAILABLE_KEY, encode_batch, encode_series, merge_objects,
+    worker_token,
 };
 
 #[derive(Debug, Clone)]
@@ -379,6 +380,7 @@ async fn exchange(shared: &Shared, batch: &[Done], want: usize) -> Result<BatchA
         model_version: model_version(),
         finished: batch.iter().map(|d| d.item.clone()).collect(),
         next: want,
+        bases: true,
     };
     let series: Vec<&[u8]> = batch.iter().map(|d| d.series.as_slice()).collect();
     let bytes = ask(
@@ -414,10 +416,18 @@ fn accept(shared: &Shared, batch: &[Done], ack: BatchAck) -> Vec<i64> {
     if ack.lease_s.is_finite() && ack.lease_s > 0.0 {
         *lock(&shared.renew_every) = RENEW_PERIOD.min(Duration::from_secs_f64(ack.lease_s / 3.0));
     }
+    let bases = ack.bases;
     let (next, of_cancelled): (Vec<Leased>, Vec<Leased>) = {
         let cancelled = lock(&shared.cancelled_jobs);
         ack.next
             .into_iter()
+            .map(|mut l| {
+                // an item of a job with a base holds only its own fields
+                if let Some(base) = bases.iter().find(|b| b.job_id == l.job_id) {
+                    l.work = merge_objects(Some(&base.fields), &l.work);
+                }
+                l
+            })
             .partition(|l| !cancelled.contains(&l.job_id))
     };
     let n = next.len();

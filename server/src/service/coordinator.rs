@@ -10,8 +10,9 @@ use std::time::Duration;
 use anyhow::{Result, anyhow};
 use dpcap_shared::work::items::model_version;
 use dpcap_worker::protocol::{
-    BatchAck, BatchHeader, JOB_CANCELLED_KEY, Leased, Outcome, RELEASE_KEY, RENEW_KEY, RESULTS_KEY,
-    ReleaseRequest, ResultAck, WORK_AVAILABLE_KEY, WORKER_TOKEN_KEY, decode_batch, worker_of_token,
+    BatchAck, BatchHeader, JOB_CANCELLED_KEY, JobBase, Leased, Outcome, RELEASE_KEY, RENEW_KEY,
+    RESULTS_KEY, ReleaseRequest, ResultAck, WORK_AVAILABLE_KEY, WORKER_TOKEN_KEY, decode_batch,
+    worker_of_token,
 };
 use tokio::task::JoinHandle;
 use zenoh::Session;
@@ -289,12 +290,14 @@ async fn on_batch(
     metrics.batches.inc();
     metrics.results_stored.inc_by(outcome.stored as u64);
     metrics.duplicates.inc_by(outcome.duplicates as u64);
+    let (next, bases) = leases(outcome.leased, header.bases);
     Ok(serde_json::to_vec(&BatchAck {
         stored: outcome.stored,
         duplicates: outcome.duplicates,
-        next: outcome.leased.into_iter().map(leased).collect(),
+        next,
         lease_s,
         refused: None,
+        bases,
     })?)
 }
 
@@ -328,16 +331,38 @@ async fn refuse(
         next: vec![],
         lease_s,
         refused: Some(reason),
+        bases: vec![],
     })?)
 }
 
-fn leased(c: LeasedCase) -> Leased {
-    Leased {
-        case_id: c.id,
-        job_id: c.job_id,
-        work: c.work,
-        keep_series: c.keep_series,
-    }
+/// The leases of a reply: with `bases` (the worker joins them), each item's own fields and its
+/// job's shared fields once; else whole items.
+fn leases(cases: Vec<LeasedCase>, bases: bool) -> (Vec<Leased>, Vec<JobBase>) {
+    let mut shared: Vec<JobBase> = vec![];
+    let next = cases
+        .into_iter()
+        .map(|c| {
+            let work = match &c.base {
+                Some(base) if bases => {
+                    if shared.iter().all(|b| b.job_id != c.job_id) {
+                        shared.push(JobBase {
+                            job_id: c.job_id,
+                            fields: base.to_string(),
+                        });
+                    }
+                    c.input
+                }
+                _ => c.work(),
+            };
+            Leased {
+                case_id: c.id,
+                job_id: c.job_id,
+                work,
+                keep_series: c.keep_series,
+            }
+        })
+        .collect();
+    (next, shared)
 }
 
 async fn on_renew(store: Store, lease_s: f64, payload: Vec<u8>) -> Result<Vec<u8>> {

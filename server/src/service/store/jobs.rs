@@ -66,7 +66,7 @@ pub struct SeriesRow {
 impl SeriesRow {
     /// The case's work item as JSON.
     pub fn work(&self) -> String {
-        super::queue::merge_objects(self.work_base.as_deref(), &self.input)
+        dpcap_worker::protocol::merge_objects(self.work_base.as_deref(), &self.input)
     }
 }
 

@@ -1,6 +1,10 @@
 //! The durable queue of cases: leases to workers (renewed while they run, handed back when they
 //! stop or vanish, requeued when they expire) and results stored once per case.
 
+use std::sync::Arc;
+
+use dpcap_worker::protocol::merge_objects;
+
 use super::db::{NOW, Store, now_s};
 use crate::service::status::{JobKind, JobStatus};
 
@@ -9,11 +13,21 @@ use crate::service::status::{JobKind, JobStatus};
 pub struct LeasedCase {
     pub id: i64,
     pub job_id: i64,
-    /// The whole work item as JSON.
-    pub work: String,
+    /// The case's own fields (a JSON object); the work item is them joined with `base`.
+    pub input: String,
+    /// The fields every work item of its job shares (a JSON object; None for jobs stored
+    /// before 0003, whose `input` is the whole item), read once per job and claim.
+    pub base: Option<Arc<str>>,
     /// Whether its time series is stored (scenario jobs), or recomputed on demand (the cases
     /// of sweeps and Level 3 studies: `Store::series`).
     pub keep_series: bool,
+}
+
+impl LeasedCase {
+    /// The whole work item as JSON.
+    pub fn work(&self) -> String {
+        merge_objects(self.base.as_deref(), &self.input)
+    }
 }
 
 #[derive(sqlx::FromRow)]
@@ -21,29 +35,8 @@ struct RunnableRow {
     id: i64,
     job_id: i64,
     input: String,
-    work_base: Option<String>,
     job_status: JobStatus,
     job_kind: JobKind,
-}
-
-/// Joins the job's shared fields and the case's own fields (both JSON objects) into one object.
-pub(super) fn merge_objects(base: Option<&str>, own: &str) -> String {
-    let Some(base) = base else {
-        return own.to_string();
-    };
-    let inner = |text: &str| {
-        let t = text.trim();
-        t.strip_prefix('{')
-            .and_then(|t| t.strip_suffix('}'))
-            .unwrap_or(t)
-            .trim()
-            .to_string()
-    };
-    let own_fields = inner(own);
-    if own_fields.is_empty() {
-        return base.to_string();
-    }
-    format!("{{{},{own_fields}}}", inner(base))
 }
 
 /// A worker's result for a case.
@@ -101,17 +94,14 @@ impl Store {
     ) -> Result<BatchOutcome, sqlx::Error> {
         let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
         let mut outcome = BatchOutcome::default();
+        let stored = complete_all_in(&mut tx, batch).await?;
+        outcome.stored = stored.len();
+        outcome.duplicates = batch.done.len() - stored.len();
         let mut finished_per_job: Vec<(i64, i64)> = vec![];
-        for done in &batch.done {
-            match complete_in(&mut tx, batch, done).await? {
-                Some(job) => {
-                    outcome.stored += 1;
-                    match finished_per_job.iter_mut().find(|(j, _)| *j == job) {
-                        Some((_, n)) => *n += 1,
-                        None => finished_per_job.push((job, 1)),
-                    }
-                }
-                None => outcome.duplicates += 1,
+        for &(_, job) in &stored {
+            match finished_per_job.iter_mut().find(|(j, _)| *j == job) {
+                Some((_, n)) => *n += 1,
+                None => finished_per_job.push((job, 1)),
             }
         }
         for (job, n) in finished_per_job {
@@ -240,7 +230,7 @@ async fn claim_in(
     // few jobs are active; per job the (status, job_id, idx) index yields its queued cases in
     // order
     let found: Vec<RunnableRow> = sqlx::query_as(
-        "SELECT c.id, c.job_id, c.input, j.work_base, j.status AS job_status, j.kind AS job_kind FROM jobs j \
+        "SELECT c.id, c.job_id, c.input, j.status AS job_status, j.kind AS job_kind FROM jobs j \
          JOIN cases c ON c.job_id = j.id AND c.status = 'queued' \
          WHERE j.status IN ('queued', 'running') ORDER BY j.id, c.idx LIMIT ?",
     )
@@ -269,63 +259,114 @@ async fn claim_in(
         .execute(&mut *tx)
         .await?;
     }
+    // the shared fields (the vessel: kilobytes) once per job, not once per case
+    let mut bases: Vec<(i64, Option<Arc<str>>)> = vec![];
+    for r in &found {
+        if bases.iter().all(|(job, _)| *job != r.job_id) {
+            let (base,): (Option<String>,) =
+                sqlx::query_as("SELECT work_base FROM jobs WHERE id = ?")
+                    .bind(r.job_id)
+                    .fetch_one(&mut *tx)
+                    .await?;
+            bases.push((r.job_id, base.map(Arc::from)));
+        }
+    }
     Ok(found
         .into_iter()
         .map(|r| LeasedCase {
             id: r.id,
             job_id: r.job_id,
-            work: merge_objects(r.work_base.as_deref(), &r.input),
+            base: bases
+                .iter()
+                .find(|(job, _)| *job == r.job_id)
+                .and_then(|(_, base)| base.clone()),
+            input: r.input,
             keep_series: r.job_kind == JobKind::Scenario,
         })
         .collect())
 }
 
-/// One result of `Store::complete_batch`, inside its transaction: the case's job when this
-/// stored it, None for a duplicate. The result row is keyed by the case's input hash (cases
-/// from before hashes keep theirs on the case).
-async fn complete_in(
+/// The results of `Store::complete_batch`, inside its transaction, a few statements for the
+/// whole batch: every case not done yet is done now (the first copy of it in the batch), the
+/// others count a delivery each (duplicates); a stored result goes to `results`, keyed by the
+/// case's input hash (cases from before hashes keep theirs on the case). Returns the (case,
+/// job) of each result this stored.
+async fn complete_all_in(
     tx: &mut sqlx::SqliteConnection,
     batch: &Batch<'_>,
-    done: &Completion<'_>,
-) -> Result<Option<i64>, sqlx::Error> {
-    let series = (!done.series.is_empty()).then_some(done.series);
-    let stored: Option<(i64, Option<String>)> = sqlx::query_as(sqlx::AssertSqlSafe(format!(
+) -> Result<Vec<(i64, i64)>, sqlx::Error> {
+    if batch.done.is_empty() {
+        return Ok(vec![]);
+    }
+    // [case, summary, series as hex or null] of each case's first copy in the batch, in order
+    let mut seen = std::collections::HashSet::with_capacity(batch.done.len());
+    let mut items = String::with_capacity(batch.done.len() * 256);
+    items.push('[');
+    for done in &batch.done {
+        if !seen.insert(done.case) {
+            continue;
+        }
+        if items.len() > 1 {
+            items.push(',');
+        }
+        let series = (!done.series.is_empty()).then(|| hex::encode(done.series));
+        let item = serde_json::to_string(&(done.case, done.result, series))
+            .map_err(|e| sqlx::Error::Protocol(e.to_string()))?;
+        items.push_str(&item);
+    }
+    items.push(']');
+    let stored: Vec<(i64, i64)> = sqlx::query_as(sqlx::AssertSqlSafe(format!(
         "UPDATE cases SET status = 'done', worker = ?1, deliveries = deliveries + 1, \
          lease_owner = NULL, lease_expires = NULL, finished_at = {NOW}, \
-         result = IIF(input_hash IS NULL, ?2, NULL), series = IIF(input_hash IS NULL, ?3, NULL), \
-         model_version = IIF(input_hash IS NULL, ?4, NULL) \
-         WHERE id = ?5 AND status != 'done' RETURNING job_id, input_hash"
+         result = IIF(input_hash IS NULL, d.value ->> 1, NULL), \
+         series = IIF(input_hash IS NULL, unhex(d.value ->> 2), NULL), \
+         model_version = IIF(input_hash IS NULL, ?2, NULL) \
+         FROM json_each(?3) d WHERE cases.id = d.value ->> 0 AND cases.status != 'done' \
+         RETURNING cases.id, cases.job_id"
     )))
     .bind(batch.worker)
-    .bind(done.result)
-    .bind(series)
     .bind(batch.model_version)
-    .bind(done.case)
-    .fetch_optional(&mut *tx)
+    .bind(&items)
+    .fetch_all(&mut *tx)
     .await?;
-    let Some((job, hash)) = stored else {
-        sqlx::query("UPDATE cases SET deliveries = deliveries + 1 WHERE id = ?")
-            .bind(done.case)
-            .execute(&mut *tx)
-            .await?;
-        return Ok(None);
-    };
-    if let Some(hash) = hash {
-        // another case with the same input may have stored it first: the same bytes
+    // every copy not stored is a delivery of a case done already
+    let stored_ids: std::collections::HashSet<i64> = stored.iter().map(|(c, _)| *c).collect();
+    let mut first = std::collections::HashSet::with_capacity(stored.len());
+    let duplicates: Vec<i64> = batch
+        .done
+        .iter()
+        .map(|d| d.case)
+        .filter(|c| !(stored_ids.contains(c) && first.insert(*c)))
+        .collect();
+    if !duplicates.is_empty() {
         sqlx::query(
-            "INSERT INTO results (input_hash, model_version, summary, series, case_id, worker) \
-             VALUES (?, ?, ?, ?, ?, ?) ON CONFLICT (input_hash) DO NOTHING",
+            "UPDATE cases SET deliveries = deliveries + \
+             (SELECT COUNT(*) FROM json_each(?1) d WHERE d.value = cases.id) \
+             WHERE id IN (SELECT value FROM json_each(?1))",
         )
-        .bind(hash)
-        .bind(batch.model_version)
-        .bind(done.result)
-        .bind(series)
-        .bind(done.case)
-        .bind(batch.worker)
+        .bind(serde_json::json!(duplicates).to_string())
         .execute(&mut *tx)
         .await?;
     }
-    Ok(Some(job))
+    if !stored.is_empty() {
+        // another case with the same input may have stored it first: the same bytes; within
+        // the batch the first case of a hash gives the row
+        sqlx::query(
+            "INSERT INTO results (input_hash, model_version, summary, series, case_id, worker) \
+             SELECT c.input_hash, ?1, d.value ->> 1, unhex(d.value ->> 2), c.id, ?2 \
+             FROM json_each(?3) d JOIN cases c ON c.id = d.value ->> 0 \
+             WHERE c.input_hash IS NOT NULL AND c.id IN (SELECT value FROM json_each(?4)) \
+             ORDER BY d.key \
+             ON CONFLICT (input_hash) DO NOTHING",
+        )
+        .bind(batch.model_version)
+        .bind(batch.worker)
+        .bind(&items)
+        .bind(serde_json::json!(stored.iter().map(|(c, _)| *c).collect::<Vec<_>>()).to_string())
+        .execute(&mut *tx)
+        .await?;
+    }
+    Ok(stored)
 }
 
 /// Counts `n` more finished cases on a job and closes it when they are all in. Returns 1 when
@@ -346,22 +387,4 @@ async fn count_done_in(
     .fetch_optional(&mut *tx)
     .await?;
     Ok(usize::from(closed.is_some_and(|(d,)| d != 0)))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::merge_objects;
-
-    #[test]
-    fn work_items_are_the_job_base_joined_with_the_case_fields() {
-        assert_eq!(
-            merge_objects(Some(r#"{"v":{"a":1}}"#), r#"{"b":{"c":2}}"#),
-            r#"{"v":{"a":1},"b":{"c":2}}"#
-        );
-        assert_eq!(merge_objects(Some(r#"{"a":1}"#), "{}"), r#"{"a":1}"#);
-        assert_eq!(merge_objects(None, r#"{"x":1}"#), r#"{"x":1}"#);
-        let merged: serde_json::Value =
-            serde_json::from_str(&merge_objects(Some(r#"{"a":"}"}"#), r#"{"b":"{"}"#)).unwrap();
-        assert_eq!(merged, serde_json::json!({"a": "}", "b": "{"}));
-    }
 }
