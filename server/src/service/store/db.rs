@@ -33,7 +33,13 @@ impl Store {
             .journal_mode(SqliteJournalMode::Wal)
             .synchronous(SqliteSynchronous::Normal)
             .busy_timeout(Duration::from_secs(10))
-            .foreign_keys(true);
+            .foreign_keys(true)
+            // 32 MB of pages per connection (SQLite's default is 2 MB): a batch touches pages
+            // all over the results' and the done cases' hash indexes, which a small cache
+            // reads again from the OS at every batch
+            .pragma("cache_size", "-32768")
+            // a checkpoint (two fsyncs) every 4,000 pages of WAL, not every 1,000
+            .pragma("wal_autocheckpoint", "4000");
         let pool = SqlitePoolOptions::new()
             .max_connections(8)
             .connect_with(options)

@@ -228,10 +228,11 @@ async fn claim_in(
         return Ok(vec![]);
     }
     // few jobs are active; per job the (status, job_id, idx) index yields its queued cases in
-    // order
+    // order. CROSS JOIN keeps jobs the outer loop: with a plain JOIN SQLite's planner walks
+    // every queued case (of every job) and sorts them all for each claim, O(queued) per batch
     let found: Vec<RunnableRow> = sqlx::query_as(
         "SELECT c.id, c.job_id, c.input, j.status AS job_status, j.kind AS job_kind FROM jobs j \
-         JOIN cases c ON c.job_id = j.id AND c.status = 'queued' \
+         CROSS JOIN cases c ON c.job_id = j.id AND c.status = 'queued' \
          WHERE j.status IN ('queued', 'running') ORDER BY j.id, c.idx LIMIT ?",
     )
     .bind(max as i64)
