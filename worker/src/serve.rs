@@ -353,10 +353,16 @@ async fn courier(shared: Arc<Shared>, mut stop: watch::Receiver<bool>) {
 }
 
 /// The outbox's results when they should go now: the courier has a lease query to send anyway,
-/// or they fill a batch, or the oldest has waited `LINGER`.
+/// or they fill a batch (one per thread, or half the lookahead queue when cases are short: a
+/// coordinator pays per batch as well as per item), or the oldest has waited `LINGER`.
 fn take_ready(shared: &Shared, going_anyway: bool) -> Vec<Done> {
+    let batch = shared
+        .options
+        .threads
+        .max(1)
+        .max(lookahead_cases(shared) / 2);
     let mut outbox = lock(&shared.outbox);
-    let full = outbox.len() >= shared.options.threads.max(1);
+    let full = outbox.len() >= batch;
     let old = outbox.first().is_some_and(|d| d.at.elapsed() >= LINGER);
     if going_anyway || full || old {
         std::mem::take(&mut *outbox)

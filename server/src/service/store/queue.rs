@@ -389,3 +389,116 @@ async fn count_done_in(
     .await?;
     Ok(usize::from(closed.is_some_and(|(d,)| d != 0)))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::service::store::NewJob;
+
+    async fn number(store: &Store, sql: &str) -> i64 {
+        let (n,): (i64,) = sqlx::query_as(sqlx::AssertSqlSafe(sql.to_string()))
+            .fetch_one(&store.pool)
+            .await
+            .unwrap();
+        n
+    }
+
+    /// The set-based batch keeps the per-case rules: a case's first copy in a batch is stored,
+    /// every other copy (in the batch or later) counts a delivery; two cases of one input hash
+    /// store one result row, the first case's; the job ends with its last case.
+    #[test]
+    fn a_batch_stores_each_case_once_and_counts_every_copy() {
+        crate::service::store::block_on(async {
+            let dir = tempfile::tempdir().unwrap();
+            let store = Store::open(&dir.path().join("db.sqlite")).await.unwrap();
+            let cases: Vec<(String, String)> = [("{\"i\":0}", "h0"), ("{\"i\":1}", "h1")]
+                .iter()
+                .chain(&[("{\"i\":2}", "h1"), ("{\"i\":3}", "h3")])
+                .map(|(own, hash)| (own.to_string(), hash.to_string()))
+                .collect();
+            let job = NewJob {
+                kind: JobKind::Sweep,
+                vessel: "tug-model",
+                revision: 1,
+                request: "{}",
+                work_base: "{\"kind\":\"case\"}",
+                cases: &cases,
+                rerun_of: None,
+            };
+            let (id, _) = store.create_job(&job).await.unwrap();
+            let leased = store.claim("w", 10, 60.0).await.unwrap();
+            assert_eq!(leased.len(), 4);
+            assert_eq!(leased[1].work(), "{\"kind\":\"case\",\"i\":1}");
+            let ids: Vec<i64> = leased.iter().map(|l| l.id).collect();
+            let done = |case, result| Completion {
+                case,
+                result,
+                series: b"",
+            };
+            let batch = Batch {
+                worker: "w",
+                model_version: "m",
+                done: vec![
+                    done(ids[0], "{\"r\":0}"),
+                    done(ids[1], "{\"r\":1}"),
+                    done(ids[0], "{\"r\":\"again\"}"),
+                    done(ids[2], "{\"r\":2}"),
+                ],
+                failed: vec![],
+            };
+            let outcome = store.complete_batch(&batch, 0, 60.0).await.unwrap();
+            assert_eq!(
+                (outcome.stored, outcome.duplicates, outcome.jobs_done),
+                (3, 1, 0)
+            );
+            let deliveries = |case: i64| {
+                let store = store.clone();
+                async move {
+                    number(
+                        &store,
+                        &format!("SELECT deliveries FROM cases WHERE id = {case}"),
+                    )
+                    .await
+                }
+            };
+            assert_eq!(deliveries(ids[0]).await, 2);
+            assert_eq!(deliveries(ids[1]).await, 1);
+            assert_eq!(number(&store, "SELECT COUNT(*) FROM results").await, 2);
+            let (summary, from): (String, i64) =
+                sqlx::query_as("SELECT summary, case_id FROM results WHERE input_hash = 'h1'")
+                    .fetch_one(&store.pool)
+                    .await
+                    .unwrap();
+            assert_eq!((summary.as_str(), from), ("{\"r\":1}", ids[1]));
+            let (summary,): (String,) =
+                sqlx::query_as("SELECT summary FROM results WHERE input_hash = 'h0'")
+                    .fetch_one(&store.pool)
+                    .await
+                    .unwrap();
+            assert_eq!(summary, "{\"r\":0}", "the first copy is the one stored");
+            assert_eq!(store.job(id).await.unwrap().unwrap().done, 3);
+
+            // the last case, and a late copy of a stored one: the job ends, the copy counts
+            let batch = Batch {
+                worker: "w",
+                model_version: "m",
+                done: vec![done(ids[3], "{\"r\":3}"), done(ids[1], "{\"r\":1}")],
+                failed: vec![],
+            };
+            let outcome = store.complete_batch(&batch, 0, 60.0).await.unwrap();
+            assert_eq!(
+                (outcome.stored, outcome.duplicates, outcome.jobs_done),
+                (1, 1, 1)
+            );
+            assert_eq!(deliveries(ids[1]).await, 2);
+            let job = store.job(id).await.unwrap().unwrap();
+            assert_eq!((job.done, job.status), (4, JobStatus::Done));
+            let rows = store.results(id).await.unwrap();
+            let results: Vec<&str> = rows.iter().filter_map(|r| r.result.as_deref()).collect();
+            assert_eq!(
+                results,
+                ["{\"r\":0}", "{\"r\":1}", "{\"r\":1}", "{\"r\":3}"]
+            );
+        });
+    }
+}
