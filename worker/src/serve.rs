@@ -6,8 +6,9 @@
 //!
 //! One task, the courier, talks to the coordinator: each `dpcap/results` query carries every
 //! result finished since the last one and asks for as many cases as keep the local queue
-//! `LOOKAHEAD` of work deep. While a round trip is out, results gather; with short cases a
-//! query carries dozens, with long ones it goes as soon as a case ends.
+//! `LOOKAHEAD` of work deep. While a round trip is out, results gather; with short cases they
+//! wait for half the lookahead queue (or `LINGER`), so a query carries hundreds; with long ones
+//! it goes as soon as a case ends.
 
 use std::collections::{HashSet, VecDeque};
 use std::sync::{Arc, Mutex};
@@ -21,7 +22,8 @@ use zenoh::query::ConsolidationMode;
 
 use crate::protocol::{
     BatchAck, BatchHeader, Finished, JOB_CANCELLED_KEY, Leased, Outcome, RELEASE_KEY, RENEW_KEY,
-    RESULTS_KEY, ReleaseRequest, WORK_AVAILABLE_KEY, encode_batch, encode_series, worker_token,
+    RESULTS_KEY, ReleaseRequest, WORK_AVAILABLE_KEY, encode_batch, encode_series, merge_objects,
+    worker_token,
 };
 
 #[derive(Debug, Clone)]
@@ -65,7 +67,7 @@ const RENEW_TICK: Duration = Duration::from_millis(100);
 /// enough to hide a round trip, short enough that the end of a job is not held by one worker.
 const LOOKAHEAD_S: f64 = 0.1;
 /// Most cases one query asks for (the coordinator caps it too).
-const MAX_BATCH: usize = 256;
+const MAX_BATCH: usize = 1024;
 /// Longest a finished result waits for company while the queue is full.
 const LINGER: Duration = Duration::from_millis(20);
 
@@ -352,10 +354,16 @@ async fn courier(shared: Arc<Shared>, mut stop: watch::Receiver<bool>) {
 }
 
 /// The outbox's results when they should go now: the courier has a lease query to send anyway,
-/// or they fill a batch, or the oldest has waited `LINGER`.
+/// or they fill a batch (one per thread, or half the lookahead queue when cases are short: a
+/// coordinator pays per batch as well as per item), or the oldest has waited `LINGER`.
 fn take_ready(shared: &Shared, going_anyway: bool) -> Vec<Done> {
+    let batch = shared
+        .options
+        .threads
+        .max(1)
+        .max(lookahead_cases(shared) / 2);
     let mut outbox = lock(&shared.outbox);
-    let full = outbox.len() >= shared.options.threads.max(1);
+    let full = outbox.len() >= batch;
     let old = outbox.first().is_some_and(|d| d.at.elapsed() >= LINGER);
     if going_anyway || full || old {
         std::mem::take(&mut *outbox)
@@ -379,6 +387,7 @@ async fn exchange(shared: &Shared, batch: &[Done], want: usize) -> Result<BatchA
         model_version: model_version(),
         finished: batch.iter().map(|d| d.item.clone()).collect(),
         next: want,
+        bases: true,
     };
     let series: Vec<&[u8]> = batch.iter().map(|d| d.series.as_slice()).collect();
     let bytes = ask(
@@ -414,10 +423,18 @@ fn accept(shared: &Shared, batch: &[Done], ack: BatchAck) -> Vec<i64> {
     if ack.lease_s.is_finite() && ack.lease_s > 0.0 {
         *lock(&shared.renew_every) = RENEW_PERIOD.min(Duration::from_secs_f64(ack.lease_s / 3.0));
     }
+    let bases = ack.bases;
     let (next, of_cancelled): (Vec<Leased>, Vec<Leased>) = {
         let cancelled = lock(&shared.cancelled_jobs);
         ack.next
             .into_iter()
+            .map(|mut l| {
+                // an item of a job with a base holds only its own fields
+                if let Some(base) = bases.iter().find(|b| b.job_id == l.job_id) {
+                    l.work = merge_objects(Some(&base.fields), &l.work);
+                }
+                l
+            })
             .partition(|l| !cancelled.contains(&l.job_id))
     };
     let n = next.len();
