@@ -11,7 +11,7 @@ use clap::Args;
 use dpcap_shared::capability::level1::capability::Level1Options;
 use dpcap_shared::capability::study::design::{Axis, Design, Link, NotationTarget};
 use dpcap_shared::capability::study::parameters::{check_paths, parameters};
-use dpcap_shared::capability::study::{StudyReport, level1_study};
+use dpcap_shared::capability::study::{Objective, Study, StudyReport, run_study};
 use dpcap_shared::thrust::Edition;
 use dpcap_shared::work::parallel::AllVariants;
 use dpcap_shared::work::ranges::parse_list;
@@ -72,6 +72,10 @@ pub struct StudyArgs {
     /// axis), a heat map (two axes), the Pareto front, the tornado (a tornado design).
     #[arg(long)]
     plot: Option<std::path::PathBuf>,
+    /// Leave out each variant's intact per-direction state at the limit (`intact.details`), for
+    /// studies of thousands of variants.
+    #[arg(long)]
+    no_details: bool,
     /// Write the study as one HTML page (prints to PDF): the findings, the charts, the variants.
     #[arg(long)]
     report: Option<std::path::PathBuf>,
@@ -157,8 +161,17 @@ pub fn command(args: StudyArgs, out: &mut String) -> Result<ExitCode> {
             .map_err(|e| anyhow!("--edition: {e}"))?,
         ..Level1Options::default()
     };
-    let r = level1_study(&vessel, design, axes, links, &options, target, &AllVariants)
-        .map_err(|e| anyhow!("--vary: {e}"))?;
+    let study = Study {
+        design,
+        axes,
+        links,
+        objective: Objective::Level1 {
+            options,
+            details: !args.no_details,
+        },
+        target,
+    };
+    let r = run_study(&vessel, &study, &AllVariants).map_err(|e| anyhow!("--vary: {e}"))?;
     match args.format {
         StudyFormat::Json => writeln!(out, "{}", serde_json::to_string_pretty(&r)?)?,
         StudyFormat::Csv => out.push_str(&r.to_csv()),

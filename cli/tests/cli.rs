@@ -3,7 +3,7 @@
 use std::process::{Command, Output};
 
 use dpcap_shared::Vessel;
-use serde_json::Value;
+use serde_json::{Value, json};
 
 fn dpcap(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_dpcap"))
@@ -1228,6 +1228,25 @@ fn study_writes_its_contract_json_and_finds_the_least_power_for_a_target() {
     }
     assert_eq!(doc["least"]["value"], 1000.0);
     assert_eq!(doc["least"]["below"], 900.0);
+    // without the per-direction details: the same numbers and limits, the details empty
+    let light = stdout_json(&dpcap(&[
+        "study",
+        "--vessel",
+        "psv-80",
+        "--vary",
+        "thrusters.BT1.power_kw=900",
+        "--no-details",
+        "--format",
+        "json",
+    ]));
+    let l = &light["variants"][0]["level1"];
+    assert_eq!(l["intact"]["details"], json!([]));
+    assert_eq!(l["numbers"], own["numbers"]);
+    assert_eq!(
+        l["intact"]["limit_wind_mps"],
+        own["intact"]["limit_wind_mps"]
+    );
+    assert_eq!(l["worst_case"], own["worst_case"]);
     // the charts: the objective against the axis, the Pareto front; a tornado design's bars
     let dir = tempfile::tempdir().unwrap();
     let plots = dir.path().display().to_string();

@@ -604,8 +604,8 @@ fn main() {
 
 /// psv-80's three axes of ten values: the tunnels' power (BT2 with BT1), the azimuths' power
 /// (AZ2 with AZ1) and the wind area: 1,000 variants, each a Level 1 in 36 directions.
-fn thousand_variants() -> Value {
-    json!({"kind": "study", "vessel": "psv-80",
+fn thousand_variants(details: bool) -> Value {
+    json!({"kind": "study", "vessel": "psv-80", "details": details,
            "axes": [
                {"path": "thrusters.BT1.power_kw", "values": {"from": 600.0, "to": 1500.0, "step": 100.0}},
                {"path": "thrusters.AZ1.power_kw", "values": {"from": 1600.0, "to": 2500.0, "step": 100.0}},
@@ -619,7 +619,13 @@ fn thousand_variants() -> Value {
 /// event on 1 and 2 worker processes of one thread (and one of two threads), the coordinator's
 /// CPU per variant, and the same study in process on all cores.
 fn study(dir: &std::path::Path, cores: usize) {
-    let job = thousand_variants();
+    for details in [true, false] {
+        study_with(dir, cores, details);
+    }
+}
+
+fn study_with(dir: &std::path::Path, cores: usize, details: bool) {
+    let job = thousand_variants(details);
     let mut walls = std::collections::BTreeMap::new();
     for (workers, threads) in [(1, 1), (2, 1), (1, cores)] {
         let mut wall = vec![];
@@ -637,26 +643,38 @@ fn study(dir: &std::path::Path, cores: usize) {
                 Some(json!("done"))
             );
             cpu_per_variant.push((cpu_s(pid) - before) / 1000.0 * 1e3);
-            let (status, _, report) = call("GET", &server.api(&format!("jobs/{id}/study")), None);
-            assert_eq!(status, 200, "{report}");
-            let variants = report["variants"].as_array().expect("variants");
-            let failed = variants.iter().filter(|v| v["status"] != "ok").count();
-            assert_eq!(
-                (variants.len(), failed),
-                (1000, 0),
-                "1,000 variants, 0 failed"
+            // the JSON carries each variant's Level 1 in full (tens of MB here): the CSV rows
+            let (status, _, csv) = call(
+                "GET",
+                &server.api(&format!("jobs/{id}/study?format=csv")),
+                None,
             );
+            assert_eq!(status, 200, "{csv}");
+            let text = csv.as_str().expect("CSV text");
+            let mut rows = text.lines();
+            let header: Vec<&str> = rows.next().expect("a header").split(',').collect();
+            let at = header
+                .iter()
+                .position(|c| *c == "status")
+                .expect("a status column");
+            let rows: Vec<&str> = rows.collect();
+            let failed = rows
+                .iter()
+                .filter(|r| r.split(',').nth(at) != Some("ok"))
+                .count();
+            assert_eq!((rows.len(), failed), (1000, 0), "1,000 variants, 0 failed");
         }
         let median_wall = median(wall);
         walls.insert((workers, threads), median_wall);
         println!(
-            "study (1,000 psv-80 variants, Level 1 in 36 directions): {workers} worker(s) x \
-             {threads} thread(s): {median_wall:.2} s, coordinator CPU {:.3} ms per variant; 0 failed",
+            "study (1,000 psv-80 variants, Level 1 in 36 directions, details {details}): \
+             {workers} worker(s) x {threads} thread(s): {median_wall:.2} s, coordinator CPU \
+             {:.3} ms per variant; 0 failed",
             median(cpu_per_variant)
         );
     }
     println!(
-        "study: 2 workers x 1 thread against 1 x 1: {:.2}x",
+        "study (details {details}): 2 workers x 1 thread against 1 x 1: {:.2}x",
         walls[&(1, 1)] / walls[&(2, 1)]
     );
     let vessel = dpcap_shared::Vessel::builtin("psv-80").expect("psv-80");

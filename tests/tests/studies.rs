@@ -68,6 +68,7 @@ fn a_study_on_two_workers_equals_the_librarys_and_reruns_recompute_only_what_cha
         }],
         objective: Objective::Level1 {
             options: Level1Options::default(),
+            details: true,
         },
         target: Some("L1(0, 0, NA, 4)".parse().unwrap()),
     };

@@ -81,6 +81,10 @@ pub struct StudyRequest {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     #[schema(schema_with = schema::optional_directions)]
     pub directions_deg: Option<Values>,
+    /// Keep each variant's intact per-direction state at the limit (`level1.intact.details`,
+    /// default true: 97 % of a variant's result); false leaves it out, for thousands of variants.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub details: Option<bool>,
     /// A notation to reach, read as "at least": `L1(8, 6, 5, 3)` (C, D may be NA). On a one-axis
     /// full study the report's `least` is the least value that meets it.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -140,7 +144,10 @@ impl StudyRequest {
             axes,
             links: self.links.clone(),
             objective: match self.objective {
-                ObjectiveName::Level1 => Objective::Level1 { options },
+                ObjectiveName::Level1 => Objective::Level1 {
+                    options,
+                    details: self.details.unwrap_or(true),
+                },
             },
             target,
         })

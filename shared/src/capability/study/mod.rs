@@ -66,7 +66,18 @@ pub struct Variant {
 #[serde(tag = "name", rename_all = "snake_case")]
 pub enum Objective {
     /// DNV-ST-0111 Level 1: the numbers, intact and worst case, and the limiting winds.
-    Level1 { options: Level1Options },
+    Level1 {
+        options: Level1Options,
+        /// Keep the intact case's per-direction state at the limit (`intact.details`, as
+        /// `dpcap level1` writes it: 97 % of a psv-80 variant's 54 kB); false leaves it out
+        /// (an empty list), for studies of thousands of variants.
+        #[serde(default = "keep")]
+        details: bool,
+    },
+}
+
+fn keep() -> bool {
+    true
 }
 
 impl Objective {
@@ -112,14 +123,21 @@ pub fn run_variant(input: &VariantInput, map: &impl DirectionMap) -> Variant {
     };
     let power = installed_power_kw(&vessel);
     match &input.objective {
-        Objective::Level1 { options } => match level1_with(&vessel, options, map) {
-            Ok(r) => Variant {
-                values: listed,
-                installed_power_kw: Some(power),
-                installed_thrust_n: Some(r.thrusters.iter().map(|t| t.nominal_thrust_n).sum()),
-                status: "ok".into(),
-                level1: Some(r.into()),
-            },
+        Objective::Level1 { options, details } => match level1_with(&vessel, options, map) {
+            Ok(r) => {
+                let thrust = r.thrusters.iter().map(|t| t.nominal_thrust_n).sum();
+                let mut level1 = Level1Objective::from(r);
+                if !details {
+                    level1.intact.details.clear();
+                }
+                Variant {
+                    values: listed,
+                    installed_power_kw: Some(power),
+                    installed_thrust_n: Some(thrust),
+                    status: "ok".into(),
+                    level1: Some(level1),
+                }
+            }
             Err(e) => failed(Some(power), e.to_string()),
         },
     }
@@ -198,7 +216,7 @@ impl Study {
             let (base_mps, bars) = searches::tornado_bars(&self.axes, &variants);
             Tornado { base_mps, bars }
         });
-        let Objective::Level1 { options } = &self.objective;
+        let Objective::Level1 { options, .. } = &self.objective;
         StudyReport {
             vessel: vessel.to_string(),
             objective: self.objective.name().into(),
@@ -301,6 +319,7 @@ pub fn level1_study(
         links,
         objective: Objective::Level1 {
             options: options.clone(),
+            details: true,
         },
         target,
     };
