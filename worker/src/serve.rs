@@ -354,16 +354,13 @@ async fn courier(shared: Arc<Shared>, mut stop: watch::Receiver<bool>) {
 }
 
 /// The outbox's results when they should go now: the courier has a lease query to send anyway,
-/// or they fill a batch (one per thread, or half the lookahead queue when cases are short: a
-/// coordinator pays per batch as well as per item), or the oldest has waited `LINGER`.
+/// or they fill a batch (one per thread), or the oldest has waited `LINGER`. (Holding short
+/// cases' results for half the lookahead queue made batches larger, but a cancel then found
+/// results of cases finished before it still on their way, more than a worker's one in flight:
+/// tests/tests/api.rs counts them.)
 fn take_ready(shared: &Shared, going_anyway: bool) -> Vec<Done> {
-    let batch = shared
-        .options
-        .threads
-        .max(1)
-        .max(lookahead_cases(shared) / 2);
     let mut outbox = lock(&shared.outbox);
-    let full = outbox.len() >= batch;
+    let full = outbox.len() >= shared.options.threads.max(1);
     let old = outbox.first().is_some_and(|d| d.at.elapsed() >= LINGER);
     if going_anyway || full || old {
         std::mem::take(&mut *outbox)
