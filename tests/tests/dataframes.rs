@@ -492,3 +492,48 @@ df.to_parquet(os.environ["BROKEN"], index=False)
     let problem = refused.body_mut().read_to_string().unwrap();
     assert!(problem.contains("row 5, column 'hs'"), "{problem}");
 }
+
+/// A design study's report as Parquet, read by URL with polars: one row per variant whose values,
+/// installed power, status and numbers are the JSON report's, and the same rows as its CSV.
+#[test]
+fn a_studys_variants_as_parquet_read_by_polars_equal_the_json() {
+    python_with_dataframes();
+    let dir = tempfile::tempdir().unwrap();
+    let server = Server::start(SERVER, &dir.path().join("dpcap.sqlite"), &[]);
+    let job = submit(
+        &server,
+        &json!({"kind": "study", "vessel": "psv-80",
+                "axes": [{"path": "thrusters.BT1.power_kw", "values": [-100.0, 600.0, 900.0, 1200.0]}],
+                "links": [{"path": "thrusters.BT2.power_kw", "follows": "thrusters.BT1.power_kw"}]}),
+    )["id"]
+    .as_i64()
+    .expect("an id");
+    wait_done(&server, job, 120);
+    let out = run_python(
+        r#"
+import io, json, os, urllib.request
+import polars as pl
+base = f"{os.environ['DPCAP_SERVER']}/api/v1/jobs/{os.environ['JOB']}/study"
+doc = json.load(urllib.request.urlopen(base))
+df = pl.read_parquet(base + "?format=parquet")
+csv = pl.read_csv(io.BytesIO(urllib.request.urlopen(base + "?format=csv").read()))
+assert df.height == len(doc["variants"]) == 4, df
+assert df.sort("thrusters.BT1.power_kw").equals(csv.sort("thrusters.BT1.power_kw").select(df.columns)), (df, csv)
+for row, v in zip(df.iter_rows(named=True), doc["variants"]):
+    assert row["thrusters.BT1.power_kw"] == v["values"]["thrusters.BT1.power_kw"]
+    assert row["thrusters.BT2.power_kw"] == v["values"]["thrusters.BT2.power_kw"]
+    assert row["status"] == v["status"]
+    assert row["installed_power_kw"] == v["installed_power_kw"]
+    l = v.get("level1")
+    assert row["notation"] == (l["notation"] if l else None)
+    assert row["D"] == (l["numbers"]["D"] if l else None)
+assert df["status"][0] != "ok" and df["A"][0] is None, df
+print("study dataframe ok")
+"#,
+        &[
+            ("DPCAP_SERVER", server.url.clone()),
+            ("JOB", job.to_string()),
+        ],
+    );
+    assert!(out.contains("study dataframe ok"), "{out}");
+}
