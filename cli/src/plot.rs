@@ -120,13 +120,18 @@ pub fn palette(i: usize) -> RGBColor {
     COLORS[i % COLORS.len()]
 }
 
+/// The least and the greatest of the finite values (None where there is none).
+pub fn min_max(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
+    values.filter(|v| v.is_finite()).fold(None, |m, v| match m {
+        None => Some((v, v)),
+        Some((a, b)) => Some((v.min(a), v.max(b))),
+    })
+}
+
 fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
-    let (lo, hi) = values
-        .filter(|v| v.is_finite())
-        .fold((f64::MAX, f64::MIN), |(a, b), v| (a.min(v), b.max(v)));
-    if lo > hi {
+    let Some((lo, hi)) = min_max(values) else {
         return (-1.0, 1.0);
-    }
+    };
     let pad = ((hi - lo) * 0.08).max(1e-6 * hi.abs().max(1.0)).max(1e-9);
     (lo - pad, hi + pad)
 }

@@ -12,7 +12,7 @@ use dpcap_shared::capability::study::{StudyReport, Tornado, Variant};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::plot::{Line, Panel, palette, stacked_on, stacked_size};
+use crate::plot::{Line, Panel, min_max, palette, stacked_on, stacked_size};
 
 /// The charts that fit the study, as (file name, SVG): the objective against the axis (one
 /// axis), a heat map (two axes), the Pareto front, the tornado (a tornado design).
@@ -42,6 +42,20 @@ pub fn plot_study(r: &StudyReport, dir: &Path) -> Result<Vec<PathBuf>> {
             Ok(path)
         })
         .collect()
+}
+
+/// An SVG of `size` px, white, its `title` along the top and the rest drawn by `draw`.
+fn titled_svg(
+    size: (u32, u32),
+    title: &str,
+    draw: impl FnOnce(&DrawingArea<SVGBackend<'_>, Shift>) -> Result<()>,
+) -> Result<String> {
+    svg(size, |root| {
+        root.fill(&WHITE)?;
+        let (top, body) = root.split_vertically(50);
+        top.titled(title, ("sans-serif", 20))?;
+        draw(&body)
+    })
 }
 
 /// An SVG drawn by `draw` on a canvas of `size` px.
@@ -162,19 +176,13 @@ fn heat_map(r: &StudyReport) -> Result<String> {
             Some((i, j, capability_mps(v), label))
         })
         .collect();
-    let figures = cells.iter().filter_map(|c| c.2);
-    let (lo, hi) = figures.fold((f64::MAX, f64::MIN), |(a, b), f| (a.min(f), b.max(f)));
-    svg((900, 760), |root| {
-        root.fill(&WHITE)?;
-        let (title, body) = root.split_vertically(50);
-        title.titled(
-            &format!(
-                "{}: worst case's mean limiting wind (m/s, colour) and D (label)",
-                r.vessel
-            ),
-            ("sans-serif", 20),
-        )?;
-        let mut chart = ChartBuilder::on(&body)
+    let (lo, hi) = min_max(cells.iter().filter_map(|c| c.2)).unwrap_or((0.0, 0.0));
+    let title = format!(
+        "{}: worst case's mean limiting wind (m/s, colour) and D (label)",
+        r.vessel
+    );
+    titled_svg((900, 760), &title, |body| {
+        let mut chart = ChartBuilder::on(body)
             .margin(14)
             .x_label_area_size(44)
             .y_label_area_size(80)
@@ -223,30 +231,20 @@ fn pareto_chart(r: &StudyReport) -> Result<String> {
         .iter()
         .filter_map(|&k| point(r.variants.get(k)?))
         .collect();
-    let span = |f: fn(&(f64, f64)) -> f64| {
-        let (a, b) = all
-            .iter()
-            .map(f)
-            .fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(x), b.max(x)));
-        let pad = ((b - a) * 0.08).max(1.0);
-        if a > b {
-            (0.0, 1.0)
-        } else {
+    let span = |f: fn(&(f64, f64)) -> f64| match min_max(all.iter().map(f)) {
+        Some((a, b)) => {
+            let pad = ((b - a) * 0.08).max(1.0);
             (a - pad, b + pad)
         }
+        None => (0.0, 1.0),
     };
     let ((x0, x1), (y0, y1)) = (span(|p| p.0), span(|p| p.1));
-    svg((900, 640), |root| {
-        root.fill(&WHITE)?;
-        let (title, body) = root.split_vertically(50);
-        title.titled(
-            &format!(
-                "{}: installed power against capability (Pareto front)",
-                r.vessel
-            ),
-            ("sans-serif", 20),
-        )?;
-        let mut chart = ChartBuilder::on(&body)
+    let title = format!(
+        "{}: installed power against capability (Pareto front)",
+        r.vessel
+    );
+    titled_svg((900, 640), &title, |body| {
+        let mut chart = ChartBuilder::on(body)
             .margin(14)
             .x_label_area_size(44)
             .y_label_area_size(70)
@@ -286,20 +284,15 @@ fn tornado_chart(r: &StudyReport, t: &Tornado) -> Result<String> {
         .flat_map(|b| [b.low_mps, b.high_mps])
         .flatten()
         .chain([base]);
-    let (lo, hi) = ends.fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(x), b.max(x)));
+    let (lo, hi) = min_max(ends).unwrap_or((base, base));
     let pad = ((hi - lo) * 0.1).max(0.1);
     let n = t.bars.len() as f64;
-    svg((960, 120 + 70 * t.bars.len() as u32), |root| {
-        root.fill(&WHITE)?;
-        let (title, body) = root.split_vertically(50);
-        title.titled(
-            &format!(
-                "{}: sensitivity of the worst case's mean limiting wind (base {base:.2} m/s)",
-                r.vessel
-            ),
-            ("sans-serif", 20),
-        )?;
-        let mut chart = ChartBuilder::on(&body)
+    let title = format!(
+        "{}: sensitivity of the worst case's mean limiting wind (base {base:.2} m/s)",
+        r.vessel
+    );
+    titled_svg((960, 120 + 70 * t.bars.len() as u32), &title, |body| {
+        let mut chart = ChartBuilder::on(body)
             .margin(14)
             .x_label_area_size(44)
             .y_label_area_size(230)

@@ -788,8 +788,8 @@
         ["installed power", v.installed_power_kw === null ? "–" : `${fmt(v.installed_power_kw, 0)} kW`],
         ["status", v.status]]));
     if (!v.level1) return;
-    const report = Object.assign({ directions_deg: doc.directions_deg, edition: doc.edition, environment: [{ dp_number: 11 }],
-      failures: [] }, v.level1);
+    // a variant's Level 1 keeps the notation, intact and worst case: no failures per group
+    const report = Object.assign({ directions_deg: doc.directions_deg, failures: [] }, v.level1);
     const figures = DpPlots.level1Figures(report);
     const numbers = h("div", { id: "plot-variant-numbers", class: "plot compass", role: "img", "aria-label": "DP number polar" });
     const wind = h("div", { id: "plot-variant-wind", class: "plot compass", role: "img", "aria-label": "limiting wind speed polar" });

@@ -153,15 +153,18 @@ const DpPlots = (() => {
   }
 
   // {numbers, wind}: Plotly figures of the DP numbers and the limiting wind speeds per direction.
+  // The DP-number rings go to Table 2-1's last row where the report has the table (`environment`;
+  // a study's variant has not), else from zero to the largest number drawn.
   function level1Figures(report) {
     const d = report.directions_deg;
     const cases = level1Cases(report);
-    const top = Math.max(...report.environment.map((e) => e.dp_number));
+    const rings = report.environment
+      ? { range: [0, Math.max(...report.environment.map((e) => e.dp_number))], dtick: 1 }
+      : { rangemode: "tozero", dtick: 1 };
     return {
       numbers: {
         data: cases.map((c) => compassTrace(c.name, d, c.dp, "", 0, c.color, c.dash)),
-        layout: compassLayout(`DP number per environment direction (${report.notation})`,
-          { range: [0, top], dtick: 1 }),
+        layout: compassLayout(`DP number per environment direction (${report.notation})`, rings),
       },
       wind: {
         data: cases.map((c) => compassTrace(c.name, d, c.wind, " m/s", 1, c.color, c.dash)),

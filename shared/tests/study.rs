@@ -10,7 +10,6 @@
 use dpcap_shared::Vessel;
 use dpcap_shared::capability::level1::capability::{Level1Options, level1};
 use dpcap_shared::capability::study::design::{Axis, Design, Link};
-use dpcap_shared::capability::study::parameters::with_values;
 use dpcap_shared::capability::study::searches::capability_mps;
 use dpcap_shared::capability::study::{Level1Objective, VariantsInOrder, level1_study};
 use dpcap_shared::thrust::Edition;
@@ -58,6 +57,41 @@ fn the_variant_at_the_vessels_own_value_is_its_own_level1_exactly() {
         &VariantsInOrder,
     );
     assert_eq!(in_order.unwrap(), r);
+}
+
+/// Each variant is the vessel with that value in the named field: a study's path and a field
+/// set by hand give the same Level 1, for every value of the axis.
+#[test]
+fn every_variant_equals_the_vessel_with_its_field_set_by_hand() {
+    let psv = Vessel::builtin("psv-80").unwrap();
+    let options = Level1Options::default();
+    let r = level1_study(
+        &psv,
+        Design::Full,
+        vec![Axis {
+            path: "thrusters.AZ2.y".into(),
+            values: vec![4.0, 5.5, 7.0],
+        }],
+        vec![],
+        &options,
+        None,
+        &AllVariants,
+    )
+    .unwrap();
+    for v in &r.variants {
+        let y = v.values["thrusters.AZ2.y"];
+        let mut by_hand = psv.clone();
+        let az2 = by_hand
+            .thrusters
+            .iter_mut()
+            .find(|t| t.name == "AZ2")
+            .unwrap();
+        az2.y = y;
+        let own: Level1Objective = level1(&by_hand, &options).unwrap().into();
+        assert_eq!(v.level1.as_ref(), Some(&own), "AZ2 at y = {y}");
+    }
+    // and the positions matter: the variants are not all one vessel
+    assert_ne!(r.variants[0].level1, r.variants[2].level1);
 }
 
 #[test]
@@ -114,16 +148,13 @@ fn the_least_power_for_d_4_meets_it_and_the_value_below_does_not() {
     .unwrap();
     let least = r.least.as_ref().unwrap();
     let (found, below) = (least.value.unwrap(), least.below.unwrap());
-    // both tunnels' power set directly, Level 1 computed afresh
+    // both tunnels' power set on the vessel's own fields (not through the study's paths),
+    // Level 1 computed afresh
     let d_at = |kw: f64| {
-        let v = with_values(
-            &psv,
-            &[
-                ("thrusters.BT1.power_kw".into(), kw),
-                ("thrusters.BT2.power_kw".into(), kw),
-            ],
-        )
-        .unwrap();
+        let mut v = psv.clone();
+        for t in v.thrusters.iter_mut().filter(|t| t.name.starts_with("BT")) {
+            t.power_kw = Some(kw);
+        }
         level1(&v, &options).unwrap().numbers.d.unwrap()
     };
     assert!(d_at(found) >= 4, "{found}");

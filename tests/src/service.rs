@@ -311,6 +311,17 @@ pub fn submit(server: &Server, job: &Value) -> Value {
     accepted
 }
 
+/// Reruns a job on its vessel's newest revision and returns the 202 document.
+pub fn rerun(server: &Server, job: i64) -> Value {
+    let (status, _, doc) = call(
+        "POST",
+        &server.api(&format!("jobs/{job}/rerun")),
+        Some("{}"),
+    );
+    assert_eq!(status, 202, "{doc}");
+    doc
+}
+
 /// Waits for a job to end; returns its document.
 pub fn wait_done(server: &Server, id: i64, seconds: u64) -> Value {
     let job = wait_for(

@@ -404,13 +404,9 @@ fn a_sweeps_page_shows_the_apis_polar_its_cases_and_a_rerun_overlaid() {
             Some(&tug.to_string()),
         );
         assert_eq!(status, 201);
-        let (status, _, rerun) = call(
-            "POST",
-            &s.server.api(&format!("jobs/{id}/rerun")),
-            Some("{}"),
-        );
-        assert_eq!(status, 202, "{rerun}");
-        let rerun = rerun["id"].as_i64().expect("the rerun's id");
+        let rerun = dpcap_tests::service::rerun(&s.server, id)["id"]
+            .as_i64()
+            .expect("the rerun's id");
         wait_done(&s.server, rerun, 300);
 
         let b = Browser::start().await;

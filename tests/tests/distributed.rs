@@ -8,7 +8,7 @@ use dpcap_shared::capability::dynamic_capability::{CaseSettings, grid_cases, gri
 use dpcap_shared::work::items::{CaseInput, run_case_input};
 use dpcap_shared::{StaticOptions, static_polar};
 use dpcap_tests::service::{
-    Server, assert_problem, assert_stored_once, call, call_with, events, free_port, submit,
+    Server, assert_problem, assert_stored_once, call, call_with, events, free_port, rerun, submit,
     wait_done, wait_for, worker, worker_with,
 };
 use dpcap_tests::tug;
@@ -328,16 +328,7 @@ fn reruns_recompute_exactly_the_cases_whose_inputs_changed() {
     let first = submit(&server, &sweep)["id"].as_i64().unwrap();
     wait_done(&server, first, 120);
 
-    let rerun = |job: i64| {
-        let (status, _, doc) = call(
-            "POST",
-            &server.api(&format!("jobs/{job}/rerun")),
-            Some("{}"),
-        );
-        assert_eq!(status, 202, "{doc}");
-        doc
-    };
-    let same = rerun(first);
+    let same = rerun(&server, first);
     assert_eq!(
         (same["reused"].clone(), same["recomputed"].clone()),
         (json!(4), json!(0)),
@@ -356,7 +347,7 @@ fn reruns_recompute_exactly_the_cases_whose_inputs_changed() {
         Some(&vessel.to_string()),
     );
     assert_eq!((status, put["revision"].clone()), (201, json!(2)), "{put}");
-    let changed = rerun(first);
+    let changed = rerun(&server, first);
     assert_eq!(
         (changed["reused"].clone(), changed["recomputed"].clone()),
         (json!(0), json!(4)),

@@ -8,7 +8,7 @@ use dpcap_shared::capability::level1::capability::Level1Options;
 use dpcap_shared::capability::study::design::{Axis, Design, Link};
 use dpcap_shared::capability::study::{Objective, Study, run_study};
 use dpcap_shared::work::parallel::AllVariants;
-use dpcap_tests::service::{Server, assert_problem, call, submit, wait_done, worker};
+use dpcap_tests::service::{Server, assert_problem, call, rerun, submit, wait_done, worker};
 use serde_json::{Value, json};
 
 const SERVER: &str = env!("CARGO_BIN_EXE_it-server");
@@ -119,16 +119,7 @@ fn a_study_on_two_workers_equals_the_librarys_and_reruns_recompute_only_what_cha
         assert_eq!(status, 201, "{put}");
     };
     put(&vessel);
-    let rerun = |job: i64| {
-        let (status, _, doc) = call(
-            "POST",
-            &server.api(&format!("jobs/{job}/rerun")),
-            Some("{}"),
-        );
-        assert_eq!(status, 202, "{doc}");
-        doc
-    };
-    let same = rerun(id);
+    let same = rerun(&server, id);
     assert_eq!(
         (same["revision"].clone(), counts(&same)),
         (json!(2), (7, 0)),
@@ -138,7 +129,7 @@ fn a_study_on_two_workers_equals_the_librarys_and_reruns_recompute_only_what_cha
     let area = vessel["wind"]["lateral_area"].as_f64().unwrap();
     vessel["wind"]["lateral_area"] = json!(area * 1.2);
     put(&vessel);
-    let hull = rerun(id);
+    let hull = rerun(&server, id);
     assert_eq!(
         (hull["revision"].clone(), counts(&hull)),
         (json!(3), (0, 7)),

@@ -5,7 +5,7 @@
 //!   finished work items (possibly none) and a request for up to `next` more cases. The reply
 //!   comes after the one database transaction that stored the batch and leased the next cases,
 //!   so a worker knows its results are durable. A worker keeps as many cases in hand as cover
-//!   its threads for a moment, so short cases travel by the hundred.
+//!   its threads for a moment, so short cases travel by the dozen.
 //! - `dpcap/release` (query, payload [`ReleaseRequest`]) -> [`ResultAck`]: cases handed back.
 //! - `dpcap/renew` (query, payload [`ReleaseRequest`]) -> [`ResultAck`]: leases of the cases a
 //!   worker holds extended (a long scenario outlives one lease).

@@ -6,9 +6,8 @@
 //!
 //! One task, the courier, talks to the coordinator: each `dpcap/results` query carries every
 //! result finished since the last one and asks for as many cases as keep the local queue
-//! `LOOKAHEAD` of work deep. While a round trip is out, results gather; with short cases they
-//! wait for half the lookahead queue (or `LINGER`), so a query carries hundreds; with long ones
-//! it goes as soon as a case ends.
+//! `LOOKAHEAD` of work deep. While a round trip is out, results gather; with short cases a
+//! query carries dozens, with long ones it goes as soon as a case ends.
 
 use std::collections::{HashSet, VecDeque};
 use std::sync::{Arc, Mutex};

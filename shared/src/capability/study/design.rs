@@ -46,7 +46,7 @@ pub enum DesignError {
 }
 
 /// How a study's variants are chosen.
-/// Written as `full` or `sobol:N`.
+/// Written as `full`, `sobol:N`, `latin:N` or `tornado`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(into = "String", try_from = "String")]
 pub enum Design {

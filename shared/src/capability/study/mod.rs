@@ -109,7 +109,17 @@ pub struct VariantInput {
 /// The variant's vessel and its objective (directions by `map`): a variant whose values fail
 /// validation carries the reason in `status`, never an error.
 pub fn run_variant(input: &VariantInput, map: &impl DirectionMap) -> Variant {
-    let listed: BTreeMap<String, f64> = input.values.iter().cloned().collect();
+    variant_of(&input.vessel, &input.values, &input.objective, map)
+}
+
+/// [`run_variant`] of `base` with `values` set, without a work item of its own.
+fn variant_of(
+    base: &Vessel,
+    values: &[(String, f64)],
+    objective: &Objective,
+    map: &impl DirectionMap,
+) -> Variant {
+    let listed: BTreeMap<String, f64> = values.iter().cloned().collect();
     let failed = |power: Option<f64>, status: String| Variant {
         values: listed.clone(),
         installed_power_kw: power,
@@ -117,12 +127,12 @@ pub fn run_variant(input: &VariantInput, map: &impl DirectionMap) -> Variant {
         status,
         level1: None,
     };
-    let vessel = match with_values(&input.vessel, &input.values) {
+    let vessel = match with_values(base, values) {
         Ok(v) => v,
         Err(e) => return failed(None, e.to_string()),
     };
     let power = installed_power_kw(&vessel);
-    match &input.objective {
+    match objective {
         Objective::Level1 { options, details } => match level1_with(&vessel, options, map) {
             Ok(r) => {
                 let thrust = r.thrusters.iter().map(|t| t.nominal_thrust_n).sum();
@@ -174,19 +184,6 @@ impl Study {
             })
             .collect();
         variants(self.design, &self.axes, &self.links, &at_base)
-    }
-
-    /// The work item of each variant on `base`.
-    pub fn inputs(&self, base: &Vessel) -> Result<Vec<VariantInput>, design::DesignError> {
-        Ok(self
-            .variants(base)?
-            .into_iter()
-            .map(|values| VariantInput {
-                vessel: base.clone(),
-                values,
-                objective: self.objective.clone(),
-            })
-            .collect())
     }
 
     /// The report of `vessel`'s study from its variants' results (in [`Study::variants`]'
@@ -244,7 +241,7 @@ pub struct StudyReport {
     pub edition: crate::thrust::Edition,
     /// The directions of every variant's Level 1 (its per-direction arrays follow them), deg.
     pub directions_deg: Vec<f64>,
-    /// `full`, `sobol:N` or `tornado`.
+    /// `full`, `sobol:N`, `latin:N` or `tornado`.
     #[cfg_attr(feature = "openapi", schema(value_type = String, example = "full"))]
     pub design: Design,
     pub axes: Vec<Axis>,
@@ -297,9 +294,11 @@ pub fn run_study(
     study: &Study,
     map: &impl VariantMap,
 ) -> Result<StudyReport, design::DesignError> {
-    let inputs = study.inputs(base)?;
+    let chosen = study.variants(base)?;
     let in_order = crate::capability::level1::capability::InOrder;
-    let variants = map.map(inputs.len(), &|k| run_variant(&inputs[k], &in_order));
+    let variants = map.map(chosen.len(), &|k| {
+        variant_of(base, &chosen[k], &study.objective, &in_order)
+    });
     Ok(study.report(&base.name, variants))
 }
 

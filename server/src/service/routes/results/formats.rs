@@ -1,12 +1,14 @@
-//! What the result routes share: the `?format=` query and Parquet bodies answered whole or by
-//! byte range.
+//! What the result routes share: the `?format=` query, Parquet bodies answered whole or by byte
+//! range, and the answers of a job of another kind (422) or not finished yet (409).
 
 use axum::http::{HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use serde::Deserialize;
 use utoipa::{IntoParams, ToSchema};
 
+use crate::service::problem::Problem;
 use crate::service::routes::vessels::{Format, TableFormat};
+use crate::service::store::{CaseRow, JobRow, Store};
 use dpcap_shared::work::parquet::PARQUET;
 
 #[derive(Deserialize, IntoParams)]
@@ -46,6 +48,45 @@ pub fn parquet_response(bytes: Vec<u8>, range: Option<&HeaderValue>) -> Response
     ];
     let part = bytes[first..=last].to_vec();
     (StatusCode::PARTIAL_CONTENT, headers, part).into_response()
+}
+
+/// 422 (`title`): the job is not of the kind the route answers; the detail names its kind and
+/// where its results are (`elsewhere`, after `/api/v1/jobs/{id}`).
+pub fn other_kind(job: &JobRow, title: &'static str, elsewhere: &str) -> Problem {
+    Problem::new(
+        StatusCode::UNPROCESSABLE_ENTITY,
+        title,
+        format!(
+            "job {} is a {}: its results are /api/v1/jobs/{}{elsewhere}",
+            job.id,
+            job.kind.as_str(),
+            job.id
+        ),
+    )
+}
+
+/// Every finished case of `job`, or 409 (`title`) while some of its `items` are not done
+/// (`needs`: what the answer needs, said after the count).
+pub async fn all_results(
+    store: &Store,
+    job: &JobRow,
+    title: &'static str,
+    items: &str,
+    needs: &str,
+) -> Result<Vec<CaseRow>, Problem> {
+    let rows = store.results(job.id).await?;
+    let done = rows.len() as i64;
+    if done < job.total {
+        return Err(Problem::new(
+            StatusCode::CONFLICT,
+            title,
+            format!(
+                "job {} has {done} of {} {items} done; {needs}",
+                job.id, job.total
+            ),
+        ));
+    }
+    Ok(rows)
 }
 
 /// One range of `bytes=A-B`, `bytes=A-` or `bytes=-N` within `total` bytes, as (first, last)

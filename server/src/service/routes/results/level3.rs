@@ -11,7 +11,7 @@ use dpcap_shared::simulation::runner::{DeviationStatistics, FailureOutcome};
 use serde::Serialize;
 use utoipa::ToSchema;
 
-use super::formats::FormatQuery;
+use super::formats::{FormatQuery, other_kind};
 use super::polar::{PolarLevel1, polar_level1};
 use crate::service::extract::{Path, Query};
 use crate::service::planner::{JobRequest, Level3Request};
@@ -63,15 +63,10 @@ pub struct Level3Search {
 pub(super) fn level3_request(job: &JobRow) -> Result<Level3Request, Problem> {
     match JobRequest::from_stored(job.kind, &job.request)? {
         JobRequest::Level3(r) => Ok(r),
-        _ => Err(Problem::new(
-            StatusCode::UNPROCESSABLE_ENTITY,
+        _ => Err(other_kind(
+            job,
             "not a Level 3 study",
-            format!(
-                "job {} is a {}: its results are /api/v1/jobs/{}/polar or /timeseries",
-                job.id,
-                job.kind.as_str(),
-                job.id
-            ),
+            "/polar or /timeseries",
         )),
     }
 }

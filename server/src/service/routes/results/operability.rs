@@ -14,7 +14,7 @@ use dpcap_shared::capability::site::operability::{
 use dpcap_shared::capability::site::scatter::{ScatterReport, ScatterSource, scatter_summary};
 use dpcap_shared::capability::site::utilisation::SiteModel;
 
-use super::formats::{FormatQuery, ParquetFile, parquet_response};
+use super::formats::{FormatQuery, ParquetFile, all_results, other_kind, parquet_response};
 use crate::service::extract::{Path, Query};
 use crate::service::planner::{JobRequest, OperabilityJobRequest};
 use crate::service::problem::{Problem, ProblemResponse};
@@ -35,15 +35,10 @@ enum Answer {
 fn operability_request(job: &JobRow) -> Result<OperabilityJobRequest, Problem> {
     match JobRequest::from_stored(job.kind, &job.request)? {
         JobRequest::Operability(r) => Ok(r),
-        _ => Err(Problem::new(
-            StatusCode::UNPROCESSABLE_ENTITY,
+        _ => Err(other_kind(
+            job,
             "not an operability question",
-            format!(
-                "job {} is a {}: its results are /api/v1/jobs/{}/polar, /level3 or /timeseries",
-                job.id,
-                job.kind.as_str(),
-                job.id
-            ),
+            "/polar, /level3 or /timeseries",
         )),
     }
 }
@@ -71,18 +66,14 @@ pub async fn job_operability(
     };
     let job = load_job(&s.store, id).await?;
     let request = operability_request(&job)?;
-    let rows = s.store.results(job.id).await?;
-    let done = rows.len() as i64;
-    if done < job.total {
-        return Err(Problem::new(
-            StatusCode::CONFLICT,
-            "question not answered yet",
-            format!(
-                "job {id} has {done} of {} chunks done; its answer needs them all",
-                job.total
-            ),
-        ));
-    }
+    let rows = all_results(
+        &s.store,
+        &job,
+        "question not answered yet",
+        "chunks",
+        "its answer needs them all",
+    )
+    .await?;
     let vessel = find(&s.store, &job.vessel, Some(job.revision))
         .await?
         .vessel;

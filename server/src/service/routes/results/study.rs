@@ -4,11 +4,10 @@
 
 use axum::Json;
 use axum::extract::State;
-use axum::http::StatusCode;
 use axum::response::{IntoResponse, Response};
 use dpcap_shared::capability::study::{StudyReport, Variant};
 
-use super::formats::{FormatQuery, ParquetFile, parquet_response};
+use super::formats::{FormatQuery, ParquetFile, all_results, other_kind, parquet_response};
 use crate::service::extract::{Path, Query};
 use crate::service::planner::JobRequest;
 use crate::service::problem::{Problem, ProblemResponse};
@@ -23,16 +22,7 @@ use dpcap_shared::work::parquet::records_parquet;
 fn study_request(job: &JobRow) -> Result<StudyRequest, Problem> {
     match JobRequest::from_stored(job.kind, &job.request)? {
         JobRequest::Study(r) => Ok(r),
-        _ => Err(Problem::new(
-            StatusCode::UNPROCESSABLE_ENTITY,
-            "not a design study",
-            format!(
-                "job {} is a {}: its results are /api/v1/jobs/{}/cases",
-                job.id,
-                job.kind.as_str(),
-                job.id
-            ),
-        )),
+        _ => Err(other_kind(job, "not a design study", "/cases")),
     }
 }
 
@@ -53,19 +43,9 @@ pub async fn job_study(
     let range = headers.get(axum::http::header::RANGE).cloned();
     let job = load_job(&s.store, id).await?;
     let request = study_request(&job)?;
-    let rows = s.store.results(job.id).await?;
-    let done = rows.len() as i64;
-    if done < job.total {
-        return Err(Problem::new(
-            StatusCode::CONFLICT,
-            "study not finished yet",
-            format!(
-                "job {id} has {done} of {} variants done; its report needs them all (each \
-                 finished one is in /api/v1/jobs/{id}/cases)",
-                job.total
-            ),
-        ));
-    }
+    let needs =
+        format!("its report needs them all (each finished one is in /api/v1/jobs/{id}/cases)");
+    let rows = all_results(&s.store, &job, "study not finished yet", "variants", &needs).await?;
     let vessel = find(&s.store, &job.vessel, Some(job.revision))
         .await?
         .vessel;
