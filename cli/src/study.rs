@@ -55,6 +55,11 @@ pub struct StudyArgs {
     /// A notation to reach, read as "at least": 'L1(8, 6, 5, 3)' (C, D may be NA).
     #[arg(long)]
     target: Option<String>,
+    /// With --target on one axis: narrow the least value to this width (the axis's unit) by
+    /// further variants: bisection where the grid is monotone in the axis, its quarters where
+    /// not.
+    #[arg(long)]
+    resolution: Option<f64>,
     /// The design of the variants: full (every combination), sobol:N (N space-filling points,
     /// for many axes; N a power of 2 gives every axis's values in equal shares), latin:N (a
     /// Latin hypercube of N points) or tornado
@@ -170,7 +175,11 @@ pub fn command(args: StudyArgs, out: &mut String) -> Result<ExitCode> {
             details: !args.no_details,
         },
         target,
+        resolution: args.resolution,
     };
+    study
+        .check_resolution()
+        .map_err(|e| anyhow!("--resolution: {e}"))?;
     let r = run_study(&vessel, &study, &AllVariants).map_err(|e| anyhow!("--vary: {e}"))?;
     match args.format {
         StudyFormat::Json => writeln!(out, "{}", serde_json::to_string_pretty(&r)?)?,
@@ -213,9 +222,12 @@ fn table(r: &StudyReport) -> String {
         let _ = match (l.value, &l.reason) {
             (Some(v), _) => writeln!(
                 s,
-                "least value meeting the target: {v}{}",
+                "least value meeting the target: {v}{}{}",
                 l.below
-                    .map_or(String::new(), |b| format!(" ({b} does not)"))
+                    .map_or(String::new(), |b| format!(" ({b} does not)")),
+                l.refinement
+                    .as_ref()
+                    .map_or(String::new(), |f| format!("; {}", f.summary()))
             ),
             (None, Some(reason)) => writeln!(s, "no least value: {reason}"),
             (None, None) => Ok(()),

@@ -76,7 +76,7 @@ fn write_searches(out: &mut String, r: &StudyReport) -> std::fmt::Result {
         match l.value {
             Some(v) => writeln!(
                 out,
-                "<p>Least {} meeting the target: <strong>{v}</strong>{}{}.</p>",
+                "<p>Least {} meeting the target: <strong>{v}</strong>{}{}{}.</p>",
                 esc(&r.axes[0].path),
                 l.below
                     .map_or(String::new(), |b| format!(" ({b} does not)")),
@@ -84,7 +84,10 @@ fn write_searches(out: &mut String, r: &StudyReport) -> std::fmt::Result {
                     String::new()
                 } else {
                     format!("; above it {:?} fail again", l.failing_above)
-                }
+                },
+                l.refinement
+                    .as_ref()
+                    .map_or(String::new(), |f| format!("; {}", f.summary()))
             )?,
             None => writeln!(
                 out,

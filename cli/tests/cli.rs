@@ -1228,6 +1228,54 @@ fn study_writes_its_contract_json_and_finds_the_least_power_for_a_target() {
     }
     assert_eq!(doc["least"]["value"], 1000.0);
     assert_eq!(doc["least"]["below"], 900.0);
+    // refined to 5 kW: five more variants by bisection between 900 and 1000
+    let refine = |format: &str| {
+        dpcap(&[
+            "study",
+            "--vessel",
+            "psv-80",
+            "--vary",
+            "thrusters.BT1.power_kw=600:1200:100",
+            "--link",
+            "thrusters.BT2.power_kw=thrusters.BT1.power_kw",
+            "--target",
+            "L1(0, 0, NA, 4)",
+            "--resolution",
+            "5",
+            "--no-details",
+            "--format",
+            format,
+        ])
+    };
+    let refined = stdout_json(&refine("json"));
+    let least = &refined["least"];
+    let (found, below) = (
+        least["value"].as_f64().unwrap(),
+        least["below"].as_f64().unwrap(),
+    );
+    assert!(
+        found > 900.0 && found <= 1000.0 && found - below <= 5.0,
+        "{least}"
+    );
+    assert_eq!(least["refinement"]["method"], "bisection");
+    assert_eq!(refined["variants"].as_array().unwrap().len(), 12);
+    let table = String::from_utf8_lossy(&refine("table").stdout).to_string();
+    assert!(
+        table.contains("bisection to 5 over 5 further variants"),
+        "{table}"
+    );
+    assert_clean_failure(
+        &dpcap(&[
+            "study",
+            "--vessel",
+            "psv-80",
+            "--vary",
+            "hull.lpp=80,90",
+            "--resolution",
+            "1",
+        ]),
+        "--resolution: refines the least value, which needs a target on a one-axis full study",
+    );
     // without the per-direction details: the same numbers and limits, the details empty
     let light = stdout_json(&dpcap(&[
         "study",

@@ -739,10 +739,14 @@
       const failed = doc.variants.filter((v) => v.status !== "ok").length;
       const found = [];
       if (doc.least) {
+        const refined = doc.least.refinement;
+        const digits = refined ? 2 : 0;
+        const method = refined ? { bisection: "bisection", grid: "grid refinement" }[refined.method] : "";
         found.push(h("p", { id: "study-least" }, doc.least.value === null ? `No least value: ${doc.least.reason}.`
-          : [`Least ${doc.axes[0].path} meeting the target: `, h("strong", {}, fmt(doc.least.value, 0)),
-            doc.least.below === null ? "" : ` (${fmt(doc.least.below, 0)} does not)`,
-            doc.least.failing_above.length ? `; above it ${doc.least.failing_above.join(", ")} fail again` : "", "."]));
+          : [`Least ${doc.axes[0].path} meeting the target: `, h("strong", {}, fmt(doc.least.value, digits)),
+            doc.least.below === null ? "" : ` (${fmt(doc.least.below, digits)} does not)`,
+            doc.least.failing_above.length ? `; above it ${doc.least.failing_above.join(", ")} fail again` : "",
+            refined ? `; ${method} to ${refined.resolution} over ${refined.evaluated.length} further variants from the grid's ${refined.grid_value} (${refined.grid_below} does not)` : "", "."]));
       }
       if (doc.least_power) {
         const lp = doc.least_power;

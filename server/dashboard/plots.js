@@ -244,10 +244,12 @@ const DpPlots = (() => {
     const figures = { axis: null, heatmap: null, pareto: null, tornado: null };
     const [first, second] = doc.axes;
     if (doc.axes.length === 1 && !doc.tornado) {
-      const x = ok.map(([v]) => v.values[first.path]);
+      // by the axis's value: a refined least value's variants follow the grid's
+      const along = ok.slice().sort(([a], [b]) => a.values[first.path] - b.values[first.path]);
+      const x = along.map(([v]) => v.values[first.path]);
       const letters = [["A", (n) => n.A], ["B", (n) => n.B], ["C", (n) => n.C], ["D", (n) => n.D]];
       const data = letters.map(([name, get], i) => ({
-        type: "scatter", mode: "lines+markers", name, x, y: ok.map(([v]) => get(v.level1.numbers)),
+        type: "scatter", mode: "lines+markers", name, x, y: along.map(([v]) => get(v.level1.numbers)),
         line: { color: COLORS[i], shape: "hv" },
       }));
       if (doc.target) {

@@ -156,6 +156,7 @@ async fn serve(args: Args) -> Result<()> {
         tokio::spawn(run_worker(session.clone(), options, stopped.clone()))
     });
     coordinator.announce().await;
+    let rounds = crate::service::rounds::spawn(store.clone(), session.clone(), changed.clone());
     let retention = args
         .series_retention_days
         .map(|days| tokio::spawn(drop_old_series(store.clone(), days)));
@@ -192,6 +193,7 @@ async fn serve(args: Args) -> Result<()> {
         }
     }
     coordinator.stop();
+    rounds.abort();
     if let Some(task) = retention {
         task.abort();
     }

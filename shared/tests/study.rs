@@ -2,7 +2,8 @@
 //! power varied, each variant's Level 1 against the vessel's own.
 //! - the variant at the vessel's own value is the vessel's own Level 1, exactly;
 //! - in the 2016 edition more tunnel power never lowers a number;
-//! - the least power for a target notation meets it, and the value below does not;
+//! - the least power for a target notation meets it, and the value below does not; refined by
+//!   bisection, the same within the resolution;
 //! - a variant the vessel cannot take fails with the validation's reason, and the study goes on;
 //! - the least installed power over two axes meets the target and nothing with less does; the
 //!   Pareto front dominates every other variant; a tornado centres on the base vessel.
@@ -10,8 +11,11 @@
 use dpcap_shared::Vessel;
 use dpcap_shared::capability::level1::capability::{Level1Options, level1};
 use dpcap_shared::capability::study::design::{Axis, Design, Link};
+use dpcap_shared::capability::study::least::Method;
 use dpcap_shared::capability::study::searches::capability_mps;
-use dpcap_shared::capability::study::{Level1Objective, VariantsInOrder, level1_study};
+use dpcap_shared::capability::study::{
+    Level1Objective, Objective, Study, VariantsInOrder, level1_study, run_study,
+};
 use dpcap_shared::thrust::Edition;
 use dpcap_shared::work::parallel::AllVariants;
 
@@ -160,6 +164,64 @@ fn the_least_power_for_d_4_meets_it_and_the_value_below_does_not() {
     assert!(d_at(found) >= 4, "{found}");
     assert!(d_at(below) < 4, "{below}");
     assert_eq!(found - below, 100.0);
+}
+
+/// The grid's bracket narrowed by bisection (the 2016 edition: the numbers never fall as the
+/// power rises, so the grid is monotone): the value found meets A >= 8 and the one below, within
+/// the resolution, does not, both checked on the vessel's own fields with Level 1 afresh.
+#[test]
+fn the_least_power_refined_by_bisection_meets_a_8_and_the_value_a_resolution_below_does_not() {
+    let psv = Vessel::builtin("psv-80").unwrap();
+    let options = Level1Options {
+        edition: Edition::Dnv2016,
+        ..Level1Options::default()
+    };
+    let study = Study {
+        design: Design::Full,
+        axes: bt1(powers()),
+        links: vec![Link {
+            path: "thrusters.BT2.power_kw".into(),
+            follows: "thrusters.BT1.power_kw".into(),
+        }],
+        objective: Objective::Level1 {
+            options: options.clone(),
+            details: false,
+        },
+        target: Some("L1(8, 0, NA, NA)".parse().unwrap()),
+        resolution: Some(5.0),
+    };
+    study.check_resolution().unwrap();
+    let r = run_study(&psv, &study, &AllVariants).unwrap();
+    let least = r.least.as_ref().unwrap();
+    let refinement = least.refinement.as_ref().unwrap();
+    assert_eq!(refinement.method, Method::Bisection);
+    assert_eq!(
+        (refinement.grid_value, refinement.grid_below),
+        (1000.0, 900.0)
+    );
+    // 100 kW to 5 in halvings: five midpoints, each a variant after the grid's seven
+    assert_eq!(refinement.evaluated.len(), 5);
+    assert_eq!(r.variants.len(), 12);
+    let (found, below) = (least.value.unwrap(), least.below.unwrap());
+    assert!(
+        found > 900.0 && found <= 1000.0 && found - below <= 5.0,
+        "{found} {below}"
+    );
+    assert_eq!(
+        r.variants[least.variant.unwrap()].values["thrusters.BT2.power_kw"],
+        found
+    );
+    let a_at = |kw: f64| {
+        let mut v = psv.clone();
+        for t in v.thrusters.iter_mut().filter(|t| t.name.starts_with("BT")) {
+            t.power_kw = Some(kw);
+        }
+        level1(&v, &options).unwrap().numbers.a
+    };
+    assert!(a_at(found) >= 8, "{found}");
+    assert!(a_at(below) < 8, "{below}");
+    // the same search in order: the same rounds
+    assert_eq!(run_study(&psv, &study, &VariantsInOrder).unwrap(), r);
 }
 
 #[test]

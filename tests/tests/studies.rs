@@ -71,6 +71,7 @@ fn a_study_on_two_workers_equals_the_librarys_and_reruns_recompute_only_what_cha
             details: true,
         },
         target: Some("L1(0, 0, NA, 4)".parse().unwrap()),
+        resolution: None,
     };
     let library = run_study(&psv, &study, &AllVariants).unwrap();
     assert_eq!(doc, serde_json::to_value(&library).unwrap());
@@ -153,6 +154,84 @@ fn a_study_on_two_workers_equals_the_librarys_and_reruns_recompute_only_what_cha
     );
 }
 
+/// A study asked to refine its least value grows by rounds: the coordinator plans each round
+/// from the variants stored when the last one is in, the workers compute it, and the report
+/// equals the library's search in process (the same rounds, the same values). The event
+/// stream follows it to the end; the same study again reuses every round.
+#[test]
+fn a_refined_least_value_grows_the_job_by_rounds_and_equals_the_librarys_search() {
+    let dir = tempfile::tempdir().unwrap();
+    let port = dpcap_tests::service::free_port();
+    let endpoint = format!("tcp/127.0.0.1:{port}");
+    let server = Server::start(
+        SERVER,
+        &dir.path().join("dpcap.sqlite"),
+        &["--workers", "0", "--zenoh-listen", &endpoint],
+    );
+    let _workers = [worker(WORKER, &endpoint, 1), worker(WORKER, &endpoint, 1)];
+    let mut request = tunnel_study(1200.0);
+    request["resolution"] = json!(5.0);
+    request["details"] = json!(false);
+    let first = submit(&server, &request);
+    assert_eq!(first["total"], 7, "{first}");
+    let id = first["id"].as_i64().unwrap();
+    let events = dpcap_tests::service::events(&server, id);
+    assert_eq!(
+        events.last().map(|e| e.0.as_str()),
+        Some("end"),
+        "{events:?}"
+    );
+    let job = wait_done(&server, id, 300);
+    // 100 kW to 5 in halvings: five rounds of one variant each
+    assert_eq!(job["progress"], json!({"done": 12, "total": 12}), "{job}");
+    let doc = report(&server, id);
+
+    let study = Study {
+        design: Design::Full,
+        axes: vec![Axis {
+            path: "thrusters.BT1.power_kw".into(),
+            values: (6..=12).map(|k| f64::from(k) * 100.0).collect(),
+        }],
+        links: vec![Link {
+            path: "thrusters.BT2.power_kw".into(),
+            follows: "thrusters.BT1.power_kw".into(),
+        }],
+        objective: Objective::Level1 {
+            options: Level1Options::default(),
+            details: false,
+        },
+        target: Some("L1(0, 0, NA, 4)".parse().unwrap()),
+        resolution: Some(5.0),
+    };
+    let psv = Vessel::builtin("psv-80").unwrap();
+    let library = run_study(&psv, &study, &AllVariants).unwrap();
+    assert_eq!(doc, serde_json::to_value(&library).unwrap());
+    let least = &doc["least"];
+    let (found, below) = (
+        least["value"].as_f64().unwrap(),
+        least["below"].as_f64().unwrap(),
+    );
+    assert!(
+        found > 900.0 && found <= 1000.0 && found - below <= 5.0,
+        "{least}"
+    );
+    assert_eq!(least["refinement"]["method"], "bisection", "{least}");
+    assert_eq!(
+        least["refinement"]["evaluated"].as_array().unwrap().len(),
+        5
+    );
+
+    // again: the grid reused at once, every round reused as it is planned
+    let again = submit(&server, &request);
+    assert_eq!(counts(&again), (7, 0), "{again}");
+    let again = wait_done(&server, again["id"].as_i64().unwrap(), 60);
+    assert_eq!(
+        (again["progress"]["total"].clone(), again["reused"].clone()),
+        (json!(12), json!(12)),
+        "{again}"
+    );
+}
+
 #[test]
 fn a_bad_study_is_refused_naming_its_field_and_a_bad_variant_fails_alone() {
     let dir = tempfile::tempdir().unwrap();
@@ -182,6 +261,18 @@ fn a_bad_study_is_refused_naming_its_field_and_a_bad_variant_fails_alone() {
         json!({"kind": "study", "vessel": "psv-80", "axes": [{"path": "hull.lpp", "values": [80.0]}], "target": "L1(8, 6)"}),
         "target",
         "is not a target like",
+    );
+    refused(
+        json!({"kind": "study", "vessel": "psv-80", "axes": [{"path": "hull.lpp", "values": [80.0, 90.0]}],
+               "resolution": 1.0}),
+        "resolution",
+        "needs a target on a one-axis full study",
+    );
+    refused(
+        json!({"kind": "study", "vessel": "psv-80", "axes": [{"path": "hull.lpp", "values": [80.0, 90.0]}],
+               "target": "L1(8, 6, NA, NA)", "resolution": 0.0}),
+        "resolution",
+        "must be a positive number",
     );
     refused(
         json!({"kind": "study", "vessel": "psv-80", "axes": [{"path": "hull.lpp", "values": [80.0]}],

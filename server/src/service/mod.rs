@@ -1,5 +1,5 @@
 //! The HTTP service: the REST API by resource (`routes/`), its state and router (`app.rs`),
-//! problem+json errors and extractors, the planner of jobs, DNV-ST-0111 Level 1 results with their
+//! problem+json errors and extractors, the planner of jobs and of their rounds, DNV-ST-0111 Level 1 results with their
 //! cache, the SQLite store, and the zenoh coordinator of the workers.
 
 pub mod app;
@@ -11,6 +11,7 @@ pub mod memo;
 pub mod metrics;
 pub mod planner;
 pub mod problem;
+pub mod rounds;
 pub mod routes;
 pub mod schema;
 pub mod series;

@@ -357,6 +357,12 @@ impl JobRequest {
         }
     }
 
+    /// Whether more cases may follow in rounds once its first are in (a study refining its
+    /// least value: `rounds`).
+    pub fn has_rounds(&self) -> bool {
+        matches!(self, JobRequest::Study(r) if r.resolution.is_some())
+    }
+
     /// The vessel name and revision asked for.
     pub fn vessel(&self) -> Result<(String, Option<i64>), Problem> {
         match self {

@@ -89,6 +89,13 @@ pub struct StudyRequest {
     /// full study the report's `least` is the least value that meets it.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub target: Option<String>,
+    /// With a target on a one-axis full study: narrow the least value's bracket to this width
+    /// (the axis's unit) by further rounds of variants, bisection where the grid is monotone in
+    /// the axis, its quarters where not (the report's `least.refinement`). The job's `total`
+    /// grows with each round.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schema(exclusive_minimum = 0.0)]
+    pub resolution: Option<f64>,
 }
 
 impl StudyRequest {
@@ -139,7 +146,7 @@ impl StudyRequest {
                 ));
             }
         }
-        Ok(Study {
+        let study = Study {
             design,
             axes,
             links: self.links.clone(),
@@ -150,7 +157,12 @@ impl StudyRequest {
                 },
             },
             target,
-        })
+            resolution: self.resolution,
+        };
+        study
+            .check_resolution()
+            .map_err(|e| Problem::field("resolution", e))?;
+        Ok(study)
     }
 
     /// Every axis's and link's path is the vessel's, else 422 naming the field and the paths
@@ -199,10 +211,24 @@ pub fn study_items(vessel: &Vessel, request: &StudyRequest) -> Result<WorkItems,
     let study = request.study(vessel)?;
     let chosen = study.variants(vessel).map_err(design_problem)?;
     let objective = serde_json::to_value(&study.objective).map_err(Problem::internal)?;
+    Ok(WorkItems {
+        base: json!({"kind": "study", "vessel": vessel, "objective": objective}).to_string(),
+        cases: variant_cases(vessel, &study, &chosen)?,
+    })
+}
+
+/// Each variant's own fields and content hash (of the model version, the objective and the
+/// variant's own vessel document with its values).
+pub fn variant_cases(
+    vessel: &Vessel,
+    study: &Study,
+    chosen: &[Vec<(String, f64)>],
+) -> Result<Vec<(String, String)>, Problem> {
+    let objective = serde_json::to_value(&study.objective).map_err(Problem::internal)?;
     let doc = document(vessel);
     let digest =
         digest_of_base(&json!({"kind": "study-variant", "objective": objective}).to_string());
-    let cases = chosen
+    Ok(chosen
         .iter()
         .map(|values| {
             let own = json!({ "values": values }).to_string();
@@ -210,9 +236,5 @@ pub fn study_items(vessel: &Vessel, request: &StudyRequest) -> Result<WorkItems,
             let identity = json!({"vessel": variant, "values": values}).to_string();
             (own, content_hash(&digest, &identity))
         })
-        .collect();
-    Ok(WorkItems {
-        base: json!({"kind": "study", "vessel": vessel, "objective": objective}).to_string(),
-        cases,
-    })
+        .collect())
 }

@@ -222,6 +222,7 @@ pub async fn create_job(
     .await
     .map_err(Problem::internal)??;
     let stored = request.to_stored(found.revision)?;
+    let rounds_open = request.has_rounds();
     let (id, reused) = s
         .store
         .create_job(&NewJob {
@@ -232,16 +233,23 @@ pub async fn create_job(
             work_base: &items.base,
             cases: &items.cases,
             rerun_of,
+            rounds_open,
         })
         .await?;
     let total = items.cases.len() as i64;
+    if rounds_open {
+        // every case reused: its next round is the round planner's at once
+        s.changed.bump();
+    }
     if reused < total {
         announce_work(&s.session).await;
     }
     Ok(JobAccepted {
         id,
         kind: request.kind(),
-        status: if reused == total {
+        status: if reused == total && rounds_open {
+            JobStatus::Running
+        } else if reused == total {
             JobStatus::Done
         } else {
             JobStatus::Queued

@@ -35,6 +35,20 @@ pub struct NewJob<'a> {
     /// Per case: its own JSON object fields and its content hash.
     pub cases: &'a [(String, String)],
     pub rerun_of: Option<i64>,
+    /// More cases may follow in rounds (a study refining its least value): the last case in
+    /// does not close the job; `Store::append_round` does once no round is left.
+    pub rounds_open: bool,
+}
+
+/// What `Store::append_round` did.
+#[derive(Debug, PartialEq, Eq)]
+pub enum RoundOutcome {
+    /// The job had moved on (cancelled, failed, another round already added): nothing.
+    Stale,
+    /// No round left: the job is done.
+    Closed,
+    /// The round's cases were added, `reused` of them finished at once by content.
+    Added { cases: i64, reused: i64 },
 }
 
 /// A finished case's stored summary.
@@ -85,8 +99,8 @@ impl Store {
     pub async fn create_job(&self, job: &NewJob<'_>) -> Result<(i64, i64), sqlx::Error> {
         let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
         let (id,): (i64,) = sqlx::query_as(
-            "INSERT INTO jobs (kind, vessel, revision, request, total, work_base, rerun_of) \
-             VALUES (?, ?, ?, ?, ?, ?, ?) RETURNING id",
+            "INSERT INTO jobs (kind, vessel, revision, request, total, work_base, rerun_of, rounds_open) \
+             VALUES (?, ?, ?, ?, ?, ?, ?, ?) RETURNING id",
         )
         .bind(job.kind)
         .bind(job.vessel)
@@ -95,29 +109,16 @@ impl Store {
         .bind(job.cases.len() as i64)
         .bind(job.work_base)
         .bind(job.rerun_of)
+        .bind(job.rounds_open)
         .fetch_one(&mut *tx)
         .await?;
-        // every case in one statement (a job may have 100,000): a case whose input hash has a
-        // result is done at once and references it; no result bytes are written
-        let cases =
-            serde_json::to_string(job.cases).map_err(|e| sqlx::Error::Protocol(e.to_string()))?;
-        sqlx::query(sqlx::AssertSqlSafe(format!(
-            "INSERT INTO cases (job_id, idx, input, input_hash, status, reused_from, finished_at) \
-             SELECT ?1, e.key, e.value ->> 0, e.value ->> 1, IIF(r.input_hash IS NULL, 'queued', 'done'), \
-             IIF(r.input_hash IS NULL, NULL, COALESCE(r.case_id, 0)), IIF(r.input_hash IS NULL, NULL, {NOW}) \
-             FROM json_each(?2) e LEFT JOIN results r ON r.input_hash = e.value ->> 1 \
-             ORDER BY e.key"
-        )))
-        .bind(id)
-        .bind(cases)
-        .execute(&mut *tx)
-        .await?;
-        let (reused,): (i64,) =
-            sqlx::query_as("SELECT COUNT(*) FROM cases WHERE job_id = ? AND status = 'done'")
-                .bind(id)
-                .fetch_one(&mut *tx)
-                .await?;
-        let status_sql = if reused == job.cases.len() as i64 {
+        let reused = insert_cases_in(&mut tx, id, 0, job.cases).await?;
+        // a job awaiting its next round runs (the round planner closes it), else all reused is done
+        let status_sql = if job.rounds_open && reused == job.cases.len() as i64 {
+            format!(
+                "UPDATE jobs SET reused = ?1, done = ?1, status = 'running', started_at = {NOW} WHERE id = ?2"
+            )
+        } else if reused == job.cases.len() as i64 {
             format!(
                 "UPDATE jobs SET reused = ?1, done = ?1, status = 'done', started_at = {NOW}, finished_at = {NOW} WHERE id = ?2"
             )
@@ -131,6 +132,65 @@ impl Store {
             .await?;
         tx.commit().await?;
         Ok((id, reused))
+    }
+
+    /// Running jobs whose every case is in while a round may follow: the round planner's work.
+    pub async fn jobs_awaiting_round(&self) -> Result<Vec<i64>, sqlx::Error> {
+        let ids: Vec<(i64,)> = sqlx::query_as(
+            "SELECT id FROM jobs WHERE rounds_open = 1 AND status = 'running' AND done >= total",
+        )
+        .fetch_all(&self.pool)
+        .await?;
+        Ok(ids.into_iter().map(|(id,)| id).collect())
+    }
+
+    /// Adds a round of cases to a job awaiting one (planned from its first `planned_from`
+    /// cases; a job that has moved since is left alone), or closes it when `cases` is empty.
+    /// A case whose input hash has a result is finished at once, as at creation.
+    pub async fn append_round(
+        &self,
+        job: i64,
+        planned_from: i64,
+        cases: &[(String, String)],
+    ) -> Result<RoundOutcome, sqlx::Error> {
+        let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
+        let awaiting: Option<(i64,)> = sqlx::query_as(
+            "SELECT id FROM jobs WHERE id = ? AND rounds_open = 1 AND status = 'running' \
+             AND done >= total AND total = ?",
+        )
+        .bind(job)
+        .bind(planned_from)
+        .fetch_optional(&mut *tx)
+        .await?;
+        if awaiting.is_none() {
+            return Ok(RoundOutcome::Stale);
+        }
+        let outcome = if cases.is_empty() {
+            sqlx::query(sqlx::AssertSqlSafe(format!(
+                "UPDATE jobs SET rounds_open = 0, status = 'done', finished_at = {NOW} WHERE id = ?"
+            )))
+            .bind(job)
+            .execute(&mut *tx)
+            .await?;
+            RoundOutcome::Closed
+        } else {
+            let reused = insert_cases_in(&mut tx, job, planned_from, cases).await?;
+            sqlx::query(
+                "UPDATE jobs SET total = total + ?1, done = done + ?2, reused = reused + ?2 \
+                 WHERE id = ?3",
+            )
+            .bind(cases.len() as i64)
+            .bind(reused)
+            .bind(job)
+            .execute(&mut *tx)
+            .await?;
+            RoundOutcome::Added {
+                cases: cases.len() as i64,
+                reused,
+            }
+        };
+        tx.commit().await?;
+        Ok(outcome)
     }
 
     pub async fn job(&self, id: i64) -> Result<Option<JobRow>, sqlx::Error> {
@@ -155,6 +215,19 @@ impl Store {
         .bind(status)
         .fetch_all(&self.pool)
         .await
+    }
+
+    /// Fails a job that has not ended, with the reason.
+    pub async fn fail_job(&self, job: i64, message: &str) -> Result<(), sqlx::Error> {
+        sqlx::query(sqlx::AssertSqlSafe(format!(
+            "UPDATE jobs SET status = 'failed', error = ?, finished_at = {NOW} \
+             WHERE id = ? AND status IN ('queued', 'running')"
+        )))
+        .bind(message)
+        .bind(job)
+        .execute(&self.pool)
+        .await?;
+        Ok(())
     }
 
     /// Whether a later job reruns this one.
@@ -235,6 +308,38 @@ impl Store {
             .await?;
         Ok((jobs, cases))
     }
+}
+
+/// Stores `cases` as the job's cases from index `first` on, in one statement (a job may have
+/// 100,000): a case whose input hash has a result is done at once and references it; no result
+/// bytes are written. Returns how many were done so.
+async fn insert_cases_in(
+    tx: &mut sqlx::SqliteConnection,
+    job: i64,
+    first: i64,
+    cases: &[(String, String)],
+) -> Result<i64, sqlx::Error> {
+    let json = serde_json::to_string(cases).map_err(|e| sqlx::Error::Protocol(e.to_string()))?;
+    sqlx::query(sqlx::AssertSqlSafe(format!(
+        "INSERT INTO cases (job_id, idx, input, input_hash, status, reused_from, finished_at) \
+         SELECT ?1, ?3 + e.key, e.value ->> 0, e.value ->> 1, IIF(r.input_hash IS NULL, 'queued', 'done'), \
+         IIF(r.input_hash IS NULL, NULL, COALESCE(r.case_id, 0)), IIF(r.input_hash IS NULL, NULL, {NOW}) \
+         FROM json_each(?2) e LEFT JOIN results r ON r.input_hash = e.value ->> 1 \
+         ORDER BY e.key"
+    )))
+    .bind(job)
+    .bind(json)
+    .bind(first)
+    .execute(&mut *tx)
+    .await?;
+    let (reused,): (i64,) = sqlx::query_as(
+        "SELECT COUNT(*) FROM cases WHERE job_id = ? AND idx >= ? AND status = 'done'",
+    )
+    .bind(job)
+    .bind(first)
+    .fetch_one(&mut *tx)
+    .await?;
+    Ok(reused)
 }
 
 /// (status, count) of jobs and of cases.

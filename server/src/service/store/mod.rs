@@ -15,7 +15,7 @@ mod vessels;
 pub use backup::{BackupStats, backup};
 pub use db::Store;
 pub use hindcasts::{HindcastRow, NewHindcast};
-pub use jobs::{CaseRow, JobRow, NewJob, SeriesRow};
+pub use jobs::{CaseRow, JobRow, NewJob, RoundOutcome, SeriesRow};
 pub use level1::NewLevel1;
 pub use queue::{Batch, BatchOutcome, Completion, LeasedCase};
 pub use retention::Purged;

@@ -370,8 +370,8 @@ async fn complete_all_in(
     Ok(stored)
 }
 
-/// Counts `n` more finished cases on a job and closes it when they are all in. Returns 1 when
-/// this closed it.
+/// Counts `n` more finished cases on a job and closes it when they are all in (unless a round
+/// may follow: the round planner closes it). Returns 1 when this closed it.
 async fn count_done_in(
     tx: &mut sqlx::SqliteConnection,
     job: i64,
@@ -379,8 +379,8 @@ async fn count_done_in(
 ) -> Result<usize, sqlx::Error> {
     let closed: Option<(i64,)> = sqlx::query_as(sqlx::AssertSqlSafe(format!(
         "UPDATE jobs SET done = done + ?1, \
-         status = CASE WHEN done + ?1 >= total AND status = 'running' THEN 'done' ELSE status END, \
-         finished_at = CASE WHEN done + ?1 >= total AND status = 'running' THEN {NOW} ELSE finished_at END \
+         status = CASE WHEN done + ?1 >= total AND status = 'running' AND rounds_open = 0 THEN 'done' ELSE status END, \
+         finished_at = CASE WHEN done + ?1 >= total AND status = 'running' AND rounds_open = 0 THEN {NOW} ELSE finished_at END \
          WHERE id = ?2 RETURNING status = 'done'"
     )))
     .bind(n)
@@ -424,6 +424,7 @@ mod tests {
                 work_base: "{\"kind\":\"case\"}",
                 cases: &cases,
                 rerun_of: None,
+                rounds_open: false,
             };
             let (id, _) = store.create_job(&job).await.unwrap();
             let leased = store.claim("w", 10, 60.0).await.unwrap();

@@ -95,6 +95,7 @@ mod tests {
             work_base: "{}",
             cases,
             rerun_of: None,
+            rounds_open: false,
         }
     }
 

@@ -1,6 +1,6 @@
 //! A study's variants: axes over the vessel's parameters, linked parameters that move with an
 //! axis, and the full-factorial design (every combination, the first axis slowest). Targets read
-//! as "at least" a notation, and the least value of an axis that meets one.
+//! as "at least" a notation.
 
 use serde::{Deserialize, Serialize};
 
@@ -220,7 +220,7 @@ fn sobol(axes: &[Axis], links: &[Link], n: u32) -> Result<Vec<Vec<(String, f64)>
 }
 
 /// The axes' chosen values and the links' after them.
-fn with_links(axes: &[Axis], links: &[Link], chosen: &[f64]) -> Vec<(String, f64)> {
+pub(crate) fn with_links(axes: &[Axis], links: &[Link], chosen: &[f64]) -> Vec<(String, f64)> {
     let mut values: Vec<(String, f64)> = axes
         .iter()
         .zip(chosen)
@@ -348,53 +348,6 @@ impl NotationTarget {
     }
 }
 
-/// The least value of a one-axis study that meets the target: the grid's least meeting value,
-/// reported with the value below it that does not. No monotonicity is assumed: a value above
-/// that fails again is reported too, so a caller sees where more is not better.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
-pub struct Least {
-    /// The variant found (its index in the study), null where none meets the target.
-    pub variant: Option<usize>,
-    pub value: Option<f64>,
-    /// The next value below that does not meet it (null at the grid's first value).
-    pub below: Option<f64>,
-    /// Values above the found one that fail again (the objective is not monotone there).
-    pub failing_above: Vec<f64>,
-    pub reason: Option<String>,
-}
-
-/// The least meeting value of `values` (the axis's, any order) given `meets` per variant (None:
-/// the variant failed).
-pub fn least_meeting(values: &[f64], meets: &[Option<bool>]) -> Least {
-    let mut order: Vec<usize> = (0..values.len()).collect();
-    order.sort_by(|&i, &j| values[i].total_cmp(&values[j]));
-    let found = order.iter().position(|&i| meets[i] == Some(true));
-    match found {
-        None => Least {
-            variant: None,
-            value: None,
-            below: None,
-            failing_above: vec![],
-            reason: Some("no variant meets the target".into()),
-        },
-        Some(k) => {
-            let i = order[k];
-            Least {
-                variant: Some(i),
-                value: Some(values[i]),
-                below: (k > 0).then(|| values[order[k - 1]]),
-                failing_above: order[k + 1..]
-                    .iter()
-                    .filter(|&&j| meets[j] == Some(false))
-                    .map(|&j| values[j])
-                    .collect(),
-                reason: None,
-            }
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -504,24 +457,5 @@ mod tests {
         let na: NotationTarget = "L1(8, 6, NA, NA)".parse().unwrap();
         assert!(na.met_by(&n(8, 6, None, None)));
         assert!("L1(8, 6, 5)".parse::<NotationTarget>().is_err());
-    }
-
-    #[test]
-    fn the_least_meeting_value_names_the_one_below_and_failures_above() {
-        let values = [900.0, 600.0, 700.0, 800.0, 1000.0];
-        let meets = [
-            Some(true),
-            Some(false),
-            Some(false),
-            Some(true),
-            Some(false),
-        ];
-        let l = least_meeting(&values, &meets);
-        assert_eq!(
-            (l.value, l.below, l.variant),
-            (Some(800.0), Some(700.0), Some(3))
-        );
-        assert_eq!(l.failing_above, vec![1000.0]);
-        assert!(least_meeting(&values, &[Some(false); 5]).value.is_none());
     }
 }

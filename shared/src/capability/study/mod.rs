@@ -7,6 +7,7 @@
 //! [`Study::report`] gathers them.
 
 pub mod design;
+pub mod least;
 pub mod parameters;
 pub mod searches;
 pub mod table;
@@ -20,7 +21,8 @@ use crate::capability::level1::capability::{
 };
 use crate::capability::level1::results::{Case, Numbers, WorstCase};
 use crate::vessel::Vessel;
-use design::{Axis, Design, Least, Link, NotationTarget, least_meeting, variants};
+use design::{Axis, Design, Link, NotationTarget, variants, with_links};
+use least::{Evaluation, Least, next_round, refined_least};
 use parameters::with_values;
 
 /// A variant's Level 1, as `dpcap level1` writes these fields.
@@ -167,6 +169,9 @@ pub struct Study {
     pub links: Vec<Link>,
     pub objective: Objective,
     pub target: Option<NotationTarget>,
+    /// With a target on a one-axis full study: narrow the least value's bracket to this width
+    /// (the axis's unit) by further variants ([`least`]); None keeps the grid's answer.
+    pub resolution: Option<f64>,
 }
 
 impl Study {
@@ -186,25 +191,93 @@ impl Study {
         variants(self.design, &self.axes, &self.links, &at_base)
     }
 
-    /// The report of `vessel`'s study from its variants' results (in [`Study::variants`]'
-    /// order), with the least value meeting the target where there is one.
-    pub fn report(&self, vessel: &str, variants: Vec<Variant>) -> StudyReport {
-        let least = self.target.map(|t| match self.axes.as_slice() {
-            [axis] if self.design == Design::Full => {
-                let meets: Vec<Option<bool>> = variants
-                    .iter()
-                    .map(|v| self.objective.meets(&t, v))
-                    .collect();
-                least_meeting(&axis.values, &meets)
+    /// The axis a least value is searched on: the one axis of a full study with a target.
+    fn searched_axis(&self) -> Option<&Axis> {
+        match self.axes.as_slice() {
+            [axis] if self.design == Design::Full && self.target.is_some() => Some(axis),
+            _ => None,
+        }
+    }
+
+    /// The grid's and the refinement's evaluations of `target` (the variants after the axis's
+    /// values are the refinement's, in its rounds' order).
+    fn evaluations(
+        &self,
+        axis: &Axis,
+        target: &NotationTarget,
+        variants: &[Variant],
+    ) -> (Vec<Evaluation>, Vec<Evaluation>) {
+        let judge = |value: f64, v: &Variant| Evaluation {
+            value,
+            meets: self.objective.meets(target, v),
+        };
+        let n = axis.values.len().min(variants.len());
+        let grid = axis
+            .values
+            .iter()
+            .zip(variants)
+            .map(|(&x, v)| judge(x, v))
+            .collect();
+        let refined = variants[n..]
+            .iter()
+            .map(|v| judge(v.values.get(&axis.path).copied().unwrap_or(f64::NAN), v))
+            .collect();
+        (grid, refined)
+    }
+
+    fn least(&self, target: &NotationTarget, variants: &[Variant]) -> Least {
+        match self.searched_axis() {
+            Some(axis) => {
+                let (grid, refined) = self.evaluations(axis, target, variants);
+                refined_least(&grid, &refined, self.resolution)
             }
-            _ => Least {
+            None => Least {
                 variant: None,
                 value: None,
                 below: None,
                 failing_above: vec![],
                 reason: Some("the least value is searched on a one-axis full study".into()),
+                refinement: None,
             },
-        });
+        }
+    }
+
+    /// Whether the resolution can be asked of this study: it needs a target on one axis of a
+    /// full design, and a width the refinement reaches ([`least::check_resolution`]).
+    pub fn check_resolution(&self) -> Result<(), String> {
+        let Some(resolution) = self.resolution else {
+            return Ok(());
+        };
+        let axis = self.searched_axis().ok_or_else(|| {
+            "refines the least value, which needs a target on a one-axis full study".to_string()
+        })?;
+        least::check_resolution(resolution, &axis.values)
+    }
+
+    /// The next round of the least value's refinement given every variant so far (the grid's,
+    /// then the earlier rounds'): each new variant's (path, value) pairs; none when the search
+    /// is over or there is none.
+    pub fn refinement_round(&self, variants: &[Variant]) -> Vec<Vec<(String, f64)>> {
+        let (Some(axis), Some(target), Some(resolution)) =
+            (self.searched_axis(), self.target, self.resolution)
+        else {
+            return vec![];
+        };
+        if variants.len() < axis.values.len() {
+            return vec![];
+        }
+        let (grid, refined) = self.evaluations(axis, &target, variants);
+        next_round(&grid, &refined, resolution)
+            .into_iter()
+            .map(|x| with_links(&self.axes, &self.links, &[x]))
+            .collect()
+    }
+
+    /// The report of `vessel`'s study from its variants' results (in [`Study::variants`]'
+    /// order, then the refinement's rounds), with the least value meeting the target where
+    /// there is one.
+    pub fn report(&self, vessel: &str, variants: Vec<Variant>) -> StudyReport {
+        let least = self.target.map(|t| self.least(&t, &variants));
         let least_power = self
             .target
             .map(|t| searches::least_power(&self.objective, &t, &variants));
@@ -224,6 +297,7 @@ impl Study {
             links: self.links.clone(),
             variants,
             target: self.target,
+            resolution: self.resolution,
             least,
             least_power,
             pareto,
@@ -249,7 +323,11 @@ pub struct StudyReport {
     pub variants: Vec<Variant>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub target: Option<NotationTarget>,
-    /// With a target on a one-axis study: the least value that meets it.
+    /// The width the least value's bracket was narrowed to, in the axis's unit.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub resolution: Option<f64>,
+    /// With a target on a one-axis full study: the least value that meets it (refined to the
+    /// study's resolution where it has one).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub least: Option<Least>,
     /// With a target: the variant of least installed power that meets it, over every axis.
@@ -296,10 +374,19 @@ pub fn run_study(
 ) -> Result<StudyReport, design::DesignError> {
     let chosen = study.variants(base)?;
     let in_order = crate::capability::level1::capability::InOrder;
-    let variants = map.map(chosen.len(), &|k| {
-        variant_of(base, &chosen[k], &study.objective, &in_order)
-    });
-    Ok(study.report(&base.name, variants))
+    let run = |values: &[Vec<(String, f64)>]| {
+        map.map(values.len(), &|k| {
+            variant_of(base, &values[k], &study.objective, &in_order)
+        })
+    };
+    let mut variants = run(&chosen);
+    loop {
+        let round = study.refinement_round(&variants);
+        if round.is_empty() {
+            return Ok(study.report(&base.name, variants));
+        }
+        variants.extend(run(&round));
+    }
 }
 
 /// A Level 1 study over `design`'s variants of `axes`.
@@ -321,6 +408,7 @@ pub fn level1_study(
             details: true,
         },
         target,
+        resolution: None,
     };
     run_study(base, &study, map)
 }
