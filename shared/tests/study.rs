@@ -3,7 +3,8 @@
 //! - the variant at the vessel's own value is the vessel's own Level 1, exactly;
 //! - in the 2016 edition more tunnel power never lowers a number;
 //! - the least power for a target notation meets it, and the value below does not; refined by
-//!   bisection, the same within the resolution;
+//!   bisection (or by quarters where more power lowers a number), the same within the
+//!   resolution;
 //! - a variant the vessel cannot take fails with the validation's reason, and the study goes on;
 //! - the least installed power over two axes meets the target and nothing with less does; the
 //!   Pareto front dominates every other variant; a tornado centres on the base vessel.
@@ -222,6 +223,57 @@ fn the_least_power_refined_by_bisection_meets_a_8_and_the_value_a_resolution_bel
     assert!(a_at(below) < 8, "{below}");
     // the same search in order: the same rounds
     assert_eq!(run_study(&psv, &study, &VariantsInOrder).unwrap(), r);
+}
+
+/// Where more power lowers a number (the 2021 edition: AZ1 above about 3400 kW drops A from 8
+/// to 7) the grid is not monotone, and the bracket is refined by quarters, not bisection; the
+/// value found meets A >= 8 and the one below it does not, both on the vessel's own field.
+#[test]
+fn a_non_monotone_axis_is_refined_by_quarters_and_its_least_meets_a_8() {
+    let psv = Vessel::builtin("psv-80").unwrap();
+    let options = Level1Options::default();
+    let study = Study {
+        design: Design::Full,
+        axes: vec![Axis {
+            path: "thrusters.AZ1.power_kw".into(),
+            values: (0..=8).map(|k| f64::from(k) * 500.0).collect(),
+        }],
+        links: vec![],
+        objective: Objective::Level1 {
+            options: options.clone(),
+            details: false,
+        },
+        target: Some("L1(8, 0, NA, NA)".parse().unwrap()),
+        resolution: Some(5.0),
+    };
+    let r = run_study(&psv, &study, &AllVariants).unwrap();
+    let least = r.least.as_ref().unwrap();
+    assert_eq!(
+        least.failing_above,
+        vec![3500.0, 4000.0],
+        "more power, A = 7"
+    );
+    let refinement = least.refinement.as_ref().unwrap();
+    assert_eq!(refinement.method, Method::Grid);
+    assert_eq!(
+        (refinement.grid_value, refinement.grid_below),
+        (1000.0, 500.0)
+    );
+    let (found, below) = (least.value.unwrap(), least.below.unwrap());
+    assert!(found - below <= 5.0, "{found} {below}");
+    let a_at = |kw: f64| {
+        let mut v = psv.clone();
+        let az1 = v.thrusters.iter_mut().find(|t| t.name == "AZ1").unwrap();
+        az1.power_kw = Some(kw);
+        level1(&v, &options).unwrap().numbers.a
+    };
+    assert!(a_at(found) >= 8, "{found}");
+    assert!(a_at(below) < 8, "{below}");
+    // no value evaluated below the one found meets the target
+    let variants = &r.variants[9..];
+    assert!(variants.iter().all(|v| {
+        v.values["thrusters.AZ1.power_kw"] >= found || v.level1.as_ref().unwrap().numbers.a < 8
+    }));
 }
 
 #[test]
