@@ -1,6 +1,7 @@
 //! The OpenAPI document is exact: schemathesis (PyPI) drives a live `dpcap-server` from its own
-//! `/api/openapi.json` with all its checks and its stateful phase, and finds no failure. The
-//! server has a token (so the bearer scheme is exercised) and one embedded worker, and finished
+//! `/api/openapi.json` with all its checks and its stateful phase, and finds no failure, against
+//! a server with a token (the bearer scheme exercised) and against one without (whose document
+//! declares no scheme: its mutating calls need none). Each has one embedded worker, and finished
 //! sweep and scenario jobs exist before the run, so result endpoints answer with data.
 
 use std::process::Command;
@@ -30,13 +31,9 @@ fn schemathesis() -> String {
     }
 }
 
-fn submit(server: &Server, job: serde_json::Value) -> i64 {
-    let (status, _, accepted) = call_with(
-        "POST",
-        &server.api("jobs"),
-        Some(&job.to_string()),
-        Some(TOKEN),
-    );
+fn submit(server: &Server, token: Option<&str>, job: serde_json::Value) -> i64 {
+    let (status, _, accepted) =
+        call_with("POST", &server.api("jobs"), Some(&job.to_string()), token);
     assert_eq!(status, 202, "{accepted}");
     accepted["id"].as_i64().expect("a job id")
 }
@@ -44,19 +41,37 @@ fn submit(server: &Server, job: serde_json::Value) -> i64 {
 #[test]
 fn schemathesis_finds_the_api_exactly_as_documented() {
     let st = schemathesis();
+    for token in [Some(TOKEN), None] {
+        conforms(&st, token);
+    }
+}
+
+/// schemathesis against a fresh server started with `token` (or without one).
+fn conforms(st: &str, token: Option<&str>) {
     let dir = tempfile::tempdir().unwrap();
-    let server = Server::start(
-        SERVER,
-        &dir.path().join("dpcap.sqlite"),
-        &["--workers", "1", "--token", TOKEN],
+    let mut args = vec!["--workers", "1"];
+    args.extend(token.iter().flat_map(|t| ["--token", *t]));
+    let server = Server::start(SERVER, &dir.path().join("dpcap.sqlite"), &args);
+    let (_, _, doc) = call_with(
+        "GET",
+        &format!("{}/api/openapi.json", server.url),
+        None,
+        None,
+    );
+    assert_eq!(
+        doc["components"].get("securitySchemes").is_some(),
+        token.is_some(),
+        "the document declares the bearer scheme exactly when the server has a token"
     );
     let sweep = submit(
         &server,
+        token,
         json!({"kind": "sweep", "vessel": "tug-model", "speeds_kn": [6, 9],
                "directions_deg": [0, 90], "duration_s": 20}),
     );
     let scenario = submit(
         &server,
+        token,
         json!({"kind": "scenario", "scenario": "paper-joystick"}),
     );
     wait_done(&server, sweep, 300);
@@ -64,22 +79,24 @@ fn schemathesis_finds_the_api_exactly_as_documented() {
 
     // every check is on by default; `--checks all` would override the per-operation exceptions
     // of the config file
-    let out = Command::new(&st)
-        .current_dir(dir.path())
+    let mut run = Command::new(st);
+    run.current_dir(dir.path())
         .args(["--config-file", CONFIG, "--no-color", "run"])
-        .arg(format!("{}/api/openapi.json", server.url))
-        .args(["-H", &format!("Authorization: Bearer {TOKEN}")])
-        .output()
-        .expect("schemathesis runs");
+        .arg(format!("{}/api/openapi.json", server.url));
+    if let Some(t) = token {
+        run.args(["-H", &format!("Authorization: Bearer {t}")]);
+    }
+    let out = run.output().expect("schemathesis runs");
     let report = format!(
         "{}\n{}",
         String::from_utf8_lossy(&out.stdout),
         String::from_utf8_lossy(&out.stderr)
     );
-    println!("{report}");
+    let with = if token.is_some() { "with" } else { "without" };
+    println!("schemathesis against a server {with} a token:\n{report}");
     assert!(
         out.status.success(),
-        "schemathesis found the API unlike its document:\n{report}"
+        "schemathesis found the API unlike its document (a server {with} a token):\n{report}"
     );
     assert!(
         report.contains("No issues found") || report.contains("passed"),

@@ -1,7 +1,10 @@
 //! The OpenAPI 3.1 description of the API, served at `/api/openapi.json`: the handlers'
 //! annotations (success bodies, the statuses particular to each operation) plus, added here in
-//! one place, the error statuses every operation of a shape can answer and the bearer scheme.
+//! one place, the error statuses every operation of a shape can answer and, on a server with a
+//! token, the bearer scheme. The document follows the server's configuration: without a token
+//! mutating calls need none and answer no 401, so it declares neither.
 
+use axum::extract::State;
 use axum::routing::get;
 use axum::{Json, Router};
 use utoipa::openapi::path::{Operation, ParameterIn};
@@ -63,38 +66,57 @@ pub fn router() -> Router<Shared> {
         results::compare_jobs
     ),
     components(
-        schemas(ProblemBody, FieldProblem, vessels::Format, vessels::TableFormat, results::CasesFormat, level1::Level1Format,
-            dpcap_shared::thrust::Edition, crate::service::status::JobStatus, dpcap_shared::capability::site::hindcast::ConventionChoice,
-            dpcap_shared::capability::site::weather::Axes),
+        schemas(
+            ProblemBody,
+            FieldProblem,
+            vessels::Format,
+            vessels::TableFormat,
+            results::CasesFormat,
+            level1::Level1Format,
+            dpcap_shared::thrust::Edition,
+            crate::service::status::JobStatus,
+            dpcap_shared::capability::site::hindcast::ConventionChoice,
+            dpcap_shared::capability::site::weather::Axes
+        ),
         responses(ProblemResponse)
-    ),
-    modifiers(&CommonErrors)
+    )
 )]
 pub struct ApiDoc;
 
-async fn serve() -> Json<utoipa::openapi::OpenApi> {
-    Json(ApiDoc::openapi())
+/// The document of a server with a bearer token (`with_token`) or without one.
+pub fn document(with_token: bool) -> utoipa::openapi::OpenApi {
+    let mut doc = ApiDoc::openapi();
+    CommonErrors { with_token }.modify(&mut doc);
+    doc
+}
+
+async fn serve(State(s): State<Shared>) -> Json<utoipa::openapi::OpenApi> {
+    Json(document(s.token.is_some()))
 }
 
 /// The error statuses that follow from an operation's shape, so each handler lists only its own:
 /// 400 (a path parameter or the body does not parse), 401 (mutating calls without the token),
 /// 413 (a body over the limit), 422 (a query parameter does not parse) and 500.
-struct CommonErrors;
+struct CommonErrors {
+    with_token: bool,
+}
 
 const BEARER: &str = "bearer";
 
 impl Modify for CommonErrors {
     fn modify(&self, openapi: &mut utoipa::openapi::OpenApi) {
-        let components = openapi.components.get_or_insert_with(Default::default);
-        components.add_security_scheme(
-            BEARER,
-            SecurityScheme::Http(
-                HttpBuilder::new()
-                    .scheme(HttpAuthScheme::Bearer)
-                    .description(Some("the server's --token, when it has one"))
-                    .build(),
-            ),
-        );
+        if self.with_token {
+            let components = openapi.components.get_or_insert_with(Default::default);
+            components.add_security_scheme(
+                BEARER,
+                SecurityScheme::Http(
+                    HttpBuilder::new()
+                        .scheme(HttpAuthScheme::Bearer)
+                        .description(Some("the server's --token"))
+                        .build(),
+                ),
+            );
+        }
         for item in openapi.paths.paths.values_mut() {
             let operations = [
                 (&mut item.get, false),
@@ -104,7 +126,7 @@ impl Modify for CommonErrors {
             ];
             for (operation, mutating) in operations {
                 if let Some(op) = operation.as_mut() {
-                    add_common_errors(op, mutating);
+                    add_common_errors(op, mutating && self.with_token);
                 }
             }
         }
@@ -118,7 +140,8 @@ fn has_parameter(op: &Operation, place: ParameterIn) -> bool {
     })
 }
 
-fn add_common_errors(op: &mut Operation, mutating: bool) {
+/// The statuses of `op`'s shape; `guarded`: it needs the bearer token.
+fn add_common_errors(op: &mut Operation, guarded: bool) {
     let with_body = op.request_body.is_some();
     let mut statuses = vec!["500"];
     if with_body || has_parameter(op, ParameterIn::Path) {
@@ -130,7 +153,7 @@ fn add_common_errors(op: &mut Operation, mutating: bool) {
     if with_body {
         statuses.push("413");
     }
-    if mutating {
+    if guarded {
         statuses.push("401");
         op.security = Some(vec![SecurityRequirement::new(BEARER, Vec::<String>::new())]);
     }
@@ -148,7 +171,7 @@ mod tests {
 
     #[test]
     fn every_operation_answers_its_errors_as_problems() {
-        let doc = serde_json::to_value(ApiDoc::openapi()).unwrap();
+        let doc = serde_json::to_value(document(true)).unwrap();
         let paths = doc["paths"].as_object().unwrap();
         assert!(paths.len() >= 15, "{}", paths.len());
         let get_job = &paths["/api/v1/jobs/{id}"]["get"]["responses"];
@@ -171,6 +194,23 @@ mod tests {
         assert!(
             problem.get("application/problem+json").is_some(),
             "{problem}"
+        );
+    }
+
+    /// Without a token the server guards nothing: its document declares no scheme, no
+    /// security requirement and no 401, and is otherwise the same.
+    #[test]
+    fn a_server_without_a_token_documents_no_bearer_scheme() {
+        let open = serde_json::to_value(document(false)).unwrap();
+        let text = open.to_string();
+        assert!(!text.contains("\"security\""), "no security requirement");
+        assert!(open["components"].get("securitySchemes").is_none());
+        let submit = &open["paths"]["/api/v1/jobs"]["post"]["responses"];
+        assert!(submit.get("401").is_none() && submit.get("202").is_some());
+        let guarded = serde_json::to_value(document(true)).unwrap();
+        assert_eq!(
+            open["paths"].as_object().unwrap().len(),
+            guarded["paths"].as_object().unwrap().len()
         );
     }
 }
