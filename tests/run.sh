@@ -6,14 +6,18 @@
 #     and prints the one command to run;
 #   - a Python venv under the target dir with `requests` (the API docs' Python example, run by
 #     tests/tests/api.rs), polars, pandas and pyarrow (the Parquet answers read as dataframes,
-#     tests/tests/dataframes.rs) and schemathesis (the OpenAPI conformance run against a live server):
-#     its `st` is passed to the tests as DPCAP_SCHEMATHESIS, its python3 comes first on PATH.
+#     tests/tests/dataframes.rs), schemathesis (the OpenAPI conformance run against a live server)
+#     and the Python client (clients/python, editable, with its pandas, notebook and test extras
+#     and the pinned openapi-python-client: tests/tests/python_client.rs): its `st` is passed to
+#     the tests as DPCAP_SCHEMATHESIS, its python3 comes first on PATH.
 # Extra arguments go to `cargo test` (e.g. `tests/run.sh -p dpcap-shared`: then format and lint
 # still cover the workspace).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 SCHEMATHESIS_VERSION=4.32.5
+# the generator of clients/python/dpcap_client/generated (clients/python/regenerate.py pins it too)
+GENERATOR_VERSION=0.29.1
 target=${CARGO_TARGET_DIR:-target}
 
 # Runs a privileged command: directly as root, else with sudo when it needs no password. Returns 1
@@ -69,16 +73,21 @@ if ! command -v python3 >/dev/null; then
 fi
 venv="$target/test-venv"
 venv_ready() {
-    "$venv/bin/python" - "$SCHEMATHESIS_VERSION" 2>/dev/null <<'EOF'
+    "$venv/bin/python" - "$SCHEMATHESIS_VERSION" "$GENERATOR_VERSION" "$PWD/clients/python" 2>/dev/null <<'EOF'
 import sys
 from importlib.metadata import version
+from pathlib import Path
 import requests  # noqa: F401
 import polars, pandas, pyarrow  # noqa: F401
-sys.exit(version("schemathesis") != sys.argv[1])
+import pytest, nbclient, nbformat, ipykernel, matplotlib  # noqa: F401
+import dpcap_client
+# the client installed editable from this checkout, not an older copy
+here = Path(dpcap_client.__file__).resolve().is_relative_to(Path(sys.argv[3]).resolve())
+sys.exit(version("schemathesis") != sys.argv[1] or version("openapi-python-client") != sys.argv[2] or not here)
 EOF
 }
 if ! venv_ready; then
-    echo "installing requests, polars, pandas, pyarrow and schemathesis==$SCHEMATHESIS_VERSION into $venv (pip)"
+    echo "installing requests, polars, pandas, pyarrow, schemathesis==$SCHEMATHESIS_VERSION, openapi-python-client==$GENERATOR_VERSION and clients/python into $venv (pip)"
     if [ ! -x "$venv/bin/pip" ]; then
         rm -rf "$venv"
         if ! python3 -m venv "$venv" 2>/dev/null; then
@@ -89,8 +98,9 @@ if ! venv_ready; then
         fi
     fi
     "$venv/bin/python" -m pip install --quiet --disable-pip-version-check \
-        requests polars pandas pyarrow "schemathesis==$SCHEMATHESIS_VERSION"
-    venv_ready || { echo "error: $venv lacks requests, polars, pandas, pyarrow or schemathesis $SCHEMATHESIS_VERSION" >&2; exit 1; }
+        requests polars pandas pyarrow "schemathesis==$SCHEMATHESIS_VERSION" \
+        "openapi-python-client==$GENERATOR_VERSION" -e "./clients/python[pandas,notebook,test]"
+    venv_ready || { echo "error: $venv lacks requests, polars, pandas, pyarrow, schemathesis $SCHEMATHESIS_VERSION, openapi-python-client $GENERATOR_VERSION or the Python client" >&2; exit 1; }
 fi
 venv=$(cd "$venv" && pwd)
 export PATH="$venv/bin:$PATH"

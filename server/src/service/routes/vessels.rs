@@ -103,7 +103,8 @@ pub struct RevisionList {
     pub revisions: Vec<RevisionEntry>,
 }
 
-/// Json (the default), CSV, or Parquet (the time series only; elsewhere a 422 naming `format`).
+/// Json (the default), CSV, or Parquet (where a result has a Parquet form; elsewhere a 422
+/// naming `format`).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize, ToSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum Format {
@@ -246,7 +247,7 @@ async fn get_vessel(
 
 #[utoipa::path(get, path = "/api/v1/vessels/{name}/revisions", tag = "vessels",
     params(("name" = String, Path, description = "vessel name")),
-    responses((status = 200, body = RevisionList),
+    responses((status = 200, description = "the vessel's revisions, oldest first", body = RevisionList),
         (status = 404, response = ProblemResponse)))]
 async fn vessel_revisions(
     State(s): State<Shared>,

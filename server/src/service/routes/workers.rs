@@ -30,7 +30,7 @@ pub struct Health {
 }
 
 #[utoipa::path(get, path = "/healthz", tag = "service",
-    responses((status = 200, body = Health), (status = 503, response = crate::service::problem::ProblemResponse)))]
+    responses((status = 200, description = "the service is up: its database answers", body = Health), (status = 503, response = crate::service::problem::ProblemResponse)))]
 async fn health(State(s): State<Shared>) -> Result<Json<Health>, Problem> {
     s.store.ping().await.map_err(|e| {
         Problem::new(
@@ -54,7 +54,7 @@ pub struct WorkerList {
     pub workers: Vec<String>,
 }
 
-#[utoipa::path(get, path = "/api/v1/workers", tag = "service", responses((status = 200, body = WorkerList)))]
+#[utoipa::path(get, path = "/api/v1/workers", tag = "service", responses((status = 200, description = "the workers whose zenoh liveliness tokens are up", body = WorkerList)))]
 async fn list_workers(State(s): State<Shared>) -> Json<WorkerList> {
     Json(WorkerList {
         workers: s.workers.alive(),

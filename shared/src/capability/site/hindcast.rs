@@ -23,10 +23,12 @@ pub struct Columns {
     pub tp: String,
     pub wave_direction: String,
     /// The current's speed and direction columns, if the file has them.
+    #[cfg_attr(feature = "openapi", schema(value_type = Option<Vec<String>>, min_items = 2, max_items = 2))]
     pub current: Option<(String, String)>,
     /// The wind's eastward and northward components (m/s) instead of its speed and direction
     /// (ERA5's `u10`, `v10`): the direction they give is where the wind comes FROM.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "openapi", schema(value_type = Option<Vec<String>>, min_items = 2, max_items = 2))]
     pub wind_components: Option<(String, String)>,
 }
 
@@ -194,6 +196,7 @@ pub struct ReadOptions {
     /// How the file's directions are written (see [`FileConventions::of`]).
     pub conventions: FileConventions,
     /// A current (m/s, FROM deg) for every step where the file has none.
+    #[cfg_attr(feature = "openapi", schema(value_type = Option<Vec<f64>>, min_items = 2, max_items = 2))]
     pub constant_current: Option<(f64, f64)>,
     pub skip_gaps: bool,
 }

@@ -18,6 +18,14 @@ pub struct FormatQuery {
     pub format: Option<Format>,
 }
 
+/// The `format` of a result that has a Parquet form too: json (the default), csv or parquet.
+#[derive(Deserialize, IntoParams)]
+#[into_params(parameter_in = Query)]
+pub struct TabularQuery {
+    #[param(value_type = Option<Format>)]
+    pub format: Option<Format>,
+}
+
 /// A Parquet file (`application/vnd.apache.parquet`), for polars, pandas (pyarrow) and the like.
 #[derive(ToSchema)]
 #[schema(value_type = String, format = Binary)]

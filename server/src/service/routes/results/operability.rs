@@ -14,7 +14,7 @@ use dpcap_shared::capability::site::operability::{
 use dpcap_shared::capability::site::scatter::{ScatterReport, ScatterSource, scatter_summary};
 use dpcap_shared::capability::site::utilisation::SiteModel;
 
-use super::formats::{FormatQuery, ParquetFile, all_results, other_kind, parquet_response};
+use super::formats::{ParquetFile, TabularQuery, all_results, other_kind, parquet_response};
 use crate::service::extract::{Path, Query};
 use crate::service::planner::{JobRequest, OperabilityJobRequest};
 use crate::service::problem::{Problem, ProblemResponse};
@@ -44,7 +44,7 @@ fn operability_request(job: &JobRow) -> Result<OperabilityJobRequest, Problem> {
 }
 
 #[utoipa::path(get, path = "/api/v1/jobs/{id}/operability", tag = "results",
-    params(("id" = i64, Path, description = "job id"), FormatQuery),
+    params(("id" = i64, Path, description = "job id"), TabularQuery),
     responses((status = 200, description = "the answer of `dpcap operability` (CSV: its table, one row per heading and one for the best heading; Parquet: one row per step, condition and heading with its time, month, utilisation and whether it is workable)",
             content((OperabilityReport = "application/json"), (String = "text/csv"), (ParquetFile = "application/vnd.apache.parquet"))),
         (status = 206, description = "the byte range asked of the Parquet file", content((ParquetFile = "application/vnd.apache.parquet"))),
@@ -54,7 +54,7 @@ fn operability_request(job: &JobRow) -> Result<OperabilityJobRequest, Problem> {
 pub async fn job_operability(
     State(s): State<Shared>,
     Path(id): Path<i64>,
-    Query(q): Query<FormatQuery>,
+    Query(q): Query<TabularQuery>,
     headers: axum::http::HeaderMap,
 ) -> Result<Response, Problem> {
     let range = headers.get(axum::http::header::RANGE).cloned();

@@ -17,16 +17,17 @@ use dpcap_shared::{StaticOptions, static_polar};
 use serde::Serialize;
 use utoipa::ToSchema;
 
-use super::formats::FormatQuery;
+use super::formats::{ParquetFile, TabularQuery, parquet_response};
 use crate::service::extract::{Path, Query};
 use crate::service::level1::level1_result;
 use crate::service::planner::not_simulatable;
 use crate::service::planner::{JobRequest, plan};
 use crate::service::problem::{Problem, ProblemResponse};
 use crate::service::routes::jobs::load_job;
-use crate::service::routes::vessels::{Format, csv_response, find, json_or_csv};
+use crate::service::routes::vessels::{Format, csv_response, find};
 use crate::service::state::{AppState, Shared};
 use crate::service::store::{CaseRow, JobRow, Store};
+use dpcap_shared::work::parquet::records_parquet;
 
 /// A sweep's polar: per direction the static limit and (once every case is in) the dynamic one,
 /// the fields of `dpcap sweep`.
@@ -291,25 +292,46 @@ async fn static_limits(
 }
 
 #[utoipa::path(get, path = "/api/v1/jobs/{id}/polar", tag = "results",
-    params(("id" = i64, Path, description = "job id"), FormatQuery),
-    responses((status = 200, description = "directions_deg, static_limit_kn, dynamic_limit_kn (null until complete), as `dpcap sweep`; JSON also `level1`, the vessel's DNV-ST-0111 Level 1 on these directions (null without Level 1 data)",
-            content((JobPolar = "application/json"), (String = "text/csv"))),
+    params(("id" = i64, Path, description = "job id"), TabularQuery),
+    responses((status = 200, description = "directions_deg, static_limit_kn, dynamic_limit_kn (null until complete), as `dpcap sweep`; JSON also `level1`, the vessel's DNV-ST-0111 Level 1 on these directions (null without Level 1 data); CSV and Parquet one row per direction with these three columns",
+            content((JobPolar = "application/json"), (String = "text/csv"), (ParquetFile = "application/vnd.apache.parquet"))),
+        (status = 206, description = "the byte range asked of the Parquet file", content((ParquetFile = "application/vnd.apache.parquet"))),
         (status = 404, response = ProblemResponse),
         (status = 422, response = ProblemResponse)))]
 pub async fn job_polar(
     State(s): State<Shared>,
     Path(id): Path<i64>,
-    Query(q): Query<FormatQuery>,
+    Query(q): Query<TabularQuery>,
+    headers: axum::http::HeaderMap,
 ) -> Result<Response, Problem> {
-    let format = json_or_csv(q.format)?;
+    let format = q.format.unwrap_or_default();
     let job = load_job(&s.store, id).await?;
     let Polar { polar, complete } = sweep_polar(&s, &job).await?;
-    if format == Format::Csv {
-        return Ok(csv_response(polar_csv(
-            &["direction_deg", "static_limit_kn", "dynamic_limit_kn"],
-            &polar.directions_deg,
-            &[&polar.static_limit_kn, &polar.dynamic_limit_kn],
-        )));
+    match format {
+        Format::Csv => {
+            return Ok(csv_response(polar_csv(
+                &["direction_deg", "static_limit_kn", "dynamic_limit_kn"],
+                &polar.directions_deg,
+                &[&polar.static_limit_kn, &polar.dynamic_limit_kn],
+            )));
+        }
+        Format::Parquet => {
+            let rows: Vec<serde_json::Value> = (0..polar.directions_deg.len())
+                .map(|k| {
+                    serde_json::json!({
+                        "direction_deg": polar.directions_deg[k],
+                        "static_limit_kn": polar.static_limit_kn.get(k).copied().flatten(),
+                        "dynamic_limit_kn": polar.dynamic_limit_kn.get(k).copied().flatten(),
+                    })
+                })
+                .collect();
+            let bytes = records_parquet(&rows).map_err(Problem::internal)?;
+            return Ok(parquet_response(
+                bytes,
+                headers.get(axum::http::header::RANGE),
+            ));
+        }
+        Format::Json => {}
     }
     let level1 = polar_level1(&s, &job, &polar.directions_deg).await?;
     Ok(Json(JobPolar {

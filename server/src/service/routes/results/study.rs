@@ -7,7 +7,7 @@ use axum::extract::State;
 use axum::response::{IntoResponse, Response};
 use dpcap_shared::capability::study::{StudyReport, Variant};
 
-use super::formats::{FormatQuery, ParquetFile, all_results, other_kind, parquet_response};
+use super::formats::{ParquetFile, TabularQuery, all_results, other_kind, parquet_response};
 use crate::service::extract::{Path, Query};
 use crate::service::planner::JobRequest;
 use crate::service::problem::{Problem, ProblemResponse};
@@ -27,7 +27,7 @@ fn study_request(job: &JobRow) -> Result<StudyRequest, Problem> {
 }
 
 #[utoipa::path(get, path = "/api/v1/jobs/{id}/study", tag = "results",
-    params(("id" = i64, Path, description = "job id"), FormatQuery),
+    params(("id" = i64, Path, description = "job id"), TabularQuery),
     responses((status = 200, description = "the report of `dpcap study`: `axes` (each `path` and `values`), `variants` (each `values` by path, `installed_power_kw`, `installed_thrust_n`, `status` and its objective's report, e.g. `level1`), with a target `least`. CSV and Parquet: one row per variant (its values by path, installed power and thrust, status, notation, A to D, the mean limiting wind over the directions intact and in the worst case)",
             content((StudyReport = "application/json"), (String = "text/csv"), (ParquetFile = "application/vnd.apache.parquet"))),
         (status = 206, description = "the byte range asked of the Parquet file", content((ParquetFile = "application/vnd.apache.parquet"))),
@@ -37,7 +37,7 @@ fn study_request(job: &JobRow) -> Result<StudyRequest, Problem> {
 pub async fn job_study(
     State(s): State<Shared>,
     Path(id): Path<i64>,
-    Query(q): Query<FormatQuery>,
+    Query(q): Query<TabularQuery>,
     headers: axum::http::HeaderMap,
 ) -> Result<Response, Problem> {
     let range = headers.get(axum::http::header::RANGE).cloned();

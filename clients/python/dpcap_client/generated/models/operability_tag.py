@@ -1,0 +1,7 @@
+from enum import StrEnum
+
+class OperabilityTag(StrEnum):
+    OPERABILITY = "operability"
+
+    def __str__(self) -> str:
+        return str(self.value)

@@ -1,0 +1,7 @@
+from enum import StrEnum
+
+class SpectrumType2Kind(StrEnum):
+    NPD = "npd"
+
+    def __str__(self) -> str:
+        return str(self.value)

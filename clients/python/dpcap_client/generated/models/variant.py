@@ -1,0 +1,175 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
+
+from attrs import define as _attrs_define
+from attrs import field as _attrs_field
+
+from ..types import UNSET, Unset
+
+from ..types import UNSET, Unset
+from typing import cast
+
+if TYPE_CHECKING:
+  from ..models.level_1_objective import Level1Objective
+  from ..models.variant_values import VariantValues
+
+
+
+
+
+T = TypeVar("T", bound="Variant")
+
+
+
+@_attrs_define
+class Variant:
+    """ One variant: its values, what it installs, and its objective or why it has none.
+
+        Attributes:
+            status (str): `ok`, or why the variant has no result (the vessel validation's message).
+            values (VariantValues): Path to value, the links' too.
+            installed_power_kw (float | None | Unset): The thrusters' installed power, kW (those that give one); null where
+                the variant is not
+                a vessel (its values failed validation).
+            installed_thrust_n (float | None | Unset): The thrusters' nominal thrust ahead, summed, N (null where the
+                variant failed).
+            level1 (Level1Objective | None | Unset):
+     """
+
+    status: str
+    values: VariantValues
+    installed_power_kw: float | None | Unset = UNSET
+    installed_thrust_n: float | None | Unset = UNSET
+    level1: Level1Objective | None | Unset = UNSET
+    additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
+
+
+
+
+
+    def to_dict(self) -> dict[str, Any]:
+        from ..models.level_1_objective import Level1Objective # noqa: PLC0415
+        from ..models.variant_values import VariantValues # noqa: PLC0415
+        status = self.status
+
+        values = self.values.to_dict()
+
+        installed_power_kw: float | None | Unset
+        if isinstance(self.installed_power_kw, Unset):
+            installed_power_kw = UNSET
+        else:
+            installed_power_kw = self.installed_power_kw
+
+        installed_thrust_n: float | None | Unset
+        if isinstance(self.installed_thrust_n, Unset):
+            installed_thrust_n = UNSET
+        else:
+            installed_thrust_n = self.installed_thrust_n
+
+        level1: dict[str, Any] | None | Unset
+        if isinstance(self.level1, Unset):
+            level1 = UNSET
+        elif isinstance(self.level1, Level1Objective):
+            level1 = self.level1.to_dict()
+        else:
+            level1 = self.level1
+
+
+        field_dict: dict[str, Any] = {}
+        field_dict.update(self.additional_properties)
+        field_dict.update({
+            "status": status,
+            "values": values,
+        })
+        if installed_power_kw is not UNSET:
+            field_dict["installed_power_kw"] = installed_power_kw
+        if installed_thrust_n is not UNSET:
+            field_dict["installed_thrust_n"] = installed_thrust_n
+        if level1 is not UNSET:
+            field_dict["level1"] = level1
+
+        return field_dict
+
+
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.level_1_objective import Level1Objective # noqa: PLC0415
+        from ..models.variant_values import VariantValues # noqa: PLC0415
+        d = dict(src_dict)
+        status = d.pop("status")
+
+        values = VariantValues.from_dict(d.pop("values"))
+
+
+
+
+        def _parse_installed_power_kw(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        installed_power_kw = _parse_installed_power_kw(d.pop("installed_power_kw", UNSET))
+
+
+        def _parse_installed_thrust_n(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        installed_thrust_n = _parse_installed_thrust_n(d.pop("installed_thrust_n", UNSET))
+
+
+        def _parse_level1(data: object) -> Level1Objective | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                level1_type_0 = Level1Objective.from_dict(data)
+
+
+
+                return level1_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(Level1Objective | None | Unset, data)
+
+        level1 = _parse_level1(d.pop("level1", UNSET))
+
+
+        variant = cls(
+            status=status,
+            values=values,
+            installed_power_kw=installed_power_kw,
+            installed_thrust_n=installed_thrust_n,
+            level1=level1,
+        )
+
+
+        variant.additional_properties = d
+        return variant
+
+    @property
+    def additional_keys(self) -> list[str]:
+        return list(self.additional_properties.keys())
+
+    def __getitem__(self, key: str) -> Any:
+        return self.additional_properties[key]
+
+    def __setitem__(self, key: str, value: Any) -> None:
+        self.additional_properties[key] = value
+
+    def __delitem__(self, key: str) -> None:
+        del self.additional_properties[key]
+
+    def __contains__(self, key: str) -> bool:
+        return key in self.additional_properties

@@ -1,0 +1,7 @@
+from enum import StrEnum
+
+class WaveSpectrumType1Kind(StrEnum):
+    JONSWAP = "jonswap"
+
+    def __str__(self) -> str:
+        return str(self.value)

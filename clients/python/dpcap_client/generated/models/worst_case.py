@@ -1,0 +1,102 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
+
+from attrs import define as _attrs_define
+from attrs import field as _attrs_field
+
+from ..types import UNSET, Unset
+
+from typing import cast
+
+
+
+
+
+
+T = TypeVar("T", bound="WorstCase")
+
+
+
+@_attrs_define
+class WorstCase:
+    """ 
+        Attributes:
+            dp_number (list[int]):
+            group (list[str]): The redundancy group that decides each direction.
+            limit_wind_mps (list[float]):
+     """
+
+    dp_number: list[int]
+    group: list[str]
+    limit_wind_mps: list[float]
+    additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
+
+
+
+
+
+    def to_dict(self) -> dict[str, Any]:
+        dp_number = self.dp_number
+
+
+
+        group = self.group
+
+
+
+        limit_wind_mps = self.limit_wind_mps
+
+
+
+
+        field_dict: dict[str, Any] = {}
+        field_dict.update(self.additional_properties)
+        field_dict.update({
+            "dp_number": dp_number,
+            "group": group,
+            "limit_wind_mps": limit_wind_mps,
+        })
+
+        return field_dict
+
+
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        d = dict(src_dict)
+        dp_number = cast(list[int], d.pop("dp_number"))
+
+
+        group = cast(list[str], d.pop("group"))
+
+
+        limit_wind_mps = cast(list[float], d.pop("limit_wind_mps"))
+
+
+        worst_case = cls(
+            dp_number=dp_number,
+            group=group,
+            limit_wind_mps=limit_wind_mps,
+        )
+
+
+        worst_case.additional_properties = d
+        return worst_case
+
+    @property
+    def additional_keys(self) -> list[str]:
+        return list(self.additional_properties.keys())
+
+    def __getitem__(self, key: str) -> Any:
+        return self.additional_properties[key]
+
+    def __setitem__(self, key: str, value: Any) -> None:
+        self.additional_properties[key] = value
+
+    def __delitem__(self, key: str) -> None:
+        del self.additional_properties[key]
+
+    def __contains__(self, key: str) -> bool:
+        return key in self.additional_properties
