@@ -62,7 +62,7 @@ pub struct Level1Hull {
 }
 
 /// One collinear Level 1 weather condition (a row of Table 2-1 or a point between rows).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SeaState {
     /// Mean wind speed at 10 m, m/s.
     pub wind_mps: f64,

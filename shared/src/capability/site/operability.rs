@@ -22,7 +22,7 @@ use crate::capability::site::weather::WeatherState;
 
 /// A regular weather time series: one state per step (`None` where skipped), with each step's
 /// month (1 to 12) and time.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
 pub struct Series {
     pub weather: Vec<Option<WeatherState>>,
     pub months: Vec<u8>,

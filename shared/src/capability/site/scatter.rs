@@ -22,7 +22,7 @@ use crate::environment::table_2_1::{EnvironmentRow, sea_at_wind, table_2_1};
 
 /// One cell: its sea, probability (any unit: occurrences or parts per thousand) and what it
 /// says of wind, current, direction and month.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Cell {
     pub hs_m: f64,
     pub tp_s: f64,

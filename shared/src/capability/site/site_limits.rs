@@ -147,7 +147,7 @@ pub struct SiteFailure {
 }
 
 /// Per direction the lowest limit of the failure cases and its group.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
 #[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct SiteWorstCase {
     pub limit_wind_mps: Vec<f64>,

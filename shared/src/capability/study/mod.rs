@@ -1,15 +1,18 @@
 //! Design studies: a vessel's capability as a function of its parameters. A study varies
 //! parameters addressed by path ([`parameters`]) over a design of variants ([`design`]), computes
-//! each variant's objective (DNV-ST-0111 Level 1 here) with its installed power and thrust, and
-//! finds the least value of an axis that meets a target. A variant is a pure function of its
+//! each variant's objective (DNV-ST-0111 Level 1, Level 2-Site or operability at a site:
+//! [`objectives`]) with its installed power and thrust, and finds the least value of an axis that
+//! meets a target ([`targets`]). A variant is a pure function of its
 //! inputs ([`VariantInput`]: the base vessel, its values, the objective), so it is a work item
 //! of its own: a [`Study`] plans the variants, [`run_variant`] computes one wherever it runs,
 //! [`Study::report`] gathers them.
 
 pub mod design;
+pub mod objectives;
 pub mod parameters;
 pub mod searches;
 pub mod table;
+pub mod targets;
 
 use std::collections::BTreeMap;
 
@@ -20,8 +23,13 @@ use crate::capability::level1::capability::{
 };
 use crate::capability::level1::results::{Case, Numbers, WorstCase};
 use crate::vessel::Vessel;
-use design::{Axis, Design, Least, Link, NotationTarget, least_meeting, variants};
+use design::{Axis, Design, Least, Link, least_meeting, variants};
+use objectives::{
+    Level2SiteObjective, Level2SiteSpec, OperabilityObjective, OperabilitySpec, level2_site_of,
+    operability_of,
+};
 use parameters::with_values;
+use targets::Target;
 
 /// A variant's Level 1, as `dpcap level1` writes these fields.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -59,6 +67,10 @@ pub struct Variant {
     pub status: String,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub level1: Option<Level1Objective>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub operability: Option<OperabilityObjective>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub level2_site: Option<Level2SiteObjective>,
 }
 
 /// What a study judges each variant by, with the options that change its answer.
@@ -74,6 +86,13 @@ pub enum Objective {
         #[serde(default = "keep")]
         details: bool,
     },
+    /// Operability at a site: the workable share over a hindcast or a scatter diagram, per
+    /// condition at the best heading and per fixed heading.
+    Operability(OperabilitySpec),
+    /// Level 2-Site: the limiting wind per direction with the site's relation of wind, sea and
+    /// current, intact and worst case.
+    #[serde(rename = "level2-site")]
+    Level2Site(Level2SiteSpec),
 }
 
 fn keep() -> bool {
@@ -85,13 +104,47 @@ impl Objective {
     pub fn name(&self) -> &'static str {
         match self {
             Objective::Level1 { .. } => "level1",
+            Objective::Operability(_) => "operability",
+            Objective::Level2Site(_) => "level2-site",
         }
     }
 
-    /// Whether a variant's result meets `target` (None: the variant has no result).
-    pub fn meets(&self, target: &NotationTarget, variant: &Variant) -> Option<bool> {
+    /// Whether a variant's result meets `target` (None: the variant has no result, or the
+    /// target does not fit the objective).
+    pub fn meets(&self, target: &Target, variant: &Variant) -> Option<bool> {
+        match (self, target) {
+            (Objective::Level1 { .. }, Target::Notation(t)) => {
+                variant.level1.as_ref().map(|l| t.met_by(&l.numbers))
+            }
+            (Objective::Operability(_), Target::WorkableShare { workable_share }) => variant
+                .operability
+                .as_ref()
+                .map(|o| o.share() >= *workable_share),
+            (Objective::Level2Site(_), Target::LimitWind { limit_wind_mps }) => variant
+                .level2_site
+                .as_ref()
+                .and_then(Level2SiteObjective::least_mps)
+                .map(|least| least >= *limit_wind_mps),
+            _ => None,
+        }
+    }
+
+    /// The edition every variant is computed in.
+    pub fn edition(&self) -> crate::thrust::Edition {
         match self {
-            Objective::Level1 { .. } => variant.level1.as_ref().map(|l| target.met_by(&l.numbers)),
+            Objective::Level1 { options, .. } => options.edition,
+            Objective::Operability(o) => o.site.edition,
+            Objective::Level2Site(l) => l.site.edition,
+        }
+    }
+
+    /// The directions of each variant's per-direction arrays (Level 1's and Level 2-Site's,
+    /// relative to the bow) or its headings (operability's, from north), deg.
+    pub fn directions_deg(&self) -> &[f64] {
+        match self {
+            Objective::Level1 { options, .. } => &options.directions_deg,
+            Objective::Operability(o) => &o.headings_deg,
+            Objective::Level2Site(l) => &l.directions_deg,
         }
     }
 }
@@ -120,37 +173,62 @@ fn variant_of(
     map: &impl DirectionMap,
 ) -> Variant {
     let listed: BTreeMap<String, f64> = values.iter().cloned().collect();
-    let failed = |power: Option<f64>, status: String| Variant {
-        values: listed.clone(),
-        installed_power_kw: power,
+    let mut variant = Variant {
+        values: listed,
+        installed_power_kw: None,
         installed_thrust_n: None,
-        status,
+        status: "ok".into(),
         level1: None,
+        operability: None,
+        level2_site: None,
     };
     let vessel = match with_values(base, values) {
         Ok(v) => v,
-        Err(e) => return failed(None, e.to_string()),
+        Err(e) => {
+            variant.status = e.to_string();
+            return variant;
+        }
     };
-    let power = installed_power_kw(&vessel);
-    match objective {
-        Objective::Level1 { options, details } => match level1_with(&vessel, options, map) {
-            Ok(r) => {
-                let thrust = r.thrusters.iter().map(|t| t.nominal_thrust_n).sum();
+    variant.installed_power_kw = Some(installed_power_kw(&vessel));
+    let thrust = |edition| Some(installed_thrust_n(&vessel, edition));
+    let outcome = match objective {
+        Objective::Level1 { options, details } => level1_with(&vessel, options, map)
+            .map(|r| {
+                variant.installed_thrust_n =
+                    Some(r.thrusters.iter().map(|t| t.nominal_thrust_n).sum());
                 let mut level1 = Level1Objective::from(r);
                 if !details {
                     level1.intact.details.clear();
                 }
-                Variant {
-                    values: listed,
-                    installed_power_kw: Some(power),
-                    installed_thrust_n: Some(thrust),
-                    status: "ok".into(),
-                    level1: Some(level1),
-                }
-            }
-            Err(e) => failed(Some(power), e.to_string()),
-        },
+                variant.level1 = Some(level1);
+            })
+            .map_err(|e| e.to_string()),
+        Objective::Operability(spec) => operability_of(&vessel, spec)
+            .map(|o| {
+                variant.installed_thrust_n = thrust(spec.site.edition);
+                variant.operability = Some(o);
+            })
+            .map_err(|e| e.to_string()),
+        Objective::Level2Site(spec) => level2_site_of(&vessel, spec)
+            .map(|l| {
+                variant.installed_thrust_n = thrust(spec.site.edition);
+                variant.level2_site = Some(l);
+            })
+            .map_err(|e| e.to_string()),
+    };
+    if let Err(reason) = outcome {
+        variant.status = reason;
     }
+    variant
+}
+
+/// The thrusters' nominal thrust ahead, summed, N (as Level 1's thruster table gives it).
+pub fn installed_thrust_n(vessel: &Vessel, edition: crate::thrust::Edition) -> f64 {
+    vessel
+        .thrusters
+        .iter()
+        .map(|t| crate::thrust::thruster_sets::nominal(t, edition).ahead)
+        .sum()
 }
 
 /// The thrusters' installed power, kW.
@@ -166,7 +244,7 @@ pub struct Study {
     pub axes: Vec<Axis>,
     pub links: Vec<Link>,
     pub objective: Objective,
-    pub target: Option<NotationTarget>,
+    pub target: Option<Target>,
 }
 
 impl Study {
@@ -213,12 +291,12 @@ impl Study {
             let (base_mps, bars) = searches::tornado_bars(&self.axes, &variants);
             Tornado { base_mps, bars }
         });
-        let Objective::Level1 { options, .. } = &self.objective;
         StudyReport {
             vessel: vessel.to_string(),
             objective: self.objective.name().into(),
-            edition: options.edition,
-            directions_deg: options.directions_deg.clone(),
+            figure: searches::Figure::of(&self.objective),
+            edition: self.objective.edition(),
+            directions_deg: self.objective.directions_deg().to_vec(),
             design: self.design,
             axes: self.axes.clone(),
             links: self.links.clone(),
@@ -238,8 +316,11 @@ impl Study {
 pub struct StudyReport {
     pub vessel: String,
     pub objective: String,
+    /// What the Pareto front and the tornado measure each variant by (`searches::figure`).
+    pub figure: searches::Figure,
     pub edition: crate::thrust::Edition,
-    /// The directions of every variant's Level 1 (its per-direction arrays follow them), deg.
+    /// The directions of every variant's per-direction arrays, deg: Level 1's and Level
+    /// 2-Site's (the wind from, relative to the bow), or operability's headings (from north).
     pub directions_deg: Vec<f64>,
     /// `full`, `sobol:N`, `latin:N` or `tornado`.
     #[cfg_attr(feature = "openapi", schema(value_type = String, example = "full"))]
@@ -248,15 +329,15 @@ pub struct StudyReport {
     pub links: Vec<Link>,
     pub variants: Vec<Variant>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub target: Option<NotationTarget>,
+    pub target: Option<Target>,
     /// With a target on a one-axis study: the least value that meets it.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub least: Option<Least>,
     /// With a target: the variant of least installed power that meets it, over every axis.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub least_power: Option<searches::LeastPower>,
-    /// The variants (indices) on the Pareto front of installed power against the capability
-    /// figure (the worst case's mean limiting wind, else intact), by increasing power.
+    /// The variants (indices) on the Pareto front of installed power against the study's
+    /// `figure`, by increasing power.
     #[serde(default)]
     pub pareto: Vec<usize>,
     /// A tornado design's sensitivity of the capability figure to each axis.
@@ -268,7 +349,8 @@ pub struct StudyReport {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Tornado {
-    /// The base design's capability figure, m/s.
+    /// The base design's figure, in the report's `figure.unit` (m/s but for operability's
+    /// share; the name is Level 1's).
     pub base_mps: Option<f64>,
     pub bars: Vec<searches::TornadoBar>,
 }
@@ -309,7 +391,7 @@ pub fn level1_study(
     axes: Vec<Axis>,
     links: Vec<Link>,
     options: &Level1Options,
-    target: Option<NotationTarget>,
+    target: Option<design::NotationTarget>,
     map: &impl VariantMap,
 ) -> Result<StudyReport, design::DesignError> {
     let study = Study {
@@ -320,7 +402,7 @@ pub fn level1_study(
             options: options.clone(),
             details: true,
         },
-        target,
+        target: target.map(Target::Notation),
     };
     run_study(base, &study, map)
 }

@@ -1,7 +1,9 @@
 //! A study as a flat table, one row per variant: its values by path, installed power and
-//! thrust, status, and its objective's figures (for Level 1: the notation, A to D, and the mean
-//! limiting wind over the directions intact and in the worst case). The CSV of `dpcap study` and of the API, and the
-//! records their Parquet files are written from.
+//! thrust, status, and its objective's figures. For Level 1: the notation, A to D, and the mean
+//! limiting wind over the directions intact and in the worst case; for operability: the
+//! best-heading workable share intact and in the worst case; for Level 2-Site: the mean and the
+//! least limiting wind over the directions intact and in the worst case. The CSV of `dpcap
+//! study` and of the API, and the records their Parquet files are written from.
 
 use serde_json::{Map, Value, json};
 
@@ -9,7 +11,7 @@ use super::searches::mean_limits;
 use super::{StudyReport, Variant};
 use crate::capability::static_capability::csv_field;
 
-/// The objective's columns after the variant's own.
+/// Level 1's columns after the variant's own.
 const LEVEL1_COLUMNS: [&str; 7] = [
     "notation",
     "A",
@@ -20,8 +22,68 @@ const LEVEL1_COLUMNS: [&str; 7] = [
     "worst_case_mean_limit_wind_mps",
 ];
 
+/// Operability's columns.
+const OPERABILITY_COLUMNS: [&str; 2] = [
+    "intact_best_heading_workable_share",
+    "worst_case_best_heading_workable_share",
+];
+
+/// Level 2-Site's columns.
+const LEVEL2_SITE_COLUMNS: [&str; 4] = [
+    "intact_mean_limit_wind_mps",
+    "worst_case_mean_limit_wind_mps",
+    "intact_least_limit_wind_mps",
+    "worst_case_least_limit_wind_mps",
+];
+
+/// The objective's columns (by its name) and a variant's figures in them.
+fn objective_columns(objective: &str) -> &'static [&'static str] {
+    match objective {
+        "operability" => &OPERABILITY_COLUMNS,
+        "level2-site" => &LEVEL2_SITE_COLUMNS,
+        _ => &LEVEL1_COLUMNS,
+    }
+}
+
+fn figures(objective: &str, v: &Variant) -> Vec<Value> {
+    let mean = |w: &[f64]| (!w.is_empty()).then(|| w.iter().sum::<f64>() / w.len() as f64);
+    let least = |w: &[f64]| w.iter().copied().reduce(f64::min);
+    match objective {
+        "operability" => {
+            let o = v.operability.as_ref();
+            vec![
+                json!(o.map(|o| o.intact.best_heading)),
+                json!(o.and_then(|o| o.worst_case.as_ref().map(|w| w.best_heading))),
+            ]
+        }
+        "level2-site" => {
+            let l = v.level2_site.as_ref();
+            let worst = l.and_then(|l| l.worst_case.as_ref().map(|w| &w.limit_wind_mps));
+            vec![
+                json!(l.and_then(|l| mean(&l.intact))),
+                json!(worst.and_then(|w| mean(w))),
+                json!(l.and_then(|l| least(&l.intact))),
+                json!(worst.and_then(|w| least(w))),
+            ]
+        }
+        _ => {
+            let l = v.level1.as_ref();
+            let means = mean_limits(v);
+            vec![
+                json!(l.map(|l| &l.notation)),
+                json!(l.map(|l| l.numbers.a)),
+                json!(l.map(|l| l.numbers.b)),
+                json!(l.and_then(|l| l.numbers.c)),
+                json!(l.and_then(|l| l.numbers.d)),
+                json!(means.map(|m| m.0)),
+                json!(means.and_then(|m| m.1)),
+            ]
+        }
+    }
+}
+
 /// One variant's row: every column present (null where the variant has no figure).
-fn record(paths: &[String], v: &Variant) -> Map<String, Value> {
+fn record(objective: &str, paths: &[String], v: &Variant) -> Map<String, Value> {
     let mut row = Map::new();
     for p in paths {
         row.insert(p.clone(), json!(v.values.get(p)));
@@ -29,18 +91,10 @@ fn record(paths: &[String], v: &Variant) -> Map<String, Value> {
     row.insert("installed_power_kw".into(), json!(v.installed_power_kw));
     row.insert("installed_thrust_n".into(), json!(v.installed_thrust_n));
     row.insert("status".into(), json!(v.status));
-    let l = v.level1.as_ref();
-    let means = mean_limits(v);
-    let figures = [
-        json!(l.map(|l| &l.notation)),
-        json!(l.map(|l| l.numbers.a)),
-        json!(l.map(|l| l.numbers.b)),
-        json!(l.and_then(|l| l.numbers.c)),
-        json!(l.and_then(|l| l.numbers.d)),
-        json!(means.map(|m| m.0)),
-        json!(means.and_then(|m| m.1)),
-    ];
-    for (name, value) in LEVEL1_COLUMNS.iter().zip(figures) {
+    for (name, value) in objective_columns(objective)
+        .iter()
+        .zip(figures(objective, v))
+    {
         row.insert((*name).into(), value);
     }
     row
@@ -59,7 +113,7 @@ impl StudyReport {
         let paths = self.value_paths();
         self.variants
             .iter()
-            .map(|v| Value::Object(record(&paths, v)))
+            .map(|v| Value::Object(record(&self.objective, &paths, v)))
             .collect()
     }
 
@@ -70,7 +124,11 @@ impl StudyReport {
             .iter()
             .cloned()
             .chain(["installed_power_kw", "installed_thrust_n", "status"].map(String::from))
-            .chain(LEVEL1_COLUMNS.map(String::from))
+            .chain(
+                objective_columns(&self.objective)
+                    .iter()
+                    .map(|c| c.to_string()),
+            )
             .collect();
         let mut csv = columns
             .iter()
@@ -79,7 +137,7 @@ impl StudyReport {
             .join(",");
         csv.push('\n');
         for v in &self.variants {
-            let row = record(&paths, v);
+            let row = record(&self.objective, &paths, v);
             let cells: Vec<String> = columns
                 .iter()
                 .map(|c| match row.get(c) {
