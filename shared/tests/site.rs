@@ -273,33 +273,14 @@ fn best_heading_beats_every_fixed_one_and_failures_never_help() {
     }
 }
 
-/// MET Norway's NORA3 year beside the repository (`../shared/data/metocean/`, or
-/// `$DPCAP_METOCEAN_DIR`); `None` (with a notice) where it is absent, a failure where
-/// `DPCAP_METOCEAN=required` says it must be there.
-fn nora3_year() -> Option<Vec<u8>> {
-    let dir = std::env::var_os("DPCAP_METOCEAN_DIR").map_or_else(
-        || std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/data/metocean"),
-        std::path::PathBuf::from,
-    );
-    let path = dir.join("nora3-southern-north-sea-2000-hourly.csv");
-    match std::fs::read(&path) {
-        Ok(bytes) => Some(bytes),
-        Err(e) if std::env::var("DPCAP_METOCEAN").as_deref() == Ok("required") => {
-            panic!("{}: {e}", path.display())
-        }
-        Err(e) => {
-            eprintln!("NOT RUN: no NORA3 year at {} ({e})", path.display());
-            None
-        }
-    }
-}
-
 #[test]
 fn the_nora3_january_reads_as_metocean_api_writes_it_and_psv80_holds_at_its_best_heading() {
     use dpcap_shared::capability::site::hindcast::{
         Convention, FileConventions, ReadOptions, credit, read_csv,
     };
-    let Some(text) = nora3_year() else { return };
+    let Some(text) = common::nora3_year() else {
+        return;
+    };
     let conventions = FileConventions::of(&text);
     assert_eq!(conventions.waves, Convention::Towards);
     assert_eq!(

@@ -88,3 +88,25 @@ pub fn symmetric_psv() -> Vessel {
     bt2.inlet = bt1.inlet;
     v
 }
+
+/// MET Norway's NORA3 year beside the repository (`../shared/data/metocean/`, or
+/// `$DPCAP_METOCEAN_DIR`); `None` (with a notice) where it is absent, a failure where
+/// `DPCAP_METOCEAN=required` says it must be there.
+#[allow(dead_code)] // not every test file needs it
+pub fn nora3_year() -> Option<Vec<u8>> {
+    let dir = std::env::var_os("DPCAP_METOCEAN_DIR").map_or_else(
+        || std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/data/metocean"),
+        std::path::PathBuf::from,
+    );
+    let path = dir.join("nora3-southern-north-sea-2000-hourly.csv");
+    match std::fs::read(&path) {
+        Ok(bytes) => Some(bytes),
+        Err(e) if std::env::var("DPCAP_METOCEAN").as_deref() == Ok("required") => {
+            panic!("{}: {e}", path.display())
+        }
+        Err(e) => {
+            eprintln!("NOT RUN: no NORA3 year at {} ({e})", path.display());
+            None
+        }
+    }
+}
