@@ -16,11 +16,12 @@ use dpcap_shared::capability::site::hindcast::{
 };
 use dpcap_shared::capability::site::hindcast_parquet::HindcastFile;
 use dpcap_shared::capability::site::operability::{
-    OperabilityOptions, OperabilityReport, OperabilityRequest, report,
+    OperabilityOptions, OperabilityReport, OperabilityRequest, Series, report,
 };
 use dpcap_shared::capability::site::scatter::{
     Cell, ScatterReport, ScatterSource, read_scatter_csv, scatter_operability,
 };
+use dpcap_shared::capability::site::site_limits::{Offsets, SiteRelation, site_limits};
 use dpcap_shared::capability::site::utilisation::{Envelope, SiteError, SiteModel, SiteOptions};
 use dpcap_shared::capability::site::weather::{Axes, ExternalForce, WeatherInput};
 use dpcap_shared::environment::level1_loads::DYNAMIC_FACTOR;
@@ -33,33 +34,14 @@ use crate::plot::{Line, Panel, PolarTrace, palette, polar_svg, stacked_chart};
 use crate::vessels::load_vessel;
 use dpcap_shared::capability::site::report::{CasesPage, Values, cases_csv, cases_html};
 
-/// What both commands share: the vessel, the criterion and the headings.
+/// What the site commands share: the vessel, the criterion and the output.
 #[derive(Args, Debug)]
 pub struct CriterionArgs {
     /// Built-in vessel name or vessel file (TOML, or JSON by extension).
     #[arg(long)]
     vessel: String,
-    /// The vessel's headings, deg clockwise from north: FROM:TO:STEP or a comma list.
-    #[arg(long, default_value = "0:350:10")]
-    headings: String,
-    /// Every redundancy group's loss and the worst case, beside intact.
-    #[arg(long)]
-    failures: bool,
-    /// Workable where the utilisation is at most this (an operator's guideline is often 0.8).
-    #[arg(long, default_value_t = 1.0)]
-    utilisation_limit: f64,
-    /// The factor on the environmental loads (Level 1's 1.25; not on the external force).
-    #[arg(long, default_value_t = DYNAMIC_FACTOR)]
-    dynamic_factor: f64,
-    /// DNV-ST-0111 edition where the texts differ: 2021 or 2016.
-    #[arg(long, default_value = "2021")]
-    edition: String,
-    /// A constant external force FX,FY,MZ (N, N, N m): a tow, a pipelay tension, a hawser.
-    #[arg(long)]
-    external: Option<String>,
-    /// The axes of --external: vessel (x forward, y starboard) or earth (x north, y east).
-    #[arg(long, value_enum, default_value_t = ExternalAxes::Vessel)]
-    external_axes: ExternalAxes,
+    #[command(flatten)]
+    load: LoadArgs,
     #[arg(long, value_enum, default_value_t = Format::Table)]
     format: Format,
     /// Directory for the plots (SVG).
@@ -69,6 +51,33 @@ pub struct CriterionArgs {
     /// credit) to this file.
     #[arg(long)]
     report: Option<PathBuf>,
+}
+
+/// The criterion: the headings, the conditions, the design load and the edition (`dpcap
+/// study` takes them too, for its site objectives).
+#[derive(Args, Debug)]
+pub struct LoadArgs {
+    /// The vessel's headings, deg clockwise from north: FROM:TO:STEP or a comma list.
+    #[arg(long, default_value = "0:350:10")]
+    pub(crate) headings: String,
+    /// Every redundancy group's loss and the worst case, beside intact.
+    #[arg(long)]
+    pub(crate) failures: bool,
+    /// Workable where the utilisation is at most this (an operator's guideline is often 0.8).
+    #[arg(long, default_value_t = 1.0)]
+    pub(crate) utilisation_limit: f64,
+    /// The factor on the environmental loads (Level 1's 1.25; not on the external force).
+    #[arg(long, default_value_t = DYNAMIC_FACTOR)]
+    pub(crate) dynamic_factor: f64,
+    /// DNV-ST-0111 edition where the texts differ: 2021 or 2016.
+    #[arg(long, default_value = "2021")]
+    pub(crate) edition: String,
+    /// A constant external force FX,FY,MZ (N, N, N m): a tow, a pipelay tension, a hawser.
+    #[arg(long)]
+    pub(crate) external: Option<String>,
+    /// The axes of --external: vessel (x forward, y starboard) or earth (x north, y east).
+    #[arg(long, value_enum, default_value_t = ExternalAxes::Vessel)]
+    external_axes: ExternalAxes,
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -110,6 +119,14 @@ pub struct UtilisationArgs {
 pub struct SiteArgs {
     #[command(flatten)]
     criterion: CriterionArgs,
+    #[command(flatten)]
+    relation: RelationArgs,
+}
+
+/// The site's relation of wind to sea and current, and the directions (`dpcap site`'s, and
+/// `dpcap study --objective level2-site`'s).
+#[derive(Args, Debug)]
+pub struct RelationArgs {
     /// Directions the wind comes from, deg clockwise from the bow: FROM:TO:STEP or a list.
     #[arg(long, default_value = "0:350:10")]
     directions: String,
@@ -125,19 +142,30 @@ pub struct SiteArgs {
     current_offset: f64,
 }
 
-/// The flags of `dpcap operability`.
+/// The flags of `dpcap operability`: one weather source is required.
 #[derive(Args, Debug)]
+#[command(group(clap::ArgGroup::new("weather_source").args(["hindcast", "scatter", "site"]).required(true)))]
 pub struct OperabilityArgs {
     #[command(flatten)]
     criterion: CriterionArgs,
+    #[command(flatten)]
+    weather: WeatherArgs,
+    /// The weather window asked for, h.
+    #[arg(long)]
+    window_hours: Option<f64>,
+    /// Also the best heading within FROM:TO (deg, clockwise).
+    #[arg(long)]
+    sector: Option<String>,
+}
+
+/// Where the weather comes from and how its file reads (`dpcap operability`'s, and `dpcap
+/// study --objective operability`'s).
+#[derive(Args, Debug)]
+pub struct WeatherArgs {
     /// Hindcast CSV or Parquet (by its magic number): time (UTC), wind speed (10 m, 1 h mean)
     /// and direction, Hs, Tp, mean wave direction, optionally current speed and direction;
     /// metocean-api's NORA3 names by default.
-    #[arg(
-        long,
-        required_unless_present_any = ["scatter", "site"],
-        conflicts_with_all = ["scatter", "site"]
-    )]
+    #[arg(long, conflicts_with_all = ["scatter", "site"])]
     hindcast: Option<PathBuf>,
     /// A scatter diagram instead: CSV with hs, tp or tz, probability (or occurrences), and
     /// optionally wind_speed, current_speed, direction (FROM, deg) and month per cell; a cell
@@ -180,15 +208,9 @@ pub struct OperabilityArgs {
     /// Keep hours with missing values or missing times as skipped (counted), not an error.
     #[arg(long)]
     skip_gaps: bool,
-    /// The weather window asked for, h.
-    #[arg(long)]
-    window_hours: Option<f64>,
-    /// Also the best heading within FROM:TO (deg, clockwise).
-    #[arg(long)]
-    sector: Option<String>,
 }
 
-fn site_options(args: &CriterionArgs) -> Result<SiteOptions> {
+pub(crate) fn site_options(args: &LoadArgs) -> Result<SiteOptions> {
     let edition: Edition = args
         .edition
         .parse()
@@ -216,7 +238,7 @@ fn site_options(args: &CriterionArgs) -> Result<SiteOptions> {
 }
 
 /// The model's error in the command line's words, fields under their flags.
-fn site_error(vessel: &str, e: SiteError) -> anyhow::Error {
+pub(crate) fn site_error(vessel: &str, e: SiteError) -> anyhow::Error {
     match e {
         SiteError::Missing(errors) => {
             let lines: Vec<String> = errors.0.iter().map(|f| format!("  {f}")).collect();
@@ -230,7 +252,9 @@ fn site_error(vessel: &str, e: SiteError) -> anyhow::Error {
     }
 }
 
-fn flag_errors(errors: &dpcap_shared::base::validation::ValidationErrors) -> anyhow::Error {
+pub(crate) fn flag_errors(
+    errors: &dpcap_shared::base::validation::ValidationErrors,
+) -> anyhow::Error {
     flag_errors_as(errors, |field| field)
 }
 
@@ -262,7 +286,7 @@ fn weather_flag(field: &str) -> &str {
     }
 }
 
-fn headings(args: &CriterionArgs) -> Result<Vec<f64>> {
+pub(crate) fn headings(args: &LoadArgs) -> Result<Vec<f64>> {
     parse_list(&args.headings).map_err(|e| anyhow!("--headings: {e}"))
 }
 
@@ -270,7 +294,7 @@ fn headings(args: &CriterionArgs) -> Result<Vec<f64>> {
 pub fn utilisation_command(args: UtilisationArgs, out: &mut String) -> Result<ExitCode> {
     let c = &args.criterion;
     let vessel = load_vessel(&c.vessel)?;
-    let headings_deg = headings(c)?;
+    let headings_deg = headings(&c.load)?;
     let input = WeatherInput {
         wind_mps: args.wind,
         wind_from_deg: args.wind_from,
@@ -291,19 +315,23 @@ pub fn utilisation_command(args: UtilisationArgs, out: &mut String) -> Result<Ex
     })?;
     let request = OperabilityRequest {
         headings_deg: headings_deg.clone(),
-        failures: c.failures,
+        failures: c.load.failures,
         options: OperabilityOptions {
-            utilisation_limit: c.utilisation_limit,
+            utilisation_limit: c.load.utilisation_limit,
             window_hours: None,
             sector_deg: None,
         },
     };
     request.check().map_err(|e| flag_errors(&e))?;
     let model =
-        SiteModel::new(&vessel, site_options(c)?).map_err(|e| site_error(&vessel.name, e))?;
-    let count = if c.failures { model.cases.len() } else { 1 };
+        SiteModel::new(&vessel, site_options(&c.load)?).map_err(|e| site_error(&vessel.name, e))?;
+    let count = if c.load.failures {
+        model.cases.len()
+    } else {
+        1
+    };
     let envelopes = (0..count)
-        .map(|k| model.envelope(k, &weather, &headings_deg, c.utilisation_limit))
+        .map(|k| model.envelope(k, &weather, &headings_deg, c.load.utilisation_limit))
         .collect::<Result<Vec<_>, _>>()
         .map_err(|e| site_error(&vessel.name, e))?;
     let names: Vec<&str> = vessel.thrusters.iter().map(|t| t.name.as_str()).collect();
@@ -314,8 +342,8 @@ pub fn utilisation_command(args: UtilisationArgs, out: &mut String) -> Result<Ex
                 "conventions": dpcap_shared::capability::site::operability::CONVENTIONS,
                 "weather": input.resolved(),
                 "external": model.options().external,
-                "dynamic_factor": c.dynamic_factor,
-                "utilisation_limit": c.utilisation_limit,
+                "dynamic_factor": c.load.dynamic_factor,
+                "utilisation_limit": c.load.utilisation_limit,
                 "thrusters": names,
                 "headings_deg": headings_deg,
                 "intact": envelopes[0],
@@ -324,7 +352,11 @@ pub fn utilisation_command(args: UtilisationArgs, out: &mut String) -> Result<Ex
             writeln!(out, "{doc:#}")?;
         }
         Format::Csv => out.push_str(&envelope_csv(&names, &envelopes)),
-        Format::Table => out.push_str(&envelope_table(&names, &envelopes, c.utilisation_limit)),
+        Format::Table => out.push_str(&envelope_table(
+            &names,
+            &envelopes,
+            c.load.utilisation_limit,
+        )),
     }
     if let Some(dir) = &c.plot {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
@@ -336,7 +368,7 @@ pub fn utilisation_command(args: UtilisationArgs, out: &mut String) -> Result<Ex
             &weather,
             &headings_deg,
             &envelopes,
-            c.utilisation_limit,
+            c.load.utilisation_limit,
         );
         crate::level1::write(path, &page)?;
     }
@@ -532,7 +564,7 @@ fn utilisation_plot(path: &Path, envelopes: &[Envelope]) -> Result<()> {
     Ok(())
 }
 
-fn read_options(args: &OperabilityArgs, text: &[u8]) -> Result<ReadOptions> {
+fn read_options(args: &WeatherArgs, text: &[u8]) -> Result<ReadOptions> {
     ReadOptions::asked(
         text,
         args.columns.iter().map(String::as_str),
@@ -554,11 +586,17 @@ fn read_options(args: &OperabilityArgs, text: &[u8]) -> Result<ReadOptions> {
     })
 }
 
-/// `dpcap site`: the limiting wind per direction at the site's relation and offsets.
-pub fn site_command(args: SiteArgs, out: &mut String) -> Result<ExitCode> {
-    use dpcap_shared::capability::site::site_limits::{Offsets, SiteRelation, site_limits};
-    let c = &args.criterion;
-    let vessel = load_vessel(&c.vessel)?;
+/// The Level 2-Site question the flags ask: the directions, the relation (with its rows where
+/// a file gives them; Table 2-1 without) and the offsets.
+pub(crate) struct SiteQuestion {
+    pub directions: Vec<f64>,
+    pub relation: SiteRelation,
+    pub rows: Option<Vec<dpcap_shared::environment::level1_loads::SeaState>>,
+    pub offsets: Offsets,
+}
+
+/// The flags' Level 2-Site question, each value checked under its flag.
+pub(crate) fn site_question(args: &RelationArgs) -> Result<SiteQuestion> {
     let directions = parse_list(&args.directions).map_err(|e| anyhow!("--directions: {e}"))?;
     if directions.len() > 3600 {
         return Err(anyhow!(
@@ -574,21 +612,41 @@ pub fn site_command(args: SiteArgs, out: &mut String) -> Result<ExitCode> {
             return Err(anyhow!("{flag}: must be a finite number, got {v}"));
         }
     }
-    let relation = match &args.relation {
+    let (relation, rows) = match &args.relation {
         Some(path) => {
             let text =
                 std::fs::read(path).with_context(|| format!("reading {}", path.display()))?;
-            SiteRelation::read_csv(&text).map_err(|e| anyhow!("{}: {e}", path.display()))?
+            let relation =
+                SiteRelation::read_csv(&text).map_err(|e| anyhow!("{}: {e}", path.display()))?;
+            let rows = relation.rows();
+            (relation, Some(rows))
         }
-        None => SiteRelation::table_2_1(),
+        None => (SiteRelation::table_2_1(), None),
     };
-    let offsets = Offsets {
-        waves_deg: args.waves_offset,
-        current_deg: args.current_offset,
-    };
+    Ok(SiteQuestion {
+        directions,
+        relation,
+        rows,
+        offsets: Offsets {
+            waves_deg: args.waves_offset,
+            current_deg: args.current_offset,
+        },
+    })
+}
+
+/// `dpcap site`: the limiting wind per direction at the site's relation and offsets.
+pub fn site_command(args: SiteArgs, out: &mut String) -> Result<ExitCode> {
+    let c = &args.criterion;
+    let vessel = load_vessel(&c.vessel)?;
+    let SiteQuestion {
+        directions,
+        relation,
+        offsets,
+        ..
+    } = site_question(&args.relation)?;
     let model =
-        SiteModel::new(&vessel, site_options(c)?).map_err(|e| site_error(&vessel.name, e))?;
-    let r = site_limits(&model, &relation, offsets, &directions, c.failures)
+        SiteModel::new(&vessel, site_options(&c.load)?).map_err(|e| site_error(&vessel.name, e))?;
+    let r = site_limits(&model, &relation, offsets, &directions, c.load.failures)
         .map_err(|e| site_error(&vessel.name, e))?;
     let cases = r.cases();
     match c.format {
@@ -600,13 +658,17 @@ pub fn site_command(args: SiteArgs, out: &mut String) -> Result<ExitCode> {
                     "relation".into(),
                     serde_json::json!(
                         args.relation
+                            .relation
                             .as_ref()
                             .map_or("Table 2-1 (full scale)".to_string(), |p| p
                                 .display()
                                 .to_string())
                     ),
                 );
-                o.insert("dynamic_factor".into(), serde_json::json!(c.dynamic_factor));
+                o.insert(
+                    "dynamic_factor".into(),
+                    serde_json::json!(c.load.dynamic_factor),
+                );
                 o.insert(
                     "conventions".into(),
                     serde_json::json!(
@@ -662,6 +724,7 @@ pub fn site_command(args: SiteArgs, out: &mut String) -> Result<ExitCode> {
     if let Some(path) = &c.report {
         let relation = args
             .relation
+            .relation
             .as_ref()
             .map_or("Table 2-1 (full scale)".to_string(), |p| {
                 p.display().to_string()
@@ -672,7 +735,7 @@ pub fn site_command(args: SiteArgs, out: &mut String) -> Result<ExitCode> {
                 format!(
                     "Level 2-Site: the site's relation of wind to sea and current ({relation}), the \
                      waves {} deg and the current {} deg off the wind",
-                    args.waves_offset, args.current_offset
+                    args.relation.waves_offset, args.relation.current_offset
                 ),
                 dpcap_shared::capability::site::operability::criterion(&model, 1.0),
                 dpcap_shared::capability::site::site_limits::SITE_LIMITS_CONVENTIONS.to_string(),
@@ -708,15 +771,75 @@ pub fn operability_command(args: OperabilityArgs, out: &mut String) -> Result<Ex
         None => None,
     };
     let request = OperabilityRequest {
-        headings_deg: headings(c)?,
-        failures: c.failures,
+        headings_deg: headings(&c.load)?,
+        failures: c.load.failures,
         options: OperabilityOptions {
-            utilisation_limit: c.utilisation_limit,
+            utilisation_limit: c.load.utilisation_limit,
             window_hours: args.window_hours,
             sector_deg,
         },
     };
     request.check().map_err(|e| flag_errors(&e))?;
+    let (series, source, text, conventions) = match read_weather(&args.weather)? {
+        SiteWeather::Scatter { cells, source } => {
+            return scatter_command(&args, &vessel, &request, &cells, source, out);
+        }
+        SiteWeather::Hindcast {
+            series,
+            source,
+            text,
+            conventions,
+        } => (series, source, text, conventions),
+    };
+    let model =
+        SiteModel::new(&vessel, site_options(&c.load)?).map_err(|e| site_error(&vessel.name, e))?;
+    let table = dpcap_shared::work::parallel::site_utilisation_table(
+        &model,
+        &series,
+        &request.headings_deg,
+        request.failures,
+    )
+    .map_err(|e| site_error(&vessel.name, e))?;
+    let r = report(
+        &model,
+        &series,
+        &table,
+        &request,
+        source,
+        credit(&text),
+        Some(conventions),
+    );
+    match c.format {
+        Format::Json => writeln!(out, "{}", serde_json::to_string_pretty(&r)?)?,
+        Format::Csv => out.push_str(&r.to_csv()),
+        Format::Table => out.push_str(&operability_table(&r)),
+    }
+    if let Some(dir) = &c.plot {
+        operability_plots(&r, dir)?;
+    }
+    if let Some(path) = &c.report {
+        crate::level1::write(path, &dpcap_shared::capability::site::report::html(&r))?;
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The weather as the flags name it: a hindcast's steps (with where they came from, the file's
+/// text for its credit and how its directions read) or a scatter's cells.
+pub(crate) enum SiteWeather {
+    Hindcast {
+        series: Series,
+        source: Option<String>,
+        text: Vec<u8>,
+        conventions: FileConventions,
+    },
+    Scatter {
+        cells: Vec<Cell>,
+        source: ScatterSource,
+    },
+}
+
+/// The weather of `--scatter`, `--site` or `--hindcast` (with a stand-in current file), read.
+pub(crate) fn read_weather(args: &WeatherArgs) -> Result<SiteWeather> {
     if let Some(path) = &args.scatter {
         let text = std::fs::read(path).with_context(|| format!("reading {}", path.display()))?;
         let cells = read_scatter_csv(&text).map_err(|e| anyhow!("{}: {e}", path.display()))?;
@@ -724,7 +847,7 @@ pub fn operability_command(args: OperabilityArgs, out: &mut String) -> Result<Ex
             source: path.file_name().map(|n| n.to_string_lossy().into_owned()),
             ..Default::default()
         };
-        return scatter_command(&args, &vessel, &request, &cells, source, out);
+        return Ok(SiteWeather::Scatter { cells, source });
     }
     if let Some(name) = &args.site {
         let site = builtin_site(name).ok_or_else(|| {
@@ -738,17 +861,23 @@ pub fn operability_command(args: OperabilityArgs, out: &mut String) -> Result<Ex
             source: Some(site.title.into()),
             credit: Some(site.source.into()),
         };
-        return scatter_command(&args, &vessel, &request, &site.cells, source, out);
+        return Ok(SiteWeather::Scatter {
+            cells: site.cells,
+            source,
+        });
     }
     let Some(hindcast) = &args.hindcast else {
-        return Err(anyhow!("--hindcast or --scatter: give one"));
+        return Err(anyhow!("--hindcast, --scatter or --site: give one"));
     };
+    read_hindcast(args, hindcast)
+}
+
+fn read_hindcast(args: &WeatherArgs, hindcast: &Path) -> Result<SiteWeather> {
     let raw = std::fs::read(hindcast).with_context(|| format!("reading {}", hindcast.display()))?;
     let in_file = |e: HindcastError| anyhow!("{}: {e}", hindcast.display());
     // a Parquet file's rows as CSV text: its conventions and credit are read from that
     let file = HindcastFile::of(&raw).map_err(in_file)?;
-    let text = &file.text;
-    let mut read = read_options(&args, text)?;
+    let mut read = read_options(args, &file.text)?;
     let mut series = file.read(&read).map_err(in_file)?;
     let mut source = hindcast
         .file_name()
@@ -780,36 +909,12 @@ pub fn operability_command(args: OperabilityArgs, out: &mut String) -> Result<Ex
             source.unwrap_or_default()
         ));
     }
-    let model =
-        SiteModel::new(&vessel, site_options(c)?).map_err(|e| site_error(&vessel.name, e))?;
-    let table = dpcap_shared::work::parallel::site_utilisation_table(
-        &model,
-        &series,
-        &request.headings_deg,
-        request.failures,
-    )
-    .map_err(|e| site_error(&vessel.name, e))?;
-    let r = report(
-        &model,
-        &series,
-        &table,
-        &request,
+    Ok(SiteWeather::Hindcast {
+        series,
         source,
-        credit(text),
-        Some(read.conventions),
-    );
-    match c.format {
-        Format::Json => writeln!(out, "{}", serde_json::to_string_pretty(&r)?)?,
-        Format::Csv => out.push_str(&r.to_csv()),
-        Format::Table => out.push_str(&operability_table(&r)),
-    }
-    if let Some(dir) = &c.plot {
-        operability_plots(&r, dir)?;
-    }
-    if let Some(path) = &c.report {
-        crate::level1::write(path, &dpcap_shared::capability::site::report::html(&r))?;
-    }
-    Ok(ExitCode::SUCCESS)
+        text: file.text.into_owned(),
+        conventions: read.conventions,
+    })
 }
 
 /// `dpcap operability --scatter` or `--site`: the workable probability per heading and at the
@@ -829,7 +934,7 @@ fn scatter_command(
     }
     let c = &args.criterion;
     let model =
-        SiteModel::new(vessel, site_options(c)?).map_err(|e| site_error(&vessel.name, e))?;
+        SiteModel::new(vessel, site_options(&c.load)?).map_err(|e| site_error(&vessel.name, e))?;
     let r = scatter_operability(
         &model,
         cells,

@@ -1,7 +1,10 @@
 //! `dpcap study`: a design study of a vessel, its parameters varied by path (`--vary
-//! PATH=FROM:TO:STEP|V1,V2,...`, `--link PATH=AXIS`), each variant's DNV-ST-0111 Level 1 with
-//! its installed power and thrust, on all cores; with `--target 'L1(A, B, C, D)'` on one axis,
-//! the least value that meets it. `--list-parameters` prints the paths a vessel offers.
+//! PATH=FROM:TO:STEP|V1,V2,...`, `--link PATH=AXIS`), each variant's objective with its installed
+//! power and thrust, on all cores: DNV-ST-0111 Level 1 (`--objective level1`), operability at a
+//! site (`operability`, with `dpcap operability`'s weather flags) or Level 2-Site limiting winds
+//! (`level2-site`, with `dpcap site`'s relation flags). With `--target` (`'L1(A, B, C, D)'`,
+//! `90%`, `'15 m/s'`) on one axis, the least value that meets it. `--list-parameters` prints the
+//! paths a vessel offers.
 
 use std::fmt::Write as _;
 use std::process::ExitCode;
@@ -9,10 +12,14 @@ use std::process::ExitCode;
 use anyhow::{Result, anyhow};
 use clap::Args;
 use dpcap_shared::capability::level1::capability::Level1Options;
-use dpcap_shared::capability::study::design::{Axis, Design, Link, NotationTarget};
+use dpcap_shared::capability::site::operability::{OperabilityOptions, OperabilityRequest};
+use dpcap_shared::capability::site::utilisation::SiteModel;
+use dpcap_shared::capability::study::design::{Axis, Design, Link};
+use dpcap_shared::capability::study::objectives::{Level2SiteSpec, OperabilitySpec, StudyWeather};
 use dpcap_shared::capability::study::parameters::{check_paths, parameters};
-use dpcap_shared::capability::study::{Objective, Study, StudyReport, run_study};
-use dpcap_shared::thrust::Edition;
+use dpcap_shared::capability::study::searches::figure;
+use dpcap_shared::capability::study::targets::Target;
+use dpcap_shared::capability::study::{Objective, Study, StudyReport, Variant, run_study};
 use dpcap_shared::work::parallel::AllVariants;
 use dpcap_shared::work::ranges::parse_list;
 
@@ -46,15 +53,25 @@ pub struct StudyArgs {
     /// A parameter that takes an axis's value: PATH=AXIS_PATH (repeatable).
     #[arg(long = "link")]
     links: Vec<String>,
-    /// What each variant is judged by (level1 for now).
+    /// What each variant is judged by: level1, operability (with --hindcast, --scatter or
+    /// --site and the headings, --failures, --utilisation-limit) or level2-site (with
+    /// --relation, --directions and the offsets).
     #[arg(long, default_value = "level1")]
     objective: String,
-    /// DNV-ST-0111 edition where the texts differ: 2021 or 2016.
-    #[arg(long, default_value = "2021")]
-    edition: String,
-    /// A notation to reach, read as "at least": 'L1(8, 6, 5, 3)' (C, D may be NA).
+    /// What to reach, read as "at least": a notation 'L1(8, 6, 5, 3)' (C, D may be NA; level1),
+    /// a workable share at the best heading '90%' or 0.9 (operability: the worst case with
+    /// --failures, else intact) or a least limiting wind over the directions '15 m/s'
+    /// (level2-site: the worst case with --failures, else intact).
     #[arg(long)]
     target: Option<String>,
+    /// The edition, the dynamic factor and the external force (every objective), the headings,
+    /// --failures and --utilisation-limit (operability, level2-site's --failures).
+    #[command(flatten)]
+    load: crate::site::LoadArgs,
+    #[command(flatten)]
+    weather: crate::site::WeatherArgs,
+    #[command(flatten)]
+    relation: crate::site::RelationArgs,
     /// The design of the variants: full (every combination), sobol:N (N space-filling points,
     /// for many axes; N a power of 2 gives every axis's values in equal shares), latin:N (a
     /// Latin hypercube of N points) or tornado
@@ -122,13 +139,6 @@ pub fn command(args: StudyArgs, out: &mut String) -> Result<ExitCode> {
         }
         return Ok(ExitCode::SUCCESS);
     }
-    if args.objective != "level1" {
-        return Err(anyhow!(
-            "--objective: '{}' is not built yet; level1 is (level2-site, operability and level3 \
-             are to come)",
-            args.objective
-        ));
-    }
     let design: Design = args.design.parse().map_err(|e| anyhow!("--design: {e}"))?;
     let axes = args
         .vary
@@ -148,27 +158,21 @@ pub fn command(args: StudyArgs, out: &mut String) -> Result<ExitCode> {
             args.vessel
         )
     })?;
+    let objective = objective(&args, &vessel)?;
     let target = args
         .target
         .as_deref()
-        .map(str::parse::<NotationTarget>)
+        .map(|t| {
+            let t: Target = t.parse()?;
+            t.fits(objective.name()).map(|()| t)
+        })
         .transpose()
         .map_err(|e| anyhow!("--target: {e}"))?;
-    let options = Level1Options {
-        edition: args
-            .edition
-            .parse::<Edition>()
-            .map_err(|e| anyhow!("--edition: {e}"))?,
-        ..Level1Options::default()
-    };
     let study = Study {
         design,
         axes,
         links,
-        objective: Objective::Level1 {
-            options,
-            details: !args.no_details,
-        },
+        objective,
         target,
     };
     let r = run_study(&vessel, &study, &AllVariants).map_err(|e| anyhow!("--vary: {e}"))?;
@@ -191,19 +195,104 @@ pub fn command(args: StudyArgs, out: &mut String) -> Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
+/// The objective `--objective` names, with its flags' options (checked under their flags).
+fn objective(args: &StudyArgs, vessel: &dpcap_shared::Vessel) -> Result<Objective> {
+    let load = &args.load;
+    let site = crate::site::site_options(load)?;
+    let objective = match args.objective.as_str() {
+        "level1" => Objective::Level1 {
+            options: Level1Options {
+                edition: site.edition,
+                dynamic_factor: load.dynamic_factor,
+                ..Level1Options::default()
+            },
+            details: !args.no_details,
+        },
+        "operability" => {
+            let request = OperabilityRequest {
+                headings_deg: crate::site::headings(load)?,
+                failures: load.failures,
+                options: OperabilityOptions {
+                    utilisation_limit: load.utilisation_limit,
+                    window_hours: None,
+                    sector_deg: None,
+                },
+            };
+            request.check().map_err(|e| crate::site::flag_errors(&e))?;
+            let weather = match crate::site::read_weather(&args.weather)? {
+                crate::site::SiteWeather::Hindcast { series, .. } => {
+                    StudyWeather::Hindcast { series }
+                }
+                crate::site::SiteWeather::Scatter { cells, .. } => StudyWeather::Scatter { cells },
+            };
+            Objective::Operability(OperabilitySpec {
+                site,
+                headings_deg: request.headings_deg,
+                failures: request.failures,
+                utilisation_limit: request.options.utilisation_limit,
+                weather,
+            })
+        }
+        "level2-site" => {
+            let q = crate::site::site_question(&args.relation)?;
+            Objective::Level2Site(Level2SiteSpec {
+                site,
+                relation: q.rows,
+                offsets: q.offsets,
+                directions_deg: q.directions,
+                failures: load.failures,
+            })
+        }
+        other => {
+            return Err(anyhow!(
+                "--objective: '{other}' is not level1, operability or level2-site (level3 is to come)"
+            ));
+        }
+    };
+    if !matches!(objective, Objective::Level1 { .. }) {
+        // the base vessel and the options once, under their flags, before any variant
+        SiteModel::new(vessel, site).map_err(|e| crate::site::site_error(&vessel.name, e))?;
+    }
+    Ok(objective)
+}
+
+/// What the variants are judged by, in words.
+pub(crate) fn judged_by(r: &StudyReport) -> &'static str {
+    match r.objective.as_str() {
+        "operability" => "operability at the site",
+        "level2-site" => "DNV-ST-0111 Level 2-Site",
+        _ => "DNV-ST-0111 Level 1",
+    }
+}
+
+/// A variant's answer in a few words: its notation, its share or its winds, else its status.
+pub(crate) fn result_text(v: &Variant) -> String {
+    if let Some(l) = &v.level1 {
+        return l.notation.clone();
+    }
+    if let Some(o) = &v.operability {
+        return format!("{:.1} % workable at the best heading", 100.0 * o.share());
+    }
+    match (&v.level2_site, figure(v)) {
+        (Some(l), Some(mean)) => format!(
+            "limiting wind {mean:.2} m/s mean, {:.2} m/s least",
+            l.least_mps().unwrap_or(0.0)
+        ),
+        _ => v.status.clone(),
+    }
+}
+
 fn table(r: &StudyReport) -> String {
     let mut s = format!(
-        "Level 1 study of {} ({} variants, edition {})\n",
+        "{} study of {} ({} variants, edition {})\n",
+        judged_by(r),
         r.vessel,
         r.variants.len(),
         r.edition.as_str()
     );
     for v in &r.variants {
         let values: Vec<String> = v.values.iter().map(|(p, x)| format!("{p} = {x}")).collect();
-        let result = v
-            .level1
-            .as_ref()
-            .map_or_else(|| v.status.clone(), |l| l.notation.clone());
+        let result = result_text(v);
         let power = v
             .installed_power_kw
             .map_or(String::new(), |p| format!("  ({p:.0} kW)"));
@@ -234,16 +323,17 @@ fn table(r: &StudyReport) -> String {
     }
     let _ = writeln!(
         s,
-        "Pareto front (installed power against the worst case's mean limiting wind): variants {:?}",
-        r.pareto
+        "Pareto front (installed power against the {}): variants {:?}",
+        r.figure.label, r.pareto
     );
     if let Some(t) = &r.tornado {
         let mps = |x: Option<f64>| x.map_or("-".to_string(), |x| format!("{x:.2}"));
-        let _ = writeln!(s, "tornado around the base ({} m/s):", mps(t.base_mps));
+        let unit = &r.figure.unit;
+        let _ = writeln!(s, "tornado around the base ({} {unit}):", mps(t.base_mps));
         for b in &t.bars {
             let _ = writeln!(
                 s,
-                "  {}: {} at {}, {} at {} (swing {} m/s)",
+                "  {}: {} at {}, {} at {} (swing {} {unit})",
                 b.path,
                 mps(b.low_mps),
                 b.low_value,

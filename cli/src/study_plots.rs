@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
 use dpcap_shared::capability::level1::results::Numbers;
-use dpcap_shared::capability::study::searches::{capability_mps, mean_limits};
+use dpcap_shared::capability::study::searches::{figure, mean_limits};
 use dpcap_shared::capability::study::{StudyReport, Tornado, Variant};
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -19,7 +19,11 @@ use crate::plot::{Line, Panel, min_max, palette, stacked_on, stacked_size};
 pub fn study_charts(r: &StudyReport) -> Result<Vec<(&'static str, String)>> {
     let mut charts = vec![];
     if r.axes.len() == 1 && r.tornado.is_none() {
-        charts.push(("study-axis.svg", axis_chart(r)?));
+        let chart = match r.objective.as_str() {
+            "level1" => axis_chart(r)?,
+            _ => site_axis_chart(r)?,
+        };
+        charts.push(("study-axis.svg", chart));
     }
     if r.axes.len() == 2 && r.tornado.is_none() {
         charts.push(("study-heatmap.svg", heat_map(r)?));
@@ -99,12 +103,16 @@ fn axis_chart(r: &StudyReport) -> Result<String> {
             color: palette(k),
             points,
         });
-        let wanted = r.target.and_then(|t| match *name {
-            "A" => Some(t.a),
-            "B" => Some(t.b),
-            "C" => t.c,
-            _ => t.d,
-        });
+        let wanted = r
+            .target
+            .as_ref()
+            .and_then(|t| t.notation())
+            .and_then(|t| match *name {
+                "A" => Some(t.a),
+                "B" => Some(t.b),
+                "C" => t.c,
+                _ => t.d,
+            });
         if let Some(w) = wanted.filter(|w| *w > 0) {
             dp.push(Line {
                 label: format!("target {name} = {w}"),
@@ -144,6 +152,49 @@ fn axis_chart(r: &StudyReport) -> Result<String> {
     })
 }
 
+/// A site objective's figures against the first axis, intact and in the worst case: the
+/// best-heading workable share (operability) or the mean limiting wind (Level 2-Site).
+fn site_axis_chart(r: &StudyReport) -> Result<String> {
+    let (intact, worst): (Vec<(f64, f64)>, Vec<(f64, f64)>) = match r.objective.as_str() {
+        "operability" => {
+            let o = |v: &Variant| v.operability.clone();
+            (
+                along(r, |v| o(v).map(|o| o.intact.best_heading)),
+                along(r, |v| o(v)?.worst_case.map(|w| w.best_heading)),
+            )
+        }
+        _ => {
+            let mean = |w: &[f64]| (!w.is_empty()).then(|| w.iter().sum::<f64>() / w.len() as f64);
+            (
+                along(r, |v| mean(&v.level2_site.as_ref()?.intact)),
+                along(r, |v| {
+                    mean(&v.level2_site.as_ref()?.worst_case.as_ref()?.limit_wind_mps)
+                }),
+            )
+        }
+    };
+    let mut lines = vec![Line {
+        label: "intact".into(),
+        color: palette(0),
+        points: intact,
+    }];
+    if !worst.is_empty() {
+        lines.push(Line {
+            label: "worst case".into(),
+            color: palette(1),
+            points: worst,
+        });
+    }
+    let panels = [Panel {
+        y_label: r.figure.label.clone(),
+        lines,
+    }];
+    let title = format!("{}: {} against {}", r.vessel, r.objective, r.axes[0].path);
+    svg(stacked_size(&panels), |root| {
+        stacked_on(root, &title, &r.axes[0].path, &panels)
+    })
+}
+
 /// Half way to white: a target line beside its number's.
 fn lighter(c: RGBColor) -> RGBColor {
     let half = |x: u8| ((u16::from(x) + 255) / 2) as u8;
@@ -170,16 +221,22 @@ fn heat_map(r: &StudyReport) -> Result<String> {
             let j = ys
                 .iter()
                 .position(|y| Some(y) == v.values.get(&r.axes[1].path))?;
-            let label = v.level1.as_ref().map_or("-".to_string(), |l| {
-                l.numbers.d.map_or("NA".into(), |d| d.to_string())
-            });
-            Some((i, j, capability_mps(v), label))
+            let label = match &v.level1 {
+                Some(l) => l.numbers.d.map_or("NA".into(), |d| d.to_string()),
+                None => figure(v).map_or("-".to_string(), |f| format!("{f:.2}")),
+            };
+            Some((i, j, figure(v), label))
         })
         .collect();
     let (lo, hi) = min_max(cells.iter().filter_map(|c| c.2)).unwrap_or((0.0, 0.0));
+    let label = if r.objective == "level1" {
+        "D"
+    } else {
+        "value"
+    };
     let title = format!(
-        "{}: worst case's mean limiting wind (m/s, colour) and D (label)",
-        r.vessel
+        "{}: {} (colour) and {label} (label)",
+        r.vessel, r.figure.label
     );
     titled_svg((900, 760), &title, |body| {
         let mut chart = ChartBuilder::on(body)
@@ -224,7 +281,7 @@ fn label_at(values: &[f64], at: f64) -> String {
 
 /// Every variant's (installed power, capability figure), the front joined.
 fn pareto_chart(r: &StudyReport) -> Result<String> {
-    let point = |v: &Variant| Some((v.installed_power_kw?, capability_mps(v)?));
+    let point = |v: &Variant| Some((v.installed_power_kw?, figure(v)?));
     let all: Vec<(f64, f64)> = r.variants.iter().filter_map(point).collect();
     let front: Vec<(f64, f64)> = r
         .pareto
@@ -233,7 +290,9 @@ fn pareto_chart(r: &StudyReport) -> Result<String> {
         .collect();
     let span = |f: fn(&(f64, f64)) -> f64| match min_max(all.iter().map(f)) {
         Some((a, b)) => {
-            let pad = ((b - a) * 0.08).max(1.0);
+            // a share spans at most 1: pad it by a hundredth, winds and powers by a unit
+            let least = if r.figure.unit == "share" { 0.01 } else { 1.0 };
+            let pad = ((b - a) * 0.08).max(least);
             (a - pad, b + pad)
         }
         None => (0.0, 1.0),
@@ -252,7 +311,7 @@ fn pareto_chart(r: &StudyReport) -> Result<String> {
         chart
             .configure_mesh()
             .x_desc("installed thruster power, kW")
-            .y_desc("worst case's mean limiting wind, m/s")
+            .y_desc(r.figure.label.as_str())
             .draw()?;
         let grey = RGBColor(150, 150, 150);
         chart
@@ -288,8 +347,8 @@ fn tornado_chart(r: &StudyReport, t: &Tornado) -> Result<String> {
     let pad = ((hi - lo) * 0.1).max(0.1);
     let n = t.bars.len() as f64;
     let title = format!(
-        "{}: sensitivity of the worst case's mean limiting wind (base {base:.2} m/s)",
-        r.vessel
+        "{}: sensitivity of the {} (base {base:.2} {})",
+        r.vessel, r.figure.label, r.figure.unit
     );
     titled_svg((960, 120 + 70 * t.bars.len() as u32), &title, |body| {
         let mut chart = ChartBuilder::on(body)
@@ -301,7 +360,7 @@ fn tornado_chart(r: &StudyReport, t: &Tornado) -> Result<String> {
         chart
             .configure_mesh()
             .disable_y_mesh()
-            .x_desc("worst case's mean limiting wind, m/s")
+            .x_desc(r.figure.label.as_str())
             .y_labels(t.bars.len())
             .y_label_formatter(&|y| {
                 let k = (n - y.floor() - 1.0) as usize;

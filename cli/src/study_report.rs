@@ -7,7 +7,9 @@ use std::fmt::Write as _;
 use anyhow::Result;
 use dpcap_shared::capability::level1::report::{CSS, esc};
 use dpcap_shared::capability::study::StudyReport;
-use dpcap_shared::capability::study::searches::capability_mps;
+use dpcap_shared::capability::study::searches::figure;
+
+use crate::study::{judged_by, result_text};
 
 use crate::study_plots::study_charts;
 
@@ -22,9 +24,10 @@ pub fn study_html(r: &StudyReport) -> Result<String> {
     )?;
     writeln!(
         out,
-        "<p class=\"note\">{} variants ({} design), each judged by DNV-ST-0111 Level 1, edition {}, in {} directions.</p>",
+        "<p class=\"note\">{} variants ({} design), each judged by {}, edition {}, in {} directions.</p>",
         r.variants.len(),
         esc(&String::from(r.design)),
+        judged_by(r),
         r.edition.as_str(),
         r.directions_deg.len()
     )?;
@@ -62,14 +65,10 @@ pub fn study_html(r: &StudyReport) -> Result<String> {
 fn write_searches(out: &mut String, r: &StudyReport) -> std::fmt::Result {
     writeln!(out, "<h2>Findings</h2>")?;
     if let Some(t) = &r.target {
-        let or_na = |n: Option<u8>| n.map_or("NA".to_string(), |n| n.to_string());
         writeln!(
             out,
-            "<p>Target, read as at least: L1({}, {}, {}, {}).</p>",
-            t.a,
-            t.b,
-            or_na(t.c),
-            or_na(t.d)
+            "<p>Target, read as at least: {}.</p>",
+            esc(&t.to_string())
         )?;
     }
     if let Some(l) = &r.least {
@@ -106,14 +105,16 @@ fn write_searches(out: &mut String, r: &StudyReport) -> std::fmt::Result {
     }
     writeln!(
         out,
-        "<p>Pareto front of installed power against the worst case's mean limiting wind: variants {:?}.</p>",
+        "<p>Pareto front of installed power against the {}: variants {:?}.</p>",
+        esc(&r.figure.label),
         r.pareto
     )?;
     if let Some(t) = &r.tornado {
         let mps = |x: Option<f64>| x.map_or("&ndash;".to_string(), |x| format!("{x:.2}"));
+        let unit = esc(&r.figure.unit);
         writeln!(
             out,
-            "<table>\n<caption>Tornado around the base design ({} m/s)</caption>\n<thead><tr><th>axis</th><th>least value</th><th>m/s</th><th>greatest value</th><th>m/s</th><th>swing, m/s</th></tr></thead>\n<tbody>",
+            "<table>\n<caption>Tornado around the base design ({} {unit})</caption>\n<thead><tr><th>axis</th><th>least value</th><th>{unit}</th><th>greatest value</th><th>{unit}</th><th>swing, {unit}</th></tr></thead>\n<tbody>",
             mps(t.base_mps)
         )?;
         for b in &t.bars {
@@ -137,11 +138,13 @@ fn write_variants(out: &mut String, r: &StudyReport) -> std::fmt::Result {
     let paths = r.value_paths();
     writeln!(
         out,
-        "<h2>Variants</h2>\n<table>\n<thead><tr><th>variant</th>{}<th>installed power, kW</th><th>Level 1</th><th>worst case's mean limiting wind, m/s</th></tr></thead>\n<tbody>",
+        "<h2>Variants</h2>\n<table>\n<thead><tr><th>variant</th>{}<th>installed power, kW</th><th>{}</th><th>{}</th></tr></thead>\n<tbody>",
         paths
             .iter()
             .map(|p| format!("<th>{}</th>", esc(p)))
-            .collect::<String>()
+            .collect::<String>(),
+        esc(&r.objective),
+        esc(&r.figure.label)
     )?;
     for (k, v) in r.variants.iter().enumerate() {
         let values: String = paths
@@ -153,10 +156,7 @@ fn write_variants(out: &mut String, r: &StudyReport) -> std::fmt::Result {
                 )
             })
             .collect();
-        let result = v
-            .level1
-            .as_ref()
-            .map_or_else(|| esc(&v.status), |l| esc(&l.notation));
+        let result = esc(&result_text(v));
         writeln!(
             out,
             "<tr><td class=\"n\">{k}{}</td>{values}<td class=\"n\">{}</td><td>{result}</td><td class=\"n\">{}</td></tr>",
@@ -167,7 +167,7 @@ fn write_variants(out: &mut String, r: &StudyReport) -> std::fmt::Result {
             },
             v.installed_power_kw
                 .map_or(String::new(), |p| format!("{p:.0}")),
-            capability_mps(v).map_or(String::new(), |c| format!("{c:.2}"))
+            figure(v).map_or(String::new(), |c| format!("{c:.2}"))
         )?;
     }
     writeln!(out, "</tbody>\n</table>")

@@ -100,6 +100,11 @@ impl SiteRelation {
         SiteRelation::from_rows(&rows).map_err(|e| HindcastError::Format(e.to_string()))
     }
 
+    /// The rows (full scale), as [`SiteRelation::from_rows`] takes them.
+    pub fn rows(&self) -> Vec<SeaState> {
+        self.rows.iter().map(|r| r.sea).collect()
+    }
+
     /// The sea and current at `wind_mps`.
     pub fn at(&self, wind_mps: f64) -> SeaState {
         sea_at_wind(&self.rows, wind_mps)

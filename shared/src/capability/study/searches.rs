@@ -20,7 +20,8 @@ use super::{Objective, Variant};
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
 pub struct Figure {
-    /// A chart axis's words, with the unit: `mean limiting wind, m/s`, `workable share`.
+    /// A chart axis's words, with the unit where it has one: `worst case's mean limiting wind,
+    /// m/s`, `best-heading workable share`.
     pub label: String,
     /// `m/s`, or `share` (0 to 1).
     pub unit: String,
@@ -32,18 +33,18 @@ impl Figure {
     pub fn of(objective: &Objective) -> Figure {
         let (label, unit, description) = match objective {
             Objective::Level1 { .. } => (
-                "mean limiting wind, m/s",
+                "worst case's mean limiting wind, m/s",
                 "m/s",
                 "the mean Level 1 limiting wind over the directions, worst case (else intact)",
             ),
             Objective::Operability(_) => (
-                "workable share",
+                "best-heading workable share",
                 "share",
                 "the workable share at the best heading, worst case where failures are asked \
                  (else intact), 0 to 1",
             ),
             Objective::Level2Site(_) => (
-                "mean limiting wind at the site, m/s",
+                "worst case's mean limiting wind at the site, m/s",
                 "m/s",
                 "the mean Level 2-Site limiting wind over the directions, worst case where \
                  failures are asked (else intact)",

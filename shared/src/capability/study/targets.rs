@@ -61,6 +61,20 @@ impl std::str::FromStr for Target {
     }
 }
 
+impl std::fmt::Display for Target {
+    /// As `--target` takes it back: `L1(8, 6, NA, 3)`, `90%`, `15 m/s`.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let or_na = |n: Option<u8>| n.map_or("NA".to_string(), |n| n.to_string());
+        match self {
+            Target::Notation(t) => {
+                write!(f, "L1({}, {}, {}, {})", t.a, t.b, or_na(t.c), or_na(t.d))
+            }
+            Target::WorkableShare { workable_share } => write!(f, "{}%", 100.0 * workable_share),
+            Target::LimitWind { limit_wind_mps } => write!(f, "{limit_wind_mps} m/s"),
+        }
+    }
+}
+
 impl Target {
     /// The objective (by `Objective::name`) this target fits.
     pub fn objective(&self) -> &'static str {
@@ -134,5 +148,8 @@ mod tests {
         assert!(back.notation().is_some());
         let w: Target = serde_json::from_str(r#"{"limit_wind_mps": 15.0}"#).unwrap();
         assert_eq!(w, t("15 m/s").unwrap());
+        for text in ["L1(8, 6, NA, 3)", "90%", "15 m/s"] {
+            assert_eq!(t(text).unwrap().to_string(), text);
+        }
     }
 }
