@@ -1371,6 +1371,122 @@ fn study_writes_its_contract_json_and_finds_the_least_power_for_a_target() {
     );
 }
 
+/// `dpcap study --objective operability`: the variant at psv-80's own tunnel power is `dpcap
+/// operability`'s shares on the same hindcast and flags; a Level 2-Site study's variant is `dpcap
+/// site`'s limits; a target of the wrong kind is refused under --target.
+#[test]
+fn study_of_operability_and_level2_site_equals_the_site_commands_on_the_vessel() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("nora3.csv");
+    std::fs::write(&file, nora3_like(None)).unwrap();
+    let hindcast = file.to_str().unwrap();
+    let weather = [
+        "--vessel",
+        "psv-80",
+        "--hindcast",
+        hindcast,
+        "--headings",
+        "0:330:30",
+        "--failures",
+        "--utilisation-limit",
+        "0.8",
+        "--format",
+        "json",
+    ];
+    let own = stdout_json(&dpcap(&[&["operability"], &weather[..]].concat()));
+    let study = stdout_json(&dpcap(
+        &[
+            &["study", "--objective", "operability", "--target", "50%"][..],
+            &weather[..],
+            &["--vary", "thrusters.BT1.power_kw=300,900"][..],
+        ]
+        .concat(),
+    ));
+    assert_eq!(study["objective"], "operability");
+    assert_eq!(study["figure"]["unit"], "share");
+    assert_eq!(study["target"], json!({"workable_share": 0.5}));
+    let v = &study["variants"][1]["operability"];
+    let best = &own["best_heading"];
+    assert_eq!(v["intact"]["per_heading"], own["intact"]["workable_share"]);
+    assert_eq!(
+        v["intact"]["best_heading"],
+        best["intact"]["workable_share"]
+    );
+    assert_eq!(
+        v["worst_case"]["per_heading"],
+        own["worst_case"]["workable_share"]
+    );
+    assert_eq!(
+        v["worst_case"]["best_heading"],
+        best["worst_case"]["workable_share"]
+    );
+    for k in 0..2 {
+        assert_eq!(v["failures"][k]["group"], own["failures"][k]["group"]);
+        assert_eq!(
+            v["failures"][k]["per_heading"],
+            own["failures"][k]["workable_share"]
+        );
+    }
+    // less tunnel power never works more hours in the worst case
+    let worst = |k: usize| {
+        study["variants"][k]["operability"]["worst_case"]["best_heading"]
+            .as_f64()
+            .unwrap()
+    };
+    assert!(worst(0) <= worst(1), "{} {}", worst(0), worst(1));
+    // Level 2-Site: dpcap site's limits
+    let relation = [
+        "--vessel",
+        "psv-80",
+        "--directions",
+        "0:330:30",
+        "--waves-offset",
+        "30",
+        "--failures",
+        "--format",
+        "json",
+    ];
+    let own = stdout_json(&dpcap(&[&["site"], &relation[..]].concat()));
+    let study = stdout_json(&dpcap(
+        &[
+            &["study", "--objective", "level2-site"][..],
+            &relation[..],
+            &["--vary", "thrusters.BT1.power_kw=900"][..],
+        ]
+        .concat(),
+    ));
+    let v = &study["variants"][0]["level2_site"];
+    assert_eq!(v["intact"], own["intact"]);
+    assert_eq!(v["worst_case"], own["worst_case"]);
+    assert_eq!(study["directions_deg"], own["directions_deg"]);
+    assert_clean_failure(
+        &dpcap(&[
+            "study",
+            "--vessel",
+            "psv-80",
+            "--objective",
+            "level2-site",
+            "--vary",
+            "thrusters.BT1.power_kw=900",
+            "--target",
+            "L1(8, 6, 5, 3)",
+        ]),
+        "--target: a notation target fits the level1 objective, not level2-site",
+    );
+    assert_clean_failure(
+        &dpcap(&[
+            "study",
+            "--vessel",
+            "psv-80",
+            "--objective",
+            "operability",
+            "--vary",
+            "thrusters.BT1.power_kw=900",
+        ]),
+        "--hindcast, --scatter or --site: give one",
+    );
+}
+
 #[test]
 fn site_prints_the_limiting_wind_per_direction_with_offsets_and_a_relation() {
     let doc = stdout_json(&dpcap(&[
