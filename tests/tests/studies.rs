@@ -220,3 +220,169 @@ fn a_bad_study_is_refused_naming_its_field_and_a_bad_variant_fails_alone() {
         "{listed}"
     );
 }
+
+/// An operability study through the service as deployed (a stored hindcast, two workers): its
+/// report equals the model library's in-process study on the same weather as JSON; a rerun
+/// reuses every variant; a target or a field that does not fit the objective is a 422 naming it.
+#[test]
+fn an_operability_study_on_two_workers_equals_the_librarys_and_a_misfit_is_refused() {
+    use dpcap_shared::capability::site::hindcast::{ConventionChoice, ReadOptions, read_csv};
+    use dpcap_shared::capability::site::utilisation::SiteOptions;
+    use dpcap_shared::capability::study::objectives::{OperabilitySpec, StudyWeather};
+    use dpcap_tests::service::{hindcast_text, upload_hindcast};
+    let dir = tempfile::tempdir().unwrap();
+    let port = dpcap_tests::service::free_port();
+    let endpoint = format!("tcp/127.0.0.1:{port}");
+    let server = Server::start(
+        SERVER,
+        &dir.path().join("dpcap.sqlite"),
+        &["--workers", "0", "--zenoh-listen", &endpoint],
+    );
+    let _workers = [worker(WORKER, &endpoint, 1), worker(WORKER, &endpoint, 1)];
+    let text = hindcast_text(None);
+    let (status, stored) = upload_hindcast(&server, "?name=gale.csv", &text);
+    assert_eq!(status, 201, "{stored}");
+    let hindcast = stored["id"].as_str().unwrap().to_string();
+    let job = json!({"kind": "study", "vessel": "psv-80", "objective": "operability",
+        "hindcast": hindcast, "headings_deg": {"from": 0.0, "to": 330.0, "step": 30.0},
+        "failures": true, "utilisation_limit": 0.8, "edition": "2016",
+        "axes": [{"path": "thrusters.BT1.power_kw", "values": [300.0, 600.0, 900.0]}],
+        "links": [{"path": "thrusters.BT2.power_kw", "follows": "thrusters.BT1.power_kw"}],
+        "target": "60%"});
+    let accepted = submit(&server, &job);
+    assert_eq!(accepted["total"], 3, "{accepted}");
+    let id = accepted["id"].as_i64().unwrap();
+    wait_done(&server, id, 300);
+    let doc = report(&server, id);
+
+    // in process: the same text read as the upload reads it, the same objective
+    let reading = ReadOptions::asked(
+        text.as_bytes(),
+        std::iter::empty(),
+        [ConventionChoice::Auto; 3],
+        None,
+        false,
+    )
+    .unwrap();
+    let series = read_csv(text.as_bytes(), &reading).unwrap();
+    let study = Study {
+        design: Design::Full,
+        axes: vec![Axis {
+            path: "thrusters.BT1.power_kw".into(),
+            values: vec![300.0, 600.0, 900.0],
+        }],
+        links: vec![Link {
+            path: "thrusters.BT2.power_kw".into(),
+            follows: "thrusters.BT1.power_kw".into(),
+        }],
+        objective: Objective::Operability(OperabilitySpec {
+            site: SiteOptions {
+                edition: dpcap_shared::thrust::Edition::Dnv2016,
+                ..SiteOptions::default()
+            },
+            headings_deg: (0..12).map(|k| f64::from(k) * 30.0).collect(),
+            failures: true,
+            utilisation_limit: 0.8,
+            weather: StudyWeather::Hindcast { series },
+        }),
+        target: Some("60%".parse().unwrap()),
+    };
+    let library = run_study(&Vessel::builtin("psv-80").unwrap(), &study, &AllVariants).unwrap();
+    assert_eq!(doc, serde_json::to_value(&library).unwrap());
+    assert_eq!(doc["objective"], "operability");
+    assert!(doc["variants"][2]["operability"]["worst_case"]["best_heading"].is_number());
+    let (_, _, csv) = call(
+        "GET",
+        &server.api(&format!("jobs/{id}/study?format=csv")),
+        None,
+    );
+    let header = csv
+        .as_str()
+        .unwrap_or_default()
+        .lines()
+        .next()
+        .unwrap_or_default()
+        .to_string();
+    assert!(
+        header.ends_with("worst_case_best_heading_workable_share"),
+        "{header}"
+    );
+    // the same study again: every variant reused (the weather is in the objective's digest)
+    let again = submit(&server, &job);
+    assert_eq!(counts(&again), (3, 0), "{again}");
+    // another limit is another objective: every variant recomputed
+    let mut stricter = job.clone();
+    stricter["utilisation_limit"] = json!(0.5);
+    assert_eq!(counts(&submit(&server, &stricter)), (0, 3));
+
+    let refused = |job: Value, field: &str, needle: &str| {
+        let (status, kind, body) = call("POST", &server.api("jobs"), Some(&job.to_string()));
+        assert_problem(status, &kind, &body, 422, needle);
+        assert_eq!(body["errors"][0]["field"], field, "{body}");
+    };
+    let with = |key: &str, value: Value| {
+        let mut j = job.clone();
+        j[key] = value;
+        j
+    };
+    refused(
+        with("target", json!("L1(8, 6, 5, 3)")),
+        "target",
+        "fits the level1 objective, not operability",
+    );
+    refused(with("target", json!("15 m/s")), "target", "not operability");
+    refused(with("relation", json!([])), "relation", "does not take it");
+    refused(
+        with("hindcast", json!("no-such")),
+        "hindcast",
+        "no hindcast",
+    );
+    refused(
+        with("utilisation_limit", json!(0.0)),
+        "utilisation_limit",
+        "",
+    );
+    refused(
+        json!({"kind": "study", "vessel": "psv-80", "objective": "level2-site",
+               "axes": [{"path": "hull.lpp", "values": [80.0]}], "target": "90%"}),
+        "target",
+        "fits the operability objective, not level2-site",
+    );
+    refused(
+        json!({"kind": "study", "vessel": "psv-80", "objective": "operability",
+               "axes": [{"path": "hull.lpp", "values": [80.0]}]}),
+        "hindcast",
+        "needs a hindcast",
+    );
+    // Level 2-Site through the service: the library's limits too
+    let site = json!({"kind": "study", "vessel": "psv-80", "objective": "level2-site",
+        "directions_deg": [0.0, 90.0, 180.0], "failures": true, "waves_offset_deg": 30.0,
+        "axes": [{"path": "thrusters.BT1.power_kw", "values": [600.0]}], "target": "5 m/s"});
+    let accepted = submit(&server, &site);
+    let site_id = accepted["id"].as_i64().unwrap();
+    wait_done(&server, site_id, 300);
+    let doc = report(&server, site_id);
+    let study = Study {
+        design: Design::Full,
+        axes: vec![Axis {
+            path: "thrusters.BT1.power_kw".into(),
+            values: vec![600.0],
+        }],
+        links: vec![],
+        objective: Objective::Level2Site(
+            dpcap_shared::capability::study::objectives::Level2SiteSpec {
+                site: SiteOptions::default(),
+                relation: None,
+                offsets: dpcap_shared::capability::site::site_limits::Offsets {
+                    waves_deg: 30.0,
+                    current_deg: 0.0,
+                },
+                directions_deg: vec![0.0, 90.0, 180.0],
+                failures: true,
+            },
+        ),
+        target: Some("5 m/s".parse().unwrap()),
+    };
+    let library = run_study(&Vessel::builtin("psv-80").unwrap(), &study, &AllVariants).unwrap();
+    assert_eq!(doc, serde_json::to_value(&library).unwrap());
+}

@@ -640,9 +640,10 @@ pub fn job_items(
             weather.ok_or_else(|| Problem::internal("an operability job without its weather"))?;
         return operability_items(vessel, r, weather);
     }
-    // a study needs the Level 1 data only
+    // a study needs the Level 1 data only (an operability study is planned with its weather by
+    // `study_items` itself)
     if let JobRequest::Study(r) = request {
-        return super::study::study_items(vessel, r);
+        return super::study::study_items(vessel, r, None);
     }
     vessel
         .time_domain()
@@ -667,7 +668,7 @@ pub fn job_items(
             r,
             weather.ok_or_else(|| Problem::internal("no weather"))?,
         ),
-        JobRequest::Study(r) => super::study::study_items(vessel, r),
+        JobRequest::Study(r) => super::study::study_items(vessel, r, None),
     }
 }
 

@@ -75,6 +75,15 @@ pub fn optional_directions() -> RefOr<Schema> {
     )
 }
 
+/// Headings of a study's operability, deg, optional.
+pub fn optional_headings() -> RefOr<Schema> {
+    values(
+        "The vessel's headings, deg clockwise from north, at most 720: a list or {from, to, step} with to >= from",
+        || number(None, None, None),
+        true,
+    )
+}
+
 /// The values of a study's axis.
 pub fn axis_values() -> RefOr<Schema> {
     values(

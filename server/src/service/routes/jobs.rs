@@ -24,6 +24,7 @@ use dpcap_shared::capability::site::hindcast::{ReadOptions, read_csv};
 use dpcap_shared::capability::site::operability::Series;
 use dpcap_shared::capability::site::scatter::scatter_weather;
 use dpcap_shared::capability::site::weather::WeatherState;
+use dpcap_shared::capability::study::objectives::StudyWeather;
 
 pub fn router() -> Router<Shared> {
     Router::new()
@@ -167,7 +168,12 @@ pub enum Weather {
 impl JobWeather {
     /// What the request names: an unknown hindcast or site is the request's fault.
     pub async fn find(store: &Store, r: &OperabilityJobRequest) -> Result<JobWeather, Problem> {
-        Ok(match r.weather_source()? {
+        JobWeather::named(store, r.weather_source()?).await
+    }
+
+    /// The weather `source` names (an operability job's, or an operability study's).
+    pub async fn named(store: &Store, source: WeatherSource<'_>) -> Result<JobWeather, Problem> {
+        Ok(match source {
             WeatherSource::Hindcast(id) => JobWeather::Hindcast(job_hindcast(store, id).await?),
             WeatherSource::Site(name) => JobWeather::Site(builtin_site(name).ok_or_else(|| {
                 Problem::field(
@@ -190,12 +196,38 @@ impl JobWeather {
 }
 
 impl Weather {
+    /// The weather as a study's operability objective carries it: the hindcast's steps with
+    /// their months and times, or the site's cells.
+    pub fn study_weather(self) -> StudyWeather {
+        match self {
+            Weather::Series(series) => StudyWeather::Hindcast { series },
+            Weather::Site(site) => StudyWeather::Scatter { cells: site.cells },
+        }
+    }
+
     /// The weather states the work items carry, in order.
     pub fn states(&self) -> Vec<Option<WeatherState>> {
         match self {
             Weather::Series(series) => series.weather.clone(),
             Weather::Site(site) => scatter_weather(&site.cells),
         }
+    }
+}
+
+/// The weather a job names, found: an operability job's, or an operability study's (none for
+/// the other kinds).
+pub async fn job_weather(
+    store: &Store,
+    request: &JobRequest,
+) -> Result<Option<JobWeather>, Problem> {
+    let source = match request {
+        JobRequest::Operability(r) => Some(r.weather_source()?),
+        JobRequest::Study(r) => r.weather_source()?,
+        _ => None,
+    };
+    match source {
+        Some(source) => Ok(Some(JobWeather::named(store, source).await?)),
+        None => Ok(None),
     }
 }
 
@@ -209,15 +241,21 @@ pub async fn create_job(
     let found = job_vessel(&s.store, &name, revision).await?;
     let vessel = found.vessel.clone();
     let planned = request.clone();
-    let weather = match &request {
-        JobRequest::Operability(r) => Some(JobWeather::find(&s.store, r).await?),
-        _ => None,
-    };
+    let weather = job_weather(&s.store, &request).await?;
     // an adaptive plan computes the static polar, an operability one reads its hindcast: off
     // the async threads
     let items = tokio::task::spawn_blocking(move || {
-        let states = weather.map(|w| w.read().map(|w| w.states())).transpose()?;
-        job_items(&vessel, &planned, states.as_deref())
+        let weather = weather.map(JobWeather::read).transpose()?;
+        match &planned {
+            // an operability study carries the whole weather in its work base
+            JobRequest::Study(r) => {
+                crate::service::study::study_items(&vessel, r, weather.map(Weather::study_weather))
+            }
+            _ => {
+                let states = weather.map(|w| w.states());
+                job_items(&vessel, &planned, states.as_deref())
+            }
+        }
     })
     .await
     .map_err(Problem::internal)??;

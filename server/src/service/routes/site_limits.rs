@@ -252,9 +252,15 @@ fn directions(text: Option<&str>) -> Result<Vec<f64>, Problem> {
 }
 
 fn offsets(q: &SiteLimitsQuery) -> Result<Offsets, Problem> {
+    offsets_of(q.waves_offset_deg, q.current_offset_deg)
+}
+
+/// The offsets (0 where not given), each within a turn either way; errors name
+/// `waves_offset_deg` and `current_offset_deg`.
+pub(crate) fn offsets_of(waves: Option<f64>, current: Option<f64>) -> Result<Offsets, Problem> {
     let mut c = Checker::new();
-    let waves_deg = q.waves_offset_deg.unwrap_or(0.0);
-    let current_deg = q.current_offset_deg.unwrap_or(0.0);
+    let waves_deg = waves.unwrap_or(0.0);
+    let current_deg = current.unwrap_or(0.0);
     c.within(
         "waves_offset_deg",
         waves_deg,
@@ -276,7 +282,7 @@ fn offsets(q: &SiteLimitsQuery) -> Result<Offsets, Problem> {
 
 /// The body's rows as a relation (`SiteRelation::from_rows` checks them); errors name
 /// `relation[k].field`.
-fn relation(rows: &[RelationRow]) -> Result<SiteRelation, Problem> {
+pub(crate) fn relation(rows: &[RelationRow]) -> Result<SiteRelation, Problem> {
     let mut c = Checker::new();
     if rows.len() > MAX_ROWS {
         c.fail(

@@ -11,7 +11,7 @@ use super::formats::{FormatQuery, ParquetFile, all_results, other_kind, parquet_
 use crate::service::extract::{Path, Query};
 use crate::service::planner::JobRequest;
 use crate::service::problem::{Problem, ProblemResponse};
-use crate::service::routes::jobs::load_job;
+use crate::service::routes::jobs::{JobWeather, Weather, job_weather, load_job};
 use crate::service::routes::vessels::{Format, csv_response, find};
 use crate::service::state::Shared;
 use crate::service::store::JobRow;
@@ -28,7 +28,7 @@ fn study_request(job: &JobRow) -> Result<StudyRequest, Problem> {
 
 #[utoipa::path(get, path = "/api/v1/jobs/{id}/study", tag = "results",
     params(("id" = i64, Path, description = "job id"), FormatQuery),
-    responses((status = 200, description = "the report of `dpcap study`: `axes` (each `path` and `values`), `variants` (each `values` by path, `installed_power_kw`, `installed_thrust_n`, `status` and its objective's report, e.g. `level1`), with a target `least`. CSV and Parquet: one row per variant (its values by path, installed power and thrust, status, notation, A to D, the mean limiting wind over the directions intact and in the worst case)",
+    responses((status = 200, description = "the report of `dpcap study`: `axes` (each `path` and `values`), `variants` (each `values` by path, `installed_power_kw`, `installed_thrust_n`, `status` and its objective's report: `level1`, `operability` or `level2_site`), `figure` (what the Pareto front and the tornado measure), with a target `least`. CSV and Parquet: one row per variant (its values by path, installed power and thrust, status, and the objective's figures: Level 1's notation, A to D and the mean limiting wind intact and in the worst case; operability's best-heading workable share intact and in the worst case; Level 2-Site's mean and least limiting wind intact and in the worst case)",
             content((StudyReport = "application/json"), (String = "text/csv"), (ParquetFile = "application/vnd.apache.parquet"))),
         (status = 206, description = "the byte range asked of the Parquet file", content((ParquetFile = "application/vnd.apache.parquet"))),
         (status = 404, response = ProblemResponse),
@@ -50,8 +50,10 @@ pub async fn job_study(
         .await?
         .vessel;
     let format = q.format.unwrap_or_default();
+    let weather = job_weather(&s.store, &JobRequest::Study(request.clone())).await?;
     let report = tokio::task::spawn_blocking(move || -> Result<StudyReport, Problem> {
-        let study = request.study(&vessel)?;
+        let weather = weather.map(JobWeather::read).transpose()?;
+        let study = request.study(&vessel, weather.map(Weather::study_weather))?;
         let variants = rows
             .iter()
             .map(|row| serde_json::from_str::<Variant>(row.result.as_deref().unwrap_or("null")))
