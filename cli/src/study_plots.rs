@@ -155,7 +155,7 @@ fn axis_chart(r: &StudyReport) -> Result<String> {
 /// A site objective's figures against the first axis, intact and in the worst case: the
 /// best-heading workable share (operability) or the mean limiting wind (Level 2-Site).
 fn site_axis_chart(r: &StudyReport) -> Result<String> {
-    let (intact, worst): (Vec<(f64, f64)>, Vec<(f64, f64)>) = match r.objective.as_str() {
+    let (intact, worst) = match r.objective.as_str() {
         "operability" => {
             let o = |v: &Variant| v.operability.clone();
             (

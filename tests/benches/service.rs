@@ -683,7 +683,7 @@ fn study_with(dir: &std::path::Path, cores: usize, details: bool) {
             let started = Instant::now();
             let request: dpcap_server::service::study::StudyRequest =
                 serde_json::from_value(job.clone()).expect("the request");
-            let planned = request.study(&vessel).expect("the study");
+            let planned = request.study(&vessel, None).expect("the study");
             let r = dpcap_shared::capability::study::run_study(
                 &vessel,
                 &planned,
