@@ -226,12 +226,18 @@ const DpPlots = (() => {
 
   // ---- design studies
 
-  // A variant's capability figure: the mean limiting wind over the directions, m/s, in the worst
-  // case where there is one, else intact (the figure of the report's Pareto front and tornado).
+  // A variant's figure (the report's `figure`, that of its Pareto front and tornado): the mean
+  // limiting wind over the directions, m/s, in the worst case where there is one, else intact
+  // (Level 1, Level 2-Site); operability's best-heading workable share (worst case, else intact).
   function variantCapability(v) {
+    const mean = (w) => (w.length ? w.reduce((a, b) => a + b, 0) / w.length : null);
+    if (v.operability) return (v.operability.worst_case || v.operability.intact).best_heading;
+    if (v.level2_site) {
+      const l = v.level2_site;
+      return mean(l.worst_case ? l.worst_case.limit_wind_mps : l.intact);
+    }
     if (!v.level1) return null;
-    const w = (v.level1.worst_case || v.level1.intact).limit_wind_mps;
-    return w.length ? w.reduce((a, b) => a + b, 0) / w.length : null;
+    return mean((v.level1.worst_case || v.level1.intact).limit_wind_mps);
   }
 
   // {axis, heatmap, pareto, tornado}: a study's figures (null where the study has no such one):
@@ -240,10 +246,18 @@ const DpPlots = (() => {
   // the Pareto front, and a tornado design's bars around the base.
   function studyFigures(doc) {
     const variants = doc.variants;
-    const ok = variants.map((v, k) => [v, k]).filter(([v]) => v.level1);
+    const ok = variants.map((v, k) => [v, k]).filter(([v]) => variantCapability(v) !== null);
     const figures = { axis: null, heatmap: null, pareto: null, tornado: null };
     const [first, second] = doc.axes;
-    if (doc.axes.length === 1 && !doc.tornado) {
+    // the figure's words: Level 1's unless the report names another objective's
+    const level1 = !doc.objective || doc.objective === "level1";
+    const label = level1 || !doc.figure ? "worst case's mean limiting wind (m/s)" : doc.figure.label;
+    if (doc.axes.length === 1 && !doc.tornado && !level1) {
+      figures.axis = { data: [{ type: "scatter", mode: "lines+markers", name: label,
+        x: ok.map(([v]) => v.values[first.path]), y: ok.map(([v]) => variantCapability(v)), line: { color: COLORS[0] } }],
+      layout: baseLayout(`${doc.objective} against ${first.path}`, { xaxis: axis(first.path), yaxis: axis(label) }) };
+    }
+    if (doc.axes.length === 1 && !doc.tornado && level1) {
       const x = ok.map(([v]) => v.values[first.path]);
       const letters = [["A", (n) => n.A], ["B", (n) => n.B], ["C", (n) => n.C], ["D", (n) => n.D]];
       const data = letters.map(([name, get], i) => ({
@@ -284,7 +298,7 @@ const DpPlots = (() => {
         customdata: doc.pareto, marker: { color: COLORS[3], size: 9 }, line: { color: COLORS[3] },
         hovertemplate: "variant %{customdata}: %{x} kW, %{y:.2f} m/s<extra></extra>" }],
     layout: baseLayout("Installed thruster power against capability", { hovermode: "closest",
-      xaxis: axis("installed thruster power (kW)"), yaxis: axis("worst case's mean limiting wind (m/s)") }) };
+      xaxis: axis("installed thruster power (kW)"), yaxis: axis(label) }) };
     if (doc.tornado) {
       const t = doc.tornado;
       const bars = t.bars.slice().reverse();
@@ -296,7 +310,7 @@ const DpPlots = (() => {
       figures.tornado = { data: [side("least value", (b) => b.low_mps, (b) => b.low_value, COLORS[0]),
         side("greatest value", (b) => b.high_mps, (b) => b.high_value, COLORS[1])],
       layout: baseLayout(`Sensitivity of the worst case's mean limiting wind (base ${base === null ? "–" : base.toFixed(2)} m/s)`, { barmode: "overlay", hovermode: "closest",
-        xaxis: axis("worst case's mean limiting wind (m/s)"), yaxis: axis("", { automargin: true }), margin: { l: 220, r: 30, t: 50, b: 55 } }) };
+        xaxis: axis(label), yaxis: axis("", { automargin: true }), margin: { l: 220, r: 30, t: 50, b: 55 } }) };
     }
     return figures;
   }
