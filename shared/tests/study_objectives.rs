@@ -277,14 +277,25 @@ fn the_least_power_for_a_workable_share_meets_it_and_the_value_below_does_not() 
     );
 }
 
+/// The waves 30 deg and the current 45 deg the other way off the wind.
+const OFFSETS: Offsets = Offsets {
+    waves_deg: 30.0,
+    current_deg: -45.0,
+};
+
+/// `dpcap site`'s limits of psv-80 with both tunnels at `kw` set by hand, Table 2-1, OFFSETS.
+fn limits_by_hand(kw: f64) -> dpcap_shared::capability::site::site_limits::SiteLimits {
+    let vessel = tunnels_by_hand(kw);
+    let model = SiteModel::new(&vessel, SiteOptions::default()).unwrap();
+    let relation = SiteRelation::table_2_1();
+    site_limits(&model, &relation, OFFSETS, &headings(), true).unwrap()
+}
+
 fn level2_site(failures: bool) -> Objective {
     Objective::Level2Site(Level2SiteSpec {
         site: SiteOptions::default(),
         relation: None,
-        offsets: Offsets {
-            waves_deg: 30.0,
-            current_deg: -45.0,
-        },
+        offsets: OFFSETS,
         directions_deg: headings(),
         failures,
     })
@@ -295,22 +306,9 @@ fn a_level2_site_variant_is_site_limits_by_hand_and_a_wind_target_finds_its_leas
     let powers: Vec<f64> = (3..=12).map(|k| f64::from(k) * 100.0).collect();
     let r = study(powers.clone(), level2_site(true), None);
     assert_eq!(r.objective, "level2-site");
-    let offsets = Offsets {
-        waves_deg: 30.0,
-        current_deg: -45.0,
-    };
     for v in &r.variants {
         let kw = v.values["thrusters.BT1.power_kw"];
-        let vessel = tunnels_by_hand(kw);
-        let model = SiteModel::new(&vessel, SiteOptions::default()).unwrap();
-        let own = site_limits(
-            &model,
-            &SiteRelation::table_2_1(),
-            offsets,
-            &headings(),
-            true,
-        )
-        .unwrap();
+        let own = limits_by_hand(kw);
         let l = v.level2_site.as_ref().unwrap();
         assert_eq!(l.intact, own.intact, "{kw} kW");
         assert_eq!(l.worst_case, own.worst_case, "{kw} kW");
@@ -342,16 +340,7 @@ fn a_level2_site_variant_is_site_limits_by_hand_and_a_wind_target_finds_its_leas
     let least = report.least.as_ref().unwrap();
     let (found, below) = (least.value.unwrap(), least.below.unwrap());
     let by_hand = |kw: f64| {
-        let vessel = tunnels_by_hand(kw);
-        let model = SiteModel::new(&vessel, SiteOptions::default()).unwrap();
-        let own = site_limits(
-            &model,
-            &SiteRelation::table_2_1(),
-            offsets,
-            &headings(),
-            true,
-        );
-        let w = own.unwrap().worst_case.unwrap().limit_wind_mps;
+        let w = limits_by_hand(kw).worst_case.unwrap().limit_wind_mps;
         w.into_iter().fold(f64::INFINITY, f64::min)
     };
     assert!(by_hand(found) >= wind, "{found} kW");

@@ -28,6 +28,19 @@ fn report(server: &Server, id: i64) -> Value {
     doc
 }
 
+/// The coordinator (`--workers 0`) and two worker processes over zenoh, its database in `dir`.
+fn on_two_workers(dir: &std::path::Path) -> (Server, [dpcap_tests::service::Process; 2]) {
+    let port = dpcap_tests::service::free_port();
+    let endpoint = format!("tcp/127.0.0.1:{port}");
+    let server = Server::start(
+        SERVER,
+        &dir.join("dpcap.sqlite"),
+        &["--workers", "0", "--zenoh-listen", &endpoint],
+    );
+    let workers = [worker(WORKER, &endpoint, 1), worker(WORKER, &endpoint, 1)];
+    (server, workers)
+}
+
 /// (reused, recomputed) of a 202.
 fn counts(accepted: &Value) -> (i64, i64) {
     (
@@ -39,14 +52,7 @@ fn counts(accepted: &Value) -> (i64, i64) {
 #[test]
 fn a_study_on_two_workers_equals_the_librarys_and_reruns_recompute_only_what_changed() {
     let dir = tempfile::tempdir().unwrap();
-    let port = dpcap_tests::service::free_port();
-    let endpoint = format!("tcp/127.0.0.1:{port}");
-    let server = Server::start(
-        SERVER,
-        &dir.path().join("dpcap.sqlite"),
-        &["--workers", "0", "--zenoh-listen", &endpoint],
-    );
-    let _workers = [worker(WORKER, &endpoint, 1), worker(WORKER, &endpoint, 1)];
+    let (server, _workers) = on_two_workers(dir.path());
 
     let first = submit(&server, &tunnel_study(1200.0));
     assert_eq!(first["total"], 7, "{first}");
@@ -231,14 +237,7 @@ fn an_operability_study_on_two_workers_equals_the_librarys_and_a_misfit_is_refus
     use dpcap_shared::capability::study::objectives::{OperabilitySpec, StudyWeather};
     use dpcap_tests::service::{hindcast_text, upload_hindcast};
     let dir = tempfile::tempdir().unwrap();
-    let port = dpcap_tests::service::free_port();
-    let endpoint = format!("tcp/127.0.0.1:{port}");
-    let server = Server::start(
-        SERVER,
-        &dir.path().join("dpcap.sqlite"),
-        &["--workers", "0", "--zenoh-listen", &endpoint],
-    );
-    let _workers = [worker(WORKER, &endpoint, 1), worker(WORKER, &endpoint, 1)];
+    let (server, _workers) = on_two_workers(dir.path());
     let text = hindcast_text(None);
     let (status, stored) = upload_hindcast(&server, "?name=gale.csv", &text);
     assert_eq!(status, 201, "{stored}");
