@@ -14,6 +14,7 @@ use zenoh::Session;
 use super::coordinator::{JobsChanged, announce_work};
 use super::planner::JobRequest;
 use super::problem::Problem;
+use super::routes::jobs::{JobWeather, Weather, job_weather};
 use super::store::{RoundOutcome, Store};
 use super::study::variant_cases;
 
@@ -86,8 +87,10 @@ async fn advance(store: &Store, id: i64) -> Result<RoundOutcome, Problem> {
         .vessel;
     let rows = store.results(id).await?;
     let planned_from = rows.len() as i64;
+    let weather = job_weather(store, &JobRequest::Study(request.clone())).await?;
     let cases = tokio::task::spawn_blocking(move || {
-        let study = request.study(&vessel)?;
+        let weather = weather.map(JobWeather::read).transpose()?;
+        let study = request.study(&vessel, weather.map(Weather::study_weather))?;
         let variants = rows
             .iter()
             .map(|row| serde_json::from_str::<Variant>(row.result.as_deref().unwrap_or("null")))

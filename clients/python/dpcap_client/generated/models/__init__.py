@@ -16,6 +16,7 @@ from .cases_format import CasesFormat
 from .columns import Columns
 from .compare_side import CompareSide
 from .comparison import Comparison
+from .condition_shares import ConditionShares
 from .convention import Convention
 from .convention_choice import ConventionChoice
 from .create_vessel_body import CreateVesselBody
@@ -26,13 +27,16 @@ from .dynamic_factors import DynamicFactors
 from .edition import Edition
 from .envelope import Envelope
 from .environment_doc import EnvironmentDoc
+from .external_force import ExternalForce
 from .failure import Failure
 from .failure_operability import FailureOperability
 from .failure_outcome import FailureOutcome
 from .failure_spec import FailureSpec
 from .field_problem import FieldProblem
+from .figure import Figure
 from .file_conventions import FileConventions
 from .format_ import Format
+from .group_shares import GroupShares
 from .heading_utilisation import HeadingUtilisation
 from .health import Health
 from .hindcast_doc import HindcastDoc
@@ -53,6 +57,7 @@ from .level_1_format import Level1Format
 from .level_1_objective import Level1Objective
 from .level_1_report import Level1Report
 from .level_2_report import Level2Report
+from .level_2_site_objective import Level2SiteObjective
 from .level_3_case import Level3Case
 from .level_3_case_result import Level3CaseResult
 from .level_3_condition import Level3Condition
@@ -78,6 +83,7 @@ from .operability_job_options import OperabilityJobOptions
 from .operability_job_options_headings_deg_type_1 import OperabilityJobOptionsHeadingsDegType1
 from .operability_job_options_site import OperabilityJobOptionsSite
 from .operability_job_request import OperabilityJobRequest
+from .operability_objective import OperabilityObjective
 from .operability_report import OperabilityReport
 from .operability_tag import OperabilityTag
 from .parameter_doc import ParameterDoc
@@ -122,6 +128,7 @@ from .study_axis_values_type_1 import StudyAxisValuesType1
 from .study_report import StudyReport
 from .study_request import StudyRequest
 from .study_request_directions_deg_type_1 import StudyRequestDirectionsDegType1
+from .study_request_headings_deg_type_1 import StudyRequestHeadingsDegType1
 from .study_tag import StudyTag
 from .study_variant_case import StudyVariantCase
 from .sweep_case import SweepCase
@@ -132,6 +139,8 @@ from .sweep_request_speeds_kn_type_1 import SweepRequestSpeedsKnType1
 from .sweep_tag import SweepTag
 from .switchboard_at_limit import SwitchboardAtLimit
 from .table_format import TableFormat
+from .target_type_1 import TargetType1
+from .target_type_2 import TargetType2
 from .thruster_at_limit import ThrusterAtLimit
 from .thruster_summary import ThrusterSummary
 from .tornado import Tornado
@@ -170,6 +179,7 @@ __all__ = (
     "Columns",
     "CompareSide",
     "Comparison",
+    "ConditionShares",
     "Convention",
     "ConventionChoice",
     "CreateVesselBody",
@@ -180,13 +190,16 @@ __all__ = (
     "Edition",
     "Envelope",
     "EnvironmentDoc",
+    "ExternalForce",
     "Failure",
     "FailureOperability",
     "FailureOutcome",
     "FailureSpec",
     "FieldProblem",
+    "Figure",
     "FileConventions",
     "Format",
+    "GroupShares",
     "HeadingUtilisation",
     "Health",
     "HindcastDoc",
@@ -207,6 +220,7 @@ __all__ = (
     "Level1Objective",
     "Level1Report",
     "Level2Report",
+    "Level2SiteObjective",
     "Level3Case",
     "Level3CaseResult",
     "Level3Condition",
@@ -232,6 +246,7 @@ __all__ = (
     "OperabilityJobOptionsHeadingsDegType1",
     "OperabilityJobOptionsSite",
     "OperabilityJobRequest",
+    "OperabilityObjective",
     "OperabilityReport",
     "OperabilityTag",
     "ParameterDoc",
@@ -276,6 +291,7 @@ __all__ = (
     "StudyReport",
     "StudyRequest",
     "StudyRequestDirectionsDegType1",
+    "StudyRequestHeadingsDegType1",
     "StudyTag",
     "StudyVariantCase",
     "SweepCase",
@@ -286,6 +302,8 @@ __all__ = (
     "SweepTag",
     "SwitchboardAtLimit",
     "TableFormat",
+    "TargetType1",
+    "TargetType2",
     "ThrusterAtLimit",
     "ThrusterSummary",
     "Tornado",

@@ -2,6 +2,8 @@ from enum import StrEnum
 
 class ObjectiveName(StrEnum):
     LEVEL1 = "level1"
+    LEVEL2_SITE = "level2-site"
+    OPERABILITY = "operability"
 
     def __str__(self) -> str:
         return str(self.value)

@@ -14,10 +14,13 @@ from typing import cast
 
 if TYPE_CHECKING:
   from ..models.axis import Axis
+  from ..models.figure import Figure
   from ..models.least import Least
   from ..models.least_power import LeastPower
   from ..models.link import Link
   from ..models.notation_target import NotationTarget
+  from ..models.target_type_1 import TargetType1
+  from ..models.target_type_2 import TargetType2
   from ..models.tornado import Tornado
   from ..models.variant import Variant
 
@@ -36,20 +39,21 @@ class StudyReport:
         Attributes:
             axes (list[Axis]):
             design (str): `full`, `sobol:N`, `latin:N` or `tornado`. Example: full.
-            directions_deg (list[float]): The directions of every variant's Level 1 (its per-direction arrays follow them),
-                deg.
+            directions_deg (list[float]): The directions of every variant's per-direction arrays, deg: Level 1's and Level
+                2-Site's (the wind from, relative to the bow), or operability's headings (from north).
             edition (Edition): Which text of DNV-ST-0111 a computation follows where the editions differ (cycloidal eta1,
                 permanent-magnet eta_M, ventilation, skeg interaction, the total thrust loss).
+            figure (Figure): What a study's figure is, for the charts' labels.
             links (list[Link]):
             objective (str):
             variants (list[Variant]):
             vessel (str):
             least (Least | None | Unset):
             least_power (LeastPower | None | Unset):
-            pareto (list[int] | Unset): The variants (indices) on the Pareto front of installed power against the capability
-                figure (the worst case's mean limiting wind, else intact), by increasing power.
+            pareto (list[int] | Unset): The variants (indices) on the Pareto front of installed power against the study's
+                `figure`, by increasing power.
             resolution (float | None | Unset): The width the least value's bracket was narrowed to, in the axis's unit.
-            target (None | NotationTarget | Unset):
+            target (None | NotationTarget | TargetType1 | TargetType2 | Unset):
             tornado (None | Tornado | Unset):
      """
 
@@ -57,6 +61,7 @@ class StudyReport:
     design: str
     directions_deg: list[float]
     edition: Edition
+    figure: Figure
     links: list[Link]
     objective: str
     variants: list[Variant]
@@ -65,7 +70,7 @@ class StudyReport:
     least_power: LeastPower | None | Unset = UNSET
     pareto: list[int] | Unset = UNSET
     resolution: float | None | Unset = UNSET
-    target: None | NotationTarget | Unset = UNSET
+    target: None | NotationTarget | TargetType1 | TargetType2 | Unset = UNSET
     tornado: None | Tornado | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
@@ -75,10 +80,13 @@ class StudyReport:
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.axis import Axis # noqa: PLC0415
+        from ..models.figure import Figure # noqa: PLC0415
         from ..models.least import Least # noqa: PLC0415
         from ..models.least_power import LeastPower # noqa: PLC0415
         from ..models.link import Link # noqa: PLC0415
         from ..models.notation_target import NotationTarget # noqa: PLC0415
+        from ..models.target_type_1 import TargetType1 # noqa: PLC0415
+        from ..models.target_type_2 import TargetType2 # noqa: PLC0415
         from ..models.tornado import Tornado # noqa: PLC0415
         from ..models.variant import Variant # noqa: PLC0415
         axes = []
@@ -95,6 +103,8 @@ class StudyReport:
 
 
         edition = self.edition.value
+
+        figure = self.figure.to_dict()
 
         links = []
         for links_item_data in self.links:
@@ -147,6 +157,10 @@ class StudyReport:
             target = UNSET
         elif isinstance(self.target, NotationTarget):
             target = self.target.to_dict()
+        elif isinstance(self.target, TargetType1):
+            target = self.target.to_dict()
+        elif isinstance(self.target, TargetType2):
+            target = self.target.to_dict()
         else:
             target = self.target
 
@@ -166,6 +180,7 @@ class StudyReport:
             "design": design,
             "directions_deg": directions_deg,
             "edition": edition,
+            "figure": figure,
             "links": links,
             "objective": objective,
             "variants": variants,
@@ -191,10 +206,13 @@ class StudyReport:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.axis import Axis # noqa: PLC0415
+        from ..models.figure import Figure # noqa: PLC0415
         from ..models.least import Least # noqa: PLC0415
         from ..models.least_power import LeastPower # noqa: PLC0415
         from ..models.link import Link # noqa: PLC0415
         from ..models.notation_target import NotationTarget # noqa: PLC0415
+        from ..models.target_type_1 import TargetType1 # noqa: PLC0415
+        from ..models.target_type_2 import TargetType2 # noqa: PLC0415
         from ..models.tornado import Tornado # noqa: PLC0415
         from ..models.variant import Variant # noqa: PLC0415
         d = dict(src_dict)
@@ -214,6 +232,11 @@ class StudyReport:
 
 
         edition = Edition(d.pop("edition"))
+
+
+
+
+        figure = Figure.from_dict(d.pop("figure"))
 
 
 
@@ -295,7 +318,7 @@ class StudyReport:
         resolution = _parse_resolution(d.pop("resolution", UNSET))
 
 
-        def _parse_target(data: object) -> None | NotationTarget | Unset:
+        def _parse_target(data: object) -> None | NotationTarget | TargetType1 | TargetType2 | Unset:
             if data is None:
                 return data
             if isinstance(data, Unset):
@@ -303,14 +326,34 @@ class StudyReport:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                target_type_0 = NotationTarget.from_dict(data)
+                componentsschemas_target_type_0 = NotationTarget.from_dict(data)
 
 
 
-                return target_type_0
+                return componentsschemas_target_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(None | NotationTarget | Unset, data)
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_target_type_1 = TargetType1.from_dict(data)
+
+
+
+                return componentsschemas_target_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_target_type_2 = TargetType2.from_dict(data)
+
+
+
+                return componentsschemas_target_type_2
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | NotationTarget | TargetType1 | TargetType2 | Unset, data)
 
         target = _parse_target(d.pop("target", UNSET))
 
@@ -340,6 +383,7 @@ class StudyReport:
             design=design,
             directions_deg=directions_deg,
             edition=edition,
+            figure=figure,
             links=links,
             objective=objective,
             variants=variants,

@@ -13,6 +13,8 @@ from typing import cast
 
 if TYPE_CHECKING:
   from ..models.level_1_objective import Level1Objective
+  from ..models.level_2_site_objective import Level2SiteObjective
+  from ..models.operability_objective import OperabilityObjective
   from ..models.variant_values import VariantValues
 
 
@@ -41,6 +43,8 @@ class StudyVariantCase:
             installed_thrust_n (float | None | Unset): The thrusters' nominal thrust ahead, summed, N (null where the
                 variant failed).
             level1 (Level1Objective | None | Unset):
+            level2_site (Level2SiteObjective | None | Unset):
+            operability (None | OperabilityObjective | Unset):
             finished_at (None | str | Unset):
             worker (None | str | Unset): The worker that computed it.
      """
@@ -54,6 +58,8 @@ class StudyVariantCase:
     installed_power_kw: float | None | Unset = UNSET
     installed_thrust_n: float | None | Unset = UNSET
     level1: Level1Objective | None | Unset = UNSET
+    level2_site: Level2SiteObjective | None | Unset = UNSET
+    operability: None | OperabilityObjective | Unset = UNSET
     finished_at: None | str | Unset = UNSET
     worker: None | str | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
@@ -64,6 +70,8 @@ class StudyVariantCase:
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.level_1_objective import Level1Objective # noqa: PLC0415
+        from ..models.level_2_site_objective import Level2SiteObjective # noqa: PLC0415
+        from ..models.operability_objective import OperabilityObjective # noqa: PLC0415
         from ..models.variant_values import VariantValues # noqa: PLC0415
         status = self.status
 
@@ -97,6 +105,22 @@ class StudyVariantCase:
         else:
             level1 = self.level1
 
+        level2_site: dict[str, Any] | None | Unset
+        if isinstance(self.level2_site, Unset):
+            level2_site = UNSET
+        elif isinstance(self.level2_site, Level2SiteObjective):
+            level2_site = self.level2_site.to_dict()
+        else:
+            level2_site = self.level2_site
+
+        operability: dict[str, Any] | None | Unset
+        if isinstance(self.operability, Unset):
+            operability = UNSET
+        elif isinstance(self.operability, OperabilityObjective):
+            operability = self.operability.to_dict()
+        else:
+            operability = self.operability
+
         finished_at: None | str | Unset
         if isinstance(self.finished_at, Unset):
             finished_at = UNSET
@@ -126,6 +150,10 @@ class StudyVariantCase:
             field_dict["installed_thrust_n"] = installed_thrust_n
         if level1 is not UNSET:
             field_dict["level1"] = level1
+        if level2_site is not UNSET:
+            field_dict["level2_site"] = level2_site
+        if operability is not UNSET:
+            field_dict["operability"] = operability
         if finished_at is not UNSET:
             field_dict["finished_at"] = finished_at
         if worker is not UNSET:
@@ -138,6 +166,8 @@ class StudyVariantCase:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.level_1_objective import Level1Objective # noqa: PLC0415
+        from ..models.level_2_site_objective import Level2SiteObjective # noqa: PLC0415
+        from ..models.operability_objective import OperabilityObjective # noqa: PLC0415
         from ..models.variant_values import VariantValues # noqa: PLC0415
         d = dict(src_dict)
         status = d.pop("status")
@@ -195,6 +225,46 @@ class StudyVariantCase:
         level1 = _parse_level1(d.pop("level1", UNSET))
 
 
+        def _parse_level2_site(data: object) -> Level2SiteObjective | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                level2_site_type_0 = Level2SiteObjective.from_dict(data)
+
+
+
+                return level2_site_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(Level2SiteObjective | None | Unset, data)
+
+        level2_site = _parse_level2_site(d.pop("level2_site", UNSET))
+
+
+        def _parse_operability(data: object) -> None | OperabilityObjective | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                operability_type_0 = OperabilityObjective.from_dict(data)
+
+
+
+                return operability_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | OperabilityObjective | Unset, data)
+
+        operability = _parse_operability(d.pop("operability", UNSET))
+
+
         def _parse_finished_at(data: object) -> None | str | Unset:
             if data is None:
                 return data
@@ -225,6 +295,8 @@ class StudyVariantCase:
             installed_power_kw=installed_power_kw,
             installed_thrust_n=installed_thrust_n,
             level1=level1,
+            level2_site=level2_site,
+            operability=operability,
             finished_at=finished_at,
             worker=worker,
         )

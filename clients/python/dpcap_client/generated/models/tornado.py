@@ -28,7 +28,9 @@ class Tornado:
 
         Attributes:
             bars (list[TornadoBar]):
-            base_mps (float | None | Unset): The base design's capability figure, m/s.
+            base_mps (float | None | Unset): The base design's figure, in the report's `figure.unit` (m/s but for
+                operability's
+                share; the name is Level 1's).
      """
 
     bars: list[TornadoBar]

@@ -30,10 +30,11 @@ class TornadoBar:
             low_value (float):
             path (str):
             high_mps (float | None | Unset):
-            low_mps (float | None | Unset): The capability figure (worst case's mean limiting wind, else intact), m/s, at
-                the
-                low and high value (null where that variant failed).
-            swing_mps (float | None | Unset): The greater of the two changes from the base, m/s: what orders the bars.
+            low_mps (float | None | Unset): The study's figure (in its `figure.unit`: m/s, or operability's share) at the
+                low and
+                high value (null where that variant failed).
+            swing_mps (float | None | Unset): The greater of the two changes from the base (the figure's unit): what orders
+                the bars.
      """
 
     high_value: float
