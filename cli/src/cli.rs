@@ -130,7 +130,7 @@ enum Command {
     Level2(crate::level2::Level2Args),
     /// A design study: the vessel's parameters varied by path (--vary, --link), each variant's
     /// Level 1 with its installed power and thrust; the least value that meets a target.
-    Study(crate::study::StudyArgs),
+    Study(Box<crate::study::StudyArgs>),
     /// DNV-ST-0111 Level 3 capability: 3 h station-keeping runs per direction (gusts, slow wave
     /// drift, at least 3 seeds), intact and with each redundancy group lost during the run
     /// (--failures), the notation DP capability-L3(A, B, C, D); statistics at the limits.
@@ -309,7 +309,7 @@ fn execute(cli: Cli, out: &mut String) -> Result<ExitCode> {
         Command::Sweep(args) => crate::sweep::command(args, out),
         Command::Level1(args) => crate::level1::command(args, out),
         Command::Level2(args) => crate::level2::command(args, out),
-        Command::Study(args) => crate::study::command(args, out),
+        Command::Study(args) => crate::study::command(*args, out),
         Command::Level3(args) => crate::level3::command(args, out),
         Command::Utilisation(args) => crate::site::utilisation_command(args, out),
         Command::Operability(args) => crate::site::operability_command(args, out),

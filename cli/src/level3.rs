@@ -28,6 +28,22 @@ pub struct Level3Args {
     /// Also lose each redundancy group during the run (failure transients, worst case, C and D).
     #[arg(long)]
     failures: bool,
+    #[command(flatten)]
+    run: Level3RunArgs,
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    format: Format,
+    /// Directory for level3_dp_number.svg and level3_limit_wind.svg.
+    #[arg(long)]
+    plot: Option<PathBuf>,
+    /// Write a self-contained HTML report to this file.
+    #[arg(long)]
+    report: Option<PathBuf>,
+}
+
+/// How each Level 3 run is simulated: `dpcap level3`'s flags and `dpcap study --objective
+/// level3`'s (the directions and --failures are each command's own).
+#[derive(Args, Debug)]
+pub struct Level3RunArgs {
     /// Realisations per wind speed (DNV-ST-0111: at least 3; the worst decides).
     #[arg(long, default_value_t = MIN_SEEDS)]
     seeds: u64,
@@ -53,22 +69,25 @@ pub struct Level3Args {
     /// Delay of the position and heading measurements, s.
     #[arg(long, default_value_t = 0.0)]
     sensor_delay: f64,
-    #[arg(long, value_enum, default_value_t = Format::Table)]
-    format: Format,
-    /// Directory for level3_dp_number.svg and level3_limit_wind.svg.
-    #[arg(long)]
-    plot: Option<PathBuf>,
-    /// Write a self-contained HTML report to this file.
-    #[arg(long)]
-    report: Option<PathBuf>,
 }
 
 impl Level3Args {
-    /// The study the flags describe, checked by `Level3Options::validate` at the vessel's scale
-    /// (each error under its flag).
     fn options(&self, vessel: &dpcap_shared::Vessel) -> Result<Level3Options> {
-        let directions_deg =
-            parse_list(&self.directions).map_err(|e| anyhow!("--directions: {e}"))?;
+        self.run.options(vessel, &self.directions, self.failures)
+    }
+}
+
+impl Level3RunArgs {
+    /// The study the flags describe in `directions` (FROM:TO:STEP or a list) with or without
+    /// `failures`, checked by `Level3Options::validate` at the vessel's scale (each error under
+    /// its flag).
+    pub fn options(
+        &self,
+        vessel: &dpcap_shared::Vessel,
+        directions: &str,
+        failures: bool,
+    ) -> Result<Level3Options> {
+        let directions_deg = parse_list(directions).map_err(|e| anyhow!("--directions: {e}"))?;
         let sensors = [self.position_noise, self.heading_noise, self.sensor_delay]
             .iter()
             .any(|&v| v != 0.0)
@@ -82,7 +101,7 @@ impl Level3Args {
             seeds: self.seeds,
             duration_s: self.duration,
             dt_s: self.dt,
-            failures: self.failures,
+            failures,
             failure_at_s: self.failure_at,
             gusts: !self.no_spectra,
             slow_drift: !self.no_spectra,

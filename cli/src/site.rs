@@ -142,6 +142,13 @@ pub struct RelationArgs {
     current_offset: f64,
 }
 
+impl RelationArgs {
+    /// The directions as written (FROM:TO:STEP or a list).
+    pub fn directions(&self) -> &str {
+        &self.directions
+    }
+}
+
 /// The flags of `dpcap operability`: one weather source is required.
 #[derive(Args, Debug)]
 #[command(group(clap::ArgGroup::new("weather_source").args(["hindcast", "scatter", "site"]).required(true)))]

@@ -54,8 +54,9 @@ pub struct StudyArgs {
     #[arg(long = "link")]
     links: Vec<String>,
     /// What each variant is judged by: level1, operability (with --hindcast, --scatter or
-    /// --site and the headings, --failures, --utilisation-limit) or level2-site (with
-    /// --relation, --directions and the offsets).
+    /// --site and the headings, --failures, --utilisation-limit), level2-site (with
+    /// --relation, --directions and the offsets) or level3 (with --directions, --failures,
+    /// --seeds, --duration and the other flags of dpcap level3).
     #[arg(long, default_value = "level1")]
     objective: String,
     /// What to reach, read as "at least": a notation 'L1(8, 6, 5, 3)' (C, D may be NA; level1),
@@ -77,6 +78,10 @@ pub struct StudyArgs {
     weather: crate::site::WeatherArgs,
     #[command(flatten)]
     relation: crate::site::RelationArgs,
+    /// How each Level 3 run is simulated (level3: its directions are --directions, its failures
+    /// --failures).
+    #[command(flatten)]
+    level3: crate::level3::Level3RunArgs,
     /// The design of the variants: full (every combination), sobol:N (N space-filling points,
     /// for many axes; N a power of 2 gives every axis's values in equal shares), latin:N (a
     /// Latin hypercube of N points) or tornado
@@ -252,13 +257,21 @@ fn objective(args: &StudyArgs, vessel: &dpcap_shared::Vessel) -> Result<Objectiv
                 failures: load.failures,
             })
         }
+        "level3" => Objective::Level3 {
+            options: args
+                .level3
+                .options(vessel, args.relation.directions(), load.failures)?,
+        },
         other => {
             return Err(anyhow!(
-                "--objective: '{other}' is not level1, operability or level2-site (level3 is to come)"
+                "--objective: '{other}' is not level1, operability, level2-site or level3"
             ));
         }
     };
-    if !matches!(objective, Objective::Level1 { .. }) {
+    if matches!(
+        objective,
+        Objective::Operability(_) | Objective::Level2Site(_)
+    ) {
         // the base vessel and the options once, under their flags, before any variant
         SiteModel::new(vessel, site).map_err(|e| crate::site::site_error(&vessel.name, e))?;
     }
@@ -270,6 +283,7 @@ pub(crate) fn judged_by(r: &StudyReport) -> &'static str {
     match r.objective.as_str() {
         "operability" => "operability at the site",
         "level2-site" => "DNV-ST-0111 Level 2-Site",
+        "level3" => "DNV-ST-0111 Level 3",
         _ => "DNV-ST-0111 Level 1",
     }
 }
@@ -277,6 +291,9 @@ pub(crate) fn judged_by(r: &StudyReport) -> &'static str {
 /// A variant's answer in a few words: its notation, its share or its winds, else its status.
 pub(crate) fn result_text(v: &Variant) -> String {
     if let Some(l) = &v.level1 {
+        return l.notation.clone();
+    }
+    if let Some(l) = &v.level3 {
         return l.notation.clone();
     }
     if let Some(o) = &v.operability {

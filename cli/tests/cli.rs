@@ -1264,6 +1264,37 @@ fn study_writes_its_contract_json_and_finds_the_least_power_for_a_target() {
         table.contains("bisection to 5 over 5 further variants"),
         "{table}"
     );
+    // a Level 3 objective: the variant at psv-80's own power is dpcap level3's
+    let level3 = |command: &[&str]| {
+        let mut args = command.to_vec();
+        args.extend([
+            "--vessel",
+            "psv-80",
+            "--directions",
+            "90",
+            "--seeds",
+            "1",
+            "--duration",
+            "1200",
+            "--format",
+            "json",
+        ]);
+        stdout_json(&dpcap(&args))
+    };
+    let studied = level3(&[
+        "study",
+        "--objective",
+        "level3",
+        "--vary",
+        "thrusters.BT1.power_kw=900",
+    ]);
+    let by_itself = level3(&["level3"]);
+    for key in ["notation", "numbers", "intact", "runs"] {
+        assert_eq!(
+            studied["variants"][0]["level3"][key], by_itself[key],
+            "{key}"
+        );
+    }
     assert_clean_failure(
         &dpcap(&[
             "study",

@@ -791,13 +791,24 @@
       facts([...Object.entries(v.values).map(([p, x]) => [p, fmt(x, 2)]),
         ["installed power", v.installed_power_kw === null ? "–" : `${fmt(v.installed_power_kw, 0)} kW`],
         ["status", v.status]]));
-    if (!v.level1) return;
-    // a variant's Level 1 keeps the notation, intact and worst case: no failures per group
-    const report = Object.assign({ directions_deg: doc.directions_deg, failures: [] }, v.level1);
+    if (v.operability) {
+      // the workable share per heading, intact and in the worst case, as the operability page's rose
+      const shares = h("div", { id: "plot-variant-shares", class: "plot compass", role: "img", "aria-label": "workable share per heading" });
+      const o = v.operability;
+      const best = (o.worst_case || o.intact).best_heading;
+      add(view, h("p", { class: "notation" }, h("strong", { id: "variant-share" }, `${fmt(100 * best, 1)} % workable at the best heading`)), shares);
+      plot(shares, DpPlots.variantShares(doc.directions_deg, o));
+      return;
+    }
+    // a variant's Level 1 (or Level 3: the same fields) keeps the notation, intact and worst
+    // case: no failures per group
+    const levelled = v.level1 || v.level3;
+    if (!levelled) return;
+    const report = Object.assign({ directions_deg: doc.directions_deg, failures: [] }, levelled);
     const figures = DpPlots.level1Figures(report);
     const numbers = h("div", { id: "plot-variant-numbers", class: "plot compass", role: "img", "aria-label": "DP number polar" });
     const wind = h("div", { id: "plot-variant-wind", class: "plot compass", role: "img", "aria-label": "limiting wind speed polar" });
-    add(view, h("p", { class: "notation" }, h("strong", { id: "variant-notation" }, v.level1.notation)), h("div", { class: "row" }, numbers, wind));
+    add(view, h("p", { class: "notation" }, h("strong", { id: "variant-notation" }, levelled.notation)), h("div", { class: "row" }, numbers, wind));
     plot(numbers, figures.numbers);
     plot(wind, figures.wind);
   }

@@ -140,6 +140,14 @@ const DpPlots = (() => {
     });
   }
 
+  // An operability variant's workable share per heading (percent), intact and in the worst case.
+  function variantShares(headings, o) {
+    const percent = (c) => c.per_heading.map((x) => 100 * x);
+    const data = [compassTrace("intact", headings, percent(o.intact), " %", 1, COLORS[0])];
+    if (o.worst_case) data.push(compassTrace("worst case", headings, percent(o.worst_case), " %", 1, COLORS[3], "dash"));
+    return { data, layout: compassLayout("Workable share per heading (%)", { ticksuffix: " %", range: [0, 100] }) };
+  }
+
   // The cases of a Level 1 report: intact, each redundancy group lost, the combined worst case.
   function level1Cases(report) {
     const cases = [{ name: "intact", dp: report.intact.dp_number, wind: report.intact.limit_wind_mps, color: COLORS[0] }];
@@ -236,8 +244,10 @@ const DpPlots = (() => {
       const l = v.level2_site;
       return mean(l.worst_case ? l.worst_case.limit_wind_mps : l.intact);
     }
-    if (!v.level1) return null;
-    return mean((v.level1.worst_case || v.level1.intact).limit_wind_mps);
+    // Level 3's limiting winds read as Level 1's
+    const levelled = v.level1 || v.level3;
+    if (!levelled) return null;
+    return mean((levelled.worst_case || levelled.intact).limit_wind_mps);
   }
 
   // {axis, heatmap, pareto, tornado}: a study's figures (null where the study has no such one):
@@ -605,5 +615,5 @@ const DpPlots = (() => {
   }
 
   return { KN, COLORS, isSymmetric, coversHalf, polarPoints, polarFigure, level1Cases, level1Figures, level3Figures,
-    operabilityFigures, studyFigures, variantCapability, utilisationFigure, siteLimitsFigure, windowCurveFigure, footprintFigures, runFigures, hullOutline };
+    operabilityFigures, studyFigures, variantCapability, variantShares, utilisationFigure, siteLimitsFigure, windowCurveFigure, footprintFigures, runFigures, hullOutline };
 })();

@@ -435,3 +435,59 @@ fn a_tornado_centres_on_the_base_and_a_larger_wind_area_holds_less() {
     // the widest swing first
     assert!(tornado.bars[0].swing_mps >= tornado.bars[1].swing_mps);
 }
+
+/// A Level 3 study (the time domain at the beam, one realisation of 20 minutes a wind): the
+/// variant at psv-80's own tunnel power is psv-80's own Level 3, field for field, each variant
+/// equals `level3` on the vessel with the field set by hand, and more tunnel power holds at
+/// least as much beam wind (the same realisations: only the thrust differs).
+#[test]
+fn a_level3_study_is_the_vessels_own_level3_and_more_tunnel_power_holds_more_beam_wind() {
+    use dpcap_shared::capability::level3::{Level3Options, level3};
+    let psv = Vessel::builtin("psv-80").unwrap();
+    let options = Level3Options {
+        directions_deg: vec![90.0],
+        seeds: 1,
+        duration_s: Some(1200.0),
+        ..Level3Options::default()
+    };
+    let study = Study {
+        design: Design::Full,
+        axes: bt1(vec![600.0, 900.0]),
+        links: vec![Link {
+            path: "thrusters.BT2.power_kw".into(),
+            follows: "thrusters.BT1.power_kw".into(),
+        }],
+        objective: Objective::Level3 {
+            options: options.clone(),
+        },
+        target: None,
+        resolution: None,
+    };
+    let r = run_study(&psv, &study, &AllVariants).unwrap();
+    assert_eq!(r.objective, "level3");
+    assert_eq!(r.directions_deg, vec![90.0]);
+    let by_hand = |kw: f64| {
+        let mut v = psv.clone();
+        for t in v.thrusters.iter_mut().filter(|t| t.name.starts_with("BT")) {
+            t.power_kw = Some(kw);
+        }
+        level3(&v, &options).unwrap()
+    };
+    for (k, kw) in [600.0, 900.0].into_iter().enumerate() {
+        let l3 = r.variants[k].level3.as_ref().unwrap();
+        let own = by_hand(kw);
+        assert_eq!(
+            (&l3.notation, l3.numbers, &l3.intact, l3.runs),
+            (&own.notation, own.numbers, &own.intact, own.runs),
+            "{kw} kW"
+        );
+    }
+    let beam = |k: usize| r.variants[k].level3.as_ref().unwrap().intact.limit_wind_mps[0];
+    assert!(
+        beam(1) >= beam(0),
+        "{} at 900 kW, {} at 600 kW",
+        beam(1),
+        beam(0)
+    );
+    assert!(beam(0) > 0.0);
+}

@@ -1419,5 +1419,37 @@ fn a_studys_page_draws_the_heat_map_pareto_front_axis_and_tornado_and_opens_a_va
         assert_eq!(bars[0]["y"], json!(paths));
         b.screenshot("study-tornado").await;
         b.assert_no_console_errors("tornado");
+
+        // a Level 3 study's variant opens its own Level 3 polars
+        let level3 = run_job(
+            &s,
+            &json!({"kind": "study", "vessel": "psv-80", "objective": "level3",
+                "level3": {"directions_deg": [0.0, 90.0], "seeds": 1, "duration_s": 1200.0},
+                "axes": [{"path": "thrusters.BT1.power_kw", "values": [600.0, 900.0]}]}),
+        );
+        let l3 = get(&s, &format!("jobs/{level3}/study"));
+        b.open(&base, &format!("jobs/{level3}/variants/1")).await;
+        b.until(
+            "the Level 3 variant's polars drawn",
+            20,
+            "const d = document.getElementById('plot-variant-wind'); return !!(d && d.data)",
+        )
+        .await;
+        let shown = b
+            .find("#variant-notation")
+            .await
+            .text()
+            .await
+            .expect("text");
+        assert_eq!(
+            shown,
+            l3["variants"][1]["level3"]["notation"].as_str().unwrap()
+        );
+        let wind = traces(&b, "plot-variant-wind").await;
+        assert_eq!(
+            numbers(&wind[0]["r"])[..2],
+            numbers(&l3["variants"][1]["level3"]["intact"]["limit_wind_mps"])[..]
+        );
+        b.assert_no_console_errors("level3 variant");
     });
 }

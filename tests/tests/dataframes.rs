@@ -331,8 +331,18 @@ fn bad_page_parameters_and_formats_are_refused_naming_the_field() {
         assert_problem(s, &k, &b, 422, field);
         assert_eq!(b["errors"][0]["field"], field, "{query}: {b}");
     }
+    // a sweep's polar has a Parquet form: one row per direction (the Python client reads it)
+    let polar = agent()
+        .get(&server.api(&format!("jobs/{sweep}/polar?format=parquet")))
+        .call()
+        .expect("the polar as Parquet");
+    assert_eq!(
+        polar.headers()["content-type"],
+        "application/vnd.apache.parquet"
+    );
+    let bytes = polar.into_body().read_to_vec().expect("its bytes");
+    assert!(bytes.starts_with(b"PAR1") && bytes.ends_with(b"PAR1"));
     for path in [
-        format!("jobs/{sweep}/polar"),
         format!("jobs/{sweep}/level3"),
         format!("jobs/{sweep}/compare/{sweep}"),
         "vessels/tug-model/static-polar".to_string(),

@@ -478,3 +478,64 @@ fn an_operability_study_on_two_workers_equals_the_librarys_and_a_misfit_is_refus
     let library = run_study(&Vessel::builtin("psv-80").unwrap(), &study, &AllVariants).unwrap();
     assert_eq!(doc, serde_json::to_value(&library).unwrap());
 }
+
+/// A Level 3 study through the service: each variant's time-domain search runs on a worker as
+/// one item, and the report equals the library's in process; Level 3 fields are refused for
+/// another objective, and a bad Level 3 option is named under `level3.`.
+#[test]
+fn a_level3_study_on_two_workers_equals_the_librarys() {
+    let dir = tempfile::tempdir().unwrap();
+    let (server, _workers) = on_two_workers(dir.path());
+    let options = json!({"directions_deg": [90.0], "seeds": 1, "duration_s": 1200.0});
+    let accepted = submit(
+        &server,
+        &json!({"kind": "study", "vessel": "psv-80", "objective": "level3", "level3": options,
+                "axes": [{"path": "thrusters.BT1.power_kw", "values": [600.0, 900.0]}],
+                "links": [{"path": "thrusters.BT2.power_kw", "follows": "thrusters.BT1.power_kw"}],
+                "target": "L3(0, 6, NA, NA)"}),
+    );
+    let id = accepted["id"].as_i64().unwrap();
+    wait_done(&server, id, 300);
+    let doc = report(&server, id);
+    let study = Study {
+        design: Design::Full,
+        axes: vec![Axis {
+            path: "thrusters.BT1.power_kw".into(),
+            values: vec![600.0, 900.0],
+        }],
+        links: vec![Link {
+            path: "thrusters.BT2.power_kw".into(),
+            follows: "thrusters.BT1.power_kw".into(),
+        }],
+        objective: Objective::Level3 {
+            options: serde_json::from_value(options).unwrap(),
+        },
+        target: Some("L3(0, 6, NA, NA)".parse().unwrap()),
+        resolution: None,
+    };
+    let psv = Vessel::builtin("psv-80").unwrap();
+    let library = run_study(&psv, &study, &AllVariants).unwrap();
+    assert_eq!(doc, serde_json::to_value(&library).unwrap());
+    assert_eq!(doc["objective"], "level3");
+    assert!(
+        doc["variants"][1]["level3"]["notation"]
+            .as_str()
+            .is_some_and(|n| n.starts_with("DP capability-L3("))
+    );
+
+    let refused = |job: Value, field: &str| {
+        let (status, kind, body) = call("POST", &server.api("jobs"), Some(&job.to_string()));
+        assert_problem(status, &kind, &body, 422, field);
+        assert_eq!(body["errors"][0]["field"], field, "{body}");
+    };
+    refused(
+        json!({"kind": "study", "vessel": "psv-80", "level3": {"seeds": 1},
+               "axes": [{"path": "thrusters.BT1.power_kw", "values": [900.0]}]}),
+        "level3",
+    );
+    refused(
+        json!({"kind": "study", "vessel": "psv-80", "objective": "level3", "level3": {"seeds": 0},
+               "axes": [{"path": "thrusters.BT1.power_kw", "values": [900.0]}]}),
+        "level3.seeds",
+    );
+}

@@ -37,7 +37,7 @@ pub enum StudyTag {
     Study,
 }
 
-/// What each variant is judged by: `level1`, `operability` or `level2-site`.
+/// What each variant is judged by: `level1`, `operability`, `level2-site` or `level3`.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, ToSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum ObjectiveName {
@@ -51,6 +51,10 @@ pub enum ObjectiveName {
     /// offsets, intact and worst case, as `dpcap site`.
     #[serde(rename = "level2-site")]
     Level2Site,
+    /// DNV-ST-0111 Level 3 (`level3`: the options of a Level 3 job, e.g. a few
+    /// `directions_deg`): the time-domain limiting wind and DP number per direction, intact and
+    /// with `failures` each group lost, as `dpcap level3`; the vessel must be simulatable.
+    Level3,
 }
 
 impl ObjectiveName {
@@ -60,6 +64,7 @@ impl ObjectiveName {
             ObjectiveName::Level1 => "level1",
             ObjectiveName::Operability => "operability",
             ObjectiveName::Level2Site => "level2-site",
+            ObjectiveName::Level3 => "level3",
         }
     }
 }
@@ -167,6 +172,10 @@ pub struct StudyRequest {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     #[schema(exclusive_minimum = 0.0)]
     pub resolution: Option<f64>,
+    /// The level3 objective's options, as a Level 3 job's `options` (absent: every default: 36
+    /// directions, 3 seeds, 3 h, intact only); errors name `level3.FIELD`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub level3: Option<Box<dpcap_shared::capability::level3::Level3Options>>,
 }
 
 impl StudyRequest {
@@ -244,8 +253,8 @@ impl StudyRequest {
 
     /// 422 naming the first field given that the objective does not take.
     fn check_fields(&self) -> Result<(), Problem> {
-        use ObjectiveName::{Level1, Level2Site, Operability};
-        let given: [(&str, bool, &[ObjectiveName]); 11] = [
+        use ObjectiveName::{Level1, Level2Site, Level3, Operability};
+        let given: [(&str, bool, &[ObjectiveName]); 12] = [
             (
                 "directions_deg",
                 self.directions_deg.is_some(),
@@ -281,6 +290,7 @@ impl StudyRequest {
                 self.current_offset_deg.is_some(),
                 &[Level2Site],
             ),
+            ("level3", self.level3.is_some(), &[Level3]),
         ];
         match given
             .iter()
@@ -308,6 +318,9 @@ impl StudyRequest {
         vessel: &Vessel,
         weather: Option<StudyWeather>,
     ) -> Result<Objective, Problem> {
+        if self.objective == ObjectiveName::Level3 {
+            return self.level3_objective(vessel);
+        }
         let dynamic_factor = self.dynamic_factor.unwrap_or(DYNAMIC_FACTOR);
         let site = SiteOptions {
             edition: self.edition,
@@ -335,6 +348,7 @@ impl StudyRequest {
                     .ok_or_else(|| Problem::internal("an operability study without its weather"))?;
                 self.operability(site, weather)?
             }
+            ObjectiveName::Level3 => self.level3_objective(vessel)?,
             ObjectiveName::Level2Site => {
                 let relation = match &self.relation {
                     Some(rows) => Some(relation(rows)?.rows()),
@@ -349,6 +363,22 @@ impl StudyRequest {
                 })
             }
         })
+    }
+
+    /// The Level 3 objective: a simulatable vessel, its options checked at its scale under
+    /// `level3.`.
+    fn level3_objective(&self, vessel: &Vessel) -> Result<Objective, Problem> {
+        vessel
+            .time_domain()
+            .map_err(|missing| super::planner::not_simulatable(&vessel.name, &missing))?;
+        let options = self.level3.as_deref().cloned().unwrap_or_default();
+        options.validate(vessel).map_err(|mut errors| {
+            for e in &mut errors.0 {
+                e.field = format!("level3.{}", e.field);
+            }
+            Problem::invalid(&errors)
+        })?;
+        Ok(Objective::Level3 { options })
     }
 
     fn operability(&self, site: SiteOptions, weather: StudyWeather) -> Result<Objective, Problem> {

@@ -311,6 +311,11 @@ impl std::str::FromStr for NotationTarget {
             .trim()
             .trim_start_matches("DP capability-")
             .strip_prefix("L1(")
+            .or_else(|| {
+                text.trim()
+                    .trim_start_matches("DP capability-")
+                    .strip_prefix("L3(")
+            })
             .and_then(|t| t.strip_suffix(')'))
             .ok_or_else(bad)?;
         let parts: Vec<&str> = inner.split(',').map(str::trim).collect();

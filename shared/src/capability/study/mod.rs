@@ -23,6 +23,7 @@ use crate::capability::level1::capability::{
     DirectionMap, Level1Options, Level1Report, level1_with,
 };
 use crate::capability::level1::results::{Case, Numbers, WorstCase};
+use crate::capability::level3::{Level3Condition, Level3Options, Level3Report, level3};
 use crate::vessel::Vessel;
 use design::{Axis, Design, Link, variants, with_links};
 use least::{Evaluation, Least, next_round, refined_least};
@@ -73,6 +74,36 @@ pub struct Variant {
     pub operability: Option<OperabilityObjective>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub level2_site: Option<Level2SiteObjective>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub level3: Option<Box<Level3Objective>>,
+}
+
+/// A variant's DNV-ST-0111 Level 3, as `dpcap level3` writes these fields: the notation, the
+/// numbers, the intact condition's DP number and limiting wind per direction, the worst case,
+/// and the runs it took.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]
+pub struct Level3Objective {
+    pub notation: String,
+    pub numbers: Numbers,
+    pub intact: Level3Condition,
+    pub worst_case: Option<WorstCase>,
+    /// Time-domain runs simulated, and their simulated time, s.
+    pub runs: usize,
+    pub simulated_s: f64,
+}
+
+impl From<Level3Report> for Level3Objective {
+    fn from(r: Level3Report) -> Self {
+        Level3Objective {
+            notation: r.notation,
+            numbers: r.numbers,
+            intact: r.intact,
+            worst_case: r.worst_case,
+            runs: r.runs,
+            simulated_s: r.simulated_s,
+        }
+    }
 }
 
 /// What a study judges each variant by, with the options that change its answer.
@@ -95,6 +126,9 @@ pub enum Objective {
     /// current, intact and worst case.
     #[serde(rename = "level2-site")]
     Level2Site(Level2SiteSpec),
+    /// DNV-ST-0111 Level 3 at the options' directions: each direction's limiting wind found in
+    /// the time domain (`level3::level3`), intact and, with `failures`, each group lost.
+    Level3 { options: Level3Options },
 }
 
 fn keep() -> bool {
@@ -108,6 +142,7 @@ impl Objective {
             Objective::Level1 { .. } => "level1",
             Objective::Operability(_) => "operability",
             Objective::Level2Site(_) => "level2-site",
+            Objective::Level3 { .. } => "level3",
         }
     }
 
@@ -117,6 +152,9 @@ impl Objective {
         match (self, target) {
             (Objective::Level1 { .. }, Target::Notation(t)) => {
                 variant.level1.as_ref().map(|l| t.met_by(&l.numbers))
+            }
+            (Objective::Level3 { .. }, Target::Notation(t)) => {
+                variant.level3.as_ref().map(|l| t.met_by(&l.numbers))
             }
             (Objective::Operability(_), Target::WorkableShare { workable_share }) => variant
                 .operability
@@ -137,6 +175,8 @@ impl Objective {
             Objective::Level1 { options, .. } => options.edition,
             Objective::Operability(o) => o.site.edition,
             Objective::Level2Site(l) => l.site.edition,
+            // the time domain has no edition; its start from Level 1 takes the default
+            Objective::Level3 { .. } => crate::thrust::Edition::default(),
         }
     }
 
@@ -147,6 +187,7 @@ impl Objective {
             Objective::Level1 { options, .. } => &options.directions_deg,
             Objective::Operability(o) => &o.headings_deg,
             Objective::Level2Site(l) => &l.directions_deg,
+            Objective::Level3 { options } => &options.directions_deg,
         }
     }
 }
@@ -183,6 +224,7 @@ fn variant_of(
         level1: None,
         operability: None,
         level2_site: None,
+        level3: None,
     };
     let vessel = match with_values(base, values) {
         Ok(v) => v,
@@ -217,11 +259,24 @@ fn variant_of(
                 variant.level2_site = Some(l);
             })
             .map_err(|e| e.to_string()),
+        Objective::Level3 { options } => level3_of(&vessel, options).map(|l| {
+            variant.installed_thrust_n = thrust(crate::thrust::Edition::default());
+            variant.level3 = Some(Box::new(l));
+        }),
     };
     if let Err(reason) = outcome {
         variant.status = reason;
     }
     variant
+}
+
+/// The variant's Level 3, its searches one after the other (a variant is one work item); its
+/// options checked against it first (a variant whose scale changes may need other limits).
+fn level3_of(vessel: &Vessel, options: &Level3Options) -> Result<Level3Objective, String> {
+    options.validate(vessel).map_err(|e| e.to_string())?;
+    level3(vessel, options)
+        .map(Level3Objective::from)
+        .map_err(|e| e.to_string())
 }
 
 /// The thrusters' nominal thrust ahead, summed, N (as Level 1's thruster table gives it).

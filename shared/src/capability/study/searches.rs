@@ -43,6 +43,12 @@ impl Figure {
                 "the workable share at the best heading, worst case where failures are asked \
                  (else intact), 0 to 1",
             ),
+            Objective::Level3 { .. } => (
+                "worst case's mean Level 3 limiting wind, m/s",
+                "m/s",
+                "the mean Level 3 limiting wind over the directions (the worst realisation's), \
+                 worst case where failures are asked (else intact)",
+            ),
             Objective::Level2Site(_) => (
                 "worst case's mean limiting wind at the site, m/s",
                 "m/s",
@@ -70,16 +76,20 @@ pub fn figure(v: &Variant) -> Option<f64> {
     capability_mps(v)
 }
 
-/// A variant's mean limiting wind over the directions, intact and in the worst case, m/s.
+/// A variant's mean limiting wind over the directions, intact and in the worst case, m/s (its
+/// Level 1's or its Level 3's).
 pub fn mean_limits(v: &Variant) -> Option<(f64, Option<f64>)> {
-    let l = v.level1.as_ref()?;
+    let (intact, worst) = match (&v.level1, &v.level3) {
+        (Some(l), _) => (&l.intact.limit_wind_mps, l.worst_case.as_ref()),
+        (None, Some(l)) => (&l.intact.limit_wind_mps, l.worst_case.as_ref()),
+        (None, None) => return None,
+    };
     let mean = |w: &[f64]| (!w.is_empty()).then(|| w.iter().sum::<f64>() / w.len() as f64);
-    let intact = mean(&l.intact.limit_wind_mps)?;
-    let worst = l.worst_case.as_ref().and_then(|w| mean(&w.limit_wind_mps));
-    Some((intact, worst))
+    Some((mean(intact)?, worst.and_then(|w| mean(&w.limit_wind_mps))))
 }
 
-/// Level 1's figure: the worst case's mean limiting wind, else the intact one's, m/s.
+/// Level 1's and Level 3's figure: the worst case's mean limiting wind, else the intact one's,
+/// m/s.
 pub fn capability_mps(v: &Variant) -> Option<f64> {
     mean_limits(v).map(|(intact, worst)| worst.unwrap_or(intact))
 }

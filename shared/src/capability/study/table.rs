@@ -1,6 +1,7 @@
 //! A study as a flat table, one row per variant: its values by path, installed power and
-//! thrust, status, and its objective's figures. For Level 1: the notation, A to D, and the mean
-//! limiting wind over the directions intact and in the worst case; for operability: the
+//! thrust, status, and its objective's figures. For Level 1 (and Level 3, under the same
+//! columns): the notation, A to D, and the mean limiting wind over the directions intact and in
+//! the worst case; for operability: the
 //! best-heading workable share intact and in the worst case; for Level 2-Site: the mean and the
 //! least limiting wind over the directions intact and in the worst case. The CSV of `dpcap
 //! study` and of the API, and the records their Parquet files are written from.
@@ -67,14 +68,19 @@ fn figures(objective: &str, v: &Variant) -> Vec<Value> {
             ]
         }
         _ => {
-            let l = v.level1.as_ref();
+            // Level 1's, or Level 3's under the same columns
+            let l = v
+                .level1
+                .as_ref()
+                .map(|l| (&l.notation, l.numbers))
+                .or_else(|| v.level3.as_ref().map(|l| (&l.notation, l.numbers)));
             let means = mean_limits(v);
             vec![
-                json!(l.map(|l| &l.notation)),
-                json!(l.map(|l| l.numbers.a)),
-                json!(l.map(|l| l.numbers.b)),
-                json!(l.and_then(|l| l.numbers.c)),
-                json!(l.and_then(|l| l.numbers.d)),
+                json!(l.map(|l| l.0)),
+                json!(l.map(|l| l.1.a)),
+                json!(l.map(|l| l.1.b)),
+                json!(l.and_then(|l| l.1.c)),
+                json!(l.and_then(|l| l.1.d)),
                 json!(means.map(|m| m.0)),
                 json!(means.and_then(|m| m.1)),
             ]

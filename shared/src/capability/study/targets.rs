@@ -23,15 +23,15 @@ pub enum Target {
 }
 
 /// The words every refused target gets: what each objective takes.
-const FORMS: &str = "'L1(8, 6, 5, 3)' (level1), a workable share '90%' or '0.9' (operability) \
-                     or a limiting wind '15 m/s' (level2-site)";
+const FORMS: &str = "'L1(8, 6, 5, 3)' (level1; 'L3(8, 6, 5, 3)' level3), a workable share '90%' \
+                     or '0.9' (operability) or a limiting wind '15 m/s' (level2-site)";
 
 impl std::str::FromStr for Target {
     type Err = String;
 
     fn from_str(text: &str) -> Result<Self, String> {
         let t = text.trim();
-        if t.starts_with("L1(") || t.starts_with("DP capability-") {
+        if t.starts_with("L1(") || t.starts_with("L3(") || t.starts_with("DP capability-") {
             return t.parse().map(Target::Notation);
         }
         let bad = || format!("'{text}' is not a target: give {FORMS}");
@@ -85,9 +85,11 @@ impl Target {
         }
     }
 
-    /// Ok where the target fits objective `name`, else why not (in words naming both).
+    /// Ok where the target fits objective `name`, else why not (in words naming both). A
+    /// notation fits Level 3 as it fits Level 1: both have numbers A to D.
     pub fn fits(&self, name: &str) -> Result<(), String> {
-        if self.objective() == name {
+        let level3_notation = name == "level3" && matches!(self, Target::Notation(_));
+        if self.objective() == name || level3_notation {
             Ok(())
         } else {
             Err(format!(

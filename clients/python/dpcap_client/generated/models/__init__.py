@@ -62,6 +62,7 @@ from .level_3_case import Level3Case
 from .level_3_case_result import Level3CaseResult
 from .level_3_condition import Level3Condition
 from .level_3_failure import Level3Failure
+from .level_3_objective import Level3Objective
 from .level_3_options import Level3Options
 from .level_3_report import Level3Report
 from .level_3_report_statistics import Level3ReportStatistics
@@ -225,6 +226,7 @@ __all__ = (
     "Level3CaseResult",
     "Level3Condition",
     "Level3Failure",
+    "Level3Objective",
     "Level3Options",
     "Level3Report",
     "Level3ReportStatistics",

@@ -16,6 +16,7 @@ from typing import cast
 
 if TYPE_CHECKING:
   from ..models.external_force import ExternalForce
+  from ..models.level_3_options import Level3Options
   from ..models.link import Link
   from ..models.relation_row import RelationRow
   from ..models.study_axis import StudyAxis
@@ -63,8 +64,10 @@ class StudyRequest:
             headings_deg (list[float] | None | StudyRequestHeadingsDegType1 | Unset): The vessel's headings, deg clockwise
                 from north, at most 720: a list or {from, to, step} with to >= from
             hindcast (None | str | Unset): Operability: a stored hindcast's id (`POST /api/v1/hindcasts`); or `site`.
+            level3 (Level3Options | None | Unset):
             links (list[Link] | Unset): Parameters that take an axis's value (AZ2's power with AZ1's).
-            objective (ObjectiveName | Unset): What each variant is judged by: `level1`, `operability` or `level2-site`.
+            objective (ObjectiveName | Unset): What each variant is judged by: `level1`, `operability`, `level2-site` or
+                `level3`.
             relation (list[RelationRow] | None | Unset): Level 2-Site: the site's relation of wind to sea and current, 2 to
                 1000 rows of rising
                 wind (default Table 2-1 at full scale).
@@ -101,6 +104,7 @@ class StudyRequest:
     failures: bool | None | Unset = UNSET
     headings_deg: list[float] | None | StudyRequestHeadingsDegType1 | Unset = UNSET
     hindcast: None | str | Unset = UNSET
+    level3: Level3Options | None | Unset = UNSET
     links: list[Link] | Unset = UNSET
     objective: ObjectiveName | Unset = UNSET
     relation: list[RelationRow] | None | Unset = UNSET
@@ -117,6 +121,7 @@ class StudyRequest:
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.external_force import ExternalForce # noqa: PLC0415
+        from ..models.level_3_options import Level3Options # noqa: PLC0415
         from ..models.link import Link # noqa: PLC0415
         from ..models.relation_row import RelationRow # noqa: PLC0415
         from ..models.study_axis import StudyAxis # noqa: PLC0415
@@ -205,6 +210,14 @@ class StudyRequest:
             hindcast = UNSET
         else:
             hindcast = self.hindcast
+
+        level3: dict[str, Any] | None | Unset
+        if isinstance(self.level3, Unset):
+            level3 = UNSET
+        elif isinstance(self.level3, Level3Options):
+            level3 = self.level3.to_dict()
+        else:
+            level3 = self.level3
 
         links: list[dict[str, Any]] | Unset = UNSET
         if not isinstance(self.links, Unset):
@@ -297,6 +310,8 @@ class StudyRequest:
             field_dict["headings_deg"] = headings_deg
         if hindcast is not UNSET:
             field_dict["hindcast"] = hindcast
+        if level3 is not UNSET:
+            field_dict["level3"] = level3
         if links is not UNSET:
             field_dict["links"] = links
         if objective is not UNSET:
@@ -323,6 +338,7 @@ class StudyRequest:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.external_force import ExternalForce # noqa: PLC0415
+        from ..models.level_3_options import Level3Options # noqa: PLC0415
         from ..models.link import Link # noqa: PLC0415
         from ..models.relation_row import RelationRow # noqa: PLC0415
         from ..models.study_axis import StudyAxis # noqa: PLC0415
@@ -492,6 +508,26 @@ class StudyRequest:
         hindcast = _parse_hindcast(d.pop("hindcast", UNSET))
 
 
+        def _parse_level3(data: object) -> Level3Options | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                level3_type_0 = Level3Options.from_dict(data)
+
+
+
+                return level3_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(Level3Options | None | Unset, data)
+
+        level3 = _parse_level3(d.pop("level3", UNSET))
+
+
         _links = d.pop("links", UNSET)
         links: list[Link] | Unset = UNSET
         if _links is not UNSET:
@@ -613,6 +649,7 @@ class StudyRequest:
             failures=failures,
             headings_deg=headings_deg,
             hindcast=hindcast,
+            level3=level3,
             links=links,
             objective=objective,
             relation=relation,

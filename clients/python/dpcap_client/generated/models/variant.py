@@ -14,6 +14,7 @@ from typing import cast
 if TYPE_CHECKING:
   from ..models.level_1_objective import Level1Objective
   from ..models.level_2_site_objective import Level2SiteObjective
+  from ..models.level_3_objective import Level3Objective
   from ..models.operability_objective import OperabilityObjective
   from ..models.variant_values import VariantValues
 
@@ -39,6 +40,7 @@ class Variant:
                 variant failed).
             level1 (Level1Objective | None | Unset):
             level2_site (Level2SiteObjective | None | Unset):
+            level3 (Level3Objective | None | Unset):
             operability (None | OperabilityObjective | Unset):
      """
 
@@ -48,6 +50,7 @@ class Variant:
     installed_thrust_n: float | None | Unset = UNSET
     level1: Level1Objective | None | Unset = UNSET
     level2_site: Level2SiteObjective | None | Unset = UNSET
+    level3: Level3Objective | None | Unset = UNSET
     operability: None | OperabilityObjective | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
@@ -58,6 +61,7 @@ class Variant:
     def to_dict(self) -> dict[str, Any]:
         from ..models.level_1_objective import Level1Objective # noqa: PLC0415
         from ..models.level_2_site_objective import Level2SiteObjective # noqa: PLC0415
+        from ..models.level_3_objective import Level3Objective # noqa: PLC0415
         from ..models.operability_objective import OperabilityObjective # noqa: PLC0415
         from ..models.variant_values import VariantValues # noqa: PLC0415
         status = self.status
@@ -92,6 +96,14 @@ class Variant:
         else:
             level2_site = self.level2_site
 
+        level3: dict[str, Any] | None | Unset
+        if isinstance(self.level3, Unset):
+            level3 = UNSET
+        elif isinstance(self.level3, Level3Objective):
+            level3 = self.level3.to_dict()
+        else:
+            level3 = self.level3
+
         operability: dict[str, Any] | None | Unset
         if isinstance(self.operability, Unset):
             operability = UNSET
@@ -115,6 +127,8 @@ class Variant:
             field_dict["level1"] = level1
         if level2_site is not UNSET:
             field_dict["level2_site"] = level2_site
+        if level3 is not UNSET:
+            field_dict["level3"] = level3
         if operability is not UNSET:
             field_dict["operability"] = operability
 
@@ -126,6 +140,7 @@ class Variant:
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.level_1_objective import Level1Objective # noqa: PLC0415
         from ..models.level_2_site_objective import Level2SiteObjective # noqa: PLC0415
+        from ..models.level_3_objective import Level3Objective # noqa: PLC0415
         from ..models.operability_objective import OperabilityObjective # noqa: PLC0415
         from ..models.variant_values import VariantValues # noqa: PLC0415
         d = dict(src_dict)
@@ -196,6 +211,26 @@ class Variant:
         level2_site = _parse_level2_site(d.pop("level2_site", UNSET))
 
 
+        def _parse_level3(data: object) -> Level3Objective | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                level3_type_0 = Level3Objective.from_dict(data)
+
+
+
+                return level3_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(Level3Objective | None | Unset, data)
+
+        level3 = _parse_level3(d.pop("level3", UNSET))
+
+
         def _parse_operability(data: object) -> None | OperabilityObjective | Unset:
             if data is None:
                 return data
@@ -223,6 +258,7 @@ class Variant:
             installed_thrust_n=installed_thrust_n,
             level1=level1,
             level2_site=level2_site,
+            level3=level3,
             operability=operability,
         )
 
