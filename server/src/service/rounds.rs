@@ -20,6 +20,9 @@ use super::study::variant_cases;
 
 /// How often jobs awaiting a round are looked for without a change.
 const PERIOD: Duration = Duration::from_secs(2);
+/// The least time between two looks: changes come with every result batch (hundreds a second
+/// in a study), a round is due only when a job's last case is in.
+const SPACING: Duration = Duration::from_millis(50);
 
 /// Plans the rounds of every job awaiting one, until the session ends.
 pub fn spawn(store: Store, session: Session, changed: JobsChanged) -> JoinHandle<()> {
@@ -36,6 +39,7 @@ pub fn spawn(store: Store, session: Session, changed: JobsChanged) -> JoinHandle
                 }
                 Err(e) => tracing::error!("looking for jobs awaiting a round: {e}"),
             }
+            tokio::time::sleep(SPACING).await;
             tokio::select! {
                 moved = woken.changed() => if moved.is_err() { return },
                 () = tokio::time::sleep(PERIOD) => {}
