@@ -1286,6 +1286,24 @@ fn the_vessel_page_draws_the_utilisation_and_site_limit_polars() {
     });
 }
 
+/// A study variant's page once its polars are drawn: its notation and its limiting-wind traces.
+async fn open_variant(b: &Browser, base: &str, job: i64, k: usize) -> (String, Vec<Value>) {
+    b.open(base, &format!("jobs/{job}/variants/{k}")).await;
+    b.until(
+        "the variant's polars drawn",
+        20,
+        "const d = document.getElementById('plot-variant-wind'); return !!(d && d.data)",
+    )
+    .await;
+    let notation = b
+        .find("#variant-notation")
+        .await
+        .text()
+        .await
+        .expect("text");
+    (notation, traces(b, "plot-variant-wind").await)
+}
+
 /// A design study's pages: a two-axis study draws its heat map (the API's figure per cell) and
 /// its Pareto front (the API's front), lists its variants, and a variant opens its own Level 1
 /// polars; a one-axis study draws the DP numbers against the axis with the target's line, and a
@@ -1354,24 +1372,11 @@ fn a_studys_page_draws_the_heat_map_pareto_front_axis_and_tornado_and_opens_a_va
         b.assert_no_console_errors("study");
 
         // a variant's own Level 1 page
-        b.open(&base, &format!("jobs/{id}/variants/3")).await;
-        b.until(
-            "the variant's polars drawn",
-            20,
-            "const d = document.getElementById('plot-variant-wind'); return !!(d && d.data)",
-        )
-        .await;
-        let notation = b
-            .find("#variant-notation")
-            .await
-            .text()
-            .await
-            .expect("text");
+        let (notation, wind) = open_variant(&b, &base, id, 3).await;
         assert_eq!(
             notation,
             doc["variants"][3]["level1"]["notation"].as_str().unwrap()
         );
-        let wind = traces(&b, "plot-variant-wind").await;
         assert_eq!(wind[0]["name"], "intact");
         b.assert_no_console_errors("variant");
 
@@ -1428,24 +1433,11 @@ fn a_studys_page_draws_the_heat_map_pareto_front_axis_and_tornado_and_opens_a_va
                 "axes": [{"path": "thrusters.BT1.power_kw", "values": [600.0, 900.0]}]}),
         );
         let l3 = get(&s, &format!("jobs/{level3}/study"));
-        b.open(&base, &format!("jobs/{level3}/variants/1")).await;
-        b.until(
-            "the Level 3 variant's polars drawn",
-            20,
-            "const d = document.getElementById('plot-variant-wind'); return !!(d && d.data)",
-        )
-        .await;
-        let shown = b
-            .find("#variant-notation")
-            .await
-            .text()
-            .await
-            .expect("text");
+        let (shown, wind) = open_variant(&b, &base, level3, 1).await;
         assert_eq!(
             shown,
             l3["variants"][1]["level3"]["notation"].as_str().unwrap()
         );
-        let wind = traces(&b, "plot-variant-wind").await;
         assert_eq!(
             numbers(&wind[0]["r"])[..2],
             numbers(&l3["variants"][1]["level3"]["intact"]["limit_wind_mps"])[..]

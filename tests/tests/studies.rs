@@ -22,6 +22,27 @@ fn tunnel_study(to_kw: f64) -> Value {
            "target": "L1(0, 0, NA, 4)"})
 }
 
+/// The model library's `tunnel_study(1200.0)`: BT1 600 to 1200 kW by 100, BT2 with it, D >= 4.
+fn tunnel_library_study(details: bool, resolution: Option<f64>) -> Study {
+    Study {
+        design: Design::Full,
+        axes: vec![Axis {
+            path: "thrusters.BT1.power_kw".into(),
+            values: (6..=12).map(|k| f64::from(k) * 100.0).collect(),
+        }],
+        links: vec![Link {
+            path: "thrusters.BT2.power_kw".into(),
+            follows: "thrusters.BT1.power_kw".into(),
+        }],
+        objective: Objective::Level1 {
+            options: Level1Options::default(),
+            details,
+        },
+        target: Some("L1(0, 0, NA, 4)".parse().unwrap()),
+        resolution,
+    }
+}
+
 fn report(server: &Server, id: i64) -> Value {
     let (status, _, doc) = call("GET", &server.api(&format!("jobs/{id}/study")), None);
     assert_eq!(status, 200, "{doc}");
@@ -62,23 +83,7 @@ fn a_study_on_two_workers_equals_the_librarys_and_reruns_recompute_only_what_cha
 
     // the model library's study of the same vessel, in process
     let psv = Vessel::builtin("psv-80").unwrap();
-    let study = Study {
-        design: Design::Full,
-        axes: vec![Axis {
-            path: "thrusters.BT1.power_kw".into(),
-            values: (6..=12).map(|k| f64::from(k) * 100.0).collect(),
-        }],
-        links: vec![Link {
-            path: "thrusters.BT2.power_kw".into(),
-            follows: "thrusters.BT1.power_kw".into(),
-        }],
-        objective: Objective::Level1 {
-            options: Level1Options::default(),
-            details: true,
-        },
-        target: Some("L1(0, 0, NA, 4)".parse().unwrap()),
-        resolution: None,
-    };
+    let study = tunnel_library_study(true, None);
     let library = run_study(&psv, &study, &AllVariants).unwrap();
     assert_eq!(doc, serde_json::to_value(&library).unwrap());
     assert_eq!(doc["least"]["value"], 1000.0, "{}", doc["least"]);
@@ -192,23 +197,7 @@ fn a_refined_least_value_grows_the_job_by_rounds_and_equals_the_librarys_search(
     assert_eq!(job["progress"], json!({"done": 12, "total": 12}), "{job}");
     let doc = report(&server, id);
 
-    let study = Study {
-        design: Design::Full,
-        axes: vec![Axis {
-            path: "thrusters.BT1.power_kw".into(),
-            values: (6..=12).map(|k| f64::from(k) * 100.0).collect(),
-        }],
-        links: vec![Link {
-            path: "thrusters.BT2.power_kw".into(),
-            follows: "thrusters.BT1.power_kw".into(),
-        }],
-        objective: Objective::Level1 {
-            options: Level1Options::default(),
-            details: false,
-        },
-        target: Some("L1(0, 0, NA, 4)".parse().unwrap()),
-        resolution: Some(5.0),
-    };
+    let study = tunnel_library_study(false, Some(5.0));
     let psv = Vessel::builtin("psv-80").unwrap();
     let library = run_study(&psv, &study, &AllVariants).unwrap();
     assert_eq!(doc, serde_json::to_value(&library).unwrap());

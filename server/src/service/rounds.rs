@@ -7,14 +7,13 @@
 
 use std::time::Duration;
 
-use dpcap_shared::capability::study::Variant;
 use tokio::task::JoinHandle;
 use zenoh::Session;
 
 use super::coordinator::{JobsChanged, announce_work};
 use super::planner::JobRequest;
 use super::problem::Problem;
-use super::routes::jobs::{JobWeather, Weather, job_weather};
+use super::routes::results::study::with_stored_study;
 use super::store::{RoundOutcome, Store};
 use super::study::variant_cases;
 
@@ -91,18 +90,9 @@ async fn advance(store: &Store, id: i64) -> Result<RoundOutcome, Problem> {
         .vessel;
     let rows = store.results(id).await?;
     let planned_from = rows.len() as i64;
-    let weather = job_weather(store, &JobRequest::Study(request.clone())).await?;
-    let cases = tokio::task::spawn_blocking(move || {
-        let weather = weather.map(JobWeather::read).transpose()?;
-        let study = request.study(&vessel, weather.map(Weather::study_weather))?;
-        let variants = rows
-            .iter()
-            .map(|row| serde_json::from_str::<Variant>(row.result.as_deref().unwrap_or("null")))
-            .collect::<Result<Vec<_>, _>>()
-            .map_err(Problem::internal)?;
-        variant_cases(&vessel, &study, &study.refinement_round(&variants))
+    let cases = with_stored_study(store, request, vessel, &rows, |vessel, study, variants| {
+        variant_cases(vessel, &study, &study.refinement_round(&variants))
     })
-    .await
-    .map_err(Problem::internal)??;
+    .await?;
     Ok(store.append_round(id, planned_from, &cases).await?)
 }

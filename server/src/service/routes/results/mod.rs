@@ -10,7 +10,7 @@ mod formats;
 mod level3;
 mod operability;
 mod polar;
-mod study;
+pub(crate) mod study;
 mod timeseries;
 
 use axum::Router;

@@ -5,7 +5,8 @@
 use axum::Json;
 use axum::extract::State;
 use axum::response::{IntoResponse, Response};
-use dpcap_shared::capability::study::{StudyReport, Variant};
+use dpcap_shared::Vessel;
+use dpcap_shared::capability::study::{Study, StudyReport, Variant};
 
 use super::formats::{ParquetFile, TabularQuery, all_results, other_kind, parquet_response};
 use crate::service::extract::{Path, Query};
@@ -14,9 +15,35 @@ use crate::service::problem::{Problem, ProblemResponse};
 use crate::service::routes::jobs::{JobWeather, Weather, job_weather, load_job};
 use crate::service::routes::vessels::{Format, csv_response, find};
 use crate::service::state::Shared;
-use crate::service::store::JobRow;
+use crate::service::store::{CaseRow, JobRow, Store};
 use crate::service::study::StudyRequest;
 use dpcap_shared::work::parquet::records_parquet;
+
+/// `then` of a stored study job's model study and its variants so far (`rows`, in case order),
+/// off the async threads; an operability objective's weather is read again from its stored
+/// hindcast or site, as the job was planned.
+pub(crate) async fn with_stored_study<T: Send + 'static>(
+    store: &Store,
+    request: StudyRequest,
+    vessel: Vessel,
+    rows: &[CaseRow],
+    then: impl FnOnce(&Vessel, Study, Vec<Variant>) -> Result<T, Problem> + Send + 'static,
+) -> Result<T, Problem> {
+    let weather = job_weather(store, &JobRequest::Study(request.clone())).await?;
+    let results: Vec<Option<String>> = rows.iter().map(|row| row.result.clone()).collect();
+    tokio::task::spawn_blocking(move || {
+        let weather = weather.map(JobWeather::read).transpose()?;
+        let study = request.study(&vessel, weather.map(Weather::study_weather))?;
+        let variants = results
+            .iter()
+            .map(|r| serde_json::from_str::<Variant>(r.as_deref().unwrap_or("null")))
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(Problem::internal)?;
+        then(&vessel, study, variants)
+    })
+    .await
+    .map_err(Problem::internal)?
+}
 
 /// A study job's request, or 422 when the job is of another kind.
 fn study_request(job: &JobRow) -> Result<StudyRequest, Problem> {
@@ -50,19 +77,14 @@ pub async fn job_study(
         .await?
         .vessel;
     let format = q.format.unwrap_or_default();
-    let weather = job_weather(&s.store, &JobRequest::Study(request.clone())).await?;
-    let report = tokio::task::spawn_blocking(move || -> Result<StudyReport, Problem> {
-        let weather = weather.map(JobWeather::read).transpose()?;
-        let study = request.study(&vessel, weather.map(Weather::study_weather))?;
-        let variants = rows
-            .iter()
-            .map(|row| serde_json::from_str::<Variant>(row.result.as_deref().unwrap_or("null")))
-            .collect::<Result<Vec<_>, _>>()
-            .map_err(Problem::internal)?;
-        Ok(study.report(&vessel.name, variants))
-    })
-    .await
-    .map_err(Problem::internal)??;
+    let report = with_stored_study(
+        &s.store,
+        request,
+        vessel,
+        &rows,
+        |vessel, study, variants| Ok(study.report(&vessel.name, variants)),
+    )
+    .await?;
     Ok(match format {
         Format::Json => Json(report).into_response(),
         Format::Csv => csv_response(report.to_csv()),
