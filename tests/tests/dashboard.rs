@@ -1443,5 +1443,44 @@ fn a_studys_page_draws_the_heat_map_pareto_front_axis_and_tornado_and_opens_a_va
             numbers(&l3["variants"][1]["level3"]["intact"]["limit_wind_mps"])[..]
         );
         b.assert_no_console_errors("level3 variant");
+
+        // an operability study: the share against the axis, and a variant's shares per heading
+        let site = run_job(
+            &s,
+            &json!({"kind": "study", "vessel": "psv-80", "objective": "operability",
+                "site": "north-atlantic", "headings_deg": {"from": 0.0, "to": 330.0, "step": 30.0},
+                "axes": [{"path": "thrusters.BT1.power_kw", "values": [600.0, 900.0]}]}),
+        );
+        let o = get(&s, &format!("jobs/{site}/study"));
+        b.open(&base, &format!("jobs/{site}")).await;
+        b.until(
+            "the share against the axis drawn",
+            20,
+            "const d = document.getElementById('plot-study-axis'); return !!(d && d.data)",
+        )
+        .await;
+        let axis = traces(&b, "plot-study-axis").await;
+        let shares: Vec<Option<f64>> = o["variants"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v["operability"]["intact"]["best_heading"].as_f64())
+            .collect();
+        assert_eq!(numbers(&axis[0]["y"]), shares);
+        b.open(&base, &format!("jobs/{site}/variants/1")).await;
+        b.until(
+            "the variant's shares drawn",
+            20,
+            "const d = document.getElementById('plot-variant-shares'); return !!(d && d.data)",
+        )
+        .await;
+        let rose = traces(&b, "plot-variant-shares").await;
+        let per_heading: Vec<Option<f64>> =
+            numbers(&o["variants"][1]["operability"]["intact"]["per_heading"])
+                .into_iter()
+                .map(|x| x.map(|x| 100.0 * x))
+                .collect();
+        assert_eq!(numbers(&rose[0]["r"])[..12], per_heading[..]);
+        b.assert_no_console_errors("operability variant");
     });
 }
