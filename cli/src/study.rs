@@ -218,7 +218,8 @@ fn objective(args: &StudyArgs, vessel: &dpcap_shared::Vessel) -> Result<Objectiv
             options: Level1Options {
                 edition: site.edition,
                 dynamic_factor: load.dynamic_factor,
-                ..Level1Options::default()
+                directions_deg: parse_list(args.relation.directions())
+                    .map_err(|e| anyhow!("--directions: {e}"))?,
             },
             details: !args.no_details,
         },

@@ -1264,6 +1264,33 @@ fn study_writes_its_contract_json_and_finds_the_least_power_for_a_target() {
         table.contains("bisection to 5 over 5 further variants"),
         "{table}"
     );
+    // --directions sets a Level 1 study's directions as dpcap level1's
+    let two = stdout_json(&dpcap(&[
+        "study",
+        "--vessel",
+        "psv-80",
+        "--vary",
+        "thrusters.BT1.power_kw=900",
+        "--directions",
+        "0,90",
+        "--no-details",
+        "--format",
+        "json",
+    ]));
+    let own_two = stdout_json(&dpcap(&[
+        "level1",
+        "--vessel",
+        "psv-80",
+        "--directions",
+        "0,90",
+        "--format",
+        "json",
+    ]));
+    assert_eq!(two["directions_deg"], json!([0.0, 90.0]));
+    assert_eq!(
+        two["variants"][0]["level1"]["intact"]["limit_wind_mps"],
+        own_two["intact"]["limit_wind_mps"]
+    );
     // a Level 3 objective: the variant at psv-80's own power is dpcap level3's
     let level3 = |command: &[&str]| {
         let mut args = command.to_vec();
