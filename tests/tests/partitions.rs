@@ -20,6 +20,8 @@ const WORKER: &str = env!("CARGO_BIN_EXE_it-worker");
 /// The coordinator's lease in these tests, s: a cut of `CUT` outlasts it.
 const LEASE_S: &str = "3";
 const CUT: Duration = Duration::from_secs(8);
+/// Time for what was on its way at a cut (a batch already at the coordinator) to land.
+const SETTLE: Duration = Duration::from_millis(500);
 
 fn ip(args: &[&str]) -> bool {
     Command::new("ip")
@@ -281,6 +283,8 @@ fn a_coordinator_cut_off_from_every_worker_gets_the_job_done_after_the_heal() {
     let (id, total) = started(&server);
     net.link(1, false);
     net.link(2, false);
+    // a batch that reached the coordinator before the cut may still be committing: let it land
+    std::thread::sleep(SETTLE);
     let (_, _, during) = call("GET", &server.api(&format!("jobs/{id}")), None);
     std::thread::sleep(CUT);
     let (_, _, after) = call("GET", &server.api(&format!("jobs/{id}")), None);
