@@ -147,6 +147,24 @@ impl RelationArgs {
     pub fn directions(&self) -> &str {
         &self.directions
     }
+
+    /// `--relation`, where it is given.
+    pub fn given(&self) -> Option<&'static str> {
+        self.relation.is_some().then_some("--relation")
+    }
+}
+
+impl WeatherArgs {
+    /// The weather source's flag, where one is given.
+    pub fn given(&self) -> Option<&'static str> {
+        [
+            (self.hindcast.is_some(), "--hindcast"),
+            (self.scatter.is_some(), "--scatter"),
+            (self.site.is_some(), "--site"),
+        ]
+        .into_iter()
+        .find_map(|(given, flag)| given.then_some(flag))
+    }
 }
 
 /// The flags of `dpcap operability`: one weather source is required.

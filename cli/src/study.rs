@@ -211,6 +211,19 @@ pub fn command(args: StudyArgs, out: &mut String) -> Result<ExitCode> {
 
 /// The objective `--objective` names, with its flags' options (checked under their flags).
 fn objective(args: &StudyArgs, vessel: &dpcap_shared::Vessel) -> Result<Objective> {
+    // a weather source or a relation that the objective would not read is refused, not ignored
+    let misfit = match args.objective.as_str() {
+        "operability" => args.relation.given(),
+        "level2-site" => args.weather.given(),
+        _ => args.weather.given().or(args.relation.given()),
+    };
+    if let Some(flag) = misfit {
+        return Err(anyhow!(
+            "{flag}: the {} objective does not take it (operability takes a weather source, \
+             level2-site a relation)",
+            args.objective
+        ));
+    }
     let load = &args.load;
     let site = crate::site::site_options(load)?;
     let objective = match args.objective.as_str() {

@@ -1328,6 +1328,18 @@ fn study_writes_its_contract_json_and_finds_the_least_power_for_a_target() {
             "--vessel",
             "psv-80",
             "--vary",
+            "hull.lpp=80",
+            "--site",
+            "north-atlantic",
+        ]),
+        "--site: the level1 objective does not take it",
+    );
+    assert_clean_failure(
+        &dpcap(&[
+            "study",
+            "--vessel",
+            "psv-80",
+            "--vary",
             "hull.lpp=80,90",
             "--resolution",
             "1",
