@@ -152,6 +152,15 @@ impl RelationArgs {
     pub fn given(&self) -> Option<&'static str> {
         self.relation.is_some().then_some("--relation")
     }
+
+    /// Where the relation comes from, in words: its file, or Table 2-1.
+    fn source(&self) -> String {
+        self.relation
+            .as_ref()
+            .map_or("Table 2-1 (full scale)".to_string(), |p| {
+                p.display().to_string()
+            })
+    }
 }
 
 impl WeatherArgs {
@@ -611,12 +620,11 @@ fn read_options(args: &WeatherArgs, text: &[u8]) -> Result<ReadOptions> {
     })
 }
 
-/// The Level 2-Site question the flags ask: the directions, the relation (with its rows where
-/// a file gives them; Table 2-1 without) and the offsets.
+/// The Level 2-Site question the flags ask: the directions, the relation (a file's, else
+/// Table 2-1) and the offsets.
 pub(crate) struct SiteQuestion {
     pub directions: Vec<f64>,
     pub relation: SiteRelation,
-    pub rows: Option<Vec<dpcap_shared::environment::level1_loads::SeaState>>,
     pub offsets: Offsets,
 }
 
@@ -637,21 +645,17 @@ pub(crate) fn site_question(args: &RelationArgs) -> Result<SiteQuestion> {
             return Err(anyhow!("{flag}: must be a finite number, got {v}"));
         }
     }
-    let (relation, rows) = match &args.relation {
+    let relation = match &args.relation {
         Some(path) => {
             let text =
                 std::fs::read(path).with_context(|| format!("reading {}", path.display()))?;
-            let relation =
-                SiteRelation::read_csv(&text).map_err(|e| anyhow!("{}: {e}", path.display()))?;
-            let rows = relation.rows();
-            (relation, Some(rows))
+            SiteRelation::read_csv(&text).map_err(|e| anyhow!("{}: {e}", path.display()))?
         }
-        None => (SiteRelation::table_2_1(), None),
+        None => SiteRelation::table_2_1(),
     };
     Ok(SiteQuestion {
         directions,
         relation,
-        rows,
         offsets: Offsets {
             waves_deg: args.waves_offset,
             current_deg: args.current_offset,
@@ -667,7 +671,6 @@ pub fn site_command(args: SiteArgs, out: &mut String) -> Result<ExitCode> {
         directions,
         relation,
         offsets,
-        ..
     } = site_question(&args.relation)?;
     let model =
         SiteModel::new(&vessel, site_options(&c.load)?).map_err(|e| site_error(&vessel.name, e))?;
@@ -679,17 +682,7 @@ pub fn site_command(args: SiteArgs, out: &mut String) -> Result<ExitCode> {
             let mut doc = serde_json::to_value(&r)?;
             if let Some(o) = doc.as_object_mut() {
                 o.insert("vessel".into(), serde_json::json!(vessel.name));
-                o.insert(
-                    "relation".into(),
-                    serde_json::json!(
-                        args.relation
-                            .relation
-                            .as_ref()
-                            .map_or("Table 2-1 (full scale)".to_string(), |p| p
-                                .display()
-                                .to_string())
-                    ),
-                );
+                o.insert("relation".into(), serde_json::json!(args.relation.source()));
                 o.insert(
                     "dynamic_factor".into(),
                     serde_json::json!(c.load.dynamic_factor),
@@ -747,13 +740,7 @@ pub fn site_command(args: SiteArgs, out: &mut String) -> Result<ExitCode> {
         eprintln!("wrote {}", path.display());
     }
     if let Some(path) = &c.report {
-        let relation = args
-            .relation
-            .relation
-            .as_ref()
-            .map_or("Table 2-1 (full scale)".to_string(), |p| {
-                p.display().to_string()
-            });
+        let relation = args.relation.source();
         let page = CasesPage {
             title: format!("Limiting wind at a site: {}", vessel.name),
             notes: vec![

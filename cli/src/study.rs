@@ -17,7 +17,6 @@ use dpcap_shared::capability::site::utilisation::SiteModel;
 use dpcap_shared::capability::study::design::{Axis, Design, Link};
 use dpcap_shared::capability::study::objectives::{Level2SiteSpec, OperabilitySpec, StudyWeather};
 use dpcap_shared::capability::study::parameters::{check_paths, parameters};
-use dpcap_shared::capability::study::searches::figure;
 use dpcap_shared::capability::study::targets::Target;
 use dpcap_shared::capability::study::{Objective, Study, StudyReport, Variant, run_study};
 use dpcap_shared::work::parallel::AllVariants;
@@ -172,10 +171,7 @@ pub fn command(args: StudyArgs, out: &mut String) -> Result<ExitCode> {
     let target = args
         .target
         .as_deref()
-        .map(|t| {
-            let t: Target = t.parse()?;
-            t.fits(objective.name()).map(|()| t)
-        })
+        .map(|t| Target::for_objective(t, objective.name()))
         .transpose()
         .map_err(|e| anyhow!("--target: {e}"))?;
     let study = Study {
@@ -265,7 +261,8 @@ fn objective(args: &StudyArgs, vessel: &dpcap_shared::Vessel) -> Result<Objectiv
             let q = crate::site::site_question(&args.relation)?;
             Objective::Level2Site(Level2SiteSpec {
                 site,
-                relation: q.rows,
+                // a file's rows; none (Table 2-1) keeps the objective as the API plans it
+                relation: args.relation.given().map(|_| q.relation.rows()),
                 offsets: q.offsets,
                 directions_deg: q.directions,
                 failures: load.failures,
@@ -304,20 +301,20 @@ pub(crate) fn judged_by(r: &StudyReport) -> &'static str {
 
 /// A variant's answer in a few words: its notation, its share or its winds, else its status.
 pub(crate) fn result_text(v: &Variant) -> String {
-    if let Some(l) = &v.level1 {
-        return l.notation.clone();
-    }
-    if let Some(l) = &v.level3 {
-        return l.notation.clone();
+    if let Some((notation, _)) = v.numbers() {
+        return notation.to_string();
     }
     if let Some(o) = &v.operability {
         return format!("{:.1} % workable at the best heading", 100.0 * o.share());
     }
-    match (&v.level2_site, figure(v)) {
-        (Some(l), Some(mean)) => format!(
-            "limiting wind {mean:.2} m/s mean, {:.2} m/s least",
-            l.least_mps().unwrap_or(0.0)
-        ),
+    match v
+        .level2_site
+        .as_ref()
+        .map(|l| (l.mean_mps(), l.least_mps()))
+    {
+        Some((Some(mean), Some(least))) => {
+            format!("limiting wind {mean:.2} m/s mean, {least:.2} m/s least")
+        }
         _ => v.status.clone(),
     }
 }
@@ -340,15 +337,7 @@ fn table(r: &StudyReport) -> String {
     }
     if let Some(l) = &r.least {
         let _ = match (l.value, &l.reason) {
-            (Some(v), _) => writeln!(
-                s,
-                "least value meeting the target: {v}{}{}",
-                l.below
-                    .map_or(String::new(), |b| format!(" ({b} does not)")),
-                l.refinement
-                    .as_ref()
-                    .map_or(String::new(), |f| format!("; {}", f.summary()))
-            ),
+            (Some(v), _) => writeln!(s, "least value meeting the target: {v}{}", l.qualifiers()),
             (None, Some(reason)) => writeln!(s, "no least value: {reason}"),
             (None, None) => Ok(()),
         };

@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
 use dpcap_shared::capability::level1::results::Numbers;
-use dpcap_shared::capability::study::searches::{figure, mean_limits};
+use dpcap_shared::capability::study::searches::{figure, mean, mean_limits};
 use dpcap_shared::capability::study::{StudyReport, Tornado, Variant};
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -20,7 +20,7 @@ pub fn study_charts(r: &StudyReport) -> Result<Vec<(&'static str, String)>> {
     let mut charts = vec![];
     if r.axes.len() == 1 && r.tornado.is_none() {
         let chart = match r.objective.as_str() {
-            "level1" => axis_chart(r)?,
+            "level1" | "level3" => axis_chart(r)?,
             _ => site_axis_chart(r)?,
         };
         charts.push(("study-axis.svg", chart));
@@ -89,7 +89,7 @@ fn along(r: &StudyReport, figure: impl Fn(&Variant) -> Option<f64>) -> Vec<(f64,
 }
 
 fn axis_chart(r: &StudyReport) -> Result<String> {
-    let numbers = |v: &Variant| v.level1.as_ref().map(|l| l.numbers);
+    let numbers = |v: &Variant| v.numbers().map(|(_, n)| n);
     let mut dp = vec![];
     let (lo, hi) = r.axes[0].range();
     for (k, name) in ["A", "B", "C", "D"].iter().enumerate() {
@@ -144,8 +144,10 @@ fn axis_chart(r: &StudyReport) -> Result<String> {
         },
     ];
     let title = format!(
-        "{}: DNV-ST-0111 Level 1 against {}",
-        r.vessel, r.axes[0].path
+        "{}: {} against {}",
+        r.vessel,
+        crate::study::judged_by(r),
+        r.axes[0].path
     );
     svg(stacked_size(&panels), |root| {
         stacked_on(root, &title, &r.axes[0].path, &panels)
@@ -163,15 +165,12 @@ fn site_axis_chart(r: &StudyReport) -> Result<String> {
                 along(r, |v| o(v)?.worst_case.map(|w| w.best_heading)),
             )
         }
-        _ => {
-            let mean = |w: &[f64]| (!w.is_empty()).then(|| w.iter().sum::<f64>() / w.len() as f64);
-            (
-                along(r, |v| mean(&v.level2_site.as_ref()?.intact)),
-                along(r, |v| {
-                    mean(&v.level2_site.as_ref()?.worst_case.as_ref()?.limit_wind_mps)
-                }),
-            )
-        }
+        _ => (
+            along(r, |v| mean(&v.level2_site.as_ref()?.intact)),
+            along(r, |v| {
+                mean(&v.level2_site.as_ref()?.worst_case.as_ref()?.limit_wind_mps)
+            }),
+        ),
     };
     let mut lines = vec![Line {
         label: "intact".into(),
@@ -221,15 +220,15 @@ fn heat_map(r: &StudyReport) -> Result<String> {
             let j = ys
                 .iter()
                 .position(|y| Some(y) == v.values.get(&r.axes[1].path))?;
-            let label = match &v.level1 {
-                Some(l) => l.numbers.d.map_or("NA".into(), |d| d.to_string()),
+            let label = match v.numbers() {
+                Some((_, n)) => n.d.map_or("NA".into(), |d| d.to_string()),
                 None => figure(v).map_or("-".to_string(), |f| format!("{f:.2}")),
             };
             Some((i, j, figure(v), label))
         })
         .collect();
     let (lo, hi) = min_max(cells.iter().filter_map(|c| c.2)).unwrap_or((0.0, 0.0));
-    let label = if r.objective == "level1" {
+    let label = if matches!(r.objective.as_str(), "level1" | "level3") {
         "D"
     } else {
         "value"

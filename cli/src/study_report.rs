@@ -75,18 +75,9 @@ fn write_searches(out: &mut String, r: &StudyReport) -> std::fmt::Result {
         match l.value {
             Some(v) => writeln!(
                 out,
-                "<p>Least {} meeting the target: <strong>{v}</strong>{}{}{}.</p>",
+                "<p>Least {} meeting the target: <strong>{v}</strong>{}.</p>",
                 esc(&r.axes[0].path),
-                l.below
-                    .map_or(String::new(), |b| format!(" ({b} does not)")),
-                if l.failing_above.is_empty() {
-                    String::new()
-                } else {
-                    format!("; above it {:?} fail again", l.failing_above)
-                },
-                l.refinement
-                    .as_ref()
-                    .map_or(String::new(), |f| format!("; {}", f.summary()))
+                esc(&l.qualifiers())
             )?,
             None => writeln!(
                 out,

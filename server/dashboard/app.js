@@ -755,7 +755,7 @@
             h("a", { href: `#/jobs/${job.id}/variants/${lp.variant}` }, `variant ${lp.variant}`), `; ${lp.meeting} of ${doc.variants.length} meet it).`]));
       }
       note.replaceChildren(
-        h("p", {}, `${doc.variants.length} variants (${doc.design}), DNV-ST-0111 Level 1 edition ${doc.edition}; ${failed} failed validation.`),
+        h("p", {}, `${doc.variants.length} variants (${doc.design}), objective ${doc.objective}, edition ${doc.edition}; ${failed} failed.`),
         ...found,
         h("p", {}, "Report: ", h("a", { href: base, download: `study-${job.id}.json` }, "JSON"), " · ",
           h("a", { href: `${base}?format=csv`, download: `study-${job.id}.csv` }, "CSV"), " · ",
@@ -770,14 +770,25 @@
         h("td", {}, h("a", { href: `#/jobs/${job.id}/variants/${k}` }, String(k))),
         paths.map((p) => h("td", { class: "num" }, fmt(v.values[p], 1))),
         h("td", { class: "num" }, v.installed_power_kw === null ? "–" : fmt(v.installed_power_kw, 0)),
-        h("td", {}, v.level1 ? v.level1.notation : v.status),
-        h("td", { class: "num" }, v.level1 ? fmt(DpPlots.variantCapability(v), 2) : "–"),
+        h("td", {}, variantAnswer(v)),
+        h("td", { class: "num" }, DpPlots.variantCapability(v) === null ? "–" : fmt(DpPlots.variantCapability(v), 2)),
         h("td", {}, doc.pareto.includes(k) ? "Pareto" : "")));
-      variants.replaceChildren(table("Variants", ["variant", ...paths, "installed power (kW)", "Level 1", "worst case's mean limiting wind (m/s)", ""],
+      const figure = doc.figure ? doc.figure.label : "worst case's mean limiting wind, m/s";
+      variants.replaceChildren(table("Variants", ["variant", ...paths, "installed power (kW)", doc.objective || "level1", figure, ""],
         rows, { id: "study-table" }));
     };
     await draw();
     followJob(job, header, () => draw().catch((e) => flash(problemBox(e), true)));
+  }
+
+  // A variant's answer in a few words: its notation (Level 1 or 3), its share, else its status.
+  function variantAnswer(v) {
+    const levelled = v.level1 || v.level3;
+    if (levelled) return levelled.notation;
+    if (v.operability) return `${fmt(100 * (v.operability.worst_case || v.operability.intact).best_heading, 1)} % workable`;
+    const site = v.level2_site;
+    if (site) return `least ${fmt(Math.min(...(site.worst_case ? site.worst_case.limit_wind_mps : site.intact)), 2)} m/s`;
+    return v.status;
   }
 
   // One variant of a study: its values and its Level 1, as the vessel page draws a vessel's.

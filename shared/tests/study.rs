@@ -491,3 +491,24 @@ fn a_level3_study_is_the_vessels_own_level3_and_more_tunnel_power_holds_more_bea
     );
     assert!(beam(0) > 0.0);
 }
+
+/// The installed thrust a site or Level 3 variant reports (the thrust model's nominal thrust
+/// ahead) is the one Level 1's thruster table sums, in both editions and on both vessels.
+#[test]
+fn installed_thrust_is_level1s_nominal_thrust_summed() {
+    use dpcap_shared::capability::study::installed_thrust_n;
+    for name in ["psv-80", "tug-model"] {
+        let vessel = Vessel::builtin(name).unwrap();
+        for edition in [Edition::Dnv2016, Edition::Dnv2021] {
+            let options = Level1Options {
+                edition,
+                ..Level1Options::default()
+            };
+            let r = level1(&vessel, &options).unwrap();
+            let table: f64 = r.thrusters.iter().map(|t| t.nominal_thrust_n).sum();
+            let summed = installed_thrust_n(&vessel, edition);
+            assert_eq!(summed, table, "{name} {edition:?}");
+            assert!(summed > 0.0);
+        }
+    }
+}

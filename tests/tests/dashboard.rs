@@ -1467,6 +1467,12 @@ fn a_studys_page_draws_the_heat_map_pareto_front_axis_and_tornado_and_opens_a_va
             .map(|v| v["operability"]["intact"]["best_heading"].as_f64())
             .collect();
         assert_eq!(numbers(&axis[0]["y"]), shares);
+        // the variants table reads each objective's answer, not Level 1's
+        let answer = b
+            .js("return document.querySelector('#study-table tbody tr td:nth-child(4)').textContent")
+            .await;
+        let first = 100.0 * shares[0].unwrap();
+        assert_eq!(answer, json!(format!("{first:.1} % workable")), "{answer}");
         b.open(&base, &format!("jobs/{site}/variants/1")).await;
         b.until(
             "the variant's shares drawn",

@@ -11,6 +11,7 @@ from __future__ import annotations
 import io
 import json
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any, Iterator
 
 import httpx
@@ -18,6 +19,7 @@ import polars as pl
 
 from .generated import AuthenticatedClient
 from .generated import Client as _PlainClient
+from .generated.api.hindcasts import upload_hindcast
 from .generated.api.jobs import get_job, submit_job
 from .generated.api.results import (
     case_timeseries,
@@ -31,6 +33,7 @@ from .generated.api.results import (
 from .generated.api.vessels import vessel_level1
 from .generated.models import (
     CasesFormat,
+    Edition,
     Format,
     Level3Request,
     OperabilityJobRequest,
@@ -38,6 +41,7 @@ from .generated.models import (
     StudyRequest,
     SweepRequest,
 )
+from .generated.types import UNSET, File
 
 
 class ProblemError(Exception):
@@ -226,10 +230,7 @@ class Client:
         """Stores a hindcast (a CSV or Parquet file's path, or its bytes) and returns its id;
         ``columns``, ``wind_convention``, ``current``, ``skip_gaps`` ... by keyword, as the
         upload's query parameters."""
-        from .generated.api.hindcasts import upload_hindcast
-        from .generated.types import File
-
-        data = source if isinstance(source, bytes) else open(source, "rb").read()
+        data = source if isinstance(source, bytes) else Path(source).read_bytes()
         request = upload_hindcast._get_kwargs(
             body=File(payload=io.BytesIO(data)), **_no_none({"name": name, **params})
         )
@@ -329,9 +330,6 @@ class Client:
     def level1(self, vessel: str, edition: str | None = None, directions: str | None = None,
                revision: int | None = None) -> Level1:
         """The vessel's DNV-ST-0111 Level 1 (``directions`` as ``0:350:10`` or ``0,90``)."""
-        from .generated.models import Edition
-        from .generated.types import UNSET
-
         request = vessel_level1._get_kwargs(
             vessel,
             revision=UNSET if revision is None else revision,

@@ -28,15 +28,6 @@ def get_json(path: str, **params):
     return answer.json()
 
 
-def same(a, b) -> bool:
-    """Equal values, nulls and floats compared as the JSON gives them."""
-    if a is None or b is None:
-        return a is None and b is None
-    if isinstance(a, float) or isinstance(b, float):
-        return math.isclose(a, b, rel_tol=0, abs_tol=0) or a == b
-    return a == b
-
-
 @pytest.fixture(scope="module")
 def sweep(c: Client):
     job = c.submit_sweep(vessel="tug-model", speeds_kn=[6, 9], directions_deg=[0, 90], duration_s=20)
@@ -59,7 +50,7 @@ def test_a_sweep_reads_back_as_its_polar_cases_and_series(c: Client, sweep):
     assert cases.height == len(listed) == 4
     assert cases.schema["passed"] == pl.Boolean and cases.schema["speed_kn"] == pl.Float64
     for key in ["case", "speed_kn", "direction_deg", "seed", "passed", "max_position_error_m"]:
-        assert all(same(a, b[key]) for a, b in zip(cases[key].to_list(), listed)), key
+        assert cases[key].to_list() == [b[key] for b in listed], key
 
     series = c.timeseries(sweep, 0)
     raw = get_json(f"/api/v1/jobs/{sweep.id}/cases/0/timeseries")

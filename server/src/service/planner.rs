@@ -5,7 +5,11 @@
 
 use dpcap_shared::base::validation::ValidationErrors;
 use dpcap_shared::capability::dynamic_capability::CaseSettings;
+use dpcap_shared::capability::site::builtin_sites::BuiltinSite;
+use dpcap_shared::capability::site::operability::Series;
+use dpcap_shared::capability::site::scatter::scatter_weather;
 use dpcap_shared::capability::site::weather::WeatherState;
+use dpcap_shared::capability::study::objectives::StudyWeather;
 use dpcap_shared::simulation::scenario::{Criteria, Scenario};
 use dpcap_shared::thrust::Edition;
 use dpcap_shared::work::items::model_version;
@@ -633,48 +637,70 @@ pub fn not_simulatable(name: &str, missing: &ValidationErrors) -> Problem {
     problem
 }
 
+/// The weather as read.
+pub enum Weather {
+    Series(Series),
+    Site(BuiltinSite),
+}
+
+impl Weather {
+    /// The weather as a study's operability objective carries it: the hindcast's steps with
+    /// their months and times, or the site's cells.
+    pub fn study_weather(self) -> StudyWeather {
+        match self {
+            Weather::Series(series) => StudyWeather::Hindcast { series },
+            Weather::Site(site) => StudyWeather::Scatter { cells: site.cells },
+        }
+    }
+
+    /// The weather states the work items carry, in order.
+    pub fn states(&self) -> Vec<Option<WeatherState>> {
+        match self {
+            Weather::Series(series) => series.weather.clone(),
+            Weather::Site(site) => scatter_weather(&site.cells),
+        }
+    }
+}
+
 /// Plans any job on its vessel: 422 when the vessel cannot be simulated (an operability
-/// question needs only the Level 1 data, and its weather read: a hindcast's steps or a site's
-/// cells).
+/// question and a design study need only the Level 1 data; an operability question, or a
+/// study's operability objective, its `weather` read: a hindcast's steps or a site's cells).
 pub fn job_items(
     vessel: &Vessel,
     request: &JobRequest,
-    weather: Option<&[Option<WeatherState>]>,
+    weather: Option<Weather>,
 ) -> Result<WorkItems, Problem> {
-    if let JobRequest::Operability(r) = request {
-        let weather =
-            weather.ok_or_else(|| Problem::internal("an operability job without its weather"))?;
-        return operability_items(vessel, r, weather);
-    }
-    // a study needs the Level 1 data only (an operability study is planned with its weather by
-    // `study_items` itself)
-    if let JobRequest::Study(r) = request {
-        return super::study::study_items(vessel, r, None);
-    }
-    vessel
-        .time_domain()
-        .map_err(|missing| not_simulatable(&vessel.name, &missing))?;
-    let failure = match request {
-        JobRequest::Sweep(r) => r.failure.as_ref(),
-        JobRequest::Scenario(_)
-        | JobRequest::Level3(_)
-        | JobRequest::Operability(_)
-        | JobRequest::Study(_) => None,
+    let simulatable = || {
+        vessel
+            .time_domain()
+            .map_err(|missing| not_simulatable(&vessel.name, &missing))
     };
-    if let Some(f) = failure {
-        f.check_against(vessel)
-            .map_err(|errors| Problem::invalid(&errors))?;
-    }
     match request {
-        JobRequest::Sweep(r) => sweep_items(vessel, &plan(r)?),
-        JobRequest::Scenario(r) => scenario_items(vessel, r),
-        JobRequest::Level3(r) => level3_items(vessel, r),
-        JobRequest::Operability(r) => operability_items(
-            vessel,
-            r,
-            weather.ok_or_else(|| Problem::internal("no weather"))?,
-        ),
-        JobRequest::Study(r) => super::study::study_items(vessel, r, None),
+        JobRequest::Operability(r) => {
+            let weather = weather
+                .ok_or_else(|| Problem::internal("an operability job without its weather"))?;
+            operability_items(vessel, r, &weather.states())
+        }
+        // an operability study carries the whole weather in its work base
+        JobRequest::Study(r) => {
+            super::study::study_items(vessel, r, weather.map(Weather::study_weather))
+        }
+        JobRequest::Sweep(r) => {
+            simulatable()?;
+            if let Some(f) = &r.failure {
+                f.check_against(vessel)
+                    .map_err(|errors| Problem::invalid(&errors))?;
+            }
+            sweep_items(vessel, &plan(r)?)
+        }
+        JobRequest::Scenario(r) => {
+            simulatable()?;
+            scenario_items(vessel, r)
+        }
+        JobRequest::Level3(r) => {
+            simulatable()?;
+            level3_items(vessel, r)
+        }
     }
 }
 

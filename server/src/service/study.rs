@@ -210,10 +210,7 @@ impl StudyRequest {
         let target = self
             .target
             .as_deref()
-            .map(|text| {
-                let t: Target = text.parse()?;
-                t.fits(objective.name()).map(|()| t)
-            })
+            .map(|text| Target::for_objective(text, objective.name()))
             .transpose()
             .map_err(|e| Problem::field("target", e))?;
         let study = Study {
@@ -318,9 +315,6 @@ impl StudyRequest {
         vessel: &Vessel,
         weather: Option<StudyWeather>,
     ) -> Result<Objective, Problem> {
-        if self.objective == ObjectiveName::Level3 {
-            return self.level3_objective(vessel);
-        }
         let dynamic_factor = self.dynamic_factor.unwrap_or(DYNAMIC_FACTOR);
         let site = SiteOptions {
             edition: self.edition,
@@ -328,11 +322,13 @@ impl StudyRequest {
             external: self.external.unwrap_or_default(),
         };
         // the options once, under their fields (a vessel without the Level 1 data fails each
-        // variant with the reason, as a Level 1 study's)
-        match SiteModel::new(vessel, site) {
-            Err(SiteError::Invalid(errors)) => return Err(Problem::invalid(&errors)),
-            Err(SiteError::Solver(e)) => return Err(Problem::internal(e)),
-            _ => {}
+        // variant with the reason, as a Level 1 study's); Level 3 checks its own
+        if self.objective != ObjectiveName::Level3 {
+            match SiteModel::new(vessel, site) {
+                Err(SiteError::Invalid(errors)) => return Err(Problem::invalid(&errors)),
+                Err(SiteError::Solver(e)) => return Err(Problem::internal(e)),
+                _ => {}
+            }
         }
         Ok(match self.objective {
             ObjectiveName::Level1 => Objective::Level1 {

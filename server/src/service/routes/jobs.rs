@@ -12,7 +12,9 @@ use utoipa::{IntoParams, ToSchema};
 use super::vessels::find;
 use crate::service::coordinator::{announce_cancel, announce_work};
 use crate::service::extract::{Path, Query, RawBody, json_text};
-use crate::service::planner::{JobRequest, OperabilityJobRequest, WeatherSource, job_items};
+use crate::service::planner::{
+    JobRequest, OperabilityJobRequest, Weather, WeatherSource, job_items,
+};
 use crate::service::problem::{Problem, ProblemResponse};
 use crate::service::state::{AppState, Shared};
 use crate::service::status::{JobKind, JobStatus};
@@ -22,9 +24,6 @@ use dpcap_shared::capability::site::builtin_sites::{
 };
 use dpcap_shared::capability::site::hindcast::{ReadOptions, read_csv};
 use dpcap_shared::capability::site::operability::Series;
-use dpcap_shared::capability::site::scatter::scatter_weather;
-use dpcap_shared::capability::site::weather::WeatherState;
-use dpcap_shared::capability::study::objectives::StudyWeather;
 
 pub fn router() -> Router<Shared> {
     Router::new()
@@ -159,12 +158,6 @@ pub enum JobWeather {
     Site(BuiltinSite),
 }
 
-/// The weather as read.
-pub enum Weather {
-    Series(Series),
-    Site(BuiltinSite),
-}
-
 impl JobWeather {
     /// What the request names: an unknown hindcast or site is the request's fault.
     pub async fn find(store: &Store, r: &OperabilityJobRequest) -> Result<JobWeather, Problem> {
@@ -192,25 +185,6 @@ impl JobWeather {
             JobWeather::Hindcast(row) => Weather::Series(read_hindcast(&row)?),
             JobWeather::Site(site) => Weather::Site(site),
         })
-    }
-}
-
-impl Weather {
-    /// The weather as a study's operability objective carries it: the hindcast's steps with
-    /// their months and times, or the site's cells.
-    pub fn study_weather(self) -> StudyWeather {
-        match self {
-            Weather::Series(series) => StudyWeather::Hindcast { series },
-            Weather::Site(site) => StudyWeather::Scatter { cells: site.cells },
-        }
-    }
-
-    /// The weather states the work items carry, in order.
-    pub fn states(&self) -> Vec<Option<WeatherState>> {
-        match self {
-            Weather::Series(series) => series.weather.clone(),
-            Weather::Site(site) => scatter_weather(&site.cells),
-        }
     }
 }
 
@@ -246,37 +220,26 @@ pub async fn create_job(
     // the async threads
     let items = tokio::task::spawn_blocking(move || {
         let weather = weather.map(JobWeather::read).transpose()?;
-        match &planned {
-            // an operability study carries the whole weather in its work base
-            JobRequest::Study(r) => {
-                crate::service::study::study_items(&vessel, r, weather.map(Weather::study_weather))
-            }
-            _ => {
-                let states = weather.map(|w| w.states());
-                job_items(&vessel, &planned, states.as_deref())
-            }
-        }
+        job_items(&vessel, &planned, weather)
     })
     .await
     .map_err(Problem::internal)??;
     let stored = request.to_stored(found.revision)?;
-    let rounds_open = request.has_rounds();
-    let (id, reused) = s
-        .store
-        .create_job(&NewJob {
-            kind: request.kind(),
-            vessel: &found.name,
-            revision: found.revision,
-            request: &stored,
-            work_base: &items.base,
-            cases: &items.cases,
-            rerun_of,
-            rounds_open,
-        })
-        .await?;
+    let job = NewJob {
+        kind: request.kind(),
+        vessel: &found.name,
+        revision: found.revision,
+        request: &stored,
+        work_base: &items.base,
+        cases: &items.cases,
+        rerun_of,
+        rounds_open: request.has_rounds(),
+    };
+    let (id, reused) = s.store.create_job(&job).await?;
+    let status = job.status_with(reused);
     let total = items.cases.len() as i64;
-    if rounds_open {
-        // every case reused: its next round is the round planner's at once
+    if status == JobStatus::Running {
+        // every case reused and a round may follow: the round planner's at once
         s.changed.bump();
     }
     if reused < total {
@@ -285,13 +248,7 @@ pub async fn create_job(
     Ok(JobAccepted {
         id,
         kind: request.kind(),
-        status: if reused == total && rounds_open {
-            JobStatus::Running
-        } else if reused == total {
-            JobStatus::Done
-        } else {
-            JobStatus::Queued
-        },
+        status,
         vessel: found.name,
         revision: found.revision,
         total,

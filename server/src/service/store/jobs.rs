@@ -40,6 +40,19 @@ pub struct NewJob<'a> {
     pub rounds_open: bool,
 }
 
+impl NewJob<'_> {
+    /// The status the job is stored in with `reused` of its cases finished already: done when
+    /// they all are and no round may follow, running when a round is due at once (the round
+    /// planner adds it), else queued.
+    pub fn status_with(&self, reused: i64) -> JobStatus {
+        match (reused == self.cases.len() as i64, self.rounds_open) {
+            (true, false) => JobStatus::Done,
+            (true, true) => JobStatus::Running,
+            (false, _) => JobStatus::Queued,
+        }
+    }
+}
+
 /// What `Store::append_round` did.
 #[derive(Debug, PartialEq, Eq)]
 pub enum RoundOutcome {
@@ -113,17 +126,14 @@ impl Store {
         .fetch_one(&mut *tx)
         .await?;
         let reused = insert_cases_in(&mut tx, id, 0, job.cases).await?;
-        // a job awaiting its next round runs (the round planner closes it), else all reused is done
-        let status_sql = if job.rounds_open && reused == job.cases.len() as i64 {
-            format!(
-                "UPDATE jobs SET reused = ?1, done = ?1, status = 'running', started_at = {NOW} WHERE id = ?2"
-            )
-        } else if reused == job.cases.len() as i64 {
-            format!(
+        let status_sql = match job.status_with(reused) {
+            JobStatus::Done => format!(
                 "UPDATE jobs SET reused = ?1, done = ?1, status = 'done', started_at = {NOW}, finished_at = {NOW} WHERE id = ?2"
-            )
-        } else {
-            "UPDATE jobs SET reused = ?1, done = ?1 WHERE id = ?2".to_string()
+            ),
+            JobStatus::Running => format!(
+                "UPDATE jobs SET reused = ?1, done = ?1, status = 'running', started_at = {NOW} WHERE id = ?2"
+            ),
+            _ => "UPDATE jobs SET reused = ?1, done = ?1 WHERE id = ?2".to_string(),
         };
         sqlx::query(sqlx::AssertSqlSafe(status_sql))
             .bind(reused)
@@ -219,15 +229,8 @@ impl Store {
 
     /// Fails a job that has not ended, with the reason.
     pub async fn fail_job(&self, job: i64, message: &str) -> Result<(), sqlx::Error> {
-        sqlx::query(sqlx::AssertSqlSafe(format!(
-            "UPDATE jobs SET status = 'failed', error = ?, finished_at = {NOW} \
-             WHERE id = ? AND status IN ('queued', 'running')"
-        )))
-        .bind(message)
-        .bind(job)
-        .execute(&self.pool)
-        .await?;
-        Ok(())
+        let mut conn = self.pool.acquire().await?;
+        super::queue::fail_job_in(&mut conn, job, message).await
     }
 
     /// Whether a later job reruns this one.

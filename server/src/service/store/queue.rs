@@ -199,20 +199,36 @@ async fn fail_case_in(
     case: i64,
     message: &str,
 ) -> Result<(), sqlx::Error> {
-    sqlx::query(sqlx::AssertSqlSafe(format!(
-        "UPDATE jobs SET status = 'failed', error = ?, finished_at = {NOW} \
-         WHERE id = (SELECT job_id FROM cases WHERE id = ?) AND status IN ('queued', 'running')"
-    )))
-    .bind(message)
-    .bind(case)
-    .execute(&mut *tx)
-    .await?;
+    let job: Option<(i64,)> = sqlx::query_as("SELECT job_id FROM cases WHERE id = ?")
+        .bind(case)
+        .fetch_optional(&mut *tx)
+        .await?;
+    if let Some((job,)) = job {
+        fail_job_in(&mut *tx, job, message).await?;
+    }
     sqlx::query(
         "UPDATE cases SET status = 'queued', lease_owner = NULL, lease_expires = NULL \
          WHERE id = ? AND status = 'leased'",
     )
     .bind(case)
     .execute(&mut *tx)
+    .await?;
+    Ok(())
+}
+
+/// Fails a job that has not ended, with the reason.
+pub(super) async fn fail_job_in(
+    conn: &mut sqlx::SqliteConnection,
+    job: i64,
+    message: &str,
+) -> Result<(), sqlx::Error> {
+    sqlx::query(sqlx::AssertSqlSafe(format!(
+        "UPDATE jobs SET status = 'failed', error = ?, finished_at = {NOW} \
+         WHERE id = ? AND status IN ('queued', 'running')"
+    )))
+    .bind(message)
+    .bind(job)
+    .execute(conn)
     .await?;
     Ok(())
 }

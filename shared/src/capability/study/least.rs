@@ -36,6 +36,24 @@ pub struct Least {
     pub refinement: Option<Refinement>,
 }
 
+impl Least {
+    /// What qualifies the value found, for reports: the value below that does not meet the
+    /// target, the values above that fail again, and how the value was refined (empty where
+    /// there is none of these).
+    pub fn qualifiers(&self) -> String {
+        let mut s = self
+            .below
+            .map_or(String::new(), |b| format!(" ({b} does not)"));
+        if !self.failing_above.is_empty() {
+            s.push_str(&format!("; above it {:?} fail again", self.failing_above));
+        }
+        if let Some(r) = &self.refinement {
+            s.push_str(&format!("; {}", r.summary()));
+        }
+        s
+    }
+}
+
 /// How the bracket is narrowed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[cfg_attr(feature = "openapi", derive(utoipa::ToSchema))]

@@ -78,6 +78,17 @@ pub struct Variant {
     pub level3: Option<Box<Level3Objective>>,
 }
 
+impl Variant {
+    /// The notation and the DP numbers, of its Level 1 or its Level 3 (the same fields).
+    pub fn numbers(&self) -> Option<(&str, Numbers)> {
+        match (&self.level1, &self.level3) {
+            (Some(l), _) => Some((&l.notation, l.numbers)),
+            (None, Some(l)) => Some((&l.notation, l.numbers)),
+            (None, None) => None,
+        }
+    }
+}
+
 /// A variant's DNV-ST-0111 Level 3, as `dpcap level3` writes these fields: the notation, the
 /// numbers, the intact condition's DP number and limiting wind per direction, the worst case,
 /// and the runs it took.
@@ -180,8 +191,8 @@ impl Objective {
         }
     }
 
-    /// The directions of each variant's per-direction arrays (Level 1's and Level 2-Site's,
-    /// relative to the bow) or its headings (operability's, from north), deg.
+    /// The directions of each variant's per-direction arrays (Level 1's, Level 2-Site's and
+    /// Level 3's, relative to the bow) or its headings (operability's, from north), deg.
     pub fn directions_deg(&self) -> &[f64] {
         match self {
             Objective::Level1 { options, .. } => &options.directions_deg,
@@ -238,8 +249,7 @@ fn variant_of(
     let outcome = match objective {
         Objective::Level1 { options, details } => level1_with(&vessel, options, map)
             .map(|r| {
-                variant.installed_thrust_n =
-                    Some(r.thrusters.iter().map(|t| t.nominal_thrust_n).sum());
+                variant.installed_thrust_n = thrust(options.edition);
                 let mut level1 = Level1Objective::from(r);
                 if !details {
                     level1.intact.details.clear();
@@ -279,7 +289,8 @@ fn level3_of(vessel: &Vessel, options: &Level3Options) -> Result<Level3Objective
         .map_err(|e| e.to_string())
 }
 
-/// The thrusters' nominal thrust ahead, summed, N (as Level 1's thruster table gives it).
+/// The thrusters' nominal thrust ahead, summed, N: Level 1's thruster table's, summed
+/// (`shared/tests/study.rs` checks the two agree).
 pub fn installed_thrust_n(vessel: &Vessel, edition: crate::thrust::Edition) -> f64 {
     vessel
         .thrusters

@@ -123,8 +123,7 @@ impl Level2SiteObjective {
 
     /// The study's figure: the judged case's mean limiting wind over the directions, m/s.
     pub fn mean_mps(&self) -> Option<f64> {
-        let w = self.judged();
-        (!w.is_empty()).then(|| w.iter().sum::<f64>() / w.len() as f64)
+        super::searches::mean(self.judged())
     }
 
     /// A wind target's measure: the judged case's least limiting wind, m/s.

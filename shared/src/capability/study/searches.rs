@@ -76,6 +76,11 @@ pub fn figure(v: &Variant) -> Option<f64> {
     capability_mps(v)
 }
 
+/// The mean of `values` (None for none): a polar's average radius.
+pub fn mean(values: &[f64]) -> Option<f64> {
+    (!values.is_empty()).then(|| values.iter().sum::<f64>() / values.len() as f64)
+}
+
 /// A variant's mean limiting wind over the directions, intact and in the worst case, m/s (its
 /// Level 1's or its Level 3's).
 pub fn mean_limits(v: &Variant) -> Option<(f64, Option<f64>)> {
@@ -84,7 +89,6 @@ pub fn mean_limits(v: &Variant) -> Option<(f64, Option<f64>)> {
         (None, Some(l)) => (&l.intact.limit_wind_mps, l.worst_case.as_ref()),
         (None, None) => return None,
     };
-    let mean = |w: &[f64]| (!w.is_empty()).then(|| w.iter().sum::<f64>() / w.len() as f64);
     Some((mean(intact)?, worst.and_then(|w| mean(&w.limit_wind_mps))))
 }
 

@@ -8,7 +8,7 @@
 
 use serde_json::{Map, Value, json};
 
-use super::searches::mean_limits;
+use super::searches::{mean, mean_limits};
 use super::{StudyReport, Variant};
 use crate::capability::static_capability::csv_field;
 
@@ -47,7 +47,6 @@ fn objective_columns(objective: &str) -> &'static [&'static str] {
 }
 
 fn figures(objective: &str, v: &Variant) -> Vec<Value> {
-    let mean = |w: &[f64]| (!w.is_empty()).then(|| w.iter().sum::<f64>() / w.len() as f64);
     let least = |w: &[f64]| w.iter().copied().reduce(f64::min);
     match objective {
         "operability" => {
@@ -69,11 +68,7 @@ fn figures(objective: &str, v: &Variant) -> Vec<Value> {
         }
         _ => {
             // Level 1's, or Level 3's under the same columns
-            let l = v
-                .level1
-                .as_ref()
-                .map(|l| (&l.notation, l.numbers))
-                .or_else(|| v.level3.as_ref().map(|l| (&l.notation, l.numbers)));
+            let l = v.numbers();
             let means = mean_limits(v);
             vec![
                 json!(l.map(|l| l.0)),

@@ -85,6 +85,13 @@ impl Target {
         }
     }
 
+    /// `text` read as a target of objective `name` (by `Objective::name`): the form's error, or
+    /// why it does not fit.
+    pub fn for_objective(text: &str, name: &str) -> Result<Target, String> {
+        let t: Target = text.parse()?;
+        t.fits(name).map(|()| t)
+    }
+
     /// Ok where the target fits objective `name`, else why not (in words naming both). A
     /// notation fits Level 3 as it fits Level 1: both have numbers A to D.
     pub fn fits(&self, name: &str) -> Result<(), String> {
