@@ -1315,6 +1315,24 @@ fn study_writes_its_contract_json_and_finds_the_least_power_for_a_target() {
         "--vary",
         "thrusters.BT1.power_kw=900",
     ]);
+    // its chart against the axis draws Level 3's numbers
+    let charts = tempfile::tempdir().unwrap();
+    let dir = charts.path().display().to_string();
+    level3(&[
+        "study",
+        "--objective",
+        "level3",
+        "--vary",
+        "thrusters.BT1.power_kw=600,900",
+        "--plot",
+        &dir,
+    ]);
+    let axis = std::fs::read_to_string(charts.path().join("study-axis.svg")).unwrap();
+    assert!(axis.contains("DNV-ST-0111 Level 3 against"), "the title");
+    assert!(
+        axis.contains("\nA\n</text>"),
+        "the DP number A in the legend"
+    );
     let by_itself = level3(&["level3"]);
     for key in ["notation", "numbers", "intact", "runs"] {
         assert_eq!(
