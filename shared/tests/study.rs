@@ -27,6 +27,15 @@ fn bt1(values: Vec<f64>) -> Vec<Axis> {
     }]
 }
 
+/// `vessel` with both bow tunnels at `kw`, set on its own fields (not through a study's paths).
+fn tunnels_at(vessel: &Vessel, kw: f64) -> Vessel {
+    let mut v = vessel.clone();
+    for t in v.thrusters.iter_mut().filter(|t| t.name.starts_with("BT")) {
+        t.power_kw = Some(kw);
+    }
+    v
+}
+
 fn powers() -> Vec<f64> {
     (6..=12).map(|k| f64::from(k) * 100.0).collect()
 }
@@ -156,10 +165,7 @@ fn the_least_power_for_d_4_meets_it_and_the_value_below_does_not() {
     // both tunnels' power set on the vessel's own fields (not through the study's paths),
     // Level 1 computed afresh
     let d_at = |kw: f64| {
-        let mut v = psv.clone();
-        for t in v.thrusters.iter_mut().filter(|t| t.name.starts_with("BT")) {
-            t.power_kw = Some(kw);
-        }
+        let v = tunnels_at(&psv, kw);
         level1(&v, &options).unwrap().numbers.d.unwrap()
     };
     assert!(d_at(found) >= 4, "{found}");
@@ -213,10 +219,7 @@ fn the_least_power_refined_by_bisection_meets_a_8_and_the_value_a_resolution_bel
         found
     );
     let a_at = |kw: f64| {
-        let mut v = psv.clone();
-        for t in v.thrusters.iter_mut().filter(|t| t.name.starts_with("BT")) {
-            t.power_kw = Some(kw);
-        }
+        let v = tunnels_at(&psv, kw);
         level1(&v, &options).unwrap().numbers.a
     };
     assert!(a_at(found) >= 8, "{found}");
@@ -467,10 +470,7 @@ fn a_level3_study_is_the_vessels_own_level3_and_more_tunnel_power_holds_more_bea
     assert_eq!(r.objective, "level3");
     assert_eq!(r.directions_deg, vec![90.0]);
     let by_hand = |kw: f64| {
-        let mut v = psv.clone();
-        for t in v.thrusters.iter_mut().filter(|t| t.name.starts_with("BT")) {
-            t.power_kw = Some(kw);
-        }
+        let v = tunnels_at(&psv, kw);
         level3(&v, &options).unwrap()
     };
     for (k, kw) in [600.0, 900.0].into_iter().enumerate() {
