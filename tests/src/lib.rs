@@ -10,3 +10,4 @@ pub fn tug() -> Vessel {
 
 pub mod privileged;
 pub mod service;
+pub mod sqlite;

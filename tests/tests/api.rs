@@ -4,6 +4,7 @@ use dpcap_tests::service::{
     Server, agent, assert_problem, assert_stored_once, call, free_port, hindcast_text, submit,
     upload_hindcast as upload, wait_done, wait_for, worker,
 };
+use dpcap_tests::sqlite::Sqlite;
 use std::process::Command;
 
 use dpcap_shared::{StaticOptions, Vessel, static_polar};
@@ -473,13 +474,27 @@ fn a_cancelled_job_stops_handing_out_cases() {
     let (_, _, job) = call("GET", &job_url(running), None);
     let done = job["progress"]["done"].as_i64().unwrap();
     assert_eq!(job["status"], "cancelled", "{job}");
-    // with one thread, at most the case running at the cancel and one whose result was on
-    // its way finish after it
     assert!(
-        done <= at_cancel + 2,
-        "no case started after the cancel: {done} done, {at_cancel} at the cancel"
+        done >= at_cancel && done < job["progress"]["total"].as_i64().unwrap(),
+        "{job}"
     );
-    assert!(done < job["progress"]["total"].as_i64().unwrap(), "{job}");
+    // results finished before the cancel may still arrive after it (a worker sends short cases'
+    // results in batches), but no case starts after it: by the start each worker reports, at
+    // most one (its one thread may take a waiting case while the notice is on its way); had the
+    // lookahead queue not been dropped, its cases would all have started after the cancel
+    let sqlite = Sqlite::open(&dir.path().join("dpcap.sqlite"), None);
+    let rows: Vec<(i64, i64)> = sqlite.rows(&format!(
+        "SELECT COUNT(c.started_at), COALESCE(SUM(c.started_at > \
+         (julianday(j.finished_at) - 2440587.5) * 86400.0), 0) \
+         FROM cases c JOIN jobs j ON j.id = c.job_id WHERE c.job_id = {running} AND c.status = 'done'"
+    ));
+    sqlite.close();
+    let (reported, started_after) = rows[0];
+    assert_eq!(reported, done, "every done case has its start");
+    assert!(
+        started_after <= 1,
+        "{started_after} cases started after the cancel ({done} done, {at_cancel} at it)"
+    );
     let (_, _, job) = call("GET", &job_url(queued), None);
     assert_eq!(
         job["progress"]["done"], 0,

@@ -70,6 +70,10 @@ pub struct Finished {
     pub outcome: Outcome,
     /// Wall time the worker spent on the case, s.
     pub elapsed_s: f64,
+    /// When the case started on the worker, Unix s by the worker's clock (absent from older
+    /// workers): a job's cancel is checked against it (no case starts after one).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub started_s: Option<f64>,
     /// Bytes of its series blob in the message (0: none).
     pub series_len: usize,
 }
@@ -207,6 +211,7 @@ mod tests {
                 result: "{\"a\":\"line\\nbreak\"}".into(),
             },
             elapsed_s: 0.5,
+            started_s: Some(1.8e9),
             series_len,
         };
         let header = BatchHeader {

@@ -353,13 +353,16 @@ async fn courier(shared: Arc<Shared>, mut stop: watch::Receiver<bool>) {
 }
 
 /// The outbox's results when they should go now: the courier has a lease query to send anyway,
-/// or they fill a batch (one per thread), or the oldest has waited `LINGER`. (Holding short
-/// cases' results for half the lookahead queue made batches larger, but a cancel then found
-/// results of cases finished before it still on their way, more than a worker's one in flight:
-/// tests/tests/api.rs counts them.)
+/// or they fill a batch (one per thread, or half the lookahead queue when cases are short: a
+/// coordinator pays per batch as well as per item), or the oldest has waited `LINGER`.
 fn take_ready(shared: &Shared, going_anyway: bool) -> Vec<Done> {
+    let batch = shared
+        .options
+        .threads
+        .max(1)
+        .max(lookahead_cases(shared) / 2);
     let mut outbox = lock(&shared.outbox);
-    let full = outbox.len() >= shared.options.threads.max(1);
+    let full = outbox.len() >= batch;
     let old = outbox.first().is_some_and(|d| d.at.elapsed() >= LINGER);
     if going_anyway || full || old {
         std::mem::take(&mut *outbox)
@@ -478,6 +481,7 @@ async fn run_on_pool(shared: &Shared, leased: Leased) -> Done {
     let (tx, rx) = tokio::sync::oneshot::channel();
     let case_id = leased.case_id;
     shared.pool.spawn(move || {
+        let started_s = unix_s();
         let started = Instant::now();
         let (outcome, series) = match compute(&leased.work, leased.keep_series) {
             Ok((result, series)) => (Outcome::Done { result }, series),
@@ -485,22 +489,31 @@ async fn run_on_pool(shared: &Shared, leased: Leased) -> Done {
         };
         let elapsed_s = started.elapsed().as_secs_f64();
         tracing::debug!("case {case_id}: {:.1} ms", elapsed_s * 1e3);
-        let _ = tx.send((outcome, series, elapsed_s));
+        let _ = tx.send((outcome, series, elapsed_s, started_s));
     });
-    let (outcome, series, elapsed_s) = rx.await.unwrap_or_else(|_| {
+    let (outcome, series, elapsed_s, started_s) = rx.await.unwrap_or_else(|_| {
         let message = "the case's thread ended without a result".to_string();
-        (Outcome::Failed { message }, vec![], 0.0)
+        (Outcome::Failed { message }, vec![], 0.0, None)
     });
     Done {
         item: Finished {
             case_id,
             outcome,
             elapsed_s,
+            started_s,
             series_len: series.len(),
         },
         series,
         at: Instant::now(),
     }
+}
+
+/// Now, Unix s (None before 1970: a clock that cannot be trusted for a case's start).
+fn unix_s() -> Option<f64> {
+    std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .ok()
+        .map(|d| d.as_secs_f64())
 }
 
 /// The summary JSON and, when the coordinator keeps it, the series blob of a work item.

@@ -278,6 +278,7 @@ async fn on_batch(
                 case: item.case_id,
                 result,
                 series,
+                started_s: item.started_s,
             }),
             Outcome::Failed { message } => {
                 tracing::error!("case {} cannot run: {message}", item.case_id);

@@ -10,7 +10,14 @@ use sqlx::sqlite::{
 
 #[derive(Clone, Debug)]
 pub struct Store {
+    /// Reads, and the writes that are not the queue's.
     pub(super) pool: SqlitePool,
+    /// The queue's writes (leases, results, a job's creation and end) on one connection: its
+    /// page cache stays warm. SQLite empties a connection's cache whenever another connection
+    /// wrote since its last transaction, and a pool hands its connections out in turn, so
+    /// batches spread over eight connections read their index pages from the OS at every
+    /// commit (`docs/benchmarks.md`, coordinator throughput).
+    pub(super) writer: SqlitePool,
 }
 
 /// SQLite's current time as the API prints timestamps.
@@ -42,10 +49,14 @@ impl Store {
             .pragma("wal_autocheckpoint", "4000");
         let pool = SqlitePoolOptions::new()
             .max_connections(8)
-            .connect_with(options)
+            .connect_with(options.clone())
             .await?;
         sqlx::migrate!("../migrations").run(&pool).await?;
-        let store = Store { pool };
+        let writer = SqlitePoolOptions::new()
+            .max_connections(1)
+            .connect_with(options)
+            .await?;
+        let store = Store { pool, writer };
         store.seed_builtins().await?;
         Ok(store)
     }
@@ -59,6 +70,7 @@ impl Store {
     }
 
     pub async fn close(&self) {
+        self.writer.close().await;
         self.pool.close().await;
     }
 }

@@ -110,7 +110,7 @@ impl Store {
     /// result is stored finished, referencing it. Returns the job id and how many cases were
     /// reused.
     pub async fn create_job(&self, job: &NewJob<'_>) -> Result<(i64, i64), sqlx::Error> {
-        let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
+        let mut tx = self.writer.begin_with("BEGIN IMMEDIATE").await?;
         let (id,): (i64,) = sqlx::query_as(
             "INSERT INTO jobs (kind, vessel, revision, request, total, work_base, rerun_of, rounds_open) \
              VALUES (?, ?, ?, ?, ?, ?, ?, ?) RETURNING id",
@@ -163,7 +163,7 @@ impl Store {
         planned_from: i64,
         cases: &[(String, String)],
     ) -> Result<RoundOutcome, sqlx::Error> {
-        let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
+        let mut tx = self.writer.begin_with("BEGIN IMMEDIATE").await?;
         let awaiting: Option<(i64,)> = sqlx::query_as(
             "SELECT id FROM jobs WHERE id = ? AND rounds_open = 1 AND status = 'running' \
              AND done >= total AND total = ?",
@@ -229,7 +229,7 @@ impl Store {
 
     /// Fails a job that has not ended, with the reason.
     pub async fn fail_job(&self, job: i64, message: &str) -> Result<(), sqlx::Error> {
-        let mut conn = self.pool.acquire().await?;
+        let mut conn = self.writer.acquire().await?;
         super::queue::fail_job_in(&mut conn, job, message).await
     }
 
@@ -250,7 +250,7 @@ impl Store {
              WHERE id = ? AND status IN ('queued', 'running')"
         )))
         .bind(job)
-        .execute(&self.pool)
+        .execute(&self.writer)
         .await?
         .rows_affected();
         Ok(changed == 1)

@@ -45,6 +45,8 @@ pub struct Completion<'a> {
     pub result: &'a str,
     /// The series blob (empty: none kept).
     pub series: &'a [u8],
+    /// When it started on its worker, Unix s by the worker's clock.
+    pub started_s: Option<f64>,
 }
 
 /// A batch of one worker's outcomes.
@@ -76,7 +78,7 @@ impl Store {
         max: usize,
         lease_s: f64,
     ) -> Result<Vec<LeasedCase>, sqlx::Error> {
-        let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
+        let mut tx = self.writer.begin_with("BEGIN IMMEDIATE").await?;
         let leased = claim_in(&mut tx, owner, max, lease_s).await?;
         tx.commit().await?;
         Ok(leased)
@@ -92,7 +94,7 @@ impl Store {
         next: usize,
         lease_s: f64,
     ) -> Result<BatchOutcome, sqlx::Error> {
-        let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
+        let mut tx = self.writer.begin_with("BEGIN IMMEDIATE").await?;
         let mut outcome = BatchOutcome::default();
         let stored = complete_all_in(&mut tx, batch).await?;
         outcome.stored = stored.len();
@@ -123,7 +125,7 @@ impl Store {
              WHERE status = 'leased' AND lease_expires < ?",
         )
         .bind(now_s())
-        .execute(&self.pool)
+        .execute(&self.writer)
         .await?;
         Ok(done.rows_affected())
     }
@@ -139,7 +141,7 @@ impl Store {
         )
         .bind(owner)
         .bind(ids)
-        .execute(&self.pool)
+        .execute(&self.writer)
         .await?;
         Ok(done.rows_affected())
     }
@@ -158,7 +160,7 @@ impl Store {
         .bind(owner)
         .bind(serde_json::json!(case_ids).to_string())
         .bind(now_s() + lease_s)
-        .execute(&self.pool)
+        .execute(&self.writer)
         .await?;
         Ok(done.rows_affected())
     }
@@ -179,7 +181,7 @@ impl Store {
         )
         .bind(alive)
         .bind(now_s() + lease_s - grace_s)
-        .execute(&self.pool)
+        .execute(&self.writer)
         .await?;
         Ok(done.rows_affected())
     }
@@ -187,7 +189,7 @@ impl Store {
     /// Marks the job of a case failed (the case could not run), with the reason; the case
     /// goes back to the queue of its (now ended) job, leased by nobody.
     pub async fn fail_case(&self, case: i64, message: &str) -> Result<(), sqlx::Error> {
-        let mut tx = self.pool.begin_with("BEGIN IMMEDIATE").await?;
+        let mut tx = self.writer.begin_with("BEGIN IMMEDIATE").await?;
         fail_case_in(&mut tx, case, message).await?;
         tx.commit().await?;
         Ok(())
@@ -315,7 +317,8 @@ async fn complete_all_in(
     if batch.done.is_empty() {
         return Ok(vec![]);
     }
-    // [case, summary, series as hex or null] of each case's first copy in the batch, in order
+    // [case, summary, series as hex or null, start or null] of each case's first copy in the
+    // batch, in order
     let mut seen = std::collections::HashSet::with_capacity(batch.done.len());
     let mut items = String::with_capacity(batch.done.len() * 256);
     items.push('[');
@@ -327,14 +330,14 @@ async fn complete_all_in(
             items.push(',');
         }
         let series = (!done.series.is_empty()).then(|| hex::encode(done.series));
-        let item = serde_json::to_string(&(done.case, done.result, series))
+        let item = serde_json::to_string(&(done.case, done.result, series, done.started_s))
             .map_err(|e| sqlx::Error::Protocol(e.to_string()))?;
         items.push_str(&item);
     }
     items.push(']');
     let stored: Vec<(i64, i64)> = sqlx::query_as(sqlx::AssertSqlSafe(format!(
         "UPDATE cases SET status = 'done', worker = ?1, deliveries = deliveries + 1, \
-         lease_owner = NULL, lease_expires = NULL, finished_at = {NOW}, \
+         lease_owner = NULL, lease_expires = NULL, finished_at = {NOW}, started_at = d.value ->> 3, \
          result = IIF(input_hash IS NULL, d.value ->> 1, NULL), \
          series = IIF(input_hash IS NULL, unhex(d.value ->> 2), NULL), \
          model_version = IIF(input_hash IS NULL, ?2, NULL) \
@@ -451,6 +454,7 @@ mod tests {
                 case,
                 result,
                 series: b"",
+                started_s: None,
             };
             let batch = Batch {
                 worker: "w",

@@ -135,6 +135,7 @@ mod tests {
                         case: l.id,
                         result: "{\"ok\":true}",
                         series: &series,
+                        started_s: None,
                     })
                     .collect(),
                 failed: vec![],
@@ -199,6 +200,7 @@ mod tests {
                     case: leased[0].id,
                     result: "{}",
                     series: b"blob",
+                    started_s: None,
                 }],
                 failed: vec![],
             };
