@@ -10,12 +10,13 @@
 //! query carries dozens, with long ones it goes as soon as a case ends.
 
 use std::collections::{HashSet, VecDeque};
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use anyhow::{Result, anyhow};
 use dpcap_shared::work::items::{Work, model_version, run_work};
-use tokio::sync::{Notify, Semaphore, watch};
+use tokio::sync::{Notify, watch};
 use zenoh::Session;
 use zenoh::query::ConsolidationMode;
 
@@ -81,16 +82,17 @@ struct Shared {
     session: Session,
     options: WorkerOptions,
     pool: rayon::ThreadPool,
-    /// Leased cases not started yet, with one permit each in `queued`.
-    queue: Mutex<VecDeque<Leased>>,
-    queued: Semaphore,
+    /// Leased cases not started yet, and the case threads at work on them.
+    local: Mutex<Local>,
+    /// Set on stop: case threads start no more cases.
+    stopping: AtomicBool,
     /// Finished cases not yet acknowledged.
     outbox: Mutex<Vec<Done>>,
-    /// Rung when a result is finished, a thread goes idle, work is announced or stop comes.
+    /// Rung when results fill a batch, the queue wants cases, a thread goes idle, work is
+    /// announced or stop comes (else the courier looks every `LINGER`).
     courier: Notify,
     /// Case ids leased and not yet acknowledged (waiting, running or in the outbox).
     held: Mutex<HashSet<i64>>,
-    running: Mutex<usize>,
     stats: Mutex<WorkerStats>,
     /// The last reason a lease was refused, so each new reason is logged once.
     last_refusal: Mutex<String>,
@@ -101,6 +103,17 @@ struct Shared {
     /// Jobs announced cancelled: a lease of one that was in flight at the cancel is dropped
     /// on arrival (8 bytes per cancelled job for the worker's life).
     cancelled_jobs: Mutex<HashSet<i64>>,
+}
+
+/// The cases waiting here and the pool's threads taking them, under one lock: a case is never
+/// out of the queue without being counted running, and a runner never ends while one waits.
+#[derive(Default)]
+struct Local {
+    queue: VecDeque<Leased>,
+    /// Pool tasks taking cases one after the other (at most one per thread).
+    runners: usize,
+    /// Cases started and not yet in the outbox.
+    running: usize,
 }
 
 /// Runs until `stop` turns true, then drains and returns.
@@ -133,12 +146,11 @@ pub async fn run_worker(
         session,
         options,
         pool,
-        queue: Mutex::new(VecDeque::new()),
-        queued: Semaphore::new(0),
+        local: Mutex::new(Local::default()),
+        stopping: AtomicBool::new(false),
         outbox: Mutex::new(vec![]),
         courier: Notify::new(),
         held: Mutex::new(HashSet::new()),
-        running: Mutex::new(0),
         stats: Mutex::new(WorkerStats::default()),
         last_refusal: Mutex::new(String::new()),
         renew_every: Mutex::new(RENEW_PERIOD),
@@ -166,22 +178,14 @@ pub async fn run_worker(
             }
         })
     };
-    let runners: Vec<_> = (0..threads)
-        .map(|_| tokio::spawn(runner(shared.clone(), stop.clone())))
-        .collect();
     let courier = tokio::spawn(courier(shared.clone(), stop.clone()));
     let _ = stop.wait_for(|s| *s).await;
+    shared.stopping.store(true, Ordering::SeqCst);
     shared.courier.notify_one();
     // cases not started go back at once; running ones get the drain time, their results
-    // leave with the courier's last batches
+    // leave with the courier's last batches (it ends when none is running)
     hand_back(&shared, take_queue(&shared)).await;
-    let _ = tokio::time::timeout(shared.options.drain, async {
-        for r in runners {
-            let _ = r.await;
-        }
-        let _ = courier.await;
-    })
-    .await;
+    let _ = tokio::time::timeout(shared.options.drain, courier).await;
     // what is still held: cases running past the drain time, or results not acknowledged
     let left: Vec<i64> = lock(&shared.held).iter().copied().collect();
     hand_back(&shared, left).await;
@@ -232,43 +236,71 @@ fn take_queue(shared: &Shared) -> Vec<i64> {
     take_waiting(shared, |_| true)
 }
 
-/// Takes the waiting cases that `which` picks out of the queue (the others keep their order);
-/// their permits stay: a runner that wakes on one finds the queue shorter and looks again.
+/// Takes the waiting cases that `which` picks out of the queue (the others keep their order).
 fn take_waiting(shared: &Shared, which: impl Fn(&Leased) -> bool) -> Vec<i64> {
-    let mut queue = lock(&shared.queue);
-    let (taken, kept): (Vec<Leased>, Vec<Leased>) = queue.drain(..).partition(|l| which(l));
-    queue.extend(kept);
+    let mut local = lock(&shared.local);
+    let (taken, kept): (Vec<Leased>, Vec<Leased>) = local.queue.drain(..).partition(|l| which(l));
+    local.queue.extend(kept);
     taken.into_iter().map(|l| l.case_id).collect()
 }
 
-/// One thread's cases: take the next waiting case, run it, put its result in the outbox.
-async fn runner(shared: Arc<Shared>, mut stop: watch::Receiver<bool>) {
-    loop {
-        if *stop.borrow() {
-            return;
-        }
-        let permit = tokio::select! {
-            p = shared.queued.acquire() => p,
-            _ = stop.changed() => continue,
-        };
-        let Ok(permit) = permit else { return };
-        permit.forget();
-        // counted as running before it leaves the queue, so the courier never sees it nowhere
-        let leased = {
-            let mut queue = lock(&shared.queue);
-            let leased = queue.pop_front();
-            if leased.is_some() {
-                *lock(&shared.running) += 1;
-            }
-            leased
-        };
-        let Some(leased) = leased else { continue };
-        let done = run_on_pool(&shared, leased).await;
-        *lock(&shared.running) -= 1;
-        note_case_time(&shared, done.item.elapsed_s);
-        lock(&shared.outbox).push(done);
-        shared.courier.notify_one();
+/// Puts newly leased cases in the queue and starts a runner on the pool for each idle thread
+/// that has a case to take.
+fn enqueue(shared: &Arc<Shared>, cases: Vec<Leased>) {
+    let threads = shared.options.threads.max(1);
+    let start = {
+        let mut local = lock(&shared.local);
+        local.queue.extend(cases);
+        let start = threads.saturating_sub(local.runners).min(local.queue.len());
+        local.runners += start;
+        start
+    };
+    for _ in 0..start {
+        let runner = shared.clone();
+        shared.pool.spawn(move || run_cases(&runner));
     }
+}
+
+/// One pool thread's cases: takes waiting cases one after the other until none is left (or the
+/// worker stops), each result to the outbox; no task, channel or wake-up per case. An idle
+/// thread goes back to the pool, where a running case's own parallel loops may use it.
+fn run_cases(shared: &Shared) {
+    loop {
+        let leased = {
+            let mut local = lock(&shared.local);
+            let next = if shared.stopping.load(Ordering::SeqCst) {
+                None
+            } else {
+                local.queue.pop_front()
+            };
+            match next {
+                // counted running before it leaves the lock, so the courier never sees it nowhere
+                Some(l) => {
+                    local.running += 1;
+                    l
+                }
+                None => {
+                    local.runners -= 1;
+                    drop(local);
+                    shared.courier.notify_one();
+                    return;
+                }
+            }
+        };
+        let done = run_case(leased);
+        note_case_time(shared, done.item.elapsed_s);
+        lock(&shared.outbox).push(done);
+        lock(&shared.local).running -= 1;
+        if courier_has_work(shared) {
+            shared.courier.notify_one();
+        }
+    }
+}
+
+/// Whether the courier should go now rather than at its next look (`LINGER`): a batch is full
+/// or the queue wants cases.
+fn courier_has_work(shared: &Shared) -> bool {
+    lock(&shared.outbox).len() >= batch_size(shared) || cases_wanted(shared) > 0
 }
 
 fn note_case_time(shared: &Shared, elapsed_s: f64) {
@@ -294,8 +326,8 @@ fn lookahead_cases(shared: &Shared) -> usize {
 fn cases_wanted(shared: &Shared) -> usize {
     let threads = shared.options.threads.max(1);
     let (waiting, running) = {
-        let queue = lock(&shared.queue);
-        (queue.len(), *lock(&shared.running))
+        let local = lock(&shared.local);
+        (local.queue.len(), local.running)
     };
     let extra = lookahead_cases(shared);
     let in_hand = running + waiting;
@@ -316,7 +348,7 @@ async fn courier(shared: Arc<Shared>, mut stop: watch::Receiver<bool>) {
         let want = if stopping { 0 } else { cases_wanted(&shared) };
         let batch = take_ready(&shared, stopping || want > 0);
         if batch.is_empty() && want == 0 {
-            if stopping && lock(&shared.outbox).is_empty() && *lock(&shared.running) == 0 {
+            if stopping && lock(&shared.outbox).is_empty() && lock(&shared.local).running == 0 {
                 return;
             }
             wait_a_little(&shared, &mut stop, LINGER).await;
@@ -356,11 +388,7 @@ async fn courier(shared: Arc<Shared>, mut stop: watch::Receiver<bool>) {
 /// or they fill a batch (one per thread, or half the lookahead queue when cases are short: a
 /// coordinator pays per batch as well as per item), or the oldest has waited `LINGER`.
 fn take_ready(shared: &Shared, going_anyway: bool) -> Vec<Done> {
-    let batch = shared
-        .options
-        .threads
-        .max(1)
-        .max(lookahead_cases(shared) / 2);
+    let batch = batch_size(shared);
     let mut outbox = lock(&shared.outbox);
     let full = outbox.len() >= batch;
     let old = outbox.first().is_some_and(|d| d.at.elapsed() >= LINGER);
@@ -369,6 +397,15 @@ fn take_ready(shared: &Shared, going_anyway: bool) -> Vec<Done> {
     } else {
         vec![]
     }
+}
+
+/// Results that make a batch worth a round trip of their own.
+fn batch_size(shared: &Shared) -> usize {
+    shared
+        .options
+        .threads
+        .max(1)
+        .max(lookahead_cases(shared) / 2)
 }
 
 async fn wait_a_little(shared: &Shared, stop: &mut watch::Receiver<bool>, at_most: Duration) {
@@ -400,7 +437,7 @@ async fn exchange(shared: &Shared, batch: &[Done], want: usize) -> Result<BatchA
 
 /// Takes in an acknowledgement: the batch is durable (or refused and handed back), the new
 /// cases wait for a thread. Returns the leases of jobs cancelled meanwhile, to hand back.
-fn accept(shared: &Shared, batch: &[Done], ack: BatchAck) -> Vec<i64> {
+fn accept(shared: &Arc<Shared>, batch: &[Done], ack: BatchAck) -> Vec<i64> {
     {
         let mut held = lock(&shared.held);
         for d in batch {
@@ -436,11 +473,9 @@ fn accept(shared: &Shared, batch: &[Done], ack: BatchAck) -> Vec<i64> {
             })
             .partition(|l| !cancelled.contains(&l.job_id))
     };
-    let n = next.len();
-    if n > 0 {
+    if !next.is_empty() {
         lock(&shared.held).extend(next.iter().map(|l| l.case_id));
-        lock(&shared.queue).extend(next);
-        shared.queued.add_permits(n);
+        enqueue(shared, next);
     }
     of_cancelled.into_iter().map(|l| l.case_id).collect()
 }
@@ -476,28 +511,22 @@ async fn ask(session: &Session, key: &str, payload: Vec<u8>) -> Result<Vec<u8>> 
     }
 }
 
-/// Runs a leased case on the worker's rayon pool.
-async fn run_on_pool(shared: &Shared, leased: Leased) -> Done {
-    let (tx, rx) = tokio::sync::oneshot::channel();
-    let case_id = leased.case_id;
-    shared.pool.spawn(move || {
-        let started_s = unix_s();
-        let started = Instant::now();
-        let (outcome, series) = match compute(&leased.work, leased.keep_series) {
-            Ok((result, series)) => (Outcome::Done { result }, series),
-            Err(message) => (Outcome::Failed { message }, vec![]),
-        };
-        let elapsed_s = started.elapsed().as_secs_f64();
-        tracing::debug!("case {case_id}: {:.1} ms", elapsed_s * 1e3);
-        let _ = tx.send((outcome, series, elapsed_s, started_s));
-    });
-    let (outcome, series, elapsed_s, started_s) = rx.await.unwrap_or_else(|_| {
-        let message = "the case's thread ended without a result".to_string();
-        (Outcome::Failed { message }, vec![], 0.0, None)
-    });
+/// Runs a leased case (on the calling pool thread).
+fn run_case(leased: Leased) -> Done {
+    let started_s = unix_s();
+    let started = Instant::now();
+    // a panic in the model fails its case, not the worker (the pool would abort on it)
+    let computed = std::panic::catch_unwind(|| compute(&leased.work, leased.keep_series))
+        .unwrap_or_else(|_| Err("the model panicked on this case".to_string()));
+    let (outcome, series) = match computed {
+        Ok((result, series)) => (Outcome::Done { result }, series),
+        Err(message) => (Outcome::Failed { message }, vec![]),
+    };
+    let elapsed_s = started.elapsed().as_secs_f64();
+    tracing::debug!("case {}: {:.1} ms", leased.case_id, elapsed_s * 1e3);
     Done {
         item: Finished {
-            case_id,
+            case_id: leased.case_id,
             outcome,
             elapsed_s,
             started_s,

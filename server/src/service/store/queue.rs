@@ -31,12 +31,11 @@ impl LeasedCase {
 }
 
 #[derive(sqlx::FromRow)]
-struct RunnableRow {
+struct ClaimedRow {
     id: i64,
     job_id: i64,
+    idx: i64,
     input: String,
-    job_status: JobStatus,
-    job_kind: JobKind,
 }
 
 /// A worker's result for a case.
@@ -245,64 +244,60 @@ async fn claim_in(
     if max == 0 {
         return Ok(vec![]);
     }
-    // few jobs are active; per job the (status, job_id, idx) index yields its queued cases in
-    // order. CROSS JOIN keeps jobs the outer loop: with a plain JOIN SQLite's planner walks
-    // every queued case (of every job) and sorts them all for each claim, O(queued) per batch
-    let found: Vec<RunnableRow> = sqlx::query_as(
-        "SELECT c.id, c.job_id, c.input, j.status AS job_status, j.kind AS job_kind FROM jobs j \
-         CROSS JOIN cases c ON c.job_id = j.id AND c.status = 'queued' \
-         WHERE j.status IN ('queued', 'running') ORDER BY j.id, c.idx LIMIT ?",
-    )
-    .bind(max as i64)
-    .fetch_all(&mut *tx)
-    .await?;
-    if found.is_empty() {
-        return Ok(vec![]);
-    }
-    let ids = serde_json::json!(found.iter().map(|c| c.id).collect::<Vec<_>>()).to_string();
-    sqlx::query(
-        "UPDATE cases SET status = 'leased', lease_owner = ?1, lease_expires = ?2, attempts = attempts + 1 \
-         WHERE id IN (SELECT value FROM json_each(?3))",
+    // one statement leases them. Few jobs are active; per job the (status, job_id, idx) index
+    // yields its queued cases in order. CROSS JOIN keeps jobs the outer loop: with a plain
+    // JOIN SQLite's planner walks every queued case (of every job) and sorts them all for
+    // each claim, O(queued) per batch
+    let mut found: Vec<ClaimedRow> = sqlx::query_as(
+        "UPDATE cases SET status = 'leased', lease_owner = ?1, lease_expires = ?2, \
+         attempts = attempts + 1 \
+         WHERE id IN (SELECT c.id FROM jobs j \
+           CROSS JOIN cases c ON c.job_id = j.id AND c.status = 'queued' \
+           WHERE j.status IN ('queued', 'running') ORDER BY j.id, c.idx LIMIT ?3) \
+         RETURNING id, job_id, idx, input",
     )
     .bind(owner)
     .bind(now_s() + lease_s)
-    .bind(&ids)
-    .execute(&mut *tx)
+    .bind(max as i64)
+    .fetch_all(&mut *tx)
     .await?;
-    if found.iter().any(|c| c.job_status == JobStatus::Queued) {
-        sqlx::query(sqlx::AssertSqlSafe(format!(
-            "UPDATE jobs SET status = 'running', started_at = {NOW} WHERE status = 'queued' \
-             AND id IN (SELECT c.job_id FROM cases c WHERE c.id IN (SELECT value FROM json_each(?)))"
-        )))
-        .bind(&ids)
-        .execute(&mut *tx)
-        .await?;
-    }
-    // the shared fields (the vessel: kilobytes) once per job, not once per case
-    let mut bases: Vec<(i64, Option<Arc<str>>)> = vec![];
-    for r in &found {
-        if bases.iter().all(|(job, _)| *job != r.job_id) {
-            let (base,): (Option<String>,) =
-                sqlx::query_as("SELECT work_base FROM jobs WHERE id = ?")
+    // RETURNING's order is SQLite's: the queue's is oldest job first, then the case's index
+    found.sort_unstable_by_key(|c| (c.job_id, c.idx));
+    // per job once: its kind, its shared fields (the vessel: kilobytes), and the start of
+    // one that was queued
+    let mut jobs: Vec<(i64, bool, Option<Arc<str>>)> = vec![];
+    let mut leased = Vec::with_capacity(found.len());
+    for r in found {
+        if jobs.last().is_none_or(|(job, _, _)| *job != r.job_id) {
+            let (kind, status, base): (JobKind, JobStatus, Option<String>) =
+                sqlx::query_as("SELECT kind, status, work_base FROM jobs WHERE id = ?")
                     .bind(r.job_id)
                     .fetch_one(&mut *tx)
                     .await?;
-            bases.push((r.job_id, base.map(Arc::from)));
+            if status == JobStatus::Queued {
+                sqlx::query(sqlx::AssertSqlSafe(format!(
+                    "UPDATE jobs SET status = 'running', started_at = {NOW} \
+                     WHERE id = ? AND status = 'queued'"
+                )))
+                .bind(r.job_id)
+                .execute(&mut *tx)
+                .await?;
+            }
+            jobs.push((r.job_id, kind == JobKind::Scenario, base.map(Arc::from)));
         }
-    }
-    Ok(found
-        .into_iter()
-        .map(|r| LeasedCase {
+        // sorted by job: the last one read is this case's
+        let Some((_, keep_series, base)) = jobs.last() else {
+            continue;
+        };
+        leased.push(LeasedCase {
             id: r.id,
             job_id: r.job_id,
-            base: bases
-                .iter()
-                .find(|(job, _)| *job == r.job_id)
-                .and_then(|(_, base)| base.clone()),
+            base: base.clone(),
             input: r.input,
-            keep_series: r.job_kind == JobKind::Scenario,
-        })
-        .collect())
+            keep_series: *keep_series,
+        });
+    }
+    Ok(leased)
 }
 
 /// The results of `Store::complete_batch`, inside its transaction, a few statements for the
