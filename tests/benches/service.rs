@@ -16,6 +16,15 @@ use serde_json::{Value, json};
 
 const SERVER: &str = env!("CARGO_BIN_EXE_it-server");
 const WORKER: &str = env!("CARGO_BIN_EXE_it-worker");
+
+/// The server and worker binaries: this build's, or with `DPCAP_BENCH_BIN_DIR` that folder's
+/// `it-server` and `it-worker` (another commit's build, to alternate against in one run).
+fn binaries() -> (String, String) {
+    match std::env::var("DPCAP_BENCH_BIN_DIR") {
+        Ok(dir) => (format!("{dir}/it-server"), format!("{dir}/it-worker")),
+        Err(_) => (SERVER.to_string(), WORKER.to_string()),
+    }
+}
 const REPEATS: usize = 3;
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -54,9 +63,10 @@ fn cluster_with(
     let embedded = embedded.to_string();
     let mut server_flags = vec!["--workers", &embedded, "--zenoh-listen", &endpoint];
     server_flags.extend_from_slice(flags);
-    let server = Server::start(SERVER, &db, &server_flags);
+    let (server_exe, worker_exe) = binaries();
+    let server = Server::start(&server_exe, &db, &server_flags);
     let procs: Vec<Process> = (0..workers)
-        .map(|_| worker_with(WORKER, &endpoint, threads, flags, None))
+        .map(|_| worker_with(&worker_exe, &endpoint, threads, flags, None))
         .collect();
     let expected = if workers == 0 { 1 } else { workers };
     // a figure measured on fewer workers than it says would be wrong: they must all be there
@@ -746,7 +756,7 @@ fn latency(dir: &std::path::Path) {
     let (speeds, directions) = paper_grid();
     let job = grid_job(&speeds, &directions, 600.0);
     let db = dir.join("latency.sqlite");
-    let server = Server::start(SERVER, &db, &["--workers", "0"]);
+    let server = Server::start(&binaries().0, &db, &["--workers", "0"]);
     for (label, job) in [
         ("1 case", grid_job(&[6.0], &[0.0], 600.0)),
         ("190 cases (paper grid)", job.clone()),

@@ -547,7 +547,7 @@ fn unix_s() -> Option<f64> {
 
 /// The summary JSON and, when the coordinator keeps it, the series blob of a work item.
 fn compute(work: &str, keep_series: bool) -> Result<(String, Vec<u8>), String> {
-    let work: Work = serde_json::from_str(work).map_err(|e| format!("work item: {e}"))?;
+    let work = Work::from_json(work).map_err(|e| format!("work item: {e}"))?;
     let output = run_work(&work).map_err(|e| e.to_string())?;
     let result = output.result_json().map_err(|e| e.to_string())?;
     let series = match output.series() {

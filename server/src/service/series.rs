@@ -46,7 +46,7 @@ pub async fn case_series(
             ),
         ));
     }
-    let work: Work = serde_json::from_str(&row.work()).map_err(Problem::internal)?;
+    let work = Work::from_json(&row.work()).map_err(Problem::internal)?;
     let summary = row.summary.unwrap_or_default();
     let permit = slots
         .clone()

@@ -110,6 +110,44 @@ pub enum Work {
     Study(Box<VariantInput>),
 }
 
+impl Work {
+    /// Parses a work item's JSON, the same as serde's derive: the tag first, then the variant's
+    /// fields straight into their type. The derive of an internally tagged enum buffers the
+    /// whole item (the vessel's kilobytes) in an intermediate tree before it reads the tag: a
+    /// tenth of a one-step case's time on a worker (`docs/benchmarks.md`).
+    pub fn from_json(text: &str) -> Result<Work, serde_json::Error> {
+        #[derive(Deserialize)]
+        struct Tag<'a> {
+            #[serde(borrow)]
+            kind: std::borrow::Cow<'a, str>,
+        }
+        fn boxed<T: serde::de::DeserializeOwned>(
+            text: &str,
+            variant: fn(Box<T>) -> Work,
+        ) -> Result<Work, serde_json::Error> {
+            serde_json::from_str::<T>(text).map(|v| variant(Box::new(v)))
+        }
+        const KINDS: &[&str] = &[
+            "case",
+            "adaptive",
+            "level3",
+            "scenario",
+            "operability",
+            "study",
+        ];
+        let tag: Tag = serde_json::from_str(text)?;
+        match tag.kind.as_ref() {
+            "case" => boxed(text, Work::Case),
+            "adaptive" => boxed(text, Work::Adaptive),
+            "level3" => boxed(text, Work::Level3),
+            "scenario" => boxed(text, Work::Scenario),
+            "operability" => boxed(text, Work::Operability),
+            "study" => boxed(text, Work::Study),
+            other => Err(serde::de::Error::unknown_variant(other, KINDS)),
+        }
+    }
+}
+
 /// Why a work item could not run.
 #[derive(Debug, thiserror::Error)]
 pub enum WorkError {
@@ -277,4 +315,64 @@ pub fn recompute_series(work: &Work, summary_json: &str) -> Result<Option<TimeSe
 pub fn run_case_input(input: &CaseInput) -> Result<CaseOutput, SimulationError> {
     let (result, series) = run_case_recorded(&input.vessel, &input.settings, &input.case)?;
     Ok(CaseOutput { result, series })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::simulation::builtin_scenarios::builtin_scenario;
+
+    fn case_work() -> Work {
+        Work::Case(Box::new(CaseInput {
+            vessel: Vessel::builtin("tug-model").unwrap(),
+            settings: CaseSettings::default(),
+            case: Case {
+                speed_kn: 12.5,
+                direction_deg: 30.0,
+                seed: 7,
+            },
+        }))
+    }
+
+    /// `Work::from_json` reads what serde's derive reads, the tag anywhere in the object.
+    #[test]
+    fn work_items_parse_as_the_derive_parses_them() {
+        let scenario_name = crate::simulation::builtin_scenarios::builtin_scenario_names()
+            .into_iter()
+            .next()
+            .unwrap();
+        let scenario = Work::Scenario(Box::new(ScenarioInput {
+            vessel: Vessel::builtin("tug-model").unwrap(),
+            scenario: builtin_scenario(&scenario_name).unwrap(),
+        }));
+        for work in [case_work(), scenario] {
+            let text = serde_json::to_string(&work).unwrap();
+            let derived: Work = serde_json::from_str(&text).unwrap();
+            assert_eq!(Work::from_json(&text).unwrap(), derived);
+            assert_eq!(derived, work);
+            // the tag last, as a job's shared fields joined with a case's own may put it
+            let mut object: serde_json::Map<String, serde_json::Value> =
+                serde_json::from_str(&text).unwrap();
+            let kind = object.remove("kind").unwrap();
+            object.insert("kind".into(), kind);
+            let moved = serde_json::to_string(&object).unwrap();
+            assert_eq!(Work::from_json(&moved).unwrap(), work);
+        }
+    }
+
+    #[test]
+    fn a_work_item_of_no_known_kind_is_refused_naming_it() {
+        let text = serde_json::to_string(&case_work()).unwrap();
+        let other = text.replacen("\"kind\":\"case\"", "\"kind\":\"polar\"", 1);
+        let e = Work::from_json(&other).unwrap_err().to_string();
+        assert!(e.contains("unknown variant `polar`"), "{e}");
+        let none = text.replacen("\"kind\":\"case\",", "", 1);
+        let e = Work::from_json(&none).unwrap_err().to_string();
+        assert!(e.contains("missing field `kind`"), "{e}");
+        let broken = Work::from_json("{\"kind\":\"case\",\"vessel\":1}").unwrap_err();
+        assert!(
+            broken.to_string().contains("expected struct Vessel"),
+            "{broken}"
+        );
+    }
 }
