@@ -67,7 +67,7 @@ const RENEW_TICK: Duration = Duration::from_millis(100);
 /// enough to hide a round trip, short enough that the end of a job is not held by one worker.
 const LOOKAHEAD_S: f64 = 0.1;
 /// Most cases one query asks for (the coordinator caps it too).
-const MAX_BATCH: usize = 1024;
+const MAX_BATCH: usize = 4096;
 /// Longest a finished result waits for company while the queue is full.
 const LINGER: Duration = Duration::from_millis(20);
 

@@ -33,7 +33,7 @@ const TOKEN_GRACE_S: f64 = 3.0;
 /// How often leases of vanished workers are looked for.
 const REAPER_PERIOD: Duration = Duration::from_secs(1);
 /// Most cases one query may lease.
-const MAX_LEASE_BATCH: usize = 1024;
+const MAX_LEASE_BATCH: usize = 4096;
 
 /// A counter bumped whenever a job may have moved (a result stored, a job failed or cancelled):
 /// event streams wait on it instead of polling.

@@ -1,3 +1,6 @@
+#[global_allocator]
+static ALLOCATOR: dpcap_worker::Allocator = dpcap_worker::Allocator;
+
 fn main() -> std::process::ExitCode {
     dpcap_worker::worker_main::main()
 }
