@@ -348,7 +348,9 @@ async fn courier(shared: Arc<Shared>, mut stop: watch::Receiver<bool>) {
         let want = if stopping { 0 } else { cases_wanted(&shared) };
         let batch = take_ready(&shared, stopping || want > 0);
         if batch.is_empty() && want == 0 {
-            if stopping && lock(&shared.outbox).is_empty() && lock(&shared.local).running == 0 {
+            // running first: a case thread puts its result in the outbox before it stops
+            // counting itself running, so none is missed between the two looks
+            if stopping && lock(&shared.local).running == 0 && lock(&shared.outbox).is_empty() {
                 return;
             }
             wait_a_little(&shared, &mut stop, LINGER).await;
