@@ -324,26 +324,33 @@ async fn complete_all_in(
         if items.len() > 1 {
             items.push(',');
         }
-        let series = (!done.series.is_empty()).then(|| hex::encode(done.series));
-        let item = serde_json::to_string(&(done.case, done.result, series, done.started_s))
+        // a large result is bound on its own below: inside the array it would be escaped
+        // into it, parsed by SQLite with the whole array and taken out again (a Level 1
+        // variant's 54 kB, `docs/benchmarks.md`)
+        let inline = !is_large(done);
+        let series = (inline && !done.series.is_empty()).then(|| hex::encode(done.series));
+        let result = inline.then_some(done.result);
+        let item = serde_json::to_string(&(done.case, result, series, done.started_s))
             .map_err(|e| sqlx::Error::Protocol(e.to_string()))?;
         items.push_str(&item);
     }
     items.push(']');
-    let stored: Vec<(i64, i64)> = sqlx::query_as(sqlx::AssertSqlSafe(format!(
+    let stored: Vec<(i64, i64, bool)> = sqlx::query_as(sqlx::AssertSqlSafe(format!(
         "UPDATE cases SET status = 'done', worker = ?1, deliveries = deliveries + 1, \
          lease_owner = NULL, lease_expires = NULL, finished_at = {NOW}, started_at = d.value ->> 3, \
          result = IIF(input_hash IS NULL, d.value ->> 1, NULL), \
          series = IIF(input_hash IS NULL, unhex(d.value ->> 2), NULL), \
          model_version = IIF(input_hash IS NULL, ?2, NULL) \
          FROM json_each(?3) d WHERE cases.id = d.value ->> 0 AND cases.status != 'done' \
-         RETURNING cases.id, cases.job_id"
+         RETURNING cases.id, cases.job_id, cases.input_hash IS NULL"
     )))
     .bind(batch.worker)
     .bind(batch.model_version)
     .bind(&items)
     .fetch_all(&mut *tx)
     .await?;
+    store_large_in(&mut *tx, batch, &stored).await?;
+    let stored: Vec<(i64, i64)> = stored.into_iter().map(|(c, j, _)| (c, j)).collect();
     // every copy not stored is a delivery of a case done already
     let stored_ids: std::collections::HashSet<i64> = stored.iter().map(|(c, _)| *c).collect();
     let mut first = std::collections::HashSet::with_capacity(stored.len());
@@ -370,7 +377,8 @@ async fn complete_all_in(
             "INSERT INTO results (input_hash, model_version, summary, series, case_id, worker) \
              SELECT c.input_hash, ?1, d.value ->> 1, unhex(d.value ->> 2), c.id, ?2 \
              FROM json_each(?3) d JOIN cases c ON c.id = d.value ->> 0 \
-             WHERE c.input_hash IS NOT NULL AND c.id IN (SELECT value FROM json_each(?4)) \
+             WHERE c.input_hash IS NOT NULL AND d.value ->> 1 IS NOT NULL \
+             AND c.id IN (SELECT value FROM json_each(?4)) \
              ORDER BY d.key \
              ON CONFLICT (input_hash) DO NOTHING",
         )
@@ -382,6 +390,58 @@ async fn complete_all_in(
         .await?;
     }
     Ok(stored)
+}
+
+/// Results above this many bytes (summary and series) are bound as parameters of their own
+/// statement, not carried inside the batch's JSON array.
+const INLINE_MAX: usize = 4096;
+
+fn is_large(done: &Completion<'_>) -> bool {
+    done.result.len() + done.series.len() > INLINE_MAX
+}
+
+/// The large results among the cases a batch stored (`stored`: case, job, and whether the case
+/// predates content hashes), one statement each in the batch's order: into `results`, or onto
+/// the case itself for a case without a hash.
+async fn store_large_in(
+    tx: &mut sqlx::SqliteConnection,
+    batch: &Batch<'_>,
+    stored: &[(i64, i64, bool)],
+) -> Result<(), sqlx::Error> {
+    let mut written = std::collections::HashSet::new();
+    for done in batch.done.iter().filter(|d| is_large(d)) {
+        let Some(&(case, _, unhashed)) = stored.iter().find(|(c, _, _)| *c == done.case) else {
+            continue;
+        };
+        // the first copy in the batch is the one stored
+        if !written.insert(case) {
+            continue;
+        }
+        let series = (!done.series.is_empty()).then_some(done.series);
+        let query = if unhashed {
+            sqlx::query(
+                "UPDATE cases SET result = ?1, series = ?2, model_version = ?3 WHERE id = ?4",
+            )
+            .bind(done.result)
+            .bind(series)
+            .bind(batch.model_version)
+            .bind(case)
+        } else {
+            sqlx::query(
+                "INSERT INTO results (input_hash, model_version, summary, series, case_id, worker) \
+                 SELECT input_hash, ?1, ?2, ?3, id, ?4 FROM cases \
+                 WHERE id = ?5 AND input_hash IS NOT NULL \
+                 ON CONFLICT (input_hash) DO NOTHING",
+            )
+            .bind(batch.model_version)
+            .bind(done.result)
+            .bind(series)
+            .bind(batch.worker)
+            .bind(case)
+        };
+        query.execute(&mut *tx).await?;
+    }
+    Ok(())
 }
 
 /// Counts `n` more finished cases on a job and closes it when they are all in (unless a round
@@ -415,6 +475,88 @@ mod tests {
             .await
             .unwrap();
         n
+    }
+
+    /// A large result (a Level 1 variant's report) is bound on its own, outside the batch's
+    /// array, under the same rules: the first copy of a case stored, a hash's first case gives
+    /// the row, every other copy a delivery; beside it, small results go in the array.
+    #[test]
+    fn large_results_keep_the_batch_rules() {
+        crate::service::store::block_on(async {
+            let dir = tempfile::tempdir().unwrap();
+            let store = Store::open(&dir.path().join("db.sqlite")).await.unwrap();
+            let cases: Vec<(String, String)> = [("{\"i\":0}", "hL"), ("{\"i\":1}", "hL")]
+                .iter()
+                .chain(&[("{\"i\":2}", "hs")])
+                .map(|(own, hash)| (own.to_string(), hash.to_string()))
+                .collect();
+            let job = NewJob {
+                kind: JobKind::Scenario,
+                vessel: "tug-model",
+                revision: 1,
+                request: "{}",
+                work_base: "{\"kind\":\"scenario\"}",
+                cases: &cases,
+                rerun_of: None,
+                rounds_open: false,
+            };
+            let (id, _) = store.create_job(&job).await.unwrap();
+            let ids: Vec<i64> = store
+                .claim("w", 10, 60.0)
+                .await
+                .unwrap()
+                .iter()
+                .map(|l| l.id)
+                .collect();
+            let big = |tag: &str| format!("{{\"r\":\"{tag}{}\"}}", "x".repeat(60_000));
+            let (first, second) = (big("first"), big("second"));
+            let series = vec![7u8; 5000];
+            fn done<'a>(case: i64, result: &'a str, series: &'a [u8]) -> Completion<'a> {
+                Completion {
+                    case,
+                    result,
+                    series,
+                    started_s: Some(1.0),
+                }
+            }
+            let (first, second, series) = (first.as_str(), second.as_str(), series.as_slice());
+            let batch = Batch {
+                worker: "w",
+                model_version: "m",
+                done: vec![
+                    done(ids[0], first, series),
+                    done(ids[0], second, b""),
+                    done(ids[1], second, b""),
+                    done(ids[2], "{\"r\":2}", b""),
+                ],
+                failed: vec![],
+            };
+            let outcome = store.complete_batch(&batch, 0, 60.0).await.unwrap();
+            assert_eq!(
+                (outcome.stored, outcome.duplicates, outcome.jobs_done),
+                (3, 1, 1)
+            );
+            let (summary, stored_series, from): (String, Option<Vec<u8>>, i64) = sqlx::query_as(
+                "SELECT summary, series, case_id FROM results WHERE input_hash = 'hL'",
+            )
+            .fetch_one(&store.pool)
+            .await
+            .unwrap();
+            assert_eq!((summary.as_str(), from), (first, ids[0]));
+            assert_eq!(stored_series.as_deref(), Some(series));
+            assert_eq!(number(&store, "SELECT COUNT(*) FROM results").await, 2);
+            assert_eq!(
+                number(
+                    &store,
+                    &format!("SELECT deliveries FROM cases WHERE id = {}", ids[0])
+                )
+                .await,
+                2
+            );
+            let rows = store.results(id).await.unwrap();
+            let results: Vec<&str> = rows.iter().filter_map(|r| r.result.as_deref()).collect();
+            assert_eq!(results, [first, first, "{\"r\":2}"]);
+        });
     }
 
     /// The set-based batch keeps the per-case rules: a case's first copy in a batch is stored,
