@@ -315,6 +315,7 @@ async fn complete_all_in(
     // [case, summary, series as hex or null, start or null] of each case's first copy in the
     // batch, in order
     let mut seen = std::collections::HashSet::with_capacity(batch.done.len());
+    let mut large = vec![];
     let mut items = String::with_capacity(batch.done.len() * 256);
     items.push('[');
     for done in &batch.done {
@@ -327,7 +328,10 @@ async fn complete_all_in(
         // a large result is bound on its own below: inside the array it would be escaped
         // into it, parsed by SQLite with the whole array and taken out again (a Level 1
         // variant's 54 kB, `docs/benchmarks.md`)
-        let inline = !is_large(done);
+        let inline = done.result.len() + done.series.len() <= INLINE_MAX;
+        if !inline {
+            large.push(done);
+        }
         let series = (inline && !done.series.is_empty()).then(|| hex::encode(done.series));
         let result = inline.then_some(done.result);
         let item = serde_json::to_string(&(done.case, result, series, done.started_s))
@@ -349,7 +353,7 @@ async fn complete_all_in(
     .bind(&items)
     .fetch_all(&mut *tx)
     .await?;
-    store_large_in(&mut *tx, batch, &stored).await?;
+    store_large_in(&mut *tx, batch, &large, &stored).await?;
     let stored: Vec<(i64, i64)> = stored.into_iter().map(|(c, j, _)| (c, j)).collect();
     // every copy not stored is a delivery of a case done already
     let stored_ids: std::collections::HashSet<i64> = stored.iter().map(|(c, _)| *c).collect();
@@ -396,27 +400,28 @@ async fn complete_all_in(
 /// statement, not carried inside the batch's JSON array.
 const INLINE_MAX: usize = 4096;
 
-fn is_large(done: &Completion<'_>) -> bool {
-    done.result.len() + done.series.len() > INLINE_MAX
-}
-
-/// The large results among the cases a batch stored (`stored`: case, job, and whether the case
-/// predates content hashes), one statement each in the batch's order: into `results`, or onto
-/// the case itself for a case without a hash.
+/// The large results (each case's first copy in the batch, in its order) of the cases the
+/// batch stored (`stored`: case, job, and whether the case predates content hashes), one
+/// statement each: into `results`, or onto the case itself for a case without a hash.
 async fn store_large_in(
     tx: &mut sqlx::SqliteConnection,
     batch: &Batch<'_>,
+    large: &[&Completion<'_>],
     stored: &[(i64, i64, bool)],
 ) -> Result<(), sqlx::Error> {
-    let mut written = std::collections::HashSet::new();
-    for done in batch.done.iter().filter(|d| is_large(d)) {
-        let Some(&(case, _, unhashed)) = stored.iter().find(|(c, _, _)| *c == done.case) else {
+    if large.is_empty() {
+        return Ok(());
+    }
+    let unhashed: std::collections::HashMap<i64, bool> = stored
+        .iter()
+        .map(|&(case, _, unhashed)| (case, unhashed))
+        .collect();
+    for done in large {
+        let case = done.case;
+        // a copy of a case done already is only counted
+        let Some(&unhashed) = unhashed.get(&case) else {
             continue;
         };
-        // the first copy in the batch is the one stored
-        if !written.insert(case) {
-            continue;
-        }
         let series = (!done.series.is_empty()).then_some(done.series);
         let query = if unhashed {
             sqlx::query(
@@ -477,6 +482,30 @@ mod tests {
         n
     }
 
+    /// A job of `kind` whose cases, `{"i": index}` each, have these input hashes.
+    async fn job_of(store: &Store, kind: JobKind, hashes: &[&str]) -> i64 {
+        let cases: Vec<(String, String)> = hashes
+            .iter()
+            .enumerate()
+            .map(|(i, hash)| (format!("{{\"i\":{i}}}"), hash.to_string()))
+            .collect();
+        let work_base = match kind {
+            JobKind::Scenario => "{\"kind\":\"scenario\"}",
+            _ => "{\"kind\":\"case\"}",
+        };
+        let job = NewJob {
+            kind,
+            vessel: "tug-model",
+            revision: 1,
+            request: "{}",
+            work_base,
+            cases: &cases,
+            rerun_of: None,
+            rounds_open: false,
+        };
+        store.create_job(&job).await.unwrap().0
+    }
+
     /// A large result (a Level 1 variant's report) is bound on its own, outside the batch's
     /// array, under the same rules: the first copy of a case stored, a hash's first case gives
     /// the row, every other copy a delivery; beside it, small results go in the array.
@@ -485,22 +514,7 @@ mod tests {
         crate::service::store::block_on(async {
             let dir = tempfile::tempdir().unwrap();
             let store = Store::open(&dir.path().join("db.sqlite")).await.unwrap();
-            let cases: Vec<(String, String)> = [("{\"i\":0}", "hL"), ("{\"i\":1}", "hL")]
-                .iter()
-                .chain(&[("{\"i\":2}", "hs")])
-                .map(|(own, hash)| (own.to_string(), hash.to_string()))
-                .collect();
-            let job = NewJob {
-                kind: JobKind::Scenario,
-                vessel: "tug-model",
-                revision: 1,
-                request: "{}",
-                work_base: "{\"kind\":\"scenario\"}",
-                cases: &cases,
-                rerun_of: None,
-                rounds_open: false,
-            };
-            let (id, _) = store.create_job(&job).await.unwrap();
+            let id = job_of(&store, JobKind::Scenario, &["hL", "hL", "hs"]).await;
             let ids: Vec<i64> = store
                 .claim("w", 10, 60.0)
                 .await
@@ -567,22 +581,7 @@ mod tests {
         crate::service::store::block_on(async {
             let dir = tempfile::tempdir().unwrap();
             let store = Store::open(&dir.path().join("db.sqlite")).await.unwrap();
-            let cases: Vec<(String, String)> = [("{\"i\":0}", "h0"), ("{\"i\":1}", "h1")]
-                .iter()
-                .chain(&[("{\"i\":2}", "h1"), ("{\"i\":3}", "h3")])
-                .map(|(own, hash)| (own.to_string(), hash.to_string()))
-                .collect();
-            let job = NewJob {
-                kind: JobKind::Sweep,
-                vessel: "tug-model",
-                revision: 1,
-                request: "{}",
-                work_base: "{\"kind\":\"case\"}",
-                cases: &cases,
-                rerun_of: None,
-                rounds_open: false,
-            };
-            let (id, _) = store.create_job(&job).await.unwrap();
+            let id = job_of(&store, JobKind::Sweep, &["h0", "h1", "h1", "h3"]).await;
             let leased = store.claim("w", 10, 60.0).await.unwrap();
             assert_eq!(leased.len(), 4);
             assert_eq!(leased[1].work(), "{\"kind\":\"case\",\"i\":1}");
