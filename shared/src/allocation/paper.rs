@@ -104,12 +104,14 @@ impl Vessel {
     }
 }
 
-/// The thrust allocator of one vessel. Holds its two clarabel solvers, built once and updated
-/// with each demand, and the last azimuth angles (kept while a thruster idles).
+/// The thrust allocator of one vessel. Holds its two clarabel solvers, each built on its first
+/// use and then updated with each demand (most runs never need one: the closed form and the
+/// active sets answer, and a short case would spend a sixth of its time building them), and
+/// the last azimuth angles (kept while a thruster idles).
 pub struct Allocator {
     layout: Layout,
-    exact: DefaultSolver<f64>,
-    relaxed: DefaultSolver<f64>,
+    exact: Option<DefaultSolver<f64>>,
+    relaxed: Option<DefaultSolver<f64>>,
     /// constraint right-hand side; its first three entries take each normalised demand
     rhs: Vec<f64>,
     last_angles: Vec<f64>,
@@ -311,8 +313,6 @@ impl Allocator {
 
     pub fn from_actuators(actuators: &[Actuator]) -> Result<Allocator, AllocationError> {
         let layout = Layout::new(actuators).ok_or(AllocationError::Underactuated)?;
-        let exact = build_solver(&layout, false)?;
-        let relaxed = build_solver(&layout, true)?;
         let last_angles = actuators
             .iter()
             .map(|a| {
@@ -326,8 +326,8 @@ impl Allocator {
         let rhs = cone_program(&layout, 0).b;
         Ok(Allocator {
             layout,
-            exact,
-            relaxed,
+            exact: None,
+            relaxed: None,
             rhs,
             last_angles,
             previous: None,
@@ -379,23 +379,24 @@ impl Allocator {
         check_demand(tau)?;
         let target = self.layout.normalise(tau);
         self.rhs[..3].copy_from_slice(&target);
-        let exact_status = solve(&mut self.exact, &self.rhs)?;
+        let exact = built(&mut self.exact, &self.layout, false)?;
         if matches!(
-            exact_status,
+            solve(exact, &self.rhs)?,
             SolverStatus::Solved | SolverStatus::AlmostSolved
         ) {
-            let raw = self.forces_from(&self.exact.solution.x);
+            let raw = forces_from(&self.layout, &exact.solution.x);
             let forces = self
                 .layout
                 .polish(&raw, target, None, false)
                 .unwrap_or_else(|| self.layout.clip(raw));
             return Ok(self.finish(&forces, [0.0; 3], Method::Cone));
         }
-        let status = solve(&mut self.relaxed, &self.rhs)?;
+        let relaxed = built(&mut self.relaxed, &self.layout, true)?;
+        let status = solve(relaxed, &self.rhs)?;
         if !matches!(status, SolverStatus::Solved | SolverStatus::AlmostSolved) {
             return Err(AllocationError::Solver(format!("{status:?}")));
         }
-        let raw = self.forces_from(&self.relaxed.solution.x);
+        let raw = forces_from(&self.layout, &relaxed.solution.x);
         let forces = self
             .layout
             .polish(&raw, target, Some(SLACK_WEIGHT), false)
@@ -430,26 +431,28 @@ impl Allocator {
         }
         true
     }
+}
 
-    /// Force-variables (X_i, Y_i per azimuth, T_j per tunnel) from cone-program variables.
-    fn forces_from(&self, x: &[f64]) -> Vec<f64> {
-        let mut forces = vec![];
-        let mut o = 0;
-        for a in &self.layout.actuators {
-            match a.kind {
-                ThrusterKind::Azimuth => {
-                    forces.extend([x[o], x[o + 1]]);
-                    o += 3;
-                }
-                ThrusterKind::Tunnel | ThrusterKind::ShaftLine => {
-                    forces.push(x[o]);
-                    o += 1;
-                }
+/// Force-variables (X_i, Y_i per azimuth, T_j per tunnel) from cone-program variables.
+fn forces_from(layout: &Layout, x: &[f64]) -> Vec<f64> {
+    let mut forces = vec![];
+    let mut o = 0;
+    for a in &layout.actuators {
+        match a.kind {
+            ThrusterKind::Azimuth => {
+                forces.extend([x[o], x[o + 1]]);
+                o += 3;
+            }
+            ThrusterKind::Tunnel | ThrusterKind::ShaftLine => {
+                forces.push(x[o]);
+                o += 1;
             }
         }
-        forces
     }
+    forces
+}
 
+impl Allocator {
     fn finish(&mut self, forces: &[f64], slack: [f64; 3], method: Method) -> Allocation {
         let scale = self.layout.force_scale;
         let mut thrusters = vec![];
@@ -528,6 +531,18 @@ pub(crate) fn first_non_finite(v: [f64; 3]) -> Option<(usize, f64)> {
     v.iter().position(|x| !x.is_finite()).map(|i| (i, v[i]))
 }
 
+/// The solver in `slot`, built first if it is not yet.
+fn built<'a>(
+    slot: &'a mut Option<DefaultSolver<f64>>,
+    layout: &Layout,
+    with_slack: bool,
+) -> Result<&'a mut DefaultSolver<f64>, AllocationError> {
+    match slot {
+        Some(solver) => Ok(solver),
+        None => Ok(slot.insert(build_solver(layout, with_slack)?)),
+    }
+}
+
 fn solve(solver: &mut DefaultSolver<f64>, b: &Vec<f64>) -> Result<SolverStatus, AllocationError> {
     solver
         .update_b(b)
@@ -573,5 +588,37 @@ mod tests {
         assert_eq!(a.colptr, b.colptr);
         assert_eq!(a.rowval, b.rowval);
         assert_eq!(a.nzval, b.nzval);
+    }
+
+    /// The solvers are built on their first use, so their answer must not depend on what they
+    /// solved before: a used allocator's cone answers equal a fresh one's to the bit, for
+    /// demands within and beyond capability.
+    #[test]
+    fn a_solver_built_late_answers_as_one_built_early() {
+        let vessel = Vessel::builtin("tug-model").expect("built in");
+        // N, N, N m on a 1:30 model: the thrusters give 0.55, 0.55 and 0.3 N
+        let demands = [
+            [0.4, 0.1, 0.02],
+            [-0.3, 0.25, -0.08],
+            [4.0, -3.0, 0.6],
+            [0.05, 0.6, 0.15],
+        ];
+        let mut used = Allocator::new(&vessel).expect("allocator");
+        for tau in demands.iter().rev() {
+            used.allocate_cone(*tau).expect("allocates");
+        }
+        let mut saturated = 0;
+        for tau in demands {
+            let mut fresh = Allocator::new(&vessel).expect("allocator");
+            let (a, b) = (
+                fresh.allocate_cone(tau).expect("allocates"),
+                used.allocate_cone(tau).expect("allocates"),
+            );
+            assert_eq!(a.delivered, b.delivered, "{tau:?}");
+            assert_eq!(a.objective.to_bits(), b.objective.to_bits(), "{tau:?}");
+            assert_eq!(a.saturated, b.saturated, "{tau:?}");
+            saturated += usize::from(a.saturated);
+        }
+        assert!(saturated > 0 && saturated < demands.len(), "{saturated}");
     }
 }
