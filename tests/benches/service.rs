@@ -688,25 +688,37 @@ fn study_with(dir: &std::path::Path, cores: usize, details: bool) {
         walls[&(1, 1)] / walls[&(2, 1)]
     );
     let vessel = dpcap_shared::Vessel::builtin("psv-80").expect("psv-80");
-    let in_process: Vec<f64> = (0..REPEATS)
-        .map(|_| {
-            let started = Instant::now();
-            let request: dpcap_server::service::study::StudyRequest =
-                serde_json::from_value(job.clone()).expect("the request");
-            let planned = request.study(&vessel, None).expect("the study");
-            let r = dpcap_shared::capability::study::run_study(
-                &vessel,
-                &planned,
-                &dpcap_shared::work::parallel::AllVariants,
-            )
-            .expect("it runs");
-            assert_eq!(r.variants.len(), 1000);
-            started.elapsed().as_secs_f64()
-        })
-        .collect();
+    let in_process = |threads: usize| -> f64 {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .expect("a pool");
+        let times = (0..REPEATS)
+            .map(|_| {
+                let started = Instant::now();
+                let request: dpcap_server::service::study::StudyRequest =
+                    serde_json::from_value(job.clone()).expect("the request");
+                let planned = request.study(&vessel, None).expect("the study");
+                let r = pool
+                    .install(|| {
+                        dpcap_shared::capability::study::run_study(
+                            &vessel,
+                            &planned,
+                            &dpcap_shared::work::parallel::AllVariants,
+                        )
+                    })
+                    .expect("it runs");
+                assert_eq!(r.variants.len(), 1000);
+                started.elapsed().as_secs_f64()
+            })
+            .collect();
+        median(times)
+    };
+    let (one, all) = (in_process(1), in_process(cores));
+    // the machine's own gain from its second core bounds what a second worker can add
     println!(
-        "study in process on {cores} rayon threads: {:.2} s",
-        median(in_process)
+        "study in process: 1 rayon thread {one:.2} s, {cores} threads {all:.2} s ({:.2}x)",
+        one / all
     );
 }
 

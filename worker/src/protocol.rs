@@ -74,8 +74,18 @@ pub struct Finished {
     /// workers): a job's cancel is checked against it (no case starts after one).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub started_s: Option<f64>,
+    /// Bytes of its result's JSON in the message, before its series blob (0: the result is
+    /// `outcome`'s). Sent so only to a coordinator that asked for it (`BatchAck::raw_results`):
+    /// a 54 kB Level 1 report is then copied as it is, not escaped into the header and
+    /// unescaped from it.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub result_len: usize,
     /// Bytes of its series blob in the message (0: none).
     pub series_len: usize,
+}
+
+fn is_zero(n: &usize) -> bool {
+    *n == 0
 }
 
 /// The header of a `dpcap/results` message.
@@ -123,6 +133,10 @@ pub struct BatchAck {
     /// back, nothing was stored or leased.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub refused: Option<String>,
+    /// The coordinator reads results from the message's bytes (`Finished::result_len`): the
+    /// worker may send them so from its next batch on. An older coordinator leaves it out.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub raw_results: bool,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -158,20 +172,37 @@ pub fn merge_objects(base: Option<&str>, own: &str) -> String {
     format!("{{{},{own_fields}}}", inner(base))
 }
 
-/// A batch message: the JSON header, a newline, then the items' series blobs one after the
-/// other (`Finished::series_len` bytes each). Compact JSON has no raw newline, so the first one
-/// ends the header.
-pub fn encode_batch(header: &BatchHeader, series: &[&[u8]]) -> Result<Vec<u8>, serde_json::Error> {
+/// The bytes of one finished item in a batch message.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ItemBytes<'a> {
+    /// Its result's JSON when it travels as bytes (`Finished::result_len` > 0), else empty.
+    pub result: &'a str,
+    /// Its series blob (empty: none).
+    pub series: &'a [u8],
+}
+
+/// A batch message: the JSON header, a newline, then each item's bytes one item after the
+/// other, its result (`Finished::result_len` bytes) and then its series blob
+/// (`Finished::series_len`). Compact JSON has no raw newline, so the first one ends the
+/// header.
+pub fn encode_batch(
+    header: &BatchHeader,
+    items: &[ItemBytes],
+) -> Result<Vec<u8>, serde_json::Error> {
     let mut bytes = serde_json::to_vec(header)?;
     bytes.push(b'\n');
-    for s in series {
-        bytes.extend_from_slice(s);
+    let tail: usize = items.iter().map(|i| i.result.len() + i.series.len()).sum();
+    bytes.reserve_exact(tail);
+    for item in items {
+        bytes.extend_from_slice(item.result.as_bytes());
+        bytes.extend_from_slice(item.series);
     }
     Ok(bytes)
 }
 
-/// Splits a batch message into its header and each item's series blob (empty: none).
-pub fn decode_batch(bytes: &[u8]) -> Result<(BatchHeader, Vec<&[u8]>), String> {
+/// Splits a batch message into its header and each item's bytes, a result that travels as
+/// bytes checked to be UTF-8.
+pub fn decode_batch(bytes: &[u8]) -> Result<(BatchHeader, Vec<ItemBytes<'_>>), String> {
     let at = bytes
         .iter()
         .position(|b| *b == b'\n')
@@ -179,24 +210,39 @@ pub fn decode_batch(bytes: &[u8]) -> Result<(BatchHeader, Vec<&[u8]>), String> {
     let header: BatchHeader =
         serde_json::from_slice(&bytes[..at]).map_err(|e| format!("batch header: {e}"))?;
     let mut rest = &bytes[at + 1..];
-    let mut blobs = Vec::with_capacity(header.finished.len());
-    for item in &header.finished {
-        if item.series_len > rest.len() {
+    let mut take = |len: usize, case_id: i64, what: &str| -> Result<&[u8], String> {
+        if len > rest.len() {
             return Err(format!(
-                "case {}: series of {} bytes, {} left in the message",
-                item.case_id,
-                item.series_len,
+                "case {case_id}: {what} of {len} bytes, {} left in the message",
                 rest.len()
             ));
         }
-        let (blob, tail) = rest.split_at(item.series_len);
-        blobs.push(blob);
+        let (taken, tail) = rest.split_at(len);
         rest = tail;
+        Ok(taken)
+    };
+    let mut items = Vec::with_capacity(header.finished.len());
+    for item in &header.finished {
+        let result = std::str::from_utf8(take(item.result_len, item.case_id, "result")?)
+            .map_err(|e| format!("case {}: result: {e}", item.case_id))?;
+        let series = take(item.series_len, item.case_id, "series")?;
+        items.push(ItemBytes { result, series });
     }
     if !rest.is_empty() {
-        return Err(format!("{} bytes after the last series", rest.len()));
+        return Err(format!("{} bytes after the last item", rest.len()));
     }
-    Ok((header, blobs))
+    Ok((header, items))
+}
+
+impl ItemBytes<'_> {
+    /// The result's JSON: the bytes when it travelled as bytes, else `outcome`'s text.
+    pub fn result_or<'b>(&'b self, in_outcome: &'b str) -> &'b str {
+        if self.result.is_empty() {
+            in_outcome
+        } else {
+            self.result
+        }
+    }
 }
 
 #[cfg(test)]
@@ -205,27 +251,60 @@ mod tests {
 
     #[test]
     fn batches_round_trip_with_any_series_bytes() {
-        let item = |case_id, series_len| Finished {
+        let in_header = "{\"a\":\"line\\nbreak\"}";
+        let raw = "{\"b\":\"\\n\u{e9}\"}";
+        let item = |case_id, result: &str, series: &[u8]| Finished {
             case_id,
             outcome: Outcome::Done {
-                result: "{\"a\":\"line\\nbreak\"}".into(),
+                result: if result.is_empty() { in_header } else { "" }.into(),
             },
             elapsed_s: 0.5,
             started_s: Some(1.8e9),
-            series_len,
+            result_len: result.len(),
+            series_len: series.len(),
         };
+        let bytes_of: [ItemBytes; 4] = [
+            ItemBytes {
+                result: "",
+                series: b"{\"x\":[1]}\n\nrest!",
+            },
+            ItemBytes {
+                result: "",
+                series: b"",
+            },
+            ItemBytes {
+                result: raw,
+                series: b"\n\n\n",
+            },
+            ItemBytes {
+                result: raw,
+                series: b"",
+            },
+        ];
         let header = BatchHeader {
             worker: "w".into(),
             model_version: "m".into(),
-            finished: vec![item(7, 16), item(8, 0), item(9, 3)],
+            finished: (7..)
+                .zip(&bytes_of)
+                .map(|(id, b)| item(id, b.result, b.series))
+                .collect(),
             next: 2,
             bases: true,
         };
-        let series: [&[u8]; 3] = [b"{\"x\":[1]}\n\nrest!", b"", b"\n\n\n"];
-        let bytes = encode_batch(&header, &series).unwrap();
-        let (back, blobs) = decode_batch(&bytes).unwrap();
+        let bytes = encode_batch(&header, &bytes_of).unwrap();
+        let (back, items) = decode_batch(&bytes).unwrap();
         assert_eq!(back, header);
-        assert_eq!(blobs, series);
+        assert_eq!(items, bytes_of);
+        let results: Vec<&str> = back
+            .finished
+            .iter()
+            .zip(&items)
+            .map(|(f, b)| match &f.outcome {
+                Outcome::Done { result } => b.result_or(result),
+                Outcome::Failed { message } => message,
+            })
+            .collect();
+        assert_eq!(results, [in_header, in_header, raw, raw]);
         assert!(
             decode_batch(&bytes[..bytes.len() - 1]).is_err(),
             "truncated"
@@ -233,6 +312,11 @@ mod tests {
         let mut longer = bytes.clone();
         longer.push(0);
         assert!(decode_batch(&longer).is_err(), "trailing bytes");
+        let mut not_utf8 = bytes.clone();
+        let at = not_utf8.len() - raw.len();
+        not_utf8[at] = 0xff;
+        let refused = decode_batch(&not_utf8).unwrap_err();
+        assert!(refused.starts_with("case 10: result:"), "{refused}");
     }
 
     #[test]

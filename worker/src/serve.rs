@@ -21,9 +21,9 @@ use zenoh::Session;
 use zenoh::query::ConsolidationMode;
 
 use crate::protocol::{
-    BatchAck, BatchHeader, Finished, JOB_CANCELLED_KEY, Leased, Outcome, RELEASE_KEY, RENEW_KEY,
-    RESULTS_KEY, ReleaseRequest, WORK_AVAILABLE_KEY, encode_batch, encode_series, merge_objects,
-    worker_token,
+    BatchAck, BatchHeader, Finished, ItemBytes, JOB_CANCELLED_KEY, Leased, Outcome, RELEASE_KEY,
+    RENEW_KEY, RESULTS_KEY, ReleaseRequest, WORK_AVAILABLE_KEY, encode_batch, encode_series,
+    merge_objects, worker_token,
 };
 
 #[derive(Debug, Clone)]
@@ -86,6 +86,8 @@ struct Shared {
     local: Mutex<Local>,
     /// Set on stop: case threads start no more cases.
     stopping: AtomicBool,
+    /// The coordinator takes results as bytes after the batch header (its last answer said so).
+    raw_results: AtomicBool,
     /// Finished cases not yet acknowledged.
     outbox: Mutex<Vec<Done>>,
     /// Rung when results fill a batch, the queue wants cases, a thread goes idle, work is
@@ -148,6 +150,7 @@ pub async fn run_worker(
         pool,
         local: Mutex::new(Local::default()),
         stopping: AtomicBool::new(false),
+        raw_results: AtomicBool::new(false),
         outbox: Mutex::new(vec![]),
         courier: Notify::new(),
         held: Mutex::new(HashSet::new()),
@@ -420,21 +423,40 @@ async fn wait_a_little(shared: &Shared, stop: &mut watch::Receiver<bool>, at_mos
 
 /// One `dpcap/results` round trip.
 async fn exchange(shared: &Shared, batch: &[Done], want: usize) -> Result<BatchAck> {
+    let raw = shared.raw_results.load(Ordering::Relaxed);
+    let (finished, items): (Vec<Finished>, Vec<ItemBytes>) =
+        batch.iter().map(|d| wire_item(d, raw)).unzip();
     let header = BatchHeader {
         worker: shared.options.id.clone(),
         model_version: model_version(),
-        finished: batch.iter().map(|d| d.item.clone()).collect(),
+        finished,
         next: want,
         bases: true,
     };
-    let series: Vec<&[u8]> = batch.iter().map(|d| d.series.as_slice()).collect();
-    let bytes = ask(
-        &shared.session,
-        RESULTS_KEY,
-        encode_batch(&header, &series)?,
-    )
-    .await?;
+    let bytes = ask(&shared.session, RESULTS_KEY, encode_batch(&header, &items)?).await?;
     Ok(serde_json::from_slice(&bytes)?)
+}
+
+/// A finished case's header entry and bytes: with `raw` its result travels as bytes after the
+/// header (not copied into it), else inside it as older coordinators read it.
+fn wire_item(done: &Done, raw: bool) -> (Finished, ItemBytes<'_>) {
+    let (item, series) = (&done.item, done.series.as_slice());
+    match &item.outcome {
+        Outcome::Done { result } if raw => (
+            Finished {
+                case_id: item.case_id,
+                outcome: Outcome::Done {
+                    result: String::new(),
+                },
+                elapsed_s: item.elapsed_s,
+                started_s: item.started_s,
+                result_len: result.len(),
+                series_len: item.series_len,
+            },
+            ItemBytes { result, series },
+        ),
+        _ => (done.item.clone(), ItemBytes { result: "", series }),
+    }
 }
 
 /// Takes in an acknowledgement: the batch is durable (or refused and handed back), the new
@@ -458,6 +480,7 @@ fn accept(shared: &Arc<Shared>, batch: &[Done], ack: BatchAck) -> Vec<i64> {
         Some(reason) => note_refusal(shared, reason),
         None => lock(&shared.last_refusal).clear(),
     }
+    shared.raw_results.store(ack.raw_results, Ordering::Relaxed);
     if ack.lease_s.is_finite() && ack.lease_s > 0.0 {
         *lock(&shared.renew_every) = RENEW_PERIOD.min(Duration::from_secs_f64(ack.lease_s / 3.0));
     }
@@ -532,6 +555,7 @@ fn run_case(leased: Leased) -> Done {
             outcome,
             elapsed_s,
             started_s,
+            result_len: 0,
             series_len: series.len(),
         },
         series,

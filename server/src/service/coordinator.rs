@@ -262,7 +262,7 @@ async fn on_batch(
     lease_s: f64,
     payload: Vec<u8>,
 ) -> Result<Vec<u8>> {
-    let (header, series) = decode_batch(&payload).map_err(|e| anyhow!(e))?;
+    let (header, bytes) = decode_batch(&payload).map_err(|e| anyhow!(e))?;
     if header.model_version != model_version() {
         return refuse(&store, &refused, &header, lease_s).await;
     }
@@ -272,12 +272,12 @@ async fn on_batch(
         done: Vec::with_capacity(header.finished.len()),
         failed: vec![],
     };
-    for (item, series) in header.finished.iter().zip(series) {
+    for (item, bytes) in header.finished.iter().zip(&bytes) {
         match &item.outcome {
             Outcome::Done { result } => batch.done.push(Completion {
                 case: item.case_id,
-                result,
-                series,
+                result: bytes.result_or(result),
+                series: bytes.series,
                 started_s: item.started_s,
             }),
             Outcome::Failed { message } => {
@@ -299,6 +299,7 @@ async fn on_batch(
         lease_s,
         refused: None,
         bases,
+        raw_results: true,
     })?)
 }
 
@@ -333,6 +334,7 @@ async fn refuse(
         lease_s,
         refused: Some(reason),
         bases: vec![],
+        raw_results: true,
     })?)
 }
 
