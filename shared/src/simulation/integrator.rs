@@ -31,6 +31,11 @@ pub struct Integrator {
 /// phi1, phi2, phi3 of z: phi_k(z) = sum_j z^j / (j + k)!, by series near 0 (where the closed
 /// forms cancel) and by the closed forms elsewhere.
 pub fn phi(z: f64) -> (f64, f64, f64) {
+    if z == 0.0 {
+        // the series' value, exactly: most components (pose, velocity, shaft speed) have no
+        // linear part, and a one-step case would spend a twentieth of its time summing zeros
+        return (1.0, 0.5, 1.0 / 6.0);
+    }
     if z.abs() < 1.0 {
         let series = |k: u32| {
             let mut term = 1.0 / (1..=k).map(f64::from).product::<f64>();
@@ -172,6 +177,13 @@ impl Integrator {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn phi_at_zero_is_the_series_at_zero() {
+        let series_at_zero = phi(f64::MIN_POSITIVE);
+        assert_eq!(phi(0.0), series_at_zero);
+        assert_eq!(phi(0.0), (1.0, 0.5, 1.0 / 6.0));
+    }
 
     #[test]
     fn phi_functions_are_continuous_across_the_series_switch() {
