@@ -68,8 +68,10 @@ const RENEW_TICK: Duration = Duration::from_millis(100);
 const LOOKAHEAD_S: f64 = 0.1;
 /// Most cases one query asks for (the coordinator caps it too).
 const MAX_BATCH: usize = 4096;
-/// Longest a finished result waits for company while the queue is full.
-const LINGER: Duration = Duration::from_millis(20);
+/// Longest a finished result waits for company while the queue is full: as long as the
+/// lookahead queue lasts, longer than the half of it after which the worker asks for cases
+/// anyway, so results ride with those requests instead of a round trip of their own.
+const LINGER: Duration = Duration::from_millis(100);
 
 /// A finished case waiting for its acknowledgement.
 struct Done {
@@ -390,7 +392,7 @@ async fn courier(shared: Arc<Shared>, mut stop: watch::Receiver<bool>) {
 }
 
 /// The outbox's results when they should go now: the courier has a lease query to send anyway,
-/// or they fill a batch (one per thread, or half the lookahead queue when cases are short: a
+/// or they fill a batch (one per thread, or the lookahead queue when cases are short: a
 /// coordinator pays per batch as well as per item), or the oldest has waited `LINGER`.
 fn take_ready(shared: &Shared, going_anyway: bool) -> Vec<Done> {
     let batch = batch_size(shared);
@@ -404,13 +406,12 @@ fn take_ready(shared: &Shared, going_anyway: bool) -> Vec<Done> {
     }
 }
 
-/// Results that make a batch worth a round trip of their own.
+/// Results that make a batch worth a round trip of their own: one per thread, or the whole
+/// lookahead queue when cases are short. Results of short cases go with the request for cases
+/// that half the queue makes (a batch costs the coordinator about as much as its first result:
+/// at half the queue, results and requests made two round trips where one does).
 fn batch_size(shared: &Shared) -> usize {
-    shared
-        .options
-        .threads
-        .max(1)
-        .max(lookahead_cases(shared) / 2)
+    shared.options.threads.max(1).max(lookahead_cases(shared))
 }
 
 async fn wait_a_little(shared: &Shared, stop: &mut watch::Receiver<bool>, at_most: Duration) {
