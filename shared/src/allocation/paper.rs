@@ -106,7 +106,7 @@ impl Vessel {
 
 /// The thrust allocator of one vessel. Holds its two clarabel solvers, each built on its first
 /// use and then updated with each demand (most runs never need one: the closed form and the
-/// active sets answer, and a short case would spend a sixth of its time building them), and
+/// active sets answer, and building both was half a one-step case's cost on a worker), and
 /// the last azimuth angles (kept while a thruster idles).
 pub struct Allocator {
     layout: Layout,
@@ -431,28 +431,7 @@ impl Allocator {
         }
         true
     }
-}
 
-/// Force-variables (X_i, Y_i per azimuth, T_j per tunnel) from cone-program variables.
-fn forces_from(layout: &Layout, x: &[f64]) -> Vec<f64> {
-    let mut forces = vec![];
-    let mut o = 0;
-    for a in &layout.actuators {
-        match a.kind {
-            ThrusterKind::Azimuth => {
-                forces.extend([x[o], x[o + 1]]);
-                o += 3;
-            }
-            ThrusterKind::Tunnel | ThrusterKind::ShaftLine => {
-                forces.push(x[o]);
-                o += 1;
-            }
-        }
-    }
-    forces
-}
-
-impl Allocator {
     fn finish(&mut self, forces: &[f64], slack: [f64; 3], method: Method) -> Allocation {
         let scale = self.layout.force_scale;
         let mut thrusters = vec![];
@@ -526,6 +505,25 @@ fn check_demand(tau: [f64; 3]) -> Result<(), AllocationError> {
     }
 }
 
+/// Force-variables (X_i, Y_i per azimuth, T_j per tunnel) from cone-program variables.
+fn forces_from(layout: &Layout, x: &[f64]) -> Vec<f64> {
+    let mut forces = vec![];
+    let mut o = 0;
+    for a in &layout.actuators {
+        match a.kind {
+            ThrusterKind::Azimuth => {
+                forces.extend([x[o], x[o + 1]]);
+                o += 3;
+            }
+            ThrusterKind::Tunnel | ThrusterKind::ShaftLine => {
+                forces.push(x[o]);
+                o += 1;
+            }
+        }
+    }
+    forces
+}
+
 /// The first component of a force (X, Y, N) that is not a finite number, with its index.
 pub(crate) fn first_non_finite(v: [f64; 3]) -> Option<(usize, f64)> {
     v.iter().position(|x| !x.is_finite()).map(|i| (i, v[i]))
@@ -590,11 +588,13 @@ mod tests {
         assert_eq!(a.nzval, b.nzval);
     }
 
-    /// The solvers are built on their first use, so their answer must not depend on what they
-    /// solved before: a used allocator's cone answers equal a fresh one's to the bit, for
-    /// demands within and beyond capability.
+    /// Clarabel starts every solve afresh: a cone answer does not depend on what the solver
+    /// solved before. A used allocator's cone answers equal a fresh one's to the bit, within and
+    /// beyond capability. (Building a solver on first use changes no answer either way: a solver
+    /// is still built before its first solve from the same program, and solves in the same
+    /// order.)
     #[test]
-    fn a_solver_built_late_answers_as_one_built_early() {
+    fn a_cone_answer_does_not_depend_on_what_the_solver_solved_before() {
         let vessel = Vessel::builtin("tug-model").expect("built in");
         // N, N, N m on a 1:30 model: the thrusters give 0.55, 0.55 and 0.3 N
         let demands = [

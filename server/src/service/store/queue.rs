@@ -573,6 +573,48 @@ mod tests {
         });
     }
 
+    /// A large result of a case without a content hash (older than hashes) goes onto the case
+    /// itself, as a small one does, and into no `results` row.
+    #[test]
+    fn a_large_result_of_a_case_without_a_hash_is_kept_on_the_case() {
+        crate::service::store::block_on(async {
+            let dir = tempfile::tempdir().unwrap();
+            let store = Store::open(&dir.path().join("db.sqlite")).await.unwrap();
+            job_of(&store, JobKind::Scenario, &["h0"]).await;
+            sqlx::query("UPDATE cases SET input_hash = NULL")
+                .execute(&store.pool)
+                .await
+                .unwrap();
+            let case = store.claim("w", 10, 60.0).await.unwrap()[0].id;
+            let big = format!("{{\"r\":\"{}\"}}", "x".repeat(60_000));
+            let series = vec![3u8; 100];
+            let batch = Batch {
+                worker: "w",
+                model_version: "m",
+                done: vec![Completion {
+                    case,
+                    result: &big,
+                    series: &series,
+                    started_s: None,
+                }],
+                failed: vec![],
+            };
+            let outcome = store.complete_batch(&batch, 0, 60.0).await.unwrap();
+            assert_eq!((outcome.stored, outcome.duplicates), (1, 0));
+            let (result, kept, version): (String, Vec<u8>, String) =
+                sqlx::query_as("SELECT result, series, model_version FROM cases WHERE id = ?")
+                    .bind(case)
+                    .fetch_one(&store.pool)
+                    .await
+                    .unwrap();
+            assert_eq!(
+                (result.as_str(), kept, version.as_str()),
+                (big.as_str(), series, "m")
+            );
+            assert_eq!(number(&store, "SELECT COUNT(*) FROM results").await, 0);
+        });
+    }
+
     /// The set-based batch keeps the per-case rules: a case's first copy in a batch is stored,
     /// every other copy (in the batch or later) counts a delivery; two cases of one input hash
     /// store one result row, the first case's; the job ends with its last case.
