@@ -137,6 +137,60 @@ fn at_the_real_motors_stiffness_the_error_still_falls_with_the_step_and_stays_sm
     assert!(e[1] < 1e-3, "relative error at the 0.02 s step: {e:?}");
 }
 
+/// The tug manoeuvring as the simulation drives it: each DC drive under its shaft-speed loop
+/// (references 156, 145, 153 rad/s against motors at 150: inside the integral's band and below
+/// the voltage limit, where the loop is smooth; its switches are kinks no step resolves, as an
+/// azimuth's stop is), a gusting wind. Largest relative error of the state after 4 s at each
+/// step against a step of 0.1 / 256 s, from the integrator with the loops' blocks and from the
+/// one with only -R/L exact.
+fn speed_loop_errors(steps: &[f64], with_blocks: bool) -> Vec<f64> {
+    use dpcap_shared::plant::thrust_control::ShaftSpeedLoops;
+    let (plant, start, mut inputs) = manoeuvre(&tug());
+    let mut loops = ShaftSpeedLoops::new(&plant);
+    for (k, reference) in [156.0, 145.0, 153.0].into_iter().enumerate() {
+        inputs.speed_command[k] =
+            loops.speed_command(&plant, k, reference, inputs.azimuth_command[k]);
+    }
+    let run = |dt: f64, blocks: bool| {
+        let integrator = match blocks {
+            true => Integrator::with_speed_loops(&plant, dt),
+            false => Integrator::new(&plant, dt),
+        };
+        let mut state = start;
+        for n in 0..(4.0 / dt).round() as usize {
+            state = integrator.step(&plant, &state, &inputs, gusting, n as f64 * dt);
+        }
+        state
+    };
+    let reference = run(0.1 / 256.0, true);
+    steps
+        .iter()
+        .map(|&dt| {
+            let s = run(dt, with_blocks);
+            (0..s.0.len())
+                .map(|j| (s.0[j] - reference.0[j]).abs() / reference.0[j].abs().max(1e-3))
+                .fold(0.0, f64::max)
+        })
+        .collect()
+}
+
+#[test]
+fn with_the_speed_loops_in_the_exact_part_a_tenth_of_a_second_is_accurate() {
+    // the loops' proportional path makes the motors' electromechanical mode about 27/s: at
+    // 0.1 s the explicit part alone is far off (or unstable), the blocks keep the error small
+    // and falling with the step
+    let e = speed_loop_errors(&[0.1, 0.05, 0.025], true);
+    for w in e.windows(2) {
+        assert!(w[1] < 0.6 * w[0], "errors {e:?}");
+    }
+    assert!(e[0] < 1e-3, "relative error at the 0.1 s step: {e:?}");
+    let without = speed_loop_errors(&[0.1], false);
+    assert!(
+        without[0].is_nan() || without[0] >= 100.0 * e[0],
+        "without the blocks {without:?}, with {e:?}"
+    );
+}
+
 /// Carrying the step's end directions into the next step (what the runner does) gives the
 /// same states to the bit as computing them afresh, while the azimuths slew and once they
 /// have stopped on their commands.

@@ -518,3 +518,50 @@ fn a_plant_holding_a_runs_environment_gives_every_environment_its_own_derivative
         assert!((calm.velocity()[1] - b.velocity()[1]).abs() > 1e-6 * b.velocity()[1].abs());
     }
 }
+
+/// A bollard-pull rig whose DC drives run their shaft-speed loops (inside the plant): each
+/// motor settles on its reference, eq. (2)-(6) balance there, and the loop's integral holds what
+/// the feedforward misses (the propeller's torque at the reference, which the loops' bollard
+/// map gives only where the characteristic is the bollard one: here exactly, so z -> 0).
+#[test]
+fn under_its_speed_loop_a_dc_motor_settles_on_its_reference() {
+    use dpcap_shared::plant::thrust_control::ShaftSpeedLoops;
+    let mut rig = tug();
+    *rig.hull.mass.as_mut().unwrap() *= 1e12;
+    *rig.hull.izz.as_mut().unwrap() *= 1e12;
+    let plant = Plant::new(&rig).unwrap();
+    let mut loops = ShaftSpeedLoops::new(&plant);
+    let mut inputs = ActuatorInputs::default();
+    let mut start = PlantState::default();
+    start.set_azimuth(2, FRAC_PI_2);
+    let references = [150.0, 120.0, -90.0];
+    for (k, &reference) in references.iter().enumerate() {
+        inputs.azimuth_command[k] = start.azimuth(k);
+        inputs.speed_command[k] =
+            loops.speed_command(&plant, k, reference, inputs.azimuth_command[k]);
+    }
+    let dt = 0.1;
+    let integrator = Integrator::with_speed_loops(&plant, dt);
+    let mut state = start;
+    for n in 0..100 {
+        let t = n as f64 * dt;
+        state = integrator.step(&plant, &state, &inputs, |_| EnvironmentAt::calm(), t);
+    }
+    let (_, outputs) = plant.thruster_forces(&state, &EnvironmentAt::calm());
+    for (k, t) in plant.thrusters.iter().enumerate() {
+        let (i, w) = (state.current(k), state.motor_speed(k));
+        assert!(
+            (w - references[k]).abs() < 1e-6 * references[k].abs(),
+            "{}: {w} rad/s for {}",
+            t.name,
+            references[k]
+        );
+        let motor = t.drive.dc().unwrap();
+        let v = plant.drive_command(k, &state, &inputs);
+        assert!((v - motor.resistance * i - motor.ke * w).abs() < 1e-9 * v.abs());
+        let delivered = motor.torque(i) * t.shaft.efficiency(w);
+        let load = outputs[k].torque / t.shaft.eta_r / t.shaft.gear_ratio;
+        assert!((delivered - load).abs() < 1e-6 * load.abs(), "{}", t.name);
+        assert!(state.speed_integral(k).abs() < 1e-6, "{}", t.name);
+    }
+}

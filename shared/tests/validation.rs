@@ -9,7 +9,7 @@
 //! Cost: the static polar is milliseconds; the grid (190 runs of 600 s) and the two paper scenarios
 //! are seconds; the adaptive 3-seed search runs in the directions of `ADAPTIVE_DIRECTIONS` only,
 //! about a quarter of the doc's 390 runs (all 19 directions: `dpcap sweep --directions 0:180:10
-//! --duration 600 --adaptive 0.1 --seeds 3`, 12 s in a release build on 2 cores).
+//! --duration 600 --adaptive 0.1 --seeds 3`, 3 s in a release build on 2 cores).
 
 mod common;
 
@@ -65,23 +65,23 @@ use Failed::{Heading, Position};
 /// 3 seeds (kn), spread of the largest excursion over the seeds (m), first failure above the
 /// grid limit.
 const TABLE: [Row; 19] = [
-    row(0.0, "14.68", 13.0, "13.68", "0.008", (Position, "465")),
-    row(10.0, "12.27", 10.0, "10.34", "0.102", (Heading, "5.5")),
+    row(0.0, "14.68", 13.0, "13.68", "0.008", (Heading, "477")),
+    row(10.0, "12.27", 10.0, "10.34", "0.097", (Heading, "5.5")),
     row(20.0, "9.39", 8.0, "8.79", "0.058", (Position, "17")),
     row(30.0, "8.10", 7.0, "7.70", "0.102", (Position, "18")),
     row(40.0, "7.41", 7.0, "7.21", "0.144", (Position, "12")),
     row(50.0, "7.03", 6.0, "6.83", "0.106", (Position, "23")),
-    row(60.0, "6.84", 6.0, "6.64", "0.097", (Position, "18")),
+    row(60.0, "6.84", 6.0, "6.64", "0.098", (Position, "18")),
     row(70.0, "6.80", 6.0, "6.60", "0.074", (Position, "18")),
     row(80.0, "6.88", 6.0, "6.68", "0.075", (Position, "19")),
     row(90.0, "7.06", 6.0, "6.86", "0.083", (Position, "30")),
     row(100.0, "7.36", 7.0, "7.16", "0.090", (Position, "12")),
-    row(110.0, "7.80", 7.0, "7.60", "0.107", (Position, "15")),
+    row(110.0, "7.80", 7.0, "7.60", "0.105", (Position, "15")),
     row(120.0, "8.43", 8.0, "8.13", "0.085", (Position, "11")),
     row(130.0, "9.28", 8.0, "8.78", "0.067", (Position, "18")),
     row(140.0, "10.47", 9.0, "9.67", "0.057", (Position, "14")),
     row(150.0, "12.13", 11.0, "10.87", "0.051", (Position, "9")),
-    row(160.0, "13.52", 12.0, "12.26", "0.042", (Heading, "2.4")),
+    row(160.0, "13.52", 12.0, "12.26", "0.042", (Heading, "2.5")),
     row(170.0, "14.28", 13.0, "13.58", "0.012", (Heading, "4.2")),
     row(180.0, "14.68", 13.0, "13.82", "0.019", (Position, "18")),
 ];
@@ -98,7 +98,7 @@ const SK_EXCURSION_M: &str = "0.243";
 const SK_EXCURSION_LOA: &str = "0.25";
 const SK_HEADING_DEG: &str = "5.6";
 const SK_UTILISATION_MEAN: &str = "0.36";
-const SK_UTILISATION_PEAK: &str = "0.44";
+const SK_UTILISATION_PEAK: &str = "0.45";
 const SK_TRANSIENT_S: f64 = 30.0;
 
 /// Section 1 (joystick): the turn between 43 s and 65 s (deg) and the drift meanwhile (m), and

@@ -3,7 +3,8 @@
 //!
 //! State: earth-frame pose (x, y, psi), body velocities (u, v, r), and per thruster the drive's
 //! state (the motor current i of a DC motor, A; the motor torque of an electric drive, N m), the
-//! motor speed n_e (rad/s) and the azimuth angle delta. The azimuth angle is part
+//! motor speed n_e (rad/s), the azimuth angle delta and a DC speed loop's integral z (rad,
+//! `speed_loop`). The azimuth angle is part
 //! of the state but its motion is the exact rate-limited slew (`azimuth::slew`), applied by the
 //! integrator, so its derivative here is zero.
 //!
@@ -26,11 +27,13 @@ use crate::plant::electric_drive::ElectricDrive;
 use crate::plant::hull::HullModel;
 use crate::plant::rigid_body::{RigidBody, kinematics_toward};
 use crate::plant::shaft_line::ShaftLine;
+use crate::plant::speed_loop::{SpeedCommand, voltage_and_integral_rate};
 use crate::thrust::propeller::{Characteristic, open_water};
 use crate::vessel::{MAX_THRUSTERS, ThrusterKind, TunnelLoss, Vessel};
 
-/// Length of the flat state vector: pose 3, velocity 3, then current, speed and azimuth per thruster.
-pub const STATE_LEN: usize = 6 + 3 * MAX_THRUSTERS;
+/// Length of the flat state vector: pose 3, velocity 3, then per thruster its current, speed,
+/// azimuth and speed loop integral.
+pub const STATE_LEN: usize = 6 + 4 * MAX_THRUSTERS;
 
 /// Plant state as a flat vector (see the accessors for the layout).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -42,9 +45,23 @@ impl Default for PlantState {
     }
 }
 
-const CURRENT: usize = 6;
-const SPEED: usize = 6 + MAX_THRUSTERS;
-const AZIMUTH: usize = 6 + 2 * MAX_THRUSTERS;
+/// Each thruster's four components follow the pose and velocity side by side, so a vessel's
+/// state is the vector's first `state_len` entries (the integrator's loops run over those).
+const PER_THRUSTER: usize = 4;
+const CURRENT: usize = 0;
+const SPEED: usize = 1;
+const AZIMUTH: usize = 2;
+const INTEGRAL: usize = 3;
+
+/// Index of component `field` of thruster k.
+const fn at(k: usize, field: usize) -> usize {
+    6 + PER_THRUSTER * k + field
+}
+
+/// The length of the state of a vessel with `thrusters` thrusters.
+pub const fn state_len(thrusters: usize) -> usize {
+    6 + PER_THRUSTER * thrusters
+}
 
 impl PlantState {
     /// (x, y, psi): m, m, rad, earth frame
@@ -63,29 +80,37 @@ impl PlantState {
     }
     /// Drive state of thruster k: motor current (A, DC motor) or motor torque (N m, electric).
     pub fn current(&self, k: usize) -> f64 {
-        self.0[CURRENT + k]
+        self.0[at(k, CURRENT)]
     }
     /// Motor speed of thruster k, rad/s.
     pub fn motor_speed(&self, k: usize) -> f64 {
-        self.0[SPEED + k]
+        self.0[at(k, SPEED)]
     }
     /// Azimuth angle of thruster k, rad.
     pub fn azimuth(&self, k: usize) -> f64 {
-        self.0[AZIMUTH + k]
+        self.0[at(k, AZIMUTH)]
     }
     pub fn set_motor(&mut self, k: usize, current: f64, speed: f64) {
-        self.0[CURRENT + k] = current;
-        self.0[SPEED + k] = speed;
+        self.0[at(k, CURRENT)] = current;
+        self.0[at(k, SPEED)] = speed;
     }
     pub fn set_azimuth(&mut self, k: usize, angle: f64) {
-        self.0[AZIMUTH + k] = angle;
+        self.0[at(k, AZIMUTH)] = angle;
+    }
+    /// The integral of thruster k's DC speed loop, rad (`speed_loop`).
+    pub fn speed_integral(&self, k: usize) -> f64 {
+        self.0[at(k, INTEGRAL)]
     }
     /// Index of thruster k's motor current in the flat vector.
     pub fn current_index(k: usize) -> usize {
-        CURRENT + k
+        at(k, CURRENT)
+    }
+    /// Index of thruster k's motor speed in the flat vector.
+    pub fn speed_index(k: usize) -> usize {
+        at(k, SPEED)
     }
     pub fn azimuth_index(k: usize) -> usize {
-        AZIMUTH + k
+        at(k, AZIMUTH)
     }
 }
 
@@ -98,11 +123,15 @@ pub struct Directions {
 }
 
 /// What the drives and the azimuth servos are told per thruster: the drive command (armature
-/// voltage of a DC motor, V; speed reference of an electric drive, rad/s), the azimuth command
-/// (rad), and whether the drive is tripped (its power lost: it delivers no torque).
+/// voltage of a DC motor, V; speed reference of an electric drive, rad/s), a DC motor's speed
+/// loop command in place of its voltage, the azimuth command (rad), and whether the drive is
+/// tripped (its power lost: it delivers no torque).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ActuatorInputs {
     pub drive: [f64; MAX_THRUSTERS],
+    /// A DC motor's shaft-speed loop, closed inside the plant (`speed_loop`); `None` (the
+    /// default) applies `drive` as its voltage.
+    pub speed_command: [Option<SpeedCommand>; MAX_THRUSTERS],
     pub azimuth_command: [f64; MAX_THRUSTERS],
     pub tripped: [bool; MAX_THRUSTERS],
 }
@@ -111,6 +140,7 @@ impl Default for ActuatorInputs {
     fn default() -> Self {
         ActuatorInputs {
             drive: [0.0; MAX_THRUSTERS],
+            speed_command: [None; MAX_THRUSTERS],
             azimuth_command: [0.0; MAX_THRUSTERS],
             tripped: [false; MAX_THRUSTERS],
         }
@@ -681,6 +711,21 @@ impl Plant {
         env: &EnvironmentAt,
     ) -> PlantState {
         let mut d = PlantState::default();
+        self.derivative_into(state, directions, inputs, env, &mut d);
+        d
+    }
+
+    /// `derivative_with` written into `d`, whose every component it sets: the integrator's
+    /// stages keep their buffers instead of copying a state out of each call.
+    pub fn derivative_into(
+        &self,
+        state: &PlantState,
+        directions: &Directions,
+        inputs: &ActuatorInputs,
+        env: &EnvironmentAt,
+        d: &mut PlantState,
+    ) {
+        d.0[..state_len(self.thrusters.len())].fill(0.0);
         let [_, _, psi] = state.pose();
         let nu = state.velocity();
         // one sine and cosine of the heading turns every direction into the body frame
@@ -706,31 +751,36 @@ impl Plant {
                 directions.sin_cos[k],
             );
             add(&mut force, out.force);
-            d.0[SPEED + k] = t.shaft.acceleration(t.drive.torque(x), omega, out.torque);
+            d.0[at(k, SPEED)] = t.shaft.acceleration(t.drive.torque(x), omega, out.torque);
             match &t.drive {
                 Drive::Electric(e) => {
                     let load = t.shaft.load_torque(omega, out.torque);
                     commands[k] = e.command(omega, inputs.drive[k], load, inputs.tripped[k]);
                 }
                 Drive::Dc(m) => {
-                    let volts = if inputs.tripped[k] {
-                        0.0
-                    } else {
-                        inputs.drive[k]
-                    };
-                    d.0[CURRENT + k] = m.current_rate(x, omega, volts);
+                    let (volts, integral_rate) = dc_voltage(m, k, state, inputs);
+                    d.0[at(k, CURRENT)] = m.current_rate(x, omega, volts);
+                    d.0[at(k, INTEGRAL)] = integral_rate;
                 }
             }
         }
         self.share_power(state, &mut commands);
         for (k, t) in self.thrusters.iter().enumerate() {
             if let Drive::Electric(e) = &t.drive {
-                d.0[CURRENT + k] = e.lag_rate(state.current(k), commands[k]);
+                d.0[at(k, CURRENT)] = e.lag_rate(state.current(k), commands[k]);
             }
         }
         d.set_pose(kinematics_toward(heading, nu));
         d.set_velocity(self.body.acceleration(force));
-        d
+    }
+
+    /// What thruster k's drive applies at a state: a DC motor's armature voltage (V, within its
+    /// limit), an electric drive's speed reference (rad/s).
+    pub fn drive_command(&self, k: usize, state: &PlantState, inputs: &ActuatorInputs) -> f64 {
+        match &self.thrusters[k].drive {
+            Drive::Dc(m) => dc_voltage(m, k, state, inputs).0,
+            Drive::Electric(_) => inputs.drive[k],
+        }
     }
 
     /// Cuts the electric drives' torque commands (N m) on each power pool by one factor where
@@ -769,6 +819,29 @@ impl Plant {
         let mut total = [0.0; 3];
         outputs.iter().for_each(|o| add(&mut total, o.force));
         (total, outputs)
+    }
+}
+
+/// A DC motor's armature voltage (V, within its limit) and its speed loop's integral rate
+/// (rad/s): the loop's where it has a command, `drive` otherwise, none when tripped.
+fn dc_voltage(
+    motor: &DcMotor,
+    k: usize,
+    state: &PlantState,
+    inputs: &ActuatorInputs,
+) -> (f64, f64) {
+    if inputs.tripped[k] {
+        return (0.0, 0.0);
+    }
+    match &inputs.speed_command[k] {
+        Some(command) => voltage_and_integral_rate(
+            motor,
+            command,
+            state.motor_speed(k),
+            state.speed_integral(k),
+            state.azimuth(k),
+        ),
+        None => (motor.clamp_voltage(inputs.drive[k]), 0.0),
     }
 }
 

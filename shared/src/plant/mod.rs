@@ -12,6 +12,7 @@ pub mod electric_drive;
 pub mod hull;
 pub mod rigid_body;
 pub mod shaft_line;
+pub mod speed_loop;
 pub mod thrust_control;
 
 pub use assembly::*;

@@ -1,37 +1,29 @@
-//! From each thruster's thrust demand to its drive command: a shaft-speed loop per DC motor (its
-//! voltage), a ramped speed reference for an electric drive (which closes its own speed loop,
+//! From each thruster's thrust demand to its drive command: a speed reference and its steady
+//! voltage for a DC motor's shaft-speed loop (`plant/speed_loop.rs`, closed inside the plant), a
+//! speed reference for an electric drive (which closes its own speed loop,
 //! `plant/electric_drive.rs`).
 //!
 //! The demand becomes a motor-speed reference by inverting the thruster's own model at the
 //! measured motion (the propeller characteristic at the present inflow, the tunnel's speed loss):
-//! the speed at which the thruster delivers the demanded thrust now. The drive applies the
+//! the speed at which the thruster delivers the demanded thrust now. The DC drive applies the
 //! steady-state voltage for that speed (feedforward V = Ke w + R Q / (Ke eta)) plus a PI correction
 //! on the measured speed. A speed loop, because the DC drive of the paper's model is a speed drive
 //! and its feedback rejects the motor's load changes; the inflow-aware reference, because a bollard
-//! map alone falls short by a quarter of the thrust once the vessel crabs at 0.1 m/s. The loop runs
-//! at every integration step on a reference that the controller refreshes at its own rate (the
-//! inflow changes slowly); its integral stops while the voltage is limited.
+//! map alone falls short by a quarter of the thrust once the vessel crabs at 0.1 m/s. The
+//! controller refreshes the reference at its own rate (the inflow changes slowly).
 
+use crate::plant::speed_loop::SpeedCommand;
 use crate::plant::{Drive, Plant, ThrusterModel};
 use crate::thrust::propeller::{bollard_kq, bollard_kt};
-use crate::vessel::MAX_THRUSTERS;
-
-/// Proportional gain, V per rad/s of speed error.
-pub const SPEED_KP: f64 = 0.02;
-/// Integral gain, V per rad of accumulated speed error.
-pub const SPEED_KI: f64 = 0.1;
-/// The integral trims only small speed errors (rad/s): during a spin-up the feedforward and the
-/// proportional term do the work, and integrating the large transient error would overshoot.
-pub const INTEGRATION_BAND: f64 = 10.0;
+use crate::vessel::{MAX_THRUSTERS, ThrusterKind};
 
 #[derive(Debug, Clone)]
 pub struct ShaftSpeedLoops {
     /// per thruster: rho K_T0 D^4 and rho K_Q0 D^5 (bollard thrust and torque per n^2)
     thrust_per_n2: Vec<f64>,
     torque_per_n2: Vec<f64>,
-    integral: [f64; MAX_THRUSTERS],
     /// per thruster, the last speed reference and its steady drive state (the reference changes
-    /// at the controller's rate, the loop runs every step)
+    /// at the controller's rate)
     held: [(f64, f64); MAX_THRUSTERS],
 }
 
@@ -48,7 +40,6 @@ impl ShaftSpeedLoops {
         ShaftSpeedLoops {
             thrust_per_n2: plant.thrusters.iter().map(|t| per_n2(t, false)).collect(),
             torque_per_n2: plant.thrusters.iter().map(|t| per_n2(t, true)).collect(),
-            integral: [0.0; MAX_THRUSTERS],
             held: [(f64::NAN, 0.0); MAX_THRUSTERS],
         }
     }
@@ -131,36 +122,27 @@ impl ShaftSpeedLoops {
         }
     }
 
-    /// The drive command for thruster k to run at the speed reference (rad/s) from the measured
-    /// motor speed omega, `previous` being the last command, over dt (s): a DC motor's voltage
-    /// (advancing the loop's integral), an electric drive's ramped speed reference (its own
-    /// speed loop does the rest).
-    pub fn command(
+    /// A DC drive's speed loop command for thruster k to run at the speed reference (rad/s)
+    /// with its azimuth commanded to `azimuth_command` (rad): the reference and its steady
+    /// voltage V = Ke n + R i (`speed_loop` closes the loop inside the plant).
+    pub fn speed_command(
         &mut self,
         plant: &Plant,
         k: usize,
         reference: f64,
-        omega: f64,
-        previous: f64,
-        dt: f64,
-    ) -> f64 {
+        azimuth_command: f64,
+    ) -> Option<SpeedCommand> {
         let t = &plant.thrusters[k];
-        let motor = match &t.drive {
-            Drive::Dc(m) => *m,
-            Drive::Electric(d) => return d.ramp(previous, reference, dt),
+        let Drive::Dc(motor) = &t.drive else {
+            return None;
         };
         if self.held[k].0 != reference {
             self.held[k] = (reference, self.steady_drive_state(plant, k, reference));
         }
-        let current = self.held[k].1;
-        let feedforward = motor.ke * reference + motor.resistance * current;
-        let error = reference - omega;
-        let unlimited = feedforward + SPEED_KP * error + SPEED_KI * self.integral[k];
-        let limited = motor.clamp_voltage(unlimited);
-        let unsaturated = limited == unlimited || (unlimited - limited).signum() != error.signum();
-        if unsaturated && error.abs() < INTEGRATION_BAND {
-            self.integral[k] += error * dt;
-        }
-        limited
+        Some(SpeedCommand {
+            reference,
+            feedforward: motor.ke * reference + motor.resistance * self.held[k].1,
+            azimuth_command: (t.kind == ThrusterKind::Azimuth).then_some(azimuth_command),
+        })
     }
 }

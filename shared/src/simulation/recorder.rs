@@ -14,6 +14,8 @@ pub(super) struct Sample<'s> {
     pub(super) delivered: [f64; 3],
     pub(super) thrust_demand: &'s [f64],
     pub(super) thrust: Vec<f64>,
+    /// per thruster, what its drive applies (`Plant::drive_command`)
+    pub(super) drive_command: Vec<f64>,
     pub(super) env: EnvironmentAt,
     pub(super) position_error: f64,
     pub(super) heading_error: f64,
@@ -123,7 +125,7 @@ impl Recorder {
                 s.thrust_demand[k],
                 s.thrust[k],
                 s.state.motor_speed(k),
-                s.inputs.drive[k],
+                s.drive_command[k],
                 s.state.current(k),
             ]);
         }

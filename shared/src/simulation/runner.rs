@@ -20,6 +20,7 @@ use crate::environment::EnvironmentAt;
 use crate::environment::gust::{Gust, GustSeries, PEAK_SPACING};
 use crate::environment::slow_drift::SlowDrift;
 use crate::environment::wind::gusty_speed;
+use crate::plant::speed_loop::interlock;
 use crate::plant::thrust_control::ShaftSpeedLoops;
 use crate::plant::{ActuatorInputs, Drive, Plant, PlantState};
 use crate::simulation::integrator::Integrator;
@@ -313,7 +314,7 @@ impl<'a> Simulation<'a> {
             position_deviation: Accumulator::new(),
             heading_deviation: Accumulator::new(),
             directions: None,
-            integrator: Integrator::new(&plant, scenario.dt_s),
+            integrator: Integrator::with_speed_loops(&plant, scenario.dt_s),
             allocator,
             actuators,
             loops: ShaftSpeedLoops::new(&plant),
@@ -471,9 +472,12 @@ impl<'a> Simulation<'a> {
             // the speed at which the thruster delivers its demand at the present inflow, along
             // the commanded azimuth
             let delta = self.inputs.azimuth_command[k];
-            self.speed_reference[k] =
+            let reference =
                 self.loops
                     .speed_for_thrust(&self.plant, k, s.thrust, nu_r, delta, guess);
+            self.speed_reference[k] = reference;
+            self.inputs.speed_command[k] =
+                self.loops.speed_command(&self.plant, k, reference, delta);
         }
         Ok(())
     }
@@ -494,31 +498,26 @@ impl<'a> Simulation<'a> {
         }
     }
 
-    fn drive(&mut self, dt: f64) {
-        for k in 0..self.plant.thrusters.len() {
+    /// Moves the electric drives' speed references toward the thrust control's at their ramp
+    /// rate over dt (s), less the azimuth interlock (`speed_loop::interlock`), which the DC
+    /// drives' loops apply themselves, inside the plant.
+    fn ramp_electric_drives(&mut self, dt: f64) {
+        for (k, t) in self.plant.thrusters.iter().enumerate() {
+            let Drive::Electric(drive) = &t.drive else {
+                continue;
+            };
             self.inputs.drive[k] = if self.inputs.tripped[k] {
                 0.0
             } else {
-                // thrust goes with the square of speed, so sqrt(alignment) on the speed
-                let reference = self.speed_reference[k] * self.alignment(k).sqrt();
-                let omega = self.state.motor_speed(k);
-                let previous = self.inputs.drive[k];
-                self.loops
-                    .command(&self.plant, k, reference, omega, previous, dt)
+                let s = match t.kind {
+                    ThrusterKind::Azimuth => {
+                        interlock(self.inputs.azimuth_command[k], self.state.azimuth(k))
+                    }
+                    _ => 1.0,
+                };
+                drive.ramp(self.inputs.drive[k], self.speed_reference[k] * s, dt)
             };
         }
-    }
-
-    /// Thrust reduction while an azimuth still slews toward its command: cos of the angle error,
-    /// none beyond 90 deg, so a thruster turning round does not push the vessel sideways on the
-    /// way (the usual azimuth-drive interlock).
-    fn alignment(&self, k: usize) -> f64 {
-        if self.plant.thrusters[k].kind != ThrusterKind::Azimuth {
-            return 1.0;
-        }
-        wrap_pi(self.inputs.azimuth_command[k] - self.state.azimuth(k))
-            .cos()
-            .max(0.0)
     }
 
     /// Errors against the setpoint (station keeping) or the start (other modes); false on failure.
@@ -610,6 +609,9 @@ impl<'a> Simulation<'a> {
             delivered,
             thrust_demand: &self.thrust_demand,
             thrust: outputs.iter().map(|o| o.thrust).collect(),
+            drive_command: (0..outputs.len())
+                .map(|k| self.plant.drive_command(k, &self.state, &self.inputs))
+                .collect(),
             env,
             position_error: (pose[0] - target[0]).hypot(pose[1] - target[1]),
             heading_error: wrap_pi(target[2] - pose[2]).to_degrees(),
@@ -634,7 +636,7 @@ impl<'a> Simulation<'a> {
             if step % control_every == 0 {
                 self.control(control_every as f64 * dt)?;
             }
-            self.drive(dt);
+            self.ramp_electric_drives(dt);
             if step % record_every == 0 {
                 self.record();
             }

@@ -107,12 +107,12 @@ impl FailureSpec {
 fn default_vessel() -> String {
     "tug-model".into()
 }
-/// The tug's step, s (30 Hz: 10 Hz control every 3rd step). Its adaptive dynamic limits equal
-/// those at half the step (`shared/tests/closed_loop.rs`) and its onset transients are within
-/// 1 % of those at 0.005 s; at 0.05 s the limits still hold but the first seconds' transients do
-/// not (the motors' electromechanical mode is integrated too coarsely, and the shaft-speed loops
-/// are sampled at the step), see docs/model.md.
-pub const DEFAULT_DT_S: f64 = 1.0 / 30.0;
+/// The tug's step, s (10 Hz, the controller's rate). With the shaft-speed loops closed inside
+/// the plant and the motors' electromechanical mode in the integrator's exact part, its adaptive
+/// dynamic limits equal those at half the step (`shared/tests/closed_loop.rs`) and its onset
+/// transients are within 0.2 % of those at 0.005 s (`shared/examples/step_transients.rs`),
+/// see docs/model.md.
+pub const DEFAULT_DT_S: f64 = 0.1;
 
 fn default_dt() -> f64 {
     DEFAULT_DT_S
