@@ -1,7 +1,7 @@
 //! The tug's onset transients at the steps given as arguments, the ones a larger step gets
 //! wrong first (docs/benchmarks.md, "The step"): the joystick's heading after 15 s of crabbing,
 //! and the 10 deg, 11 kn station-keeping case's heading peak and failure time.
-//! `cargo run --release -p dpcap-shared --example step_transients 0.05 1/30 0.005`
+//! `cargo run --release -p dpcap-shared --example step_transients 0.1 0.05 1/30 0.005`
 use dpcap_shared::Vessel;
 use dpcap_shared::simulation::builtin_scenarios::{builtin_scenario, station_keeping};
 use dpcap_shared::simulation::runner::simulate;

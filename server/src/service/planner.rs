@@ -75,7 +75,7 @@ pub struct SweepRequest {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     #[schema(minimum = 1, maximum = 100)]
     pub seeds: Option<u64>,
-    /// Integration step, s, in [0.0001, 0.2] (default 1/30 s).
+    /// Integration step, s, in [0.0001, 0.2] (default 0.1 s).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     #[schema(minimum = 0.0001, maximum = 0.2)]
     pub dt_s: Option<f64>,

@@ -41,7 +41,7 @@ class SweepRequest:
                 the
                 static limit instead of the grid.
             criteria (None | SweepRequestCriteriaType0 | Unset):
-            dt_s (float | None | Unset): Integration step, s, in [0.0001, 0.2] (default 1/30 s).
+            dt_s (float | None | Unset): Integration step, s, in [0.0001, 0.2] (default 0.1 s).
             failure (FailureSpec | None | Unset):
             revision (int | None | Unset): The vessel's revision (default: the newest).
             seeds (int | None | Unset): Gust seeds per case, 1 to 100 (the worst counts).
