@@ -41,10 +41,6 @@ impl Store {
             .synchronous(SqliteSynchronous::Normal)
             .busy_timeout(Duration::from_secs(10))
             .foreign_keys(true)
-            // 32 MB of pages per connection (SQLite's default is 2 MB): a batch touches pages
-            // all over the results' and the done cases' hash indexes, which a small cache
-            // reads again from the OS at every batch
-            .pragma("cache_size", "-32768")
             // a checkpoint (two fsyncs) every 4,000 pages of WAL, not every 1,000
             .pragma("wal_autocheckpoint", "4000");
         let pool = SqlitePoolOptions::new()
@@ -52,9 +48,13 @@ impl Store {
             .connect_with(options.clone())
             .await?;
         sqlx::migrate!("../migrations").run(&pool).await?;
+        // the writer's page cache 32 MB (SQLite's default, which the 8 readers keep, is 2 MB):
+        // a batch touches pages all over the results' and the done cases' hash indexes, which a
+        // small cache reads again from the OS at every batch; 32 MB on every reader as well had
+        // the server at 300 MB under the load test
         let writer = SqlitePoolOptions::new()
             .max_connections(1)
-            .connect_with(options)
+            .connect_with(options.pragma("cache_size", "-32768"))
             .await?;
         let store = Store { pool, writer };
         store.seed_builtins().await?;
