@@ -1,5 +1,7 @@
-//! The scenario runner and recorder: fixed integration step, controller and allocator at their own
-//! rate, shaft-speed loops at every step, recording at the recorder's rate.
+//! The scenario runner and recorder: fixed integration step, controller, allocator and the thrust
+//! control's speed references at the controller's rate (the DC drives' shaft-speed loops run
+//! inside the plant, the electric drives' reference ramps at every step), recording at the
+//! recorder's rate.
 //!
 //! A run depends only on the vessel, the scenario and its seed: no clock, no thread, no global
 //! state, so the same inputs give bit-identical results on any machine or worker.
