@@ -4,6 +4,7 @@
 //! failure condition by [`super::thruster_sets`]; `allocation::sector` finds the exact optimum
 //! over their union, the time domain's tracking allocator follows it.
 
+use crate::base::units::rem_two_pi;
 use std::f64::consts::{PI, TAU};
 
 /// One convex piece of a thruster's attainable force set (N, angles rad in the body frame, the
@@ -98,7 +99,7 @@ fn polar(a: f64, r: f64) -> (f64, f64) {
 /// Whether angle `theta` lies in [from, to] (mod 2 pi), with a small tolerance.
 pub(crate) fn in_wedge(theta: f64, from: f64, to: f64) -> bool {
     let width = to - from;
-    let offset = (theta - from).rem_euclid(TAU);
+    let offset = rem_two_pi(theta - from);
     offset <= width + 1e-9 || offset >= TAU - 1e-9
 }
 
@@ -153,7 +154,7 @@ impl Piece {
                 in_wedge(theta, from, to).then(|| {
                     // a convex polygon seen from the origin: the gauge is that of the chord
                     // whose angles hold theta (the largest of all the chords' gauges)
-                    let offset = (theta - from).rem_euclid(TAU);
+                    let offset = rem_two_pi(theta - from);
                     let offset = if offset > to - from { 0.0 } else { offset };
                     let after = points.partition_point(|p| p.0 - from <= offset);
                     let k = after.clamp(1, points.len() - 1) - 1;
