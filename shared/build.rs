@@ -7,7 +7,11 @@ mod fingerprint;
 use std::path::Path;
 
 fn main() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    // read at run time: cargo reuses a compiled build script for a checkout at another path
+    // (a shared target directory), and the path baked in at compile time would fingerprint
+    // that other checkout's files, or none once it is gone
+    let manifest_dir = std::env::var("CARGO_MANIFEST_DIR").expect("cargo sets CARGO_MANIFEST_DIR");
+    let root = Path::new(&manifest_dir);
     for dir in fingerprint::MODEL_DIRS {
         // a directory here makes cargo rerun this script when any file below it changes
         println!("cargo:rerun-if-changed={dir}");
