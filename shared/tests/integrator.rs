@@ -82,6 +82,14 @@ fn gusting(t: f64) -> EnvironmentAt {
     EnvironmentAt::wind(3.0 + (TAU * t / 3.0).sin(), 2.0)
 }
 
+/// The largest error of a state against a reference, relative to each component's size (at
+/// least 1e-3).
+fn largest_relative_error(s: &PlantState, reference: &PlantState) -> f64 {
+    (0..s.0.len())
+        .map(|j| (s.0[j] - reference.0[j]).abs() / reference.0[j].abs().max(1e-3))
+        .fold(0.0, f64::max)
+}
+
 /// Largest error of the state after 2 s at each step in `steps`, against a step 64 times finer
 /// than 0.02 s, relative to each component's size (at least 1e-3).
 fn errors(vessel: &Vessel, steps: &[f64]) -> Vec<f64> {
@@ -101,9 +109,7 @@ fn errors(vessel: &Vessel, steps: &[f64]) -> Vec<f64> {
         .iter()
         .map(|&dt| {
             let s = integrate(&plant, start, &inputs, gusting, dt, steps_of(dt));
-            (0..s.0.len())
-                .map(|j| (s.0[j] - reference.0[j]).abs() / reference.0[j].abs().max(1e-3))
-                .fold(0.0, f64::max)
+            largest_relative_error(&s, &reference)
         })
         .collect()
 }
@@ -148,8 +154,7 @@ fn speed_loop_errors(steps: &[f64], with_blocks: bool) -> Vec<f64> {
     let (plant, start, mut inputs) = manoeuvre(&tug());
     let mut loops = ShaftSpeedLoops::new(&plant);
     for (k, reference) in [156.0, 145.0, 153.0].into_iter().enumerate() {
-        inputs.speed_command[k] =
-            loops.speed_command(&plant, k, reference, inputs.azimuth_command[k]);
+        inputs.speed_command[k] = loops.speed_command(&plant, k, reference);
     }
     let run = |dt: f64, blocks: bool| {
         let integrator = match blocks {
@@ -167,9 +172,7 @@ fn speed_loop_errors(steps: &[f64], with_blocks: bool) -> Vec<f64> {
         .iter()
         .map(|&dt| {
             let s = run(dt, with_blocks);
-            (0..s.0.len())
-                .map(|j| (s.0[j] - reference.0[j]).abs() / reference.0[j].abs().max(1e-3))
-                .fold(0.0, f64::max)
+            largest_relative_error(&s, &reference)
         })
         .collect()
 }

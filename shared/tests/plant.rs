@@ -207,25 +207,20 @@ fn mirror(s: &PlantState) -> PlantState {
     m.set_azimuth(0, -s.azimuth(1));
     m.set_azimuth(1, -s.azimuth(0));
     m.set_motor(2, -s.current(2), -s.motor_speed(2));
+    m.set_speed_integral(0, s.speed_integral(1));
+    m.set_speed_integral(1, s.speed_integral(0));
+    m.set_speed_integral(2, -s.speed_integral(2));
     m
 }
 
-#[test]
-fn the_derivative_of_a_mirrored_state_is_the_mirrored_derivative() {
-    let plant = Plant::new(&tug()).unwrap();
-    let mut s = PlantState::default();
-    s.set_pose([0.3, 0.2, 0.4]);
-    s.set_velocity([0.12, -0.05, 0.07]);
-    s.set_motor(0, 0.06, 180.0);
-    s.set_motor(1, 0.04, 150.0);
-    s.set_motor(2, -0.03, -120.0);
-    s.set_azimuth(0, 0.5);
-    s.set_azimuth(1, -1.1);
-    s.set_azimuth(2, FRAC_PI_2);
-    let mut inputs = ActuatorInputs::default();
-    inputs.drive[..3].copy_from_slice(&[3.5, 2.5, -2.0]);
-    let mut mirrored_inputs = inputs;
-    mirrored_inputs.drive[..3].copy_from_slice(&[2.5, 3.5, 2.0]);
+/// The derivative at the mirror of `s` under the mirrored inputs is the mirror of the
+/// derivative at `s`, to 1e-12, in a quartering wind, current and sea.
+fn assert_mirror_symmetric(
+    plant: &Plant,
+    s: &PlantState,
+    inputs: &ActuatorInputs,
+    mirrored_inputs: &ActuatorInputs,
+) -> PlantState {
     let env = EnvironmentAt {
         wind_speed: 4.0,
         wind_from: 0.7,
@@ -242,8 +237,8 @@ fn the_derivative_of_a_mirrored_state_is_the_mirrored_derivative() {
         waves_from: -2.5,
         ..env
     };
-    let d = plant.derivative(&s, &inputs, &env);
-    let dm = plant.derivative(&mirror(&s), &mirrored_inputs, &mirrored_env);
+    let d = plant.derivative(s, inputs, &env);
+    let dm = plant.derivative(&mirror(s), mirrored_inputs, &mirrored_env);
     let expected = mirror(&d);
     for j in 0..d.0.len() {
         let scale = d.0[j].abs().max(1e-12);
@@ -254,8 +249,66 @@ fn the_derivative_of_a_mirrored_state_is_the_mirrored_derivative() {
             expected.0[j]
         );
     }
+    d
+}
+
+/// A state of the tug under way with its motors running and its azimuths off their commands.
+fn manoeuvring_state() -> PlantState {
+    let mut s = PlantState::default();
+    s.set_pose([0.3, 0.2, 0.4]);
+    s.set_velocity([0.12, -0.05, 0.07]);
+    s.set_motor(0, 0.06, 180.0);
+    s.set_motor(1, 0.04, 150.0);
+    s.set_motor(2, -0.03, -120.0);
+    s.set_azimuth(0, 0.5);
+    s.set_azimuth(1, -1.1);
+    s.set_azimuth(2, FRAC_PI_2);
+    s
+}
+
+#[test]
+fn the_derivative_of_a_mirrored_state_is_the_mirrored_derivative() {
+    let plant = Plant::new(&tug()).unwrap();
+    let mut inputs = ActuatorInputs::default();
+    inputs.drive[..3].copy_from_slice(&[3.5, 2.5, -2.0]);
+    let mut mirrored_inputs = inputs;
+    mirrored_inputs.drive[..3].copy_from_slice(&[2.5, 3.5, 2.0]);
+    let d = assert_mirror_symmetric(&plant, &manoeuvring_state(), &inputs, &mirrored_inputs);
     // and the motion is not trivial
     assert!(d.velocity().iter().all(|a| a.abs() > 1e-6));
+}
+
+/// The same with the drives under their shaft-speed loops, inside the plant: the loops'
+/// voltages, integrals and interlocks (both azimuths 0.3 rad off their commands) mirror too.
+#[test]
+fn under_the_speed_loops_the_derivative_of_a_mirrored_state_is_the_mirrored_derivative() {
+    use dpcap_shared::plant::thrust_control::ShaftSpeedLoops;
+    let plant = Plant::new(&tug()).unwrap();
+    let mut loops = ShaftSpeedLoops::new(&plant);
+    let mut s = manoeuvring_state();
+    for (k, z) in [1.5, -0.7, 0.4].into_iter().enumerate() {
+        s.set_speed_integral(k, z);
+    }
+    let (mut inputs, mut mirrored_inputs) = (ActuatorInputs::default(), ActuatorInputs::default());
+    let (references, commands) = ([190.0, 146.0, -118.0], [0.8, -1.4, FRAC_PI_2]);
+    for k in 0..3 {
+        inputs.azimuth_command[k] = commands[k];
+        inputs.speed_command[k] = loops.speed_command(&plant, k, references[k]);
+    }
+    for (k, from) in [(0, 1), (1, 0)] {
+        mirrored_inputs.azimuth_command[k] = -commands[from];
+        mirrored_inputs.speed_command[k] = loops.speed_command(&plant, k, references[from]);
+    }
+    mirrored_inputs.azimuth_command[2] = FRAC_PI_2;
+    mirrored_inputs.speed_command[2] = loops.speed_command(&plant, 2, -references[2]);
+    let d = assert_mirror_symmetric(&plant, &s, &inputs, &mirrored_inputs);
+    // the loops act: every motor accelerates, and each integral moves (all inside the band)
+    for k in 0..3 {
+        assert!(d.motor_speed(k).abs() > 1.0, "thruster {k}");
+        assert!(d.speed_integral(k).abs() > 1.0, "thruster {k}");
+    }
+    let interlocked = plant.interlock(0, &s, &inputs);
+    assert!(interlocked < 1.0 && interlocked > 0.9, "{interlocked}");
 }
 
 #[test]
@@ -537,8 +590,7 @@ fn under_its_speed_loop_a_dc_motor_settles_on_its_reference() {
     let references = [150.0, 120.0, -90.0];
     for (k, &reference) in references.iter().enumerate() {
         inputs.azimuth_command[k] = start.azimuth(k);
-        inputs.speed_command[k] =
-            loops.speed_command(&plant, k, reference, inputs.azimuth_command[k]);
+        inputs.speed_command[k] = loops.speed_command(&plant, k, reference);
     }
     let dt = 0.1;
     let integrator = Integrator::with_speed_loops(&plant, dt);

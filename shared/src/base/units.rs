@@ -33,8 +33,8 @@ pub fn wrap_two_pi(angle: f64) -> f64 {
     if a >= TAU { 0.0 } else { a }
 }
 
-/// `angle.rem_euclid(2 pi)`, to the bit, without the remainder's cost for an angle within one
-/// turn of [0, 2 pi) (the thrust sets' gauges and loss profiles take one per question).
+/// `angle.rem_euclid(2 pi)`, to the bit, without the remainder's cost for an angle within two
+/// turns of 0 (the thrust sets' gauges and loss profiles take one per question).
 pub fn rem_two_pi(angle: f64) -> f64 {
     if (0.0..TAU).contains(&angle) {
         angle

@@ -27,7 +27,7 @@ use crate::plant::electric_drive::ElectricDrive;
 use crate::plant::hull::HullModel;
 use crate::plant::rigid_body::{RigidBody, kinematics_toward};
 use crate::plant::shaft_line::ShaftLine;
-use crate::plant::speed_loop::{SpeedCommand, voltage_and_integral_rate};
+use crate::plant::speed_loop::{SpeedCommand, interlock, voltage_and_integral_rate};
 use crate::thrust::propeller::{Characteristic, open_water};
 use crate::vessel::{MAX_THRUSTERS, ThrusterKind, TunnelLoss, Vessel};
 
@@ -100,6 +100,9 @@ impl PlantState {
     /// The integral of thruster k's DC speed loop, rad (`speed_loop`).
     pub fn speed_integral(&self, k: usize) -> f64 {
         self.0[at(k, INTEGRAL)]
+    }
+    pub fn set_speed_integral(&mut self, k: usize, integral: f64) {
+        self.0[at(k, INTEGRAL)] = integral;
     }
     /// Index of thruster k's motor current in the flat vector.
     pub fn current_index(k: usize) -> usize {
@@ -758,7 +761,7 @@ impl Plant {
                     commands[k] = e.command(omega, inputs.drive[k], load, inputs.tripped[k]);
                 }
                 Drive::Dc(m) => {
-                    let (volts, integral_rate) = dc_voltage(m, k, state, inputs);
+                    let (volts, integral_rate) = self.dc_voltage(m, k, state, inputs);
                     d.0[at(k, CURRENT)] = m.current_rate(x, omega, volts);
                     d.0[at(k, INTEGRAL)] = integral_rate;
                 }
@@ -774,12 +777,45 @@ impl Plant {
         d.set_velocity(self.body.acceleration(force));
     }
 
+    /// The azimuth interlock's factor on thruster k's speed reference at a state
+    /// (`speed_loop::interlock` of its command and angle); 1 for a thruster that does not turn.
+    pub fn interlock(&self, k: usize, state: &PlantState, inputs: &ActuatorInputs) -> f64 {
+        match self.thrusters[k].kind {
+            ThrusterKind::Azimuth => interlock(inputs.azimuth_command[k], state.azimuth(k)),
+            ThrusterKind::Tunnel | ThrusterKind::ShaftLine => 1.0,
+        }
+    }
+
     /// What thruster k's drive applies at a state: a DC motor's armature voltage (V, within its
     /// limit), an electric drive's speed reference (rad/s).
     pub fn drive_command(&self, k: usize, state: &PlantState, inputs: &ActuatorInputs) -> f64 {
         match &self.thrusters[k].drive {
-            Drive::Dc(m) => dc_voltage(m, k, state, inputs).0,
+            Drive::Dc(m) => self.dc_voltage(m, k, state, inputs).0,
             Drive::Electric(_) => inputs.drive[k],
+        }
+    }
+
+    /// A DC motor's armature voltage (V, within its limit) and its speed loop's integral rate
+    /// (rad/s): the loop's where it has a command, `drive` otherwise, none when tripped.
+    fn dc_voltage(
+        &self,
+        motor: &DcMotor,
+        k: usize,
+        state: &PlantState,
+        inputs: &ActuatorInputs,
+    ) -> (f64, f64) {
+        if inputs.tripped[k] {
+            return (0.0, 0.0);
+        }
+        match &inputs.speed_command[k] {
+            Some(command) => voltage_and_integral_rate(
+                motor,
+                command,
+                state.motor_speed(k),
+                state.speed_integral(k),
+                self.interlock(k, state, inputs),
+            ),
+            None => (motor.clamp_voltage(inputs.drive[k]), 0.0),
         }
     }
 
@@ -819,29 +855,6 @@ impl Plant {
         let mut total = [0.0; 3];
         outputs.iter().for_each(|o| add(&mut total, o.force));
         (total, outputs)
-    }
-}
-
-/// A DC motor's armature voltage (V, within its limit) and its speed loop's integral rate
-/// (rad/s): the loop's where it has a command, `drive` otherwise, none when tripped.
-fn dc_voltage(
-    motor: &DcMotor,
-    k: usize,
-    state: &PlantState,
-    inputs: &ActuatorInputs,
-) -> (f64, f64) {
-    if inputs.tripped[k] {
-        return (0.0, 0.0);
-    }
-    match &inputs.speed_command[k] {
-        Some(command) => voltage_and_integral_rate(
-            motor,
-            command,
-            state.motor_speed(k),
-            state.speed_integral(k),
-            state.azimuth(k),
-        ),
-        None => (motor.clamp_voltage(inputs.drive[k]), 0.0),
     }
 }
 

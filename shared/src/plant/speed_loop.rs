@@ -33,9 +33,6 @@ pub struct SpeedCommand {
     pub reference: f64,
     /// the steady voltage V_ff at the reference, V
     pub feedforward: f64,
-    /// the azimuth angle the thruster is commanded to (rad), for the interlock; `None` for a
-    /// thruster that does not turn
-    pub azimuth_command: Option<f64>,
 }
 
 /// The interlock factor s of an azimuth at `angle` commanded to `command` (rad).
@@ -47,17 +44,15 @@ pub fn interlock(command: f64, angle: f64) -> f64 {
 }
 
 /// The armature voltage (V, within the motor's limit) and the integral's rate dz/dt (rad/s)
-/// of the loop at motor speed omega (rad/s), integral z (rad) and azimuth angle (rad).
+/// of the loop at motor speed omega (rad/s), integral z (rad) and interlock factor s
+/// (`interlock`, 1 for a thruster that does not turn).
 pub fn voltage_and_integral_rate(
     motor: &DcMotor,
     command: &SpeedCommand,
     omega: f64,
     integral: f64,
-    angle: f64,
+    s: f64,
 ) -> (f64, f64) {
-    let s = command
-        .azimuth_command
-        .map_or(1.0, |target| interlock(target, angle));
     let error = s * command.reference - omega;
     let unlimited = s * command.feedforward + SPEED_KP * error + SPEED_KI * integral;
     let limited = motor.clamp_voltage(unlimited);
@@ -87,13 +82,12 @@ mod tests {
         SpeedCommand {
             reference,
             feedforward: 0.02 * reference + 0.1,
-            azimuth_command: Some(0.5),
         }
     }
 
     #[test]
     fn at_its_reference_the_loop_applies_the_feedforward_and_its_integral() {
-        let (v, rate) = voltage_and_integral_rate(&motor(), &command(150.0), 150.0, 2.0, 0.5);
+        let (v, rate) = voltage_and_integral_rate(&motor(), &command(150.0), 150.0, 2.0, 1.0);
         assert_eq!(v, 0.02 * 150.0 + 0.1 + SPEED_KI * 2.0);
         assert_eq!(rate, 0.0);
     }
@@ -101,10 +95,10 @@ mod tests {
     #[test]
     fn the_integral_stops_at_the_voltage_limit_and_outside_its_band() {
         // far below the reference: limited, and the error beyond the band
-        let (v, rate) = voltage_and_integral_rate(&motor(), &command(220.0), 100.0, 0.0, 0.5);
+        let (v, rate) = voltage_and_integral_rate(&motor(), &command(220.0), 100.0, 0.0, 1.0);
         assert_eq!((v, rate), (4.8, 0.0));
         // a small error integrates
-        let (_, rate) = voltage_and_integral_rate(&motor(), &command(150.0), 147.0, 0.0, 0.5);
+        let (_, rate) = voltage_and_integral_rate(&motor(), &command(150.0), 147.0, 0.0, 1.0);
         assert_eq!(rate, 3.0);
     }
 
@@ -114,7 +108,8 @@ mod tests {
         assert!((interlock(1.0, 1.0 - std::f64::consts::FRAC_PI_3) - 0.5f64.sqrt()).abs() < 1e-15);
         assert_eq!(interlock(0.0, 2.0), 0.0);
         // a thruster turned away drives toward zero speed
-        let (v, _) = voltage_and_integral_rate(&motor(), &command(150.0), 0.0, 0.0, 2.5);
+        let (v, _) =
+            voltage_and_integral_rate(&motor(), &command(150.0), 0.0, 0.0, interlock(0.5, 2.5));
         assert_eq!(v, 0.0);
     }
 }

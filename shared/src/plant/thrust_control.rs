@@ -15,7 +15,7 @@
 use crate::plant::speed_loop::SpeedCommand;
 use crate::plant::{Drive, Plant, ThrusterModel};
 use crate::thrust::propeller::{bollard_kq, bollard_kt};
-use crate::vessel::{MAX_THRUSTERS, ThrusterKind};
+use crate::vessel::MAX_THRUSTERS;
 
 #[derive(Debug, Clone)]
 pub struct ShaftSpeedLoops {
@@ -122,15 +122,14 @@ impl ShaftSpeedLoops {
         }
     }
 
-    /// A DC drive's speed loop command for thruster k to run at the speed reference (rad/s)
-    /// with its azimuth commanded to `azimuth_command` (rad): the reference and its steady
-    /// voltage V = Ke n + R i (`speed_loop` closes the loop inside the plant).
+    /// A DC drive's speed loop command for thruster k to run at the speed reference (rad/s):
+    /// the reference and its steady voltage V = Ke n + R i (`speed_loop` closes the loop inside
+    /// the plant, with the azimuth interlock).
     pub fn speed_command(
         &mut self,
         plant: &Plant,
         k: usize,
         reference: f64,
-        azimuth_command: f64,
     ) -> Option<SpeedCommand> {
         let t = &plant.thrusters[k];
         let Drive::Dc(motor) = &t.drive else {
@@ -142,7 +141,6 @@ impl ShaftSpeedLoops {
         Some(SpeedCommand {
             reference,
             feedforward: motor.ke * reference + motor.resistance * self.held[k].1,
-            azimuth_command: (t.kind == ThrusterKind::Azimuth).then_some(azimuth_command),
         })
     }
 }

@@ -4,18 +4,18 @@
 //! The armature's time constant L/R (sub-millisecond at model scale) would force an explicit
 //! method to steps far below the mechanical time scales, and so, once the step reaches a few
 //! hundredths of a second, would the DC motor's electromechanical mode: the back-EMF and the
-//! shaft-speed loop's proportional path (closed inside the plant, `ActuatorInputs::
-//! speed_feedback`) pull the motor speed to its reference within tens of milliseconds. ETDRK4
-//! integrates y' = L y + N(y, t) with the exponentials of L h, so it is stable for any such
-//! rate. L is -(1/tau_q) on an electric drive's torque and, per DC motor, the 2 x 2 block of
-//! eq. (2) and (4) in (i, n_e):
+//! shaft-speed loop's proportional path (closed inside the plant, `plant/speed_loop.rs`) pull
+//! the motor speed to its reference within tens of milliseconds. ETDRK4 integrates
+//! y' = L y + N(y, t) with the exponentials of L h, so it is stable for any such rate. L is
+//! -(1/tau_q) on an electric drive's torque and, per DC motor under its speed loop
+//! (`Integrator::with_speed_loops`), the 2 x 2 block of eq. (2) and (4) in (i, n_e):
 //!
 //!   [ -R/L   -(Ke + K_P)/L ]
 //!   [ Ke eta_max / I_T   0 ]
 //!
-//! (motors driven by their voltage, `Integrator::new`, keep only -R/L exact).
 //! whose matrix functions phi_k come from one exponential of an augmented matrix (Sidje 1998,
-//! Theorem 1). What L leaves out (the transmission's efficiency below eta_max, the propeller's
+//! Theorem 1); motors driven by their voltage (`Integrator::new`) keep only -R/L exact. What L
+//! leaves out (the transmission's efficiency below eta_max, the propeller's
 //! torque, a voltage at its limit) is in N; where L is 0 (pose, velocity) ETDRK4 is classical
 //! RK4. The azimuth angles follow the exact rate-limited slew at each stage time
 //! (`azimuth::slew`).

@@ -22,7 +22,6 @@ use crate::environment::EnvironmentAt;
 use crate::environment::gust::{Gust, GustSeries, PEAK_SPACING};
 use crate::environment::slow_drift::SlowDrift;
 use crate::environment::wind::gusty_speed;
-use crate::plant::speed_loop::interlock;
 use crate::plant::thrust_control::ShaftSpeedLoops;
 use crate::plant::{ActuatorInputs, Drive, Plant, PlantState};
 use crate::simulation::integrator::Integrator;
@@ -478,8 +477,7 @@ impl<'a> Simulation<'a> {
                 self.loops
                     .speed_for_thrust(&self.plant, k, s.thrust, nu_r, delta, guess);
             self.speed_reference[k] = reference;
-            self.inputs.speed_command[k] =
-                self.loops.speed_command(&self.plant, k, reference, delta);
+            self.inputs.speed_command[k] = self.loops.speed_command(&self.plant, k, reference);
         }
         Ok(())
     }
@@ -501,8 +499,8 @@ impl<'a> Simulation<'a> {
     }
 
     /// Moves the electric drives' speed references toward the thrust control's at their ramp
-    /// rate over dt (s), less the azimuth interlock (`speed_loop::interlock`), which the DC
-    /// drives' loops apply themselves, inside the plant.
+    /// rate over dt (s), less the azimuth interlock (`Plant::interlock`), which the DC drives'
+    /// loops apply themselves, inside the plant.
     fn ramp_electric_drives(&mut self, dt: f64) {
         for (k, t) in self.plant.thrusters.iter().enumerate() {
             let Drive::Electric(drive) = &t.drive else {
@@ -511,12 +509,7 @@ impl<'a> Simulation<'a> {
             self.inputs.drive[k] = if self.inputs.tripped[k] {
                 0.0
             } else {
-                let s = match t.kind {
-                    ThrusterKind::Azimuth => {
-                        interlock(self.inputs.azimuth_command[k], self.state.azimuth(k))
-                    }
-                    _ => 1.0,
-                };
+                let s = self.plant.interlock(k, &self.state, &self.inputs);
                 drive.ramp(self.inputs.drive[k], self.speed_reference[k] * s, dt)
             };
         }
