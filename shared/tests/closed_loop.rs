@@ -251,3 +251,40 @@ fn halving_the_step_changes_every_adaptive_dynamic_limit_by_less_than_half_a_per
         );
     }
 }
+
+/// The onset transients a coarse step gets wrong first (`shared/examples/step_transients.rs`,
+/// docs/model.md "Runner"): at the default step, the joystick's heading after 15 s of crabbing
+/// and the heading peak of the 10 deg, 11 kn station-keeping case are within 0.2 % of a run at
+/// 0.005 s.
+#[test]
+fn the_default_steps_onset_transients_are_within_0_2_percent_of_a_fine_steps() {
+    let transients = |dt: f64| {
+        let mut joystick = builtin_scenario("paper-joystick").unwrap();
+        joystick.dt_s = dt;
+        joystick.record_hz = joystick.record_hz.min(1.0 / dt);
+        let r = simulate(&tug(), &joystick).unwrap();
+        let at_15 = col(&r, "t_s").iter().position(|&t| t >= 15.0).unwrap();
+        let crab_yaw = col(&r, "psi_deg")[at_15];
+        let mut gusty = station_keeping("onset", 11.0, 10.0, 60.0, 1);
+        gusty.dt_s = dt;
+        let peak = simulate(&tug(), &gusty)
+            .unwrap()
+            .summary
+            .max_heading_error_deg;
+        (crab_yaw, peak)
+    };
+    let default = dpcap_shared::simulation::scenario::DEFAULT_DT_S;
+    let ((yaw, peak), (fine_yaw, fine_peak)) = (transients(default), transients(0.005));
+    assert!(
+        fine_yaw < -10.0 && fine_peak > 10.0,
+        "{fine_yaw}, {fine_peak}"
+    );
+    assert!(
+        (yaw / fine_yaw - 1.0).abs() < 0.002,
+        "{yaw} vs {fine_yaw} deg"
+    );
+    assert!(
+        (peak / fine_peak - 1.0).abs() < 0.002,
+        "{peak} vs {fine_peak} deg"
+    );
+}
